@@ -1,0 +1,350 @@
+"""Paper 2's authority arbitration: a finite state machine from manipulability and fatigue to a(t).
+
+Paper 2 (``arbitration``), Sec. II-A, Fig. 3, Eq. (1)-(2), Discussion C-E.  The arbitration value
+``a`` in [0, 1] is the fraction of the desired force that the robot exerts.
+
+Intervals (both metrics): low [0, low), middle [low, high), high [high, 1] with low = 0.3, high = 0.7.
+
+Levels (the FSM's states):
+
+* both metrics measured (multi-metric): m low or f high -> 0.9; m and f middle -> 0.6;
+  (m high and f middle) or (f low and m middle) -> 0.3; m high and f low -> 0.1;
+* one metric measured (single-metric; the other is ``None``/NaN, which the paper writes as 0):
+  good (m high or f low) -> 0.1, middle -> 0.5, bad (m low or f high) -> 0.9;
+* no metric measured: the initial state, a = 0.
+
+Fatigue hysteresis (Discussion D): once f reaches the high interval the target is 0.9 whatever m
+is, and it stays there until f falls below ``low`` (skipping the intermediate states).  The latch
+is released if fatigue stops being measured (we cannot know that the muscle is still fatigued).
+
+Timing: after a transition starts, the state is held for at least ``dwell_s``; a transition to a
+new level is smoothed over ``transition_s`` by the sigmoid of Eq. (1)-(2).
+
+Where we differ from the paper (tested in tests/test_arbitration.py):
+
+* Eq. (1) read literally feeds the output a(t) back into E(t) (Eq. 2); since a(t) starts at a_0,
+  E stays near -(a_t - a_0)/0.04 and a never leaves a_0 (a 0.1 -> 0.9 step is still 0.1000000017
+  after 2000 steps).  The reading that works advances a linear ramp ``r`` from a_0 by
+  (a_t - a_0) / n per step, n = transition_s * rate_hz (= 1000 at the paper's 200 Hz and 5 s), and
+  outputs a_0 + (a_t - a_0) * sigma((r - (a_0 + a_t)/2) / 0.02) for rising steps.
+* We write the same sigmoid in the progress p = (r - a_0)/(a_t - a_0) in [0, 1] so that falling
+  steps mirror rising ones: sigma(|a_t - a_0| (p - 1/2) / 0.02).  The paper's sigmoid does not
+  reach 0 and 1 at the ends of the ramp (for a 0 -> 0.1 step it starts at 7.6 % of the step),
+  so we rescale it affinely to run exactly from 0 to 1 over the ramp; the output is continuous
+  and every transition ends exactly at a_t after ``transition_s``.  For the paper's 0.1 -> 0.9
+  step the difference from the unscaled form is below 3e-9.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_positive_float
+
+__all__ = [
+    "Arbiter",
+    "simulate",
+    "interval",
+    "target_level",
+    "transition_table",
+    "INTERVALS",
+    "STATES",
+    "pre_experiment",
+]
+
+#: Interval names, indexed by the codes used internally (0 low, 1 middle, 2 high, 3 not measured).
+INTERVALS = ("low", "middle", "high", "none")
+LOW, MID, HIGH, NONE = 0, 1, 2, 3
+
+#: The FSM's states: name -> arbitration level.
+STATES = {
+    "initial": 0.0,
+    "maximum assistance": 0.9,
+    "robot-dominated": 0.6,
+    "intermediate (single metric)": 0.5,
+    "human-dominated": 0.3,
+    "minimum assistance": 0.1,
+}
+
+
+def _level_table() -> np.ndarray:
+    """levels[m_code, f_code] for the four interval codes of each metric (no hysteresis)."""
+    t = np.empty((4, 4))
+    for mi in range(4):
+        for fi in range(4):
+            if mi == NONE and fi == NONE:
+                t[mi, fi] = 0.0
+            elif mi == NONE:  # fatigue only: low good, high bad
+                t[mi, fi] = (0.1, 0.5, 0.9)[fi]
+            elif fi == NONE:  # manipulability only: high good, low bad
+                t[mi, fi] = (0.9, 0.5, 0.1)[mi]
+            elif mi == LOW or fi == HIGH:
+                t[mi, fi] = 0.9
+            elif mi == MID and fi == MID:
+                t[mi, fi] = 0.6
+            elif (mi == HIGH and fi == MID) or (mi == MID and fi == LOW):
+                t[mi, fi] = 0.3
+            else:  # m high and f low
+                t[mi, fi] = 0.1
+    return t
+
+
+_LEVELS = _level_table()
+_LEVELS_LIST = _LEVELS.tolist()
+_STATE_OF_LEVEL = {v: k for k, v in STATES.items()}
+
+
+def _code(value: float, low: float, high: float) -> int:
+    if value < low:
+        return LOW
+    return MID if value < high else HIGH
+
+
+def _check_metric(value, name: str) -> float | None:
+    """None/NaN -> None (not measured); otherwise a float in [0, 1]."""
+    if value is None:
+        return None
+    if isinstance(value, bool):
+        raise TypeError(f"{name} must be a number in [0, 1] or None, got a bool")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a number in [0, 1] or None, got {type(value).__name__}") from None
+    if math.isnan(v):
+        return None
+    if not 0.0 <= v <= 1.0:
+        raise ValueError(f"{name} must lie in [0, 1] (or be None when not measured), got {value!r}")
+    return v
+
+
+def interval(value, low: float = 0.3, high: float = 0.7) -> str:
+    """Name of the interval holding a metric value: 'low', 'middle', 'high', or 'none' if not measured."""
+    v = _check_metric(value, "value")
+    return "none" if v is None else INTERVALS[_code(v, low, high)]
+
+
+def target_level(m, f, *, latched: bool = False, low: float = 0.3, high: float = 0.7) -> float:
+    """The FSM level for metrics ``m``, ``f`` (None = not measured), without timing.
+
+    ``latched`` is the fatigue-hysteresis latch (f reached high and has not yet fallen below low).
+    """
+    mv, fv = _check_metric(m, "m"), _check_metric(f, "f")
+    if latched and fv is not None:
+        return 0.9
+    mi = NONE if mv is None else _code(mv, low, high)
+    fi = NONE if fv is None else _code(fv, low, high)
+    return float(_LEVELS[mi, fi])
+
+
+def transition_table() -> pd.DataFrame:
+    """The FSM's table: one row per (m interval, f interval, latch), with the level and state name.
+
+    Fig. 3 is drawn from this table, so the diagram cannot drift from the code.
+    """
+    rows = []
+    for mi in range(4):
+        for fi in range(4):
+            for latched in (False, True):
+                if latched and fi in (LOW, NONE):
+                    continue  # the latch exists only while f is measured and not yet below low
+                level = 0.9 if latched else float(_LEVELS[mi, fi])
+                rows.append({
+                    "m": INTERVALS[mi], "f": INTERVALS[fi], "hysteresis": latched,
+                    "mode": ("none" if mi == NONE and fi == NONE else
+                             "single" if NONE in (mi, fi) else "multi"),
+                    "level": level, "state": _STATE_OF_LEVEL[level],
+                })
+    return pd.DataFrame(rows)
+
+
+class Arbiter:
+    """The arbitration FSM of paper 2, stepped at the control rate.
+
+    Parameters
+    ----------
+    rate_hz : control rate, Hz (paper: 200).
+    low, high : interval thresholds for both metrics (paper: 0.3, 0.7); 0 < low < high < 1.
+    dwell_s : minimum time in a state after a transition starts, s (paper: 5).
+    transition_s : duration of the sigmoid transition, s (paper: 5; Eq. 1-2).
+    steepness : the sigmoid's denominator of Eq. (2), in units of a (paper: 0.02).
+
+    ``step(m, f)`` takes one sample of each metric (in [0, 1], or ``None``/NaN when not measured)
+    and returns a(t).  ``level`` is the target level of the current state, ``state`` its name.
+    """
+
+    def __init__(self, rate_hz: float = 200.0, low: float = 0.3, high: float = 0.7,
+                 dwell_s: float = 5.0, transition_s: float = 5.0, steepness: float = 0.02):
+        self.rate_hz = as_positive_float(rate_hz, "rate_hz")
+        low = float(low)
+        high = float(high)
+        if not 0.0 < low < high < 1.0:
+            raise ValueError(f"thresholds must satisfy 0 < low < high < 1, got low={low}, high={high}")
+        self.low, self.high = low, high
+        self.dwell_s = as_positive_float(dwell_s, "dwell_s", allow_zero=True)
+        self.transition_s = as_positive_float(transition_s, "transition_s")
+        self.steepness = as_positive_float(steepness, "steepness")
+        self._dwell_steps = int(round(self.dwell_s * self.rate_hz))
+        self._ramp_steps = max(1, int(round(self.transition_s * self.rate_hz)))
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the initial state (a = 0, no metric seen)."""
+        self._a = 0.0  # output
+        self._level = 0.0  # target level of the current state
+        self._a0 = 0.0  # where the current transition started
+        self._k = self._ramp_steps  # steps into the current transition (== ramp_steps: done)
+        self._since = self._dwell_steps  # steps since the last transition started
+        self._latched = False
+        self._sig0 = 0.0
+        self._sig_span = 1.0
+        self._gain = 0.0
+
+    @property
+    def level(self) -> float:
+        """Target level of the current state (read-only)."""
+        return self._level
+
+    @property
+    def state(self) -> str:
+        """Name of the current state (see :data:`STATES`)."""
+        return _STATE_OF_LEVEL[self._level]
+
+    @property
+    def value(self) -> float:
+        """The last output a(t)."""
+        return self._a
+
+    @property
+    def latched(self) -> bool:
+        """True while fatigue hysteresis holds the maximum-assistance state."""
+        return self._latched
+
+    @property
+    def in_transition(self) -> bool:
+        return self._k < self._ramp_steps
+
+    def step(self, m, f) -> float:
+        """Advance one control period with metrics ``m``, ``f`` (None/NaN: not measured); return a."""
+        mv, fv = _check_metric(m, "m"), _check_metric(f, "f")
+        mi = NONE if mv is None else _code(mv, self.low, self.high)
+        fi = NONE if fv is None else _code(fv, self.low, self.high)
+        return self._advance(mi, fi)
+
+    def _advance(self, mi: int, fi: int) -> float:
+        # Hysteresis latch: set when f enters high, released when f drops below low or is lost.
+        if fi == HIGH:
+            self._latched = True
+        elif fi == LOW or fi == NONE:
+            self._latched = False
+        desired = 0.9 if self._latched else _LEVELS_LIST[mi][fi]
+        self._since += 1
+        if desired != self._level and self._since >= self._dwell_steps:
+            self._start_transition(desired)
+        if self._k < self._ramp_steps:
+            self._k += 1
+            p = self._k / self._ramp_steps
+            s = 1.0 / (1.0 + math.exp(-self._gain * (p - 0.5)))
+            frac = (s - self._sig0) / self._sig_span
+            self._a = self._level if self._k == self._ramp_steps else self._a0 + (self._level - self._a0) * frac
+        return self._a
+
+    def _start_transition(self, level: float) -> None:
+        self._a0 = self._a  # a transition may start mid-way through another (if dwell < transition)
+        self._level = level
+        self._k = 0
+        self._since = 0
+        self._gain = abs(level - self._a0) / self.steepness
+        lo = 1.0 / (1.0 + math.exp(0.5 * self._gain))
+        self._sig0 = lo
+        self._sig_span = 1.0 - 2.0 * lo  # the logistic is symmetric: sigma(g/2) = 1 - sigma(-g/2)
+
+
+def _metric_codes(x, name: str, n: int | None, low: float, high: float) -> np.ndarray:
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be a 1-D array of samples, got shape {arr.shape}")
+    if n is not None and arr.shape[0] != n:
+        raise ValueError(f"{name} must have the same length as m ({n}), got {arr.shape[0]}")
+    if np.isinf(arr).any():
+        raise ValueError(f"{name} contains infinite values; use NaN for 'not measured'")
+    measured = ~np.isnan(arr)
+    if ((arr[measured] < 0) | (arr[measured] > 1)).any():
+        raise ValueError(f"{name} must lie in [0, 1] (NaN where not measured); "
+                         f"got values in [{np.nanmin(arr):g}, {np.nanmax(arr):g}]")
+    codes = np.full(arr.shape, NONE, dtype=np.int64)
+    codes[measured] = np.where(arr[measured] < low, LOW, np.where(arr[measured] < high, MID, HIGH))
+    return codes
+
+
+def simulate(m, f, rate_hz: float = 200.0, **arbiter_kwargs) -> np.ndarray:
+    """Run a fresh :class:`Arbiter` over metric arrays and return a(t).
+
+    Parameters
+    ----------
+    m, f : (samples,) manipulability and fatigue in [0, 1] at ``rate_hz``; NaN = not measured.
+    rate_hz : sample (control) rate, Hz.
+    arbiter_kwargs : the other :class:`Arbiter` parameters.
+
+    Returns
+    -------
+    (samples,) arbitration value a after each step.
+    """
+    arb = Arbiter(rate_hz=rate_hz, **arbiter_kwargs)
+    mc = _metric_codes(m, "m", None, arb.low, arb.high)
+    fc = _metric_codes(f, "f", mc.shape[0], arb.low, arb.high)
+    out = np.empty(mc.shape[0])
+    advance = arb._advance
+    for i, (mi, fi) in enumerate(zip(mc.tolist(), fc.tolist())):
+        out[i] = advance(mi, fi)
+    return out
+
+
+@dataclass(frozen=True)
+class PreExperimentPanel:
+    """One panel of Fig. 6: which metric is held, its value, and the swept metric."""
+
+    row: int
+    column: int
+    held: str  # "m" or "f"
+    held_value: float | None  # None: the held metric is not measured
+    label: str
+
+
+def pre_experiment(rate_hz: float = 200.0, ramp_s: float = 50.0, hold_s: float = 15.0,
+                   held_values=(0.15, 0.5, 0.85, None), **arbiter_kwargs) -> pd.DataFrame:
+    """The pre-experiment of paper 2 (Sec. III-A, Fig. 6): eight simulated runs of the FSM.
+
+    Left column (column 0): m held at each of ``held_values`` (None: m not measured) while f rises
+    uniformly 0 -> 1 over ``ramp_s`` and falls back over ``ramp_s``; right column (column 1) the mirror.
+    ``hold_s`` of constant 0 precede the ramp and of constant 0 follow it.
+
+    Returns a long DataFrame: ``row``, ``column``, ``panel`` ('(row,col)'), ``t`` (s), ``m``, ``f``
+    (NaN where not measured), ``a`` and ``level`` (the target level of the current state).
+    """
+    rate_hz = as_positive_float(rate_hz, "rate_hz")
+    ramp_s = as_positive_float(ramp_s, "ramp_s")
+    hold_s = as_positive_float(hold_s, "hold_s", allow_zero=True)
+    n_hold, n_ramp = int(round(hold_s * rate_hz)), int(round(ramp_s * rate_hz))
+    sweep = np.concatenate([np.zeros(n_hold), np.linspace(0, 1, n_ramp), np.linspace(1, 0, n_ramp),
+                            np.zeros(n_hold)])
+    t = np.arange(sweep.size) / rate_hz
+    frames = []
+    for column, held in enumerate(("m", "f")):
+        for row, value in enumerate(held_values):
+            const = np.full(sweep.size, np.nan if value is None else float(value))
+            m, f = (const, sweep) if held == "m" else (sweep, const)
+            arb = Arbiter(rate_hz=rate_hz, **arbiter_kwargs)
+            mc = _metric_codes(m, "m", None, arb.low, arb.high)
+            fc = _metric_codes(f, "f", mc.shape[0], arb.low, arb.high)
+            a = np.empty(sweep.size)
+            level = np.empty(sweep.size)
+            for i, (mi, fi) in enumerate(zip(mc.tolist(), fc.tolist())):
+                a[i] = arb._advance(mi, fi)
+                level[i] = arb.level
+            frames.append(pd.DataFrame({"row": row, "column": column, "panel": f"({column},{row})",
+                                        "t": t, "m": m, "f": f, "a": a, "level": level}))
+    return pd.concat(frames, ignore_index=True)

@@ -1,0 +1,3 @@
+"""Paper 2 EMG chain (linear envelope, activation, streaming filters)."""
+
+__all__: list[str] = []

@@ -1,0 +1,15 @@
+"""Muscle fatigue.
+
+``repro.fatigue.onset`` -- paper 1: cubic fit of a fatigue feature over trials, onset of fatigue,
+trial weights.
+``repro.fatigue.model`` -- paper 2: the Peternel fatigue/recovery model, its capacity and calibration.
+
+Everything public in both is re-exported here.
+"""
+
+from repro.fatigue.model import *  # noqa: F401,F403
+from repro.fatigue.model import __all__ as _model_all
+from repro.fatigue.onset import *  # noqa: F401,F403
+from repro.fatigue.onset import __all__ as _onset_all
+
+__all__ = [*_onset_all, *_model_all]

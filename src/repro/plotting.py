@@ -1,0 +1,99 @@
+"""Figure output: every figure is written as PNG + PDF + a CSV data sidecar with the plotted numbers.
+
+Tests check the sidecars, never the pixels.  A notebook calls :func:`save_figure` once per figure
+with the same stem as the notebook (``figures/<stem>.png``, ``.pdf``, ``.csv``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Mapping
+
+import matplotlib
+
+matplotlib.use("Agg", force=False)
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+STYLE = {
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+    "font.size": 9,
+    "axes.titlesize": 9,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+}
+
+
+@dataclass(frozen=True)
+class FigureFiles:
+    """Paths written by :func:`save_figure`."""
+
+    png: Path
+    pdf: Path
+    data: Path
+
+
+def use_style() -> None:
+    """Apply the project's plot style (small fonts, light grid) to matplotlib's rcParams."""
+    plt.rcParams.update(STYLE)
+
+
+def sidecar_frame(data) -> pd.DataFrame:
+    """Turn a DataFrame, or a mapping panel -> DataFrame, into one long DataFrame.
+
+    With a mapping, the rows of each frame get a leading ``panel`` column holding its key.
+    """
+    if isinstance(data, pd.DataFrame):
+        return data.reset_index(drop=True)
+    if isinstance(data, Mapping):
+        if not data:
+            raise ValueError("data must not be an empty mapping")
+        frames = []
+        for key, frame in data.items():
+            if not isinstance(frame, pd.DataFrame):
+                raise TypeError(f"data[{key!r}] must be a pandas DataFrame, got {type(frame).__name__}")
+            frames.append(frame.assign(panel=str(key))[["panel", *frame.columns]])
+        return pd.concat(frames, ignore_index=True)
+    raise TypeError(f"data must be a DataFrame or a mapping of DataFrames, got {type(data).__name__}")
+
+
+def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterable[str] = (),
+                close: bool = True) -> FigureFiles:
+    """Write ``fig`` as ``<output_dir>/<stem>.png`` and ``.pdf`` and ``data`` as ``<stem>.csv``.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure.
+    stem : file stem, the notebook's name (e.g. ``"arbitration_fig06_pre_experiment"``).
+    data : DataFrame or mapping panel -> DataFrame with the plotted numbers (see :func:`sidecar_frame`).
+    output_dir : folder, created if missing.
+    allow_nan : columns in which NaN is meaningful (e.g. a metric that is "not measured"); NaN in any
+        other numeric column raises ``ValueError``, so a broken computation never reaches a figure.
+    """
+    if not isinstance(stem, str) or not stem or "/" in stem:
+        raise ValueError(f"stem must be a non-empty file stem without '/', got {stem!r}")
+    frame = sidecar_frame(data)
+    if frame.empty:
+        raise ValueError("data has no rows: a figure's sidecar must hold the plotted numbers")
+    allowed = set(allow_nan)
+    numeric = frame.select_dtypes(include=[np.number])
+    bad = [c for c in numeric.columns if c not in allowed and numeric[c].isna().any()]
+    if bad:
+        raise ValueError(f"figure data for {stem!r} has NaN in column(s) {bad}")
+    out = Path(output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    files = FigureFiles(out / f"{stem}.png", out / f"{stem}.pdf", out / f"{stem}.csv")
+    # Fixed metadata keeps the files byte-stable across runs (no creation date, no version stamp).
+    fig.savefig(files.png, metadata={"Software": None})
+    fig.savefig(files.pdf, metadata={"CreationDate": None, "Producer": None, "Creator": None})
+    frame.to_csv(files.data, index=False, float_format="%.10g")
+    if close:
+        plt.close(fig)
+    return files

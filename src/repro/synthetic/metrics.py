@@ -1,0 +1,26 @@
+"""Arbitration-metric profiles of paper 2's pre-experiment (Sec. III-A, Fig. 6).
+
+The pre-experiment feeds the FSM pre-designed metric values, so the "data" are the profiles
+themselves; the truth beside them is the interval each sample lies in (``repro.arbitration``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro.arbitration import pre_experiment
+
+__all__ = ["pre_experiment_profiles", "write_cache"]
+
+
+def pre_experiment_profiles(rate_hz: float = 200.0, ramp_s: float = 50.0):
+    """The eight (m, f) profiles of Fig. 6 at ``rate_hz``: a DataFrame (panel, row, column, t, m, f)."""
+    data = pre_experiment(rate_hz=rate_hz, ramp_s=ramp_s)
+    return data[["panel", "row", "column", "t", "m", "f"]]
+
+
+def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
+    """Write ``pre_experiment.csv`` (deterministic; ``seed`` unused)."""
+    path = Path(data_dir) / "pre_experiment.csv"
+    pre_experiment_profiles().to_csv(path, index=False, float_format="%.10g")
+    return [path]

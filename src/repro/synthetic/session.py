@@ -1,0 +1,118 @@
+"""The latent fatigue of one teaching session of paper 1 (30 demonstrations), shared by all signals.
+
+One :class:`TeachingSession` (one seed) fixes, for every trial, the latent fatigue level, the trial
+duration and an independent random stream per signal kind, so that the synthetic sEMG of a trial and
+its joint trajectory come from the same person in the same state.  The truth (fatigue per trial,
+onset trial) lives on the session object.
+
+Model (paper 1 gives none; this is ours, documented here once):
+
+* fatigue of trial ``i`` (1-based): ``F_i = 1 / (1 + exp(-(i - onset) / width))`` -- a logistic in
+  [0, 1] whose inflection (the onset of fatigue, OF) is at ``onset``; ``F`` rises monotonically.
+* duration of trial ``i``: ``T_i = base_duration_s * (1 + slowing * F_i) * exp(sigma_i * z_i)``,
+  ``z_i ~ N(0, 1)``, ``sigma_i = jitter * (1 + F_i)``: fatigued demonstrations are slower and more
+  variable in length (paper 1, Sec. 5.2: duration and data amount differ between trials).
+"""
+
+from __future__ import annotations
+
+import zlib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from repro._checks import as_int, as_positive_float
+
+__all__ = ["TeachingSession", "make_session", "latent_fatigue"]
+
+
+def latent_fatigue(trials, onset: float, width: float) -> np.ndarray:
+    """Logistic fatigue level in [0, 1] at 1-based ``trials``, inflecting at ``onset`` (trials)."""
+    trials = np.asarray(trials, dtype=float)
+    return 1.0 / (1.0 + np.exp(-(trials - onset) / width))
+
+
+@dataclass(frozen=True)
+class TeachingSession:
+    """Ground truth of a synthetic teaching session; build it with :func:`make_session`.
+
+    Attributes
+    ----------
+    seed : the session's seed; every random draw of every signal derives from it.
+    trials : (n_trials,) int, 1-based trial numbers.
+    fatigue : (n_trials,) latent fatigue level in [0, 1] (truth).
+    onset_trial : the true onset of fatigue (inflection of the latent curve), in trials.
+    durations_s : (n_trials,) demonstration durations, s.
+    """
+
+    seed: int
+    trials: np.ndarray
+    fatigue: np.ndarray
+    onset_trial: float
+    width: float
+    durations_s: np.ndarray
+    params: dict = field(default_factory=dict)
+
+    @property
+    def n_trials(self) -> int:
+        return int(self.trials.size)
+
+    def rng(self, stream: str, trial: int | None = None) -> np.random.Generator:
+        """An independent generator for one signal kind (``stream``) and one trial (1-based).
+
+        The same (seed, stream, trial) always gives the same numbers, whatever else was drawn.
+        """
+        if not isinstance(stream, str) or not stream:
+            raise ValueError(f"stream must be a non-empty string, got {stream!r}")
+        key = [zlib.crc32(stream.encode())]
+        if trial is not None:
+            t = as_int(trial, "trial", minimum=1)
+            if t > self.n_trials:
+                raise ValueError(f"trial must be in 1..{self.n_trials}, got {t}")
+            key.append(t)
+        return np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=key))
+
+    def trial_index(self, trial: int) -> int:
+        """0-based index of the 1-based ``trial``."""
+        t = as_int(trial, "trial", minimum=1)
+        if t > self.n_trials:
+            raise ValueError(f"trial must be in 1..{self.n_trials}, got {t}")
+        return t - 1
+
+
+def make_session(seed: int = 0, n_trials: int = 30, onset_trial: float | None = None,
+                 width: float = 3.0, base_duration_s: float = 20.0, slowing: float = 0.3,
+                 jitter: float = 0.06) -> TeachingSession:
+    """Draw a teaching session: latent fatigue per trial, its onset and the trial durations.
+
+    Parameters
+    ----------
+    seed : session seed.
+    n_trials : number of demonstrations (paper 1: 30); at least 4 (a cubic needs 4 points).
+    onset_trial : true onset of fatigue in trials; ``None`` draws it uniformly in the middle third
+        of the session from the seed.
+    width : logistic width of the fatigue rise, trials.
+    base_duration_s : duration of an unfatigued demonstration, s.
+    slowing : relative slowdown at full fatigue.
+    jitter : log-normal spread of durations without fatigue (doubles at full fatigue).
+    """
+    seed = as_int(seed, "seed", minimum=0)
+    n_trials = as_int(n_trials, "n_trials", minimum=4)
+    width = as_positive_float(width, "width")
+    base_duration_s = as_positive_float(base_duration_s, "base_duration_s")
+    slowing = as_positive_float(slowing, "slowing", allow_zero=True)
+    jitter = as_positive_float(jitter, "jitter", allow_zero=True)
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=[zlib.crc32(b"session")]))
+    if onset_trial is None:
+        onset_trial = float(rng.uniform(n_trials / 3 + 1, 2 * n_trials / 3))
+    else:
+        onset_trial = float(as_positive_float(onset_trial, "onset_trial"))
+        if not 1 <= onset_trial <= n_trials:
+            raise ValueError(f"onset_trial must lie within 1..{n_trials}, got {onset_trial}")
+    trials = np.arange(1, n_trials + 1)
+    fatigue = latent_fatigue(trials, onset_trial, width)
+    z = rng.standard_normal(n_trials)
+    durations = base_duration_s * (1 + slowing * fatigue) * np.exp(jitter * (1 + fatigue) * z)
+    return TeachingSession(seed=seed, trials=trials, fatigue=fatigue, onset_trial=onset_trial,
+                           width=width, durations_s=durations,
+                           params=dict(base_duration_s=base_duration_s, slowing=slowing, jitter=jitter))

@@ -1,0 +1,62 @@
+"""environment.toml is the single source of versions: it parses, pins exactly, and pyproject agrees."""
+
+from __future__ import annotations
+
+import importlib.metadata as md
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+import env
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_environment_parses_and_pins_exactly():
+    spec = env.load()
+    assert spec["python"] == "3.11"
+    runtime = spec["packages"]["runtime"]
+    for name in ("numpy", "scipy", "scikit-learn", "pandas", "matplotlib", "pybullet", "jupytext",
+                 "papermill", "ipykernel"):
+        assert name in runtime, f"{name} missing from [packages.runtime]"
+    assert "pytest" in spec["packages"]["test"]
+
+
+def test_pyproject_dependencies_are_generated_from_environment():
+    with open(ROOT / "pyproject.toml", "rb") as fh:
+        project = tomllib.load(fh)["project"]
+    spec = env.load()
+    assert project["dependencies"] == env.requirement_lines(spec, ["runtime"])
+    for group in ("test", "bench"):
+        assert project["optional-dependencies"][group] == env.requirement_lines(spec, [group])
+
+
+def test_installed_versions_match_pins():
+    spec = env.load()
+    pins = {**spec["constraints"]}
+    for group in env.GROUPS:
+        pins.update(spec["packages"][group])
+    wrong = {}
+    for name, version in pins.items():
+        try:
+            have = md.version(name)
+        except md.PackageNotFoundError:
+            wrong[name] = (version, "not installed")
+            continue
+        if have != version:
+            wrong[name] = (version, have)
+    assert not wrong, f"installed versions differ from environment.toml (pinned, installed): {wrong}"
+
+
+def test_interpreter_matches():
+    assert f"{sys.version_info.major}.{sys.version_info.minor}" == env.load()["python"]
+
+
+def test_bad_environment_file_is_rejected(tmp_path):
+    bad = tmp_path / "environment.toml"
+    bad.write_text('[environment]\npython = "3.11"\n[packages.runtime]\nnumpy = ">=2"\n'
+                   '[packages.test]\n[packages.bench]\n')
+    with pytest.raises(ValueError, match="exact version"):
+        env.load(bad)

@@ -1,0 +1,67 @@
+"""Every notebook: its jupytext pair is in sync, and it executes under papermill in quick mode.
+
+Quick-mode figures go to build/test-figures/ (git-ignored), never to figures/.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import jupytext
+import nbformat
+import pandas as pd
+import pytest
+
+import run_notebooks
+
+ROOT = Path(__file__).resolve().parents[1]
+STEMS = run_notebooks.notebook_stems()
+QUICK_FIGURES = ROOT / "build" / "test-figures"
+QUICK_BUILD = ROOT / "build" / "test-notebooks"
+
+
+def test_there_are_notebooks():
+    assert STEMS, "notebooks/ holds no paired notebook"
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_notebook_name_follows_convention(stem):
+    paper, _, rest = stem.partition("_")
+    assert stem.startswith(("fatigue_learning_fig", "fatigue_learning_app", "arbitration_fig",
+                            "arbitration_app")), stem
+    number = stem.removeprefix("fatigue_learning_").removeprefix("arbitration_")[3:5]
+    assert number.isdigit(), f"{stem}: expected <paper>_fig<NN>_<topic>"
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_pair_in_sync(stem):
+    py = ROOT / "notebooks" / f"{stem}.py"
+    ipynb = ROOT / "notebooks" / f"{stem}.ipynb"
+    assert ipynb.exists(), f"{ipynb.name} missing: run `make sync`"
+    from_py = jupytext.read(py)
+    from_ipynb = nbformat.read(ipynb, as_version=4)
+    cells_py = [(c.cell_type, c.source.strip(), sorted(c.metadata.get("tags", []))) for c in from_py.cells]
+    cells_nb = [(c.cell_type, c.source.strip(), sorted(c.metadata.get("tags", []))) for c in from_ipynb.cells]
+    assert cells_py == cells_nb, f"{stem}: .py and .ipynb differ; run `make sync`"
+    assert not any(c.get("outputs") for c in from_ipynb.cells if c.cell_type == "code"), \
+        f"{stem}.ipynb has outputs committed; clear them (papermill writes executed copies to build/)"
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_notebook_has_parameters_cell(stem):
+    nb = jupytext.read(ROOT / "notebooks" / f"{stem}.py")
+    tagged = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
+    assert len(tagged) == 1, f"{stem}: needs exactly one cell tagged 'parameters'"
+    for name in ("seed", "quick", "output_dir"):
+        assert f"{name} =" in tagged[0].source, f"{stem}: parameters cell lacks {name!r}"
+    assert nb.metadata.get("kernelspec", {}).get("name") == run_notebooks.kernel_name()
+
+
+@pytest.mark.notebook
+@pytest.mark.parametrize("stem", STEMS)
+def test_notebook_executes_quick(stem):
+    run_notebooks.execute(stem, QUICK_FIGURES, QUICK_BUILD, quick=True)
+    for ext in ("png", "pdf", "csv"):
+        path = QUICK_FIGURES / f"{stem}.{ext}"
+        assert path.exists() and path.stat().st_size > 0, f"{stem} did not write {path.name}"
+    assert len(pd.read_csv(QUICK_FIGURES / f"{stem}.csv")) > 0
