@@ -39,6 +39,8 @@ rate_hz = 200.0
 ramp_s = 50.0
 
 # %%
+import itertools
+
 import matplotlib.pyplot as plt
 
 from repro.arbitration import pre_experiment
@@ -80,6 +82,7 @@ save_figure(fig, "arbitration_fig06_pre_experiment", data, output_dir, allow_nan
 # (0,3) and (1,3): single-metric levels 0.1 / 0.5 / 0.9.
 
 # %%
-summary = (data.groupby("panel")["level"].apply(lambda s: list(dict.fromkeys(s.round(2))))
+summary = (data.groupby("panel")["level"]
+           .apply(lambda s: [k for k, _ in itertools.groupby(s.round(2))])
            .rename("levels visited, in order"))
 summary

@@ -38,8 +38,6 @@ Where we differ from the paper (tested in tests/test_arbitration.py):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 import pandas as pd
 
@@ -54,6 +52,7 @@ __all__ = [
     "INTERVALS",
     "STATES",
     "pre_experiment",
+    "state_conditions",
 ]
 
 #: Interval names, indexed by the codes used internally (0 low, 1 middle, 2 high, 3 not measured).
@@ -293,25 +292,21 @@ def simulate(m, f, rate_hz: float = 200.0, **arbiter_kwargs) -> np.ndarray:
     -------
     (samples,) arbitration value a after each step.
     """
-    arb = Arbiter(rate_hz=rate_hz, **arbiter_kwargs)
+    a, _ = _run(Arbiter(rate_hz=rate_hz, **arbiter_kwargs), m, f)
+    return a
+
+
+def _run(arb: Arbiter, m, f) -> tuple[np.ndarray, np.ndarray]:
+    """Step ``arb`` over metric arrays; return (a, level) after each step."""
     mc = _metric_codes(m, "m", None, arb.low, arb.high)
     fc = _metric_codes(f, "f", mc.shape[0], arb.low, arb.high)
-    out = np.empty(mc.shape[0])
+    a = np.empty(mc.shape[0])
+    level = np.empty(mc.shape[0])
     advance = arb._advance
     for i, (mi, fi) in enumerate(zip(mc.tolist(), fc.tolist())):
-        out[i] = advance(mi, fi)
-    return out
-
-
-@dataclass(frozen=True)
-class PreExperimentPanel:
-    """One panel of Fig. 6: which metric is held, its value, and the swept metric."""
-
-    row: int
-    column: int
-    held: str  # "m" or "f"
-    held_value: float | None  # None: the held metric is not measured
-    label: str
+        a[i] = advance(mi, fi)
+        level[i] = arb._level
+    return a, level
 
 
 def pre_experiment(rate_hz: float = 200.0, ramp_s: float = 50.0, hold_s: float = 15.0,
@@ -337,14 +332,45 @@ def pre_experiment(rate_hz: float = 200.0, ramp_s: float = 50.0, hold_s: float =
         for row, value in enumerate(held_values):
             const = np.full(sweep.size, np.nan if value is None else float(value))
             m, f = (const, sweep) if held == "m" else (sweep, const)
-            arb = Arbiter(rate_hz=rate_hz, **arbiter_kwargs)
-            mc = _metric_codes(m, "m", None, arb.low, arb.high)
-            fc = _metric_codes(f, "f", mc.shape[0], arb.low, arb.high)
-            a = np.empty(sweep.size)
-            level = np.empty(sweep.size)
-            for i, (mi, fi) in enumerate(zip(mc.tolist(), fc.tolist())):
-                a[i] = arb._advance(mi, fi)
-                level[i] = arb.level
+            a, level = _run(Arbiter(rate_hz=rate_hz, **arbiter_kwargs), m, f)
             frames.append(pd.DataFrame({"row": row, "column": column, "panel": f"({column},{row})",
                                         "t": t, "m": m, "f": f, "a": a, "level": level}))
     return pd.concat(frames, ignore_index=True)
+
+
+def state_conditions(low: float = 0.3, high: float = 0.7) -> pd.DataFrame:
+    """The conditions leading to each state, reduced from :func:`transition_table` (for Fig. 3).
+
+    Multi-metric rows whose level does not depend on one metric are merged ("m low" stands for m
+    low and f anything).  Returns columns ``level``, ``state``, ``mode`` ('multi', 'single',
+    'hysteresis', 'none'), ``metrics`` ('m', 'f' or 'mf': which metrics the condition reads) and
+    ``condition`` (text).
+    """
+    names = {"low": f"[0, {low:g})", "middle": f"[{low:g}, {high:g})", "high": f"[{high:g}, 1]"}
+    table = transition_table()
+    rows = []
+    plain = table[~table.hysteresis]
+    measured = ("low", "middle", "high")
+    for level, group in plain.groupby("level", sort=False):
+        multi = {(r.m, r.f) for r in group.itertuples() if r.mode == "multi"}
+        covered = set()
+        for m in measured:
+            if all((m, f) in multi for f in measured):
+                rows.append((level, "multi", "m", f"m {m} {names[m]}, any f"))
+                covered |= {(m, f) for f in measured}
+        for f in measured:
+            if all((m, f) in multi for m in measured):
+                rows.append((level, "multi", "f", f"f {f} {names[f]}, any m"))
+                covered |= {(m, f) for m in measured}
+        for m, f in sorted(multi - covered, key=lambda p: (measured.index(p[0]), measured.index(p[1]))):
+            rows.append((level, "multi", "mf", f"m {m} and f {f}"))
+        for r in group.itertuples():
+            if r.mode == "single":
+                metric, value = ("f", r.f) if r.m == "none" else ("m", r.m)
+                rows.append((level, "single", metric, f"only {metric}: {metric} {value} {names[value]}"))
+            elif r.mode == "none":
+                rows.append((level, "none", "", "no metric measured"))
+    rows.append((0.9, "hysteresis", "f", f"f reached high: hold until f < {low:g}, any m"))
+    frame = pd.DataFrame(rows, columns=["level", "mode", "metrics", "condition"])
+    frame.insert(1, "state", frame.level.map(_STATE_OF_LEVEL))
+    return frame
