@@ -50,6 +50,8 @@ use_style()
 if quick:
     ramp_s = min(ramp_s, 20.0)  # shorter sweeps; every transition still completes (5 s each)
 data = pre_experiment(rate_hz=rate_hz, ramp_s=ramp_s)
+# Plot (and store in the sidecar) every 10th sample, 20 Hz: the 5 s transitions stay smooth.
+shown = data[data.groupby("panel").cumcount() % 10 == 0]
 
 # %%
 labels = {
@@ -59,7 +61,7 @@ labels = {
     (1, 2): "f high (0.85), m swept", (1, 3): "f not measured, m swept",
 }
 fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True, sharey=True)
-for (column, row), panel in data.groupby(["column", "row"]):
+for (column, row), panel in shown.groupby(["column", "row"]):
     ax = axes[row, column]
     ax.axhspan(0.3, 0.7, color="0.92", lw=0)
     ax.plot(panel.t, panel.m, color="tab:red", lw=1, label="m")
@@ -73,7 +75,7 @@ for ax in axes[:, 0]:
     ax.set_ylabel("value")
 axes[0, 0].legend(loc="upper right", ncol=3)
 fig.tight_layout()
-save_figure(fig, "arbitration_fig06_pre_experiment", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig06_pre_experiment", shown, output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Read the panels against the paper's functionalities: **fatigue hysteresis** — in every left

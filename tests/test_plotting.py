@@ -1,0 +1,58 @@
+"""save_figure writes PNG + PDF + CSV sidecar and refuses NaN where it does not belong."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+
+from repro.plotting import save_figure, sidecar_frame
+
+
+def _fig():
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    return fig
+
+
+def test_writes_three_files_and_the_numbers(tmp_path):
+    data = pd.DataFrame({"t": [0.0, 0.5, 1.0], "a": [0.1, 0.5, 0.9]})
+    files = save_figure(_fig(), "demo_fig01_x", data, tmp_path)
+    for path in (files.png, files.pdf, files.data):
+        assert path.exists() and path.stat().st_size > 0
+    back = pd.read_csv(files.data)
+    np.testing.assert_allclose(back.to_numpy(), data.to_numpy())
+
+
+def test_files_are_byte_stable(tmp_path):
+    data = pd.DataFrame({"t": [0.0, 1.0], "a": [0.1, 0.9]})
+    a = save_figure(_fig(), "s", data, tmp_path / "a")
+    b = save_figure(_fig(), "s", data, tmp_path / "b")
+    for pa, pb in zip((a.png, a.pdf, a.data), (b.png, b.pdf, b.data)):
+        assert pa.read_bytes() == pb.read_bytes()
+
+
+def test_mapping_of_panels_gets_a_panel_column():
+    frame = sidecar_frame({"a": pd.DataFrame({"x": [1, 2]}), "b": pd.DataFrame({"x": [3]})})
+    assert list(frame.columns) == ["panel", "x"]
+    assert frame.panel.tolist() == ["a", "a", "b"]
+
+
+def test_nan_is_refused_unless_allowed(tmp_path):
+    data = pd.DataFrame({"t": [0.0, 1.0], "m": [np.nan, 0.5]})
+    with pytest.raises(ValueError, match=r"NaN in column\(s\) \['m'\]"):
+        save_figure(_fig(), "s", data, tmp_path)
+    save_figure(_fig(), "s", data, tmp_path, allow_nan=["m"])
+
+
+@pytest.mark.parametrize("data,exc", [(pd.DataFrame({"x": []}), ValueError), ({}, ValueError),
+                                      ([1, 2], TypeError), ({"a": [1]}, TypeError)])
+def test_bad_data(tmp_path, data, exc):
+    with pytest.raises(exc):
+        save_figure(_fig(), "s", data, tmp_path)
+
+
+def test_bad_stem(tmp_path):
+    with pytest.raises(ValueError, match="stem"):
+        save_figure(_fig(), "a/b", pd.DataFrame({"x": [1]}), tmp_path)
