@@ -1,3 +1,420 @@
-"""Paper 1 sEMG fatigue features (subbands, energy separation, AIE/AIF)."""
+"""Paper 1 sEMG fatigue features (subbands, energy separation, AIE/AIF, median/mean frequency).
 
-__all__: list[str] = []
+Wang et al., Sec. 2: the sEMG of each channel is split into three subbands (< 10 Hz, 10-50 Hz,
+> 50 Hz at the MYO's 200 Hz); each subband is modelled as one AM-FM component (Eq. 1)
+
+    x(n) = A(n) cos(Theta(n)) + eta(n),   Omega(n) = Theta(n) - Theta(n - 1)  [rad/sample],
+
+whose instantaneous amplitude A(n) and frequency f(n) = Omega(n) fs / (2 pi) are estimated by the
+energy separation algorithms of Maragos, Kaiser & Quatieri (1993, IEEE Trans. Signal Process. 41(10)),
+built on the Teager-Kaiser energy Psi[x](n) = x(n)^2 - x(n-1) x(n+1).  Their means over short
+windows are the paper's AIE (average instantaneous amplitude, "envelope") and AIF (average
+instantaneous frequency, "dominant frequency").
+
+Invalid samples.  DESA needs Psi[x](n) > 0 and an arccos argument strictly inside (-1, 1); on noisy
+or broadband data both fail on a fraction of samples (9-32 % of samples of real MYO subbands).  We
+never clip such samples into Omega = 0 or pi: they are masked (``valid`` False, amplitude and
+frequency NaN), window means use the valid samples only, and every window reports its
+``invalid_fraction``.
+
+Arrays are shaped (samples,) or (samples, channels); the sampling rate ``fs`` (Hz) is always explicit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from scipy import signal
+
+from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate
+
+__all__ = [
+    "AmFm",
+    "SpectralTrack",
+    "subbands",
+    "band_limits",
+    "teager_kaiser",
+    "energy_separation",
+    "hilbert_am_fm",
+    "aie_aif",
+    "median_frequency",
+    "mean_frequency",
+]
+
+_METHODS = ("desa1", "desa2", "hilbert")
+
+
+# --------------------------------------------------------------------------------------------
+# subbands
+# --------------------------------------------------------------------------------------------
+
+def _check_edges(edges, fs: float) -> tuple[float, ...]:
+    try:
+        values = tuple(float(e) for e in edges)
+    except TypeError:
+        raise TypeError(f"edges must be a sequence of frequencies in Hz, got {type(edges).__name__}") from None
+    if not values:
+        raise ValueError("edges must hold at least one band edge (Hz)")
+    if not all(np.isfinite(values)) or values[0] <= 0 or any(b <= a for a, b in zip(values, values[1:])):
+        raise ValueError(f"edges must be positive, finite and strictly increasing (Hz), got {edges!r}")
+    check_sampling_rate(fs, "fs", above_hz=values[-1])
+    return values
+
+
+def band_limits(fs, edges=(10.0, 50.0)) -> list[tuple[float, float]]:
+    """The (low, high) limits in Hz of each band of :func:`subbands`: [0, e1), [e1, e2), ..., [ek, fs/2]."""
+    fs = check_sampling_rate(fs)
+    e = _check_edges(edges, fs)
+    bounds = (0.0, *e, fs / 2.0)
+    return [(bounds[i], bounds[i + 1]) for i in range(len(bounds) - 1)]
+
+
+def _band_filters(fs: float, edges: tuple[float, ...], order: int) -> list[np.ndarray]:
+    sos = [signal.butter(order, edges[0], btype="lowpass", fs=fs, output="sos")]
+    for lo, hi in zip(edges, edges[1:]):
+        sos.append(signal.butter(order, [lo, hi], btype="bandpass", fs=fs, output="sos"))
+    sos.append(signal.butter(order, edges[-1], btype="highpass", fs=fs, output="sos"))
+    return sos
+
+
+def _padlen(sos: np.ndarray) -> int:
+    # scipy.signal.sosfiltfilt's default padding, so we can reject short signals with a clear message
+    return 3 * (2 * len(sos) + 1 - min(int((sos[:, 2] == 0).sum()), int((sos[:, 5] == 0).sum())))
+
+
+def subbands(x, fs, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
+    """Split ``x`` into frequency subbands with zero-phase Butterworth filters (paper 1, Sec. 2).
+
+    Bands are [0, edges[0]) (low-pass), [edges[i], edges[i+1]) (band-pass) and [edges[-1], fs/2]
+    (high-pass): with the defaults at 200 Hz the paper's < 10 Hz, 10-50 Hz and > 50 Hz.  Each
+    filter is a Butterworth of ``order`` in second-order sections, run forward and backward
+    (``scipy.signal.sosfiltfilt``), so the bands are not delayed against each other.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels) signal.
+    fs : sampling rate, Hz; its Nyquist frequency must exceed the last edge.
+    edges : increasing band edges, Hz.
+    order : Butterworth order of each filter (a band-pass has twice as many poles).
+
+    Returns
+    -------
+    (n_bands, *x.shape) array, band 0 the lowest: ``low, mid, high = subbands(x, fs)``.
+    """
+    fs = check_sampling_rate(fs)
+    e = _check_edges(edges, fs)
+    order = as_int(order, "order", minimum=1)
+    x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
+    filters = _band_filters(fs, e, order)
+    need = max(_padlen(s) for s in filters) + 1
+    if x.shape[0] < need:
+        raise ValueError(f"x has {x.shape[0]} samples, shorter than the filters' padding: "
+                         f"need at least {need} samples ({need / fs:.3g} s at fs={fs:g} Hz)")
+    return np.stack([signal.sosfiltfilt(s, x, axis=0) for s in filters])
+
+
+# --------------------------------------------------------------------------------------------
+# energy operator and energy separation
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class AmFm:
+    """Instantaneous amplitude and frequency of a signal, shaped like the signal.
+
+    Attributes
+    ----------
+    amplitude : instantaneous amplitude A(n), in the signal's units; NaN where not ``valid``.
+    frequency : instantaneous frequency, Hz; NaN where not ``valid``.
+    valid : bool mask of the samples where the estimator is defined (see the module docstring).
+    method : "desa1", "desa2" or "hilbert".
+    fs : sampling rate, Hz.
+    """
+
+    amplitude: np.ndarray
+    frequency: np.ndarray
+    valid: np.ndarray
+    method: str
+    fs: float
+
+    @property
+    def invalid_fraction(self) -> float:
+        """Fraction of samples that are masked (0 when every sample is valid)."""
+        return float(1.0 - np.count_nonzero(self.valid) / self.valid.size)
+
+
+def teager_kaiser(x) -> np.ndarray:
+    """Teager-Kaiser energy Psi[x](n) = x(n)^2 - x(n-1) x(n+1) (Kaiser 1990; Maragos et al. 1993).
+
+    For A cos(Omega n + phi) it equals A^2 sin^2(Omega) exactly.  The first and last samples,
+    where the operator needs a missing neighbour, repeat their neighbour's value.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels), at least 3 samples.
+
+    Returns
+    -------
+    array shaped like ``x``.
+    """
+    x = as_float_array(x, "x", ndim=(1, 2), min_samples=3)
+    psi = np.empty_like(x)
+    psi[1:-1] = x[1:-1] ** 2 - x[:-2] * x[2:]
+    psi[0] = psi[1]
+    psi[-1] = psi[-2]
+    return psi
+
+
+def _psi_interior(x: np.ndarray) -> np.ndarray:
+    """Psi at samples 1..N-2 (length N-2 along axis 0)."""
+    return x[1:-1] ** 2 - x[:-2] * x[2:]
+
+
+def energy_separation(x, fs, method: str = "desa1") -> AmFm:
+    """Instantaneous amplitude and frequency by the discrete energy separation algorithm.
+
+    Paper 1, Eq. (1): x(n) = A(n) cos(Theta(n)); the estimators are those of Maragos, Kaiser &
+    Quatieri (1993).  DESA-1, with the backward difference y(n) = x(n) - x(n-1):
+
+        G(n) = 1 - (Psi[y](n) + Psi[y](n+1)) / (4 Psi[x](n)),
+        Omega(n) = arccos G(n),   |A(n)| = sqrt(Psi[x](n) / (1 - G(n)^2));
+
+    exact for a pure tone at any Omega in (0, pi), i.e. up to fs/2.
+    DESA-2, with the symmetric difference z(n) = x(n+1) - x(n-1):
+
+        Omega(n) = arccos(1 - Psi[z](n) / (2 Psi[x](n))) / 2,   |A(n)| = 2 Psi[x](n) / sqrt(Psi[z](n));
+
+    exact only below fs/4: at 200 Hz a 70 Hz tone reads 30 Hz, so DESA-2 cannot measure the
+    > 50 Hz band of the MYO.
+
+    Masking rule: a sample is valid when Psi[x](n) > 0 and the arccos argument lies strictly inside
+    (-1, 1) for DESA-1 (both Psi[z](n) > 0 and the argument >= -1 for DESA-2), and when the operator's
+    neighbours exist (DESA-1/2 need two samples on each side: the first two and the last two or
+    three samples are invalid).  Invalid samples are NaN in ``amplitude`` and ``frequency``.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels) narrow-band signal (e.g. one output of :func:`subbands`),
+        at least 5 samples.
+    fs : sampling rate, Hz.
+    method : "desa1" or "desa2".
+
+    Returns
+    -------
+    :class:`AmFm` with arrays shaped like ``x``.
+    """
+    fs = check_sampling_rate(fs)
+    if method not in ("desa1", "desa2"):
+        raise ValueError(f"method must be 'desa1' or 'desa2', got {method!r}")
+    x = as_float_array(x, "x", ndim=(1, 2), min_samples=5)
+    n = x.shape[0]
+    psi_x = np.full(x.shape, np.nan)
+    psi_x[1:-1] = _psi_interior(x)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if method == "desa1":
+            y = np.diff(x, axis=0)               # y[k] = x(k+1) - x(k), i.e. y(n) at n = k + 1
+            psi_y = _psi_interior(y)             # Psi[y](n) for n = 2..N-2
+            s = np.full(x.shape, np.nan)
+            s[2:n - 2] = psi_y[:-1] + psi_y[1:]  # Psi[y](n) + Psi[y](n+1), n = 2..N-3
+            cos_arg = 1.0 - s / (4.0 * psi_x)
+            valid = (psi_x > 0) & (np.abs(cos_arg) < 1.0)
+            omega = np.where(valid, np.arccos(np.where(valid, cos_arg, 0.0)), np.nan)
+            amp = np.where(valid, np.sqrt(psi_x / (1.0 - cos_arg ** 2)), np.nan)
+        else:
+            z = np.full(x.shape, np.nan)
+            z[1:-1] = x[2:] - x[:-2]
+            psi_z = np.full(x.shape, np.nan)
+            psi_z[2:-2] = _psi_interior(z[1:-1])
+            cos_arg = 1.0 - psi_z / (2.0 * psi_x)
+            valid = (psi_x > 0) & (psi_z > 0) & (cos_arg >= -1.0)
+            omega = np.where(valid, 0.5 * np.arccos(np.where(valid, cos_arg, 0.0)), np.nan)
+            amp = np.where(valid, 2.0 * psi_x / np.sqrt(np.where(valid, psi_z, 1.0)), np.nan)
+    valid = valid & np.isfinite(amp)
+    amp = np.where(valid, amp, np.nan)
+    freq = np.where(valid, omega * fs / (2.0 * np.pi), np.nan)
+    return AmFm(amplitude=amp, frequency=freq, valid=valid, method=method, fs=fs)
+
+
+def hilbert_am_fm(x, fs) -> AmFm:
+    """Instantaneous amplitude and frequency from the analytic signal (the alternative estimator).
+
+    A(n) = |x(n) + j H{x}(n)| and f(n) = (fs / 2 pi) dphi/dn, with the unwrapped phase phi of the
+    analytic signal (``scipy.signal.hilbert``) differentiated by central differences
+    (``numpy.gradient``).  Every sample is valid; f(n) can be negative where the phase runs backwards
+    (broadband noise), which is a property of the estimator, not an error.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels), at least 3 samples.
+    fs : sampling rate, Hz.
+    """
+    fs = check_sampling_rate(fs)
+    x = as_float_array(x, "x", ndim=(1, 2), min_samples=3)
+    analytic = signal.hilbert(x, axis=0)
+    phase = np.unwrap(np.angle(analytic), axis=0)
+    freq = np.gradient(phase, axis=0) * fs / (2.0 * np.pi)
+    return AmFm(amplitude=np.abs(analytic), frequency=freq, valid=np.ones(x.shape, dtype=bool),
+                method="hilbert", fs=fs)
+
+
+def _estimate(x: np.ndarray, fs: float, method: str) -> AmFm:
+    if method == "hilbert":
+        return hilbert_am_fm(x, fs)
+    return energy_separation(x, fs, method)
+
+
+# --------------------------------------------------------------------------------------------
+# windowed features
+# --------------------------------------------------------------------------------------------
+
+def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
+    window_s = as_positive_float(window_s, name)
+    length = int(round(window_s * fs))
+    if length < 5:
+        raise ValueError(f"{name}={window_s:g} s is only {length} samples at fs={fs:g} Hz; need >= 5")
+    if length > n:
+        raise ValueError(f"x has {n} samples ({n / fs:.3g} s), shorter than one window "
+                         f"({name}={window_s:g} s = {length} samples)")
+    return length
+
+
+def aie_aif(x, fs, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50.0),
+            order: int = 4) -> pd.DataFrame:
+    """Average instantaneous amplitude (AIE) and frequency (AIF) per window, band and channel.
+
+    Paper 1, Sec. 2 and 5.3: subbands (:func:`subbands`), their instantaneous amplitude and
+    frequency (:func:`energy_separation`, or :func:`hilbert_am_fm` with ``method="hilbert"``), and
+    the means over consecutive non-overlapping windows of ``window_s`` (the paper: 2 s).  Means use
+    the valid samples only; a window without one valid sample has NaN ``aie``/``aif`` and
+    ``invalid_fraction`` 1.  Each channel's mean is removed first: the MYO's DC offset (about -0.7
+    counts) is not muscle activity and would otherwise sit in the [0, 10) Hz band.  A trailing
+    partial window is dropped.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels) sEMG.
+    fs : sampling rate, Hz (MYO: 200).
+    window_s : window length, s.
+    method : "desa1" (default), "desa2" or "hilbert".
+    edges, order : as in :func:`subbands`.
+
+    Returns
+    -------
+    DataFrame with one row per (window, band, channel): ``t_start`` (s, from the first sample),
+    ``band`` (0, 1, 2 from low to high), ``channel`` (0-based column of ``x``), ``aie``, ``aif`` (Hz),
+    ``invalid_fraction``.
+    """
+    fs = check_sampling_rate(fs)
+    if method not in _METHODS:
+        raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
+    x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
+    x2 = x.reshape(x.shape[0], -1)
+    n, n_ch = x2.shape
+    length = _window_length(window_s, fs, n)
+    bands = subbands(x2 - x2.mean(axis=0), fs, edges, order)
+    n_win = n // length
+    used = n_win * length
+    rows_aie, rows_aif, rows_inv = [], [], []
+    for band in bands:
+        est = _estimate(band, fs, method)
+        valid = est.valid[:used].reshape(n_win, length, n_ch)
+        count = valid.sum(axis=1)
+        amp = np.where(valid, est.amplitude[:used].reshape(n_win, length, n_ch), 0.0).sum(axis=1)
+        frq = np.where(valid, est.frequency[:used].reshape(n_win, length, n_ch), 0.0).sum(axis=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rows_aie.append(np.where(count > 0, amp / count, np.nan))
+            rows_aif.append(np.where(count > 0, frq / count, np.nan))
+        rows_inv.append(1.0 - count / length)
+    # axes (window, band, channel), flattened in that order
+    aie = np.stack(rows_aie, axis=1)
+    aif = np.stack(rows_aif, axis=1)
+    inv = np.stack(rows_inv, axis=1)
+    w, b, c = np.meshgrid(np.arange(n_win), np.arange(len(bands)), np.arange(n_ch), indexing="ij")
+    return pd.DataFrame({
+        "t_start": (w * length / fs).ravel(),
+        "band": b.ravel(),
+        "channel": c.ravel(),
+        "aie": aie.ravel(),
+        "aif": aif.ravel(),
+        "invalid_fraction": inv.ravel(),
+    })
+
+
+@dataclass(frozen=True)
+class SpectralTrack:
+    """A spectral statistic per window.
+
+    Attributes
+    ----------
+    t_start : (n_windows,) window start times, s.
+    frequency : (n_windows,) for a 1-D signal or (n_windows, channels), Hz.
+    statistic : "median" or "mean".
+    """
+
+    t_start: np.ndarray
+    frequency: np.ndarray
+    statistic: str
+
+
+def _window_spectra(x, fs, window_s, step_s, nperseg):
+    fs = check_sampling_rate(fs)
+    x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
+    one_d = x.ndim == 1
+    x2 = x.reshape(x.shape[0], -1)
+    length = _window_length(window_s, fs, x2.shape[0])
+    step = length if step_s is None else _window_length(step_s, fs, x2.shape[0], "step_s")
+    seg = min(256, length) if nperseg is None else as_int(nperseg, "nperseg", minimum=8)
+    if seg > length:
+        raise ValueError(f"nperseg={seg} exceeds the window length ({length} samples)")
+    # (n_windows, channels, window) view: one Welch call estimates every window of every channel
+    windows = np.lib.stride_tricks.sliding_window_view(x2, length, axis=0)[::step]
+    f, pxx = signal.welch(windows, fs=fs, nperseg=seg, axis=-1)
+    total = pxx.sum(axis=-1)
+    if np.any(total <= 0):
+        w, c = np.argwhere(total <= 0)[0]
+        raise ValueError(f"x has no power in window {w} (t = {w * step / fs:g} s) of channel {c}: "
+                         "its median/mean frequency is undefined")
+    t_start = np.arange(windows.shape[0]) * step / fs
+    return one_d, f, pxx, total, t_start
+
+
+def median_frequency(x, fs, window_s: float = 1.0, step_s: float | None = None,
+                     nperseg: int | None = None) -> SpectralTrack:
+    """Median frequency of the power spectrum in each window (half the power lies below it).
+
+    The Welch spectrum (``scipy.signal.welch``, Hann, 50 % overlap, mean removed) of every window
+    of every channel is computed in one vectorised call; the median frequency interpolates the
+    cumulative power linearly between frequency bins.  Muscle fatigue lowers it (De Luca 1984).
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels).
+    fs : sampling rate, Hz.
+    window_s : window length, s.
+    step_s : hop between window starts, s (default: ``window_s``, non-overlapping).
+    nperseg : Welch segment length in samples (default: min(256, window)).
+    """
+    one_d, f, pxx, total, t_start = _window_spectra(x, fs, window_s, step_s, nperseg)
+    cum = np.cumsum(pxx, axis=-1)
+    half = total[..., None] / 2.0
+    k = np.argmax(cum >= half, axis=-1)          # first bin where half the power is reached
+    k_prev = np.maximum(k - 1, 0)
+    c_hi = np.take_along_axis(cum, k[..., None], axis=-1)[..., 0]
+    c_lo = np.where(k > 0, np.take_along_axis(cum, k_prev[..., None], axis=-1)[..., 0], 0.0)
+    f_lo = np.where(k > 0, f[k_prev], f[0])
+    frac = (half[..., 0] - c_lo) / np.where(c_hi > c_lo, c_hi - c_lo, 1.0)
+    med = f_lo + frac * (f[k] - f_lo)
+    return SpectralTrack(t_start=t_start, frequency=med[:, 0] if one_d else med, statistic="median")
+
+
+def mean_frequency(x, fs, window_s: float = 1.0, step_s: float | None = None,
+                   nperseg: int | None = None) -> SpectralTrack:
+    """Mean (centroid) frequency sum(f P(f)) / sum(P(f)) of the Welch spectrum in each window.
+
+    One vectorised ``scipy.signal.welch`` call over all windows and channels; parameters as in
+    :func:`median_frequency`.
+    """
+    one_d, f, pxx, total, t_start = _window_spectra(x, fs, window_s, step_s, nperseg)
+    mnf = (pxx * f).sum(axis=-1) / total
+    return SpectralTrack(t_start=t_start, frequency=mnf[:, 0] if one_d else mnf, statistic="mean")
