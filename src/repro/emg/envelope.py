@@ -1,3 +1,318 @@
-"""Paper 2 EMG chain (linear envelope, activation, streaming filters)."""
+"""Paper 2 EMG chain: linear envelope, activation (Eq. 11), and a streaming envelope filter.
 
-__all__: list[str] = []
+Paper 2 (``arbitration``), Sec. II-D and Appendix C.2: the raw EMG is high-pass filtered
+(2nd-order Butterworth, 20 Hz), full-wave rectified and low-pass filtered (2nd-order Butterworth)
+into the linear envelope ``EMG_i(t)``; divided by the muscle's MVC it is the activation
+``A_i(t)`` of Eq. (11), clipped to [0, 1].
+
+The low-pass cut-off: Sec. II-D says 1 Hz, Appendix C.2 says 2 Hz.  We default to the appendix's
+2 Hz (it describes the code that ran online) and expose it as ``lowpass_hz``.
+
+Every filter here is *causal* (``scipy.signal.sosfilt`` from rest, zero initial state), because
+the paper computes the envelope online; the batch :func:`linear_envelope` and the streaming
+:class:`StreamingEnvelope` give the same numbers on the same samples (tested to 1e-12).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal
+
+from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate
+
+__all__ = [
+    "EnvelopeFilters",
+    "envelope_filters",
+    "linear_envelope",
+    "activation",
+    "StreamingEnvelope",
+]
+
+#: Chunks up to this many samples use precomputed block matrices (fast, per-call cost of a few
+#: small matrix products); longer chunks go through ``sosfilt`` with the same state.
+_BLOCK_MAX = 256
+
+
+@dataclass(frozen=True)
+class EnvelopeFilters:
+    """Second-order sections of the envelope chain (``scipy.signal`` ``sos`` arrays).
+
+    Attributes
+    ----------
+    fs : sampling rate, Hz.
+    highpass : (n_sections, 6) Butterworth high-pass applied to the raw EMG.
+    lowpass : (n_sections, 6) Butterworth low-pass applied to the rectified signal.
+    highpass_hz, lowpass_hz : cut-off frequencies, Hz.
+    order : filter order of each of the two filters.
+    """
+
+    fs: float
+    highpass: np.ndarray
+    lowpass: np.ndarray
+    highpass_hz: float
+    lowpass_hz: float
+    order: int
+
+
+def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeFilters:
+    """Design the envelope chain's Butterworth filters (paper 2, Sec. II-D, App. C.2).
+
+    Parameters
+    ----------
+    fs : sampling rate, Hz; its Nyquist frequency must exceed both cut-offs.
+    highpass_hz : high-pass cut-off, Hz (paper: 20 Hz).
+    lowpass_hz : low-pass cut-off of the rectified signal, Hz (paper: 1 Hz in Sec. II-D, 2 Hz in
+        App. C.2; default 2 Hz).
+    order : Butterworth order of each filter (paper: 2).
+    """
+    highpass_hz = as_positive_float(highpass_hz, "highpass_hz")
+    lowpass_hz = as_positive_float(lowpass_hz, "lowpass_hz")
+    order = as_int(order, "order", minimum=1)
+    fs = check_sampling_rate(fs, "fs", above_hz=max(highpass_hz, lowpass_hz))
+    hp = signal.butter(order, highpass_hz, btype="highpass", fs=fs, output="sos")
+    lp = signal.butter(order, lowpass_hz, btype="lowpass", fs=fs, output="sos")
+    return EnvelopeFilters(fs, hp, lp, highpass_hz, lowpass_hz, order)
+
+
+def _as_samples(x, name: str) -> tuple[np.ndarray, bool]:
+    """(samples,) or (samples, channels) float array, finite; returns (2-D array, was_1d)."""
+    arr = as_float_array(x, name, ndim=(1, 2), min_samples=1)
+    if arr.ndim == 1:
+        return arr[:, None], True
+    return arr, False
+
+
+def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndarray:
+    """Causal linear envelope of raw EMG: high-pass, full-wave rectification, low-pass.
+
+    Paper 2, Sec. II-D (input to Eq. 11) and App. C.2.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels) raw EMG, any unit (the paper: mV).
+    fs : sampling rate, Hz (paper: 1500 Hz).
+    highpass_hz, lowpass_hz, order : see :func:`envelope_filters` (defaults 20 Hz, 2 Hz, 2).
+
+    Returns
+    -------
+    Envelope with the shape of ``x``, same unit; filters start from rest (zero state).
+    """
+    filt = envelope_filters(fs, highpass_hz, lowpass_hz, order)
+    arr, was_1d = _as_samples(x, "x")
+    env = signal.sosfilt(filt.lowpass, np.abs(signal.sosfilt(filt.highpass, arr, axis=0)), axis=0)
+    return env[:, 0] if was_1d else env
+
+
+def activation(envelope, mvc) -> np.ndarray:
+    """Muscle activation A = EMG / MVC clipped to [0, 1] (paper 2, Eq. 11).
+
+    Parameters
+    ----------
+    envelope : linear envelope, (samples,) or (samples, channels) or a scalar, same unit as ``mvc``.
+    mvc : maximum voluntary contraction, > 0: a scalar or one value per channel (channels,).
+
+    Returns
+    -------
+    Activation in [0, 1], shaped like ``envelope`` (a float for a scalar envelope).
+    """
+    env = as_float_array(envelope, "envelope", min_samples=1 if np.ndim(envelope) else 0)
+    mvc_arr = as_float_array(mvc, "mvc", ndim=(0, 1))
+    if np.any(mvc_arr <= 0):
+        raise ValueError(f"mvc must be > 0, got {mvc!r}")
+    if mvc_arr.ndim == 1 and (env.ndim == 0 or env.shape[-1] != mvc_arr.shape[0]):
+        raise ValueError(f"mvc has {mvc_arr.shape[0]} channel value(s) but envelope has shape {env.shape}")
+    out = np.clip(env / mvc_arr, 0.0, 1.0)
+    return float(out) if out.ndim == 0 else out
+
+
+class _BlockFilter:
+    """A causal SOS cascade on fixed-size blocks, written as exact block matrices.
+
+    For a block of ``L`` samples, ``y = O z + T x`` and ``z' = P z + Q x`` with ``z`` the
+    ``sosfilt`` state (n_sections * 2 values per channel).  The matrices are obtained by running
+    ``sosfilt`` on unit states and a unit impulse, so the state has ``sosfilt``'s meaning and long
+    chunks can go through ``sosfilt`` itself.
+    """
+
+    def __init__(self, sos: np.ndarray, n_channels: int):
+        self.sos = sos
+        self.n_sections = sos.shape[0]
+        self.n_state = 2 * self.n_sections
+        self.z = np.zeros((self.n_state, n_channels))
+        self._blocks: dict[int, np.ndarray] = {}
+
+    def _matrices(self, n: int):
+        blk = self._blocks.get(n)
+        if blk is None:
+            ns = self.n_state
+            zi = np.zeros((self.n_sections, 2, ns))
+            for j in range(ns):
+                zi[j // 2, j % 2, j] = 1.0
+            o, zf = signal.sosfilt(self.sos, np.zeros((n, ns)), axis=0, zi=zi)
+            p = zf.reshape(ns, ns)
+            # Column k of the identity is an impulse at sample k: its response is column k of T
+            # and its final state column k of Q.
+            t, zq = signal.sosfilt(self.sos, np.eye(n), axis=0, zi=np.zeros((self.n_sections, 2, n)))
+            q = zq.reshape(ns, n)
+            # One stacked product [y; z'] = [[O, T], [P, Q]] [z; x] per block.
+            blk = np.block([[o, t], [p, q]])
+            self._blocks[n] = blk
+        return blk
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        n = x.shape[0]
+        if n <= _BLOCK_MAX:
+            out = self._matrices(n) @ np.concatenate((self.z, x))
+            self.z = out[n:]
+            return out[:n]
+        zi = self.z.reshape(self.n_sections, 2, -1)
+        y, zf = signal.sosfilt(self.sos, x, axis=0, zi=zi)
+        self.z = zf.reshape(self.n_state, -1)
+        return y
+
+    def reset(self) -> None:
+        self.z[:] = 0.0
+
+
+class StreamingEnvelope:
+    """Online linear envelope that keeps the filter state between calls (paper 2, App. C.2).
+
+    Feed samples or chunks in time order with :meth:`process`; the concatenated outputs equal
+    :func:`linear_envelope` of the concatenated inputs (the same causal filters from rest).
+    Chunks of up to 256 samples cost a few small matrix products (one 200 Hz control period of
+    1500 Hz EMG is 7-8 samples); longer chunks go through ``scipy.signal.sosfilt``.
+
+    Parameters
+    ----------
+    fs : sampling rate, Hz (paper: 1500 Hz).
+    n_channels : number of EMG channels (muscles).
+    highpass_hz, lowpass_hz, order : see :func:`envelope_filters`.
+    mvc : optional MVC per channel (scalar or (n_channels,)); needed only by
+        :meth:`process_activation`.
+
+    Attributes
+    ----------
+    last : (n_channels,) the most recent envelope value (zeros before the first sample).
+    n_seen : number of samples processed since construction or :meth:`reset`.
+    """
+
+    def __init__(self, fs, n_channels=1, highpass_hz=20.0, lowpass_hz=2.0, order=2, mvc=None):
+        self.filters = envelope_filters(fs, highpass_hz, lowpass_hz, order)
+        self.fs = self.filters.fs
+        self.n_channels = as_int(n_channels, "n_channels", minimum=1)
+        self._hp = _BlockFilter(self.filters.highpass, self.n_channels)
+        self._lp = _BlockFilter(self.filters.lowpass, self.n_channels)
+        self.mvc = None
+        if mvc is not None:
+            m = as_float_array(mvc, "mvc", ndim=(0, 1))
+            if np.any(m <= 0):
+                raise ValueError(f"mvc must be > 0, got {mvc!r}")
+            m = np.broadcast_to(m, (self.n_channels,)).astype(float) if m.ndim == 0 or m.size == self.n_channels \
+                else None
+            if m is None:
+                raise ValueError(f"mvc must be a scalar or have {self.n_channels} values")
+            self.mvc = np.array(m)
+        self._inv_mvc = None if self.mvc is None else 1.0 / self.mvc
+        self._bufs: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self.last = np.zeros(self.n_channels)
+        self.n_seen = 0
+
+    def _run(self, x: np.ndarray) -> np.ndarray:
+        """Both filters on one validated (samples, channels) chunk, advancing their states."""
+        n = x.shape[0]
+        if n > _BLOCK_MAX:
+            return self._lp(np.abs(self._hp(x)))
+        hp, lp = self._hp, self._lp
+        mh = hp._blocks.get(n)
+        if mh is None:
+            mh = hp._matrices(n)
+        ml = lp._blocks.get(n)
+        if ml is None:
+            ml = lp._matrices(n)
+        bufs = self._bufs.get(n)
+        if bufs is None:
+            bufs = (np.empty((hp.n_state + n, self.n_channels)), np.empty((lp.n_state + n, self.n_channels)))
+            self._bufs[n] = bufs
+        bh, bl = bufs
+        # [y; z'] = M [z; x] for each filter, with the rectification written straight into the
+        # low-pass input buffer (no intermediate arrays on the per-period path).
+        bh[: hp.n_state] = hp.z
+        bh[hp.n_state:] = x
+        out = mh @ bh
+        hp.z = out[n:]
+        np.abs(out[:n], out=bl[lp.n_state:])
+        bl[: lp.n_state] = lp.z
+        out = ml @ bl
+        lp.z = out[n:]
+        return out[:n]
+
+    def _chunk(self, chunk) -> tuple[np.ndarray, str]:
+        x = np.asarray(chunk, dtype=float)
+        if x.ndim == 0:
+            if self.n_channels != 1:
+                raise ValueError(f"a scalar chunk needs n_channels=1, this filter has {self.n_channels}")
+            kind = "scalar"
+            x = x.reshape(1, 1)
+        elif x.ndim == 1:
+            if self.n_channels == 1:
+                kind, x = "1d", x[:, None]
+            elif x.shape[0] == self.n_channels:
+                kind, x = "frame", x[None, :]  # one sample of every channel
+            else:
+                raise ValueError(f"chunk of shape {x.shape} does not match n_channels={self.n_channels}")
+        elif x.ndim == 2:
+            if x.shape[1] != self.n_channels:
+                raise ValueError(f"chunk has {x.shape[1]} channels, expected {self.n_channels}")
+            kind = "2d"
+        else:
+            raise ValueError(f"chunk must be a scalar, (samples,) or (samples, channels), got shape {x.shape}")
+        if x.shape[0] == 0:
+            raise ValueError("chunk is empty")
+        if not np.isfinite(x).all():
+            # checked before filtering: a NaN in the state would poison every later output
+            raise ValueError("chunk contains NaN or infinite samples")
+        return x, kind
+
+    @staticmethod
+    def _shape(y: np.ndarray, kind: str):
+        if kind == "scalar":
+            return float(y[0, 0])
+        if kind == "1d":
+            return y[:, 0]
+        if kind == "frame":
+            return y[0]
+        return y
+
+    def process(self, chunk):
+        """Filter the next samples; returns their envelope, shaped like ``chunk``.
+
+        ``chunk`` : a scalar (one channel), (samples,) for one channel, (n_channels,) for one
+        sample of each channel, or (samples, n_channels).
+        """
+        x, kind = self._chunk(chunk)
+        y = self._run(x)
+        self.last = y[-1].copy()
+        self.n_seen += x.shape[0]
+        return self._shape(y, kind)
+
+    def process_activation(self, chunk):
+        """Like :meth:`process` but returns the activation (Eq. 11) using the ``mvc`` given."""
+        if self.mvc is None:
+            raise ValueError("this StreamingEnvelope has no mvc: pass mvc= to the constructor")
+        x, kind = self._chunk(chunk)
+        y = self._run(x)
+        self.last = y[-1].copy()
+        self.n_seen += x.shape[0]
+        a = y * self._inv_mvc
+        np.minimum(a, 1.0, out=a)
+        np.maximum(a, 0.0, out=a)
+        return self._shape(a, kind)
+
+    def reset(self) -> None:
+        """Return the filters to rest (as before the first sample)."""
+        self._hp.reset()
+        self._lp.reset()
+        self.last = np.zeros(self.n_channels)
+        self.n_seen = 0

@@ -1,3 +1,338 @@
-"""Paper 2 fatigue model (Peternel et al.), capacity and calibration."""
+"""Paper 2 fatigue model (Peternel et al., cited as [18]): capacity, dynamics and calibration.
 
-__all__: list[str] = []
+Paper 2 (``arbitration``), Sec. II-D, Eq. (10)-(12), Appendix C.3.
+
+Eq. (10), for one muscle with activation ``A(t)`` in [0, 1] and fatigue index ``V(t)`` in [0, 1]::
+
+    dV/dt = (1 - V) A / C_F     if A >= A_th     (fatigue)
+    dV/dt = -V R / C_F          if A <  A_th     (recovery)
+
+Eq. (12): ``C_F = -G_ref T_end / log(1 - 0.993)`` with ``G_ref = 0.3`` (a 0.3 MVC reference
+effort held for the endurance time ``T_end``).
+
+Integration is exact for an activation held constant over each step (zero-order hold):
+``V -> 1 - (1 - V) exp(-A dt / C_F)`` when ``A >= A_th``, ``V -> V exp(-R dt / C_F)`` otherwise,
+so ``V`` stays in [0, 1] at any rate (30 Hz Kinect frames or 1500 Hz EMG samples alike).
+
+The activation threshold ``A_th`` is not given in the paper.  Our default is ``0.05`` (5 % MVC):
+above the envelope of a relaxed muscle (about 1-3 % MVC) and below any deliberate effort; it is a
+parameter of :class:`FatigueModel`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from repro._checks import as_float_array, as_positive_float, as_unit_interval, check_sampling_rate
+
+__all__ = [
+    "DEFAULT_THRESHOLD",
+    "fatigue_capacity",
+    "FatigueModel",
+    "MvcCalibration",
+    "EnduranceCalibration",
+    "calibrate_mvc",
+    "calibrate_endurance",
+]
+
+#: Default activation threshold A_th of Eq. (10) (not given in the paper; our choice, see module doc).
+DEFAULT_THRESHOLD = 0.05
+
+
+def fatigue_capacity(t_end_s, g_ref=0.3, v_max=0.993) -> float:
+    """Fatigue-related capacity ``C_F = -G_ref T_end / log(1 - v_max)`` in s (paper 2, Eq. 12).
+
+    Parameters
+    ----------
+    t_end_s : endurance time at the reference effort, s (paper: 40 s latissimus dorsi, 94.6 s triceps).
+    g_ref : reference effort as a fraction of MVC (paper: 0.3).
+    v_max : fatigue index reached after ``t_end_s`` at ``g_ref`` (paper: 0.993), in (0, 1).
+    """
+    t_end_s = as_positive_float(t_end_s, "t_end_s")
+    g_ref = as_positive_float(g_ref, "g_ref")
+    if g_ref > 1:
+        raise ValueError(f"g_ref must lie in (0, 1], got {g_ref!r}")
+    v_max = as_unit_interval(v_max, "v_max")
+    if not 0.0 < v_max < 1.0:
+        raise ValueError(f"v_max must lie strictly between 0 and 1, got {v_max!r}")
+    return -g_ref * t_end_s / math.log(1.0 - v_max)
+
+
+def _activation_array(a, name="activation") -> np.ndarray:
+    arr = as_float_array(a, name, min_samples=1 if np.ndim(a) else 0)
+    if np.any(arr < 0) or np.any(arr > 1):
+        raise ValueError(f"{name} must lie in [0, 1] (Eq. 11 clips it), got values in "
+                         f"[{arr.min():g}, {arr.max():g}]")
+    return arr
+
+
+@dataclass
+class FatigueModel:
+    """The fatigue/recovery model of Eq. (10), batch and streaming.
+
+    Parameters
+    ----------
+    capacity : fatigue-related capacity C_F, s (Eq. 12, see :func:`fatigue_capacity`).
+    recovery_rate : recovery rate R (paper: 0.1 or 0.5), >= 0, dimensionless like A.
+    threshold : activation threshold A_th in [0, 1] (default :data:`DEFAULT_THRESHOLD`).
+
+    Attributes
+    ----------
+    state : current fatigue index V of the streaming model, a float or (channels,) array
+        (set by :meth:`reset`, advanced by :meth:`update` and :meth:`update_chunk`).
+    """
+
+    capacity: float
+    recovery_rate: float = 0.1
+    threshold: float = DEFAULT_THRESHOLD
+    state: object = field(default=0.0, repr=False)
+
+    def __post_init__(self):
+        self.capacity = as_positive_float(self.capacity, "capacity")
+        self.recovery_rate = as_positive_float(self.recovery_rate, "recovery_rate", allow_zero=True)
+        self.threshold = as_unit_interval(self.threshold, "threshold")
+        self.reset(self.state)
+
+    @classmethod
+    def from_endurance(cls, t_end_s, recovery_rate=0.1, threshold=DEFAULT_THRESHOLD, g_ref=0.3):
+        """Model with ``C_F`` from an endurance time (Eq. 12)."""
+        return cls(fatigue_capacity(t_end_s, g_ref), recovery_rate, threshold)
+
+    def reset(self, v0=0.0) -> None:
+        """Set the streaming state to ``v0`` (a value or one per channel, in [0, 1])."""
+        v = as_float_array(v0, "v0", ndim=(0, 1), min_samples=1 if np.ndim(v0) else 0)
+        if np.any(v < 0) or np.any(v > 1):
+            raise ValueError(f"v0 must lie in [0, 1], got {v0!r}")
+        self.state = float(v) if v.ndim == 0 else v.copy()
+
+    def step_factors(self, activation, dt):
+        """Per-step factors ``(a, fatiguing)``: ``V' = 1 - (1 - V) a`` if fatiguing else ``V a``."""
+        fatiguing = activation >= self.threshold
+        rate = np.where(fatiguing, activation, self.recovery_rate)
+        return np.exp(-rate * (dt / self.capacity)), fatiguing
+
+    def update(self, activation, dt):
+        """Advance the streaming state by ``dt`` seconds with ``activation`` held; returns V.
+
+        Parameters
+        ----------
+        activation : A in [0, 1], a float or one value per channel (channels,).
+        dt : time step, s (> 0), e.g. 1/200 for the 200 Hz control loop.
+        """
+        v = self.state
+        if isinstance(activation, float) and isinstance(dt, float) and isinstance(v, float):
+            # Scalar fast path (about 1 us; the 200 Hz loop calls this often), same checks.
+            if not 0.0 <= activation <= 1.0:
+                raise ValueError(f"activation must lie in [0, 1] (Eq. 11 clips it), got {activation!r}")
+            if not 0.0 < dt < math.inf:
+                raise ValueError(f"dt must be > 0 and finite, got {dt!r}")
+            if activation >= self.threshold:
+                v = 1.0 - (1.0 - v) * math.exp(-activation * dt / self.capacity)
+            else:
+                v = v * math.exp(-self.recovery_rate * dt / self.capacity)
+            self.state = v
+            return v
+        if not (isinstance(dt, float) and 0.0 < dt < math.inf):
+            dt = as_positive_float(dt, "dt")
+        if (isinstance(activation, np.ndarray) and activation.ndim == 1 and activation.size <= 64
+                and np.shape(v) in ((), activation.shape)):
+            # A few channels: plain floats beat a dozen small-array numpy calls (~10x).
+            al = activation.tolist()
+            if not all(0.0 <= ai <= 1.0 for ai in al):  # also rejects NaN
+                raise ValueError("activation must lie in [0, 1] (Eq. 11 clips it) and be finite")
+            vs = [float(v)] * len(al) if np.ndim(v) == 0 else v.tolist()
+            k = dt / self.capacity
+            th, rk = self.threshold, math.exp(-self.recovery_rate * k)
+            out = [1.0 - (1.0 - vi) * math.exp(-ai * k) if ai >= th else vi * rk for ai, vi in zip(al, vs)]
+            self.state = np.array(out)
+            return np.array(out)
+        if isinstance(activation, np.ndarray) and activation.dtype == np.float64:
+            a = activation
+            # NaN fails both comparisons, so this also rejects NaN.
+            if not ((a >= 0.0).all() and (a <= 1.0).all()):
+                raise ValueError("activation must lie in [0, 1] (Eq. 11 clips it) and be finite")
+        else:
+            a = _activation_array(activation)
+        if a.ndim == 0 and np.ndim(v) == 0:
+            return self.update(float(a), dt)
+        fatiguing = a >= self.threshold
+        factor = np.exp(np.where(fatiguing, a, self.recovery_rate) * (-dt / self.capacity))
+        v = np.where(fatiguing, 1.0 - (1.0 - v) * factor, v * factor)
+        self.state = v
+        return v.copy()
+
+    def update_chunk(self, activation, fs):
+        """Advance the streaming state over a chunk sampled at ``fs``; returns V after each sample.
+
+        ``activation`` : (samples,) or (samples, channels); each sample is held for 1/fs.
+        """
+        fs = check_sampling_rate(fs, "fs")
+        out = self._integrate(_activation_array(activation), 1.0 / fs, self.state)
+        self.state = float(out[-1]) if out.ndim == 1 else out[-1].copy()
+        return out
+
+    def simulate(self, activation, fs, v0=0.0) -> np.ndarray:
+        """Batch solution of Eq. (10) for an activation signal (does not touch :attr:`state`).
+
+        Parameters
+        ----------
+        activation : (samples,) or (samples, channels) activation in [0, 1], sampled at ``fs``
+            and held constant over each sample period.
+        fs : sampling rate, Hz.
+        v0 : fatigue before the first sample, in [0, 1] (a value or one per channel).
+
+        Returns
+        -------
+        V with the shape of ``activation``: ``V[k]`` is the fatigue at the end of sample ``k``,
+        i.e. at time ``(k + 1) / fs``.
+        """
+        fs = check_sampling_rate(fs, "fs")
+        a = _activation_array(activation)
+        if a.ndim == 0 or a.ndim > 2:
+            raise ValueError(f"activation must be (samples,) or (samples, channels), got shape {a.shape}")
+        v = as_float_array(v0, "v0", ndim=(0, 1), min_samples=1 if np.ndim(v0) else 0)
+        if np.any(v < 0) or np.any(v > 1):
+            raise ValueError(f"v0 must lie in [0, 1], got {v0!r}")
+        return self._integrate(a, 1.0 / fs, v)
+
+    def _integrate(self, a: np.ndarray, dt: float, v0) -> np.ndarray:
+        factor, fatiguing = self.step_factors(a, dt)
+        f2 = factor.reshape(a.shape[0], -1)
+        g2 = fatiguing.reshape(a.shape[0], -1)
+        v = np.broadcast_to(np.asarray(v0, dtype=float), (f2.shape[1],)).astype(float)
+        out = np.empty_like(f2)
+        # The exact per-step recursion is sequential; a loop over Python floats per channel is
+        # the fastest exact form without a compiler (about 0.1 us per step).
+        for c in range(f2.shape[1]):
+            vc = float(v[c])
+            fc = f2[:, c].tolist()
+            gc = g2[:, c].tolist()
+            col = [0.0] * len(fc)
+            for k in range(len(fc)):
+                vc = 1.0 - (1.0 - vc) * fc[k] if gc[k] else vc * fc[k]
+                col[k] = vc
+            out[:, c] = col
+        return out.reshape(a.shape)
+
+
+@dataclass(frozen=True)
+class MvcCalibration:
+    """Result of :func:`calibrate_mvc`.
+
+    Attributes
+    ----------
+    mvc : the MVC, mean of the per-trial envelope maxima (unit of the recordings, e.g. mV).
+    peaks : (trials,) envelope maximum of each trial.
+    peak_times_s : (trials,) time of each maximum from the trial's start, s.
+    envelopes : tuple of the trials' envelopes (each (samples,)).
+    """
+
+    mvc: float
+    peaks: np.ndarray
+    peak_times_s: np.ndarray
+    envelopes: tuple
+
+
+def _trials(recordings, name: str) -> list[np.ndarray]:
+    if isinstance(recordings, np.ndarray) and recordings.ndim == 1:
+        recordings = [recordings]
+    elif isinstance(recordings, np.ndarray) and recordings.ndim == 2:
+        recordings = list(recordings)
+    if isinstance(recordings, (str, bytes)) or not hasattr(recordings, "__iter__"):
+        raise TypeError(f"{name} must be a sequence of 1-D recordings")
+    trials = [as_float_array(r, f"{name}[{i}]", ndim=1, min_samples=2) for i, r in enumerate(recordings)]
+    if not trials:
+        raise ValueError(f"{name} must hold at least one recording")
+    return trials
+
+
+def calibrate_mvc(recordings, fs, **envelope_kwargs) -> MvcCalibration:
+    """MVC from maximal-contraction trials (paper 2, App. C.3): envelope, per-trial max, mean.
+
+    Parameters
+    ----------
+    recordings : sequence of 1-D raw EMG trials (paper: three 3 s maximal contractions), or a
+        (trials, samples) array.
+    fs : sampling rate, Hz.
+    envelope_kwargs : passed to :func:`repro.emg.linear_envelope` (``highpass_hz``, ``lowpass_hz``, ``order``).
+    """
+    from repro.emg.envelope import linear_envelope  # lazy: keeps repro.fatigue importable alone
+
+    trials = _trials(recordings, "recordings")
+    envs = tuple(linear_envelope(r, fs, **envelope_kwargs) for r in trials)
+    peaks = np.array([e.max() for e in envs])
+    if np.any(peaks <= 0):
+        raise ValueError("a recording has a zero envelope (flat signal): no contraction to calibrate on")
+    times = np.array([np.argmax(e) / float(fs) for e in envs])
+    return MvcCalibration(float(peaks.mean()), peaks, times, envs)
+
+
+@dataclass(frozen=True)
+class EnduranceCalibration:
+    """Result of :func:`calibrate_endurance`.
+
+    Attributes
+    ----------
+    t_end_s : endurance time, mean of the takes' durations, s.
+    durations_s : (takes,) time each take's envelope stayed in the band, s.
+    start_s, stop_s : (takes,) entry into the band and first exit after it, s from the take's start.
+    censored : (takes,) bool, True where the envelope never left the band (duration to the end).
+    low, high : the band limits in the envelope's unit ((target -+ band) * mvc).
+    """
+
+    t_end_s: float
+    durations_s: np.ndarray
+    start_s: np.ndarray
+    stop_s: np.ndarray
+    censored: np.ndarray
+    low: float
+    high: float
+
+    @property
+    def capacity(self) -> float:
+        """C_F of Eq. (12) for this endurance time (G_ref = 0.3)."""
+        return fatigue_capacity(self.t_end_s)
+
+
+def calibrate_endurance(envelope, fs, mvc, target=0.3, band=0.1) -> EnduranceCalibration:
+    """Endurance time T_end: how long the envelope stays within (target +- band) MVC (App. C.3).
+
+    The hold starts when the envelope first enters the band and ends when it first leaves it
+    afterwards (the paper's online rule: "when the linear envelope goes below the low or high
+    threshold, the system saves the time"); the takes' durations are averaged.
+
+    Parameters
+    ----------
+    envelope : one take's linear envelope (samples,) or a sequence of takes (paper: three).
+    fs : sampling rate, Hz.
+    mvc : the muscle's MVC (> 0), unit of the envelope.
+    target : target activation (paper: 0.3 of MVC).
+    band : half-width of the band in activation units (paper: +-0.1).
+    """
+    fs = check_sampling_rate(fs, "fs")
+    mvc = as_positive_float(mvc, "mvc")
+    target = as_unit_interval(target, "target")
+    band = as_positive_float(band, "band")
+    takes = _trials(envelope, "envelope")
+    low, high = (target - band) * mvc, (target + band) * mvc
+    durations, starts, stops, censored = [], [], [], []
+    for i, env in enumerate(takes):
+        inside = (env >= low) & (env <= high)
+        if not inside.any():
+            raise ValueError(f"envelope take {i} never enters the band [{low:g}, {high:g}]")
+        start = int(np.argmax(inside))
+        outside_after = np.flatnonzero(~inside[start:])
+        if outside_after.size:
+            stop, cens = start + int(outside_after[0]), False
+        else:
+            stop, cens = env.size, True
+        starts.append(start / fs)
+        stops.append(stop / fs)
+        durations.append((stop - start) / fs)
+        censored.append(cens)
+    d = np.array(durations)
+    return EnduranceCalibration(float(d.mean()), d, np.array(starts), np.array(stops),
+                                np.array(censored), float(low), float(high))

@@ -1,0 +1,96 @@
+"""Paper 2 EMG chain: envelope against the plain scipy chain, streaming == batch, ground truth."""
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from repro.emg import StreamingEnvelope, activation, envelope_filters, linear_envelope
+from repro.synthetic.human import hold_profile, synthesize_emg
+
+FS = 1500.0
+
+
+def test_envelope_equals_plain_scipy_chain():
+    x = np.random.default_rng(0).standard_normal((6000, 3))
+    hp = signal.butter(2, 20.0, "highpass", fs=FS, output="sos")
+    lp = signal.butter(2, 2.0, "lowpass", fs=FS, output="sos")
+    ref = signal.sosfilt(lp, np.abs(signal.sosfilt(hp, x, axis=0)), axis=0)
+    np.testing.assert_allclose(linear_envelope(x, FS), ref, rtol=0, atol=1e-14)
+    # 1-D in, 1-D out; the 1 Hz reading of Sec. II-D is a parameter
+    assert linear_envelope(x[:, 0], FS).shape == (6000,)
+    lp1 = signal.butter(2, 1.0, "lowpass", fs=FS, output="sos")
+    np.testing.assert_allclose(linear_envelope(x[:, 0], FS, lowpass_hz=1.0),
+                               signal.sosfilt(lp1, np.abs(signal.sosfilt(hp, x[:, 0]))), atol=1e-14)
+
+
+@pytest.mark.parametrize("sizes", [[1], [7, 8], [8], [50], [1, 300, 3, 1000, 7]])
+def test_streaming_equals_batch(sizes):
+    x = np.random.default_rng(1).standard_normal((9000, 4)) * 0.2
+    batch = linear_envelope(x, FS)
+    st = StreamingEnvelope(FS, n_channels=4)
+    out, i, k = [], 0, 0
+    while i < len(x):
+        n = sizes[k % len(sizes)]
+        out.append(st.process(x[i:i + n]))
+        i, k = i + n, k + 1
+    err = np.abs(np.vstack(out) - batch).max()
+    assert err < 1e-12, err
+    assert st.n_seen == len(x)
+    np.testing.assert_allclose(st.last, batch[-1], atol=1e-12)
+
+
+def test_streaming_single_channel_shapes_and_activation():
+    x = np.random.default_rng(2).standard_normal(600) * 0.1
+    batch = linear_envelope(x, FS)
+    st = StreamingEnvelope(FS, mvc=0.05)
+    scalars = [st.process(float(v)) for v in x[:10]]
+    assert all(isinstance(v, float) for v in scalars)
+    chunk = st.process(x[10:])
+    np.testing.assert_allclose(np.r_[scalars, chunk], batch, atol=1e-12)
+    st.reset()
+    np.testing.assert_allclose(st.process_activation(x), activation(batch, 0.05), atol=1e-11)
+    # one frame of every channel
+    st8 = StreamingEnvelope(FS, n_channels=8)
+    assert st8.process(np.zeros(8)).shape == (8,)
+
+
+def test_activation_clips_and_uses_per_channel_mvc():
+    env = np.array([[0.0, 0.1], [0.05, 0.4], [0.2, 0.1]])
+    a = activation(env, np.array([0.1, 0.2]))
+    np.testing.assert_allclose(a, [[0.0, 0.5], [0.5, 1.0], [1.0, 0.5]])
+    assert activation(0.02, 0.04) == 0.5
+
+
+def test_envelope_recovers_true_activation():
+    a = hold_profile([(4, 0.02), (8, 0.5), (8, 0.05), (5, 0.8), (10, 0.02), (8, 0.3), (4, 0.02)], FS)
+    rec = synthesize_emg(a, FS, "triceps", seed=3)
+    est = activation(linear_envelope(rec.emg, FS), rec.mvc_mv)
+    # the causal 2 Hz low-pass delays the envelope; search the lag (0-0.4 s)
+    best = max((np.corrcoef(est[lag:], a[: a.size - lag])[0, 1], lag) for lag in range(0, 600, 5))
+    assert best[0] >= 0.95, best
+    assert 0.05 < best[1] / FS < 0.3  # group delay of a 2 Hz 2nd-order Butterworth is ~0.11 s
+    # steady-state level: the generator's scaling makes the mean envelope A * MVC
+    hold = slice(int(6 * FS), int(12 * FS))
+    assert abs(est[hold].mean() - 0.5) < 0.03
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="fs"):
+        linear_envelope(np.zeros(100), 30.0)  # Nyquist 15 Hz < 20 Hz high-pass
+    with pytest.raises(ValueError, match="x contains"):
+        linear_envelope(np.array([0.0, np.nan, 1.0]), FS)
+    with pytest.raises(ValueError, match="mvc"):
+        activation(np.ones(3), 0.0)
+    with pytest.raises(ValueError, match="mvc"):
+        activation(np.ones(3), -1.0)
+    with pytest.raises(TypeError, match="x must"):
+        linear_envelope("emg", FS)
+    st = StreamingEnvelope(FS, n_channels=2)
+    with pytest.raises(ValueError, match="NaN"):
+        st.process(np.array([[0.0, np.nan]]))
+    with pytest.raises(ValueError, match="channels"):
+        st.process(np.zeros((5, 3)))
+    with pytest.raises(ValueError, match="mvc"):
+        StreamingEnvelope(FS, mvc=0.0)
+    with pytest.raises(ValueError, match="highpass_hz"):
+        envelope_filters(FS, highpass_hz=0.0)

@@ -1,0 +1,130 @@
+"""Paper 2 fatigue model (Eq. 10-12): closed forms, streaming == batch, calibration ground truth."""
+
+import math
+
+import numpy as np
+import pytest
+
+from repro.emg import linear_envelope
+from repro.fatigue import (DEFAULT_THRESHOLD, FatigueModel, calibrate_endurance, calibrate_mvc,
+                           fatigue_capacity)
+from repro.synthetic.human import MUSCLES, endurance_session, mvc_session
+
+
+def test_capacity_for_the_papers_numbers():
+    # Eq. (12): C_F = -0.3 T_end / log(1 - 0.993)
+    assert fatigue_capacity(40.0) == pytest.approx(0.3 * 40.0 / -math.log(0.007), rel=1e-15)
+    assert fatigue_capacity(40.0) == pytest.approx(2.41846, abs=1e-5)
+    assert fatigue_capacity(94.6) == pytest.approx(5.71965, abs=1e-5)
+    # holding 0.3 MVC for T_end from rest reaches V = 0.993 (the definition behind Eq. 12)
+    model = FatigueModel(fatigue_capacity(40.0), 0.1)
+    v = model.simulate(np.full(40 * 1500, 0.3), 1500.0)
+    assert v[-1] == pytest.approx(0.993, abs=1e-12)
+
+
+def _closed_form(levels, durations, capacity, rate, threshold, v0=0.0):
+    """V at the end of each constant segment, by hand."""
+    v, out = v0, []
+    for a, d in zip(levels, durations):
+        if a >= threshold:
+            v = 1 - (1 - v) * math.exp(-a * d / capacity)
+        else:
+            v = v * math.exp(-rate * d / capacity)
+        out.append(v)
+    return out
+
+
+@pytest.mark.parametrize("fs", [30.0, 200.0, 1500.0])
+def test_piecewise_constant_closed_form_at_any_rate(fs):
+    levels = [0.5, 0.0, 0.8, 0.03, 1.0, 0.2]
+    durations = [10.0, 20.0, 4.0, 6.0, 2.0, 8.0]
+    cap, rate = fatigue_capacity(40.0), 0.5
+    model = FatigueModel(cap, rate)
+    a = np.concatenate([np.full(int(round(d * fs)), lv) for lv, d in zip(levels, durations)])
+    v = model.simulate(a, fs)
+    ends = np.cumsum([int(round(d * fs)) for d in durations]) - 1
+    np.testing.assert_allclose(v[ends], _closed_form(levels, durations, cap, rate, DEFAULT_THRESHOLD),
+                               rtol=0, atol=1e-12)
+    assert v.min() >= 0 and v.max() <= 1
+
+
+def test_exact_step_keeps_v_in_unit_interval_at_coarse_rates():
+    # Euler would overshoot 1 with A dt / C > 1; the exact step cannot.
+    model = FatigueModel(0.05, 0.5)
+    v = model.simulate(np.r_[np.ones(20), np.zeros(20)], fs=1.0)
+    assert v.max() <= 1.0 and v.min() >= 0.0 and v[19] > 0.999
+
+
+def test_streaming_equals_batch_and_multichannel():
+    rng = np.random.default_rng(0)
+    a = np.clip(rng.random((3000, 3)) * 0.4, 0, 1)
+    model = FatigueModel(fatigue_capacity(94.6), 0.1)
+    batch = model.simulate(a, 1500.0, v0=np.array([0.0, 0.2, 0.5]))
+    model.reset(np.array([0.0, 0.2, 0.5]))
+    stream = np.array([model.update(row, 1 / 1500.0) for row in a])
+    np.testing.assert_allclose(stream, batch, rtol=0, atol=1e-13)
+    # scalar streaming (fast path) and chunk-wise streaming
+    single = FatigueModel(fatigue_capacity(94.6), 0.1)
+    s1 = np.array([single.update(float(x), 1 / 1500.0) for x in a[:, 0]])
+    single.reset()
+    s2 = np.concatenate([single.update_chunk(a[i:i + 8, 0], 1500.0) for i in range(0, 3000, 8)])
+    np.testing.assert_allclose(s1, batch[:, 0], atol=1e-13)
+    np.testing.assert_allclose(s2, batch[:, 0], atol=1e-13)
+    assert single.state == pytest.approx(batch[-1, 0], abs=1e-13)
+
+
+def test_threshold_switches_modes():
+    model = FatigueModel(2.0, 0.5, threshold=0.1)
+    model.reset(0.5)
+    assert model.update(0.0999, 1.0) < 0.5  # recovery below the threshold
+    model.reset(0.5)
+    assert model.update(0.1, 1.0) > 0.5  # fatigue at the threshold (A >= A_th)
+
+
+def test_calibrate_mvc_recovers_truth():
+    for name in ("triceps", "latissimus_dorsi"):
+        ses = mvc_session(name, seed=1)
+        cal = calibrate_mvc(ses.trials, ses.fs)
+        assert len(cal.peaks) == 3
+        # the paper's rule (max of each trial's envelope) reads the envelope's noise peaks, so it
+        # sits slightly above the true MVC; stated tolerance: -5 % .. +15 %
+        assert 0.95 * ses.mvc_mv < cal.mvc < 1.15 * ses.mvc_mv, (cal.mvc, ses.mvc_mv)
+        assert np.all(cal.peak_times_s > 0.3)
+
+
+def test_calibrate_endurance_recovers_truth():
+    ses = endurance_session("latissimus_dorsi", seed=2)
+    assert ses.t_end_s == pytest.approx(MUSCLES["latissimus_dorsi"].t_end_s, abs=1.5)
+    envs = [linear_envelope(x, ses.fs) for x in ses.takes]
+    cal = calibrate_endurance(envs, ses.fs, ses.mvc_mv, target=0.3, band=0.1)
+    # both band crossings are delayed by the same ~0.1 s low-pass lag: durations within 0.5 s
+    np.testing.assert_allclose(cal.durations_s, ses.hold_s, atol=0.5)
+    assert cal.t_end_s == pytest.approx(ses.t_end_s, abs=0.5)
+    assert not cal.censored.any()
+    assert cal.capacity == pytest.approx(fatigue_capacity(cal.t_end_s))
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="t_end_s"):
+        fatigue_capacity(0.0)
+    with pytest.raises(ValueError, match="capacity"):
+        FatigueModel(-1.0, 0.1)
+    with pytest.raises(ValueError, match="threshold"):
+        FatigueModel(1.0, 0.1, threshold=1.5)
+    model = FatigueModel(1.0, 0.1)
+    with pytest.raises(ValueError, match="activation"):
+        model.update(1.2, 0.01)
+    with pytest.raises(ValueError, match="activation"):
+        model.update(float("nan"), 0.01)
+    with pytest.raises(ValueError, match="dt"):
+        model.update(0.3, 0.0)
+    with pytest.raises(ValueError, match="activation"):
+        model.simulate(np.array([0.1, np.nan]), 100.0)
+    with pytest.raises(ValueError, match="mvc"):
+        calibrate_endurance(np.ones(100), 100.0, mvc=0.0)
+    with pytest.raises(ValueError, match="never enters"):
+        calibrate_endurance(np.zeros(100), 100.0, mvc=1.0)
+    with pytest.raises(ValueError, match="recordings"):
+        calibrate_mvc([np.array([0.0, np.nan, 0.0])], 1500.0)
+    with pytest.raises(ValueError, match="fs"):
+        calibrate_mvc([np.ones(100)], 30.0)
