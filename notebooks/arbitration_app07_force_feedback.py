@@ -1,0 +1,78 @@
+# ---
+# jupyter:
+#   jupytext:
+#     cell_metadata_filter: tags,-all
+#     formats: ipynb,py:percent
+#     notebook_metadata_filter: kernelspec,jupytext
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.7
+#   kernelspec:
+#     display_name: Python (repro)
+#     language: python
+#     name: repro
+# ---
+
+# %%
+
+# %% [markdown]
+# # Paper 2, Appendix Fig. 7 — the online force feedback
+#
+# *Combining Manipulability and Fatigue for Multi-Metric Authority Arbitration* (Appendix D).
+# The person sees the desired force (red, 50 N) and the collaboratively exerted force measured by
+# the load cell (yellow) during the multi-metric experiment, and adjusts their push to close the
+# gap.  In our closed loop (`repro.simulation.run_experiment("multi_metric")`) the load cell is
+# the sum of the contact normal forces between the tool and the table, and the simulated person
+# (`repro.simulation.SimulatedPerson`) reads this display with a 0.25 s reaction delay.
+# Bottom: how the person shares the task with the robot (their push and the robot's force).
+#
+# **Where we differ from the paper.** The paper's figure is a screenshot of a pyqtgraph window
+# with a real subject; ours is the simulated display.
+
+# %% tags=["parameters"]
+seed = 0
+quick = False
+output_dir = "../figures"
+data_source = "synthetic"  # simulated person and robot
+duration_s = 240.0
+quick_duration_s = 20.0
+
+# %%
+import matplotlib.pyplot as plt
+
+from repro.experiments import control_frame
+from repro.simulation import steady_states
+from repro.plotting import save_figure, use_style
+from repro.simulation import experiment, run_experiment
+
+use_style()
+if quick:
+    duration_s = quick_duration_s
+result = run_experiment(experiment("multi_metric", duration_s=duration_s), seed=seed)
+c = result.control
+
+# %%
+fig, (ax, ax2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, gridspec_kw={"height_ratios": [1.4, 1]})
+ax.set_facecolor("0.12")
+ax.axhline(result.config.desired_force_n, color="red", lw=1.5, label="desired force (50 N)")
+ax.plot(c["t"], c["measured_force"], color="gold", lw=1.0, label="collaborative measured force")
+ax.set_ylabel("force (N)")
+ax.set_ylim(0, 90)
+ax.legend(loc="upper right")
+ax.set_title("force feedback shown to the person")
+ax2.plot(c["t"], c["human_force"], color="tab:blue", lw=1, label="person's push")
+ax2.plot(c["t"], c["robot_force"], color="tab:orange", lw=1.2, label="robot force (calculated)")
+ax2.set_ylabel("force (N)")
+ax2.set_xlabel("time (s)")
+ax2.legend(loc="upper right", ncol=2)
+fig.tight_layout()
+frame = control_frame(result)[["t", "desired_force", "measured_force", "human_force", "robot_force", "a"]]
+save_figure(fig, "arbitration_app07_force_feedback", frame, output_dir)
+
+# %% [markdown]
+# Tracking of the displayed force in the steady states of the FSM (RMS error against 50 N):
+
+# %%
+steady_states(result)[["start", "end", "level", "combined_mean", "combined_rms_error"]]

@@ -1,0 +1,412 @@
+"""A KUKA LBR iiwa 7 R800 in PyBullet (DIRECT, headless), pressing on a horizontal surface.
+
+Paper 2 (``arbitration``), Sec. II-B: the robot is a KUKA iiwa 7 R800 under torque control.
+
+**Which description.** ``pybullet_data``'s ``kuka_iiwa/model.urdf`` has the kinematics of the iiwa 14
+R820 (0.36/0.42/0.40 m).  We describe the iiwa 7 R800 ourselves from KUKA's published dimensions
+and write the URDF at run time (:func:`iiwa7_urdf`, into a temporary folder): base to axis 2
+0.340 m, axis 2 to axis 4 0.400 m, axis 4 to axis 6 0.400 m, axis 6 to the flange 0.126 m; the
+joint axes of the real robot at the zero pose (z, y, z, -y, z, y, z), its position limits (+-170,
+120, 170, 120, 170, 120, 175 deg), velocity limits and torque limits (176, 176, 110, 110, 110, 40,
+40 N m).  Links are solid cylinders with plausible masses (19.6 kg for links 1-7 plus a 5 kg base;
+KUKA gives 23.9 kg in all) and the inertia of a solid cylinder, plus a reflected rotor inertia
+(armature, 0.1 / 0.05 / 0.02 kg m^2 for the base / middle / wrist joints) that URDF cannot express
+otherwise: without it joint 7 (link and tool about 1e-3 kg m^2) diverges under the 200 Hz
+zero-order-hold rotational damping.  The dynamics are therefore approximate; the kinematics are
+exact (tested via forward kinematics in tests/test_iiwa.py).
+
+A tool (cylinder + spherical tip, 0.3 kg, 0.10 m) is fixed to the flange; its tip is the tool centre
+point (TCP) that touches the surface.  The surface is a static box whose top is at
+``surface_height`` (default 0.059 m, the reference height of Eq. 4 at a = 0).
+
+Only the tool collides with the table by default (the other links cannot reach it while
+pressing; dropping them from the collision pairs makes a physics step about 25 % cheaper).
+
+Torque control: the default velocity motors are disabled once (VELOCITY_CONTROL, force 0), torques
+are sent with TORQUE_CONTROL before every physics step (PyBullet forgets them after each step),
+link damping is zeroed, and the dynamics calls (Jacobian, mass matrix, inverse dynamics) get Python
+lists: pybullet 3.2.7 segfaults when handed numpy arrays there.  Each :class:`IiwaScene` owns its
+own physics client, closed by :meth:`IiwaScene.close` (or ``with``).
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+
+from repro._checks import as_float_array, as_positive_float
+
+__all__ = [
+    "IIWA7",
+    "Iiwa7Description",
+    "iiwa7_urdf",
+    "write_iiwa7_urdf",
+    "IiwaScene",
+    "TCP_DOWN_QUATERNION",
+]
+
+#: Orientation (x, y, z, w) of the TCP with the tool pointing straight down (rotation pi about x).
+TCP_DOWN_QUATERNION = (1.0, 0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class Iiwa7Description:
+    """Kinematic and inertial description of the iiwa 7 R800 (SI units; angles in rad).
+
+    ``segments`` are the z offsets between consecutive joint origins at the zero pose, from the base
+    to axis 1, ..., axis 6 to axis 7, axis 7 to the flange; their partial sums give KUKA's
+    0.340 / 0.400 / 0.400 / 0.126 m.
+    """
+
+    segments: tuple = (0.1575, 0.1825, 0.2045, 0.1955, 0.1845, 0.2155, 0.081, 0.045)
+    axes: tuple = ((0, 0, 1), (0, 1, 0), (0, 0, 1), (0, -1, 0), (0, 0, 1), (0, 1, 0), (0, 0, 1))
+    position_limits_deg: tuple = (170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 175.0)
+    velocity_limits_deg_s: tuple = (98.0, 98.0, 100.0, 130.0, 140.0, 180.0, 180.0)
+    torque_limits: tuple = (176.0, 176.0, 110.0, 110.0, 110.0, 40.0, 40.0)
+    link_masses: tuple = (3.45, 3.48, 4.06, 3.48, 2.16, 2.35, 0.63)
+    #: reflected rotor inertia of each joint's motor and gear (kg m^2), added to the link's inertia
+    #: as a thin disk about its joint axis (URDF has no armature).  Without it joint 7 (link + tool ~1e-3 kg m^2)
+    #: diverges under a 200 Hz zero-order-hold rotational damping of 1.5 N m s/rad.
+    armature: tuple = (0.1, 0.1, 0.05, 0.05, 0.02, 0.02, 0.02)
+    link_radius: float = 0.065
+    base_mass: float = 5.0
+    tool_mass: float = 0.3
+    tool_length: float = 0.10  # flange to TCP
+    tool_tip_radius: float = 0.02
+
+    @property
+    def shoulder_height(self) -> float:
+        """Base to axis 2, m (KUKA: 0.340)."""
+        return sum(self.segments[:2])
+
+    @property
+    def upper_arm(self) -> float:
+        """Axis 2 to axis 4, m (KUKA: 0.400)."""
+        return sum(self.segments[2:4])
+
+    @property
+    def forearm(self) -> float:
+        """Axis 4 to axis 6, m (KUKA: 0.400)."""
+        return sum(self.segments[4:6])
+
+    @property
+    def wrist_to_flange(self) -> float:
+        """Axis 6 to the flange, m (KUKA: 0.126)."""
+        return sum(self.segments[6:8])
+
+    @property
+    def position_limits(self) -> np.ndarray:
+        return np.deg2rad(self.position_limits_deg)
+
+    @property
+    def velocity_limits(self) -> np.ndarray:
+        return np.deg2rad(self.velocity_limits_deg_s)
+
+
+IIWA7 = Iiwa7Description()
+
+
+def _cylinder_inertia(mass: float, radius: float, length: float) -> tuple[float, float, float]:
+    ixx = mass * (3.0 * radius ** 2 + length ** 2) / 12.0
+    return ixx, ixx, 0.5 * mass * radius ** 2
+
+
+def _link_xml(name: str, mass: float, radius: float, length: float, rgba: str,
+              tip_radius: float | None = None, armature=(0.0, 0.0, 0.0)) -> str:
+    ixx, iyy, izz = _cylinder_inertia(mass, radius, length)
+    # The rotor is a thin disk: inertia ``a`` about the joint axis and a/2 about the two others
+    # (keeps the tensor physical: the triangle inequality holds).
+    arm = max(abs(v) for v in armature)
+    ixx, iyy, izz = (i + (abs(v) if abs(v) > 0 else 0.5 * arm) for i, v in zip((ixx, iyy, izz), armature))
+    half = 0.5 * length
+    geom = (f'<origin xyz="0 0 {half:.6f}"/><geometry><cylinder radius="{radius:.6f}" '
+            f'length="{length:.6f}"/></geometry>')
+    tip = ""
+    if tip_radius is not None:  # the tool: a sphere at the end of the shaft is what touches the surface
+        centre = length
+        tip = (f'<collision><origin xyz="0 0 {centre - tip_radius:.6f}"/><geometry><sphere radius='
+               f'"{tip_radius:.6f}"/></geometry></collision>'
+               f'<visual><origin xyz="0 0 {centre - tip_radius:.6f}"/><geometry><sphere radius='
+               f'"{tip_radius:.6f}"/></geometry><material name="{name}_tip"><color rgba="0.9 0.5 0.1 1"/>'
+               f'</material></visual>')
+        geom = (f'<origin xyz="0 0 {0.5 * (length - tip_radius):.6f}"/><geometry><cylinder radius='
+                f'"{radius:.6f}" length="{length - tip_radius:.6f}"/></geometry>')
+    collision = "" if tip_radius is not None else f"<collision>{geom}</collision>"
+    return (f'<link name="{name}"><inertial><origin xyz="0 0 {half:.6f}"/><mass value="{mass:.6f}"/>'
+            f'<inertia ixx="{ixx:.8f}" ixy="0" ixz="0" iyy="{iyy:.8f}" iyz="0" izz="{izz:.8f}"/>'
+            f'</inertial><visual>{geom}<material name="{name}_m"><color rgba="{rgba}"/></material>'
+            f'</visual>{collision}{tip}</link>')
+
+
+def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
+    """URDF text of the iiwa 7 R800 with its tool (links ``iiwa_link_0`` .. ``iiwa_link_7``, ``tool``).
+
+    Joint i's origin sits ``segments[i]`` above joint i-1's (the base for i = 0); the tool link's
+    frame is the flange, and its TCP is ``tool_length`` further along the flange z axis.
+    """
+    d = description
+    seg = d.segments
+    orange, grey = "1.0 0.45 0.0 1", "0.6 0.6 0.6 1"
+    parts = ['<?xml version="1.0"?>', '<robot name="iiwa7_r800">',
+             _link_xml("iiwa_link_0", d.base_mass, d.link_radius + 0.01, seg[0], grey)]
+    for i in range(7):
+        length = seg[i + 1]
+        parts.append(_link_xml(f"iiwa_link_{i + 1}", d.link_masses[i], d.link_radius * (0.75 if i >= 5 else 1.0),
+                               length, orange if i % 2 == 0 else grey,
+                               armature=tuple(d.armature[i] * abs(v) for v in d.axes[i])))
+        lim = math.radians(d.position_limits_deg[i])
+        vel = math.radians(d.velocity_limits_deg_s[i])
+        ax = " ".join(str(v) for v in d.axes[i])
+        parts.append(f'<joint name="iiwa_joint_{i + 1}" type="revolute"><parent link="iiwa_link_{i}"/>'
+                     f'<child link="iiwa_link_{i + 1}"/><origin xyz="0 0 {seg[i]:.6f}"/>'
+                     f'<axis xyz="{ax}"/><limit lower="{-lim:.6f}" upper="{lim:.6f}" '
+                     f'effort="{d.torque_limits[i]:.1f}" velocity="{vel:.6f}"/>'
+                     f'<dynamics damping="0" friction="0"/></joint>')
+    parts.append(_link_xml("tool", d.tool_mass, 0.025, d.tool_length, "0.2 0.2 0.2 1",
+                           tip_radius=d.tool_tip_radius))
+    parts.append(f'<joint name="tool_joint" type="fixed"><parent link="iiwa_link_7"/><child link="tool"/>'
+                 f'<origin xyz="0 0 {seg[7]:.6f}"/></joint>')
+    parts.append("</robot>")
+    return "\n".join(parts)
+
+
+def write_iiwa7_urdf(directory, description: Iiwa7Description = IIWA7) -> Path:
+    """Write :func:`iiwa7_urdf` to ``<directory>/iiwa7_r800.urdf`` and return the path."""
+    path = Path(directory) / "iiwa7_r800.urdf"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(iiwa7_urdf(description))
+    return path
+
+
+class IiwaScene:
+    """One PyBullet world (own DIRECT client): the iiwa 7 on the floor at the origin and a table.
+
+    Parameters
+    ----------
+    physics_hz : physics rate, Hz (>= 1000 recommended; PyBullet's fixed time step is 1/physics_hz).
+    surface_height : z of the table's top surface, m (paper's Eq. 4 reference height: 0.059).
+    tcp_start : (3,) initial TCP position, m; the arm is placed there by inverse kinematics with the
+        tool pointing down.  Default: 5 mm above the surface at the x, y of Eq. (4).
+    description : the robot (default :data:`IIWA7`).
+    solver_iterations : PyBullet's constraint-solver iterations.
+    link_collisions : whether links other than the tool collide with the table (default False:
+        they cannot reach it while pressing; the tool always collides).
+
+    Attributes ``robot``, ``table``, ``client`` are PyBullet ids; ``tool_link`` the tool's link index.
+    """
+
+    n_joints = 7
+
+    def __init__(self, physics_hz: float = 1000.0, surface_height: float = 0.059, tcp_start=None,
+                 description: Iiwa7Description = IIWA7, solver_iterations: int = 50,
+                 link_collisions: bool = False):
+        self.physics_hz = as_positive_float(physics_hz, "physics_hz")
+        self.dt = 1.0 / self.physics_hz
+        self.surface_height = float(surface_height)
+        self.description = description
+        if tcp_start is None:
+            tcp_start = (0.0, -0.5657, self.surface_height + 0.005)
+        tcp_start = as_float_array(tcp_start, "tcp_start", ndim=1)
+        if tcp_start.shape != (3,):
+            raise ValueError(f"tcp_start must have 3 coordinates, got shape {tcp_start.shape}")
+        self.client = p.connect(p.DIRECT)
+        self._closed = False
+        c = self.client
+        p.setGravity(0, 0, -9.81, physicsClientId=c)
+        p.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(solver_iterations),
+                                    numSubSteps=0, physicsClientId=c)
+        with tempfile.TemporaryDirectory(prefix="repro_iiwa7_") as tmp:
+            urdf = write_iiwa7_urdf(tmp, description)
+            self.robot = p.loadURDF(str(urdf), [0, 0, 0], useFixedBase=True,
+                                    flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+        self.tool_link = p.getNumJoints(self.robot, physicsClientId=c) - 1
+        self.joints = list(range(self.n_joints))
+        # calculateJacobian's local position is measured from the link frame here (pybullet 3.2.7;
+        # its documentation says the centre of mass; tests/test_iiwa.py checks against finite
+        # differences of the forward kinematics).
+        self._tcp_local = [0.0, 0.0, description.tool_length]
+        self._zeros = [0.0] * self.n_joints
+        self._tcp_in_frame = np.array([0.0, 0.0, description.tool_length])
+        self._tcp_offset = float(description.tool_length)
+        for j in range(-1, self.tool_link + 1):
+            p.changeDynamics(self.robot, j, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
+                             physicsClientId=c)
+        p.changeDynamics(self.robot, self.tool_link, lateralFriction=0.8, physicsClientId=c)
+        if not link_collisions:
+            # Only the tool can reach the table in this task: dropping the other links from the
+            # collision pairs makes each physics step about a quarter cheaper.
+            for j in range(-1, self.tool_link):
+                p.setCollisionFilterGroupMask(self.robot, j, 0, 0, physicsClientId=c)
+        # The table: a static box from the floor (or 5 cm deep) to surface_height, centred under
+        # the reference point; the floor is drawn for the render only (nothing else can touch it).
+        half = [0.3, 0.3, max(0.5 * self.surface_height, 0.025)]
+        floor = p.createVisualShape(p.GEOM_BOX, halfExtents=[1.2, 1.2, 0.002], rgbaColor=[0.85, 0.85, 0.82, 1],
+                                    physicsClientId=c)
+        p.createMultiBody(0.0, -1, floor, [0.0, -0.3, -0.002], physicsClientId=c)
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.25, 1],
+                                  physicsClientId=c)
+        self.table = p.createMultiBody(0.0, col, vis, [0.0, -0.5657, self.surface_height - half[2]],
+                                       physicsClientId=c)
+        p.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=c)
+        # Disable the default velocity motors once; torques are then sent every physics step.
+        p.setJointMotorControlArray(self.robot, self.joints, p.VELOCITY_CONTROL,
+                                    forces=[0.0] * self.n_joints, physicsClientId=c)
+        self.q_home = self.inverse_kinematics(tcp_start)
+        self.reset(self.q_home)
+        self.time = 0.0
+
+    # -- state -----------------------------------------------------------------------------------
+    def reset(self, q) -> None:
+        """Put the joints at ``q`` (7,) rad with zero velocity."""
+        q = as_float_array(q, "q", ndim=1)
+        if q.shape != (7,):
+            raise ValueError(f"q must have 7 joint angles, got shape {q.shape}")
+        for j, qj in zip(self.joints, q.tolist()):
+            p.resetJointState(self.robot, j, qj, 0.0, physicsClientId=self.client)
+
+    def joint_state(self) -> tuple[list, list]:
+        """Joint positions (rad) and velocities (rad/s) as Python lists."""
+        states = p.getJointStates(self.robot, self.joints, physicsClientId=self.client)
+        return [s[0] for s in states], [s[1] for s in states]
+
+    def tcp_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """TCP position (3,) m and orientation as a rotation matrix (3, 3) in the world frame."""
+        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
+                            physicsClientId=self.client)
+        rot = np.array(p.getMatrixFromQuaternion(st[5])).reshape(3, 3)
+        return np.asarray(st[4]) + rot @ self._tcp_in_frame, rot
+
+    def tcp_position_quaternion(self) -> tuple[np.ndarray, tuple]:
+        """TCP position (3,) m and orientation quaternion (x, y, z, w), world frame (one PyBullet call)."""
+        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
+                            physicsClientId=self.client)
+        x, y, z, w = st[5]
+        d = self._tcp_in_frame[2]
+        # the TCP is d along the link frame's z axis: third column of the rotation matrix
+        pos = np.array(st[4]) + d * np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+        return pos, st[5]
+
+    def tcp_floats(self) -> tuple[float, float, float, tuple]:
+        """TCP x, y, z (m) as floats and the orientation quaternion (x, y, z, w): the 200 Hz fast path."""
+        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
+                            physicsClientId=self.client)
+        x, y, z, w = st[5]
+        fx, fy, fz = st[4]
+        d = self._tcp_offset
+        return (fx + d * 2 * (x * z + w * y), fy + d * 2 * (y * z - w * x), fz + d * (1 - 2 * (x * x + y * y)),
+                st[5])
+
+    def flange_position(self) -> np.ndarray:
+        """Position of the flange (the tool link's frame), m."""
+        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
+                            physicsClientId=self.client)
+        return np.asarray(st[4])
+
+    def link_frame_positions(self) -> np.ndarray:
+        """(8, 3) world positions of the joint origins 1..7 and the flange at the current q, m."""
+        out = []
+        for j in range(self.tool_link + 1):
+            st = p.getLinkState(self.robot, j, computeForwardKinematics=1, physicsClientId=self.client)
+            out.append(st[4])
+        return np.asarray(out)
+
+    # -- dynamics wrappers (lists only: pybullet 3.2.7 segfaults on numpy arrays here) --------------
+    def jacobian(self, q, qd=None) -> np.ndarray:
+        """(6, 7) geometric Jacobian of the TCP: rows vx, vy, vz, wx, wy, wz (``qd`` is ignored:
+        the Jacobian depends on the positions only)."""
+        zeros = self._zeros
+        lin, ang = p.calculateJacobian(self.robot, self.tool_link, self._tcp_local, [float(v) for v in q],
+                                       zeros, zeros, physicsClientId=self.client)
+        return np.array(lin + ang)
+
+    def mass_matrix(self, q) -> np.ndarray:
+        """(7, 7) joint-space inertia matrix, kg m^2."""
+        return np.asarray(p.calculateMassMatrix(self.robot, [float(v) for v in q],
+                                                physicsClientId=self.client))
+
+    def inverse_dynamics(self, q, qd, qdd=None) -> list:
+        """Joint torques (N m) for q, qd, qdd: with qdd = 0, gravity plus Coriolis/centrifugal."""
+        qdd = self._zeros if qdd is None else [float(v) for v in qdd]
+        return p.calculateInverseDynamics(self.robot, [float(v) for v in q], [float(v) for v in qd],
+                                          qdd, physicsClientId=self.client)
+
+    def inverse_kinematics(self, tcp_position, orientation=TCP_DOWN_QUATERNION, iterations: int = 20) -> np.ndarray:
+        """Joint angles (7,) placing the TCP at ``tcp_position`` with ``orientation`` (quaternion x, y, z, w).
+
+        Damped least squares of PyBullet, iterated from an elbow-up rest pose; the joints are left at
+        the solution's pose (call :meth:`reset` to restore another).
+        """
+        target = [float(v) for v in tcp_position]
+        lim = self.description.position_limits.tolist()
+        rest = [-math.pi / 2, 0.6, 0.0, -1.2, 0.0, 1.3, 0.0]
+        self.reset(rest)
+        c = self.client
+        q = rest
+        for _ in range(int(iterations)):
+            # IK targets the link frame: aim the flange so that the TCP lands on the target.
+            rot = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+            flange_target = (np.asarray(target) - rot @ self._tcp_in_frame).tolist()
+            q = p.calculateInverseKinematics(self.robot, self.tool_link, flange_target, list(orientation),
+                                             lowerLimits=[-v for v in lim], upperLimits=lim,
+                                             jointRanges=[2 * v for v in lim], restPoses=rest,
+                                             maxNumIterations=200, residualThreshold=1e-10,
+                                             physicsClientId=c)
+            self.reset(q[:7])
+        return np.asarray(q[:7], dtype=float)
+
+    # -- actuation and sensing ---------------------------------------------------------------------
+    def apply_torques(self, tau) -> None:
+        """Send joint torques (7,) N m for the next physics step (TORQUE_CONTROL)."""
+        p.setJointMotorControlArray(self.robot, self.joints, p.TORQUE_CONTROL,
+                                    forces=[float(v) for v in tau], physicsClientId=self.client)
+
+    def apply_tcp_force(self, force, tcp_position) -> None:
+        """Push on the tool at ``tcp_position`` (world) with ``force`` (3,) N for the next physics step."""
+        p.applyExternalForce(self.robot, self.tool_link, [float(v) for v in force],
+                             [float(v) for v in tcp_position], p.WORLD_FRAME, physicsClientId=self.client)
+
+    def step(self) -> None:
+        """Advance the physics by one step of 1/physics_hz."""
+        p.stepSimulation(physicsClientId=self.client)
+        self.time += self.dt
+
+    def contact_force(self) -> float:
+        """Sum of the normal forces between robot and table, N (what a load cell under the tool reads)."""
+        pts = p.getContactPoints(self.robot, self.table, physicsClientId=self.client)
+        return float(sum(pt[9] for pt in pts))
+
+    def render(self, width: int = 480, height: int = 360, distance: float = 1.9, yaw: float = 50.0,
+               pitch: float = -22.0) -> np.ndarray:
+        """(height, width, 3) uint8 RGB image of the scene (TinyRenderer, works headless)."""
+        c = self.client
+        view = p.computeViewMatrixFromYawPitchRoll([0.0, -0.3, 0.45], distance, yaw, pitch, 0, 2,
+                                                   physicsClientId=c)
+        proj = p.computeProjectionMatrixFOV(45, width / height, 0.05, 10.0, physicsClientId=c)
+        img = p.getCameraImage(int(width), int(height), view, proj, renderer=p.ER_TINY_RENDERER,
+                               physicsClientId=c)
+        return np.reshape(np.asarray(img[2], dtype=np.uint8), (int(height), int(width), 4))[:, :, :3]
+
+    # -- lifetime ----------------------------------------------------------------------------------
+    def close(self) -> None:
+        """Disconnect this scene's physics client (idempotent)."""
+        if not self._closed:
+            p.disconnect(physicsClientId=self.client)
+            self._closed = True
+
+    def __enter__(self) -> "IiwaScene":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass

@@ -1,0 +1,616 @@
+"""Paper 2's experiments in closed loop: a simulated person and the iiwa press on a surface together.
+
+Paper 2 (``arbitration``), Sec. II-B, III, Appendix D.  One loop, at the paper's rates:
+
+* EMG at 1500 Hz, processed in blocks of 50 samples per skeleton frame (App. C: "by sending to
+  the robot one every 50 samples, we matched the Kinect frequency of 30 Hz"): the person's true
+  muscle activation -> synthetic raw EMG (``repro.synthetic.human``) -> streaming linear envelope
+  and activation (``repro.emg.envelope``, Eq. 11) -> fatigue model (``repro.fatigue.model``,
+  Eq. 10-12) -> f, sent at 30 Hz;
+* skeleton at 30 Hz: pose schedule -> Kinect-frame skeleton (``repro.synthetic.human``) ->
+  manipulability m (``repro.manipulability``: joint angles, Jacobian, Eq. 9, sigmoid, 300-frame
+  moving average);
+* arbitration and control at 200 Hz: the FSM (:class:`repro.arbitration.Arbiter`) turns the last
+  m and f into a(t); the impedance controller (:mod:`repro.control`) turns a(t) into joint torques;
+  the person updates their force;
+* physics at ``physics_hz`` (default 1200 Hz, a common multiple of 200 and 30 Hz; >= 1 kHz): the
+  torques and the person's push are applied before every physics step; the load cell is the sum
+  of the contact normal forces between tool and table, read at the end of each control period.
+
+The pose schedule does not depend on the robot, so the 30 Hz skeleton stream and its whole
+manipulability chain are computed up front (vectorised, ``repro.manipulability.skeleton_manipulability``)
+and read frame by frame in the loop; a frame (and its 50-sample EMG block) is handled at the first
+control period at or after its capture time, which is when the FSM would first read it anyway.
+
+**The simulated person (ours; the paper has a real subject).**  They see the desired force
+(50 N) and the combined measured force (Appendix D's force feedback) with a reaction delay
+``reaction_delay_s`` and close the gap with first-order dynamics (time constant
+``time_constant_s``): ``F_h' = (F_h(t - d) + F_d - F_c(t - d) - F_h) / T``, plus slow motor noise
+(an Ornstein-Uhlenbeck process, ``force_noise_n`` rms).  They push down on the tool.  Their muscle
+activation is their force relative to what the pose allows:
+``A = A_rest + engagement * F_h / (F_max * (c0 + (1 - c0) m_pose))`` with ``m_pose`` the pose's
+normalised manipulability (noise-free), so a pose of lower manipulability needs more activation
+for the same force.  In the fatigue experiment the person does not press: they lift a load
+intermittently (activation ``lift_activation`` during each bout).
+
+Experiments (Sec. III) are named :class:`ExperimentConfig` s in :data:`EXPERIMENTS`; run one with
+:func:`run_experiment`; results come back as pandas DataFrames in a :class:`ClosedLoopResult`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_int, as_positive_float
+from repro.arbitration import Arbiter
+from repro.control import CartesianImpedanceController, ImpedanceGains
+
+__all__ = [
+    "PersonConfig",
+    "ExperimentConfig",
+    "EXPERIMENTS",
+    "experiment",
+    "ClosedLoopResult",
+    "SimulatedPerson",
+    "run_experiment",
+    "steady_states",
+    "lift_schedule",
+]
+
+
+@dataclass(frozen=True)
+class PersonConfig:
+    """The simulated person (see the module docstring).  SI units.
+
+    reaction_delay_s : visual-motor delay before the person reacts to the force display, s.
+    time_constant_s : first-order time constant of their force adjustment, s.
+    force_noise_n : rms of their motor noise, N; ``noise_time_constant_s`` its correlation time, s.
+    max_force_n : force their arm produces at full activation in a pose of normalised
+        manipulability 1, N; ``capacity_floor`` the fraction left at manipulability 0.
+    rest_activation : activation of the muscle while holding a pose without effort (fraction of MVC).
+    lift_activation : activation while lifting the load (fatigue experiment), fraction of MVC.
+    """
+
+    reaction_delay_s: float = 0.25
+    time_constant_s: float = 0.4
+    force_noise_n: float = 0.8
+    noise_time_constant_s: float = 0.5
+    max_force_n: float = 400.0
+    capacity_floor: float = 0.3
+    rest_activation: float = 0.01
+    lift_activation: float = 0.45
+
+    def __post_init__(self):
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise TypeError(f"{f.name} must be a finite real number, got {value!r}")
+            if value < 0:
+                raise ValueError(f"{f.name} must be >= 0, got {value!r}")
+        for name in ("time_constant_s", "noise_time_constant_s", "max_force_n"):
+            if getattr(self, name) <= 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+        for name in ("capacity_floor", "rest_activation", "lift_activation"):
+            if getattr(self, name) > 1:
+                raise ValueError(f"{name} must lie in [0, 1], got {getattr(self, name)!r}")
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    """One experiment of Sec. III.
+
+    Parameters
+    ----------
+    name : label.
+    duration_s : simulated time, s.
+    poses : ((pose name, seconds), ...) cycled until ``duration_s``; pose names are those of
+        ``repro.synthetic.human.POSES`` (Sec. III-B: ``"HMP"``, ``"MMP"``, ``"LMP"``; Sec. III-D:
+        ``"D_LMP"``, ``"D_MMP"``, ``"D_MMP_SIDEWAYS"``, ``"D_HMP"``).
+    muscle : muscle whose EMG drives the fatigue model (``repro.synthetic.human`` names), or None.
+    mvc_mv, t_end_s : the fatigue model's calibration (MVC of Eq. 11 in mV, T_end of Eq. 12 in s);
+        None takes the muscle's preset.
+    recovery_rate : R of Eq. (10).
+    use_manipulability, use_fatigue : which metrics the FSM receives (the other is "not measured").
+    human_pushes : whether the person presses on the tool (multi-metric experiments) or not.
+    lifts : ((start s, duration s), ...) load-lifting bouts (fatigue experiment), cycled with
+        period ``lift_period_s`` (0: not cycled).
+    desired_force_n : the task force, N (paper: 50).
+    physics_hz, control_hz, skeleton_hz, emg_hz : rates, Hz.  control and skeleton rates must
+        divide the physics rate, and the EMG rate must be a multiple of the skeleton rate (EMG is
+        processed in blocks of emg_hz / skeleton_hz samples per frame, 50 in the paper).
+    gains, person : :class:`repro.control.ImpedanceGains`, :class:`PersonConfig`.
+    fatigue_threshold : A_th of Eq. (10).
+    """
+
+    name: str
+    duration_s: float
+    poses: tuple = (("HMP", 1e9),)
+    muscle: str | None = None
+    mvc_mv: float | None = None
+    t_end_s: float | None = None
+    recovery_rate: float = 0.1
+    use_manipulability: bool = True
+    use_fatigue: bool = True
+    human_pushes: bool = True
+    lifts: tuple = ()
+    lift_period_s: float = 0.0
+    desired_force_n: float = 50.0
+    physics_hz: float = 1200.0
+    control_hz: float = 200.0
+    skeleton_hz: float = 30.0
+    emg_hz: float = 1500.0
+    gains: ImpedanceGains = field(default_factory=ImpedanceGains)
+    person: PersonConfig = field(default_factory=PersonConfig)
+    fatigue_threshold: float = 0.05
+
+    def __post_init__(self):
+        as_positive_float(self.duration_s, "duration_s")
+        as_positive_float(self.desired_force_n, "desired_force_n")
+        as_positive_float(self.recovery_rate, "recovery_rate", allow_zero=True)
+        rates = {n: as_positive_float(getattr(self, n), n) for n in ("physics_hz", "control_hz", "skeleton_hz", "emg_hz")}
+        if rates["physics_hz"] < 1000:
+            raise ValueError(f"physics_hz must be >= 1000 Hz for stable contact, got {rates['physics_hz']:g}")
+        for n in ("control_hz", "skeleton_hz"):
+            ratio = rates["physics_hz"] / rates[n]
+            if abs(ratio - round(ratio)) > 1e-9:
+                raise ValueError(f"{n}={rates[n]:g} Hz does not divide physics_hz={rates['physics_hz']:g} Hz "
+                                 f"(ratio {ratio:.4g}); pick rates with an integer ratio")
+        ratio = rates["emg_hz"] / rates["skeleton_hz"]
+        if abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(f"emg_hz={rates['emg_hz']:g} Hz must be a multiple of skeleton_hz="
+                             f"{rates['skeleton_hz']:g} Hz (EMG is processed in blocks per frame)")
+        if not isinstance(self.gains, ImpedanceGains):
+            raise TypeError(f"gains must be an ImpedanceGains, got {type(self.gains).__name__}")
+        if not isinstance(self.person, PersonConfig):
+            raise TypeError(f"person must be a PersonConfig, got {type(self.person).__name__}")
+        if not self.poses:
+            raise ValueError("poses must hold at least one (pose, seconds) pair")
+        from repro.synthetic import human
+
+        for item in self.poses:
+            if isinstance(item, str) or len(item) != 2:
+                raise ValueError(f"poses must be (pose, seconds) pairs, got {item!r}")
+            pose, seconds = item
+            if pose not in human.POSES:
+                raise ValueError(f"unknown pose {pose!r}; known poses: {', '.join(human.POSES)}")
+            as_positive_float(seconds, f"duration of pose {pose!r}")
+        if self.use_fatigue and self.muscle is None:
+            raise ValueError("use_fatigue=True needs a muscle")
+        if self.muscle is not None and self.muscle not in human.MUSCLES:
+            raise ValueError(f"unknown muscle {self.muscle!r}; known muscles: {', '.join(sorted(human.MUSCLES))}")
+        for name in ("mvc_mv", "t_end_s"):
+            if getattr(self, name) is not None:
+                as_positive_float(getattr(self, name), name)
+        for item in self.lifts:
+            if len(item) != 2:
+                raise ValueError(f"lifts must be (start s, duration s) pairs, got {item!r}")
+            as_positive_float(item[0], "lift start", allow_zero=True)
+            as_positive_float(item[1], "lift duration")
+        as_positive_float(self.lift_period_s, "lift_period_s", allow_zero=True)
+        if not 0.0 <= float(self.fatigue_threshold) <= 1.0:
+            raise ValueError(f"fatigue_threshold must lie in [0, 1], got {self.fatigue_threshold!r}")
+
+    def replace(self, **changes) -> "ExperimentConfig":
+        """A copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control period."""
+        return int(round(self.physics_hz / self.control_hz))
+
+
+# -- the experiments of Sec. III ------------------------------------------------------------------
+
+#: Sec. III-B: HMP, MMP, LMP, MMP, HMP, LMP, HMP over 2 min; manipulability only; the subject
+#: stands in front of the Kinect and does not press on the robot.
+_MANIP_POSES = tuple((pose, 120.0 / 7) for pose in ("HMP", "MMP", "LMP", "MMP", "HMP", "LMP", "HMP"))
+#: Sec. III-C: anterior deltoid, lifting a load intermittently for 5 s and 10 s (every 80 s);
+#: fatigue only.  The paper gives no schedule; this one is ours.
+_LIFTS = ((10.0, 5.0), (40.0, 10.0))
+
+EXPERIMENTS = {
+    "manipulability": ExperimentConfig(
+        name="manipulability", duration_s=120.0, poses=_MANIP_POSES, muscle=None,
+        use_manipulability=True, use_fatigue=False, human_pushes=False),
+    "fatigue": ExperimentConfig(
+        name="fatigue", duration_s=300.0, poses=(("HMP", 1e9),), muscle="anterior_deltoid",
+        recovery_rate=0.1, use_manipulability=False, use_fatigue=True, human_pushes=False,
+        lifts=_LIFTS, lift_period_s=80.0),
+    "multi_metric": ExperimentConfig(
+        name="multi_metric", duration_s=240.0,
+        poses=(("D_LMP", 20.0), ("D_MMP", 20.0), ("D_MMP_SIDEWAYS", 20.0), ("D_HMP", 20.0)),
+        muscle="latissimus_dorsi", mvc_mv=0.09, t_end_s=40.0, recovery_rate=0.1),
+    "high_manipulability": ExperimentConfig(
+        name="high_manipulability", duration_s=180.0, poses=(("D_HMP", 1e9),), muscle="triceps",
+        mvc_mv=0.17, t_end_s=94.6, recovery_rate=0.5),
+}
+
+
+def experiment(name: str, **changes) -> ExperimentConfig:
+    """The named experiment of :data:`EXPERIMENTS`, optionally with fields changed."""
+    if name not in EXPERIMENTS:
+        raise ValueError(f"unknown experiment {name!r}; known: {sorted(EXPERIMENTS)}")
+    return EXPERIMENTS[name].replace(**changes) if changes else EXPERIMENTS[name]
+
+
+#: How hard the muscle works for the task force in a pose, relative to the others (ours):
+#: Sec. III-D, "in the sideways medium manipulability pose ... the latissimus dorsi exerts the effort".
+_ENGAGEMENT = {("latissimus_dorsi", "D_MMP_SIDEWAYS"): 1.5}
+
+
+def _engagement(muscle: str | None, label: str) -> float:
+    target = str(label).split("->")[-1]
+    return _ENGAGEMENT.get((muscle, target), 1.0)
+
+
+def _cycled_schedule(poses, total_s: float) -> list:
+    """The (pose, seconds) list cycled and cut to ``total_s``."""
+    out, t = [], 0.0
+    while t < total_s - 1e-9:
+        for name, dur in poses:
+            d = min(float(dur), total_s - t)
+            if d <= 1e-9:
+                break
+            out.append((name, d))
+            t += d
+    return out
+
+
+def lift_schedule(config: ExperimentConfig, t) -> np.ndarray:
+    """True where the person lifts the load at time ``t`` (s) (fatigue experiment)."""
+    tt = np.asarray(t, dtype=float)
+    if config.lift_period_s > 0:
+        tt = np.mod(tt, config.lift_period_s)
+    out = np.zeros(tt.shape, dtype=bool)
+    for start, dur in config.lifts:
+        out |= (tt >= start) & (tt < start + dur)
+    return out
+
+
+class SimulatedPerson:
+    """The person in the loop, stepped at the control rate (see the module docstring).
+
+    Parameters
+    ----------
+    config : :class:`PersonConfig`.
+    desired_force_n : the force shown as the target, N.
+    rate_hz : control rate, Hz.
+    rng : numpy Generator for the motor noise.
+    pushes : whether the person presses on the tool.
+    """
+
+    def __init__(self, config: PersonConfig, desired_force_n: float, rate_hz: float,
+                 rng: np.random.Generator, pushes: bool = True):
+        self.config = config
+        self.desired = float(desired_force_n)
+        self.dt = 1.0 / float(rate_hz)
+        self.pushes = bool(pushes)
+        self.rng = rng
+        n_delay = int(round(config.reaction_delay_s * rate_hz))
+        self._seen = deque([(0.0, 0.0)] * (n_delay + 1), maxlen=n_delay + 1)
+        self._alpha = 1.0 - math.exp(-self.dt / config.time_constant_s)
+        self._rho = math.exp(-self.dt / config.noise_time_constant_s)
+        self._noise_scale = config.force_noise_n * math.sqrt(1.0 - self._rho ** 2)
+        self.intended = 0.0
+        self.noise = 0.0
+        self.force = 0.0
+
+    def step(self, measured_force: float) -> float:
+        """One control period: see the (delayed) combined force, adjust; returns the push, N (>= 0)."""
+        if not self.pushes:
+            return 0.0
+        self._seen.append((float(measured_force), self.force))
+        seen_total, own = self._seen[0]  # what the person saw reaction_delay_s ago
+        target = own + (self.desired - seen_total)
+        self.intended += self._alpha * (target - self.intended)
+        self.noise = self._rho * self.noise + self._noise_scale * float(self.rng.standard_normal())
+        self.force = max(0.0, self.intended + self.noise)
+        return self.force
+
+    def activation(self, force: float, m_pose: float, engagement: float = 1.0, lifting: bool = False) -> float:
+        """True muscle activation (fraction of MVC) for a push ``force`` (N) in a pose of normalised
+        manipulability ``m_pose``: lower manipulability -> more activation for the same force."""
+        c = self.config
+        a = c.rest_activation
+        if lifting:
+            a += c.lift_activation
+        if force > 0:
+            capacity = c.max_force_n * (c.capacity_floor + (1.0 - c.capacity_floor) * m_pose)
+            a += engagement * force / capacity
+        return min(1.0, max(0.0, a))
+
+
+@dataclass(frozen=True)
+class ClosedLoopResult:
+    """Output of :func:`run_experiment`.
+
+    Attributes
+    ----------
+    config : the :class:`ExperimentConfig` that ran; ``seed`` its seed.
+    control : one row per control period (200 Hz): ``t`` (s), ``pose``, ``a``, ``level``,
+        ``state``, ``m``, ``f`` (NaN where not measured), ``desired_force``, ``robot_force``
+        (calculated: the z force of the impedance law, N), ``robot_force_nominal`` (50 a),
+        ``measured_force`` (load cell: contact normal forces, N), ``human_force`` (N),
+        ``activation_true``, ``tcp_z`` (m), ``tau_1`` .. ``tau_7`` (commanded torques, N m).
+    frames : one row per skeleton frame (30 Hz): ``t``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
+        ``m_norm`` (sigmoid), ``m`` (300-frame moving average, what the FSM reads), ``m_true``
+        (normalised m of the noise-free arm, used by the person's activation model), ``f``.
+    emg : one row per EMG sample (1500 Hz): ``t``, ``emg`` (mV), ``activation`` (normalised
+        envelope, Eq. 11), ``fatigue`` (V of Eq. 10), ``activation_true``; empty without a muscle.
+    seeds : the integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
+    timing : wall-clock seconds per part (``precompute``: skeleton stream, its manipulability
+        chain and the EMG carrier; then per part of the loop ``physics``, ``control``, ``person``,
+        ``arbitration``, ``emg_chain`` (envelope + fatigue + reading m); ``logging``; ``total``).
+    """
+
+    config: ExperimentConfig
+    seed: int
+    control: pd.DataFrame
+    frames: pd.DataFrame
+    emg: pd.DataFrame
+    timing: dict
+    seeds: dict = field(default_factory=dict)
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated seconds per wall-clock second of the loop."""
+        return self.config.duration_s / self.timing["total"]
+
+
+def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s: float | None = None,
+                   metrics=None, arbiter_kwargs: dict | None = None,
+                   scene_kwargs: dict | None = None) -> ClosedLoopResult:
+    """Run one experiment in closed loop (PyBullet iiwa, simulated person, FSM) and log it.
+
+    Parameters
+    ----------
+    config : an :class:`ExperimentConfig` or the name of one in :data:`EXPERIMENTS`.
+    seed : seeds every random draw (person's motor noise, skeleton noise, EMG).
+    duration_s : override the configuration's duration, s (quick runs).
+    metrics : optional callable ``t -> (m, f)`` (None = not measured) that replaces the sensed
+        metrics fed to the FSM at each control period (tests and what-if runs: the person, EMG and
+        skeleton still run and are logged).
+    arbiter_kwargs : extra arguments for :class:`repro.arbitration.Arbiter` (e.g. ``dwell_s``).
+    scene_kwargs : extra arguments for :class:`repro.sim.iiwa.IiwaScene`.
+    """
+    from repro import manipulability as manip
+    from repro.emg.envelope import StreamingEnvelope
+    from repro.fatigue.model import FatigueModel
+    from repro.sim.iiwa import IiwaScene
+    from repro.synthetic import human
+
+    if isinstance(config, str):
+        config = experiment(config)
+    if not isinstance(config, ExperimentConfig):
+        raise TypeError(f"config must be an ExperimentConfig or a name, got {type(config).__name__}")
+    seed = as_int(seed, "seed", minimum=0)
+    if duration_s is not None:
+        config = config.replace(duration_s=as_positive_float(duration_s, "duration_s"))
+    c = config
+    rng_person, rng_seeds = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(2))
+    seed_skeleton, seed_emg = (int(v) for v in rng_seeds.integers(0, 2 ** 31 - 1, size=2))
+
+    sub = c.substeps
+    frame_every = int(round(c.physics_hz / c.skeleton_hz))
+    emg_block = int(round(c.emg_hz / c.skeleton_hz))
+    n_ticks = int(round(c.duration_s * c.control_hz))
+    n_steps = n_ticks * sub
+    n_frames = n_steps // frame_every
+    if n_frames < 2:
+        raise ValueError(f"duration_s={c.duration_s:g} s is too short: it must cover at least two skeleton "
+                         f"frames ({2 / c.skeleton_hz:.3g} s)")
+    if metrics is not None and not callable(metrics):
+        raise TypeError(f"metrics must be a callable t -> (m, f) or None, got {type(metrics).__name__}")
+
+    t_prep = time.perf_counter()
+    # The pose schedule is open loop (the person follows it whatever the robot does), so the whole
+    # 30 Hz skeleton stream and its manipulability chain are computed up front (vectorised; the same
+    # numbers as repro.manipulability.ManipulabilityEstimator frame by frame) and read one frame
+    # at a time inside the loop.
+    schedule = _cycled_schedule(c.poses, n_frames / c.skeleton_hz)
+    sk = human.skeleton_stream(schedule, c.skeleton_hz, seed=seed_skeleton)
+    j = sk.joints
+    chain = manip.skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"],
+                                          j["shoulder_left"])
+    m_raw_f = chain["m_raw"].to_numpy()[:n_frames]
+    m_norm_f = chain["m_norm"].to_numpy()[:n_frames]
+    m_avg_f = chain["m"].to_numpy()[:n_frames]
+    # What the pose truly allows (noise-free arm angles), for the person's activation model.
+    center = getattr(manip, "MODEL_CENTER", manip.PAPER_CENTER)
+    m_true_f = np.atleast_1d(manip.normalize_manipulability(
+        manip.directional_manipulability(manip.arm_jacobian(sk.q_true)), center))[:n_frames]
+    frame_pose = np.asarray(sk.pose, dtype=object)[:n_frames]
+
+    muscle = human.muscle_preset(c.muscle) if c.muscle is not None else None
+    if muscle is not None:
+        mvc = muscle.mvc_mv if c.mvc_mv is None else c.mvc_mv
+        t_end = muscle.t_end_s if c.t_end_s is None else c.t_end_s
+        # synthesize_emg is mvc * A(t) * n(t) with n(t) independent of A: draw the unit carrier n
+        # once (activation 1, MVC 1) and modulate it online by the closed-loop activation, which
+        # gives exactly synthesize_emg(activation_true, mvc_mv=mvc, seed=...) (tested).
+        carrier = human.synthesize_emg(np.ones(n_frames * emg_block), c.emg_hz, muscle.name,
+                                       mvc_mv=1.0, seed=seed_emg).emg
+        envelope = StreamingEnvelope(c.emg_hz, mvc=mvc)
+        fatigue = FatigueModel.from_endurance(t_end, c.recovery_rate, c.fatigue_threshold)
+    engagement = np.array([_engagement(c.muscle, label) for label in frame_pose])
+    arbiter = Arbiter(rate_hz=c.control_hz, **(arbiter_kwargs or {}))
+    person = SimulatedPerson(c.person, c.desired_force_n, c.control_hz, rng_person, pushes=c.human_pushes)
+
+    tick_t = np.arange(n_ticks) / c.control_hz
+    tick_frame = np.minimum((np.arange(n_ticks) * c.skeleton_hz / c.control_hz + 1e-9).astype(np.int64),
+                            n_frames - 1)
+    tick_lift = lift_schedule(c, tick_t) if c.lifts else np.zeros(n_ticks, dtype=bool)
+
+    log = np.full((n_ticks, 13 + 7), np.nan)
+    f_frames = np.full(n_frames, np.nan)
+    emg_log = np.full((n_frames * emg_block, 4), np.nan) if muscle is not None else np.empty((0, 4))
+    levels = np.empty(n_ticks)
+    states = np.empty(n_ticks, dtype=object)
+    act_true = np.zeros(n_ticks)
+    # EMG sample n (time n / emg_hz) is driven by the activation of control tick floor(n ctrl / emg).
+    emg_tick = (np.arange(n_frames * emg_block) * c.control_hz / c.emg_hz + 1e-9).astype(np.int64)
+    prep_s = time.perf_counter() - t_prep
+
+    timing = dict.fromkeys(("physics", "control", "person", "arbitration", "emg_chain", "logging"), 0.0)
+    timing["precompute"] = prep_s
+    perf = time.perf_counter
+    t_start = perf() - prep_s
+    scene = IiwaScene(physics_hz=c.physics_hz, **(scene_kwargs or {}))
+    try:
+        import pybullet as pb
+
+        ctrl = CartesianImpedanceController(scene, c.gains)
+        m_now: float | None = None
+        f_now: float | None = None
+        measured = 0.0
+        frame = 0  # next skeleton frame to process
+        client, robot, table, tool, joints = scene.client, scene.robot, scene.table, scene.tool_link, scene.joints
+        torque_mode, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
+        set_torques, push_tool, step, contacts = (pb.setJointMotorControlArray, pb.applyExternalForce,
+                                                  pb.stepSimulation, pb.getContactPoints)
+        k_z_depth = c.gains.k_z * ctrl.depth
+
+        def emg_chain(block: int) -> float:
+            """EMG block ``block`` (the frame period just ended): raw EMG -> envelope -> fatigue."""
+            lo = block * emg_block
+            a_blk = act_true[emg_tick[lo:lo + emg_block]]
+            raw = mvc * a_blk * carrier[lo:lo + emg_block]
+            a_env = envelope.process_activation(raw)
+            v = fatigue.update_chunk(a_env, c.emg_hz)
+            emg_log[lo:lo + emg_block, 0] = raw
+            emg_log[lo:lo + emg_block, 1] = a_env
+            emg_log[lo:lo + emg_block, 2] = v
+            emg_log[lo:lo + emg_block, 3] = a_blk
+            return float(v[-1])
+
+        for tick in range(n_ticks):
+            k0 = tick * sub
+            # Skeleton frames captured up to now (frame j at physics step j * frame_every): the
+            # arbiter reads m and f only at control periods, so handling a frame at the first
+            # control period at or after its capture time changes nothing downstream.
+            t0 = perf()
+            while frame < n_frames and frame * frame_every <= k0:
+                if c.use_manipulability:
+                    m_now = float(m_avg_f[frame])
+                if muscle is not None and frame > 0:
+                    v_last = emg_chain(frame - 1)
+                    f_frames[frame] = v_last
+                    if c.use_fatigue:
+                        f_now = v_last
+                frame += 1
+            t1 = perf()
+            timing["emg_chain"] += t1 - t0
+            if metrics is not None:
+                m_now, f_now = metrics(tick_t[tick])
+            a = arbiter.step(m_now, f_now)
+            levels[tick] = arbiter.level
+            states[tick] = arbiter.state
+            t2 = perf()
+            force_h = person.step(measured)
+            fr_i = tick_frame[tick]
+            act_true[tick] = person.activation(force_h, float(m_true_f[fr_i]), float(engagement[fr_i]),
+                                               bool(tick_lift[tick]))
+            t3 = perf()
+            tau = ctrl.command(a)
+            last = ctrl.last
+            x = last["x"]
+            tau_list = tau.tolist()
+            tcp = [float(x[0]), float(x[1]), float(x[2])]
+            push = [0.0, 0.0, -force_h]
+            t4 = perf()
+            # physics: torques (and the person's push) must be re-sent before every step
+            for _ in range(sub):
+                set_torques(robot, joints, torque_mode, forces=tau_list, physicsClientId=client)
+                if force_h != 0.0:
+                    push_tool(robot, tool, push, tcp, world, physicsClientId=client)
+                step(physicsClientId=client)
+            # the load cell, read at the end of the control period
+            measured = float(sum(pt[9] for pt in contacts(robot, table, physicsClientId=client)))
+            t5 = perf()
+            row = log[tick]
+            row[0] = tick_t[tick]
+            row[1] = a
+            row[2] = np.nan if m_now is None else m_now
+            row[3] = np.nan if f_now is None else f_now
+            row[4] = c.desired_force_n
+            row[5] = -last["wrench"][2]
+            row[6] = k_z_depth * a
+            row[7] = force_h
+            row[8] = act_true[tick]
+            row[9] = measured
+            row[10] = x[2]
+            row[11] = levels[tick]
+            row[13:] = tau
+            timing["arbitration"] += t2 - t1
+            timing["person"] += t3 - t2
+            timing["control"] += t4 - t3
+            timing["physics"] += t5 - t4
+            timing["logging"] += perf() - t5
+        if muscle is not None:  # the last frame period ends with the run
+            emg_chain(n_frames - 1)
+        scene.time = n_steps / c.physics_hz
+    finally:
+        scene.close()
+    timing["total"] = perf() - t_start
+
+    control = pd.DataFrame({
+        "t": log[:, 0], "pose": frame_pose[tick_frame], "a": log[:, 1], "level": levels, "state": states,
+        "m": log[:, 2], "f": log[:, 3], "desired_force": log[:, 4], "robot_force": log[:, 5],
+        "robot_force_nominal": log[:, 6], "measured_force": log[:, 9], "human_force": log[:, 7],
+        "activation_true": log[:, 8], "tcp_z": log[:, 10],
+        **{f"tau_{j + 1}": log[:, 13 + j] for j in range(7)},
+    })
+    fr = pd.DataFrame({"t": np.arange(n_frames) / c.skeleton_hz, "pose": frame_pose, "m_raw": m_raw_f,
+                       "m_norm": m_norm_f, "m": m_avg_f, "m_true": m_true_f, "f": f_frames})
+    emg = pd.DataFrame({"t": np.arange(len(emg_log)) / c.emg_hz, "emg": emg_log[:, 0],
+                        "activation": emg_log[:, 1], "fatigue": emg_log[:, 2],
+                        "activation_true": emg_log[:, 3]})
+    return ClosedLoopResult(config=c, seed=seed, control=control, frames=fr, emg=emg, timing=timing,
+                            seeds={"skeleton": seed_skeleton, "emg": seed_emg})
+
+
+def steady_states(result: ClosedLoopResult, *, settle_s: float = 2.0, min_duration_s: float = 2.0) -> pd.DataFrame:
+    """Steady states of a run: stretches where a(t) sits on its FSM level, after ``settle_s``.
+
+    One row per stretch: ``start``, ``end`` (s), ``level``, ``n`` (control periods), the combined
+    force's mean and RMS error against the desired force (``combined_mean``, ``combined_rms_error``,
+    N), the calculated robot force's mean (``robot_force``), the measured robot share (load cell
+    minus the person's push, ``robot_measured``) and its relative error against the calculated
+    force (``robot_rel_error``, NaN where the robot force is ~0).
+    """
+    df = result.control
+    on_level = np.isclose(df["a"].to_numpy(), df["level"].to_numpy(), atol=1e-9)
+    level = df["level"].to_numpy()
+    rows = []
+    start = None
+    dt = 1.0 / result.config.control_hz
+    for i in range(len(df) + 1):
+        ok = i < len(df) and on_level[i] and (start is None or level[i] == level[start])
+        if ok and start is None:
+            start = i
+        if not ok and start is not None:
+            first = start + int(round(settle_s / dt))
+            if i - first >= int(round(min_duration_s / dt)):
+                seg = df.iloc[first:i]
+                err = seg["measured_force"] - seg["desired_force"]
+                robot_meas = seg["measured_force"] - seg["human_force"]
+                rf = float(seg["robot_force"].mean())
+                rows.append({
+                    "start": float(seg["t"].iloc[0]), "end": float(seg["t"].iloc[-1]),
+                    "level": float(level[start]), "n": int(len(seg)),
+                    "combined_mean": float(seg["measured_force"].mean()),
+                    "combined_rms_error": float(np.sqrt(np.mean(err ** 2))),
+                    "robot_force": rf, "robot_measured": float(robot_meas.mean()),
+                    "robot_rel_error": (float(abs(robot_meas.mean() - rf) / rf) if rf > 0.5 else np.nan),
+                })
+            start = i if (i < len(df) and on_level[i]) else None
+    return pd.DataFrame(rows, columns=["start", "end", "level", "n", "combined_mean", "combined_rms_error",
+                                       "robot_force", "robot_measured", "robot_rel_error"])

@@ -1,0 +1,105 @@
+"""Cartesian impedance control (repro.control): Eq. (3) stable form, Eq. (4), static contact force."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from repro.arbitration import STATES
+from repro.control import (CartesianImpedanceController, ImpedanceGains, _orientation_error,
+                           impedance_force, reference_pose, stiffness_for_force)
+from repro.sim.iiwa import IiwaScene
+
+
+def test_reference_pose_is_eq4_and_k_z_gives_50_newton_at_full_authority():
+    np.testing.assert_allclose(reference_pose(0.0), [0.0, -0.5657, 0.0590])
+    np.testing.assert_allclose(reference_pose(0.5), [0.0, -0.5657, 0.0590 - 0.1])
+    assert stiffness_for_force(50.0, 0.2) == pytest.approx(250.0)
+    assert ImpedanceGains().k_z == pytest.approx(stiffness_for_force())
+    with pytest.raises(ValueError, match="a"):
+        reference_pose(1.2)
+
+
+def test_damping_opposes_velocity():
+    """The paper's '+ D v' would push along the motion; the implemented form opposes it."""
+    g = ImpedanceGains()
+    v = np.array([0.1, -0.2, 0.3])
+    f = impedance_force(np.zeros(3), v, np.zeros(3), g)
+    assert np.all(f[:3] * v < 0)
+    np.testing.assert_allclose(f[:3], -g.damping[:3] * v)
+
+
+def test_orientation_error_matches_scipy_rotvec():
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        r_ref = Rotation.random(random_state=rng)
+        r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
+        expected = (r_ref * r.inv()).as_rotvec()
+        np.testing.assert_allclose(_orientation_error(r_ref.as_matrix(), r.as_matrix()), expected, atol=1e-9)
+
+
+def test_gains_reject_negative_and_non_numbers():
+    with pytest.raises(ValueError, match="d_rot"):
+        ImpedanceGains(d_rot=-1.0)
+    with pytest.raises(ValueError, match="k_z"):
+        ImpedanceGains(k_z=0.0)
+    with pytest.raises(TypeError, match="k_xy"):
+        ImpedanceGains(k_xy="stiff")
+    with pytest.raises(TypeError, match="gains"):
+        CartesianImpedanceController(object(), gains={"k_z": 250})
+
+
+def test_static_impedance_force_equals_k_z_times_penetration_at_every_level():
+    """Contact force (sum of normal forces) = K_z x penetration of the reference, within 5 %.
+
+    One scene, every arbitration level of the FSM plus a = 1, 1.5 s (300 control periods) each.
+    """
+    levels = sorted(set(STATES.values()) - {0.0}) + [1.0]
+    with IiwaScene(physics_hz=1000.0) as scene:
+        ctrl = CartesianImpedanceController(scene)
+        sub = 5
+        for a in levels:
+            forces = []
+            for _ in range(300):
+                tau = ctrl.command(a)
+                f = 0.0
+                for _ in range(sub):
+                    scene.apply_torques(tau)
+                    scene.step()
+                    f += scene.contact_force()
+                forces.append(f / sub)
+            measured = float(np.mean(forces[-50:]))
+            penetration = ctrl.last["x"][2] - ctrl.last["x_ref"][2]
+            expected = ctrl.gains.k_z * penetration
+            assert measured == pytest.approx(expected, rel=0.05), (a, measured, expected)
+            assert measured == pytest.approx(50.0 * a, rel=0.05), (a, measured)
+            assert np.std(forces[-50:]) < 0.5
+            # the TCP rests on the surface at the reference x, y
+            np.testing.assert_allclose(ctrl.last["x"], [0.0, -0.5657, 0.059], atol=2e-3)
+
+
+def test_quaternion_error_matches_matrix_form():
+    from repro.control import _quaternion_error
+
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        r_ref = Rotation.random(random_state=rng)
+        r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
+        np.testing.assert_allclose(_quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat())),
+                                   _orientation_error(r_ref.as_matrix(), r.as_matrix()), atol=1e-9)
+
+
+def test_null_space_torque_adds_no_end_point_wrench():
+    """tau_null lies in the null space of J (so J^{+T} tau_null = 0) and the posture spring acts."""
+    with IiwaScene() as scene:
+        q = np.asarray(scene.q_home) + np.array([0.0, 0.05, 0.3, -0.05, 0.1, 0.0, -0.2])
+        scene.reset(q)
+        ctrl = CartesianImpedanceController(scene)
+        ctrl.command(0.3)
+        jac = scene.jacobian(q)
+        tau_null = np.asarray(ctrl.last["tau_null"])
+        assert np.linalg.norm(tau_null) > 1e-3
+        np.testing.assert_allclose(jac @ tau_null, 0.0, atol=1e-9 * max(1.0, np.linalg.norm(tau_null)))
+        n = np.asarray(ctrl.last["null_vector"])
+        np.testing.assert_allclose(n, np.linalg.svd(jac)[2][-1] * np.sign(n @ np.linalg.svd(jac)[2][-1]), atol=1e-9)
