@@ -1,0 +1,182 @@
+"""Dynamic time warping (paper 1, Sec. 5.3, Fig. 7): exact DTW of multivariate series and the
+alignment of several demonstrations onto one reference time base.
+
+Distance definition (ours, identical to ``dtaidistance``'s, which computes it in C): with the local
+cost ``c(i, j) = ||a_i - b_j||^2`` (squared Euclidean over the joints, "dependent" DTW), the
+accumulated cost ``D(i, j) = c(i, j) + min(D(i-1, j), D(i, j-1), D(i-1, j-1))`` and the distance is
+``sqrt(D(n-1, m-1))``, i.e. the square root of the summed squared Euclidean costs along the optimal
+path.  The path is a (L, 2) int array of ``(i, j)`` index pairs from (0, 0) to (n-1, m-1), monotone
+with unit steps.
+
+Sakoe-Chiba band (``window=w``, dtaidistance's convention): cell (i, j) is allowed when
+``i - j < max(0, n - m) + w`` and ``j - i < max(0, m - n) + w``.  A band that is too narrow
+silently returns a larger cost than the exact DTW; :class:`DTWResult.touches_band` flags a path
+that runs along the band's edge, which is the symptom (the exact path would likely leave the band).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from dtaidistance import dtw as _dtw
+from dtaidistance import dtw_ndim as _dtw_ndim
+
+from repro._checks import as_float_array, as_int
+
+__all__ = ["DTWResult", "Alignment", "dtw", "warp_to_reference", "align_demonstrations"]
+
+
+@dataclass(frozen=True)
+class DTWResult:
+    """Result of :func:`dtw`.
+
+    Attributes
+    ----------
+    distance : sqrt of the summed squared Euclidean costs along the optimal path (see module doc).
+    path : (L, 2) int array of index pairs (i into ``a``, j into ``b``).
+    window : the Sakoe-Chiba half-width used, or ``None`` for exact (unconstrained) DTW.
+    touches_band : True when the path has a cell on the edge of the band (only possible with a
+        window that actually constrains the matrix); the distance may then exceed the exact one.
+    """
+
+    distance: float
+    path: np.ndarray
+    window: int | None
+    touches_band: bool
+
+
+def _as_series(x, name: str) -> np.ndarray:
+    arr = as_float_array(x, name, ndim=(1, 2), min_samples=1)
+    if arr.ndim == 1:
+        arr = arr[:, None]
+    if arr.shape[1] == 0:
+        raise ValueError(f"{name} has no channels (shape {arr.shape})")
+    return np.ascontiguousarray(arr)
+
+
+def _band_edges(n: int, m: int, window: int) -> tuple[int, int]:
+    """Largest allowed i - j and j - i inside the band (dtaidistance's convention)."""
+    return max(0, n - m) + window - 1, max(0, m - n) + window - 1
+
+
+def dtw(a, b, window=None) -> DTWResult:
+    """Exact (or band-constrained) multivariate DTW between two series, via dtaidistance's C code.
+
+    Parameters
+    ----------
+    a : (n,) or (n, d) array, samples x channels (e.g. joint angles, rad).
+    b : (m,) or (m, d) array with the same number of channels.
+    window : ``None`` for exact DTW, or an int >= 1: Sakoe-Chiba half-width in samples.
+
+    Returns
+    -------
+    DTWResult with ``distance`` (same units as the series), ``path`` and ``touches_band``.
+    """
+    a = _as_series(a, "a")
+    b = _as_series(b, "b")
+    if a.shape[1] != b.shape[1]:
+        raise ValueError(f"a and b must have the same number of channels, got {a.shape[1]} and {b.shape[1]}")
+    n, m = a.shape[0], b.shape[0]
+    kwargs = {}
+    if window is not None:
+        window = as_int(window, "window", minimum=1)
+        kwargs["window"] = window
+    # use_c=True always: the pure-Python default is ~500x slower.
+    if a.shape[1] == 1:
+        path, dist = _dtw.warping_path(a[:, 0], b[:, 0], include_distance=True, use_c=True, **kwargs)
+    else:
+        path, dist = _dtw_ndim.warping_path(a, b, include_distance=True, use_c=True, **kwargs)
+    path = np.asarray(path, dtype=np.int64).reshape(-1, 2)
+    touches = False
+    if window is not None:
+        lo, hi = _band_edges(n, m, window)
+        diff = path[:, 0] - path[:, 1]
+        # An edge constrains only if the diagonal just outside it exists in the matrix.
+        if lo + 1 <= n - 1 and np.any(diff == lo):
+            touches = True
+        if hi + 1 <= m - 1 and np.any(-diff == hi):
+            touches = True
+    return DTWResult(distance=float(dist), path=path, window=window, touches_band=touches)
+
+
+def warp_to_reference(series, path, n_reference: int) -> np.ndarray:
+    """Resample ``series`` onto the reference time base along a DTW path.
+
+    Each reference index ``i`` gets the mean of the samples of ``series`` matched to it by ``path``
+    (pairs ``(i_reference, j_series)``), so the output has exactly ``n_reference`` samples.
+
+    Parameters
+    ----------
+    series : (m,) or (m, d) array.
+    path : (L, 2) int array from :func:`dtw` (reference first, series second).
+    n_reference : number of reference samples.
+    """
+    x = _as_series(series, "series")
+    p = np.asarray(path)
+    n_reference = as_int(n_reference, "n_reference", minimum=1)
+    if p.ndim != 2 or p.shape[1] != 2 or p.shape[0] == 0:
+        raise ValueError(f"path must be an (L, 2) array of index pairs, got shape {p.shape}")
+    if p[:, 0].min() < 0 or p[:, 0].max() != n_reference - 1 or p[:, 1].max() >= x.shape[0]:
+        raise ValueError("path does not match n_reference and the series length")
+    sums = np.zeros((n_reference, x.shape[1]))
+    np.add.at(sums, p[:, 0], x[p[:, 1]])
+    counts = np.bincount(p[:, 0], minlength=n_reference)
+    if np.any(counts == 0):
+        raise ValueError("path skips reference indices; it is not a DTW path")
+    out = sums / counts[:, None]
+    return out if np.ndim(series) == 2 else out[:, 0]
+
+
+@dataclass(frozen=True)
+class Alignment:
+    """Demonstrations aligned onto one reference time base (:func:`align_demonstrations`).
+
+    Attributes
+    ----------
+    aligned : (n_demos, n_reference, d) array, every demonstration resampled onto the reference.
+    reference : index of the reference demonstration in the input list.
+    results : one :class:`DTWResult` per demonstration (reference first in each pair).
+    """
+
+    aligned: np.ndarray
+    reference: int
+    results: tuple
+
+    @property
+    def distances(self) -> np.ndarray:
+        return np.array([r.distance for r in self.results])
+
+    @property
+    def any_touches_band(self) -> bool:
+        return any(r.touches_band for r in self.results)
+
+
+def align_demonstrations(demonstrations, reference: int = 0, window=None) -> Alignment:
+    """DTW-align several multivariate demonstrations onto the time base of one of them.
+
+    All channels share one warping (dependent DTW), so the joints of a demonstration stay
+    synchronous.
+
+    Parameters
+    ----------
+    demonstrations : sequence of (n_i, d) arrays (samples x joints), lengths may differ.
+    reference : index of the demonstration whose time base is used.
+    window : Sakoe-Chiba half-width passed to :func:`dtw` (``None``: exact).
+    """
+    if isinstance(demonstrations, np.ndarray) and demonstrations.ndim == 3:
+        demonstrations = list(demonstrations)
+    if not isinstance(demonstrations, (list, tuple)) or len(demonstrations) == 0:
+        raise ValueError("demonstrations must be a non-empty sequence of (samples, joints) arrays")
+    demos = [_as_series(d, f"demonstrations[{i}]") for i, d in enumerate(demonstrations)]
+    d0 = demos[0].shape[1]
+    for i, d in enumerate(demos):
+        if d.shape[1] != d0:
+            raise ValueError(f"demonstrations[{i}] has {d.shape[1]} joints, demonstrations[0] has {d0}")
+    reference = as_int(reference, "reference", minimum=0)
+    if reference >= len(demos):
+        raise ValueError(f"reference must be < {len(demos)}, got {reference}")
+    ref = demos[reference]
+    results = tuple(dtw(ref, d, window=window) for d in demos)
+    aligned = np.stack([warp_to_reference(d, r.path, ref.shape[0]) for d, r in zip(demos, results)])
+    return Alignment(aligned=aligned, reference=reference, results=results)

@@ -1,0 +1,257 @@
+"""Discrete dynamic movement primitive of one joint, paper 1 Eq. (2)-(5).
+
+Transformation system (Eq. 2) and canonical system (Eq. 3)::
+
+    tau * omega' = k (g - theta) - c omega + A s f(s),    tau * theta' = omega,
+    tau * s'     = -alpha_s s,  s(0) = 1   =>   s(t) = exp(-alpha_s t / tau)
+
+``f(s)`` is either the normalised-RBF expansion of Eq. (4)-(5) (:meth:`DMP.fit`) or any callable
+of ``s``, e.g. the GMR of the weighted GMM (Eq. 13), passed to :meth:`DMP.rollout`.
+Damping defaults to critical, ``c = 2 sqrt(k)``.  ``tau`` is the duration of the movement in
+seconds, so the same learned ``f(s)`` replayed with another ``tau`` gives the same path in
+``t / tau`` (temporal scaling).
+
+**Return-to-start demonstrations (safe scaling, ours).**  Eq. (2) scales the forcing term by
+``A = g - theta0``.  A demonstration that returns to where it started (paper 1's task: the pen
+starts and ends on the obstacle) has ``g - theta0 ~ 0``: the forcing targets
+``f = (...) / ((g - theta0) s)`` blow up (a peer library produced weights of 2e18) and any goal
+change flips or explodes the movement.  With ``scaling="auto"`` (default) we use
+``A = g - theta0`` only when ``|g - theta0| >= 0.1 * range(theta)`` and otherwise the
+demonstration's range ``A = max(theta) - min(theta)`` (> 0), which keeps the targets of the order
+of the accelerations and loses only spatial scaling with the goal, meaningless for a movement that
+returns to its start.  ``scaling="goal"`` is the paper's literal choice, ``"range"`` always uses the
+range, and an explicit ``amplitude`` overrides all (the learning pipeline passes one amplitude per
+joint so that the six demonstrations' targets share one scale).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from repro._checks import as_float_array, as_int, as_positive_float
+
+__all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
+
+_SCALINGS = ("auto", "goal", "range")
+
+
+def canonical_phase(t, tau: float, alpha_s: float) -> np.ndarray:
+    """Phase ``s(t) = exp(-alpha_s t / tau)`` of the canonical system, Eq. (3) with ``s0 = 1``.
+
+    Parameters
+    ----------
+    t : times, s (array-like, >= 0).
+    tau : temporal scaling factor (movement duration), s.
+    alpha_s : time constant of the canonical system (dimensionless).
+    """
+    t = as_float_array(t, "t")
+    tau = as_positive_float(tau, "tau")
+    alpha_s = as_positive_float(alpha_s, "alpha_s")
+    return np.exp(-alpha_s * t / tau)
+
+
+@dataclass(frozen=True)
+class ForcingTargets:
+    """Forcing-term targets of one demonstration (:meth:`DMP.forcing_targets`).
+
+    Attributes
+    ----------
+    t : (n,) time, s.     s : (n,) phase.     f : (n,) target values of f(s).
+    theta0, goal : start and goal angle, rad.    amplitude : the scaling ``A`` used.
+    tau : duration of the demonstration, s.    dt : sampling interval, s.
+    """
+
+    t: np.ndarray
+    s: np.ndarray
+    f: np.ndarray
+    theta0: float
+    goal: float
+    amplitude: float
+    tau: float
+    dt: float
+
+
+@dataclass(frozen=True)
+class Rollout:
+    """An integrated DMP trajectory: ``t`` (s), ``s`` (phase), ``theta`` (rad), ``omega`` (tau * rad/s)."""
+
+    t: np.ndarray
+    s: np.ndarray
+    theta: np.ndarray
+    omega: np.ndarray
+
+
+class DMP:
+    """Discrete DMP of one joint, Eq. (2)-(5).
+
+    Parameters
+    ----------
+    k : spring constant (> 0, in units of the normalised time ``t / tau``).
+    c : damping; ``None`` gives critical damping ``2 sqrt(k)``.
+    alpha_s : canonical-system time constant, Eq. (3); ``s`` falls to ``exp(-alpha_s)`` at ``t = tau``.
+    n_basis : number of normalised RBFs for :meth:`fit` (Eq. 4-5).
+    scaling : "auto", "goal" or "range": how ``A`` is chosen (see the module docstring).
+    """
+
+    def __init__(self, k: float = 100.0, c: float | None = None, alpha_s: float = 1.0,
+                 n_basis: int = 30, scaling: str = "auto"):
+        self.k = as_positive_float(k, "k")
+        self.c = 2.0 * np.sqrt(self.k) if c is None else as_positive_float(c, "c")
+        self.alpha_s = as_positive_float(alpha_s, "alpha_s")
+        self.n_basis = as_int(n_basis, "n_basis", minimum=1)
+        if scaling not in _SCALINGS:
+            raise ValueError(f"scaling must be one of {_SCALINGS}, got {scaling!r}")
+        self.scaling = scaling
+
+    # -- scaling -------------------------------------------------------------------------------
+    def amplitude_for(self, theta, theta0: float | None = None, goal: float | None = None) -> float:
+        """The forcing-term scale ``A`` for a demonstration ``theta`` (see the module docstring)."""
+        theta = as_float_array(theta, "theta", ndim=1, min_samples=2)
+        theta0 = float(theta[0]) if theta0 is None else float(theta0)
+        goal = float(theta[-1]) if goal is None else float(goal)
+        span = float(np.ptp(theta))
+        offset = goal - theta0
+        if self.scaling == "goal":
+            if offset == 0.0:
+                raise ValueError("scaling='goal' needs goal != theta0 (this demonstration returns to its "
+                                 "start); use scaling='auto' or 'range'")
+            return offset
+        if self.scaling == "auto" and abs(offset) >= 0.1 * span and offset != 0.0:
+            return offset
+        if span <= 0.0:
+            return 1.0  # a constant demonstration: f = 0 whatever the scale
+        return span
+
+    # -- learning ------------------------------------------------------------------------------
+    def forcing_targets(self, theta, dt: float, *, theta0: float | None = None, goal: float | None = None,
+                        amplitude: float | None = None) -> ForcingTargets:
+        """Targets of ``f(s)`` that make Eq. (2) reproduce the demonstration ``theta`` exactly.
+
+        ``f = (tau^2 theta'' - k (g - theta) + c tau theta') / (A s)`` with ``tau`` the duration
+        ``(n - 1) dt``, derivatives by second-order finite differences.
+
+        Parameters
+        ----------
+        theta : (n,) joint angle, rad, sampled every ``dt`` s (n >= 3).
+        dt : sampling interval, s.
+        theta0, goal : start and goal (default: first and last sample), rad.
+        amplitude : override for ``A`` (must be non-zero).
+        """
+        theta = as_float_array(theta, "theta", ndim=1, min_samples=3)
+        dt = as_positive_float(dt, "dt")
+        theta0 = float(theta[0]) if theta0 is None else float(theta0)
+        goal = float(theta[-1]) if goal is None else float(goal)
+        amp = self.amplitude_for(theta, theta0, goal) if amplitude is None else float(amplitude)
+        if amp == 0.0 or not np.isfinite(amp):
+            raise ValueError(f"amplitude must be finite and non-zero, got {amplitude!r}")
+        n = theta.size
+        tau = (n - 1) * dt
+        t = np.arange(n) * dt
+        s = np.exp(-self.alpha_s * t / tau)
+        d1 = np.gradient(theta, dt, edge_order=2)
+        d2 = np.gradient(d1, dt, edge_order=2)
+        f = (tau ** 2 * d2 - self.k * (goal - theta) + self.c * tau * d1) / (amp * s)
+        return ForcingTargets(t=t, s=s, f=f, theta0=theta0, goal=goal, amplitude=amp, tau=tau, dt=dt)
+
+    def _basis(self, s: np.ndarray) -> np.ndarray:
+        """Normalised RBFs of Eq. (5), centres spread evenly in time (so geometrically in s)."""
+        centres = np.exp(-self.alpha_s * np.linspace(0.0, 1.0, self.n_basis))
+        if self.n_basis > 1:
+            widths = 1.0 / np.diff(centres) ** 2
+            widths = np.append(widths, widths[-1])
+        else:
+            widths = np.ones(1)
+        psi = np.exp(-widths * (s[:, None] - centres) ** 2)
+        return psi / psi.sum(axis=1, keepdims=True)
+
+    def fit(self, theta, dt: float, **kwargs) -> "DMP":
+        """Learn the RBF weights ``gamma`` of Eq. (4) by least squares on the forcing targets.
+
+        Keyword arguments go to :meth:`forcing_targets`.  Sets ``targets_``, ``weights_``.
+        """
+        targets = self.forcing_targets(theta, dt, **kwargs)
+        phi = self._basis(targets.s)
+        self.weights_, *_ = np.linalg.lstsq(phi, targets.f, rcond=None)
+        self.targets_ = targets
+        return self
+
+    def forcing(self, s) -> np.ndarray:
+        """``f(s)`` of Eq. (4) with the fitted weights."""
+        if not hasattr(self, "weights_"):
+            raise ValueError("this DMP is not fitted; call fit() or pass a forcing callable to rollout()")
+        s = as_float_array(s, "s", ndim=1)
+        return self._basis(s) @ self.weights_
+
+    # -- reproduction --------------------------------------------------------------------------
+    def rollout(self, forcing=None, *, theta0: float | None = None, goal: float | None = None,
+                tau: float | None = None, dt: float | None = None, amplitude: float | None = None,
+                n_steps: int | None = None, max_step: float = 0.01) -> Rollout:
+        """Integrate Eq. (2)-(3) from ``theta(0) = theta0``, ``omega(0) = 0``.
+
+        Parameters
+        ----------
+        forcing : callable mapping an array of phases to ``f(s)`` (vectorised), or an (n,) array of
+            ``f`` at the output samples (linearly interpolated between them); ``None`` uses the
+            RBF weights of :meth:`fit`.
+        theta0, goal, amplitude : start, goal (rad) and ``A``; default: those of the fitted demo.
+        tau : duration, s (temporal scaling); default: the fitted demo's.
+        dt : output sampling interval, s; default: the fitted demo's sampling interval.
+        n_steps : number of samples returned; default ``round(tau / dt) + 1`` (ends at ``t = tau``).
+        max_step : largest ``sqrt(k) * h`` of the integration sub-step ``h`` (normalised time):
+            each output interval is split into enough semi-implicit Euler sub-steps, so the
+            result does not depend on the sampling rate (stiff springs need small steps).
+        """
+        fitted = getattr(self, "targets_", None)
+
+        def pick(value, attr, name):
+            if value is not None:
+                return float(value)
+            if fitted is None:
+                raise ValueError(f"{name} is required (no fitted demonstration to take it from)")
+            return float(getattr(fitted, attr))
+
+        theta0 = pick(theta0, "theta0", "theta0")
+        goal = pick(goal, "goal", "goal")
+        amplitude = pick(amplitude, "amplitude", "amplitude")
+        tau = as_positive_float(pick(tau, "tau", "tau"), "tau")
+        dt = as_positive_float(pick(dt, "dt", "dt"), "dt")
+        max_step = as_positive_float(max_step, "max_step")
+        if not (np.isfinite(theta0) and np.isfinite(goal) and np.isfinite(amplitude)):
+            raise ValueError("theta0, goal and amplitude must be finite")
+        n = int(round(tau / dt)) + 1 if n_steps is None else as_int(n_steps, "n_steps", minimum=2)
+        dx = dt / tau
+        sub = max(1, int(np.ceil(np.sqrt(self.k) * dx / max_step)))
+        t = np.arange(n) * dt
+        s = np.exp(-self.alpha_s * t / tau)
+        # integration grid: `sub` sub-steps per output interval
+        x_fine = np.arange((n - 1) * sub + 1) * (dx / sub)
+        s_fine = np.exp(-self.alpha_s * x_fine)
+        if forcing is None:
+            f = self.forcing(s_fine)
+        elif callable(forcing):
+            f = np.asarray(forcing(s_fine), dtype=float).reshape(-1)
+            if f.shape != s_fine.shape:
+                raise ValueError(f"forcing must return one value per phase, got shape {f.shape}")
+        else:
+            f_out = as_float_array(forcing, "forcing", ndim=1)
+            if f_out.shape != (n,):
+                raise ValueError(f"forcing must give {n} values (one per step), got shape {f_out.shape}")
+            f = np.interp(x_fine, t / tau, f_out)
+        if not np.all(np.isfinite(f)):
+            raise ValueError("forcing returned NaN or infinite values")
+        h = dx / sub
+        drive = amplitude * s_fine * f
+        theta = np.empty(n)
+        omega = np.empty(n)
+        th, om = theta0, 0.0
+        k, c = self.k, self.c
+        for i in range(n):
+            theta[i], omega[i] = th, om
+            if i == n - 1:
+                break
+            for m in range(i * sub, (i + 1) * sub):
+                om += h * (k * (goal - th) - c * om + drive[m])
+                th += h * om
+        return Rollout(t=t, s=s, theta=theta, omega=omega)

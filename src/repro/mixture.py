@@ -1,0 +1,302 @@
+"""Fatigue-weighted Gaussian mixture model (W-GMM) and Gaussian mixture regression, paper 1 Eq. (6)-(13).
+
+**Where we differ from the paper.**  Eq. (9) multiplies numerator and denominator of the
+responsibility by the same MF_j, so the weight cancels, and Eq. (10) then divides by N: read
+literally the fatigue factors change nothing (the means agree to 1e-14 whatever the weights).  We
+implement *weighted-likelihood EM*, which maximises ``sum_j w_j log p(x_j)``: the E-step is the
+ordinary one (computed with log-sum-exp), the weights enter the M-step::
+
+    N_k = sum_j w_j g_jk,   alpha_k = N_k / sum_j w_j,   mu_k = sum_j w_j g_jk x_j / N_k,
+    Sigma_k = sum_j w_j g_jk (x_j - mu_k)(x_j - mu_k)^T / N_k + reg_covar * I.
+
+With equal weights this is exactly scikit-learn's ``GaussianMixture`` (full covariances); integer
+weights equal duplicated rows and zero weights equal removed rows.  ``lower_bound_`` is the
+weighted mean log-likelihood ``sum_j w_j log p(x_j) / sum_j w_j`` of the parameters *before* the last
+M-step, as in scikit-learn.
+
+:func:`gmr` conditions the fitted mixture on input dimensions, Eq. (11)-(13), vectorised over queries.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.special import logsumexp
+
+from repro._checks import as_float_array, as_int, as_positive_float
+
+__all__ = ["WeightedGMM", "gmr"]
+
+_INITS = ("kmeans", "quantile", "random")
+_LOG_2PI = np.log(2.0 * np.pi)
+
+
+def _precision_cholesky(covariances: np.ndarray) -> np.ndarray:
+    """Upper-triangular ``P_k`` with ``P_k P_k^T = Sigma_k^{-1}`` (scikit-learn's convention)."""
+    try:
+        chol = np.linalg.cholesky(covariances)
+    except np.linalg.LinAlgError:
+        raise ValueError("a covariance matrix is not positive definite; increase reg_covar") from None
+    d = covariances.shape[-1]
+    eye = np.broadcast_to(np.eye(d), covariances.shape)
+    inv_lower = np.linalg.solve(chol, eye)  # L^{-1}
+    return np.swapaxes(inv_lower, -1, -2)
+
+
+def _log_gaussian(X: np.ndarray, means: np.ndarray, prec_chol: np.ndarray) -> np.ndarray:
+    """(n, K) log N(x_j; mu_k, Sigma_k) from the precision Cholesky factors."""
+    n, d = X.shape
+    K = means.shape[0]
+    log_det = np.log(np.diagonal(prec_chol, axis1=1, axis2=2)).sum(axis=1)  # = -1/2 log|Sigma|
+    # One (n, d) x (d, K d) product instead of K small ones.
+    P = np.transpose(prec_chol, (1, 0, 2)).reshape(d, K * d)
+    y = X @ P - np.einsum("kd,kde->ke", means, prec_chol).reshape(K * d)
+    y *= y
+    maha = y[:, 0::d].copy()
+    for e in range(1, d):  # a strided add per feature beats a reduction over a length-d axis
+        maha += y[:, e::d]
+    return -0.5 * (d * _LOG_2PI + maha) + log_det
+
+
+class WeightedGMM:
+    """Gaussian mixture with per-sample weights fitted by weighted-likelihood EM (paper 1 Eq. 6-10).
+
+    Parameters
+    ----------
+    n_components : number of Gaussian components K (paper 1: 16).
+    reg_covar : added to the diagonal of every covariance in the M-step (keeps a collapsing
+        component positive definite).
+    max_iter : maximum number of EM iterations.
+    tol : convergence threshold on the change of the weighted mean log-likelihood.
+    init : "kmeans" (weighted k-means labels, as scikit-learn's default), "quantile" (K slices of
+        equal total weight along the first feature -- for ``{s, f}`` data, time slices),
+        "random" (random responsibilities), or a dict with "weights", "means", "covariances"
+        giving the initial parameters.
+    random_state : seed for "kmeans" and "random".
+    """
+
+    def __init__(self, n_components: int = 16, reg_covar: float = 1e-6, max_iter: int = 200,
+                 tol: float = 1e-4, init="kmeans", random_state: int | None = 0):
+        self.n_components = n_components
+        self.reg_covar = reg_covar
+        self.max_iter = max_iter
+        self.tol = tol
+        self.init = init
+        self.random_state = random_state
+
+    # -- validation ----------------------------------------------------------------------------
+    def _check_params(self):
+        self.n_components = as_int(self.n_components, "n_components", minimum=1)
+        self.reg_covar = as_positive_float(self.reg_covar, "reg_covar", allow_zero=True)
+        self.max_iter = as_int(self.max_iter, "max_iter", minimum=1)
+        self.tol = as_positive_float(self.tol, "tol", allow_zero=True)
+        if isinstance(self.init, str):
+            if self.init not in _INITS:
+                raise ValueError(f"init must be one of {_INITS} or a dict of parameters, got {self.init!r}")
+        elif not isinstance(self.init, dict):
+            raise TypeError(f"init must be a string or a dict, got {type(self.init).__name__}")
+
+    @staticmethod
+    def _check_weights(sample_weight, n: int) -> np.ndarray:
+        if sample_weight is None:
+            return np.ones(n)
+        w = as_float_array(sample_weight, "sample_weight", ndim=1)
+        if w.shape[0] != n:
+            raise ValueError(f"sample_weight has {w.shape[0]} entries, X has {n} samples")
+        if np.any(w < 0):
+            raise ValueError("sample_weight must be >= 0")
+        if not w.sum() > 0:
+            raise ValueError("sample_weight must not be all zero")
+        return w
+
+    def _check_X(self, X, name="X") -> np.ndarray:
+        X = as_float_array(X, name, ndim=2)
+        if X.shape[1] == 0:
+            raise ValueError(f"{name} has no features")
+        if hasattr(self, "means_") and X.shape[1] != self.means_.shape[1]:
+            raise ValueError(f"{name} has {X.shape[1]} features, the model was fitted on {self.means_.shape[1]}")
+        return X
+
+    # -- EM steps ------------------------------------------------------------------------------
+    def _m_step(self, X, w, resp):
+        r = resp * w[:, None]
+        nk = r.sum(axis=0) + 10 * np.finfo(float).eps  # an empty component gets a finite mean
+        means = (r.T @ X) / nk[:, None]
+        K, d = means.shape
+        cov = np.empty((K, d, d))
+        for k in range(K):  # centred per component, as scikit-learn (no cancellation far from 0)
+            diff = X - means[k]
+            cov[k] = (r[:, k] * diff.T) @ diff / nk[k]
+        cov += self.reg_covar * np.eye(d)
+        weights = nk / nk.sum()
+        return weights, means, cov
+
+    def _e_step(self, X, w):
+        log_prob = _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
+        top = np.max(log_prob, axis=1, keepdims=True)
+        top[~np.isfinite(top)] = 0.0
+        resp = np.exp(log_prob - top)
+        total = resp.sum(axis=1, keepdims=True)
+        resp /= total
+        log_norm = np.log(total[:, 0]) + top[:, 0]
+        return float(np.dot(w, log_norm) / w.sum()), resp
+
+    def _initial_resp(self, X, w, rng):
+        n, K = X.shape[0], self.n_components
+        if self.init == "random":
+            resp = rng.uniform(size=(n, K))
+            return resp / resp.sum(axis=1, keepdims=True)
+        if self.init == "quantile":
+            order = np.argsort(X[:, 0], kind="stable")
+            cum = np.cumsum(w[order]) / w.sum()
+            labels = np.minimum((cum * K - 1e-12).astype(int), K - 1)
+            labels = np.maximum(labels, 0)
+            resp = np.zeros((n, K))
+            resp[order, labels] = 1.0
+            return resp
+        from sklearn.cluster import KMeans
+        km = KMeans(n_clusters=K, n_init=1, random_state=rng.integers(2 ** 31 - 1))
+        labels = km.fit(X, sample_weight=w).labels_
+        resp = np.zeros((n, K))
+        resp[np.arange(n), labels] = 1.0
+        return resp
+
+    def _set_params(self, weights, means, covariances):
+        self.weights_ = weights
+        self.means_ = means
+        self.covariances_ = covariances
+        self.precisions_cholesky_ = _precision_cholesky(covariances)
+
+    # -- public API ----------------------------------------------------------------------------
+    def fit(self, X, sample_weight=None) -> "WeightedGMM":
+        """Fit the mixture to ``X`` (n_samples, n_features) with per-sample weights ``sample_weight``.
+
+        ``sample_weight`` (n_samples,) >= 0, not all zero; ``None`` means equal weights.  At least
+        ``n_components`` samples must carry a positive weight.
+        """
+        self._check_params()
+        for attr in ("weights_", "means_", "covariances_"):
+            self.__dict__.pop(attr, None)
+        X = self._check_X(X)
+        w = self._check_weights(sample_weight, X.shape[0])
+        n_eff = int(np.count_nonzero(w))
+        if n_eff < self.n_components:
+            raise ValueError(f"X has {n_eff} samples with positive weight, fewer than "
+                             f"n_components={self.n_components}")
+        rng = np.random.default_rng(self.random_state)
+        if isinstance(self.init, dict):
+            try:
+                weights = as_float_array(self.init["weights"], "init['weights']", ndim=1)
+                means = as_float_array(self.init["means"], "init['means']", ndim=2)
+                covs = as_float_array(self.init["covariances"], "init['covariances']", ndim=3)
+            except KeyError as exc:
+                raise ValueError(f"init dict lacks {exc}") from None
+            K, d = self.n_components, X.shape[1]
+            if weights.shape != (K,) or means.shape != (K, d) or covs.shape != (K, d, d):
+                raise ValueError(f"init parameters must have shapes ({K},), ({K}, {d}), ({K}, {d}, {d})")
+            self._set_params(weights / weights.sum(), means.copy(), covs.copy())
+        else:
+            self._set_params(*self._m_step(X, w, self._initial_resp(X, w, rng)))
+        lower_bound = -np.inf
+        self.converged_ = False
+        for n_iter in range(1, self.max_iter + 1):
+            prev = lower_bound
+            lower_bound, resp = self._e_step(X, w)
+            self._set_params(*self._m_step(X, w, resp))
+            if abs(lower_bound - prev) < self.tol:
+                self.converged_ = True
+                break
+        self.n_iter_ = n_iter
+        self.lower_bound_ = lower_bound
+        return self
+
+    def _check_fitted(self):
+        if not hasattr(self, "means_"):
+            raise ValueError("this WeightedGMM is not fitted; call fit() first")
+
+    def score_samples(self, X) -> np.ndarray:
+        """Log density ``log p(x)`` of each row of ``X`` under the mixture, Eq. (6)."""
+        self._check_fitted()
+        X = self._check_X(X)
+        log_prob = _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
+        return logsumexp(log_prob, axis=1)
+
+    def score(self, X, sample_weight=None) -> float:
+        """Weighted mean log-likelihood of ``X``."""
+        X = self._check_X(X)
+        w = self._check_weights(sample_weight, X.shape[0])
+        return float(np.dot(w, self.score_samples(X)) / w.sum())
+
+    def predict_proba(self, X) -> np.ndarray:
+        """(n, K) responsibilities of the components for each row of ``X``, Eq. (9)."""
+        self._check_fitted()
+        X = self._check_X(X)
+        log_prob = _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
+        return np.exp(log_prob - logsumexp(log_prob, axis=1, keepdims=True))
+
+    def predict(self, X) -> np.ndarray:
+        """Index of the most responsible component for each row of ``X``."""
+        return np.argmax(self.predict_proba(X), axis=1)
+
+
+def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
+    """Gaussian mixture regression: the conditional ``p(x_out | x_in)``, Eq. (11)-(13).
+
+    Parameters
+    ----------
+    model : fitted mixture with ``weights_`` (K,), ``means_`` (K, D), ``covariances_`` (K, D, D)
+        (a :class:`WeightedGMM` or scikit-learn's ``GaussianMixture`` with full covariances).
+    x : (n,) or (n, len(in_dims)) query values of the input dimensions.
+    in_dims, out_dims : disjoint sequences of feature indices.
+    covariance : "total" (default): the exact covariance of the conditional mixture,
+        ``sum_k beta_k (sigma_k + eta_k eta_k^T) - mean mean^T``; "paper": the approximation
+        ``sum_k beta_k^2 sigma_k`` stated after Eq. (12).
+
+    Returns
+    -------
+    (mean, covariance): (n, len(out_dims)) and (n, len(out_dims), len(out_dims)) arrays; ``mean``
+    is Eq. (13).
+    """
+    for attr in ("weights_", "means_", "covariances_"):
+        if not hasattr(model, attr):
+            raise TypeError(f"model must be a fitted mixture with {attr}")
+    weights = np.asarray(model.weights_, dtype=float)
+    means = np.asarray(model.means_, dtype=float)
+    covs = np.asarray(model.covariances_, dtype=float)
+    if covs.ndim != 3:
+        raise ValueError("model must have full covariances of shape (K, D, D)")
+    D = means.shape[1]
+    in_dims = np.atleast_1d(np.asarray(in_dims))
+    out_dims = np.atleast_1d(np.asarray(out_dims))
+    for name, dims in (("in_dims", in_dims), ("out_dims", out_dims)):
+        if dims.size == 0 or not np.issubdtype(dims.dtype, np.integer):
+            raise TypeError(f"{name} must be a non-empty sequence of integer feature indices")
+        if dims.min() < 0 or dims.max() >= D or np.unique(dims).size != dims.size:
+            raise ValueError(f"{name} must hold distinct indices in 0..{D - 1}, got {dims.tolist()}")
+    if np.intersect1d(in_dims, out_dims).size:
+        raise ValueError("in_dims and out_dims must be disjoint")
+    if covariance not in ("total", "paper"):
+        raise ValueError(f"covariance must be 'total' or 'paper', got {covariance!r}")
+    x = as_float_array(x, "x", ndim=(1, 2))
+    if x.ndim == 1:
+        x = x[:, None] if in_dims.size == 1 else x[None, :]
+    if x.shape[1] != in_dims.size:
+        raise ValueError(f"x has {x.shape[1]} columns, in_dims has {in_dims.size}")
+
+    s_ii = covs[:, in_dims[:, None], in_dims[None, :]]      # (K, i, i)
+    s_oi = covs[:, out_dims[:, None], in_dims[None, :]]     # (K, o, i)
+    s_oo = covs[:, out_dims[:, None], out_dims[None, :]]    # (K, o, o)
+    mu_i = means[:, in_dims]
+    mu_o = means[:, out_dims]
+    gain = np.swapaxes(np.linalg.solve(s_ii, np.swapaxes(s_oi, 1, 2)), 1, 2)  # Sigma_oi Sigma_ii^-1
+    cond_cov = s_oo - gain @ np.swapaxes(s_oi, 1, 2)                           # Eq. (12), sigma_k^2
+    diff = x[None, :, :] - mu_i[:, None, :]                                    # (K, n, i)
+    eta = mu_o[:, None, :] + np.einsum("koi,kni->kno", gain, diff)             # Eq. (12), eta_k
+    log_beta = _log_gaussian(x, mu_i, _precision_cholesky(s_ii)) + np.log(weights)  # (n, K)
+    beta = np.exp(log_beta - logsumexp(log_beta, axis=1, keepdims=True))
+    mean = np.einsum("nk,kno->no", beta, eta)
+    if covariance == "paper":
+        cov = np.einsum("nk,koq->noq", beta ** 2, cond_cov)
+    else:
+        second = np.einsum("nk,koq->noq", beta, cond_cov) + np.einsum("nk,kno,knq->noq", beta, eta, eta)
+        cov = second - mean[:, :, None] * mean[:, None, :]
+    return mean, cov

@@ -1,0 +1,198 @@
+"""Weighted GMM and GMR (repro.mixture) against scikit-learn, the gmr package and known answers."""
+
+from __future__ import annotations
+
+import warnings
+
+import gmr as gmr_package
+import numpy as np
+import pytest
+from sklearn.exceptions import ConvergenceWarning
+from sklearn.mixture import GaussianMixture
+
+from repro.mixture import WeightedGMM, gmr
+
+PAPER_WEIGHTS = np.array([0.9, 0.8, 0.7, 0.4, 0.3, 0.2])
+
+
+def blobs(seed=1, n=150):
+    rng = np.random.default_rng(seed)
+    centres = [(0.0, 0.0), (3.0, 1.0), (1.0, 4.0), (4.0, 4.0)]
+    return np.concatenate([rng.normal(c, [0.5, 0.8], (n, 2)) for c in centres])
+
+
+def initial_params(X, K, seed=0):
+    rng = np.random.default_rng(seed)
+    means = X[rng.choice(len(X), K, replace=False)]
+    return dict(weights=np.full(K, 1.0 / K), means=means, covariances=np.stack([np.eye(X.shape[1])] * K))
+
+
+def assert_same_fit(a, b, atol=1e-8):
+    assert a.lower_bound_ == pytest.approx(b.lower_bound_, abs=atol)
+    np.testing.assert_allclose(a.weights_, b.weights_, atol=atol)
+    np.testing.assert_allclose(a.means_, b.means_, atol=atol)
+    np.testing.assert_allclose(a.covariances_, b.covariances_, atol=atol)
+
+
+@pytest.mark.parametrize("max_iter", [3, 60])
+def test_equal_weights_equal_sklearn_from_same_start(max_iter):
+    # With weights_init/means_init/precisions_init sklearn's initial M-step (which makes its
+    # max_iter=n perform n + 1 M-steps) is overwritten, so both run exactly max_iter EM iterations.
+    X = blobs()
+    K = 4
+    init = initial_params(X, K)
+    ours = WeightedGMM(K, init=init, max_iter=max_iter, tol=1e-10).fit(X, sample_weight=np.full(len(X), 0.37))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        sk = GaussianMixture(K, covariance_type="full", reg_covar=1e-6, tol=1e-10, max_iter=max_iter,
+                             weights_init=init["weights"], means_init=init["means"],
+                             precisions_init=np.linalg.inv(init["covariances"])).fit(X)
+    assert ours.n_iter_ == sk.n_iter_
+    assert ours.converged_ == sk.converged_
+    assert_same_fit(ours, sk)
+    Q = np.random.default_rng(5).normal(2, 2, (50, 2))
+    np.testing.assert_allclose(ours.score_samples(Q), sk.score_samples(Q), atol=1e-8)
+    np.testing.assert_allclose(ours.predict_proba(Q), sk.predict_proba(Q), atol=1e-8)
+
+
+def test_integer_weights_equal_duplicated_rows():
+    X = blobs(seed=2, n=60)
+    counts = np.random.default_rng(0).integers(1, 4, len(X))
+    init = initial_params(X, 4, seed=3)
+    weighted = WeightedGMM(4, init=init, max_iter=300, tol=1e-12).fit(X, sample_weight=counts)
+    duplicated = WeightedGMM(4, init=init, max_iter=300, tol=1e-12).fit(np.repeat(X, counts, axis=0))
+    assert weighted.n_iter_ == duplicated.n_iter_
+    assert_same_fit(weighted, duplicated, atol=1e-9)
+
+
+def test_zero_weights_equal_removed_rows():
+    X = blobs(seed=4, n=60)
+    w = np.ones(len(X))
+    w[::3] = 0.0
+    init = initial_params(X[w > 0], 4, seed=1)
+    weighted = WeightedGMM(4, init=init, max_iter=300, tol=1e-12).fit(X, sample_weight=w)
+    removed = WeightedGMM(4, init=init, max_iter=300, tol=1e-12).fit(X[w > 0])
+    assert_same_fit(weighted, removed, atol=1e-9)
+    # quantile initialisation depends only on the weighted data, so it too ignores removed rows
+    q1 = WeightedGMM(4, init="quantile").fit(X, sample_weight=w)
+    q2 = WeightedGMM(4, init="quantile").fit(X[w > 0])
+    assert_same_fit(q1, q2, atol=1e-9)
+
+
+def test_offset_copies_follow_the_weighted_mean():
+    # Six copies of one curve offset by 0..5, the paper's weights: the regression follows the
+    # weighted mean of the offsets, sum(w * i) / sum(w) = 5.6 / 3.3 = 1.697; equal weights give 2.5.
+    s = np.linspace(0.0, 1.0, 200)
+    curve = np.sin(2 * np.pi * s)
+    X = np.concatenate([np.column_stack([s, curve + i]) for i in range(6)])
+    w = np.repeat(PAPER_WEIGHTS, s.size)
+    expected = np.dot(PAPER_WEIGHTS, np.arange(6)) / PAPER_WEIGHTS.sum()
+    assert expected == pytest.approx(1.6970, abs=1e-4)
+    q = np.linspace(0.05, 0.95, 50)
+    weighted = WeightedGMM(16, init="quantile").fit(X, sample_weight=w)
+    equal = WeightedGMM(16, init="quantile").fit(X)
+    offset_w = gmr(weighted, q, [0], [1])[0][:, 0] - np.sin(2 * np.pi * q)
+    offset_e = gmr(equal, q, [0], [1])[0][:, 0] - np.sin(2 * np.pi * q)
+    # measured: weighted mean offset 1.6970 (range 1.686-1.707), equal 2.5000 (2.489-2.511)
+    assert np.mean(offset_w) == pytest.approx(expected, abs=0.005)
+    assert np.max(np.abs(offset_w - expected)) < 0.03
+    assert np.mean(offset_e) == pytest.approx(2.5, abs=0.005)
+    assert np.max(np.abs(offset_e - 2.5)) < 0.03
+
+
+def test_gmr_equals_gmr_package():
+    rng = np.random.default_rng(7)
+    K, D = 5, 4
+    A = rng.normal(size=(K, D, D))
+    covs = A @ np.swapaxes(A, 1, 2) + 0.2 * np.eye(D)
+    model = WeightedGMM(K)
+    model.weights_ = rng.dirichlet(np.ones(K))
+    model.means_ = rng.normal(size=(K, D))
+    model.covariances_ = covs
+    ref = gmr_package.GMM(K, priors=model.weights_, means=model.means_, covariances=covs)
+    for in_dims, out_dims in (([0], [1, 2, 3]), ([0, 2], [1, 3]), ([3], [1])):
+        x = rng.normal(size=(2000, len(in_dims)))
+        mean, cov = gmr(model, x, in_dims, out_dims)
+        # The package orders outputs by index (it conditions on in_dims, returns the rest).
+        full_out = [d for d in range(D) if d not in in_dims]
+        pick = [full_out.index(d) for d in out_dims]
+        expected = ref.predict(np.array(in_dims), x)[:, pick]
+        np.testing.assert_allclose(mean, expected, atol=1e-10)
+        for i in range(0, 2000, 400):
+            mvn = ref.condition(np.array(in_dims), x[i]).to_mvn()
+            np.testing.assert_allclose(mean[i], mvn.mean[pick], atol=1e-10)
+            np.testing.assert_allclose(cov[i], mvn.covariance[np.ix_(pick, pick)], atol=1e-10)
+    # the paper's approximation sum beta_k^2 sigma_k is no larger than the exact covariance here
+    _, cov_paper = gmr(model, x, in_dims, out_dims, covariance="paper")
+    assert np.all(cov_paper[:, 0, 0] <= cov[:, 0, 0] + 1e-12)
+
+
+def test_gmr_accepts_sklearn_model_and_1d_queries():
+    X = blobs()
+    sk = GaussianMixture(4, random_state=0).fit(X)
+    mean, cov = gmr(sk, np.linspace(0, 4, 7), [0], [1])
+    assert mean.shape == (7, 1) and cov.shape == (7, 1, 1)
+    assert np.all(cov > 0)
+
+
+def test_collapsing_component_is_regularised():
+    rng = np.random.default_rng(0)
+    # 40 identical points: a component sits on them and its covariance collapses to 0.
+    X = np.concatenate([np.tile([[2.0, -1.0]], (40, 1)), rng.normal(0, 1, (60, 2))])
+    m = WeightedGMM(6, reg_covar=1e-6, init="kmeans", random_state=0).fit(X)
+    for attr in ("weights_", "means_", "covariances_"):
+        assert np.all(np.isfinite(getattr(m, attr)))
+    assert np.isfinite(m.lower_bound_)
+    eig = np.linalg.eigvalsh(m.covariances_)
+    assert eig.min() >= 1e-6 * (1 - 1e-6)  # exactly reg_covar on the collapsed component
+    assert np.all(np.isfinite(m.score_samples(X)))
+    # fewer distinct points than components: still finite
+    Y = np.repeat(np.array([[0.0, 0.0], [1.0, 1.0]]), 10, axis=0)
+    m2 = WeightedGMM(4, init="random", random_state=1).fit(Y)
+    assert np.all(np.isfinite(m2.means_)) and np.all(np.isfinite(m2.score_samples(Y)))
+
+
+def test_fit_returns_self_and_attributes():
+    X = blobs()
+    m = WeightedGMM(4)
+    assert m.fit(X) is m
+    assert m.converged_ and 1 <= m.n_iter_ <= m.max_iter
+    assert m.weights_.sum() == pytest.approx(1.0)
+    np.testing.assert_allclose(m.predict_proba(X).sum(axis=1), 1.0)
+
+
+def test_bad_input_raises():
+    X = blobs(n=10)
+    with pytest.raises(ValueError, match="NaN"):
+        WeightedGMM(2).fit(np.where(np.arange(X.size).reshape(X.shape) == 3, np.nan, X))
+    with pytest.raises(ValueError, match="fewer than n_components"):
+        WeightedGMM(16).fit(X[:10])
+    with pytest.raises(ValueError, match="fewer than n_components"):
+        WeightedGMM(3).fit(X, sample_weight=np.r_[1.0, 1.0, np.zeros(len(X) - 2)])
+    with pytest.raises(ValueError, match=">= 0"):
+        WeightedGMM(2).fit(X, sample_weight=-np.ones(len(X)))
+    with pytest.raises(ValueError, match="NaN"):
+        WeightedGMM(2).fit(X, sample_weight=np.full(len(X), np.nan))
+    with pytest.raises(ValueError, match="all zero"):
+        WeightedGMM(2).fit(X, sample_weight=np.zeros(len(X)))
+    with pytest.raises(ValueError, match="entries"):
+        WeightedGMM(2).fit(X, sample_weight=np.ones(3))
+    with pytest.raises(ValueError, match="dimension"):
+        WeightedGMM(2).fit(np.ones(10))
+    with pytest.raises(ValueError, match="at least 1"):
+        WeightedGMM(2).fit(np.empty((0, 2)))
+    with pytest.raises(ValueError, match="n_components"):
+        WeightedGMM(0).fit(X)
+    with pytest.raises(ValueError, match="init"):
+        WeightedGMM(2, init="bogus").fit(X)
+    with pytest.raises(ValueError, match="not fitted"):
+        WeightedGMM(2).score_samples(X)
+    m = WeightedGMM(2).fit(X)
+    with pytest.raises(ValueError, match="features"):
+        m.predict_proba(np.ones((3, 3)))
+    with pytest.raises(ValueError, match="disjoint"):
+        gmr(m, [0.0], [0], [0])
+    with pytest.raises(ValueError, match="in_dims"):
+        gmr(m, [0.0], [5], [1])
+    with pytest.raises(ValueError, match="columns"):
+        gmr(m, np.ones((3, 2)), [0], [1])
