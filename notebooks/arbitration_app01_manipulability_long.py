@@ -64,8 +64,7 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 save_figure(fig, "arbitration_app01_manipulability_long", {"control": control_frame(result), "claims": table},
-            output_dir, allow_nan=["m", "f", "a", "level", "desired_force", "robot_force", "measured_force",
-                                   "human_force", "activation_true", "t", "value"])
+            output_dir, allow_nan=["m", "f"])
 
 # %%
 table

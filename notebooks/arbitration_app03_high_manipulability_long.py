@@ -79,8 +79,7 @@ for r_rate, res in results.items():
     data[f"claims R={r_rate:g}"] = claims(res)
 data["emg"] = emg_frame(results[first])
 save_figure(fig, "arbitration_app03_high_manipulability_long", data, output_dir,
-            allow_nan=["m", "f", "a", "level", "desired_force", "robot_force", "measured_force", "human_force",
-                       "activation_true", "t", "emg", "activation", "fatigue", "value"])
+            allow_nan=["m", "f"])
 
 # %% [markdown]
 # High-fatigue episodes per recovery rate (start, peak f, when f fell below 0.3, whether a = 0.9

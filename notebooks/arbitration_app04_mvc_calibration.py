@@ -76,9 +76,7 @@ axes[0, 0].set_ylabel("EMG (mV)")
 axes[1, 0].set_ylabel("envelope (mV)")
 fig.suptitle(f"MVC calibration, {muscle.replace('_', ' ')}: three 3 s maximal contractions")
 fig.tight_layout()
-save_figure(fig, "arbitration_app04_mvc_calibration", {"signals": data, "summary": summary}, output_dir,
-            allow_nan=["trial", "t", "emg_mv", "envelope_mv", "activation_true", "peak_mv", "peak_time_s",
-                       "mvc_estimate_mv", "mvc_true_mv"])
+save_figure(fig, "arbitration_app04_mvc_calibration", {"signals": data, "summary": summary}, output_dir)
 
 # %%
 summary.assign(relative_error=(cal.mvc - session.mvc_mv) / session.mvc_mv)

@@ -82,9 +82,7 @@ axes[-1].set_xlabel("time (s)")
 fig.suptitle(f"T_end calibration ({muscle}): T_end = {cal.t_end_s:.1f} s (truth {session.t_end_s:.1f} s), "
              f"C_F = {fatigue_capacity(cal.t_end_s):.2f} s")
 fig.tight_layout()
-save_figure(fig, "arbitration_app05_endurance_calibration", {"signals": data, "summary": summary}, output_dir,
-            allow_nan=["take", "t", "activation", "activation_true", "hold_estimate_s", "hold_true_s",
-                       "start_s", "stop_s"])
+save_figure(fig, "arbitration_app05_endurance_calibration", {"signals": data, "summary": summary}, output_dir)
 
 # %%
 summary

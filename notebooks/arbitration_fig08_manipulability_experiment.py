@@ -76,8 +76,7 @@ fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig08_manipulability_experiment", data, output_dir,
-            allow_nan=["m", "f", "a", "level", "desired_force", "robot_force", "measured_force", "human_force",
-                       "activation_true", "t", "value"])
+            allow_nan=["m", "f"])
 
 # %% [markdown]
 # Levels visited in order, and the measured claims: in the steady states the measured (load

@@ -75,8 +75,7 @@ fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig09_fatigue_experiment", data, output_dir,
-            allow_nan=["m", "f", "a", "level", "desired_force", "robot_force", "measured_force", "human_force",
-                       "activation_true", "t", "emg", "activation", "fatigue", "value"])
+            allow_nan=["m", "f"])
 
 # %% [markdown]
 # Fatigue hysteresis: each time f enters the high interval, a goes to 0.9 and stays there until

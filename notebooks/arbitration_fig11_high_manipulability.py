@@ -72,8 +72,7 @@ fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig11_high_manipulability", data, output_dir,
-            allow_nan=["m", "f", "a", "level", "desired_force", "robot_force", "measured_force", "human_force",
-                       "activation_true", "t", "emg", "activation", "fatigue", "value"])
+            allow_nan=["m", "f"])
 
 # %% [markdown]
 # Does fatigue reach the high state only in the first loops and the intermediate state later, as

@@ -103,9 +103,7 @@ sidecar = {
                          "onset": onset.onset, "true_onset": data.onset_trial}),
     "selected": selected.astype({"before_onset": int}),
 }
-save_figure(fig, "fatigue_learning_fig06_onset", sidecar, output_dir,
-            allow_nan=["t_start", "value", "invalid_fraction", "fitted", "factor", "truth_fatigue",
-                       "onset", "true_onset", "weight", "paper_weight", "before_onset"])
+save_figure(fig, "fatigue_learning_fig06_onset", sidecar, output_dir)
 
 # %%
 selected

@@ -44,7 +44,7 @@ import numpy as np
 import pandas as pd
 
 from repro.align import align_demonstrations
-from repro.fatigue.onset import fatigue_onset, trial_weights
+from repro.learning import select_trials
 from repro.plotting import save_figure, use_style
 from repro.synthetic.demonstrations import make_demonstrations
 from repro.synthetic.session import make_session
@@ -54,7 +54,7 @@ if quick:
     rate_hz = 25.0  # fewer samples (still above the 24 Hz the 8-12 Hz tremor needs)
 session = make_session(seed)
 demos = make_demonstrations(session, rate_hz=rate_hz)
-selection = trial_weights(fatigue_onset(session.trials, session.fatigue), preset="paper")
+selection = select_trials(session)  # onset from the session's sEMG (paper 1, Sec. 5.3)
 rng = np.random.default_rng(seed)
 chosen = selection.trials.astype(int)
 # At random, but one before the onset, one after it and one more, so both conditions show.

@@ -42,8 +42,7 @@ import numpy as np
 import pandas as pd
 
 from repro.align import dtw, warp_to_reference
-from repro.fatigue.onset import fatigue_onset, trial_weights
-from repro.learning import aligned_errors, aligned_rmse, learn_trajectory
+from repro.learning import aligned_errors, aligned_rmse, learn_trajectory, select_trials
 from repro.plotting import save_figure, use_style
 from repro.synthetic.demonstrations import make_demonstrations
 from repro.synthetic.session import make_session
@@ -53,7 +52,7 @@ if quick:
     rate_hz = 25.0  # fewer samples, same pipeline
 session = make_session(seed)
 demos = make_demonstrations(session, rate_hz=rate_hz)
-selection = trial_weights(fatigue_onset(session.trials, session.fatigue), preset="paper")
+selection = select_trials(session)  # onset from the session's sEMG (paper 1, Sec. 5.3)
 trials = selection.trials.astype(int)
 chosen = [demos.joints[t - 1] for t in trials]
 dt = 1.0 / rate_hz

@@ -34,8 +34,9 @@
 #
 # **Where we differ from the paper.** Synthetic demonstrations and a kinematic replay in
 # simulation (no real Baxter); the paper reports no numbers for its claim.  The trials are selected
-# around the onset of the session's latent fatigue (the cubic's inflection, `repro.fatigue`); the
-# weights are the paper's 0.9 ... 0.2.  "Does not hit the obstacle": no link penetrates O, and the
+# around the onset of fatigue estimated from the session's synthetic sEMG as in Fig. 6 (AIE of band
+# [0, 10) Hz on the biceps channel, cubic inflection: `repro.learning.select_trials`); the weights
+# are the paper's 0.9 ... 0.2.  "Does not hit the obstacle": no link penetrates O, and the
 # pen penetrates it by less than 1 mm while the tip is more than 2 cm from the rest place (the pen
 # starts and ends resting on O's top by design; how far it presses into it there is reported apart).
 

@@ -145,3 +145,23 @@ def test_aligned_errors_share_one_warping():
     assert per_joint[0] == pytest.approx(0.01, abs=0.004) and per_joint[2] == pytest.approx(0.02, abs=0.004)
     with pytest.raises(ValueError, match="channels"):
         aligned_errors(shifted[:, :2], truth)
+
+
+def test_select_trials_estimates_the_onset_from_semg_and_splits_three_and_three():
+    from repro.learning import select_trials
+    from repro.synthetic.session import make_session
+
+    session = make_session(0)
+    measured = select_trials(session)
+    truth = select_trials(session, onset_from="truth")
+    assert abs(measured.onset - session.onset_trial) < 2.0  # the Fig. 6 chain on synthetic sEMG
+    for sel in (measured, truth):
+        assert len(sel.trials) == 6
+        assert (sel.trials < sel.onset).sum() == 3 and (sel.trials > sel.onset).sum() == 3
+        np.testing.assert_array_equal(sel.weights, PAPER_WEIGHTS)
+    factors = select_trials(session, weights="factors")
+    assert np.all(np.diff(factors.weights) <= 0) and factors.weights.max() <= 1
+    with pytest.raises(ValueError, match="onset_from"):
+        select_trials(session, onset_from="guess")
+    with pytest.raises(ValueError, match="weights"):
+        select_trials(session, weights="equal")

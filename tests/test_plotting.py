@@ -56,3 +56,11 @@ def test_bad_data(tmp_path, data, exc):
 def test_bad_stem(tmp_path):
     with pytest.raises(ValueError, match="stem"):
         save_figure(_fig(), "a/b", pd.DataFrame({"x": [1]}), tmp_path)
+
+
+def test_panels_with_different_columns_are_not_nan(tmp_path):
+    data = {"a": pd.DataFrame({"x": [1.0, 2.0]}), "b": pd.DataFrame({"y": [3.0]})}
+    files = save_figure(_fig(), "s", data, tmp_path)  # blank cells of the long CSV are no NaN
+    assert len(pd.read_csv(files.data)) == 3
+    with pytest.raises(ValueError, match=r"panel 'b'.*\['y'\]"):
+        save_figure(_fig(), "s", {"a": data["a"], "b": pd.DataFrame({"y": [np.nan]})}, tmp_path)

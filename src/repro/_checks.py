@@ -75,3 +75,17 @@ def check_sampling_rate(fs, name: str = "fs", *, above_hz: float | None = None) 
         raise ValueError(f"{name}={rate:g} Hz is too low: its Nyquist frequency {rate / 2:g} Hz must "
                          f"exceed {above_hz:g} Hz")
     return rate
+
+
+def check_nonnegative_fields(obj, names, *, why: str = "") -> None:
+    """Check that the attributes ``names`` of ``obj`` (e.g. a dataclass) are finite reals >= 0.
+
+    Raises ``TypeError`` for a non-number and ``ValueError`` for a negative value, naming the field;
+    ``why`` is appended to the ``ValueError`` message.
+    """
+    for name in names:
+        value = getattr(obj, name)
+        if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value):
+            raise TypeError(f"{name} must be a finite real number, got {value!r}")
+        if value < 0:
+            raise ValueError(f"{name} must be >= 0{why}, got {value!r}")

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import as_positive_float, as_unit_interval
+from repro._checks import as_positive_float, as_unit_interval, check_nonnegative_fields
 
 __all__ = [
     "ImpedanceGains",
@@ -78,12 +78,8 @@ class ImpedanceGains:
     d_null: float = 0.5
 
     def __post_init__(self):
-        for name in ("k_xy", "k_z", "d_xy", "d_z", "k_rot", "d_rot", "k_null", "d_null"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise TypeError(f"{name} must be a finite real number, got {value!r}")
-            if value < 0:
-                raise ValueError(f"{name} must be >= 0 (a negative gain destabilises the robot), got {value!r}")
+        check_nonnegative_fields(self, ("k_xy", "k_z", "d_xy", "d_z", "k_rot", "d_rot", "k_null", "d_null"),
+                                 why=" (a negative gain destabilises the robot)")
         if self.k_z == 0:
             raise ValueError("k_z must be > 0: the z stiffness is what turns a(t) into a force")
 

@@ -29,13 +29,12 @@ from scipy.signal import butter, sosfiltfilt
 from repro._checks import as_float_array, as_int, as_positive_float
 from repro.align import Alignment, DTWResult, align_demonstrations, dtw, warp_to_reference
 from repro.dmp import DMP
+from repro.fatigue.onset import PAPER_WEIGHTS
 from repro.mixture import WeightedGMM, gmr
 
 __all__ = ["PAPER_WEIGHTS", "LearnedTrajectory", "learn_trajectory", "aligned_rmse", "aligned_errors", "WeightingComparison",
-           "compare_weighting", "SessionClaim", "session_claim", "claim_over_seeds", "CONTACT_TOLERANCE_M", "REST_ZONE_M"]
+           "compare_weighting", "SessionClaim", "select_trials", "session_claim", "claim_over_seeds", "CONTACT_TOLERANCE_M", "REST_ZONE_M"]
 
-#: The paper's weights of its six trials (three before the onset of fatigue, three after).
-PAPER_WEIGHTS = (0.9, 0.8, 0.7, 0.4, 0.3, 0.2)
 
 
 @dataclass(frozen=True)
@@ -336,13 +335,46 @@ CONTACT_TOLERANCE_M = 0.001
 REST_ZONE_M = 0.02
 
 
+def select_trials(session, *, onset_from: str = "semg", weights="paper"):
+    """The onset of fatigue of a teaching session and its six weighted trials (paper 1, Sec. 5.3).
+
+    Parameters
+    ----------
+    session : a :class:`repro.synthetic.session.TeachingSession`.
+    onset_from : "semg" -- the paper's chain on the session's synthetic sEMG
+        (:func:`repro.synthetic.semg.semg_session`): AIE of band [0, 10) Hz on the biceps channel
+        in 2 s windows, a cubic over the trials, its inflection; "truth" -- the cubic fitted to the
+        session's latent fatigue (what the sEMG estimates).
+    weights : "paper" (0.9, 0.8, 0.7, 0.4, 0.3, 0.2) or "factors" (fatigue factors mapped from the
+        fitted cubic, see :func:`repro.fatigue.trial_weights`).
+
+    Returns
+    -------
+    :class:`repro.fatigue.onset.TrialWeights` (``.trials``, ``.weights``, ``.onset``).
+    """
+    from repro.fatigue.onset import feature_by_trial, fatigue_onset, trial_weights
+    from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
+
+    if weights not in ("paper", "factors"):
+        raise ValueError(f"weights must be 'paper' or 'factors', got {weights!r}")
+    if onset_from == "semg":
+        semg = semg_session(session)
+        feature = feature_by_trial(semg.recordings, semg.fs, channel=BICEPS_CHANNEL)
+        onset = fatigue_onset(feature.trial, feature.value)
+    elif onset_from == "truth":
+        onset = fatigue_onset(session.trials, session.fatigue)
+    else:
+        raise ValueError(f"onset_from must be 'semg' or 'truth', got {onset_from!r}")
+    return trial_weights(onset, preset="paper" if weights == "paper" else None)
+
+
 def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demonstrations=None,
-                  check_obstacle: bool = True, **learn_kwargs) -> SessionClaim:
+                  check_obstacle: bool = True, onset_from: str = "semg", **learn_kwargs) -> SessionClaim:
     """Run the pipeline on synthetic session ``seed`` and measure the paper's claim.
 
-    Trials are selected around the onset of fatigue by ``repro.fatigue.trial_weights`` (three
-    before, three after, spread evenly), the onset being the inflection of the cubic fitted to the
-    session's latent fatigue (the truth; the sEMG estimate is the business of Fig. 6).
+    Trials are selected around the onset of fatigue by :func:`select_trials` (three before, three
+    after, spread evenly); by default the onset is estimated from the session's synthetic sEMG as
+    in paper 1 (AIE of band [0, 10) Hz on the biceps channel, 2 s windows, cubic inflection).
 
     Parameters
     ----------
@@ -352,20 +384,18 @@ def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demo
         from the cubic by ``trial_weights``).
     demonstrations : an already generated ``Demonstrations`` of this session (skips generation).
     check_obstacle : also query the obstacle clearance along both learned trajectories.
+    onset_from : "semg" (estimated from the synthetic sEMG, the paper's chain) or "truth" (the
+        cubic fitted to the session's latent fatigue).
     learn_kwargs : passed to :func:`learn_trajectory`.
     """
-    from repro.fatigue.onset import fatigue_onset, trial_weights
     from repro.sim.baxter import Baxter
     from repro.sim.scene import poke_errors
     from repro.synthetic.demonstrations import make_demonstrations
     from repro.synthetic.session import make_session
 
-    if weights not in ("paper", "factors"):
-        raise ValueError(f"weights must be 'paper' or 'factors', got {weights!r}")
     session = make_session(as_int(seed, "seed", minimum=0))
+    selection = select_trials(session, onset_from=onset_from, weights=weights)
     demos = make_demonstrations(session, rate_hz=rate_hz) if demonstrations is None else demonstrations
-    onset = fatigue_onset(session.trials, session.fatigue)
-    selection = trial_weights(onset, preset="paper" if weights == "paper" else None)
     trials = selection.trials.astype(int)
     chosen = [demos.joints[t - 1] for t in trials]
     with Baxter(pen_offset=demos.pen_offset, scene=demos.scene if check_obstacle else None) as robot:
@@ -386,7 +416,7 @@ def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demo
                                  hits_obstacle=bool(cl.arm_m.min() < 0 or pen_away < -CONTACT_TOLERANCE_M)))
         clearance = pd.DataFrame(rows, columns=["model", "arm_min_m", "pen_min_m", "rest_penetration_m",
                                                 "hits_obstacle"])
-    return SessionClaim(seed=session.seed, onset=float(onset.onset), trials=trials,
+    return SessionClaim(seed=session.seed, onset=float(selection.onset), trials=trials,
                         weights=np.asarray(selection.weights, dtype=float), demonstrations=demos,
                         comparison=comparison, tips=tips, pokes=pokes[["model", *pokes.columns[:-1]]],
                         clearance=clearance)

@@ -76,6 +76,8 @@ def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterab
     output_dir : folder, created if missing.
     allow_nan : columns in which NaN is meaningful (e.g. a metric that is "not measured"); NaN in any
         other numeric column raises ``ValueError``, so a broken computation never reaches a figure.
+        With a mapping, each panel is checked on its own columns (columns of other panels are
+        blank in the long CSV, not NaN).
     """
     if not isinstance(stem, str) or not stem or "/" in stem:
         raise ValueError(f"stem must be a non-empty file stem without '/', got {stem!r}")
@@ -83,10 +85,15 @@ def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterab
     if frame.empty:
         raise ValueError("data has no rows: a figure's sidecar must hold the plotted numbers")
     allowed = set(allow_nan)
-    numeric = frame.select_dtypes(include=[np.number])
-    bad = [c for c in numeric.columns if c not in allowed and numeric[c].isna().any()]
-    if bad:
-        raise ValueError(f"figure data for {stem!r} has NaN in column(s) {bad}")
+    # Panels are checked one by one: a column that a panel does not have is blank in the long
+    # sidecar, which is not a NaN of that panel's numbers.
+    panels = data.items() if isinstance(data, Mapping) else [(None, frame)]
+    for key, panel in panels:
+        numeric = panel.select_dtypes(include=[np.number])
+        bad = [c for c in numeric.columns if c not in allowed and numeric[c].isna().any()]
+        if bad:
+            where = "" if key is None else f" (panel {key!r})"
+            raise ValueError(f"figure data for {stem!r}{where} has NaN in column(s) {bad}")
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     files = FigureFiles(out / f"{stem}.png", out / f"{stem}.pdf", out / f"{stem}.csv")

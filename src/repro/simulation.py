@@ -48,7 +48,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from repro._checks import as_int, as_positive_float
+from repro._checks import as_int, as_positive_float, check_nonnegative_fields
 from repro.arbitration import Arbiter
 from repro.control import CartesianImpedanceController, ImpedanceGains
 
@@ -88,12 +88,7 @@ class PersonConfig:
     lift_activation: float = 0.45
 
     def __post_init__(self):
-        for f in dataclasses.fields(self):
-            value = getattr(self, f.name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise TypeError(f"{f.name} must be a finite real number, got {value!r}")
-            if value < 0:
-                raise ValueError(f"{f.name} must be >= 0, got {value!r}")
+        check_nonnegative_fields(self, [f.name for f in dataclasses.fields(self)])
         for name in ("time_constant_s", "noise_time_constant_s", "max_force_n"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")

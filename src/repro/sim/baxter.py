@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from repro._checks import as_float_array, as_int, as_positive_float
+from repro.sim import quiet_native_output
 from repro.sim.scene import SceneBodies, TaskScene, load_scene
 
 __all__ = ["Baxter", "IKSolution", "IKPath", "Clearance", "Render", "TaskCheck", "check_task",
@@ -177,8 +178,9 @@ class Baxter:
             flags = p.URDF_USE_INERTIA_FROM_FILE
             if not visual:
                 flags |= p.URDF_IGNORE_VISUAL_SHAPES
-            self.body = p.loadURDF(str(urdf), useFixedBase=True, flags=flags,
-                                   physicsClientId=self.client)
+            with quiet_native_output():
+                self.body = p.loadURDF(str(urdf), useFixedBase=True, flags=flags,
+                                       physicsClientId=self.client)
             # Gravity only matters for inverse_dynamics (kinematic replay ignores it).
             p.setGravity(0, 0, -9.81, physicsClientId=self.client)
             self._index_joints()
