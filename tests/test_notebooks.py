@@ -65,3 +65,22 @@ def test_notebook_executes_quick(stem):
         path = QUICK_FIGURES / f"{stem}.{ext}"
         assert path.exists() and path.stat().st_size > 0, f"{stem} did not write {path.name}"
     assert len(pd.read_csv(QUICK_FIGURES / f"{stem}.csv")) > 0
+
+
+def test_figures_index_lists_every_notebook():
+    """figures/README.md names each notebook once, as reproduced; no 'reproduced' row lacks one."""
+    import re
+
+    rows = [line for line in (ROOT / "figures" / "README.md").read_text().splitlines()
+            if line.startswith("| ") and "`" in line]
+    listed = {}
+    for line in rows:
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        stems = re.findall(r"`([a-z0-9_]+)`", cells[1])
+        for stem in stems:
+            listed[stem] = cells[2]
+    for stem in STEMS:
+        assert listed.get(stem) == "reproduced", f"{stem} is not listed as reproduced in figures/README.md"
+    for stem, status in listed.items():
+        if status == "reproduced":
+            assert stem in STEMS, f"figures/README.md lists {stem} as reproduced but no notebook makes it"
