@@ -38,3 +38,34 @@ def quiet_native_output():
             os.dup2(copy, fd)
             os.close(copy)
         os.close(devnull)
+
+
+class OwnsClient:
+    """Mixin for objects that own one PyBullet DIRECT client (``self.client``, ``self._closed``).
+
+    Gives an idempotent :meth:`close`, context-manager use and a best-effort close on garbage
+    collection, so a forgotten object never leaks a physics server.
+    """
+
+    client: int
+    _closed: bool = True
+
+    def close(self) -> None:
+        """Disconnect this object's PyBullet client (idempotent)."""
+        if not getattr(self, "_closed", True):
+            self._closed = True
+            import pybullet  # noqa: PLC0415 (import repro.sim must stay free of physics)
+
+            pybullet.disconnect(physicsClientId=self.client)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass

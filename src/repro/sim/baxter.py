@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from repro._checks import as_float_array, as_int, as_positive_float
-from repro.sim import quiet_native_output
+from repro.sim import OwnsClient, quiet_native_output
 from repro.sim.scene import SceneBodies, TaskScene, load_scene
 
 __all__ = ["Baxter", "IKSolution", "IKPath", "Clearance", "Render", "TaskCheck", "check_task",
@@ -146,7 +146,7 @@ def _joints_2d(joints, name: str = "joints") -> np.ndarray:
     return q2
 
 
-class Baxter:
+class Baxter(OwnsClient):
     """Baxter in its own PyBullet DIRECT client, with a pen on the right gripper.
 
     Parameters
@@ -199,23 +199,7 @@ class Baxter:
             raise
 
     # ----------------------------------------------------------------------------- life cycle
-    def close(self) -> None:
-        """Disconnect this robot's PyBullet client (idempotent)."""
-        if not getattr(self, "_closed", True):
-            self._closed = True
-            self._p.disconnect(physicsClientId=self.client)
-
-    def __enter__(self) -> "Baxter":
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:
-            pass
+    # close(), __enter__/__exit__ and __del__ come from repro.sim.OwnsClient.
 
     # ----------------------------------------------------------------------------- structure
     def _index_joints(self) -> None:

@@ -40,6 +40,7 @@ import numpy as np
 import pybullet as p
 
 from repro._checks import as_float_array, as_positive_float
+from repro.sim import OwnsClient
 
 __all__ = [
     "IIWA7",
@@ -183,7 +184,7 @@ def write_iiwa7_urdf(directory, description: Iiwa7Description = IIWA7) -> Path:
     return path
 
 
-class IiwaScene:
+class IiwaScene(OwnsClient):
     """One PyBullet world (own DIRECT client): the iiwa 7 on the floor at the origin and a table.
 
     Parameters
@@ -393,20 +394,4 @@ class IiwaScene:
         return np.reshape(np.asarray(img[2], dtype=np.uint8), (int(height), int(width), 4))[:, :, :3]
 
     # -- lifetime ----------------------------------------------------------------------------------
-    def close(self) -> None:
-        """Disconnect this scene's physics client (idempotent)."""
-        if not self._closed:
-            p.disconnect(physicsClientId=self.client)
-            self._closed = True
-
-    def __enter__(self) -> "IiwaScene":
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self):
-        try:
-            self.close()
-        except Exception:
-            pass
+    # close(), __enter__/__exit__ and __del__ come from repro.sim.OwnsClient.
