@@ -9,11 +9,12 @@ BUILD  := build
 export MPLBACKEND := Agg
 export PYTHONHASHSEED := 0
 
-.PHONY: setup data figures test bench sync clean help
+.PHONY: setup data figures test lint bench sync clean help
 
 help:
 	@echo "make figures  - set up, build synthetic datasets, execute every notebook, write figures/"
 	@echo "make test     - set up, run unit/ground-truth tests and a quick papermill run of every notebook"
+	@echo "make lint     - ruff: lint and format check (part of make test)"
 	@echo "make bench    - set up, run benchmarks/ and print the table"
 	@echo "make data     - write the cached synthetic datasets to data/"
 	@echo "make sync     - re-pair notebooks/*.py with their .ipynb (jupytext)"
@@ -37,7 +38,11 @@ data: $(STAMP)
 figures: data
 	$(PY) tools/run_notebooks.py --output-dir figures --build-dir $(BUILD)/notebooks
 
-test: $(STAMP)
+lint: $(STAMP)
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+
+test: lint
 	$(PY) -m pytest
 
 bench: $(STAMP)

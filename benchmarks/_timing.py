@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from typing import Callable
+from collections.abc import Callable
 
 
 def best_time(fn: Callable[[], object], *, repeat: int = 5, number: int = 1) -> float:
@@ -17,8 +17,16 @@ def best_time(fn: Callable[[], object], *, repeat: int = 5, number: int = 1) -> 
     return best
 
 
-def row(benchmark: str, ours_s: float, *, peer: str = "", peer_s: float | None = None,
-        goal: str = "", met: bool | None = None, note: str = "") -> dict:
+def row(
+    benchmark: str,
+    ours_s: float,
+    *,
+    peer: str = "",
+    peer_s: float | None = None,
+    goal: str = "",
+    met: bool | None = None,
+    note: str = "",
+) -> dict:
     """One benchmark row; ``ratio`` is peer time / our time (> 1: we are faster)."""
     return {
         "benchmark": benchmark,

@@ -6,8 +6,8 @@ No peer library implements this FSM; the reference is the real-time budget itsel
 from __future__ import annotations
 
 import numpy as np
-
 from _timing import best_time, row
+
 from repro.arbitration import Arbiter, simulate
 
 RATE = 200.0
@@ -30,9 +30,21 @@ def run() -> list[dict]:
     whole = best_time(lambda: simulate(m, f, rate_hz=RATE), repeat=5)
     budget = 1.0 / RATE
     return [
-        row("Arbiter.step, per step (200 Hz budget 5 ms)", per_step, peer="real-time budget",
-            peer_s=budget, goal="<= 20 us (>= 250x real time)", met=per_step <= 20e-6,
-            note=f"{budget / per_step:.0f}x real time"),
-        row("simulate, 4-minute run (48000 steps)", whole, peer="real time (240 s)", peer_s=240.0,
-            goal="<= 50 ms", met=whole <= 0.05),
+        row(
+            "Arbiter.step, per step (200 Hz budget 5 ms)",
+            per_step,
+            peer="real-time budget",
+            peer_s=budget,
+            goal="<= 20 us (>= 250x real time)",
+            met=per_step <= 20e-6,
+            note=f"{budget / per_step:.0f}x real time",
+        ),
+        row(
+            "simulate, 4-minute run (48000 steps)",
+            whole,
+            peer="real time (240 s)",
+            peer_s=240.0,
+            goal="<= 50 ms",
+            met=whole <= 0.05,
+        ),
     ]

@@ -27,8 +27,9 @@ def _naive_replay(robot: Baxter, joints: np.ndarray) -> np.ndarray:
     for i, q in enumerate(joints):
         for j, v in zip(robot._arm_idx, q):
             p.resetJointState(robot.body, j, float(v), physicsClientId=robot.client)
-        st = p.getLinkState(robot.body, robot._tip_link, computeForwardKinematics=True,
-                            physicsClientId=robot.client)
+        st = p.getLinkState(
+            robot.body, robot._tip_link, computeForwardKinematics=True, physicsClientId=robot.client
+        )
         rot = np.array(p.getMatrixFromQuaternion(st[5])).reshape(3, 3)
         out[i] = np.array(st[4]) + rot @ robot.pen_offset
     return out
@@ -43,10 +44,17 @@ def run() -> list[dict]:
         peer = best_time(lambda: _naive_replay(robot, joints), repeat=3)
         np.testing.assert_allclose(robot.replay(joints), _naive_replay(robot, joints), atol=1e-7)
         rtf = duration / ours
-        rows.append(row("baxter kinematic replay, 20 s at 50 Hz", ours,
-                        peer="resetJointState x7 + getLinkState loop", peer_s=peer,
-                        goal=">= 100x real time", met=rtf >= 100,
-                        note=f"real-time factor {rtf:.0f}x (peer {duration / peer:.0f}x)"))
+        rows.append(
+            row(
+                "baxter kinematic replay, 20 s at 50 Hz",
+                ours,
+                peer="resetJointState x7 + getLinkState loop",
+                peer_s=peer,
+                goal=">= 100x real time",
+                met=rtf >= 100,
+                note=f"real-time factor {rtf:.0f}x (peer {duration / peer:.0f}x)",
+            )
+        )
 
         session = make_session(0)
         demo_module._joint_reference.cache_clear()
@@ -54,8 +62,9 @@ def run() -> list[dict]:
         demos = make_demonstrations(session)
         ours = time.perf_counter() - t0
         # Peer: IK at every sample of one trial, scaled to the whole session's sample count.
-        ref_tip = np.column_stack([np.interp(demos.phase_s[0], demos.reference_times,
-                                             demos.reference_tip[:, k]) for k in range(3)])
+        ref_tip = np.column_stack(
+            [np.interp(demos.phase_s[0], demos.reference_times, demos.reference_tip[:, k]) for k in range(3)]
+        )
         targets = ref_tip + demos.deviation[0] + demos.tremor[0]
         t0 = time.perf_counter()
         first = robot.inverse_kinematics(targets[0])
@@ -63,10 +72,17 @@ def run() -> list[dict]:
         per_sample = (time.perf_counter() - t0) / len(targets)
         total = sum(len(q) for q in demos.joints)
         peer = per_sample * total
-        rows.append(row("30-trial demonstration session (IK once + derived trials)", ours,
-                        peer="IK on every trial sample (1 trial, scaled x samples)", peer_s=peer,
-                        goal="<= 30 s", met=ours <= 30,
-                        note=f"{total} samples in 30 trials at {demos.rate_hz:g} Hz"))
+        rows.append(
+            row(
+                "30-trial demonstration session (IK once + derived trials)",
+                ours,
+                peer="IK on every trial sample (1 trial, scaled x samples)",
+                peer_s=peer,
+                goal="<= 30 s",
+                met=ours <= 30,
+                note=f"{total} samples in 30 trials at {demos.rate_hz:g} Hz",
+            )
+        )
     return rows
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from _timing import row
 
-from repro.simulation import experiment, run_experiment
+from repro.experiments.closed_loop import experiment, run_experiment
 
 PARTS = {
     "precompute": "skeleton stream + manipulability chain + EMG carrier (vectorised, up front)",
@@ -28,14 +28,27 @@ def run() -> list[dict]:
     result = run_experiment(config, seed=0)
     total = result.timing["total"]
     rtf = result.real_time_factor
-    rows = [row(f"closed loop multi_metric {config.duration_s:g} s (wall)", total, peer="real time",
-                peer_s=config.duration_s, goal=">= 10x real time (<= 24 s)", met=rtf >= 10.0,
-                note=f"real-time factor {rtf:.1f}x; physics {config.physics_hz:g} Hz, control {config.control_hz:g} Hz")]
+    rows = [
+        row(
+            f"closed loop multi_metric {config.duration_s:g} s (wall)",
+            total,
+            peer="real time",
+            peer_s=config.duration_s,
+            goal=">= 10x real time (<= 24 s)",
+            met=rtf >= 10.0,
+            note=f"real-time factor {rtf:.1f}x; physics {config.physics_hz:g} Hz, control {config.control_hz:g} Hz",
+        )
+    ]
     accounted = 0.0
     for part, what in PARTS.items():
         secs = result.timing.get(part, 0.0)
         accounted += secs
         rows.append(row(f"  {part}", secs, note=f"{100 * secs / total:.0f} % - {what}"))
-    rows.append(row("  loop overhead (rest)", max(total - accounted, 0.0),
-                    note=f"{100 * max(total - accounted, 0.0) / total:.0f} % - Python loop, scene set-up"))
+    rows.append(
+        row(
+            "  loop overhead (rest)",
+            max(total - accounted, 0.0),
+            note=f"{100 * max(total - accounted, 0.0) / total:.0f} % - Python loop, scene set-up",
+        )
+    )
     return rows

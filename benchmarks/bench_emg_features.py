@@ -7,9 +7,9 @@ in the same run.
 from __future__ import annotations
 
 import numpy as np
+from _timing import best_time, row
 from scipy import signal
 
-from _timing import best_time, row
 from repro.emg import aie_aif, energy_separation, median_frequency, subbands
 
 
@@ -17,7 +17,10 @@ def _session(seed=0, n_trials=30, duration_s=60.0, fs=200.0, channels=8):
     rng = np.random.default_rng(seed)
     n = int(duration_s * fs)
     b, a = signal.butter(2, [20, 90], btype="band", fs=fs)
-    return [np.round(signal.lfilter(b, a, rng.standard_normal((n, channels)) * 25, axis=0)) for _ in range(n_trials)]
+    return [
+        np.round(signal.lfilter(b, a, rng.standard_normal((n, channels)) * 25, axis=0))
+        for _ in range(n_trials)
+    ]
 
 
 def _aie_aif_loop(x, fs, window_s=2.0):
@@ -39,7 +42,7 @@ def _median_loop(x, fs, window_s=1.0, nperseg=256):
     length = int(round(window_s * fs))
     med = []
     for start in range(0, x.shape[0] - length + 1, length):
-        f, p = signal.welch(x[start:start + length], fs=fs, nperseg=nperseg, axis=0)
+        f, p = signal.welch(x[start : start + length], fs=fs, nperseg=nperseg, axis=0)
         row_ = []
         for ch in range(x.shape[1]):
             c = np.cumsum(p[:, ch])
@@ -59,19 +62,37 @@ def run() -> list[dict]:
     np.testing.assert_allclose(table[["aie", "aif"]].to_numpy(), loop[:, 3:5], rtol=1e-10)
     t_ours = best_time(ours, repeat=2)
     t_peer = best_time(peer, repeat=2)
-    rows.append(row("AIE/AIF, 30 trials x 60 s x 8 ch @ 200 Hz (2 s windows, DESA-1)", t_ours,
-                    peer="per-channel/band/window loop", peer_s=t_peer, goal="<= peer",
-                    met=t_ours <= t_peer, note="results equal to 1e-10"))
+    rows.append(
+        row(
+            "AIE/AIF, 30 trials x 60 s x 8 ch @ 200 Hz (2 s windows, DESA-1)",
+            t_ours,
+            peer="per-channel/band/window loop",
+            peer_s=t_peer,
+            goal="<= peer",
+            met=t_ours <= t_peer,
+            note="results equal to 1e-10",
+        )
+    )
 
     fs = 1500.0
     rng = np.random.default_rng(1)
-    x = signal.lfilter(*signal.butter(2, [20, 400], btype="band", fs=fs), rng.standard_normal((int(600 * fs), 8)),
-                       axis=0)
-    np.testing.assert_allclose(median_frequency(x[: int(20 * fs)], fs).frequency,
-                               _median_loop(x[: int(20 * fs)], fs), rtol=1e-10)
+    x = signal.lfilter(
+        *signal.butter(2, [20, 400], btype="band", fs=fs), rng.standard_normal((int(600 * fs), 8)), axis=0
+    )
+    np.testing.assert_allclose(
+        median_frequency(x[: int(20 * fs)], fs).frequency, _median_loop(x[: int(20 * fs)], fs), rtol=1e-10
+    )
     t_ours = best_time(lambda: median_frequency(x, fs, window_s=1.0), repeat=3)
     t_peer = best_time(lambda: _median_loop(x, fs), repeat=3)
-    rows.append(row("median frequency, 10 min x 8 ch @ 1500 Hz, 1 s windows", t_ours,
-                    peer="per-window welch loop", peer_s=t_peer, goal="<= peer (elsewhere: 377 ms vs 1.42 s)",
-                    met=t_ours <= t_peer, note="one vectorised welch call; results equal to 1e-10"))
+    rows.append(
+        row(
+            "median frequency, 10 min x 8 ch @ 1500 Hz, 1 s windows",
+            t_ours,
+            peer="per-window welch loop",
+            peer_s=t_peer,
+            goal="<= peer (elsewhere: 377 ms vs 1.42 s)",
+            met=t_ours <= t_peer,
+            note="one vectorised welch call; results equal to 1e-10",
+        )
+    )
     return rows

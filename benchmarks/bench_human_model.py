@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+from _timing import best_time, row
 from scipy import signal
 
-from _timing import best_time, row
 from repro.emg import StreamingEnvelope, linear_envelope
 from repro.fatigue import FatigueModel, fatigue_capacity
 from repro.manipulability import arm_jacobian, arm_joint_angles, skeleton_manipulability
@@ -51,30 +51,57 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
 
 def run() -> list[dict]:
     rows = []
-    for chunk, label in ((8, "200 Hz control period, 8 samples"), (50, "30 Hz Kinect frame, 50 samples"),
-                         (1500, "1 s chunks (sosfilt path)")):
+    for chunk, label in (
+        (8, "200 Hz control period, 8 samples"),
+        (50, "30 Hz Kinect frame, 50 samples"),
+        (1500, "1 s chunks (sosfilt path)"),
+    ):
         ours, peer = _streaming_rtf(chunk)
-        rows.append(row(f"streaming envelope+activation+fatigue, 8 ch @1500 Hz, chunks of {chunk}", ours,
-                        peer="scipy sosfilt(zi) per chunk", peer_s=peer, goal=">= 1000x real time",
-                        met=(1.0 / ours) >= 1000, note=f"{label}; real-time factor {1.0 / ours:.0f}x "
-                                                       "(time is per simulated second)"))
+        rows.append(
+            row(
+                f"streaming envelope+activation+fatigue, 8 ch @1500 Hz, chunks of {chunk}",
+                ours,
+                peer="scipy sosfilt(zi) per chunk",
+                peer_s=peer,
+                goal=">= 1000x real time",
+                met=(1.0 / ours) >= 1000,
+                note=f"{label}; real-time factor {1.0 / ours:.0f}x (time is per simulated second)",
+            )
+        )
     x = np.random.default_rng(1).standard_normal((int(600 * FS), CH))
     hp = signal.butter(2, 20.0, "highpass", fs=FS, output="sos")
     lp = signal.butter(2, 2.0, "lowpass", fs=FS, output="sos")
     ours, peer = float("inf"), float("inf")
     for _ in range(3):  # interleaved, so both see the same machine load
         ours = min(ours, best_time(lambda: linear_envelope(x, FS), repeat=1))
-        peer = min(peer, best_time(lambda: signal.sosfilt(lp, np.abs(signal.sosfilt(hp, x, axis=0)), axis=0),
-                                   repeat=1))
-    rows.append(row("batch linear envelope, 10 min x 8 ch @1500 Hz", ours, peer="plain scipy chain",
-                    peer_s=peer, goal="~ plain scipy (311 ms elsewhere)", met=ours <= 1.2 * peer,
-                    note="same filters; ours adds input checks"))
+        peer = min(
+            peer,
+            best_time(lambda: signal.sosfilt(lp, np.abs(signal.sosfilt(hp, x, axis=0)), axis=0), repeat=1),
+        )
+    rows.append(
+        row(
+            "batch linear envelope, 10 min x 8 ch @1500 Hz",
+            ours,
+            peer="plain scipy chain",
+            peer_s=peer,
+            goal="~ plain scipy (311 ms elsewhere)",
+            met=ours <= 1.2 * peer,
+            note="same filters; ours adds input checks",
+        )
+    )
 
     sk = skeleton_stream([("MMP", 60), ("LMP", 60), ("HMP", 60)], seed=0)  # 5400 frames
     j = sk.joints
     n = sk.n_frames
-    ours = best_time(lambda: skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"],
-                                                     j["shoulder_left"]), repeat=3) / n
+    ours = (
+        best_time(
+            lambda: skeleton_manipulability(
+                j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"]
+            ),
+            repeat=3,
+        )
+        / n
+    )
     ok = ~sk.dropout
     s, e, w = (j[k][ok] - j["shoulder_right"][ok] for k in ("shoulder_right", "elbow_right", "wrist_right"))
 
@@ -86,7 +113,15 @@ def run() -> list[dict]:
             float(np.sum(np.abs(u[2]) * np.sqrt(sig)))
 
     peer = best_time(peer_loop, repeat=1) / len(s)
-    rows.append(row("manipulability per skeleton frame (whole chain, vectorised)", ours,
-                    peer="per-frame loop", peer_s=peer, goal="<= 20 us per frame", met=ours <= 20e-6,
-                    note=f"{n} frames incl. Kinect->robot frame, moving average, dropouts"))
+    rows.append(
+        row(
+            "manipulability per skeleton frame (whole chain, vectorised)",
+            ours,
+            peer="per-frame loop",
+            peer_s=peer,
+            goal="<= 20 us per frame",
+            met=ours <= 20e-6,
+            note=f"{n} frames incl. Kinect->robot frame, moving average, dropouts",
+        )
+    )
     return rows

@@ -41,53 +41,97 @@ def _interleaved(ours, peer, rounds: int) -> tuple[float, float]:
 
 
 def run() -> list[dict]:
-    from sklearn.exceptions import ConvergenceWarning
-    from sklearn.mixture import GaussianMixture
     import gmr as gmr_package
     from dtaidistance import dtw_ndim
+    from sklearn.exceptions import ConvergenceWarning
+    from sklearn.mixture import GaussianMixture
 
     rows = []
     X, w = _gmm_data()
     init_model = WeightedGMM(K, init="quantile", max_iter=1).fit(X)
     init = dict(weights=init_model.weights_, means=init_model.means_, covariances=init_model.covariances_)
     n_iter = 20
-    ours = best_time(lambda: WeightedGMM(K, init=init, max_iter=n_iter, tol=0.0).fit(X, sample_weight=w),
-                     repeat=3) / n_iter
+    ours = (
+        best_time(
+            lambda: WeightedGMM(K, init=init, max_iter=n_iter, tol=0.0).fit(X, sample_weight=w), repeat=3
+        )
+        / n_iter
+    )
 
     def sk_fit():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ConvergenceWarning)
-            GaussianMixture(K, covariance_type="full", max_iter=n_iter, tol=0.0, weights_init=init["weights"],
-                            means_init=init["means"],
-                            precisions_init=np.linalg.inv(init["covariances"])).fit(X)
+            GaussianMixture(
+                K,
+                covariance_type="full",
+                max_iter=n_iter,
+                tol=0.0,
+                weights_init=init["weights"],
+                means_init=init["means"],
+                precisions_init=np.linalg.inv(init["covariances"]),
+            ).fit(X)
 
     peer = best_time(sk_fit, repeat=3) / n_iter
-    rows.append(row("WeightedGMM.fit per EM iteration (K=16, 12000 x 2, weighted)", ours,
-                    peer="sklearn GaussianMixture (unweighted)", peer_s=peer, goal="<= sklearn per iteration",
-                    met=ours <= peer, note=f"{n_iter} iterations from the same initial parameters"))
+    rows.append(
+        row(
+            "WeightedGMM.fit per EM iteration (K=16, 12000 x 2, weighted)",
+            ours,
+            peer="sklearn GaussianMixture (unweighted)",
+            peer_s=peer,
+            goal="<= sklearn per iteration",
+            met=ours <= peer,
+            note=f"{n_iter} iterations from the same initial parameters",
+        )
+    )
     ours_fit = WeightedGMM(K, init="quantile")
     t_ours = best_time(lambda: ours_fit.fit(X, sample_weight=w), repeat=1)
     sk = GaussianMixture(K, covariance_type="full", random_state=0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ConvergenceWarning)
         t_sk = best_time(lambda: sk.fit(X), repeat=1)
-    rows.append(row("WeightedGMM.fit default (quantile init, tol 1e-4)", t_ours,
-                    peer="sklearn GaussianMixture default (k-means init, tol 1e-3)", peer_s=t_sk,
-                    note=f"iterations: ours {ours_fit.n_iter_}, sklearn {sk.n_iter_}; different stopping rules"))
+    rows.append(
+        row(
+            "WeightedGMM.fit default (quantile init, tol 1e-4)",
+            t_ours,
+            peer="sklearn GaussianMixture default (k-means init, tol 1e-3)",
+            peer_s=t_sk,
+            note=f"iterations: ours {ours_fit.n_iter_}, sklearn {sk.n_iter_}; different stopping rules",
+        )
+    )
 
     model = ours_fit
     q = np.linspace(X[:, 0].min(), 1.0, 2000)
     ref = gmr_package.GMM(K, priors=model.weights_, means=model.means_, covariances=model.covariances_)
-    t_gmr, t_peer = _interleaved(lambda: gmr(model, q, [0], [1]), lambda: ref.predict(np.array([0]), q[:, None]), 7)
-    rows.append(row("gmr predict, 2000 queries (K=16, 1 -> 1)", t_gmr, peer="gmr 2.0.3 GMM.predict",
-                    peer_s=t_peer, goal="<= gmr", met=t_gmr <= t_peer, note="ours also returns covariances"))
+    t_gmr, t_peer = _interleaved(
+        lambda: gmr(model, q, [0], [1]), lambda: ref.predict(np.array([0]), q[:, None]), 7
+    )
+    rows.append(
+        row(
+            "gmr predict, 2000 queries (K=16, 1 -> 1)",
+            t_gmr,
+            peer="gmr 2.0.3 GMM.predict",
+            peer_s=t_peer,
+            goal="<= gmr",
+            met=t_gmr <= t_peer,
+            note="ours also returns covariances",
+        )
+    )
 
     rng = np.random.default_rng(1)
     a = np.cumsum(rng.standard_normal((2000, 7)), axis=0)
     b = np.cumsum(rng.standard_normal((2400, 7)), axis=0)
-    t_dtw, t_c = _interleaved(lambda: dtw(a, b),
-                              lambda: dtw_ndim.warping_path(a, b, include_distance=True, use_c=True), 5)
-    rows.append(row("dtw path, 7-D, 2000 x 2400 (exact)", t_dtw, peer="dtaidistance 2.5.1 C warping_path",
-                    peer_s=t_c, goal="~ dtaidistance C (we wrap it)", met=t_dtw <= 1.2 * t_c,
-                    note="pure-Python dtaidistance takes ~20 s here"))
+    t_dtw, t_c = _interleaved(
+        lambda: dtw(a, b), lambda: dtw_ndim.warping_path(a, b, include_distance=True, use_c=True), 5
+    )
+    rows.append(
+        row(
+            "dtw path, 7-D, 2000 x 2400 (exact)",
+            t_dtw,
+            peer="dtaidistance 2.5.1 C warping_path",
+            peer_s=t_c,
+            goal="~ dtaidistance C (we wrap it)",
+            met=t_dtw <= 1.2 * t_c,
+            note="pure-Python dtaidistance takes ~20 s here",
+        )
+    )
     return rows

@@ -29,7 +29,7 @@ def _fmt_time(v):
 
 
 def main(argv=None) -> int:
-    names = (argv if argv is not None else sys.argv[1:])
+    names = argv if argv is not None else sys.argv[1:]
     files = sorted(HERE.glob("bench_*.py"))
     if names:
         files = [f for f in files if f.stem.removeprefix("bench_") in names]
@@ -48,7 +48,9 @@ def main(argv=None) -> int:
         return 0
     for col in ("ours", "peer_time"):
         table[col] = table[col].map(_fmt_time)
-    table["speedup_vs_peer"] = table["speedup_vs_peer"].map(lambda v: "" if v is None or v != v else f"{v:.2f}x")
+    table["speedup_vs_peer"] = table["speedup_vs_peer"].map(
+        lambda v: "" if v is None or v != v else f"{v:.2f}x"
+    )
     table["met"] = table["met"].map(lambda v: "" if v is None else ("yes" if v else "NO"))
     with pd.option_context("display.max_colwidth", 60, "display.width", 250):
         print(table.fillna("").to_string(index=False))

@@ -23,7 +23,7 @@
 # *Combining Manipulability and Fatigue for Multi-Metric Authority Arbitration* (Appendix A,
 # Sec. III-B).  The extended version of Fig. 8: the pose sequence HMP, MMP, LMP, MMP, HMP, LMP,
 # HMP (2 min) repeated twice without a break, manipulability-only arbitration, the simulated
-# KUKA iiwa 7 R800 pressing with a(t) · 50 N (closed loop, `repro.simulation.run_experiment`).
+# KUKA iiwa 7 R800 pressing with a(t) · 50 N (closed loop, `repro.experiments.closed_loop.run_experiment`).
 # Rows: (0) m, f (not measured) and a; (1) calculated robot force and measured force.
 #
 # **Where we differ from the paper.** Simulated person and skeleton (`repro.synthetic.human`);
@@ -41,16 +41,18 @@ quick_duration_s = 16.0
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments import claims, control_frame, plot_forces, plot_metrics
+from repro.experiments.arbitration import claims, control_frame, plot_forces, plot_metrics
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 config = experiment("manipulability")
 config = config.replace(duration_s=config.duration_s * repetitions)
 if quick:
     scale = quick_duration_s / config.duration_s
-    config = config.replace(duration_s=quick_duration_s, poses=tuple((p, d * scale * repetitions) for p, d in config.poses))
+    config = config.replace(
+        duration_s=quick_duration_s, poses=tuple((p, d * scale * repetitions) for p, d in config.poses)
+    )
 result = run_experiment(config, seed=seed)
 print(f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s")
 
@@ -63,8 +65,13 @@ axes[1].set_title("(1,0) calculated robot force and measured force")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
-save_figure(fig, "arbitration_app01_manipulability_long", {"control": control_frame(result), "claims": table},
-            output_dir, allow_nan=["m", "f"])
+save_figure(
+    fig,
+    "arbitration_app01_manipulability_long",
+    {"control": control_frame(result), "claims": table},
+    output_dir,
+    allow_nan=["m", "f"],
+)
 
 # %%
 table

@@ -43,9 +43,9 @@ quick_duration_s = 10.0
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from repro.experiments import claims, control_frame, emg_frame, plot_emg, plot_metrics
+from repro.experiments.arbitration import claims, control_frame, emg_frame, plot_emg, plot_metrics
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 results = {}
@@ -78,8 +78,7 @@ for r_rate, res in results.items():
     data[f"control R={r_rate:g}"] = control_frame(res)
     data[f"claims R={r_rate:g}"] = claims(res)
 data["emg"] = emg_frame(results[first])
-save_figure(fig, "arbitration_app02_fatigue_long", data, output_dir,
-            allow_nan=["m", "f"])
+save_figure(fig, "arbitration_app02_fatigue_long", data, output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # With R = 0.5 the muscle recovers five times faster (recovery time constant C_F / R), so the

@@ -44,15 +44,24 @@ quick_duration_s = 10.0
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from repro.experiments import claims, control_frame, emg_frame, fatigue_episodes, plot_emg, plot_metrics
+from repro.experiments.arbitration import (
+    claims,
+    control_frame,
+    emg_frame,
+    fatigue_episodes,
+    plot_emg,
+    plot_metrics,
+)
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 if quick:
     duration_s = quick_duration_s
-results = {r: run_experiment(experiment("high_manipulability", recovery_rate=r, duration_s=duration_s), seed=seed)
-           for r in recovery_rates}
+results = {
+    r: run_experiment(experiment("high_manipulability", recovery_rate=r, duration_s=duration_s), seed=seed)
+    for r in recovery_rates
+}
 
 # %%
 fig, axes = plt.subplots(len(recovery_rates) + 2, 1, figsize=(12, 9), sharex=True)
@@ -78,8 +87,7 @@ for r_rate, res in results.items():
     data[f"control R={r_rate:g}"] = control_frame(res)
     data[f"claims R={r_rate:g}"] = claims(res)
 data["emg"] = emg_frame(results[first])
-save_figure(fig, "arbitration_app03_high_manipulability_long", data, output_dir,
-            allow_nan=["m", "f"])
+save_figure(fig, "arbitration_app03_high_manipulability_long", data, output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # High-fatigue episodes per recovery rate (start, peak f, when f fell below 0.3, whether a = 0.9

@@ -56,8 +56,15 @@ for i, (raw, env, act) in enumerate(zip(session.trials, cal.envelopes, session.a
     t = np.arange(raw.size) / fs
     frames.append(pd.DataFrame(dict(trial=i + 1, t=t, emg_mv=raw, envelope_mv=env, activation_true=act)))
 data = pd.concat(frames, ignore_index=True)
-summary = pd.DataFrame(dict(trial=[1, 2, 3], peak_mv=cal.peaks, peak_time_s=cal.peak_times_s,
-                            mvc_estimate_mv=cal.mvc, mvc_true_mv=session.mvc_mv))
+summary = pd.DataFrame(
+    dict(
+        trial=[1, 2, 3],
+        peak_mv=cal.peaks,
+        peak_time_s=cal.peak_times_s,
+        mvc_estimate_mv=cal.mvc,
+        mvc_true_mv=session.mvc_mv,
+    )
+)
 
 # %%
 fig, axes = plt.subplots(2, 3, figsize=(11, 5), sharex=True, sharey="row")

@@ -59,11 +59,26 @@ step = 15  # plot every 15th sample (100 Hz); the calibration used every sample
 frames = []
 for i, env in enumerate(envelopes):
     t = np.arange(env.size) / fs
-    frames.append(pd.DataFrame(dict(take=i + 1, t=t[::step], activation=activation(env, session.mvc_mv)[::step],
-                                    activation_true=session.activation[i][::step])))
+    frames.append(
+        pd.DataFrame(
+            dict(
+                take=i + 1,
+                t=t[::step],
+                activation=activation(env, session.mvc_mv)[::step],
+                activation_true=session.activation[i][::step],
+            )
+        )
+    )
 data = pd.concat(frames, ignore_index=True)
-summary = pd.DataFrame(dict(take=[1, 2, 3], hold_estimate_s=cal.durations_s, hold_true_s=session.hold_s,
-                            start_s=cal.start_s, stop_s=cal.stop_s))
+summary = pd.DataFrame(
+    dict(
+        take=[1, 2, 3],
+        hold_estimate_s=cal.durations_s,
+        hold_true_s=session.hold_s,
+        start_s=cal.start_s,
+        stop_s=cal.stop_s,
+    )
+)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True, sharey=True)
@@ -79,8 +94,10 @@ for i, ax in enumerate(axes):
     ax.set_ylim(0, 0.6)
 axes[0].legend(loc="upper right", ncol=2, fontsize=7)
 axes[-1].set_xlabel("time (s)")
-fig.suptitle(f"T_end calibration ({muscle}): T_end = {cal.t_end_s:.1f} s (truth {session.t_end_s:.1f} s), "
-             f"C_F = {fatigue_capacity(cal.t_end_s):.2f} s")
+fig.suptitle(
+    f"T_end calibration ({muscle}): T_end = {cal.t_end_s:.1f} s (truth {session.t_end_s:.1f} s), "
+    f"C_F = {fatigue_capacity(cal.t_end_s):.2f} s"
+)
 fig.tight_layout()
 save_figure(fig, "arbitration_app05_endurance_calibration", {"signals": data, "summary": summary}, output_dir)
 

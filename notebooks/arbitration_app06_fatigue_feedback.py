@@ -57,7 +57,7 @@ if quick:
     duration_s = 60.0
 preset = muscle_preset(muscle)
 cycle = [(10.0, 0.03), (5.0, 0.5), (10.0, 0.03), (10.0, 0.5)]  # rest, 5 s lift, rest, 10 s lift
-segments = (cycle * int(np.ceil(duration_s / 35.0)))
+segments = cycle * int(np.ceil(duration_s / 35.0))
 a_true = hold_profile(segments, fs)[: int(duration_s * fs)]
 rec = synthesize_emg(a_true, fs, muscle, seed=seed)
 
@@ -81,7 +81,9 @@ for ax, (R, d) in zip(axes, data.groupby("recovery_rate")):
     ax.plot(d.t, d.activation, color="gold", lw=0.8, label="normalised activation")
     ax.axhline(DEFAULT_THRESHOLD, color="tab:red", lw=1, label=f"activation threshold {DEFAULT_THRESHOLD}")
     ax.plot(d.t, d.fatigue, color="tab:green", lw=1.8, label="fatigue V")
-    ax.set_title(f"{muscle.replace('_', ' ')}: C_F = {preset.capacity:.2f} s (T_end {preset.t_end_s:g} s), R = {R}")
+    ax.set_title(
+        f"{muscle.replace('_', ' ')}: C_F = {preset.capacity:.2f} s (T_end {preset.t_end_s:g} s), R = {R}"
+    )
     ax.set_ylabel("value")
     ax.set_ylim(-0.02, 1.02)
 axes[0].legend(loc="upper right", ncol=3)

@@ -23,9 +23,9 @@
 # *Combining Manipulability and Fatigue for Multi-Metric Authority Arbitration* (Appendix D).
 # The person sees the desired force (red, 50 N) and the collaboratively exerted force measured by
 # the load cell (yellow) during the multi-metric experiment, and adjusts their push to close the
-# gap.  In our closed loop (`repro.simulation.run_experiment("multi_metric")`) the load cell is
+# gap.  In our closed loop (`repro.experiments.closed_loop.run_experiment("multi_metric")`) the load cell is
 # the sum of the contact normal forces between the tool and the table, and the simulated person
-# (`repro.simulation.SimulatedPerson`) reads this display with a 0.25 s reaction delay.
+# (`repro.experiments.closed_loop.SimulatedPerson`) reads this display with a 0.25 s reaction delay.
 # Bottom: how the person shares the task with the robot (their push and the robot's force).
 #
 # **Where we differ from the paper.** The paper's figure is a screenshot of a pyqtgraph window
@@ -42,10 +42,9 @@ quick_duration_s = 20.0
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments import control_frame
-from repro.simulation import steady_states
+from repro.experiments.arbitration import control_frame
+from repro.experiments.closed_loop import experiment, run_experiment, steady_states
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 if quick:

@@ -25,11 +25,11 @@
 # published dimensions, 0.34/0.40/0.40/0.126 m) with a tool pressing on a table (PyBullet,
 # TinyRenderer, headless).  Right: the graph of the figure — the desired force (pink), the
 # robot's end-point force (orange) and the combined force (red) — from the multi-metric
-# experiment run in closed loop (`repro.simulation.run_experiment("multi_metric")`: simulated
+# experiment run in closed loop (`repro.experiments.closed_loop.run_experiment("multi_metric")`: simulated
 # person, EMG, skeleton, FSM and impedance control), one loop of the four poses (80 s).
 #
 # **Where we differ from the paper.** The paper's Fig. 1 is a drawing with a schematic graph; ours
-# is a simulation with a simulated person (`repro.simulation.SimulatedPerson`) instead of a
+# is a simulation with a simulated person (`repro.experiments.closed_loop.SimulatedPerson`) instead of a
 # subject and a render instead of the drawing.  The robot's force is the z component of the
 # impedance law (stable form −D v), the combined force the sum of the contact normal forces.
 
@@ -44,10 +44,10 @@ quick_duration_s = 20.0
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments import claims, control_frame
+from repro.experiments.arbitration import claims, control_frame
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
 from repro.sim.iiwa import IiwaScene
-from repro.simulation import experiment, run_experiment
 
 use_style()
 if quick:

@@ -58,8 +58,11 @@ ax.grid(False)
 
 
 def box(x, y, text, colour="white"):
-    ax.add_patch(FancyBboxPatch((x - 0.088, y - 0.05), 0.176, 0.1, boxstyle="round,pad=0.01",
-                                fc=colour, ec="black", lw=1.2))
+    ax.add_patch(
+        FancyBboxPatch(
+            (x - 0.088, y - 0.05), 0.176, 0.1, boxstyle="round,pad=0.01", fc=colour, ec="black", lw=1.2
+        )
+    )
     ax.text(x, y, text, ha="center", va="center", fontsize=9)
 
 
@@ -71,21 +74,55 @@ for level in levels:
     state = conditions[conditions.level == level].state.iloc[0]
     label = state.replace(" (", "\n(")  # long names on two lines
     box(x, y, f"a = {level:g}\n{label}", "#fde9d9" if level >= 0.6 else "#e2efda")
-    ax.annotate("", xy=(x, y + 0.055), xytext=(0.5, 0.83),
-                arrowprops=dict(arrowstyle="->", lw=1, color="0.3", shrinkA=0, shrinkB=0))
+    ax.annotate(
+        "",
+        xy=(x, y + 0.055),
+        xytext=(0.5, 0.83),
+        arrowprops=dict(arrowstyle="->", lw=1, color="0.3", shrinkA=0, shrinkB=0),
+    )
     rows = conditions[(conditions.level == level) & (conditions["mode"] != "hysteresis")]
     for i, row in enumerate(rows.itertuples()):
-        ax.text(x, y - 0.09 - 0.045 * i, row.condition, ha="center", va="top", fontsize=7.5,
-                color=COLOURS[row.metrics])
+        ax.text(
+            x,
+            y - 0.09 - 0.045 * i,
+            row.condition,
+            ha="center",
+            va="top",
+            fontsize=7.5,
+            color=COLOURS[row.metrics],
+        )
 hyst = conditions[conditions["mode"] == "hysteresis"].iloc[0]
 x9 = xs[0.9]
-ax.annotate("", xy=(x9 - 0.085, 0.58), xytext=(x9 - 0.085, 0.52),
-            arrowprops=dict(arrowstyle="->", lw=1.2, color="tab:green",
-                            connectionstyle="arc3,rad=-1.6"))
-ax.text(x9, 0.25, "hysteresis loop: " + hyst.condition.replace(": ", ":\n"), ha="center",
-        va="top", fontsize=7.5, color="tab:green")
-ax.text(0.99, 0.99, "intervals (m and f)\nlow [0, 0.3)\nmiddle [0.3, 0.7)\nhigh [0.7, 1]",
-        ha="right", va="top", fontsize=8, bbox=dict(fc="white", ec="0.6"))
-ax.text(0.01, 0.99, "multi-metric: 0.9, 0.6, 0.3, 0.1\nsingle-metric: 0.9, 0.5, 0.1",
-        ha="left", va="top", fontsize=8)
+ax.annotate(
+    "",
+    xy=(x9 - 0.085, 0.58),
+    xytext=(x9 - 0.085, 0.52),
+    arrowprops=dict(arrowstyle="->", lw=1.2, color="tab:green", connectionstyle="arc3,rad=-1.6"),
+)
+ax.text(
+    x9,
+    0.25,
+    "hysteresis loop: " + hyst.condition.replace(": ", ":\n"),
+    ha="center",
+    va="top",
+    fontsize=7.5,
+    color="tab:green",
+)
+ax.text(
+    0.99,
+    0.99,
+    "intervals (m and f)\nlow [0, 0.3)\nmiddle [0.3, 0.7)\nhigh [0.7, 1]",
+    ha="right",
+    va="top",
+    fontsize=8,
+    bbox=dict(fc="white", ec="0.6"),
+)
+ax.text(
+    0.01,
+    0.99,
+    "multi-metric: 0.9, 0.6, 0.3, 0.1\nsingle-metric: 0.9, 0.5, 0.1",
+    ha="left",
+    va="top",
+    fontsize=8,
+)
 save_figure(fig, "arbitration_fig03_fsm", conditions, output_dir)

@@ -28,8 +28,9 @@
 # of our arm model (3 shoulder DOF + elbow, 0.30 m / 0.25 m segments; the paper gives no model).
 # Eq. (9) sums *magnitudes* |u_i,z| (singular vectors have arbitrary signs).  Straight-elbow poses
 # are singular: √σ_i of the force ellipsoid is 1/s_i with s_i the singular values of J (largest
-# s first, so the order is the reverse of the paper's σ_1 ≥ σ_2 ≥ σ_3); the s_i are floored at 0.1 m/rad, so the drawn ellipsoid axis
-# along the arm is 1/0.1 = 10 (not infinite).  The sigmoid is centred on our model's medium-pose
+# s first, so the order is the reverse of the paper's σ_1 ≥ σ_2 ≥ σ_3); the s_i are floored at
+# 0.1 m/rad, so the drawn ellipsoid axis along the arm is 1/0.1 = 10 (not infinite).  The sigmoid
+# is centred on our model's medium-pose
 # value (2.56 rad/m) instead of the paper's 1.0283, which belongs to the paper's (unpublished) model.
 # With the elbow straight the humeral rotation cannot be read from three positions (the arm
 # triangle is degenerate); the chain holds the last observed value.
@@ -46,8 +47,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from repro.manipulability import (DEFAULT_FLOOR, MODEL_CENTER, arm_jacobian, arm_joint_angles,
-                                  arm_positions, directional_manipulability, normalize_manipulability)
+from repro.manipulability import (
+    DEFAULT_FLOOR,
+    MODEL_CENTER,
+    arm_jacobian,
+    arm_joint_angles,
+    arm_positions,
+    directional_manipulability,
+    normalize_manipulability,
+)
 from repro.plotting import save_figure, use_style
 from repro.synthetic.human import POSES
 
@@ -67,10 +75,23 @@ for name in poses:
     m = directional_manipulability(J)
     chain[name] = dict(elbow=elbow, wrist=wrist, q=q, u=u, r=sqrt_sigma, m=m)
     for i in range(3):
-        rows.append(dict(pose=name, axis=i + 1, q1=q[0], q2=q[1], q3=q[2], q4=q[3],
-                         sqrt_sigma=sqrt_sigma[i], u_x=u[0, i], u_y=u[1, i], u_z=u[2, i],
-                         term=abs(u[2, i]) * sqrt_sigma[i], m_raw=m,
-                         m_norm=normalize_manipulability(m, MODEL_CENTER)))
+        rows.append(
+            dict(
+                pose=name,
+                axis=i + 1,
+                q1=q[0],
+                q2=q[1],
+                q3=q[2],
+                q4=q[3],
+                sqrt_sigma=sqrt_sigma[i],
+                u_x=u[0, i],
+                u_y=u[1, i],
+                u_z=u[2, i],
+                term=abs(u[2, i]) * sqrt_sigma[i],
+                m_raw=m,
+                m_norm=normalize_manipulability(m, MODEL_CENTER),
+            )
+        )
 data = pd.DataFrame(rows)
 
 # %%
@@ -85,8 +106,12 @@ for row, name in enumerate(poses):
     ax.text(*c["elbow"], " elbow", fontsize=7)
     ax.set_title(f"{name}: positions, arm triangle (m)")
     ax.plot([0, c["wrist"][0]], [0, c["wrist"][1]], [0, c["wrist"][2]], "--", color="0.5", lw=1)
-    ax.set_xlim(-0.1, 0.6); ax.set_ylim(-0.35, 0.35); ax.set_zlim(-0.6, 0.1)
-    ax.set_xlabel("x"); ax.set_ylabel("y"); ax.set_zlabel("z")
+    ax.set_xlim(-0.1, 0.6)
+    ax.set_ylim(-0.35, 0.35)
+    ax.set_zlim(-0.6, 0.1)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
 
     ax = fig.add_subplot(len(poses), 4, 4 * row + 2)
     ax.bar(["flexion", "abduction", "rotation", "elbow"], np.rad2deg(c["q"]), color="tab:blue")
@@ -101,12 +126,21 @@ for row, name in enumerate(poses):
     ax.plot_surface(*(ell + c["wrist"][:, None, None]), color="tab:orange", alpha=0.35, lw=0)
     ax.plot(*pts.T, "-o", color="k", lw=1)
     z_extent = scale * c["m"]
-    ax.plot([c["wrist"][0]] * 2, [c["wrist"][1]] * 2, [c["wrist"][2] - z_extent, c["wrist"][2] + z_extent],
-            color="tab:red", lw=2.5, label="m along z")
-    ax.set_title(f"{name}: force ellipsoid, m = {c['m']:.2f} rad/m, "
-                 f"normalised {normalize_manipulability(c['m'], MODEL_CENTER):.2f}")
+    ax.plot(
+        [c["wrist"][0]] * 2,
+        [c["wrist"][1]] * 2,
+        [c["wrist"][2] - z_extent, c["wrist"][2] + z_extent],
+        color="tab:red",
+        lw=2.5,
+        label="m along z",
+    )
+    ax.set_title(
+        f"{name}: force ellipsoid, m = {c['m']:.2f} rad/m, "
+        f"normalised {normalize_manipulability(c['m'], MODEL_CENTER):.2f}"
+    )
     lim = 0.45
-    ax.set_xlim(c["wrist"][0] - lim, c["wrist"][0] + lim); ax.set_ylim(c["wrist"][1] - lim, c["wrist"][1] + lim)
+    ax.set_xlim(c["wrist"][0] - lim, c["wrist"][0] + lim)
+    ax.set_ylim(c["wrist"][1] - lim, c["wrist"][1] + lim)
     ax.set_zlim(c["wrist"][2] - lim, c["wrist"][2] + lim)
     ax.legend(loc="upper left")
 

@@ -66,8 +66,12 @@ for col, p in enumerate(poses):
         ax = axes[row, col]
         for a, b in BONES:
             right_arm = {a, b} <= {"shoulder_right", "elbow_right", "wrist_right"}
-            ax.plot([f[a][i], f[b][i]], [f[a][j], f[b][j]], color="tab:red" if right_arm else "0.35",
-                    lw=2.2 if right_arm else 1.3)
+            ax.plot(
+                [f[a][i], f[b][i]],
+                [f[a][j], f[b][j]],
+                color="tab:red" if right_arm else "0.35",
+                lw=2.2 if right_arm else 1.3,
+            )
         pts = np.array(list(f.values()))
         ax.plot(pts[:, i], pts[:, j], "o", ms=2.5, color="k")
         ax.set_aspect("equal")
@@ -84,4 +88,6 @@ fig.tight_layout()
 save_figure(fig, "arbitration_fig05_skeleton", data, output_dir)
 
 # %%
-data.pivot_table(index="pose", columns="joint", values="y").loc[poses, ["shoulder_right", "elbow_right", "wrist_right"]]
+data.pivot_table(index="pose", columns="joint", values="y").loc[
+    poses, ["shoulder_right", "elbow_right", "wrist_right"]
+]

@@ -55,10 +55,14 @@ shown = data[data.groupby("panel").cumcount() % 10 == 0]
 
 # %%
 labels = {
-    (0, 0): "m low (0.15), f swept", (0, 1): "m middle (0.5), f swept",
-    (0, 2): "m high (0.85), f swept", (0, 3): "m not measured, f swept",
-    (1, 0): "f low (0.15), m swept", (1, 1): "f middle (0.5), m swept",
-    (1, 2): "f high (0.85), m swept", (1, 3): "f not measured, m swept",
+    (0, 0): "m low (0.15), f swept",
+    (0, 1): "m middle (0.5), f swept",
+    (0, 2): "m high (0.85), f swept",
+    (0, 3): "m not measured, f swept",
+    (1, 0): "f low (0.15), m swept",
+    (1, 1): "f middle (0.5), m swept",
+    (1, 2): "f high (0.85), m swept",
+    (1, 3): "f not measured, m swept",
 }
 fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True, sharey=True)
 for (column, row), panel in shown.groupby(["column", "row"]):
@@ -84,7 +88,9 @@ save_figure(fig, "arbitration_fig06_pre_experiment", shown, output_dir, allow_na
 # (0,3) and (1,3): single-metric levels 0.1 / 0.5 / 0.9.
 
 # %%
-summary = (data.groupby("panel")["level"]
-           .apply(lambda s: [k for k, _ in itertools.groupby(s.round(2))])
-           .rename("levels visited, in order"))
+summary = (
+    data.groupby("panel")["level"]
+    .apply(lambda s: [k for k, _ in itertools.groupby(s.round(2))])
+    .rename("levels visited, in order")
+)
 summary

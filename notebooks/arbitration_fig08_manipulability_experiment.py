@@ -48,20 +48,21 @@ quick_duration_s = 24.0
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments import claims, control_frame, plot_forces, plot_metrics, plot_poses
+from repro.experiments.arbitration import claims, control_frame, plot_forces, plot_metrics, plot_poses
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 config = experiment("manipulability", duration_s=duration_s)
 if quick:
     # the same schedule compressed to quick_duration_s, so every pose still appears once
     scale = quick_duration_s / duration_s
-    config = config.replace(duration_s=quick_duration_s,
-                            poses=tuple((p, d * scale) for p, d in config.poses))
+    config = config.replace(duration_s=quick_duration_s, poses=tuple((p, d * scale) for p, d in config.poses))
 result = run_experiment(config, seed=seed)
-print(f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s "
-      f"(real-time factor {result.real_time_factor:.1f})")
+print(
+    f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s "
+    f"(real-time factor {result.real_time_factor:.1f})"
+)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7), sharex=True, gridspec_kw={"height_ratios": [0.5, 1.3, 1.3]})
@@ -75,8 +76,7 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig08_manipulability_experiment", data, output_dir,
-            allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig08_manipulability_experiment", data, output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Levels visited in order, and the measured claims: in the steady states the measured (load

@@ -49,9 +49,17 @@ quick_duration_s = 20.0
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments import claims, control_frame, emg_frame, fatigue_episodes, plot_emg, plot_forces, plot_metrics
+from repro.experiments.arbitration import (
+    claims,
+    control_frame,
+    emg_frame,
+    fatigue_episodes,
+    plot_emg,
+    plot_forces,
+    plot_metrics,
+)
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 config = experiment("fatigue", recovery_rate=recovery_rate, duration_s=duration_s)
@@ -59,8 +67,10 @@ if quick:
     # one 10 s lift early on, so the high state and the hysteresis appear in a short run
     config = config.replace(duration_s=quick_duration_s, lifts=((2.0, 10.0),), lift_period_s=0.0)
 result = run_experiment(config, seed=seed)
-print(f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s "
-      f"(real-time factor {result.real_time_factor:.1f})")
+print(
+    f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s "
+    f"(real-time factor {result.real_time_factor:.1f})"
+)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
@@ -74,8 +84,7 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig09_fatigue_experiment", data, output_dir,
-            allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig09_fatigue_experiment", data, output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Fatigue hysteresis: each time f enters the high interval, a goes to 0.9 and stays there until

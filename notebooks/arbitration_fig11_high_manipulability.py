@@ -32,7 +32,7 @@
 # Rows: (0) f, m and a; (1) calculated robot force, measured combined force, the person's push;
 # (2) raw EMG, normalised envelope and f.
 #
-# **Where we differ from the paper.** Simulated person (`repro.simulation.SimulatedPerson`), EMG
+# **Where we differ from the paper.** Simulated person (`repro.experiments.closed_loop.SimulatedPerson`), EMG
 # and skeleton (`repro.synthetic.human`, pose `D_HMP`).  Impedance law with −D v (the paper's
 # +D v is unstable), K_z = 250 N/m.
 
@@ -48,16 +48,26 @@ quick_duration_s = 20.0
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments import claims, control_frame, emg_frame, fatigue_episodes, plot_emg, plot_forces, plot_metrics
+from repro.experiments.arbitration import (
+    claims,
+    control_frame,
+    emg_frame,
+    fatigue_episodes,
+    plot_emg,
+    plot_forces,
+    plot_metrics,
+)
+from repro.experiments.closed_loop import experiment, run_experiment
 from repro.plotting import save_figure, use_style
-from repro.simulation import experiment, run_experiment
 
 use_style()
 if quick:
     duration_s = quick_duration_s
 config = experiment("high_manipulability", recovery_rate=recovery_rate, duration_s=duration_s)
 result = run_experiment(config, seed=seed)
-print(f"simulated {duration_s:g} s in {result.timing['total']:.1f} s (real-time factor {result.real_time_factor:.1f})")
+print(
+    f"simulated {duration_s:g} s in {result.timing['total']:.1f} s (real-time factor {result.real_time_factor:.1f})"
+)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
@@ -71,8 +81,7 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig11_high_manipulability", data, output_dir,
-            allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig11_high_manipulability", data, output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Does fatigue reach the high state only in the first loops and the intermediate state later, as

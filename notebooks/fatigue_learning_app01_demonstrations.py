@@ -90,15 +90,15 @@ scene = demos.scene
 for name, c in scene.circle_centers.items():
     ax_top.add_patch(plt.Circle((c[1], c[0]), scene.circle_radius, fill=False, color="tab:red"))
     ax_top.annotate(name, (c[1], c[0]), xytext=(0, 10), textcoords="offset points", ha="center")
-ax_top.add_patch(plt.Circle(scene.obstacle_xy[::-1], scene.obstacle_radii[0], color="tab:blue",
-                            alpha=0.4))
+ax_top.add_patch(plt.Circle(scene.obstacle_xy[::-1], scene.obstacle_radii[0], color="tab:blue", alpha=0.4))
 ax_top.set_aspect("equal")
 ax_top.set_xlabel("y (m)")
 ax_top.set_ylabel("x (m)")
 ax_top.set_title("pen paths from above")
 for r, z0, z1 in scene.cylinders():
-    ax_side.add_patch(plt.Rectangle((scene.obstacle_xy[1] - r, z0), 2 * r, z1 - z0, color="tab:blue",
-                                    alpha=0.4))
+    ax_side.add_patch(
+        plt.Rectangle((scene.obstacle_xy[1] - r, z0), 2 * r, z1 - z0, color="tab:blue", alpha=0.4)
+    )
 ax_side.axhline(scene.table_top_z, color="0.5", lw=1)
 ax_side.set_aspect("equal")
 ax_side.set_xlabel("y (m)")
@@ -118,30 +118,56 @@ ax_dev.scatter(trials, deviation * 1e3, c=demos.fatigue, cmap=cmap, norm=norm, s
 ax_dev.set_xlabel("trial")
 ax_dev.set_ylabel("mean distance to reference path (mm)")
 fig.subplots_adjust(hspace=0.55, wspace=0.45, right=0.9)
-fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), cax=fig.add_axes([0.925, 0.11, 0.012, 0.77]),
-             label="latent fatigue of the trial")
+fig.colorbar(
+    cm.ScalarMappable(norm=norm, cmap=cmap),
+    cax=fig.add_axes([0.925, 0.11, 0.012, 0.77]),
+    label="latent fatigue of the trial",
+)
 
-traces = pd.concat([
-    pd.DataFrame({"trial": i + 1, "fatigue": f, "t_s": t[::step],
-                  **{name: q[::step, k] for k, name in enumerate(demos.paper_joint_names)},
-                  "tip_x_m": tip[::step, 0], "tip_y_m": tip[::step, 1], "tip_z_m": tip[::step, 2]})
-    for i, (q, t, tip, f) in enumerate(zip(demos.joints, demos.times, demos.tip, demos.fatigue))]
-    + [pd.DataFrame({"trial": 0, "fatigue": 0.0, "t_s": demos.reference_times[::step],
-                     **{name: demos.reference_joints[::step, k]
-                        for k, name in enumerate(demos.paper_joint_names)},
-                     "tip_x_m": demos.reference_tip[::step, 0],
-                     "tip_y_m": demos.reference_tip[::step, 1],
-                     "tip_z_m": demos.reference_tip[::step, 2]})], ignore_index=True)
+traces = pd.concat(
+    [
+        pd.DataFrame(
+            {
+                "trial": i + 1,
+                "fatigue": f,
+                "t_s": t[::step],
+                **{name: q[::step, k] for k, name in enumerate(demos.paper_joint_names)},
+                "tip_x_m": tip[::step, 0],
+                "tip_y_m": tip[::step, 1],
+                "tip_z_m": tip[::step, 2],
+            }
+        )
+        for i, (q, t, tip, f) in enumerate(zip(demos.joints, demos.times, demos.tip, demos.fatigue))
+    ]
+    + [
+        pd.DataFrame(
+            {
+                "trial": 0,
+                "fatigue": 0.0,
+                "t_s": demos.reference_times[::step],
+                **{name: demos.reference_joints[::step, k] for k, name in enumerate(demos.paper_joint_names)},
+                "tip_x_m": demos.reference_tip[::step, 0],
+                "tip_y_m": demos.reference_tip[::step, 1],
+                "tip_z_m": demos.reference_tip[::step, 2],
+            }
+        )
+    ],
+    ignore_index=True,
+)
 ref_pokes = poke_errors(demos.reference_tip, scene)
-summary = pd.DataFrame({"trial": np.r_[0, trials], "duration_s": np.r_[demos.reference_times[-1],
-                                                                       demos.durations_s],
-                        "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m],
-                        "tremor_rms_measured_m": np.sqrt(np.r_[tremor_band_power(
-                            demos.reference_tip, demos.rate_hz).sum(), power] / 3),
-                        "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m],
-                        "mean_path_distance_m": np.r_[0.0, deviation],
-                        **{f"poke_{c}_m": [p.distance_m[k] for p in [ref_pokes, *pokes]]
-                           for k, c in enumerate("ABC")}})
+summary = pd.DataFrame(
+    {
+        "trial": np.r_[0, trials],
+        "duration_s": np.r_[demos.reference_times[-1], demos.durations_s],
+        "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m],
+        "tremor_rms_measured_m": np.sqrt(
+            np.r_[tremor_band_power(demos.reference_tip, demos.rate_hz).sum(), power] / 3
+        ),
+        "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m],
+        "mean_path_distance_m": np.r_[0.0, deviation],
+        **{f"poke_{c}_m": [p.distance_m[k] for p in [ref_pokes, *pokes]] for k, c in enumerate("ABC")},
+    }
+)
 # One table: every 10 Hz sample of every trial with its trial's summary repeated alongside.
 data = traces.merge(summary, on="trial", how="left", validate="many_to_one")
 save_figure(fig, "fatigue_learning_app01_demonstrations", data, output_dir)

@@ -69,6 +69,7 @@ synthetic = semg_session(seed, max_duration_s=8.0 if quick else None)
 # on channel 2 and over all eight channels, beside the paper's values for its subject (DESA-1;
 # the Hilbert estimate for comparison).
 
+
 # %%
 def band_means(segments, ch=None, est="desa1"):
     tables = [aie_aif(rec.emg[s].astype(float), fs, window_s=2.0, method=est) for s in segments]
@@ -82,13 +83,20 @@ paper = pd.DataFrame({"aie": [39.55, 22.29, 16.81], "aif": [4.57, 31.36, 62.95]}
 ch2 = band_means(contractions, channel)
 allch = band_means(contractions)
 hil = band_means(contractions, channel, "hilbert")
-comparison = pd.DataFrame({
-    "band (Hz)": [f"{lo:g}-{hi:g}" for lo, hi in band_limits(fs)],
-    "paper AIE": paper.aie, "ours AIE ch2": ch2.aie.round(2), "ours AIE all ch": allch.aie.round(2),
-    "paper AIF (Hz)": paper.aif, "ours AIF ch2 (Hz)": ch2.aif.round(2),
-    "ours AIF Hilbert ch2 (Hz)": hil.aif.round(2), "invalid share ch2": ch2.invalid_fraction.round(3),
-})
+comparison = pd.DataFrame(
+    {
+        "band (Hz)": [f"{lo:g}-{hi:g}" for lo, hi in band_limits(fs)],
+        "paper AIE": paper.aie,
+        "ours AIE ch2": ch2.aie.round(2),
+        "ours AIE all ch": allch.aie.round(2),
+        "paper AIF (Hz)": paper.aif,
+        "ours AIF ch2 (Hz)": ch2.aif.round(2),
+        "ours AIF Hilbert ch2 (Hz)": hil.aif.round(2),
+        "invalid share ch2": ch2.invalid_fraction.round(3),
+    }
+)
 print(comparison.to_string(index=False))
+
 
 # %%
 def segment_panel(x, start_s, label):
@@ -100,12 +108,18 @@ def segment_panel(x, start_s, label):
     i0, n = int(round(start_s * fs)), int(round(segment_s * fs))
     cut = slice(i0, i0 + n)
     t = np.arange(n) / fs
-    rows = [pd.DataFrame({"source": label, "band": -1, "t": t, "x": (x - x.mean())[cut],
-                          "envelope": np.nan, "aie": np.nan})]
+    rows = [
+        pd.DataFrame(
+            {"source": label, "band": -1, "t": t, "x": (x - x.mean())[cut], "envelope": np.nan, "aie": np.nan}
+        )
+    ]
     for b, xb in enumerate(bands):
         env = energy_separation(xb, fs, method).amplitude[cut]
-        rows.append(pd.DataFrame({"source": label, "band": b, "t": t, "x": xb[cut], "envelope": env,
-                                  "aie": np.nanmean(env)}))
+        rows.append(
+            pd.DataFrame(
+                {"source": label, "band": b, "t": t, "x": xb[cut], "envelope": env, "aie": np.nanmean(env)}
+            )
+        )
     return pd.concat(rows, ignore_index=True)
 
 
@@ -114,8 +128,13 @@ def segment_panel(x, start_s, label):
 real_x = rec.emg[contractions[0], channel].astype(float)
 synth_x = synthetic.recordings[0][:, synthetic.biceps_channel].astype(float)
 synth_start = max(0.0, len(synth_x) / fs / 2 - segment_s / 2)
-data = pd.concat([segment_panel(real_x, 1.0, "real MYO (fist)"),
-                  segment_panel(synth_x, synth_start, "synthetic (trial 1)")], ignore_index=True)
+data = pd.concat(
+    [
+        segment_panel(real_x, 1.0, "real MYO (fist)"),
+        segment_panel(synth_x, synth_start, "synthetic (trial 1)"),
+    ],
+    ignore_index=True,
+)
 
 titles = {-1: "raw sEMG (mean removed)", 0: "band 0-10 Hz", 1: "band 10-50 Hz", 2: "band 50-100 Hz"}
 fig, axes = plt.subplots(4, 2, figsize=(9, 8), sharex=True)

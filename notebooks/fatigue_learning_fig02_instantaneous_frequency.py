@@ -61,6 +61,7 @@ if quick:
 synthetic = semg_session(seed, max_duration_s=8.0 if quick else None)
 limits = band_limits(fs)
 
+
 # %%
 def frequency_panel(x, start_s, label):
     """Instantaneous (DESA-1, Hilbert) and dominant frequency of each subband in one window."""
@@ -73,17 +74,32 @@ def frequency_panel(x, start_s, label):
         desa = energy_separation(xb, fs, "desa1")
         hil = hilbert_am_fm(xb, fs)
         f = desa.frequency[cut]
-        rows.append(pd.DataFrame({"source": label, "band": b, "t": t, "f_desa1": f,
-                                  "f_hilbert": hil.frequency[cut], "aif": np.nanmean(f),
-                                  "invalid_fraction": 1 - desa.valid[cut].mean()}))
+        rows.append(
+            pd.DataFrame(
+                {
+                    "source": label,
+                    "band": b,
+                    "t": t,
+                    "f_desa1": f,
+                    "f_hilbert": hil.frequency[cut],
+                    "aif": np.nanmean(f),
+                    "invalid_fraction": 1 - desa.valid[cut].mean(),
+                }
+            )
+        )
     return pd.concat(rows, ignore_index=True)
 
 
 real_x = rec.emg[contractions[0], channel].astype(float)
 synth_x = synthetic.recordings[0][:, synthetic.biceps_channel].astype(float)
 synth_start = max(0.0, len(synth_x) / fs / 2 - segment_s / 2)
-data = pd.concat([frequency_panel(real_x, 1.0, "real MYO (fist)"),
-                  frequency_panel(synth_x, synth_start, "synthetic (trial 1)")], ignore_index=True)
+data = pd.concat(
+    [
+        frequency_panel(real_x, 1.0, "real MYO (fist)"),
+        frequency_panel(synth_x, synth_start, "synthetic (trial 1)"),
+    ],
+    ignore_index=True,
+)
 
 fig, axes = plt.subplots(3, 2, figsize=(9, 7), sharex=True)
 for col, (source, panel) in enumerate(data.groupby("source", sort=False)):
@@ -102,23 +118,40 @@ for col, (source, panel) in enumerate(data.groupby("source", sort=False)):
 for ax in axes[-1]:
     ax.set_xlabel("time (s)")
 fig.tight_layout()
-save_figure(fig, "fatigue_learning_fig02_instantaneous_frequency", data, output_dir,
-            allow_nan=["f_desa1"])
+save_figure(fig, "fatigue_learning_fig02_instantaneous_frequency", data, output_dir, allow_nan=["f_desa1"])
 
 # %% [markdown]
 # Dominant frequencies of the real recording over all 2 s windows of the fist contractions (channel 2),
 # beside the paper's 4.57 / 31.36 / 62.95 Hz.
 
 # %%
-tables = {m: pd.concat([aie_aif(rec.emg[s].astype(float), fs, 2.0, method=m) for s in contractions])
-          for m in ("desa1", "hilbert")}
-summary = pd.DataFrame({
-    "band (Hz)": [f"{lo:g}-{hi:g}" for lo, hi in limits],
-    "paper AIF (Hz)": [4.57, 31.36, 62.95],
-    "ours DESA-1 (Hz)": tables["desa1"].query("channel == @channel").groupby("band").aif.mean().round(2).to_numpy(),
-    "ours Hilbert (Hz)": tables["hilbert"].query("channel == @channel").groupby("band").aif.mean().round(2).to_numpy(),
-    "DESA-1 masked share": tables["desa1"].query("channel == @channel").groupby("band")
-    .invalid_fraction.mean().round(3).to_numpy(),
-})
+tables = {
+    m: pd.concat([aie_aif(rec.emg[s].astype(float), fs, 2.0, method=m) for s in contractions])
+    for m in ("desa1", "hilbert")
+}
+summary = pd.DataFrame(
+    {
+        "band (Hz)": [f"{lo:g}-{hi:g}" for lo, hi in limits],
+        "paper AIF (Hz)": [4.57, 31.36, 62.95],
+        "ours DESA-1 (Hz)": tables["desa1"]
+        .query("channel == @channel")
+        .groupby("band")
+        .aif.mean()
+        .round(2)
+        .to_numpy(),
+        "ours Hilbert (Hz)": tables["hilbert"]
+        .query("channel == @channel")
+        .groupby("band")
+        .aif.mean()
+        .round(2)
+        .to_numpy(),
+        "DESA-1 masked share": tables["desa1"]
+        .query("channel == @channel")
+        .groupby("band")
+        .invalid_fraction.mean()
+        .round(3)
+        .to_numpy(),
+    }
+)
 print(summary.to_string(index=False))
 summary

@@ -50,42 +50,63 @@ if quick:
 with Baxter(visual=True) as robot:
     robot.set_joints(robot.rest_pose)
     # PyBullet's yaw: 0 looks from the robot's right side (-y), 90 from its front (+x).
-    full = robot.render(width=width, height=height, target=(0.15, -0.05, -0.30), distance=2.9,
-                        yaw=70, pitch=-12)
-    arm = robot.render(width=width, height=height, target=(0.35, -0.40, 0.10), distance=1.5,
-                       yaw=20, pitch=-12)
+    full = robot.render(
+        width=width, height=height, target=(0.15, -0.05, -0.30), distance=2.9, yaw=70, pitch=-12
+    )
+    arm = robot.render(
+        width=width, height=height, target=(0.35, -0.40, 0.10), distance=1.5, yaw=20, pitch=-12
+    )
     links = robot.link_positions()
     q = robot.joints()
     names = robot.paper_joint_names
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(10, 5.2))
-for ax, r, title in zip(axes, (full, arm), ("Baxter (rest pose, pen on the right gripper)",
-                                            "right arm: the seven joints")):
+for ax, r, title in zip(
+    axes, (full, arm), ("Baxter (rest pose, pen on the right gripper)", "right arm: the seven joints")
+):
     ax.imshow(r.image)
     ax.set_title(title)
     ax.set_axis_off()
 px = arm.pixels(np.array([links[n] for n in (*names, "tip")]))
 for (u, v), name in zip(px, (*names, "pen tip")):
     axes[1].plot(u, v, "o", ms=4, color="yellow", mec="k")
-    axes[1].annotate(name, (u, v), xytext=(6, -6), textcoords="offset points", color="w",
-                     fontsize=8, bbox=dict(fc="k", alpha=0.5, lw=0, pad=1))
+    axes[1].annotate(
+        name,
+        (u, v),
+        xytext=(6, -6),
+        textcoords="offset points",
+        color="w",
+        fontsize=8,
+        bbox=dict(fc="k", alpha=0.5, lw=0, pad=1),
+    )
 fig.tight_layout()
 
 
 def image_stats(r):
     img = r.image.astype(float)
     background = np.all(r.image == r.image[0, 0], axis=2)
-    return dict(mean_red=img[..., 0].mean(), mean_green=img[..., 1].mean(),
-                mean_blue=img[..., 2].mean(), foreground_fraction=1 - background.mean(), **r.camera)
+    return dict(
+        mean_red=img[..., 0].mean(),
+        mean_green=img[..., 1].mean(),
+        mean_blue=img[..., 2].mean(),
+        foreground_fraction=1 - background.mean(),
+        **r.camera,
+    )
 
 
 # One long table (panel, item, quantity, value): the panels describe different things.
-rows = [("camera", view, key, float(val)) for view, r in (("robot", full), ("arm", arm))
-        for key, val in image_stats(r).items()]
+rows = [
+    ("camera", view, key, float(val))
+    for view, r in (("robot", full), ("arm", arm))
+    for key, val in image_stats(r).items()
+]
 for k, name in enumerate(names):
-    rows += [("joints", name, "angle_rad", float(q[k])), ("joints", name, "u_px", float(px[k, 0])),
-             ("joints", name, "v_px", float(px[k, 1]))]
+    rows += [
+        ("joints", name, "angle_rad", float(q[k])),
+        ("joints", name, "u_px", float(px[k, 0])),
+        ("joints", name, "v_px", float(px[k, 1])),
+    ]
     rows += [("joints", name, f"{axis}_m", float(links[name][i])) for i, axis in enumerate("xyz")]
 rows += [("joints", "pen tip", f"{axis}_m", float(links["tip"][i])) for i, axis in enumerate("xyz")]
 data = pd.DataFrame(rows, columns=["panel", "item", "quantity", "value"])

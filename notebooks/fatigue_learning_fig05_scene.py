@@ -60,17 +60,22 @@ path = reference_path(scene, duration_s=20.0, rate_hz=50.0)
 with Baxter(visual=True, scene=scene) as robot:
     rest = robot.inverse_kinematics(scene.rest_position)
     robot.set_joints(rest.joints)
-    wide = robot.render(width=width, height=height, target=(0.45, -0.30, -0.20), distance=2.3,
-                        yaw=110, pitch=-25)
-    close = robot.render(width=width, height=height, target=(0.66, -0.38, -0.12), distance=0.95,
-                         yaw=110, pitch=-38)
+    wide = robot.render(
+        width=width, height=height, target=(0.45, -0.30, -0.20), distance=2.3, yaw=110, pitch=-25
+    )
+    close = robot.render(
+        width=width, height=height, target=(0.66, -0.38, -0.12), distance=0.95, yaw=110, pitch=-38
+    )
     tip = robot.tip_position()
 points = {"O": scene.rest_position, **scene.circle_centers}
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
-for ax, r, title in zip(axes, (wide, close), ("Baxter, the table and the obstacle O",
-                                              "pen at rest on O; the task path A → O → B → O → C → O")):
+for ax, r, title in zip(
+    axes,
+    (wide, close),
+    ("Baxter, the table and the obstacle O", "pen at rest on O; the task path A → O → B → O → C → O"),
+):
     ax.imshow(r.image)
     ax.set_title(title)
     ax.set_axis_off()
@@ -78,9 +83,16 @@ px_path = close.pixels(path.tip)
 axes[1].plot(px_path[:, 0], px_path[:, 1], color="cyan", lw=1.2, alpha=0.9)
 px_points = close.pixels(np.array(list(points.values())))
 for (u, v), name in zip(px_points, points):
-    axes[1].annotate(name, (u, v), xytext=(8, 8 if name != "O" else -14), textcoords="offset points",
-                     color="w", fontsize=10, weight="bold",
-                     bbox=dict(fc="k", alpha=0.55, lw=0, pad=1.5))
+    axes[1].annotate(
+        name,
+        (u, v),
+        xytext=(8, 8 if name != "O" else -14),
+        textcoords="offset points",
+        color="w",
+        fontsize=10,
+        weight="bold",
+        bbox=dict(fc="k", alpha=0.55, lw=0, pad=1.5),
+    )
 axes[1].set_xlim(0, close.image.shape[1])
 axes[1].set_ylim(close.image.shape[0], 0)
 fig.tight_layout()
@@ -88,24 +100,39 @@ fig.tight_layout()
 
 def image_stats(r):
     img = r.image.astype(float)
-    return dict(mean_red=img[..., 0].mean(), mean_green=img[..., 1].mean(),
-                mean_blue=img[..., 2].mean(), **r.camera)
+    return dict(
+        mean_red=img[..., 0].mean(), mean_green=img[..., 1].mean(), mean_blue=img[..., 2].mean(), **r.camera
+    )
 
 
-rows = [("camera", view, key, float(val)) for view, r in (("wide", wide), ("close", close))
-        for key, val in image_stats(r).items()]
+rows = [
+    ("camera", view, key, float(val))
+    for view, r in (("wide", wide), ("close", close))
+    for key, val in image_stats(r).items()
+]
 for (name, xyz), (u, v) in zip(points.items(), px_points):
     rows += [("scene", name, f"{axis}_m", float(xyz[i])) for i, axis in enumerate("xyz")]
     rows += [("scene", name, "u_px", float(u)), ("scene", name, "v_px", float(v))]
 for i, (radius, z0, z1) in enumerate(scene.cylinders()):
-    rows += [("scene", f"cylinder {i + 1}", "radius_m", radius), ("scene", f"cylinder {i + 1}", "z_bottom_m", z0),
-             ("scene", f"cylinder {i + 1}", "z_top_m", z1)]
+    rows += [
+        ("scene", f"cylinder {i + 1}", "radius_m", radius),
+        ("scene", f"cylinder {i + 1}", "z_bottom_m", z0),
+        ("scene", f"cylinder {i + 1}", "z_top_m", z1),
+    ]
 rows += [("pen", "tip", f"{axis}_m", float(tip[i])) for i, axis in enumerate("xyz")]
 rows += [("pen", "tip", "ik_error_m", rest.error_m)]
 rows += [("pen", name, "angle_rad", float(a)) for name, a in zip(robot.paper_joint_names, rest.joints)]
 data = pd.DataFrame(rows, columns=["panel", "item", "quantity", "value"])
-path_frame = pd.DataFrame({"t_s": path.times, "x_m": path.tip[:, 0], "y_m": path.tip[:, 1],
-                           "z_m": path.tip[:, 2], "u_px": px_path[:, 0], "v_px": px_path[:, 1]})
+path_frame = pd.DataFrame(
+    {
+        "t_s": path.times,
+        "x_m": path.tip[:, 0],
+        "y_m": path.tip[:, 1],
+        "z_m": path.tip[:, 2],
+        "u_px": px_path[:, 0],
+        "v_px": px_path[:, 1],
+    }
+)
 long_path = path_frame.melt(id_vars="t_s", var_name="quantity", value_name="value")
 long_path = long_path.assign(panel="path", item=long_path.t_s.map(lambda t: f"t={t:.2f}s"))
 data = pd.concat([data, long_path[["panel", "item", "quantity", "value"]]], ignore_index=True)

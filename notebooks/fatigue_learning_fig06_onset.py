@@ -47,21 +47,24 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from repro.fatigue import PAPER_WEIGHTS, fatigue_onset, feature_by_trial, trial_weights
+from repro.fatigue import fatigue_onset, feature_by_trial, trial_weights
 from repro.plotting import save_figure, use_style
 from repro.synthetic.semg import semg_session
 
 use_style()
 # quick: the first 10 s of each trial (5 windows), same chain
 data = semg_session(seed, max_duration_s=10.0 if quick else None)
-feature = feature_by_trial(data.recordings, data.fs, channel=data.biceps_channel, band=band,
-                           window_s=window_s, method=method)
+feature = feature_by_trial(
+    data.recordings, data.fs, channel=data.biceps_channel, band=band, window_s=window_s, method=method
+)
 onset = fatigue_onset(feature.trial, feature.value)
 weights = trial_weights(onset)
 paper = trial_weights(onset, preset="paper")
-print(f"onset of fatigue: estimated {onset.onset:.2f}, true {data.onset_trial:.2f} "
-      f"(error {onset.onset - data.onset_trial:+.2f} trials); cubic coefficients c0..c3 = "
-      f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {feature.invalid_fraction.mean():.3f}")
+print(
+    f"onset of fatigue: estimated {onset.onset:.2f}, true {data.onset_trial:.2f} "
+    f"(error {onset.onset - data.onset_trial:+.2f} trials); cubic coefficients c0..c3 = "
+    f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {feature.invalid_fraction.mean():.3f}"
+)
 
 # %%
 means = feature.groupby("trial").value.mean()
@@ -78,8 +81,14 @@ ax.axvline(data.onset_trial, color="tab:red", ls=":", lw=1.4, label=f"true onset
 for i, r in selected.reset_index(drop=True).iterrows():
     y = onset.polynomial(r.trial)
     ax.plot(r.trial, y, "D", color="tab:orange", ms=7, zorder=5)
-    ax.annotate(f"{r.weight:.2f}\n({r.paper_weight:.1f})", (r.trial, y), textcoords="offset points",
-                xytext=(0, 10) if i % 2 == 0 else (0, -30), ha="center", fontsize=7)
+    ax.annotate(
+        f"{r.weight:.2f}\n({r.paper_weight:.1f})",
+        (r.trial, y),
+        textcoords="offset points",
+        xytext=(0, 10) if i % 2 == 0 else (0, -30),
+        ha="center",
+        fontsize=7,
+    )
 ax.set_ylabel("AIE band 0-10 Hz, channel 2 (counts)")
 top = np.percentile(feature.value, 99.5)
 ax.set_ylim(0, 1.25 * top)
@@ -87,7 +96,9 @@ ax.legend(loc="upper left", ncol=2)
 ax.set_title("selected trials (diamonds): our factor (paper's preset weight)")
 
 bx.plot(onset.trials, weights.factors, "o-", color="tab:green", ms=3, label="fatigue factor (ours)")
-bx.plot(data.truth.trial, 1 - data.truth.fatigue, color="k", ls="--", lw=1, label="1 - latent fatigue (truth)")
+bx.plot(
+    data.truth.trial, 1 - data.truth.fatigue, color="k", ls="--", lw=1, label="1 - latent fatigue (truth)"
+)
 bx.plot(paper.trials, paper.weights, "D", color="tab:orange", label="paper preset weights")
 bx.axvline(onset.onset, color="tab:red", lw=1.4)
 bx.set_xlabel("trial")
@@ -98,9 +109,16 @@ fig.tight_layout()
 
 sidecar = {
     "windows": feature[["trial", "t_start", "value", "invalid_fraction"]],
-    "fit": pd.DataFrame({"trial": onset.trials, "fitted": onset.fitted, "factor": weights.factors,
-                         "truth_fatigue": data.truth.fatigue.to_numpy(),
-                         "onset": onset.onset, "true_onset": data.onset_trial}),
+    "fit": pd.DataFrame(
+        {
+            "trial": onset.trials,
+            "fitted": onset.fitted,
+            "factor": weights.factors,
+            "truth_fatigue": data.truth.fatigue.to_numpy(),
+            "onset": onset.onset,
+            "true_onset": data.onset_trial,
+        }
+    ),
     "selected": selected.astype({"before_onset": int}),
 }
 save_figure(fig, "fatigue_learning_fig06_onset", sidecar, output_dir)

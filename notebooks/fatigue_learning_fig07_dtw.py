@@ -70,8 +70,9 @@ for k, trial in enumerate(shown):
     t_raw = demos.times[trial - 1]
     rows.append(pd.DataFrame({"panel": "a_raw", "trial": trial, "t_s": t_raw, "S0_rad": raw[k][:, s0]}))
     t_ref = np.arange(alignment.aligned.shape[1]) / rate_hz
-    rows.append(pd.DataFrame({"panel": "b_dtw", "trial": trial, "t_s": t_ref,
-                              "S0_rad": alignment.aligned[k, :, s0]}))
+    rows.append(
+        pd.DataFrame({"panel": "b_dtw", "trial": trial, "t_s": t_ref, "S0_rad": alignment.aligned[k, :, s0]})
+    )
 data = pd.concat(rows, ignore_index=True)
 
 fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
@@ -94,6 +95,12 @@ save_figure(fig, "fatigue_learning_fig07_dtw", data, output_dir)
 # a band constrained the path (no band here, so never):
 
 # %%
-pd.DataFrame({"trial": shown, "fatigue": session.fatigue[shown - 1], "samples": [len(r) for r in raw],
-              "dtw_distance_rad": alignment.distances,
-              "touches_band": [r.touches_band for r in alignment.results]})
+pd.DataFrame(
+    {
+        "trial": shown,
+        "fatigue": session.fatigue[shown - 1],
+        "samples": [len(r) for r in raw],
+        "dtw_distance_rad": alignment.distances,
+        "touches_band": [r.touches_band for r in alignment.results],
+    }
+)

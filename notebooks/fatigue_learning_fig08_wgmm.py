@@ -77,39 +77,86 @@ t = weighted.t
 model = weighted.models[j]
 frames = []
 for i, trial in enumerate(trials):
-    frames.append(pd.DataFrame({"panel": "a_training", "trial": trial, "weight": selection.weights[i],
-                                "x": t, "y": weighted.aligned[i, :, j]}))
-    frames.append(pd.DataFrame({"panel": "b_samples", "trial": trial, "weight": selection.weights[i],
-                                "x": weighted.s, "y": weighted.forcing_targets[i, :, j]}))
-comp = pd.DataFrame({"panel": "b_components", "trial": 0, "weight": model.weights_,
-                     "x": model.means_[:, 0], "y": model.means_[:, 1],
-                     "var_s": model.covariances_[:, 0, 0], "var_f": model.covariances_[:, 1, 1],
-                     "cov_sf": model.covariances_[:, 0, 1]})
+    frames.append(
+        pd.DataFrame(
+            {
+                "panel": "a_training",
+                "trial": trial,
+                "weight": selection.weights[i],
+                "x": t,
+                "y": weighted.aligned[i, :, j],
+            }
+        )
+    )
+    frames.append(
+        pd.DataFrame(
+            {
+                "panel": "b_samples",
+                "trial": trial,
+                "weight": selection.weights[i],
+                "x": weighted.s,
+                "y": weighted.forcing_targets[i, :, j],
+            }
+        )
+    )
+comp = pd.DataFrame(
+    {
+        "panel": "b_components",
+        "trial": 0,
+        "weight": model.weights_,
+        "x": model.means_[:, 0],
+        "y": model.means_[:, 1],
+        "var_s": model.covariances_[:, 0, 0],
+        "var_f": model.covariances_[:, 1, 1],
+        "cov_sf": model.covariances_[:, 0, 1],
+    }
+)
 frames.append(comp)
 clean_t = demos.reference_times
 # The clean reference has its own clock; show it warped onto the learned time base.
-clean_on_t = warp_to_reference(demos.reference_joints, dtw(weighted.joints, demos.reference_joints).path, len(t))
+clean_on_t = warp_to_reference(
+    demos.reference_joints, dtw(weighted.joints, demos.reference_joints).path, len(t)
+)
 for name, traj in (("c_weighted", weighted.joints[:, j]), ("c_equal", equal.joints[:, j])):
     frames.append(pd.DataFrame({"panel": name, "trial": 0, "weight": np.nan, "x": t, "y": traj}))
-frames.append(pd.DataFrame({"panel": "c_clean_reference_dtw", "trial": 0, "weight": np.nan, "x": t,
-                            "y": clean_on_t[:, j]}))
+frames.append(
+    pd.DataFrame(
+        {"panel": "c_clean_reference_dtw", "trial": 0, "weight": np.nan, "x": t, "y": clean_on_t[:, j]}
+    )
+)
 data = pd.concat(frames, ignore_index=True)
 
 fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
 cmap = plt.get_cmap("viridis")
 for i, trial in enumerate(trials):
     colour = cmap(1 - selection.weights[i])
-    axes[0].plot(t, weighted.aligned[i, :, j], color=colour, lw=1,
-                 label=f"trial {trial}, w = {selection.weights[i]:.1f}")
+    axes[0].plot(
+        t,
+        weighted.aligned[i, :, j],
+        color=colour,
+        lw=1,
+        label=f"trial {trial}, w = {selection.weights[i]:.1f}",
+    )
     axes[1].plot(weighted.s, weighted.forcing_targets[i, :, j], ".", ms=1.2, color=colour, alpha=0.5)
     axes[2].plot(t, weighted.aligned[i, :, j], ":", color=colour, lw=0.9)
 for k in range(model.n_components):
     vals, vecs = np.linalg.eigh(model.covariances_[k])
     angle = np.degrees(np.arctan2(vecs[1, -1], vecs[0, -1]))
-    axes[1].add_patch(Ellipse(model.means_[k], 4 * np.sqrt(vals[-1]), 4 * np.sqrt(vals[0]), angle=angle,
-                              facecolor="tab:red", alpha=0.15 + 2 * model.weights_[k], edgecolor="tab:red"))
+    axes[1].add_patch(
+        Ellipse(
+            model.means_[k],
+            4 * np.sqrt(vals[-1]),
+            4 * np.sqrt(vals[0]),
+            angle=angle,
+            facecolor="tab:red",
+            alpha=0.15 + 2 * model.weights_[k],
+            edgecolor="tab:red",
+        )
+    )
 axes[1].plot(weighted.s, weighted.forcing[:, j], color="k", lw=1.2, label="GMR f(s)")
-axes[2].plot(t, clean_on_t[:, j], color="0.5", lw=2.5, alpha=0.6, label="clean reference (DTW onto this clock)")
+axes[2].plot(
+    t, clean_on_t[:, j], color="0.5", lw=2.5, alpha=0.6, label="clean reference (DTW onto this clock)"
+)
 axes[2].plot(t, equal.joints[:, j], color="tab:blue", lw=1.2, label="equal weights")
 axes[2].plot(t, weighted.joints[:, j], color="tab:red", lw=1.6, label="fatigue-weighted")
 axes[0].set_title(f"(a) training data, joint {joint} (DTW-aligned)")
@@ -125,8 +172,9 @@ axes[0].legend(loc="best", fontsize=7)
 axes[1].legend(loc="best")
 axes[2].legend(loc="best", fontsize=7)
 fig.tight_layout()
-save_figure(fig, "fatigue_learning_fig08_wgmm", data, output_dir,
-            allow_nan=["weight", "var_s", "var_f", "cov_sf"])
+save_figure(
+    fig, "fatigue_learning_fig08_wgmm", data, output_dir, allow_nan=["weight", "var_s", "var_f", "cov_sf"]
+)
 
 # %% [markdown]
 # Error of the regenerated S0 (and of all seven joints) to the clean reference, after one
@@ -134,9 +182,13 @@ save_figure(fig, "fatigue_learning_fig08_wgmm", data, output_dir,
 
 # %%
 ref = demos.reference_joints
-pd.DataFrame({"model": ["fatigue-weighted", "equal weights"],
-              f"{joint}_rmse_rad": [aligned_errors(weighted.joints, ref)[j], aligned_errors(equal.joints, ref)[j]],
-              "all_joints_rmse_rad": [aligned_rmse(weighted.joints, ref), aligned_rmse(equal.joints, ref)]})
+pd.DataFrame(
+    {
+        "model": ["fatigue-weighted", "equal weights"],
+        f"{joint}_rmse_rad": [aligned_errors(weighted.joints, ref)[j], aligned_errors(equal.joints, ref)[j]],
+        "all_joints_rmse_rad": [aligned_rmse(weighted.joints, ref), aligned_rmse(equal.joints, ref)],
+    }
+)
 
 # %% [markdown]
 # Eq. (9) read literally: multiplying numerator and denominator by MF_j leaves the responsibilities

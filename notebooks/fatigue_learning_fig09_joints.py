@@ -59,13 +59,27 @@ dt = 1.0 / rate_hz
 weighted = learn_trajectory(chosen, selection.weights, dt)
 equal = learn_trajectory(chosen, np.ones(len(trials)), dt, reference=weighted.alignment.reference)
 t = weighted.t
-clean_on_t = warp_to_reference(demos.reference_joints, dtw(weighted.joints, demos.reference_joints).path, len(t))
+clean_on_t = warp_to_reference(
+    demos.reference_joints, dtw(weighted.joints, demos.reference_joints).path, len(t)
+)
 names = demos.paper_joint_names
 
 # %%
-data = pd.concat([pd.DataFrame({"joint": name, "t_s": t, "weighted_rad": weighted.joints[:, j],
-                                "equal_rad": equal.joints[:, j], "clean_reference_rad": clean_on_t[:, j]})
-                  for j, name in enumerate(names)], ignore_index=True)
+data = pd.concat(
+    [
+        pd.DataFrame(
+            {
+                "joint": name,
+                "t_s": t,
+                "weighted_rad": weighted.joints[:, j],
+                "equal_rad": equal.joints[:, j],
+                "clean_reference_rad": clean_on_t[:, j],
+            }
+        )
+        for j, name in enumerate(names)
+    ],
+    ignore_index=True,
+)
 fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
 for j, name in enumerate(names):
     ax = axes.flat[j]
@@ -92,7 +106,11 @@ save_figure(fig, "fatigue_learning_fig09_joints", data, output_dir)
 # %%
 ref = demos.reference_joints
 err_w, err_e = aligned_errors(weighted.joints, ref), aligned_errors(equal.joints, ref)
-table = pd.DataFrame({"joint": [*names, "all (Euclidean)"],
-                      "weighted_rad": [*err_w, aligned_rmse(weighted.joints, ref)],
-                      "equal_rad": [*err_e, aligned_rmse(equal.joints, ref)]})
+table = pd.DataFrame(
+    {
+        "joint": [*names, "all (Euclidean)"],
+        "weighted_rad": [*err_w, aligned_rmse(weighted.joints, ref)],
+        "equal_rad": [*err_e, aligned_rmse(equal.joints, ref)],
+    }
+)
 table.assign(ratio=table.weighted_rad / table.equal_rad)

@@ -67,12 +67,23 @@ claim = session_claim(seed, rate_hz=rate_hz, n_components=n_components)
 scene = claim.demonstrations.scene
 
 # %%
-frames = [pd.DataFrame({"model": name, "sample": np.arange(len(tip)), "x_m": tip[:, 0], "y_m": tip[:, 1],
-                        "z_m": tip[:, 2]}) for name, tip in claim.tips.items()]
-frames.append(pd.DataFrame({"model": [f"circle_{c}" for c in CIRCLES], "sample": 0,
-                            "x_m": [scene.circle_centers[c][0] for c in CIRCLES],
-                            "y_m": [scene.circle_centers[c][1] for c in CIRCLES],
-                            "z_m": [scene.circle_centers[c][2] for c in CIRCLES]}))
+frames = [
+    pd.DataFrame(
+        {"model": name, "sample": np.arange(len(tip)), "x_m": tip[:, 0], "y_m": tip[:, 1], "z_m": tip[:, 2]}
+    )
+    for name, tip in claim.tips.items()
+]
+frames.append(
+    pd.DataFrame(
+        {
+            "model": [f"circle_{c}" for c in CIRCLES],
+            "sample": 0,
+            "x_m": [scene.circle_centers[c][0] for c in CIRCLES],
+            "y_m": [scene.circle_centers[c][1] for c in CIRCLES],
+            "z_m": [scene.circle_centers[c][2] for c in CIRCLES],
+        }
+    )
+)
 data = pd.concat(frames, ignore_index=True)
 
 fig = plt.figure(figsize=(11, 4.8))
@@ -88,15 +99,22 @@ for r, z0, z1 in scene.cylinders():  # the obstacle O
 ax2.add_patch(plt.Circle((ox, oy), scene.obstacle_radii[0], color="0.6", alpha=0.5, label="obstacle O"))
 for c in CIRCLES:
     cx, cy, cz = scene.circle_centers[c]
-    ax3.plot(cx + scene.circle_radius * np.cos(angle), cy + scene.circle_radius * np.sin(angle),
-             np.full_like(angle, cz), color="tab:green", lw=1.2)
+    ax3.plot(
+        cx + scene.circle_radius * np.cos(angle),
+        cy + scene.circle_radius * np.sin(angle),
+        np.full_like(angle, cz),
+        color="tab:green",
+        lw=1.2,
+    )
     ax3.text(cx, cy, cz + 0.01, c, color="tab:green")
     ax2.add_patch(plt.Circle((cx, cy), scene.circle_radius, fill=False, color="tab:green", lw=1.2))
     ax2.text(cx + 0.035, cy, c, color="tab:green", va="center")
 ax2.text(ox, oy, "O", ha="center", va="center")
-styles = {"reference": dict(color="0.3", lw=2.4, alpha=0.5, label="clean reference"),
-          "equal": dict(color="tab:blue", lw=0.9, label="equal weights"),
-          "weighted": dict(color="tab:red", lw=1.3, label="fatigue-weighted (learned)")}
+styles = {
+    "reference": dict(color="0.3", lw=2.4, alpha=0.5, label="clean reference"),
+    "equal": dict(color="tab:blue", lw=0.9, label="equal weights"),
+    "weighted": dict(color="tab:red", lw=1.3, label="fatigue-weighted (learned)"),
+}
 for name, style in styles.items():
     tip = claim.tips[name]
     if name != "equal":
@@ -137,21 +155,35 @@ pd.Series(claim.summary())
 
 # %%
 if n_seeds:
-    sweep = claim_over_seeds(range(n_seeds), rate_hz=sweep_rate_hz, check_obstacle=False,
-                             n_components=n_components)
+    sweep = claim_over_seeds(
+        range(n_seeds), rate_hz=sweep_rate_hz, check_obstacle=False, n_components=n_components
+    )
 else:
     sweep = pd.DataFrame([claim.summary()])
-cols = ["seed", "onset", "joint_rmse_weighted_rad", "joint_rmse_equal_rad", "ratio_joint",
-        "pen_rmse_weighted_m", "pen_rmse_equal_m", "ratio_pen", "worst_poke_weighted_m"]
+cols = [
+    "seed",
+    "onset",
+    "joint_rmse_weighted_rad",
+    "joint_rmse_equal_rad",
+    "ratio_joint",
+    "pen_rmse_weighted_m",
+    "pen_rmse_equal_m",
+    "ratio_pen",
+    "worst_poke_weighted_m",
+]
 sweep[cols]
 
 # %%
-pd.Series({"seeds": len(sweep),
-           "joint ratio < 1": int((sweep.ratio_joint < 1).sum()),
-           "pen ratio < 1": int((sweep.ratio_pen < 1).sum()),
-           "median joint ratio": float(sweep.ratio_joint.median()),
-           "median pen ratio": float(sweep.ratio_pen.median()),
-           "worst poke, weighted (m)": float(sweep.worst_poke_weighted_m.max())})
+pd.Series(
+    {
+        "seeds": len(sweep),
+        "joint ratio < 1": int((sweep.ratio_joint < 1).sum()),
+        "pen ratio < 1": int((sweep.ratio_pen < 1).sum()),
+        "median joint ratio": float(sweep.ratio_joint.median()),
+        "median pen ratio": float(sweep.ratio_pen.median()),
+        "worst poke, weighted (m)": float(sweep.worst_poke_weighted_m.max()),
+    }
+)
 
 # %% [markdown]
 # **Why the pen-path ratio is close to 1 with 16 components.** The same pipeline learned from six
@@ -161,27 +193,45 @@ pd.Series({"seeds": len(sweep),
 # alone would buy.  Full mode also repeats the default seed with 32 components (not the paper's).
 
 # %%
-from repro.learning import aligned_rmse, learn_trajectory  # noqa: E402
-from repro.sim.baxter import Baxter  # noqa: E402
+from repro.learning import aligned_rmse, learn_trajectory
+from repro.sim.baxter import Baxter
 
 demos = claim.demonstrations
 dt = 1.0 / demos.rate_hz
 floor = learn_trajectory([demos.reference_joints] * 6, np.ones(6), dt, n_components=n_components)
 rows = []
 with Baxter(pen_offset=demos.pen_offset) as robot:
-    rows.append(dict(what=f"GMR-{n_components} floor (learned from 6 x clean reference)",
-                     joint_rmse_rad=aligned_rmse(floor.joints, demos.reference_joints),
-                     pen_rmse_m=aligned_rmse(robot.tip_path(floor.joints), demos.reference_tip)))
+    rows.append(
+        dict(
+            what=f"GMR-{n_components} floor (learned from 6 x clean reference)",
+            joint_rmse_rad=aligned_rmse(floor.joints, demos.reference_joints),
+            pen_rmse_m=aligned_rmse(robot.tip_path(floor.joints), demos.reference_tip),
+        )
+    )
     for name, learned in (("weighted", claim.comparison.weighted), ("equal", claim.comparison.equal)):
         w = learned.weights / learned.weights.sum()
         avg = np.einsum("i,inj->nj", w, learned.aligned)
-        rows.append(dict(what=f"plain {name} average of the aligned trials (no model)",
-                         joint_rmse_rad=aligned_rmse(avg, demos.reference_joints),
-                         pen_rmse_m=aligned_rmse(robot.tip_path(avg), demos.reference_tip)))
+        rows.append(
+            dict(
+                what=f"plain {name} average of the aligned trials (no model)",
+                joint_rmse_rad=aligned_rmse(avg, demos.reference_joints),
+                pen_rmse_m=aligned_rmse(robot.tip_path(avg), demos.reference_tip),
+            )
+        )
 if not quick:
     more = session_claim(seed, rate_hz=rate_hz, n_components=32, check_obstacle=False).summary()
-    rows.append(dict(what="32 components: weighted", joint_rmse_rad=more["joint_rmse_weighted_rad"],
-                     pen_rmse_m=more["pen_rmse_weighted_m"]))
-    rows.append(dict(what="32 components: equal", joint_rmse_rad=more["joint_rmse_equal_rad"],
-                     pen_rmse_m=more["pen_rmse_equal_m"]))
+    rows.append(
+        dict(
+            what="32 components: weighted",
+            joint_rmse_rad=more["joint_rmse_weighted_rad"],
+            pen_rmse_m=more["pen_rmse_weighted_m"],
+        )
+    )
+    rows.append(
+        dict(
+            what="32 components: equal",
+            joint_rmse_rad=more["joint_rmse_equal_rad"],
+            pen_rmse_m=more["pen_rmse_equal_m"],
+        )
+    )
 pd.DataFrame(rows)

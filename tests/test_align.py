@@ -62,7 +62,7 @@ def test_banded_dtw_matches_program_and_flags_the_edge():
     dist, _ = reference_dtw(a, b, window=3)
     assert narrow.distance == pytest.approx(dist, rel=1e-12)
     assert narrow.distance > 1.5 * exact.distance  # the too-narrow band inflates the cost ...
-    assert narrow.touches_band                     # ... and says so
+    assert narrow.touches_band  # ... and says so
     wide = dtw(a, b, window=30)
     assert wide.distance == pytest.approx(exact.distance, rel=1e-12)
     assert not wide.touches_band
@@ -81,7 +81,7 @@ def test_alignment_recovers_a_known_time_warp():
     curve = lambda u: np.column_stack([np.sin(3 * np.pi * u), np.cos(2 * np.pi * u) * u])  # noqa: E731
     reference = curve(t_ref)
     t_slow = np.linspace(0, 1, 310)
-    warped = curve(t_slow ** 1.4)  # same path, different timing and length
+    warped = curve(t_slow**1.4)  # same path, different timing and length
     al = align_demonstrations([reference, warped], reference=0)
     assert al.aligned.shape == (2, 200, 2)
     np.testing.assert_allclose(al.aligned[0], reference)

@@ -8,8 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from repro.arbitration import (Arbiter, interval, pre_experiment, simulate, target_level,
-                               transition_table)
+from repro.arbitration import Arbiter, interval, pre_experiment, simulate, target_level, transition_table
 
 RATE = 200.0
 N_RAMP = 1000  # 5 s at 200 Hz
@@ -17,14 +16,22 @@ VALUES = {"low": 0.15, "middle": 0.5, "high": 0.85, "none": None}
 
 # Sec. II-A of paper 2, written out by hand (m interval, f interval) -> level.
 PAPER_TABLE = {
-    ("low", "low"): 0.9, ("low", "middle"): 0.9, ("low", "high"): 0.9,
-    ("middle", "high"): 0.9, ("high", "high"): 0.9,
+    ("low", "low"): 0.9,
+    ("low", "middle"): 0.9,
+    ("low", "high"): 0.9,
+    ("middle", "high"): 0.9,
+    ("high", "high"): 0.9,
     ("middle", "middle"): 0.6,
-    ("high", "middle"): 0.3, ("middle", "low"): 0.3,
+    ("high", "middle"): 0.3,
+    ("middle", "low"): 0.3,
     ("high", "low"): 0.1,
     # single metric: the other is not measured
-    ("none", "low"): 0.1, ("none", "middle"): 0.5, ("none", "high"): 0.9,
-    ("high", "none"): 0.1, ("middle", "none"): 0.5, ("low", "none"): 0.9,
+    ("none", "low"): 0.1,
+    ("none", "middle"): 0.5,
+    ("none", "high"): 0.9,
+    ("high", "none"): 0.1,
+    ("middle", "none"): 0.5,
+    ("low", "none"): 0.9,
     ("none", "none"): 0.0,
 }
 
@@ -116,15 +123,27 @@ def test_dwell_defers_a_new_transition_for_five_seconds():
     assert arb.level == 0.9  # exactly 5 s after the previous transition started
 
 
-@pytest.mark.parametrize("start,end", [(0.1, 0.9), (0.9, 0.1), (0.3, 0.6), (0.6, 0.3), (0.1, 0.3),
-                                       (0.9, 0.6), (0.0, 0.1), (0.1, 0.5), (0.5, 0.9)])
+@pytest.mark.parametrize(
+    "start,end",
+    [
+        (0.1, 0.9),
+        (0.9, 0.1),
+        (0.3, 0.6),
+        (0.6, 0.3),
+        (0.1, 0.3),
+        (0.9, 0.6),
+        (0.0, 0.1),
+        (0.1, 0.5),
+        (0.5, 0.9),
+    ],
+)
 def test_every_transition_completes_in_five_seconds(start, end):
     arb = Arbiter()
     arb._level = arb._a = start  # a settled state without a 5 s warm-up
     m, f = next((VALUES[k[0]], VALUES[k[1]]) for k, v in PAPER_TABLE.items() if v == end)
     out = np.array([arb.step(m, f) for _ in range(N_RAMP + 200)])
     assert out[N_RAMP - 1] == end  # done after 1000 steps = 5 s
-    assert np.all(out[N_RAMP - 1:] == end)
+    assert np.all(out[N_RAMP - 1 :] == end)
     inside = out[: N_RAMP - 1]
     lo, hi = min(start, end), max(start, end)
     assert np.all((inside > lo) & (inside < hi))
@@ -177,8 +196,9 @@ def test_level_is_read_only():
         arb.level = 0.5
 
 
-@pytest.mark.parametrize("m,f,name", [(1.2, 0.5, "m"), (-0.1, 0.5, "m"), (0.5, 1.01, "f"),
-                                      (0.5, float("inf"), "f")])
+@pytest.mark.parametrize(
+    "m,f,name", [(1.2, 0.5, "m"), (-0.1, 0.5, "m"), (0.5, 1.01, "f"), (0.5, float("inf"), "f")]
+)
 def test_step_rejects_out_of_range(m, f, name):
     with pytest.raises(ValueError, match=rf"^{name} "):
         Arbiter().step(m, f)
@@ -202,8 +222,10 @@ def test_simulate_rejects_bad_arrays():
         simulate(np.full(10, np.inf), np.zeros(10))
 
 
-@pytest.mark.parametrize("kwargs", [dict(rate_hz=0), dict(low=0.7, high=0.3), dict(low=0.0),
-                                    dict(dwell_s=-1), dict(transition_s=0)])
+@pytest.mark.parametrize(
+    "kwargs",
+    [dict(rate_hz=0), dict(low=0.7, high=0.3), dict(low=0.0), dict(dwell_s=-1), dict(transition_s=0)],
+)
 def test_bad_parameters(kwargs):
     with pytest.raises(ValueError):
         Arbiter(**kwargs)

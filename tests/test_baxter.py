@@ -11,7 +11,7 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from repro.sim.baxter import (PAPER_JOINT_NAMES, RIGHT_ARM_JOINTS, Baxter, baxter_urdf_path)
+from repro.sim.baxter import PAPER_JOINT_NAMES, RIGHT_ARM_JOINTS, Baxter, baxter_urdf_path
 from repro.sim.scene import TaskScene, poke_errors
 
 SCENE = TaskScene()
@@ -133,10 +133,10 @@ def test_obstacle_clearance_sees_penetration_and_contact(robot):
     inside = robot.inverse_kinematics(SCENE.rest_position - [0, 0, 0.02]).joints
     above = robot.inverse_kinematics(SCENE.rest_position + [0, 0, 0.10]).joints
     cl = robot.obstacle_clearance(np.vstack([rest, inside, above]))
-    assert cl.pen_m[0] == pytest.approx(0.0, abs=1e-4)     # touching the rest place
-    assert cl.pen_m[1] == pytest.approx(-0.02, abs=1e-4)   # 2 cm into the top cylinder
+    assert cl.pen_m[0] == pytest.approx(0.0, abs=1e-4)  # touching the rest place
+    assert cl.pen_m[1] == pytest.approx(-0.02, abs=1e-4)  # 2 cm into the top cylinder
     assert cl.pen_m[2] == pytest.approx(0.10, abs=1e-4)
-    assert cl.arm_m[2] > cl.arm_m[0] > 0                    # the gripper stays above O
+    assert cl.arm_m[2] > cl.arm_m[0] > 0  # the gripper stays above O
     assert cl.tip_height_m[0] == pytest.approx(sum(SCENE.obstacle_heights), abs=1e-4)
     with Baxter() as bare, pytest.raises(ValueError, match="scene"):
         bare.obstacle_clearance(rest)
@@ -146,23 +146,31 @@ def test_obstacle_signed_distance_is_exact():
     top = SCENE.obstacle_top_z
     ox, oy = SCENE.obstacle_xy
     r_top, r_bottom = SCENE.obstacle_radii[-1], SCENE.obstacle_radii[0]
-    pts = np.array([[ox, oy, top + 0.03],                       # above the top face
-                    [ox + r_bottom + 0.02, oy, SCENE.table_top_z + 0.01],  # beside the bottom
-                    [ox, oy, top - 0.01],                        # inside, 1 cm under the top
-                    [ox + r_top + 0.03, oy, top + 0.04]])        # off the top edge: 3-4-5
+    pts = np.array(
+        [
+            [ox, oy, top + 0.03],  # above the top face
+            [ox + r_bottom + 0.02, oy, SCENE.table_top_z + 0.01],  # beside the bottom
+            [ox, oy, top - 0.01],  # inside, 1 cm under the top
+            [ox + r_top + 0.03, oy, top + 0.04],
+        ]
+    )  # off the top edge: 3-4-5
     d = SCENE.obstacle_signed_distance(pts)
     np.testing.assert_allclose(d, [0.03, 0.02, -0.01, 0.05], atol=1e-12)
     # Brute force over a dense sampling of the surface agrees for outside points.
     rng = np.random.default_rng(5)
-    q = np.c_[ox + rng.uniform(-0.2, 0.2, 50), oy + rng.uniform(-0.2, 0.2, 50),
-              rng.uniform(top + 0.001, top + 0.1, 50)]
+    q = np.c_[
+        ox + rng.uniform(-0.2, 0.2, 50),
+        oy + rng.uniform(-0.2, 0.2, 50),
+        rng.uniform(top + 0.001, top + 0.1, 50),
+    ]
     surface = []
     for r, z0, z1 in SCENE.cylinders():
         th, zz = np.meshgrid(np.linspace(0, 2 * np.pi, 180), np.linspace(z0, z1, 20))
         surface.append(np.c_[ox + r * np.cos(th.ravel()), oy + r * np.sin(th.ravel()), zz.ravel()])
         rr, th = np.meshgrid(np.linspace(0, r, 30), np.linspace(0, 2 * np.pi, 180))
-        surface.append(np.c_[ox + (rr * np.cos(th)).ravel(), oy + (rr * np.sin(th)).ravel(),
-                             np.full(rr.size, z1)])
+        surface.append(
+            np.c_[ox + (rr * np.cos(th)).ravel(), oy + (rr * np.sin(th)).ravel(), np.full(rr.size, z1)]
+        )
     surface = np.vstack(surface)
     brute = np.linalg.norm(q[:, None] - surface[None], axis=2).min(axis=1)
     np.testing.assert_allclose(SCENE.obstacle_signed_distance(q), brute, atol=2e-3)
@@ -183,8 +191,9 @@ def test_scene_dimensions_are_consistent():
 
 def test_poke_errors_respects_the_task_order():
     c = SCENE.circle_centers
-    good = np.array([SCENE.rest_position, c["A"] + [0.003, 0, 0], c["B"], c["C"] + [0, 0, 0.004],
-                     SCENE.rest_position])
+    good = np.array(
+        [SCENE.rest_position, c["A"] + [0.003, 0, 0], c["B"], c["C"] + [0, 0, 0.004], SCENE.rest_position]
+    )
     pe = poke_errors(good, SCENE)
     assert list(pe.circle) == ["A", "B", "C"]
     np.testing.assert_allclose(pe.distance_m, [0.003, 0.0, 0.004], atol=1e-12)
@@ -234,7 +243,8 @@ def test_settled_ik_resolves_the_redundancy_independently_of_the_seed(robot):
         assert sol.converged
         np.testing.assert_allclose(sol.joints, base.joints, atol=1e-4)
     # A per-call rest pose moves the solution along the null space only (the tip stays put).
-    turned = robot.inverse_kinematics(target, seed=base.joints,
-                                      rest_pose=robot.rest_pose + [0, 0, 0, 0, 0, 0, 0.3])
+    turned = robot.inverse_kinematics(
+        target, seed=base.joints, rest_pose=robot.rest_pose + [0, 0, 0, 0, 0, 0, 0.3]
+    )
     assert turned.converged and abs(turned.joints[6] - base.joints[6]) > 0.2
     assert np.linalg.norm(robot.tip_position(turned.joints) - target) < 1e-4

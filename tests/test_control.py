@@ -1,4 +1,4 @@
-"""Cartesian impedance control (repro.control): Eq. (3) stable form, Eq. (4), static contact force."""
+"""Cartesian impedance control (repro.arbitration.control): Eq. (3) stable form, Eq. (4), static contact force."""
 
 from __future__ import annotations
 
@@ -7,8 +7,14 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from repro.arbitration import STATES
-from repro.control import (CartesianImpedanceController, ImpedanceGains, _orientation_error,
-                           impedance_force, reference_pose, stiffness_for_force)
+from repro.arbitration.control import (
+    CartesianImpedanceController,
+    ImpedanceGains,
+    _orientation_error,
+    impedance_force,
+    reference_pose,
+    stiffness_for_force,
+)
 from repro.sim.iiwa import IiwaScene
 
 
@@ -80,14 +86,17 @@ def test_static_impedance_force_equals_k_z_times_penetration_at_every_level():
 
 
 def test_quaternion_error_matches_matrix_form():
-    from repro.control import _quaternion_error
+    from repro.arbitration.control import _quaternion_error
 
     rng = np.random.default_rng(4)
     for _ in range(20):
         r_ref = Rotation.random(random_state=rng)
         r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
-        np.testing.assert_allclose(_quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat())),
-                                   _orientation_error(r_ref.as_matrix(), r.as_matrix()), atol=1e-9)
+        np.testing.assert_allclose(
+            _quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat())),
+            _orientation_error(r_ref.as_matrix(), r.as_matrix()),
+            atol=1e-9,
+        )
 
 
 def test_null_space_torque_adds_no_end_point_wrench():
@@ -102,4 +111,6 @@ def test_null_space_torque_adds_no_end_point_wrench():
         assert np.linalg.norm(tau_null) > 1e-3
         np.testing.assert_allclose(jac @ tau_null, 0.0, atol=1e-9 * max(1.0, np.linalg.norm(tau_null)))
         n = np.asarray(ctrl.last["null_vector"])
-        np.testing.assert_allclose(n, np.linalg.svd(jac)[2][-1] * np.sign(n @ np.linalg.svd(jac)[2][-1]), atol=1e-9)
+        np.testing.assert_allclose(
+            n, np.linalg.svd(jac)[2][-1] * np.sign(n @ np.linalg.svd(jac)[2][-1]), atol=1e-9
+        )

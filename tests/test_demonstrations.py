@@ -14,8 +14,12 @@ from scipy.stats import spearmanr
 
 from repro.sim.baxter import Baxter
 from repro.sim.scene import TaskScene, poke_errors
-from repro.synthetic.demonstrations import (make_demonstrations, path_deviation, reference_path,
-                                             tremor_band_power)
+from repro.synthetic.demonstrations import (
+    make_demonstrations,
+    path_deviation,
+    reference_path,
+    tremor_band_power,
+)
 from repro.synthetic.session import make_session
 
 RATE = 50.0
@@ -47,9 +51,9 @@ def test_reference_replay_pokes_each_circle_within_1_cm(demos, robot):
 
 def test_reference_never_penetrates_the_obstacle_or_the_table(demos, robot):
     cl = robot.obstacle_clearance(demos.reference_joints)
-    assert cl.pen_m.min() > -1e-4          # touches only the rest place (distance ~ 0)
-    assert cl.arm_m.min() > 0.02            # the arm's links keep clear of O
-    assert cl.tip_height_m.min() > -1e-4    # touches the table only when poking
+    assert cl.pen_m.min() > -1e-4  # touches only the rest place (distance ~ 0)
+    assert cl.arm_m.min() > 0.02  # the arm's links keep clear of O
+    assert cl.tip_height_m.min() > -1e-4  # touches the table only when poking
     # The pen touches O only at the rest place, at the start and the end: one second after
     # leaving it and until one second before returning, it keeps more than 2 cm away.
     events = demos.reference_events.set_index("event").time_s
@@ -81,35 +85,52 @@ def test_reference_path_is_smooth_and_starts_and_ends_at_rest():
     np.testing.assert_allclose(ref.tip[-1], scene.rest_position, atol=1e-12)
     vel = np.diff(ref.tip, axis=0) * RATE
     acc = np.diff(vel, axis=0) * RATE
-    assert np.linalg.norm(vel, axis=1).max() < 0.3      # m/s: a calm hand
-    assert np.linalg.norm(acc, axis=1).max() < 1.0      # m/s^2: no jumps in velocity
-    assert list(ref.events.event) == ["rest_start", "leave_rest", "poke_A", "poke_B", "poke_C",
-                                      "reach_rest", "rest_end"]
+    assert np.linalg.norm(vel, axis=1).max() < 0.3  # m/s: a calm hand
+    assert np.linalg.norm(acc, axis=1).max() < 1.0  # m/s^2: no jumps in velocity
+    assert list(ref.events.event) == [
+        "rest_start",
+        "leave_rest",
+        "poke_A",
+        "poke_B",
+        "poke_C",
+        "reach_rest",
+        "rest_end",
+    ]
 
 
 def test_trials_follow_the_session(demos):
     session = make_session(0)
     assert demos.n_trials == 30
     np.testing.assert_array_equal(demos.fatigue, session.fatigue)
-    for q, t, tip, phase, f, dur in zip(demos.joints, demos.times, demos.tip, demos.phase_s,
-                                        demos.fatigue, session.durations_s):
+    for q, t, tip, phase, _f, dur in zip(
+        demos.joints, demos.times, demos.tip, demos.phase_s, demos.fatigue, session.durations_s
+    ):
         n = int(round(dur * RATE)) + 1
         assert q.shape == (n, 7) and t.shape == (n,) and tip.shape == (n, 3) and phase.shape == (n,)
         np.testing.assert_allclose(np.diff(t), 1 / RATE)
-        assert np.all(np.diff(phase) > 0)                 # the time warp never runs backwards
+        assert np.all(np.diff(phase) > 0)  # the time warp never runs backwards
         assert phase[0] == 0 and phase[-1] == pytest.approx(demos.reference_times[-1])
-    assert demos.joint_names == ("right_s0", "right_s1", "right_e0", "right_e1", "right_w0",
-                                 "right_w1", "right_w2")
+    assert demos.joint_names == (
+        "right_s0",
+        "right_s1",
+        "right_e0",
+        "right_e1",
+        "right_w0",
+        "right_w1",
+        "right_w2",
+    )
 
 
 def test_every_trial_is_kinematically_consistent_and_does_the_task(demos, robot):
     scene = demos.scene
-    for q, tip, phase, dev, trem in zip(demos.joints, demos.tip, demos.phase_s, demos.deviation,
-                                        demos.tremor):
+    for q, tip, phase, dev, trem in zip(
+        demos.joints, demos.tip, demos.phase_s, demos.deviation, demos.tremor
+    ):
         # The recorded tip is the replay of the joints, and follows reference + offsets (truth).
         np.testing.assert_allclose(robot.replay(q[::10]), tip[::10], atol=1e-7)
-        ref = np.column_stack([np.interp(phase, demos.reference_times, demos.reference_tip[:, k])
-                               for k in range(3)])
+        ref = np.column_stack(
+            [np.interp(phase, demos.reference_times, demos.reference_tip[:, k]) for k in range(3)]
+        )
         assert np.linalg.norm(tip - (ref + dev + trem), axis=1).max() < 1e-3
         # Same start and end place; pokes A, B and C inside the circles; no penetration.
         assert np.linalg.norm(tip[0] - scene.rest_position) < 1e-3
@@ -157,8 +178,12 @@ def test_fatigue_increases_path_deviation(demos):
 
 
 def test_fatigue_makes_timing_slower_and_more_uneven(demos):
-    uneven = np.array([np.sqrt(np.mean((ph - t * demos.reference_times[-1] / t[-1]) ** 2))
-                       for ph, t in zip(demos.phase_s, demos.times)])
+    uneven = np.array(
+        [
+            np.sqrt(np.mean((ph - t * demos.reference_times[-1] / t[-1]) ** 2))
+            for ph, t in zip(demos.phase_s, demos.times)
+        ]
+    )
     assert spearmanr(demos.fatigue, uneven)[0] > 0.5
     assert spearmanr(demos.fatigue, [t[-1] for t in demos.times])[0] > 0.5
 
@@ -173,8 +198,8 @@ def test_tremor_is_in_the_physiological_band(demos):
 def test_tremor_band_power_of_a_sine():
     t = np.arange(2000) / RATE
     x = 0.002 * np.sin(2 * np.pi * 10 * t)
-    assert tremor_band_power(x, RATE)[0] == pytest.approx(0.002 ** 2 / 2, rel=0.05)
-    assert tremor_band_power(0.002 * np.sin(2 * np.pi * 3 * t), RATE)[0] < 1e-3 * 0.002 ** 2
+    assert tremor_band_power(x, RATE)[0] == pytest.approx(0.002**2 / 2, rel=0.05)
+    assert tremor_band_power(0.002 * np.sin(2 * np.pi * 3 * t), RATE)[0] < 1e-3 * 0.002**2
 
 
 def test_path_deviation_matches_brute_force():

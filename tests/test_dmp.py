@@ -13,7 +13,7 @@ X = T / T[-1]
 # Returns to its start (g = theta0) and starts and ends at rest, like the paper's task.
 RETURN = 0.3 + 0.5 * np.sin(np.pi * X) ** 2 * np.sin(3 * np.pi * X)
 # A point-to-point movement (g != theta0).
-REACH = 0.2 + 0.8 * (10 * X ** 3 - 15 * X ** 4 + 6 * X ** 5) + 0.1 * np.sin(2 * np.pi * X) ** 2
+REACH = 0.2 + 0.8 * (10 * X**3 - 15 * X**4 + 6 * X**5) + 0.1 * np.sin(2 * np.pi * X) ** 2
 
 
 def interp_forcing(targets):
@@ -39,8 +39,14 @@ def test_critical_damping_default():
 def test_rollout_of_targets_reproduces_demonstration(demo):
     d = DMP(alpha_s=2.0)
     targets = d.forcing_targets(demo, DT)
-    roll = d.rollout(interp_forcing(targets), theta0=demo[0], goal=demo[-1], tau=targets.tau, dt=DT,
-                     amplitude=targets.amplitude)
+    roll = d.rollout(
+        interp_forcing(targets),
+        theta0=demo[0],
+        goal=demo[-1],
+        tau=targets.tau,
+        dt=DT,
+        amplitude=targets.amplitude,
+    )
     assert roll.theta.shape == demo.shape
     # Euler error O(dt / tau): 1e-3 rad on a 0.7 rad movement.
     assert np.max(np.abs(roll.theta - demo)) < 2e-3
@@ -55,10 +61,22 @@ def test_rbf_fit_eq4_reproduces_demonstration():
 def test_temporal_scaling_keeps_the_path():
     d = DMP(alpha_s=2.0)
     targets = d.forcing_targets(RETURN, DT)
-    base = d.rollout(interp_forcing(targets), tau=20.0, dt=DT, theta0=RETURN[0], goal=RETURN[-1],
-                     amplitude=targets.amplitude)
-    fast = d.rollout(interp_forcing(targets), tau=10.0, dt=DT, theta0=RETURN[0], goal=RETURN[-1],
-                     amplitude=targets.amplitude)
+    base = d.rollout(
+        interp_forcing(targets),
+        tau=20.0,
+        dt=DT,
+        theta0=RETURN[0],
+        goal=RETURN[-1],
+        amplitude=targets.amplitude,
+    )
+    fast = d.rollout(
+        interp_forcing(targets),
+        tau=10.0,
+        dt=DT,
+        theta0=RETURN[0],
+        goal=RETURN[-1],
+        amplitude=targets.amplitude,
+    )
     assert fast.t[-1] == pytest.approx(10.0)
     # Same path in t / tau: compare fast at t with base at 2t (O(dt / tau) Euler difference).
     np.testing.assert_allclose(fast.theta, np.interp(2 * fast.t, base.t, base.theta), atol=2e-3)
@@ -72,8 +90,14 @@ def test_return_to_start_uses_safe_scaling():
     targets = d.forcing_targets(demo, DT)
     assert targets.amplitude == pytest.approx(np.ptp(demo))
     assert np.max(np.abs(targets.f)) < 1e4
-    roll = d.rollout(interp_forcing(targets), theta0=demo[0], goal=demo[-1], tau=targets.tau, dt=DT,
-                     amplitude=targets.amplitude)
+    roll = d.rollout(
+        interp_forcing(targets),
+        theta0=demo[0],
+        goal=demo[-1],
+        tau=targets.tau,
+        dt=DT,
+        amplitude=targets.amplitude,
+    )
     assert np.max(np.abs(roll.theta - demo)) < 2e-3
     with pytest.raises(ValueError, match="returns to its"):
         DMP(scaling="goal").forcing_targets(RETURN, DT)
@@ -85,8 +109,9 @@ def test_goal_scaling_scales_the_movement():
     d = DMP(alpha_s=2.0, scaling="goal")
     targets = d.forcing_targets(REACH, DT)
     g2 = REACH[0] + 2 * (REACH[-1] - REACH[0])
-    roll = d.rollout(interp_forcing(targets), theta0=REACH[0], goal=g2, tau=targets.tau, dt=DT,
-                     amplitude=g2 - REACH[0])
+    roll = d.rollout(
+        interp_forcing(targets), theta0=REACH[0], goal=g2, tau=targets.tau, dt=DT, amplitude=g2 - REACH[0]
+    )
     np.testing.assert_allclose(roll.theta - REACH[0], 2 * (REACH - REACH[0]), atol=4e-3)
 
 
@@ -102,4 +127,6 @@ def test_bad_input_raises():
     with pytest.raises(ValueError, match="not fitted"):
         DMP().rollout(theta0=0.0, goal=0.0, tau=1.0, dt=0.01, amplitude=1.0)
     with pytest.raises(ValueError, match="forcing"):
-        DMP().rollout(lambda s: np.full_like(s, np.nan), theta0=0.0, goal=0.0, tau=1.0, dt=0.01, amplitude=1.0)
+        DMP().rollout(
+            lambda s: np.full_like(s, np.nan), theta0=0.0, goal=0.0, tau=1.0, dt=0.01, amplitude=1.0
+        )

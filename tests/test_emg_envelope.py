@@ -19,8 +19,11 @@ def test_envelope_equals_plain_scipy_chain():
     # 1-D in, 1-D out; the 1 Hz reading of Sec. II-D is a parameter
     assert linear_envelope(x[:, 0], FS).shape == (6000,)
     lp1 = signal.butter(2, 1.0, "lowpass", fs=FS, output="sos")
-    np.testing.assert_allclose(linear_envelope(x[:, 0], FS, lowpass_hz=1.0),
-                               signal.sosfilt(lp1, np.abs(signal.sosfilt(hp, x[:, 0]))), atol=1e-14)
+    np.testing.assert_allclose(
+        linear_envelope(x[:, 0], FS, lowpass_hz=1.0),
+        signal.sosfilt(lp1, np.abs(signal.sosfilt(hp, x[:, 0]))),
+        atol=1e-14,
+    )
 
 
 @pytest.mark.parametrize("sizes", [[1], [7, 8], [8], [50], [1, 300, 3, 1000, 7]])
@@ -31,7 +34,7 @@ def test_streaming_equals_batch(sizes):
     out, i, k = [], 0, 0
     while i < len(x):
         n = sizes[k % len(sizes)]
-        out.append(st.process(x[i:i + n]))
+        out.append(st.process(x[i : i + n]))
         i, k = i + n, k + 1
     err = np.abs(np.vstack(out) - batch).max()
     assert err < 1e-12, err

@@ -46,6 +46,7 @@ def band_noise(lo, hi, n=40000, channels=2, seed=0):
 
 # ---------------------------------------------------------------- subbands
 
+
 def test_subbands_shapes_and_limits():
     x = np.random.default_rng(1).standard_normal((1000, 3))
     assert subbands(x, FS).shape == (3, 1000, 3)
@@ -72,11 +73,12 @@ def test_subbands_equal_scipy_sosfiltfilt():
 
 # ---------------------------------------------------------------- Teager-Kaiser and energy separation
 
+
 @pytest.mark.parametrize("f0", [2.0, 30.0, 70.0, 95.0])
 def test_teager_kaiser_of_a_tone_is_a2_sin2_omega(f0):
     omega = 2 * np.pi * f0 / FS
     x = 1.7 * np.cos(omega * N + 0.4)
-    np.testing.assert_allclose(teager_kaiser(x), 1.7 ** 2 * np.sin(omega) ** 2, atol=1e-9)
+    np.testing.assert_allclose(teager_kaiser(x), 1.7**2 * np.sin(omega) ** 2, atol=1e-9)
 
 
 @pytest.mark.parametrize("fc,fa,depth,fm,dev", CARRIERS)
@@ -84,7 +86,7 @@ def test_desa1_recovers_am_fm_noise_free(fc, fa, depth, fm, dev):
     x, amp, freq = am_fm(fc, fa, depth, fm, dev)
     est = energy_separation(x, FS, "desa1")
     v = est.valid
-    assert est.invalid_fraction < 0.01        # only the edge samples
+    assert est.invalid_fraction < 0.01  # only the edge samples
     assert np.median(np.abs(est.amplitude[v] / amp[v] - 1)) <= 0.01
     assert np.median(np.abs(est.frequency[v] - freq[v])) <= 0.5
 
@@ -96,7 +98,7 @@ def test_desa1_at_20_db_snr_within_stated_bounds(band):
     x, amp, freq = am_fm(*CARRIERS[band])
     rng = np.random.default_rng(10 + band)
     for _ in range(5):
-        noise = rng.standard_normal(x.size) * np.sqrt(np.mean(x ** 2) / 10 ** (20 / 10))
+        noise = rng.standard_normal(x.size) * np.sqrt(np.mean(x**2) / 10 ** (20 / 10))
         est = energy_separation(subbands(x + noise, FS)[band], FS, "desa1")
         v = est.valid
         assert np.median(np.abs(est.amplitude[v] / amp[v] - 1)) <= 0.05
@@ -134,7 +136,7 @@ def test_hilbert_am_fm_matches_scipy_and_truth():
 
 
 def test_energy_separation_masks_invalid_samples_never_clips():
-    x = np.random.default_rng(3).standard_normal((5000, 2))   # broadband: DESA often undefined
+    x = np.random.default_rng(3).standard_normal((5000, 2))  # broadband: DESA often undefined
     for method in ("desa1", "desa2"):
         est = energy_separation(x, FS, method)
         assert est.amplitude.shape == x.shape and est.valid.shape == x.shape
@@ -150,6 +152,7 @@ def test_energy_separation_masks_invalid_samples_never_clips():
 
 # ---------------------------------------------------------------- AIE / AIF
 
+
 def test_aie_aif_layout_and_tone_values():
     tones = [(4.0, 2.0), (30.0, 1.0), (70.0, 0.5)]  # (Hz, amplitude)
     x = sum(a * np.cos(2 * np.pi * f * N / FS) for f, a in tones)
@@ -157,13 +160,13 @@ def test_aie_aif_layout_and_tone_values():
     table = aie_aif(x, FS, window_s=2.0)
     assert list(table.columns) == ["t_start", "band", "channel", "aie", "aif", "invalid_fraction"]
     assert len(table) == (4000 // 400) * 3 * 2
-    inner = table[(table.t_start > 1) & (table.t_start < 17)]   # away from filter transients
+    inner = table[(table.t_start > 1) & (table.t_start < 17)]  # away from filter transients
     for band, (f0, a) in enumerate(tones):
         for ch, gain in ((0, 1.0), (1, 2.0)):
             rows = inner[(inner.band == band) & (inner.channel == ch)]
             assert rows.aie.to_numpy() == pytest.approx(a * gain, rel=0.02)
             assert rows.aif.to_numpy() == pytest.approx(f0, abs=0.3)
-    assert (inner.invalid_fraction == 0).all()         # a clean tone: only the edge samples masked
+    assert (inner.invalid_fraction == 0).all()  # a clean tone: only the edge samples masked
     assert table.invalid_fraction.max() <= 0.03
 
 
@@ -197,7 +200,7 @@ def test_real_myo_subbands_masked_share_and_band_frequencies():
     for method in ("desa1", "desa2"):
         table = aie_aif(x, rec.fs, method=method)
         share = table.groupby("band").invalid_fraction.mean()
-        assert share.between(0.05, 0.35).all(), share       # measured: 9.5-22 % (DESA-1), 10-32 % (DESA-2)
+        assert share.between(0.05, 0.35).all(), share  # measured: 9.5-22 % (DESA-1), 10-32 % (DESA-2)
     table = aie_aif(x, rec.fs, method="desa1")
     for band, (lo, hi) in enumerate(limits):
         aif = table[table.band == band].aif
@@ -208,14 +211,17 @@ def test_real_myo_subbands_masked_share_and_band_frequencies():
 
 # ---------------------------------------------------------------- median / mean frequency
 
+
 def _loop_reference(x, fs, window_s, nperseg):
     length = int(round(window_s * fs))
     med, mnf = [], []
     for start in range(0, x.shape[0] - length + 1, length):
-        f, p = signal.welch(x[start:start + length], fs=fs, nperseg=nperseg, axis=0)
+        f, p = signal.welch(x[start : start + length], fs=fs, nperseg=nperseg, axis=0)
         c = np.cumsum(p, axis=0)
-        m = [np.interp(c[-1, j] / 2, np.concatenate([[0], c[:, j]]), np.concatenate([[f[0]], f]))
-             for j in range(x.shape[1])]
+        m = [
+            np.interp(c[-1, j] / 2, np.concatenate([[0], c[:, j]]), np.concatenate([[f[0]], f]))
+            for j in range(x.shape[1])
+        ]
         med.append(m)
         mnf.append((f[:, None] * p).sum(0) / p.sum(0))
     return np.array(med), np.array(mnf)
@@ -250,23 +256,27 @@ def test_overlapping_windows():
 
 # ---------------------------------------------------------------- bad input
 
-@pytest.mark.parametrize("call,match", [
-    (lambda x: subbands(x, 90.0), "fs"),                              # 50 Hz edge >= fs/2
-    (lambda x: subbands(x, FS, edges=(10.0, 100.0)), "fs"),           # edge at Nyquist
-    (lambda x: subbands(x[:20], FS), "padding"),                      # shorter than filtfilt padding
-    (lambda x: subbands(x, FS, edges=(50.0, 10.0)), "edges"),
-    (lambda x: subbands(x, FS, edges=()), "edges"),
-    (lambda x: subbands(x, -1.0), "fs"),
-    (lambda x: energy_separation(x, FS, "desa3"), "method"),
-    (lambda x: energy_separation(x[:4], FS), "x"),
-    (lambda x: aie_aif(x, FS, window_s=100.0), "window"),
-    (lambda x: aie_aif(x, FS, method="teo"), "method"),
-    (lambda x: median_frequency(x, FS, window_s=0.0), "window_s"),
-    (lambda x: median_frequency(x, FS, window_s=1.0, nperseg=500), "nperseg"),
-    (lambda x: median_frequency(np.zeros(1000), FS), "no power"),
-    (lambda x: aie_aif(np.zeros((10, 2, 2)), FS), "dimension"),
-    (lambda x: aie_aif(np.empty((0, 8)), FS), "at least 1 samples"),
-])
+
+@pytest.mark.parametrize(
+    "call,match",
+    [
+        (lambda x: subbands(x, 90.0), "fs"),  # 50 Hz edge >= fs/2
+        (lambda x: subbands(x, FS, edges=(10.0, 100.0)), "fs"),  # edge at Nyquist
+        (lambda x: subbands(x[:20], FS), "padding"),  # shorter than filtfilt padding
+        (lambda x: subbands(x, FS, edges=(50.0, 10.0)), "edges"),
+        (lambda x: subbands(x, FS, edges=()), "edges"),
+        (lambda x: subbands(x, -1.0), "fs"),
+        (lambda x: energy_separation(x, FS, "desa3"), "method"),
+        (lambda x: energy_separation(x[:4], FS), "x"),
+        (lambda x: aie_aif(x, FS, window_s=100.0), "window"),
+        (lambda x: aie_aif(x, FS, method="teo"), "method"),
+        (lambda x: median_frequency(x, FS, window_s=0.0), "window_s"),
+        (lambda x: median_frequency(x, FS, window_s=1.0, nperseg=500), "nperseg"),
+        (lambda x: median_frequency(np.zeros(1000), FS), "no power"),
+        (lambda x: aie_aif(np.zeros((10, 2, 2)), FS), "dimension"),
+        (lambda x: aie_aif(np.empty((0, 8)), FS), "at least 1 samples"),
+    ],
+)
 def test_bad_input_raises_value_error(call, match):
     x = np.random.default_rng(8).standard_normal(1000)
     with pytest.raises(ValueError, match=match):
@@ -274,10 +284,17 @@ def test_bad_input_raises_value_error(call, match):
 
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf])
-@pytest.mark.parametrize("fn", [
-    lambda x: subbands(x, FS), lambda x: teager_kaiser(x), lambda x: energy_separation(x, FS),
-    lambda x: hilbert_am_fm(x, FS), lambda x: aie_aif(x, FS), lambda x: median_frequency(x, FS),
-])
+@pytest.mark.parametrize(
+    "fn",
+    [
+        lambda x: subbands(x, FS),
+        lambda x: teager_kaiser(x),
+        lambda x: energy_separation(x, FS),
+        lambda x: hilbert_am_fm(x, FS),
+        lambda x: aie_aif(x, FS),
+        lambda x: median_frequency(x, FS),
+    ],
+)
 def test_nan_or_inf_rejected(fn, bad):
     x = np.random.default_rng(9).standard_normal(1000)
     x[500] = bad

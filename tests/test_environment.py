@@ -7,9 +7,8 @@ import sys
 import tomllib
 from pathlib import Path
 
-import pytest
-
 import env
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -18,8 +17,17 @@ def test_environment_parses_and_pins_exactly():
     spec = env.load()
     assert spec["python"] == "3.11"
     runtime = spec["packages"]["runtime"]
-    for name in ("numpy", "scipy", "scikit-learn", "pandas", "matplotlib", "pybullet", "jupytext",
-                 "papermill", "ipykernel"):
+    for name in (
+        "numpy",
+        "scipy",
+        "scikit-learn",
+        "pandas",
+        "matplotlib",
+        "pybullet",
+        "jupytext",
+        "papermill",
+        "ipykernel",
+    ):
         assert name in runtime, f"{name} missing from [packages.runtime]"
     assert "pytest" in spec["packages"]["test"]
 
@@ -56,7 +64,9 @@ def test_interpreter_matches():
 
 def test_bad_environment_file_is_rejected(tmp_path):
     bad = tmp_path / "environment.toml"
-    bad.write_text('[environment]\npython = "3.11"\n[packages.runtime]\nnumpy = ">=2"\n'
-                   '[packages.test]\n[packages.bench]\n')
+    bad.write_text(
+        '[environment]\npython = "3.11"\n[packages.runtime]\nnumpy = ">=2"\n'
+        "[packages.test]\n[packages.bench]\n"
+    )
     with pytest.raises(ValueError, match="exact version"):
         env.load(bad)

@@ -6,8 +6,13 @@ import numpy as np
 import pytest
 
 from repro.emg import linear_envelope
-from repro.fatigue import (DEFAULT_THRESHOLD, FatigueModel, calibrate_endurance, calibrate_mvc,
-                           fatigue_capacity)
+from repro.fatigue import (
+    DEFAULT_THRESHOLD,
+    FatigueModel,
+    calibrate_endurance,
+    calibrate_mvc,
+    fatigue_capacity,
+)
 from repro.synthetic.human import MUSCLES, endurance_session, mvc_session
 
 
@@ -43,8 +48,9 @@ def test_piecewise_constant_closed_form_at_any_rate(fs):
     a = np.concatenate([np.full(int(round(d * fs)), lv) for lv, d in zip(levels, durations)])
     v = model.simulate(a, fs)
     ends = np.cumsum([int(round(d * fs)) for d in durations]) - 1
-    np.testing.assert_allclose(v[ends], _closed_form(levels, durations, cap, rate, DEFAULT_THRESHOLD),
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        v[ends], _closed_form(levels, durations, cap, rate, DEFAULT_THRESHOLD), rtol=0, atol=1e-12
+    )
     assert v.min() >= 0 and v.max() <= 1
 
 
@@ -67,7 +73,7 @@ def test_streaming_equals_batch_and_multichannel():
     single = FatigueModel(fatigue_capacity(94.6), 0.1)
     s1 = np.array([single.update(float(x), 1 / 1500.0) for x in a[:, 0]])
     single.reset()
-    s2 = np.concatenate([single.update_chunk(a[i:i + 8, 0], 1500.0) for i in range(0, 3000, 8)])
+    s2 = np.concatenate([single.update_chunk(a[i : i + 8, 0], 1500.0) for i in range(0, 3000, 8)])
     np.testing.assert_allclose(s1, batch[:, 0], atol=1e-13)
     np.testing.assert_allclose(s2, batch[:, 0], atol=1e-13)
     assert single.state == pytest.approx(batch[-1, 0], abs=1e-13)

@@ -12,12 +12,12 @@ TRIALS = np.arange(1, 31)
 
 
 def cubic(t, a, b, c, d):
-    return a * t ** 3 + b * t ** 2 + c * t + d
+    return a * t**3 + b * t**2 + c * t + d
 
 
 def test_exact_cubic_recovers_coefficients_and_inflection():
-    a, b, c, d = -0.002, 0.093, -0.6, 10.0           # inflection -b / 3a = 15.5
-    t = np.repeat(TRIALS, 7)                          # several windows per trial
+    a, b, c, d = -0.002, 0.093, -0.6, 10.0  # inflection -b / 3a = 15.5
+    t = np.repeat(TRIALS, 7)  # several windows per trial
     res = fatigue_onset(t, cubic(t, a, b, c, d))
     np.testing.assert_allclose(res.coefficients, [d, c, b, a], rtol=1e-9, atol=1e-12)
     assert res.onset == pytest.approx(-b / (3 * a), rel=1e-10)
@@ -32,20 +32,20 @@ def test_matches_numpy_polyfit():
     t = rng.uniform(1, 30, 200)
     v = np.tanh((t - 14) / 4) + 0.1 * rng.standard_normal(t.size)
     res = fatigue_onset(t, v)
-    p = np.polyfit(t, v, 3)                           # highest degree first
+    p = np.polyfit(t, v, 3)  # highest degree first
     np.testing.assert_allclose(res.coefficients[::-1], p, rtol=1e-8)
     assert res.onset == pytest.approx(-p[1] / (3 * p[0]), rel=1e-8)
 
 
 def test_onset_outside_the_trials_is_flagged():
-    res = fatigue_onset(TRIALS, cubic(TRIALS, 0.001, -0.15, 0.0, 1.0))   # inflection at 50
+    res = fatigue_onset(TRIALS, cubic(TRIALS, 0.001, -0.15, 0.0, 1.0))  # inflection at 50
     assert res.onset == pytest.approx(50.0)
     assert not res.in_range and not res.ok
     with pytest.raises(ValueError, match="outside the observed trials"):
         trial_weights(res)
 
 
-@pytest.mark.parametrize("values", [0.3 * TRIALS ** 2 - TRIALS + 2, 2 * TRIALS + 1.0, np.full(30, 4.0)])
+@pytest.mark.parametrize("values", [0.3 * TRIALS**2 - TRIALS + 2, 2 * TRIALS + 1.0, np.full(30, 4.0)])
 def test_degenerate_cubic_is_flagged(values):
     res = fatigue_onset(TRIALS, values)
     assert res.degenerate and not res.ok and np.isnan(res.onset)
@@ -101,15 +101,18 @@ def test_paper_preset_and_custom_preset():
     np.testing.assert_allclose(falling.factors, w.factors)
 
 
-@pytest.mark.parametrize("kwargs,match", [
-    ({"preset": "paper", "n_before": 2}, "n_before=3"),
-    ({"preset": "nice"}, "preset"),
-    ({"preset": [0.5] * 5}, "6 weights"),
-    ({"preset": [1.2, 0.8, 0.7, 0.4, 0.3, 0.2]}, r"\(0, 1\]"),
-    ({"floor": 1.5}, "floor"),
-    ({"n_before": 20}, "n_before=20"),
-    ({"n_after": 0}, "n_after"),
-])
+@pytest.mark.parametrize(
+    "kwargs,match",
+    [
+        ({"preset": "paper", "n_before": 2}, "n_before=3"),
+        ({"preset": "nice"}, "preset"),
+        ({"preset": [0.5] * 5}, "6 weights"),
+        ({"preset": [1.2, 0.8, 0.7, 0.4, 0.3, 0.2]}, r"\(0, 1\]"),
+        ({"floor": 1.5}, "floor"),
+        ({"n_before": 20}, "n_before=20"),
+        ({"n_after": 0}, "n_after"),
+    ],
+)
 def test_trial_weights_bad_arguments(kwargs, match):
     res = fatigue_onset(TRIALS, np.tanh((TRIALS - 16) / 5.0))
     with pytest.raises(ValueError, match=match):
@@ -119,18 +122,21 @@ def test_trial_weights_bad_arguments(kwargs, match):
 def test_trial_weights_needs_an_onset_result():
     with pytest.raises(TypeError, match="OnsetResult"):
         trial_weights(15.0)
-    assert isinstance(fatigue_onset(TRIALS, TRIALS ** 3.0), OnsetResult)
+    assert isinstance(fatigue_onset(TRIALS, TRIALS**3.0), OnsetResult)
 
 
-@pytest.mark.parametrize("trial,value,match", [
-    ([1, 2, 3], [1.0, 2.0, 3.0], "at least 4 distinct trials"),
-    ([1, 1, 2, 2, 3, 3], np.arange(6.0), "at least 4 distinct trials"),
-    ([], [], "at least 1 samples"),
-    (np.arange(1, 11), np.arange(9.0), "same length"),
-    (np.arange(1, 11), np.r_[np.arange(9.0), np.nan], "NaN"),
-    (np.r_[np.arange(1, 10), np.inf], np.arange(10.0), "NaN or infinite"),
-    (np.ones((5, 2)), np.ones(5), "dimension"),
-])
+@pytest.mark.parametrize(
+    "trial,value,match",
+    [
+        ([1, 2, 3], [1.0, 2.0, 3.0], "at least 4 distinct trials"),
+        ([1, 1, 2, 2, 3, 3], np.arange(6.0), "at least 4 distinct trials"),
+        ([], [], "at least 1 samples"),
+        (np.arange(1, 11), np.arange(9.0), "same length"),
+        (np.arange(1, 11), np.r_[np.arange(9.0), np.nan], "NaN"),
+        (np.r_[np.arange(1, 10), np.inf], np.arange(10.0), "NaN or infinite"),
+        (np.ones((5, 2)), np.ones(5), "dimension"),
+    ],
+)
 def test_fatigue_onset_bad_input(trial, value, match):
     with pytest.raises(ValueError, match=match):
         fatigue_onset(trial, value)

@@ -21,7 +21,7 @@ def test_read_real_fist_recording():
     first = (MYO / "7.txt").read_text().splitlines()[0]
     assert rec.emg[0].tolist() + [int(rec.labels[0])] == [int(v) for v in first.split(",")]
     segs = rec.segments(7)
-    assert len(segs) == 6                                   # six 5 s fist contractions
+    assert len(segs) == 6  # six 5 s fist contractions
     assert all(4.5 < (s.stop - s.start) / rec.fs < 5.5 for s in segs)
     assert np.all(rec.labels[segs[0]] == 7)
     # contraction is louder than rest on the whole armband
@@ -46,15 +46,18 @@ def _write(tmp_path, text):
 GOOD = "1,2,3,4,5,6,7,8,0\n"
 
 
-@pytest.mark.parametrize("line,match", [
-    ("1,2,3,4,5,6,7,0", "line 3: expected 9"),
-    ("1,2,3,4,5,6,7,8,9,0", "line 3: expected 9"),
-    ("1,2,x,4,5,6,7,8,0", "line 3: fields must be integers"),
-    ("1,2,3.5,4,5,6,7,8,0", "line 3: fields must be integers"),
-    ("1,2,300,4,5,6,7,8,0", r"line 3: EMG values must lie in \[-128, 127\]"),
-    ("1,2,3,4,5,6,7,-129,0", r"line 3: EMG values"),
-    ("1,2,3,4,5,6,7,8,-1", "line 3: the label"),
-])
+@pytest.mark.parametrize(
+    "line,match",
+    [
+        ("1,2,3,4,5,6,7,0", "line 3: expected 9"),
+        ("1,2,3,4,5,6,7,8,9,0", "line 3: expected 9"),
+        ("1,2,x,4,5,6,7,8,0", "line 3: fields must be integers"),
+        ("1,2,3.5,4,5,6,7,8,0", "line 3: fields must be integers"),
+        ("1,2,300,4,5,6,7,8,0", r"line 3: EMG values must lie in \[-128, 127\]"),
+        ("1,2,3,4,5,6,7,-129,0", r"line 3: EMG values"),
+        ("1,2,3,4,5,6,7,8,-1", "line 3: the label"),
+    ],
+)
 def test_malformed_line_names_the_line(tmp_path, line, match):
     path = _write(tmp_path, GOOD * 2 + line + "\n" + GOOD)
     with pytest.raises(ValueError, match=match):

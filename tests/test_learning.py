@@ -5,8 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from repro.learning import (PAPER_WEIGHTS, aligned_errors, aligned_rmse, compare_weighting, learn_trajectory,
-                            session_claim)
+from repro.learning import (
+    PAPER_WEIGHTS,
+    aligned_errors,
+    aligned_rmse,
+    compare_weighting,
+    learn_trajectory,
+    session_claim,
+)
 
 DT = 0.02
 
@@ -14,8 +20,9 @@ DT = 0.02
 def task_curve(u):
     """A 3-joint movement that starts and ends at rest at the same place (like the paper's task)."""
     env = np.sin(np.pi * u) ** 2
-    return np.column_stack([0.2 + 0.4 * env * np.sin(4 * np.pi * u), -0.5 + 0.3 * env,
-                            0.1 * env * np.cos(2 * np.pi * u)])
+    return np.column_stack(
+        [0.2 + 0.4 * env * np.sin(4 * np.pi * u), -0.5 + 0.3 * env, 0.1 * env * np.cos(2 * np.pi * u)]
+    )
 
 
 def warped_copies(n_copies=6, seed=0, n=600):
@@ -112,12 +119,12 @@ def test_session_claim_on_baxter(claim):
     # The learned task, replayed on Baxter, pokes A, B and C within 2 cm and does not hit O.
     weighted = claim.pokes[claim.pokes.model == "weighted"]
     assert list(weighted.circle) == ["A", "B", "C"]
-    assert weighted.distance_m.max() < 0.02            # measured 1.9 mm
+    assert weighted.distance_m.max() < 0.02  # measured 1.9 mm
     cl = claim.clearance.set_index("model")
     assert not cl.hits_obstacle["weighted"]
-    assert cl.arm_min_m["weighted"] > 0.01              # measured 4.1 cm
-    assert cl.pen_min_m["weighted"] > 0.005             # measured 1.8 cm away from the rest place
-    assert cl.rest_penetration_m["weighted"] < 0.01     # measured 3.6 mm pressed into O's top at rest
+    assert cl.arm_min_m["weighted"] > 0.01  # measured 4.1 cm
+    assert cl.pen_min_m["weighted"] > 0.005  # measured 1.8 cm away from the rest place
+    assert cl.rest_penetration_m["weighted"] < 0.01  # measured 3.6 mm pressed into O's top at rest
     # six trials, three each side of the onset, with the paper's weights
     assert np.all(claim.trials[:3] < claim.onset) and np.all(claim.trials[3:] > claim.onset)
     np.testing.assert_allclose(claim.weights, PAPER_WEIGHTS)
@@ -141,7 +148,7 @@ def test_aligned_errors_share_one_warping():
     shifted = task_curve(np.linspace(0, 1, 350) ** 1.2) + np.array([0.01, 0.0, -0.02])
     per_joint = aligned_errors(shifted, truth)
     assert per_joint.shape == (3,)
-    assert np.sqrt(np.sum(per_joint ** 2)) == pytest.approx(aligned_rmse(shifted, truth), rel=1e-12)
+    assert np.sqrt(np.sum(per_joint**2)) == pytest.approx(aligned_rmse(shifted, truth), rel=1e-12)
     assert per_joint[0] == pytest.approx(0.01, abs=0.004) and per_joint[2] == pytest.approx(0.02, abs=0.004)
     with pytest.raises(ValueError, match="channels"):
         aligned_errors(shifted[:, :2], truth)

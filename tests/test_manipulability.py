@@ -3,18 +3,39 @@
 import numpy as np
 import pytest
 
-from repro.manipulability import (DEFAULT_FLOOR, LMP_Q, MMP_Q, MODEL_CENTER, PAPER_CENTER,
-                                  ManipulabilityEstimator, MovingAverage, arm_jacobian,
-                                  arm_joint_angles, arm_positions, directional_manipulability,
-                                  force_manipulability, kinect_to_robot, kinect_to_robot_transform,
-                                  manipulability_from_positions, moving_average,
-                                  normalize_manipulability, skeleton_manipulability, torso_yaw)
+from repro.manipulability import (
+    DEFAULT_FLOOR,
+    LMP_Q,
+    MMP_Q,
+    MODEL_CENTER,
+    PAPER_CENTER,
+    ManipulabilityEstimator,
+    MovingAverage,
+    arm_jacobian,
+    arm_joint_angles,
+    arm_positions,
+    directional_manipulability,
+    force_manipulability,
+    kinect_to_robot,
+    kinect_to_robot_transform,
+    manipulability_from_positions,
+    moving_average,
+    normalize_manipulability,
+    skeleton_manipulability,
+    torso_yaw,
+)
 from repro.synthetic.human import POSES, skeleton_stream
 
 RNG = np.random.default_rng(0)
 # random configurations away from the model's singularities (straight elbow, q2 = +-90 deg)
-Q = np.column_stack([RNG.uniform(-0.5, 2.0, 200), RNG.uniform(-1.2, 1.2, 200),
-                     RNG.uniform(-2.5, 2.5, 200), RNG.uniform(0.2, 2.6, 200)])
+Q = np.column_stack(
+    [
+        RNG.uniform(-0.5, 2.0, 200),
+        RNG.uniform(-1.2, 1.2, 200),
+        RNG.uniform(-2.5, 2.5, 200),
+        RNG.uniform(0.2, 2.6, 200),
+    ]
+)
 
 
 def test_forward_kinematics_lengths_and_rest_pose():
@@ -56,7 +77,9 @@ def test_force_manipulability_matches_inverse_and_svd():
     np.testing.assert_allclose(fm.singular_values, np.linalg.svd(inv)[1], rtol=1e-9)
     assert np.all(np.diff(fm.singular_values, axis=1) <= 0)
     # Eq. (8): the columns of U S^(1/2) have lengths sqrt(sigma_i)
-    np.testing.assert_allclose(np.linalg.norm(fm.projections, axis=1), np.sqrt(fm.singular_values), rtol=1e-12)
+    np.testing.assert_allclose(
+        np.linalg.norm(fm.projections, axis=1), np.sqrt(fm.singular_values), rtol=1e-12
+    )
 
 
 def test_directional_value_is_sign_robust_and_matches_eq9():
@@ -71,8 +94,9 @@ def test_directional_value_is_sign_robust_and_matches_eq9():
     flip = np.array([1.0, -1.0, 1.0])
     J2 = (u * flip) @ (s[:, :, None] * (flip[:, None] * vt))
     np.testing.assert_allclose(J2, J, atol=1e-14)
-    np.testing.assert_allclose(directional_manipulability(u * flip @ (s[:, :, None] * vt)),
-                               directional_manipulability(J), rtol=1e-12)
+    np.testing.assert_allclose(
+        directional_manipulability(u * flip @ (s[:, :, None] * vt)), directional_manipulability(J), rtol=1e-12
+    )
     # any unit direction; the task direction is normalised
     np.testing.assert_allclose(directional_manipulability(J, (0, 0, 5.0)), directional_manipulability(J))
     assert np.all(directional_manipulability(J, (1, 0, 0)) > 0)
@@ -91,7 +115,9 @@ def test_straight_elbow_singularity_is_finite_and_continuous():
         m = directional_manipulability(arm_jacobian(q))
         assert np.isfinite(m) and abs(m - m0) < 1e-4
     # straight and vertical (HMP): the force ellipsoid's long axis is z; the floor bounds it
-    assert directional_manipulability(arm_jacobian([0, 0, 0, 0])) == pytest.approx(1 / DEFAULT_FLOOR + 0, rel=1e-9)
+    assert directional_manipulability(arm_jacobian([0, 0, 0, 0])) == pytest.approx(
+        1 / DEFAULT_FLOOR + 0, rel=1e-9
+    )
 
 
 def test_known_poses_are_ordered_as_the_paper_reports():
@@ -107,14 +133,16 @@ def test_known_poses_are_ordered_as_the_paper_reports():
 def test_sigmoid_normalisation():
     assert normalize_manipulability(PAPER_CENTER) == pytest.approx(0.5)
     x = np.linspace(-5, 10, 31)
-    np.testing.assert_allclose(normalize_manipulability(x, 1.0, 2.0), 1 / (1 + np.exp(-2.0 * (x - 1.0))), rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(
+        normalize_manipulability(x, 1.0, 2.0), 1 / (1 + np.exp(-2.0 * (x - 1.0))), rtol=1e-10, atol=1e-15
+    )
     assert normalize_manipulability(1e6) == 1.0 and normalize_manipulability(-1e6) == 0.0
 
 
 def test_moving_average_batch_and_stream():
     x = RNG.random(1000)
     ma = moving_average(x, 300)
-    ref = np.array([x[max(0, i - 299): i + 1].mean() for i in range(1000)])
+    ref = np.array([x[max(0, i - 299) : i + 1].mean() for i in range(1000)])
     np.testing.assert_allclose(ma, ref, atol=1e-12)
     st = MovingAverage(300)
     np.testing.assert_allclose([st.update(v) for v in x], ref, atol=1e-12)
@@ -126,7 +154,9 @@ def test_kinect_frame_change_eq1():
     np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-15)
     assert np.linalg.det(T[:3, :3]) == pytest.approx(1.0)
     np.testing.assert_allclose(T @ np.r_[sh, 1.0], [0, 0, 0, 1], atol=1e-15)  # shoulder -> origin
-    np.testing.assert_allclose(kinect_to_robot(sh + [0, 0.3, 0], sh), [0, 0, 0.3], atol=1e-15)  # camera up = z
+    np.testing.assert_allclose(
+        kinect_to_robot(sh + [0, 0.3, 0], sh), [0, 0, 0.3], atol=1e-15
+    )  # camera up = z
     pts = RNG.normal(size=(10, 3))
     np.testing.assert_allclose(kinect_to_robot(pts, sh), (pts @ T[:3, :3].T) + T[:3, 3], atol=1e-15)
 
@@ -136,14 +166,17 @@ def test_skeleton_chain_holds_dropouts_and_orders_poses():
     sk = skeleton_stream(sched, seed=4, dropout_rate=0.03)
     assert sk.dropout.any()
     j = sk.joints
-    df = skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"],
-                                 j["shoulder_left"], window=60)
+    df = skeleton_manipulability(
+        j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"], window=60
+    )
     assert not df[["m_raw", "m_norm", "m"]].isna().any().any()
     assert (df["held"].to_numpy() == sk.dropout).all()
     # held frames repeat the previous frame's raw value
     k = np.flatnonzero(sk.dropout & (np.arange(sk.n_frames) > 0))
     np.testing.assert_array_equal(df["m_raw"].to_numpy()[k], df["m_raw"].to_numpy()[k - 1])
-    steady = df[np.char.find(sk.pose.astype(str), "->") < 0].assign(pose=sk.pose[np.char.find(sk.pose.astype(str), "->") < 0])
+    steady = df[np.char.find(sk.pose.astype(str), "->") < 0].assign(
+        pose=sk.pose[np.char.find(sk.pose.astype(str), "->") < 0]
+    )
     med = steady.groupby("pose")["m_norm"].median()
     assert med["HMP"] > 0.7 and 0.3 < med["MMP"] < 0.7 and med["LMP"] < 0.3
     assert med["D_MMP_SIDEWAYS"] == pytest.approx(med["MMP"], abs=0.1)  # turning about z changes nothing
@@ -156,23 +189,29 @@ def test_skeleton_chain_holds_dropouts_and_orders_poses():
 def test_streaming_estimator_equals_batch():
     sk = skeleton_stream([("MMP", 5), ("LMP", 5), ("HMP", 3)], seed=5, dropout_rate=0.05)
     j = sk.joints
-    df = skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"],
-                                 j["shoulder_left"], window=300)
+    df = skeleton_manipulability(
+        j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"], window=300
+    )
     est = ManipulabilityEstimator()
     first = int(np.argmax(~sk.dropout))
-    out = [est.update(j["shoulder_right"][k], j["elbow_right"][k], j["wrist_right"][k], j["shoulder_left"][k])
-           for k in range(sk.n_frames)]
+    out = [
+        est.update(j["shoulder_right"][k], j["elbow_right"][k], j["wrist_right"][k], j["shoulder_left"][k])
+        for k in range(sk.n_frames)
+    ]
     assert all(o.m is None for o in out[:first])
     got = np.array([o.m_norm for o in out[first:]])
     np.testing.assert_allclose(got, df["m_norm"].to_numpy()[first:], atol=1e-12)
     if first == 0:
         np.testing.assert_allclose([o.m for o in out], df["m"].to_numpy(), atol=1e-12)
     # without the left shoulder (torso aligned with the robot frame) and with fixed lengths
-    df2 = skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"],
-                                  upper_arm_m=0.3, forearm_m=0.25)
+    df2 = skeleton_manipulability(
+        j["shoulder_right"], j["elbow_right"], j["wrist_right"], upper_arm_m=0.3, forearm_m=0.25
+    )
     est2 = ManipulabilityEstimator(upper_arm_m=0.3, forearm_m=0.25)
-    raw2 = [est2.update(j["shoulder_right"][k], j["elbow_right"][k], j["wrist_right"][k]).m_raw
-            for k in range(sk.n_frames)]
+    raw2 = [
+        est2.update(j["shoulder_right"][k], j["elbow_right"][k], j["wrist_right"][k]).m_raw
+        for k in range(sk.n_frames)
+    ]
     np.testing.assert_allclose(raw2[first:], df2["m_raw"].to_numpy()[first:], rtol=1e-12)
 
 

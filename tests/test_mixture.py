@@ -44,9 +44,16 @@ def test_equal_weights_equal_sklearn_from_same_start(max_iter):
     ours = WeightedGMM(K, init=init, max_iter=max_iter, tol=1e-10).fit(X, sample_weight=np.full(len(X), 0.37))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ConvergenceWarning)
-        sk = GaussianMixture(K, covariance_type="full", reg_covar=1e-6, tol=1e-10, max_iter=max_iter,
-                             weights_init=init["weights"], means_init=init["means"],
-                             precisions_init=np.linalg.inv(init["covariances"])).fit(X)
+        sk = GaussianMixture(
+            K,
+            covariance_type="full",
+            reg_covar=1e-6,
+            tol=1e-10,
+            max_iter=max_iter,
+            weights_init=init["weights"],
+            means_init=init["means"],
+            precisions_init=np.linalg.inv(init["covariances"]),
+        ).fit(X)
     assert ours.n_iter_ == sk.n_iter_
     assert ours.converged_ == sk.converged_
     assert_same_fit(ours, sk)

@@ -11,7 +11,6 @@ import jupytext
 import nbformat
 import pandas as pd
 import pytest
-
 import run_notebooks
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -27,8 +26,9 @@ def test_there_are_notebooks():
 @pytest.mark.parametrize("stem", STEMS)
 def test_notebook_name_follows_convention(stem):
     paper, _, rest = stem.partition("_")
-    assert stem.startswith(("fatigue_learning_fig", "fatigue_learning_app", "arbitration_fig",
-                            "arbitration_app")), stem
+    assert stem.startswith(
+        ("fatigue_learning_fig", "fatigue_learning_app", "arbitration_fig", "arbitration_app")
+    ), stem
     number = stem.removeprefix("fatigue_learning_").removeprefix("arbitration_")[3:5]
     assert number.isdigit(), f"{stem}: expected <paper>_fig<NN>_<topic>"
 
@@ -43,8 +43,9 @@ def test_pair_in_sync(stem):
     cells_py = [(c.cell_type, c.source.strip(), sorted(c.metadata.get("tags", []))) for c in from_py.cells]
     cells_nb = [(c.cell_type, c.source.strip(), sorted(c.metadata.get("tags", []))) for c in from_ipynb.cells]
     assert cells_py == cells_nb, f"{stem}: .py and .ipynb differ; run `make sync`"
-    assert not any(c.get("outputs") for c in from_ipynb.cells if c.cell_type == "code"), \
+    assert not any(c.get("outputs") for c in from_ipynb.cells if c.cell_type == "code"), (
         f"{stem}.ipynb has outputs committed; clear them (papermill writes executed copies to build/)"
+    )
 
 
 @pytest.mark.parametrize("stem", STEMS)
@@ -71,8 +72,11 @@ def test_figures_index_lists_every_notebook():
     """figures/README.md names each notebook once, as reproduced; no 'reproduced' row lacks one."""
     import re
 
-    rows = [line for line in (ROOT / "figures" / "README.md").read_text().splitlines()
-            if line.startswith("| ") and "`" in line]
+    rows = [
+        line
+        for line in (ROOT / "figures" / "README.md").read_text().splitlines()
+        if line.startswith("| ") and "`" in line
+    ]
     listed = {}
     for line in rows:
         cells = [c.strip() for c in line.strip("|").split("|")]

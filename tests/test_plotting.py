@@ -46,8 +46,10 @@ def test_nan_is_refused_unless_allowed(tmp_path):
     save_figure(_fig(), "s", data, tmp_path, allow_nan=["m"])
 
 
-@pytest.mark.parametrize("data,exc", [(pd.DataFrame({"x": []}), ValueError), ({}, ValueError),
-                                      ([1, 2], TypeError), ({"a": [1]}, TypeError)])
+@pytest.mark.parametrize(
+    "data,exc",
+    [(pd.DataFrame({"x": []}), ValueError), ({}, ValueError), ([1, 2], TypeError), ({"a": [1]}, TypeError)],
+)
 def test_bad_data(tmp_path, data, exc):
     with pytest.raises(exc):
         save_figure(_fig(), "s", data, tmp_path)

@@ -1,4 +1,5 @@
-"""Closed-loop runs (repro.simulation): steady states per FSM level, determinism, EMG chain, bad configs."""
+"""Closed-loop runs (repro.experiments.closed_loop): steady states per FSM level, determinism,
+EMG chain, bad configs."""
 
 from __future__ import annotations
 
@@ -6,11 +7,18 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro.control import ImpedanceGains
+from repro.arbitration.control import ImpedanceGains
 from repro.emg.envelope import linear_envelope
+from repro.experiments.closed_loop import (
+    EXPERIMENTS,
+    ExperimentConfig,
+    PersonConfig,
+    SimulatedPerson,
+    experiment,
+    run_experiment,
+    steady_states,
+)
 from repro.fatigue.model import FatigueModel
-from repro.simulation import (EXPERIMENTS, ExperimentConfig, PersonConfig, SimulatedPerson, experiment,
-                              run_experiment, steady_states)
 from repro.synthetic import human
 
 #: FSM level -> metrics (m, f) that select it (None: not measured); see repro.arbitration.
@@ -54,13 +62,18 @@ def test_emg_chain_is_the_library_chain(level_run):
     assert len(e) == int(cfg.duration_s * cfg.emg_hz)
     done = e
     assert not e.isna().any().any()
-    ref = human.synthesize_emg(np.ones(len(e) + 50), cfg.emg_hz, cfg.muscle, mvc_mv=1.0, seed=r.seeds["emg"]).emg
-    np.testing.assert_allclose(done["emg"], cfg.mvc_mv * done["activation_true"] * ref[: len(done)], rtol=1e-12)
+    ref = human.synthesize_emg(
+        np.ones(len(e) + 50), cfg.emg_hz, cfg.muscle, mvc_mv=1.0, seed=r.seeds["emg"]
+    ).emg
+    np.testing.assert_allclose(
+        done["emg"], cfg.mvc_mv * done["activation_true"] * ref[: len(done)], rtol=1e-12
+    )
     env = np.clip(linear_envelope(done["emg"].to_numpy(), cfg.emg_hz) / cfg.mvc_mv, 0, 1)
     np.testing.assert_allclose(done["activation"], env, atol=1e-9)
     model = FatigueModel.from_endurance(cfg.t_end_s, cfg.recovery_rate, cfg.fatigue_threshold)
-    np.testing.assert_allclose(done["fatigue"], model.simulate(done["activation"].to_numpy(), cfg.emg_hz),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        done["fatigue"], model.simulate(done["activation"].to_numpy(), cfg.emg_hz), atol=1e-12
+    )
     # f reaches the FSM at 30 Hz (one value every 50 EMG samples)
     assert r.frames["f"].notna().sum() == len(done) // 50 - 1  # frame 0 has no EMG yet
 
@@ -87,7 +100,7 @@ def test_person_reacts_after_the_delay_and_closes_the_gap():
     delay = int(cfg.reaction_delay_s * 200)
     assert forces[1499] == pytest.approx(30.0, abs=1e-3)
     # the step reaches the person through the display after the reaction delay
-    assert np.abs(forces[1500:1500 + delay] - forces[1499]).max() < 1e-6
+    assert np.abs(forces[1500 : 1500 + delay] - forces[1499]).max() < 1e-6
     assert forces[1500 + delay] < forces[1499] - 0.1
     assert forces[-1] == pytest.approx(10.0, abs=1e-3)
     # lower manipulability -> more activation for the same force
@@ -104,21 +117,30 @@ def test_experiments_match_section_iii():
     mm = experiment("multi_metric")
     assert (mm.muscle, mm.mvc_mv, mm.t_end_s, mm.duration_s) == ("latissimus_dorsi", 0.09, 40.0, 240.0)
     hm = experiment("high_manipulability")
-    assert (hm.muscle, hm.mvc_mv, hm.t_end_s, hm.recovery_rate, hm.duration_s) == ("triceps", 0.17, 94.6, 0.5, 180.0)
+    assert (hm.muscle, hm.mvc_mv, hm.t_end_s, hm.recovery_rate, hm.duration_s) == (
+        "triceps",
+        0.17,
+        94.6,
+        0.5,
+        180.0,
+    )
     assert set(EXPERIMENTS) == {"manipulability", "fatigue", "multi_metric", "high_manipulability"}
 
 
-@pytest.mark.parametrize("changes, match", [
-    ({"muscle": "biceps_femoris"}, "unknown muscle"),
-    ({"poses": (("YOGA", 10.0),)}, "unknown pose"),
-    ({"control_hz": 170.0}, "does not divide physics_hz"),
-    ({"skeleton_hz": 35.0}, "does not divide physics_hz"),
-    ({"emg_hz": 1000.0}, "multiple of skeleton_hz"),
-    ({"physics_hz": 600.0}, "physics_hz"),
-    ({"recovery_rate": -0.1}, "recovery_rate"),
-    ({"duration_s": 0.0}, "duration_s"),
-    ({"muscle": None}, "needs a muscle"),
-])
+@pytest.mark.parametrize(
+    "changes, match",
+    [
+        ({"muscle": "biceps_femoris"}, "unknown muscle"),
+        ({"poses": (("YOGA", 10.0),)}, "unknown pose"),
+        ({"control_hz": 170.0}, "does not divide physics_hz"),
+        ({"skeleton_hz": 35.0}, "does not divide physics_hz"),
+        ({"emg_hz": 1000.0}, "multiple of skeleton_hz"),
+        ({"physics_hz": 600.0}, "physics_hz"),
+        ({"recovery_rate": -0.1}, "recovery_rate"),
+        ({"duration_s": 0.0}, "duration_s"),
+        ({"muscle": None}, "needs a muscle"),
+    ],
+)
 def test_bad_configurations_raise_clear_errors(changes, match):
     with pytest.raises(ValueError, match=match):
         experiment("multi_metric", **changes)
@@ -144,23 +166,43 @@ def test_negative_gains_and_bad_types_are_rejected():
 
 def _fake_result(f, level, a=None, m=None):
     """A ClosedLoopResult around a hand-made control log (200 Hz) for the figure helpers."""
-    from repro.simulation import ClosedLoopResult
+    from repro.experiments.closed_loop import ClosedLoopResult
 
     n = len(f)
-    control = pd.DataFrame({"t": np.arange(n) / 200.0, "pose": "D_HMP", "a": level if a is None else a,
-                            "level": level, "m": np.full(n, np.nan) if m is None else m, "f": f,
-                            "desired_force": 50.0, "robot_force": 50.0 * np.asarray(level),
-                            "measured_force": 50.0, "human_force": 50.0 * (1 - np.asarray(level)),
-                            "activation_true": 0.1})
-    return ClosedLoopResult(config=experiment("high_manipulability"), seed=0, control=control,
-                            frames=pd.DataFrame(), emg=pd.DataFrame(), timing={"total": 1.0})
+    control = pd.DataFrame(
+        {
+            "t": np.arange(n) / 200.0,
+            "pose": "D_HMP",
+            "a": level if a is None else a,
+            "level": level,
+            "m": np.full(n, np.nan) if m is None else m,
+            "f": f,
+            "desired_force": 50.0,
+            "robot_force": 50.0 * np.asarray(level),
+            "measured_force": 50.0,
+            "human_force": 50.0 * (1 - np.asarray(level)),
+            "activation_true": 0.1,
+        }
+    )
+    return ClosedLoopResult(
+        config=experiment("high_manipulability"),
+        seed=0,
+        control=control,
+        frames=pd.DataFrame(),
+        emg=pd.DataFrame(),
+        timing={"total": 1.0},
+    )
 
 
 def test_fatigue_episodes_and_claims_detect_hysteresis():
-    from repro.experiments import claims, fatigue_episodes
+    from repro.experiments.arbitration import claims, fatigue_episodes
 
-    f = np.r_[np.linspace(0.0, 0.8, 400), np.linspace(0.8, 0.2, 600), np.linspace(0.2, 0.75, 400), np.full(200, 0.5)]
-    held = np.r_[np.full(400, 0.3), np.full(500, 0.9), np.full(100, 0.1), np.full(400, 0.3), np.full(200, 0.9)]
+    f = np.r_[
+        np.linspace(0.0, 0.8, 400), np.linspace(0.8, 0.2, 600), np.linspace(0.2, 0.75, 400), np.full(200, 0.5)
+    ]
+    held = np.r_[
+        np.full(400, 0.3), np.full(500, 0.9), np.full(100, 0.1), np.full(400, 0.3), np.full(200, 0.9)
+    ]
     ep = fatigue_episodes(_fake_result(f, held))
     assert len(ep) == 2
     assert ep["peak_f"].iloc[0] == pytest.approx(0.8)
@@ -175,7 +217,7 @@ def test_fatigue_episodes_and_claims_detect_hysteresis():
 
 
 def test_figure_helpers_downsample_and_validate(level_run):
-    from repro.experiments import control_frame, emg_frame
+    from repro.experiments.arbitration import control_frame, emg_frame
 
     cf = control_frame(level_run, every_s=0.05)
     assert len(cf) == len(level_run.control) // 10 and cf["t"].diff().dropna().round(6).eq(0.05).all()

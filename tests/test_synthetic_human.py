@@ -5,8 +5,17 @@ import pytest
 
 from repro.emg import linear_envelope
 from repro.synthetic import human
-from repro.synthetic.human import (POSES, RECOVERY_RATES, endurance_session, hold_profile,
-                                   muscle_preset, mvc_session, pose, skeleton_stream, synthesize_emg)
+from repro.synthetic.human import (
+    POSES,
+    RECOVERY_RATES,
+    endurance_session,
+    hold_profile,
+    muscle_preset,
+    mvc_session,
+    pose,
+    skeleton_stream,
+    synthesize_emg,
+)
 
 
 def test_paper_presets():
@@ -38,7 +47,7 @@ def test_emg_is_deterministic_and_scaled_by_mvc():
     assert np.all(r1.emg[:100] == 0)  # zero activation, no sensor noise: silent
     env = linear_envelope(r1.emg, 1500.0)
     # expected envelope of a steady contraction = A * MVC (within the envelope's ripple)
-    assert env[int(4 * 1500):].mean() == pytest.approx(0.6 * 0.09, rel=0.05)
+    assert env[int(4 * 1500) :].mean() == pytest.approx(0.6 * 0.09, rel=0.05)
     multi = synthesize_emg(np.column_stack([a, a]), 1500.0, ["triceps", "anterior deltoid"], seed=1)
     assert multi.emg.shape == (a.size, 2) and multi.muscles == ("triceps", "anterior_deltoid")
 

@@ -36,7 +36,7 @@ def test_shapes_dtype_and_device_range(data):
     assert raw.dtype == np.float64
     np.testing.assert_array_equal(np.clip(np.round(raw), -128, 127).astype(np.int8), data.recordings[4])
     assert BICEPS_CHANNEL == 1
-    rms = np.sqrt(np.mean(raw ** 2, axis=0))
+    rms = np.sqrt(np.mean(raw**2, axis=0))
     assert np.argmax(rms) == BICEPS_CHANNEL
 
 
@@ -56,7 +56,7 @@ def test_truth_matches_the_session(data):
     np.testing.assert_array_equal(truth.trial, data.trials)
     np.testing.assert_allclose(truth.fatigue, data.session.fatigue)
     assert data.onset_trial == data.session.onset_trial
-    assert np.all(np.diff(truth.median_frequency_hz) < 0)       # fatigue rises monotonically
+    assert np.all(np.diff(truth.median_frequency_hz) < 0)  # fatigue rises monotonically
     assert np.all(np.diff(truth.band_rms_0) > 0)
     assert truth.filter(like="band_fraction").sum(axis=1).to_numpy() == pytest.approx(1.0)
 
@@ -73,7 +73,7 @@ def test_model_psd_integrates_to_one_and_band_fractions_are_myo_like():
 
 
 def test_measured_spectrum_matches_the_model_psd():
-    s = make_session(4, base_duration_s=200.0)          # long trial: Welch variance ~ 6 % per bin
+    s = make_session(4, base_duration_s=200.0)  # long trial: Welch variance ~ 6 % per bin
     x = semg_trial(s, 1, quantize=False)[:, BICEPS_CHANNEL]
     # the activation envelope only scales power; normalise both to unit area
     f, p = signal.welch(x / np.std(x), FS, nperseg=128)
@@ -84,18 +84,23 @@ def test_measured_spectrum_matches_the_model_psd():
 
 
 def test_median_frequency_falls_with_fatigue_as_the_truth_says(data):
-    measured = np.array([median_frequency(rec[:, BICEPS_CHANNEL], FS, window_s=len(rec) / FS).frequency[0]
-                         for rec in data.recordings])
+    measured = np.array(
+        [
+            median_frequency(rec[:, BICEPS_CHANNEL], FS, window_s=len(rec) / FS).frequency[0]
+            for rec in data.recordings
+        ]
+    )
     truth = data.truth.median_frequency_hz.to_numpy()
     assert np.corrcoef(measured, truth)[0, 1] > 0.9
-    assert np.median(np.abs(measured - truth)) < 1.5                 # Hz (Welch of a 20-27 s trial)
+    assert np.median(np.abs(measured - truth)) < 1.5  # Hz (Welch of a 20-27 s trial)
     assert measured[:5].mean() - measured[-5:].mean() > 0.6 * (truth[:5].mean() - truth[-5:].mean())
     assert np.corrcoef(measured, data.truth.fatigue)[0, 1] < -0.9
 
 
 def test_low_band_amplitude_rises_with_fatigue(data):
-    aie = np.array([aie_aif(rec[:, [BICEPS_CHANNEL]], FS).query("band == 0").aie.mean()
-                    for rec in data.recordings])
+    aie = np.array(
+        [aie_aif(rec[:, [BICEPS_CHANNEL]], FS).query("band == 0").aie.mean() for rec in data.recordings]
+    )
     truth = data.truth.band_rms_0.to_numpy()
     measured_ratio = aie[-5:].mean() / aie[:5].mean()
     truth_ratio = truth[-5:].mean() / truth[:5].mean()

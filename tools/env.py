@@ -42,7 +42,10 @@ def load(path: Path = ENV_FILE) -> dict:
         if group not in packages:
             raise ValueError(f"{path}: missing [packages.{group}]")
     constraints = raw.get("constraints", {})
-    for table_name, table in [*((f"packages.{g}", packages[g]) for g in GROUPS), ("constraints", constraints)]:
+    for table_name, table in [
+        *((f"packages.{g}", packages[g]) for g in GROUPS),
+        ("constraints", constraints),
+    ]:
         for name, version in table.items():
             if not isinstance(version, str) or not _VERSION.match(version):
                 raise ValueError(f"{path}: [{table_name}] {name} must be an exact version, got {version!r}")
@@ -90,8 +93,10 @@ def main(argv: list[str]) -> int:
     if cmd == "check-python":
         have = f"{sys.version_info.major}.{sys.version_info.minor}"
         if have != env["python"]:
-            print(f"environment.toml asks for Python {env['python']}, this is {have} ({sys.executable})",
-                  file=sys.stderr)
+            print(
+                f"environment.toml asks for Python {env['python']}, this is {have} ({sys.executable})",
+                file=sys.stderr,
+            )
             return 1
         return 0
     if cmd == "requirements":
@@ -108,8 +113,11 @@ def main(argv: list[str]) -> int:
         want = pyproject_block(env)
         if cmd == "check-pyproject":
             if _current_block(text) != want:
-                print("pyproject.toml dependencies drifted from environment.toml; "
-                      "run: python tools/env.py sync-pyproject", file=sys.stderr)
+                print(
+                    "pyproject.toml dependencies drifted from environment.toml; "
+                    "run: python tools/env.py sync-pyproject",
+                    file=sys.stderr,
+                )
                 return 1
             return 0
         PYPROJECT.write_text(text.replace(_current_block(text), want))

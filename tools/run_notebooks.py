@@ -23,15 +23,16 @@ def notebook_stems() -> list[str]:
 
 def kernel_name() -> str:
     sys.path.insert(0, str(ROOT / "tools"))
-    import env  # noqa: PLC0415
+    import env
 
     return env.load()["kernel"]
 
 
-def execute(stem: str, output_dir: Path, build_dir: Path, *, quick: bool, seed: int = 0,
-            extra: dict | None = None) -> Path:
+def execute(
+    stem: str, output_dir: Path, build_dir: Path, *, quick: bool, seed: int = 0, extra: dict | None = None
+) -> Path:
     """Execute ``notebooks/<stem>.ipynb`` into ``build_dir`` with the standard parameters."""
-    import papermill as pm  # noqa: PLC0415
+    import papermill as pm
 
     source = NOTEBOOKS / f"{stem}.ipynb"
     if not source.exists():
@@ -40,8 +41,14 @@ def execute(stem: str, output_dir: Path, build_dir: Path, *, quick: bool, seed: 
     target = build_dir / f"{stem}.ipynb"
     params = {"seed": seed, "quick": quick, "output_dir": str(Path(output_dir).resolve())}
     params.update(extra or {})
-    pm.execute_notebook(str(source), str(target), parameters=params, kernel_name=kernel_name(),
-                        cwd=str(NOTEBOOKS), progress_bar=False)
+    pm.execute_notebook(
+        str(source),
+        str(target),
+        parameters=params,
+        kernel_name=kernel_name(),
+        cwd=str(NOTEBOOKS),
+        progress_bar=False,
+    )
     return target
 
 
@@ -68,8 +75,10 @@ def main(argv=None) -> int:
             status = f"FAILED: {type(exc).__name__}: {str(exc).splitlines()[-1] if str(exc) else ''}"
         print(f"{stem:55s} {time.perf_counter() - t0:7.1f} s  {status}", flush=True)
     if failed:
-        print(f"{len(failed)} notebook(s) failed: {failed}; executed copies in {args.build_dir}",
-              file=sys.stderr)
+        print(
+            f"{len(failed)} notebook(s) failed: {failed}; executed copies in {args.build_dir}",
+            file=sys.stderr,
+        )
         return 1
     return 0
 

@@ -25,8 +25,9 @@ def as_float_array(x, name: str, *, ndim=None, min_samples: int = 1, finite: boo
     if ndim is not None:
         allowed = (ndim,) if isinstance(ndim, int) else tuple(ndim)
         if arr.ndim not in allowed:
-            raise ValueError(f"{name} must have {' or '.join(map(str, allowed))} dimension(s), "
-                             f"got shape {arr.shape}")
+            raise ValueError(
+                f"{name} must have {' or '.join(map(str, allowed))} dimension(s), got shape {arr.shape}"
+            )
     if arr.ndim == 0:
         if min_samples > 1:
             raise ValueError(f"{name} must be a sequence, got a scalar")
@@ -72,8 +73,10 @@ def check_sampling_rate(fs, name: str = "fs", *, above_hz: float | None = None) 
     """Return ``fs`` (Hz) as a positive float; with ``above_hz``, require fs / 2 > above_hz (Nyquist)."""
     rate = as_positive_float(fs, name)
     if above_hz is not None and rate / 2.0 <= above_hz:
-        raise ValueError(f"{name}={rate:g} Hz is too low: its Nyquist frequency {rate / 2:g} Hz must "
-                         f"exceed {above_hz:g} Hz")
+        raise ValueError(
+            f"{name}={rate:g} Hz is too low: its Nyquist frequency {rate / 2:g} Hz must "
+            f"exceed {above_hz:g} Hz"
+        )
     return rate
 
 

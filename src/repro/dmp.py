@@ -95,8 +95,14 @@ class DMP:
     scaling : "auto", "goal" or "range": how ``A`` is chosen (see the module docstring).
     """
 
-    def __init__(self, k: float = 100.0, c: float | None = None, alpha_s: float = 1.0,
-                 n_basis: int = 30, scaling: str = "auto"):
+    def __init__(
+        self,
+        k: float = 100.0,
+        c: float | None = None,
+        alpha_s: float = 1.0,
+        n_basis: int = 30,
+        scaling: str = "auto",
+    ):
         self.k = as_positive_float(k, "k")
         self.c = 2.0 * np.sqrt(self.k) if c is None else as_positive_float(c, "c")
         self.alpha_s = as_positive_float(alpha_s, "alpha_s")
@@ -115,8 +121,10 @@ class DMP:
         offset = goal - theta0
         if self.scaling == "goal":
             if offset == 0.0:
-                raise ValueError("scaling='goal' needs goal != theta0 (this demonstration returns to its "
-                                 "start); use scaling='auto' or 'range'")
+                raise ValueError(
+                    "scaling='goal' needs goal != theta0 (this demonstration returns to its "
+                    "start); use scaling='auto' or 'range'"
+                )
             return offset
         if self.scaling == "auto" and abs(offset) >= 0.1 * span and offset != 0.0:
             return offset
@@ -125,8 +133,15 @@ class DMP:
         return span
 
     # -- learning ------------------------------------------------------------------------------
-    def forcing_targets(self, theta, dt: float, *, theta0: float | None = None, goal: float | None = None,
-                        amplitude: float | None = None) -> ForcingTargets:
+    def forcing_targets(
+        self,
+        theta,
+        dt: float,
+        *,
+        theta0: float | None = None,
+        goal: float | None = None,
+        amplitude: float | None = None,
+    ) -> ForcingTargets:
         """Targets of ``f(s)`` that make Eq. (2) reproduce the demonstration ``theta`` exactly.
 
         ``f = (tau^2 theta'' - k (g - theta) + c tau theta') / (A s)`` with ``tau`` the duration
@@ -152,7 +167,7 @@ class DMP:
         s = np.exp(-self.alpha_s * t / tau)
         d1 = np.gradient(theta, dt, edge_order=2)
         d2 = np.gradient(d1, dt, edge_order=2)
-        f = (tau ** 2 * d2 - self.k * (goal - theta) + self.c * tau * d1) / (amp * s)
+        f = (tau**2 * d2 - self.k * (goal - theta) + self.c * tau * d1) / (amp * s)
         return ForcingTargets(t=t, s=s, f=f, theta0=theta0, goal=goal, amplitude=amp, tau=tau, dt=dt)
 
     def _basis(self, s: np.ndarray) -> np.ndarray:
@@ -166,7 +181,7 @@ class DMP:
         psi = np.exp(-widths * (s[:, None] - centres) ** 2)
         return psi / psi.sum(axis=1, keepdims=True)
 
-    def fit(self, theta, dt: float, **kwargs) -> "DMP":
+    def fit(self, theta, dt: float, **kwargs) -> DMP:
         """Learn the RBF weights ``gamma`` of Eq. (4) by least squares on the forcing targets.
 
         Keyword arguments go to :meth:`forcing_targets`.  Sets ``targets_``, ``weights_``.
@@ -185,9 +200,18 @@ class DMP:
         return self._basis(s) @ self.weights_
 
     # -- reproduction --------------------------------------------------------------------------
-    def rollout(self, forcing=None, *, theta0: float | None = None, goal: float | None = None,
-                tau: float | None = None, dt: float | None = None, amplitude: float | None = None,
-                n_steps: int | None = None, max_step: float = 0.01) -> Rollout:
+    def rollout(
+        self,
+        forcing=None,
+        *,
+        theta0: float | None = None,
+        goal: float | None = None,
+        tau: float | None = None,
+        dt: float | None = None,
+        amplitude: float | None = None,
+        n_steps: int | None = None,
+        max_step: float = 0.01,
+    ) -> Rollout:
         """Integrate Eq. (2)-(3) from ``theta(0) = theta0``, ``omega(0) = 0``.
 
         Parameters

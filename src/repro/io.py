@@ -15,8 +15,16 @@ import numpy as np
 __all__ = ["MYO_GESTURES", "MyoRecording", "read_myo", "read_myo_session"]
 
 #: gesture labels of the myo-readings dataset.
-MYO_GESTURES = {0: "rest", 1: "wrist flexion", 2: "wrist extension", 3: "radial deviation",
-                4: "ulnar deviation", 5: "pronation", 6: "supination", 7: "fist"}
+MYO_GESTURES = {
+    0: "rest",
+    1: "wrist flexion",
+    2: "wrist extension",
+    3: "radial deviation",
+    4: "ulnar deviation",
+    5: "pronation",
+    6: "supination",
+    7: "fist",
+}
 
 _N_CHANNELS = 8
 
@@ -79,15 +87,19 @@ def read_myo(path, fs: float = 200.0) -> MyoRecording:
                 break
             fields = text.split(",")
             if len(fields) != _N_CHANNELS + 1:
-                raise ValueError(f"{p}, line {number}: expected {_N_CHANNELS + 1} comma-separated "
-                                 f"fields (8 EMG + label), got {len(fields)}: {text[:60]!r}")
+                raise ValueError(
+                    f"{p}, line {number}: expected {_N_CHANNELS + 1} comma-separated "
+                    f"fields (8 EMG + label), got {len(fields)}: {text[:60]!r}"
+                )
             try:
                 values = [int(v) for v in fields]
             except ValueError:
                 raise ValueError(f"{p}, line {number}: fields must be integers, got {text[:60]!r}") from None
             if any(v < -128 or v > 127 for v in values[:_N_CHANNELS]):
-                raise ValueError(f"{p}, line {number}: EMG values must lie in [-128, 127] (int8), "
-                                 f"got {values[:_N_CHANNELS]}")
+                raise ValueError(
+                    f"{p}, line {number}: EMG values must lie in [-128, 127] (int8), "
+                    f"got {values[:_N_CHANNELS]}"
+                )
             if values[-1] < 0:
                 raise ValueError(f"{p}, line {number}: the label must be >= 0, got {values[-1]}")
             rows.append(values)

@@ -32,9 +32,21 @@ from repro.dmp import DMP
 from repro.fatigue.onset import PAPER_WEIGHTS
 from repro.mixture import WeightedGMM, gmr
 
-__all__ = ["PAPER_WEIGHTS", "LearnedTrajectory", "learn_trajectory", "aligned_rmse", "aligned_errors", "WeightingComparison",
-           "compare_weighting", "SessionClaim", "select_trials", "session_claim", "claim_over_seeds", "CONTACT_TOLERANCE_M", "REST_ZONE_M"]
-
+__all__ = [
+    "PAPER_WEIGHTS",
+    "LearnedTrajectory",
+    "learn_trajectory",
+    "aligned_rmse",
+    "aligned_errors",
+    "WeightingComparison",
+    "compare_weighting",
+    "SessionClaim",
+    "select_trials",
+    "session_claim",
+    "claim_over_seeds",
+    "CONTACT_TOLERANCE_M",
+    "REST_ZONE_M",
+]
 
 
 @dataclass(frozen=True)
@@ -80,11 +92,14 @@ def _check_demos(demonstrations):
         demonstrations = list(demonstrations)
     if not isinstance(demonstrations, (list, tuple)) or len(demonstrations) == 0:
         raise ValueError("demonstrations must be a non-empty sequence of (samples, joints) arrays")
-    demos = [as_float_array(d, f"demonstrations[{i}]", ndim=2, min_samples=3) for i, d in enumerate(demonstrations)]
+    demos = [
+        as_float_array(d, f"demonstrations[{i}]", ndim=2, min_samples=3) for i, d in enumerate(demonstrations)
+    ]
     for i, d in enumerate(demos):
         if d.shape[1] != demos[0].shape[1]:
-            raise ValueError(f"demonstrations[{i}] has {d.shape[1]} joints, demonstrations[0] has "
-                             f"{demos[0].shape[1]}")
+            raise ValueError(
+                f"demonstrations[{i}] has {d.shape[1]} joints, demonstrations[0] has {demos[0].shape[1]}"
+            )
     return demos
 
 
@@ -104,14 +119,25 @@ def _lowpass(sos, x: np.ndarray) -> np.ndarray:
     and ends at rest), so the start and goal are kept."""
     pad = min(3 * 50, 4 * x.shape[0])
     padded = np.concatenate([np.repeat(x[:1], pad, axis=0), x, np.repeat(x[-1:], pad, axis=0)])
-    return sosfiltfilt(sos, padded, axis=0)[pad:pad + x.shape[0]]
+    return sosfiltfilt(sos, padded, axis=0)[pad : pad + x.shape[0]]
 
 
-def learn_trajectory(demonstrations, weights, dt: float, *, reference: int | None = None,
-                     n_components: int = 16, dmp: DMP | None = None, train_stride: int | None = None,
-                     window: int | None = None, max_iter: int = 300, tol: float = 1e-5,
-                     reg_covar: float = 1e-6, lowpass_hz: float | None = 3.0,
-                     align: bool = True) -> LearnedTrajectory:
+def learn_trajectory(
+    demonstrations,
+    weights,
+    dt: float,
+    *,
+    reference: int | None = None,
+    n_components: int = 16,
+    dmp: DMP | None = None,
+    train_stride: int | None = None,
+    window: int | None = None,
+    max_iter: int = 300,
+    tol: float = 1e-5,
+    reg_covar: float = 1e-6,
+    lowpass_hz: float | None = 3.0,
+    align: bool = True,
+) -> LearnedTrajectory:
     """Learn one trajectory from weighted demonstrations: DTW -> DMP targets -> W-GMM -> GMR -> DMP.
 
     Parameters
@@ -147,7 +173,9 @@ def learn_trajectory(demonstrations, weights, dt: float, *, reference: int | Non
     if lowpass_hz is not None:
         lowpass_hz = as_positive_float(lowpass_hz, "lowpass_hz")
         if lowpass_hz >= 0.5 / dt:
-            raise ValueError(f"lowpass_hz={lowpass_hz:g} Hz must be below the Nyquist frequency {0.5 / dt:g} Hz")
+            raise ValueError(
+                f"lowpass_hz={lowpass_hz:g} Hz must be below the Nyquist frequency {0.5 / dt:g} Hz"
+            )
         sos = butter(4, lowpass_hz, btype="low", fs=1.0 / dt, output="sos")
         demos = [_lowpass(sos, x) for x in demos]
     if align:
@@ -158,10 +186,17 @@ def learn_trajectory(demonstrations, weights, dt: float, *, reference: int | Non
         if reference >= len(demos):
             raise ValueError(f"reference must be < {len(demos)}, got {reference}")
         ident = np.column_stack([np.arange(demos[0].shape[0])] * 2)
-        results = tuple(DTWResult(distance=float(np.sqrt(np.sum((x - demos[reference]) ** 2))), path=ident,
-                                  window=None, touches_band=False) for x in demos)
+        results = tuple(
+            DTWResult(
+                distance=float(np.sqrt(np.sum((x - demos[reference]) ** 2))),
+                path=ident,
+                window=None,
+                touches_band=False,
+            )
+            for x in demos
+        )
         alignment = Alignment(aligned=np.stack(demos), reference=reference, results=results)
-    aligned = alignment.aligned                     # (m, n, d)
+    aligned = alignment.aligned  # (m, n, d)
     if lowpass_hz is not None:
         aligned = np.stack([_lowpass(sos, x) for x in aligned])
         alignment = Alignment(aligned=aligned, reference=alignment.reference, results=alignment.results)
@@ -171,8 +206,9 @@ def learn_trajectory(demonstrations, weights, dt: float, *, reference: int | Non
     train_stride = as_int(train_stride, "train_stride", minimum=1)
     keep = np.arange(0, n, train_stride)
     if keep.size * np.count_nonzero(w) < n_components:
-        raise ValueError(f"{keep.size} training samples per demonstration are fewer than "
-                         f"n_components={n_components}")
+        raise ValueError(
+            f"{keep.size} training samples per demonstration are fewer than n_components={n_components}"
+        )
     wn = w / w.sum()
     theta0 = wn @ aligned[:, 0, :]
     goal = wn @ aligned[:, -1, :]
@@ -182,8 +218,9 @@ def learn_trajectory(demonstrations, weights, dt: float, *, reference: int | Non
     s = None
     for j in range(d):
         for i in range(m):
-            tg = dmp.forcing_targets(aligned[i, :, j], dt, theta0=theta0[j], goal=goal[j],
-                                     amplitude=amplitude[j])
+            tg = dmp.forcing_targets(
+                aligned[i, :, j], dt, theta0=theta0[j], goal=goal[j], amplitude=amplitude[j]
+            )
             targets[i, :, j] = tg.f
             s = tg.s
     tau = (n - 1) * dt
@@ -191,16 +228,30 @@ def learn_trajectory(demonstrations, weights, dt: float, *, reference: int | Non
     models, forcing, joints = [], np.empty((n, d)), np.empty((n, d))
     for j in range(d):
         X = np.column_stack([np.tile(s[keep], m), targets[:, keep, j].reshape(-1)])
-        model = WeightedGMM(n_components, reg_covar=reg_covar, max_iter=max_iter, tol=tol,
-                            init="quantile").fit(X, sample_weight=sample_weight)
+        model = WeightedGMM(
+            n_components, reg_covar=reg_covar, max_iter=max_iter, tol=tol, init="quantile"
+        ).fit(X, sample_weight=sample_weight)
         forcing[:, j] = gmr(model, s, [0], [1])[0][:, 0]
-        roll = dmp.rollout(forcing[:, j], theta0=theta0[j], goal=goal[j], tau=tau, dt=dt,
-                           amplitude=amplitude[j], n_steps=n)
+        roll = dmp.rollout(
+            forcing[:, j], theta0=theta0[j], goal=goal[j], tau=tau, dt=dt, amplitude=amplitude[j], n_steps=n
+        )
         joints[:, j] = roll.theta
         models.append(model)
-    return LearnedTrajectory(t=np.arange(n) * dt, joints=joints, alignment=alignment, weights=w, s=s,
-                             forcing_targets=targets, forcing=forcing, models=tuple(models),
-                             theta0=theta0, goal=goal, amplitude=amplitude, dt=dt, dmp=dmp)
+    return LearnedTrajectory(
+        t=np.arange(n) * dt,
+        joints=joints,
+        alignment=alignment,
+        weights=w,
+        s=s,
+        forcing_targets=targets,
+        forcing=forcing,
+        models=tuple(models),
+        theta0=theta0,
+        goal=goal,
+        amplitude=amplitude,
+        dt=dt,
+        dmp=dmp,
+    )
 
 
 def aligned_errors(trajectory, reference) -> np.ndarray:
@@ -246,8 +297,9 @@ class WeightingComparison:
     ratio_pen: float
 
 
-def compare_weighting(demonstrations, weights, dt: float, clean_reference, *, tip_path=None,
-                      **learn_kwargs) -> WeightingComparison:
+def compare_weighting(
+    demonstrations, weights, dt: float, clean_reference, *, tip_path=None, **learn_kwargs
+) -> WeightingComparison:
     """Learn with ``weights`` and with equal weights, and measure both against ``clean_reference``.
 
     Parameters
@@ -263,7 +315,9 @@ def compare_weighting(demonstrations, weights, dt: float, clean_reference, *, ti
     w = _check_weights(weights, len(demos))
     clean = as_float_array(clean_reference, "clean_reference", ndim=2, min_samples=3)
     if clean.shape[1] != demos[0].shape[1]:
-        raise ValueError(f"clean_reference has {clean.shape[1]} joints, the demonstrations {demos[0].shape[1]}")
+        raise ValueError(
+            f"clean_reference has {clean.shape[1]} joints, the demonstrations {demos[0].shape[1]}"
+        )
     learn_kwargs.setdefault("reference", int(np.argmax(w)))
     weighted = learn_trajectory(demos, w, dt, **learn_kwargs)
     equal = learn_trajectory(demos, np.ones(len(demos)), dt, **learn_kwargs)
@@ -277,8 +331,9 @@ def compare_weighting(demonstrations, weights, dt: float, clean_reference, *, ti
     errors = pd.DataFrame(rows)
     ratio_joint = float(errors.joint_rmse_rad[0] / errors.joint_rmse_rad[1])
     ratio_pen = float(errors.pen_rmse_m[0] / errors.pen_rmse_m[1]) if tip_path is not None else float("nan")
-    return WeightingComparison(weighted=weighted, equal=equal, errors=errors, ratio_joint=ratio_joint,
-                               ratio_pen=ratio_pen)
+    return WeightingComparison(
+        weighted=weighted, equal=equal, errors=errors, ratio_joint=ratio_joint, ratio_pen=ratio_pen
+    )
 
 
 @dataclass(frozen=True)
@@ -316,17 +371,22 @@ class SessionClaim:
         e = self.comparison.errors.set_index("model")
         p = self.pokes.groupby("model").distance_m.max()
         cl = self.clearance.set_index("model")
-        return dict(seed=self.seed, onset=self.onset,
-                    joint_rmse_weighted_rad=e.joint_rmse_rad["weighted"],
-                    joint_rmse_equal_rad=e.joint_rmse_rad["equal"],
-                    pen_rmse_weighted_m=e.pen_rmse_m["weighted"], pen_rmse_equal_m=e.pen_rmse_m["equal"],
-                    ratio_joint=self.comparison.ratio_joint, ratio_pen=self.comparison.ratio_pen,
-                    worst_poke_weighted_m=p.get("weighted", np.nan),
-                    worst_poke_equal_m=p.get("equal", np.nan),
-                    pen_clearance_weighted_m=cl.pen_min_m.get("weighted", np.nan),
-                    rest_penetration_weighted_m=cl.rest_penetration_m.get("weighted", np.nan),
-                    arm_clearance_weighted_m=cl.arm_min_m.get("weighted", np.nan),
-                    hits_obstacle_weighted=bool(cl.hits_obstacle.get("weighted", False)))
+        return dict(
+            seed=self.seed,
+            onset=self.onset,
+            joint_rmse_weighted_rad=e.joint_rmse_rad["weighted"],
+            joint_rmse_equal_rad=e.joint_rmse_rad["equal"],
+            pen_rmse_weighted_m=e.pen_rmse_m["weighted"],
+            pen_rmse_equal_m=e.pen_rmse_m["equal"],
+            ratio_joint=self.comparison.ratio_joint,
+            ratio_pen=self.comparison.ratio_pen,
+            worst_poke_weighted_m=p.get("weighted", np.nan),
+            worst_poke_equal_m=p.get("equal", np.nan),
+            pen_clearance_weighted_m=cl.pen_min_m.get("weighted", np.nan),
+            rest_penetration_weighted_m=cl.rest_penetration_m.get("weighted", np.nan),
+            arm_clearance_weighted_m=cl.arm_min_m.get("weighted", np.nan),
+            hits_obstacle_weighted=bool(cl.hits_obstacle.get("weighted", False)),
+        )
 
 
 #: Pen penetration (m) into the obstacle tolerated away from the rest place (contact noise).
@@ -352,8 +412,8 @@ def select_trials(session, *, onset_from: str = "semg", weights="paper"):
     -------
     :class:`repro.fatigue.onset.TrialWeights` (``.trials``, ``.weights``, ``.onset``).
     """
-    from repro.fatigue.onset import feature_by_trial, fatigue_onset, trial_weights
-    from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
+    from repro.fatigue.onset import fatigue_onset, feature_by_trial, trial_weights  # noqa: PLC0415
+    from repro.synthetic.semg import BICEPS_CHANNEL, semg_session  # noqa: PLC0415
 
     if weights not in ("paper", "factors"):
         raise ValueError(f"weights must be 'paper' or 'factors', got {weights!r}")
@@ -368,8 +428,16 @@ def select_trials(session, *, onset_from: str = "semg", weights="paper"):
     return trial_weights(onset, preset="paper" if weights == "paper" else None)
 
 
-def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demonstrations=None,
-                  check_obstacle: bool = True, onset_from: str = "semg", **learn_kwargs) -> SessionClaim:
+def session_claim(
+    seed: int = 0,
+    *,
+    rate_hz: float = 50.0,
+    weights="paper",
+    demonstrations=None,
+    check_obstacle: bool = True,
+    onset_from: str = "semg",
+    **learn_kwargs,
+) -> SessionClaim:
     """Run the pipeline on synthetic session ``seed`` and measure the paper's claim.
 
     Trials are selected around the onset of fatigue by :func:`select_trials` (three before, three
@@ -388,10 +456,10 @@ def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demo
         cubic fitted to the session's latent fatigue).
     learn_kwargs : passed to :func:`learn_trajectory`.
     """
-    from repro.sim.baxter import Baxter
-    from repro.sim.scene import poke_errors
-    from repro.synthetic.demonstrations import make_demonstrations
-    from repro.synthetic.session import make_session
+    from repro.sim.baxter import Baxter  # noqa: PLC0415
+    from repro.sim.scene import poke_errors  # noqa: PLC0415
+    from repro.synthetic.demonstrations import make_demonstrations  # noqa: PLC0415
+    from repro.synthetic.session import make_session  # noqa: PLC0415
 
     session = make_session(as_int(seed, "seed", minimum=0))
     selection = select_trials(session, onset_from=onset_from, weights=weights)
@@ -399,11 +467,22 @@ def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demo
     trials = selection.trials.astype(int)
     chosen = [demos.joints[t - 1] for t in trials]
     with Baxter(pen_offset=demos.pen_offset, scene=demos.scene if check_obstacle else None) as robot:
-        comparison = compare_weighting(chosen, selection.weights, 1.0 / demos.rate_hz, demos.reference_joints,
-                                       tip_path=robot.tip_path, **learn_kwargs)
-        tips = {"weighted": robot.replay(comparison.weighted.joints),
-                "equal": robot.replay(comparison.equal.joints), "reference": demos.reference_tip}
-        pokes = pd.concat([poke_errors(tips[m], demos.scene).assign(model=m) for m in tips], ignore_index=True)
+        comparison = compare_weighting(
+            chosen,
+            selection.weights,
+            1.0 / demos.rate_hz,
+            demos.reference_joints,
+            tip_path=robot.tip_path,
+            **learn_kwargs,
+        )
+        tips = {
+            "weighted": robot.replay(comparison.weighted.joints),
+            "equal": robot.replay(comparison.equal.joints),
+            "reference": demos.reference_tip,
+        }
+        pokes = pd.concat(
+            [poke_errors(tips[m], demos.scene).assign(model=m) for m in tips], ignore_index=True
+        )
         rows = []
         if check_obstacle:
             for name in ("weighted", "equal"):
@@ -411,15 +490,29 @@ def session_claim(seed: int = 0, *, rate_hz: float = 50.0, weights="paper", demo
                 at_rest = np.linalg.norm(tips[name] - demos.scene.rest_position, axis=1) < REST_ZONE_M
                 pen_away = float(cl.pen_m[~at_rest].min()) if np.any(~at_rest) else np.inf
                 rest_pen = float(max(0.0, -cl.pen_m[at_rest].min())) if np.any(at_rest) else 0.0
-                rows.append(dict(model=name, arm_min_m=float(cl.arm_m.min()), pen_min_m=pen_away,
-                                 rest_penetration_m=rest_pen,
-                                 hits_obstacle=bool(cl.arm_m.min() < 0 or pen_away < -CONTACT_TOLERANCE_M)))
-        clearance = pd.DataFrame(rows, columns=["model", "arm_min_m", "pen_min_m", "rest_penetration_m",
-                                                "hits_obstacle"])
-    return SessionClaim(seed=session.seed, onset=float(selection.onset), trials=trials,
-                        weights=np.asarray(selection.weights, dtype=float), demonstrations=demos,
-                        comparison=comparison, tips=tips, pokes=pokes[["model", *pokes.columns[:-1]]],
-                        clearance=clearance)
+                rows.append(
+                    dict(
+                        model=name,
+                        arm_min_m=float(cl.arm_m.min()),
+                        pen_min_m=pen_away,
+                        rest_penetration_m=rest_pen,
+                        hits_obstacle=bool(cl.arm_m.min() < 0 or pen_away < -CONTACT_TOLERANCE_M),
+                    )
+                )
+        clearance = pd.DataFrame(
+            rows, columns=["model", "arm_min_m", "pen_min_m", "rest_penetration_m", "hits_obstacle"]
+        )
+    return SessionClaim(
+        seed=session.seed,
+        onset=float(selection.onset),
+        trials=trials,
+        weights=np.asarray(selection.weights, dtype=float),
+        demonstrations=demos,
+        comparison=comparison,
+        tips=tips,
+        pokes=pokes[["model", *pokes.columns[:-1]]],
+        clearance=clearance,
+    )
 
 
 def claim_over_seeds(seeds, **kwargs) -> pd.DataFrame:

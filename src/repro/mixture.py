@@ -74,8 +74,15 @@ class WeightedGMM:
     random_state : seed for "kmeans" and "random".
     """
 
-    def __init__(self, n_components: int = 16, reg_covar: float = 1e-6, max_iter: int = 200,
-                 tol: float = 1e-4, init="kmeans", random_state: int | None = 0):
+    def __init__(
+        self,
+        n_components: int = 16,
+        reg_covar: float = 1e-6,
+        max_iter: int = 200,
+        tol: float = 1e-4,
+        init="kmeans",
+        random_state: int | None = 0,
+    ):
         self.n_components = n_components
         self.reg_covar = reg_covar
         self.max_iter = max_iter
@@ -113,7 +120,9 @@ class WeightedGMM:
         if X.shape[1] == 0:
             raise ValueError(f"{name} has no features")
         if hasattr(self, "means_") and X.shape[1] != self.means_.shape[1]:
-            raise ValueError(f"{name} has {X.shape[1]} features, the model was fitted on {self.means_.shape[1]}")
+            raise ValueError(
+                f"{name} has {X.shape[1]} features, the model was fitted on {self.means_.shape[1]}"
+            )
         return X
 
     # -- EM steps ------------------------------------------------------------------------------
@@ -153,8 +162,9 @@ class WeightedGMM:
             resp = np.zeros((n, K))
             resp[order, labels] = 1.0
             return resp
-        from sklearn.cluster import KMeans
-        km = KMeans(n_clusters=K, n_init=1, random_state=rng.integers(2 ** 31 - 1))
+        from sklearn.cluster import KMeans  # noqa: PLC0415
+
+        km = KMeans(n_clusters=K, n_init=1, random_state=rng.integers(2**31 - 1))
         labels = km.fit(X, sample_weight=w).labels_
         resp = np.zeros((n, K))
         resp[np.arange(n), labels] = 1.0
@@ -167,7 +177,7 @@ class WeightedGMM:
         self.precisions_cholesky_ = _precision_cholesky(covariances)
 
     # -- public API ----------------------------------------------------------------------------
-    def fit(self, X, sample_weight=None) -> "WeightedGMM":
+    def fit(self, X, sample_weight=None) -> WeightedGMM:
         """Fit the mixture to ``X`` (n_samples, n_features) with per-sample weights ``sample_weight``.
 
         ``sample_weight`` (n_samples,) >= 0, not all zero; ``None`` means equal weights.  At least
@@ -180,8 +190,9 @@ class WeightedGMM:
         w = self._check_weights(sample_weight, X.shape[0])
         n_eff = int(np.count_nonzero(w))
         if n_eff < self.n_components:
-            raise ValueError(f"X has {n_eff} samples with positive weight, fewer than "
-                             f"n_components={self.n_components}")
+            raise ValueError(
+                f"X has {n_eff} samples with positive weight, fewer than n_components={self.n_components}"
+            )
         rng = np.random.default_rng(self.random_state)
         if isinstance(self.init, dict):
             try:
@@ -198,7 +209,7 @@ class WeightedGMM:
             self._set_params(*self._m_step(X, w, self._initial_resp(X, w, rng)))
         lower_bound = -np.inf
         self.converged_ = False
-        for n_iter in range(1, self.max_iter + 1):
+        for n_iter in range(1, self.max_iter + 1):  # noqa: B007 (n_iter_ is read after the loop)
             prev = lower_bound
             lower_bound, resp = self._e_step(X, w)
             self._set_params(*self._m_step(X, w, resp))
@@ -282,20 +293,20 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     if x.shape[1] != in_dims.size:
         raise ValueError(f"x has {x.shape[1]} columns, in_dims has {in_dims.size}")
 
-    s_ii = covs[:, in_dims[:, None], in_dims[None, :]]      # (K, i, i)
-    s_oi = covs[:, out_dims[:, None], in_dims[None, :]]     # (K, o, i)
-    s_oo = covs[:, out_dims[:, None], out_dims[None, :]]    # (K, o, o)
+    s_ii = covs[:, in_dims[:, None], in_dims[None, :]]  # (K, i, i)
+    s_oi = covs[:, out_dims[:, None], in_dims[None, :]]  # (K, o, i)
+    s_oo = covs[:, out_dims[:, None], out_dims[None, :]]  # (K, o, o)
     mu_i = means[:, in_dims]
     mu_o = means[:, out_dims]
     gain = np.swapaxes(np.linalg.solve(s_ii, np.swapaxes(s_oi, 1, 2)), 1, 2)  # Sigma_oi Sigma_ii^-1
-    cond_cov = s_oo - gain @ np.swapaxes(s_oi, 1, 2)                           # Eq. (12), sigma_k^2
-    diff = x[None, :, :] - mu_i[:, None, :]                                    # (K, n, i)
-    eta = mu_o[:, None, :] + np.einsum("koi,kni->kno", gain, diff)             # Eq. (12), eta_k
+    cond_cov = s_oo - gain @ np.swapaxes(s_oi, 1, 2)  # Eq. (12), sigma_k^2
+    diff = x[None, :, :] - mu_i[:, None, :]  # (K, n, i)
+    eta = mu_o[:, None, :] + np.einsum("koi,kni->kno", gain, diff)  # Eq. (12), eta_k
     log_beta = _log_gaussian(x, mu_i, _precision_cholesky(s_ii)) + np.log(weights)  # (n, K)
     beta = np.exp(log_beta - logsumexp(log_beta, axis=1, keepdims=True))
     mean = np.einsum("nk,kno->no", beta, eta)
     if covariance == "paper":
-        cov = np.einsum("nk,koq->noq", beta ** 2, cond_cov)
+        cov = np.einsum("nk,koq->noq", beta**2, cond_cov)
     else:
         second = np.einsum("nk,koq->noq", beta, cond_cov) + np.einsum("nk,kno,knq->noq", beta, eta, eta)
         cov = second - mean[:, :, None] * mean[:, None, :]

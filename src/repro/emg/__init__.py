@@ -7,9 +7,9 @@ Hilbert AM-FM, windowed AIE/AIF, median/mean frequency.
 Everything public in both is re-exported here (``repro.emg.subbands``, ``repro.emg.linear_envelope``).
 """
 
-from repro.emg.envelope import *  # noqa: F401,F403
+from repro.emg.envelope import *  # noqa: F403
 from repro.emg.envelope import __all__ as _envelope_all
-from repro.emg.features import *  # noqa: F401,F403
+from repro.emg.features import *  # noqa: F403
 from repro.emg.features import __all__ as _features_all
 
 __all__ = [*_features_all, *_envelope_all]

@@ -209,8 +209,11 @@ class StreamingEnvelope:
             m = as_float_array(mvc, "mvc", ndim=(0, 1))
             if np.any(m <= 0):
                 raise ValueError(f"mvc must be > 0, got {mvc!r}")
-            m = np.broadcast_to(m, (self.n_channels,)).astype(float) if m.ndim == 0 or m.size == self.n_channels \
+            m = (
+                np.broadcast_to(m, (self.n_channels,)).astype(float)
+                if m.ndim == 0 or m.size == self.n_channels
                 else None
+            )
             if m is None:
                 raise ValueError(f"mvc must be a scalar or have {self.n_channels} values")
             self.mvc = np.array(m)
@@ -239,10 +242,10 @@ class StreamingEnvelope:
         # [y; z'] = M [z; x] for each filter, with the rectification written straight into the
         # low-pass input buffer (no intermediate arrays on the per-period path).
         bh[: hp.n_state] = hp.z
-        bh[hp.n_state:] = x
+        bh[hp.n_state :] = x
         out = mh @ bh
         hp.z = out[n:]
-        np.abs(out[:n], out=bl[lp.n_state:])
+        np.abs(out[:n], out=bl[lp.n_state :])
         bl[: lp.n_state] = lp.z
         out = ml @ bl
         lp.z = out[n:]
@@ -267,7 +270,9 @@ class StreamingEnvelope:
                 raise ValueError(f"chunk has {x.shape[1]} channels, expected {self.n_channels}")
             kind = "2d"
         else:
-            raise ValueError(f"chunk must be a scalar, (samples,) or (samples, channels), got shape {x.shape}")
+            raise ValueError(
+                f"chunk must be a scalar, (samples,) or (samples, channels), got shape {x.shape}"
+            )
         if x.shape[0] == 0:
             raise ValueError("chunk is empty")
         if not np.isfinite(x).all():

@@ -50,11 +50,14 @@ _METHODS = ("desa1", "desa2", "hilbert")
 # subbands
 # --------------------------------------------------------------------------------------------
 
+
 def _check_edges(edges, fs: float) -> tuple[float, ...]:
     try:
         values = tuple(float(e) for e in edges)
     except TypeError:
-        raise TypeError(f"edges must be a sequence of frequencies in Hz, got {type(edges).__name__}") from None
+        raise TypeError(
+            f"edges must be a sequence of frequencies in Hz, got {type(edges).__name__}"
+        ) from None
     if not values:
         raise ValueError("edges must hold at least one band edge (Hz)")
     if not all(np.isfinite(values)) or values[0] <= 0 or any(b <= a for a, b in zip(values, values[1:])):
@@ -110,14 +113,17 @@ def subbands(x, fs, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
     filters = _band_filters(fs, e, order)
     need = max(_padlen(s) for s in filters) + 1
     if x.shape[0] < need:
-        raise ValueError(f"x has {x.shape[0]} samples, shorter than the filters' padding: "
-                         f"need at least {need} samples ({need / fs:.3g} s at fs={fs:g} Hz)")
+        raise ValueError(
+            f"x has {x.shape[0]} samples, shorter than the filters' padding: "
+            f"need at least {need} samples ({need / fs:.3g} s at fs={fs:g} Hz)"
+        )
     return np.stack([signal.sosfiltfilt(s, x, axis=0) for s in filters])
 
 
 # --------------------------------------------------------------------------------------------
 # energy operator and energy separation
 # --------------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class AmFm:
@@ -213,14 +219,14 @@ def energy_separation(x, fs, method: str = "desa1") -> AmFm:
     psi_x[1:-1] = _psi_interior(x)
     with np.errstate(divide="ignore", invalid="ignore"):
         if method == "desa1":
-            y = np.diff(x, axis=0)               # y[k] = x(k+1) - x(k), i.e. y(n) at n = k + 1
-            psi_y = _psi_interior(y)             # Psi[y](n) for n = 2..N-2
+            y = np.diff(x, axis=0)  # y[k] = x(k+1) - x(k), i.e. y(n) at n = k + 1
+            psi_y = _psi_interior(y)  # Psi[y](n) for n = 2..N-2
             s = np.full(x.shape, np.nan)
-            s[2:n - 2] = psi_y[:-1] + psi_y[1:]  # Psi[y](n) + Psi[y](n+1), n = 2..N-3
+            s[2 : n - 2] = psi_y[:-1] + psi_y[1:]  # Psi[y](n) + Psi[y](n+1), n = 2..N-3
             cos_arg = 1.0 - s / (4.0 * psi_x)
             valid = (psi_x > 0) & (np.abs(cos_arg) < 1.0)
             omega = np.where(valid, np.arccos(np.where(valid, cos_arg, 0.0)), np.nan)
-            amp = np.where(valid, np.sqrt(psi_x / (1.0 - cos_arg ** 2)), np.nan)
+            amp = np.where(valid, np.sqrt(psi_x / (1.0 - cos_arg**2)), np.nan)
         else:
             z = np.full(x.shape, np.nan)
             z[1:-1] = x[2:] - x[:-2]
@@ -254,8 +260,13 @@ def hilbert_am_fm(x, fs) -> AmFm:
     analytic = signal.hilbert(x, axis=0)
     phase = np.unwrap(np.angle(analytic), axis=0)
     freq = np.gradient(phase, axis=0) * fs / (2.0 * np.pi)
-    return AmFm(amplitude=np.abs(analytic), frequency=freq, valid=np.ones(x.shape, dtype=bool),
-                method="hilbert", fs=fs)
+    return AmFm(
+        amplitude=np.abs(analytic),
+        frequency=freq,
+        valid=np.ones(x.shape, dtype=bool),
+        method="hilbert",
+        fs=fs,
+    )
 
 
 def _estimate(x: np.ndarray, fs: float, method: str) -> AmFm:
@@ -268,19 +279,23 @@ def _estimate(x: np.ndarray, fs: float, method: str) -> AmFm:
 # windowed features
 # --------------------------------------------------------------------------------------------
 
+
 def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
     window_s = as_positive_float(window_s, name)
     length = int(round(window_s * fs))
     if length < 5:
         raise ValueError(f"{name}={window_s:g} s is only {length} samples at fs={fs:g} Hz; need >= 5")
     if length > n:
-        raise ValueError(f"x has {n} samples ({n / fs:.3g} s), shorter than one window "
-                         f"({name}={window_s:g} s = {length} samples)")
+        raise ValueError(
+            f"x has {n} samples ({n / fs:.3g} s), shorter than one window "
+            f"({name}={window_s:g} s = {length} samples)"
+        )
     return length
 
 
-def aie_aif(x, fs, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50.0),
-            order: int = 4) -> pd.DataFrame:
+def aie_aif(
+    x, fs, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50.0), order: int = 4
+) -> pd.DataFrame:
     """Average instantaneous amplitude (AIE) and frequency (AIF) per window, band and channel.
 
     Paper 1, Sec. 2 and 5.3: subbands (:func:`subbands`), their instantaneous amplitude and
@@ -331,14 +346,16 @@ def aie_aif(x, fs, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50
     aif = np.stack(rows_aif, axis=1)
     inv = np.stack(rows_inv, axis=1)
     w, b, c = np.meshgrid(np.arange(n_win), np.arange(len(bands)), np.arange(n_ch), indexing="ij")
-    return pd.DataFrame({
-        "t_start": (w * length / fs).ravel(),
-        "band": b.ravel(),
-        "channel": c.ravel(),
-        "aie": aie.ravel(),
-        "aif": aif.ravel(),
-        "invalid_fraction": inv.ravel(),
-    })
+    return pd.DataFrame(
+        {
+            "t_start": (w * length / fs).ravel(),
+            "band": b.ravel(),
+            "channel": c.ravel(),
+            "aie": aie.ravel(),
+            "aif": aif.ravel(),
+            "invalid_fraction": inv.ravel(),
+        }
+    )
 
 
 @dataclass(frozen=True)
@@ -373,14 +390,17 @@ def _window_spectra(x, fs, window_s, step_s, nperseg):
     total = pxx.sum(axis=-1)
     if np.any(total <= 0):
         w, c = np.argwhere(total <= 0)[0]
-        raise ValueError(f"x has no power in window {w} (t = {w * step / fs:g} s) of channel {c}: "
-                         "its median/mean frequency is undefined")
+        raise ValueError(
+            f"x has no power in window {w} (t = {w * step / fs:g} s) of channel {c}: "
+            "its median/mean frequency is undefined"
+        )
     t_start = np.arange(windows.shape[0]) * step / fs
     return one_d, f, pxx, total, t_start
 
 
-def median_frequency(x, fs, window_s: float = 1.0, step_s: float | None = None,
-                     nperseg: int | None = None) -> SpectralTrack:
+def median_frequency(
+    x, fs, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
+) -> SpectralTrack:
     """Median frequency of the power spectrum in each window (half the power lies below it).
 
     The Welch spectrum (``scipy.signal.welch``, Hann, 50 % overlap, mean removed) of every window
@@ -398,7 +418,7 @@ def median_frequency(x, fs, window_s: float = 1.0, step_s: float | None = None,
     one_d, f, pxx, total, t_start = _window_spectra(x, fs, window_s, step_s, nperseg)
     cum = np.cumsum(pxx, axis=-1)
     half = total[..., None] / 2.0
-    k = np.argmax(cum >= half, axis=-1)          # first bin where half the power is reached
+    k = np.argmax(cum >= half, axis=-1)  # first bin where half the power is reached
     k_prev = np.maximum(k - 1, 0)
     c_hi = np.take_along_axis(cum, k[..., None], axis=-1)[..., 0]
     c_lo = np.where(k > 0, np.take_along_axis(cum, k_prev[..., None], axis=-1)[..., 0], 0.0)
@@ -408,8 +428,9 @@ def median_frequency(x, fs, window_s: float = 1.0, step_s: float | None = None,
     return SpectralTrack(t_start=t_start, frequency=med[:, 0] if one_d else med, statistic="median")
 
 
-def mean_frequency(x, fs, window_s: float = 1.0, step_s: float | None = None,
-                   nperseg: int | None = None) -> SpectralTrack:
+def mean_frequency(
+    x, fs, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
+) -> SpectralTrack:
     """Mean (centroid) frequency sum(f P(f)) / sum(P(f)) of the Welch spectrum in each window.
 
     One vectorised ``scipy.signal.welch`` call over all windows and channels; parameters as in

@@ -7,9 +7,9 @@ trial weights.
 Everything public in both is re-exported here.
 """
 
-from repro.fatigue.model import *  # noqa: F401,F403
+from repro.fatigue.model import *  # noqa: F403
 from repro.fatigue.model import __all__ as _model_all
-from repro.fatigue.onset import *  # noqa: F401,F403
+from repro.fatigue.onset import *  # noqa: F403
 from repro.fatigue.onset import __all__ as _onset_all
 
 __all__ = [*_onset_all, *_model_all]

@@ -64,8 +64,9 @@ def fatigue_capacity(t_end_s, g_ref=0.3, v_max=0.993) -> float:
 def _activation_array(a, name="activation") -> np.ndarray:
     arr = as_float_array(a, name, min_samples=1 if np.ndim(a) else 0)
     if np.any(arr < 0) or np.any(arr > 1):
-        raise ValueError(f"{name} must lie in [0, 1] (Eq. 11 clips it), got values in "
-                         f"[{arr.min():g}, {arr.max():g}]")
+        raise ValueError(
+            f"{name} must lie in [0, 1] (Eq. 11 clips it), got values in [{arr.min():g}, {arr.max():g}]"
+        )
     return arr
 
 
@@ -137,8 +138,12 @@ class FatigueModel:
             return v
         if not (isinstance(dt, float) and 0.0 < dt < math.inf):
             dt = as_positive_float(dt, "dt")
-        if (isinstance(activation, np.ndarray) and activation.ndim == 1 and activation.size <= 64
-                and np.shape(v) in ((), activation.shape)):
+        if (
+            isinstance(activation, np.ndarray)
+            and activation.ndim == 1
+            and activation.size <= 64
+            and np.shape(v) in ((), activation.shape)
+        ):
             # A few channels: plain floats beat a dozen small-array numpy calls (~10x).
             al = activation.tolist()
             if not all(0.0 <= ai <= 1.0 for ai in al):  # also rejects NaN
@@ -259,7 +264,7 @@ def calibrate_mvc(recordings, fs, **envelope_kwargs) -> MvcCalibration:
     fs : sampling rate, Hz.
     envelope_kwargs : passed to :func:`repro.emg.linear_envelope` (``highpass_hz``, ``lowpass_hz``, ``order``).
     """
-    from repro.emg.envelope import linear_envelope  # lazy: keeps repro.fatigue importable alone
+    from repro.emg.envelope import linear_envelope  # lazy: keeps repro.fatigue importable alone  # noqa: PLC0415
 
     trials = _trials(recordings, "recordings")
     envs = tuple(linear_envelope(r, fs, **envelope_kwargs) for r in trials)
@@ -334,5 +339,6 @@ def calibrate_endurance(envelope, fs, mvc, target=0.3, band=0.1) -> EnduranceCal
         durations.append((stop - start) / fs)
         censored.append(cens)
     d = np.array(durations)
-    return EnduranceCalibration(float(d.mean()), d, np.array(starts), np.array(stops),
-                                np.array(censored), float(low), float(high))
+    return EnduranceCalibration(
+        float(d.mean()), d, np.array(starts), np.array(stops), np.array(censored), float(low), float(high)
+    )

@@ -8,8 +8,8 @@ weights (the paper's values: 0.9, 0.8, 0.7, 0.4, 0.3, 0.2).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 import pandas as pd
@@ -99,16 +99,23 @@ def fatigue_onset(trial, value) -> OnsetResult:
     if degenerate:
         onset, rising = float("nan"), False
     else:
-        u = -c[2] / (3.0 * c[3])                     # inflection in the fitting window
-        off, scl = poly.mapparms()                   # window u = off + scl * t
+        u = -c[2] / (3.0 * c[3])  # inflection in the fitting window
+        off, scl = poly.mapparms()  # window u = off + scl * t
         onset = float((u - off) / scl)
         rising = bool(poly.deriv()(onset) > 0)
     in_range = bool(not degenerate and trials[0] <= onset <= trials[-1])
     coefficients = np.zeros(4)
     conv = poly.convert().coef
     coefficients[: conv.size] = conv
-    return OnsetResult(coefficients=coefficients, trials=trials, fitted=poly(trials), onset=onset,
-                       in_range=in_range, degenerate=degenerate, rising=rising)
+    return OnsetResult(
+        coefficients=coefficients,
+        trials=trials,
+        fitted=poly(trials),
+        onset=onset,
+        in_range=in_range,
+        degenerate=degenerate,
+        rising=rising,
+    )
 
 
 @dataclass(frozen=True)
@@ -135,8 +142,14 @@ class TrialWeights:
     def as_frame(self) -> pd.DataFrame:
         """The selection as a DataFrame: ``trial``, ``weight``, ``factor``, ``before_onset``."""
         idx = np.searchsorted(self.all_trials, self.trials)
-        return pd.DataFrame({"trial": self.trials, "weight": self.weights,
-                             "factor": self.factors[idx], "before_onset": self.trials < self.onset})
+        return pd.DataFrame(
+            {
+                "trial": self.trials,
+                "weight": self.weights,
+                "factor": self.factors[idx],
+                "before_onset": self.trials < self.onset,
+            }
+        )
 
 
 def _spread(candidates: np.ndarray, k: int) -> np.ndarray:
@@ -145,8 +158,16 @@ def _spread(candidates: np.ndarray, k: int) -> np.ndarray:
     return candidates[idx]
 
 
-def trial_weights(onset: OnsetResult, *, n_before: int = 3, n_after: int = 3, preset=None,
-                  floor: float = 0.1, increasing: bool = True, monotone: bool = True) -> TrialWeights:
+def trial_weights(
+    onset: OnsetResult,
+    *,
+    n_before: int = 3,
+    n_after: int = 3,
+    preset=None,
+    floor: float = 0.1,
+    increasing: bool = True,
+    monotone: bool = True,
+) -> TrialWeights:
     """Per-trial fatigue factors from the fitted feature, and the trials selected around the onset.
 
     The paper gives neither the mapping nor the selection rule; ours:
@@ -175,8 +196,11 @@ def trial_weights(onset: OnsetResult, *, n_before: int = 3, n_after: int = 3, pr
     if not isinstance(onset, OnsetResult):
         raise TypeError(f"onset must be an OnsetResult from fatigue_onset, got {type(onset).__name__}")
     if not onset.ok:
-        why = "degenerate (no cubic term)" if onset.degenerate else \
-            f"outside the observed trials {onset.trials[0]:g}..{onset.trials[-1]:g} (onset {onset.onset:.3g})"
+        why = (
+            "degenerate (no cubic term)"
+            if onset.degenerate
+            else f"outside the observed trials {onset.trials[0]:g}..{onset.trials[-1]:g} (onset {onset.onset:.3g})"
+        )
         raise ValueError(f"onset is {why}: no trials can be selected around it")
     n_before = as_int(n_before, "n_before", minimum=1)
     n_after = as_int(n_after, "n_after", minimum=1)
@@ -195,8 +219,10 @@ def trial_weights(onset: OnsetResult, *, n_before: int = 3, n_after: int = 3, pr
     before = onset.trials[onset.trials < onset.onset]
     after = onset.trials[onset.trials > onset.onset]
     if before.size < n_before or after.size < n_after:
-        raise ValueError(f"onset {onset.onset:.3g} leaves {before.size} trial(s) before and {after.size} "
-                         f"after it; n_before={n_before} and n_after={n_after} requested")
+        raise ValueError(
+            f"onset {onset.onset:.3g} leaves {before.size} trial(s) before and {after.size} "
+            f"after it; n_before={n_before} and n_after={n_after} requested"
+        )
     chosen = np.concatenate([_spread(before, n_before), _spread(after, n_after)])
     if np.all(chosen == np.round(chosen)):
         chosen = chosen.astype(int)
@@ -217,13 +243,27 @@ def trial_weights(onset: OnsetResult, *, n_before: int = 3, n_after: int = 3, pr
             if np.any(weights <= 0) or np.any(weights > 1):
                 raise ValueError(f"preset weights must lie in (0, 1], got {weights.tolist()}")
             name = "custom"
-    return TrialWeights(trials=chosen, weights=weights, factors=factors, all_trials=onset.trials,
-                        onset=onset.onset, preset=name)
+    return TrialWeights(
+        trials=chosen,
+        weights=weights,
+        factors=factors,
+        all_trials=onset.trials,
+        onset=onset.onset,
+        preset=name,
+    )
 
 
-def feature_by_trial(recordings: Sequence, fs, *, channel: int = 1, band: int = 0,
-                     window_s: float = 2.0, feature: str = "aie", method: str = "desa1",
-                     trials: Sequence[int] | None = None) -> pd.DataFrame:
+def feature_by_trial(
+    recordings: Sequence,
+    fs,
+    *,
+    channel: int = 1,
+    band: int = 0,
+    window_s: float = 2.0,
+    feature: str = "aie",
+    method: str = "desa1",
+    trials: Sequence[int] | None = None,
+) -> pd.DataFrame:
     """The windowed fatigue feature of one channel and band for every trial (input to the cubic).
 
     Parameters
@@ -262,8 +302,15 @@ def feature_by_trial(recordings: Sequence, fs, *, channel: int = 1, band: int = 
         if band > table.band.max():
             raise ValueError(f"band={band} but only bands 0..{table.band.max()} exist")
         sel = table[table.band == band]
-        frames.append(pd.DataFrame({"trial": number, "t_start": sel.t_start.to_numpy(),
-                                    "value": sel[feature].to_numpy(),
-                                    "invalid_fraction": sel.invalid_fraction.to_numpy()}))
+        frames.append(
+            pd.DataFrame(
+                {
+                    "trial": number,
+                    "t_start": sel.t_start.to_numpy(),
+                    "value": sel[feature].to_numpy(),
+                    "invalid_fraction": sel.invalid_fraction.to_numpy(),
+                }
+            )
+        )
     out = pd.concat(frames, ignore_index=True)
     return out[np.isfinite(out.value)].reset_index(drop=True)

@@ -38,17 +38,29 @@ from importlib.metadata import PackageNotFoundError, distribution
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from repro._checks import as_float_array, as_int, as_positive_float
 from repro.sim import OwnsClient, quiet_native_output
 from repro.sim.scene import SceneBodies, TaskScene, load_scene
 
-__all__ = ["Baxter", "IKSolution", "IKPath", "Clearance", "Render", "TaskCheck", "check_task",
-           "baxter_urdf_path", "RIGHT_ARM_JOINTS",
-           "PAPER_JOINT_NAMES", "DEFAULT_PEN_OFFSET", "DEFAULT_REST_POSE", "PEN_DOWN"]
+__all__ = [
+    "Baxter",
+    "IKSolution",
+    "IKPath",
+    "Clearance",
+    "Render",
+    "TaskCheck",
+    "check_task",
+    "baxter_urdf_path",
+    "RIGHT_ARM_JOINTS",
+    "PAPER_JOINT_NAMES",
+    "DEFAULT_PEN_OFFSET",
+    "DEFAULT_REST_POSE",
+    "PEN_DOWN",
+]
 
-RIGHT_ARM_JOINTS = ("right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1",
-                    "right_w2")
+RIGHT_ARM_JOINTS = ("right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2")
 PAPER_JOINT_NAMES = ("S0", "S1", "E0", "E1", "W1", "W2", "W3")
 TIP_LINK = "right_gripper"
 DEFAULT_PEN_OFFSET = (0.0, 0.0, 0.05)
@@ -64,8 +76,9 @@ def baxter_urdf_path() -> Path:
     try:
         dist = distribution("example-robot-data")
     except PackageNotFoundError:
-        raise FileNotFoundError("the example-robot-data package is not installed (pip install "
-                                "example-robot-data==6.0.0)") from None
+        raise FileNotFoundError(
+            "the example-robot-data package is not installed (pip install example-robot-data==6.0.0)"
+        ) from None
     path = Path(dist.locate_file(_URDF_IN_PACKAGE))
     if not path.is_file():
         raise FileNotFoundError(f"baxter.urdf not found in example-robot-data at {path}")
@@ -158,9 +171,15 @@ class Baxter(OwnsClient):
     rest_pose : (7,) right-arm rest pose for the IK's null space, rad.
     """
 
-    def __init__(self, *, pen_offset=DEFAULT_PEN_OFFSET, visual: bool = False,
-                 scene: TaskScene | None = None, rest_pose=DEFAULT_REST_POSE):
-        import pybullet as p
+    def __init__(
+        self,
+        *,
+        pen_offset=DEFAULT_PEN_OFFSET,
+        visual: bool = False,
+        scene: TaskScene | None = None,
+        rest_pose=DEFAULT_REST_POSE,
+    ):
+        import pybullet as p  # noqa: PLC0415
 
         self._p = p
         offset = as_float_array(pen_offset, "pen_offset", ndim=1)
@@ -179,15 +198,15 @@ class Baxter(OwnsClient):
             if not visual:
                 flags |= p.URDF_IGNORE_VISUAL_SHAPES
             with quiet_native_output():
-                self.body = p.loadURDF(str(urdf), useFixedBase=True, flags=flags,
-                                       physicsClientId=self.client)
+                self.body = p.loadURDF(str(urdf), useFixedBase=True, flags=flags, physicsClientId=self.client)
             # Gravity only matters for inverse_dynamics (kinematic replay ignores it).
             p.setGravity(0, 0, -9.81, physicsClientId=self.client)
             self._index_joints()
             self._dof_snapshot = None
             self.rest_pose = self._check_q(rest_pose, "rest_pose")
             self.scene_bodies: SceneBodies | None = (
-                load_scene(self.client, scene, visual=visual) if scene is not None else None)
+                load_scene(self.client, scene, visual=visual) if scene is not None else None
+            )
             self._pen_body = self._make_pen() if visual else -1
             # The left arm mirrors the right rest pose so renders look like a real, untucked Baxter.
             mirror = self.rest_pose * np.array([-1, 1, -1, 1, -1, 1, -1])
@@ -245,8 +264,7 @@ class Baxter(OwnsClient):
         # (reading them back from PyBullet was most of the IK's time).
         if self._dof_snapshot is None:
             p, c = self._p, self.client
-            self._dof_snapshot = [p.getJointState(self.body, j, physicsClientId=c)[0]
-                                  for j in self._movable]
+            self._dof_snapshot = [p.getJointState(self.body, j, physicsClientId=c)[0] for j in self._movable]
         full = list(self._dof_snapshot)
         for k, v in zip(self._arm_dof, q_arm):
             full[k] = float(v)
@@ -261,14 +279,14 @@ class Baxter(OwnsClient):
     def _set(self, q) -> None:
         p, c = self._p, self.client
         # One call for the seven joints: 5x faster than seven resetJointState calls.
-        p.resetJointStatesMultiDof(self.body, self._arm_idx, [[float(v)] for v in q],
-                                   physicsClientId=c)
+        p.resetJointStatesMultiDof(self.body, self._arm_idx, [[float(v)] for v in q], physicsClientId=c)
         if self._pen_body >= 0:
             # The drawn pen spans the gripper's end point to the tip: its centre is half-way.
             pos, rot = self._tip_frame()
             mid = pos + rot @ (self.pen_offset / 2)
-            p.resetBasePositionAndOrientation(self._pen_body, mid.tolist(),
-                                              self._pen_orientation(rot), physicsClientId=c)
+            p.resetBasePositionAndOrientation(
+                self._pen_body, mid.tolist(), self._pen_orientation(rot), physicsClientId=c
+            )
 
     def joints(self) -> np.ndarray:
         """The current seven right-arm joint angles, rad."""
@@ -276,8 +294,9 @@ class Baxter(OwnsClient):
         return np.array([p.getJointState(self.body, j, physicsClientId=c)[0] for j in self._arm_idx])
 
     def _tip_frame(self):
-        st = self._p.getLinkState(self.body, self._tip_link, computeForwardKinematics=True,
-                                  physicsClientId=self.client)
+        st = self._p.getLinkState(
+            self.body, self._tip_link, computeForwardKinematics=True, physicsClientId=self.client
+        )
         return np.array(st[4]), np.array(self._p.getMatrixFromQuaternion(st[5])).reshape(3, 3)
 
     def _tip_and_axis(self):
@@ -336,8 +355,10 @@ class Baxter(OwnsClient):
         """
         q = self._check_q(q, "q")
         self._set(q)
-        return self._jacobian(q, self.pen_offset if local_position is None else
-                              self._check_vec3(local_position, "local_position"))
+        return self._jacobian(
+            q,
+            self.pen_offset if local_position is None else self._check_vec3(local_position, "local_position"),
+        )
 
     @staticmethod
     def _check_vec3(v, name):
@@ -351,8 +372,15 @@ class Baxter(OwnsClient):
         local_com = self._inertial_rot.T @ (np.asarray(local_link) - self._inertial_pos)
         full = self._all_dofs(q)
         zeros = [0.0] * len(full)
-        lin, ang = self._p.calculateJacobian(self.body, self._tip_link, [float(v) for v in local_com],
-                                             full, zeros, zeros, physicsClientId=self.client)
+        lin, ang = self._p.calculateJacobian(
+            self.body,
+            self._tip_link,
+            [float(v) for v in local_com],
+            full,
+            zeros,
+            zeros,
+            physicsClientId=self.client,
+        )
         lin, ang = np.asarray(lin), np.asarray(ang)
         return lin[:, self._arm_dof], ang[:, self._arm_dof]
 
@@ -377,10 +405,19 @@ class Baxter(OwnsClient):
         return np.asarray(tau)[self._arm_dof]
 
     # ----------------------------------------------------------------------------- inverse kinematics
-    def inverse_kinematics(self, target, *, axis=PEN_DOWN, seed=None, tolerance_m: float = 1e-4,
-                           axis_tolerance_rad: float = 1e-3, max_iterations: int = 200,
-                           null_gain: float = 0.8, settle: bool = True,
-                           rest_pose=None) -> IKSolution:
+    def inverse_kinematics(
+        self,
+        target,
+        *,
+        axis=PEN_DOWN,
+        seed=None,
+        tolerance_m: float = 1e-4,
+        axis_tolerance_rad: float = 1e-3,
+        max_iterations: int = 200,
+        null_gain: float = 0.8,
+        settle: bool = True,
+        rest_pose=None,
+    ) -> IKSolution:
         """Joint angles placing the pen tip at ``target`` with the pen along ``axis``.
 
         Parameters
@@ -409,14 +446,24 @@ class Baxter(OwnsClient):
         atol = as_positive_float(axis_tolerance_rad, "axis_tolerance_rad")
         max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
         if seed is not None:
-            return self._refine(self._check_q(seed, "seed"), target, axis, tol, atol,
-                                max_iterations, float(null_gain), bool(settle), rest)
+            return self._refine(
+                self._check_q(seed, "seed"),
+                target,
+                axis,
+                tol,
+                atol,
+                max_iterations,
+                float(null_gain),
+                bool(settle),
+                rest,
+            )
         # No seed: PyBullet's null-space IK first, then the rest pose, then a fixed set of
         # restarts (deterministic) in case the Newton steps get stuck on a joint limit.
         best = None
         for q0 in self._starts(target, axis):
-            sol = self._refine(q0, target, axis, tol, atol, max_iterations, float(null_gain),
-                               bool(settle), rest)
+            sol = self._refine(
+                q0, target, axis, tol, atol, max_iterations, float(null_gain), bool(settle), rest
+            )
             if sol.converged:
                 return sol
             if best is None or sol.error_m < best.error_m:
@@ -427,15 +474,17 @@ class Baxter(OwnsClient):
         yield self._pybullet_ik(target, axis)
         yield self.rest_pose
         rng = np.random.default_rng(20260101)
-        for q in rng.uniform(self.lower * 0.8, self.upper * 0.8, size=(8, 7)):
-            yield q
+        yield from rng.uniform(self.lower * 0.8, self.upper * 0.8, size=(8, 7))
 
     def _pybullet_ik(self, target, axis) -> np.ndarray:
         p, c = self._p, self.client
         self._set(self.rest_pose)
         _, rot = self._tip_frame()
-        cur = rot @ (self.pen_offset / np.linalg.norm(self.pen_offset)) if np.any(self.pen_offset) \
+        cur = (
+            rot @ (self.pen_offset / np.linalg.norm(self.pen_offset))
+            if np.any(self.pen_offset)
             else rot[:, 2]
+        )
         # Smallest rotation taking the current pen axis onto the target axis.
         v, cth = np.cross(cur, axis), float(np.dot(cur, axis))
         vx = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
@@ -453,16 +502,25 @@ class Baxter(OwnsClient):
             upper.append(hi)
             ranges.append(hi - lo)
             rest.append(p.getJointState(self.body, j, physicsClientId=c)[0])
-        sol = p.calculateInverseKinematics(self.body, self._tip_link, link_target.tolist(),
-                                           quat.tolist(), lowerLimits=lower, upperLimits=upper,
-                                           jointRanges=ranges, restPoses=rest,
-                                           maxNumIterations=200, residualThreshold=1e-5,
-                                           physicsClientId=c)
+        sol = p.calculateInverseKinematics(
+            self.body,
+            self._tip_link,
+            link_target.tolist(),
+            quat.tolist(),
+            lowerLimits=lower,
+            upperLimits=upper,
+            jointRanges=ranges,
+            restPoses=rest,
+            maxNumIterations=200,
+            residualThreshold=1e-5,
+            physicsClientId=c,
+        )
         q = np.array([sol[k] for k in self._arm_dof])
         return np.clip(q, self.lower, self.upper)
 
-    def _refine(self, q, target, axis, tol, atol, max_iterations, null_gain,
-                settle: bool = False, rest=None) -> IKSolution:
+    def _refine(
+        self, q, target, axis, tol, atol, max_iterations, null_gain, settle: bool = False, rest=None
+    ) -> IKSolution:
         # Two unit vectors spanning the plane normal to the target axis: rotation about the pen
         # axis is left free (5 task rows, 2-D null space).
         helper = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
@@ -499,13 +557,27 @@ class Baxter(OwnsClient):
             if step > 0.3:  # far from the solution the linearisation is poor: cap the step (rad)
                 dq *= 0.3 / step
             q = np.clip(q + dq, self.lower, self.upper)
-        return IKSolution(joints=q.copy(), error_m=err, axis_error_rad=aerr, iterations=it,
-                          converged=bool(err < tol and aerr < atol))
+        return IKSolution(
+            joints=q.copy(),
+            error_m=err,
+            axis_error_rad=aerr,
+            iterations=it,
+            converged=bool(err < tol and aerr < atol),
+        )
 
-    def inverse_kinematics_path(self, targets, *, axis=PEN_DOWN, seed=None,
-                                tolerance_m: float = 1e-4, axis_tolerance_rad: float = 1e-3,
-                                max_iterations: int = 200, null_gain: float = 0.8,
-                                settle: bool = True, rest_poses=None) -> IKPath:
+    def inverse_kinematics_path(
+        self,
+        targets,
+        *,
+        axis=PEN_DOWN,
+        seed=None,
+        tolerance_m: float = 1e-4,
+        axis_tolerance_rad: float = 1e-3,
+        max_iterations: int = 200,
+        null_gain: float = 0.8,
+        settle: bool = True,
+        rest_poses=None,
+    ) -> IKPath:
         """IK along a tip path ``targets`` (samples, 3) m, each sample warm-started from the last.
 
         The first sample starts from ``seed`` (7,) rad or, if ``None``, from PyBullet's null-space
@@ -524,11 +596,17 @@ class Baxter(OwnsClient):
         errs, aerrs, its = np.empty(len(pts)), np.empty(len(pts)), np.empty(len(pts), dtype=int)
         q = seed
         for i, x in enumerate(pts):
-            sol = self.inverse_kinematics(x, axis=axis, seed=q, tolerance_m=tolerance_m,
-                                          axis_tolerance_rad=axis_tolerance_rad,
-                                          max_iterations=max_iterations, null_gain=null_gain,
-                                          settle=settle,
-                                          rest_pose=None if rest_poses is None else rest_poses[i])
+            sol = self.inverse_kinematics(
+                x,
+                axis=axis,
+                seed=q,
+                tolerance_m=tolerance_m,
+                axis_tolerance_rad=axis_tolerance_rad,
+                max_iterations=max_iterations,
+                null_gain=null_gain,
+                settle=settle,
+                rest_pose=None if rest_poses is None else rest_poses[i],
+            )
             q = sol.joints
             out[i], errs[i], aerrs[i], its[i] = q, sol.error_m, sol.axis_error_rad, sol.iterations
         ok = bool(np.all(errs < tolerance_m) and np.all(aerrs < axis_tolerance_rad))
@@ -562,8 +640,7 @@ class Baxter(OwnsClient):
             tips[i] = pos + rot @ self.pen_offset
             pen_pts[i] = pos + frac * (rot @ self.pen_offset)
         pen = self.scene.obstacle_signed_distance(pen_pts.reshape(-1, 3)).reshape(len(q), n_pen)
-        return Clearance(arm_m=arm, pen_m=pen.min(axis=1),
-                         tip_height_m=self.scene.height_above_table(tips))
+        return Clearance(arm_m=arm, pen_m=pen.min(axis=1), tip_height_m=self.scene.height_above_table(tips))
 
     # ----------------------------------------------------------------------------- rendering
     def _make_pen(self) -> int:
@@ -571,8 +648,9 @@ class Baxter(OwnsClient):
         length = float(np.linalg.norm(self.pen_offset))
         if length == 0:
             return -1
-        vis = p.createVisualShape(p.GEOM_CYLINDER, radius=0.006, length=length,
-                                  rgbaColor=[0.1, 0.1, 0.1, 1], physicsClientId=c)
+        vis = p.createVisualShape(
+            p.GEOM_CYLINDER, radius=0.006, length=length, rgbaColor=[0.1, 0.1, 0.1, 1], physicsClientId=c
+        )
         return p.createMultiBody(baseMass=0, baseVisualShapeIndex=vis, physicsClientId=c)
 
     def _pen_orientation(self, rot) -> list[float]:
@@ -583,9 +661,18 @@ class Baxter(OwnsClient):
         x /= np.linalg.norm(x)
         return _quat_from_matrix(np.column_stack([x, np.cross(z, x), z])).tolist()
 
-    def render(self, *, width: int = 640, height: int = 480, target=(0.45, -0.25, 0.0),
-               distance: float = 2.2, yaw: float = 50.0, pitch: float = -22.0, fov: float = 45.0,
-               light_direction=(1.0, -0.6, 2.0)) -> "Render":
+    def render(
+        self,
+        *,
+        width: int = 640,
+        height: int = 480,
+        target=(0.45, -0.25, 0.0),
+        distance: float = 2.2,
+        yaw: float = 50.0,
+        pitch: float = -22.0,
+        fov: float = 45.0,
+        light_direction=(1.0, -0.6, 2.0),
+    ) -> Render:
         """Render the robot (and scene) headless with TinyRenderer (``getCameraImage``).
 
         The camera looks at ``target`` (m) from ``distance`` (m) at ``yaw``/``pitch`` (degrees,
@@ -598,26 +685,47 @@ class Baxter(OwnsClient):
         target = self._check_vec3(target, "target")
         distance = as_positive_float(distance, "distance")
         fov = as_positive_float(fov, "fov")
-        view = p.computeViewMatrixFromYawPitchRoll(target.tolist(), distance, float(yaw),
-                                                   float(pitch), 0.0, 2, physicsClientId=c)
+        view = p.computeViewMatrixFromYawPitchRoll(
+            target.tolist(), distance, float(yaw), float(pitch), 0.0, 2, physicsClientId=c
+        )
         proj = p.computeProjectionMatrixFOV(fov, width / height, 0.05, 10.0, physicsClientId=c)
-        _, _, rgba, _, _ = p.getCameraImage(width, height, view, proj,
-                                            lightDirection=list(light_direction), shadow=1,
-                                            renderer=p.ER_TINY_RENDERER, physicsClientId=c)
+        _, _, rgba, _, _ = p.getCameraImage(
+            width,
+            height,
+            view,
+            proj,
+            lightDirection=list(light_direction),
+            shadow=1,
+            renderer=p.ER_TINY_RENDERER,
+            physicsClientId=c,
+        )
         img = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[..., :3]
-        camera = dict(target_x=float(target[0]), target_y=float(target[1]),
-                      target_z=float(target[2]), distance_m=distance, yaw_deg=float(yaw),
-                      pitch_deg=float(pitch), fov_deg=fov, width_px=width, height_px=height)
-        return Render(image=img, camera=camera, view=np.asarray(view).reshape(4, 4).T,
-                      projection=np.asarray(proj).reshape(4, 4).T)
+        camera = dict(
+            target_x=float(target[0]),
+            target_y=float(target[1]),
+            target_z=float(target[2]),
+            distance_m=distance,
+            yaw_deg=float(yaw),
+            pitch_deg=float(pitch),
+            fov_deg=fov,
+            width_px=width,
+            height_px=height,
+        )
+        return Render(
+            image=img,
+            camera=camera,
+            view=np.asarray(view).reshape(4, 4).T,
+            projection=np.asarray(proj).reshape(4, 4).T,
+        )
 
     def link_positions(self) -> dict[str, np.ndarray]:
         """World origin (m) of each right-arm joint's child link and of the pen tip."""
         p, c = self._p, self.client
         out = {}
         for name, j in zip(self.paper_joint_names, self._arm_idx):
-            out[name] = np.array(p.getLinkState(self.body, j, computeForwardKinematics=True,
-                                                physicsClientId=c)[4])
+            out[name] = np.array(
+                p.getLinkState(self.body, j, computeForwardKinematics=True, physicsClientId=c)[4]
+            )
         out["tip"] = self._tip_and_axis()[0]
         return out
 
@@ -631,7 +739,7 @@ class TaskCheck:
     """
 
     tip: np.ndarray
-    pokes: "pd.DataFrame"
+    pokes: pd.DataFrame
     clearance: Clearance
 
     @property
@@ -652,13 +760,21 @@ class TaskCheck:
     def succeeded(self, poke_tolerance_m: float = 0.01, penetration_m: float = 1e-3) -> bool:
         """Did the trajectory poke A, B and C (within ``poke_tolerance_m``) in order without
         going more than ``penetration_m`` into the obstacle or the table?"""
-        return (self.max_poke_error_m <= poke_tolerance_m
-                and self.min_clearance_m >= -penetration_m
-                and self.min_tip_height_m >= -penetration_m)
+        return (
+            self.max_poke_error_m <= poke_tolerance_m
+            and self.min_clearance_m >= -penetration_m
+            and self.min_tip_height_m >= -penetration_m
+        )
 
 
-def check_task(joints, *, scene: TaskScene | None = None, robot: "Baxter | None" = None,
-               pen_offset=DEFAULT_PEN_OFFSET, stride: int = 1) -> TaskCheck:
+def check_task(
+    joints,
+    *,
+    scene: TaskScene | None = None,
+    robot: Baxter | None = None,
+    pen_offset=DEFAULT_PEN_OFFSET,
+    stride: int = 1,
+) -> TaskCheck:
     """Replay ``joints`` (samples, 7) rad on Baxter and check the task: pokes and obstacle.
 
     ``robot``: a Baxter built with a scene (reused; its scene and pen are used), else one is
@@ -666,7 +782,7 @@ def check_task(joints, *, scene: TaskScene | None = None, robot: "Baxter | None"
     ``stride``: the clearance (a PyBullet distance query per sample) is evaluated on every
     ``stride``-th sample; the pokes always use every sample.
     """
-    from repro.sim.scene import poke_errors
+    from repro.sim.scene import poke_errors  # noqa: PLC0415
 
     q = _joints_2d(joints)
     stride = as_int(stride, "stride", minimum=1)
@@ -677,8 +793,9 @@ def check_task(joints, *, scene: TaskScene | None = None, robot: "Baxter | None"
         raise ValueError("robot must be a Baxter built with a scene to check the task")
     try:
         tip = robot.replay(q)
-        return TaskCheck(tip=tip, pokes=poke_errors(tip, robot.scene),
-                         clearance=robot.obstacle_clearance(q[::stride]))
+        return TaskCheck(
+            tip=tip, pokes=poke_errors(tip, robot.scene), clearance=robot.obstacle_clearance(q[::stride])
+        )
     finally:
         if own:
             robot.close()
@@ -686,8 +803,7 @@ def check_task(joints, *, scene: TaskScene | None = None, robot: "Baxter | None"
 
 def _cross3(a, b) -> np.ndarray:
     """Cross product of two 3-vectors (np.cross's generality costs ~20 us a call)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                     a[0] * b[1] - a[1] * b[0]])
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def _rotate(quat: np.ndarray, v: np.ndarray) -> np.ndarray:

@@ -113,35 +113,50 @@ IIWA7 = Iiwa7Description()
 
 
 def _cylinder_inertia(mass: float, radius: float, length: float) -> tuple[float, float, float]:
-    ixx = mass * (3.0 * radius ** 2 + length ** 2) / 12.0
-    return ixx, ixx, 0.5 * mass * radius ** 2
+    ixx = mass * (3.0 * radius**2 + length**2) / 12.0
+    return ixx, ixx, 0.5 * mass * radius**2
 
 
-def _link_xml(name: str, mass: float, radius: float, length: float, rgba: str,
-              tip_radius: float | None = None, armature=(0.0, 0.0, 0.0)) -> str:
+def _link_xml(
+    name: str,
+    mass: float,
+    radius: float,
+    length: float,
+    rgba: str,
+    tip_radius: float | None = None,
+    armature=(0.0, 0.0, 0.0),
+) -> str:
     ixx, iyy, izz = _cylinder_inertia(mass, radius, length)
     # The rotor is a thin disk: inertia ``a`` about the joint axis and a/2 about the two others
     # (keeps the tensor physical: the triangle inequality holds).
     arm = max(abs(v) for v in armature)
     ixx, iyy, izz = (i + (abs(v) if abs(v) > 0 else 0.5 * arm) for i, v in zip((ixx, iyy, izz), armature))
     half = 0.5 * length
-    geom = (f'<origin xyz="0 0 {half:.6f}"/><geometry><cylinder radius="{radius:.6f}" '
-            f'length="{length:.6f}"/></geometry>')
+    geom = (
+        f'<origin xyz="0 0 {half:.6f}"/><geometry><cylinder radius="{radius:.6f}" '
+        f'length="{length:.6f}"/></geometry>'
+    )
     tip = ""
     if tip_radius is not None:  # the tool: a sphere at the end of the shaft is what touches the surface
         centre = length
-        tip = (f'<collision><origin xyz="0 0 {centre - tip_radius:.6f}"/><geometry><sphere radius='
-               f'"{tip_radius:.6f}"/></geometry></collision>'
-               f'<visual><origin xyz="0 0 {centre - tip_radius:.6f}"/><geometry><sphere radius='
-               f'"{tip_radius:.6f}"/></geometry><material name="{name}_tip"><color rgba="0.9 0.5 0.1 1"/>'
-               f'</material></visual>')
-        geom = (f'<origin xyz="0 0 {0.5 * (length - tip_radius):.6f}"/><geometry><cylinder radius='
-                f'"{radius:.6f}" length="{length - tip_radius:.6f}"/></geometry>')
+        tip = (
+            f'<collision><origin xyz="0 0 {centre - tip_radius:.6f}"/><geometry><sphere radius='
+            f'"{tip_radius:.6f}"/></geometry></collision>'
+            f'<visual><origin xyz="0 0 {centre - tip_radius:.6f}"/><geometry><sphere radius='
+            f'"{tip_radius:.6f}"/></geometry><material name="{name}_tip"><color rgba="0.9 0.5 0.1 1"/>'
+            f"</material></visual>"
+        )
+        geom = (
+            f'<origin xyz="0 0 {0.5 * (length - tip_radius):.6f}"/><geometry><cylinder radius='
+            f'"{radius:.6f}" length="{length - tip_radius:.6f}"/></geometry>'
+        )
     collision = "" if tip_radius is not None else f"<collision>{geom}</collision>"
-    return (f'<link name="{name}"><inertial><origin xyz="0 0 {half:.6f}"/><mass value="{mass:.6f}"/>'
-            f'<inertia ixx="{ixx:.8f}" ixy="0" ixz="0" iyy="{iyy:.8f}" iyz="0" izz="{izz:.8f}"/>'
-            f'</inertial><visual>{geom}<material name="{name}_m"><color rgba="{rgba}"/></material>'
-            f'</visual>{collision}{tip}</link>')
+    return (
+        f'<link name="{name}"><inertial><origin xyz="0 0 {half:.6f}"/><mass value="{mass:.6f}"/>'
+        f'<inertia ixx="{ixx:.8f}" ixy="0" ixz="0" iyy="{iyy:.8f}" iyz="0" izz="{izz:.8f}"/>'
+        f'</inertial><visual>{geom}<material name="{name}_m"><color rgba="{rgba}"/></material>'
+        f"</visual>{collision}{tip}</link>"
+    )
 
 
 def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
@@ -153,25 +168,40 @@ def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
     d = description
     seg = d.segments
     orange, grey = "1.0 0.45 0.0 1", "0.6 0.6 0.6 1"
-    parts = ['<?xml version="1.0"?>', '<robot name="iiwa7_r800">',
-             _link_xml("iiwa_link_0", d.base_mass, d.link_radius + 0.01, seg[0], grey)]
+    parts = [
+        '<?xml version="1.0"?>',
+        '<robot name="iiwa7_r800">',
+        _link_xml("iiwa_link_0", d.base_mass, d.link_radius + 0.01, seg[0], grey),
+    ]
     for i in range(7):
         length = seg[i + 1]
-        parts.append(_link_xml(f"iiwa_link_{i + 1}", d.link_masses[i], d.link_radius * (0.75 if i >= 5 else 1.0),
-                               length, orange if i % 2 == 0 else grey,
-                               armature=tuple(d.armature[i] * abs(v) for v in d.axes[i])))
+        parts.append(
+            _link_xml(
+                f"iiwa_link_{i + 1}",
+                d.link_masses[i],
+                d.link_radius * (0.75 if i >= 5 else 1.0),
+                length,
+                orange if i % 2 == 0 else grey,
+                armature=tuple(d.armature[i] * abs(v) for v in d.axes[i]),
+            )
+        )
         lim = math.radians(d.position_limits_deg[i])
         vel = math.radians(d.velocity_limits_deg_s[i])
         ax = " ".join(str(v) for v in d.axes[i])
-        parts.append(f'<joint name="iiwa_joint_{i + 1}" type="revolute"><parent link="iiwa_link_{i}"/>'
-                     f'<child link="iiwa_link_{i + 1}"/><origin xyz="0 0 {seg[i]:.6f}"/>'
-                     f'<axis xyz="{ax}"/><limit lower="{-lim:.6f}" upper="{lim:.6f}" '
-                     f'effort="{d.torque_limits[i]:.1f}" velocity="{vel:.6f}"/>'
-                     f'<dynamics damping="0" friction="0"/></joint>')
-    parts.append(_link_xml("tool", d.tool_mass, 0.025, d.tool_length, "0.2 0.2 0.2 1",
-                           tip_radius=d.tool_tip_radius))
-    parts.append(f'<joint name="tool_joint" type="fixed"><parent link="iiwa_link_7"/><child link="tool"/>'
-                 f'<origin xyz="0 0 {seg[7]:.6f}"/></joint>')
+        parts.append(
+            f'<joint name="iiwa_joint_{i + 1}" type="revolute"><parent link="iiwa_link_{i}"/>'
+            f'<child link="iiwa_link_{i + 1}"/><origin xyz="0 0 {seg[i]:.6f}"/>'
+            f'<axis xyz="{ax}"/><limit lower="{-lim:.6f}" upper="{lim:.6f}" '
+            f'effort="{d.torque_limits[i]:.1f}" velocity="{vel:.6f}"/>'
+            f'<dynamics damping="0" friction="0"/></joint>'
+        )
+    parts.append(
+        _link_xml("tool", d.tool_mass, 0.025, d.tool_length, "0.2 0.2 0.2 1", tip_radius=d.tool_tip_radius)
+    )
+    parts.append(
+        f'<joint name="tool_joint" type="fixed"><parent link="iiwa_link_7"/><child link="tool"/>'
+        f'<origin xyz="0 0 {seg[7]:.6f}"/></joint>'
+    )
     parts.append("</robot>")
     return "\n".join(parts)
 
@@ -203,9 +233,15 @@ class IiwaScene(OwnsClient):
 
     n_joints = 7
 
-    def __init__(self, physics_hz: float = 1000.0, surface_height: float = 0.059, tcp_start=None,
-                 description: Iiwa7Description = IIWA7, solver_iterations: int = 50,
-                 link_collisions: bool = False):
+    def __init__(
+        self,
+        physics_hz: float = 1000.0,
+        surface_height: float = 0.059,
+        tcp_start=None,
+        description: Iiwa7Description = IIWA7,
+        solver_iterations: int = 50,
+        link_collisions: bool = False,
+    ):
         self.physics_hz = as_positive_float(physics_hz, "physics_hz")
         self.dt = 1.0 / self.physics_hz
         self.surface_height = float(surface_height)
@@ -219,12 +255,17 @@ class IiwaScene(OwnsClient):
         self._closed = False
         c = self.client
         p.setGravity(0, 0, -9.81, physicsClientId=c)
-        p.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=int(solver_iterations),
-                                    numSubSteps=0, physicsClientId=c)
+        p.setPhysicsEngineParameter(
+            fixedTimeStep=self.dt,
+            numSolverIterations=int(solver_iterations),
+            numSubSteps=0,
+            physicsClientId=c,
+        )
         with tempfile.TemporaryDirectory(prefix="repro_iiwa7_") as tmp:
             urdf = write_iiwa7_urdf(tmp, description)
-            self.robot = p.loadURDF(str(urdf), [0, 0, 0], useFixedBase=True,
-                                    flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+            self.robot = p.loadURDF(
+                str(urdf), [0, 0, 0], useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c
+            )
         self.tool_link = p.getNumJoints(self.robot, physicsClientId=c) - 1
         self.joints = list(range(self.n_joints))
         # calculateJacobian's local position is measured from the link frame here (pybullet 3.2.7;
@@ -235,8 +276,9 @@ class IiwaScene(OwnsClient):
         self._tcp_in_frame = np.array([0.0, 0.0, description.tool_length])
         self._tcp_offset = float(description.tool_length)
         for j in range(-1, self.tool_link + 1):
-            p.changeDynamics(self.robot, j, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
-                             physicsClientId=c)
+            p.changeDynamics(
+                self.robot, j, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, physicsClientId=c
+            )
         p.changeDynamics(self.robot, self.tool_link, lateralFriction=0.8, physicsClientId=c)
         if not link_collisions:
             # Only the tool can reach the table in this task: dropping the other links from the
@@ -246,18 +288,22 @@ class IiwaScene(OwnsClient):
         # The table: a static box from the floor (or 5 cm deep) to surface_height, centred under
         # the reference point; the floor is drawn for the render only (nothing else can touch it).
         half = [0.3, 0.3, max(0.5 * self.surface_height, 0.025)]
-        floor = p.createVisualShape(p.GEOM_BOX, halfExtents=[1.2, 1.2, 0.002], rgbaColor=[0.85, 0.85, 0.82, 1],
-                                    physicsClientId=c)
+        floor = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=[1.2, 1.2, 0.002], rgbaColor=[0.85, 0.85, 0.82, 1], physicsClientId=c
+        )
         p.createMultiBody(0.0, -1, floor, [0.0, -0.3, -0.002], physicsClientId=c)
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
-        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.25, 1],
-                                  physicsClientId=c)
-        self.table = p.createMultiBody(0.0, col, vis, [0.0, -0.5657, self.surface_height - half[2]],
-                                       physicsClientId=c)
+        vis = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.25, 1], physicsClientId=c
+        )
+        self.table = p.createMultiBody(
+            0.0, col, vis, [0.0, -0.5657, self.surface_height - half[2]], physicsClientId=c
+        )
         p.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=c)
         # Disable the default velocity motors once; torques are then sent every physics step.
-        p.setJointMotorControlArray(self.robot, self.joints, p.VELOCITY_CONTROL,
-                                    forces=[0.0] * self.n_joints, physicsClientId=c)
+        p.setJointMotorControlArray(
+            self.robot, self.joints, p.VELOCITY_CONTROL, forces=[0.0] * self.n_joints, physicsClientId=c
+        )
         self.q_home = self.inverse_kinematics(tcp_start)
         self.reset(self.q_home)
         self.time = 0.0
@@ -278,35 +324,45 @@ class IiwaScene(OwnsClient):
 
     def tcp_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """TCP position (3,) m and orientation as a rotation matrix (3, 3) in the world frame."""
-        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
-                            physicsClientId=self.client)
+        st = p.getLinkState(
+            self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
+        )
         rot = np.array(p.getMatrixFromQuaternion(st[5])).reshape(3, 3)
         return np.asarray(st[4]) + rot @ self._tcp_in_frame, rot
 
     def tcp_position_quaternion(self) -> tuple[np.ndarray, tuple]:
         """TCP position (3,) m and orientation quaternion (x, y, z, w), world frame (one PyBullet call)."""
-        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
-                            physicsClientId=self.client)
+        st = p.getLinkState(
+            self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
+        )
         x, y, z, w = st[5]
         d = self._tcp_in_frame[2]
         # the TCP is d along the link frame's z axis: third column of the rotation matrix
-        pos = np.array(st[4]) + d * np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+        pos = np.array(st[4]) + d * np.array(
+            [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]
+        )
         return pos, st[5]
 
     def tcp_floats(self) -> tuple[float, float, float, tuple]:
         """TCP x, y, z (m) as floats and the orientation quaternion (x, y, z, w): the 200 Hz fast path."""
-        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
-                            physicsClientId=self.client)
+        st = p.getLinkState(
+            self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
+        )
         x, y, z, w = st[5]
         fx, fy, fz = st[4]
         d = self._tcp_offset
-        return (fx + d * 2 * (x * z + w * y), fy + d * 2 * (y * z - w * x), fz + d * (1 - 2 * (x * x + y * y)),
-                st[5])
+        return (
+            fx + d * 2 * (x * z + w * y),
+            fy + d * 2 * (y * z - w * x),
+            fz + d * (1 - 2 * (x * x + y * y)),
+            st[5],
+        )
 
     def flange_position(self) -> np.ndarray:
         """Position of the flange (the tool link's frame), m."""
-        st = p.getLinkState(self.robot, self.tool_link, computeForwardKinematics=1,
-                            physicsClientId=self.client)
+        st = p.getLinkState(
+            self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
+        )
         return np.asarray(st[4])
 
     def link_frame_positions(self) -> np.ndarray:
@@ -322,22 +378,33 @@ class IiwaScene(OwnsClient):
         """(6, 7) geometric Jacobian of the TCP: rows vx, vy, vz, wx, wy, wz (``qd`` is ignored:
         the Jacobian depends on the positions only)."""
         zeros = self._zeros
-        lin, ang = p.calculateJacobian(self.robot, self.tool_link, self._tcp_local, [float(v) for v in q],
-                                       zeros, zeros, physicsClientId=self.client)
+        lin, ang = p.calculateJacobian(
+            self.robot,
+            self.tool_link,
+            self._tcp_local,
+            [float(v) for v in q],
+            zeros,
+            zeros,
+            physicsClientId=self.client,
+        )
         return np.array(lin + ang)
 
     def mass_matrix(self, q) -> np.ndarray:
         """(7, 7) joint-space inertia matrix, kg m^2."""
-        return np.asarray(p.calculateMassMatrix(self.robot, [float(v) for v in q],
-                                                physicsClientId=self.client))
+        return np.asarray(
+            p.calculateMassMatrix(self.robot, [float(v) for v in q], physicsClientId=self.client)
+        )
 
     def inverse_dynamics(self, q, qd, qdd=None) -> list:
         """Joint torques (N m) for q, qd, qdd: with qdd = 0, gravity plus Coriolis/centrifugal."""
         qdd = self._zeros if qdd is None else [float(v) for v in qdd]
-        return p.calculateInverseDynamics(self.robot, [float(v) for v in q], [float(v) for v in qd],
-                                          qdd, physicsClientId=self.client)
+        return p.calculateInverseDynamics(
+            self.robot, [float(v) for v in q], [float(v) for v in qd], qdd, physicsClientId=self.client
+        )
 
-    def inverse_kinematics(self, tcp_position, orientation=TCP_DOWN_QUATERNION, iterations: int = 20) -> np.ndarray:
+    def inverse_kinematics(
+        self, tcp_position, orientation=TCP_DOWN_QUATERNION, iterations: int = 20
+    ) -> np.ndarray:
         """Joint angles (7,) placing the TCP at ``tcp_position`` with ``orientation`` (quaternion x, y, z, w).
 
         Damped least squares of PyBullet, iterated from an elbow-up rest pose; the joints are left at
@@ -353,24 +420,43 @@ class IiwaScene(OwnsClient):
             # IK targets the link frame: aim the flange so that the TCP lands on the target.
             rot = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
             flange_target = (np.asarray(target) - rot @ self._tcp_in_frame).tolist()
-            q = p.calculateInverseKinematics(self.robot, self.tool_link, flange_target, list(orientation),
-                                             lowerLimits=[-v for v in lim], upperLimits=lim,
-                                             jointRanges=[2 * v for v in lim], restPoses=rest,
-                                             maxNumIterations=200, residualThreshold=1e-10,
-                                             physicsClientId=c)
+            q = p.calculateInverseKinematics(
+                self.robot,
+                self.tool_link,
+                flange_target,
+                list(orientation),
+                lowerLimits=[-v for v in lim],
+                upperLimits=lim,
+                jointRanges=[2 * v for v in lim],
+                restPoses=rest,
+                maxNumIterations=200,
+                residualThreshold=1e-10,
+                physicsClientId=c,
+            )
             self.reset(q[:7])
         return np.asarray(q[:7], dtype=float)
 
     # -- actuation and sensing ---------------------------------------------------------------------
     def apply_torques(self, tau) -> None:
         """Send joint torques (7,) N m for the next physics step (TORQUE_CONTROL)."""
-        p.setJointMotorControlArray(self.robot, self.joints, p.TORQUE_CONTROL,
-                                    forces=[float(v) for v in tau], physicsClientId=self.client)
+        p.setJointMotorControlArray(
+            self.robot,
+            self.joints,
+            p.TORQUE_CONTROL,
+            forces=[float(v) for v in tau],
+            physicsClientId=self.client,
+        )
 
     def apply_tcp_force(self, force, tcp_position) -> None:
         """Push on the tool at ``tcp_position`` (world) with ``force`` (3,) N for the next physics step."""
-        p.applyExternalForce(self.robot, self.tool_link, [float(v) for v in force],
-                             [float(v) for v in tcp_position], p.WORLD_FRAME, physicsClientId=self.client)
+        p.applyExternalForce(
+            self.robot,
+            self.tool_link,
+            [float(v) for v in force],
+            [float(v) for v in tcp_position],
+            p.WORLD_FRAME,
+            physicsClientId=self.client,
+        )
 
     def step(self) -> None:
         """Advance the physics by one step of 1/physics_hz."""
@@ -382,15 +468,23 @@ class IiwaScene(OwnsClient):
         pts = p.getContactPoints(self.robot, self.table, physicsClientId=self.client)
         return float(sum(pt[9] for pt in pts))
 
-    def render(self, width: int = 480, height: int = 360, distance: float = 1.9, yaw: float = 50.0,
-               pitch: float = -22.0) -> np.ndarray:
+    def render(
+        self,
+        width: int = 480,
+        height: int = 360,
+        distance: float = 1.9,
+        yaw: float = 50.0,
+        pitch: float = -22.0,
+    ) -> np.ndarray:
         """(height, width, 3) uint8 RGB image of the scene (TinyRenderer, works headless)."""
         c = self.client
-        view = p.computeViewMatrixFromYawPitchRoll([0.0, -0.3, 0.45], distance, yaw, pitch, 0, 2,
-                                                   physicsClientId=c)
+        view = p.computeViewMatrixFromYawPitchRoll(
+            [0.0, -0.3, 0.45], distance, yaw, pitch, 0, 2, physicsClientId=c
+        )
         proj = p.computeProjectionMatrixFOV(45, width / height, 0.05, 10.0, physicsClientId=c)
-        img = p.getCameraImage(int(width), int(height), view, proj, renderer=p.ER_TINY_RENDERER,
-                               physicsClientId=c)
+        img = p.getCameraImage(
+            int(width), int(height), view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=c
+        )
         return np.reshape(np.asarray(img[2], dtype=np.uint8), (int(height), int(width), 4))[:, :, :3]
 
     # -- lifetime ----------------------------------------------------------------------------------

@@ -68,8 +68,14 @@ class TaskScene:
     def __post_init__(self):
         if len(self.obstacle_radii) != len(self.obstacle_heights) or not self.obstacle_radii:
             raise ValueError("obstacle_radii and obstacle_heights must be non-empty and equally long")
-        for name in ("table_thickness", "rest_radius", "circle_ring_radius", "circle_radius",
-                     "hover_height", "lift_height"):
+        for name in (
+            "table_thickness",
+            "rest_radius",
+            "circle_ring_radius",
+            "circle_radius",
+            "hover_height",
+            "lift_height",
+        ):
             as_positive_float(getattr(self, name), name)
         for r, h in zip(self.obstacle_radii, self.obstacle_heights):
             as_positive_float(r, "obstacle_radii")
@@ -93,9 +99,16 @@ class TaskScene:
     def circle_centers(self) -> dict[str, np.ndarray]:
         """Centres of A, B, C on the table surface, name -> (3,), m."""
         ox, oy = self.obstacle_xy
-        return {name: np.array([ox + self.circle_ring_radius * np.cos(a),
-                                oy + self.circle_ring_radius * np.sin(a), self.table_top_z])
-                for name, a in zip(CIRCLES, self.circle_angles)}
+        return {
+            name: np.array(
+                [
+                    ox + self.circle_ring_radius * np.cos(a),
+                    oy + self.circle_ring_radius * np.sin(a),
+                    self.table_top_z,
+                ]
+            )
+            for name, a in zip(CIRCLES, self.circle_angles)
+        }
 
     def cylinders(self) -> list[tuple[float, float, float]]:
         """The stacked cylinders as (radius, z_bottom, z_top), bottom first, m."""
@@ -159,9 +172,15 @@ def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
         c = scene.circle_centers[name]
         d = np.linalg.norm(tip[start:] - c, axis=1)
         k = start + int(np.argmin(d))
-        rows.append(dict(circle=name, distance_m=float(np.linalg.norm(tip[k] - c)),
-                         horizontal_m=float(np.hypot(*(tip[k, :2] - c[:2]))),
-                         height_m=float(tip[k, 2] - scene.table_top_z), sample=k))
+        rows.append(
+            dict(
+                circle=name,
+                distance_m=float(np.linalg.norm(tip[k] - c)),
+                horizontal_m=float(np.hypot(*(tip[k, :2] - c[:2]))),
+                height_m=float(tip[k, 2] - scene.table_top_z),
+                sample=k,
+            )
+        )
         start = k
     return pd.DataFrame(rows)
 
@@ -184,45 +203,72 @@ def load_scene(client: int, scene: TaskScene | None = None, *, visual: bool = Tr
     the table legs and the floor are drawn only (created only with ``visual=True``; ids -1 / empty
     otherwise).
     """
-    import pybullet as p
+    import pybullet as p  # noqa: PLC0415
 
     scene = TaskScene() if scene is None else scene
     kw = dict(physicsClientId=client)
 
     def body(collision, visual_shape, position):
-        return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=collision,
-                                 baseVisualShapeIndex=visual_shape, basePosition=list(position), **kw)
+        return p.createMultiBody(
+            baseMass=0,
+            baseCollisionShapeIndex=collision,
+            baseVisualShapeIndex=visual_shape,
+            basePosition=list(position),
+            **kw,
+        )
 
     half = [scene.table_size_xy[0] / 2, scene.table_size_xy[1] / 2, scene.table_thickness / 2]
     table_pos = [*scene.table_center_xy, scene.table_top_z - scene.table_thickness / 2]
-    table_vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.82, 0.72, 0.55, 1],
-                                    **kw) if visual else -1
+    table_vis = (
+        p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.82, 0.72, 0.55, 1], **kw)
+        if visual
+        else -1
+    )
     table = body(p.createCollisionShape(p.GEOM_BOX, halfExtents=half, **kw), table_vis, table_pos)
     colours = ([0.35, 0.45, 0.75, 1], [0.30, 0.40, 0.70, 1], [0.25, 0.35, 0.65, 1])
     obstacle = []
     for i, (r, z0, z1) in enumerate(scene.cylinders()):
         col = p.createCollisionShape(p.GEOM_CYLINDER, radius=r, height=z1 - z0, **kw)
-        vis = p.createVisualShape(p.GEOM_CYLINDER, radius=r, length=z1 - z0,
-                                  rgbaColor=colours[i % 3], **kw) if visual else -1
+        vis = (
+            p.createVisualShape(p.GEOM_CYLINDER, radius=r, length=z1 - z0, rgbaColor=colours[i % 3], **kw)
+            if visual
+            else -1
+        )
         obstacle.append(body(col, vis, [*scene.obstacle_xy, (z0 + z1) / 2]))
     circles, rest_mark = [], -1
     if visual:
         leg_h = (scene.table_top_z - scene.table_thickness - scene.floor_z) / 2
-        leg = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.025, 0.025, leg_h],
-                                  rgbaColor=[0.55, 0.45, 0.32, 1], **kw)
+        leg = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=[0.025, 0.025, leg_h], rgbaColor=[0.55, 0.45, 0.32, 1], **kw
+        )
         for sx in (-1, 1):
             for sy in (-1, 1):
-                body(-1, leg, [table_pos[0] + sx * (half[0] - 0.05),
-                               table_pos[1] + sy * (half[1] - 0.05), scene.floor_z + leg_h])
-        floor = p.createVisualShape(p.GEOM_BOX, halfExtents=[2.0, 2.0, 0.005],
-                                    rgbaColor=[0.78, 0.78, 0.80, 1], **kw)
+                body(
+                    -1,
+                    leg,
+                    [
+                        table_pos[0] + sx * (half[0] - 0.05),
+                        table_pos[1] + sy * (half[1] - 0.05),
+                        scene.floor_z + leg_h,
+                    ],
+                )
+        floor = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=[2.0, 2.0, 0.005], rgbaColor=[0.78, 0.78, 0.80, 1], **kw
+        )
         body(-1, floor, [0.3, 0.0, scene.floor_z - 0.005])
-        for name, centre in scene.circle_centers.items():
-            vis = p.createVisualShape(p.GEOM_CYLINDER, radius=scene.circle_radius, length=0.002,
-                                      rgbaColor=[0.85, 0.15, 0.15, 1], **kw)
+        for centre in scene.circle_centers.values():
+            vis = p.createVisualShape(
+                p.GEOM_CYLINDER,
+                radius=scene.circle_radius,
+                length=0.002,
+                rgbaColor=[0.85, 0.15, 0.15, 1],
+                **kw,
+            )
             circles.append(body(-1, vis, centre + [0, 0, 0.001]))
-        vis = p.createVisualShape(p.GEOM_CYLINDER, radius=scene.rest_radius, length=0.002,
-                                  rgbaColor=[0.95, 0.85, 0.1, 1], **kw)
+        vis = p.createVisualShape(
+            p.GEOM_CYLINDER, radius=scene.rest_radius, length=0.002, rgbaColor=[0.95, 0.85, 0.1, 1], **kw
+        )
         rest_mark = body(-1, vis, scene.rest_position + [0, 0, 0.001])
-    return SceneBodies(client=client, table=table, obstacle=tuple(obstacle), circles=tuple(circles),
-                       rest_mark=rest_mark)
+    return SceneBodies(
+        client=client, table=table, obstacle=tuple(obstacle), circles=tuple(circles), rest_mark=rest_mark
+    )

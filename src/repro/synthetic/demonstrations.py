@@ -77,8 +77,15 @@ from repro._checks import as_float_array, as_positive_float, check_sampling_rate
 from repro.sim.scene import CIRCLES, TaskScene
 from repro.synthetic.session import TeachingSession
 
-__all__ = ["Demonstrations", "ReferencePath", "make_demonstrations", "reference_path",
-           "reference_joint_path", "tremor_band_power", "path_deviation"]
+__all__ = [
+    "Demonstrations",
+    "ReferencePath",
+    "make_demonstrations",
+    "reference_path",
+    "reference_joint_path",
+    "tremor_band_power",
+    "path_deviation",
+]
 
 TREMOR_BAND_HZ = (8.0, 12.0)
 _DWELL_POKE_S = 0.4
@@ -134,7 +141,7 @@ class Demonstrations:
 
 # --------------------------------------------------------------------------------- the reference
 def _min_jerk(s):
-    return s ** 3 * (10 - 15 * s + 6 * s ** 2)
+    return s**3 * (10 - 15 * s + 6 * s**2)
 
 
 def _arc(scene: TaskScene, a0: float, a1: float, z: float, step=np.pi / 8) -> list[np.ndarray]:
@@ -142,8 +149,9 @@ def _arc(scene: TaskScene, a0: float, a1: float, z: float, step=np.pi / 8) -> li
     n = max(1, int(np.ceil(abs(a1 - a0) / step)))
     ox, oy = scene.obstacle_xy
     rho = scene.circle_ring_radius
-    return [np.array([ox + rho * np.cos(a), oy + rho * np.sin(a), z])
-            for a in np.linspace(a0, a1, n + 1)[1:-1]]
+    return [
+        np.array([ox + rho * np.cos(a), oy + rho * np.sin(a), z]) for a in np.linspace(a0, a1, n + 1)[1:-1]
+    ]
 
 
 def _moves(scene: TaskScene) -> list[list[np.ndarray]]:
@@ -177,8 +185,9 @@ def _curve(vias: list[np.ndarray], n: int) -> tuple[np.ndarray, np.ndarray]:
     return dense, arc
 
 
-def reference_path(scene: TaskScene | None = None, duration_s: float = 20.0,
-                   rate_hz: float = 50.0) -> ReferencePath:
+def reference_path(
+    scene: TaskScene | None = None, duration_s: float = 20.0, rate_hz: float = 50.0
+) -> ReferencePath:
     """The clean pen-tip path rest -> A -> O -> B -> O -> C -> O, sampled at ``rate_hz`` (Hz).
 
     Moves take time in proportion to their length; each is a minimum-jerk traversal of a spline
@@ -198,7 +207,7 @@ def reference_path(scene: TaskScene | None = None, duration_s: float = 20.0,
     segments.append((t0, _DWELL_REST_S, None, curves[0][0][0]))
     t0 += _DWELL_REST_S
     events.append(("leave_rest", t0))
-    for k, (dense, arc) in enumerate(curves):
+    for k, (dense, _arc) in enumerate(curves):
         segments.append((t0, move_s[k], k, None))
         t0 += move_s[k]
         if k < 3:
@@ -220,8 +229,14 @@ def reference_path(scene: TaskScene | None = None, duration_s: float = 20.0,
             s = _min_jerk(np.clip((times[sel] - start) / length, 0, 1)) * arc[-1]
             tip[sel] = np.column_stack([np.interp(s, arc, dense[:, d]) for d in range(3)])
     contact, rest, gap = _contact_weights(scene, tip)
-    return ReferencePath(times=times, tip=tip, contact=contact, rest=rest, gap=gap,
-                         events=pd.DataFrame(events, columns=["event", "time_s"]))
+    return ReferencePath(
+        times=times,
+        tip=tip,
+        contact=contact,
+        rest=rest,
+        gap=gap,
+        events=pd.DataFrame(events, columns=["event", "time_s"]),
+    )
 
 
 def _contact_weights(scene: TaskScene, tip: np.ndarray, scale: float = 0.015):
@@ -230,8 +245,8 @@ def _contact_weights(scene: TaskScene, tip: np.ndarray, scale: float = 0.015):
     radial = np.hypot(tip[:, 0] - scene.obstacle_xy[0], tip[:, 1] - scene.obstacle_xy[1])
     surface = np.where(radial <= scene.obstacle_radii[-1], scene.obstacle_top_z, scene.table_top_z)
     gap = np.maximum(tip[:, 2] - surface, 0)
-    contact = np.exp(-(gap / scale) ** 2)
-    rest = np.exp(-(np.linalg.norm(tip - scene.rest_position, axis=1) / scale) ** 2)
+    contact = np.exp(-((gap / scale) ** 2))
+    rest = np.exp(-((np.linalg.norm(tip - scene.rest_position, axis=1) / scale) ** 2))
     return contact, rest, gap
 
 
@@ -239,16 +254,17 @@ def _contact_weights(scene: TaskScene, tip: np.ndarray, scale: float = 0.015):
 class _JointReference:
     path: ReferencePath
     joints: np.ndarray
-    pinv: np.ndarray        # (samples, 7, 3): joint offset per tip offset, pen axis held
+    pinv: np.ndarray  # (samples, 7, 3): joint offset per tip offset, pen axis held
     error_m: np.ndarray
     joint_names: tuple
     paper_joint_names: tuple
 
 
 @lru_cache(maxsize=8)
-def _joint_reference(scene: TaskScene, pen_offset: tuple, duration_s: float,
-                     rate_hz: float) -> _JointReference:
-    from repro.sim.baxter import PEN_DOWN, Baxter
+def _joint_reference(
+    scene: TaskScene, pen_offset: tuple, duration_s: float, rate_hz: float
+) -> _JointReference:
+    from repro.sim.baxter import PEN_DOWN, Baxter  # noqa: PLC0415
 
     path = reference_path(scene, duration_s, rate_hz)
     with Baxter(pen_offset=pen_offset) as robot:
@@ -259,8 +275,9 @@ def _joint_reference(scene: TaskScene, pen_offset: tuple, duration_s: float,
         first = robot.inverse_kinematics(path.tip[0], rest_pose=rest[0])
         ik = robot.inverse_kinematics_path(path.tip, seed=first.joints, rest_poses=rest)
         if not ik.converged:
-            raise RuntimeError(f"IK of the reference did not converge: max tip error "
-                               f"{ik.error_m.max():.2e} m")
+            raise RuntimeError(
+                f"IK of the reference did not converge: max tip error {ik.error_m.max():.2e} m"
+            )
         axis = np.asarray(PEN_DOWN, dtype=float)
         helper = np.array([1.0, 0, 0])
         b1 = np.cross(axis, helper)
@@ -270,24 +287,31 @@ def _joint_reference(scene: TaskScene, pen_offset: tuple, duration_s: float,
         for i, q in enumerate(ik.joints):
             j_lin, j_ang = robot.jacobian(q)
             pinv[i] = np.linalg.pinv(np.vstack([j_lin, basis @ j_ang]))[:, :3]
-        return _JointReference(path=path, joints=ik.joints, pinv=pinv, error_m=ik.error_m,
-                               joint_names=robot.joint_names,
-                               paper_joint_names=robot.paper_joint_names)
+        return _JointReference(
+            path=path,
+            joints=ik.joints,
+            pinv=pinv,
+            error_m=ik.error_m,
+            joint_names=robot.joint_names,
+            paper_joint_names=robot.paper_joint_names,
+        )
 
 
-def reference_joint_path(scene: TaskScene | None = None, *, pen_offset=None,
-                         duration_s: float = 20.0, rate_hz: float = 50.0):
+def reference_joint_path(
+    scene: TaskScene | None = None, *, pen_offset=None, duration_s: float = 20.0, rate_hz: float = 50.0
+):
     """The clean reference solved by IK: (ReferencePath, joints (samples, 7) rad, tip error (m)).
 
     Cached per (scene, pen_offset, duration_s, rate_hz) within the process.
     """
-    from repro.sim.baxter import DEFAULT_PEN_OFFSET
+    from repro.sim.baxter import DEFAULT_PEN_OFFSET  # noqa: PLC0415
 
     scene = TaskScene() if scene is None else scene
     offset = DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset
     offset = tuple(float(v) for v in as_float_array(offset, "pen_offset", ndim=1))
-    ref = _joint_reference(scene, offset, as_positive_float(duration_s, "duration_s"),
-                           check_sampling_rate(rate_hz, "rate_hz"))
+    ref = _joint_reference(
+        scene, offset, as_positive_float(duration_s, "duration_s"), check_sampling_rate(rate_hz, "rate_hz")
+    )
     return ref.path, ref.joints.copy(), ref.error_m.copy()
 
 
@@ -296,23 +320,30 @@ def _band_noise(rng: np.random.Generator, n: int, rate_hz: float) -> np.ndarray:
     """(n, 3) zero-phase 8-12 Hz band-limited Gaussian noise, unit RMS per axis."""
     pad = int(rate_hz)  # one second each side: no filter transients inside the trial
     sos = butter(4, TREMOR_BAND_HZ, btype="bandpass", fs=rate_hz, output="sos")
-    x = sosfiltfilt(sos, rng.standard_normal((n + 2 * pad, 3)), axis=0)[pad:pad + n]
-    return x / np.sqrt(np.mean(x ** 2, axis=0))
+    x = sosfiltfilt(sos, rng.standard_normal((n + 2 * pad, 3)), axis=0)[pad : pad + n]
+    return x / np.sqrt(np.mean(x**2, axis=0))
 
 
 def _smooth_noise(rng: np.random.Generator, n: int, rate_hz: float, sigma_s: float) -> np.ndarray:
     """(n, 3) smooth Gaussian noise (Gaussian filter of ``sigma_s`` s), unit RMS per axis."""
     pad = int(4 * sigma_s * rate_hz) + 1
     x = gaussian_filter1d(rng.standard_normal((n + 2 * pad, 3)), sigma_s * rate_hz, axis=0)
-    x = x[pad:pad + n]
-    return x / np.sqrt(np.mean(x ** 2, axis=0))
+    x = x[pad : pad + n]
+    return x / np.sqrt(np.mean(x**2, axis=0))
 
 
-def make_demonstrations(session: TeachingSession, rate_hz: float = 50.0, *,
-                        scene: TaskScene | None = None, pen_offset=None,
-                        tremor_m=(1e-4, 1.5e-3), deviation_m=(2e-3, 1.2e-2),
-                        warp=(0.05, 0.25), twist_rad=(0.02, 0.08),
-                        deviation_smoothing_s: float = 0.35) -> Demonstrations:
+def make_demonstrations(
+    session: TeachingSession,
+    rate_hz: float = 50.0,
+    *,
+    scene: TaskScene | None = None,
+    pen_offset=None,
+    tremor_m=(1e-4, 1.5e-3),
+    deviation_m=(2e-3, 1.2e-2),
+    warp=(0.05, 0.25),
+    twist_rad=(0.02, 0.08),
+    deviation_smoothing_s: float = 0.35,
+) -> Demonstrations:
     """Generate one session's demonstrations (joint trajectories of Baxter's right arm) and truth.
 
     Parameters
@@ -332,7 +363,7 @@ def make_demonstrations(session: TeachingSession, rate_hz: float = 50.0, *,
     -------
     :class:`Demonstrations` (see the module doc for every field).
     """
-    from repro.sim.baxter import DEFAULT_PEN_OFFSET, Baxter
+    from repro.sim.baxter import DEFAULT_PEN_OFFSET, Baxter  # noqa: PLC0415
 
     if not isinstance(session, TeachingSession):
         raise TypeError(f"session must be a TeachingSession, got {type(session).__name__}")
@@ -340,13 +371,21 @@ def make_demonstrations(session: TeachingSession, rate_hz: float = 50.0, *,
     scene = TaskScene() if scene is None else scene
     if not isinstance(scene, TaskScene):
         raise TypeError(f"scene must be a TaskScene, got {type(scene).__name__}")
-    offset = tuple(float(v) for v in as_float_array(
-        DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset, "pen_offset", ndim=1))
+    offset = tuple(
+        float(v)
+        for v in as_float_array(
+            DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset, "pen_offset", ndim=1
+        )
+    )
     if len(offset) != 3:
         raise ValueError(f"pen_offset must have 3 entries, got {len(offset)}")
     pairs = {}
-    for name, value in (("tremor_m", tremor_m), ("deviation_m", deviation_m), ("warp", warp),
-                        ("twist_rad", twist_rad)):
+    for name, value in (
+        ("tremor_m", tremor_m),
+        ("deviation_m", deviation_m),
+        ("warp", warp),
+        ("twist_rad", twist_rad),
+    ):
         v = as_float_array(value, name, ndim=1)
         if v.shape != (2,) or np.any(v < 0):
             raise ValueError(f"{name} must be two non-negative numbers (base, increase), got {value!r}")
@@ -387,7 +426,7 @@ def make_demonstrations(session: TeachingSession, rate_hz: float = 50.0, *,
             # gap softly capped at the hover height), so the pen hovers higher or lower when tired
             # but never goes through the table or O's top.
             h = scene.hover_height
-            soft_gap = gap * h / (gap ** 4 + h ** 4) ** 0.25  # = (gap^-4 + h^-4)^(-1/4)
+            soft_gap = gap * h / (gap**4 + h**4) ** 0.25  # = (gap^-4 + h^-4)^(-1/4)
             dev[:, 2] = soft_gap * np.expm1(dev_rms[i] / h * dev[:, 2])
             trem = tremor_rms[i] * _band_noise(rng, n, rate_hz)
             trem[:, :2] *= (1 - rest)[:, None]
@@ -408,18 +447,37 @@ def make_demonstrations(session: TeachingSession, rate_hz: float = 50.0, *,
             devs.append(dev)
             trems.append(trem)
     return Demonstrations(
-        rate_hz=rate_hz, joint_names=ref.joint_names, paper_joint_names=ref.paper_joint_names,
-        joints=joints, times=times, tip=tips, phase_s=phases, deviation=devs, tremor=trems,
+        rate_hz=rate_hz,
+        joint_names=ref.joint_names,
+        paper_joint_names=ref.paper_joint_names,
+        joints=joints,
+        times=times,
+        tip=tips,
+        phase_s=phases,
+        deviation=devs,
+        tremor=trems,
         fatigue=np.asarray(session.fatigue, dtype=float).copy(),
         durations_s=np.asarray(session.durations_s, dtype=float).copy(),
-        tremor_rms_m=tremor_rms, deviation_rms_m=dev_rms, reference_joints=ref.joints.copy(),
-        reference_tip=path.tip.copy(), reference_times=path.times.copy(),
-        reference_events=path.events.copy(), scene=scene, pen_offset=np.array(offset),
+        tremor_rms_m=tremor_rms,
+        deviation_rms_m=dev_rms,
+        reference_joints=ref.joints.copy(),
+        reference_tip=path.tip.copy(),
+        reference_times=path.times.copy(),
+        reference_events=path.events.copy(),
+        scene=scene,
+        pen_offset=np.array(offset),
         seed=session.seed,
-        params=dict(tremor_m=tuple(pairs["tremor_m"]), deviation_m=tuple(pairs["deviation_m"]),
-                    warp=tuple(pairs["warp"]), twist_rad=tuple(pairs["twist_rad"]),
-                    twist_rms_rad=twist_rms, deviation_smoothing_s=smoothing,
-                    base_duration_s=base_s, reference_ik_max_error_m=float(ref.error_m.max())))
+        params=dict(
+            tremor_m=tuple(pairs["tremor_m"]),
+            deviation_m=tuple(pairs["deviation_m"]),
+            warp=tuple(pairs["warp"]),
+            twist_rad=tuple(pairs["twist_rad"]),
+            twist_rms_rad=twist_rms,
+            deviation_smoothing_s=smoothing,
+            base_duration_s=base_s,
+            reference_ik_max_error_m=float(ref.error_m.max()),
+        ),
+    )
 
 
 def _newton_step(robot, q, target, pinv) -> np.ndarray:
@@ -435,7 +493,7 @@ def tremor_band_power(x, rate_hz: float, band=TREMOR_BAND_HZ) -> np.ndarray:
 
     Used to check that fatigue raises tremor: apply it to joint angles or to the tip path.
     """
-    from scipy.signal import welch
+    from scipy.signal import welch  # noqa: PLC0415
 
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=16)
     rate_hz = check_sampling_rate(rate_hz, "rate_hz", above_hz=band[1])
@@ -452,6 +510,6 @@ def path_deviation(tip_path, reference_tip) -> np.ndarray:
     b = as_float_array(reference_tip, "reference_tip", ndim=2)
     if a.shape[1] != 3 or b.shape[1] != 3:
         raise ValueError("tip_path and reference_tip must have 3 columns")
-    from scipy.spatial import cKDTree
+    from scipy.spatial import cKDTree  # noqa: PLC0415
 
     return cKDTree(b).query(a)[0]

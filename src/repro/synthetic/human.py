@@ -32,8 +32,14 @@ import numpy as np
 from scipy import signal
 
 from repro._checks import as_float_array, as_int, as_positive_float, as_unit_interval, check_sampling_rate
-from repro.manipulability import (FOREARM_M, LMP_Q, MMP_Q, UPPER_ARM_M, arm_positions,
-                                  kinect_to_robot_transform)
+from repro.manipulability import (
+    FOREARM_M,
+    LMP_Q,
+    MMP_Q,
+    UPPER_ARM_M,
+    arm_positions,
+    kinect_to_robot_transform,
+)
 
 __all__ = [
     "MusclePreset",
@@ -93,16 +99,19 @@ class MusclePreset:
     @property
     def capacity(self) -> float:
         """C_F of Eq. (12), s."""
-        from repro.fatigue.model import fatigue_capacity
+        from repro.fatigue.model import fatigue_capacity  # noqa: PLC0415
 
         return fatigue_capacity(self.t_end_s)
 
 
 MUSCLES = {
-    "latissimus_dorsi": MusclePreset("latissimus_dorsi", 0.09, 40.0, "paper 2, Sec. III-D (tuned, not calibrated)"),
+    "latissimus_dorsi": MusclePreset(
+        "latissimus_dorsi", 0.09, 40.0, "paper 2, Sec. III-D (tuned, not calibrated)"
+    ),
     "triceps": MusclePreset("triceps", 0.17, 94.6, "paper 2, Sec. III-E (calibrated)"),
-    "anterior_deltoid": MusclePreset("anterior_deltoid", 0.25, 60.0,
-                                     "ours: paper 2, Sec. III-C calibrates it but reports no values"),
+    "anterior_deltoid": MusclePreset(
+        "anterior_deltoid", 0.25, 60.0, "ours: paper 2, Sec. III-C calibrates it but reports no values"
+    ),
 }
 
 #: The two recovery rates R the paper tried (Sec. III-C/D/E).
@@ -135,20 +144,48 @@ class Pose:
 
 
 POSES = {
-    "HMP": Pose("HMP", (0.0, 0.0, 0.0, 0.0), 0.0,
-                "Sec. III-B high: orthostatic, right arm pointing down, no shoulder rotation"),
-    "MMP": Pose("MMP", tuple(MMP_Q), 0.0,
-                "Sec. III-B medium: 90 deg shoulder flexion, 90 deg internal rotation, 90 deg elbow"),
-    "LMP": Pose("LMP", tuple(LMP_Q), 0.0,
-                "Sec. III-B low: 90 deg shoulder flexion, 90 deg internal rotation, elbow extended"),
-    "D_LMP": Pose("D_LMP", (90 * _D, 0.0, 90 * _D, 20 * _D), 0.0,
-                  "Sec. III-D low (our reading): arm reaching forward, elbow slightly flexed"),
-    "D_MMP": Pose("D_MMP", tuple(MMP_Q), 0.0,
-                  "Sec. III-D medium: squat facing the end-effector, 90 deg elbow, 90 deg internal rotation"),
-    "D_MMP_SIDEWAYS": Pose("D_MMP_SIDEWAYS", tuple(MMP_Q), 90 * _D,
-                           "Sec. III-D sideways medium: the same arm, the person facing left (90 deg)"),
-    "D_HMP": Pose("D_HMP", (10 * _D, 0.0, 0.0, 5 * _D), 0.0,
-                  "Sec. III-D high: leaning forward, pushing down with the straight arm"),
+    "HMP": Pose(
+        "HMP",
+        (0.0, 0.0, 0.0, 0.0),
+        0.0,
+        "Sec. III-B high: orthostatic, right arm pointing down, no shoulder rotation",
+    ),
+    "MMP": Pose(
+        "MMP",
+        tuple(MMP_Q),
+        0.0,
+        "Sec. III-B medium: 90 deg shoulder flexion, 90 deg internal rotation, 90 deg elbow",
+    ),
+    "LMP": Pose(
+        "LMP",
+        tuple(LMP_Q),
+        0.0,
+        "Sec. III-B low: 90 deg shoulder flexion, 90 deg internal rotation, elbow extended",
+    ),
+    "D_LMP": Pose(
+        "D_LMP",
+        (90 * _D, 0.0, 90 * _D, 20 * _D),
+        0.0,
+        "Sec. III-D low (our reading): arm reaching forward, elbow slightly flexed",
+    ),
+    "D_MMP": Pose(
+        "D_MMP",
+        tuple(MMP_Q),
+        0.0,
+        "Sec. III-D medium: squat facing the end-effector, 90 deg elbow, 90 deg internal rotation",
+    ),
+    "D_MMP_SIDEWAYS": Pose(
+        "D_MMP_SIDEWAYS",
+        tuple(MMP_Q),
+        90 * _D,
+        "Sec. III-D sideways medium: the same arm, the person facing left (90 deg)",
+    ),
+    "D_HMP": Pose(
+        "D_HMP",
+        (10 * _D, 0.0, 0.0, 5 * _D),
+        0.0,
+        "Sec. III-D high: leaning forward, pushing down with the straight arm",
+    ),
 }
 
 
@@ -183,12 +220,22 @@ _BODY = {
 
 #: Segments drawn as the skeleton (pairs of joint names).
 BONES = (
-    ("head", "neck"), ("neck", "spine_shoulder"), ("spine_shoulder", "shoulder_right"),
-    ("spine_shoulder", "shoulder_left"), ("spine_shoulder", "spine_mid"), ("spine_mid", "spine_base"),
-    ("spine_base", "hip_right"), ("spine_base", "hip_left"), ("hip_right", "knee_right"),
-    ("knee_right", "ankle_right"), ("hip_left", "knee_left"), ("knee_left", "ankle_left"),
-    ("shoulder_right", "elbow_right"), ("elbow_right", "wrist_right"),
-    ("shoulder_left", "elbow_left"), ("elbow_left", "wrist_left"),
+    ("head", "neck"),
+    ("neck", "spine_shoulder"),
+    ("spine_shoulder", "shoulder_right"),
+    ("spine_shoulder", "shoulder_left"),
+    ("spine_shoulder", "spine_mid"),
+    ("spine_mid", "spine_base"),
+    ("spine_base", "hip_right"),
+    ("spine_base", "hip_left"),
+    ("hip_right", "knee_right"),
+    ("knee_right", "ankle_right"),
+    ("hip_left", "knee_left"),
+    ("knee_left", "ankle_left"),
+    ("shoulder_right", "elbow_right"),
+    ("elbow_right", "wrist_right"),
+    ("shoulder_left", "elbow_left"),
+    ("elbow_left", "wrist_left"),
 )
 __all__.append("BONES")
 
@@ -245,9 +292,20 @@ def _schedule(schedule):
     return items
 
 
-def skeleton_stream(schedule, fs=30.0, *, seed=0, noise_m=0.003, dropout_rate=0.01,
-                    dropout_mean_frames=3.0, transition_s=1.5, upper_arm_m=UPPER_ARM_M,
-                    forearm_m=FOREARM_M, shoulder_kinect=KINECT_SHOULDER, tremor_rad=0.005) -> SkeletonStream:
+def skeleton_stream(
+    schedule,
+    fs=30.0,
+    *,
+    seed=0,
+    noise_m=0.003,
+    dropout_rate=0.01,
+    dropout_mean_frames=3.0,
+    transition_s=1.5,
+    upper_arm_m=UPPER_ARM_M,
+    forearm_m=FOREARM_M,
+    shoulder_kinect=KINECT_SHOULDER,
+    tremor_rad=0.005,
+) -> SkeletonStream:
     """A Kinect-like skeleton stream for a schedule of poses (paper 2, Sec. III-B/D, App. B).
 
     Parameters
@@ -325,7 +383,7 @@ def skeleton_stream(schedule, fs=30.0, *, seed=0, noise_m=0.003, dropout_rate=0.
         starts = np.flatnonzero(rng.random(n) < dropout_rate)
         lengths = rng.geometric(1.0 / max(dropout_mean_frames, 1.0), starts.size)
         for s0, ln in zip(starts, lengths):
-            dropout[s0:s0 + ln] = True
+            dropout[s0 : s0 + ln] = True
     for name in joints:
         joints[name][dropout] = np.nan
     return SkeletonStream(fs, t, joints, q, yaw, labels, dropout, sk.copy(), lu, lf)
@@ -370,8 +428,9 @@ class EmgRecording:
         return np.arange(self.emg.shape[0]) / self.fs
 
 
-def synthesize_emg(activation, fs=1500.0, muscle="triceps", *, mvc_mv=None, seed=0,
-                   noise_mv=0.0) -> EmgRecording:
+def synthesize_emg(
+    activation, fs=1500.0, muscle="triceps", *, mvc_mv=None, seed=0, noise_mv=0.0
+) -> EmgRecording:
     """Raw EMG for an activation profile: band-limited noise modulated by activation (mV).
 
     ``emg = mvc * A(t) * n(t) + noise``, with ``n`` Gaussian noise band-limited to 30-450 Hz and
@@ -469,8 +528,9 @@ class MvcSession:
     muscle: str
 
 
-def mvc_session(muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0, seed=0,
-                effort=(0.97, 1.0), mvc_mv=None) -> MvcSession:
+def mvc_session(
+    muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0, seed=0, effort=(0.97, 1.0), mvc_mv=None
+) -> MvcSession:
     """MVC calibration: ``n_trials`` maximal contractions of ``trial_s`` seconds each (App. C.3).
 
     Each trial ramps from rest to a peak effort drawn uniformly in ``effort`` (fractions of the
@@ -486,7 +546,7 @@ def mvc_session(muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0
     rng = _rng(seed, "mvc", preset.name)
     lo, hi = (as_unit_interval(e, "effort") for e in effort)
     trials, acts = [], []
-    for i in range(n_trials):
+    for _ in range(n_trials):
         peak = float(rng.uniform(lo, hi))
         a = hold_profile([(0.05, 0.02), (trial_s - 0.35, peak), (0.3, 0.05)], fs, ramp_s=0.4)
         rec = synthesize_emg(a, fs, preset.name, mvc_mv=mvc, seed=int(rng.integers(2**31)))
@@ -515,8 +575,18 @@ class EnduranceSession:
     muscle: str
 
 
-def endurance_session(muscle="anterior_deltoid", fs=1500.0, *, n_takes=3, t_end_s=None, target=0.3,
-                      band=0.1, spread=0.08, seed=0, mvc_mv=None) -> EnduranceSession:
+def endurance_session(
+    muscle="anterior_deltoid",
+    fs=1500.0,
+    *,
+    n_takes=3,
+    t_end_s=None,
+    target=0.3,
+    band=0.1,
+    spread=0.08,
+    seed=0,
+    mvc_mv=None,
+) -> EnduranceSession:
     """T_end calibration: holds at ``target`` MVC that end when the person gives up (App. C.3).
 
     Each take: 2 s rest, a 1 s ramp to the target, a hold with a slow wander (SD 0.02 activation)
@@ -545,7 +615,7 @@ def endurance_session(muscle="anterior_deltoid", fs=1500.0, *, n_takes=3, t_end_
         wander_sos = signal.butter(2, 0.3, fs=fs, output="sos")
         w = signal.sosfiltfilt(wander_sos, rng.standard_normal(n))
         w *= 0.02 / max(w.std(), 1e-12)
-        hold = (a > target - 0.5 * band)
+        hold = a > target - 0.5 * band
         a = np.clip(np.where(hold, a + w * (a / target), a), 0.0, 1.0)
         inside = (a >= target - band) & (a <= target + band)
         start = int(np.argmax(inside))
@@ -566,7 +636,7 @@ def endurance_session(muscle="anterior_deltoid", fs=1500.0, *, n_takes=3, t_end_
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write a small human dataset: a 2-min manipulability-experiment skeleton (Sec. III-B
     schedule, 3600 frames) and 30 s of 1500 Hz triceps EMG with its true activation, as CSV."""
-    import pandas as pd
+    import pandas as pd  # noqa: PLC0415
 
     data_dir = Path(data_dir)
     data_dir.mkdir(parents=True, exist_ok=True)
@@ -584,5 +654,6 @@ def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     rec = synthesize_emg(a, 1500.0, "triceps", seed=seed)
     p2 = data_dir / "human_emg_triceps.csv"
     pd.DataFrame({"t": rec.t, "emg_mv": rec.emg, "activation_true": rec.activation}).to_csv(
-        p2, index=False, float_format="%.6g")
+        p2, index=False, float_format="%.6g"
+    )
     return [p1, p2]

@@ -76,16 +76,16 @@ class SemgParams:
     f_h: float = 250.0
     low_fraction: float = 0.025
     f_lo: float = 4.0
-    eta: float = 2.0             # relative rise of the low-frequency share at full fatigue
-    kappa: float = 0.3           # spectral compression at full fatigue: c = 1 - kappa F
-    rho: float = 0.4             # relative rms rise at full fatigue
-    gain_jitter: float = 0.05    # log-normal trial-to-trial rms spread
-    amplitude: float = 22.0      # rms of the biceps channel at full activation, counts
+    eta: float = 2.0  # relative rise of the low-frequency share at full fatigue
+    kappa: float = 0.3  # spectral compression at full fatigue: c = 1 - kappa F
+    rho: float = 0.4  # relative rms rise at full fatigue
+    gain_jitter: float = 0.05  # log-normal trial-to-trial rms spread
+    amplitude: float = 22.0  # rms of the biceps channel at full activation, counts
     envelope_base: float = 0.35
     bursts: tuple[float, ...] = (0.17, 0.5, 0.83)
     channel_gains: tuple[float, ...] = (0.45, 1.0, 0.55, 0.3, 0.25, 0.3, 0.4, 0.5)
     crosstalk: float = 0.15
-    dc_offset: float = -0.7      # counts, as in the real MYO recording
+    dc_offset: float = -0.7  # counts, as in the real MYO recording
 
     def __post_init__(self):
         if len(self.channel_gains) != N_CHANNELS:
@@ -103,7 +103,7 @@ class SemgParams:
 
 def _components(f, p: SemgParams):
     f = np.asarray(f, dtype=float)
-    muap = p.f_h ** 4 * f ** 2 / ((f ** 2 + p.f_l ** 2) * (f ** 2 + p.f_h ** 2) ** 2)
+    muap = p.f_h**4 * f**2 / ((f**2 + p.f_l**2) * (f**2 + p.f_h**2) ** 2)
     low = 1.0 / (1.0 + (f / p.f_lo) ** 4)
     return muap, low
 
@@ -135,8 +135,9 @@ def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | N
     return (1 - lam) * muap_f / np.trapezoid(muap_c, g) + lam * low_f / np.trapezoid(low_g, g)
 
 
-def spectral_truth(session: TeachingSession, fs: float = MYO_RATE_HZ, params: SemgParams | None = None,
-                   edges=(10.0, 50.0)) -> pd.DataFrame:
+def spectral_truth(
+    session: TeachingSession, fs: float = MYO_RATE_HZ, params: SemgParams | None = None, edges=(10.0, 50.0)
+) -> pd.DataFrame:
     """The truth per trial: fatigue, compression, expected median/mean frequency, band power fractions.
 
     Columns: ``trial``, ``fatigue``, ``duration_s``, ``compression`` (c_i), ``median_frequency_hz``
@@ -153,10 +154,14 @@ def spectral_truth(session: TeachingSession, fs: float = MYO_RATE_HZ, params: Se
     for trial, fat, dur in zip(session.trials, session.fatigue, session.durations_s):
         s = model_psd(g, fat, fs, p)
         cum = np.concatenate([[0.0], np.cumsum(0.5 * (s[1:] + s[:-1]) * np.diff(g))])
-        row = {"trial": int(trial), "fatigue": float(fat), "duration_s": float(dur),
-               "compression": 1.0 - p.kappa * float(fat),
-               "median_frequency_hz": float(np.interp(0.5 * cum[-1], cum, g)),
-               "mean_frequency_hz": float(np.trapezoid(g * s, g) / cum[-1])}
+        row = {
+            "trial": int(trial),
+            "fatigue": float(fat),
+            "duration_s": float(dur),
+            "compression": 1.0 - p.kappa * float(fat),
+            "median_frequency_hz": float(np.interp(0.5 * cum[-1], cum, g)),
+            "mean_frequency_hz": float(np.trapezoid(g * s, g) / cum[-1]),
+        }
         rms = p.amplitude * p.channel_gains[BICEPS_CHANNEL] * (1 + p.rho * float(fat))
         for b in range(len(bounds) - 1):
             frac = float(np.interp(bounds[b + 1], g, cum) - np.interp(bounds[b], g, cum)) / cum[-1]
@@ -179,8 +184,14 @@ def _envelope(n: int, p: SemgParams) -> np.ndarray:
     return p.envelope_base + (1.0 - p.envelope_base) * bursts
 
 
-def semg_trial(session: TeachingSession, trial: int, fs: float = MYO_RATE_HZ, *, quantize: bool = True,
-               params: SemgParams | None = None) -> np.ndarray:
+def semg_trial(
+    session: TeachingSession,
+    trial: int,
+    fs: float = MYO_RATE_HZ,
+    *,
+    quantize: bool = True,
+    params: SemgParams | None = None,
+) -> np.ndarray:
     """Synthetic sEMG of one trial (1-based), shaped (samples, 8).
 
     Parameters
@@ -210,7 +221,7 @@ def semg_trial(session: TeachingSession, trial: int, fs: float = MYO_RATE_HZ, *,
     weights[0] = 1.0
     if n % 2 == 0:
         weights[-1] = 1.0
-    h /= np.sqrt(np.sum(weights * h ** 2) / n)
+    h /= np.sqrt(np.sum(weights * h**2) / n)
     coloured = np.fft.irfft(np.fft.rfft(white, axis=0) * h[:, None], n=n, axis=0)
     x = coloured @ _mixing(p).T
     x *= (_envelope(n, p) * p.amplitude * gain)[:, None] * np.asarray(p.channel_gains)[None, :]
@@ -248,8 +259,14 @@ class SemgSession:
         return self.session.trials
 
 
-def semg_session(session: TeachingSession | int, fs: float = MYO_RATE_HZ, *, quantize: bool = True,
-                 params: SemgParams | None = None, max_duration_s: float | None = None) -> SemgSession:
+def semg_session(
+    session: TeachingSession | int,
+    fs: float = MYO_RATE_HZ,
+    *,
+    quantize: bool = True,
+    params: SemgParams | None = None,
+    max_duration_s: float | None = None,
+) -> SemgSession:
     """Synthetic sEMG of every trial of ``session`` (a TeachingSession, or a seed for make_session).
 
     ``max_duration_s`` truncates each trial (quick notebook runs); the truth is unchanged.
@@ -267,8 +284,14 @@ def semg_session(session: TeachingSession | int, fs: float = MYO_RATE_HZ, *, qua
                 raise ValueError(f"max_duration_s={max_duration_s!r} keeps fewer than 16 samples")
             x = x[:keep]
         recs.append(x)
-    return SemgSession(recordings=tuple(recs), fs=fs, truth=spectral_truth(session, fs, p),
-                       onset_trial=session.onset_trial, session=session, params=p)
+    return SemgSession(
+        recordings=tuple(recs),
+        fs=fs,
+        truth=spectral_truth(session, fs, p),
+        onset_trial=session.onset_trial,
+        session=session,
+        params=p,
+    )
 
 
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
@@ -280,8 +303,12 @@ def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """
     seed = as_int(seed, "seed", minimum=0)
     data = semg_session(seed)
-    stacked = np.concatenate([np.column_stack([rec, np.full(len(rec), t, dtype=np.int8)])
-                              for t, rec in zip(data.trials, data.recordings)])
+    stacked = np.concatenate(
+        [
+            np.column_stack([rec, np.full(len(rec), t, dtype=np.int8)])
+            for t, rec in zip(data.trials, data.recordings)
+        ]
+    )
     out = Path(data_dir)
     out.mkdir(parents=True, exist_ok=True)
     arr_path = out / f"semg_session_seed{seed}.npy"

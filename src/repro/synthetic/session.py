@@ -80,9 +80,15 @@ class TeachingSession:
         return t - 1
 
 
-def make_session(seed: int = 0, n_trials: int = 30, onset_trial: float | None = None,
-                 width: float = 2.0, base_duration_s: float = 20.0, slowing: float = 0.3,
-                 jitter: float = 0.06) -> TeachingSession:
+def make_session(
+    seed: int = 0,
+    n_trials: int = 30,
+    onset_trial: float | None = None,
+    width: float = 2.0,
+    base_duration_s: float = 20.0,
+    slowing: float = 0.3,
+    jitter: float = 0.06,
+) -> TeachingSession:
     """Draw a teaching session: latent fatigue per trial, its onset and the trial durations.
 
     Parameters
@@ -116,6 +122,12 @@ def make_session(seed: int = 0, n_trials: int = 30, onset_trial: float | None = 
     fatigue = latent_fatigue(trials, onset_trial, width)
     z = rng.standard_normal(n_trials)
     durations = base_duration_s * (1 + slowing * fatigue) * np.exp(jitter * (1 + fatigue) * z)
-    return TeachingSession(seed=seed, trials=trials, fatigue=fatigue, onset_trial=onset_trial,
-                           width=width, durations_s=durations,
-                           params=dict(base_duration_s=base_duration_s, slowing=slowing, jitter=jitter))
+    return TeachingSession(
+        seed=seed,
+        trials=trials,
+        fatigue=fatigue,
+        onset_trial=onset_trial,
+        width=width,
+        durations_s=durations,
+        params=dict(base_duration_s=base_duration_s, slowing=slowing, jitter=jitter),
+    )

@@ -1,21 +1,22 @@
 """Figure output: every figure is written as PNG + PDF + a CSV data sidecar with the plotted numbers.
 
 Tests check the sidecars, never the pixels.  A notebook calls :func:`save_figure` once per figure
-with the same stem as the notebook (``figures/<stem>.png``, ``.pdf``, ``.csv``).
+with the same stem as the notebook (``<output_dir>/<stem>.png``, ``.pdf``, ``.csv``); inside a
+Jupyter kernel the saved PNG is also displayed in the cell, so every notebook shows its figure
+inline, in Jupyter and in the copies papermill executes.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Mapping
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg", force=False)
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+__all__ = ["FigureFiles", "STYLE", "use_style", "sidecar_frame", "save_figure", "show_png"]
 
 STYLE = {
     "figure.dpi": 100,
@@ -64,8 +65,39 @@ def sidecar_frame(data) -> pd.DataFrame:
     raise TypeError(f"data must be a DataFrame or a mapping of DataFrames, got {type(data).__name__}")
 
 
-def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterable[str] = (),
-                close: bool = True) -> FigureFiles:
+def _in_kernel() -> bool:
+    """True inside a Jupyter (IPython) kernel, where a cell can show an image."""
+    try:
+        from IPython import get_ipython  # noqa: PLC0415 (IPython is optional for the library)
+    except ImportError:
+        return False
+    shell = get_ipython()
+    return shell is not None and getattr(shell, "kernel", None) is not None
+
+
+def show_png(path) -> bool:
+    """Display the PNG file ``path`` as an ``image/png`` cell output when running in a kernel.
+
+    Returns True when it was displayed; outside a kernel (scripts, tests) it does nothing.
+    """
+    if not _in_kernel():
+        return False
+    from IPython.display import Image, display  # noqa: PLC0415
+
+    display(Image(data=Path(path).read_bytes(), format="png"))
+    return True
+
+
+def save_figure(
+    fig,
+    stem: str,
+    data,
+    output_dir,
+    *,
+    allow_nan: Iterable[str] = (),
+    close: bool = True,
+    show: bool | None = None,
+) -> FigureFiles:
     """Write ``fig`` as ``<output_dir>/<stem>.png`` and ``.pdf`` and ``data`` as ``<stem>.csv``.
 
     Parameters
@@ -73,11 +105,15 @@ def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterab
     fig : matplotlib Figure.
     stem : file stem, the notebook's name (e.g. ``"arbitration_fig06_pre_experiment"``).
     data : DataFrame or mapping panel -> DataFrame with the plotted numbers (see :func:`sidecar_frame`).
-    output_dir : folder, created if missing.
+    output_dir : folder, created if missing (notebooks pass the validated ``output_dir``
+        parameter, see :func:`repro.notebook.check_parameters`).
     allow_nan : columns in which NaN is meaningful (e.g. a metric that is "not measured"); NaN in any
         other numeric column raises ``ValueError``, so a broken computation never reaches a figure.
-        With a mapping, each panel is checked on its own columns (columns of other panels are
-        blank in the long CSV, not NaN).
+        Infinite values raise in every column.  With a mapping, each panel is checked on its own
+        columns (columns of other panels are blank in the long CSV, not NaN).
+    close : close the figure after writing (the default; a notebook then shows the saved PNG).
+    show : display the saved PNG in the notebook cell; ``None`` (default) shows it whenever the
+        call runs inside a Jupyter kernel.
     """
     if not isinstance(stem, str) or not stem or "/" in stem:
         raise ValueError(f"stem must be a non-empty file stem without '/', got {stem!r}")
@@ -90,11 +126,16 @@ def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterab
     panels = data.items() if isinstance(data, Mapping) else [(None, frame)]
     for key, panel in panels:
         numeric = panel.select_dtypes(include=[np.number])
+        where = "" if key is None else f" (panel {key!r})"
         bad = [c for c in numeric.columns if c not in allowed and numeric[c].isna().any()]
         if bad:
-            where = "" if key is None else f" (panel {key!r})"
             raise ValueError(f"figure data for {stem!r}{where} has NaN in column(s) {bad}")
-    out = Path(output_dir)
+        infinite = [c for c in numeric.columns if np.isinf(numeric[c].to_numpy(dtype=float)).any()]
+        if infinite:
+            raise ValueError(f"figure data for {stem!r}{where} has inf in column(s) {infinite}")
+    if isinstance(output_dir, bool) or not isinstance(output_dir, (str, Path)) or not str(output_dir):
+        raise TypeError(f"output_dir must be a non-empty path, got {output_dir!r}")
+    out = Path(output_dir).expanduser().resolve()
     out.mkdir(parents=True, exist_ok=True)
     files = FigureFiles(out / f"{stem}.png", out / f"{stem}.pdf", out / f"{stem}.csv")
     # Fixed metadata keeps the files byte-stable across runs (no creation date, no version stamp).
@@ -103,4 +144,6 @@ def save_figure(fig, stem: str, data, output_dir="figures", *, allow_nan: Iterab
     frame.to_csv(files.data, index=False, float_format="%.10g")
     if close:
         plt.close(fig)
+    if show is None or show:
+        show_png(files.png)
     return files

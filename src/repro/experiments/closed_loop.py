@@ -11,7 +11,7 @@ Paper 2 (``arbitration``), Sec. II-B, III, Appendix D.  One loop, at the paper's
   manipulability m (``repro.manipulability``: joint angles, Jacobian, Eq. 9, sigmoid, 300-frame
   moving average);
 * arbitration and control at 200 Hz: the FSM (:class:`repro.arbitration.Arbiter`) turns the last
-  m and f into a(t); the impedance controller (:mod:`repro.control`) turns a(t) into joint torques;
+  m and f into a(t); the impedance controller (:mod:`repro.arbitration.control`) turns a(t) into joint torques;
   the person updates their force;
 * physics at ``physics_hz`` (default 1200 Hz, a common multiple of 200 and 30 Hz; >= 1 kHz): the
   torques and the person's push are applied before every physics step; the load cell is the sum
@@ -50,7 +50,7 @@ import pandas as pd
 
 from repro._checks import as_int, as_positive_float, check_nonnegative_fields
 from repro.arbitration import Arbiter
-from repro.control import CartesianImpedanceController, ImpedanceGains
+from repro.arbitration.control import CartesianImpedanceController, ImpedanceGains
 
 __all__ = [
     "PersonConfig",
@@ -120,7 +120,7 @@ class ExperimentConfig:
     physics_hz, control_hz, skeleton_hz, emg_hz : rates, Hz.  control and skeleton rates must
         divide the physics rate, and the EMG rate must be a multiple of the skeleton rate (EMG is
         processed in blocks of emg_hz / skeleton_hz samples per frame, 50 in the paper).
-    gains, person : :class:`repro.control.ImpedanceGains`, :class:`PersonConfig`.
+    gains, person : :class:`repro.arbitration.control.ImpedanceGains`, :class:`PersonConfig`.
     fatigue_threshold : A_th of Eq. (10).
     """
 
@@ -149,25 +149,32 @@ class ExperimentConfig:
         as_positive_float(self.duration_s, "duration_s")
         as_positive_float(self.desired_force_n, "desired_force_n")
         as_positive_float(self.recovery_rate, "recovery_rate", allow_zero=True)
-        rates = {n: as_positive_float(getattr(self, n), n) for n in ("physics_hz", "control_hz", "skeleton_hz", "emg_hz")}
+        rates = {
+            n: as_positive_float(getattr(self, n), n)
+            for n in ("physics_hz", "control_hz", "skeleton_hz", "emg_hz")
+        }
         if rates["physics_hz"] < 1000:
             raise ValueError(f"physics_hz must be >= 1000 Hz for stable contact, got {rates['physics_hz']:g}")
         for n in ("control_hz", "skeleton_hz"):
             ratio = rates["physics_hz"] / rates[n]
             if abs(ratio - round(ratio)) > 1e-9:
-                raise ValueError(f"{n}={rates[n]:g} Hz does not divide physics_hz={rates['physics_hz']:g} Hz "
-                                 f"(ratio {ratio:.4g}); pick rates with an integer ratio")
+                raise ValueError(
+                    f"{n}={rates[n]:g} Hz does not divide physics_hz={rates['physics_hz']:g} Hz "
+                    f"(ratio {ratio:.4g}); pick rates with an integer ratio"
+                )
         ratio = rates["emg_hz"] / rates["skeleton_hz"]
         if abs(ratio - round(ratio)) > 1e-9:
-            raise ValueError(f"emg_hz={rates['emg_hz']:g} Hz must be a multiple of skeleton_hz="
-                             f"{rates['skeleton_hz']:g} Hz (EMG is processed in blocks per frame)")
+            raise ValueError(
+                f"emg_hz={rates['emg_hz']:g} Hz must be a multiple of skeleton_hz="
+                f"{rates['skeleton_hz']:g} Hz (EMG is processed in blocks per frame)"
+            )
         if not isinstance(self.gains, ImpedanceGains):
             raise TypeError(f"gains must be an ImpedanceGains, got {type(self.gains).__name__}")
         if not isinstance(self.person, PersonConfig):
             raise TypeError(f"person must be a PersonConfig, got {type(self.person).__name__}")
         if not self.poses:
             raise ValueError("poses must hold at least one (pose, seconds) pair")
-        from repro.synthetic import human
+        from repro.synthetic import human  # noqa: PLC0415
 
         for item in self.poses:
             if isinstance(item, str) or len(item) != 2:
@@ -179,7 +186,9 @@ class ExperimentConfig:
         if self.use_fatigue and self.muscle is None:
             raise ValueError("use_fatigue=True needs a muscle")
         if self.muscle is not None and self.muscle not in human.MUSCLES:
-            raise ValueError(f"unknown muscle {self.muscle!r}; known muscles: {', '.join(sorted(human.MUSCLES))}")
+            raise ValueError(
+                f"unknown muscle {self.muscle!r}; known muscles: {', '.join(sorted(human.MUSCLES))}"
+            )
         for name in ("mvc_mv", "t_end_s"):
             if getattr(self, name) is not None:
                 as_positive_float(getattr(self, name), name)
@@ -192,7 +201,7 @@ class ExperimentConfig:
         if not 0.0 <= float(self.fatigue_threshold) <= 1.0:
             raise ValueError(f"fatigue_threshold must lie in [0, 1], got {self.fatigue_threshold!r}")
 
-    def replace(self, **changes) -> "ExperimentConfig":
+    def replace(self, **changes) -> ExperimentConfig:
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
 
@@ -213,19 +222,44 @@ _LIFTS = ((10.0, 5.0), (40.0, 10.0))
 
 EXPERIMENTS = {
     "manipulability": ExperimentConfig(
-        name="manipulability", duration_s=120.0, poses=_MANIP_POSES, muscle=None,
-        use_manipulability=True, use_fatigue=False, human_pushes=False),
+        name="manipulability",
+        duration_s=120.0,
+        poses=_MANIP_POSES,
+        muscle=None,
+        use_manipulability=True,
+        use_fatigue=False,
+        human_pushes=False,
+    ),
     "fatigue": ExperimentConfig(
-        name="fatigue", duration_s=300.0, poses=(("HMP", 1e9),), muscle="anterior_deltoid",
-        recovery_rate=0.1, use_manipulability=False, use_fatigue=True, human_pushes=False,
-        lifts=_LIFTS, lift_period_s=80.0),
+        name="fatigue",
+        duration_s=300.0,
+        poses=(("HMP", 1e9),),
+        muscle="anterior_deltoid",
+        recovery_rate=0.1,
+        use_manipulability=False,
+        use_fatigue=True,
+        human_pushes=False,
+        lifts=_LIFTS,
+        lift_period_s=80.0,
+    ),
     "multi_metric": ExperimentConfig(
-        name="multi_metric", duration_s=240.0,
+        name="multi_metric",
+        duration_s=240.0,
         poses=(("D_LMP", 20.0), ("D_MMP", 20.0), ("D_MMP_SIDEWAYS", 20.0), ("D_HMP", 20.0)),
-        muscle="latissimus_dorsi", mvc_mv=0.09, t_end_s=40.0, recovery_rate=0.1),
+        muscle="latissimus_dorsi",
+        mvc_mv=0.09,
+        t_end_s=40.0,
+        recovery_rate=0.1,
+    ),
     "high_manipulability": ExperimentConfig(
-        name="high_manipulability", duration_s=180.0, poses=(("D_HMP", 1e9),), muscle="triceps",
-        mvc_mv=0.17, t_end_s=94.6, recovery_rate=0.5),
+        name="high_manipulability",
+        duration_s=180.0,
+        poses=(("D_HMP", 1e9),),
+        muscle="triceps",
+        mvc_mv=0.17,
+        t_end_s=94.6,
+        recovery_rate=0.5,
+    ),
 }
 
 
@@ -282,8 +316,14 @@ class SimulatedPerson:
     pushes : whether the person presses on the tool.
     """
 
-    def __init__(self, config: PersonConfig, desired_force_n: float, rate_hz: float,
-                 rng: np.random.Generator, pushes: bool = True):
+    def __init__(
+        self,
+        config: PersonConfig,
+        desired_force_n: float,
+        rate_hz: float,
+        rng: np.random.Generator,
+        pushes: bool = True,
+    ):
         self.config = config
         self.desired = float(desired_force_n)
         self.dt = 1.0 / float(rate_hz)
@@ -293,7 +333,7 @@ class SimulatedPerson:
         self._seen = deque([(0.0, 0.0)] * (n_delay + 1), maxlen=n_delay + 1)
         self._alpha = 1.0 - math.exp(-self.dt / config.time_constant_s)
         self._rho = math.exp(-self.dt / config.noise_time_constant_s)
-        self._noise_scale = config.force_noise_n * math.sqrt(1.0 - self._rho ** 2)
+        self._noise_scale = config.force_noise_n * math.sqrt(1.0 - self._rho**2)
         self.intended = 0.0
         self.noise = 0.0
         self.force = 0.0
@@ -310,7 +350,9 @@ class SimulatedPerson:
         self.force = max(0.0, self.intended + self.noise)
         return self.force
 
-    def activation(self, force: float, m_pose: float, engagement: float = 1.0, lifting: bool = False) -> float:
+    def activation(
+        self, force: float, m_pose: float, engagement: float = 1.0, lifting: bool = False
+    ) -> float:
         """True muscle activation (fraction of MVC) for a push ``force`` (N) in a pose of normalised
         manipulability ``m_pose``: lower manipulability -> more activation for the same force."""
         c = self.config
@@ -360,9 +402,15 @@ class ClosedLoopResult:
         return self.config.duration_s / self.timing["total"]
 
 
-def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s: float | None = None,
-                   metrics=None, arbiter_kwargs: dict | None = None,
-                   scene_kwargs: dict | None = None) -> ClosedLoopResult:
+def run_experiment(
+    config: ExperimentConfig | str,
+    seed: int = 0,
+    *,
+    duration_s: float | None = None,
+    metrics=None,
+    arbiter_kwargs: dict | None = None,
+    scene_kwargs: dict | None = None,
+) -> ClosedLoopResult:
     """Run one experiment in closed loop (PyBullet iiwa, simulated person, FSM) and log it.
 
     Parameters
@@ -376,11 +424,11 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
     arbiter_kwargs : extra arguments for :class:`repro.arbitration.Arbiter` (e.g. ``dwell_s``).
     scene_kwargs : extra arguments for :class:`repro.sim.iiwa.IiwaScene`.
     """
-    from repro import manipulability as manip
-    from repro.emg.envelope import StreamingEnvelope
-    from repro.fatigue.model import FatigueModel
-    from repro.sim.iiwa import IiwaScene
-    from repro.synthetic import human
+    from repro import manipulability as manip  # noqa: PLC0415
+    from repro.emg.envelope import StreamingEnvelope  # noqa: PLC0415
+    from repro.fatigue.model import FatigueModel  # noqa: PLC0415
+    from repro.sim.iiwa import IiwaScene  # noqa: PLC0415
+    from repro.synthetic import human  # noqa: PLC0415
 
     if isinstance(config, str):
         config = experiment(config)
@@ -391,7 +439,7 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
         config = config.replace(duration_s=as_positive_float(duration_s, "duration_s"))
     c = config
     rng_person, rng_seeds = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(2))
-    seed_skeleton, seed_emg = (int(v) for v in rng_seeds.integers(0, 2 ** 31 - 1, size=2))
+    seed_skeleton, seed_emg = (int(v) for v in rng_seeds.integers(0, 2**31 - 1, size=2))
 
     sub = c.substeps
     frame_every = int(round(c.physics_hz / c.skeleton_hz))
@@ -400,8 +448,10 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
     n_steps = n_ticks * sub
     n_frames = n_steps // frame_every
     if n_frames < 2:
-        raise ValueError(f"duration_s={c.duration_s:g} s is too short: it must cover at least two skeleton "
-                         f"frames ({2 / c.skeleton_hz:.3g} s)")
+        raise ValueError(
+            f"duration_s={c.duration_s:g} s is too short: it must cover at least two skeleton "
+            f"frames ({2 / c.skeleton_hz:.3g} s)"
+        )
     if metrics is not None and not callable(metrics):
         raise TypeError(f"metrics must be a callable t -> (m, f) or None, got {type(metrics).__name__}")
 
@@ -413,15 +463,19 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
     schedule = _cycled_schedule(c.poses, n_frames / c.skeleton_hz)
     sk = human.skeleton_stream(schedule, c.skeleton_hz, seed=seed_skeleton)
     j = sk.joints
-    chain = manip.skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"],
-                                          j["shoulder_left"])
+    chain = manip.skeleton_manipulability(
+        j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"]
+    )
     m_raw_f = chain["m_raw"].to_numpy()[:n_frames]
     m_norm_f = chain["m_norm"].to_numpy()[:n_frames]
     m_avg_f = chain["m"].to_numpy()[:n_frames]
     # What the pose truly allows (noise-free arm angles), for the person's activation model.
     center = getattr(manip, "MODEL_CENTER", manip.PAPER_CENTER)
-    m_true_f = np.atleast_1d(manip.normalize_manipulability(
-        manip.directional_manipulability(manip.arm_jacobian(sk.q_true)), center))[:n_frames]
+    m_true_f = np.atleast_1d(
+        manip.normalize_manipulability(
+            manip.directional_manipulability(manip.arm_jacobian(sk.q_true)), center
+        )
+    )[:n_frames]
     frame_pose = np.asarray(sk.pose, dtype=object)[:n_frames]
 
     muscle = human.muscle_preset(c.muscle) if c.muscle is not None else None
@@ -431,8 +485,9 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
         # synthesize_emg is mvc * A(t) * n(t) with n(t) independent of A: draw the unit carrier n
         # once (activation 1, MVC 1) and modulate it online by the closed-loop activation, which
         # gives exactly synthesize_emg(activation_true, mvc_mv=mvc, seed=...) (tested).
-        carrier = human.synthesize_emg(np.ones(n_frames * emg_block), c.emg_hz, muscle.name,
-                                       mvc_mv=1.0, seed=seed_emg).emg
+        carrier = human.synthesize_emg(
+            np.ones(n_frames * emg_block), c.emg_hz, muscle.name, mvc_mv=1.0, seed=seed_emg
+        ).emg
         envelope = StreamingEnvelope(c.emg_hz, mvc=mvc)
         fatigue = FatigueModel.from_endurance(t_end, c.recovery_rate, c.fatigue_threshold)
     engagement = np.array([_engagement(c.muscle, label) for label in frame_pose])
@@ -440,8 +495,9 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
     person = SimulatedPerson(c.person, c.desired_force_n, c.control_hz, rng_person, pushes=c.human_pushes)
 
     tick_t = np.arange(n_ticks) / c.control_hz
-    tick_frame = np.minimum((np.arange(n_ticks) * c.skeleton_hz / c.control_hz + 1e-9).astype(np.int64),
-                            n_frames - 1)
+    tick_frame = np.minimum(
+        (np.arange(n_ticks) * c.skeleton_hz / c.control_hz + 1e-9).astype(np.int64), n_frames - 1
+    )
     tick_lift = lift_schedule(c, tick_t) if c.lifts else np.zeros(n_ticks, dtype=bool)
 
     log = np.full((n_ticks, 13 + 7), np.nan)
@@ -460,30 +516,40 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
     t_start = perf() - prep_s
     scene = IiwaScene(physics_hz=c.physics_hz, **(scene_kwargs or {}))
     try:
-        import pybullet as pb
+        import pybullet as pb  # noqa: PLC0415
 
         ctrl = CartesianImpedanceController(scene, c.gains)
         m_now: float | None = None
         f_now: float | None = None
         measured = 0.0
         frame = 0  # next skeleton frame to process
-        client, robot, table, tool, joints = scene.client, scene.robot, scene.table, scene.tool_link, scene.joints
+        client, robot, table, tool, joints = (
+            scene.client,
+            scene.robot,
+            scene.table,
+            scene.tool_link,
+            scene.joints,
+        )
         torque_mode, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
-        set_torques, push_tool, step, contacts = (pb.setJointMotorControlArray, pb.applyExternalForce,
-                                                  pb.stepSimulation, pb.getContactPoints)
+        set_torques, push_tool, step, contacts = (
+            pb.setJointMotorControlArray,
+            pb.applyExternalForce,
+            pb.stepSimulation,
+            pb.getContactPoints,
+        )
         k_z_depth = c.gains.k_z * ctrl.depth
 
         def emg_chain(block: int) -> float:
             """EMG block ``block`` (the frame period just ended): raw EMG -> envelope -> fatigue."""
             lo = block * emg_block
-            a_blk = act_true[emg_tick[lo:lo + emg_block]]
-            raw = mvc * a_blk * carrier[lo:lo + emg_block]
+            a_blk = act_true[emg_tick[lo : lo + emg_block]]
+            raw = mvc * a_blk * carrier[lo : lo + emg_block]
             a_env = envelope.process_activation(raw)
             v = fatigue.update_chunk(a_env, c.emg_hz)
-            emg_log[lo:lo + emg_block, 0] = raw
-            emg_log[lo:lo + emg_block, 1] = a_env
-            emg_log[lo:lo + emg_block, 2] = v
-            emg_log[lo:lo + emg_block, 3] = a_blk
+            emg_log[lo : lo + emg_block, 0] = raw
+            emg_log[lo : lo + emg_block, 1] = a_env
+            emg_log[lo : lo + emg_block, 2] = v
+            emg_log[lo : lo + emg_block, 3] = a_blk
             return float(v[-1])
 
         for tick in range(n_ticks):
@@ -511,8 +577,9 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
             t2 = perf()
             force_h = person.step(measured)
             fr_i = tick_frame[tick]
-            act_true[tick] = person.activation(force_h, float(m_true_f[fr_i]), float(engagement[fr_i]),
-                                               bool(tick_lift[tick]))
+            act_true[tick] = person.activation(
+                force_h, float(m_true_f[fr_i]), float(engagement[fr_i]), bool(tick_lift[tick])
+            )
             t3 = perf()
             tau = ctrl.command(a)
             last = ctrl.last
@@ -556,23 +623,59 @@ def run_experiment(config: ExperimentConfig | str, seed: int = 0, *, duration_s:
         scene.close()
     timing["total"] = perf() - t_start
 
-    control = pd.DataFrame({
-        "t": log[:, 0], "pose": frame_pose[tick_frame], "a": log[:, 1], "level": levels, "state": states,
-        "m": log[:, 2], "f": log[:, 3], "desired_force": log[:, 4], "robot_force": log[:, 5],
-        "robot_force_nominal": log[:, 6], "measured_force": log[:, 9], "human_force": log[:, 7],
-        "activation_true": log[:, 8], "tcp_z": log[:, 10],
-        **{f"tau_{j + 1}": log[:, 13 + j] for j in range(7)},
-    })
-    fr = pd.DataFrame({"t": np.arange(n_frames) / c.skeleton_hz, "pose": frame_pose, "m_raw": m_raw_f,
-                       "m_norm": m_norm_f, "m": m_avg_f, "m_true": m_true_f, "f": f_frames})
-    emg = pd.DataFrame({"t": np.arange(len(emg_log)) / c.emg_hz, "emg": emg_log[:, 0],
-                        "activation": emg_log[:, 1], "fatigue": emg_log[:, 2],
-                        "activation_true": emg_log[:, 3]})
-    return ClosedLoopResult(config=c, seed=seed, control=control, frames=fr, emg=emg, timing=timing,
-                            seeds={"skeleton": seed_skeleton, "emg": seed_emg})
+    control = pd.DataFrame(
+        {
+            "t": log[:, 0],
+            "pose": frame_pose[tick_frame],
+            "a": log[:, 1],
+            "level": levels,
+            "state": states,
+            "m": log[:, 2],
+            "f": log[:, 3],
+            "desired_force": log[:, 4],
+            "robot_force": log[:, 5],
+            "robot_force_nominal": log[:, 6],
+            "measured_force": log[:, 9],
+            "human_force": log[:, 7],
+            "activation_true": log[:, 8],
+            "tcp_z": log[:, 10],
+            **{f"tau_{j + 1}": log[:, 13 + j] for j in range(7)},
+        }
+    )
+    fr = pd.DataFrame(
+        {
+            "t": np.arange(n_frames) / c.skeleton_hz,
+            "pose": frame_pose,
+            "m_raw": m_raw_f,
+            "m_norm": m_norm_f,
+            "m": m_avg_f,
+            "m_true": m_true_f,
+            "f": f_frames,
+        }
+    )
+    emg = pd.DataFrame(
+        {
+            "t": np.arange(len(emg_log)) / c.emg_hz,
+            "emg": emg_log[:, 0],
+            "activation": emg_log[:, 1],
+            "fatigue": emg_log[:, 2],
+            "activation_true": emg_log[:, 3],
+        }
+    )
+    return ClosedLoopResult(
+        config=c,
+        seed=seed,
+        control=control,
+        frames=fr,
+        emg=emg,
+        timing=timing,
+        seeds={"skeleton": seed_skeleton, "emg": seed_emg},
+    )
 
 
-def steady_states(result: ClosedLoopResult, *, settle_s: float = 2.0, min_duration_s: float = 2.0) -> pd.DataFrame:
+def steady_states(
+    result: ClosedLoopResult, *, settle_s: float = 2.0, min_duration_s: float = 2.0
+) -> pd.DataFrame:
     """Steady states of a run: stretches where a(t) sits on its FSM level, after ``settle_s``.
 
     One row per stretch: ``start``, ``end`` (s), ``level``, ``n`` (control periods), the combined
@@ -598,14 +701,31 @@ def steady_states(result: ClosedLoopResult, *, settle_s: float = 2.0, min_durati
                 err = seg["measured_force"] - seg["desired_force"]
                 robot_meas = seg["measured_force"] - seg["human_force"]
                 rf = float(seg["robot_force"].mean())
-                rows.append({
-                    "start": float(seg["t"].iloc[0]), "end": float(seg["t"].iloc[-1]),
-                    "level": float(level[start]), "n": int(len(seg)),
-                    "combined_mean": float(seg["measured_force"].mean()),
-                    "combined_rms_error": float(np.sqrt(np.mean(err ** 2))),
-                    "robot_force": rf, "robot_measured": float(robot_meas.mean()),
-                    "robot_rel_error": (float(abs(robot_meas.mean() - rf) / rf) if rf > 0.5 else np.nan),
-                })
+                rows.append(
+                    {
+                        "start": float(seg["t"].iloc[0]),
+                        "end": float(seg["t"].iloc[-1]),
+                        "level": float(level[start]),
+                        "n": int(len(seg)),
+                        "combined_mean": float(seg["measured_force"].mean()),
+                        "combined_rms_error": float(np.sqrt(np.mean(err**2))),
+                        "robot_force": rf,
+                        "robot_measured": float(robot_meas.mean()),
+                        "robot_rel_error": (float(abs(robot_meas.mean() - rf) / rf) if rf > 0.5 else np.nan),
+                    }
+                )
             start = i if (i < len(df) and on_level[i]) else None
-    return pd.DataFrame(rows, columns=["start", "end", "level", "n", "combined_mean", "combined_rms_error",
-                                       "robot_force", "robot_measured", "robot_rel_error"])
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "start",
+            "end",
+            "level",
+            "n",
+            "combined_mean",
+            "combined_rms_error",
+            "robot_force",
+            "robot_measured",
+            "robot_rel_error",
+        ],
+    )

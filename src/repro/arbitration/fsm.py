@@ -38,6 +38,7 @@ Where we differ from the paper (tested in tests/test_arbitration.py):
 from __future__ import annotations
 
 import math
+
 import numpy as np
 import pandas as pd
 
@@ -151,12 +152,18 @@ def transition_table() -> pd.DataFrame:
                 if latched and fi in (LOW, NONE):
                     continue  # the latch exists only while f is measured and not yet below low
                 level = 0.9 if latched else float(_LEVELS[mi, fi])
-                rows.append({
-                    "m": INTERVALS[mi], "f": INTERVALS[fi], "hysteresis": latched,
-                    "mode": ("none" if mi == NONE and fi == NONE else
-                             "single" if NONE in (mi, fi) else "multi"),
-                    "level": level, "state": _STATE_OF_LEVEL[level],
-                })
+                rows.append(
+                    {
+                        "m": INTERVALS[mi],
+                        "f": INTERVALS[fi],
+                        "hysteresis": latched,
+                        "mode": (
+                            "none" if mi == NONE and fi == NONE else "single" if NONE in (mi, fi) else "multi"
+                        ),
+                        "level": level,
+                        "state": _STATE_OF_LEVEL[level],
+                    }
+                )
     return pd.DataFrame(rows)
 
 
@@ -175,8 +182,15 @@ class Arbiter:
     and returns a(t).  ``level`` is the target level of the current state, ``state`` its name.
     """
 
-    def __init__(self, rate_hz: float = 200.0, low: float = 0.3, high: float = 0.7,
-                 dwell_s: float = 5.0, transition_s: float = 5.0, steepness: float = 0.02):
+    def __init__(
+        self,
+        rate_hz: float = 200.0,
+        low: float = 0.3,
+        high: float = 0.7,
+        dwell_s: float = 5.0,
+        transition_s: float = 5.0,
+        steepness: float = 0.02,
+    ):
         self.rate_hz = as_positive_float(rate_hz, "rate_hz")
         low = float(low)
         high = float(high)
@@ -248,7 +262,9 @@ class Arbiter:
             p = self._k / self._ramp_steps
             s = 1.0 / (1.0 + math.exp(-self._gain * (p - 0.5)))
             frac = (s - self._sig0) / self._sig_span
-            self._a = self._level if self._k == self._ramp_steps else self._a0 + (self._level - self._a0) * frac
+            self._a = (
+                self._level if self._k == self._ramp_steps else self._a0 + (self._level - self._a0) * frac
+            )
         return self._a
 
     def _start_transition(self, level: float) -> None:
@@ -272,8 +288,10 @@ def _metric_codes(x, name: str, n: int | None, low: float, high: float) -> np.nd
         raise ValueError(f"{name} contains infinite values; use NaN for 'not measured'")
     measured = ~np.isnan(arr)
     if ((arr[measured] < 0) | (arr[measured] > 1)).any():
-        raise ValueError(f"{name} must lie in [0, 1] (NaN where not measured); "
-                         f"got values in [{np.nanmin(arr):g}, {np.nanmax(arr):g}]")
+        raise ValueError(
+            f"{name} must lie in [0, 1] (NaN where not measured); "
+            f"got values in [{np.nanmin(arr):g}, {np.nanmax(arr):g}]"
+        )
     codes = np.full(arr.shape, NONE, dtype=np.int64)
     codes[measured] = np.where(arr[measured] < low, LOW, np.where(arr[measured] < high, MID, HIGH))
     return codes
@@ -309,8 +327,13 @@ def _run(arb: Arbiter, m, f) -> tuple[np.ndarray, np.ndarray]:
     return a, level
 
 
-def pre_experiment(rate_hz: float = 200.0, ramp_s: float = 50.0, hold_s: float = 15.0,
-                   held_values=(0.15, 0.5, 0.85, None), **arbiter_kwargs) -> pd.DataFrame:
+def pre_experiment(
+    rate_hz: float = 200.0,
+    ramp_s: float = 50.0,
+    hold_s: float = 15.0,
+    held_values=(0.15, 0.5, 0.85, None),
+    **arbiter_kwargs,
+) -> pd.DataFrame:
     """The pre-experiment of paper 2 (Sec. III-A, Fig. 6): eight simulated runs of the FSM.
 
     Left column (column 0): m held at each of ``held_values`` (None: m not measured) while f rises
@@ -324,8 +347,9 @@ def pre_experiment(rate_hz: float = 200.0, ramp_s: float = 50.0, hold_s: float =
     ramp_s = as_positive_float(ramp_s, "ramp_s")
     hold_s = as_positive_float(hold_s, "hold_s", allow_zero=True)
     n_hold, n_ramp = int(round(hold_s * rate_hz)), int(round(ramp_s * rate_hz))
-    sweep = np.concatenate([np.zeros(n_hold), np.linspace(0, 1, n_ramp), np.linspace(1, 0, n_ramp),
-                            np.zeros(n_hold)])
+    sweep = np.concatenate(
+        [np.zeros(n_hold), np.linspace(0, 1, n_ramp), np.linspace(1, 0, n_ramp), np.zeros(n_hold)]
+    )
     t = np.arange(sweep.size) / rate_hz
     frames = []
     for column, held in enumerate(("m", "f")):
@@ -333,8 +357,20 @@ def pre_experiment(rate_hz: float = 200.0, ramp_s: float = 50.0, hold_s: float =
             const = np.full(sweep.size, np.nan if value is None else float(value))
             m, f = (const, sweep) if held == "m" else (sweep, const)
             a, level = _run(Arbiter(rate_hz=rate_hz, **arbiter_kwargs), m, f)
-            frames.append(pd.DataFrame({"row": row, "column": column, "panel": f"({column},{row})",
-                                        "t": t, "m": m, "f": f, "a": a, "level": level}))
+            frames.append(
+                pd.DataFrame(
+                    {
+                        "row": row,
+                        "column": column,
+                        "panel": f"({column},{row})",
+                        "t": t,
+                        "m": m,
+                        "f": f,
+                        "a": a,
+                        "level": level,
+                    }
+                )
+            )
     return pd.concat(frames, ignore_index=True)
 
 

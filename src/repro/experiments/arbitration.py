@@ -2,7 +2,7 @@
 
 Thin helpers shared by the notebooks: the rows the paper plots (m, f and a against time; calculated
 robot force against measured force; raw EMG, normalised envelope and fatigue), downsampled data
-sidecars, and the claims we measure on a :class:`repro.simulation.ClosedLoopResult`.
+sidecars, and the claims we measure on a :class:`repro.experiments.closed_loop.ClosedLoopResult`.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_positive_float
-from repro.simulation import ClosedLoopResult, steady_states
+from repro.experiments.closed_loop import ClosedLoopResult, steady_states
 
 __all__ = [
     "control_frame",
@@ -24,8 +24,15 @@ __all__ = [
     "fatigue_episodes",
 ]
 
-_COLOURS = {"m": "tab:red", "f": "tab:green", "a": "k", "robot": "tab:orange", "measured": "tab:red",
-            "desired": "tab:pink", "human": "tab:blue"}
+_COLOURS = {
+    "m": "tab:red",
+    "f": "tab:green",
+    "a": "k",
+    "robot": "tab:orange",
+    "measured": "tab:red",
+    "desired": "tab:pink",
+    "human": "tab:blue",
+}
 
 
 def _check(result) -> ClosedLoopResult:
@@ -40,8 +47,21 @@ def control_frame(result: ClosedLoopResult, every_s: float = 0.05) -> pd.DataFra
     r = _check(result)
     step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.control_hz)))
     c = r.control.iloc[::step]
-    return c[["t", "pose", "a", "level", "m", "f", "desired_force", "robot_force", "measured_force",
-              "human_force", "activation_true"]].reset_index(drop=True)
+    return c[
+        [
+            "t",
+            "pose",
+            "a",
+            "level",
+            "m",
+            "f",
+            "desired_force",
+            "robot_force",
+            "measured_force",
+            "human_force",
+            "activation_true",
+        ]
+    ].reset_index(drop=True)
 
 
 def emg_frame(result: ClosedLoopResult, every_s: float = 0.01) -> pd.DataFrame:
@@ -110,8 +130,14 @@ def plot_poses(ax, result: ClosedLoopResult) -> None:
         if "->" in name:
             continue
         ax.axvspan(t[s0], t[min(e0, len(t) - 1)], color=cmap[name], alpha=0.25, lw=0)
-        ax.text(0.5 * (t[s0] + t[min(e0, len(t) - 1)]), 0.5, name.replace("D_", ""), ha="center", va="center",
-                fontsize=7)
+        ax.text(
+            0.5 * (t[s0] + t[min(e0, len(t) - 1)]),
+            0.5,
+            name.replace("D_", ""),
+            ha="center",
+            va="center",
+            fontsize=7,
+        )
     ax.set_yticks([])
     ax.set_ylabel("pose")
 
@@ -135,9 +161,15 @@ def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0
                 j += 1
             seg = level[i:j]
             first = np.flatnonzero(seg == 0.9)
-            held = bool(first.size) and bool(np.all(seg[first[0]:] == 0.9))
-            rows.append({"start": float(t[i]), "peak_f": float(np.nanmax(f[i:j])) if j > i else float(f[i]),
-                         "recovered_at": float(t[j]) if j < n else np.nan, "held_max": held})
+            held = bool(first.size) and bool(np.all(seg[first[0] :] == 0.9))
+            rows.append(
+                {
+                    "start": float(t[i]),
+                    "peak_f": float(np.nanmax(f[i:j])) if j > i else float(f[i]),
+                    "recovered_at": float(t[j]) if j < n else np.nan,
+                    "held_max": held,
+                }
+            )
             i = j
         i += 1
     return pd.DataFrame(rows, columns=["start", "peak_f", "recovered_at", "held_max"])
@@ -158,17 +190,37 @@ def claims(result: ClosedLoopResult) -> pd.DataFrame:
     rows = []
     if r.config.human_pushes and not ss.empty:
         worst = float(ss["combined_rms_error"].max())
-        rows.append({"claim": "combined force RMS error in steady states (worst), N", "value": worst,
-                     "goal": "<= 5 N", "met": worst <= 5.0})
+        rows.append(
+            {
+                "claim": "combined force RMS error in steady states (worst), N",
+                "value": worst,
+                "goal": "<= 5 N",
+                "met": worst <= 5.0,
+            }
+        )
     if not ss.empty and ss["robot_rel_error"].notna().any():
         worst = float(ss["robot_rel_error"].max())
-        rows.append({"claim": "measured robot force vs calculated in steady states (worst rel. error)",
-                     "value": worst, "goal": "<= 5 %", "met": worst <= 0.05})
-    rows.append({"claim": "steady states found", "value": float(len(ss)), "goal": ">= 1", "met": len(ss) >= 1})
+        rows.append(
+            {
+                "claim": "measured robot force vs calculated in steady states (worst rel. error)",
+                "value": worst,
+                "goal": "<= 5 %",
+                "met": worst <= 0.05,
+            }
+        )
+    rows.append(
+        {"claim": "steady states found", "value": float(len(ss)), "goal": ">= 1", "met": len(ss) >= 1}
+    )
     ep = fatigue_episodes(r)
     if not ep.empty:
-        rows.append({"claim": "high-fatigue episodes holding a = 0.9 until f < 0.3", "value": float(ep["held_max"].sum()),
-                     "goal": f"all {len(ep)}", "met": bool(ep["held_max"].all())})
+        rows.append(
+            {
+                "claim": "high-fatigue episodes holding a = 0.9 until f < 0.3",
+                "value": float(ep["held_max"].sum()),
+                "goal": f"all {len(ep)}",
+                "met": bool(ep["held_max"].all()),
+            }
+        )
     c = r.control
     # m low for at least dwell + transition (10 s): the FSM has had time to reach its state
     low = ((c["m"] < 0.3) & c["f"].notna()).to_numpy()
@@ -178,6 +230,12 @@ def claims(result: ClosedLoopResult) -> pd.DataFrame:
     settled = run >= int(10.0 * r.config.control_hz)
     if settled.any():
         frac = float((c["level"].to_numpy()[settled] == 0.9).mean())
-        rows.append({"claim": "m low (>= 10 s) and f measured -> level 0.9 (fraction of periods)", "value": frac,
-                     "goal": "1.0", "met": frac == 1.0})
+        rows.append(
+            {
+                "claim": "m low (>= 10 s) and f measured -> level 0.9 (fraction of periods)",
+                "value": frac,
+                "goal": "1.0",
+                "met": frac == 1.0,
+            }
+        )
     return pd.DataFrame(rows)

@@ -53,7 +53,9 @@ def stiffness_for_force(full_force: float = 50.0, depth: float = REFERENCE_DEPTH
     return as_positive_float(full_force, "full_force") / as_positive_float(depth, "depth")
 
 
-def reference_pose(a: float, *, height: float = REFERENCE_HEIGHT, depth: float = REFERENCE_DEPTH) -> np.ndarray:
+def reference_pose(
+    a: float, *, height: float = REFERENCE_HEIGHT, depth: float = REFERENCE_DEPTH
+) -> np.ndarray:
     """The reference end-point position of Eq. (4) for arbitration value ``a`` in [0, 1], (3,) m."""
     a = as_unit_interval(a, "a")
     return np.array([REFERENCE_XY[0], REFERENCE_XY[1], height - depth * a])
@@ -78,8 +80,11 @@ class ImpedanceGains:
     d_null: float = 0.5
 
     def __post_init__(self):
-        check_nonnegative_fields(self, ("k_xy", "k_z", "d_xy", "d_z", "k_rot", "d_rot", "k_null", "d_null"),
-                                 why=" (a negative gain destabilises the robot)")
+        check_nonnegative_fields(
+            self,
+            ("k_xy", "k_z", "d_xy", "d_z", "k_rot", "d_rot", "k_null", "d_null"),
+            why=" (a negative gain destabilises the robot)",
+        )
         if self.k_z == 0:
             raise ValueError("k_z must be > 0: the z stiffness is what turns a(t) into a force")
 
@@ -168,8 +173,14 @@ class CartesianImpedanceController:
     limits; the null-space spring pulls towards the scene's start pose ``q_home``.
     """
 
-    def __init__(self, scene, gains: ImpedanceGains | None = None, *, height: float | None = None,
-                 depth: float = REFERENCE_DEPTH):
+    def __init__(
+        self,
+        scene,
+        gains: ImpedanceGains | None = None,
+        *,
+        height: float | None = None,
+        depth: float = REFERENCE_DEPTH,
+    ):
         if gains is None:
             gains = ImpedanceGains()
         if not isinstance(gains, ImpedanceGains):
@@ -178,8 +189,9 @@ class CartesianImpedanceController:
         self.gains = gains
         self.height = float(scene.surface_height if height is None else height)
         self.depth = as_positive_float(depth, "depth")
-        from repro.sim.iiwa import TCP_DOWN_QUATERNION
-        import pybullet as p
+        import pybullet as p  # noqa: PLC0415
+
+        from repro.sim.iiwa import TCP_DOWN_QUATERNION  # noqa: PLC0415
 
         self.q_ref = tuple(float(v) for v in TCP_DOWN_QUATERNION)
         self.r_ref = np.array(p.getMatrixFromQuaternion(TCP_DOWN_QUATERNION)).reshape(3, 3)
@@ -215,10 +227,14 @@ class CartesianImpedanceController:
         dx, dy, dz, dr = self._d[0], self._d[1], self._d[2], self._d[3]
         ex, ey, ez = _quaternion_error_tuple(self.q_ref, quat)
         # Plain floats: a few numbers per period do not pay for numpy's per-call overhead.
-        wrench = [kx * (REFERENCE_XY[0] - px) - dx * tw[0],
-                  ky * (REFERENCE_XY[1] - py) - dy * tw[1],
-                  kz * (z_ref - pz) - dz * tw[2],
-                  kr * ex - dr * tw[3], kr * ey - dr * tw[4], kr * ez - dr * tw[5]]
+        wrench = [
+            kx * (REFERENCE_XY[0] - px) - dx * tw[0],
+            ky * (REFERENCE_XY[1] - py) - dy * tw[1],
+            kz * (z_ref - pz) - dz * tw[2],
+            kr * ex - dr * tw[3],
+            kr * ey - dr * tw[4],
+            kr * ez - dr * tw[5],
+        ]
         tau_task = (np.array(wrench) @ jac).tolist()
         # Null-space posture, projected with N = I - J^T (J J^T)^-1 J so it adds no end-point wrench.
         # For a full-rank 6 x 7 J, N = n n^T with n the unit null vector of J, whose components
@@ -237,11 +253,22 @@ class CartesianImpedanceController:
             proj = sum(ni * ri for ni, ri in zip(self._n, raw))
             tau_null = [ni * proj for ni in self._n]
         bias = scene.inverse_dynamics(q, qd)
-        tau = np.array([min(max(t1 + t2 + t3, -lim), lim)
-                        for t1, t2, t3, lim in zip(tau_task, tau_null, bias, self._limits_list)])
+        tau = np.array(
+            [
+                min(max(t1 + t2 + t3, -lim), lim)
+                for t1, t2, t3, lim in zip(tau_task, tau_null, bias, self._limits_list)
+            ]
+        )
         x = np.array([px, py, pz])
         x_ref = np.array([REFERENCE_XY[0], REFERENCE_XY[1], z_ref])
         twist = tw
-        self.last = {"x": x, "x_ref": x_ref, "wrench": wrench, "tau": tau, "twist": twist,
-                     "tau_null": tau_null, "null_vector": self._n}
+        self.last = {
+            "x": x,
+            "x_ref": x_ref,
+            "wrench": wrench,
+            "tau": tau,
+            "twist": twist,
+            "tau_null": tau_null,
+            "null_vector": self._n,
+        }
         return tau

@@ -128,8 +128,9 @@ def _rot_parts(q: np.ndarray):
 def _joints(q, name="q") -> tuple[np.ndarray, bool]:
     arr = as_float_array(q, name, ndim=(1, 2))
     if arr.shape[-1] != 4:
-        raise ValueError(f"{name} must hold 4 joint angles (flexion, abduction, rotation, elbow), "
-                         f"got shape {arr.shape}")
+        raise ValueError(
+            f"{name} must hold 4 joint angles (flexion, abduction, rotation, elbow), got shape {arr.shape}"
+        )
     return (arr[None, :], True) if arr.ndim == 1 else (arr, False)
 
 
@@ -180,7 +181,9 @@ def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_s
     e, _ = _frames3(elbow, "elbow")
     w, _ = _frames3(wrist, "wrist")
     if not (s.shape == e.shape == w.shape):
-        raise ValueError(f"shoulder, elbow and wrist must have the same shape, got {s.shape}, {e.shape}, {w.shape}")
+        raise ValueError(
+            f"shoulder, elbow and wrist must have the same shape, got {s.shape}, {e.shape}, {w.shape}"
+        )
     straight_tol = as_positive_float(straight_tol, "straight_tol", allow_zero=True)
     u = e - s
     f = w - e
@@ -188,7 +191,9 @@ def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_s
     lf = np.linalg.norm(f, axis=1)
     if np.any(lu <= 1e-9) or np.any(lf <= 1e-9):
         bad = int(np.flatnonzero((lu <= 1e-9) | (lf <= 1e-9))[0])
-        raise ValueError(f"zero-length limb: upper arm {lu[bad]:.3g} m, forearm {lf[bad]:.3g} m at frame {bad}")
+        raise ValueError(
+            f"zero-length limb: upper arm {lu[bad]:.3g} m, forearm {lf[bad]:.3g} m at frame {bad}"
+        )
     d = u / lu[:, None]
     fh = f / lf[:, None]
     q = np.empty((len(s), 4))
@@ -296,9 +301,11 @@ def force_manipulability(J, rcond=1e-8) -> ForceManipulability:
     ratio = s[:, -1] / np.where(s[:, 0] > 0, s[:, 0], 1.0)
     bad = np.flatnonzero(ratio < rcond)
     if bad.size:
-        raise ValueError(f"J J^T is singular at {bad.size} frame(s) (first: frame {int(bad[0])}, "
-                         f"s_min/s_max = {ratio[bad[0]]:.3g} < rcond={rcond:g}): the force ellipsoid is "
-                         "unbounded there (straight elbow?); use directional_manipulability")
+        raise ValueError(
+            f"J J^T is singular at {bad.size} frame(s) (first: frame {int(bad[0])}, "
+            f"s_min/s_max = {ratio[bad[0]]:.3g} < rcond={rcond:g}): the force ellipsoid is "
+            "unbounded there (straight elbow?); use directional_manipulability"
+        )
     # (J J^T)^-1 = U diag(1/s^2) U^T: the largest sigma is along the smallest s.
     sigma = 1.0 / s[:, ::-1] ** 2
     axes = u[:, :, ::-1]
@@ -481,8 +488,9 @@ def _hold_rotation(q3: np.ndarray, initial: float) -> np.ndarray:
     return np.where(last >= 0, q3[np.maximum(last, 0)], initial)
 
 
-def _chain_raw(s, e, w, yaw, upper_arm_m, forearm_m, direction, floor, rotation_if_straight,
-               straight_tol=None):
+def _chain_raw(
+    s, e, w, yaw, upper_arm_m, forearm_m, direction, floor, rotation_if_straight, straight_tol=None
+):
     """(q, m_raw) for robot-frame (frames, 3) positions and torso yaw (frames,) or None.
 
     With a near-straight elbow (angle < ``straight_tol``, default :data:`STRAIGHT_TOL`) the humeral
@@ -500,7 +508,9 @@ def _chain_raw(s, e, w, yaw, upper_arm_m, forearm_m, direction, floor, rotation_
         wb = np.einsum("nij,nj->ni", rt, w - s)
         db = np.einsum("nij,j->ni", rt, d)
     tol = STRAIGHT_TOL if straight_tol is None else straight_tol
-    q = np.atleast_2d(arm_joint_angles(np.zeros_like(eb), eb, wb, straight_tol=tol, rotation_if_straight=np.nan))
+    q = np.atleast_2d(
+        arm_joint_angles(np.zeros_like(eb), eb, wb, straight_tol=tol, rotation_if_straight=np.nan)
+    )
     q[:, 2] = _hold_rotation(q[:, 2], rotation_if_straight)
     n = len(s)
     lu = np.linalg.norm(eb, axis=1) if upper_arm_m is None else np.full(n, _lengths(upper_arm_m, 1)[0])
@@ -519,9 +529,18 @@ def _chain_raw(s, e, w, yaw, upper_arm_m, forearm_m, direction, floor, rotation_
     return q, m
 
 
-def manipulability_from_positions(shoulder, elbow, wrist, *, left_shoulder=None, upper_arm_m=None,
-                                  forearm_m=None, direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR,
-                                  rotation_if_straight=0.0):
+def manipulability_from_positions(
+    shoulder,
+    elbow,
+    wrist,
+    *,
+    left_shoulder=None,
+    upper_arm_m=None,
+    forearm_m=None,
+    direction=(0.0, 0.0, 1.0),
+    floor=DEFAULT_FLOOR,
+    rotation_if_straight=0.0,
+):
     """Raw m (Eq. 9) per frame from robot-frame positions: joint angles -> Jacobian -> Eq. 9.
 
     Parameters
@@ -542,7 +561,9 @@ def manipulability_from_positions(shoulder, elbow, wrist, *, left_shoulder=None,
     e, _ = _frames3(elbow, "elbow")
     w, _ = _frames3(wrist, "wrist")
     if not (s.shape == e.shape == w.shape):
-        raise ValueError(f"shoulder, elbow and wrist must have the same shape, got {s.shape}, {e.shape}, {w.shape}")
+        raise ValueError(
+            f"shoulder, elbow and wrist must have the same shape, got {s.shape}, {e.shape}, {w.shape}"
+        )
     yaw = None
     if left_shoulder is not None:
         ls, _ = _frames3(left_shoulder, "left_shoulder")
@@ -551,9 +572,20 @@ def manipulability_from_positions(shoulder, elbow, wrist, *, left_shoulder=None,
     return float(m[0]) if single else m
 
 
-def skeleton_manipulability(shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect=None, *,
-                            window=300, center=None, slope=DEFAULT_SLOPE, direction=(0.0, 0.0, 1.0),
-                            floor=DEFAULT_FLOOR, upper_arm_m=None, forearm_m=None):
+def skeleton_manipulability(
+    shoulder_kinect,
+    elbow_kinect,
+    wrist_kinect,
+    left_shoulder_kinect=None,
+    *,
+    window=300,
+    center=None,
+    slope=DEFAULT_SLOPE,
+    direction=(0.0, 0.0, 1.0),
+    floor=DEFAULT_FLOOR,
+    upper_arm_m=None,
+    forearm_m=None,
+):
     """The whole chain of App. B on a recorded skeleton stream, vectorised over frames.
 
     Kinect frame -> robot frame (Eq. 1, shoulder of each frame) -> torso frame (if the left
@@ -577,7 +609,7 @@ def skeleton_manipulability(shoulder_kinect, elbow_kinect, wrist_kinect, left_sh
     average of ``m_norm``, the value the arbitration uses), ``held`` (dropout, value held) and the
     joint angles ``q1``-``q4`` (rad, held likewise).  No NaN.
     """
-    import pandas as pd
+    import pandas as pd  # noqa: PLC0415
 
     joints = {"shoulder_kinect": shoulder_kinect, "elbow_kinect": elbow_kinect, "wrist_kinect": wrist_kinect}
     if left_shoulder_kinect is not None:
@@ -604,8 +636,15 @@ def skeleton_manipulability(shoulder_kinect, elbow_kinect, wrist_kinect, left_sh
     m_raw = m_valid[src]
     m_norm = normalize_manipulability(m_raw, MODEL_CENTER if center is None else center, slope)
     m_norm = np.atleast_1d(m_norm)
-    out = pd.DataFrame({"frame": np.arange(len(valid)), "m_raw": m_raw, "m_norm": m_norm,
-                        "m": moving_average(m_norm, window), "held": ~valid})
+    out = pd.DataFrame(
+        {
+            "frame": np.arange(len(valid)),
+            "m_raw": m_raw,
+            "m_norm": m_norm,
+            "m": moving_average(m_norm, window),
+            "held": ~valid,
+        }
+    )
     for k in range(4):
         out[f"q{k + 1}"] = q[src, k]
     return out
@@ -637,8 +676,17 @@ class ManipulabilityEstimator:
     Parameters are those of :func:`skeleton_manipulability`.
     """
 
-    def __init__(self, *, window=300, center=None, slope=DEFAULT_SLOPE,
-                 direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR, upper_arm_m=None, forearm_m=None):
+    def __init__(
+        self,
+        *,
+        window=300,
+        center=None,
+        slope=DEFAULT_SLOPE,
+        direction=(0.0, 0.0, 1.0),
+        floor=DEFAULT_FLOOR,
+        upper_arm_m=None,
+        forearm_m=None,
+    ):
         self.center = MODEL_CENTER if center is None else float(center)
         self.slope = as_positive_float(slope, "slope")
         self.direction = as_float_array(direction, "direction", ndim=1)
@@ -650,7 +698,9 @@ class ManipulabilityEstimator:
         self._q3 = 0.0  # last observed humeral rotation (held while the elbow is straight)
         self.last = ManipulabilitySample(None, None, None, True)
 
-    def update(self, shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect=None) -> ManipulabilitySample:
+    def update(
+        self, shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect=None
+    ) -> ManipulabilitySample:
         """Process one skeleton frame ((3,) Kinect-frame positions, m; any NaN = dropout)."""
         pts = [np.asarray(p, dtype=float) for p in (shoulder_kinect, elbow_kinect, wrist_kinect)]
         if left_shoulder_kinect is not None:
@@ -680,7 +730,9 @@ class ManipulabilityEstimator:
         if len(stack) == 4:
             left = rel[2]
             if math.hypot(left[0], left[1]) < 1e-6:
-                raise ValueError("left and right shoulders coincide horizontally: the torso heading is undefined")
+                raise ValueError(
+                    "left and right shoulders coincide horizontally: the torso heading is undefined"
+                )
             yaw = math.atan2(-left[0], left[1])
             c, s_ = math.cos(yaw), math.sin(yaw)
             rt = np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])

@@ -1,0 +1,85 @@
+"""The library's layers: every import inside ``src/repro`` points down (or sideways), never up.
+
+signals -> human model -> learning / arbitration -> robots -> synthetic data -> experiments ->
+plotting -> notebook helpers and CLI.  Imports inside functions count too.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).resolve().parents[1] / "src" / "repro"
+
+#: Layer of each top-level module or package of ``repro`` (lower layers never import higher ones).
+LAYERS = {
+    "_checks": 0,
+    "paths": 0,
+    "io": 1,
+    "emg": 1,
+    "fatigue": 2,
+    "manipulability": 2,
+    "align": 3,
+    "dmp": 3,
+    "mixture": 3,
+    "learning": 3,
+    "arbitration": 3,
+    "sim": 4,
+    "synthetic": 5,
+    "experiments": 6,
+    "plotting": 7,
+    "notebook": 8,
+    "cli": 8,
+    "__main__": 8,
+}
+
+
+#: Known upward imports still to be removed (empty when the layering is clean).
+KNOWN_UPWARD = {"arbitration/control.py", "learning.py"}
+
+
+def _top(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if parts[0] == "repro" and len(parts) > 1 else None
+
+
+def _modules():
+    return sorted(p for p in SRC.rglob("*.py"))
+
+
+def _own_layer(path: Path) -> str:
+    rel = path.relative_to(SRC)
+    return rel.parts[0].removesuffix(".py")
+
+
+def _imports(path: Path):
+    tree = ast.parse(path.read_text(), filename=str(path))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            top = _top(node.module)
+            if top is None and node.module == "repro":
+                for alias in node.names:
+                    yield alias.name, node.lineno
+            elif top is not None:
+                yield top, node.lineno
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                top = _top(alias.name)
+                if top is not None:
+                    yield top, node.lineno
+
+
+@pytest.mark.parametrize("path", _modules(), ids=lambda p: str(p.relative_to(SRC)))
+def test_imports_point_down(path):
+    own = _own_layer(path)
+    if own == "__init__" or str(path.relative_to(SRC)) in KNOWN_UPWARD:
+        return
+    assert own in LAYERS, f"{own}: add the new module to LAYERS in tests/test_layers.py"
+    for target, line in _imports(path):
+        assert target in LAYERS, f"{path.name}:{line} imports repro.{target}, which has no layer"
+        assert LAYERS[target] <= LAYERS[own], (
+            f"{path.relative_to(SRC)}:{line} (layer {LAYERS[own]}, {own}) imports repro.{target} "
+            f"(layer {LAYERS[target]}): imports must point down the layers"
+        )
