@@ -62,7 +62,7 @@ summary = pd.DataFrame(
         peak_mv=cal.peaks,
         peak_time_s=cal.peak_times_s,
         mvc_estimate_mv=cal.mvc,
-        mvc_true_mv=session.mvc_mv,
+        mvc_true_mv=session.mvc,
     )
 )
 
@@ -76,7 +76,7 @@ for i, ax in enumerate(axes[0]):
     ax2.plot(d.t, d.envelope_mv, color="tab:red", label="linear envelope")
     ax2.plot(cal.peak_times_s[i], cal.peaks[i], "v", color="k", label=f"max {cal.peaks[i]:.3f} mV")
     ax2.axhline(cal.mvc, color="tab:blue", ls="--", lw=1, label=f"MVC (mean of maxima) {cal.mvc:.3f} mV")
-    ax2.axhline(session.mvc_mv, color="tab:green", ls=":", lw=1.2, label=f"true MVC {session.mvc_mv:.3f} mV")
+    ax2.axhline(session.mvc, color="tab:green", ls=":", lw=1.2, label=f"true MVC {session.mvc:.3f} mV")
     ax2.set_xlabel("time (s)")
     ax2.legend(loc="lower center", fontsize=7)
 axes[0, 0].set_ylabel("EMG (mV)")
@@ -86,4 +86,4 @@ fig.tight_layout()
 save_figure(fig, "arbitration_app04_mvc_calibration", {"signals": data, "summary": summary}, output_dir)
 
 # %%
-summary.assign(relative_error=(cal.mvc - session.mvc_mv) / session.mvc_mv)
+summary.assign(relative_error=(cal.mvc - session.mvc) / session.mvc)

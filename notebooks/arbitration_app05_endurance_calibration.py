@@ -54,7 +54,7 @@ use_style()
 t_end = 30.0 if quick else muscle_preset(muscle).t_end_s
 session = endurance_session(muscle, fs, t_end_s=t_end, target=target, band=band, seed=seed)
 envelopes = [linear_envelope(x, fs) for x in session.takes]
-cal = calibrate_endurance(envelopes, fs, session.mvc_mv, target=target, band=band)
+cal = calibrate_endurance(envelopes, fs, session.mvc, target=target, band=band)
 step = 15  # plot every 15th sample (100 Hz); the calibration used every sample
 frames = []
 for i, env in enumerate(envelopes):
@@ -64,7 +64,7 @@ for i, env in enumerate(envelopes):
             dict(
                 take=i + 1,
                 t=t[::step],
-                activation=activation(env, session.mvc_mv)[::step],
+                activation=activation(env, session.mvc)[::step],
                 activation_true=session.activation[i][::step],
             )
         )

@@ -65,7 +65,7 @@ rec = synthesize_emg(a_true, fs, muscle, seed=seed)
 edges = np.round(np.arange(0, a_true.size + 1, fs / control_hz)).astype(int)
 rows = []
 for R in RECOVERY_RATES:
-    env = StreamingEnvelope(fs, mvc=preset.mvc_mv)
+    env = StreamingEnvelope(fs, mvc=preset.mvc)
     model = FatigueModel(preset.capacity, R)
     for k0, k1 in zip(edges[:-1], edges[1:]):
         act = env.process_activation(rec.emg[k0:k1])

@@ -67,7 +67,7 @@ def test_activation_clips_and_uses_per_channel_mvc():
 def test_envelope_recovers_true_activation():
     a = hold_profile([(4, 0.02), (8, 0.5), (8, 0.05), (5, 0.8), (10, 0.02), (8, 0.3), (4, 0.02)], FS)
     rec = synthesize_emg(a, FS, "triceps", seed=3)
-    est = activation(linear_envelope(rec.emg, FS), rec.mvc_mv)
+    est = activation(linear_envelope(rec.emg, FS), rec.mvc)
     # the causal 2 Hz low-pass delays the envelope; search the lag (0-0.4 s)
     best = max((np.corrcoef(est[lag:], a[: a.size - lag])[0, 1], lag) for lag in range(0, 600, 5))
     assert best[0] >= 0.95, best

@@ -94,7 +94,7 @@ def test_calibrate_mvc_recovers_truth():
         assert len(cal.peaks) == 3
         # the paper's rule (max of each trial's envelope) reads the envelope's noise peaks, so it
         # sits slightly above the true MVC; stated tolerance: -5 % .. +15 %
-        assert 0.95 * ses.mvc_mv < cal.mvc < 1.15 * ses.mvc_mv, (cal.mvc, ses.mvc_mv)
+        assert 0.95 * ses.mvc < cal.mvc < 1.15 * ses.mvc, (cal.mvc, ses.mvc)
         assert np.all(cal.peak_times_s > 0.3)
 
 
@@ -102,7 +102,7 @@ def test_calibrate_endurance_recovers_truth():
     ses = endurance_session("latissimus_dorsi", seed=2)
     assert ses.t_end_s == pytest.approx(MUSCLES["latissimus_dorsi"].t_end_s, abs=1.5)
     envs = [linear_envelope(x, ses.fs) for x in ses.takes]
-    cal = calibrate_endurance(envs, ses.fs, ses.mvc_mv, target=0.3, band=0.1)
+    cal = calibrate_endurance(envs, ses.fs, ses.mvc, target=0.3, band=0.1)
     # both band crossings are delayed by the same ~0.1 s low-pass lag: durations within 0.5 s
     np.testing.assert_allclose(cal.durations_s, ses.hold_s, atol=0.5)
     assert cal.t_end_s == pytest.approx(ses.t_end_s, abs=0.5)

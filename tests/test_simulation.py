@@ -62,13 +62,9 @@ def test_emg_chain_is_the_library_chain(level_run):
     assert len(e) == int(cfg.duration_s * cfg.emg_hz)
     done = e
     assert not e.isna().any().any()
-    ref = human.synthesize_emg(
-        np.ones(len(e) + 50), cfg.emg_hz, cfg.muscle, mvc_mv=1.0, seed=r.seeds["emg"]
-    ).emg
-    np.testing.assert_allclose(
-        done["emg"], cfg.mvc_mv * done["activation_true"] * ref[: len(done)], rtol=1e-12
-    )
-    env = np.clip(linear_envelope(done["emg"].to_numpy(), cfg.emg_hz) / cfg.mvc_mv, 0, 1)
+    ref = human.synthesize_emg(np.ones(len(e) + 50), cfg.emg_hz, cfg.muscle, mvc=1.0, seed=r.seeds["emg"]).emg
+    np.testing.assert_allclose(done["emg"], cfg.mvc * done["activation_true"] * ref[: len(done)], rtol=1e-12)
+    env = np.clip(linear_envelope(done["emg"].to_numpy(), cfg.emg_hz) / cfg.mvc, 0, 1)
     np.testing.assert_allclose(done["activation"], env, atol=1e-9)
     model = FatigueModel.from_endurance(cfg.t_end_s, cfg.recovery_rate, cfg.fatigue_threshold)
     np.testing.assert_allclose(
@@ -115,9 +111,9 @@ def test_experiments_match_section_iii():
     assert fat.muscle == "anterior_deltoid" and fat.duration_s == 300 and not fat.use_manipulability
     assert sorted(d for _, d in fat.lifts) == [5.0, 10.0]
     mm = experiment("multi_metric")
-    assert (mm.muscle, mm.mvc_mv, mm.t_end_s, mm.duration_s) == ("latissimus_dorsi", 0.09, 40.0, 240.0)
+    assert (mm.muscle, mm.mvc, mm.t_end_s, mm.duration_s) == ("latissimus_dorsi", 0.09, 40.0, 240.0)
     hm = experiment("high_manipulability")
-    assert (hm.muscle, hm.mvc_mv, hm.t_end_s, hm.recovery_rate, hm.duration_s) == (
+    assert (hm.muscle, hm.mvc, hm.t_end_s, hm.recovery_rate, hm.duration_s) == (
         "triceps",
         0.17,
         94.6,

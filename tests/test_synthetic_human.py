@@ -19,9 +19,9 @@ from repro.synthetic.human import (
 
 
 def test_paper_presets():
-    assert muscle_preset("latissimus dorsi").mvc_mv == 0.09
+    assert muscle_preset("latissimus dorsi").mvc == 0.09
     assert muscle_preset("Latissimus-Dorsi").t_end_s == 40.0
-    assert (muscle_preset("triceps").mvc_mv, muscle_preset("triceps").t_end_s) == (0.17, 94.6)
+    assert (muscle_preset("triceps").mvc, muscle_preset("triceps").t_end_s) == (0.17, 94.6)
     assert RECOVERY_RATES == (0.1, 0.5)
     assert muscle_preset("triceps").capacity == pytest.approx(5.71965, abs=1e-5)
 
@@ -74,7 +74,7 @@ def test_skeleton_stream_geometry_noise_and_dropouts():
 def test_calibration_sessions_truth():
     ses = mvc_session("triceps", seed=0)
     assert len(ses.trials) == 3 and all(t.size == 4500 for t in ses.trials)
-    assert ses.mvc_mv == 0.17
+    assert ses.mvc == 0.17
     end = endurance_session("triceps", n_takes=3, seed=0)
     assert len(end.takes) == 3 and end.hold_s.shape == (3,)
     assert end.t_end_s == pytest.approx(94.6, abs=1.5)
@@ -92,8 +92,8 @@ def test_bad_input():
         synthesize_emg(np.array([0.5, 1.5]), 1500.0)
     with pytest.raises(ValueError, match="fs"):
         synthesize_emg(np.zeros(10), 500.0)  # Nyquist 250 Hz below the 450 Hz EMG band
-    with pytest.raises(ValueError, match="mvc_mv"):
-        synthesize_emg(np.zeros(10), 1500.0, mvc_mv=0.0)
+    with pytest.raises(ValueError, match="mvc"):
+        synthesize_emg(np.zeros(10), 1500.0, mvc=0.0)
     with pytest.raises(TypeError, match="schedule"):
         skeleton_stream("HMP")
     with pytest.raises(ValueError, match="level"):

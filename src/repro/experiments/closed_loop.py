@@ -109,7 +109,7 @@ class ExperimentConfig:
         ``repro.synthetic.human.POSES`` (Sec. III-B: ``"HMP"``, ``"MMP"``, ``"LMP"``; Sec. III-D:
         ``"D_LMP"``, ``"D_MMP"``, ``"D_MMP_SIDEWAYS"``, ``"D_HMP"``).
     muscle : muscle whose EMG drives the fatigue model (``repro.synthetic.human`` names), or None.
-    mvc_mv, t_end_s : the fatigue model's calibration (MVC of Eq. 11 in mV, T_end of Eq. 12 in s);
+    mvc, t_end_s : the fatigue model's calibration (MVC of Eq. 11 in mV, T_end of Eq. 12 in s);
         None takes the muscle's preset.
     recovery_rate : R of Eq. (10).
     use_manipulability, use_fatigue : which metrics the FSM receives (the other is "not measured").
@@ -128,7 +128,7 @@ class ExperimentConfig:
     duration_s: float
     poses: tuple = (("HMP", 1e9),)
     muscle: str | None = None
-    mvc_mv: float | None = None
+    mvc: float | None = None
     t_end_s: float | None = None
     recovery_rate: float = 0.1
     use_manipulability: bool = True
@@ -189,7 +189,7 @@ class ExperimentConfig:
             raise ValueError(
                 f"unknown muscle {self.muscle!r}; known muscles: {', '.join(sorted(human.MUSCLES))}"
             )
-        for name in ("mvc_mv", "t_end_s"):
+        for name in ("mvc", "t_end_s"):
             if getattr(self, name) is not None:
                 as_positive_float(getattr(self, name), name)
         for item in self.lifts:
@@ -247,7 +247,7 @@ EXPERIMENTS = {
         duration_s=240.0,
         poses=(("D_LMP", 20.0), ("D_MMP", 20.0), ("D_MMP_SIDEWAYS", 20.0), ("D_HMP", 20.0)),
         muscle="latissimus_dorsi",
-        mvc_mv=0.09,
+        mvc=0.09,
         t_end_s=40.0,
         recovery_rate=0.1,
     ),
@@ -256,7 +256,7 @@ EXPERIMENTS = {
         duration_s=180.0,
         poses=(("D_HMP", 1e9),),
         muscle="triceps",
-        mvc_mv=0.17,
+        mvc=0.17,
         t_end_s=94.6,
         recovery_rate=0.5,
     ),
@@ -480,13 +480,13 @@ def run_experiment(
 
     muscle = human.muscle_preset(c.muscle) if c.muscle is not None else None
     if muscle is not None:
-        mvc = muscle.mvc_mv if c.mvc_mv is None else c.mvc_mv
+        mvc = muscle.mvc if c.mvc is None else c.mvc
         t_end = muscle.t_end_s if c.t_end_s is None else c.t_end_s
         # synthesize_emg is mvc * A(t) * n(t) with n(t) independent of A: draw the unit carrier n
         # once (activation 1, MVC 1) and modulate it online by the closed-loop activation, which
-        # gives exactly synthesize_emg(activation_true, mvc_mv=mvc, seed=...) (tested).
+        # gives exactly synthesize_emg(activation_true, mvc=mvc, seed=...) (tested).
         carrier = human.synthesize_emg(
-            np.ones(n_frames * emg_block), c.emg_hz, muscle.name, mvc_mv=1.0, seed=seed_emg
+            np.ones(n_frames * emg_block), c.emg_hz, muscle.name, mvc=1.0, seed=seed_emg
         ).emg
         envelope = StreamingEnvelope(c.emg_hz, mvc=mvc)
         fatigue = FatigueModel.from_endurance(t_end, c.recovery_rate, c.fatigue_threshold)

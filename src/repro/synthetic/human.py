@@ -86,13 +86,13 @@ class MusclePreset:
     Attributes
     ----------
     name : canonical name (``"latissimus_dorsi"``).
-    mvc_mv : maximum voluntary contraction, linear-envelope mV.
+    mvc : maximum voluntary contraction, linear-envelope mV.
     t_end_s : endurance time at 0.3 MVC, s.
     source : where the numbers come from (paper section, or "ours").
     """
 
     name: str
-    mvc_mv: float
+    mvc: float
     t_end_s: float
     source: str
 
@@ -413,14 +413,14 @@ class EmgRecording:
     fs : sampling rate, Hz.
     emg : (samples,) or (samples, channels) raw EMG, mV.
     activation : same shape, the true activation in [0, 1] that modulates it.
-    mvc_mv : scalar or (channels,) the muscles' MVC, mV (expected envelope at activation 1).
+    mvc : scalar or (channels,) the muscles' MVC, mV (expected envelope at activation 1).
     muscles : tuple of muscle names, one per channel.
     """
 
     fs: float
     emg: np.ndarray
     activation: np.ndarray
-    mvc_mv: object
+    mvc: object
     muscles: tuple
 
     @property
@@ -429,7 +429,7 @@ class EmgRecording:
 
 
 def synthesize_emg(
-    activation, fs=1500.0, muscle="triceps", *, mvc_mv=None, seed=0, noise_mv=0.0
+    activation, fs=1500.0, muscle="triceps", *, mvc=None, seed=0, noise_mv=0.0
 ) -> EmgRecording:
     """Raw EMG for an activation profile: band-limited noise modulated by activation (mV).
 
@@ -441,7 +441,7 @@ def synthesize_emg(
     activation : (samples,) or (samples, channels) true activation in [0, 1], sampled at ``fs``.
     fs : sampling rate, Hz (paper: 1500 Hz); its Nyquist frequency must exceed 450 Hz.
     muscle : a muscle name of :data:`MUSCLES`, or a sequence of names (one per channel).
-    mvc_mv : override the preset MVC, mV (scalar or one per channel).
+    mvc : override the preset MVC, mV (scalar or one per channel).
     seed : random seed.
     noise_mv : standard deviation of additive white sensor noise, mV.
     """
@@ -455,12 +455,12 @@ def synthesize_emg(
     if len(names) != k:
         raise ValueError(f"{len(names)} muscle name(s) for {k} activation channel(s)")
     presets = [muscle_preset(nm) for nm in names]
-    if mvc_mv is None:
-        mvc = np.array([p.mvc_mv for p in presets])
+    if mvc is None:
+        mvc = np.array([p.mvc for p in presets])
     else:
-        mvc = np.broadcast_to(as_float_array(mvc_mv, "mvc_mv", ndim=(0, 1)), (k,)).astype(float)
+        mvc = np.broadcast_to(as_float_array(mvc, "mvc", ndim=(0, 1)), (k,)).astype(float)
         if np.any(mvc <= 0):
-            raise ValueError(f"mvc_mv must be > 0, got {mvc_mv!r}")
+            raise ValueError(f"mvc must be > 0, got {mvc!r}")
     noise_mv = as_positive_float(noise_mv, "noise_mv", allow_zero=True)
     rng = _rng(seed, "emg", *[p.name for p in presets])
     band = signal.butter(4, _BAND_HZ, btype="bandpass", fs=fs, output="sos")
@@ -518,18 +518,18 @@ class MvcSession:
     """Three maximal contractions and their truth.
 
     ``trials`` / ``activation``: tuples of (samples,) arrays (mV / true activation);
-    ``mvc_mv``: the true MVC (expected envelope at activation 1); ``fs``; ``muscle``.
+    ``mvc``: the true MVC (expected envelope at activation 1); ``fs``; ``muscle``.
     """
 
     fs: float
     trials: tuple
     activation: tuple
-    mvc_mv: float
+    mvc: float
     muscle: str
 
 
 def mvc_session(
-    muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0, seed=0, effort=(0.97, 1.0), mvc_mv=None
+    muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0, seed=0, effort=(0.97, 1.0), mvc=None
 ) -> MvcSession:
     """MVC calibration: ``n_trials`` maximal contractions of ``trial_s`` seconds each (App. C.3).
 
@@ -542,14 +542,14 @@ def mvc_session(
     if trial_s < 1.0:
         raise ValueError(f"trial_s must be at least 1 s (ramp, hold, release), got {trial_s}")
     preset = muscle_preset(muscle)
-    mvc = preset.mvc_mv if mvc_mv is None else as_positive_float(mvc_mv, "mvc_mv")
+    mvc = preset.mvc if mvc is None else as_positive_float(mvc, "mvc")
     rng = _rng(seed, "mvc", preset.name)
     lo, hi = (as_unit_interval(e, "effort") for e in effort)
     trials, acts = [], []
     for _ in range(n_trials):
         peak = float(rng.uniform(lo, hi))
         a = hold_profile([(0.05, 0.02), (trial_s - 0.35, peak), (0.3, 0.05)], fs, ramp_s=0.4)
-        rec = synthesize_emg(a, fs, preset.name, mvc_mv=mvc, seed=int(rng.integers(2**31)))
+        rec = synthesize_emg(a, fs, preset.name, mvc=mvc, seed=int(rng.integers(2**31)))
         trials.append(rec.emg)
         acts.append(a)
     return MvcSession(fs, tuple(trials), tuple(acts), float(mvc), preset.name)
@@ -561,7 +561,7 @@ class EnduranceSession:
 
     ``takes`` / ``activation``: tuples of (samples,) arrays; ``hold_s``: (takes,) true time the
     activation stays within target +- band; ``t_end_s``: their mean (the person's endurance time);
-    ``target``, ``band``, ``mvc_mv``, ``fs``, ``muscle``.
+    ``target``, ``band``, ``mvc``, ``fs``, ``muscle``.
     """
 
     fs: float
@@ -571,7 +571,7 @@ class EnduranceSession:
     t_end_s: float
     target: float
     band: float
-    mvc_mv: float
+    mvc: float
     muscle: str
 
 
@@ -585,7 +585,7 @@ def endurance_session(
     band=0.1,
     spread=0.08,
     seed=0,
-    mvc_mv=None,
+    mvc=None,
 ) -> EnduranceSession:
     """T_end calibration: holds at ``target`` MVC that end when the person gives up (App. C.3).
 
@@ -600,7 +600,7 @@ def endurance_session(
     n_takes = as_int(n_takes, "n_takes", minimum=1)
     preset = muscle_preset(muscle)
     t_end = preset.t_end_s if t_end_s is None else as_positive_float(t_end_s, "t_end_s")
-    mvc = preset.mvc_mv if mvc_mv is None else as_positive_float(mvc_mv, "mvc_mv")
+    mvc = preset.mvc if mvc is None else as_positive_float(mvc, "mvc")
     target = as_unit_interval(target, "target")
     band = as_positive_float(band, "band")
     spread = as_positive_float(spread, "spread", allow_zero=True)
@@ -622,7 +622,7 @@ def endurance_session(
         after = np.flatnonzero(~inside[start:])
         stop = start + int(after[0]) if after.size else n
         holds.append((stop - start) / fs)
-        rec = synthesize_emg(a, fs, preset.name, mvc_mv=mvc, seed=int(rng.integers(2**31)))
+        rec = synthesize_emg(a, fs, preset.name, mvc=mvc, seed=int(rng.integers(2**31)))
         takes.append(rec.emg)
         acts.append(a)
     h = np.array(holds)

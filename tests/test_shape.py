@@ -1,0 +1,62 @@
+"""Shape of the code: no function in the library over 80 lines; notebooks define nothing."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = ROOT / "src" / "repro"
+MAX_LINES = 80
+
+#: Functions still over the limit, to be split (empty when the library is clean).
+KNOWN_LONG = {
+    "experiments/closed_loop.py:run_experiment",
+    "fatigue/onset.py:trial_weights",
+    "learning.py:learn_trajectory",
+    "learning.py:session_claim",
+    "synthetic/demonstrations.py:make_demonstrations",
+    "synthetic/human.py:skeleton_stream",
+}
+
+#: Notebooks that still define functions, to be moved into the library (empty when clean).
+KNOWN_DEFS = {
+    "arbitration_fig03_fsm",
+    "arbitration_fig06_pre_experiment",
+    "fatigue_learning_fig01_subbands",
+    "fatigue_learning_fig02_instantaneous_frequency",
+    "fatigue_learning_fig03_baxter",
+    "fatigue_learning_fig05_scene",
+}
+
+
+def _functions():
+    for path in sorted(SRC.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                yield f"{path.relative_to(SRC)}:{node.name}", node.end_lineno - node.lineno + 1
+
+
+def test_no_function_over_80_lines():
+    long = {name: n for name, n in _functions() if n > MAX_LINES and name not in KNOWN_LONG}
+    assert not long, f"functions over {MAX_LINES} lines (split them): {long}"
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("*.py")), ids=lambda p: p.stem)
+def test_notebook_defines_nothing(path):
+    if path.stem in KNOWN_DEFS:
+        pytest.skip("known: logic still to move into the library")
+    tree = ast.parse(path.read_text())
+    defs = [
+        n.name
+        for n in ast.walk(tree)
+        if isinstance(n, (ast.FunctionDef, ast.ClassDef, ast.Lambda))
+        if hasattr(n, "name")
+    ]
+    lambdas = sum(isinstance(n, ast.Lambda) for n in ast.walk(tree))
+    assert not defs and not lambdas, (
+        f"{path.name} defines {defs or ''}{' and lambdas' if lambdas else ''}: move the logic into the "
+        "library, where a test can reach it"
+    )
