@@ -31,6 +31,7 @@ LAYERS = {
     "experiments": 6,
     "plotting": 7,
     "notebook": 8,
+    "explore": 8,
     "cli": 8,
     "__main__": 8,
 }
