@@ -1,23 +1,50 @@
 # repro: one command per job.  Every target depends on the setup stamp, so any of them works as the
 # first command on a fresh clone (only Python 3.11 and make are needed).
+#
+# The figures are a real build: each `figures/<stem>.png` (with its .pdf, its .csv sidecar and the
+# executed notebook in build/notebooks/) is a target of its own, rebuilt when its notebook, a
+# library source or a shipped data file is newer.  `make figures` builds only what is stale,
+# `make -j2 figures` runs two notebooks at once, `make figures/<stem>.png` rebuilds one.
 
 PYTHON ?= $(shell command -v python3.11 2>/dev/null || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.setup-stamp
+DOCS_STAMP := $(VENV)/.docs-stamp
 BUILD  := build
 export MPLBACKEND := Agg
 export PYTHONHASHSEED := 0
 
-.PHONY: setup data figures test lint bench sync clean help
+# Where the figures and the executed notebooks go; `make verify` points both at a temporary folder.
+FIGDIR ?= figures
+NBDIR  ?= $(BUILD)/notebooks
+
+# Notebook stems come from the jupytext sources (a leading underscore marks a private helper file).
+STEMS    := $(sort $(filter-out _%,$(basename $(notdir $(wildcard notebooks/*.py)))))
+# What every figure depends on: the library and the shipped data (data/synthetic/ is `make data`'s
+# git-ignored cache, which no notebook reads).
+LIB_SRC  := $(shell find src/repro -name '*.py' -not -path '*/__pycache__/*')
+DATA_SRC := $(shell find data -type f -not -path 'data/synthetic/*' 2>/dev/null)
+FIG_PNGS := $(STEMS:%=$(FIGDIR)/%.png)
+FIG_CSVS := $(STEMS:%=$(FIGDIR)/%.csv)
+FIG_PDFS := $(STEMS:%=$(FIGDIR)/%.pdf)
+MANIFEST := figures/MANIFEST.sha256
+
+.PHONY: setup data figures figure-files list verify manifest test lint bench sync book book-check docs-setup clean help
 
 help:
-	@echo "make figures  - set up, build synthetic datasets, execute every notebook, write figures/"
-	@echo "make test     - set up, run unit/ground-truth tests and a quick papermill run of every notebook"
-	@echo "make lint     - ruff: lint and format check (part of make test)"
-	@echo "make bench    - set up, run benchmarks/ and print the table"
-	@echo "make data     - write the cached synthetic datasets to data/"
-	@echo "make sync     - re-pair notebooks/*.py with their .ipynb (jupytext)"
+	@echo "make figures             - set up, execute the notebooks whose inputs changed, write figures/ and its manifest"
+	@echo "make -j2 figures         - the same, two notebooks at once"
+	@echo "make figures/<stem>.png  - rebuild one figure (PNG, PDF, CSV sidecar) if it is stale"
+	@echo "make verify              - rebuild every figure from scratch in a temporary folder, compare with figures/MANIFEST.sha256"
+	@echo "make book                - render the executed notebooks of build/notebooks into build/book/ (no re-execution)"
+	@echo "make book-check          - open every page of build/book in headless Chromium; screenshot to build/book/screenshot.png"
+	@echo "make test                - set up, run unit/ground-truth tests and a quick papermill run of every notebook"
+	@echo "make lint                - ruff: lint and format check (part of make test)"
+	@echo "make bench               - set up, run benchmarks/ and print the table"
+	@echo "make data                - write the cached synthetic datasets to data/synthetic/"
+	@echo "make sync                - re-pair notebooks/*.py with their .ipynb (jupytext)"
+	@echo "make list                - print the notebook stems"
 
 setup: $(STAMP)
 
@@ -35,8 +62,49 @@ $(STAMP): environment.toml pyproject.toml tools/env.py
 data: $(STAMP)
 	$(PY) -m repro.synthetic.cache data
 
-figures: data
-	$(PY) tools/run_notebooks.py --output-dir figures --build-dir $(BUILD)/notebooks
+list:
+	@printf '%s\n' $(STEMS)
+
+# One notebook run writes all four files (a pattern rule with several targets is one recipe in GNU
+# make).  The setup stamp is order-only: re-creating .venv does not make every figure stale.
+$(FIGDIR)/%.png $(FIGDIR)/%.pdf $(FIGDIR)/%.csv $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.py $(LIB_SRC) $(DATA_SRC) | $(STAMP)
+	$(PY) tools/run_notebooks.py --output-dir $(FIGDIR) --build-dir $(NBDIR) $(RUN_ARGS) $*
+
+figures: $(MANIFEST)
+
+# The figure files alone, without the manifest (what `make verify` builds in its temporary folder).
+figure-files: $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS)
+
+$(MANIFEST): $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS) tools/manifest.py
+	$(PY) tools/manifest.py write figures
+
+manifest: $(STAMP)
+	$(PY) tools/manifest.py write figures
+
+# From scratch: a fresh figure folder, executed-notebook folder and experiment cache, so nothing
+# already computed is reused.  `make -j2 verify` passes -j2 on to the rebuild.
+verify: $(STAMP)
+	@tmp=$$(mktemp -d "$${TMPDIR:-/tmp}/repro-verify.XXXXXX"); \
+	echo "rebuilding every figure in $$tmp"; \
+	REPRO_CACHE=$$tmp/cache $(MAKE) --no-print-directory FIGDIR=$$tmp/figures NBDIR=$$tmp/notebooks \
+		figure-files && \
+	$(PY) tools/manifest.py verify $$tmp/figures --reference figures; \
+	status=$$?; rm -rf "$$tmp"; exit $$status
+
+$(DOCS_STAMP): environment.toml tools/env.py | $(STAMP)
+	$(PYTHON) tools/env.py requirements docs > $(VENV)/requirements-docs.txt
+	$(PYTHON) tools/env.py constraints docs > $(VENV)/constraints-docs.txt
+	$(PY) -m pip install --quiet -r $(VENV)/requirements-docs.txt -c $(VENV)/constraints-docs.txt
+	touch $(DOCS_STAMP)
+
+docs-setup: $(DOCS_STAMP)
+
+# Renders what build/notebooks holds (run `make figures` first); never executes a notebook.
+book: $(DOCS_STAMP)
+	$(PY) docs/build.py --notebooks $(NBDIR) --out $(BUILD)/book
+
+book-check: $(STAMP)
+	$(PY) tools/book_check.py $(BUILD)/book
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

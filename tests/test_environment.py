@@ -46,6 +46,9 @@ def test_installed_versions_match_pins():
     pins = {**spec["constraints"]}
     for group in env.GROUPS:
         pins.update(spec["packages"][group])
+    if (ROOT / ".venv" / ".docs-stamp").exists():  # `make book` installed the docs group
+        pins.update(spec["docs-constraints"])
+        pins.update(spec["packages"].get("docs", {}))
     wrong = {}
     for name, version in pins.items():
         try:
@@ -70,3 +73,15 @@ def test_bad_environment_file_is_rejected(tmp_path):
     )
     with pytest.raises(ValueError, match="exact version"):
         env.load(bad)
+
+
+def test_docs_group_is_optional_and_pinned():
+    spec = env.load()
+    assert {"sphinx", "myst-nb"} <= set(spec["packages"]["docs"])
+    assert "docs" not in env.GROUPS, "make setup must not install the docs group"
+    assert not set(spec["docs-constraints"]) & set(spec["constraints"]), "a pin belongs to one table"
+
+
+def test_test_group_pins_the_dask_cluster():
+    test = env.load()["packages"]["test"]
+    assert {"dask", "distributed"} <= set(test)

@@ -17,6 +17,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "repro"
 LAYERS = {
     "_checks": 0,
     "paths": 0,
+    "runner": 0,
     "io": 1,
     "emg": 1,
     "fatigue": 2,

@@ -4,7 +4,7 @@ Usage (run with any Python >= 3.11; only the standard library is used):
 
     python tools/env.py check-python            # exit 1 unless this interpreter matches [environment].python
     python tools/env.py requirements GROUP...   # pinned requirement lines of the groups, one per line
-    python tools/env.py constraints             # pinned transitive dependencies, one per line
+    python tools/env.py constraints [docs]      # pinned transitive dependencies, one per line
     python tools/env.py kernel                  # the Jupyter kernel name
     python tools/env.py sync-pyproject          # rewrite pyproject.toml's dependency lists from it
     python tools/env.py check-pyproject         # exit 1 if pyproject.toml has drifted from it
@@ -21,6 +21,8 @@ ROOT = Path(__file__).resolve().parents[1]
 ENV_FILE = ROOT / "environment.toml"
 PYPROJECT = ROOT / "pyproject.toml"
 GROUPS = ("runtime", "test", "bench")
+#: Groups that may be absent and that `make setup` does not install (`make book` installs docs).
+OPTIONAL_GROUPS = ("docs",)
 _BEGIN = "# BEGIN generated from environment.toml (python tools/env.py sync-pyproject)"
 _END = "# END generated from environment.toml"
 _VERSION = re.compile(r"^[0-9][0-9A-Za-z.+!-]*$")
@@ -35,16 +37,21 @@ def load(path: Path = ENV_FILE) -> dict:
     if not isinstance(python, str) or not re.fullmatch(r"3\.\d+", python):
         raise ValueError(f"{path}: [environment].python must be 'major.minor', got {python!r}")
     packages = raw.get("packages", {})
-    unknown = set(packages) - set(GROUPS)
+    unknown = set(packages) - set(GROUPS) - set(OPTIONAL_GROUPS)
     if unknown:
-        raise ValueError(f"{path}: unknown package groups {sorted(unknown)}; allowed {GROUPS}")
+        raise ValueError(
+            f"{path}: unknown package groups {sorted(unknown)}; allowed {GROUPS + OPTIONAL_GROUPS}"
+        )
     for group in GROUPS:
         if group not in packages:
             raise ValueError(f"{path}: missing [packages.{group}]")
     constraints = raw.get("constraints", {})
+    docs_constraints = raw.get("docs-constraints", {})
+    groups = [g for g in (*GROUPS, *OPTIONAL_GROUPS) if g in packages]
     for table_name, table in [
-        *((f"packages.{g}", packages[g]) for g in GROUPS),
+        *((f"packages.{g}", packages[g]) for g in groups),
         ("constraints", constraints),
+        ("docs-constraints", docs_constraints),
     ]:
         for name, version in table.items():
             if not isinstance(version, str) or not _VERSION.match(version):
@@ -52,8 +59,9 @@ def load(path: Path = ENV_FILE) -> dict:
     return {
         "python": python,
         "kernel": env.get("kernel", "repro"),
-        "packages": {g: dict(packages[g]) for g in GROUPS},
+        "packages": {g: dict(packages[g]) for g in groups},
         "constraints": dict(constraints),
+        "docs-constraints": dict(docs_constraints),
     }
 
 
@@ -103,7 +111,10 @@ def main(argv: list[str]) -> int:
         print("\n".join(requirement_lines(env, args or ["runtime"])))
         return 0
     if cmd == "constraints":
-        print("\n".join(f"{n}=={v}" for n, v in env["constraints"].items()))
+        pins = dict(env["constraints"])
+        if "docs" in args:
+            pins.update(env["docs-constraints"])
+        print("\n".join(f"{n}=={v}" for n, v in pins.items()))
         return 0
     if cmd == "kernel":
         print(env["kernel"])

@@ -1,19 +1,33 @@
-"""Execute notebooks with papermill: ``make figures`` (full) and the test suite (quick).
+"""Execute notebooks with papermill: ``make figures`` (full, one call per figure) and the tests (quick).
 
 Usage: ``python tools/run_notebooks.py [--quick] [--output-dir figures] [--build-dir build/notebooks]
-[--seed 0] [STEM ...]``.  Executed copies go to the build folder (git-ignored), never over the
-sources; each notebook writes its figures to ``--output-dir``.
+[--seed 0] [-p KEY=VALUE ...] [STEM ...]``.  Executed copies go to the build folder (git-ignored),
+never over the sources; each notebook writes its figures to ``--output-dir`` (passed as an absolute
+path).  ``-p`` sets any other parameter of the notebook's ``parameters`` cell (values are read as
+YAML scalars, as papermill's own ``-p`` does: ``-p duration_s=30`` is a float).  Ends with a summary
+line, e.g. ``26 ok, 0 failed in 182 s``; exits 1 if any notebook failed.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import re
 import sys
+import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
+
+# Lines the kernel process writes to our stderr that carry no information for this use: the kernel
+# runs on localhost for one notebook and is shut down by us.
+NOISE = (
+    re.compile(r"TCP.*(encrypt|CurveZMQ)|(encrypt|CurveZMQ).*TCP", re.IGNORECASE),
+    re.compile(r"KeyboardInterrupt caught in kernel"),
+)
 
 
 def notebook_stems() -> list[str]:
@@ -28,6 +42,42 @@ def kernel_name() -> str:
     return env.load()["kernel"]
 
 
+def parse_parameter(text: str) -> tuple[str, object]:
+    """``key=value`` -> (key, value), the value read as a YAML scalar (int, float, bool, null, str)."""
+    import yaml
+
+    key, sep, value = text.partition("=")
+    if not sep or not key.isidentifier():
+        raise ValueError(f"parameter must be KEY=VALUE with KEY a Python name, got {text!r}")
+    try:
+        parsed = yaml.safe_load(value) if value else ""
+    except yaml.YAMLError:
+        parsed = value
+    if not isinstance(parsed, (int, float, bool, str, type(None))):
+        parsed = value  # lists and mappings stay strings: the notebook's RULES check scalars
+    return key, parsed
+
+
+@contextmanager
+def filtered_stderr():
+    """Route fd 2 (ours and the kernel subprocess's) through a file and replay it minus NOISE."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile(mode="w+b") as capture:
+        os.dup2(capture.fileno(), 2)
+        try:
+            yield
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, 2)
+            os.close(saved)
+            capture.seek(0)
+            text = capture.read().decode("utf-8", "replace")
+            kept = [line for line in text.splitlines(keepends=True) if not any(p.search(line) for p in NOISE)]
+            sys.stderr.write("".join(kept))
+            sys.stderr.flush()
+
+
 def execute(
     stem: str, output_dir: Path, build_dir: Path, *, quick: bool, seed: int = 0, extra: dict | None = None
 ) -> Path:
@@ -37,48 +87,68 @@ def execute(
     source = NOTEBOOKS / f"{stem}.ipynb"
     if not source.exists():
         raise FileNotFoundError(f"{source} is missing: run `make sync` to pair {stem}.py")
+    build_dir = Path(build_dir)
     build_dir.mkdir(parents=True, exist_ok=True)
     target = build_dir / f"{stem}.ipynb"
     params = {"seed": seed, "quick": quick, "output_dir": str(Path(output_dir).resolve())}
     params.update(extra or {})
-    pm.execute_notebook(
-        str(source),
-        str(target),
-        parameters=params,
-        kernel_name=kernel_name(),
-        cwd=str(NOTEBOOKS),
-        progress_bar=False,
-    )
+    with filtered_stderr():
+        pm.execute_notebook(
+            str(source),
+            str(target),
+            parameters=params,
+            kernel_name=kernel_name(),
+            # Still the notebooks' folder: some notebooks read ../data relative to it.
+            cwd=str(NOTEBOOKS),
+            progress_bar=False,
+        )
     return target
 
 
+def _stem(arg: str) -> str:
+    """Accept ``stem``, ``notebooks/stem.py`` or ``figures/stem.png`` alike."""
+    return Path(arg).stem if ("/" in arg or "." in arg) else arg
+
+
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("stems", nargs="*")
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("stems", nargs="*", help="notebook stems (default: all)")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--output-dir", type=Path, default=ROOT / "figures")
     parser.add_argument("--build-dir", type=Path, default=ROOT / "build" / "notebooks")
+    parser.add_argument("-p", "--parameter", action="append", default=[], metavar="KEY=VALUE")
     args = parser.parse_args(argv)
-    stems = args.stems or notebook_stems()
-    unknown = sorted(set(stems) - set(notebook_stems()))
+    valid = notebook_stems()
+    stems = [_stem(s) for s in args.stems] or valid
+    unknown = [s for s in stems if s not in valid]
     if unknown:
-        parser.error(f"unknown notebooks: {unknown}")
+        listing = "\n  ".join(valid)
+        parser.error(f"unknown notebook(s): {', '.join(unknown)}\nvalid stems:\n  {listing}")
+    try:
+        extra = dict(parse_parameter(p) for p in args.parameter)
+    except ValueError as exc:
+        parser.error(str(exc))
+    clash = sorted(set(extra) & {"seed", "quick", "output_dir"})
+    if clash:
+        parser.error(f"set {clash} with their own options (--seed, --quick, --output-dir), not -p")
     failed = []
+    start = time.perf_counter()
     for stem in stems:
         t0 = time.perf_counter()
         try:
-            execute(stem, args.output_dir, args.build_dir, quick=args.quick, seed=args.seed)
+            execute(stem, args.output_dir, args.build_dir, quick=args.quick, seed=args.seed, extra=extra)
             status = "ok"
         except Exception as exc:  # report every notebook, then fail
             failed.append(stem)
             status = f"FAILED: {type(exc).__name__}: {str(exc).splitlines()[-1] if str(exc) else ''}"
         print(f"{stem:55s} {time.perf_counter() - t0:7.1f} s  {status}", flush=True)
+    total = time.perf_counter() - start
+    print(f"{len(stems) - len(failed)} ok, {len(failed)} failed in {total:.0f} s", flush=True)
     if failed:
-        print(
-            f"{len(failed)} notebook(s) failed: {failed}; executed copies in {args.build_dir}",
-            file=sys.stderr,
-        )
+        print(f"failed: {' '.join(failed)}; executed copies in {args.build_dir}", file=sys.stderr)
         return 1
     return 0
 
