@@ -58,6 +58,75 @@ def test_notebook_has_parameters_cell(stem):
     assert nb.metadata.get("kernelspec", {}).get("name") == run_notebooks.kernel_name()
 
 
+# The numbers each sidecar must carry: columns that must be present and hold finite values (a
+# long-format sidecar leaves a column empty in the other panels' rows, so: no inf, at least one
+# finite value).  A key matches a column of that name or with a unit suffix (`t` matches `t_s`).
+_CLOSED_LOOP = ("t", "a", "m", "f", "desired_force", "robot_force", "measured_force", "value")
+_EMG_LOOP = (*_CLOSED_LOOP, "emg", "activation", "fatigue")
+# one metric is not measured in the single-metric experiments (its column is all NaN)
+_NO_F = tuple(k for k in _CLOSED_LOOP if k != "f")
+_NO_M = tuple(k for k in _EMG_LOOP if k != "m")
+KEY_COLUMNS = {
+    "arbitration_app01_manipulability_long": _NO_F,
+    "arbitration_app02_fatigue_long": _NO_M,
+    "arbitration_app03_high_manipulability_long": _EMG_LOOP,
+    "arbitration_app04_mvc_calibration": ("t", "emg", "envelope", "peak", "mvc_estimate", "mvc_true"),
+    "arbitration_app05_endurance_calibration": ("t", "activation", "hold_estimate", "hold_true"),
+    "arbitration_app06_fatigue_feedback": ("recovery_rate", "t", "activation", "fatigue"),
+    "arbitration_app07_force_feedback": ("t", "desired_force", "measured_force", "human_force", "robot_force", "a"),
+    "arbitration_fig01_task": ("t", "desired_force", "robot_force", "measured_force", "a"),
+    "arbitration_fig03_fsm": ("level",),
+    "arbitration_fig04_transformations": ("q1", "sqrt_sigma", "m_raw", "m_norm"),
+    "arbitration_fig05_skeleton": ("t", "x", "y", "z"),
+    "arbitration_fig06_pre_experiment": ("t", "m", "f", "a"),
+    "arbitration_fig08_manipulability_experiment": _NO_F,
+    "arbitration_fig09_fatigue_experiment": _NO_M,
+    "arbitration_fig10_multi_metric_experiment": _EMG_LOOP,
+    "arbitration_fig11_high_manipulability": _EMG_LOOP,
+    "fatigue_learning_app01_demonstrations": ("fatigue", "S0", "W3", "tip_x", "tip_y", "tip_z"),
+    "fatigue_learning_fig01_subbands": ("t", "x", "envelope", "aie"),
+    "fatigue_learning_fig02_instantaneous_frequency": ("t", "f_desa1", "f_hilbert", "aif"),
+    "fatigue_learning_fig03_baxter": ("value",),
+    "fatigue_learning_fig05_scene": ("value",),
+    "fatigue_learning_fig06_onset": ("trial", "value", "fitted", "onset", "true_onset"),
+    "fatigue_learning_fig07_dtw": ("t", "S0"),
+    "fatigue_learning_fig08_wgmm": ("x", "y"),
+    "fatigue_learning_fig09_joints": ("t", "weighted", "equal", "clean_reference"),
+    "fatigue_learning_fig10_pen_path": ("x", "y", "z"),
+}
+
+
+def sidecar_problems(frame: pd.DataFrame, keys) -> list[str]:
+    """What is wrong with a sidecar against its key columns (empty list: nothing)."""
+    import numpy as np
+
+    problems = [] if len(frame) else ["no rows"]
+    for key in keys:
+        matches = [c for c in frame.columns if c == key or c.startswith(f"{key}_")]
+        if not matches:
+            problems.append(f"no column {key!r} (nor {key}_<unit>)")
+            continue
+        values = pd.to_numeric(frame[matches[0]], errors="coerce").to_numpy(float)
+        if np.isinf(values).any():
+            problems.append(f"{matches[0]!r} holds inf")
+        if not np.isfinite(values).any():
+            problems.append(f"{matches[0]!r} has no finite value")
+    return problems
+
+
+def test_every_notebook_has_sidecar_keys():
+    assert sorted(KEY_COLUMNS) == STEMS, "add the new notebook's key sidecar columns to KEY_COLUMNS"
+
+
+def test_sidecar_check_catches_bad_numbers():
+    good = pd.DataFrame({"t_s": [0.0, 0.1], "a": [0.1, float("nan")]})
+    assert sidecar_problems(good, ("t", "a")) == []
+    assert sidecar_problems(good, ("force",)) == ["no column 'force' (nor force_<unit>)"]
+    bad = pd.DataFrame({"t": [0.0, float("inf")], "a": [float("nan")] * 2})
+    assert sidecar_problems(bad, ("t", "a")) == ["'t' holds inf", "'a' has no finite value"]
+    assert sidecar_problems(bad.iloc[:0], ()) == ["no rows"]
+
+
 @pytest.mark.notebook
 @pytest.mark.parametrize("stem", STEMS)
 def test_notebook_executes_quick(stem):
@@ -65,7 +134,9 @@ def test_notebook_executes_quick(stem):
     for ext in ("png", "pdf", "csv"):
         path = QUICK_FIGURES / f"{stem}.{ext}"
         assert path.exists() and path.stat().st_size > 0, f"{stem} did not write {path.name}"
-    assert len(pd.read_csv(QUICK_FIGURES / f"{stem}.csv")) > 0
+    frame = pd.read_csv(QUICK_FIGURES / f"{stem}.csv", low_memory=False)
+    problems = sidecar_problems(frame, KEY_COLUMNS.get(stem, ()))
+    assert not problems, f"{stem}.csv: {problems}"
 
 
 def test_figures_index_lists_every_notebook():
