@@ -65,10 +65,18 @@ data: $(STAMP)
 list:
 	@printf '%s\n' $(STEMS)
 
-# One notebook run writes all four files (a pattern rule with several targets is one recipe in GNU
-# make).  The setup stamp is order-only: re-creating .venv does not make every figure stale.
-$(FIGDIR)/%.png $(FIGDIR)/%.pdf $(FIGDIR)/%.csv $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.py $(LIB_SRC) $(DATA_SRC) | $(STAMP)
+# One notebook run writes the sidecar, the PDF, the executed notebook and the PNG (a pattern rule
+# with several targets is one recipe in GNU make).  The PNG hangs on the sidecar rather than being
+# a target of the same rule because it is committed and the sidecar is not: on a fresh clone
+# `make figures/<stem>.png` must still run the notebook.  The setup stamp is order-only:
+# re-creating .venv does not make every figure stale.
+$(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.py $(LIB_SRC) $(DATA_SRC) | $(STAMP)
 	$(PY) tools/run_notebooks.py --output-dir $(FIGDIR) --build-dir $(NBDIR) $(RUN_ARGS) $*
+
+# save_figure writes the PNG just before the sidecar; the notebook run above made it.
+$(FIGDIR)/%.png: $(FIGDIR)/%.csv
+	@test -s $@ || { echo "$< was written but $@ was not"; exit 1; }
+	@touch $@
 
 figures: $(MANIFEST)
 

@@ -11,6 +11,7 @@ html_theme = "alabaster"
 html_static_path = ["_static"]
 # A marker for tools/book_check.py: what the browser found once the page had loaded.
 html_js_files = ["book_check.js"]
+html_css_files = ["book.css"]
 html_theme_options = {"page_width": "1200px", "sidebar_width": "260px"}
 exclude_patterns = ["_build", "**.ipynb_checkpoints"]
 suppress_warnings = ["mystnb.unknown_mime_type", "myst.header"]

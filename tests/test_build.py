@@ -1,0 +1,166 @@
+"""The build tooling: per-figure make targets, the manifest check, run_notebooks' options, the book check."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import book_check
+import manifest
+import numpy as np
+import pytest
+import run_notebooks
+from PIL import Image
+
+ROOT = Path(__file__).resolve().parents[1]
+STEMS = run_notebooks.notebook_stems()
+
+
+def _make(*args, **env):
+    return subprocess.run(
+        ["make", "--no-print-directory", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env={**os.environ, **env},
+        timeout=60,
+    )
+
+
+@pytest.fixture
+def fresh_outputs(tmp_path):
+    """A figure folder whose outputs are all newer than every source: the no-change state."""
+    figs, nbs = tmp_path / "figures", tmp_path / "notebooks"
+    figs.mkdir()
+    nbs.mkdir()
+    future = time.time() + 3600
+    for stem in STEMS:
+        for path in (figs / f"{stem}.png", figs / f"{stem}.pdf", figs / f"{stem}.csv", nbs / f"{stem}.ipynb"):
+            path.write_text("x")
+            os.utime(path, (future, future))
+    return figs, nbs
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
+def test_no_change_build_runs_nothing_and_is_fast(fresh_outputs):
+    figs, nbs = fresh_outputs
+    t0 = time.perf_counter()
+    run = _make("-q", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}")
+    assert run.returncode == 0, f"make thinks something is stale:\n{run.stdout}{run.stderr}"
+    assert time.perf_counter() - t0 < 5
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
+def test_a_touched_notebook_rebuilds_only_its_figure(fresh_outputs):
+    figs, nbs = fresh_outputs
+    stem = STEMS[0]
+    run = _make("-n", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", f"-Wnotebooks/{stem}.py")
+    commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
+    assert len(commands) == 1 and commands[0].endswith(f" {stem}"), run.stdout
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
+def test_a_library_change_rebuilds_every_figure(fresh_outputs):
+    figs, nbs = fresh_outputs
+    run = _make("-n", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", "-Wsrc/repro/paths.py")
+    commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
+    assert sorted(c.rsplit(" ", 1)[-1] for c in commands) == STEMS
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
+def test_one_figure_is_a_target(fresh_outputs):
+    figs, nbs = fresh_outputs
+    stem = STEMS[-1]
+    (figs / f"{stem}.csv").unlink()  # e.g. a fresh clone: the PNG is committed, the sidecar is not
+    run = _make("-n", f"{figs}/{stem}.png", f"FIGDIR={figs}", f"NBDIR={nbs}")
+    commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
+    assert len(commands) == 1, run.stdout
+    assert f"--output-dir {figs} --build-dir {nbs}" in commands[0] and commands[0].endswith(f" {stem}")
+
+
+def _png(path: Path, value: int) -> None:
+    pixels = np.full((8, 8, 3), 255, np.uint8)
+    pixels[2, 3] = value
+    Image.fromarray(pixels).save(path)
+
+
+def _figures(folder: Path, number: float, pixel: int) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "demo_fig01_x.csv").write_text(f"t,value\n0,{number}\n")
+    _png(folder / "demo_fig01_x.png", pixel)
+    return folder
+
+
+def test_manifest_round_trip(tmp_path, capsys):
+    ref = _figures(tmp_path / "ref", 1.5, 0)
+    manifest.write(ref)
+    text = (ref / manifest.NAME).read_text()
+    assert text.count("\n") == 2 and "demo_fig01_x.csv" in text and "demo_fig01_x.png" in text
+    assert manifest.verify(_figures(tmp_path / "same", 1.5, 0), ref) == 0
+
+
+def test_manifest_fails_on_numbers_and_warns_on_pixels(tmp_path, capsys):
+    ref = _figures(tmp_path / "ref", 1.5, 0)
+    manifest.write(ref)
+    assert manifest.verify(_figures(tmp_path / "pixels", 1.5, 40), ref) == 0
+    out = capsys.readouterr().out
+    assert "warning" in out and "largest pixel difference 40/255" in out
+    assert manifest.verify(_figures(tmp_path / "numbers", 1.6, 0), ref) == 1
+    assert "DIFF" in capsys.readouterr().out
+    missing = _figures(tmp_path / "missing", 1.5, 0)
+    (missing / "demo_fig01_x.csv").unlink()
+    assert manifest.verify(missing, ref) == 1
+    extra = _figures(tmp_path / "extra", 1.5, 0)
+    (extra / "demo_fig02_y.csv").write_text("t\n0\n")
+    assert manifest.verify(extra, ref) == 1
+
+
+def test_committed_manifest_lists_every_notebook():
+    listed = manifest.read(ROOT / "figures" / manifest.NAME)
+    for stem in STEMS:
+        assert f"{stem}.csv" in listed and f"{stem}.png" in listed, f"{stem} missing from MANIFEST.sha256"
+
+
+def test_parameters_are_read_like_papermill():
+    assert run_notebooks.parse_parameter("duration_s=30") == ("duration_s", 30)
+    assert run_notebooks.parse_parameter("duration_s=30.5") == ("duration_s", 30.5)
+    assert run_notebooks.parse_parameter("scheme=weighted") == ("scheme", "weighted")
+    assert run_notebooks.parse_parameter("flag=true") == ("flag", True)
+    with pytest.raises(ValueError, match="KEY=VALUE"):
+        run_notebooks.parse_parameter("novalue")
+
+
+def test_unknown_stem_lists_the_valid_ones():
+    run = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "run_notebooks.py"), "no_such_notebook"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert run.returncode == 2
+    assert "no_such_notebook" in run.stderr and STEMS[0] in run.stderr
+
+
+def test_kernel_noise_is_filtered(capfd):
+    with run_notebooks.filtered_stderr():
+        os.write(2, b"[IPKernelApp] WARNING | Kernel is running over TCP without encryption. All ...\n")
+        os.write(2, b"KeyboardInterrupt caught in kernel\n")
+        os.write(2, b"a real error\n")
+    err = capfd.readouterr().err
+    assert err == "a real error\n"
+
+
+@pytest.mark.skipif(book_check.browser() is None, reason="needs Chromium (apt-get install -y chromium)")
+def test_book_check_sees_a_broken_image(tmp_path):
+    shutil.copy(ROOT / "docs" / "_static" / "book_check.js", tmp_path)
+    _png(tmp_path / "good.png", 0)
+    page = '<html><head><script src="book_check.js"></script></head><body><img src="{}"></body></html>'
+    (tmp_path / "good.html").write_text(page.format("good.png"))
+    (tmp_path / "bad.html").write_text(page.format("missing.png"))
+    chrome = book_check.browser()
+    assert book_check.check_page(chrome, tmp_path / "good.html") == []
+    assert "broken image" in book_check.check_page(chrome, tmp_path / "bad.html")[0]
