@@ -39,7 +39,13 @@ def figure_rows(readme: Path = README) -> dict[str, dict]:
         if len(cells) < 5:
             continue
         for stem in re.findall(r"`([a-z0-9_]+)`", cells[1]):
-            rows[stem] = {"paper": paper, "figure": cells[0], "status": cells[2], "caption": cells[3], "differ": cells[4]}
+            rows[stem] = {
+                "paper": paper,
+                "figure": cells[0],
+                "status": cells[2],
+                "caption": cells[3],
+                "differ": cells[4],
+            }
     return rows
 
 
@@ -49,7 +55,9 @@ def header_cell(stem: str, row: dict | None, source_link: str) -> nbformat.Noteb
         lines += [f"*{row['paper']}*, **{row['figure']}**", "", f"**Paper caption.** {row['caption']}", ""]
         if row["differ"]:
             lines += [f"**Where we differ.** {row['differ']}", ""]
-    lines += [f"Notebook source: [`notebooks/{stem}.py`]({source_link}) (executed by `make figures`; shown as run)."]
+    lines += [
+        f"Notebook source: [`notebooks/{stem}.py`]({source_link}) (executed by `make figures`; shown as run)."
+    ]
     return nbformat.v4.new_markdown_cell("\n".join(lines))
 
 
@@ -66,7 +74,10 @@ def write_sources(notebooks: Path, src: Path, out: Path) -> list[str]:
         nb = nbformat.read(Path(notebooks) / f"{stem}.ipynb", as_version=4)
         # the page is out/figures/<stem>.html; the repository root is relative to out
         link = Path("..", *([".."] * len(out.resolve().relative_to(ROOT).parts)), "notebooks", f"{stem}.py")
-        nb.cells.insert(1 if nb.cells and not nb.cells[0].source.strip() else 0, header_cell(stem, rows.get(stem), link.as_posix()))
+        nb.cells.insert(
+            1 if nb.cells and not nb.cells[0].source.strip() else 0,
+            header_cell(stem, rows.get(stem), link.as_posix()),
+        )
         nbformat.write(nb, src / "figures" / f"{stem}.ipynb")
     readme = Path("..", *([".."] * (len(src.resolve().relative_to(ROOT).parts) - 1)), "figures", "README.md")
     missing = sorted(s for s, r in rows.items() if r["status"] == "reproduced" and s not in stems)
@@ -79,7 +90,9 @@ def write_sources(notebooks: Path, src: Path, out: Path) -> list[str]:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--notebooks", type=Path, default=ROOT / "build" / "notebooks")
     parser.add_argument("--out", type=Path, default=ROOT / "build" / "book")
     parser.add_argument("--src", type=Path, default=ROOT / "build" / "book-src")

@@ -56,7 +56,13 @@ def check_page(chrome: str, page: Path) -> list[str]:
 
 
 def screenshot(chrome: str, page: Path, out: Path) -> bool:
-    cmd = [chrome, *FLAGS, "--window-size=1280,1600", f"--screenshot={out.resolve()}", page.resolve().as_uri()]
+    cmd = [
+        chrome,
+        *FLAGS,
+        "--window-size=1280,1600",
+        f"--screenshot={out.resolve()}",
+        page.resolve().as_uri(),
+    ]
     subprocess.run(cmd, capture_output=True, timeout=120)
     return out.is_file() and out.stat().st_size > 0
 
@@ -66,7 +72,10 @@ def main(argv=None) -> int:
     book = Path(argv[0]) if argv else ROOT / "build" / "book"
     chrome = browser()
     if chrome is None:
-        print("book-check needs Chromium: install it with `apt-get install -y chromium` (Debian, as root)", file=sys.stderr)
+        print(
+            "book-check needs Chromium: install it with `apt-get install -y chromium` (Debian, as root)",
+            file=sys.stderr,
+        )
         return 2
     if not (book / "index.html").is_file():
         print(f"no book in {book}: run `make figures` and `make book` first", file=sys.stderr)
@@ -76,7 +85,10 @@ def main(argv=None) -> int:
     for page in pages:
         problems = check_page(chrome, page)
         failed += bool(problems)
-        print(f"{'FAIL' if problems else 'ok  '}  {page.relative_to(book)}" + (f": {'; '.join(problems)}" if problems else ""))
+        print(
+            f"{'FAIL' if problems else 'ok  '}  {page.relative_to(book)}"
+            + (f": {'; '.join(problems)}" if problems else "")
+        )
     shot = book / "screenshot.png"
     if not screenshot(chrome, book / "index.html", shot):
         print(f"FAIL  could not save {shot}")
