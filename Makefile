@@ -83,11 +83,16 @@ figures: $(MANIFEST)
 # The figure files alone, without the manifest (what `make verify` builds in its temporary folder).
 figure-files: $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS)
 
+# The manifest (SHA-256 of every sidecar and PNG, and the sidecars' numbers in
+# figures/MANIFEST.numbers.json) is committed: the sidecars are not, and `make verify` needs it.
 $(MANIFEST): $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS) tools/manifest.py
 	$(PY) tools/manifest.py write figures
 
 manifest: $(STAMP)
 	$(PY) tools/manifest.py write figures
+
+# `make verify STEMS="a b"` checks only those figures.
+VERIFY_STEMS := $(if $(filter command line,$(origin STEMS)),--stems $(STEMS))
 
 # From scratch: a fresh figure folder, executed-notebook folder and experiment cache, so nothing
 # already computed is reused.  `make -j2 verify` passes -j2 on to the rebuild.
@@ -96,7 +101,7 @@ verify: $(STAMP)
 	echo "rebuilding every figure in $$tmp"; \
 	REPRO_CACHE=$$tmp/cache $(MAKE) --no-print-directory FIGDIR=$$tmp/figures NBDIR=$$tmp/notebooks \
 		figure-files && \
-	$(PY) tools/manifest.py verify $$tmp/figures --reference figures; \
+	$(PY) tools/manifest.py verify $$tmp/figures --reference figures $(VERIFY_STEMS); \
 	status=$$?; rm -rf "$$tmp"; exit $$status
 
 $(DOCS_STAMP): environment.toml tools/env.py | $(STAMP)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -111,6 +112,9 @@ def test_manifest_fails_on_numbers_and_warns_on_pixels(tmp_path, capsys):
     assert "warning" in out and "largest pixel difference 40/255" in out
     assert manifest.verify(_figures(tmp_path / "numbers", 1.6, 0), ref) == 1
     assert "DIFF" in capsys.readouterr().out
+    # another CPU's BLAS kernel moves the 10th digit: the bytes differ, the numbers agree
+    assert manifest.verify(_figures(tmp_path / "last_digit", 1.5000000001, 0), ref) == 0
+    assert "numbers agree" in capsys.readouterr().out
     missing = _figures(tmp_path / "missing", 1.5, 0)
     (missing / "demo_fig01_x.csv").unlink()
     assert manifest.verify(missing, ref) == 1
@@ -119,10 +123,21 @@ def test_manifest_fails_on_numbers_and_warns_on_pixels(tmp_path, capsys):
     assert manifest.verify(extra, ref) == 1
 
 
+def test_fingerprint_sees_one_value_moved_in_a_long_column(tmp_path):
+    values = np.linspace(0.0, 50.0, 20_000)
+    (tmp_path / "a.csv").write_text("t,force\n" + "".join(f"{i},{v:.10g}\n" for i, v in enumerate(values)))
+    values[12_345] *= 1.01
+    (tmp_path / "b.csv").write_text("t,force\n" + "".join(f"{i},{v:.10g}\n" for i, v in enumerate(values)))
+    agree, detail = manifest.compare(manifest.fingerprint(tmp_path / "a.csv"), manifest.fingerprint(tmp_path / "b.csv"))
+    assert not agree and "force" in detail
+
+
 def test_committed_manifest_lists_every_notebook():
     listed = manifest.read(ROOT / "figures" / manifest.NAME)
+    numbers = json.loads((ROOT / "figures" / manifest.NUMBERS).read_text())
     for stem in STEMS:
         assert f"{stem}.csv" in listed and f"{stem}.png" in listed, f"{stem} missing from MANIFEST.sha256"
+        assert f"{stem}.csv" in numbers, f"{stem} missing from {manifest.NUMBERS}"
 
 
 def test_parameters_are_read_like_papermill():
