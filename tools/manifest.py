@@ -149,7 +149,8 @@ def blas_note() -> str:
         from threadpoolctl import threadpool_info
     except ImportError:
         return "BLAS kernel unknown"
-    cores = {f"{i.get('internal_api')} {i.get('architecture')}" for i in threadpool_info() if i.get("user_api") == "blas"}
+    blas = [i for i in threadpool_info() if i.get("user_api") == "blas"]
+    cores = {f"{i.get('internal_api')} {i.get('architecture')}" for i in blas}
     return "BLAS here: " + (", ".join(sorted(cores)) or "unknown")
 
 
