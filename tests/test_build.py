@@ -128,7 +128,9 @@ def test_fingerprint_sees_one_value_moved_in_a_long_column(tmp_path):
     (tmp_path / "a.csv").write_text("t,force\n" + "".join(f"{i},{v:.10g}\n" for i, v in enumerate(values)))
     values[12_345] *= 1.01
     (tmp_path / "b.csv").write_text("t,force\n" + "".join(f"{i},{v:.10g}\n" for i, v in enumerate(values)))
-    agree, detail = manifest.compare(manifest.fingerprint(tmp_path / "a.csv"), manifest.fingerprint(tmp_path / "b.csv"))
+    agree, detail = manifest.compare(
+        manifest.fingerprint(tmp_path / "a.csv"), manifest.fingerprint(tmp_path / "b.csv")
+    )
     assert not agree and "force" in detail
 
 

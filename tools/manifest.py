@@ -83,7 +83,10 @@ def compare(want: dict, have: dict, rtol: float = RTOL) -> tuple[bool, str]:
     """(agree, detail): do two fingerprints agree to ``rtol`` of each column's scale?"""
     # by position, as the sidecars are compared elsewhere: a column renamed (a unit added) is the same data
     if want["rows"] != have["rows"] or len(want["columns"]) != len(have["columns"]):
-        return False, f"shape: {want['rows']} x {len(want['columns'])} -> {have['rows']} x {len(have['columns'])}"
+        return (
+            False,
+            f"shape: {want['rows']} x {len(want['columns'])} -> {have['rows']} x {len(have['columns'])}",
+        )
     worst, where = 0.0, ""
     for (name, a), b in zip(want["columns"].items(), have["columns"].values()):
         if "sha256" in a or "sha256" in b:
@@ -209,12 +212,16 @@ def verify(new: Path, reference: Path, stems: list[str] | None = None) -> int:
     for line in errors:
         print(f"error:   {line}")
     matched = sum(have.get(n) == d for n, d in want.items())
-    print(f"verify: {matched}/{len(want)} files identical, {len(warnings)} warning(s), {len(errors)} error(s)")
+    print(
+        f"verify: {matched}/{len(want)} files identical, {len(warnings)} warning(s), {len(errors)} error(s)"
+    )
     return 1 if errors else 0
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     w = sub.add_parser("write")
     w.add_argument("folder", type=Path)
