@@ -5,8 +5,9 @@ Nothing is executed here (myst-nb runs with ``nb_execution_mode = "off"``): the 
 
 - ``index.md``: the two papers, then figures/README.md itself (included, not copied: the status
   table has one source), then the list of figure pages;
-- one page per figure: the executed notebook, preceded by a cell with the paper's figure number,
-  the caption and "where we differ" from the figures/README.md row, and a link to the source.
+- one page per figure: the executed notebook (its markdown, code, printed claim numbers and
+  figure), with a cell after its title holding the paper's figure number, the caption and "where
+  we differ" from the figures/README.md row, and a link to the notebook source (a download).
 
 Usage: ``python docs/build.py [--notebooks build/notebooks] [--out build/book]``.
 """
@@ -14,6 +15,7 @@ Usage: ``python docs/build.py [--notebooks build/notebooks] [--out build/book]``
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import shutil
 import subprocess
@@ -25,6 +27,7 @@ import nbformat
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 README = ROOT / "figures" / "README.md"
+NOTEBOOKS = ROOT / "notebooks"
 
 
 def figure_rows(readme: Path = README) -> dict[str, dict]:
@@ -61,7 +64,7 @@ def header_cell(stem: str, row: dict | None, source_link: str) -> nbformat.Noteb
     return nbformat.v4.new_markdown_cell("\n".join(lines))
 
 
-def write_sources(notebooks: Path, src: Path, out: Path) -> list[str]:
+def write_sources(notebooks: Path, src: Path) -> list[str]:
     """Write the Sphinx source tree into ``src``; return the stems that have a page."""
     if src.exists():
         shutil.rmtree(src)
@@ -72,14 +75,18 @@ def write_sources(notebooks: Path, src: Path, out: Path) -> list[str]:
     stems = sorted(p.stem for p in Path(notebooks).glob("*.ipynb"))
     for stem in stems:
         nb = nbformat.read(Path(notebooks) / f"{stem}.ipynb", as_version=4)
-        # the page is out/figures/<stem>.html; the repository root is relative to out
-        link = Path("..", *([".."] * len(out.resolve().relative_to(ROOT).parts)), "notebooks", f"{stem}.py")
+        # relative to the page's source: MyST turns a link to a repository file into a download
+        link = os.path.relpath(NOTEBOOKS / f"{stem}.py", src / "figures")
+        titles = [
+            i
+            for i, c in enumerate(nb.cells)
+            if c.cell_type == "markdown" and c.source.lstrip().startswith("# ")
+        ]
         nb.cells.insert(
-            1 if nb.cells and not nb.cells[0].source.strip() else 0,
-            header_cell(stem, rows.get(stem), link.as_posix()),
+            titles[0] + 1 if titles else 0, header_cell(stem, rows.get(stem), Path(link).as_posix())
         )
         nbformat.write(nb, src / "figures" / f"{stem}.ipynb")
-    readme = Path("..", *([".."] * (len(src.resolve().relative_to(ROOT).parts) - 1)), "figures", "README.md")
+    readme = Path(os.path.relpath(README, src))
     missing = sorted(s for s, r in rows.items() if r["status"] == "reproduced" and s not in stems)
     index = (DOCS / "index.md").read_text()
     index = index.replace("{{README}}", readme.as_posix())
@@ -100,7 +107,7 @@ def main(argv=None) -> int:
     if not any(Path(args.notebooks).glob("*.ipynb")):
         print(f"no executed notebook in {args.notebooks}: run `make figures` first", file=sys.stderr)
         return 1
-    stems = write_sources(args.notebooks, args.src, args.out)
+    stems = write_sources(args.notebooks, args.src.resolve())
     if args.out.exists():
         shutil.rmtree(args.out)
     cmd = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-E", str(args.src), str(args.out)]

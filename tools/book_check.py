@@ -93,7 +93,8 @@ def main(argv=None) -> int:
     if not screenshot(chrome, book / "index.html", shot):
         print(f"FAIL  could not save {shot}")
         failed += 1
-    print(f"{len(pages) - failed} ok, {failed} failed (pages of {book}); screenshot {shot}")
+    print(f"pages of {book} checked; landing page screenshot in {shot}")
+    print(f"book-check: {len(pages) + 1 - failed} passed, {failed} failed")
     return 1 if failed else 0
 
 
