@@ -73,6 +73,14 @@ list:
 $(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.py $(LIB_SRC) $(DATA_SRC) | $(STAMP)
 	$(PY) tools/run_notebooks.py --output-dir $(FIGDIR) --build-dir $(NBDIR) $(RUN_ARGS) $*
 
+# Keep every file a rule made: `make figures/<stem>.png` builds the sidecar, PDF and executed
+# notebook on the way, and make would otherwise delete them as intermediate files.
+.SECONDARY:
+
+# A notebook's .ipynb is its jupytext pair, written by `make sync`, never by the build.
+notebooks/%.ipynb:
+	@echo "$@ is missing: run \`make sync\` to pair notebooks/$*.py"; exit 1
+
 # save_figure writes the PNG just before the sidecar; the notebook run above made it.
 $(FIGDIR)/%.png: $(FIGDIR)/%.csv
 	@test -s $@ || { echo "$< was written but $@ was not"; exit 1; }

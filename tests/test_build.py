@@ -27,7 +27,8 @@ def _make(*args, **env):
         cwd=ROOT,
         capture_output=True,
         text=True,
-        env={**os.environ, **env},
+        # an outer `make test` exports its own flags (jobserver, level); this make is a fresh one
+        env={k: v for k, v in {**os.environ, **env}.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL")},
         timeout=60,
     )
 
@@ -81,6 +82,9 @@ def test_one_figure_is_a_target(fresh_outputs):
     commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
     assert len(commands) == 1, run.stdout
     assert f"--output-dir {figs} --build-dir {nbs}" in commands[0] and commands[0].endswith(f" {stem}")
+    assert not [line for line in run.stdout.splitlines() if line.startswith("rm ")], (
+        "make must keep the sidecar"
+    )
 
 
 def _png(path: Path, value: int) -> None:
