@@ -75,14 +75,15 @@ $(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.
 
 # Keep every file a rule made: `make figures/<stem>.png` builds the sidecar, PDF and executed
 # notebook on the way, and make would otherwise delete them as intermediate files.
-.SECONDARY:
+.PRECIOUS: $(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb
 
 # A notebook's .ipynb is its jupytext pair, written by `make sync`, never by the build.
 notebooks/%.ipynb:
 	@echo "$@ is missing: run \`make sync\` to pair notebooks/$*.py"; exit 1
 
 # save_figure writes the PNG just before the sidecar; the notebook run above made it.
-$(FIGDIR)/%.png: $(FIGDIR)/%.csv
+# (a static pattern rule, so the sidecar is an explicit prerequisite: rebuilt when it is missing)
+$(FIG_PNGS): $(FIGDIR)/%.png: $(FIGDIR)/%.csv
 	@test -s $@ || { echo "$< was written but $@ was not"; exit 1; }
 	@touch $@
 
