@@ -25,9 +25,20 @@ STEMS    := $(sort $(filter-out _%,$(basename $(notdir $(wildcard notebooks/*.py
 # git-ignored cache, which no notebook reads).
 LIB_SRC  := $(shell find src/repro -name '*.py' -not -path '*/__pycache__/*')
 DATA_SRC := $(shell find data -type f -not -path 'data/synthetic/*' 2>/dev/null)
-FIG_PNGS := $(STEMS:%=$(FIGDIR)/%.png)
-FIG_CSVS := $(STEMS:%=$(FIGDIR)/%.csv)
-FIG_PDFS := $(STEMS:%=$(FIGDIR)/%.pdf)
+# Slowest first, so that under -j2 the longest notebook does not start last: the durations that
+# run_notebooks.py measured last time ($(NBDIR)/<stem>.seconds), else this guess for a fresh clone
+# (the 20-seed sweep of paper 1's Fig. 10, then the longest closed-loop runs), then the rest.
+SLOW_GUESS := fatigue_learning_fig10_pen_path arbitration_app02_fatigue_long \
+	arbitration_app03_high_manipulability_long arbitration_app01_manipulability_long \
+	arbitration_fig09_fatigue_experiment arbitration_app07_force_feedback \
+	arbitration_fig10_multi_metric_experiment
+MEASURED := $(shell for f in $(NBDIR)/*.seconds; do [ -f "$$f" ] && printf '%s %s\n' "$$(cat "$$f")" \
+	"$$(basename "$$f" .seconds)"; done 2>/dev/null | sort -rn | cut -d' ' -f2)
+uniq = $(if $1,$(firstword $1) $(call uniq,$(filter-out $(firstword $1),$1)))
+ORDERED := $(filter $(STEMS),$(call uniq,$(MEASURED) $(SLOW_GUESS) $(STEMS)))
+FIG_PNGS := $(ORDERED:%=$(FIGDIR)/%.png)
+FIG_CSVS := $(ORDERED:%=$(FIGDIR)/%.csv)
+FIG_PDFS := $(ORDERED:%=$(FIGDIR)/%.pdf)
 MANIFEST := figures/MANIFEST.sha256
 
 .PHONY: setup data figures figure-files list verify manifest test lint bench sync book book-check docs-setup clean help
@@ -63,7 +74,7 @@ data: $(STAMP)
 	$(PY) -m repro.synthetic.cache data
 
 list:
-	@printf '%s\n' $(STEMS)
+	@printf '%s\n' $(ORDERED)
 
 # One notebook run writes the sidecar, the PDF, the executed notebook and the PNG (a pattern rule
 # with several targets is one recipe in GNU make).  The PNG hangs on the sidecar rather than being

@@ -185,3 +185,13 @@ def test_book_check_sees_a_broken_image(tmp_path):
     chrome = book_check.browser()
     assert book_check.check_page(chrome, tmp_path / "good.html") == []
     assert "broken image" in book_check.check_page(chrome, tmp_path / "bad.html")[0]
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
+def test_slowest_notebooks_start_first(tmp_path):
+    guess = _make("list", f"NBDIR={tmp_path}").stdout.split()
+    assert sorted(guess) == STEMS and guess[0] == "fatigue_learning_fig10_pen_path"
+    (tmp_path / f"{STEMS[0]}.seconds").write_text("500.0\n")
+    (tmp_path / f"{STEMS[1]}.seconds").write_text("900.0\n")
+    measured = _make("list", f"NBDIR={tmp_path}").stdout.split()
+    assert measured[:2] == [STEMS[1], STEMS[0]] and sorted(measured) == STEMS

@@ -141,6 +141,8 @@ def main(argv=None) -> int:
         try:
             execute(stem, args.output_dir, args.build_dir, quick=args.quick, seed=args.seed, extra=extra)
             status = "ok"
+            # the Makefile starts the slowest notebooks first under -j (one file per stem: no races)
+            (args.build_dir / f"{stem}.seconds").write_text(f"{time.perf_counter() - t0:.1f}\n")
         except Exception as exc:  # report every notebook, then fail
             failed.append(stem)
             status = f"FAILED: {type(exc).__name__}: {str(exc).splitlines()[-1] if str(exc) else ''}"
