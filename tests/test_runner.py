@@ -109,6 +109,19 @@ def test_loadable_but_altered_entry_is_recomputed(tmp_path):
     assert np.array_equal(again["x"], good["x"])
 
 
+def test_unloadable_entry_with_a_matching_digest_is_recomputed(tmp_path):
+    """Belt and braces: a pickle that fails to load is recomputed by joblib, and said so."""
+    loc = tmp_path / "cache"
+    good = runner.cached(noisy_mean, 9, n=100, location=loc)
+    out = next(loc.rglob("output.pkl"))
+    out.write_bytes(b"not a pickle")
+    (out.parent / "repro.sha256").write_text(runner._file_sha256(out))
+    with pytest.warns(RuntimeWarning, match="unreadable, recomputed"):
+        again = runner.cached(noisy_mean, 9, n=100, location=loc)
+    assert np.array_equal(again["x"], good["x"])
+    assert runner._intact(out.parent), "the digest follows the recomputed entry"
+
+
 def test_cached_rejects_what_it_cannot_key():
     with pytest.raises(TypeError, match="fn"):
         runner.cached(42)

@@ -176,10 +176,10 @@ def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), locat
     entry = _entry(mf, key)
     if mf.check_call_in_cache(*key):
         if _intact(entry):
-            # joblib itself recomputes (and logs) if the pickle fails to load
-            with _quiet_joblib():
-                value = mf(*key)
-            (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
+            with _load_failures_as_warnings():
+                value = mf(*key)  # joblib recomputes and stores if the pickle fails to load
+            if not _intact(entry):
+                (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
             return value
         warnings.warn(
             f"cache entry {entry} is corrupt or incomplete; recomputing", RuntimeWarning, stacklevel=2
@@ -189,25 +189,23 @@ def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), locat
     return value
 
 
-class _quiet_joblib:
-    """Turn joblib's logged load failure into a warning (it recomputes either way)."""
-
-    def __enter__(self):
-        self.logger = logging.getLogger("joblib")
-        self.handler = _WarnHandler()
-        self.logger.addHandler(self.handler)
-        self.propagate, self.logger.propagate = self.logger.propagate, False
-
-    def __exit__(self, *exc):
-        self.logger.removeHandler(self.handler)
-        self.logger.propagate = self.propagate
-
-
 class _WarnHandler(logging.Handler):
     def emit(self, record):
-        warnings.warn(
-            f"cache entry unreadable, recomputed: {record.getMessage()[:300]}", RuntimeWarning, stacklevel=2
-        )
+        message = f"cache entry unreadable, recomputed: {record.getMessage()[:300]}"
+        warnings.warn(message, RuntimeWarning, stacklevel=2)
+
+
+@contextlib.contextmanager
+def _load_failures_as_warnings():
+    """joblib logs a result that fails to load (and recomputes it); make that a warning instead."""
+    logger, handler = logging.getLogger("joblib"), _WarnHandler()
+    logger.addHandler(handler)
+    propagate, logger.propagate = logger.propagate, False
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.propagate = propagate
 
 
 def resolve_jobs(n: int | None = None) -> int:
