@@ -1,7 +1,7 @@
 """Execute notebooks with papermill: ``make figures`` (full, one call per figure) and the tests (quick).
 
 Usage: ``python tools/run_notebooks.py [--quick] [--output-dir figures] [--build-dir build/notebooks]
-[--seed 0] [-p KEY=VALUE ...] [STEM ...]``.  Executed copies go to the build folder (git-ignored),
+[--seed 0] [-p KEY=VALUE ...] [--log-output] [STEM ...]``.  Executed copies go to the build folder (git-ignored),
 never over the sources; each notebook writes its figures to ``--output-dir`` (passed as an absolute
 path).  ``-p`` sets any other parameter of the notebook's ``parameters`` cell (values are read as
 YAML scalars, as papermill's own ``-p`` does: ``-p duration_s=30`` is a float).  Ends with a summary
@@ -11,10 +11,11 @@ line, e.g. ``26 ok, 0 failed in 182 s``; exits 1 if any notebook failed.
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import re
 import sys
-import tempfile
+import threading
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -58,28 +59,50 @@ def parse_parameter(text: str) -> tuple[str, object]:
     return key, parsed
 
 
+def _pump(read_fd: int, write_fd: int) -> None:
+    """Copy lines from ``read_fd`` to ``write_fd`` as they come, dropping the NOISE lines."""
+    with os.fdopen(read_fd, "rb", buffering=0) as source:
+        pending = b""
+        while chunk := source.read(65536):
+            pending += chunk
+            *lines, pending = pending.split(b"\n")
+            for line in lines:
+                if not any(p.search(line.decode("utf-8", "replace")) for p in NOISE):
+                    os.write(write_fd, line + b"\n")
+        if pending:
+            os.write(write_fd, pending)
+
+
 @contextmanager
 def filtered_stderr():
-    """Route fd 2 (ours and the kernel subprocess's) through a file and replay it minus NOISE."""
+    """Route fd 2 (ours and the kernel subprocess's) through a filter: live, minus the NOISE lines."""
     sys.stderr.flush()
     saved = os.dup(2)
-    with tempfile.TemporaryFile(mode="w+b") as capture:
-        os.dup2(capture.fileno(), 2)
-        try:
-            yield
-        finally:
-            sys.stderr.flush()
-            os.dup2(saved, 2)
+    read_fd, write_fd = os.pipe()
+    pump = threading.Thread(target=_pump, args=(read_fd, saved), daemon=True)
+    pump.start()
+    os.dup2(write_fd, 2)
+    os.close(write_fd)
+    try:
+        yield
+    finally:
+        sys.stderr.flush()
+        os.dup2(saved, 2)  # closes our last copy of the pipe's write end: the pump sees EOF
+        # a process still holding the pipe (an orphaned kernel) must not hang us
+        pump.join(timeout=5)
+        if not pump.is_alive():
             os.close(saved)
-            capture.seek(0)
-            text = capture.read().decode("utf-8", "replace")
-            kept = [line for line in text.splitlines(keepends=True) if not any(p.search(line) for p in NOISE)]
-            sys.stderr.write("".join(kept))
-            sys.stderr.flush()
 
 
 def execute(
-    stem: str, output_dir: Path, build_dir: Path, *, quick: bool, seed: int = 0, extra: dict | None = None
+    stem: str,
+    output_dir: Path,
+    build_dir: Path,
+    *,
+    quick: bool,
+    seed: int = 0,
+    extra: dict | None = None,
+    log_output: bool = False,
 ) -> Path:
     """Execute ``notebooks/<stem>.ipynb`` into ``build_dir`` with the standard parameters."""
     import papermill as pm
@@ -101,6 +124,7 @@ def execute(
             # Still the notebooks' folder: some notebooks read ../data relative to it.
             cwd=str(NOTEBOOKS),
             progress_bar=False,
+            log_output=log_output,
         )
     return target
 
@@ -120,7 +144,14 @@ def main(argv=None) -> int:
     parser.add_argument("--output-dir", type=Path, default=ROOT / "figures")
     parser.add_argument("--build-dir", type=Path, default=ROOT / "build" / "notebooks")
     parser.add_argument("-p", "--parameter", action="append", default=[], metavar="KEY=VALUE")
+    parser.add_argument(
+        "--log-output",
+        action="store_true",
+        help="stream the cells' output (e.g. progress bars) while they run",
+    )
     args = parser.parse_args(argv)
+    if args.log_output:  # papermill logs the cells' output at INFO
+        logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
     valid = notebook_stems()
     stems = [_stem(s) for s in args.stems] or valid
     unknown = [s for s in stems if s not in valid]
@@ -139,7 +170,15 @@ def main(argv=None) -> int:
     for stem in stems:
         t0 = time.perf_counter()
         try:
-            execute(stem, args.output_dir, args.build_dir, quick=args.quick, seed=args.seed, extra=extra)
+            execute(
+                stem,
+                args.output_dir,
+                args.build_dir,
+                quick=args.quick,
+                seed=args.seed,
+                extra=extra,
+                log_output=args.log_output,
+            )
             status = "ok"
             # the Makefile starts the slowest notebooks first under -j (one file per stem: no races)
             (args.build_dir / f"{stem}.seconds").write_text(f"{time.perf_counter() - t0:.1f}\n")
