@@ -5,11 +5,12 @@ PYTHON ?= $(shell command -v python3.11 2>/dev/null || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.setup-stamp
+LAB_STAMP := $(VENV)/.lab-stamp
 BUILD  := build
 export MPLBACKEND := Agg
 export PYTHONHASHSEED := 0
 
-.PHONY: setup data figures test lint bench sync clean help
+.PHONY: setup data figures test lint bench sync lab clean help
 
 help:
 	@echo "make figures  - set up, build synthetic datasets, execute every notebook, write figures/"
@@ -18,6 +19,7 @@ help:
 	@echo "make bench    - set up, run benchmarks/ and print the table"
 	@echo "make data     - write the cached synthetic datasets to data/"
 	@echo "make sync     - re-pair notebooks/*.py with their .ipynb (jupytext)"
+	@echo "make lab      - install the pinned JupyterLab (once) and open it on notebooks/ with the repro kernel"
 
 setup: $(STAMP)
 
@@ -47,6 +49,16 @@ test: lint
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
+
+# JupyterLab is pinned in environment.toml's `interactive` group; installed once, on first `make lab`.
+$(LAB_STAMP): $(STAMP) environment.toml
+	$(PYTHON) tools/env.py requirements interactive > $(VENV)/requirements-interactive.txt
+	$(PY) -m pip install --quiet -r $(VENV)/requirements-interactive.txt -c $(VENV)/constraints.txt
+	touch $(LAB_STAMP)
+
+LAB_ARGS ?=
+lab: $(LAB_STAMP)
+	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(LAB_ARGS)
 
 sync: $(STAMP)
 	$(VENV)/bin/jupytext --sync notebooks/*.py

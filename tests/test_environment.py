@@ -37,13 +37,22 @@ def test_pyproject_dependencies_are_generated_from_environment():
         project = tomllib.load(fh)["project"]
     spec = env.load()
     assert project["dependencies"] == env.requirement_lines(spec, ["runtime"])
-    for group in ("test", "bench"):
+    for group in env.GROUPS[1:]:
         assert project["optional-dependencies"][group] == env.requirement_lines(spec, [group])
 
 
+#: Groups that ``make setup`` installs (the others, e.g. ``interactive``, have their own targets).
+SETUP_GROUPS = ("runtime", "test", "bench")
+
+
 def test_installed_versions_match_pins():
+    """Every package of the set-up groups is installed at its pin; any other pinned package (a
+    constraint, or a group with its own target) that is installed is at its pin too."""
     spec = env.load()
-    pins = {**spec["constraints"]}
+    required = {}
+    for group in SETUP_GROUPS:
+        required.update(spec["packages"][group])
+    pins = {**spec["constraints"], **required}
     for group in env.GROUPS:
         pins.update(spec["packages"][group])
     wrong = {}
@@ -51,7 +60,8 @@ def test_installed_versions_match_pins():
         try:
             have = md.version(name)
         except md.PackageNotFoundError:
-            wrong[name] = (version, "not installed")
+            if name in required:
+                wrong[name] = (version, "not installed")
             continue
         if have != version:
             wrong[name] = (version, have)

@@ -20,7 +20,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 ENV_FILE = ROOT / "environment.toml"
 PYPROJECT = ROOT / "pyproject.toml"
-GROUPS = ("runtime", "test", "bench")
+GROUPS = ("runtime", "test", "bench", "interactive")
 _BEGIN = "# BEGIN generated from environment.toml (python tools/env.py sync-pyproject)"
 _END = "# END generated from environment.toml"
 _VERSION = re.compile(r"^[0-9][0-9A-Za-z.+!-]*$")
@@ -38,9 +38,11 @@ def load(path: Path = ENV_FILE) -> dict:
     unknown = set(packages) - set(GROUPS)
     if unknown:
         raise ValueError(f"{path}: unknown package groups {sorted(unknown)}; allowed {GROUPS}")
-    for group in GROUPS:
+    for group in GROUPS[:3]:
         if group not in packages:
             raise ValueError(f"{path}: missing [packages.{group}]")
+    for group in GROUPS[3:]:  # groups with a target of their own may be absent
+        packages.setdefault(group, {})
     constraints = raw.get("constraints", {})
     for table_name, table in [
         *((f"packages.{g}", packages[g]) for g in GROUPS),
@@ -71,7 +73,7 @@ def pyproject_block(env: dict) -> str:
     lines = [_BEGIN, "dependencies = ["]
     lines += [f'    "{r}",' for r in requirement_lines(env, ["runtime"])]
     lines += ["]", "", "[project.optional-dependencies]"]
-    for group in ("test", "bench"):
+    for group in GROUPS[1:]:
         lines.append(f"{group} = [")
         lines += [f'    "{r}",' for r in requirement_lines(env, [group])]
         lines.append("]")
