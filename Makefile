@@ -58,7 +58,7 @@ $(LAB_STAMP): $(STAMP) environment.toml
 
 LAB_ARGS ?=
 lab: $(LAB_STAMP)
-	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(LAB_ARGS)
+	$(VENV)/bin/jupyter lab --notebook-dir=notebooks --config=tools/jupyter_server_config.py $(LAB_ARGS)
 
 sync: $(STAMP)
 	$(VENV)/bin/jupytext --sync notebooks/*.py
