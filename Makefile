@@ -11,6 +11,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.setup-stamp
 DOCS_STAMP := $(VENV)/.docs-stamp
+LAB_STAMP := $(VENV)/.lab-stamp
 BUILD  := build
 export MPLBACKEND := Agg
 export PYTHONHASHSEED := 0
@@ -41,7 +42,7 @@ FIG_CSVS := $(ORDERED:%=$(FIGDIR)/%.csv)
 FIG_PDFS := $(ORDERED:%=$(FIGDIR)/%.pdf)
 MANIFEST := figures/MANIFEST.sha256
 
-.PHONY: setup data figures figure-files list verify manifest test lint bench sync book book-check docs-setup clean help
+.PHONY: setup data figures figure-files list verify manifest test lint bench sync lab book book-check docs-setup clean help
 
 help:
 	@echo "make figures             - set up, execute the notebooks whose inputs changed, write figures/ and its manifest"
@@ -56,6 +57,7 @@ help:
 	@echo "make data                - write the cached synthetic datasets to data/synthetic/"
 	@echo "make sync                - re-pair notebooks/*.py with their .ipynb (jupytext)"
 	@echo "make list                - print the notebook stems"
+	@echo "make lab                 - install the pinned JupyterLab (once) and open it on notebooks/ with the repro kernel"
 
 setup: $(STAMP)
 
@@ -124,10 +126,10 @@ verify: $(STAMP)
 	$(PY) tools/manifest.py verify $$tmp/figures --reference figures $(VERIFY_STEMS); \
 	status=$$?; rm -rf "$$tmp"; exit $$status
 
-$(DOCS_STAMP): environment.toml tools/env.py | $(STAMP)
+# Sphinx + myst-nb are pinned in environment.toml's `docs` group; installed once, on first `make book`.
+$(DOCS_STAMP): $(STAMP) environment.toml
 	$(PYTHON) tools/env.py requirements docs > $(VENV)/requirements-docs.txt
-	$(PYTHON) tools/env.py constraints docs > $(VENV)/constraints-docs.txt
-	$(PY) -m pip install --quiet -r $(VENV)/requirements-docs.txt -c $(VENV)/constraints-docs.txt
+	$(PY) -m pip install --quiet -r $(VENV)/requirements-docs.txt -c $(VENV)/constraints.txt
 	touch $(DOCS_STAMP)
 
 docs-setup: $(DOCS_STAMP)
@@ -148,6 +150,16 @@ test: lint
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
+
+# JupyterLab is pinned in environment.toml's `interactive` group; installed once, on first `make lab`.
+$(LAB_STAMP): $(STAMP) environment.toml
+	$(PYTHON) tools/env.py requirements interactive > $(VENV)/requirements-interactive.txt
+	$(PY) -m pip install --quiet -r $(VENV)/requirements-interactive.txt -c $(VENV)/constraints.txt
+	touch $(LAB_STAMP)
+
+LAB_ARGS ?=
+lab: $(LAB_STAMP)
+	$(VENV)/bin/jupyter lab --notebook-dir=notebooks --config=tools/jupyter_server_config.py $(LAB_ARGS)
 
 sync: $(STAMP)
 	$(VENV)/bin/jupytext --sync notebooks/*.py

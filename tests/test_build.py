@@ -40,45 +40,53 @@ def fresh_outputs(tmp_path):
     figs.mkdir()
     nbs.mkdir()
     future = time.time() + 3600
+    # the setup stamp too: a .venv older than environment.toml is its own (separate) staleness
+    stamp = tmp_path / "setup-stamp"
+    stamp.write_text("")
+    os.utime(stamp, (future, future))
     for stem in STEMS:
         for path in (figs / f"{stem}.png", figs / f"{stem}.pdf", figs / f"{stem}.csv", nbs / f"{stem}.ipynb"):
             path.write_text("x")
             os.utime(path, (future, future))
-    return figs, nbs
+    return figs, nbs, stamp
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
 def test_no_change_build_runs_nothing_and_is_fast(fresh_outputs):
-    figs, nbs = fresh_outputs
+    figs, nbs, stamp = fresh_outputs
     t0 = time.perf_counter()
-    run = _make("-q", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}")
+    run = _make("-q", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", f"STAMP={stamp}")
     assert run.returncode == 0, f"make thinks something is stale:\n{run.stdout}{run.stderr}"
     assert time.perf_counter() - t0 < 5
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
 def test_a_touched_notebook_rebuilds_only_its_figure(fresh_outputs):
-    figs, nbs = fresh_outputs
+    figs, nbs, stamp = fresh_outputs
     stem = STEMS[0]
-    run = _make("-n", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", f"-Wnotebooks/{stem}.py")
+    run = _make(
+        "-n", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", f"STAMP={stamp}", f"-Wnotebooks/{stem}.py"
+    )
     commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
     assert len(commands) == 1 and commands[0].endswith(f" {stem}"), run.stdout
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
 def test_a_library_change_rebuilds_every_figure(fresh_outputs):
-    figs, nbs = fresh_outputs
-    run = _make("-n", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", "-Wsrc/repro/paths.py")
+    figs, nbs, stamp = fresh_outputs
+    run = _make(
+        "-n", "figure-files", f"FIGDIR={figs}", f"NBDIR={nbs}", f"STAMP={stamp}", "-Wsrc/repro/paths.py"
+    )
     commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
     assert sorted(c.rsplit(" ", 1)[-1] for c in commands) == STEMS
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
 def test_one_figure_is_a_target(fresh_outputs):
-    figs, nbs = fresh_outputs
+    figs, nbs, stamp = fresh_outputs
     stem = STEMS[-1]
     (figs / f"{stem}.csv").unlink()  # e.g. a fresh clone: the PNG is committed, the sidecar is not
-    run = _make("-n", f"{figs}/{stem}.png", f"FIGDIR={figs}", f"NBDIR={nbs}")
+    run = _make("-n", f"{figs}/{stem}.png", f"FIGDIR={figs}", f"NBDIR={nbs}", f"STAMP={stamp}")
     commands = [line for line in run.stdout.splitlines() if "run_notebooks.py" in line]
     assert len(commands) == 1, run.stdout
     assert f"--output-dir {figs} --build-dir {nbs}" in commands[0] and commands[0].endswith(f" {stem}")

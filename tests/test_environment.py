@@ -37,24 +37,31 @@ def test_pyproject_dependencies_are_generated_from_environment():
         project = tomllib.load(fh)["project"]
     spec = env.load()
     assert project["dependencies"] == env.requirement_lines(spec, ["runtime"])
-    for group in ("test", "bench"):
+    for group in env.GROUPS[1:]:
         assert project["optional-dependencies"][group] == env.requirement_lines(spec, [group])
 
 
+#: Groups that ``make setup`` installs (the others, e.g. ``interactive``, have their own targets).
+SETUP_GROUPS = ("runtime", "test", "bench")
+
+
 def test_installed_versions_match_pins():
+    """Every package of the set-up groups is installed at its pin; any other pinned package (a
+    constraint, or a group with its own target) that is installed is at its pin too."""
     spec = env.load()
-    pins = {**spec["constraints"]}
+    required = {}
+    for group in SETUP_GROUPS:
+        required.update(spec["packages"][group])
+    pins = {**spec["constraints"], **required}
     for group in env.GROUPS:
         pins.update(spec["packages"][group])
-    if (ROOT / ".venv" / ".docs-stamp").exists():  # `make book` installed the docs group
-        pins.update(spec["docs-constraints"])
-        pins.update(spec["packages"].get("docs", {}))
     wrong = {}
     for name, version in pins.items():
         try:
             have = md.version(name)
         except md.PackageNotFoundError:
-            wrong[name] = (version, "not installed")
+            if name in required:
+                wrong[name] = (version, "not installed")
             continue
         if have != version:
             wrong[name] = (version, have)
@@ -75,11 +82,12 @@ def test_bad_environment_file_is_rejected(tmp_path):
         env.load(bad)
 
 
-def test_docs_group_is_optional_and_pinned():
+def test_docs_group_is_pinned_and_not_set_up():
     spec = env.load()
     assert {"sphinx", "myst-nb"} <= set(spec["packages"]["docs"])
-    assert "docs" not in env.GROUPS, "make setup must not install the docs group"
-    assert not set(spec["docs-constraints"]) & set(spec["constraints"]), "a pin belongs to one table"
+    assert "docs" not in SETUP_GROUPS, "make setup must not install the docs group (make book does)"
+    makefile = (ROOT / "Makefile").read_text()
+    assert "requirements runtime test bench >" in makefile and "requirements docs >" in makefile
 
 
 def test_test_group_pins_the_dask_cluster():

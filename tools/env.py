@@ -4,7 +4,7 @@ Usage (run with any Python >= 3.11; only the standard library is used):
 
     python tools/env.py check-python            # exit 1 unless this interpreter matches [environment].python
     python tools/env.py requirements GROUP...   # pinned requirement lines of the groups, one per line
-    python tools/env.py constraints [docs]      # pinned transitive dependencies, one per line
+    python tools/env.py constraints             # pinned transitive dependencies, one per line
     python tools/env.py kernel                  # the Jupyter kernel name
     python tools/env.py sync-pyproject          # rewrite pyproject.toml's dependency lists from it
     python tools/env.py check-pyproject         # exit 1 if pyproject.toml has drifted from it
@@ -20,9 +20,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 ENV_FILE = ROOT / "environment.toml"
 PYPROJECT = ROOT / "pyproject.toml"
-GROUPS = ("runtime", "test", "bench")
-#: Groups that may be absent and that `make setup` does not install (`make book` installs docs).
-OPTIONAL_GROUPS = ("docs",)
+GROUPS = ("runtime", "test", "bench", "interactive", "docs")
 _BEGIN = "# BEGIN generated from environment.toml (python tools/env.py sync-pyproject)"
 _END = "# END generated from environment.toml"
 _VERSION = re.compile(r"^[0-9][0-9A-Za-z.+!-]*$")
@@ -37,21 +35,18 @@ def load(path: Path = ENV_FILE) -> dict:
     if not isinstance(python, str) or not re.fullmatch(r"3\.\d+", python):
         raise ValueError(f"{path}: [environment].python must be 'major.minor', got {python!r}")
     packages = raw.get("packages", {})
-    unknown = set(packages) - set(GROUPS) - set(OPTIONAL_GROUPS)
+    unknown = set(packages) - set(GROUPS)
     if unknown:
-        raise ValueError(
-            f"{path}: unknown package groups {sorted(unknown)}; allowed {GROUPS + OPTIONAL_GROUPS}"
-        )
-    for group in GROUPS:
+        raise ValueError(f"{path}: unknown package groups {sorted(unknown)}; allowed {GROUPS}")
+    for group in GROUPS[:3]:
         if group not in packages:
             raise ValueError(f"{path}: missing [packages.{group}]")
+    for group in GROUPS[3:]:  # groups with a target of their own may be absent
+        packages.setdefault(group, {})
     constraints = raw.get("constraints", {})
-    docs_constraints = raw.get("docs-constraints", {})
-    groups = [g for g in (*GROUPS, *OPTIONAL_GROUPS) if g in packages]
     for table_name, table in [
-        *((f"packages.{g}", packages[g]) for g in groups),
+        *((f"packages.{g}", packages[g]) for g in GROUPS),
         ("constraints", constraints),
-        ("docs-constraints", docs_constraints),
     ]:
         for name, version in table.items():
             if not isinstance(version, str) or not _VERSION.match(version):
@@ -59,9 +54,8 @@ def load(path: Path = ENV_FILE) -> dict:
     return {
         "python": python,
         "kernel": env.get("kernel", "repro"),
-        "packages": {g: dict(packages[g]) for g in groups},
+        "packages": {g: dict(packages[g]) for g in GROUPS},
         "constraints": dict(constraints),
-        "docs-constraints": dict(docs_constraints),
     }
 
 
@@ -79,7 +73,7 @@ def pyproject_block(env: dict) -> str:
     lines = [_BEGIN, "dependencies = ["]
     lines += [f'    "{r}",' for r in requirement_lines(env, ["runtime"])]
     lines += ["]", "", "[project.optional-dependencies]"]
-    for group in ("test", "bench"):
+    for group in GROUPS[1:]:
         lines.append(f"{group} = [")
         lines += [f'    "{r}",' for r in requirement_lines(env, [group])]
         lines.append("]")
@@ -111,10 +105,7 @@ def main(argv: list[str]) -> int:
         print("\n".join(requirement_lines(env, args or ["runtime"])))
         return 0
     if cmd == "constraints":
-        pins = dict(env["constraints"])
-        if "docs" in args:
-            pins.update(env["docs-constraints"])
-        print("\n".join(f"{n}=={v}" for n, v in pins.items()))
+        print("\n".join(f"{n}=={v}" for n, v in env["constraints"].items()))
         return 0
     if cmd == "kernel":
         print(env["kernel"])
