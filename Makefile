@@ -103,11 +103,15 @@ $(FIG_PNGS): $(FIGDIR)/%.png: $(FIGDIR)/%.csv
 figures: $(MANIFEST)
 
 # The figure files alone, without the manifest (what `make verify` builds in its temporary folder).
-figure-files: $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS)
+figure-files: $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS) $(FIGDIR)/claims.csv
+
+# Every claims panel of the sidecars in one table (an explicit rule: it wins over the %.csv pattern).
+$(FIGDIR)/claims.csv: $(FIG_CSVS) tools/collect_claims.py
+	$(PY) tools/collect_claims.py $(FIGDIR)
 
 # The manifest (SHA-256 of every sidecar and PNG, and the sidecars' numbers in
 # figures/MANIFEST.numbers.json) is committed: the sidecars are not, and `make verify` needs it.
-$(MANIFEST): $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS) tools/manifest.py
+$(MANIFEST): $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS) figures/claims.csv tools/manifest.py
 	$(PY) tools/manifest.py write figures
 
 manifest: $(STAMP)
@@ -136,7 +140,7 @@ docs-setup: $(DOCS_STAMP)
 
 # Renders what build/notebooks holds (run `make figures` first); never executes a notebook.
 book: $(DOCS_STAMP)
-	$(PY) docs/build.py --notebooks $(NBDIR) --out $(BUILD)/book
+	$(PY) docs/build.py --notebooks $(NBDIR) --sidecars $(FIGDIR) --out $(BUILD)/book
 
 book-check: $(STAMP)
 	$(PY) tools/book_check.py $(BUILD)/book

@@ -13,9 +13,12 @@ from pathlib import Path
 import book_check
 import manifest
 import numpy as np
+import pandas as pd
 import pytest
 import run_notebooks
 from PIL import Image
+
+from repro.experiments.claims import Claim, claims_frame
 
 ROOT = Path(__file__).resolve().parents[1]
 STEMS = run_notebooks.notebook_stems()
@@ -44,10 +47,12 @@ def fresh_outputs(tmp_path):
     stamp = tmp_path / "setup-stamp"
     stamp.write_text("")
     os.utime(stamp, (future, future))
+    outputs = [figs / "claims.csv"]
     for stem in STEMS:
-        for path in (figs / f"{stem}.png", figs / f"{stem}.pdf", figs / f"{stem}.csv", nbs / f"{stem}.ipynb"):
-            path.write_text("x")
-            os.utime(path, (future, future))
+        outputs += [figs / f"{stem}.png", figs / f"{stem}.pdf", figs / f"{stem}.csv", nbs / f"{stem}.ipynb"]
+    for path in outputs:
+        path.write_text("x")
+        os.utime(path, (future, future))
     return figs, nbs, stamp
 
 
@@ -203,3 +208,35 @@ def test_slowest_notebooks_start_first(tmp_path):
     (tmp_path / f"{STEMS[1]}.seconds").write_text("900.0\n")
     measured = _make("list", f"NBDIR={tmp_path}").stdout.split()
     assert measured[:2] == [STEMS[1], STEMS[0]] and sorted(measured) == STEMS
+
+
+def _docs_build():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("docs_build", ROOT / "docs" / "build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_book_reads_every_figure_row_from_the_one_status_table():
+    rows = _docs_build().figure_rows()
+    for stem in STEMS:
+        assert stem in rows and rows[stem]["caption"], f"{stem}: no caption row in figures/README.md"
+
+
+def test_book_page_header_carries_caption_claims_and_source(tmp_path):
+    build = _docs_build()
+    claims = claims_frame(
+        [Claim("arbitration", "Fig. 10", "RMS force error (N)", "< 5", 0.92, "<= 5", "measured")]
+    )
+    claims.insert(0, "panel", "claims")
+    pd.concat([pd.DataFrame({"panel": ["control"], "t_s": [0.0]}), claims]).to_csv(
+        tmp_path / "demo.csv", index=False
+    )
+    found = build.claims_by_stem(tmp_path)
+    row = {"paper": "Paper 2", "figure": "Fig. 10", "caption": "A caption.", "differ": "We differ."}
+    text = build.header_cell("demo", row, "../notebooks/demo.py", found["demo"]).source
+    for needed in ("A caption.", "We differ.", "RMS force error (N)", "| 0.92 |", "(../notebooks/demo.py)"):
+        assert needed in text, f"{needed!r} missing from the page header"
+    assert build.claims_by_stem(tmp_path / "absent") == {}
