@@ -112,10 +112,10 @@ $(FIGDIR)/claims.csv: $(FIG_CSVS) tools/collect_claims.py
 # The manifest (SHA-256 of every sidecar and PNG, and the sidecars' numbers in
 # figures/MANIFEST.numbers.json) is committed: the sidecars are not, and `make verify` needs it.
 $(MANIFEST): $(FIG_PNGS) $(FIG_CSVS) $(FIG_PDFS) figures/claims.csv tools/manifest.py
-	$(PY) tools/manifest.py write figures
+	$(PY) tools/manifest.py write figures --stems $(STEMS)
 
 manifest: $(STAMP)
-	$(PY) tools/manifest.py write figures
+	$(PY) tools/manifest.py write figures --stems $(STEMS)
 
 # `make verify STEMS="a b"` checks only those figures.
 VERIFY_STEMS := $(if $(filter command line,$(origin STEMS)),--stems $(STEMS))

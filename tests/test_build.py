@@ -121,6 +121,18 @@ def test_manifest_round_trip(tmp_path, capsys):
     assert manifest.verify(_figures(tmp_path / "same", 1.5, 0), ref) == 0
 
 
+def test_manifest_lists_only_current_figures(tmp_path):
+    ref = _figures(tmp_path / "ref", 1.5, 0)
+    (ref / "old_fig09_gone.csv").write_text("t\n0\n")
+    (ref / "claims.csv").write_text("stem\n")
+    manifest.write(ref, stems=["demo_fig01_x"])
+    assert sorted(manifest.read(ref / manifest.NAME)) == [
+        "claims.csv",
+        "demo_fig01_x.csv",
+        "demo_fig01_x.png",
+    ]
+
+
 def test_manifest_fails_on_numbers_and_warns_on_pixels(tmp_path, capsys):
     ref = _figures(tmp_path / "ref", 1.5, 0)
     manifest.write(ref)

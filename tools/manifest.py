@@ -1,7 +1,7 @@
 """The figures' manifest: SHA-256 of every sidecar CSV (the numbers) and PNG (the picture).
 
 Usage:
-    python tools/manifest.py write figures          # figures/MANIFEST.sha256 and MANIFEST.numbers.json
+    python tools/manifest.py write figures [--stems STEM ...]   # MANIFEST.sha256 and MANIFEST.numbers.json
     python tools/manifest.py verify NEW_DIR [--reference figures] [--stems STEM ...]
 
 ``MANIFEST.sha256`` is in ``sha256sum`` format (``sha256sum -c MANIFEST.sha256`` works in figures/
@@ -109,8 +109,13 @@ def compare(want: dict, have: dict, rtol: float = RTOL) -> tuple[bool, str]:
     return worst <= rtol, detail
 
 
-def write(folder: Path) -> Path:
+def write(folder: Path, stems: list[str] | None = None) -> Path:
+    """Write the manifest of ``folder``; ``stems``: only these figures (and claims.csv), so the
+    files of a notebook that no longer exists are not listed."""
     found = entries(folder)
+    if stems:
+        keep = {*stems, "claims"}
+        found = {n: d for n, d in found.items() if Path(n).stem in keep}
     if not any(n.endswith(".csv") for n in found):
         raise SystemExit(f"{folder} holds no sidecar CSV: run `make figures` first")
     path = Path(folder) / NAME
@@ -225,13 +230,14 @@ def main(argv=None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     w = sub.add_parser("write")
     w.add_argument("folder", type=Path)
+    w.add_argument("--stems", nargs="*", default=None, help="list only these figures (and claims.csv)")
     v = sub.add_parser("verify")
     v.add_argument("new", type=Path)
     v.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[1] / "figures")
     v.add_argument("--stems", nargs="*", default=None, help="check only these figures")
     args = parser.parse_args(argv)
     if args.command == "write":
-        print(f"wrote {write(args.folder)} and {NUMBERS}")
+        print(f"wrote {write(args.folder, args.stems)} and {NUMBERS}")
         return 0
     return verify(args.new, args.reference, args.stems)
 
