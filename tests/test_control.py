@@ -10,7 +10,7 @@ from repro.arbitration import STATES
 from repro.arbitration.control import (
     CartesianImpedanceController,
     ImpedanceGains,
-    _orientation_error,
+    _quaternion_error,
     impedance_force,
     reference_pose,
     stiffness_for_force,
@@ -42,7 +42,26 @@ def test_orientation_error_matches_scipy_rotvec():
         r_ref = Rotation.random(random_state=rng)
         r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
         expected = (r_ref * r.inv()).as_rotvec()
-        np.testing.assert_allclose(_orientation_error(r_ref.as_matrix(), r.as_matrix()), expected, atol=1e-9)
+        got = _quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat()))
+        np.testing.assert_allclose(got, expected, atol=1e-9)
+
+
+def test_impedance_force_torque_part_and_bad_input():
+    g = ImpedanceGains()
+    down = (1.0, 0.0, 0.0, 0.0)
+    tilted = tuple((Rotation.from_rotvec([0.1, 0.0, 0.0]) * Rotation.from_quat(down)).as_quat())
+    f = impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), g, q=tilted, w=[0.0, 0.0, 0.5], q_ref=down)
+    np.testing.assert_allclose(f[3:], [-g.k_rot * 0.1, 0.0, -g.d_rot * 0.5], atol=1e-9)
+    with pytest.raises(ValueError, match="x_ref"):
+        impedance_force(np.zeros(3), np.zeros(3), [0.0, np.nan, 0.0], g)
+    with pytest.raises(ValueError, match="v"):
+        impedance_force(np.zeros(3), np.zeros(2), np.zeros(3), g)
+    with pytest.raises(ValueError, match="together"):
+        impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), g, q=down)
+    with pytest.raises(ValueError, match="unit quaternion"):
+        impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), g, q=(1, 1, 0, 0), w=np.zeros(3), q_ref=down)
+    with pytest.raises(TypeError, match="gains"):
+        impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), {"k_z": 1.0})
 
 
 def test_gains_reject_negative_and_non_numbers():
@@ -83,20 +102,6 @@ def test_static_impedance_force_equals_k_z_times_penetration_at_every_level():
             assert np.std(forces[-50:]) < 0.5
             # the TCP rests on the surface at the reference x, y
             np.testing.assert_allclose(ctrl.last["x"], [0.0, -0.5657, 0.059], atol=2e-3)
-
-
-def test_quaternion_error_matches_matrix_form():
-    from repro.arbitration.control import _quaternion_error
-
-    rng = np.random.default_rng(4)
-    for _ in range(20):
-        r_ref = Rotation.random(random_state=rng)
-        r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
-        np.testing.assert_allclose(
-            _quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat())),
-            _orientation_error(r_ref.as_matrix(), r.as_matrix()),
-            atol=1e-9,
-        )
 
 
 def test_null_space_torque_adds_no_end_point_wrench():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pybullet as p
 import pytest
+from scipy.spatial.transform import Rotation
 
 from repro.sim.iiwa import IIWA7, IiwaScene, iiwa7_urdf
 
@@ -30,7 +31,7 @@ def test_link_lengths_match_kukas_published_dimensions(scene):
         assert np.linalg.norm(flange - wrist) == pytest.approx(0.126, abs=1e-6)
     scene.reset(np.zeros(7))
     assert scene.flange_position()[2] == pytest.approx(1.266, abs=1e-6)
-    assert scene.tcp_pose()[0][2] == pytest.approx(1.266 + IIWA7.tool_length, abs=1e-6)
+    assert np.asarray(scene.tcp_pose()[0])[2] == pytest.approx(1.266 + IIWA7.tool_length, abs=1e-6)
     scene.reset(scene.q_home)
 
 
@@ -60,9 +61,9 @@ def test_jacobian_matches_finite_differences_of_fk(scene):
         dq = np.zeros(7)
         dq[j] = h
         scene.reset(q0 + dq)
-        up = scene.tcp_pose()[0]
+        up = np.asarray(scene.tcp_pose()[0])
         scene.reset(q0 - dq)
-        num[:, j] = (up - scene.tcp_pose()[0]) / (2 * h)
+        num[:, j] = (up - np.asarray(scene.tcp_pose()[0])) / (2 * h)
     scene.reset(scene.q_home)
     np.testing.assert_allclose(jac[:3], num, atol=2e-4)
     assert jac.shape == (6, 7)
@@ -70,7 +71,8 @@ def test_jacobian_matches_finite_differences_of_fk(scene):
 
 def test_home_pose_reaches_the_reference_with_tool_down(scene):
     scene.reset(scene.q_home)
-    x, r = scene.tcp_pose()
+    x, quat = scene.tcp_pose()
+    r = Rotation.from_quat(quat).as_matrix()
     np.testing.assert_allclose(x[:2], [0.0, -0.5657], atol=2e-3)
     assert x[2] == pytest.approx(0.059 + 0.005, abs=2e-3)
     assert r[:, 2] @ np.array([0, 0, -1.0]) > 0.999  # the tool's axis points down

@@ -13,7 +13,6 @@ MAX_LINES = 80
 
 #: Functions still over the limit, to be split (empty when the library is clean).
 KNOWN_LONG = {
-    "experiments/closed_loop.py:run_experiment",
     "fatigue/onset.py:trial_weights",
     "learning.py:learn_trajectory",
     "learning.py:session_claim",

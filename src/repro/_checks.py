@@ -92,3 +92,42 @@ def check_nonnegative_fields(obj, names, *, why: str = "") -> None:
             raise TypeError(f"{name} must be a finite real number, got {value!r}")
         if value < 0:
             raise ValueError(f"{name} must be >= 0{why}, got {value!r}")
+
+
+def check_vector(values, n: int, name: str) -> list:
+    """Return ``values`` as a list of ``n`` finite floats (the form the physics engine takes).
+
+    Cheap enough for a kHz loop: a list (or tuple, or float array) of floats costs one ``sum``
+    (a NaN or inf anywhere makes the sum non-finite); anything else takes the element-wise path.
+    A NaN, an infinity, a wrong length or a non-number raise naming ``name``.
+    """
+    kind = type(values)
+    if kind is np.ndarray and values.ndim == 1 and values.dtype.kind == "f":
+        values, kind = values.tolist(), list
+    if (kind is list or kind is tuple) and len(values) == n:
+        try:
+            total = sum(values)
+        except TypeError:
+            total = None
+        if type(total) is float and total - total == 0.0:
+            return values if kind is list else list(values)
+    return _check_vector_slow(values, n, name)
+
+
+def _check_vector_slow(values, n: int, name: str) -> list:
+    if isinstance(values, (str, bytes)) or values is None:
+        raise TypeError(f"{name} must be a sequence of {n} numbers, got {type(values).__name__}")
+    if isinstance(values, np.ndarray) and values.ndim != 1:
+        raise ValueError(f"{name} must be a flat vector of {n} numbers, got shape {values.shape}")
+    try:
+        out = [float(v) for v in values]
+    except TypeError:
+        raise TypeError(f"{name} must be a sequence of {n} numbers, got {type(values).__name__}") from None
+    except ValueError as exc:
+        raise TypeError(f"{name} must hold numbers: {exc}") from None
+    if len(out) != n:
+        raise ValueError(f"{name} must have {n} components, got {len(out)}")
+    bad = sum(1 for v in out if not abs(v) <= 1.7976931348623157e308)
+    if bad:
+        raise ValueError(f"{name} contains {bad} NaN or infinite value(s)")
+    return out

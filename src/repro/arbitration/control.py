@@ -2,32 +2,37 @@
 
 Eq. (3): ``F_end = K (x_ref - x) + D v`` and Eq. (4): ``x_ref = [0, -0.5657, 0.0590 - 0.2 a, 0, 0, 0]``.
 
-**Where we differ from the paper.**
+**How we read the paper, and where we differ.**
 
-* Sign of the damping: Eq. (3) writes ``+ D v``, which *adds* energy (a negative damper) and makes
-  the closed loop unstable.  We implement the stable form ``F_end = K (x_ref - x) - D v``.
+* Sign of the damping: Eq. (3) writes ``+ D v``.  We read ``v`` as the velocity *error*
+  ``xdot_ref - xdot`` with a reference that does not move (``xdot_ref = 0``), so the term is
+  ``-D xdot``: a sign convention, not an unstable law.  Implemented: ``F_end = K (x_ref - x) - D xdot``
+  (:func:`impedance_force`; the controller uses the same law).
 * Orientation: the paper's reference has zero angles; we hold the tool pointing straight down
-  (:data:`repro.sim.iiwa.TCP_DOWN_QUATERNION`) with rotational stiffness ``k_rot`` = 20 N m/rad and
-  damping ``d_rot`` = 1.5 N m s/rad (measured elsewhere: 9.9 N m s/rad at 1 kHz made joint 7 diverge).
+  (the scene's ``tool_down_quaternion``) with rotational stiffness ``k_rot`` = 20 N m/rad and
+  damping ``d_rot`` = 1.5 N m s/rad (9.9 N m s/rad at 1 kHz made joint 7 diverge).
 * z stiffness: the paper does not state K.  With the surface at the reference height of Eq. (4)
-  (z = 0.059 m), the reference sinks 0.2 a into it, so ``K_z = 50 N / 0.2 m = 250 N/m`` makes the
-  robot push with ``50 a`` N: a = 1 would be the full 50 N task force (:func:`stiffness_for_force`).
+  (:data:`REFERENCE_HEIGHT`, 0.059 m), the reference sinks 0.2 a into it, so
+  ``K_z = 50 N / 0.2 m = 250 N/m`` makes the robot push with ``50 a`` N: a = 1 would be the full
+  50 N task force (:func:`stiffness_for_force`).
 * Redundancy: the iiwa has 7 joints for a 6-D task; a joint-space spring-damper towards the
   start pose acts only in the null space of the Jacobian, so it does not change ``F_end``.
 
-Joint torques: ``tau = J^T F_end + h(q, qd) + N tau_null`` with ``h`` from PyBullet's inverse
-dynamics at zero acceleration (gravity and Coriolis), clipped to the iiwa's torque limits.  The
-commanded torques are logged by the caller (PyBullet reports zero applied torque under torque control).
+Joint torques: ``tau = J^T F_end + h(q, qd) + N tau_null`` with ``h`` the scene's inverse dynamics
+at zero acceleration (gravity and Coriolis), clipped to the robot's torque limits.  The controller
+takes the scene as an argument and never touches the physics engine itself; the commanded torques
+are logged by the caller (PyBullet reports zero applied torque under torque control).
 """
 
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import as_positive_float, as_unit_interval, check_nonnegative_fields
+from repro._checks import as_float_array, as_positive_float, as_unit_interval, check_nonnegative_fields
 
 __all__ = [
     "ImpedanceGains",
@@ -56,8 +61,16 @@ def stiffness_for_force(full_force: float = 50.0, depth: float = REFERENCE_DEPTH
 def reference_pose(
     a: float, *, height: float = REFERENCE_HEIGHT, depth: float = REFERENCE_DEPTH
 ) -> np.ndarray:
-    """The reference end-point position of Eq. (4) for arbitration value ``a`` in [0, 1], (3,) m."""
+    """The reference end-point position of Eq. (4), (3,) m.
+
+    Parameters
+    ----------
+    a : arbitration value in [0, 1] (the robot's share of the task force).
+    height : reference height at a = 0, m; ``depth`` how far it sinks at a = 1, m (Eq. 4).
+    """
     a = as_unit_interval(a, "a")
+    height = _finite(height, "height")
+    depth = as_positive_float(depth, "depth")
     return np.array([REFERENCE_XY[0], REFERENCE_XY[1], height - depth * a])
 
 
@@ -99,38 +112,19 @@ class ImpedanceGains:
         return np.array([self.d_xy, self.d_xy, self.d_z, self.d_rot, self.d_rot, self.d_rot])
 
 
-def _orientation_error(r_desired: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """Rotation vector (3,) rad, world frame, that turns ``r`` into ``r_desired`` (log map)."""
-    re = r_desired @ r.T
-    v = 0.5 * np.array([re[2, 1] - re[1, 2], re[0, 2] - re[2, 0], re[1, 0] - re[0, 1]])
-    s = float(np.linalg.norm(v))
-    c = 0.5 * (float(np.trace(re)) - 1.0)
-    if s < 1e-9:
-        return v
-    return v * (math.atan2(s, c) / s)
-
-
-def _quaternion_error(q_desired, q) -> np.ndarray:
+def _quaternion_error(q_desired, q) -> tuple:
     """Rotation vector (3,) rad, world frame, turning orientation ``q`` into ``q_desired``.
 
-    Quaternions (x, y, z, w); the same as :func:`_orientation_error` on the matrices.
-    """
-    return np.array(_quaternion_error_tuple(q_desired, q))
-
-
-def _quaternion_error_tuple(q_desired, q) -> tuple:
-    """Rotation vector (3,) rad, world frame, turning orientation ``q`` into ``q_desired``.
-
-    Plain-float form of :func:`_quaternion_error` (this runs every control period).
+    Quaternions (x, y, z, w), plain floats (this runs every control period): the log map of
+    ``q_desired * conj(q)``, taken the shorter way round.
     """
     x1, y1, z1, w1 = q_desired
     x2, y2, z2, w2 = -q[0], -q[1], -q[2], q[3]  # conjugate of q
-    # q_e = q_desired * conj(q)
     w = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
     x = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
     y = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
     z = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
-    if w < 0:  # the shorter way round
+    if w < 0:
         w, x, y, z = -w, -x, -y, -z
     s = math.sqrt(x * x + y * y + z * z)
     if s < 1e-12:
@@ -139,38 +133,82 @@ def _quaternion_error_tuple(q_desired, q) -> tuple:
     return k * x, k * y, k * z
 
 
-def impedance_force(x, v, x_ref, gains: ImpedanceGains, r=None, w=None, r_ref=None) -> np.ndarray:
-    """End-point wrench of Eq. (3), stable form: ``K (x_ref - x) - D v`` (6,) [N, N m].
+def _wrench(k, d, x, x_ref, twist, rotation_error) -> list:
+    """Eq. (3), damping on the velocity: ``K (x_ref - x) - D v`` on plain floats (6 numbers)."""
+    return [
+        k[0] * (x_ref[0] - x[0]) - d[0] * twist[0],
+        k[1] * (x_ref[1] - x[1]) - d[1] * twist[1],
+        k[2] * (x_ref[2] - x[2]) - d[2] * twist[2],
+        k[3] * rotation_error[0] - d[3] * twist[3],
+        k[4] * rotation_error[1] - d[4] * twist[4],
+        k[5] * rotation_error[2] - d[5] * twist[5],
+    ]
+
+
+def _quaternion(q, name: str) -> tuple:
+    arr = as_float_array(q, name, ndim=1)
+    if arr.shape != (4,):
+        raise ValueError(f"{name} must be a quaternion (x, y, z, w), got shape {arr.shape}")
+    norm = float(np.linalg.norm(arr))
+    if abs(norm - 1.0) > 1e-6:
+        raise ValueError(f"{name} must be a unit quaternion, got norm {norm:.6g}")
+    return tuple(arr.tolist())
+
+
+def impedance_force(x, v, x_ref, gains: ImpedanceGains, *, q=None, w=None, q_ref=None) -> np.ndarray:
+    """End-point wrench of Eq. (3): ``F = K (x_ref - x) - D v``, (6,) [N, N m].
+
+    The paper writes ``+ D v``; we read ``v`` as the velocity error ``xdot_ref - xdot`` with a
+    fixed reference (``xdot_ref = 0``), so the damping term is ``-D xdot``: a sign convention, not
+    an unstable law.  The controller computes its wrench with this same law.
 
     Parameters
     ----------
     x, v : (3,) TCP position (m) and linear velocity (m/s), world frame.
     x_ref : (3,) reference position (Eq. 4), m.
-    r, w, r_ref : (3, 3) orientation, (3,) angular velocity (rad/s), (3, 3) reference orientation;
-        omit all three for a force-only result (torque part zero).
+    gains : :class:`ImpedanceGains`.
+    q, w, q_ref : orientation quaternion (x, y, z, w), (3,) angular velocity (rad/s), reference
+        quaternion; omit all three for a force-only result (torque part zero).
     """
-    k, d = gains.stiffness, gains.damping
-    f = np.zeros(6)
-    f[:3] = k[:3] * (np.asarray(x_ref) - np.asarray(x)) - d[:3] * np.asarray(v)
-    if r is not None:
-        f[3:] = k[3:] * _orientation_error(np.asarray(r_ref), np.asarray(r)) - d[3:] * np.asarray(w)
-    return f
+    if not isinstance(gains, ImpedanceGains):
+        raise TypeError(f"gains must be an ImpedanceGains, got {type(gains).__name__}")
+    vectors = {
+        name: as_float_array(val, name, ndim=1) for name, val in (("x", x), ("v", v), ("x_ref", x_ref))
+    }
+    for name, arr in vectors.items():
+        if arr.shape != (3,):
+            raise ValueError(f"{name} must have 3 components, got shape {arr.shape}")
+    given = [name for name, val in (("q", q), ("w", w), ("q_ref", q_ref)) if val is not None]
+    if given and len(given) != 3:
+        raise ValueError(f"give q, w and q_ref together (got only {', '.join(given)})")
+    error, omega = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+    if given:
+        omega = as_float_array(w, "w", ndim=1)
+        if omega.shape != (3,):
+            raise ValueError(f"w must have 3 components, got shape {omega.shape}")
+        error = _quaternion_error(_quaternion(q_ref, "q_ref"), _quaternion(q, "q"))
+        omega = omega.tolist()
+    twist = [*vectors["v"].tolist(), *omega]
+    k, d = gains.stiffness.tolist(), gains.damping.tolist()
+    return np.array(_wrench(k, d, vectors["x"].tolist(), vectors["x_ref"].tolist(), twist, error))
 
 
 class CartesianImpedanceController:
-    """Eq. (3)-(4) on an :class:`repro.sim.iiwa.IiwaScene`: a(t) in, joint torques out.
+    """Eq. (3)-(4) on a robot scene: a(t) in, joint torques out (paper 2, Sec. II-B).
 
     Parameters
     ----------
-    scene : the robot world (its ``joint_state``, ``jacobian``, ``tcp_floats``, ``inverse_dynamics``,
-        ``q_home``, ``surface_height``, ``description``).
+    scene : the robot world, e.g. :class:`repro.sim.iiwa.IiwaScene`; the controller reads its
+        ``joint_state()``, ``jacobian(q)``, ``tcp_pose()``, ``inverse_dynamics(q, qd)``, ``q_home``,
+        ``surface_height``, ``tool_down_quaternion`` and ``description.torque_limits``.
     gains : :class:`ImpedanceGains`.
     height : reference height at a = 0 (Eq. 4), m; default the scene's surface height.
     depth : reference depth at a = 1, m (Eq. 4: 0.2).
 
     After each :meth:`command`, ``last`` holds the numbers of that control period (TCP position,
-    reference, wrench, torques, null-space torque) for logging.  Torques are clipped to the iiwa's
-    limits; the null-space spring pulls towards the scene's start pose ``q_home``.
+    reference, wrench, torques, null-space torque) for logging.  Torques are clipped to the robot's
+    limits; the null-space spring pulls towards the scene's start pose ``q_home``; the orientation
+    reference is the scene's tool-down quaternion.
     """
 
     def __init__(
@@ -187,14 +225,9 @@ class CartesianImpedanceController:
             raise TypeError(f"gains must be an ImpedanceGains, got {type(gains).__name__}")
         self.scene = scene
         self.gains = gains
-        self.height = float(scene.surface_height if height is None else height)
+        self.height = _finite(scene.surface_height if height is None else height, "height")
         self.depth = as_positive_float(depth, "depth")
-        import pybullet as p  # noqa: PLC0415
-
-        from repro.sim.iiwa import TCP_DOWN_QUATERNION  # noqa: PLC0415
-
-        self.q_ref = tuple(float(v) for v in TCP_DOWN_QUATERNION)
-        self.r_ref = np.array(p.getMatrixFromQuaternion(TCP_DOWN_QUATERNION)).reshape(3, 3)
+        self.q_ref = _quaternion(scene.tool_down_quaternion, "scene.tool_down_quaternion")
         self.q_null = np.asarray(scene.q_home, dtype=float)
         self.torque_limits = np.asarray(scene.description.torque_limits, dtype=float)
         self._q_null_list = self.q_null.tolist()
@@ -208,50 +241,28 @@ class CartesianImpedanceController:
         self.last: dict = {}
 
     def robot_force(self, a: float) -> float:
-        """Downward force (N) the robot exerts on the surface at arbitration ``a`` if the TCP rests on
-        the surface at the reference height: ``k_z * depth * a`` (50 a N with the defaults)."""
+        """Downward force (N) the robot exerts on the surface at arbitration ``a`` in [0, 1] if the
+        TCP rests on the surface at the reference height: ``k_z * depth * a`` (50 a N by default)."""
         return self.gains.k_z * self.depth * as_unit_interval(a, "a")
 
     def command(self, a: float) -> np.ndarray:
-        """Compute the joint torques (7,) N m for arbitration value ``a`` (Eq. 3-4, stable form).
+        """Joint torques (7,) N m for arbitration value ``a`` in [0, 1] (Eq. 3-4).
 
-        The caller sends them every physics step (``scene.apply_torques``) until the next command.
+        ``tau = J^T F + h(q, qd) + N tau_null``: ``F`` from :func:`impedance_force`'s law at the
+        reference of Eq. (4), ``h`` gravity and Coriolis, clipped to the torque limits.  The caller
+        holds them for the control period (``scene.advance``).
         """
+        if type(a) is not float or not 0.0 <= a <= 1.0:  # a float in range: the per-period fast path
+            a = as_unit_interval(a, "a")
         scene = self.scene
         q, qd = scene.joint_state()
         jac = scene.jacobian(q)
-        px, py, pz, quat = scene.tcp_floats()
-        tw = (jac @ qd).tolist()
-        z_ref = self.height - self.depth * float(a)
-        kx, ky, kz, kr = self._k[0], self._k[1], self._k[2], self._k[3]
-        dx, dy, dz, dr = self._d[0], self._d[1], self._d[2], self._d[3]
-        ex, ey, ez = _quaternion_error_tuple(self.q_ref, quat)
-        # Plain floats: a few numbers per period do not pay for numpy's per-call overhead.
-        wrench = [
-            kx * (REFERENCE_XY[0] - px) - dx * tw[0],
-            ky * (REFERENCE_XY[1] - py) - dy * tw[1],
-            kz * (z_ref - pz) - dz * tw[2],
-            kr * ex - dr * tw[3],
-            kr * ey - dr * tw[4],
-            kr * ez - dr * tw[5],
-        ]
+        x, quat = scene.tcp_pose()
+        twist = (jac @ qd).tolist()
+        x_ref = (REFERENCE_XY[0], REFERENCE_XY[1], self.height - self.depth * a)
+        wrench = _wrench(self._k, self._d, x, x_ref, twist, _quaternion_error(self.q_ref, quat))
         tau_task = (np.array(wrench) @ jac).tolist()
-        # Null-space posture, projected with N = I - J^T (J J^T)^-1 J so it adds no end-point wrench.
-        # For a full-rank 6 x 7 J, N = n n^T with n the unit null vector of J, whose components
-        # are the signed 6 x 6 minors of J (one batched determinant).  n is recomputed when a
-        # joint has moved by more than 1e-3 rad since (the pressing robot barely moves).
-        if self._n_at is None or max(abs(u - v) for u, v in zip(q, self._n_at)) > 1e-3:
-            n = np.linalg.det(jac[:, self._minor_cols].transpose(1, 0, 2)) * self._minor_sign
-            nn = float(n @ n)
-            self._n = (n / math.sqrt(nn)).tolist() if nn > 1e-24 else None  # None: singular J
-            self._n_at = list(q)
-        kn, dn = self.gains.k_null, self.gains.d_null
-        if self._n is None:
-            tau_null = [0.0] * 7
-        else:
-            raw = [kn * (q0 - qi) - dn * vi for q0, qi, vi in zip(self._q_null_list, q, qd)]
-            proj = sum(ni * ri for ni, ri in zip(self._n, raw))
-            tau_null = [ni * proj for ni in self._n]
+        tau_null = self._null_torque(q, qd, jac)
         bias = scene.inverse_dynamics(q, qd)
         tau = np.array(
             [
@@ -259,12 +270,9 @@ class CartesianImpedanceController:
                 for t1, t2, t3, lim in zip(tau_task, tau_null, bias, self._limits_list)
             ]
         )
-        x = np.array([px, py, pz])
-        x_ref = np.array([REFERENCE_XY[0], REFERENCE_XY[1], z_ref])
-        twist = tw
         self.last = {
-            "x": x,
-            "x_ref": x_ref,
+            "x": np.array(x),
+            "x_ref": np.array(x_ref),
             "wrench": wrench,
             "tau": tau,
             "twist": twist,
@@ -272,3 +280,31 @@ class CartesianImpedanceController:
             "null_vector": self._n,
         }
         return tau
+
+    def _null_torque(self, q, qd, jac) -> list:
+        """Posture spring-damper towards ``q_home`` projected with ``N = I - J^T (J J^T)^-1 J``.
+
+        For a full-rank 6 x 7 J, N = n n^T with n the unit null vector of J, whose components are
+        the signed 6 x 6 minors of J (one batched determinant).  n is recomputed when a joint has
+        moved by more than 1e-3 rad since (the pressing robot barely moves).
+        """
+        if self._n_at is None or max(abs(u - v) for u, v in zip(q, self._n_at)) > 1e-3:
+            n = np.linalg.det(jac[:, self._minor_cols].transpose(1, 0, 2)) * self._minor_sign
+            nn = float(n @ n)
+            self._n = (n / math.sqrt(nn)).tolist() if nn > 1e-24 else None  # None: singular J
+            self._n_at = list(q)
+        if self._n is None:
+            return [0.0] * 7
+        kn, dn = self.gains.k_null, self.gains.d_null
+        raw = [kn * (q0 - qi) - dn * vi for q0, qi, vi in zip(self._q_null_list, q, qd)]
+        proj = sum(ni * ri for ni, ri in zip(self._n, raw))
+        return [ni * proj for ni in self._n]
+
+
+def _finite(value, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return v

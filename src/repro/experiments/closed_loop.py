@@ -41,16 +41,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 import time
 from collections import deque
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, as_positive_float, check_nonnegative_fields
 from repro.arbitration import Arbiter
-from repro.arbitration.control import CartesianImpedanceController, ImpedanceGains
+from repro.arbitration.control import ImpedanceGains
 
 __all__ = [
     "PersonConfig",
@@ -59,6 +61,8 @@ __all__ = [
     "experiment",
     "ClosedLoopResult",
     "SimulatedPerson",
+    "ControlSample",
+    "ControlRecorder",
     "run_experiment",
     "steady_states",
     "lift_schedule",
@@ -324,25 +328,32 @@ class SimulatedPerson:
         rng: np.random.Generator,
         pushes: bool = True,
     ):
+        if not isinstance(config, PersonConfig):
+            raise TypeError(f"config must be a PersonConfig, got {type(config).__name__}")
+        if not isinstance(rng, np.random.Generator):
+            raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
         self.config = config
-        self.desired = float(desired_force_n)
-        self.dt = 1.0 / float(rate_hz)
+        self.desired = as_positive_float(desired_force_n, "desired_force_n")
+        rate_hz = as_positive_float(rate_hz, "rate_hz")
+        period_s = 1.0 / rate_hz
         self.pushes = bool(pushes)
         self.rng = rng
         n_delay = int(round(config.reaction_delay_s * rate_hz))
         self._seen = deque([(0.0, 0.0)] * (n_delay + 1), maxlen=n_delay + 1)
-        self._alpha = 1.0 - math.exp(-self.dt / config.time_constant_s)
-        self._rho = math.exp(-self.dt / config.noise_time_constant_s)
+        self._alpha = 1.0 - math.exp(-period_s / config.time_constant_s)
+        self._rho = math.exp(-period_s / config.noise_time_constant_s)
         self._noise_scale = config.force_noise_n * math.sqrt(1.0 - self._rho**2)
         self.intended = 0.0
         self.noise = 0.0
         self.force = 0.0
 
     def step(self, measured_force: float) -> float:
-        """One control period: see the (delayed) combined force, adjust; returns the push, N (>= 0)."""
+        """One control period: see the (delayed) combined force ``measured_force`` (N, finite),
+        adjust; returns the push, N (>= 0)."""
+        seen = _finite_float(measured_force, "measured_force")
         if not self.pushes:
             return 0.0
-        self._seen.append((float(measured_force), self.force))
+        self._seen.append((seen, self.force))
         seen_total, own = self._seen[0]  # what the person saw reaction_delay_s ago
         target = own + (self.desired - seen_total)
         self.intended += self._alpha * (target - self.intended)
@@ -353,8 +364,16 @@ class SimulatedPerson:
     def activation(
         self, force: float, m_pose: float, engagement: float = 1.0, lifting: bool = False
     ) -> float:
-        """True muscle activation (fraction of MVC) for a push ``force`` (N) in a pose of normalised
-        manipulability ``m_pose``: lower manipulability -> more activation for the same force."""
+        """True muscle activation (fraction of MVC) for a push ``force`` (N, >= 0) in a pose of
+        normalised manipulability ``m_pose`` in [0, 1]: lower manipulability -> more activation for
+        the same force; ``engagement`` (>= 0) scales the muscle's share, ``lifting`` adds the load."""
+        force = _finite_float(force, "force")
+        m_pose = _finite_float(m_pose, "m_pose")
+        engagement = _finite_float(engagement, "engagement")
+        if force < 0 or engagement < 0 or not 0.0 <= m_pose <= 1.0:
+            raise ValueError(
+                f"need force >= 0, engagement >= 0 and m_pose in [0, 1], got {force}, {engagement}, {m_pose}"
+            )
         c = self.config
         a = c.rest_activation
         if lifting:
@@ -363,6 +382,17 @@ class SimulatedPerson:
             capacity = c.max_force_n * (c.capacity_floor + (1.0 - c.capacity_floor) * m_pose)
             a += engagement * force / capacity
         return min(1.0, max(0.0, a))
+
+
+def _finite_float(value, name: str) -> float:
+    if type(value) is float and value - value == 0.0:  # the per-period fast path
+        return value
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return v
 
 
 @dataclass(frozen=True)
@@ -384,8 +414,9 @@ class ClosedLoopResult:
         envelope, Eq. 11), ``fatigue`` (V of Eq. 10), ``activation_true``; empty without a muscle.
     seeds : the integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
     timing : wall-clock seconds per part (``precompute``: skeleton stream, its manipulability
-        chain and the EMG carrier; then per part of the loop ``physics``, ``control``, ``person``,
-        ``arbitration``, ``emg_chain`` (envelope + fatigue + reading m); ``logging``; ``total``).
+        chain and the EMG carrier; then per step of the loop ``emg_chain`` (sensing: envelope,
+        fatigue, reading m), ``arbitration``, ``person``, ``control``, ``physics``, ``logging``;
+        ``total``).
     """
 
     config: ExperimentConfig
@@ -402,6 +433,309 @@ class ClosedLoopResult:
         return self.config.duration_s / self.timing["total"]
 
 
+class ControlSample(NamedTuple):
+    """One control period's numbers (SI units; m and f NaN when not measured)."""
+
+    t: float
+    a: float
+    level: float
+    m: float
+    f: float
+    desired_force: float
+    robot_force: float
+    robot_force_nominal: float
+    measured_force: float
+    human_force: float
+    activation_true: float
+    tcp_z: float
+
+
+class ControlRecorder:
+    """The control log: one :class:`ControlSample`, FSM state name and torques (7,) per period,
+    appended in time order; :meth:`frame` turns it into the result's DataFrame."""
+
+    def __init__(self):
+        self._samples: list = []
+        self._states: list = []
+        self._taus: list = []
+
+    def __len__(self) -> int:
+        return len(self._samples)
+
+    def record(self, sample: ControlSample, state: str, tau) -> None:
+        """Append the next control period."""
+        self._samples.append(sample)
+        self._states.append(state)
+        self._taus.append(tau)
+
+    def frame(self, pose) -> pd.DataFrame:
+        """The log as a DataFrame (the columns of :attr:`ClosedLoopResult.control`, in order)."""
+        n = len(self._samples)
+        values = np.array(self._samples, dtype=float).reshape(n, len(ControlSample._fields))
+        taus = np.array(self._taus, dtype=float).reshape(n, 7)
+        col = {name: values[:, i] for i, name in enumerate(ControlSample._fields)}
+        head = {"t": col.pop("t"), "pose": pose, "a": col.pop("a"), "level": col.pop("level")}
+        head["state"] = np.array(self._states, dtype=object)
+        order = ("m", "f", "desired_force", "robot_force", "robot_force_nominal", "measured_force")
+        body = {name: col.pop(name) for name in order}
+        return pd.DataFrame({**head, **body, **col, **{f"tau_{j + 1}": taus[:, j] for j in range(7)}})
+
+
+@dataclass
+class _Plan:
+    """Everything open loop, computed before the loop: clocks, skeleton stream, m, EMG carrier."""
+
+    config: ExperimentConfig
+    n_ticks: int
+    n_frames: int
+    frame_every: int  # physics steps per skeleton frame
+    emg_block: int  # EMG samples per skeleton frame
+    frames: pd.DataFrame  # t, pose, m_raw, m_norm, m, m_true (f filled in by the loop)
+    engagement: np.ndarray  # per frame
+    tick_frame: np.ndarray  # skeleton frame in effect at each control period
+    tick_lift: np.ndarray
+    emg_tick: np.ndarray  # control period whose activation drives each EMG sample
+    carrier: np.ndarray | None  # unit EMG carrier (activation 1, MVC 1), None without a muscle
+    mvc: float | None
+    t_end_s: float | None
+    seeds: dict
+
+
+def _plan(c: ExperimentConfig, seed_skeleton: int, seed_emg: int) -> _Plan:
+    """Clocks and the open-loop streams of a run (skeleton, manipulability, EMG carrier)."""
+    from repro.synthetic import human  # noqa: PLC0415
+
+    frame_every = int(round(c.physics_hz / c.skeleton_hz))
+    emg_block = int(round(c.emg_hz / c.skeleton_hz))
+    n_ticks = int(round(c.duration_s * c.control_hz))
+    n_frames = n_ticks * c.substeps // frame_every
+    if n_frames < 2:
+        raise ValueError(
+            f"duration_s={c.duration_s:g} s is too short: it must cover at least two skeleton "
+            f"frames ({2 / c.skeleton_hz:.3g} s)"
+        )
+    frames = _skeleton_frames(c, n_frames, seed_skeleton)
+    tick_t = np.arange(n_ticks) / c.control_hz
+    mvc = t_end = carrier = None
+    if c.muscle is not None:
+        muscle = human.muscle_preset(c.muscle)
+        mvc = muscle.mvc if c.mvc is None else c.mvc
+        t_end = muscle.t_end_s if c.t_end_s is None else c.t_end_s
+        # synthesize_emg is mvc * A(t) * n(t) with n(t) independent of A: draw the unit carrier n
+        # once (activation 1, MVC 1) and modulate it online by the closed-loop activation, which
+        # gives exactly synthesize_emg(activation_true, mvc=mvc, seed=...) (tested).
+        carrier = human.synthesize_emg(
+            np.ones(n_frames * emg_block), c.emg_hz, muscle.name, mvc=1.0, seed=seed_emg
+        ).emg
+    return _Plan(
+        config=c,
+        n_ticks=n_ticks,
+        n_frames=n_frames,
+        frame_every=frame_every,
+        emg_block=emg_block,
+        frames=frames,
+        engagement=np.array([_engagement(c.muscle, label) for label in frames["pose"]]),
+        tick_frame=np.minimum(
+            (np.arange(n_ticks) * c.skeleton_hz / c.control_hz + 1e-9).astype(np.int64), n_frames - 1
+        ),
+        tick_lift=lift_schedule(c, tick_t) if c.lifts else np.zeros(n_ticks, dtype=bool),
+        # EMG sample n (time n / emg_hz) is driven by the activation of control tick floor(n ctrl / emg).
+        emg_tick=(np.arange(n_frames * emg_block) * c.control_hz / c.emg_hz + 1e-9).astype(np.int64),
+        carrier=carrier,
+        mvc=mvc,
+        t_end_s=t_end,
+        seeds={"skeleton": seed_skeleton, "emg": seed_emg},
+    )
+
+
+def _skeleton_frames(c: ExperimentConfig, n_frames: int, seed: int) -> pd.DataFrame:
+    """The 30 Hz skeleton stream's manipulability chain, computed up front.
+
+    The pose schedule is open loop (the person follows it whatever the robot does), so the whole
+    stream is computed vectorised (the same numbers as
+    ``repro.manipulability.ManipulabilityEstimator`` frame by frame) and read one frame at a time.
+    """
+    from repro import manipulability as manip  # noqa: PLC0415
+    from repro.synthetic import human  # noqa: PLC0415
+
+    schedule = _cycled_schedule(c.poses, n_frames / c.skeleton_hz)
+    sk = human.skeleton_stream(schedule, c.skeleton_hz, seed=seed)
+    j = sk.joints
+    chain = manip.skeleton_manipulability(
+        j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"]
+    )
+    # What the pose truly allows (noise-free arm angles), for the person's activation model.
+    center = getattr(manip, "MODEL_CENTER", manip.PAPER_CENTER)
+    m_true = np.atleast_1d(
+        manip.normalize_manipulability(
+            manip.directional_manipulability(manip.arm_jacobian(sk.q_true)), center
+        )
+    )[:n_frames]
+    return pd.DataFrame(
+        {
+            "t": np.arange(n_frames) / c.skeleton_hz,
+            "pose": np.asarray(sk.pose, dtype=object)[:n_frames],
+            "m_raw": chain["m_raw"].to_numpy()[:n_frames],
+            "m_norm": chain["m_norm"].to_numpy()[:n_frames],
+            "m": chain["m"].to_numpy()[:n_frames],
+            "m_true": m_true,
+            "f": np.full(n_frames, np.nan),
+        }
+    )
+
+
+class _ClosedLoop:
+    """One run's loop state: sensing, arbitration, person, control, physics, recording."""
+
+    def __init__(self, plan: _Plan, rng_person, metrics, arbiter_kwargs: dict | None):
+        from repro.fatigue.chain import EmgFatigueChain  # noqa: PLC0415
+
+        c = self.config = plan.config
+        self.plan = plan
+        self.metrics = metrics
+        self.arbiter = Arbiter(rate_hz=c.control_hz, **(arbiter_kwargs or {}))
+        self.person = SimulatedPerson(
+            c.person, c.desired_force_n, c.control_hz, rng_person, pushes=c.human_pushes
+        )
+        self.chain = None
+        n_emg = plan.n_frames * plan.emg_block if c.muscle is not None else 0
+        self.emg_log = np.full((n_emg, 4), np.nan)  # raw, activation, fatigue, true activation
+        if c.muscle is not None:
+            self.chain = EmgFatigueChain(
+                c.emg_hz, plan.mvc, plan.t_end_s, c.recovery_rate, c.fatigue_threshold
+            )
+        self.recorder = ControlRecorder()
+        self.act_true = np.zeros(plan.n_ticks)
+        self.m_avg = plan.frames["m"].to_numpy()
+        self.m_true = plan.frames["m_true"].to_numpy()
+        self.f_frames = plan.frames["f"].to_numpy().copy()
+        self.m_now: float | None = None
+        self.f_now: float | None = None
+        self.measured = 0.0
+        self.frame = 0  # next skeleton frame to process
+        self.timing = dict.fromkeys(
+            ("emg_chain", "arbitration", "person", "control", "physics", "logging"), 0.0
+        )
+
+    def run(self, scene) -> None:
+        """Every control period, in order: sense, arbitrate, person, control, physics, record."""
+        from repro.arbitration.control import CartesianImpedanceController  # noqa: PLC0415
+
+        ctrl = CartesianImpedanceController(scene, self.config.gains)
+        self.full_force = ctrl.gains.k_z * ctrl.depth
+        perf, rate_hz = time.perf_counter, self.config.control_hz
+        spent = [0.0] * 6  # seconds per step, in the order of self.timing
+        for tick in range(self.plan.n_ticks):
+            t0 = perf()
+            self.sense(tick)
+            t1 = perf()
+            a = self.arbitrate(tick / rate_hz)
+            t2 = perf()
+            force_h = self.human(tick)
+            t3 = perf()
+            tau = ctrl.command(a)
+            t4 = perf()
+            self.measured = self.physics(scene, tau, force_h, ctrl.last["x"])
+            t5 = perf()
+            self.record(tick, a, force_h, ctrl)
+            spent[0] += t1 - t0
+            spent[1] += t2 - t1
+            spent[2] += t3 - t2
+            spent[3] += t4 - t3
+            spent[4] += t5 - t4
+            spent[5] += perf() - t5
+        self.timing.update(zip(self.timing, spent))
+        if self.chain is not None:  # the last frame period ends with the run
+            self.emg_block(self.plan.n_frames - 1)
+
+    def sense(self, tick: int) -> None:
+        """Read the skeleton frames captured up to now and run the EMG blocks they close.
+
+        Frame j is captured at physics step j * frame_every; the arbiter reads m and f only at
+        control periods, so handling a frame at the first control period at or after its capture
+        time changes nothing downstream.
+        """
+        plan, k0 = self.plan, tick * self.config.substeps
+        while self.frame < plan.n_frames and self.frame * plan.frame_every <= k0:
+            if self.config.use_manipulability:
+                self.m_now = float(self.m_avg[self.frame])
+            if self.chain is not None and self.frame > 0:
+                v_last = self.emg_block(self.frame - 1)
+                self.f_frames[self.frame] = v_last
+                if self.config.use_fatigue:
+                    self.f_now = v_last
+            self.frame += 1
+
+    def emg_block(self, block: int) -> float:
+        """EMG block ``block`` (the frame period just ended): raw EMG -> chain; returns the last f."""
+        n = self.plan.emg_block
+        lo = block * n
+        a_blk = self.act_true[self.plan.emg_tick[lo : lo + n]]
+        raw = self.plan.mvc * a_blk * self.plan.carrier[lo : lo + n]
+        out = self.chain.process(raw)
+        log = self.emg_log[lo : lo + n]
+        log[:, 0], log[:, 1], log[:, 2], log[:, 3] = raw, out.activation, out.fatigue, a_blk
+        return float(out.fatigue[-1])
+
+    def arbitrate(self, t: float) -> float:
+        """The FSM step on the latest m and f (or on ``metrics(t)`` when given)."""
+        if self.metrics is not None:
+            self.m_now, self.f_now = self.metrics(t)
+        return self.arbiter.step(self.m_now, self.f_now)
+
+    def human(self, tick: int) -> float:
+        """The person's push (N) for this period, and their true muscle activation."""
+        plan = self.plan
+        force_h = self.person.step(self.measured)
+        fr = plan.tick_frame[tick]
+        self.act_true[tick] = self.person.activation(
+            force_h, float(self.m_true[fr]), float(plan.engagement[fr]), bool(plan.tick_lift[tick])
+        )
+        return force_h
+
+    def physics(self, scene, tau, force_h: float, tcp) -> float:
+        """Hold the torques and the person's downward push for one control period; the load cell."""
+        scene.advance(tau, self.config.substeps, tool_force=(0.0, 0.0, -force_h), at=tcp)
+        return scene.contact_force()
+
+    def record(self, tick: int, a: float, force_h: float, ctrl) -> None:
+        """Append this period to the control log."""
+        last = ctrl.last
+        sample = ControlSample(
+            tick / self.config.control_hz,
+            a,
+            self.arbiter.level,
+            np.nan if self.m_now is None else self.m_now,
+            np.nan if self.f_now is None else self.f_now,
+            self.config.desired_force_n,
+            -last["wrench"][2],
+            self.full_force * a,  # the calculated force at rest on the surface: k_z depth a
+            self.measured,
+            force_h,
+            self.act_true[tick],
+            last["x"][2],
+        )
+        self.recorder.record(sample, self.arbiter.state, last["tau"])
+
+    def result(self, seed: int, timing: dict) -> ClosedLoopResult:
+        plan, c = self.plan, self.config
+        frames = plan.frames.assign(f=self.f_frames)
+        control = self.recorder.frame(frames["pose"].to_numpy()[plan.tick_frame])
+        e = self.emg_log
+        emg = pd.DataFrame(
+            {
+                "t": np.arange(len(e)) / c.emg_hz,
+                "emg": e[:, 0],
+                "activation": e[:, 1],
+                "fatigue": e[:, 2],
+                "activation_true": e[:, 3],
+            }
+        )
+        return ClosedLoopResult(
+            config=c, seed=seed, control=control, frames=frames, emg=emg, timing=timing, seeds=plan.seeds
+        )
+
+
 def run_experiment(
     config: ExperimentConfig | str,
     seed: int = 0,
@@ -413,6 +747,10 @@ def run_experiment(
 ) -> ClosedLoopResult:
     """Run one experiment in closed loop (PyBullet iiwa, simulated person, FSM) and log it.
 
+    Paper 2, Sec. III: precompute the open-loop streams (:func:`_plan`), then every control
+    period sense (EMG chain, m), arbitrate (FSM, Eq. 1-2), let the person push, command the
+    impedance law (Eq. 3-4) and step the physics; results as DataFrames.
+
     Parameters
     ----------
     config : an :class:`ExperimentConfig` or the name of one in :data:`EXPERIMENTS`.
@@ -421,14 +759,11 @@ def run_experiment(
     metrics : optional callable ``t -> (m, f)`` (None = not measured) that replaces the sensed
         metrics fed to the FSM at each control period (tests and what-if runs: the person, EMG and
         skeleton still run and are logged).
-    arbiter_kwargs : extra arguments for :class:`repro.arbitration.Arbiter` (e.g. ``dwell_s``).
+    arbiter_kwargs : extra arguments for :class:`repro.arbitration.Arbiter` (``low``, ``high``,
+        ``dwell_s``, ``transition_s``).
     scene_kwargs : extra arguments for :class:`repro.sim.iiwa.IiwaScene`.
     """
-    from repro import manipulability as manip  # noqa: PLC0415
-    from repro.emg.envelope import StreamingEnvelope  # noqa: PLC0415
-    from repro.fatigue.model import FatigueModel  # noqa: PLC0415
     from repro.sim.iiwa import IiwaScene  # noqa: PLC0415
-    from repro.synthetic import human  # noqa: PLC0415
 
     if isinstance(config, str):
         config = experiment(config)
@@ -437,240 +772,18 @@ def run_experiment(
     seed = as_int(seed, "seed", minimum=0)
     if duration_s is not None:
         config = config.replace(duration_s=as_positive_float(duration_s, "duration_s"))
-    c = config
-    rng_person, rng_seeds = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(2))
-    seed_skeleton, seed_emg = (int(v) for v in rng_seeds.integers(0, 2**31 - 1, size=2))
-
-    sub = c.substeps
-    frame_every = int(round(c.physics_hz / c.skeleton_hz))
-    emg_block = int(round(c.emg_hz / c.skeleton_hz))
-    n_ticks = int(round(c.duration_s * c.control_hz))
-    n_steps = n_ticks * sub
-    n_frames = n_steps // frame_every
-    if n_frames < 2:
-        raise ValueError(
-            f"duration_s={c.duration_s:g} s is too short: it must cover at least two skeleton "
-            f"frames ({2 / c.skeleton_hz:.3g} s)"
-        )
     if metrics is not None and not callable(metrics):
         raise TypeError(f"metrics must be a callable t -> (m, f) or None, got {type(metrics).__name__}")
-
-    t_prep = time.perf_counter()
-    # The pose schedule is open loop (the person follows it whatever the robot does), so the whole
-    # 30 Hz skeleton stream and its manipulability chain are computed up front (vectorised; the same
-    # numbers as repro.manipulability.ManipulabilityEstimator frame by frame) and read one frame
-    # at a time inside the loop.
-    schedule = _cycled_schedule(c.poses, n_frames / c.skeleton_hz)
-    sk = human.skeleton_stream(schedule, c.skeleton_hz, seed=seed_skeleton)
-    j = sk.joints
-    chain = manip.skeleton_manipulability(
-        j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"]
-    )
-    m_raw_f = chain["m_raw"].to_numpy()[:n_frames]
-    m_norm_f = chain["m_norm"].to_numpy()[:n_frames]
-    m_avg_f = chain["m"].to_numpy()[:n_frames]
-    # What the pose truly allows (noise-free arm angles), for the person's activation model.
-    center = getattr(manip, "MODEL_CENTER", manip.PAPER_CENTER)
-    m_true_f = np.atleast_1d(
-        manip.normalize_manipulability(
-            manip.directional_manipulability(manip.arm_jacobian(sk.q_true)), center
-        )
-    )[:n_frames]
-    frame_pose = np.asarray(sk.pose, dtype=object)[:n_frames]
-
-    muscle = human.muscle_preset(c.muscle) if c.muscle is not None else None
-    if muscle is not None:
-        mvc = muscle.mvc if c.mvc is None else c.mvc
-        t_end = muscle.t_end_s if c.t_end_s is None else c.t_end_s
-        # synthesize_emg is mvc * A(t) * n(t) with n(t) independent of A: draw the unit carrier n
-        # once (activation 1, MVC 1) and modulate it online by the closed-loop activation, which
-        # gives exactly synthesize_emg(activation_true, mvc=mvc, seed=...) (tested).
-        carrier = human.synthesize_emg(
-            np.ones(n_frames * emg_block), c.emg_hz, muscle.name, mvc=1.0, seed=seed_emg
-        ).emg
-        envelope = StreamingEnvelope(c.emg_hz, mvc=mvc)
-        fatigue = FatigueModel.from_endurance(t_end, c.recovery_rate, c.fatigue_threshold)
-    engagement = np.array([_engagement(c.muscle, label) for label in frame_pose])
-    arbiter = Arbiter(rate_hz=c.control_hz, **(arbiter_kwargs or {}))
-    person = SimulatedPerson(c.person, c.desired_force_n, c.control_hz, rng_person, pushes=c.human_pushes)
-
-    tick_t = np.arange(n_ticks) / c.control_hz
-    tick_frame = np.minimum(
-        (np.arange(n_ticks) * c.skeleton_hz / c.control_hz + 1e-9).astype(np.int64), n_frames - 1
-    )
-    tick_lift = lift_schedule(c, tick_t) if c.lifts else np.zeros(n_ticks, dtype=bool)
-
-    log = np.full((n_ticks, 13 + 7), np.nan)
-    f_frames = np.full(n_frames, np.nan)
-    emg_log = np.full((n_frames * emg_block, 4), np.nan) if muscle is not None else np.empty((0, 4))
-    levels = np.empty(n_ticks)
-    states = np.empty(n_ticks, dtype=object)
-    act_true = np.zeros(n_ticks)
-    # EMG sample n (time n / emg_hz) is driven by the activation of control tick floor(n ctrl / emg).
-    emg_tick = (np.arange(n_frames * emg_block) * c.control_hz / c.emg_hz + 1e-9).astype(np.int64)
-    prep_s = time.perf_counter() - t_prep
-
-    timing = dict.fromkeys(("physics", "control", "person", "arbitration", "emg_chain", "logging"), 0.0)
-    timing["precompute"] = prep_s
-    perf = time.perf_counter
-    t_start = perf() - prep_s
-    scene = IiwaScene(physics_hz=c.physics_hz, **(scene_kwargs or {}))
-    try:
-        import pybullet as pb  # noqa: PLC0415
-
-        ctrl = CartesianImpedanceController(scene, c.gains)
-        m_now: float | None = None
-        f_now: float | None = None
-        measured = 0.0
-        frame = 0  # next skeleton frame to process
-        client, robot, table, tool, joints = (
-            scene.client,
-            scene.robot,
-            scene.table,
-            scene.tool_link,
-            scene.joints,
-        )
-        torque_mode, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
-        set_torques, push_tool, step, contacts = (
-            pb.setJointMotorControlArray,
-            pb.applyExternalForce,
-            pb.stepSimulation,
-            pb.getContactPoints,
-        )
-        k_z_depth = c.gains.k_z * ctrl.depth
-
-        def emg_chain(block: int) -> float:
-            """EMG block ``block`` (the frame period just ended): raw EMG -> envelope -> fatigue."""
-            lo = block * emg_block
-            a_blk = act_true[emg_tick[lo : lo + emg_block]]
-            raw = mvc * a_blk * carrier[lo : lo + emg_block]
-            a_env = envelope.process_activation(raw)
-            v = fatigue.update_chunk(a_env, c.emg_hz)
-            emg_log[lo : lo + emg_block, 0] = raw
-            emg_log[lo : lo + emg_block, 1] = a_env
-            emg_log[lo : lo + emg_block, 2] = v
-            emg_log[lo : lo + emg_block, 3] = a_blk
-            return float(v[-1])
-
-        for tick in range(n_ticks):
-            k0 = tick * sub
-            # Skeleton frames captured up to now (frame j at physics step j * frame_every): the
-            # arbiter reads m and f only at control periods, so handling a frame at the first
-            # control period at or after its capture time changes nothing downstream.
-            t0 = perf()
-            while frame < n_frames and frame * frame_every <= k0:
-                if c.use_manipulability:
-                    m_now = float(m_avg_f[frame])
-                if muscle is not None and frame > 0:
-                    v_last = emg_chain(frame - 1)
-                    f_frames[frame] = v_last
-                    if c.use_fatigue:
-                        f_now = v_last
-                frame += 1
-            t1 = perf()
-            timing["emg_chain"] += t1 - t0
-            if metrics is not None:
-                m_now, f_now = metrics(tick_t[tick])
-            a = arbiter.step(m_now, f_now)
-            levels[tick] = arbiter.level
-            states[tick] = arbiter.state
-            t2 = perf()
-            force_h = person.step(measured)
-            fr_i = tick_frame[tick]
-            act_true[tick] = person.activation(
-                force_h, float(m_true_f[fr_i]), float(engagement[fr_i]), bool(tick_lift[tick])
-            )
-            t3 = perf()
-            tau = ctrl.command(a)
-            last = ctrl.last
-            x = last["x"]
-            tau_list = tau.tolist()
-            tcp = [float(x[0]), float(x[1]), float(x[2])]
-            push = [0.0, 0.0, -force_h]
-            t4 = perf()
-            # physics: torques (and the person's push) must be re-sent before every step
-            for _ in range(sub):
-                set_torques(robot, joints, torque_mode, forces=tau_list, physicsClientId=client)
-                if force_h != 0.0:
-                    push_tool(robot, tool, push, tcp, world, physicsClientId=client)
-                step(physicsClientId=client)
-            # the load cell, read at the end of the control period
-            measured = float(sum(pt[9] for pt in contacts(robot, table, physicsClientId=client)))
-            t5 = perf()
-            row = log[tick]
-            row[0] = tick_t[tick]
-            row[1] = a
-            row[2] = np.nan if m_now is None else m_now
-            row[3] = np.nan if f_now is None else f_now
-            row[4] = c.desired_force_n
-            row[5] = -last["wrench"][2]
-            row[6] = k_z_depth * a
-            row[7] = force_h
-            row[8] = act_true[tick]
-            row[9] = measured
-            row[10] = x[2]
-            row[11] = levels[tick]
-            row[13:] = tau
-            timing["arbitration"] += t2 - t1
-            timing["person"] += t3 - t2
-            timing["control"] += t4 - t3
-            timing["physics"] += t5 - t4
-            timing["logging"] += perf() - t5
-        if muscle is not None:  # the last frame period ends with the run
-            emg_chain(n_frames - 1)
-        scene.time = n_steps / c.physics_hz
-    finally:
-        scene.close()
-    timing["total"] = perf() - t_start
-
-    control = pd.DataFrame(
-        {
-            "t": log[:, 0],
-            "pose": frame_pose[tick_frame],
-            "a": log[:, 1],
-            "level": levels,
-            "state": states,
-            "m": log[:, 2],
-            "f": log[:, 3],
-            "desired_force": log[:, 4],
-            "robot_force": log[:, 5],
-            "robot_force_nominal": log[:, 6],
-            "measured_force": log[:, 9],
-            "human_force": log[:, 7],
-            "activation_true": log[:, 8],
-            "tcp_z": log[:, 10],
-            **{f"tau_{j + 1}": log[:, 13 + j] for j in range(7)},
-        }
-    )
-    fr = pd.DataFrame(
-        {
-            "t": np.arange(n_frames) / c.skeleton_hz,
-            "pose": frame_pose,
-            "m_raw": m_raw_f,
-            "m_norm": m_norm_f,
-            "m": m_avg_f,
-            "m_true": m_true_f,
-            "f": f_frames,
-        }
-    )
-    emg = pd.DataFrame(
-        {
-            "t": np.arange(len(emg_log)) / c.emg_hz,
-            "emg": emg_log[:, 0],
-            "activation": emg_log[:, 1],
-            "fatigue": emg_log[:, 2],
-            "activation_true": emg_log[:, 3],
-        }
-    )
-    return ClosedLoopResult(
-        config=c,
-        seed=seed,
-        control=control,
-        frames=fr,
-        emg=emg,
-        timing=timing,
-        seeds={"skeleton": seed_skeleton, "emg": seed_emg},
-    )
+    rng_person, rng_seeds = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(2))
+    seed_skeleton, seed_emg = (int(v) for v in rng_seeds.integers(0, 2**31 - 1, size=2))
+    t_start = time.perf_counter()
+    plan = _plan(config, seed_skeleton, seed_emg)
+    loop = _ClosedLoop(plan, rng_person, metrics, arbiter_kwargs)
+    precompute = time.perf_counter() - t_start
+    with IiwaScene(physics_hz=config.physics_hz, **(scene_kwargs or {})) as scene:
+        loop.run(scene)
+    timing = {**loop.timing, "precompute": precompute, "total": time.perf_counter() - t_start}
+    return loop.result(seed, timing)
 
 
 def steady_states(

@@ -17,7 +17,8 @@ exact (tested via forward kinematics in tests/test_iiwa.py).
 
 A tool (cylinder + spherical tip, 0.3 kg, 0.10 m) is fixed to the flange; its tip is the tool centre
 point (TCP) that touches the surface.  The surface is a static box whose top is at
-``surface_height`` (default 0.059 m, the reference height of Eq. 4 at a = 0).
+``surface_height`` (default :data:`repro.arbitration.control.REFERENCE_HEIGHT`, 0.059 m, the
+reference height of Eq. 4 at a = 0), centred under the reference point of Eq. (4).
 
 Only the tool collides with the table by default (the other links cannot reach it while
 pressing; dropping them from the collision pairs makes a physics step about 25 % cheaper).
@@ -25,7 +26,9 @@ pressing; dropping them from the collision pairs makes a physics step about 25 %
 Torque control: the default velocity motors are disabled once (VELOCITY_CONTROL, force 0), torques
 are sent with TORQUE_CONTROL before every physics step (PyBullet forgets them after each step),
 link damping is zeroed, and the dynamics calls (Jacobian, mass matrix, inverse dynamics) get Python
-lists: pybullet 3.2.7 segfaults when handed numpy arrays there.  Each :class:`IiwaScene` owns its
+lists: pybullet 3.2.7 segfaults when handed numpy arrays there.  Every method that hands a vector
+to the engine checks its length and finiteness first (a NaN torque would silently poison every
+joint).  Each :class:`IiwaScene` owns its
 own physics client, closed by :meth:`IiwaScene.close` (or ``with``).
 """
 
@@ -39,7 +42,8 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 
-from repro._checks import as_float_array, as_positive_float
+from repro._checks import as_int, as_positive_float, check_vector
+from repro.arbitration.control import REFERENCE_HEIGHT, REFERENCE_XY
 from repro.sim import OwnsClient
 
 __all__ = [
@@ -220,7 +224,7 @@ class IiwaScene(OwnsClient):
     Parameters
     ----------
     physics_hz : physics rate, Hz (>= 1000 recommended; PyBullet's fixed time step is 1/physics_hz).
-    surface_height : z of the table's top surface, m (paper's Eq. 4 reference height: 0.059).
+    surface_height : z of the table's top surface, m (default: Eq. 4's reference height, 0.059).
     tcp_start : (3,) initial TCP position, m; the arm is placed there by inverse kinematics with the
         tool pointing down.  Default: 5 mm above the surface at the x, y of Eq. (4).
     description : the robot (default :data:`IIWA7`).
@@ -228,36 +232,40 @@ class IiwaScene(OwnsClient):
     link_collisions : whether links other than the tool collide with the table (default False:
         they cannot reach it while pressing; the tool always collides).
 
-    Attributes ``robot``, ``table``, ``client`` are PyBullet ids; ``tool_link`` the tool's link index.
+    Attributes ``robot``, ``table``, ``client`` are PyBullet ids; ``tool_link`` the tool's link index;
+    ``time`` the simulated time, s; ``tool_down_quaternion`` the orientation that points the tool
+    straight down (the controller's orientation reference).
     """
 
     n_joints = 7
+    tool_down_quaternion = TCP_DOWN_QUATERNION
 
     def __init__(
         self,
         physics_hz: float = 1000.0,
-        surface_height: float = 0.059,
+        surface_height: float = REFERENCE_HEIGHT,
         tcp_start=None,
         description: Iiwa7Description = IIWA7,
         solver_iterations: int = 50,
         link_collisions: bool = False,
     ):
         self.physics_hz = as_positive_float(physics_hz, "physics_hz")
-        self.dt = 1.0 / self.physics_hz
-        self.surface_height = float(surface_height)
+        self._dt = 1.0 / self.physics_hz
+        self.surface_height = check_vector([surface_height], 1, "surface_height")[0]
+        if not isinstance(description, Iiwa7Description):
+            raise TypeError(f"description must be an Iiwa7Description, got {type(description).__name__}")
         self.description = description
+        solver_iterations = as_int(solver_iterations, "solver_iterations", minimum=1)
         if tcp_start is None:
-            tcp_start = (0.0, -0.5657, self.surface_height + 0.005)
-        tcp_start = as_float_array(tcp_start, "tcp_start", ndim=1)
-        if tcp_start.shape != (3,):
-            raise ValueError(f"tcp_start must have 3 coordinates, got shape {tcp_start.shape}")
+            tcp_start = (REFERENCE_XY[0], REFERENCE_XY[1], self.surface_height + 0.005)
+        tcp_start = check_vector(tcp_start, 3, "tcp_start")
         self.client = p.connect(p.DIRECT)
         self._closed = False
         c = self.client
         p.setGravity(0, 0, -9.81, physicsClientId=c)
         p.setPhysicsEngineParameter(
-            fixedTimeStep=self.dt,
-            numSolverIterations=int(solver_iterations),
+            fixedTimeStep=self._dt,
+            numSolverIterations=solver_iterations,
             numSubSteps=0,
             physicsClientId=c,
         )
@@ -275,6 +283,7 @@ class IiwaScene(OwnsClient):
         self._zeros = [0.0] * self.n_joints
         self._tcp_in_frame = np.array([0.0, 0.0, description.tool_length])
         self._tcp_offset = float(description.tool_length)
+        self._steps = 0
         for j in range(-1, self.tool_link + 1):
             p.changeDynamics(
                 self.robot, j, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, physicsClientId=c
@@ -297,7 +306,11 @@ class IiwaScene(OwnsClient):
             p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.25, 1], physicsClientId=c
         )
         self.table = p.createMultiBody(
-            0.0, col, vis, [0.0, -0.5657, self.surface_height - half[2]], physicsClientId=c
+            0.0,
+            col,
+            vis,
+            [REFERENCE_XY[0], REFERENCE_XY[1], self.surface_height - half[2]],
+            physicsClientId=c,
         )
         p.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=c)
         # Disable the default velocity motors once; torques are then sent every physics step.
@@ -306,15 +319,16 @@ class IiwaScene(OwnsClient):
         )
         self.q_home = self.inverse_kinematics(tcp_start)
         self.reset(self.q_home)
-        self.time = 0.0
+
+    @property
+    def time(self) -> float:
+        """Simulated time since the scene was made, s (physics steps / physics_hz)."""
+        return self._steps / self.physics_hz
 
     # -- state -----------------------------------------------------------------------------------
     def reset(self, q) -> None:
         """Put the joints at ``q`` (7,) rad with zero velocity."""
-        q = as_float_array(q, "q", ndim=1)
-        if q.shape != (7,):
-            raise ValueError(f"q must have 7 joint angles, got shape {q.shape}")
-        for j, qj in zip(self.joints, q.tolist()):
+        for j, qj in zip(self.joints, check_vector(q, self.n_joints, "q")):
             p.resetJointState(self.robot, j, qj, 0.0, physicsClientId=self.client)
 
     def joint_state(self) -> tuple[list, list]:
@@ -322,39 +336,24 @@ class IiwaScene(OwnsClient):
         states = p.getJointStates(self.robot, self.joints, physicsClientId=self.client)
         return [s[0] for s in states], [s[1] for s in states]
 
-    def tcp_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """TCP position (3,) m and orientation as a rotation matrix (3, 3) in the world frame."""
-        st = p.getLinkState(
-            self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
-        )
-        rot = np.array(p.getMatrixFromQuaternion(st[5])).reshape(3, 3)
-        return np.asarray(st[4]) + rot @ self._tcp_in_frame, rot
+    def tcp_pose(self) -> tuple[tuple, tuple]:
+        """TCP position (x, y, z) m and orientation quaternion (x, y, z, w), world frame.
 
-    def tcp_position_quaternion(self) -> tuple[np.ndarray, tuple]:
-        """TCP position (3,) m and orientation quaternion (x, y, z, w), world frame (one PyBullet call)."""
-        st = p.getLinkState(
-            self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
-        )
-        x, y, z, w = st[5]
-        d = self._tcp_in_frame[2]
-        # the TCP is d along the link frame's z axis: third column of the rotation matrix
-        pos = np.array(st[4]) + d * np.array(
-            [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]
-        )
-        return pos, st[5]
-
-    def tcp_floats(self) -> tuple[float, float, float, tuple]:
-        """TCP x, y, z (m) as floats and the orientation quaternion (x, y, z, w): the 200 Hz fast path."""
+        Plain tuples from one engine call: this runs every control period.
+        """
         st = p.getLinkState(
             self.robot, self.tool_link, computeForwardKinematics=1, physicsClientId=self.client
         )
         x, y, z, w = st[5]
         fx, fy, fz = st[4]
         d = self._tcp_offset
+        # the TCP is d along the link frame's z axis: the third column of its rotation matrix
         return (
-            fx + d * 2 * (x * z + w * y),
-            fy + d * 2 * (y * z - w * x),
-            fz + d * (1 - 2 * (x * x + y * y)),
+            (
+                fx + d * 2 * (x * z + w * y),
+                fy + d * 2 * (y * z - w * x),
+                fz + d * (1 - 2 * (x * x + y * y)),
+            ),
             st[5],
         )
 
@@ -382,7 +381,7 @@ class IiwaScene(OwnsClient):
             self.robot,
             self.tool_link,
             self._tcp_local,
-            [float(v) for v in q],
+            check_vector(q, self.n_joints, "q"),
             zeros,
             zeros,
             physicsClientId=self.client,
@@ -392,14 +391,17 @@ class IiwaScene(OwnsClient):
     def mass_matrix(self, q) -> np.ndarray:
         """(7, 7) joint-space inertia matrix, kg m^2."""
         return np.asarray(
-            p.calculateMassMatrix(self.robot, [float(v) for v in q], physicsClientId=self.client)
+            p.calculateMassMatrix(
+                self.robot, check_vector(q, self.n_joints, "q"), physicsClientId=self.client
+            )
         )
 
     def inverse_dynamics(self, q, qd, qdd=None) -> list:
         """Joint torques (N m) for q, qd, qdd: with qdd = 0, gravity plus Coriolis/centrifugal."""
-        qdd = self._zeros if qdd is None else [float(v) for v in qdd]
+        n = self.n_joints
+        qdd = self._zeros if qdd is None else check_vector(qdd, n, "qdd")
         return p.calculateInverseDynamics(
-            self.robot, [float(v) for v in q], [float(v) for v in qd], qdd, physicsClientId=self.client
+            self.robot, check_vector(q, n, "q"), check_vector(qd, n, "qd"), qdd, physicsClientId=self.client
         )
 
     def inverse_kinematics(
@@ -410,13 +412,17 @@ class IiwaScene(OwnsClient):
         Damped least squares of PyBullet, iterated from an elbow-up rest pose; the joints are left at
         the solution's pose (call :meth:`reset` to restore another).
         """
-        target = [float(v) for v in tcp_position]
+        target = check_vector(tcp_position, 3, "tcp_position")
+        orientation = check_vector(orientation, 4, "orientation")
+        if abs(math.sqrt(sum(v * v for v in orientation)) - 1.0) > 1e-6:
+            raise ValueError(f"orientation must be a unit quaternion (x, y, z, w), got {orientation}")
+        iterations = as_int(iterations, "iterations", minimum=1)
         lim = self.description.position_limits.tolist()
         rest = [-math.pi / 2, 0.6, 0.0, -1.2, 0.0, 1.3, 0.0]
         self.reset(rest)
         c = self.client
         q = rest
-        for _ in range(int(iterations)):
+        for _ in range(iterations):
             # IK targets the link frame: aim the flange so that the TCP lands on the target.
             rot = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
             flange_target = (np.asarray(target) - rot @ self._tcp_in_frame).tolist()
@@ -424,7 +430,7 @@ class IiwaScene(OwnsClient):
                 self.robot,
                 self.tool_link,
                 flange_target,
-                list(orientation),
+                orientation,
                 lowerLimits=[-v for v in lim],
                 upperLimits=lim,
                 jointRanges=[2 * v for v in lim],
@@ -443,25 +449,46 @@ class IiwaScene(OwnsClient):
             self.robot,
             self.joints,
             p.TORQUE_CONTROL,
-            forces=[float(v) for v in tau],
-            physicsClientId=self.client,
-        )
-
-    def apply_tcp_force(self, force, tcp_position) -> None:
-        """Push on the tool at ``tcp_position`` (world) with ``force`` (3,) N for the next physics step."""
-        p.applyExternalForce(
-            self.robot,
-            self.tool_link,
-            [float(v) for v in force],
-            [float(v) for v in tcp_position],
-            p.WORLD_FRAME,
+            forces=check_vector(tau, self.n_joints, "tau"),
             physicsClientId=self.client,
         )
 
     def step(self) -> None:
         """Advance the physics by one step of 1/physics_hz."""
         p.stepSimulation(physicsClientId=self.client)
-        self.time += self.dt
+        self._steps += 1
+
+    def advance(self, tau, steps: int, *, tool_force=None, at=None) -> None:
+        """Hold joint torques ``tau`` (7,) N m, and a push on the tool, for ``steps`` physics steps.
+
+        Parameters
+        ----------
+        tau : (7,) joint torques, N m, re-sent before every step (PyBullet forgets them after each).
+        steps : number of physics steps (one control period: physics_hz / control rate).
+        tool_force : (3,) force on the tool, N, world frame, applied before every step at the
+            point ``at`` (3,) m, world frame (the person's push at the TCP); None or zero: no push.
+        """
+        n = self.n_joints
+        forces = check_vector(tau, n, "tau")
+        if type(steps) is not int or steps < 1:
+            steps = as_int(steps, "steps", minimum=1)
+        push = None
+        if tool_force is not None:
+            push = check_vector(tool_force, 3, "tool_force")
+            if at is None:
+                raise ValueError("at (the point where tool_force acts, m) is needed with tool_force")
+            point = check_vector(at, 3, "at")
+            if push == [0.0, 0.0, 0.0]:
+                push = None
+        robot, joints, tool, c = self.robot, self.joints, self.tool_link, self.client
+        torque_mode, world = p.TORQUE_CONTROL, p.WORLD_FRAME
+        set_torques, push_tool, step = p.setJointMotorControlArray, p.applyExternalForce, p.stepSimulation
+        for _ in range(steps):
+            set_torques(robot, joints, torque_mode, forces=forces, physicsClientId=c)
+            if push is not None:
+                push_tool(robot, tool, push, point, world, physicsClientId=c)
+            step(physicsClientId=c)
+        self._steps += steps
 
     def contact_force(self) -> float:
         """Sum of the normal forces between robot and table, N (what a load cell under the tool reads)."""
@@ -476,16 +503,25 @@ class IiwaScene(OwnsClient):
         yaw: float = 50.0,
         pitch: float = -22.0,
     ) -> np.ndarray:
-        """(height, width, 3) uint8 RGB image of the scene (TinyRenderer, works headless)."""
+        """(height, width, 3) uint8 RGB image of the scene (TinyRenderer, works headless).
+
+        ``width``, ``height`` in pixels (1 .. 4096); the camera looks at the table from ``distance``
+        m, ``yaw`` and ``pitch`` in degrees.
+        """
+        width = as_int(width, "width", minimum=1)
+        height = as_int(height, "height", minimum=1)
+        for name, value in (("width", width), ("height", height)):
+            if value > 4096:
+                raise ValueError(f"{name} must be at most 4096 pixels, got {value}")
+        distance = as_positive_float(distance, "distance")
+        yaw, pitch = check_vector([yaw, pitch], 2, "yaw, pitch")
         c = self.client
         view = p.computeViewMatrixFromYawPitchRoll(
             [0.0, -0.3, 0.45], distance, yaw, pitch, 0, 2, physicsClientId=c
         )
         proj = p.computeProjectionMatrixFOV(45, width / height, 0.05, 10.0, physicsClientId=c)
-        img = p.getCameraImage(
-            int(width), int(height), view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=c
-        )
-        return np.reshape(np.asarray(img[2], dtype=np.uint8), (int(height), int(width), 4))[:, :, :3]
+        img = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=c)
+        return np.reshape(np.asarray(img[2], dtype=np.uint8), (height, width, 4))[:, :, :3]
 
     # -- lifetime ----------------------------------------------------------------------------------
     # close(), __enter__/__exit__ and __del__ come from repro.sim.OwnsClient.

@@ -1,0 +1,78 @@
+"""Paper 2's EMG chain as one object: raw EMG blocks in, activation and fatigue out.
+
+Paper 2 (``arbitration``), Sec. II-D, Eq. (10)-(12), Appendix C: raw EMG (mV) -> 20 Hz high-pass,
+rectification, 2 Hz low-pass, divided by the MVC and clipped to [0, 1] (the activation of
+Eq. 11, :class:`repro.emg.envelope.StreamingEnvelope`) -> fatigue index V of Eq. (10) with the
+capacity of Eq. (12) (:class:`repro.fatigue.model.FatigueModel`).  Blocks are processed in time
+order and the filter and fatigue states carry over between them, so the concatenated outputs
+equal the batch chain on the concatenated input (tested).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from repro._checks import as_float_array, check_sampling_rate
+from repro.emg.envelope import StreamingEnvelope
+from repro.fatigue.model import DEFAULT_THRESHOLD, FatigueModel
+
+__all__ = ["EmgFatigueChain", "ChainBlock"]
+
+
+@dataclass(frozen=True)
+class ChainBlock:
+    """The chain's output for one block: ``activation`` (samples,) (Eq. 11, fraction of MVC) and
+    ``fatigue`` (samples,) (V of Eq. 10 after each sample)."""
+
+    activation: np.ndarray
+    fatigue: np.ndarray
+
+
+class EmgFatigueChain:
+    """Streaming EMG -> activation (Eq. 11) -> fatigue (Eq. 10, 12) for one muscle.
+
+    Parameters
+    ----------
+    fs : EMG sampling rate, Hz (paper: 1500).
+    mvc : maximum voluntary contraction, linear-envelope mV (Eq. 11).
+    t_end_s : endurance time at 0.3 MVC, s (Eq. 12).
+    recovery_rate : R of Eq. (10), >= 0.
+    threshold : activation threshold A_th of Eq. (10), in [0, 1].
+
+    ``fatigue`` is the latest V (0 before the first block); ``n_seen`` the samples processed.
+    """
+
+    def __init__(
+        self,
+        fs: float,
+        mvc: float,
+        t_end_s: float,
+        recovery_rate: float = 0.1,
+        threshold: float = DEFAULT_THRESHOLD,
+    ):
+        self.fs = check_sampling_rate(fs, "fs")
+        self.envelope = StreamingEnvelope(self.fs, mvc=mvc)
+        self.model = FatigueModel.from_endurance(t_end_s, recovery_rate, threshold)
+
+    @property
+    def fatigue(self) -> float:
+        """The latest fatigue index V in [0, 1]."""
+        return float(self.model.state)
+
+    @property
+    def n_seen(self) -> int:
+        """Number of EMG samples processed since construction or :meth:`reset`."""
+        return self.envelope.n_seen
+
+    def process(self, raw) -> ChainBlock:
+        """Run the next block of raw EMG, (samples,) mV, through the chain (Eq. 11, then Eq. 10)."""
+        x = as_float_array(raw, "raw", ndim=1)
+        activation = self.envelope.process_activation(x)
+        return ChainBlock(activation=activation, fatigue=self.model.update_chunk(activation, self.fs))
+
+    def reset(self) -> None:
+        """Back to rest: filters at rest, V = 0."""
+        self.envelope.reset()
+        self.model.reset(0.0)
