@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Appendix Fig. 1 — long results of the manipulability experiment
 #
@@ -24,37 +22,50 @@
 # Sec. III-B).  The extended version of Fig. 8: the pose sequence HMP, MMP, LMP, MMP, HMP, LMP,
 # HMP (2 min) repeated twice without a break, manipulability-only arbitration, the simulated
 # KUKA iiwa 7 R800 pressing with a(t) · 50 N (closed loop, `repro.experiments.closed_loop.run_experiment`).
-# Rows: (0) m, f (not measured) and a; (1) calculated robot force and measured force.
+# Rows: (0) m, f (not measured) and a; (1) calculated robot force (dashed) and measured force.
 #
 # **Where we differ from the paper.** Simulated person and skeleton (`repro.synthetic.human`);
 # the paper's long plot is one longer recording of a subject, ours two consecutive repetitions of
-# the schedule.  Impedance law with −D v (the paper's +D v is unstable), K_z = 250 N/m.
+# the schedule.  Eq. (3)'s `+D v` is read as damping on the velocity error, implemented as `−D ẋ`;
+# K_z = 250 N/m.  The FSM's dwell is counted from the start of a transition.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, skeleton and robot
-repetitions = 2
-quick_duration_s = 16.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+repetitions: int = 2  # of the 2-minute schedule
+quick_duration_s: float = 16.0  # quick: the whole schedule compressed into this time
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import claims, control_frame, plot_forces, plot_metrics
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.experiments.arbitration import claims, control_frame, figure_config, figure_run, run_summary
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import plot_forces, plot_metrics
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    repetitions=repetitions,
+    quick_duration_s=quick_duration_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
 use_style()
-config = experiment("manipulability")
-config = config.replace(duration_s=config.duration_s * repetitions)
-if quick:
-    scale = quick_duration_s / config.duration_s
-    config = config.replace(
-        duration_s=quick_duration_s, poses=tuple((p, d * scale * repetitions) for p, d in config.poses)
-    )
-result = run_experiment(config, seed=seed)
-print(f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s")
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "manipulability", quick=p.quick, quick_duration_s=p.quick_duration_s, repetitions=p.repetitions
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
+print(run_summary(result))
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(12, 5.5), sharex=True)
@@ -65,13 +76,8 @@ axes[1].set_title("(1,0) calculated robot force and measured force")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
-save_figure(
-    fig,
-    "arbitration_app01_manipulability_long",
-    {"control": control_frame(result), "claims": table},
-    output_dir,
-    allow_nan=["m", "f"],
-)
+data = {"control": control_frame(result), "claims": table}
+save_figure(fig, "arbitration_app01_manipulability_long", data, p.output_dir, allow_nan=["m", "f"])
 
 # %%
 table

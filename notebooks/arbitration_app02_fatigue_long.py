@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Appendix Fig. 2 — long results of the fatigue experiment, both recovery rates
 #
@@ -24,61 +22,92 @@
 # Sec. III-C).  The fatigue experiment (anterior deltoid, a 5 s and a 10 s lift every 80 s, five
 # minutes, fatigue-only arbitration) run in closed loop for both recovery rates the paper tried,
 # R = 0.1 and R = 0.5.  Rows: (0) f and a for R = 0.1; (1) the same for R = 0.5; (2) calculated
-# robot force and measured force for both; (3) raw EMG, normalised envelope and f (R = 0.1).
+# robot force (solid) and measured force (dashed) for both; (3) raw EMG, normalised envelope and
+# f (R = 0.1).
 #
 # **Where we differ from the paper.** The paper gives no anterior-deltoid MVC/T_end or lifting
 # schedule: ours are `repro.synthetic.human.MUSCLES["anterior_deltoid"]` (0.25 mV, 60 s) and the
-# schedule above.  The person does not press on the robot.  Impedance law with −D v, K_z = 250 N/m.
+# schedule above.  The person does not press on the robot.  Eq. (3)'s `+D v` is read as damping
+# on the velocity error, implemented as `−D ẋ`; K_z = 250 N/m.  The FSM's dwell is counted from
+# the start of a transition.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, EMG and robot
-recovery_rates = (0.1, 0.5)
-duration_s = 300.0
-quick_duration_s = 10.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 300.0
+quick_duration_s: float = 10.0  # quick: one 7 s lift early on
+recovery_rates: list = [0.1, 0.5]  # R of Eq. (10), one run each
+activation_threshold: float = 0.05  # A_th of Eq. (10)
+mvc: float = 0.25  # MVC of Eq. (11), mV (the anterior deltoid preset)
+t_end_s: float = 60.0  # T_end of Eq. (12), s (the anterior deltoid preset)
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from repro.experiments.arbitration import claims, control_frame, emg_frame, plot_emg, plot_metrics
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.experiments.arbitration import claims, control_frame, emg_frame, figure_config, figure_run
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import plot_emg, plot_forces_compare, plot_metrics
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    recovery_rates=recovery_rates,
+    activation_threshold=activation_threshold,
+    mvc=mvc,
+    t_end_s=t_end_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
 use_style()
-results = {}
-for r_rate in recovery_rates:
-    config = experiment("fatigue", recovery_rate=r_rate, duration_s=duration_s)
-    if quick:
-        config = config.replace(duration_s=quick_duration_s, lifts=((1.0, 7.0),), lift_period_s=0.0)
-    results[r_rate] = run_experiment(config, seed=seed)
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+knobs = dict(activation_threshold=p.activation_threshold, mvc=p.mvc, t_end_s=p.t_end_s)
+results = {
+    f"R = {r:g}": figure_run(
+        figure_config(
+            "fatigue",
+            quick=p.quick,
+            quick_duration_s=p.quick_duration_s,
+            quick_lift=(1.0, 7.0),
+            duration_s=p.duration_s,
+            recovery=r,
+            **knobs,
+        ),
+        seed=p.seed,
+        fsm=fsm,
+    )
+    for r in p.recovery_rates
+}
 
 # %%
-fig, axes = plt.subplots(len(recovery_rates) + 2, 1, figsize=(12, 9), sharex=True)
-for ax, (r_rate, res) in zip(axes, results.items()):
+fig, axes = plt.subplots(len(results) + 2, 1, figsize=(12, 9), sharex=True)
+for ax, (label, res) in zip(axes, results.items()):
     plot_metrics(ax, res)
-    ax.set_title(f"fatigue f and arbitration a, R = {r_rate:g}")
-ax = axes[len(recovery_rates)]
-for r_rate, res in results.items():
-    c = res.control
-    ax.plot(c["t"], c["robot_force"], lw=1.2, label=f"robot (calculated), R = {r_rate:g}")
-    ax.plot(c["t"], c["measured_force"], lw=0.8, ls="--", label=f"measured, R = {r_rate:g}")
-ax.set_ylabel("force (N)")
-ax.legend(loc="upper right", ncol=2)
-ax.set_title("calculated robot force and measured exerted force")
+    ax.set_title(f"fatigue f and arbitration a, {label}")
+plot_forces_compare(axes[len(results)], results)
+axes[len(results)].set_title("calculated robot force and measured exerted force")
 first = next(iter(results))
 plot_emg(axes[-1], results[first])
-axes[-1].set_title(f"raw EMG, normalised linear envelope, fatigue f (R = {first:g})")
+axes[-1].set_title(f"raw EMG, normalised linear envelope, fatigue f ({first})")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 data = {}
-for r_rate, res in results.items():
-    data[f"control R={r_rate:g}"] = control_frame(res)
-    data[f"claims R={r_rate:g}"] = claims(res)
+for r, res in zip(p.recovery_rates, results.values()):
+    data[f"control R={r:g}"] = control_frame(res)
+    data[f"claims R={r:g}"] = claims(res)
 data["emg"] = emg_frame(results[first])
-save_figure(fig, "arbitration_app02_fatigue_long", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_app02_fatigue_long", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # With R = 0.5 the muscle recovers five times faster (recovery time constant C_F / R), so the
@@ -86,4 +115,4 @@ save_figure(fig, "arbitration_app02_fatigue_long", data, output_dir, allow_nan=[
 # lasts longer (the paper's subject preferred R = 0.1 for the anterior deltoid).
 
 # %%
-pd.concat({f"R={k:g}": claims(v) for k, v in results.items()})
+pd.concat({label: claims(res) for label, res in results.items()})

@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Appendix Fig. 3 — long results of the high-manipulability experiment
 #
@@ -24,21 +22,29 @@
 # Sec. III-E).  The high-manipulability multi-metric experiment (triceps, MVC 0.17 mV,
 # T_end 94.6 s, the person keeps the high manipulability pose and presses with the simulated
 # KUKA iiwa 7 R800 on the surface) run for five minutes, for R = 0.5 (the paper's choice) and
-# R = 0.1.  Rows: (0) f, m, a for R = 0.5; (1) the same for R = 0.1; (2) measured combined force
-# and calculated robot force for both; (3) raw EMG, envelope and f (R = 0.5).
+# R = 0.1.  Rows: (0) f, m, a for R = 0.5; (1) the same for R = 0.1; (2) calculated robot force
+# (solid) and measured combined force (dashed) for both; (3) raw EMG, envelope and f (R = 0.5).
 #
-# **Where we differ from the paper.** Simulated person, EMG and skeleton; impedance law with −D v,
-# K_z = 250 N/m.  The paper's subject reached the high fatigue state only in the first two loops;
-# the episode table at the end says what our model does over the longer run.
+# **Where we differ from the paper.** Simulated person, EMG and skeleton; Eq. (3)'s `+D v` is read
+# as damping on the velocity error, implemented as `−D ẋ`; K_z = 250 N/m.  The FSM's dwell is
+# counted from the start of a transition.  The paper's subject reached the high fatigue state
+# only in the first two loops; the episode table at the end says what our model does over the
+# longer run.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, EMG, skeleton and robot
-recovery_rates = (0.5, 0.1)
-duration_s = 300.0
-quick_duration_s = 10.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 300.0
+quick_duration_s: float = 10.0
+recovery_rates: list = [0.5, 0.1]  # R of Eq. (10), one run each
+activation_threshold: float = 0.05  # A_th of Eq. (10)
+mvc: float = 0.17  # MVC of Eq. (11), mV (Sec. III-E)
+t_end_s: float = 94.6  # T_end of Eq. (12), s (Sec. III-E)
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
@@ -49,49 +55,69 @@ from repro.experiments.arbitration import (
     control_frame,
     emg_frame,
     fatigue_episodes,
-    plot_emg,
-    plot_metrics,
+    figure_config,
+    figure_run,
 )
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import plot_emg, plot_forces_compare, plot_metrics
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    recovery_rates=recovery_rates,
+    activation_threshold=activation_threshold,
+    mvc=mvc,
+    t_end_s=t_end_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
 use_style()
-if quick:
-    duration_s = quick_duration_s
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+knobs = dict(activation_threshold=p.activation_threshold, mvc=p.mvc, t_end_s=p.t_end_s)
 results = {
-    r: run_experiment(experiment("high_manipulability", recovery_rate=r, duration_s=duration_s), seed=seed)
-    for r in recovery_rates
+    f"R = {r:g}": figure_run(
+        figure_config(
+            "high_manipulability",
+            quick=p.quick,
+            quick_duration_s=p.quick_duration_s,
+            duration_s=p.duration_s,
+            recovery=r,
+            **knobs,
+        ),
+        seed=p.seed,
+        fsm=fsm,
+    )
+    for r in p.recovery_rates
 }
 
 # %%
-fig, axes = plt.subplots(len(recovery_rates) + 2, 1, figsize=(12, 9), sharex=True)
-for ax, (r_rate, res) in zip(axes, results.items()):
+fig, axes = plt.subplots(len(results) + 2, 1, figsize=(12, 9), sharex=True)
+for ax, (label, res) in zip(axes, results.items()):
     plot_metrics(ax, res)
-    ax.set_title(f"fatigue f, manipulability m, arbitration a, R = {r_rate:g}")
-ax = axes[len(recovery_rates)]
-ax.axhline(50.0, color="tab:pink", lw=1.2, label="desired")
-for r_rate, res in results.items():
-    c = res.control
-    ax.plot(c["t"], c["robot_force"], lw=1.2, label=f"robot (calculated), R = {r_rate:g}")
-    ax.plot(c["t"], c["measured_force"], lw=0.7, label=f"measured combined, R = {r_rate:g}")
-ax.set_ylabel("force (N)")
-ax.legend(loc="upper right", ncol=3)
-ax.set_title("calculated robot force and measured combined force")
+    ax.set_title(f"fatigue f, manipulability m, arbitration a, {label}")
 first = next(iter(results))
+plot_forces_compare(axes[len(results)], results, desired=results[first].config.desired_force_n)
+axes[len(results)].set_title("calculated robot force and measured combined force")
 plot_emg(axes[-1], results[first])
-axes[-1].set_title(f"triceps: raw EMG, normalised linear envelope, fatigue f (R = {first:g})")
+axes[-1].set_title(f"triceps: raw EMG, normalised linear envelope, fatigue f ({first})")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 data = {}
-for r_rate, res in results.items():
-    data[f"control R={r_rate:g}"] = control_frame(res)
-    data[f"claims R={r_rate:g}"] = claims(res)
+for r, res in zip(p.recovery_rates, results.values()):
+    data[f"control R={r:g}"] = control_frame(res)
+    data[f"claims R={r:g}"] = claims(res)
 data["emg"] = emg_frame(results[first])
-save_figure(fig, "arbitration_app03_high_manipulability_long", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_app03_high_manipulability_long", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # High-fatigue episodes per recovery rate (start, peak f, when f fell below 0.3, whether a = 0.9
 # was held throughout):
 
 # %%
-pd.concat({f"R={k:g}": fatigue_episodes(v) for k, v in results.items()})
+pd.concat({label: fatigue_episodes(res) for label, res in results.items()})

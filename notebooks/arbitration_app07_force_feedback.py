@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Appendix Fig. 7 — the online force feedback
 #
@@ -29,27 +27,45 @@
 # Bottom: how the person shares the task with the robot (their push and the robot's force).
 #
 # **Where we differ from the paper.** The paper's figure is a screenshot of a pyqtgraph window
-# with a real subject; ours is the simulated display.
+# with a real subject; ours is the simulated display.  The FSM's dwell is counted from the start
+# of a transition; Eq. (3)'s `+D v` is implemented as `−D ẋ` (damping on the velocity error).
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person and robot
-duration_s = 240.0
-quick_duration_s = 20.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 240.0
+quick_duration_s: float = 20.0
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import control_frame
-from repro.experiments.closed_loop import experiment, run_experiment, steady_states
+from repro.experiments.arbitration import control_frame, figure_config, figure_run
+from repro.experiments.closed_loop import steady_states
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
 use_style()
-if quick:
-    duration_s = quick_duration_s
-result = run_experiment(experiment("multi_metric", duration_s=duration_s), seed=seed)
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "multi_metric", quick=p.quick, quick_duration_s=p.quick_duration_s, duration_s=p.duration_s
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
 c = result.control
 
 # %%
@@ -67,8 +83,8 @@ ax2.set_ylabel("force (N)")
 ax2.set_xlabel("time (s)")
 ax2.legend(loc="upper right", ncol=2)
 fig.tight_layout()
-frame = control_frame(result)[["t", "desired_force", "measured_force", "human_force", "robot_force", "a"]]
-save_figure(fig, "arbitration_app07_force_feedback", frame, output_dir)
+columns = ["t_s", "desired_force_N", "measured_force_N", "human_force_N", "robot_force_N", "a"]
+save_figure(fig, "arbitration_app07_force_feedback", control_frame(result)[columns], p.output_dir)
 
 # %% [markdown]
 # Tracking of the displayed force in the steady states of the FSM (RMS error against 50 N):

@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Fig. 1 — the task: human and robot exert a constant force on a horizontal surface
 #
@@ -31,30 +29,48 @@
 # **Where we differ from the paper.** The paper's Fig. 1 is a drawing with a schematic graph; ours
 # is a simulation with a simulated person (`repro.experiments.closed_loop.SimulatedPerson`) instead of a
 # subject and a render instead of the drawing.  The robot's force is the z component of the
-# impedance law (stable form −D v), the combined force the sum of the contact normal forces.
+# impedance law, the combined force the sum of the contact normal forces.  We read Eq. (3)'s
+# `+D v` as damping on the velocity error (reference at rest), i.e. `−D ẋ`: a sign convention,
+# not an unstable law.  The FSM's dwell is counted from the start of a transition.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person and robot
-duration_s = 80.0
-quick_duration_s = 20.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 80.0
+quick_duration_s: float = 20.0
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import claims, control_frame
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.experiments.arbitration import claims, control_frame, figure_config, figure_run
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.sim.iiwa import IiwaScene
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
 use_style()
-if quick:
-    duration_s = quick_duration_s
-result = run_experiment(experiment("multi_metric", duration_s=duration_s), seed=seed)
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "multi_metric", quick=p.quick, quick_duration_s=p.quick_duration_s, duration_s=p.duration_s
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
 with IiwaScene() as scene:
-    image = scene.render(480 if not quick else 240, 360 if not quick else 180)
+    image = scene.render(240, 180) if p.quick else scene.render(480, 360)
 
 # %%
 c = result.control
@@ -71,8 +87,8 @@ ax.set_ylim(-2, 90)
 ax.legend(loc="upper right")
 ax.set_title("desired, robot and combined force")
 fig.tight_layout()
-frame = control_frame(result)[["t", "desired_force", "robot_force", "measured_force", "human_force", "a"]]
-save_figure(fig, "arbitration_fig01_task", frame, output_dir)
+columns = ["t_s", "desired_force_N", "robot_force_N", "measured_force_N", "human_force_N", "a"]
+save_figure(fig, "arbitration_fig01_task", control_frame(result)[columns], p.output_dir)
 
 # %%
 claims(result)

@@ -27,59 +27,53 @@
 # a never leaves its initial value (a 0.1 → 0.9 step is still at 0.1000000017 after 2000 steps).
 # We advance a linear ramp over 5 s (1000 steps at 200 Hz) and pass it through the paper's sigmoid
 # (denominator 0.02), rescaled so every transition starts at a₀ and ends exactly at a_t after 5 s;
-# falling steps mirror rising ones. "m = 0" in the paper's caption (panel (0,3)) means *not
-# measured*: the FSM runs single-metric arbitration on f alone.
+# falling steps mirror rising ones. The dwell (5 s) is counted from the start of a transition, so
+# a new transition may begin as soon as the previous one has ended. "m = 0" in the paper's
+# caption (panel (0,3)) means *not measured*: the FSM runs single-metric arbitration on f alone.
 
 # %% tags=["parameters"]
-seed = 0  # the FSM is deterministic; kept for a uniform interface
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # the metric profiles are generated (repro.arbitration.pre_experiment)
-rate_hz = 200.0
-ramp_s = 50.0
+seed: int = 0  # the FSM is deterministic; kept for a uniform interface
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+rate_hz: float = 200.0  # the FSM's update rate
+ramp_s: float = 50.0  # duration of each sweep of the swept metric, s
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
-import itertools
-
 import matplotlib.pyplot as plt
 
 from repro.arbitration import pre_experiment
+from repro.experiments.arbitration import levels_visited, pre_experiment_frame
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import plot_pre_experiment
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    rate_hz=rate_hz,
+    ramp_s=ramp_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
 use_style()
-if quick:
-    ramp_s = min(ramp_s, 20.0)  # shorter sweeps; every transition still completes (5 s each)
-data = pre_experiment(rate_hz=rate_hz, ramp_s=ramp_s)
-# Plot (and store in the sidecar) every 10th sample, 20 Hz: the 5 s transitions stay smooth.
-shown = data[data.groupby("panel").cumcount() % 10 == 0]
+# quick: shorter sweeps; every transition still completes (5 s each)
+sweep_s = min(p.ramp_s, 20.0) if p.quick else p.ramp_s
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+data = pre_experiment(rate_hz=p.rate_hz, ramp_s=sweep_s, **fsm)
+shown = pre_experiment_frame(data, every=10)  # 20 Hz at 200 Hz: the 5 s transitions stay smooth
 
 # %%
-labels = {
-    (0, 0): "m low (0.15), f swept",
-    (0, 1): "m middle (0.5), f swept",
-    (0, 2): "m high (0.85), f swept",
-    (0, 3): "m not measured, f swept",
-    (1, 0): "f low (0.15), m swept",
-    (1, 1): "f middle (0.5), m swept",
-    (1, 2): "f high (0.85), m swept",
-    (1, 3): "f not measured, m swept",
-}
 fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True, sharey=True)
-for (column, row), panel in shown.groupby(["column", "row"]):
-    ax = axes[row, column]
-    ax.axhspan(0.3, 0.7, color="0.92", lw=0)
-    ax.plot(panel.t, panel.m, color="tab:red", lw=1, label="m")
-    ax.plot(panel.t, panel.f, color="tab:green", lw=1, label="f")
-    ax.plot(panel.t, panel.a, color="k", lw=1.6, label="a")
-    ax.set_title(f"({column},{row}) {labels[(column, row)]}")
-    ax.set_ylim(-0.05, 1.05)
-for ax in axes[-1]:
-    ax.set_xlabel("time (s)")
-for ax in axes[:, 0]:
-    ax.set_ylabel("value")
-axes[0, 0].legend(loc="upper right", ncol=3)
+plot_pre_experiment(axes, shown)
 fig.tight_layout()
-save_figure(fig, "arbitration_fig06_pre_experiment", shown, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig06_pre_experiment", shown, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Read the panels against the paper's functionalities: **fatigue hysteresis** — in every left
@@ -88,9 +82,4 @@ save_figure(fig, "arbitration_fig06_pre_experiment", shown, output_dir, allow_na
 # (0,3) and (1,3): single-metric levels 0.1 / 0.5 / 0.9.
 
 # %%
-summary = (
-    data.groupby("panel")["level"]
-    .apply(lambda s: [k for k, _ in itertools.groupby(s.round(2))])
-    .rename("levels visited, in order")
-)
-summary
+{panel: levels_visited(group["level"]) for panel, group in data.groupby("panel")}

@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Fig. 8 — the manipulability experiment
 #
@@ -29,45 +27,65 @@
 # sigmoid → 300-frame moving average (`repro.manipulability`); FSM and control at 200 Hz.
 #
 # Rows: (0) pose schedule (the paper shows photographs); (1) m, f (not measured) and a;
-# (2) calculated robot force and measured (load-cell) force.
+# (2) calculated robot force (dashed) and measured (load-cell) force (pale band).
 #
 # **Where we differ from the paper.** Person and skeleton are simulated (`repro.synthetic.human`).
 # As in the paper's set-up the person stands in front of the camera and does not press on the
-# robot, so the load cell measures the robot alone.  The impedance law uses −D v (the paper's
-# +D v is unstable); K_z = 250 N/m (a = 1 would give 50 N).  The sigmoid of Eq. (9) is centred on
-# our arm model's medium pose, not on the paper's 1.0283 (`repro.manipulability.MODEL_CENTER`).
+# robot, so the load cell measures the robot alone.  Eq. (3)'s `+D v` is read as damping on the
+# velocity error, implemented as `−D ẋ` (a sign convention, not an unstable law); K_z = 250 N/m
+# (a = 1 would give 50 N).  The FSM's dwell is counted from the start of a transition.  The
+# sigmoid of Eq. (9) is centred on our arm model's medium pose, not on the paper's 1.0283
+# (`repro.manipulability.MODEL_CENTER`).
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, skeleton and robot
-duration_s = 120.0
-quick_duration_s = 24.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 120.0
+quick_duration_s: float = 24.0  # quick: the same schedule compressed, every pose once
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import claims, control_frame, plot_forces, plot_metrics, plot_poses
-from repro.experiments.closed_loop import experiment, run_experiment
-from repro.plotting import save_figure, use_style
-
-use_style()
-config = experiment("manipulability", duration_s=duration_s)
-if quick:
-    # the same schedule compressed to quick_duration_s, so every pose still appears once
-    scale = quick_duration_s / duration_s
-    config = config.replace(duration_s=quick_duration_s, poses=tuple((p, d * scale) for p, d in config.poses))
-result = run_experiment(config, seed=seed)
-print(
-    f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s "
-    f"(real-time factor {result.real_time_factor:.1f})"
+from repro.experiments.arbitration import (
+    claims,
+    control_frame,
+    figure_config,
+    figure_run,
+    levels_visited,
+    run_summary,
 )
+from repro.notebook import check_parameters
+from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import POSE_NAMES, plot_forces, plot_metrics, plot_poses
+
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
+)
+use_style()
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "manipulability", quick=p.quick, quick_duration_s=p.quick_duration_s, duration_s=p.duration_s
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
+print(run_summary(result))
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7), sharex=True, gridspec_kw={"height_ratios": [0.5, 1.3, 1.3]})
 plot_poses(axes[0], result)
-axes[0].set_title("(0,0) HMP, MMP, LMP, MMP, HMP, LMP, HMP")
+axes[0].set_title(f"(0,0) HMP, MMP, LMP, MMP, HMP, LMP, HMP ({POSE_NAMES})")
 plot_metrics(axes[1], result)
 axes[1].set_title("(1,0) manipulability m, fatigue f (not measured), arbitration a")
 plot_forces(axes[2], result, desired=False)
@@ -76,7 +94,7 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig08_manipulability_experiment", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig08_manipulability_experiment", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Levels visited in order, and the measured claims: in the steady states the measured (load
@@ -84,6 +102,5 @@ save_figure(fig, "arbitration_fig08_manipulability_experiment", data, output_dir
 # delays every change of state by several seconds after the pose changes, as in the paper.
 
 # %%
-levels = list(dict.fromkeys(result.control["level"].round(2)))
-print("levels visited:", levels)
+print("levels visited:", levels_visited(result))
 table

@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Fig. 9 — the fatigue experiment
 #
@@ -26,25 +24,34 @@
 # fatigue module feeds the FSM (single-metric: f low → 0.1, middle → 0.5, high → 0.9, with
 # fatigue hysteresis) and the simulated KUKA iiwa 7 R800 presses on the surface with a(t) · 50 N.
 # Five minutes, R = 0.1.  EMG 1500 Hz → 20 Hz high-pass, rectification, 2 Hz low-pass, / MVC
-# (Eq. 11, `repro.emg.envelope`) → Eq. (10) (`repro.fatigue.model`) → f at 30 Hz.
+# (Eq. 11, `repro.emg.envelope`) → Eq. (10) (`repro.fatigue.model`) → f at 30 Hz
+# (`repro.fatigue.chain.EmgFatigueChain`).
 #
-# Rows: (0) f and a; (1) calculated robot force and measured force; (2) raw EMG, normalised
-# linear envelope and f.
+# Rows: (0) f and a; (1) calculated robot force (dashed) and measured force (pale band: where the
+# two coincide both stay visible); (2) raw EMG, normalised linear envelope and f.
 #
 # **Where we differ from the paper.** The paper reports no MVC, T_end or lifting schedule for the
 # anterior deltoid; we use `repro.synthetic.human.MUSCLES["anterior_deltoid"]` (ours: 0.25 mV,
-# 60 s) and the schedule above, with an activation of 0.45 MVC while lifting.  The person lifts
-# the load and does not press on the robot, so the load cell measures the robot alone.  Impedance
-# law with −D v (the paper's +D v is unstable), K_z = 250 N/m.
+# 60 s) and the schedule above, with an activation of 0.45 MVC while lifting; the activation
+# threshold A_th = 0.05 is ours too.  The person lifts the load and does not press on the robot,
+# so the load cell measures the robot alone.  Eq. (3)'s `+D v` is read as damping on the velocity
+# error, implemented as `−D ẋ`; K_z = 250 N/m.  The FSM's dwell is counted from the start of a
+# transition.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, EMG and robot
-recovery_rate = 0.1
-duration_s = 300.0
-quick_duration_s = 20.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 300.0
+quick_duration_s: float = 20.0  # quick: one 10 s lift early on
+recovery: float = 0.1  # R of Eq. (10)
+activation_threshold: float = 0.05  # A_th of Eq. (10)
+mvc: float = 0.25  # MVC of Eq. (11), mV (the anterior deltoid preset)
+t_end_s: float = 60.0  # T_end of Eq. (12), s (the anterior deltoid preset)
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
@@ -54,37 +61,58 @@ from repro.experiments.arbitration import (
     control_frame,
     emg_frame,
     fatigue_episodes,
-    plot_emg,
-    plot_forces,
-    plot_metrics,
+    figure_config,
+    figure_run,
+    run_summary,
 )
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import plot_emg, plot_forces, plot_metrics
 
-use_style()
-config = experiment("fatigue", recovery_rate=recovery_rate, duration_s=duration_s)
-if quick:
-    # one 10 s lift early on, so the high state and the hysteresis appear in a short run
-    config = config.replace(duration_s=quick_duration_s, lifts=((2.0, 10.0),), lift_period_s=0.0)
-result = run_experiment(config, seed=seed)
-print(
-    f"simulated {config.duration_s:g} s in {result.timing['total']:.1f} s "
-    f"(real-time factor {result.real_time_factor:.1f})"
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    recovery=recovery,
+    activation_threshold=activation_threshold,
+    mvc=mvc,
+    t_end_s=t_end_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
 )
+use_style()
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "fatigue",
+    quick=p.quick,
+    quick_duration_s=p.quick_duration_s,
+    quick_lift=(2.0, 10.0),
+    duration_s=p.duration_s,
+    recovery=p.recovery,
+    activation_threshold=p.activation_threshold,
+    mvc=p.mvc,
+    t_end_s=p.t_end_s,
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
+print(run_summary(result))
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
 plot_metrics(axes[0], result)
-axes[0].set_title(f"(0,0) fatigue f and arbitration a (anterior deltoid, R = {recovery_rate:g})")
+axes[0].set_title(f"(0,0) fatigue f and arbitration a (anterior deltoid, R = {p.recovery:g})")
 plot_forces(axes[1], result, desired=False)
-axes[1].set_title("(1,0) calculated robot force and measured exerted force")
+axes[1].set_title("(1,0) calculated robot force (dashed) and measured exerted force")
 plot_emg(axes[2], result)
 axes[2].set_title("(2,0) raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig09_fatigue_experiment", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig09_fatigue_experiment", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Fatigue hysteresis: each time f enters the high interval, a goes to 0.9 and stays there until

@@ -27,24 +27,33 @@
 # EMG 1500 Hz → envelope → fatigue (sent at 30 Hz), skeleton 30 Hz → manipulability, FSM and
 # impedance control 200 Hz, physics 1200 Hz.
 #
-# Rows: (0) pose schedule (the paper shows photographs); (1) f, m and a; (2) calculated robot
-# force, measured (load-cell) force and the person's push; (3) raw EMG, normalised envelope, f.
+# Rows: (0) pose schedule (the paper shows photographs; LMP / MMP / HMP: low / medium / high
+# manipulability pose, "sideways" the medium pose with the arm to the side); (1) f, m and a;
+# (2) calculated robot force (dashed), measured (load-cell) force and the person's push;
+# (3) raw EMG, normalised envelope, f.
 #
 # **Where we differ from the paper.** The person, their poses, EMG and skeleton are simulated
 # (`repro.synthetic.human`, `repro.experiments.closed_loop.SimulatedPerson`: delayed first-order force
-# tracking of the force display; activation = push / what the pose allows).  The impedance law
-# uses −D v (the paper's +D v is unstable).  K_z = 250 N/m so that a = 1 would be the full 50 N
-# with the surface at the reference height of Eq. (4).  The paper shows one loop of one
-# repetition; we show the whole four-minute run.
+# tracking of the force display; activation = push / what the pose allows).  Eq. (3)'s `+D v` is
+# read as damping on the velocity error, implemented as `−D ẋ` (a sign convention, not an
+# unstable law).  K_z = 250 N/m so that a = 1 would be the full 50 N with the surface at the
+# reference height of Eq. (4).  The FSM's dwell is counted from the start of a transition.  The
+# paper shows one loop of one repetition; we show the whole four-minute run.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, EMG, skeleton and robot
-recovery_rate = 0.1
-duration_s = 240.0
-quick_duration_s = 20.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 240.0
+quick_duration_s: float = 20.0  # quick: the same loop, shorter
+recovery: float = 0.1  # R of Eq. (10)
+activation_threshold: float = 0.05  # A_th of Eq. (10)
+mvc: float = 0.09  # MVC of Eq. (11), mV (Sec. III-D)
+t_end_s: float = 40.0  # T_end of Eq. (12), s (Sec. III-D)
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
@@ -53,45 +62,66 @@ from repro.experiments.arbitration import (
     claims,
     control_frame,
     emg_frame,
-    plot_emg,
-    plot_forces,
-    plot_metrics,
-    plot_poses,
+    figure_config,
+    figure_run,
+    run_summary,
 )
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import POSE_CAPTION, plot_emg, plot_forces, plot_metrics, plot_poses
 
-use_style()
-if quick:
-    duration_s = quick_duration_s  # same loop, shorter run
-config = experiment("multi_metric", recovery_rate=recovery_rate, duration_s=duration_s)
-result = run_experiment(config, seed=seed)
-print(
-    f"simulated {duration_s:g} s in {result.timing['total']:.1f} s (real-time factor {result.real_time_factor:.1f})"
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    recovery=recovery,
+    activation_threshold=activation_threshold,
+    mvc=mvc,
+    t_end_s=t_end_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
 )
+use_style()
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "multi_metric",
+    quick=p.quick,
+    quick_duration_s=p.quick_duration_s,
+    duration_s=p.duration_s,
+    recovery=p.recovery,
+    activation_threshold=p.activation_threshold,
+    mvc=p.mvc,
+    t_end_s=p.t_end_s,
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
+print(run_summary(result))
 
 # %%
 fig, axes = plt.subplots(
-    4, 1, figsize=(10, 9), sharex=True, gridspec_kw={"height_ratios": [0.5, 1.3, 1.3, 1.3]}
+    4, 1, figsize=(10, 9.4), sharex=True, gridspec_kw={"height_ratios": [0.6, 1.3, 1.3, 1.3]}
 )
 plot_poses(axes[0], result)
-axes[0].set_title("(0,0) pose schedule: low, medium, sideways-medium, high manipulability")
+axes[0].set_title(f"(0,0) pose schedule. {POSE_CAPTION}", fontsize=9)
 plot_metrics(axes[1], result)
-axes[1].set_title(f"(1,0) fatigue f, manipulability m, arbitration a (R = {recovery_rate:g})")
+axes[1].set_title(f"(1,0) fatigue f, manipulability m, arbitration a (R = {p.recovery:g})")
 plot_forces(axes[2], result)
-axes[2].set_title("(2,0) calculated robot force, measured combined force (load cell)")
+axes[2].set_title("(2,0) calculated robot force, measured combined force (load cell), the person's push")
 plot_emg(axes[3], result)
 axes[3].set_title("(3,0) latissimus dorsi: raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig10_multi_metric_experiment", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig10_multi_metric_experiment", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
-# Measured claims (issue 7, item 6).  Combined force in the steady states against 50 N; the load
-# cell minus the person's push against the calculated robot force; fatigue hysteresis (a stays
-# at 0.9 from the high state until f < 0.3, skipping 0.6/0.3); conservative behaviour (m low → 0.9).
+# Measured claims.  Combined force in the steady states against 50 N; the load cell minus the
+# person's push against the calculated robot force; fatigue hysteresis (a stays at 0.9 from the
+# high state until f < 0.3, skipping 0.6/0.3); conservative behaviour (m low → 0.9).
 
 # %%
 table

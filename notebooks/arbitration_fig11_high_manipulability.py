@@ -15,8 +15,6 @@
 #     name: repro
 # ---
 
-# %%
-
 # %% [markdown]
 # # Paper 2, Fig. 11 — the high-manipulability multi-metric experiment
 #
@@ -29,21 +27,28 @@
 # fatigue*; and it observed that fatigue reached the high state in the first two loops and only
 # the intermediate state afterwards.
 #
-# Rows: (0) f, m and a; (1) calculated robot force, measured combined force, the person's push;
-# (2) raw EMG, normalised envelope and f.
+# Rows: (0) f, m and a; (1) calculated robot force (dashed), measured combined force, the
+# person's push; (2) raw EMG, normalised envelope and f.
 #
 # **Where we differ from the paper.** Simulated person (`repro.experiments.closed_loop.SimulatedPerson`), EMG
-# and skeleton (`repro.synthetic.human`, pose `D_HMP`).  Impedance law with −D v (the paper's
-# +D v is unstable), K_z = 250 N/m.
+# and skeleton (`repro.synthetic.human`, pose `D_HMP`).  Eq. (3)'s `+D v` is read as damping on
+# the velocity error, implemented as `−D ẋ`; K_z = 250 N/m.  The FSM's dwell is counted from the
+# start of a transition.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # simulated person, EMG, skeleton and robot
-recovery_rate = 0.5
-duration_s = 180.0
-quick_duration_s = 20.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+duration_s: float = 180.0
+quick_duration_s: float = 20.0
+recovery: float = 0.5  # R of Eq. (10) (the paper's choice here)
+activation_threshold: float = 0.05  # A_th of Eq. (10)
+mvc: float = 0.17  # MVC of Eq. (11), mV (Sec. III-E)
+t_end_s: float = 94.6  # T_end of Eq. (12), s (Sec. III-E)
+low: float = 0.3  # FSM interval thresholds (both metrics)
+high: float = 0.7
+dwell_s: float = 5.0  # minimum time in a state, from the start of the transition into it
+transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
@@ -53,26 +58,48 @@ from repro.experiments.arbitration import (
     control_frame,
     emg_frame,
     fatigue_episodes,
-    plot_emg,
-    plot_forces,
-    plot_metrics,
+    figure_config,
+    figure_run,
+    run_summary,
 )
-from repro.experiments.closed_loop import experiment, run_experiment
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.arbitration import plot_emg, plot_forces, plot_metrics
 
-use_style()
-if quick:
-    duration_s = quick_duration_s
-config = experiment("high_manipulability", recovery_rate=recovery_rate, duration_s=duration_s)
-result = run_experiment(config, seed=seed)
-print(
-    f"simulated {duration_s:g} s in {result.timing['total']:.1f} s (real-time factor {result.real_time_factor:.1f})"
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    duration_s=duration_s,
+    quick_duration_s=quick_duration_s,
+    recovery=recovery,
+    activation_threshold=activation_threshold,
+    mvc=mvc,
+    t_end_s=t_end_s,
+    low=low,
+    high=high,
+    dwell_s=dwell_s,
+    transition_s=transition_s,
 )
+use_style()
+fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
+config = figure_config(
+    "high_manipulability",
+    quick=p.quick,
+    quick_duration_s=p.quick_duration_s,
+    duration_s=p.duration_s,
+    recovery=p.recovery,
+    activation_threshold=p.activation_threshold,
+    mvc=p.mvc,
+    t_end_s=p.t_end_s,
+)
+result = figure_run(config, seed=p.seed, fsm=fsm)
+print(run_summary(result))
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
 plot_metrics(axes[0], result)
-axes[0].set_title(f"(0,0) fatigue f, manipulability m, arbitration a (triceps, R = {recovery_rate:g})")
+axes[0].set_title(f"(0,0) fatigue f, manipulability m, arbitration a (triceps, R = {p.recovery:g})")
 plot_forces(axes[1], result)
 axes[1].set_title("(1,0) calculated robot force and measured combined force")
 plot_emg(axes[2], result)
@@ -81,7 +108,7 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 table = claims(result)
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
-save_figure(fig, "arbitration_fig11_high_manipulability", data, output_dir, allow_nan=["m", "f"])
+save_figure(fig, "arbitration_fig11_high_manipulability", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
 # Does fatigue reach the high state only in the first loops and the intermediate state later, as

@@ -243,3 +243,42 @@ def test_state_conditions_cover_every_state_and_agree_with_the_fsm():
         if " and " in row.condition:
             _, m, _, _, f = row.condition.split()
             assert target_level(VALUES[m], VALUES[f]) == row.level
+
+
+def test_a_very_steep_sigmoid_does_not_overflow():
+    """steepness 5e-4 made exp() overflow mid-run; the step it approaches is exact."""
+    arb = Arbiter(steepness=5e-4)
+    out = np.array([arb.step(0.1, 0.9) for _ in range(3000)])
+    assert np.all(np.isfinite(out)) and out[-1] == 0.9
+    assert np.all(np.diff(out) >= 0)
+    half = int(round(arb.transition_s * arb.rate_hz / 2))
+    assert out[half - 12] == pytest.approx(0.0, abs=1e-6) and out[half + 12] == pytest.approx(0.9, abs=1e-6)
+
+
+def test_a_transition_of_zero_height_is_finite():
+    """With no dwell a transition can start where a already is (a0 == level): no 0 / 0."""
+    m = np.r_[np.full(300, 0.5), [0.9], np.full(300, 0.5)]
+    a = simulate(m, np.full(m.size, np.nan), dwell_s=0.0, transition_s=1.0, steepness=1e-6)
+    assert np.all(np.isfinite(a)) and a[-1] == 0.5
+
+
+def test_thresholds_are_checked_by_name():
+    with pytest.raises(TypeError, match="low"):
+        Arbiter(low="0.3")
+    with pytest.raises(ValueError, match="high"):
+        Arbiter(high=float("nan"))
+
+
+def test_dwell_is_counted_from_the_start_of_a_transition():
+    """Our reading (the paper does not say): with dwell 5 s and transition 5 s, a second change of
+    metrics right after the first transition ends starts the next transition at once."""
+    rate = 200.0
+    n1 = int(5.0 * rate)  # the 0 -> 0.1 transition from the initial state takes 5 s
+    m = np.r_[np.full(n1 + 1, 0.9), np.full(4000, 0.1)]
+    arb = Arbiter(rate_hz=rate)
+    levels = []
+    for mm in m:
+        arb.step(mm, None)
+        levels.append(arb.level)
+    # the switch to 0.9 is requested at step n1 + 1, 5 s after the first transition started
+    assert levels[n1] == 0.1 and levels[n1 + 1] == 0.9

@@ -119,3 +119,80 @@ def test_null_space_torque_adds_no_end_point_wrench():
         np.testing.assert_allclose(
             n, np.linalg.svd(jac)[2][-1] * np.sign(n @ np.linalg.svd(jac)[2][-1]), atol=1e-9
         )
+
+
+def test_command_rejects_nan_and_out_of_range_authority():
+    """a is the robot's share of the force, in [0, 1]: NaN gave NaN torques and 5.0 put the
+    reference 0.94 m below the surface; both must raise, as robot_force does."""
+    with IiwaScene() as scene:
+        ctrl = CartesianImpedanceController(scene)
+        for bad in (float("nan"), 5.0, -0.1, float("inf")):
+            with pytest.raises(ValueError, match="a must lie in"):
+                ctrl.command(bad)
+            with pytest.raises(ValueError, match="a must lie in"):
+                ctrl.robot_force(bad)
+        with pytest.raises(TypeError, match="a"):
+            ctrl.command("half")
+        assert np.all(np.isfinite(ctrl.command(1)))  # an int in range is fine
+
+
+class _FakeScene:
+    """A duck-typed scene without physics: fixed joint state, Jacobian, TCP pose and bias."""
+
+    def __init__(self, rng):
+        self.q = rng.normal(0, 0.5, 7).tolist()
+        self.qd = rng.normal(0, 0.2, 7).tolist()
+        self.jac = rng.normal(0, 0.3, (6, 7))
+        self.x = (0.01, -0.56, 0.07)
+        self.quat = tuple((Rotation.from_rotvec([0.05, -0.02, 0.1]) * Rotation.from_quat((1, 0, 0, 0))).as_quat())
+        self.bias = rng.normal(0, 1.0, 7).tolist()
+        self.q_home = self.q
+        self.surface_height = 0.059
+        self.tool_down_quaternion = (1.0, 0.0, 0.0, 0.0)
+
+        class _Description:
+            torque_limits = (1e6,) * 7
+
+        self.description = _Description()
+
+    def joint_state(self):
+        return self.q, self.qd
+
+    def jacobian(self, q):
+        return self.jac
+
+    def tcp_pose(self):
+        return self.x, self.quat
+
+    def inverse_dynamics(self, q, qd):
+        return self.bias
+
+
+def test_controller_is_the_impedance_law_on_any_scene():
+    """tau = J^T F + h + N tau_null with F = impedance_force(...) (Eq. 3-4): the controller takes
+    the scene as an argument and computes its wrench with the one law."""
+    scene = _FakeScene(np.random.default_rng(5))
+    ctrl = CartesianImpedanceController(scene)
+    a = 0.6
+    tau = ctrl.command(a)
+    twist = scene.jac @ np.asarray(scene.qd)
+    wrench = impedance_force(
+        scene.x, twist[:3], reference_pose(a), ctrl.gains, q=scene.quat, w=twist[3:], q_ref=(1, 0, 0, 0)
+    )
+    np.testing.assert_allclose(ctrl.last["wrench"], wrench, rtol=1e-12, atol=1e-12)
+    tau_null = np.asarray(ctrl.last["tau_null"])
+    np.testing.assert_allclose(scene.jac @ tau_null, 0.0, atol=1e-9)
+    np.testing.assert_allclose(tau, wrench @ scene.jac + np.asarray(scene.bias) + tau_null, rtol=1e-12)
+
+
+def test_control_module_does_not_need_the_physics_engine():
+    """repro.arbitration.control imports without pybullet (the layer below the robot)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; sys.modules['pybullet'] = None\n"
+        "import repro.arbitration.control as c\n"
+        "assert not any(m == 'pybullet' or m.startswith('repro.sim') for m in sys.modules if sys.modules[m])\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -22,8 +22,6 @@ KNOWN_LONG = {
 
 #: Notebooks that still define functions, to be moved into the library (empty when clean).
 KNOWN_DEFS = {
-    "arbitration_fig03_fsm",
-    "arbitration_fig06_pre_experiment",
     "fatigue_learning_fig01_subbands",
     "fatigue_learning_fig02_instantaneous_frequency",
     "fatigue_learning_fig03_baxter",

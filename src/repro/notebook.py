@@ -63,6 +63,12 @@ def _choice(value, name):
     return value
 
 
+def _nonnegative_list(value, name):
+    if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)) or not value:
+        raise TypeError(f"parameter {name} must be a non-empty list of numbers, got {value!r}")
+    return tuple(as_positive_float(v, f"parameter {name}", allow_zero=True) for v in value)
+
+
 def _folder(default: Path):
     def check(value, name):
         if not isinstance(value, (str, Path)) or isinstance(value, bool):
@@ -107,6 +113,12 @@ RULES = {
     "mvc": _positive,
     "t_end_s": _positive,
     "severity": _nonnegative,
+    "duration_s": _positive,
+    "quick_duration_s": _positive,
+    "repetitions": _count,
+    "rate_hz": _positive,
+    "ramp_s": _positive,
+    "recovery_rates": _nonnegative_list,
 }
 
 

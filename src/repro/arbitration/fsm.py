@@ -18,7 +18,10 @@ is, and it stays there until f falls below ``low`` (skipping the intermediate st
 is released if fatigue stops being measured (we cannot know that the muscle is still fatigued).
 
 Timing: after a transition starts, the state is held for at least ``dwell_s``; a transition to a
-new level is smoothed over ``transition_s`` by the sigmoid of Eq. (1)-(2).
+new level is smoothed over ``transition_s`` by the sigmoid of Eq. (1)-(2).  The paper does not say
+from when the dwell is counted; we count it from the *start* of a transition (not from its end),
+so with the paper's 5 s dwell and 5 s transition a new transition can begin as soon as the
+previous one has completed.
 
 Where we differ from the paper (tested in tests/test_arbitration.py):
 
@@ -42,7 +45,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from repro._checks import as_positive_float
+from repro._checks import as_positive_float, as_unit_interval
 
 __all__ = [
     "Arbiter",
@@ -174,7 +177,8 @@ class Arbiter:
     ----------
     rate_hz : control rate, Hz (paper: 200).
     low, high : interval thresholds for both metrics (paper: 0.3, 0.7); 0 < low < high < 1.
-    dwell_s : minimum time in a state after a transition starts, s (paper: 5).
+    dwell_s : minimum time in a state, s (paper: 5), counted from the start of the transition
+        into it (our reading; the paper does not say).
     transition_s : duration of the sigmoid transition, s (paper: 5; Eq. 1-2).
     steepness : the sigmoid's denominator of Eq. (2), in units of a (paper: 0.02).
 
@@ -192,8 +196,8 @@ class Arbiter:
         steepness: float = 0.02,
     ):
         self.rate_hz = as_positive_float(rate_hz, "rate_hz")
-        low = float(low)
-        high = float(high)
+        low = as_unit_interval(low, "low")
+        high = as_unit_interval(high, "high")
         if not 0.0 < low < high < 1.0:
             raise ValueError(f"thresholds must satisfy 0 < low < high < 1, got low={low}, high={high}")
         self.low, self.high = low, high
@@ -260,7 +264,10 @@ class Arbiter:
         if self._k < self._ramp_steps:
             self._k += 1
             p = self._k / self._ramp_steps
-            s = 1.0 / (1.0 + math.exp(-self._gain * (p - 0.5)))
+            z = self._gain * (p - 0.5)
+            # A very steep sigmoid (small steepness) would overflow exp(); below -700 it is 0 to
+            # within 1e-304, so the step form is exact there.
+            s = 1.0 / (1.0 + math.exp(-z)) if z > -700.0 else 0.0
             frac = (s - self._sig0) / self._sig_span
             self._a = (
                 self._level if self._k == self._ramp_steps else self._a0 + (self._level - self._a0) * frac
@@ -273,9 +280,11 @@ class Arbiter:
         self._k = 0
         self._since = 0
         self._gain = abs(level - self._a0) / self.steepness
-        lo = 1.0 / (1.0 + math.exp(0.5 * self._gain))
+        lo = 1.0 / (1.0 + math.exp(0.5 * self._gain)) if 0.5 * self._gain < 700.0 else 0.0
         self._sig0 = lo
-        self._sig_span = 1.0 - 2.0 * lo  # the logistic is symmetric: sigma(g/2) = 1 - sigma(-g/2)
+        # the logistic is symmetric: sigma(g/2) = 1 - sigma(-g/2); a zero-height step (a == level
+        # already) has a flat sigmoid, whose span is set to 1 to avoid 0 / 0
+        self._sig_span = 1.0 - 2.0 * lo if lo < 0.5 else 1.0
 
 
 def _metric_codes(x, name: str, n: int | None, low: float, high: float) -> np.ndarray:

@@ -1,8 +1,9 @@
-"""Figures and measured claims of paper 2's robot experiments (Sec. III, Figs. 1, 8-11, App. Figs. 1-3, 7).
+"""Figure rows and measured claims of paper 2's experiments (Sec. III, Figs. 1, 6, 8-11, App. Figs. 1-3, 7).
 
-Thin helpers shared by the notebooks: the rows the paper plots (m, f and a against time; calculated
-robot force against measured force; raw EMG, normalised envelope and fatigue), downsampled data
-sidecars, and the claims we measure on a :class:`repro.experiments.closed_loop.ClosedLoopResult`.
+Shared by the notebooks: the configuration each figure runs (full and quick), downsampled data
+sidecars with units in their column names, summaries (levels visited, fatigue episodes) and the
+claims we measure on a :class:`repro.experiments.closed_loop.ClosedLoopResult`.  The plots
+themselves are in :mod:`repro.plotting.arbitration`.
 """
 
 from __future__ import annotations
@@ -11,28 +12,42 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_positive_float
-from repro.experiments.closed_loop import ClosedLoopResult, steady_states
+from repro.experiments.closed_loop import (
+    ClosedLoopResult,
+    ExperimentConfig,
+    experiment,
+    run_experiment,
+    steady_states,
+)
 
 __all__ = [
+    "figure_config",
+    "figure_run",
+    "run_summary",
+    "levels_visited",
+    "pre_experiment_frame",
     "control_frame",
     "emg_frame",
-    "plot_metrics",
-    "plot_forces",
-    "plot_emg",
-    "plot_poses",
     "claims",
     "fatigue_episodes",
 ]
 
-_COLOURS = {
-    "m": "tab:red",
-    "f": "tab:green",
-    "a": "k",
-    "robot": "tab:orange",
-    "measured": "tab:red",
-    "desired": "tab:pink",
-    "human": "tab:blue",
+#: Sidecar column names (with units) of the control log's columns.
+CONTROL_SIDECAR = {
+    "t": "t_s",
+    "pose": "pose",
+    "a": "a",
+    "level": "level",
+    "m": "m",
+    "f": "f",
+    "desired_force": "desired_force_N",
+    "robot_force": "robot_force_N",
+    "measured_force": "measured_force_N",
+    "human_force": "human_force_N",
+    "activation_true": "activation_true",
 }
+#: Sidecar column names (with units) of the EMG log's columns.
+EMG_SIDECAR = {"t": "t_s", "emg": "emg_mV", "activation": "activation", "fatigue": "fatigue"}
 
 
 def _check(result) -> ClosedLoopResult:
@@ -41,105 +56,115 @@ def _check(result) -> ClosedLoopResult:
     return result
 
 
+def figure_config(
+    name: str,
+    *,
+    quick: bool = False,
+    quick_duration_s: float = 20.0,
+    repetitions: int = 1,
+    quick_lift: tuple = (2.0, 10.0),
+    recovery: float | None = None,
+    activation_threshold: float | None = None,
+    mvc: float | None = None,
+    t_end_s: float | None = None,
+    **changes,
+) -> ExperimentConfig:
+    """The configuration a figure runs: the named experiment of Sec. III, full or quick.
+
+    Parameters
+    ----------
+    name : a key of :data:`repro.experiments.closed_loop.EXPERIMENTS`.
+    quick : a short run of ``quick_duration_s`` s that still shows the figure's features: the
+        manipulability schedule is compressed so every pose appears once; the fatigue experiment
+        gets one lift ``quick_lift`` = (start s, duration s) early on; the others are cut short.
+    repetitions : how many times the experiment's duration (and pose schedule) is run in a row.
+    recovery, activation_threshold, mvc, t_end_s : R and A_th of Eq. (10), the MVC (mV, Eq. 11)
+        and T_end (s, Eq. 12); None keeps the experiment's value.
+    changes : other :class:`ExperimentConfig` fields (e.g. ``duration_s``).
+    """
+    knobs = {
+        "recovery_rate": recovery,
+        "fatigue_threshold": activation_threshold,
+        "mvc": mvc,
+        "t_end_s": t_end_s,
+    }
+    config = experiment(name, **changes, **{k: v for k, v in knobs.items() if v is not None})
+    reps = int(repetitions)
+    if reps != repetitions or reps < 1:
+        raise ValueError(f"repetitions must be a positive integer, got {repetitions!r}")
+    if reps != 1:
+        config = config.replace(duration_s=config.duration_s * reps)
+    if not quick:
+        return config
+    quick_duration_s = as_positive_float(quick_duration_s, "quick_duration_s")
+    if name == "manipulability":
+        scale = quick_duration_s / config.duration_s
+        poses = tuple((pose, d * scale * reps) for pose, d in config.poses)
+        return config.replace(duration_s=quick_duration_s, poses=poses)
+    if name == "fatigue":
+        return config.replace(duration_s=quick_duration_s, lifts=(tuple(quick_lift),), lift_period_s=0.0)
+    return config.replace(duration_s=quick_duration_s)
+
+
+def figure_run(config: ExperimentConfig, seed: int = 0, fsm: dict | None = None) -> ClosedLoopResult:
+    """Run a figure's configuration in closed loop; ``fsm`` holds the FSM's ``low``, ``high``,
+    ``dwell_s`` and ``transition_s`` (:class:`repro.arbitration.Arbiter`; None: the paper's)."""
+    return run_experiment(config, seed=seed, arbiter_kwargs=dict(fsm or {}))
+
+
+def run_summary(result: ClosedLoopResult) -> str:
+    """One line: simulated seconds, wall seconds and the real-time factor of a run."""
+    r = _check(result)
+    return (
+        f"simulated {r.config.duration_s:g} s in {r.timing['total']:.1f} s "
+        f"(real-time factor {r.real_time_factor:.1f})"
+    )
+
+
+def levels_visited(levels) -> list:
+    """The FSM levels in the order they were visited (consecutive repeats merged), rounded to 0.01.
+
+    ``levels`` : a ClosedLoopResult (its control log's ``level``) or a 1-D sequence of levels.
+    """
+    values = _check(levels).control["level"] if isinstance(levels, ClosedLoopResult) else levels
+    arr = np.asarray(values, dtype=float)
+    if arr.ndim != 1 or not np.all(np.isfinite(arr)):
+        raise ValueError(f"levels must be a 1-D sequence of finite values, got shape {arr.shape}")
+    arr = np.round(arr, 2)
+    keep = np.r_[True, arr[1:] != arr[:-1]] if arr.size else np.zeros(0, dtype=bool)
+    return arr[keep].tolist()
+
+
+def pre_experiment_frame(data: pd.DataFrame, every: int = 10) -> pd.DataFrame:
+    """Every ``every``-th sample of each panel of :func:`repro.arbitration.pre_experiment` (Fig. 6's
+    plotted rows and sidecar; 20 Hz at the paper's 200 Hz keeps the 5 s transitions smooth), with
+    the time column named with its unit (``t_s``)."""
+    if not isinstance(data, pd.DataFrame) or not {"panel", "t", "m", "f", "a"} <= set(data.columns):
+        raise TypeError("data must be the DataFrame of repro.arbitration.pre_experiment")
+    every = int(every)
+    if every < 1:
+        raise ValueError(f"every must be >= 1, got {every}")
+    shown = data[data.groupby("panel").cumcount() % every == 0]
+    return shown.rename(columns={"t": "t_s"})
+
+
 def control_frame(result: ClosedLoopResult, every_s: float = 0.05) -> pd.DataFrame:
-    """The control log sampled every ``every_s`` s (the figures' sidecar): t, pose, a, level, m, f
-    (NaN where not measured), desired, robot (calculated), measured (load cell) and human force."""
+    """The control log sampled every ``every_s`` s (the figures' sidecar), columns with units:
+    t_s, pose, a, level, m, f (NaN where not measured), desired, robot (calculated), measured
+    (load cell) and human force (N), the person's true activation."""
     r = _check(result)
     step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.control_hz)))
     c = r.control.iloc[::step]
-    return c[
-        [
-            "t",
-            "pose",
-            "a",
-            "level",
-            "m",
-            "f",
-            "desired_force",
-            "robot_force",
-            "measured_force",
-            "human_force",
-            "activation_true",
-        ]
-    ].reset_index(drop=True)
+    return c[list(CONTROL_SIDECAR)].rename(columns=CONTROL_SIDECAR).reset_index(drop=True)
 
 
 def emg_frame(result: ClosedLoopResult, every_s: float = 0.01) -> pd.DataFrame:
-    """The EMG log (raw EMG mV, normalised envelope, fatigue) sampled every ``every_s`` s."""
+    """The EMG log sampled every ``every_s`` s: t_s, raw EMG (emg_mV), normalised envelope, fatigue."""
     r = _check(result)
     if r.emg.empty:
         raise ValueError("this run has no EMG (no muscle configured)")
     step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.emg_hz)))
-    return r.emg.iloc[::step][["t", "emg", "activation", "fatigue"]].reset_index(drop=True)
-
-
-def plot_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> None:
-    """Row 1 of Figs. 8-11: manipulability m, fatigue f and arbitration a against time."""
-    c = _check(result).control
-    if thresholds:
-        ax.axhspan(0.3, 0.7, color="0.93", lw=0)
-    if c["m"].notna().any():
-        ax.plot(c["t"], c["m"], color=_COLOURS["m"], lw=1, label="m")
-    if c["f"].notna().any():
-        ax.plot(c["t"], c["f"], color=_COLOURS["f"], lw=1, label="f")
-    ax.plot(c["t"], c["a"], color=_COLOURS["a"], lw=1.5, label="a")
-    ax.set_ylim(-0.05, 1.05)
-    ax.set_ylabel("value")
-    ax.legend(loc="upper right", ncol=3)
-
-
-def plot_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bool = True) -> None:
-    """Row 2 of Figs. 8-11: calculated robot force and measured (load cell) force against time, N."""
-    r = _check(result)
-    c = r.control
-    if desired:
-        ax.axhline(r.config.desired_force_n, color=_COLOURS["desired"], lw=1.2, label="desired")
-    ax.plot(c["t"], c["robot_force"], color=_COLOURS["robot"], lw=1.2, label="robot (calculated)")
-    ax.plot(c["t"], c["measured_force"], color=_COLOURS["measured"], lw=0.8, label="measured (load cell)")
-    if human and r.config.human_pushes:
-        ax.plot(c["t"], c["human_force"], color=_COLOURS["human"], lw=0.8, alpha=0.8, label="person")
-    ax.set_ylabel("force (N)")
-    ax.legend(loc="upper right", ncol=4)
-
-
-def plot_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> None:
-    """Row 3 of Figs. 9-11: raw EMG (mV, left axis), normalised envelope and fatigue (right axis)."""
-    e = emg_frame(result, every_s)
-    ax.plot(e["t"], e["emg"], color="0.6", lw=0.3, label="raw EMG")
-    ax.set_ylabel("EMG (mV)")
-    ax2 = ax.twinx()
-    ax2.plot(e["t"], e["activation"], color="tab:purple", lw=1, label="normalised envelope")
-    ax2.plot(e["t"], e["fatigue"], color=_COLOURS["f"], lw=1.2, label="f")
-    ax2.set_ylim(-0.05, 1.05)
-    ax2.set_ylabel("envelope / MVC, f")
-    lines = ax.get_lines()[:1] + ax2.get_lines()
-    ax.legend(lines, [ln.get_label() for ln in lines], loc="upper right", ncol=3)
-
-
-def plot_poses(ax, result: ClosedLoopResult) -> None:
-    """Shade the pose schedule (row 0 of Figs. 8 and 10 shows photographs of the poses)."""
-    c = _check(result).control
-    pose = c["pose"].astype(str).to_numpy()
-    t = c["t"].to_numpy()
-    starts = np.flatnonzero(np.r_[True, pose[1:] != pose[:-1]])
-    ends = np.r_[starts[1:], len(pose)]
-    names = sorted({p for p in pose if "->" not in p})
-    cmap = {n: f"C{i % 10}" for i, n in enumerate(names)}
-    for s0, e0 in zip(starts, ends):
-        name = pose[s0]
-        if "->" in name:
-            continue
-        ax.axvspan(t[s0], t[min(e0, len(t) - 1)], color=cmap[name], alpha=0.25, lw=0)
-        ax.text(
-            0.5 * (t[s0] + t[min(e0, len(t) - 1)]),
-            0.5,
-            name.replace("D_", ""),
-            ha="center",
-            va="center",
-            fontsize=7,
-        )
-    ax.set_yticks([])
-    ax.set_ylabel("pose")
+    return r.emg.iloc[::step][list(EMG_SIDECAR)].rename(columns=EMG_SIDECAR).reset_index(drop=True)
 
 
 def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0.3) -> pd.DataFrame:

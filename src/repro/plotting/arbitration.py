@@ -1,3 +1,264 @@
-"""Plot helpers of paper 2's figures; each draws on axes it is given."""
+"""Plot helpers of paper 2's figures; each draws on axes it is given and returns nothing.
+
+The rows the paper plots (Figs. 8-11, App. Figs. 1-3): pose schedule, m / f / a against time,
+calculated robot force against measured force, raw EMG with envelope and fatigue; the FSM
+diagram of Fig. 3 (drawn from :func:`repro.arbitration.state_conditions`) and the pre-experiment
+panels of Fig. 6.
+"""
 
 from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from matplotlib.patches import FancyBboxPatch
+
+from repro.arbitration import STATES
+from repro.experiments.arbitration import emg_frame
+from repro.experiments.closed_loop import ClosedLoopResult
+
+__all__ = [
+    "COLOURS",
+    "POSE_LABELS",
+    "POSE_NAMES",
+    "POSE_CAPTION",
+    "PRE_EXPERIMENT_TITLES",
+    "plot_metrics",
+    "plot_forces",
+    "plot_forces_compare",
+    "plot_emg",
+    "plot_poses",
+    "plot_fsm",
+    "plot_pre_experiment",
+]
+
+COLOURS = {
+    "m": "tab:red",
+    "f": "tab:green",
+    "a": "k",
+    "robot": "tab:orange",
+    "measured": "tab:red",
+    "desired": "tab:pink",
+    "human": "tab:blue",
+}
+
+#: Labels of the poses in the pose row (two short lines fit a 20 s span of a 4-minute run).
+POSE_LABELS = {
+    "LMP": "LMP\nlow",
+    "MMP": "MMP\nmedium",
+    "MMP_SIDEWAYS": "MMP\nsideways",
+    "HMP": "HMP\nhigh",
+}
+#: The caption that spells the pose abbreviations out (Figs. 8 and 10).
+POSE_NAMES = "LMP / MMP / HMP: low / medium / high manipulability pose"
+#: The same with the sideways pose of Fig. 10.
+POSE_CAPTION = POSE_NAMES + "; sideways: medium pose, arm to the side"
+
+#: Panel titles of Fig. 6, keyed by (column, row) of :func:`repro.arbitration.pre_experiment`.
+PRE_EXPERIMENT_TITLES = {
+    (0, 0): "m low (0.15), f swept",
+    (0, 1): "m middle (0.5), f swept",
+    (0, 2): "m high (0.85), f swept",
+    (0, 3): "m not measured, f swept",
+    (1, 0): "f low (0.15), m swept",
+    (1, 1): "f middle (0.5), m swept",
+    (1, 2): "f high (0.85), m swept",
+    (1, 3): "f not measured, m swept",
+}
+
+
+def _check(result) -> ClosedLoopResult:
+    if not isinstance(result, ClosedLoopResult):
+        raise TypeError(f"result must be a ClosedLoopResult, got {type(result).__name__}")
+    return result
+
+
+def plot_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> None:
+    """Row 1 of Figs. 8-11: manipulability m, fatigue f and arbitration a against time (s).
+
+    ``thresholds`` shades the middle interval [0.3, 0.7).
+    """
+    c = _check(result).control
+    if thresholds:
+        ax.axhspan(0.3, 0.7, color="0.93", lw=0)
+    if c["m"].notna().any():
+        ax.plot(c["t"], c["m"], color=COLOURS["m"], lw=1, label="m")
+    if c["f"].notna().any():
+        ax.plot(c["t"], c["f"], color=COLOURS["f"], lw=1, label="f")
+    ax.plot(c["t"], c["a"], color=COLOURS["a"], lw=1.5, label="a")
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_ylabel("value")
+    ax.legend(loc="upper right", ncol=3)
+
+
+def _headroom(ax, top: float) -> None:
+    """Leave the top quarter of a force panel free for its legend, so no curve hides under it."""
+    ax.set_ylim(min(0.0, ax.get_ylim()[0]), 1.35 * max(top, 1.0))
+
+
+def plot_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bool = True) -> None:
+    """Row 2 of Figs. 8-11: calculated robot force and measured (load cell) force against time, N.
+
+    The measured force is drawn as a wide pale band under the calculated force (dashed), so both
+    stay visible where they coincide; the legend sits in the headroom above the curves.
+    ``human`` adds the person's push (when they push), ``desired`` the task force.
+    """
+    r = _check(result)
+    c = r.control
+    if desired:
+        ax.axhline(r.config.desired_force_n, color=COLOURS["desired"], lw=1.2, label="desired")
+    ax.plot(
+        c["t"],
+        c["measured_force"],
+        color=COLOURS["measured"],
+        lw=2.2,
+        alpha=0.45,
+        label="measured (load cell)",
+    )
+    ax.plot(c["t"], c["robot_force"], color=COLOURS["robot"], lw=1.1, ls="--", label="robot (calculated)")
+    shown = [c["measured_force"].max(), c["robot_force"].max()]
+    if desired:
+        shown.append(r.config.desired_force_n)
+    if human and r.config.human_pushes:
+        ax.plot(c["t"], c["human_force"], color=COLOURS["human"], lw=0.8, alpha=0.8, label="person")
+        shown.append(c["human_force"].max())
+    ax.set_ylabel("force (N)")
+    _headroom(ax, float(np.nanmax(shown)))
+    ax.legend(loc="upper left", ncol=4)
+
+
+def plot_forces_compare(ax, results: dict, *, desired: float | None = None) -> None:
+    """The force panel of App. Figs. 2-3: calculated robot force (solid) and measured force
+    (dashed) for several runs, N; ``results`` maps a label (e.g. ``"R = 0.1"``) to a result;
+    ``desired`` draws the task force, N."""
+    if not results:
+        raise ValueError("results must hold at least one run")
+    top = 0.0
+    if desired is not None:
+        ax.axhline(float(desired), color=COLOURS["desired"], lw=1.2, label="desired")
+        top = float(desired)
+    for label, res in results.items():
+        c = _check(res).control
+        (line,) = ax.plot(c["t"], c["robot_force"], lw=1.2, label=f"robot (calculated), {label}")
+        ax.plot(
+            c["t"], c["measured_force"], lw=0.8, ls="--", color=line.get_color(), label=f"measured, {label}"
+        )
+        top = max(top, float(c["robot_force"].max()), float(c["measured_force"].max()))
+    ax.set_ylabel("force (N)")
+    _headroom(ax, top)
+    ax.legend(loc="upper left", ncol=3)
+
+
+def plot_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> None:
+    """Row 3 of Figs. 9-11: raw EMG (mV, left axis), normalised envelope and fatigue (right axis),
+    sampled every ``every_s`` s."""
+    e = emg_frame(result, every_s)
+    ax.plot(e["t_s"], e["emg_mV"], color="0.6", lw=0.3, label="raw EMG")
+    ax.set_ylabel("EMG (mV)")
+    ax2 = ax.twinx()
+    ax2.plot(e["t_s"], e["activation"], color="tab:purple", lw=1, label="normalised envelope")
+    ax2.plot(e["t_s"], e["fatigue"], color=COLOURS["f"], lw=1.2, label="f")
+    ax2.set_ylim(-0.05, 1.05)
+    ax2.set_ylabel("envelope / MVC, f")
+    lines = ax.get_lines()[:1] + ax2.get_lines()
+    ax.legend(lines, [ln.get_label() for ln in lines], loc="upper right", ncol=3)
+
+
+def plot_poses(ax, result: ClosedLoopResult) -> None:
+    """Shade the pose schedule (row 0 of Figs. 8 and 10 shows photographs of the poses), each span
+    labelled with :data:`POSE_LABELS` (the caption line :data:`POSE_CAPTION` spells them out)."""
+    c = _check(result).control
+    pose = c["pose"].astype(str).to_numpy()
+    t = c["t"].to_numpy()
+    starts = np.flatnonzero(np.r_[True, pose[1:] != pose[:-1]])
+    ends = np.r_[starts[1:], len(pose)]
+    names = sorted({p for p in pose if "->" not in p})
+    cmap = {n: f"C{i % 10}" for i, n in enumerate(names)}
+    for s0, e0 in zip(starts, ends):
+        name = pose[s0]
+        if "->" in name:
+            continue
+        t0, t1 = t[s0], t[min(e0, len(t) - 1)]
+        ax.axvspan(t0, t1, color=cmap[name], alpha=0.25, lw=0)
+        short = name.replace("D_", "")
+        ax.text(0.5 * (t0 + t1), 0.5, POSE_LABELS.get(short, short), ha="center", va="center", fontsize=6.5)
+    ax.set_yticks([])
+    ax.set_ylabel("pose")
+
+
+def _box(ax, x: float, y: float, text: str, colour: str = "white") -> None:
+    ax.add_patch(
+        FancyBboxPatch(
+            (x - 0.088, y - 0.05), 0.176, 0.1, boxstyle="round,pad=0.01", fc=colour, ec="black", lw=1.2
+        )
+    )
+    ax.text(x, y, text, ha="center", va="center", fontsize=9)
+
+
+def plot_fsm(ax, conditions: pd.DataFrame) -> None:
+    """Fig. 3: the FSM's states and the conditions leading to each, from
+    :func:`repro.arbitration.state_conditions` (conditions on m red, on f green, on both black)."""
+    colours = {"m": "tab:red", "f": "tab:green", "mf": "black", "": "black"}
+    levels = sorted((lv for lv in STATES.values() if lv > 0), reverse=True)
+    xs = {lv: 0.1 + 0.8 * i / (len(levels) - 1) for i, lv in enumerate(levels)}
+    ax.set_axis_off()
+    ax.set_xlim(-0.02, 1.02)
+    ax.set_ylim(0.12, 1)
+    ax.grid(False)
+    top = conditions[conditions["mode"] == "none"].iloc[0]
+    _box(ax, 0.5, 0.88, f"initial\na = {top.level:g}", "0.9")
+    ax.text(0.5, 0.96, top.condition, ha="center", fontsize=8)
+    for level in levels:
+        x, y = xs[level], 0.55
+        state = conditions[conditions.level == level].state.iloc[0]
+        _box(
+            ax,
+            x,
+            y,
+            f"a = {level:g}\n{state.replace(' (', chr(10) + '(')}",
+            "#fde9d9" if level >= 0.6 else "#e2efda",
+        )
+        arrow = dict(arrowstyle="->", lw=1, color="0.3", shrinkA=0, shrinkB=0)
+        ax.annotate("", xy=(x, y + 0.055), xytext=(0.5, 0.83), arrowprops=arrow)
+        rows = conditions[(conditions.level == level) & (conditions["mode"] != "hysteresis")]
+        for i, row in enumerate(rows.itertuples()):
+            ax.text(
+                x,
+                y - 0.09 - 0.045 * i,
+                row.condition,
+                ha="center",
+                va="top",
+                fontsize=7.5,
+                color=colours[row.metrics],
+            )
+    hyst = conditions[conditions["mode"] == "hysteresis"].iloc[0]
+    x9 = xs[0.9]
+    loop = dict(arrowstyle="->", lw=1.2, color="tab:green", connectionstyle="arc3,rad=-1.6")
+    ax.annotate("", xy=(x9 - 0.085, 0.58), xytext=(x9 - 0.085, 0.52), arrowprops=loop)
+    text = "hysteresis loop: " + hyst.condition.replace(": ", ":\n")
+    ax.text(x9, 0.25, text, ha="center", va="top", fontsize=7.5, color="tab:green")
+    intervals = "intervals (m and f)\nlow [0, 0.3)\nmiddle [0.3, 0.7)\nhigh [0.7, 1]"
+    ax.text(0.99, 0.99, intervals, ha="right", va="top", fontsize=8, bbox=dict(fc="white", ec="0.6"))
+    modes = "multi-metric: 0.9, 0.6, 0.3, 0.1\nsingle-metric: 0.9, 0.5, 0.1"
+    ax.text(0.01, 0.99, modes, ha="left", va="top", fontsize=8)
+
+
+def plot_pre_experiment(axes, shown: pd.DataFrame) -> None:
+    """Fig. 6: one panel per (column, row) of the pre-experiment (``axes`` a 4 x 2 array), m, f and a
+    against time (s), the middle interval shaded; ``shown`` from
+    :func:`repro.experiments.arbitration.pre_experiment_frame`."""
+    axes = np.asarray(axes)
+    if axes.shape != (4, 2):
+        raise ValueError(f"axes must be a 4 x 2 array of axes, got shape {axes.shape}")
+    for (column, row), panel in shown.groupby(["column", "row"]):
+        ax = axes[row, column]
+        ax.axhspan(0.3, 0.7, color="0.92", lw=0)
+        ax.plot(panel.t_s, panel.m, color=COLOURS["m"], lw=1, label="m")
+        ax.plot(panel.t_s, panel.f, color=COLOURS["f"], lw=1, label="f")
+        ax.plot(panel.t_s, panel.a, color=COLOURS["a"], lw=1.6, label="a")
+        ax.set_title(f"({column},{row}) {PRE_EXPERIMENT_TITLES[(column, row)]}")
+        ax.set_ylim(-0.05, 1.05)
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("value")
+    axes[0, 0].legend(loc="upper right", ncol=3)
