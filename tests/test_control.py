@@ -144,7 +144,9 @@ class _FakeScene:
         self.qd = rng.normal(0, 0.2, 7).tolist()
         self.jac = rng.normal(0, 0.3, (6, 7))
         self.x = (0.01, -0.56, 0.07)
-        self.quat = tuple((Rotation.from_rotvec([0.05, -0.02, 0.1]) * Rotation.from_quat((1, 0, 0, 0))).as_quat())
+        self.quat = tuple(
+            (Rotation.from_rotvec([0.05, -0.02, 0.1]) * Rotation.from_quat((1, 0, 0, 0))).as_quat()
+        )
         self.bias = rng.normal(0, 1.0, 7).tolist()
         self.q_home = self.q
         self.surface_height = 0.059

@@ -216,10 +216,68 @@ def test_figure_helpers_downsample_and_validate(level_run):
     from repro.experiments.arbitration import control_frame, emg_frame
 
     cf = control_frame(level_run, every_s=0.05)
-    assert len(cf) == len(level_run.control) // 10 and cf["t"].diff().dropna().round(6).eq(0.05).all()
+    assert len(cf) == len(level_run.control) // 10 and cf["t_s"].diff().dropna().round(6).eq(0.05).all()
+    assert {"t_s", "desired_force_N", "robot_force_N", "measured_force_N", "human_force_N"} <= set(cf.columns)
     ef = emg_frame(level_run, every_s=0.01)
-    assert len(ef) == len(level_run.emg) // 15
+    assert len(ef) == len(level_run.emg) // 15 and list(ef.columns) == [
+        "t_s",
+        "emg_mV",
+        "activation",
+        "fatigue",
+    ]
     with pytest.raises(TypeError, match="result"):
         control_frame(level_run.control)
     with pytest.raises(ValueError, match="no EMG"):
         emg_frame(_fake_result(np.zeros(10), np.zeros(10)))
+
+
+def test_person_rejects_a_nan_reading_instead_of_pushing_zero_for_ever():
+    p = SimulatedPerson(PersonConfig(force_noise_n=0.0), 50.0, 200.0, np.random.default_rng(0))
+    for _ in range(100):
+        p.step(20.0 + p.force)
+    before = p.force
+    with pytest.raises(ValueError, match="measured_force"):
+        p.step(float("nan"))
+    with pytest.raises(TypeError, match="measured_force"):
+        p.step("40 N")
+    assert p.force == before and p.step(20.0 + p.force) > 0  # the state is untouched
+    with pytest.raises(ValueError, match="m_pose"):
+        p.activation(10.0, float("nan"))
+    with pytest.raises(ValueError, match="force"):
+        p.activation(-1.0, 0.5)
+    with pytest.raises(ValueError, match="rate_hz"):
+        SimulatedPerson(PersonConfig(), 50.0, 0.0, np.random.default_rng(0))
+    with pytest.raises(TypeError, match="rng"):
+        SimulatedPerson(PersonConfig(), 50.0, 200.0, 0)
+
+
+def test_control_recorder_names_every_column():
+    from repro.experiments.closed_loop import ControlRecorder, ControlSample
+
+    rec = ControlRecorder()
+    for i in range(3):
+        rec.record(
+            ControlSample(*(float(i * 100 + k) for k in range(len(ControlSample._fields)))),
+            "initial",
+            np.arange(7.0) + i,
+        )
+    df = rec.frame(np.array(["HMP"] * 3, dtype=object))
+    assert len(rec) == 3
+    assert list(df.columns[:5]) == ["t", "pose", "a", "level", "state"]
+    assert list(df.columns[-7:]) == [f"tau_{j}" for j in range(1, 8)]
+    for k, name in enumerate(ControlSample._fields):
+        np.testing.assert_array_equal(df[name], [k, 100 + k, 200 + k])
+    np.testing.assert_array_equal(df["tau_7"], [6.0, 7.0, 8.0])
+
+
+def test_run_columns_and_timing_parts():
+    r = run_experiment("multi_metric", seed=0, duration_s=0.5)
+    assert list(r.control.columns) == [
+        "t", "pose", "a", "level", "state", "m", "f", "desired_force", "robot_force",
+        "robot_force_nominal", "measured_force", "human_force", "activation_true", "tcp_z",
+        *[f"tau_{j}" for j in range(1, 8)],
+    ]  # fmt: skip
+    parts = {"precompute", "physics", "control", "person", "arbitration", "emg_chain", "logging", "total"}
+    assert set(r.timing) == parts
+    assert sum(r.timing[k] for k in parts - {"total"}) <= r.timing["total"] * 1.01
+    np.testing.assert_allclose(r.control["robot_force_nominal"], 50.0 * r.control["a"], rtol=1e-12)

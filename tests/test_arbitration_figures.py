@@ -1,0 +1,172 @@
+"""Paper 2's figure helpers: configurations (full and quick), summaries, sidecars, plots."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+
+from repro.arbitration import pre_experiment, state_conditions
+from repro.experiments.arbitration import (
+    figure_config,
+    levels_visited,
+    pre_experiment_frame,
+    run_summary,
+)
+from repro.experiments.closed_loop import ClosedLoopResult, experiment
+from repro.notebook import check_parameters
+from repro.plotting.arbitration import (
+    POSE_LABELS,
+    plot_forces,
+    plot_forces_compare,
+    plot_fsm,
+    plot_metrics,
+    plot_poses,
+    plot_pre_experiment,
+)
+
+
+def _result(name="multi_metric", seconds=240.0, poses=None, pushes=True):
+    """A hand-made 200 Hz control log around a configuration (no physics)."""
+    n = int(seconds * 200)
+    t = np.arange(n) / 200.0
+    if poses is None:
+        poses = ["D_LMP", "D_MMP", "D_MMP_SIDEWAYS", "D_HMP"]
+    pose = np.array([poses[int(ti // 20) % len(poses)] for ti in t], dtype=object)
+    a = np.clip(t / seconds, 0, 0.9)
+    control = pd.DataFrame(
+        {
+            "t": t,
+            "pose": pose,
+            "a": a,
+            "level": 0.9,
+            "m": 0.5,
+            "f": np.linspace(0, 1, n),
+            "desired_force": 50.0,
+            "robot_force": 50.0 * a,
+            "measured_force": 50.0 * a + 0.1,
+            "human_force": 50.0 * (1 - a) if pushes else 0.0,
+            "activation_true": 0.1,
+        }
+    )
+    cfg = experiment(name, duration_s=seconds, human_pushes=pushes)
+    return ClosedLoopResult(cfg, 0, control, pd.DataFrame(), pd.DataFrame(), {"total": 2.0})
+
+
+def test_figure_config_full_and_quick():
+    assert figure_config("multi_metric") == experiment("multi_metric")
+    full = figure_config("fatigue", recovery=0.5, activation_threshold=0.1, mvc=0.3, t_end_s=50.0)
+    assert (full.recovery_rate, full.fatigue_threshold, full.mvc, full.t_end_s) == (0.5, 0.1, 0.3, 50.0)
+    quick = figure_config("fatigue", quick=True, quick_duration_s=10.0, quick_lift=(1.0, 7.0))
+    assert quick.duration_s == 10.0 and quick.lifts == ((1.0, 7.0),) and quick.lift_period_s == 0.0
+    man = figure_config("manipulability", quick=True, quick_duration_s=24.0)
+    assert sum(d for _, d in man.poses) == pytest.approx(24.0) and man.duration_s == 24.0
+    long = figure_config("manipulability", repetitions=2)
+    assert long.duration_s == 240.0 and long.poses == experiment("manipulability").poses
+    long_quick = figure_config("manipulability", repetitions=2, quick=True, quick_duration_s=16.0)
+    assert sum(d for _, d in long_quick.poses) == pytest.approx(16.0)  # one pass of the schedule
+    assert figure_config("high_manipulability", quick=True).duration_s == 20.0
+    with pytest.raises(ValueError, match="repetitions"):
+        figure_config("fatigue", repetitions=0)
+    with pytest.raises(ValueError, match="recovery_rate"):
+        figure_config("fatigue", recovery=-1.0)
+    with pytest.raises(ValueError, match="unknown experiment"):
+        figure_config("yoga")
+
+
+def test_levels_visited_and_run_summary():
+    assert levels_visited([0.0, 0.1, 0.1, 0.5, 0.1, 0.1]) == [0.0, 0.1, 0.5, 0.1]
+    assert levels_visited([]) == []
+    r = _result(seconds=10.0)
+    assert levels_visited(r) == [0.9]
+    assert run_summary(r) == "simulated 10 s in 2.0 s (real-time factor 5.0)"
+    with pytest.raises(ValueError, match="levels"):
+        levels_visited([0.1, np.nan])
+    with pytest.raises(TypeError, match="result"):
+        run_summary(r.control)
+
+
+def test_pre_experiment_frame_keeps_every_tenth_sample_per_panel():
+    data = pre_experiment(ramp_s=10.0)
+    shown = pre_experiment_frame(data, every=10)
+    assert "t_s" in shown.columns and "t" not in shown.columns
+    assert shown.groupby("panel").size().tolist() == (-(-data.groupby("panel").size() // 10)).tolist()
+    np.testing.assert_allclose(shown.groupby("panel")["t_s"].diff().dropna(), 10 / 200.0)
+    with pytest.raises(ValueError, match="every"):
+        pre_experiment_frame(data, every=0)
+    with pytest.raises(TypeError, match="pre_experiment"):
+        pre_experiment_frame(data[["t", "m"]])
+
+
+def test_pose_labels_fit_their_spans_and_are_spelled_out():
+    """Fig. 10's pose bar: every label inside its 20 s span; no raw 'MMP_SIDEWAYS' name."""
+    fig, ax = plt.subplots(figsize=(10, 1.0))
+    plot_poses(ax, _result())
+    ax.set_xlim(0, 240)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    texts = [t for t in ax.texts if t.get_text()]
+    assert {t.get_text() for t in texts} == {POSE_LABELS[p] for p in ("LMP", "MMP", "MMP_SIDEWAYS", "HMP")}
+    span_px = ax.transData.transform((20.0, 0))[0] - ax.transData.transform((0.0, 0))[0]
+    for t in texts:
+        assert "_" not in t.get_text()
+        assert t.get_window_extent(renderer).width < span_px, t.get_text()
+    plt.close(fig)
+
+
+def test_force_panel_shows_both_forces_above_the_legend():
+    """Fig. 9: the calculated force is drawn on top of the measured one, and the legend sits in
+    headroom above every curve."""
+    fig, ax = plt.subplots()
+    r = _result("fatigue", 60.0, poses=["HMP"], pushes=False)
+    plot_forces(ax, r, desired=False)
+    labels = [ln.get_label() for ln in ax.get_lines()]
+    assert labels.index("robot (calculated)") > labels.index("measured (load cell)")
+    calc = ax.get_lines()[labels.index("robot (calculated)")]
+    assert calc.get_linestyle() == "--"
+    fig.canvas.draw()
+    legend_bottom = ax.transData.inverted().transform(ax.get_legend().get_window_extent().p0)[1]
+    assert legend_bottom > r.control["measured_force"].max()
+    plt.close(fig)
+
+
+def test_compare_panel_and_metrics_panel():
+    fig, (ax1, ax2) = plt.subplots(2)
+    runs = {"R = 0.1": _result(seconds=20.0), "R = 0.5": _result(seconds=20.0)}
+    plot_forces_compare(ax1, runs, desired=50.0)
+    assert len(ax1.get_lines()) == 5  # desired + 2 x (calculated, measured)
+    plot_metrics(ax2, runs["R = 0.1"])
+    assert [ln.get_label() for ln in ax2.get_lines()] == ["m", "f", "a"]
+    with pytest.raises(ValueError, match="results"):
+        plot_forces_compare(ax1, {})
+    with pytest.raises(TypeError, match="result"):
+        plot_metrics(ax2, runs["R = 0.1"].control)
+    plt.close(fig)
+
+
+def test_fsm_diagram_and_pre_experiment_panels_draw_from_the_library():
+    fig, ax = plt.subplots()
+    conditions = state_conditions()
+    plot_fsm(ax, conditions)
+    drawn = {t.get_text() for t in ax.texts}
+    assert set(conditions[conditions["mode"] != "hysteresis"]["condition"]) <= drawn
+    plt.close(fig)
+    fig, axes = plt.subplots(4, 2)
+    plot_pre_experiment(axes, pre_experiment_frame(pre_experiment(ramp_s=10.0)))
+    assert all(len(ax.get_lines()) == 3 for ax in axes.ravel())
+    with pytest.raises(ValueError, match="4 x 2"):
+        plot_pre_experiment(axes[:2], pre_experiment_frame(pre_experiment(ramp_s=10.0)))
+    plt.close(fig)
+
+
+def test_new_notebook_parameters_have_rules():
+    p = check_parameters(duration_s=10.0, quick_duration_s=2.0, repetitions=2, rate_hz=200.0, ramp_s=5.0)
+    assert p.repetitions == 2
+    assert check_parameters(recovery_rates=[0.1, 0.5]).recovery_rates == (0.1, 0.5)
+    with pytest.raises(TypeError, match="recovery_rates"):
+        check_parameters(recovery_rates=0.1)
+    with pytest.raises(ValueError, match="recovery_rates"):
+        check_parameters(recovery_rates=[0.1, -0.5])
+    with pytest.raises(ValueError, match="duration_s"):
+        check_parameters(duration_s=0.0)
