@@ -1,4 +1,4 @@
-"""Real-time factor of paper 2's full closed loop (issue 7, item 8), with a breakdown.
+"""Real-time factor of paper 2's full closed loop, with a breakdown per step of the loop.
 
 One run of the multi-metric experiment (240 s simulated: EMG 1500 Hz, skeleton 30 Hz, FSM and
 impedance control 200 Hz, PyBullet physics 1200 Hz, simulated person).  The "peer" is real time:
@@ -14,11 +14,11 @@ from repro.experiments.closed_loop import experiment, run_experiment
 
 PARTS = {
     "precompute": "skeleton stream + manipulability chain + EMG carrier (vectorised, up front)",
-    "physics": "PyBullet: torques + push + stepSimulation x6, contact forces",
+    "physics": "IiwaScene.advance (torques + push + stepSimulation x6), contact forces",
     "control": "impedance law: FK, Jacobian, inverse dynamics, null space",
     "person": "simulated person (delayed first-order force, activation)",
     "arbitration": "FSM step",
-    "emg_chain": "EMG block -> streaming envelope -> fatigue model (30 Hz blocks)",
+    "emg_chain": "sensing: EMG block -> EmgFatigueChain (envelope, fatigue), reading m (30 Hz)",
     "logging": "writing the 200 Hz log",
 }
 

@@ -201,7 +201,7 @@ def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0
 
 
 def claims(result: ClosedLoopResult) -> pd.DataFrame:
-    """The measured claims of the issue for one run, one row each: name, value, goal, met.
+    """The closed-loop checks we measure on one run, one row each: claim, value, goal, met.
 
     * combined force tracks the desired force in steady states (worst RMS error, N; goal <= 5 N;
       only when the person pushes);
@@ -209,6 +209,10 @@ def claims(result: ClosedLoopResult) -> pd.DataFrame:
       force within 5 % in steady states (worst relative error);
     * fatigue hysteresis: every high-fatigue episode holds a = 0.9 until f < 0.3;
     * conservative behaviour: whenever m is low (< 0.3) and f measured, the FSM's level is 0.9.
+
+    Only the second could fail against something outside our own code (the physics engine's
+    contact forces against the impedance law); the others are *consistency* checks: they restate
+    the simulated person's force tracking and the FSM's own logic.
     """
     r = _check(result)
     ss = steady_states(r)

@@ -268,7 +268,11 @@ EXPERIMENTS = {
 
 
 def experiment(name: str, **changes) -> ExperimentConfig:
-    """The named experiment of :data:`EXPERIMENTS`, optionally with fields changed."""
+    """The named experiment of :data:`EXPERIMENTS` (Sec. III), optionally with fields changed.
+
+    ``name`` : ``"manipulability"`` (Sec. III-B), ``"fatigue"`` (III-C), ``"multi_metric"`` (III-D)
+    or ``"high_manipulability"`` (III-E); ``changes`` : :class:`ExperimentConfig` fields.
+    """
     if name not in EXPERIMENTS:
         raise ValueError(f"unknown experiment {name!r}; known: {sorted(EXPERIMENTS)}")
     return EXPERIMENTS[name].replace(**changes) if changes else EXPERIMENTS[name]
@@ -298,7 +302,8 @@ def _cycled_schedule(poses, total_s: float) -> list:
 
 
 def lift_schedule(config: ExperimentConfig, t) -> np.ndarray:
-    """True where the person lifts the load at time ``t`` (s) (fatigue experiment)."""
+    """True where the person lifts the load at time ``t`` (s, scalar or array) under the
+    configuration's ``lifts`` and ``lift_period_s`` (fatigue experiment, Sec. III-C)."""
     tt = np.asarray(t, dtype=float)
     if config.lift_period_s > 0:
         tt = np.mod(tt, config.lift_period_s)

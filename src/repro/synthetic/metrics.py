@@ -14,13 +14,19 @@ __all__ = ["pre_experiment_profiles", "write_cache"]
 
 
 def pre_experiment_profiles(rate_hz: float = 200.0, ramp_s: float = 50.0):
-    """The eight (m, f) profiles of Fig. 6 at ``rate_hz``: a DataFrame (panel, row, column, t, m, f)."""
+    """The eight (m, f) profiles of Fig. 6 (Sec. III-A): a DataFrame (panel, row, column, t, m, f).
+
+    ``rate_hz`` : the FSM's update rate, Hz; ``ramp_s`` : duration of each sweep, s.
+    """
     data = pre_experiment(rate_hz=rate_hz, ramp_s=ramp_s)
     return data[["panel", "row", "column", "t", "m", "f"]]
 
 
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
-    """Write ``pre_experiment.csv`` (deterministic; ``seed`` unused)."""
+    """Write ``<data_dir>/pre_experiment.csv``; returns the paths written.
+
+    The profiles are deterministic: ``seed`` is accepted for the uniform cache interface only.
+    """
     path = Path(data_dir) / "pre_experiment.csv"
     pre_experiment_profiles().to_csv(path, index=False, float_format="%.10g")
     return [path]
