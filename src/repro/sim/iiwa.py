@@ -106,10 +106,12 @@ class Iiwa7Description:
 
     @property
     def position_limits(self) -> np.ndarray:
+        """(7,) joint position limits (symmetric), rad."""
         return np.deg2rad(self.position_limits_deg)
 
     @property
     def velocity_limits(self) -> np.ndarray:
+        """(7,) joint velocity limits, rad/s."""
         return np.deg2rad(self.velocity_limits_deg_s)
 
 
