@@ -32,7 +32,7 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 repetitions: int = 2  # of the 2-minute schedule
 quick_duration_s: float = 16.0  # quick: the whole schedule compressed into this time
 low: float = 0.3  # FSM interval thresholds (both metrics)

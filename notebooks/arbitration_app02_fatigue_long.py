@@ -34,7 +34,7 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 300.0
 quick_duration_s: float = 10.0  # quick: one 7 s lift early on
 recovery_rates: list = [0.1, 0.5]  # R of Eq. (10), one run each

@@ -34,7 +34,7 @@
 # %% tags=["parameters"]
 seed: int = 0  # the diagram is deterministic; kept for a uniform interface
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 
 # %%
 import matplotlib.pyplot as plt

@@ -34,7 +34,7 @@
 # %% tags=["parameters"]
 seed: int = 0  # the FSM is deterministic; kept for a uniform interface
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 rate_hz: float = 200.0  # the FSM's update rate
 ramp_s: float = 50.0  # duration of each sweep of the swept metric, s
 low: float = 0.3  # FSM interval thresholds (both metrics)

@@ -40,7 +40,7 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 120.0
 quick_duration_s: float = 24.0  # quick: the same schedule compressed, every pose once
 low: float = 0.3  # FSM interval thresholds (both metrics)

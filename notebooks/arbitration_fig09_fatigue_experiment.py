@@ -41,7 +41,7 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 300.0
 quick_duration_s: float = 20.0  # quick: one 10 s lift early on
 recovery: float = 0.1  # R of Eq. (10)

@@ -38,7 +38,7 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 180.0
 quick_duration_s: float = 20.0
 recovery: float = 0.5  # R of Eq. (10) (the paper's choice here)
