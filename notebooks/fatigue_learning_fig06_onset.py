@@ -25,6 +25,18 @@
 # DESA-1). A cubic is fitted over the trials (`repro.fatigue.fatigue_onset`); its inflection is the
 # onset of fatigue (OF). Three trials before and three after the OF are selected with their fatigue
 # factors (`repro.fatigue.trial_weights`; the paper's weights 0.9, 0.8, 0.7, 0.4, 0.3, 0.2 as the preset).
+# The chain is `repro.experiments.fatigue_learning.onset_analysis`.
+#
+# Knobs: `channel` (0-based), `band` (`"low"` < 10 Hz, `"mid"` 10–50 Hz, `"high"` > 50 Hz) and `window_s`
+# of the feature; `data_source = "synthetic"` (default, known onset) or `"real"`: every `<n>.txt` of the
+# MYO folder `session_dir` is one trial, in numeric order (`""` = the shipped session, which is a
+# gesture recording without fatigue: its cubic shows how the method behaves without a trend).
+#
+# **Trust flags.** `fatigue_onset` says when its answer cannot be trusted: inflection outside the
+# trials, cubic not rising through it, or a trend too weak against the spread (F-test of the cubic
+# against a constant on the per-trial means, p < 0.01 needed). They are printed below; an untrusted
+# onset is labelled so in the figure. Where the method fails is measured in
+# `fatigue_learning_app03_onset_limits`.
 #
 # **Where we differ from the paper.** The data are synthetic (the paper's recordings are not public), so
 # the true onset is known and drawn beside the estimate. The paper gives neither how its fatigue factors
@@ -34,94 +46,61 @@
 # we also show the 2 s window values it is fitted to and their per-trial means.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # repro.synthetic.semg (30 trials, known onset)
-window_s = 2.0
-band = 0
-method = "desa1"
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # empty: build/figures (git-ignored), make figures passes figures/
+data_source: str = (
+    "synthetic"  # "synthetic": repro.synthetic.semg (30 trials, known onset); "real": session_dir
+)
+session_dir: str = ""  # empty: the shipped data/myo-readings-12345-1 (one trial per file)
+channel: int = 1  # 0-based: the MYO's second channel, the biceps
+band: str = "low"  # "low" (< 10 Hz, the paper's), "mid" (10-50 Hz), "high" (> 50 Hz)
+window_s: float = 2.0  # feature window, s (the paper's 2 s)
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
-from repro.fatigue import fatigue_onset, feature_by_trial, trial_weights
+from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_trials
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.synthetic.semg import semg_session
+from repro.plotting.fatigue_learning import onset_figure
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    data_source=data_source,
+    session_dir=session_dir,
+    channel=channel,
+    band=band,
+    window_s=window_s,
+)
 use_style()
 # quick: the first 10 s of each trial (5 windows), same chain
-data = semg_session(seed, max_duration_s=10.0 if quick else None)
-feature = feature_by_trial(
-    data.recordings, data.fs, channel=data.biceps_channel, band=band, window_s=window_s, method=method
-)
-onset = fatigue_onset(feature.trial, feature.value)
-weights = trial_weights(onset)
-paper = trial_weights(onset, preset="paper")
+trials = onset_trials(p.data_source, session_dir=p.session_dir, seed=p.seed, quick=p.quick)
+analysis = onset_analysis(trials, channel=p.channel, band=p.band, window_s=p.window_s)
+onset = analysis.onset
 print(
-    f"onset of fatigue: estimated {onset.onset:.2f}, true {data.onset_trial:.2f} "
-    f"(error {onset.onset - data.onset_trial:+.2f} trials); cubic coefficients c0..c3 = "
-    f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {feature.invalid_fraction.mean():.3f}"
+    f"onset of fatigue: estimated {onset.onset:.2f}, true {trials.true_onset:.2f} "
+    f"(error {onset.onset - trials.true_onset:+.2f} trials); cubic coefficients c0..c3 = "
+    f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {analysis.feature.invalid_fraction.mean():.3f}"
+)
+print(
+    f"trusted: {onset.trusted} (R^2 = {onset.r_squared:.3f}, F-test p = {onset.p_value:.2g}, "
+    f"rising = {onset.rising}, inside the trials = {onset.in_range})"
+    + "".join(f"\n  not trusted: {r}" for r in onset.reasons)
 )
 
 # %%
-means = feature.groupby("trial").value.mean()
-fine = np.linspace(1, data.session.n_trials, 300)
-selected = weights.as_frame().assign(paper_weight=paper.weights)
-
-fig, (ax, bx) = plt.subplots(2, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
-jitter = feature.t_start / feature.groupby("trial").t_start.transform("max").clip(lower=1) * 0.6 - 0.3
-ax.scatter(feature.trial + jitter, feature.value, s=5, color="0.7", label="AIE, 2 s windows")
-ax.plot(means.index, means.values, "o", color="tab:blue", ms=4, label="per-trial mean")
-ax.plot(fine, onset.polynomial(fine), color="k", lw=1.8, label="cubic fit")
-ax.axvline(onset.onset, color="tab:red", lw=1.4, label=f"OF (cubic inflection) = {onset.onset:.1f}")
-ax.axvline(data.onset_trial, color="tab:red", ls=":", lw=1.4, label=f"true onset = {data.onset_trial:.1f}")
-for i, r in selected.reset_index(drop=True).iterrows():
-    y = onset.polynomial(r.trial)
-    ax.plot(r.trial, y, "D", color="tab:orange", ms=7, zorder=5)
-    ax.annotate(
-        f"{r.weight:.2f}\n({r.paper_weight:.1f})",
-        (r.trial, y),
-        textcoords="offset points",
-        xytext=(0, 10) if i % 2 == 0 else (0, -30),
-        ha="center",
-        fontsize=7,
-    )
-ax.set_ylabel("AIE band 0-10 Hz, channel 2 (counts)")
-top = np.percentile(feature.value, 99.5)
-ax.set_ylim(0, 1.25 * top)
-ax.legend(loc="upper left", ncol=2)
-ax.set_title("selected trials (diamonds): our factor (paper's preset weight)")
-
-bx.plot(onset.trials, weights.factors, "o-", color="tab:green", ms=3, label="fatigue factor (ours)")
-bx.plot(
-    data.truth.trial, 1 - data.truth.fatigue, color="k", ls="--", lw=1, label="1 - latent fatigue (truth)"
+fig = onset_figure(analysis, trials)
+sidecar = onset_sidecar(analysis, trials)
+save_figure(
+    fig,
+    "fatigue_learning_fig06_onset",
+    sidecar,
+    p.output_dir,
+    allow_nan=["factor", "truth_fatigue", "onset_trial", "true_onset_trial"],
 )
-bx.plot(paper.trials, paper.weights, "D", color="tab:orange", label="paper preset weights")
-bx.axvline(onset.onset, color="tab:red", lw=1.4)
-bx.set_xlabel("trial")
-bx.set_ylabel("weight")
-bx.set_ylim(0, 1.1)
-bx.legend(loc="lower left")
-fig.tight_layout()
-
-sidecar = {
-    "windows": feature[["trial", "t_start", "value", "invalid_fraction"]],
-    "fit": pd.DataFrame(
-        {
-            "trial": onset.trials,
-            "fitted": onset.fitted,
-            "factor": weights.factors,
-            "truth_fatigue": data.truth.fatigue.to_numpy(),
-            "onset": onset.onset,
-            "true_onset": data.onset_trial,
-        }
-    ),
-    "selected": selected.astype({"before_onset": int}),
-}
-save_figure(fig, "fatigue_learning_fig06_onset", sidecar, output_dir)
 
 # %%
-selected
+sidecar.get("selected", "no trials selected: the onset leaves fewer than 3 trials on a side")

@@ -97,7 +97,7 @@ def test_paper_preset_and_custom_preset():
     assert w.preset == "paper"
     custom = trial_weights(res, n_before=2, n_after=2, preset=[1.0, 0.9, 0.2, 0.1])
     assert custom.preset == "custom" and custom.trials.size == 4
-    falling = trial_weights(fatigue_onset(TRIALS, -np.tanh((TRIALS - 16) / 5.0)), increasing=False)
+    falling = trial_weights(fatigue_onset(TRIALS, -np.tanh((TRIALS - 16) / 5.0), increasing=False))
     np.testing.assert_allclose(falling.factors, w.factors)
 
 

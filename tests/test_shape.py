@@ -14,7 +14,6 @@ MAX_LINES = 80
 #: Functions still over the limit, to be split (empty when the library is clean).
 KNOWN_LONG = {
     "experiments/closed_loop.py:run_experiment",
-    "fatigue/onset.py:trial_weights",
     "learning.py:learn_trajectory",
     "learning.py:session_claim",
     "synthetic/demonstrations.py:make_demonstrations",
@@ -25,8 +24,6 @@ KNOWN_LONG = {
 KNOWN_DEFS = {
     "arbitration_fig03_fsm",
     "arbitration_fig06_pre_experiment",
-    "fatigue_learning_fig01_subbands",
-    "fatigue_learning_fig02_instantaneous_frequency",
     "fatigue_learning_fig03_baxter",
     "fatigue_learning_fig05_scene",
 }

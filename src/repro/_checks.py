@@ -92,3 +92,20 @@ def check_nonnegative_fields(obj, names, *, why: str = "") -> None:
             raise TypeError(f"{name} must be a finite real number, got {value!r}")
         if value < 0:
             raise ValueError(f"{name} must be >= 0{why}, got {value!r}")
+
+
+def signal_and_rate(x, fs, name: str = "x"):
+    """Return ``(samples, fs)`` of ``x``: an array with an explicit ``fs`` (Hz), or a recording.
+
+    A recording is any object with ``.emg`` ((samples, channels) array) and ``.fs`` (Hz), e.g.
+    ``repro.io.MyoRecording``; its rate is used, and an ``fs`` given beside it must agree with it.
+    Returns the samples unconverted (the caller checks their shape) and the rate as a float.
+    """
+    if hasattr(x, "emg") and hasattr(x, "fs"):
+        rate = check_sampling_rate(x.fs, f"{name}.fs")
+        if fs is not None and check_sampling_rate(fs) != rate:
+            raise ValueError(f"fs={fs!r} Hz disagrees with {name}.fs={rate:g} Hz of the recording")
+        return x.emg, rate
+    if fs is None:
+        raise TypeError(f"fs (Hz) is required when {name} is an array, not a recording with .emg and .fs")
+    return x, check_sampling_rate(fs)

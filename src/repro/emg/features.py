@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 from scipy import signal
 
-from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate
+from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate, signal_and_rate
 
 __all__ = [
     "AmFm",
@@ -87,7 +87,7 @@ def _padlen(sos: np.ndarray) -> int:
     return 3 * (2 * len(sos) + 1 - min(int((sos[:, 2] == 0).sum()), int((sos[:, 5] == 0).sum())))
 
 
-def subbands(x, fs, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
+def subbands(x, fs=None, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
     """Split ``x`` into frequency subbands with zero-phase Butterworth filters (paper 1, Sec. 2).
 
     Bands are [0, edges[0]) (low-pass), [edges[i], edges[i+1]) (band-pass) and [edges[-1], fs/2]
@@ -97,8 +97,9 @@ def subbands(x, fs, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) signal.
-    fs : sampling rate, Hz; its Nyquist frequency must exceed the last edge.
+    x : (samples,) or (samples, channels) signal, or a recording (``.emg``, ``.fs``).
+    fs : sampling rate, Hz; its Nyquist frequency must exceed the last edge (taken from a
+        recording when omitted).
     edges : increasing band edges, Hz.
     order : Butterworth order of each filter (a band-pass has twice as many poles).
 
@@ -106,7 +107,7 @@ def subbands(x, fs, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
     -------
     (n_bands, *x.shape) array, band 0 the lowest: ``low, mid, high = subbands(x, fs)``.
     """
-    fs = check_sampling_rate(fs)
+    x, fs = signal_and_rate(x, fs)
     e = _check_edges(edges, fs)
     order = as_int(order, "order", minimum=1)
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
@@ -158,12 +159,14 @@ def teager_kaiser(x) -> np.ndarray:
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels), at least 3 samples.
+    x : (samples,) or (samples, channels), at least 3 samples, or a recording (``.emg``, ``.fs``).
 
     Returns
     -------
     array shaped like ``x``.
     """
+    if hasattr(x, "emg") and hasattr(x, "fs"):
+        x, _ = signal_and_rate(x, None)
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=3)
     psi = np.empty_like(x)
     psi[1:-1] = x[1:-1] ** 2 - x[:-2] * x[2:]
@@ -177,7 +180,7 @@ def _psi_interior(x: np.ndarray) -> np.ndarray:
     return x[1:-1] ** 2 - x[:-2] * x[2:]
 
 
-def energy_separation(x, fs, method: str = "desa1") -> AmFm:
+def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
     """Instantaneous amplitude and frequency by the discrete energy separation algorithm.
 
     Paper 1, Eq. (1): x(n) = A(n) cos(Theta(n)); the estimators are those of Maragos, Kaiser &
@@ -202,15 +205,15 @@ def energy_separation(x, fs, method: str = "desa1") -> AmFm:
     Parameters
     ----------
     x : (samples,) or (samples, channels) narrow-band signal (e.g. one output of :func:`subbands`),
-        at least 5 samples.
-    fs : sampling rate, Hz.
+        at least 5 samples; or a recording (``.emg``, ``.fs``).
+    fs : sampling rate, Hz (taken from a recording when omitted).
     method : "desa1" or "desa2".
 
     Returns
     -------
     :class:`AmFm` with arrays shaped like ``x``.
     """
-    fs = check_sampling_rate(fs)
+    x, fs = signal_and_rate(x, fs)
     if method not in ("desa1", "desa2"):
         raise ValueError(f"method must be 'desa1' or 'desa2', got {method!r}")
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=5)
@@ -242,7 +245,7 @@ def energy_separation(x, fs, method: str = "desa1") -> AmFm:
     return AmFm(amplitude=amp, frequency=freq, valid=valid, method=method, fs=fs)
 
 
-def hilbert_am_fm(x, fs) -> AmFm:
+def hilbert_am_fm(x, fs=None) -> AmFm:
     """Instantaneous amplitude and frequency from the analytic signal (the alternative estimator).
 
     A(n) = |x(n) + j H{x}(n)| and f(n) = (fs / 2 pi) dphi/dn, with the unwrapped phase phi of the
@@ -252,10 +255,10 @@ def hilbert_am_fm(x, fs) -> AmFm:
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels), at least 3 samples.
-    fs : sampling rate, Hz.
+    x : (samples,) or (samples, channels), at least 3 samples, or a recording (``.emg``, ``.fs``).
+    fs : sampling rate, Hz (taken from a recording when omitted).
     """
-    fs = check_sampling_rate(fs)
+    x, fs = signal_and_rate(x, fs)
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=3)
     analytic = signal.hilbert(x, axis=0)
     phase = np.unwrap(np.angle(analytic), axis=0)
@@ -294,7 +297,7 @@ def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
 
 
 def aie_aif(
-    x, fs, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50.0), order: int = 4
+    x, fs=None, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50.0), order: int = 4
 ) -> pd.DataFrame:
     """Average instantaneous amplitude (AIE) and frequency (AIF) per window, band and channel.
 
@@ -308,8 +311,9 @@ def aie_aif(
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) sEMG.
-    fs : sampling rate, Hz (MYO: 200).
+    x : (samples,) or (samples, channels) sEMG, or a recording (``.emg``, ``.fs``, e.g.
+        ``repro.io.MyoRecording``).
+    fs : sampling rate, Hz (MYO: 200); taken from a recording when omitted.
     window_s : window length, s.
     method : "desa1" (default), "desa2" or "hilbert".
     edges, order : as in :func:`subbands`.
@@ -320,7 +324,7 @@ def aie_aif(
     ``band`` (0, 1, 2 from low to high), ``channel`` (0-based column of ``x``), ``aie``, ``aif`` (Hz),
     ``invalid_fraction``.
     """
-    fs = check_sampling_rate(fs)
+    x, fs = signal_and_rate(x, fs)
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
@@ -375,7 +379,7 @@ class SpectralTrack:
 
 
 def _window_spectra(x, fs, window_s, step_s, nperseg):
-    fs = check_sampling_rate(fs)
+    x, fs = signal_and_rate(x, fs)
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
     one_d = x.ndim == 1
     x2 = x.reshape(x.shape[0], -1)
@@ -399,7 +403,7 @@ def _window_spectra(x, fs, window_s, step_s, nperseg):
 
 
 def median_frequency(
-    x, fs, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
+    x, fs=None, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
 ) -> SpectralTrack:
     """Median frequency of the power spectrum in each window (half the power lies below it).
 
@@ -409,8 +413,8 @@ def median_frequency(
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels).
-    fs : sampling rate, Hz.
+    x : (samples,) or (samples, channels), or a recording (``.emg``, ``.fs``).
+    fs : sampling rate, Hz (taken from a recording when omitted).
     window_s : window length, s.
     step_s : hop between window starts, s (default: ``window_s``, non-overlapping).
     nperseg : Welch segment length in samples (default: min(256, window)).
@@ -429,7 +433,7 @@ def median_frequency(
 
 
 def mean_frequency(
-    x, fs, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
+    x, fs=None, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
 ) -> SpectralTrack:
     """Mean (centroid) frequency sum(f P(f)) / sum(P(f)) of the Welch spectrum in each window.
 

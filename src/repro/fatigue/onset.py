@@ -8,6 +8,7 @@ weights (the paper's values: 0.9, 0.8, 0.7, 0.4, 0.3, 0.2).
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -15,10 +16,13 @@ import numpy as np
 import pandas as pd
 from numpy.polynomial import Polynomial
 
-from repro._checks import as_float_array, as_int, as_positive_float
+from repro._checks import as_float_array, as_int, as_positive_float, signal_and_rate
 
 __all__ = [
     "PAPER_WEIGHTS",
+    "TREND_ALPHA",
+    "COLLAPSE_SHARE",
+    "OnsetWarning",
     "OnsetResult",
     "TrialWeights",
     "fatigue_onset",
@@ -32,6 +36,14 @@ PAPER_WEIGHTS: tuple[float, ...] = (0.9, 0.8, 0.7, 0.4, 0.3, 0.2)
 # |c3| below this fraction of the largest coefficient c0..c3 (in numpy's [-1, 1] fitting window) is
 # treated as "no cubic term" (constant, linear or quadratic data): no inflection exists.
 _DEGENERATE_RTOL = 1e-8
+
+
+class OnsetWarning(UserWarning):
+    """The onset of fatigue, or the weights derived from it, cannot be trusted (see the flags)."""
+
+
+#: Significance level of the trend test of :func:`fatigue_onset` (cubic against a constant).
+TREND_ALPHA = 0.01
 
 
 @dataclass(frozen=True)
@@ -48,6 +60,11 @@ class OnsetResult:
     in_range : the onset lies within [trials.min(), trials.max()].
     degenerate : the cubic term vanishes (no inflection).
     rising : the cubic increases through the onset (slope > 0 there).
+    r_squared : share of the variance of the per-trial means that the cubic explains, in [0, 1].
+    p_value : F-test of the cubic against a constant on the per-trial means (NaN with 4 trials,
+        where no residual degree of freedom is left); small = a trend stands out of the spread.
+    significant : ``p_value < TREND_ALPHA``.
+    increasing : the feature is expected to rise with fatigue (else to fall through the onset).
     """
 
     coefficients: np.ndarray
@@ -57,6 +74,10 @@ class OnsetResult:
     in_range: bool
     degenerate: bool
     rising: bool
+    r_squared: float = float("nan")
+    p_value: float = float("nan")
+    significant: bool = False
+    increasing: bool = True
 
     @property
     def ok(self) -> bool:
@@ -64,21 +85,78 @@ class OnsetResult:
         return self.in_range and not self.degenerate
 
     @property
+    def reasons(self) -> tuple[str, ...]:
+        """Why the onset cannot be trusted (empty when it can)."""
+        out = []
+        if self.degenerate:
+            out.append("the cubic term vanishes: no inflection")
+        elif not self.in_range:
+            out.append(
+                f"the inflection {self.onset:.3g} lies outside the trials "
+                f"{self.trials[0]:g}..{self.trials[-1]:g}"
+            )
+        if not self.degenerate and self.rising != self.increasing:
+            out.append(f"the cubic does not {'rise' if self.increasing else 'fall'} through the inflection")
+        if not self.significant:
+            out.append(
+                f"the trend is too weak against the spread (F-test p = {self.p_value:.3g}, "
+                f"R^2 = {self.r_squared:.2f}, threshold p < {TREND_ALPHA:g})"
+            )
+        return tuple(out)
+
+    @property
+    def trusted(self) -> bool:
+        """True when the onset is usable, the cubic rises (falls) through it and the trend is significant."""
+        return not self.reasons
+
+    @property
     def polynomial(self) -> Polynomial:
         """The fitted cubic as a ``numpy.polynomial.Polynomial`` (call it on trial numbers)."""
         return Polynomial(self.coefficients)
 
 
-def fatigue_onset(trial, value) -> OnsetResult:
+def _trend_test(poly: Polynomial, t: np.ndarray, v: np.ndarray, trials: np.ndarray) -> tuple[float, float]:
+    """R^2 and F-test p-value of the cubic against a constant on the per-trial means.
+
+    Windows of one trial are not independent draws (they share the trial's state), so the test
+    counts trials, not windows: n = number of trials, 3 and n - 4 degrees of freedom.
+    """
+    from scipy import stats  # noqa: PLC0415 (only needed here)
+
+    idx = np.searchsorted(trials, t)
+    means = np.bincount(idx, weights=v) / np.bincount(idx)
+    resid = float(np.sum((means - poly(trials)) ** 2))
+    total = float(np.sum((means - means.mean()) ** 2))
+    if total == 0.0:
+        return 0.0, 1.0
+    r2 = float(np.clip(1.0 - resid / total, 0.0, 1.0))
+    dof = trials.size - 4
+    if dof < 1:
+        return r2, float("nan")
+    if resid == 0.0:
+        return r2, 0.0
+    f_stat = max((total - resid) / 3.0, 0.0) / (resid / dof)
+    return r2, float(stats.f.sf(f_stat, 3, dof))
+
+
+def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -> OnsetResult:
     """Fit a cubic to a fatigue feature over trials and return its inflection (paper 1, Sec. 5.3).
 
     Least squares with ``numpy.polynomial.Polynomial.fit`` (in its scaled [-1, 1] window, for
     conditioning); the inflection is computed in that window and mapped back to trials.
 
+    When the answer cannot be trusted -- the inflection lies outside the trials (or none exists),
+    the cubic does not rise through it (fall, with ``increasing=False``), or the trend is too weak against the spread (F-test of the
+    cubic against a constant on the per-trial means, p >= :data:`TREND_ALPHA`) -- the result says
+    so (``trusted``, ``reasons``) and an :class:`OnsetWarning` is issued (``warn=False`` silences it).
+
     Parameters
     ----------
     trial : (n,) trial number of each sample (1-based; repeats allowed, e.g. one per 2 s window).
     value : (n,) the feature (e.g. AIE of the [0, 10] Hz band), same length.
+    increasing : the feature rises with fatigue (AIE of the low band does); False for one that
+        falls (e.g. median frequency).
+    warn : issue an :class:`OnsetWarning` when the onset is not trusted.
 
     Raises
     ------
@@ -88,6 +166,9 @@ def fatigue_onset(trial, value) -> OnsetResult:
     v = as_float_array(value, "value", ndim=1, min_samples=1)
     if t.shape != v.shape:
         raise ValueError(f"trial and value must have the same length, got {t.size} and {v.size}")
+    for name, flag in (("increasing", increasing), ("warn", warn)):
+        if not isinstance(flag, (bool, np.bool_)):
+            raise TypeError(f"{name} must be a bool, got {type(flag).__name__}")
     trials = np.unique(t)
     if trials.size < 4:
         raise ValueError(f"trial must hold at least 4 distinct trials for a cubic fit, got {trials.size}")
@@ -107,7 +188,8 @@ def fatigue_onset(trial, value) -> OnsetResult:
     coefficients = np.zeros(4)
     conv = poly.convert().coef
     coefficients[: conv.size] = conv
-    return OnsetResult(
+    r2, p_value = _trend_test(poly, t, v, trials)
+    result = OnsetResult(
         coefficients=coefficients,
         trials=trials,
         fitted=poly(trials),
@@ -115,7 +197,21 @@ def fatigue_onset(trial, value) -> OnsetResult:
         in_range=in_range,
         degenerate=degenerate,
         rising=rising,
+        r_squared=r2,
+        p_value=p_value,
+        significant=bool(p_value < TREND_ALPHA),
+        increasing=bool(increasing),
     )
+    if warn and not result.trusted:
+        warnings.warn(
+            "onset of fatigue not trusted: " + "; ".join(result.reasons), OnsetWarning, stacklevel=2
+        )
+    return result
+
+
+#: The computed weights "collapse" when one step between consecutive selected trials carries at
+#: least this share of their whole fall (e.g. 1.0 then 0.1 everywhere after): they no longer grade.
+COLLAPSE_SHARE = 0.8
 
 
 @dataclass(frozen=True)
@@ -130,6 +226,7 @@ class TrialWeights:
     all_trials : (n_trials,) the observed trials.
     onset : onset of fatigue used for the selection, trials.
     preset : "paper", "custom" or None (computed weights).
+    collapsed : the factors of the selected trials fall in one step (see :data:`COLLAPSE_SHARE`).
     """
 
     trials: np.ndarray
@@ -138,6 +235,7 @@ class TrialWeights:
     all_trials: np.ndarray
     onset: float
     preset: str | None
+    collapsed: bool = False
 
     def as_frame(self) -> pd.DataFrame:
         """The selection as a DataFrame: ``trial``, ``weight``, ``factor``, ``before_onset``."""
@@ -158,6 +256,59 @@ def _spread(candidates: np.ndarray, k: int) -> np.ndarray:
     return candidates[idx]
 
 
+def _check_onset_usable(onset) -> None:
+    if not isinstance(onset, OnsetResult):
+        raise TypeError(f"onset must be an OnsetResult from fatigue_onset, got {type(onset).__name__}")
+    if not onset.ok:
+        why = (
+            "degenerate (no cubic term)"
+            if onset.degenerate
+            else f"outside the observed trials {onset.trials[0]:g}..{onset.trials[-1]:g} (onset {onset.onset:.3g})"
+        )
+        raise ValueError(f"onset is {why}: no trials can be selected around it")
+
+
+def _factors(fitted: np.ndarray, floor: float, increasing: bool, monotone: bool) -> np.ndarray:
+    g = fitted if increasing else -fitted
+    if monotone:
+        g = np.maximum.accumulate(g)
+    span = g.max() - g.min()
+    return np.ones_like(g) if span == 0 else 1.0 - (1.0 - floor) * (g - g.min()) / span
+
+
+def _select(onset: OnsetResult, n_before: int, n_after: int) -> np.ndarray:
+    before = onset.trials[onset.trials < onset.onset]
+    after = onset.trials[onset.trials > onset.onset]
+    if before.size < n_before or after.size < n_after:
+        raise ValueError(
+            f"onset {onset.onset:.3g} leaves {before.size} trial(s) before and {after.size} "
+            f"after it; n_before={n_before} and n_after={n_after} requested"
+        )
+    chosen = np.concatenate([_spread(before, n_before), _spread(after, n_after)])
+    return chosen.astype(int) if np.all(chosen == np.round(chosen)) else chosen
+
+
+def _preset_weights(preset, n_before: int, n_after: int, n: int) -> tuple[np.ndarray, str]:
+    if isinstance(preset, str):
+        if preset != "paper":
+            raise ValueError(f"preset must be None, 'paper' or a sequence of weights, got {preset!r}")
+        if (n_before, n_after) != (3, 3):
+            raise ValueError("preset='paper' holds 3 + 3 weights; use n_before=3 and n_after=3")
+        return np.array(PAPER_WEIGHTS), "paper"
+    weights = as_float_array(preset, "preset", ndim=1)
+    if weights.size != n:
+        raise ValueError(f"preset must hold {n} weights, got {weights.size}")
+    if np.any(weights <= 0) or np.any(weights > 1):
+        raise ValueError(f"preset weights must lie in (0, 1], got {weights.tolist()}")
+    return weights, "custom"
+
+
+def _collapsed(weights: np.ndarray) -> bool:
+    fall = float(weights.max() - weights.min())
+    steps = -np.diff(weights)
+    return bool(fall > 0 and steps.size and steps.max() >= COLLAPSE_SHARE * fall)
+
+
 def trial_weights(
     onset: OnsetResult,
     *,
@@ -165,12 +316,13 @@ def trial_weights(
     n_after: int = 3,
     preset=None,
     floor: float = 0.1,
-    increasing: bool = True,
+    increasing: bool | None = None,
     monotone: bool = True,
+    warn: bool = True,
 ) -> TrialWeights:
     """Per-trial fatigue factors from the fitted feature, and the trials selected around the onset.
 
-    The paper gives neither the mapping nor the selection rule; ours:
+    Paper 1, Sec. 5.3; the paper gives neither the mapping nor the selection rule; ours:
 
     * fatigue factor of trial i: ``w_i = 1 - (1 - floor) * (g_i - g_min) / (g_max - g_min)``, with
       g the fitted cubic at the observed trials (``onset.fitted``) and g_min, g_max its extremes
@@ -184,65 +336,46 @@ def trial_weights(
     * ``preset="paper"`` replaces the computed weights by :data:`PAPER_WEIGHTS` (needs 3 + 3);
       a sequence of ``n_before + n_after`` numbers in (0, 1] is used as given ("custom").
 
+    An :class:`OnsetWarning` is issued (unless ``warn=False``) when the onset is not ``trusted``
+    or the computed weights collapse (``collapsed``: one step carries at least
+    :data:`COLLAPSE_SHARE` of their fall, as on data without a fatigue trend).
+
     Parameters
     ----------
     onset : result of :func:`fatigue_onset`; must be ``ok`` (inside the trials, not degenerate).
     n_before, n_after : trials to select on each side of the onset (>= 1).
     preset : None, "paper" or a sequence of weights.
     floor : factor of the most fatigued trial, in (0, 1].
-    increasing : the feature rises with fatigue (AIE of the low band does).
+    increasing : the feature rises with fatigue (AIE of the low band does); None (default) takes
+        ``onset.increasing``, as given to :func:`fatigue_onset`.
     monotone : make the (oriented) fitted feature non-decreasing over trials before mapping.
+    warn : issue the warnings above.
     """
-    if not isinstance(onset, OnsetResult):
-        raise TypeError(f"onset must be an OnsetResult from fatigue_onset, got {type(onset).__name__}")
-    if not onset.ok:
-        why = (
-            "degenerate (no cubic term)"
-            if onset.degenerate
-            else f"outside the observed trials {onset.trials[0]:g}..{onset.trials[-1]:g} (onset {onset.onset:.3g})"
-        )
-        raise ValueError(f"onset is {why}: no trials can be selected around it")
+    _check_onset_usable(onset)
     n_before = as_int(n_before, "n_before", minimum=1)
     n_after = as_int(n_after, "n_after", minimum=1)
     floor = as_positive_float(floor, "floor")
     if floor > 1:
         raise ValueError(f"floor must lie in (0, 1], got {floor!r}")
-    if not isinstance(increasing, (bool, np.bool_)):
-        raise TypeError(f"increasing must be a bool, got {type(increasing).__name__}")
-    if not isinstance(monotone, (bool, np.bool_)):
-        raise TypeError(f"monotone must be a bool, got {type(monotone).__name__}")
-    g = onset.fitted if increasing else -onset.fitted
-    if monotone:
-        g = np.maximum.accumulate(g)
-    span = g.max() - g.min()
-    factors = np.ones_like(g) if span == 0 else 1.0 - (1.0 - floor) * (g - g.min()) / span
-    before = onset.trials[onset.trials < onset.onset]
-    after = onset.trials[onset.trials > onset.onset]
-    if before.size < n_before or after.size < n_after:
-        raise ValueError(
-            f"onset {onset.onset:.3g} leaves {before.size} trial(s) before and {after.size} "
-            f"after it; n_before={n_before} and n_after={n_after} requested"
-        )
-    chosen = np.concatenate([_spread(before, n_before), _spread(after, n_after)])
-    if np.all(chosen == np.round(chosen)):
-        chosen = chosen.astype(int)
-    factor_of = dict(zip(onset.trials.tolist(), factors.tolist()))
+    increasing = onset.increasing if increasing is None else increasing
+    for name, flag in (("increasing", increasing), ("monotone", monotone), ("warn", warn)):
+        if not isinstance(flag, (bool, np.bool_)):
+            raise TypeError(f"{name} must be a bool, got {type(flag).__name__}")
+    factors = _factors(onset.fitted, floor, bool(increasing), bool(monotone))
+    chosen = _select(onset, n_before, n_after)
+    computed = factors[np.searchsorted(onset.trials, chosen)]
+    collapsed = _collapsed(computed)
     if preset is None:
-        weights, name = np.array([factor_of[t] for t in chosen.tolist()]), None
+        weights, name = computed, None
     else:
-        if isinstance(preset, str):
-            if preset != "paper":
-                raise ValueError(f"preset must be None, 'paper' or a sequence of weights, got {preset!r}")
-            if (n_before, n_after) != (3, 3):
-                raise ValueError("preset='paper' holds 3 + 3 weights; use n_before=3 and n_after=3")
-            weights, name = np.array(PAPER_WEIGHTS), "paper"
-        else:
-            weights = as_float_array(preset, "preset", ndim=1)
-            if weights.size != chosen.size:
-                raise ValueError(f"preset must hold {chosen.size} weights, got {weights.size}")
-            if np.any(weights <= 0) or np.any(weights > 1):
-                raise ValueError(f"preset weights must lie in (0, 1], got {weights.tolist()}")
-            name = "custom"
+        weights, name = _preset_weights(preset, n_before, n_after, chosen.size)
+    # a preset does not use the computed factors, so their collapse does not concern it
+    problems = [
+        *onset.reasons,
+        *(["the computed weights collapse in one step"] if collapsed and name is None else []),
+    ]
+    if warn and problems:
+        warnings.warn("trial weights not trusted: " + "; ".join(problems), OnsetWarning, stacklevel=2)
     return TrialWeights(
         trials=chosen,
         weights=weights,
@@ -250,12 +383,13 @@ def trial_weights(
         all_trials=onset.trials,
         onset=onset.onset,
         preset=name,
+        collapsed=collapsed,
     )
 
 
 def feature_by_trial(
     recordings: Sequence,
-    fs,
+    fs=None,
     *,
     channel: int = 1,
     band: int = 0,
@@ -268,8 +402,9 @@ def feature_by_trial(
 
     Parameters
     ----------
-    recordings : sequence of (samples, channels) sEMG arrays, one per trial.
-    fs : sampling rate, Hz.
+    recordings : sequence of (samples, channels) sEMG arrays, or of recordings (objects with
+        ``.emg`` and ``.fs``, e.g. ``repro.io.MyoRecording``), one per trial.
+    fs : sampling rate, Hz (taken from the recordings when omitted).
     channel : 0-based column (paper 1: the MYO's second channel, the biceps -> 1).
     band : subband index (0: [0, 10) Hz).
     window_s : window length, s (paper 1: 2 s).
@@ -295,10 +430,11 @@ def feature_by_trial(
         raise ValueError(f"trials has {len(numbers)} entries for {len(recordings)} recordings")
     frames = []
     for number, rec in zip(numbers, recordings):
+        rec, rate = signal_and_rate(rec, fs, f"recordings[{number}]")
         x = as_float_array(rec, f"recordings[{number}]", ndim=2)
         if channel >= x.shape[1]:
             raise ValueError(f"channel={channel} but recordings have {x.shape[1]} channels")
-        table = aie_aif(x[:, [channel]], fs, window_s=window_s, method=method)
+        table = aie_aif(x[:, [channel]], rate, window_s=window_s, method=method)
         if band > table.band.max():
             raise ValueError(f"band={band} but only bands 0..{table.band.max()} exist")
         sel = table[table.band == band]
