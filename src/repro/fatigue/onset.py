@@ -146,8 +146,9 @@ def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -
     conditioning); the inflection is computed in that window and mapped back to trials.
 
     When the answer cannot be trusted -- the inflection lies outside the trials (or none exists),
-    the cubic does not rise through it (fall, with ``increasing=False``), or the trend is too weak against the spread (F-test of the
-    cubic against a constant on the per-trial means, p >= :data:`TREND_ALPHA`) -- the result says
+    the cubic does not rise through it (fall, with ``increasing=False``), or the trend is too weak
+    against the spread (F-test of the cubic against a constant on the per-trial means,
+    p >= :data:`TREND_ALPHA`) -- the result says
     so (``trusted``, ``reasons``) and an :class:`OnsetWarning` is issued (``warn=False`` silences it).
 
     Parameters
