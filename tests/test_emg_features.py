@@ -308,3 +308,52 @@ def test_non_numeric_input_is_a_type_error():
     with pytest.raises(TypeError, match="fs"):
         subbands(np.ones(1000), "200")
     assert isinstance(aie_aif(np.ones(1000) + np.arange(1000) % 3, FS), pd.DataFrame)
+
+
+# ---------------------------------------------------------------- recordings in place of arrays
+
+
+def _recording(seconds=6.0):
+    from repro.io import read_myo
+    from repro.paths import MYO_SESSION
+
+    rec = read_myo(MYO_SESSION / "7.txt")
+    n = int(seconds * rec.fs)
+    return type(rec)(emg=rec.emg[:n], labels=rec.labels[:n], fs=rec.fs, path=rec.path)
+
+
+@pytest.mark.parametrize(
+    "fn",
+    [
+        lambda x, fs: aie_aif(x, fs),
+        lambda x, fs: subbands(x, fs),
+        lambda x, fs: energy_separation(x, fs).amplitude,
+        lambda x, fs: hilbert_am_fm(x, fs).frequency,
+        lambda x, fs: median_frequency(x, fs).frequency,
+        lambda x, fs: mean_frequency(x, fs).frequency,
+    ],
+    ids=["aie_aif", "subbands", "energy_separation", "hilbert_am_fm", "median_frequency", "mean_frequency"],
+)
+def test_feature_functions_accept_a_recording(fn):
+    rec = _recording()
+    from_rec, from_arr = fn(rec, None), fn(rec.emg, rec.fs)
+    if isinstance(from_arr, pd.DataFrame):
+        pd.testing.assert_frame_equal(from_rec, from_arr)
+    else:
+        np.testing.assert_array_equal(from_rec, from_arr)
+
+
+def test_teager_kaiser_accepts_a_recording():
+    rec = _recording()
+    np.testing.assert_array_equal(teager_kaiser(rec), teager_kaiser(rec.emg))
+
+
+def test_recording_rate_must_agree_and_arrays_need_fs():
+    rec = _recording()
+    with pytest.raises(ValueError, match="disagrees with x.fs"):
+        aie_aif(rec, 100.0)
+    with pytest.raises(TypeError, match="fs .Hz. is required"):
+        aie_aif(rec.emg)
+    bad = type(rec)(emg=rec.emg, labels=rec.labels, fs=float("nan"), path=rec.path)
+    with pytest.raises(ValueError, match="x.fs"):
+        subbands(bad)

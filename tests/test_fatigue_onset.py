@@ -2,10 +2,22 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
+import pandas as pd
 import pytest
 
-from repro.fatigue import PAPER_WEIGHTS, OnsetResult, fatigue_onset, feature_by_trial, trial_weights
+from repro.fatigue import (
+    COLLAPSE_SHARE,
+    PAPER_WEIGHTS,
+    TREND_ALPHA,
+    OnsetResult,
+    OnsetWarning,
+    fatigue_onset,
+    feature_by_trial,
+    trial_weights,
+)
 from repro.synthetic.semg import semg_session
 
 TRIALS = np.arange(1, 31)
@@ -158,3 +170,123 @@ def test_feature_by_trial_bad_input():
         feature_by_trial([rec[0], np.empty((0, 8))], 200.0)
     table = feature_by_trial(rec * 2, 200.0, trials=[3, 7])
     assert sorted(table.trial.unique()) == [3, 7] and table.value.notna().all()
+
+
+# --- trust flags ---------------------------------------------------------------------------------
+
+
+def _windows(values, per_trial=10, noise=0.0, seed=0):
+    rng = np.random.default_rng(seed)
+    t = np.repeat(TRIALS, per_trial)
+    return t, np.repeat(values, per_trial) + noise * rng.standard_normal(t.size)
+
+
+def test_clear_logistic_trend_is_trusted_without_warning():
+    t, v = _windows(1 / (1 + np.exp(-(TRIALS - 15.0) / 2.0)), noise=0.2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = fatigue_onset(t, v)
+    assert res.trusted and res.reasons == () and res.significant and res.rising
+    assert res.r_squared > 0.9 and res.p_value < 1e-6
+    assert res.onset == pytest.approx(15.0, abs=1.0)
+
+
+def test_no_trend_is_not_trusted_and_warns():
+    t, v = _windows(np.zeros(TRIALS.size), noise=1.0, seed=3)
+    with pytest.warns(OnsetWarning, match="too weak against the spread"):
+        res = fatigue_onset(t, v)
+    assert not res.trusted and not res.significant and res.p_value >= TREND_ALPHA
+    assert any("too weak" in r for r in res.reasons)
+
+
+def test_trend_test_equals_the_f_test_of_a_cubic_on_the_trial_means():
+    from scipy import stats
+
+    t, v = _windows(0.02 * TRIALS + 0.3 * np.sin(TRIALS / 4.0), noise=0.5, seed=1)
+    res = fatigue_onset(t, v, warn=False)
+    means = v.reshape(TRIALS.size, -1).mean(axis=1)
+    p = np.polyfit(TRIALS, means, 3)  # equal windows per trial: the same cubic as on the windows
+    rss = np.sum((means - np.polyval(p, TRIALS)) ** 2)
+    tss = np.sum((means - means.mean()) ** 2)
+    f = ((tss - rss) / 3) / (rss / (TRIALS.size - 4))
+    assert res.r_squared == pytest.approx(1 - rss / tss, rel=1e-9)
+    assert res.p_value == pytest.approx(stats.f.sf(f, 3, TRIALS.size - 4), rel=1e-7)
+
+
+def test_falling_cubic_is_flagged_unless_the_feature_falls_with_fatigue():
+    t, v = _windows(-np.tanh((TRIALS - 16) / 5.0), noise=0.05)
+    with pytest.warns(OnsetWarning, match="does not rise"):
+        rising = fatigue_onset(t, v)
+    assert not rising.trusted and rising.ok and not rising.rising
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        falling = fatigue_onset(t, v, increasing=False)
+        weights = trial_weights(falling)
+    assert falling.trusted
+    assert np.all(np.diff(weights.weights) <= 0)  # the orientation comes from the onset
+
+
+def test_inflection_outside_trials_is_a_reason():
+    res = fatigue_onset(TRIALS, TRIALS**3.0, warn=False)
+    assert not res.trusted and any("outside the trials" in r for r in res.reasons)
+
+
+def test_four_trials_leave_no_degree_of_freedom_for_the_test():
+    res = fatigue_onset(np.arange(1, 5), [0.0, 0.1, 0.9, 1.0], warn=False)
+    assert np.isnan(res.p_value) and not res.significant and not res.trusted
+
+
+def test_warn_flag_silences_and_must_be_bool():
+    t, v = _windows(np.zeros(TRIALS.size), noise=1.0, seed=3)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fatigue_onset(t, v, warn=False)
+    with pytest.raises(TypeError, match="warn"):
+        fatigue_onset(t, v, warn="no")
+    with pytest.raises(TypeError, match="increasing"):
+        fatigue_onset(t, v, increasing=1)
+
+
+def test_weights_collapse_on_data_without_a_trend_and_warn():
+    # the case: noise only, the cubic's early rise turns the factors into 1.0 then 0.1
+    t, v = _windows(np.zeros(TRIALS.size), noise=1.0, seed=1)
+    onset = fatigue_onset(t, v, warn=False)
+    assert onset.ok
+    with pytest.warns(OnsetWarning, match="collapse"):
+        weights = trial_weights(onset)
+    assert weights.collapsed
+    drops = -np.diff(weights.weights)
+    assert drops.max() >= COLLAPSE_SHARE * (weights.weights.max() - weights.weights.min())
+
+
+def test_graded_weights_do_not_collapse():
+    t, v = _windows(1 / (1 + np.exp(-(TRIALS - 15.0) / 4.0)), noise=0.05)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        weights = trial_weights(fatigue_onset(t, v))
+    assert not weights.collapsed
+    assert np.all(-np.diff(weights.weights) < COLLAPSE_SHARE * (1 - 0.1))
+
+
+def test_preset_weights_do_not_warn_about_collapse_of_the_factors():
+    t, v = _windows(np.zeros(TRIALS.size), noise=1.0, seed=1)
+    onset = fatigue_onset(t, v, warn=False)
+    with pytest.warns(OnsetWarning) as record:
+        paper = trial_weights(onset, preset="paper")
+    assert paper.collapsed  # reported on the result ...
+    assert all("collapse" not in str(w.message) for w in record)  # ... but the preset does not use them
+
+
+def test_feature_by_trial_accepts_recordings():
+    from repro.io import read_myo_session
+    from repro.paths import MYO_SESSION
+
+    recs = list(read_myo_session(MYO_SESSION).values())[:4]
+    short = [type(r)(emg=r.emg[:2000], labels=r.labels[:2000], fs=r.fs, path=r.path) for r in recs]
+    a = feature_by_trial(short)
+    b = feature_by_trial([r.emg for r in short], 200.0)
+    pd.testing.assert_frame_equal(a, b)
+    with pytest.raises(ValueError, match="disagrees"):
+        feature_by_trial(short, 100.0)
+    with pytest.raises(TypeError, match="fs"):
+        feature_by_trial([r.emg for r in short])
