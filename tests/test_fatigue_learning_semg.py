@@ -232,5 +232,5 @@ def test_figures_draw_every_panel(signals):
     assert len(fig.axes) == 2
     summary = fl.onset_error_summary(fl.onset_error_grid([5.0, 15.0], [2.0, 4.0], [0.1, 0.5], n_seeds=2))
     fig = plots.onset_limits_figure(summary, noise_mark=0.3)
-    assert len([a for a in fig.axes if a.get_label() != "<colorbar>"]) == 4  # 2 rows x 2 noise levels
+    assert len([a for a in fig.axes if a.get_label() != "<colorbar>"]) == 6  # 3 rows x 2 noise levels
     matplotlib.pyplot.close("all")

@@ -583,21 +583,60 @@ def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
     Returns
     -------
     DataFrame ``true_onset_trial``, ``width_trials``, ``noise``, ``median_abs_error_trials`` (over
-    the runs with an inflection; NaN if none has one), ``share_trusted``, ``share_ok``, ``runs``.
+    the runs with an inflection; NaN if none has one), ``median_abs_error_trusted_trials`` (over the
+    trusted runs only; NaN if none is trusted), ``share_trusted``, ``share_ok``, ``runs``.
     """
     keys = ["true_onset_trial", "width_trials", "noise"]
     missing = sorted(set(keys + ["error_trials", "ok", "trusted"]) - set(runs.columns))
     if missing:
         raise ValueError(f"runs lacks column(s) {missing}: pass the result of onset_error_grid")
-    grouped = runs.assign(abs_error=runs.error_trials.abs()).groupby(keys)
+    abs_error = runs.error_trials.abs()
+    grouped = runs.assign(abs_error=abs_error, trusted_error=abs_error.where(runs.trusted)).groupby(keys)
     return pd.DataFrame(
         {
             "median_abs_error_trials": grouped.abs_error.median(),
+            "median_abs_error_trusted_trials": grouped.trusted_error.median(),
             "share_trusted": grouped.trusted.mean(),
             "share_ok": grouped.ok.mean(),
             "runs": grouped.size(),
         }
     ).reset_index()
+
+
+def onset_grid_axes(quick: bool = False) -> dict:
+    """The grid of App. 3 (onset limits): true onsets, widths, noise levels and runs per cell.
+
+    Full: onsets every 2 trials over the whole 30-trial session, widths 1-6 trials, noise 0.1-1
+    (window spread / fatigue rise), 20 runs a cell; quick: a 3 x 1 x 1 grid of 3 runs.
+    """
+    if quick:
+        return dict(onsets=[5.0, 15.0, 25.0], widths=[2.0], noises=[0.5], n_seeds=3)
+    return dict(
+        onsets=np.arange(2.0, 30.0, 2.0).tolist(),
+        widths=[1.0, 2.0, 4.0, 6.0],
+        noises=[0.1, 0.5, 1.0],
+        n_seeds=20,
+    )
+
+
+def reliable_onsets(
+    summary: pd.DataFrame,
+    *,
+    width: float,
+    noise: float,
+    max_error_trials: float = 1.5,
+    min_share_trusted: float = 0.9,
+) -> np.ndarray:
+    """True onsets (trials) of one width and noise where the cubic's inflection is reliable.
+
+    Reliable: median |error| <= ``max_error_trials`` and at least ``min_share_trusted`` of the runs
+    trusted, in :func:`onset_error_summary` ``summary``.  Returns the sorted onsets that pass.
+    """
+    cells = summary[np.isclose(summary.width_trials, width) & np.isclose(summary.noise, noise)]
+    if cells.empty:
+        raise ValueError(f"summary has no cell with width={width!r} and noise={noise!r}")
+    good = (cells.median_abs_error_trials <= max_error_trials) & (cells.share_trusted >= min_share_trusted)
+    return np.sort(cells.true_onset_trial[good].to_numpy())
 
 
 # --- robot learning: trial selection, the pipeline, the claims (Figs. 7-10, App. 1) -------------

@@ -177,21 +177,29 @@ def onset_figure(analysis: OnsetAnalysis, trials: OnsetTrials):
 def onset_limits_figure(summary: pd.DataFrame, *, noise_mark: float | None = None):
     """Where the cubic-inflection onset fails: heat maps of median |error| and share trusted.
 
-    Rows: median |error| (trials) and share of runs flagged trusted; columns: one per noise level;
-    axes: true onset (x) by transition width (y).
+    Rows: median |error| of all runs (trials), share of runs flagged trusted, median |error| of the
+    trusted runs only (blank where none is); columns: one per noise level; axes: true onset (x) by
+    transition width (y).
 
     Parameters
     ----------
     summary : :func:`repro.experiments.fatigue_learning.onset_error_summary`.
-    noise_mark : the noise ratio of the default synthetic session, named in the titles if given.
+    noise_mark : the noise ratio of the default synthetic session, named in the title if given.
     """
     noises = np.sort(summary.noise.unique())
     fig, axes = plt.subplots(
-        2, noises.size, figsize=(3.6 * noises.size + 1, 6), squeeze=False, sharex=True, sharey=True
+        3,
+        noises.size,
+        figsize=(3.6 * noises.size + 1, 9),
+        squeeze=False,
+        sharex=True,
+        sharey=True,
+        layout="constrained",
     )
     specs = (
         ("median_abs_error_trials", "median |error| (trials)", "magma_r", 0, 10),
         ("share_trusted", "share trusted", "viridis", 0, 1),
+        ("median_abs_error_trusted_trials", "median |error|, trusted runs", "magma_r", 0, 10),
     )
     for row, (column, label, cmap, vmin, vmax) in enumerate(specs):
         for col, noise in enumerate(noises):
@@ -208,18 +216,17 @@ def onset_limits_figure(summary: pd.DataFrame, *, noise_mark: float | None = Non
                 vmin=vmin,
                 vmax=vmax,
             )
-            ax.set_xticks(np.arange(x.size) + 0.5, [f"{v:g}" for v in x])
+            ax.set_xticks(np.arange(x.size) + 0.5, [f"{v:g}" for v in x], fontsize=7)
             ax.set_yticks(np.arange(y.size) + 0.5, [f"{v:g}" for v in y])
             ax.grid(False)
-            title = f"noise {noise:g}"
-            if noise_mark is not None and col == 0 and row == 0:
-                title += f" (default session: {noise_mark:.2f})"
-            ax.set_title(f"{label}, {title}")
-            if row == 1:
+            ax.set_title(f"{label}, noise {noise:g}")
+            if row == len(specs) - 1:
                 ax.set_xlabel("true onset (trial)")
             if col == 0:
                 ax.set_ylabel("width (trials)")
         fig.colorbar(mesh, ax=axes[row].tolist(), label=label)
+    if noise_mark is not None:
+        fig.suptitle(f"noise: window spread / fatigue rise (the default synthetic session: {noise_mark:.2f})")
     return fig
 
 
