@@ -1,0 +1,218 @@
+"""Callbacks of the paper 1 explorer (``notebooks/fatigue_learning_explore_onset_and_weights.py``).
+
+Each takes the knobs as keyword arguments and returns an :class:`ExplorerView`: a matplotlib Figure
+and the numbers it drew, so the widget layer is a few lines and tests drive every control without
+a front end.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_int, as_positive_float
+from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_trials
+from repro.fatigue.onset import OnsetWarning
+from repro.plotting.fatigue_learning import onset_figure
+
+__all__ = ["ExplorerView", "SCHEMES", "onset_view", "weighting_view", "show_onset", "show_weighting"]
+
+#: Weighting schemes of the learning view: the paper's preset, our fatigue factors, equal weights.
+SCHEMES = ("paper", "factor", "equal")
+
+
+@dataclass(frozen=True)
+class ExplorerView:
+    """What one explorer control draws.
+
+    Attributes
+    ----------
+    figure : the matplotlib Figure.
+    data : the plotted numbers, panel name -> DataFrame (a sidecar for ``save_figure``).
+    summary : the headline numbers printed beside the figure (name -> float/bool/str).
+    """
+
+    figure: object
+    data: dict
+    summary: dict = field(default_factory=dict)
+
+
+def onset_view(
+    *,
+    seed: int = 0,
+    severity: float = 1.0,
+    channel: int = 1,
+    band: str = "low",
+    window_s: float = 2.0,
+    quick: bool = False,
+) -> ExplorerView:
+    """Session seed, fatigue severity, channel, band, window -> AIE trend, cubic and onset (Fig. 6).
+
+    Parameters
+    ----------
+    seed : synthetic session seed.
+    severity : scale of the sEMG fatigue effects (0: none; 1: the generator's defaults).
+    channel : 0-based MYO channel (1: the biceps).
+    band : "low" (< 10 Hz), "mid" (10-50 Hz) or "high" (> 50 Hz).
+    window_s : feature window, s.
+    quick : the first 10 s of each trial.
+    """
+    trials = onset_trials("synthetic", seed=seed, severity=severity, quick=quick)
+    with warnings.catch_warnings():
+        # the flags are shown in the figure and the summary; a warning per slider move is noise
+        warnings.simplefilter("ignore", OnsetWarning)
+        analysis = onset_analysis(trials, channel=channel, band=band, window_s=window_s)
+    onset = analysis.onset
+    summary = {
+        "onset_trial": onset.onset,
+        "true_onset_trial": trials.true_onset,
+        "error_trials": onset.onset - trials.true_onset,
+        "trusted": onset.trusted,
+        "r_squared": onset.r_squared,
+        "p_value": onset.p_value,
+        "reasons": "; ".join(onset.reasons),
+        "weights_collapsed": bool(analysis.weights is not None and analysis.weights.collapsed),
+    }
+    return ExplorerView(onset_figure(analysis, trials), onset_sidecar(analysis, trials), summary)
+
+
+def _demonstrations(seed: int, severity: float, rate_hz: float):
+    from repro.synthetic.demonstrations import make_demonstrations  # noqa: PLC0415 (PyBullet: slow to import)
+    from repro.synthetic.session import make_session  # noqa: PLC0415
+
+    # the generator's defaults, (at F = 0, increase at F = 1): severity scales the increase
+    scaled = {
+        "tremor_m": (1e-4, 1.5e-3 * severity),
+        "deviation_m": (2e-3, 1.2e-2 * severity),
+        "warp": (0.05, 0.25 * severity),
+        "twist_rad": (0.02, 0.08 * severity),
+    }
+    return make_demonstrations(make_session(seed), rate_hz=rate_hz, **scaled)
+
+
+def _selection(seed: int, scheme: str):
+    trials = onset_trials("synthetic", seed=seed)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", OnsetWarning)
+        analysis = onset_analysis(trials)
+    if analysis.weights is None:
+        raise ValueError(f"session {seed}: the onset leaves fewer than 3 trials on a side; no selection")
+    chosen = analysis.weights.trials.astype(int)
+    weights = {
+        "paper": analysis.paper.weights,
+        "factor": analysis.weights.weights,
+        "equal": np.ones(chosen.size),
+    }[scheme]
+    return chosen, np.asarray(weights, dtype=float)
+
+
+def weighting_view(
+    *,
+    seed: int = 0,
+    severity: float = 1.0,
+    n_components: int = 16,
+    scheme: str = "paper",
+    rate_hz: float = 25.0,
+) -> ExplorerView:
+    """K, weighting scheme, severity -> learned vs reference pen path and the weighted/equal error ratio.
+
+    Paper 1, Sec. 5.3 and Fig. 10: the six trials around the sEMG onset of session ``seed`` are
+    learned (DTW, W-GMM/GMR with ``n_components`` per joint, DMP) with the scheme's weights and with
+    equal weights; both pen paths (Baxter's forward kinematics) are compared to the clean reference.
+
+    Parameters
+    ----------
+    seed : session seed.
+    severity : scale of the demonstrations' fatigue effects (tremor, path deviation, time warp,
+        W3 turn; 1 = the generator's defaults).
+    n_components : Gaussian components per joint (K; paper: 16).
+    scheme : "paper" (0.9 ... 0.2), "factor" (our fatigue factors) or "equal".
+    rate_hz : joint-recording rate of the demonstrations, Hz.
+    """
+    from repro.learning import compare_weighting  # noqa: PLC0415
+    from repro.sim.baxter import Baxter  # noqa: PLC0415
+
+    seed = as_int(seed, "seed", minimum=0)
+    severity = as_positive_float(severity, "severity", allow_zero=True)
+    n_components = as_int(n_components, "n_components", minimum=1)
+    if scheme not in SCHEMES:
+        raise ValueError(f"scheme must be one of {list(SCHEMES)}, got {scheme!r}")
+    rate_hz = as_positive_float(rate_hz, "rate_hz")
+    demos = _demonstrations(seed, severity, rate_hz)
+    chosen, weights = _selection(seed, scheme)
+    with Baxter(pen_offset=demos.pen_offset) as robot:
+        comparison = compare_weighting(
+            [demos.joints[t - 1] for t in chosen],
+            weights,
+            dt=1.0 / demos.rate_hz,
+            clean_reference=demos.reference_joints,
+            tip_path=robot.tip_path,
+            n_components=n_components,
+        )
+        paths = {
+            "reference": demos.reference_tip,
+            "weighted": robot.tip_path(comparison.weighted.joints),
+            "equal": robot.tip_path(comparison.equal.joints),
+        }
+    data = {
+        "paths": pd.concat(
+            [
+                pd.DataFrame({"model": m, "x_m": p[:, 0], "y_m": p[:, 1], "z_m": p[:, 2]})
+                for m, p in paths.items()
+            ],
+            ignore_index=True,
+        ),
+        "errors": comparison.errors,
+        "selection": pd.DataFrame({"trial": chosen, "weight": weights}),
+    }
+    summary = {"ratio_pen": comparison.ratio_pen, "ratio_joint": comparison.ratio_joint}
+    return ExplorerView(_paths_figure(paths, comparison, scheme, n_components), data, summary)
+
+
+def _paths_figure(paths, comparison, scheme: str, n_components: int):
+    fig, ax = plt.subplots(figsize=(6, 5))
+    styles = {"reference": ("k", "--"), "weighted": ("tab:red", "-"), "equal": ("tab:blue", "-")}
+    for name, p in paths.items():
+        color, ls = styles[name]
+        ax.plot(p[:, 0], p[:, 1], color=color, ls=ls, lw=1.2, label=name)
+    pen = comparison.errors.set_index("model").pen_rmse_m
+    ax.set_title(
+        f"scheme {scheme}, K = {n_components}: pen RMSE weighted {1e3 * pen['weighted']:.1f} mm, "
+        f"equal {1e3 * pen['equal']:.1f} mm (ratio {comparison.ratio_pen:.2f})",
+        fontsize=8,
+    )
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend(loc="best")
+    fig.tight_layout()
+    return fig
+
+
+def _show(view: ExplorerView) -> None:
+    """Print the summary and display the figure in a notebook cell (widget output), then close it."""
+    print(
+        ", ".join(f"{k} = {v:.3g}" if isinstance(v, float) else f"{k} = {v}" for k, v in view.summary.items())
+    )
+    try:
+        from IPython import get_ipython  # noqa: PLC0415 (only inside a notebook)
+        from IPython.display import display  # noqa: PLC0415
+    except ImportError:
+        get_ipython = None
+    if get_ipython is not None and get_ipython() is not None:
+        display(view.figure)
+    plt.close(view.figure)
+
+
+def show_onset(**knobs) -> None:
+    """Widget callback: :func:`onset_view` with ``knobs``, its summary printed and figure shown."""
+    _show(onset_view(**knobs))
+
+
+def show_weighting(**knobs) -> None:
+    """Widget callback: :func:`weighting_view` with ``knobs``, its summary printed and figure shown."""
+    _show(weighting_view(**knobs))
