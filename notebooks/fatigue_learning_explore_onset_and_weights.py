@@ -107,5 +107,5 @@ weighting_widget = interact_manual(
     severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
     n_components=IntSlider(value=p.n_components, min=1, max=max(64, p.n_components)),
     scheme=Dropdown(options=["paper", "factor", "equal"], value=p.scheme),
-    rate_hz=fixed(25.0),
+    fs=fixed(25.0),
 )

@@ -67,7 +67,15 @@ def _check_edges(edges, fs: float) -> tuple[float, ...]:
 
 
 def band_limits(fs, edges=(10.0, 50.0)) -> list[tuple[float, float]]:
-    """The (low, high) limits in Hz of each band of :func:`subbands`: [0, e1), [e1, e2), ..., [ek, fs/2]."""
+    """The (low, high) limits in Hz of each band of :func:`subbands`: [0, e1), [e1, e2), ..., [ek, fs/2].
+
+    Paper 1, Sec. 2 (bands < 10, 10-50, > 50 Hz at 200 Hz).
+
+    Parameters
+    ----------
+    fs : sampling rate, Hz.
+    edges : increasing band edges, Hz, below fs / 2.
+    """
     fs = check_sampling_rate(fs)
     e = _check_edges(edges, fs)
     bounds = (0.0, *e, fs / 2.0)

@@ -24,7 +24,7 @@ from repro.fatigue.onset import (
     trial_weights,
 )
 from repro.io import read_myo_session
-from repro.synthetic.semg import BICEPS_CHANNEL, SemgParams, semg_session, semg_trial
+from repro.synthetic.semg import BICEPS_CHANNEL, MYO_RATE_HZ, SemgParams, semg_session, semg_trial
 from repro.synthetic.session import latent_fatigue, make_session
 
 #: Paper 1's AIE per band (< 10, 10-50, > 50 Hz) of its subject's biceps (Fig. 1), counts.
@@ -35,6 +35,12 @@ PAPER_BAND_AIF: tuple[float, ...] = (4.57, 31.36, 62.95)
 BAND_INDEX = {"low": 0, "mid": 1, "high": 2}
 #: The MYO gesture whose contractions Figs. 1 and 2 show (7: fist).
 FIST = 7
+
+
+def _flag(value, name: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {type(value).__name__}")
+    return bool(value)
 
 
 def _choice(value, name: str, allowed) -> str:
@@ -97,8 +103,8 @@ def _real_example(session_dir, channel: int, quick: bool) -> ExampleSignal:
 
 
 def _synthetic_example(seed: int, segment_s: float, quick: bool) -> ExampleSignal:
-    rec = semg_trial(make_session(seed), 1)
-    fs = 200.0
+    fs = MYO_RATE_HZ
+    rec = semg_trial(make_session(seed), 1, fs)
     if quick:
         rec = rec[: int(round(8.0 * fs))]
     x = rec[:, BICEPS_CHANNEL].astype(float)
@@ -138,13 +144,16 @@ def example_signals(
     _choice(data_source, "data_source", ("real", "synthetic"))
     channel = as_int(channel, "channel", minimum=0)
     segment_s = as_positive_float(segment_s, "segment_s")
-    synthetic = _synthetic_example(as_int(seed, "seed", minimum=0), segment_s, bool(quick))
+    quick = _flag(quick, "quick")
+    synthetic = _synthetic_example(as_int(seed, "seed", minimum=0), segment_s, quick)
     if data_source == "synthetic":
         return [synthetic]
-    return [_real_example(session_dir, channel, bool(quick)), synthetic]
+    return [_real_example(session_dir, channel, quick), synthetic]
 
 
-def _segment_cut(n: int, fs: float, start_s: float, segment_s: float) -> slice:
+def _segment_cut(n: int, fs: float, start_s, segment_s) -> slice:
+    start_s = as_positive_float(start_s, "start_s", allow_zero=True)
+    segment_s = as_positive_float(segment_s, "segment_s")
     i0, length = int(round(start_s * fs)), int(round(segment_s * fs))
     if i0 < 0 or i0 + length > n:
         raise ValueError(
@@ -252,7 +261,7 @@ def example_frequencies(signals, *, segment_s: float = 2.0) -> pd.DataFrame:
     )
 
 
-def band_summary(contractions, fs, *, channel: int | None = None, method: str = "desa1") -> pd.DataFrame:
+def band_summary(contractions, fs=None, *, channel: int | None = None, method: str = "desa1") -> pd.DataFrame:
     """AIE, AIF and masked share per band, averaged over the 2 s windows of whole contractions.
 
     Paper 1, Sec. 2 (the values of its Figs. 1-2 text).  These are whole-contraction means, not the
@@ -261,7 +270,7 @@ def band_summary(contractions, fs, *, channel: int | None = None, method: str = 
     Parameters
     ----------
     contractions : sequence of (samples, channels) arrays (or recordings), at least 2 s each.
-    fs : sampling rate, Hz.
+    fs : sampling rate, Hz (taken from recordings when omitted).
     channel : one 0-based channel, or None for the mean over all channels.
     method : "desa1", "desa2" or "hilbert".
 
@@ -370,7 +379,7 @@ def onset_trials(
     quick : the first 10 s of each trial.
     """
     _choice(data_source, "data_source", ("real", "synthetic"))
-    keep_s = 10.0 if bool(quick) else None
+    keep_s = 10.0 if _flag(quick, "quick") else None
     if data_source == "real":
         folder = paths.MYO_SESSION if session_dir in (None, "") else Path(session_dir)
         session = read_myo_session(folder)
@@ -603,13 +612,13 @@ def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
     ).reset_index()
 
 
-def onset_grid_axes(quick: bool = False) -> dict:
+def onset_grid_axes(quick: bool = False) -> dict[str, object]:
     """The grid of App. 3 (onset limits): true onsets, widths, noise levels and runs per cell.
 
     Full: onsets every 2 trials over the whole 30-trial session, widths 1-6 trials, noise 0.1-1
     (window spread / fatigue rise), 20 runs a cell; quick: a 3 x 1 x 1 grid of 3 runs.
     """
-    if quick:
+    if _flag(quick, "quick"):
         return dict(onsets=[5.0, 15.0, 25.0], widths=[2.0], noises=[0.5], n_seeds=3)
     return dict(
         onsets=np.arange(2.0, 30.0, 2.0).tolist(),

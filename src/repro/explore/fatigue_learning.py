@@ -80,7 +80,7 @@ def onset_view(
     return ExplorerView(onset_figure(analysis, trials), onset_sidecar(analysis, trials), summary)
 
 
-def _demonstrations(seed: int, severity: float, rate_hz: float):
+def _demonstrations(seed: int, severity: float, fs: float):
     from repro.synthetic.demonstrations import make_demonstrations  # noqa: PLC0415 (PyBullet: slow to import)
     from repro.synthetic.session import make_session  # noqa: PLC0415
 
@@ -91,7 +91,7 @@ def _demonstrations(seed: int, severity: float, rate_hz: float):
         "warp": (0.05, 0.25 * severity),
         "twist_rad": (0.02, 0.08 * severity),
     }
-    return make_demonstrations(make_session(seed), rate_hz=rate_hz, **scaled)
+    return make_demonstrations(make_session(seed), rate_hz=fs, **scaled)
 
 
 def _selection(seed: int, scheme: str):
@@ -116,7 +116,7 @@ def weighting_view(
     severity: float = 1.0,
     n_components: int = 16,
     scheme: str = "paper",
-    rate_hz: float = 25.0,
+    fs: float = 25.0,
 ) -> ExplorerView:
     """K, weighting scheme, severity -> learned vs reference pen path and the weighted/equal error ratio.
 
@@ -131,7 +131,7 @@ def weighting_view(
         W3 turn; 1 = the generator's defaults).
     n_components : Gaussian components per joint (K; paper: 16).
     scheme : "paper" (0.9 ... 0.2), "factor" (our fatigue factors) or "equal".
-    rate_hz : joint-recording rate of the demonstrations, Hz.
+    fs : sampling rate of the demonstrations' joint recordings, Hz (> 24 Hz: the tremor).
     """
     from repro.learning import compare_weighting  # noqa: PLC0415
     from repro.sim.baxter import Baxter  # noqa: PLC0415
@@ -141,14 +141,14 @@ def weighting_view(
     n_components = as_int(n_components, "n_components", minimum=1)
     if scheme not in SCHEMES:
         raise ValueError(f"scheme must be one of {list(SCHEMES)}, got {scheme!r}")
-    rate_hz = as_positive_float(rate_hz, "rate_hz")
-    demos = _demonstrations(seed, severity, rate_hz)
+    fs = as_positive_float(fs, "fs")
+    demos = _demonstrations(seed, severity, fs)
     chosen, weights = _selection(seed, scheme)
     with Baxter(pen_offset=demos.pen_offset) as robot:
         comparison = compare_weighting(
             [demos.joints[t - 1] for t in chosen],
             weights,
-            dt=1.0 / demos.rate_hz,
+            dt=1.0 / fs,
             clean_reference=demos.reference_joints,
             tip_path=robot.tip_path,
             n_components=n_components,

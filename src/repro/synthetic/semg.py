@@ -117,6 +117,13 @@ def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | N
 
     Normalised so that it integrates to 1 over [0, fs/2] (unit variance per Hz of one-sided
     spectrum); multiply by the rms^2 for the spectrum of a channel.
+
+    Parameters
+    ----------
+    f : frequencies, Hz (any shape).
+    fatigue : latent fatigue F in [0, 1].
+    fs : sampling rate, Hz (the normalisation band is [0, fs/2]).
+    params : model parameters (default :class:`SemgParams`).
     """
     p = params or SemgParams()
     fs = check_sampling_rate(fs)
@@ -256,6 +263,7 @@ class SemgSession:
 
     @property
     def trials(self) -> np.ndarray:
+        """(n_trials,) 1-based trial numbers of the session."""
         return self.session.trials
 
 
@@ -269,7 +277,16 @@ def semg_session(
 ) -> SemgSession:
     """Synthetic sEMG of every trial of ``session`` (a TeachingSession, or a seed for make_session).
 
-    ``max_duration_s`` truncates each trial (quick notebook runs); the truth is unchanged.
+    The signal model of the module docstring, trial by trial (:func:`semg_trial`).
+
+    Parameters
+    ----------
+    session : a :class:`TeachingSession`, or a seed (int >= 0) for :func:`make_session`.
+    fs : sampling rate, Hz (MYO: 200).
+    quantize : round and clip to int8 like the MYO.
+    params : model parameters (default :class:`SemgParams`).
+    max_duration_s : keep only the first ``max_duration_s`` s of each trial (quick notebook runs);
+        the truth is unchanged.
     """
     if not isinstance(session, TeachingSession):
         session = make_session(as_int(session, "session", minimum=0))

@@ -21,15 +21,27 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from repro._checks import as_int, as_positive_float
+from repro._checks import as_float_array, as_int, as_positive_float
 
 __all__ = ["TeachingSession", "make_session", "latent_fatigue"]
 
 
 def latent_fatigue(trials, onset: float, width: float) -> np.ndarray:
-    """Logistic fatigue level in [0, 1] at 1-based ``trials``, inflecting at ``onset`` (trials)."""
-    trials = np.asarray(trials, dtype=float)
-    return 1.0 / (1.0 + np.exp(-(trials - onset) / width))
+    """Logistic fatigue level in [0, 1] at 1-based ``trials``, inflecting at ``onset`` (trials).
+
+    F_i = 1 / (1 + exp(-(i - onset) / width)) (our model; paper 1 gives none).
+
+    Parameters
+    ----------
+    trials : trial numbers (any shape).
+    onset : the inflection, trials.
+    width : logistic width, trials (> 0).
+    """
+    trials = as_float_array(trials, "trials", min_samples=0)
+    onset = as_positive_float(onset, "onset", allow_zero=True)
+    width = as_positive_float(width, "width")
+    with np.errstate(over="ignore"):  # exp overflow far before the onset is F = 0, as it should be
+        return 1.0 / (1.0 + np.exp(-(trials - onset) / width))
 
 
 @dataclass(frozen=True)
@@ -55,6 +67,7 @@ class TeachingSession:
 
     @property
     def n_trials(self) -> int:
+        """Number of demonstrations in the session."""
         return int(self.trials.size)
 
     def rng(self, stream: str, trial: int | None = None) -> np.random.Generator:
@@ -98,8 +111,8 @@ def make_session(
     onset_trial : true onset of fatigue in trials; ``None`` draws it uniformly in
         [0.4, 0.65] x n_trials (12..19.5 of 30) from the seed: the cubic of paper 1 recovers an
         inflection well only away from the ends (measured on ``repro.synthetic.semg`` sessions:
-        within 1.2 trials on 20 of 20 seeds; the old middle third [11, 20] with width 3 missed 2
-        trials on 3 of 20).
+        within 1.2 trials on 20 of 20 seeds; over the whole session, true onset x width x noise,
+        in ``notebooks/fatigue_learning_app03_onset_limits``).
     width : logistic width of the fatigue rise, trials (F is 0.12 at onset - 2 width, 0.88 at onset + 2 width).
     base_duration_s : duration of an unfatigued demonstration, s.
     slowing : relative slowdown at full fatigue.
