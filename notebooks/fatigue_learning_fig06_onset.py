@@ -58,9 +58,7 @@ band: str = "low"  # "low" (< 10 Hz, the paper's), "mid" (10-50 Hz), "high" (> 5
 window_s: float = 2.0  # feature window, s (the paper's 2 s)
 
 # %%
-import numpy as np
-
-from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_trials
+from repro.experiments.fatigue_learning import onset_analysis, onset_report, onset_sidecar, onset_trials
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import onset_figure
@@ -79,17 +77,7 @@ use_style()
 # quick: the first 10 s of each trial (5 windows), same chain
 trials = onset_trials(p.data_source, session_dir=p.session_dir, seed=p.seed, quick=p.quick)
 analysis = onset_analysis(trials, channel=p.channel, band=p.band, window_s=p.window_s)
-onset = analysis.onset
-print(
-    f"onset of fatigue: estimated {onset.onset:.2f}, true {trials.true_onset:.2f} "
-    f"(error {onset.onset - trials.true_onset:+.2f} trials); cubic coefficients c0..c3 = "
-    f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {analysis.feature.invalid_fraction.mean():.3f}"
-)
-print(
-    f"trusted: {onset.trusted} (R^2 = {onset.r_squared:.3f}, F-test p = {onset.p_value:.2g}, "
-    f"rising = {onset.rising}, inside the trials = {onset.in_range})"
-    + "".join(f"\n  not trusted: {r}" for r in onset.reasons)
-)
+print(onset_report(analysis, trials))
 
 # %%
 fig = onset_figure(analysis, trials)

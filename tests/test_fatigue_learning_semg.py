@@ -234,3 +234,20 @@ def test_figures_draw_every_panel(signals):
     fig = plots.onset_limits_figure(summary, noise_mark=0.3)
     assert len([a for a in fig.axes if a.get_label() != "<colorbar>"]) == 6  # 3 rows x 2 noise levels
     matplotlib.pyplot.close("all")
+
+
+def test_onset_report_names_the_truth_only_when_known():
+    synth = fl.onset_trials(quick=True)
+    a = fl.onset_analysis(synth)
+    s = fl.onset_summary(a, synth)
+    assert s["error_trials"] == pytest.approx(a.onset.onset - synth.true_onset)
+    assert s["masked_share"] == pytest.approx(a.feature.invalid_fraction.mean())
+    text = fl.onset_report(a, synth)
+    assert f"true {synth.true_onset:.2f}" in text and "trusted: True" in text
+    real = fl.onset_trials("real", quick=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", OnsetWarning)
+        b = fl.onset_analysis(real)
+    text = fl.onset_report(b, real)
+    assert "no true onset" in text and "nan" not in text.split(";")[0]
+    assert all(f"not trusted: {r}" in text for r in b.onset.reasons)

@@ -500,6 +500,50 @@ def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.
     return out
 
 
+def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, object]:
+    """The headline numbers of Fig. 6: estimated and true onset, error, trust flags, fit quality.
+
+    Keys: ``onset_trial``, ``true_onset_trial`` (NaN for real data), ``error_trials`` (NaN for real
+    data), ``trusted``, ``r_squared``, ``p_value``, ``reasons`` (joined by "; "),
+    ``weights_collapsed``, ``masked_share`` (mean masked share of the feature's windows).
+    """
+    onset = analysis.onset
+    return {
+        "onset_trial": onset.onset,
+        "true_onset_trial": trials.true_onset,
+        "error_trials": onset.onset - trials.true_onset,
+        "trusted": onset.trusted,
+        "r_squared": onset.r_squared,
+        "p_value": onset.p_value,
+        "reasons": "; ".join(onset.reasons),
+        "weights_collapsed": bool(analysis.weights is not None and analysis.weights.collapsed),
+        "masked_share": float(analysis.feature.invalid_fraction.mean()),
+    }
+
+
+def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
+    """Fig. 6's printed summary: the onset (against the truth when known), the cubic, the trust flags."""
+    s = onset_summary(analysis, trials)
+    onset = analysis.onset
+    truth = (
+        f", true {s['true_onset_trial']:.2f} (error {s['error_trials']:+.2f} trials)"
+        if np.isfinite(s["true_onset_trial"])
+        else " (real data: no true onset)"
+    )
+    lines = [
+        f"onset of fatigue: estimated {s['onset_trial']:.2f}{truth}; cubic coefficients c0..c3 = "
+        f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {s['masked_share']:.3f}",
+        f"trusted: {s['trusted']} (R^2 = {s['r_squared']:.3f}, F-test p = {s['p_value']:.2g}, "
+        f"rising = {onset.rising}, inside the trials = {onset.in_range})",
+        *[f"  not trusted: {r}" for r in onset.reasons],
+    ]
+    if analysis.weights is None:
+        lines.append("  no trials selected: the onset leaves fewer than 3 trials on a side")
+    elif s["weights_collapsed"]:
+        lines.append("  our fatigue factors collapse in one step: they do not grade the trials")
+    return "\n".join(lines)
+
+
 def feature_noise_ratio(analysis: OnsetAnalysis, trials: OnsetTrials) -> float:
     """Spread of the windowed feature in units of its fatigue rise, measured on a synthetic session.
 

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, as_positive_float
-from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_trials
+from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_summary, onset_trials
 from repro.fatigue.onset import OnsetWarning
 from repro.plotting.fatigue_learning import onset_figure
 
@@ -66,18 +66,9 @@ def onset_view(
         # the flags are shown in the figure and the summary; a warning per slider move is noise
         warnings.simplefilter("ignore", OnsetWarning)
         analysis = onset_analysis(trials, channel=channel, band=band, window_s=window_s)
-    onset = analysis.onset
-    summary = {
-        "onset_trial": onset.onset,
-        "true_onset_trial": trials.true_onset,
-        "error_trials": onset.onset - trials.true_onset,
-        "trusted": onset.trusted,
-        "r_squared": onset.r_squared,
-        "p_value": onset.p_value,
-        "reasons": "; ".join(onset.reasons),
-        "weights_collapsed": bool(analysis.weights is not None and analysis.weights.collapsed),
-    }
-    return ExplorerView(onset_figure(analysis, trials), onset_sidecar(analysis, trials), summary)
+    return ExplorerView(
+        onset_figure(analysis, trials), onset_sidecar(analysis, trials), onset_summary(analysis, trials)
+    )
 
 
 def _demonstrations(seed: int, severity: float, fs: float):
