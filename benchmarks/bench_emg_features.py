@@ -11,6 +11,7 @@ from _timing import best_time, row
 from scipy import signal
 
 from repro.emg import aie_aif, energy_separation, median_frequency, subbands
+from repro.experiments.fatigue_learning import onset_error_grid, onset_grid_axes
 
 
 def _session(seed=0, n_trials=30, duration_s=60.0, fs=200.0, channels=8):
@@ -93,6 +94,22 @@ def run() -> list[dict]:
             goal="<= peer (elsewhere: 377 ms vs 1.42 s)",
             met=t_ours <= t_peer,
             note="one vectorised welch call; results equal to 1e-10",
+        )
+    )
+
+    grid = onset_grid_axes()
+    t_grid = best_time(
+        lambda: onset_error_grid(grid["onsets"], grid["widths"], grid["noises"], n_seeds=grid["n_seeds"]),
+        repeat=1,
+    )
+    n_fits = len(grid["onsets"]) * len(grid["widths"]) * len(grid["noises"]) * grid["n_seeds"]
+    rows.append(
+        row(
+            f"onset limits grid (App. 3), {n_fits} cubic fits with trust flags",
+            t_grid,
+            goal="< 10 s (a figure build)",
+            met=t_grid < 10.0,
+            note="feature model of onset_error_grid; 300 windows a fit",
         )
     )
     return rows
