@@ -357,3 +357,13 @@ def test_recording_rate_must_agree_and_arrays_need_fs():
     bad = type(rec)(emg=rec.emg, labels=rec.labels, fs=float("nan"), path=rec.path)
     with pytest.raises(ValueError, match="x.fs"):
         subbands(bad)
+
+
+def test_absurd_rates_and_windows_are_clear_errors():
+    x = np.ones((2000, 2))
+    with pytest.raises(ValueError, match="too high for the band edge"):
+        subbands(x, 1e308)
+    with pytest.raises(ValueError, match="shorter than one window"):
+        aie_aif(x, 200.0, window_s=1e308)
+    with pytest.raises(ValueError, match="method"):
+        aie_aif(x, 200.0, method=np.array(["desa1", "desa2"]))

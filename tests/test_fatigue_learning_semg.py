@@ -251,3 +251,36 @@ def test_onset_report_names_the_truth_only_when_known():
     text = fl.onset_report(b, real)
     assert "no true onset" in text and "nan" not in text.split(";")[0]
     assert all(f"not trusted: {r}" in text for r in b.onset.reasons)
+
+
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=1e308), ValueError, "outside the signal"),
+        (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=np.nan), ValueError, "start_s"),
+        (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=0.0, segment_s=0.01), ValueError, "segment_s"),
+        (
+            lambda: fl.band_segment(np.ones(2000), 200.0, start_s=0.0, method=np.zeros(2)),
+            ValueError,
+            "method",
+        ),
+        (lambda: fl.example_signals("real", session_dir=3), TypeError, "session_dir"),
+        (lambda: fl.onset_trials("real", session_dir=np.zeros(2)), TypeError, "session_dir"),
+        (lambda: fl.example_signals("synthetic", quick="yes"), TypeError, "quick"),
+        (lambda: fl.band_summary(5.0, 200.0), TypeError, "contractions"),
+        (lambda: fl.onset_error_grid("x", [2], [0.1]), TypeError, "onsets"),
+        (lambda: fl.onset_trials(severity=-1.0), ValueError, "severity"),
+    ],
+)
+def test_bad_input_names_the_argument(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+
+
+def test_reliable_onsets_checks_its_cell():
+    summary = fl.onset_error_summary(fl.onset_error_grid([10.0, 15.0], [2.0], [0.1], n_seeds=3))
+    assert list(fl.reliable_onsets(summary, width=2.0, noise=0.1)) == [15.0]
+    with pytest.raises(ValueError, match="no cell"):
+        fl.reliable_onsets(summary, width=3.0, noise=0.1)
+    with pytest.raises(TypeError, match="width"):
+        fl.reliable_onsets(summary, width="2", noise=0.1)

@@ -63,6 +63,11 @@ def _check_edges(edges, fs: float) -> tuple[float, ...]:
     if not all(np.isfinite(values)) or values[0] <= 0 or any(b <= a for a, b in zip(values, values[1:])):
         raise ValueError(f"edges must be positive, finite and strictly increasing (Hz), got {edges!r}")
     check_sampling_rate(fs, "fs", above_hz=values[-1])
+    # a Butterworth design needs its cut-offs well above 0 in units of Nyquist (else singular)
+    if values[0] / (fs / 2.0) < 1e-6:
+        raise ValueError(
+            f"fs={fs:g} Hz is too high for the band edge {values[0]:g} Hz (below 1e-6 of Nyquist)"
+        )
     return values
 
 
@@ -222,7 +227,7 @@ def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
     :class:`AmFm` with arrays shaped like ``x``.
     """
     x, fs = signal_and_rate(x, fs)
-    if method not in ("desa1", "desa2"):
+    if not isinstance(method, str) or method not in ("desa1", "desa2"):
         raise ValueError(f"method must be 'desa1' or 'desa2', got {method!r}")
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=5)
     n = x.shape[0]
@@ -293,7 +298,12 @@ def _estimate(x: np.ndarray, fs: float, method: str) -> AmFm:
 
 def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
     window_s = as_positive_float(window_s, name)
-    length = int(round(window_s * fs))
+    samples = window_s * fs
+    if samples > n:
+        raise ValueError(
+            f"x has {n} samples ({n / fs:.3g} s), shorter than one window ({name}={window_s:g} s)"
+        )
+    length = int(round(samples))
     if length < 5:
         raise ValueError(f"{name}={window_s:g} s is only {length} samples at fs={fs:g} Hz; need >= 5")
     if length > n:
@@ -333,7 +343,7 @@ def aie_aif(
     ``invalid_fraction``.
     """
     x, fs = signal_and_rate(x, fs)
-    if method not in _METHODS:
+    if not isinstance(method, str) or method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=1)
     x2 = x.reshape(x.shape[0], -1)

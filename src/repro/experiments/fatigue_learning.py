@@ -79,8 +79,16 @@ class ExampleSignal:
     channel: int
 
 
+def _session_folder(session_dir) -> Path:
+    if session_dir is None or (isinstance(session_dir, str) and not session_dir):
+        return paths.MYO_SESSION
+    if not isinstance(session_dir, (str, Path)):
+        raise TypeError(f"session_dir must be a folder path (str or Path), got {type(session_dir).__name__}")
+    return Path(session_dir).expanduser()
+
+
 def _real_example(session_dir, channel: int, quick: bool) -> ExampleSignal:
-    folder = paths.MYO_SESSION if session_dir in (None, "") else Path(session_dir)
+    folder = _session_folder(session_dir)
     session = read_myo_session(folder)
     if FIST not in session:
         raise ValueError(f"session_dir {folder} holds no {FIST}.txt (the fist gesture) for Figs. 1-2")
@@ -154,8 +162,14 @@ def example_signals(
 def _segment_cut(n: int, fs: float, start_s, segment_s) -> slice:
     start_s = as_positive_float(start_s, "start_s", allow_zero=True)
     segment_s = as_positive_float(segment_s, "segment_s")
+    if (start_s + segment_s) * fs > n + 0.5:
+        raise ValueError(
+            f"the segment {start_s:g}..{start_s + segment_s:g} s lies outside the signal ({n / fs:.3g} s)"
+        )
     i0, length = int(round(start_s * fs)), int(round(segment_s * fs))
-    if i0 < 0 or i0 + length > n:
+    if length < 5:
+        raise ValueError(f"segment_s={segment_s:g} s is only {length} samples at fs={fs:g} Hz; need >= 5")
+    if i0 + length > n:
         raise ValueError(
             f"the segment {start_s:g}..{start_s + segment_s:g} s lies outside the signal ({n / fs:.3g} s)"
         )
@@ -278,6 +292,8 @@ def band_summary(contractions, fs=None, *, channel: int | None = None, method: s
     -------
     DataFrame indexed by ``band`` with ``aie``, ``aif`` (Hz) and ``invalid_fraction``.
     """
+    if isinstance(contractions, (str, bytes, np.ndarray)) or not hasattr(contractions, "__len__"):
+        raise TypeError(f"contractions must be a sequence of recordings, got {type(contractions).__name__}")
     if len(contractions) == 0:
         raise ValueError("contractions must hold at least one recording")
     table = pd.concat([aie_aif(c, fs, window_s=2.0, method=method) for c in contractions], ignore_index=True)
@@ -381,8 +397,7 @@ def onset_trials(
     _choice(data_source, "data_source", ("real", "synthetic"))
     keep_s = 10.0 if _flag(quick, "quick") else None
     if data_source == "real":
-        folder = paths.MYO_SESSION if session_dir in (None, "") else Path(session_dir)
-        session = read_myo_session(folder)
+        session = read_myo_session(_session_folder(session_dir))
         recs = [r.emg if keep_s is None else r.emg[: int(round(keep_s * r.fs))] for r in session.values()]
         fs = next(iter(session.values())).fs
         return OnsetTrials(tuple(recs), fs, np.arange(1, len(recs) + 1), "real", None, float("nan"))
@@ -594,8 +609,11 @@ def onset_error_grid(
     ``onset_trial`` (NaN when no inflection exists), ``error_trials`` (estimate - truth), ``ok``,
     ``trusted``.
     """
-    grid = [np.atleast_1d(np.asarray(v, dtype=float)) for v in (onsets, widths, noises)]
     names = ("onsets", "widths", "noises")
+    grid = [
+        np.atleast_1d(as_float_array(v, name, min_samples=0))
+        for name, v in zip(names, (onsets, widths, noises))
+    ]
     for name, values in zip(names, grid):
         if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)):
             raise ValueError(f"{name} must be a non-empty 1-D sequence of finite numbers")
@@ -685,6 +703,8 @@ def reliable_onsets(
     Reliable: median |error| <= ``max_error_trials`` and at least ``min_share_trusted`` of the runs
     trusted, in :func:`onset_error_summary` ``summary``.  Returns the sorted onsets that pass.
     """
+    width = as_positive_float(width, "width")
+    noise = as_positive_float(noise, "noise", allow_zero=True)
     cells = summary[np.isclose(summary.width_trials, width) & np.isclose(summary.noise, noise)]
     if cells.empty:
         raise ValueError(f"summary has no cell with width={width!r} and noise={noise!r}")
