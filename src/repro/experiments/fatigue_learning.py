@@ -50,7 +50,7 @@ def _choice(value, name: str, allowed) -> str:
 
 
 def band_index(band) -> int:
-    """Index of a band given by name ("low", "mid", "high") or index (0, 1, 2)."""
+    """Index of a band of :func:`repro.emg.subbands` given by name ("low", "mid", "high") or index (0, 1, 2)."""
     if isinstance(band, str):
         return BAND_INDEX[_choice(band, "band", tuple(BAND_INDEX))]
     return as_int(band, "band", minimum=0)
@@ -254,7 +254,14 @@ def frequency_segment(x, fs=None, *, start_s: float, segment_s: float = 2.0, lab
 
 
 def example_bands(signals, *, segment_s: float = 2.0, method: str = "desa1") -> pd.DataFrame:
-    """:func:`band_segment` of every :class:`ExampleSignal` (Fig. 1's sidecar), columns in order."""
+    """:func:`band_segment` of every :class:`ExampleSignal` (paper 1, Fig. 1's sidecar), in order.
+
+    Parameters
+    ----------
+    signals : :func:`example_signals`.
+    segment_s : length of each shown segment, s.
+    method : "desa1" or "desa2".
+    """
     return pd.concat(
         [
             band_segment(s.x, s.fs, start_s=s.start_s, segment_s=segment_s, label=s.label, method=method)
@@ -265,7 +272,13 @@ def example_bands(signals, *, segment_s: float = 2.0, method: str = "desa1") -> 
 
 
 def example_frequencies(signals, *, segment_s: float = 2.0) -> pd.DataFrame:
-    """:func:`frequency_segment` of every :class:`ExampleSignal` (Fig. 2's sidecar)."""
+    """:func:`frequency_segment` of every :class:`ExampleSignal` (paper 1, Fig. 2's sidecar), in order.
+
+    Parameters
+    ----------
+    signals : :func:`example_signals`.
+    segment_s : length of each shown segment, s.
+    """
     return pd.concat(
         [
             frequency_segment(s.x, s.fs, start_s=s.start_s, segment_s=segment_s, label=s.label)
@@ -310,6 +323,8 @@ def band_summary(contractions, fs=None, *, channel: int | None = None, method: s
 def aie_comparison(signal: ExampleSignal) -> pd.DataFrame:
     """Fig. 1's table: whole-contraction AIE/AIF per band beside the paper's (DESA-1; Hilbert AIF).
 
+    Paper 1, Sec. 2.  ``signal`` is an :class:`ExampleSignal`; its ``contractions`` are averaged
+    (every 2 s window of every contraction) on its ``channel`` and over all channels.
     Columns: ``band (Hz)``, ``paper AIE``, ``ours AIE ch2`` (the signal's channel), ``ours AIE all ch``,
     ``paper AIF (Hz)``, ``ours AIF ch2 (Hz)``, ``ours AIF Hilbert ch2 (Hz)``, ``invalid share ch2``.
     """
@@ -331,7 +346,12 @@ def aie_comparison(signal: ExampleSignal) -> pd.DataFrame:
 
 
 def aif_comparison(signal: ExampleSignal) -> pd.DataFrame:
-    """Fig. 2's table: whole-contraction AIF per band (DESA-1, Hilbert) beside the paper's, Hz."""
+    """Fig. 2's table: whole-contraction AIF per band (DESA-1, Hilbert) beside the paper's, Hz.
+
+    Paper 1, Sec. 2.  ``signal`` is an :class:`ExampleSignal` (its ``contractions`` on its ``channel``).
+    Columns: ``band (Hz)``, ``paper AIF (Hz)``, ``ours DESA-1 (Hz)``, ``ours Hilbert (Hz)``,
+    ``DESA-1 masked share``.
+    """
     desa = band_summary(signal.contractions, signal.fs, channel=signal.channel)
     hil = band_summary(signal.contractions, signal.fs, channel=signal.channel, method="hilbert")
     return pd.DataFrame(
@@ -346,7 +366,16 @@ def aif_comparison(signal: ExampleSignal) -> pd.DataFrame:
 
 
 def segment_aie(bands: pd.DataFrame) -> pd.DataFrame:
-    """The 2 s segment's AIE per source and band from :func:`example_bands` (what Fig. 1's legends show)."""
+    """The segment's AIE (counts) per source and band (what Fig. 1's legends show).
+
+    Parameters
+    ----------
+    bands : :func:`example_bands`.
+
+    Returns
+    -------
+    DataFrame indexed by ``source``, one column per band (0, 1, 2).
+    """
     sel = bands[bands.band >= 0]
     return sel.groupby(["source", "band"], sort=False).aie_counts.first().unstack("band")
 
@@ -481,6 +510,11 @@ def _enough_trials(onset: OnsetResult, n: int = 3) -> bool:
 def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.DataFrame]:
     """Fig. 6's sidecar panels: ``windows``, ``fit`` (per trial) and ``selected`` (when usable).
 
+    Parameters
+    ----------
+    analysis : :func:`onset_analysis` of ``trials``.
+    trials : :func:`onset_trials`.
+
     Units in the column names; the truth columns are NaN for real data.
     """
     onset = analysis.onset
@@ -518,6 +552,8 @@ def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.
 def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, object]:
     """The headline numbers of Fig. 6: estimated and true onset, error, trust flags, fit quality.
 
+    ``analysis`` is :func:`onset_analysis` of ``trials`` (:func:`onset_trials`).
+
     Keys: ``onset_trial``, ``true_onset_trial`` (NaN for real data), ``error_trials`` (NaN for real
     data), ``trusted``, ``r_squared``, ``p_value``, ``reasons`` (joined by "; "),
     ``weights_collapsed``, ``masked_share`` (mean masked share of the feature's windows).
@@ -537,7 +573,10 @@ def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, obj
 
 
 def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
-    """Fig. 6's printed summary: the onset (against the truth when known), the cubic, the trust flags."""
+    """Fig. 6's printed summary: the onset (against the truth when known), the cubic, the trust flags.
+
+    Parameters as in :func:`onset_summary`; returns the lines joined by newlines.
+    """
     s = onset_summary(analysis, trials)
     onset = analysis.onset
     truth = (
@@ -564,6 +603,11 @@ def feature_noise_ratio(analysis: OnsetAnalysis, trials: OnsetTrials) -> float:
 
     The windows' values are regressed on the trial's latent fatigue F (value = a + b F + e); the
     ratio is sd(e) / b: the ``noise`` axis of :func:`onset_error_grid` on which this session sits.
+
+    Parameters
+    ----------
+    analysis : :func:`onset_analysis` of ``trials``.
+    trials : synthetic :func:`onset_trials` (with a truth).
     """
     if trials.truth is None:
         raise ValueError("trials has no truth (real data): the noise ratio needs the latent fatigue")
