@@ -299,7 +299,7 @@ def _estimate(x: np.ndarray, fs: float, method: str) -> AmFm:
 def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
     window_s = as_positive_float(window_s, name)
     samples = window_s * fs
-    if samples > n:
+    if samples >= n + 0.5:  # round(samples) > n, without overflowing on a huge window
         raise ValueError(
             f"x has {n} samples ({n / fs:.3g} s), shorter than one window ({name}={window_s:g} s)"
         )
