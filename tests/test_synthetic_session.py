@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from repro.synthetic.cache import write_all
-from repro.synthetic.session import make_session
+from repro.synthetic.session import latent_fatigue, make_session
 
 
 def test_same_seed_same_session_other_seed_differs():
@@ -57,3 +57,17 @@ def test_make_data_writes_the_pre_experiment_profiles(tmp_path):
     names = {p.name for p in paths}
     assert "pre_experiment.csv" in names
     assert all(p.exists() and p.stat().st_size > 0 for p in paths)
+
+
+def test_latent_fatigue_is_the_logistic_and_checks_its_arguments():
+    t = np.arange(1, 31)
+    f = latent_fatigue(t, 15.0, 2.0)
+    np.testing.assert_allclose(f, 1 / (1 + np.exp(-(t - 15.0) / 2.0)))
+    assert latent_fatigue([15.0], 15.0, 2.0)[0] == pytest.approx(0.5)
+    assert latent_fatigue([-1e6], 15.0, 1e-3)[0] == 0.0  # overflow of exp is F = 0, no warning
+    with pytest.raises(ValueError, match="width"):
+        latent_fatigue(t, 15.0, 0.0)
+    with pytest.raises(ValueError, match="onset"):
+        latent_fatigue(t, float("nan"), 2.0)
+    with pytest.raises(ValueError, match="trials"):
+        latent_fatigue([1.0, np.inf], 15.0, 2.0)
