@@ -131,3 +131,20 @@ def _check_vector_slow(values, n: int, name: str) -> list:
     if bad:
         raise ValueError(f"{name} contains {bad} NaN or infinite value(s)")
     return out
+
+
+def signal_and_rate(x, fs, name: str = "x"):
+    """Return ``(samples, fs)`` of ``x``: an array with an explicit ``fs`` (Hz), or a recording.
+
+    A recording is any object with ``.emg`` ((samples, channels) array) and ``.fs`` (Hz), e.g.
+    ``repro.io.MyoRecording``; its rate is used, and an ``fs`` given beside it must agree with it.
+    Returns the samples unconverted (the caller checks their shape) and the rate as a float.
+    """
+    if hasattr(x, "emg") and hasattr(x, "fs"):
+        rate = check_sampling_rate(x.fs, f"{name}.fs")
+        if fs is not None and check_sampling_rate(fs) != rate:
+            raise ValueError(f"fs={fs!r} Hz disagrees with {name}.fs={rate:g} Hz of the recording")
+        return x.emg, rate
+    if fs is None:
+        raise TypeError(f"fs (Hz) is required when {name} is an array, not a recording with .emg and .fs")
+    return x, check_sampling_rate(fs)
