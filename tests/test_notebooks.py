@@ -25,12 +25,11 @@ def test_there_are_notebooks():
 
 @pytest.mark.parametrize("stem", STEMS)
 def test_notebook_name_follows_convention(stem):
-    paper, _, rest = stem.partition("_")
-    assert stem.startswith(
-        ("fatigue_learning_fig", "fatigue_learning_app", "arbitration_fig", "arbitration_app")
-    ), stem
-    number = stem.removeprefix("fatigue_learning_").removeprefix("arbitration_")[3:5]
-    assert number.isdigit(), f"{stem}: expected <paper>_fig<NN>_<topic>"
+    """<paper>_fig<NN>_<topic>, <paper>_app<NN>_<topic> or <paper>_explore_<topic>."""
+    import re
+
+    pattern = r"(fatigue_learning|arbitration)_((fig|app)\d\d|explore)_[a-z0-9_]+"
+    assert re.fullmatch(pattern, stem), f"{stem}: expected <paper>_fig<NN>_<topic>, _app<NN>_ or _explore_"
 
 
 @pytest.mark.parametrize("stem", STEMS)
