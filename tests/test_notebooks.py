@@ -25,12 +25,11 @@ def test_there_are_notebooks():
 
 @pytest.mark.parametrize("stem", STEMS)
 def test_notebook_name_follows_convention(stem):
-    paper, _, rest = stem.partition("_")
-    assert stem.startswith(
-        ("fatigue_learning_fig", "fatigue_learning_app", "arbitration_fig", "arbitration_app")
-    ), stem
-    number = stem.removeprefix("fatigue_learning_").removeprefix("arbitration_")[3:5]
-    assert number.isdigit(), f"{stem}: expected <paper>_fig<NN>_<topic>"
+    """<paper>_fig<NN>_<topic>, <paper>_app<NN>_<topic> or <paper>_explore_<topic>."""
+    import re
+
+    pattern = r"(fatigue_learning|arbitration)_((fig|app)\d\d|explore)_[a-z0-9_]+"
+    assert re.fullmatch(pattern, stem), f"{stem}: expected <paper>_fig<NN>_<topic>, _app<NN>_ or _explore_"
 
 
 @pytest.mark.parametrize("stem", STEMS)
@@ -53,8 +52,17 @@ def test_notebook_has_parameters_cell(stem):
     nb = jupytext.read(ROOT / "notebooks" / f"{stem}.py")
     tagged = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
     assert len(tagged) == 1, f"{stem}: needs exactly one cell tagged 'parameters'"
-    for name in ("seed", "quick", "output_dir"):
-        assert f"{name} =" in tagged[0].source, f"{stem}: parameters cell lacks {name!r}"
+    # papermill's own reading of the cell: every parameter parsed, typed, and the standard three there.
+    import papermill as pm
+
+    params = pm.inspect_notebook(str(ROOT / "notebooks" / f"{stem}.ipynb"))
+    lines = [ln for ln in tagged[0].source.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    assert len(params) == len(lines), f"{stem}: papermill parsed {sorted(params)} from {lines}"
+    for name, kind in (("seed", "int"), ("quick", "bool"), ("output_dir", "str")):
+        assert name in params, f"{stem}: parameters cell lacks {name!r}"
+        assert params[name]["inferred_type_name"] == kind, f"{stem}: {name} must be annotated {kind}"
+    untyped = [n for n, p in params.items() if p["inferred_type_name"] in ("None", "", None)]
+    assert not untyped, f"{stem}: parameters without a type annotation: {untyped}"
     assert nb.metadata.get("kernelspec", {}).get("name") == run_notebooks.kernel_name()
 
 
