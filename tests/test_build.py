@@ -163,12 +163,14 @@ def test_fingerprint_sees_one_value_moved_in_a_long_column(tmp_path):
     assert not agree and "force" in detail
 
 
-def test_committed_manifest_lists_every_notebook():
+def test_committed_manifest_is_consistent():
+    """Parses; every sidecar it lists has its numbers; it lists no figure whose notebook is gone.
+    (A new notebook is missing until the next full `make figures`; `make verify` reports it.)"""
     listed = manifest.read(ROOT / "figures" / manifest.NAME)
     numbers = json.loads((ROOT / "figures" / manifest.NUMBERS).read_text())
-    for stem in STEMS:
-        assert f"{stem}.csv" in listed and f"{stem}.png" in listed, f"{stem} missing from MANIFEST.sha256"
-        assert f"{stem}.csv" in numbers, f"{stem} missing from {manifest.NUMBERS}"
+    assert {n for n in listed if n.endswith(".csv")} == set(numbers)
+    stale = {Path(n).stem for n in listed} - set(STEMS) - {"claims"}
+    assert not stale, f"MANIFEST.sha256 lists figures of no notebook: {sorted(stale)}"
 
 
 def test_parameters_are_read_like_papermill():

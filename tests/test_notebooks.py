@@ -103,7 +103,15 @@ KEY_COLUMNS = {
     "fatigue_learning_fig02_instantaneous_frequency": ("t", "f_desa1", "f_hilbert", "aif"),
     "fatigue_learning_fig03_baxter": ("value",),
     "fatigue_learning_fig05_scene": ("value",),
-    "fatigue_learning_fig06_onset": ("trial", "value", "fitted", "onset", "true_onset"),
+    "fatigue_learning_app03_onset_limits": (
+        "true_onset",
+        "width",
+        "noise",
+        "median_abs_error",
+        "share_trusted",
+    ),
+    "fatigue_learning_explore_onset_and_weights": ("trial", "aie", "fitted", "onset", "true_onset", "weight"),
+    "fatigue_learning_fig06_onset": ("trial", "aie", "fitted", "onset", "true_onset", "weight"),
     "fatigue_learning_fig07_dtw": ("t", "S0"),
     "fatigue_learning_fig08_wgmm": ("x", "y"),
     "fatigue_learning_fig09_joints": ("t", "weighted", "equal", "clean_reference"),
@@ -112,10 +120,18 @@ KEY_COLUMNS = {
 
 
 def sidecar_problems(frame: pd.DataFrame, keys) -> list[str]:
-    """What is wrong with a sidecar against its key columns (empty list: nothing)."""
+    """What is wrong with a sidecar against its key columns (empty list: nothing).
+
+    Every sidecar, listed in KEY_COLUMNS or not: rows, no inf in any column, some finite number.
+    """
     import numpy as np
 
     problems = [] if len(frame) else ["no rows"]
+    numbers = frame.select_dtypes("number").to_numpy(float)
+    if np.isinf(numbers).any():
+        problems.append("a numeric column holds inf")
+    if len(frame) and not np.isfinite(numbers).any():
+        problems.append("no finite number at all")
     for key in keys:
         matches = [c for c in frame.columns if c == key or c.startswith(f"{key}_")]
         if not matches:
@@ -129,8 +145,11 @@ def sidecar_problems(frame: pd.DataFrame, keys) -> list[str]:
     return problems
 
 
-def test_every_notebook_has_sidecar_keys():
-    assert sorted(KEY_COLUMNS) == STEMS, "add the new notebook's key sidecar columns to KEY_COLUMNS"
+def test_sidecar_keys_name_existing_notebooks():
+    """No stale entry; a notebook without one (a new one, until it is added) gets the generic check."""
+    assert not set(KEY_COLUMNS) - set(STEMS), (
+        f"KEY_COLUMNS names no notebook: {set(KEY_COLUMNS) - set(STEMS)}"
+    )
 
 
 def test_sidecar_check_catches_bad_numbers():
@@ -138,7 +157,12 @@ def test_sidecar_check_catches_bad_numbers():
     assert sidecar_problems(good, ("t", "a")) == []
     assert sidecar_problems(good, ("force",)) == ["no column 'force' (nor force_<unit>)"]
     bad = pd.DataFrame({"t": [0.0, float("inf")], "a": [float("nan")] * 2})
-    assert sidecar_problems(bad, ("t", "a")) == ["'t' holds inf", "'a' has no finite value"]
+    assert sidecar_problems(bad, ("t", "a")) == [
+        "a numeric column holds inf",
+        "'t' holds inf",
+        "'a' has no finite value",
+    ]
+    assert sidecar_problems(pd.DataFrame({"a": [float("nan")]}), ()) == ["no finite number at all"]
     assert sidecar_problems(bad.iloc[:0], ()) == ["no rows"]
 
 
