@@ -203,3 +203,72 @@ def test_bad_input_raises():
         gmr(m, [0.0], [5], [1])
     with pytest.raises(ValueError, match="columns"):
         gmr(m, np.ones((3, 2)), [0], [1])
+
+
+# -- scikit-learn conventions ---------------------------------------------------------------------
+
+#: Checks of ``check_estimator`` that cannot apply, with why (see the WeightedGMM docstring).
+EXPECTED_FAILED_CHECKS = {
+    "check_sample_weight_equivalence_on_dense_data": (
+        "the initialisations are not weight-equivalent (k-means and random responsibilities draw "
+        "per row, a time slice can split repeated rows) and EM stops at tol; from a common start the "
+        "EM is exact (test_integer_weights_equal_duplicated_rows)"
+    ),
+}
+
+
+@pytest.mark.parametrize("init", ["kmeans", "quantile", "random"])
+def test_passes_sklearn_check_estimator(init):
+    from sklearn.utils.estimator_checks import check_estimator
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        results = check_estimator(
+            WeightedGMM(n_components=2, init=init),
+            on_fail=None,
+            expected_failed_checks=EXPECTED_FAILED_CHECKS,
+        )
+    failed = {r["check_name"]: repr(r["exception"]) for r in results if r["status"] == "failed"}
+    assert not failed
+    assert sum(r["status"] == "passed" for r in results) >= 40
+
+
+def test_clone_params_repr_and_not_fitted():
+    from sklearn.base import clone
+    from sklearn.exceptions import NotFittedError
+
+    m = WeightedGMM(5, reg_covar=1e-4, init="quantile", random_state=3)
+    assert m.get_params()["n_components"] == 5
+    assert repr(m) == "WeightedGMM(init='quantile', n_components=5, random_state=3, reg_covar=0.0001)"
+    c = clone(m)
+    assert c is not m and c.get_params() == m.get_params()
+    assert c.set_params(n_components=3) is c and c.n_components == 3
+    with pytest.raises(NotFittedError):
+        m.predict(blobs(n=10))
+    m.fit(blobs(n=20))
+    assert not hasattr(clone(m), "means_")
+    assert m.n_features_in_ == 2
+
+
+def test_fit_does_not_overwrite_its_parameters():
+    m = WeightedGMM(np.int64(3), reg_covar=0, tol=np.float32(1e-3))
+    m.fit(blobs(n=20))
+    assert type(m.n_components) is np.int64 and m.reg_covar == 0 and type(m.tol) is np.float32
+    bad = WeightedGMM(n_components="3")  # the constructor stores; fit validates and names it
+    assert bad.n_components == "3"
+    with pytest.raises(TypeError, match="n_components"):
+        bad.fit(blobs(n=20))
+
+
+@pytest.mark.parametrize("init", ["quantile", "kmeans"])
+def test_weight_scale_invariance(init):
+    # Only the relative weights matter: the guard on N_k is relative to the mean weight.
+    X = blobs(seed=3, n=80)
+    w = np.random.default_rng(0).uniform(0.1, 1.0, len(X))
+    ref = WeightedGMM(6, init=init, tol=1e-10, max_iter=500).fit(X, sample_weight=w)
+    for scale in (1e-20, 1e-10, 1e-3, 1e3, 1e10, 1e20):
+        m = WeightedGMM(6, init=init, tol=1e-10, max_iter=500).fit(X, sample_weight=w * scale)
+        np.testing.assert_allclose(m.weights_, ref.weights_, rtol=1e-7, atol=1e-12)
+        np.testing.assert_allclose(m.means_, ref.means_, rtol=1e-7, atol=1e-10)
+        np.testing.assert_allclose(m.covariances_, ref.covariances_, rtol=1e-7, atol=1e-10)
+        assert m.score(X, sample_weight=w * scale) == pytest.approx(ref.score(X, sample_weight=w))

@@ -20,7 +20,11 @@ M-step, as in scikit-learn.
 from __future__ import annotations
 
 import numpy as np
+from scipy import sparse
 from scipy.special import logsumexp
+from sklearn.base import BaseEstimator, DensityMixin
+from sklearn.cluster import KMeans
+from sklearn.utils.validation import check_is_fitted
 
 from repro._checks import as_float_array, as_int, as_positive_float
 
@@ -57,21 +61,47 @@ def _log_gaussian(X: np.ndarray, means: np.ndarray, prec_chol: np.ndarray) -> np
     return -0.5 * (d * _LOG_2PI + maha) + log_det
 
 
-class WeightedGMM:
+def _power_of_two_scaled(w: np.ndarray) -> np.ndarray:
+    """``w`` scaled by a power of two so that its largest entry lies in [0.5, 1): exact (no
+    rounding), and sums of huge or tiny weights stay finite and normal."""
+    return np.ldexp(w, -int(np.frexp(w.max())[1]))
+
+
+class WeightedGMM(DensityMixin, BaseEstimator):
     """Gaussian mixture with per-sample weights fitted by weighted-likelihood EM (paper 1 Eq. 6-10).
+
+    A scikit-learn estimator (``clone``, ``get_params``/``set_params``, ``check_is_fitted``): the
+    constructor only stores its parameters, :meth:`fit` validates them into local variables and
+    sets the fitted attributes, which end in ``_``.
 
     Parameters
     ----------
     n_components : number of Gaussian components K (paper 1: 16).
     reg_covar : added to the diagonal of every covariance in the M-step (keeps a collapsing
-        component positive definite).
+        component positive definite), in the squared units of ``X``.
     max_iter : maximum number of EM iterations.
     tol : convergence threshold on the change of the weighted mean log-likelihood.
     init : "kmeans" (weighted k-means labels, as scikit-learn's default), "quantile" (K slices of
         equal total weight along the first feature -- for ``{s, f}`` data, time slices),
         "random" (random responsibilities), or a dict with "weights", "means", "covariances"
         giving the initial parameters.
-    random_state : seed for "kmeans" and "random".
+    random_state : seed of the ``numpy.random.Generator`` used by "kmeans" and "random".
+
+    Attributes
+    ----------
+    weights_ : (K,) priors alpha_k.    means_ : (K, D).    covariances_ : (K, D, D).
+    precisions_cholesky_ : (K, D, D).    converged_, n_iter_, lower_bound_, n_features_in_.
+
+    The fit depends only on the *relative* sample weights: ``sample_weight * c`` gives the same
+    model for every ``c > 0`` (the guard that keeps an empty component finite is relative to the
+    mean weight).  It passes scikit-learn's ``check_estimator`` (tested with ``n_components=2``:
+    the checks' data sets are smaller than the default 16 components) except one check that
+    cannot apply: ``check_sample_weight_equivalence_on_dense_data`` compares a fit with integer
+    weights to a fit on repeated rows, but the initialisations are not weight-equivalent (k-means and
+    random responsibilities draw per row; a time slice can split repeated rows where it keeps the
+    weighted row whole) and EM stops at ``tol``, so fits from the two starts differ by more than
+    the check's 1e-7.  From a common start the EM itself is exact (weights equal repeated rows and
+    zero weights removed rows, see the tests).
     """
 
     def __init__(
@@ -91,16 +121,20 @@ class WeightedGMM:
         self.random_state = random_state
 
     # -- validation ----------------------------------------------------------------------------
-    def _check_params(self):
-        self.n_components = as_int(self.n_components, "n_components", minimum=1)
-        self.reg_covar = as_positive_float(self.reg_covar, "reg_covar", allow_zero=True)
-        self.max_iter = as_int(self.max_iter, "max_iter", minimum=1)
-        self.tol = as_positive_float(self.tol, "tol", allow_zero=True)
+    def _checked_params(self) -> dict:
+        """The constructor parameters, validated (never written back: ``fit`` must not change them)."""
+        params = dict(
+            n_components=as_int(self.n_components, "n_components", minimum=1),
+            reg_covar=as_positive_float(self.reg_covar, "reg_covar", allow_zero=True),
+            max_iter=as_int(self.max_iter, "max_iter", minimum=1),
+            tol=as_positive_float(self.tol, "tol", allow_zero=True),
+        )
         if isinstance(self.init, str):
             if self.init not in _INITS:
                 raise ValueError(f"init must be one of {_INITS} or a dict of parameters, got {self.init!r}")
         elif not isinstance(self.init, dict):
             raise TypeError(f"init must be a string or a dict, got {type(self.init).__name__}")
+        return params
 
     @staticmethod
     def _check_weights(sample_weight, n: int) -> np.ndarray:
@@ -111,31 +145,56 @@ class WeightedGMM:
             raise ValueError(f"sample_weight has {w.shape[0]} entries, X has {n} samples")
         if np.any(w < 0):
             raise ValueError("sample_weight must be >= 0")
-        if not w.sum() > 0:
+        if not w.max() > 0:
             raise ValueError("sample_weight must not be all zero")
         return w
 
-    def _check_X(self, X, name="X") -> np.ndarray:
-        X = as_float_array(X, name, ndim=2)
+    def _check_X(self, X, *, reset: bool) -> np.ndarray:
+        if sparse.issparse(X):
+            raise TypeError("X must be a dense array; WeightedGMM does not accept sparse data")
+        if not isinstance(X, (str, bytes)) and X is not None:
+            X = np.asarray(X)  # once: array-likes without numpy's array functions are accepted
+            if X.dtype.kind == "c":
+                raise ValueError("X: Complex data not supported")
+        if np.ndim(X) == 1:
+            raise ValueError("X must have 2 dimensions (n_samples, n_features), got 1; Reshape your data")
+        X = as_float_array(X, "X", ndim=2)
         if X.shape[1] == 0:
-            raise ValueError(f"{name} has no features")
-        if hasattr(self, "means_") and X.shape[1] != self.means_.shape[1]:
+            raise ValueError(f"X has 0 feature(s) (shape={X.shape}) while a minimum of 1 is required.")
+        if reset:
+            self.n_features_in_ = X.shape[1]
+        elif X.shape[1] != self.n_features_in_:
             raise ValueError(
-                f"{name} has {X.shape[1]} features, the model was fitted on {self.means_.shape[1]}"
+                f"X has {X.shape[1]} features, but WeightedGMM is expecting {self.n_features_in_} "
+                "features as input"
             )
         return X
 
+    def _check_init_dict(self, K: int, d: int):
+        try:
+            weights = as_float_array(self.init["weights"], "init['weights']", ndim=1)
+            means = as_float_array(self.init["means"], "init['means']", ndim=2)
+            covs = as_float_array(self.init["covariances"], "init['covariances']", ndim=3)
+        except KeyError as exc:
+            raise ValueError(f"init dict lacks {exc}") from None
+        if weights.shape != (K,) or means.shape != (K, d) or covs.shape != (K, d, d):
+            raise ValueError(f"init parameters must have shapes ({K},), ({K}, {d}), ({K}, {d}, {d})")
+        return weights / weights.sum(), means.copy(), covs.copy()
+
     # -- EM steps ------------------------------------------------------------------------------
-    def _m_step(self, X, w, resp):
+    @staticmethod
+    def _m_step(X, w, resp, reg_covar):
         r = resp * w[:, None]
-        nk = r.sum(axis=0) + 10 * np.finfo(float).eps  # an empty component gets a finite mean
+        # An empty component gets a finite mean; the guard scales with the weights, so that the
+        # fit does not depend on their overall scale.
+        nk = r.sum(axis=0) + 10 * np.finfo(float).eps * w.mean()
         means = (r.T @ X) / nk[:, None]
         K, d = means.shape
         cov = np.empty((K, d, d))
         for k in range(K):  # centred per component, as scikit-learn (no cancellation far from 0)
             diff = X - means[k]
             cov[k] = (r[:, k] * diff.T) @ diff / nk[k]
-        cov += self.reg_covar * np.eye(d)
+        cov += reg_covar * np.eye(d)
         weights = nk / nk.sum()
         return weights, means, cov
 
@@ -149,8 +208,8 @@ class WeightedGMM:
         log_norm = np.log(total[:, 0]) + top[:, 0]
         return float(np.dot(w, log_norm) / w.sum()), resp
 
-    def _initial_resp(self, X, w, rng):
-        n, K = X.shape[0], self.n_components
+    def _initial_resp(self, X, w, K, rng):
+        n = X.shape[0]
         if self.init == "random":
             resp = rng.uniform(size=(n, K))
             return resp / resp.sum(axis=1, keepdims=True)
@@ -162,90 +221,79 @@ class WeightedGMM:
             resp = np.zeros((n, K))
             resp[order, labels] = 1.0
             return resp
-        from sklearn.cluster import KMeans  # noqa: PLC0415
-
         km = KMeans(n_clusters=K, n_init=1, random_state=rng.integers(2**31 - 1))
         labels = km.fit(X, sample_weight=w).labels_
         resp = np.zeros((n, K))
         resp[np.arange(n), labels] = 1.0
         return resp
 
-    def _set_params(self, weights, means, covariances):
+    def _set_fitted(self, weights, means, covariances):
         self.weights_ = weights
         self.means_ = means
         self.covariances_ = covariances
         self.precisions_cholesky_ = _precision_cholesky(covariances)
 
     # -- public API ----------------------------------------------------------------------------
-    def fit(self, X, sample_weight=None) -> WeightedGMM:
-        """Fit the mixture to ``X`` (n_samples, n_features) with per-sample weights ``sample_weight``.
+    def fit(self, X, y=None, sample_weight=None) -> WeightedGMM:
+        """Fit the mixture by weighted-likelihood EM, Eq. (6)-(10) (weights in the M-step).
 
-        ``sample_weight`` (n_samples,) >= 0, not all zero; ``None`` means equal weights.  At least
-        ``n_components`` samples must carry a positive weight.
+        Parameters
+        ----------
+        X : (n_samples, n_features) training data.
+        y : ignored (scikit-learn's signature).
+        sample_weight : (n_samples,) >= 0, not all zero; ``None`` means equal weights.  Only the
+            relative weights matter.  At least ``n_components`` samples must carry a positive weight.
         """
-        self._check_params()
-        for attr in ("weights_", "means_", "covariances_"):
-            self.__dict__.pop(attr, None)
-        X = self._check_X(X)
+        params = self._checked_params()
+        K = params["n_components"]
+        for attr in [a for a in vars(self) if a.endswith("_") and not a.startswith("_")]:
+            delattr(self, attr)
+        X = self._check_X(X, reset=True)
         w = self._check_weights(sample_weight, X.shape[0])
         n_eff = int(np.count_nonzero(w))
-        if n_eff < self.n_components:
-            raise ValueError(
-                f"X has {n_eff} samples with positive weight, fewer than n_components={self.n_components}"
-            )
-        rng = np.random.default_rng(self.random_state)
+        if n_eff < K:
+            raise ValueError(f"X has {n_eff} sample(s) with positive weight, fewer than n_components={K}")
+        w = _power_of_two_scaled(w)
         if isinstance(self.init, dict):
-            try:
-                weights = as_float_array(self.init["weights"], "init['weights']", ndim=1)
-                means = as_float_array(self.init["means"], "init['means']", ndim=2)
-                covs = as_float_array(self.init["covariances"], "init['covariances']", ndim=3)
-            except KeyError as exc:
-                raise ValueError(f"init dict lacks {exc}") from None
-            K, d = self.n_components, X.shape[1]
-            if weights.shape != (K,) or means.shape != (K, d) or covs.shape != (K, d, d):
-                raise ValueError(f"init parameters must have shapes ({K},), ({K}, {d}), ({K}, {d}, {d})")
-            self._set_params(weights / weights.sum(), means.copy(), covs.copy())
+            self._set_fitted(*self._check_init_dict(K, X.shape[1]))
         else:
-            self._set_params(*self._m_step(X, w, self._initial_resp(X, w, rng)))
+            rng = np.random.default_rng(self.random_state)
+            self._set_fitted(*self._m_step(X, w, self._initial_resp(X, w, K, rng), params["reg_covar"]))
         lower_bound = -np.inf
         self.converged_ = False
-        for n_iter in range(1, self.max_iter + 1):  # noqa: B007 (n_iter_ is read after the loop)
+        for n_iter in range(1, params["max_iter"] + 1):  # noqa: B007 (n_iter_ is read after the loop)
             prev = lower_bound
             lower_bound, resp = self._e_step(X, w)
-            self._set_params(*self._m_step(X, w, resp))
-            if abs(lower_bound - prev) < self.tol:
+            self._set_fitted(*self._m_step(X, w, resp, params["reg_covar"]))
+            if abs(lower_bound - prev) < params["tol"]:
                 self.converged_ = True
                 break
         self.n_iter_ = n_iter
         self.lower_bound_ = lower_bound
         return self
 
-    def _check_fitted(self):
-        if not hasattr(self, "means_"):
-            raise ValueError("this WeightedGMM is not fitted; call fit() first")
+    def _log_prob(self, X) -> np.ndarray:
+        check_is_fitted(self, ("means_", "covariances_", "weights_"))
+        X = self._check_X(X, reset=False)
+        return _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
 
     def score_samples(self, X) -> np.ndarray:
-        """Log density ``log p(x)`` of each row of ``X`` under the mixture, Eq. (6)."""
-        self._check_fitted()
-        X = self._check_X(X)
-        log_prob = _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
-        return logsumexp(log_prob, axis=1)
+        """(n,) log density ``log p(x)`` of each row of ``X`` (n, D) under the mixture, Eq. (6)."""
+        return logsumexp(self._log_prob(X), axis=1)
 
-    def score(self, X, sample_weight=None) -> float:
-        """Weighted mean log-likelihood of ``X``."""
-        X = self._check_X(X)
-        w = self._check_weights(sample_weight, X.shape[0])
-        return float(np.dot(w, self.score_samples(X)) / w.sum())
+    def score(self, X, y=None, sample_weight=None) -> float:
+        """Weighted mean log-likelihood of ``X`` (n, D); ``y`` is ignored; ``sample_weight`` (n,)."""
+        log_p = self.score_samples(X)
+        w = _power_of_two_scaled(self._check_weights(sample_weight, log_p.shape[0]))
+        return float(np.dot(w, log_p) / w.sum())
 
     def predict_proba(self, X) -> np.ndarray:
-        """(n, K) responsibilities of the components for each row of ``X``, Eq. (9)."""
-        self._check_fitted()
-        X = self._check_X(X)
-        log_prob = _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
+        """(n, K) responsibilities of the components for each row of ``X`` (n, D), Eq. (9)."""
+        log_prob = self._log_prob(X)
         return np.exp(log_prob - logsumexp(log_prob, axis=1, keepdims=True))
 
     def predict(self, X) -> np.ndarray:
-        """Index of the most responsible component for each row of ``X``."""
+        """(n,) index of the most responsible component for each row of ``X`` (n, D)."""
         return np.argmax(self.predict_proba(X), axis=1)
 
 
