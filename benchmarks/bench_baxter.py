@@ -80,7 +80,7 @@ def run() -> list[dict]:
                 peer_s=peer,
                 goal="<= 30 s",
                 met=ours <= 30,
-                note=f"{total} samples in 30 trials at {demos.rate_hz:g} Hz",
+                note=f"{total} samples in 30 trials at {demos.fs:g} Hz",
             )
         )
     return rows

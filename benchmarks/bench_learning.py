@@ -1,4 +1,4 @@
-"""Paper 1 robot learning (issue 5, item 8): weighted GMM, GMR and DTW against their peers.
+"""Paper 1 robot learning: weighted GMM, GMR and DTW against their peers.
 
 * ``WeightedGMM.fit`` vs scikit-learn ``GaussianMixture`` (K = 16, full covariances, 6 x 2000
   two-dimensional {s, f} points): time per EM iteration from the same initial parameters (both run

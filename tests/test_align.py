@@ -110,3 +110,20 @@ def test_bad_input_raises():
         align_demonstrations([np.zeros((5, 7)), np.zeros((6, 6))])
     with pytest.raises(ValueError, match="non-empty"):
         align_demonstrations([])
+
+
+def test_warp_to_reference_refuses_indices_outside_the_series():
+    series = np.array([0.0, 2.0, 5.0, 6.0, 8.0])
+    # A negative series index used to wrap around to the end of the series.
+    with pytest.raises(ValueError, match="series indices"):
+        warp_to_reference(series, np.array([[0, 0], [1, -1], [2, 4]]), 3)
+    with pytest.raises(ValueError, match="series indices"):
+        warp_to_reference(series, np.array([[0, 0], [1, 5], [2, 4]]), 3)
+    with pytest.raises(ValueError, match="reference indices"):
+        warp_to_reference(series, np.array([[-1, 0], [0, 1], [1, 2], [2, 4]]), 3)
+    with pytest.raises(TypeError, match="integer"):
+        warp_to_reference(series, np.array([[0, 0], [1, 1.5], [2, 4]]), 3)
+    with pytest.raises(TypeError, match="path"):
+        warp_to_reference(series, "path", 3)
+    with pytest.raises(ValueError, match="path"):
+        warp_to_reference(series, np.zeros((0, 2), dtype=int), 3)

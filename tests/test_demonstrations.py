@@ -1,6 +1,6 @@
 """Synthetic demonstrations (repro.synthetic.demonstrations) against their ground truth.
 
-Issue item 5: the clean reference replayed on Baxter pokes each circle within 1 cm and never
+The clean reference replayed on Baxter pokes each circle within 1 cm and never
 penetrates the obstacle; IK error < 1 mm along the whole path; same seed -> identical, other
 seed -> different; fatigue measurably increases tremor power (8-12 Hz) and path deviation.
 """
@@ -22,12 +22,12 @@ from repro.synthetic.demonstrations import (
 )
 from repro.synthetic.session import make_session
 
-RATE = 50.0
+FS = 50.0
 
 
 @pytest.fixture(scope="module")
 def demos():
-    return make_demonstrations(make_session(0), rate_hz=RATE)
+    return make_demonstrations(make_session(0), fs=FS)
 
 
 @pytest.fixture(scope="module")
@@ -79,12 +79,12 @@ def test_reference_ik_error_below_1_mm_along_the_whole_path(demos, robot):
 
 
 def test_reference_path_is_smooth_and_starts_and_ends_at_rest():
-    ref = reference_path(TaskScene(), 20.0, RATE)
+    ref = reference_path(TaskScene(), 20.0, FS)
     scene = TaskScene()
     np.testing.assert_allclose(ref.tip[0], scene.rest_position, atol=1e-12)
     np.testing.assert_allclose(ref.tip[-1], scene.rest_position, atol=1e-12)
-    vel = np.diff(ref.tip, axis=0) * RATE
-    acc = np.diff(vel, axis=0) * RATE
+    vel = np.diff(ref.tip, axis=0) * FS
+    acc = np.diff(vel, axis=0) * FS
     assert np.linalg.norm(vel, axis=1).max() < 0.3  # m/s: a calm hand
     assert np.linalg.norm(acc, axis=1).max() < 1.0  # m/s^2: no jumps in velocity
     assert list(ref.events.event) == [
@@ -105,9 +105,9 @@ def test_trials_follow_the_session(demos):
     for q, t, tip, phase, _f, dur in zip(
         demos.joints, demos.times, demos.tip, demos.phase_s, demos.fatigue, session.durations_s
     ):
-        n = int(round(dur * RATE)) + 1
+        n = int(round(dur * FS)) + 1
         assert q.shape == (n, 7) and t.shape == (n,) and tip.shape == (n, 3) and phase.shape == (n,)
-        np.testing.assert_allclose(np.diff(t), 1 / RATE)
+        np.testing.assert_allclose(np.diff(t), 1 / FS)
         assert np.all(np.diff(phase) > 0)  # the time warp never runs backwards
         assert phase[0] == 0 and phase[-1] == pytest.approx(demos.reference_times[-1])
     assert demos.joint_names == (
@@ -148,9 +148,9 @@ def test_fatigued_trials_keep_the_arm_clear_of_the_obstacle(demos, robot):
 
 
 def test_same_seed_identical_other_seed_different():
-    a = make_demonstrations(make_session(3, n_trials=5), rate_hz=RATE)
-    b = make_demonstrations(make_session(3, n_trials=5), rate_hz=RATE)
-    c = make_demonstrations(make_session(4, n_trials=5), rate_hz=RATE)
+    a = make_demonstrations(make_session(3, n_trials=5), fs=FS)
+    b = make_demonstrations(make_session(3, n_trials=5), fs=FS)
+    c = make_demonstrations(make_session(4, n_trials=5), fs=FS)
     for qa, qb in zip(a.joints, b.joints):
         np.testing.assert_array_equal(qa, qb)
     assert any(qa.shape != qc.shape or not np.allclose(qa, qc) for qa, qc in zip(a.joints, c.joints))
@@ -158,8 +158,8 @@ def test_same_seed_identical_other_seed_different():
 
 
 def test_fatigue_increases_tremor_power_in_the_8_12_hz_band(demos):
-    power_tip = np.array([tremor_band_power(t, RATE).sum() for t in demos.tip])
-    power_joints = np.array([tremor_band_power(q, RATE).sum() for q in demos.joints])
+    power_tip = np.array([tremor_band_power(t, FS).sum() for t in demos.tip])
+    power_joints = np.array([tremor_band_power(q, FS).sum() for q in demos.joints])
     assert spearmanr(demos.fatigue, power_tip)[0] > 0.9
     assert spearmanr(demos.fatigue, power_joints)[0] > 0.9
     order = np.argsort(demos.fatigue)
@@ -190,16 +190,16 @@ def test_fatigue_makes_timing_slower_and_more_uneven(demos):
 
 def test_tremor_is_in_the_physiological_band(demos):
     trem = demos.tremor[-1]
-    f, pxx = periodogram(trem, fs=RATE, axis=0)
+    f, pxx = periodogram(trem, fs=FS, axis=0)
     in_band = pxx[(f >= 7.5) & (f <= 12.5)].sum() / pxx.sum()
     assert in_band > 0.9
 
 
 def test_tremor_band_power_of_a_sine():
-    t = np.arange(2000) / RATE
+    t = np.arange(2000) / FS
     x = 0.002 * np.sin(2 * np.pi * 10 * t)
-    assert tremor_band_power(x, RATE)[0] == pytest.approx(0.002**2 / 2, rel=0.05)
-    assert tremor_band_power(0.002 * np.sin(2 * np.pi * 3 * t), RATE)[0] < 1e-3 * 0.002**2
+    assert tremor_band_power(x, FS)[0] == pytest.approx(0.002**2 / 2, rel=0.05)
+    assert tremor_band_power(0.002 * np.sin(2 * np.pi * 3 * t), FS)[0] < 1e-3 * 0.002**2
 
 
 def test_path_deviation_matches_brute_force():
@@ -213,8 +213,8 @@ def test_bad_input_is_rejected():
     session = make_session(0, n_trials=4)
     with pytest.raises(TypeError, match="session"):
         make_demonstrations("session")
-    with pytest.raises(ValueError, match="rate_hz"):
-        make_demonstrations(session, rate_hz=20.0)  # Nyquist below the tremor band
+    with pytest.raises(ValueError, match="fs"):
+        make_demonstrations(session, fs=20.0)  # Nyquist below the tremor band
     with pytest.raises(ValueError, match="tremor_m"):
         make_demonstrations(session, tremor_m=(-1e-4, 1e-3))
     with pytest.raises(ValueError, match="duration_s"):

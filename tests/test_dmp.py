@@ -8,6 +8,7 @@ import pytest
 from repro.dmp import DMP, canonical_phase
 
 DT = 0.01
+FS = 100.0  # Hz, = 1 / DT
 T = np.arange(0.0, 20.0 + DT / 2, DT)
 X = T / T[-1]
 # Returns to its start (g = theta0) and starts and ends at rest, like the paper's task.
@@ -38,13 +39,13 @@ def test_critical_damping_default():
 @pytest.mark.parametrize("demo", [RETURN, REACH], ids=["return", "reach"])
 def test_rollout_of_targets_reproduces_demonstration(demo):
     d = DMP(alpha_s=2.0)
-    targets = d.forcing_targets(demo, DT)
+    targets = d.forcing_targets(demo, FS)
     roll = d.rollout(
         interp_forcing(targets),
         theta0=demo[0],
         goal=demo[-1],
         tau=targets.tau,
-        dt=DT,
+        fs=FS,
         amplitude=targets.amplitude,
     )
     assert roll.theta.shape == demo.shape
@@ -53,18 +54,18 @@ def test_rollout_of_targets_reproduces_demonstration(demo):
 
 
 def test_rbf_fit_eq4_reproduces_demonstration():
-    d = DMP(alpha_s=2.0, n_basis=60).fit(REACH, DT)
+    d = DMP(alpha_s=2.0, n_basis=60).fit(REACH, FS)
     roll = d.rollout()
     assert np.max(np.abs(roll.theta - REACH)) < 5e-3
 
 
 def test_temporal_scaling_keeps_the_path():
     d = DMP(alpha_s=2.0)
-    targets = d.forcing_targets(RETURN, DT)
+    targets = d.forcing_targets(RETURN, FS)
     base = d.rollout(
         interp_forcing(targets),
         tau=20.0,
-        dt=DT,
+        fs=FS,
         theta0=RETURN[0],
         goal=RETURN[-1],
         amplitude=targets.amplitude,
@@ -72,7 +73,7 @@ def test_temporal_scaling_keeps_the_path():
     fast = d.rollout(
         interp_forcing(targets),
         tau=10.0,
-        dt=DT,
+        fs=FS,
         theta0=RETURN[0],
         goal=RETURN[-1],
         amplitude=targets.amplitude,
@@ -87,7 +88,7 @@ def test_return_to_start_uses_safe_scaling():
     demo = RETURN.copy()
     demo[-1] = demo[0] + 1e-17
     d = DMP(alpha_s=2.0)
-    targets = d.forcing_targets(demo, DT)
+    targets = d.forcing_targets(demo, FS)
     assert targets.amplitude == pytest.approx(np.ptp(demo))
     assert np.max(np.abs(targets.f)) < 1e4
     roll = d.rollout(
@@ -95,38 +96,52 @@ def test_return_to_start_uses_safe_scaling():
         theta0=demo[0],
         goal=demo[-1],
         tau=targets.tau,
-        dt=DT,
+        fs=FS,
         amplitude=targets.amplitude,
     )
     assert np.max(np.abs(roll.theta - demo)) < 2e-3
     with pytest.raises(ValueError, match="returns to its"):
-        DMP(scaling="goal").forcing_targets(RETURN, DT)
+        DMP(scaling="goal").forcing_targets(RETURN, FS)
     # A point-to-point demonstration keeps the paper's (g - theta0) scaling.
-    assert DMP().forcing_targets(REACH, DT).amplitude == pytest.approx(REACH[-1] - REACH[0])
+    assert DMP().forcing_targets(REACH, FS).amplitude == pytest.approx(REACH[-1] - REACH[0])
 
 
 def test_goal_scaling_scales_the_movement():
     d = DMP(alpha_s=2.0, scaling="goal")
-    targets = d.forcing_targets(REACH, DT)
+    targets = d.forcing_targets(REACH, FS)
     g2 = REACH[0] + 2 * (REACH[-1] - REACH[0])
     roll = d.rollout(
-        interp_forcing(targets), theta0=REACH[0], goal=g2, tau=targets.tau, dt=DT, amplitude=g2 - REACH[0]
+        interp_forcing(targets), theta0=REACH[0], goal=g2, tau=targets.tau, fs=FS, amplitude=g2 - REACH[0]
     )
     np.testing.assert_allclose(roll.theta - REACH[0], 2 * (REACH - REACH[0]), atol=4e-3)
 
 
 def test_bad_input_raises():
     with pytest.raises(ValueError, match="NaN"):
-        DMP().forcing_targets([0.0, np.nan, 1.0, 2.0], DT)
-    with pytest.raises(ValueError, match="dt"):
+        DMP().forcing_targets([0.0, np.nan, 1.0, 2.0], FS)
+    with pytest.raises(ValueError, match="fs"):
         DMP().forcing_targets(RETURN, 0.0)
     with pytest.raises(ValueError, match="k"):
         DMP(k=-1.0)
     with pytest.raises(ValueError, match="scaling"):
         DMP(scaling="nope")
     with pytest.raises(ValueError, match="not fitted"):
-        DMP().rollout(theta0=0.0, goal=0.0, tau=1.0, dt=0.01, amplitude=1.0)
+        DMP().rollout(theta0=0.0, goal=0.0, tau=1.0, fs=100.0, amplitude=1.0)
     with pytest.raises(ValueError, match="forcing"):
         DMP().rollout(
-            lambda s: np.full_like(s, np.nan), theta0=0.0, goal=0.0, tau=1.0, dt=0.01, amplitude=1.0
+            lambda s: np.full_like(s, np.nan), theta0=0.0, goal=0.0, tau=1.0, fs=100.0, amplitude=1.0
         )
+
+
+def test_nan_start_or_goal_is_refused():
+    # A NaN goal used to give NaN forcing targets and NaN weights.
+    for key in ("goal", "theta0", "amplitude"):
+        with pytest.raises(ValueError, match=key):
+            DMP().fit(REACH, FS, **{key: np.nan})
+        with pytest.raises(ValueError, match=key):
+            DMP().fit(REACH, FS).rollout(**{key: np.inf})
+    with pytest.raises(ValueError, match="goal"):
+        DMP().amplitude_for(REACH, goal=np.nan)
+    with pytest.raises(TypeError, match="goal"):
+        DMP().fit(REACH, FS, goal="1.0")
+    assert np.all(np.isfinite(DMP().fit(REACH, FS, goal=1.0).weights_))

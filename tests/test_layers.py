@@ -38,7 +38,7 @@ LAYERS = {
 
 
 #: Known upward imports still to be removed (empty when the layering is clean).
-KNOWN_UPWARD = {"arbitration/control.py", "learning.py"}
+KNOWN_UPWARD = {"arbitration/control.py"}
 
 
 def _top(module: str) -> str | None:

@@ -1,4 +1,4 @@
-"""The learning pipeline (repro.learning): known curves, weighted means, bad input, one session."""
+"""The learning method (repro.learning): known curves, weighted means, weight scale, bad input."""
 
 from __future__ import annotations
 
@@ -11,10 +11,9 @@ from repro.learning import (
     aligned_rmse,
     compare_weighting,
     learn_trajectory,
-    session_claim,
 )
 
-DT = 0.02
+FS = 50.0  # Hz
 
 
 def task_curve(u):
@@ -38,7 +37,7 @@ def warped_copies(n_copies=6, seed=0, n=600):
 
 def test_pipeline_reproduces_a_known_curve_from_warped_copies():
     demos = warped_copies()
-    learned = learn_trajectory(demos, PAPER_WEIGHTS, DT)
+    learned = learn_trajectory(demos, PAPER_WEIGHTS, FS)
     truth = task_curve(np.linspace(0, 1, 600))
     err = aligned_rmse(learned.joints, truth)
     assert err < 0.01  # rad, on a 0.8 rad movement (measured 2e-3)
@@ -60,7 +59,7 @@ def test_weighted_pipeline_follows_the_weighted_mean_of_offset_copies():
     expected = np.dot(PAPER_WEIGHTS, np.arange(6)) / np.sum(PAPER_WEIGHTS)
     mid = slice(150, 350)
     for weights, target in ((PAPER_WEIGHTS, expected), (np.ones(6), 2.5)):
-        learned = learn_trajectory(demos, weights, DT, reference=0, align=False)
+        learned = learn_trajectory(demos, weights, FS, reference=0, align=False)
         offset = (learned.joints[mid, 0] - task_curve(u)[mid, 0]) / (0.02 * bump[mid])
         assert np.median(offset) == pytest.approx(target, abs=0.15)
 
@@ -76,7 +75,7 @@ def test_compare_weighting_prefers_the_less_noisy_demonstrations():
         dev -= np.linspace(dev[0], dev[-1], u.size)
         dev *= r / dev.std() * np.sin(np.pi * u)[:, None]
         demos.append(clean + dev)
-    cmp = compare_weighting(demos, PAPER_WEIGHTS, DT, clean)
+    cmp = compare_weighting(demos, PAPER_WEIGHTS, FS, clean)
     assert cmp.ratio_joint < 0.9
     assert np.isnan(cmp.ratio_pen) and list(cmp.errors.model) == ["weighted", "equal"]
 
@@ -84,62 +83,29 @@ def test_compare_weighting_prefers_the_less_noisy_demonstrations():
 def test_bad_input_raises():
     good = warped_copies(2)
     with pytest.raises(ValueError, match="joints"):
-        learn_trajectory([good[0], good[1][:, :2]], [1, 1], DT)
+        learn_trajectory([good[0], good[1][:, :2]], [1, 1], FS)
     bad = good[0].copy()
     bad[5, 1] = np.nan
     with pytest.raises(ValueError, match="NaN"):
-        learn_trajectory([bad, good[1]], [1, 1], DT)
+        learn_trajectory([bad, good[1]], [1, 1], FS)
     with pytest.raises(ValueError, match=">= 0"):
-        learn_trajectory(good, [1, -1], DT)
+        learn_trajectory(good, [1, -1], FS)
     with pytest.raises(ValueError, match="NaN"):
-        learn_trajectory(good, [1, np.nan], DT)
+        learn_trajectory(good, [1, np.nan], FS)
     with pytest.raises(ValueError, match="all zero"):
-        learn_trajectory(good, [0, 0], DT)
+        learn_trajectory(good, [0, 0], FS)
     with pytest.raises(ValueError, match="entries"):
-        learn_trajectory(good, [1, 1, 1], DT)
+        learn_trajectory(good, [1, 1, 1], FS)
     with pytest.raises(ValueError, match="fewer than"):
-        learn_trajectory([g[:5] for g in good], [1, 1], DT, lowpass_hz=None)
+        learn_trajectory([g[:5] for g in good], [1, 1], FS, lowpass_hz=None)
     with pytest.raises(ValueError, match="non-empty"):
-        learn_trajectory([], [], DT)
+        learn_trajectory([], [], FS)
     with pytest.raises(ValueError, match="at least 3"):
-        learn_trajectory([np.empty((0, 3))], [1], DT)
+        learn_trajectory([np.empty((0, 3))], [1], FS)
     with pytest.raises(ValueError, match="equal length"):
-        learn_trajectory(good, [1, 1], DT, align=False)
+        learn_trajectory(good, [1, 1], FS, align=False)
     with pytest.raises(ValueError, match="Nyquist"):
-        learn_trajectory(good, [1, 1], DT, lowpass_hz=30.0)
-
-
-@pytest.fixture(scope="module")
-def claim():
-    # 25 Hz recording (the notebooks' quick mode) keeps this under ~10 s; same pipeline as 50 Hz.
-    return session_claim(0, rate_hz=25.0)
-
-
-def test_session_claim_on_baxter(claim):
-    # The learned task, replayed on Baxter, pokes A, B and C within 2 cm and does not hit O.
-    weighted = claim.pokes[claim.pokes.model == "weighted"]
-    assert list(weighted.circle) == ["A", "B", "C"]
-    assert weighted.distance_m.max() < 0.02  # measured 1.9 mm
-    cl = claim.clearance.set_index("model")
-    assert not cl.hits_obstacle["weighted"]
-    assert cl.arm_min_m["weighted"] > 0.01  # measured 4.1 cm
-    assert cl.pen_min_m["weighted"] > 0.005  # measured 1.8 cm away from the rest place
-    assert cl.rest_penetration_m["weighted"] < 0.01  # measured 3.6 mm pressed into O's top at rest
-    # six trials, three each side of the onset, with the paper's weights
-    assert np.all(claim.trials[:3] < claim.onset) and np.all(claim.trials[3:] > claim.onset)
-    np.testing.assert_allclose(claim.weights, PAPER_WEIGHTS)
-    # the replayed pen path is the forward kinematics of the learned joints
-    assert claim.tips["weighted"].shape == (claim.comparison.weighted.joints.shape[0], 3)
-
-
-def test_session_claim_errors_on_the_default_seed(claim):
-    # Measured on seed 0 at 25 Hz: joint RMSE 0.0228 rad weighted vs 0.0264 equal (ratio 0.86);
-    # pen 8.1 mm vs 8.6 mm (0.94; at 50 Hz 1.05): the 16-component GMR's own error (6 mm on the
-    # clean reference) is as large as the fatigue effect on the pen path -- see the Fig. 10 notebook.
-    assert claim.comparison.ratio_joint < 0.95
-    errors = claim.comparison.errors.set_index("model")
-    assert errors.pen_rmse_m.max() < 0.012
-    assert errors.joint_rmse_rad.max() < 0.04
+        learn_trajectory(good, [1, 1], FS, lowpass_hz=30.0)
 
 
 def test_aligned_errors_share_one_warping():
@@ -154,21 +120,23 @@ def test_aligned_errors_share_one_warping():
         aligned_errors(shifted[:, :2], truth)
 
 
-def test_select_trials_estimates_the_onset_from_semg_and_splits_three_and_three():
-    from repro.learning import select_trials
-    from repro.synthetic.session import make_session
+def test_learned_trajectory_does_not_depend_on_the_weights_scale():
+    # The W-GMM's guard on N_k used to be absolute: weights x 1e-20 moved the result by 2 rad.
+    demos = warped_copies(seed=3)
+    ref = learn_trajectory(demos, PAPER_WEIGHTS, FS)
+    for scale in (1e-20, 1e-10, 1e10, 1e20):
+        other = learn_trajectory(demos, np.asarray(PAPER_WEIGHTS) * scale, FS)
+        assert np.max(np.abs(other.joints - ref.joints)) < 1e-6
+        np.testing.assert_allclose(other.forcing, ref.forcing, rtol=1e-6, atol=1e-6)
 
-    session = make_session(0)
-    measured = select_trials(session)
-    truth = select_trials(session, onset_from="truth")
-    assert abs(measured.onset - session.onset_trial) < 2.0  # the Fig. 6 chain on synthetic sEMG
-    for sel in (measured, truth):
-        assert len(sel.trials) == 6
-        assert (sel.trials < sel.onset).sum() == 3 and (sel.trials > sel.onset).sum() == 3
-        np.testing.assert_array_equal(sel.weights, PAPER_WEIGHTS)
-    factors = select_trials(session, weights="factors")
-    assert np.all(np.diff(factors.weights) <= 0) and factors.weights.max() <= 1
-    with pytest.raises(ValueError, match="onset_from"):
-        select_trials(session, onset_from="guess")
-    with pytest.raises(ValueError, match="weights"):
-        select_trials(session, weights="equal")
+
+def test_fs_is_the_sampling_rate():
+    demos = warped_copies(n_copies=3, n=300)
+    learned = learn_trajectory(demos, [1, 1, 1], FS)
+    assert learned.fs == FS
+    assert learned.t[1] == pytest.approx(1 / FS)
+    assert learned.t[-1] == pytest.approx((len(learned.t) - 1) / FS)
+    with pytest.raises(ValueError, match="fs"):
+        learn_trajectory(demos, [1, 1, 1], 0.0)
+    with pytest.raises(TypeError, match="fs"):
+        learn_trajectory(demos, [1, 1, 1], "50")

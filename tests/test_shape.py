@@ -15,9 +15,6 @@ MAX_LINES = 80
 KNOWN_LONG = {
     "experiments/closed_loop.py:run_experiment",
     "fatigue/onset.py:trial_weights",
-    "learning.py:learn_trajectory",
-    "learning.py:session_claim",
-    "synthetic/demonstrations.py:make_demonstrations",
     "synthetic/human.py:skeleton_stream",
 }
 
@@ -27,8 +24,6 @@ KNOWN_DEFS = {
     "arbitration_fig06_pre_experiment",
     "fatigue_learning_fig01_subbands",
     "fatigue_learning_fig02_instantaneous_frequency",
-    "fatigue_learning_fig03_baxter",
-    "fatigue_learning_fig05_scene",
 }
 
 

@@ -92,3 +92,29 @@ def check_nonnegative_fields(obj, names, *, why: str = "") -> None:
             raise TypeError(f"{name} must be a finite real number, got {value!r}")
         if value < 0:
             raise ValueError(f"{name} must be >= 0{why}, got {value!r}")
+
+
+def as_finite_float(value, name: str) -> float:
+    """Return ``value`` as a finite float (any sign)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    v = float(value)
+    if not np.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return v
+
+
+def as_index_pairs(x, name: str) -> np.ndarray:
+    """Return ``x`` as an (L, 2) int64 array of index pairs (L >= 1); floats must be whole numbers."""
+    if isinstance(x, (str, bytes)) or x is None:
+        raise TypeError(f"{name} must be an (L, 2) array of integer index pairs, got {type(x).__name__}")
+    try:
+        arr = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be an (L, 2) array of integer index pairs: {exc}") from None
+    if arr.ndim != 2 or arr.shape[1] != 2 or arr.shape[0] == 0:
+        raise ValueError(f"{name} must be an (L, 2) array of index pairs, got shape {arr.shape}")
+    if arr.dtype.kind not in "iu":
+        if arr.dtype.kind != "f" or not np.all(np.isfinite(arr)) or np.any(arr != np.round(arr)):
+            raise TypeError(f"{name} must hold integer indices, got dtype {arr.dtype}")
+    return arr.astype(np.int64)

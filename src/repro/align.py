@@ -22,7 +22,7 @@ import numpy as np
 from dtaidistance import dtw as _dtw
 from dtaidistance import dtw_ndim as _dtw_ndim
 
-from repro._checks import as_float_array, as_int
+from repro._checks import as_float_array, as_index_pairs, as_int
 
 __all__ = ["DTWResult", "Alignment", "dtw", "warp_to_reference", "align_demonstrations"]
 
@@ -113,12 +113,13 @@ def warp_to_reference(series, path, n_reference: int) -> np.ndarray:
     n_reference : number of reference samples.
     """
     x = _as_series(series, "series")
-    p = np.asarray(path)
+    p = as_index_pairs(path, "path")
     n_reference = as_int(n_reference, "n_reference", minimum=1)
-    if p.ndim != 2 or p.shape[1] != 2 or p.shape[0] == 0:
-        raise ValueError(f"path must be an (L, 2) array of index pairs, got shape {p.shape}")
-    if p[:, 0].min() < 0 or p[:, 0].max() != n_reference - 1 or p[:, 1].max() >= x.shape[0]:
-        raise ValueError("path does not match n_reference and the series length")
+    if p[:, 1].min() < 0 or p[:, 1].max() >= x.shape[0]:
+        # a negative index would silently wrap around to the end of the series
+        raise ValueError(f"path's series indices must lie in 0..{x.shape[0] - 1}")
+    if p[:, 0].min() < 0 or p[:, 0].max() != n_reference - 1:
+        raise ValueError(f"path's reference indices must lie in 0..{n_reference - 1} and reach its end")
     sums = np.zeros((n_reference, x.shape[1]))
     np.add.at(sums, p[:, 0], x[p[:, 1]])
     counts = np.bincount(p[:, 0], minlength=n_reference)

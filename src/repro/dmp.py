@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import as_float_array, as_int, as_positive_float
+from repro._checks import as_finite_float, as_float_array, as_int, as_positive_float, check_sampling_rate
 
 __all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
 
@@ -60,7 +60,7 @@ class ForcingTargets:
     ----------
     t : (n,) time, s.     s : (n,) phase.     f : (n,) target values of f(s).
     theta0, goal : start and goal angle, rad.    amplitude : the scaling ``A`` used.
-    tau : duration of the demonstration, s.    dt : sampling interval, s.
+    tau : duration of the demonstration, s.    fs : sampling rate, Hz.
     """
 
     t: np.ndarray
@@ -70,7 +70,7 @@ class ForcingTargets:
     goal: float
     amplitude: float
     tau: float
-    dt: float
+    fs: float
 
 
 @dataclass(frozen=True)
@@ -93,6 +93,13 @@ class DMP:
     alpha_s : canonical-system time constant, Eq. (3); ``s`` falls to ``exp(-alpha_s)`` at ``t = tau``.
     n_basis : number of normalised RBFs for :meth:`fit` (Eq. 4-5).
     scaling : "auto", "goal" or "range": how ``A`` is chosen (see the module docstring).
+
+    Not a scikit-learn estimator, by design: :meth:`fit` learns from one time series and its
+    sampling rate, not from a (samples, features) data matrix, and a DMP is mostly used unfitted, as
+    the holder of the gains of Eq. (2) that :meth:`rollout` integrates with an external forcing term
+    (the GMR of the W-GMM).  So the constructor validates its gains at once (``c`` is the damping
+    actually used).  It follows the other conventions: :meth:`fit` returns ``self`` and sets
+    attributes ending in ``_`` (``weights_``, ``targets_``).
     """
 
     def __init__(
@@ -115,8 +122,8 @@ class DMP:
     def amplitude_for(self, theta, theta0: float | None = None, goal: float | None = None) -> float:
         """The forcing-term scale ``A`` for a demonstration ``theta`` (see the module docstring)."""
         theta = as_float_array(theta, "theta", ndim=1, min_samples=2)
-        theta0 = float(theta[0]) if theta0 is None else float(theta0)
-        goal = float(theta[-1]) if goal is None else float(goal)
+        theta0 = float(theta[0]) if theta0 is None else as_finite_float(theta0, "theta0")
+        goal = float(theta[-1]) if goal is None else as_finite_float(goal, "goal")
         span = float(np.ptp(theta))
         offset = goal - theta0
         if self.scaling == "goal":
@@ -136,7 +143,7 @@ class DMP:
     def forcing_targets(
         self,
         theta,
-        dt: float,
+        fs: float,
         *,
         theta0: float | None = None,
         goal: float | None = None,
@@ -144,23 +151,28 @@ class DMP:
     ) -> ForcingTargets:
         """Targets of ``f(s)`` that make Eq. (2) reproduce the demonstration ``theta`` exactly.
 
-        ``f = (tau^2 theta'' - k (g - theta) + c tau theta') / (A s)`` with ``tau`` the duration
-        ``(n - 1) dt``, derivatives by second-order finite differences.
+        ``f = (tau^2 theta'' - k (g - theta) + c tau theta') / (A s)`` (Eq. 2 solved for f) with
+        ``tau`` the duration ``(n - 1) / fs``, derivatives by second-order finite differences.
 
         Parameters
         ----------
-        theta : (n,) joint angle, rad, sampled every ``dt`` s (n >= 3).
-        dt : sampling interval, s.
+        theta : (n,) joint angle, rad, sampled at ``fs`` (n >= 3).
+        fs : sampling rate, Hz.
         theta0, goal : start and goal (default: first and last sample), rad.
         amplitude : override for ``A`` (must be non-zero).
         """
         theta = as_float_array(theta, "theta", ndim=1, min_samples=3)
-        dt = as_positive_float(dt, "dt")
-        theta0 = float(theta[0]) if theta0 is None else float(theta0)
-        goal = float(theta[-1]) if goal is None else float(goal)
-        amp = self.amplitude_for(theta, theta0, goal) if amplitude is None else float(amplitude)
-        if amp == 0.0 or not np.isfinite(amp):
-            raise ValueError(f"amplitude must be finite and non-zero, got {amplitude!r}")
+        fs = check_sampling_rate(fs)
+        dt = 1.0 / fs
+        theta0 = float(theta[0]) if theta0 is None else as_finite_float(theta0, "theta0")
+        goal = float(theta[-1]) if goal is None else as_finite_float(goal, "goal")
+        amp = (
+            self.amplitude_for(theta, theta0, goal)
+            if amplitude is None
+            else as_finite_float(amplitude, "amplitude")
+        )
+        if amp == 0.0:
+            raise ValueError("amplitude must be non-zero")
         n = theta.size
         tau = (n - 1) * dt
         t = np.arange(n) * dt
@@ -168,7 +180,7 @@ class DMP:
         d1 = np.gradient(theta, dt, edge_order=2)
         d2 = np.gradient(d1, dt, edge_order=2)
         f = (tau**2 * d2 - self.k * (goal - theta) + self.c * tau * d1) / (amp * s)
-        return ForcingTargets(t=t, s=s, f=f, theta0=theta0, goal=goal, amplitude=amp, tau=tau, dt=dt)
+        return ForcingTargets(t=t, s=s, f=f, theta0=theta0, goal=goal, amplitude=amp, tau=tau, fs=fs)
 
     def _basis(self, s: np.ndarray) -> np.ndarray:
         """Normalised RBFs of Eq. (5), centres spread evenly in time (so geometrically in s)."""
@@ -181,12 +193,13 @@ class DMP:
         psi = np.exp(-widths * (s[:, None] - centres) ** 2)
         return psi / psi.sum(axis=1, keepdims=True)
 
-    def fit(self, theta, dt: float, **kwargs) -> DMP:
-        """Learn the RBF weights ``gamma`` of Eq. (4) by least squares on the forcing targets.
+    def fit(self, theta, fs: float, **kwargs) -> DMP:
+        """Learn the RBF weights ``gamma`` of Eq. (4)-(5) by least squares on the forcing targets.
 
-        Keyword arguments go to :meth:`forcing_targets`.  Sets ``targets_``, ``weights_``.
+        ``theta`` (n,) rad sampled at ``fs`` (Hz); keyword arguments (``theta0``, ``goal``,
+        ``amplitude``) go to :meth:`forcing_targets`.  Sets ``targets_``, ``weights_``.
         """
-        targets = self.forcing_targets(theta, dt, **kwargs)
+        targets = self.forcing_targets(theta, fs, **kwargs)
         phi = self._basis(targets.s)
         self.weights_, *_ = np.linalg.lstsq(phi, targets.f, rcond=None)
         self.targets_ = targets
@@ -207,7 +220,7 @@ class DMP:
         theta0: float | None = None,
         goal: float | None = None,
         tau: float | None = None,
-        dt: float | None = None,
+        fs: float | None = None,
         amplitude: float | None = None,
         n_steps: int | None = None,
         max_step: float = 0.01,
@@ -221,8 +234,8 @@ class DMP:
             RBF weights of :meth:`fit`.
         theta0, goal, amplitude : start, goal (rad) and ``A``; default: those of the fitted demo.
         tau : duration, s (temporal scaling); default: the fitted demo's.
-        dt : output sampling interval, s; default: the fitted demo's sampling interval.
-        n_steps : number of samples returned; default ``round(tau / dt) + 1`` (ends at ``t = tau``).
+        fs : output sampling rate, Hz; default: the fitted demo's.
+        n_steps : number of samples returned; default ``round(tau * fs) + 1`` (ends at ``t = tau``).
         max_step : largest ``sqrt(k) * h`` of the integration sub-step ``h`` (normalised time):
             each output interval is split into enough semi-implicit Euler sub-steps, so the
             result does not depend on the sampling rate (stiff springs need small steps).
@@ -231,7 +244,7 @@ class DMP:
 
         def pick(value, attr, name):
             if value is not None:
-                return float(value)
+                return as_finite_float(value, name)
             if fitted is None:
                 raise ValueError(f"{name} is required (no fitted demonstration to take it from)")
             return float(getattr(fitted, attr))
@@ -240,11 +253,10 @@ class DMP:
         goal = pick(goal, "goal", "goal")
         amplitude = pick(amplitude, "amplitude", "amplitude")
         tau = as_positive_float(pick(tau, "tau", "tau"), "tau")
-        dt = as_positive_float(pick(dt, "dt", "dt"), "dt")
+        fs = check_sampling_rate(pick(fs, "fs", "fs"))
+        dt = 1.0 / fs
         max_step = as_positive_float(max_step, "max_step")
-        if not (np.isfinite(theta0) and np.isfinite(goal) and np.isfinite(amplitude)):
-            raise ValueError("theta0, goal and amplitude must be finite")
-        n = int(round(tau / dt)) + 1 if n_steps is None else as_int(n_steps, "n_steps", minimum=2)
+        n = int(round(tau * fs)) + 1 if n_steps is None else as_int(n_steps, "n_steps", minimum=2)
         dx = dt / tau
         sub = max(1, int(np.ceil(np.sqrt(self.k) * dx / max_step)))
         t = np.arange(n) * dt

@@ -28,7 +28,7 @@ from sklearn.utils.validation import check_is_fitted
 
 from repro._checks import as_float_array, as_int, as_positive_float
 
-__all__ = ["WeightedGMM", "gmr"]
+__all__ = ["WeightedGMM", "gmr", "literal_responsibilities"]
 
 _INITS = ("kmeans", "quantile", "random")
 _LOG_2PI = np.log(2.0 * np.pi)
@@ -359,3 +359,25 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
         second = np.einsum("nk,koq->noq", beta, cond_cov) + np.einsum("nk,kno,knq->noq", beta, eta, eta)
         cov = second - mean[:, :, None] * mean[:, None, :]
     return mean, cov
+
+
+def literal_responsibilities(model: WeightedGMM, X, sample_weight) -> np.ndarray:
+    """(n, K) responsibilities of Eq. (9) read literally: ``MF_j alpha_k N_k(x_j)`` over
+    ``sum_i MF_j alpha_i N_i(x_j)``.  The factor ``MF_j`` of sample ``j`` multiplies numerator and
+    denominator alike, so this equals ``model.predict_proba(X)`` whatever the weights -- the reason
+    we put the weights into the M-step instead (module docstring).
+
+    Parameters
+    ----------
+    model : a fitted :class:`WeightedGMM`.
+    X : (n, D) samples.
+    sample_weight : (n,) fatigue factors MF_j (> 0: with MF_j = 0 Eq. 9 is 0 / 0).
+    """
+    if not isinstance(model, WeightedGMM):
+        raise TypeError(f"model must be a fitted WeightedGMM, got {type(model).__name__}")
+    gamma = model.predict_proba(X)
+    mf = model._check_weights(sample_weight, gamma.shape[0])[:, None]
+    if np.any(mf == 0):
+        raise ValueError("sample_weight must be > 0: with MF_j = 0, Eq. (9) read literally is 0 / 0")
+    numerator = mf * gamma
+    return numerator / numerator.sum(axis=1, keepdims=True)

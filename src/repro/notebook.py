@@ -23,6 +23,7 @@ CHOICES = {
     "data_source": ("real", "synthetic"),
     "scheme": ("paper", "factor", "equal"),
     "band": ("low", "mid", "high"),
+    "joint": ("S0", "S1", "E0", "E1", "W1", "W2", "W3"),
 }
 
 
@@ -107,6 +108,13 @@ RULES = {
     "mvc": _positive,
     "t_end_s": _positive,
     "severity": _nonnegative,
+    "fs": _positive,
+    "sweep_fs": _positive,
+    "n_seeds": _index,
+    "n_trials": _count,
+    "joint": _choice,
+    "width": _count,
+    "height": _count,
 }
 
 

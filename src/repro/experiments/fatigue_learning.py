@@ -5,6 +5,662 @@ selected trials, then DTW, W-GMM/GMR and DMP on Baxter; the figure rows and the 
 from __future__ import annotations
 
 # --- sEMG features and the onset of fatigue (Figs. 1, 2, 6) -------------------------------------
-
-
 # --- robot learning: trial selection, the pipeline, the claims (Figs. 7-10, App. 1) -------------
+# Each section imports what it uses (the two sections are kept apart so that they can grow apart).
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_float_array, as_int, check_sampling_rate
+from repro.align import align_demonstrations, dtw, warp_to_reference
+from repro.fatigue.onset import TrialWeights, fatigue_onset, feature_by_trial, trial_weights
+from repro.learning import (
+    LearnedTrajectory,
+    WeightingComparison,
+    aligned_errors,
+    aligned_rmse,
+    compare_weighting,
+    learn_trajectory,
+)
+from repro.mixture import literal_responsibilities
+from repro.sim.baxter import Baxter
+from repro.sim.scene import CIRCLES, poke_errors
+from repro.synthetic.demonstrations import (
+    Demonstrations,
+    make_demonstrations,
+    path_deviation,
+    tremor_band_power,
+)
+from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
+from repro.synthetic.session import make_session
+
+#: Pen penetration (m) into the obstacle tolerated away from the rest place (contact noise).
+CONTACT_TOLERANCE_M = 0.001
+#: Radius (m) around the rest place (centre of O's top) inside which the pen touching O is the task.
+REST_ZONE_M = 0.02
+#: Weighting schemes of the six selected trials: the paper's preset 0.9 ... 0.2, the fatigue
+#: factors computed from the cubic, or equal weights.
+SCHEMES = ("paper", "factor", "equal")
+#: Subband names of the onset feature, in the order of :func:`repro.emg.subbands` ([0, 10) Hz first).
+BANDS = ("low", "mid", "high")
+
+
+def _check_choice(value, name: str, allowed) -> str:
+    if not isinstance(value, str) or value not in allowed:
+        raise ValueError(f"{name} must be one of {list(allowed)}, got {value!r}")
+    return value
+
+
+def select_trials(
+    session,
+    *,
+    onset_from: str = "semg",
+    scheme: str = "paper",
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+) -> TrialWeights:
+    """The onset of fatigue of a teaching session and its six weighted trials (paper 1, Sec. 5.3).
+
+    Parameters
+    ----------
+    session : a :class:`repro.synthetic.session.TeachingSession`.
+    onset_from : "semg" -- the paper's chain on the session's synthetic sEMG
+        (:func:`repro.synthetic.semg.semg_session`): AIE of ``band`` on ``channel`` in ``window_s``
+        windows (Eq. 1), a cubic over the trials, its inflection; "truth" -- the cubic fitted to the
+        session's latent fatigue (what the sEMG estimates).
+    scheme : "paper" (0.9, 0.8, 0.7, 0.4, 0.3, 0.2), "factor" (the fatigue factors mapped from the
+        fitted cubic, :func:`repro.fatigue.trial_weights`) or "equal" (all 1).
+    channel : 0-based sEMG column (default the biceps, 1).
+    band : "low" ([0, 10) Hz, the paper's), "mid" or "high" subband.
+    window_s : feature window, s (paper 1: 2 s).
+
+    Returns
+    -------
+    :class:`repro.fatigue.onset.TrialWeights` (``.trials``, ``.weights``, ``.onset``).
+    """
+    scheme = _check_choice(scheme, "scheme", SCHEMES)
+    band = _check_choice(band, "band", BANDS)
+    channel = as_int(channel, "channel", minimum=0)
+    if onset_from == "semg":
+        semg = semg_session(session)
+        feature = feature_by_trial(
+            semg.recordings, semg.fs, channel=channel, band=BANDS.index(band), window_s=window_s
+        )
+        onset = fatigue_onset(feature.trial, feature.value)
+    elif onset_from == "truth":
+        onset = fatigue_onset(session.trials, session.fatigue)
+    else:
+        raise ValueError(f"onset_from must be 'semg' or 'truth', got {onset_from!r}")
+    selection = trial_weights(onset, preset="paper" if scheme == "paper" else None)
+    if scheme == "equal":
+        selection = replace(selection, weights=np.ones(len(selection.trials)), preset="custom")
+    return selection
+
+
+@dataclass(frozen=True)
+class SessionLearning:
+    """One synthetic session learned with its selected trials' weights and with equal weights.
+
+    Attributes
+    ----------
+    session, demonstrations : the teaching session and its :class:`Demonstrations`.
+    selection : :class:`repro.fatigue.onset.TrialWeights` of :func:`select_trials`.
+    trials : (6,) selected trial numbers (1-based).
+    weighted, equal : :class:`repro.learning.LearnedTrajectory` with the scheme's and equal weights
+        (same reference demonstration).
+    clean_on_learned : (n, 7) the clean reference joints (rad) DTW-warped onto the learned clock.
+    """
+
+    session: object
+    demonstrations: Demonstrations
+    selection: TrialWeights
+    trials: np.ndarray
+    weighted: LearnedTrajectory
+    equal: LearnedTrajectory
+    clean_on_learned: np.ndarray
+
+
+def learn_session(
+    seed: int = 0,
+    *,
+    fs: float = 50.0,
+    scheme: str = "paper",
+    n_components: int = 16,
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+) -> SessionLearning:
+    """Paper 1's pipeline on synthetic session ``seed`` (Figs. 8, 9): select, DTW, W-GMM/GMR, DMP.
+
+    ``fs`` is the joint-recording rate (Hz), ``n_components`` the GMM's K (Eq. 6); ``scheme``,
+    ``channel``, ``band``, ``window_s`` as for :func:`select_trials`.
+    """
+    session = make_session(as_int(seed, "seed", minimum=0))
+    fs = check_sampling_rate(fs)
+    demos = make_demonstrations(session, fs=fs)
+    selection = select_trials(session, scheme=scheme, channel=channel, band=band, window_s=window_s)
+    trials = selection.trials.astype(int)
+    chosen = [demos.joints[t - 1] for t in trials]
+    weighted = learn_trajectory(chosen, selection.weights, fs, n_components=n_components)
+    equal = learn_trajectory(
+        chosen, np.ones(len(trials)), fs, reference=weighted.alignment.reference, n_components=n_components
+    )
+    path = dtw(weighted.joints, demos.reference_joints).path
+    clean = warp_to_reference(demos.reference_joints, path, len(weighted.t))
+    return SessionLearning(session, demos, selection, trials, weighted, equal, clean)
+
+
+@dataclass(frozen=True)
+class DTWExample:
+    """Three selected demonstrations before and after DTW (Fig. 7): ``trials`` (3,), ``raw`` (their
+    (n_i, 7) joints, rad), ``alignment`` (onto the first), ``data`` (the figure's rows) and ``table``
+    (trial, fatigue, samples, DTW distance in rad, whether a band constrained the path)."""
+
+    trials: np.ndarray
+    raw: list
+    alignment: object
+    data: pd.DataFrame
+    table: pd.DataFrame
+
+
+def dtw_example(
+    seed: int = 0,
+    *,
+    fs: float = 50.0,
+    joint: str = "S0",
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+) -> DTWExample:
+    """Three of the six selected trials of session ``seed`` (at random from the seed, at least one on
+    each side of the onset), exact multivariate DTW onto the first (paper 1 Sec. 5.3, Fig. 7).
+
+    ``fs`` joint-recording rate, Hz; ``joint`` the paper's joint name drawn; the onset knobs as for
+    :func:`select_trials`.
+    """
+    session = make_session(as_int(seed, "seed", minimum=0))
+    demos = make_demonstrations(session, fs=check_sampling_rate(fs))
+    selection = select_trials(session, channel=channel, band=band, window_s=window_s)
+    if joint not in demos.paper_joint_names:
+        raise ValueError(f"joint must be one of {list(demos.paper_joint_names)}, got {joint!r}")
+    rng = np.random.default_rng(seed)
+    chosen = selection.trials.astype(int)
+    first = [rng.choice(chosen[:3]), rng.choice(chosen[3:])]
+    shown = np.sort([*first, rng.choice([t for t in chosen if t not in first])])
+    raw = [demos.joints[t - 1] for t in shown]
+    alignment = align_demonstrations(raw, reference=0)
+    j = demos.paper_joint_names.index(joint)
+    rows = []
+    for k, trial in enumerate(shown):
+        t_raw = demos.times[trial - 1]
+        rows.append(
+            pd.DataFrame({"panel": "a_raw", "trial": trial, "t_s": t_raw, f"{joint}_rad": raw[k][:, j]})
+        )
+        t_ref = np.arange(alignment.aligned.shape[1]) / fs
+        rows.append(
+            pd.DataFrame(
+                {"panel": "b_dtw", "trial": trial, "t_s": t_ref, f"{joint}_rad": alignment.aligned[k, :, j]}
+            )
+        )
+    table = pd.DataFrame(
+        {
+            "trial": shown,
+            "fatigue": session.fatigue[shown - 1],
+            "samples": [len(r) for r in raw],
+            "dtw_distance_rad": alignment.distances,
+            "touches_band": [r.touches_band for r in alignment.results],
+        }
+    )
+    return DTWExample(shown, raw, alignment, pd.concat(rows, ignore_index=True), table)
+
+
+def _joint_index(learning: SessionLearning, joint: str) -> int:
+    names = learning.demonstrations.paper_joint_names
+    if joint not in names:
+        raise ValueError(f"joint must be one of {list(names)}, got {joint!r}")
+    return names.index(joint)
+
+
+def wgmm_figure_data(learning: SessionLearning, joint: str = "S0") -> pd.DataFrame:
+    """Fig. 8's rows for one joint: (a) aligned training data (``x_t_s_or_phase`` = time, s;
+    ``y_rad_or_f`` = angle, rad), (b) the {s, f} samples (phase, forcing term f, dimensionless) and
+    the components (prior, mean, variances of phase and f, covariance), (c) the regenerated joint
+    with the scheme's and with equal weights, and the clean reference on the learned clock (rad)."""
+    j = _joint_index(learning, joint)
+    w, t, model = learning.weighted, learning.weighted.t, learning.weighted.models[j]
+    weights = learning.selection.weights
+    frames = []
+    for i, trial in enumerate(learning.trials):
+        for panel, x, y in (
+            ("a_training", t, w.aligned[i, :, j]),
+            ("b_samples", w.s, w.forcing_targets[i, :, j]),
+        ):
+            frames.append(
+                pd.DataFrame({"panel": panel, "trial": trial, "weight": weights[i], "x": x, "y": y})
+            )
+    frames.append(
+        pd.DataFrame(
+            {
+                "panel": "b_components",
+                "trial": 0,
+                "weight": model.weights_,
+                "x": model.means_[:, 0],
+                "y": model.means_[:, 1],
+                "var_s": model.covariances_[:, 0, 0],
+                "var_f": model.covariances_[:, 1, 1],
+                "cov_sf": model.covariances_[:, 0, 1],
+            }
+        )
+    )
+    for name, traj in (
+        ("c_weighted", w.joints[:, j]),
+        ("c_equal", learning.equal.joints[:, j]),
+        ("c_clean_reference_dtw", learning.clean_on_learned[:, j]),
+    ):
+        frames.append(pd.DataFrame({"panel": name, "trial": 0, "weight": np.nan, "x": t, "y": traj}))
+    data = pd.concat(frames, ignore_index=True)
+    return data.rename(
+        columns={
+            "x": "x_t_s_or_phase",
+            "y": "y_rad_or_f",
+            "var_s": "var_phase",
+            "var_f": "var_f",
+            "cov_sf": "cov_phase_f",
+        }
+    )
+
+
+def joint_errors(learning: SessionLearning) -> pd.DataFrame:
+    """RMSE of each learned joint to the clean reference after one seven-joint DTW onto the
+    reference's clock (rad), scheme's weights vs equal; the last row ``all (Euclidean)`` is the
+    norm over the joints (the claim's number); ``ratio`` = weighted / equal (Figs. 8, 9)."""
+    ref = learning.demonstrations.reference_joints
+    err_w = aligned_errors(learning.weighted.joints, ref)
+    err_e = aligned_errors(learning.equal.joints, ref)
+    table = pd.DataFrame(
+        {
+            "joint": [*learning.demonstrations.paper_joint_names, "all (Euclidean)"],
+            "weighted_rad": [*err_w, aligned_rmse(learning.weighted.joints, ref)],
+            "equal_rad": [*err_e, aligned_rmse(learning.equal.joints, ref)],
+        }
+    )
+    return table.assign(ratio=table.weighted_rad / table.equal_rad)
+
+
+def literal_eq9_change(learning: SessionLearning, joint: str = "S0") -> float:
+    """Largest change of any responsibility when Eq. (9) is read literally (MF_j multiplying its
+    numerator and denominator) on one joint's {s, f} training samples: ~1e-16, the weights cancel."""
+    j = _joint_index(learning, joint)
+    w = learning.weighted
+    X = np.column_stack([np.tile(w.s, len(learning.trials)), w.forcing_targets[:, :, j].reshape(-1)])
+    model = w.models[j]
+    sample_weight = np.repeat(learning.selection.weights, len(w.s))
+    literal = literal_responsibilities(model, X, sample_weight)
+    return float(np.max(np.abs(literal - model.predict_proba(X))))
+
+
+def joints_figure_data(learning: SessionLearning) -> pd.DataFrame:
+    """Fig. 9's rows: per joint and sample, time (s), the learned angle with the scheme's and with
+    equal weights and the clean reference on the learned clock (rad)."""
+    w = learning.weighted
+    return pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "joint": name,
+                    "t_s": w.t,
+                    "weighted_rad": w.joints[:, j],
+                    "equal_rad": learning.equal.joints[:, j],
+                    "clean_reference_rad": learning.clean_on_learned[:, j],
+                }
+            )
+            for j, name in enumerate(learning.demonstrations.paper_joint_names)
+        ],
+        ignore_index=True,
+    )
+
+
+@dataclass(frozen=True)
+class SessionClaim:
+    """The learning pipeline and its claim on one synthetic teaching session (:func:`session_claim`).
+
+    Attributes
+    ----------
+    seed : session seed.    onset : onset of fatigue used to select the trials (trials).
+    trials : (6,) selected trial numbers (1-based).    weights : (6,) their weights.
+    demonstrations : the session's :class:`repro.synthetic.demonstrations.Demonstrations`.
+    comparison : :class:`WeightingComparison` (weighted vs equal weights, joint and pen errors).
+    tips : dict "weighted", "equal", "reference" -> (n, 3) pen-tip path (m) from Baxter's kinematics.
+    pokes : DataFrame ``model``, ``circle``, ``distance_m`` (closest approach of the pen tip to
+        the centre of A, B, C, from ``repro.sim.scene.poke_errors``), ...
+    clearance : DataFrame ``model``, ``arm_min_m`` (smallest signed distance of any link to the
+        obstacle), ``pen_min_m`` (of the pen, while the tip is more than :data:`REST_ZONE_M` from the
+        rest place), ``rest_penetration_m`` (deepest pen penetration into O's top at the rest place,
+        where the pen starts and ends by design: contact, not a collision) and ``hits_obstacle``
+        (``arm_min_m < 0`` or ``pen_min_m < -CONTACT_TOLERANCE_M``).
+    """
+
+    seed: int
+    onset: float
+    trials: np.ndarray
+    weights: np.ndarray
+    demonstrations: Demonstrations
+    comparison: WeightingComparison
+    tips: dict
+    pokes: pd.DataFrame
+    clearance: pd.DataFrame
+
+    def summary(self) -> dict:
+        """One row of numbers: errors, ratios, worst poke, obstacle clearance of the weighted model."""
+        e = self.comparison.errors.set_index("model")
+        p = self.pokes.groupby("model").distance_m.max()
+        cl = self.clearance.set_index("model")
+        return dict(
+            seed=self.seed,
+            onset=self.onset,
+            joint_rmse_weighted_rad=e.joint_rmse_rad["weighted"],
+            joint_rmse_equal_rad=e.joint_rmse_rad["equal"],
+            pen_rmse_weighted_m=e.pen_rmse_m["weighted"],
+            pen_rmse_equal_m=e.pen_rmse_m["equal"],
+            ratio_joint=self.comparison.ratio_joint,
+            ratio_pen=self.comparison.ratio_pen,
+            worst_poke_weighted_m=p.get("weighted", np.nan),
+            worst_poke_equal_m=p.get("equal", np.nan),
+            pen_clearance_weighted_m=cl.pen_min_m.get("weighted", np.nan),
+            rest_penetration_weighted_m=cl.rest_penetration_m.get("weighted", np.nan),
+            arm_clearance_weighted_m=cl.arm_min_m.get("weighted", np.nan),
+            hits_obstacle_weighted=bool(cl.hits_obstacle.get("weighted", False)),
+        )
+
+
+_CLEARANCE_COLUMNS = ["model", "arm_min_m", "pen_min_m", "rest_penetration_m", "hits_obstacle"]
+
+
+def _clearance(robot: Baxter, comparison: WeightingComparison, tips: dict, rest) -> pd.DataFrame:
+    """Obstacle clearance of both learned trajectories (see :class:`SessionClaim`)."""
+    rows = []
+    for name in ("weighted", "equal"):
+        cl = robot.obstacle_clearance(getattr(comparison, name).joints)
+        at_rest = np.linalg.norm(tips[name] - rest, axis=1) < REST_ZONE_M
+        pen_away = float(cl.pen_m[~at_rest].min()) if np.any(~at_rest) else np.inf
+        rest_pen = float(max(0.0, -cl.pen_m[at_rest].min())) if np.any(at_rest) else 0.0
+        rows.append(
+            dict(
+                model=name,
+                arm_min_m=float(cl.arm_m.min()),
+                pen_min_m=pen_away,
+                rest_penetration_m=rest_pen,
+                hits_obstacle=bool(cl.arm_m.min() < 0 or pen_away < -CONTACT_TOLERANCE_M),
+            )
+        )
+    return pd.DataFrame(rows, columns=_CLEARANCE_COLUMNS)
+
+
+def session_claim(
+    seed: int = 0,
+    *,
+    fs: float = 50.0,
+    scheme: str = "paper",
+    demonstrations=None,
+    check_obstacle: bool = True,
+    onset_from: str = "semg",
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+    **learn_kwargs,
+) -> SessionClaim:
+    """Run the pipeline on synthetic session ``seed`` and measure the paper's claim (Sec. 5.3).
+
+    Trials are selected around the onset of fatigue by :func:`select_trials` (three before, three
+    after, spread evenly); by default the onset is estimated from the session's synthetic sEMG as
+    in paper 1 (AIE of band [0, 10) Hz on the biceps channel, 2 s windows, cubic inflection).
+
+    Parameters
+    ----------
+    seed : session seed (``repro.synthetic.session.make_session``).
+    fs : joint-recording rate of the demonstrations, Hz.
+    scheme, onset_from, channel, band, window_s : as for :func:`select_trials`.
+    demonstrations : an already generated ``Demonstrations`` of this session (skips generation).
+    check_obstacle : also query the obstacle clearance along both learned trajectories.
+    learn_kwargs : passed to :func:`repro.learning.learn_trajectory` (e.g. ``n_components``).
+    """
+    session = make_session(as_int(seed, "seed", minimum=0))
+    selection = select_trials(
+        session, onset_from=onset_from, scheme=scheme, channel=channel, band=band, window_s=window_s
+    )
+    demos = make_demonstrations(session, fs=fs) if demonstrations is None else demonstrations
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demonstrations must be a Demonstrations, got {type(demos).__name__}")
+    trials = selection.trials.astype(int)
+    chosen = [demos.joints[t - 1] for t in trials]
+    scene = demos.scene if check_obstacle else None
+    with Baxter(pen_offset=demos.pen_offset, scene=scene) as robot:
+        comparison = compare_weighting(
+            chosen,
+            selection.weights,
+            demos.fs,
+            demos.reference_joints,
+            tip_path=robot.tip_path,
+            **learn_kwargs,
+        )
+        tips = {
+            "weighted": robot.replay(comparison.weighted.joints),
+            "equal": robot.replay(comparison.equal.joints),
+            "reference": demos.reference_tip,
+        }
+        pokes = pd.concat(
+            [poke_errors(tips[m], demos.scene).assign(model=m) for m in tips], ignore_index=True
+        )
+        if check_obstacle:
+            clearance = _clearance(robot, comparison, tips, demos.scene.rest_position)
+        else:
+            clearance = pd.DataFrame([], columns=_CLEARANCE_COLUMNS)
+    return SessionClaim(
+        seed=session.seed,
+        onset=float(selection.onset),
+        trials=trials,
+        weights=np.asarray(selection.weights, dtype=float),
+        demonstrations=demos,
+        comparison=comparison,
+        tips=tips,
+        pokes=pokes[["model", *pokes.columns[:-1]]],
+        clearance=clearance,
+    )
+
+
+def claim_over_seeds(seeds, **kwargs) -> pd.DataFrame:
+    """:func:`session_claim` on every seed; one :meth:`SessionClaim.summary` row per seed."""
+    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
+    if not seeds:
+        raise ValueError("seeds must not be empty")
+    return pd.DataFrame([session_claim(s, **kwargs).summary() for s in seeds])
+
+
+#: Columns of the sweep table of Fig. 10.
+SWEEP_COLUMNS = [
+    "seed",
+    "onset",
+    "joint_rmse_weighted_rad",
+    "joint_rmse_equal_rad",
+    "ratio_joint",
+    "pen_rmse_weighted_m",
+    "pen_rmse_equal_m",
+    "ratio_pen",
+    "worst_poke_weighted_m",
+]
+
+
+def sweep_summary(sweep: pd.DataFrame) -> pd.Series:
+    """The claim over seeds in a few numbers: how many seeds, how many with ratio < 1 (joint and pen),
+    the median ratios and the worst poke of the weighted model (m), from :func:`claim_over_seeds`."""
+    if not isinstance(sweep, pd.DataFrame) or len(sweep) == 0:
+        raise ValueError("sweep must be a non-empty DataFrame of claim_over_seeds")
+    missing = {"ratio_joint", "ratio_pen", "worst_poke_weighted_m"} - set(sweep.columns)
+    if missing:
+        raise ValueError(f"sweep lacks the columns {sorted(missing)}")
+    return pd.Series(
+        {
+            "seeds": len(sweep),
+            "joint ratio < 1": int((sweep.ratio_joint < 1).sum()),
+            "pen ratio < 1": int((sweep.ratio_pen < 1).sum()),
+            "median joint ratio": float(sweep.ratio_joint.median()),
+            "median pen ratio": float(sweep.ratio_pen.median()),
+            "worst poke, weighted (m)": float(sweep.worst_poke_weighted_m.max()),
+        }
+    )
+
+
+def gmr_floor(
+    claim: SessionClaim, *, n_components: int = 16, more_components: int | None = None
+) -> pd.DataFrame:
+    """Why the pen-path ratio is close to 1 (Fig. 10): the error (joint, rad; pen, m) of the
+    pipeline learned from six copies of the *clean* reference (the GMR-K floor), of the plain
+    weighted and equal averages of the aligned trials (no model), and optionally of the claim
+    repeated with ``more_components`` Gaussians (weighted and equal)."""
+    n_components = as_int(n_components, "n_components", minimum=1)
+    demos = claim.demonstrations
+    ref, ref_tip = demos.reference_joints, demos.reference_tip
+    floor = learn_trajectory([ref] * 6, np.ones(6), demos.fs, n_components=n_components)
+    rows = []
+    with Baxter(pen_offset=demos.pen_offset) as robot:
+        rows.append(
+            dict(
+                what=f"GMR-{n_components} floor (learned from 6 x clean reference)",
+                joint_rmse_rad=aligned_rmse(floor.joints, ref),
+                pen_rmse_m=aligned_rmse(robot.tip_path(floor.joints), ref_tip),
+            )
+        )
+        for name, learned in (("weighted", claim.comparison.weighted), ("equal", claim.comparison.equal)):
+            w = learned.weights / learned.weights.sum()
+            avg = np.einsum("i,inj->nj", w, learned.aligned)
+            rows.append(
+                dict(
+                    what=f"plain {name} average of the aligned trials (no model)",
+                    joint_rmse_rad=aligned_rmse(avg, ref),
+                    pen_rmse_m=aligned_rmse(robot.tip_path(avg), ref_tip),
+                )
+            )
+    if more_components is not None:
+        k = as_int(more_components, "more_components", minimum=1)
+        more = session_claim(claim.seed, fs=demos.fs, n_components=k, check_obstacle=False).summary()
+        for name in ("weighted", "equal"):
+            rows.append(
+                dict(
+                    what=f"{k} components: {name}",
+                    joint_rmse_rad=more[f"joint_rmse_{name}_rad"],
+                    pen_rmse_m=more[f"pen_rmse_{name}_m"],
+                )
+            )
+    return pd.DataFrame(rows)
+
+
+def pen_path_figure_data(claim: SessionClaim) -> pd.DataFrame:
+    """Fig. 10's rows: the pen tip of every model per sample (m) and the centres of A, B, C."""
+    scene = claim.demonstrations.scene
+    frames = [
+        pd.DataFrame(
+            {
+                "model": name,
+                "sample": np.arange(len(tip)),
+                "x_m": tip[:, 0],
+                "y_m": tip[:, 1],
+                "z_m": tip[:, 2],
+            }
+        )
+        for name, tip in claim.tips.items()
+    ]
+    centres = np.array([scene.circle_centers[c] for c in CIRCLES])
+    frames.append(
+        pd.DataFrame(
+            {
+                "model": [f"circle_{c}" for c in CIRCLES],
+                "sample": 0,
+                "x_m": centres[:, 0],
+                "y_m": centres[:, 1],
+                "z_m": centres[:, 2],
+            }
+        )
+    )
+    return pd.concat(frames, ignore_index=True)
+
+
+@dataclass(frozen=True)
+class DemonstrationSummary:
+    """What the truth says fatigue does, per trial (App. 1): ``table`` (trial 0 = the clean
+    reference; duration s, true and measured 8-12 Hz tip tremor RMS m, true deviation RMS m, mean
+    distance to the reference path m, closest approach to A, B, C m), and the per-trial
+    ``tremor_rms_mm`` and ``mean_distance_mm`` the figure draws."""
+
+    table: pd.DataFrame
+    tremor_rms_mm: np.ndarray
+    mean_distance_mm: np.ndarray
+
+
+def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
+    """Per-trial tremor, deviation and pokes of synthetic demonstrations (App. 1), measured on the
+    pen tip at the full recording rate (:func:`tremor_band_power`, :func:`path_deviation`)."""
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
+    power = np.array([tremor_band_power(t, demos.fs).sum() for t in demos.tip])
+    deviation = np.array([path_deviation(t, demos.reference_tip).mean() for t in demos.tip])
+    pokes = [poke_errors(t, demos.scene) for t in demos.tip]
+    ref_pokes = poke_errors(demos.reference_tip, demos.scene)
+    trials = np.arange(1, demos.n_trials + 1)
+    table = pd.DataFrame(
+        {
+            "trial": np.r_[0, trials],
+            "duration_s": np.r_[demos.reference_times[-1], demos.durations_s],
+            "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m],
+            "tremor_rms_measured_m": np.sqrt(
+                np.r_[tremor_band_power(demos.reference_tip, demos.fs).sum(), power] / 3
+            ),
+            "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m],
+            "mean_path_distance_m": np.r_[0.0, deviation],
+            **{f"poke_{c}_m": [p.distance_m[k] for p in [ref_pokes, *pokes]] for k, c in enumerate("ABC")},
+        }
+    )
+    return DemonstrationSummary(table, np.sqrt(power / 3) * 1e3, deviation * 1e3)
+
+
+def demonstration_traces(demos: Demonstrations, step: int) -> pd.DataFrame:
+    """Every ``step``-th sample of every trial (trial 0 = the clean reference): trial, latent fatigue,
+    time (s), the seven joint angles (``S0_rad`` ... rad) and the pen tip (m)."""
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
+    step = as_int(step, "step", minimum=1)
+    series = [*zip(demos.joints, demos.times, demos.tip, demos.fatigue)]
+    series.append((demos.reference_joints, demos.reference_times, demos.reference_tip, 0.0))
+    numbers = [*range(1, demos.n_trials + 1), 0]
+    return pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "trial": trial,
+                    "fatigue": f,
+                    "t_s": t[::step],
+                    **{f"{name}_rad": q[::step, k] for k, name in enumerate(demos.paper_joint_names)},
+                    "tip_x_m": tip[::step, 0],
+                    "tip_y_m": tip[::step, 1],
+                    "tip_z_m": tip[::step, 2],
+                }
+            )
+            for trial, (q, t, tip, f) in zip(numbers, series)
+        ],
+        ignore_index=True,
+    )
+
+
+def image_stats(render, *, foreground: bool = True) -> dict:
+    """Mean red, green, blue (0-255) of a :class:`repro.sim.baxter.Render`, its camera parameters
+    and, with ``foreground``, the fraction of pixels that differ from the top-left (background)
+    pixel (Figs. 3, 5)."""
+    image = getattr(render, "image", None)
+    if not isinstance(image, np.ndarray) or image.ndim != 3 or image.shape[2] < 3:
+        raise TypeError("render must be a Render with an (h, w, 3) image")
+    img = as_float_array(image, "render.image", ndim=3)
+    stats = dict(mean_red=img[..., 0].mean(), mean_green=img[..., 1].mean(), mean_blue=img[..., 2].mean())
+    if foreground:
+        stats["foreground_fraction"] = 1 - np.all(image == image[0, 0], axis=2).mean()
+    return {**stats, **render.camera}

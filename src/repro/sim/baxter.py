@@ -15,7 +15,7 @@ that link's frame (default 5 cm along the gripper axis, beyond the fingers).
   PyBullet's null-space IK (joint limits, rest pose) as the first guess, then damped least-squares
   Newton steps on the exact tip Jacobian (5 task rows: tip position and pen-axis direction, the
   rotation about the pen left free), with a null-space pull towards the rest pose and clamping to
-  the joint limits, until the tip error is below ``tolerance_m`` (default 0.1 mm; the issue asks
+  the joint limits, until the tip error is below ``tolerance_m`` (default 0.1 mm; the task needs
   for < 1 mm);
 * kinematic replay (:meth:`Baxter.replay`): joint states are set sample by sample, which is exact
   (position control at PyBullet's default force cap lags the reference);
@@ -253,11 +253,6 @@ class Baxter(OwnsClient):
         if q.shape != (7,):
             raise ValueError(f"{name} must have shape (7,), got {q.shape}")
         return q
-
-    @property
-    def n_movable(self) -> int:
-        """Number of movable degrees of freedom of the whole robot (head, both arms, grippers)."""
-        return len(self._movable)
 
     def _all_dofs(self, q_arm) -> list[float]:
         # Only the right arm ever moves after __init__, so the other DoFs come from a snapshot

@@ -17,7 +17,7 @@ Model (the paper gives none; ours, documented here once)
 * **Trial i** with latent fatigue ``F_i`` and duration ``T_i`` (from the shared
   :class:`~repro.synthetic.session.TeachingSession`; every draw from ``session.rng("demo", i)``):
 
-  - *timing*: sample ``k`` at ``t = k / rate_hz`` shows the reference at phase
+  - *timing*: sample ``k`` at ``t = k / fs`` shows the reference at phase
     ``phi(u) = u + sum_{m=1..3} a_m sin(pi m u) / (pi m)``, ``u = t / T_i``, with
     ``a_m ~ N(0, warp_sd(F_i))``, ``warp_sd = warp[0] + warp[1] * F_i`` (sum of |a_m| capped at
     0.6 so time never runs backwards): slower (``T_i``) and more unevenly paced when tired;
@@ -42,11 +42,11 @@ trials are derived in joint space (vectorised interpolation, one Newton step) an
 kinematically consistent.  Generating a 30-trial session (~35 000 samples) takes ~6.5 s on the
 2-core reference machine, the reference IK included (``benchmarks/bench_baxter.py``).
 
-Public API (stable; used by ``repro.learning`` and the notebooks)
+Public API (stable; used by ``repro.experiments.fatigue_learning`` and the notebooks)
 ----------------------------------------------------------------
-``make_demonstrations(session, rate_hz=50.0, ...) -> Demonstrations`` (frozen dataclass):
+``make_demonstrations(session, fs=50.0, ...) -> Demonstrations`` (frozen dataclass):
 
-``rate_hz``; ``joint_names`` (URDF names) and ``paper_joint_names`` (S0 ... W3); per trial (lists
+``fs``; ``joint_names`` (URDF names) and ``paper_joint_names`` (S0 ... W3); per trial (lists
 of n_trials arrays): ``joints`` (samples_i, 7) rad, ``times`` (samples_i,) s from 0, ``tip``
 (samples_i, 3) m, ``phase_s`` (samples_i,) the reference time each sample shows (truth of the time
 warp), ``deviation`` and ``tremor`` (samples_i, 3) m (truth of the two offsets); per session:
@@ -112,7 +112,7 @@ class ReferencePath:
 class Demonstrations:
     """A synthetic teaching session's demonstrations with their ground truth (see module doc)."""
 
-    rate_hz: float
+    fs: float
     joint_names: tuple[str, ...]
     paper_joint_names: tuple[str, ...]
     joints: list
@@ -186,16 +186,16 @@ def _curve(vias: list[np.ndarray], n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def reference_path(
-    scene: TaskScene | None = None, duration_s: float = 20.0, rate_hz: float = 50.0
+    scene: TaskScene | None = None, duration_s: float = 20.0, fs: float = 50.0
 ) -> ReferencePath:
-    """The clean pen-tip path rest -> A -> O -> B -> O -> C -> O, sampled at ``rate_hz`` (Hz).
+    """The clean pen-tip path rest -> A -> O -> B -> O -> C -> O, sampled at ``fs`` (Hz).
 
     Moves take time in proportion to their length; each is a minimum-jerk traversal of a spline
     through its via points (see module doc).  ``duration_s`` (s) includes the dwells.
     """
     scene = TaskScene() if scene is None else scene
     duration_s = as_positive_float(duration_s, "duration_s")
-    rate_hz = check_sampling_rate(rate_hz, "rate_hz")
+    fs = check_sampling_rate(fs, "fs")
     curves = [_curve(v, 2000) for v in _moves(scene)]
     lengths = np.array([arc[-1] for _, arc in curves])
     dwell = 2 * _DWELL_REST_S + 3 * _DWELL_POKE_S
@@ -217,8 +217,8 @@ def reference_path(
     events.append(("reach_rest", t0))
     segments.append((t0, _DWELL_REST_S, None, curves[-1][0][-1]))
     events.append(("rest_end", duration_s))
-    n = int(round(duration_s * rate_hz)) + 1
-    times = np.arange(n) / rate_hz
+    n = int(round(duration_s * fs)) + 1
+    times = np.arange(n) / fs
     tip = np.empty((n, 3))
     for start, length, k, point in segments:
         sel = (times >= start - 1e-12) & (times <= start + length + 1e-12)
@@ -261,12 +261,10 @@ class _JointReference:
 
 
 @lru_cache(maxsize=8)
-def _joint_reference(
-    scene: TaskScene, pen_offset: tuple, duration_s: float, rate_hz: float
-) -> _JointReference:
+def _joint_reference(scene: TaskScene, pen_offset: tuple, duration_s: float, fs: float) -> _JointReference:
     from repro.sim.baxter import PEN_DOWN, Baxter  # noqa: PLC0415
 
-    path = reference_path(scene, duration_s, rate_hz)
+    path = reference_path(scene, duration_s, fs)
     with Baxter(pen_offset=pen_offset) as robot:
         # The demonstrator turns the gripper about the pen while drawing (a null-space motion:
         # it leaves the tip where it is) and back by the end.
@@ -298,11 +296,11 @@ def _joint_reference(
 
 
 def reference_joint_path(
-    scene: TaskScene | None = None, *, pen_offset=None, duration_s: float = 20.0, rate_hz: float = 50.0
+    scene: TaskScene | None = None, *, pen_offset=None, duration_s: float = 20.0, fs: float = 50.0
 ):
     """The clean reference solved by IK: (ReferencePath, joints (samples, 7) rad, tip error (m)).
 
-    Cached per (scene, pen_offset, duration_s, rate_hz) within the process.
+    Cached per (scene, pen_offset, duration_s, fs) within the process.
     """
     from repro.sim.baxter import DEFAULT_PEN_OFFSET  # noqa: PLC0415
 
@@ -310,31 +308,93 @@ def reference_joint_path(
     offset = DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset
     offset = tuple(float(v) for v in as_float_array(offset, "pen_offset", ndim=1))
     ref = _joint_reference(
-        scene, offset, as_positive_float(duration_s, "duration_s"), check_sampling_rate(rate_hz, "rate_hz")
+        scene, offset, as_positive_float(duration_s, "duration_s"), check_sampling_rate(fs, "fs")
     )
     return ref.path, ref.joints.copy(), ref.error_m.copy()
 
 
 # --------------------------------------------------------------------------------- the trials
-def _band_noise(rng: np.random.Generator, n: int, rate_hz: float) -> np.ndarray:
+def _band_noise(rng: np.random.Generator, n: int, fs: float) -> np.ndarray:
     """(n, 3) zero-phase 8-12 Hz band-limited Gaussian noise, unit RMS per axis."""
-    pad = int(rate_hz)  # one second each side: no filter transients inside the trial
-    sos = butter(4, TREMOR_BAND_HZ, btype="bandpass", fs=rate_hz, output="sos")
+    pad = int(fs)  # one second each side: no filter transients inside the trial
+    sos = butter(4, TREMOR_BAND_HZ, btype="bandpass", fs=fs, output="sos")
     x = sosfiltfilt(sos, rng.standard_normal((n + 2 * pad, 3)), axis=0)[pad : pad + n]
     return x / np.sqrt(np.mean(x**2, axis=0))
 
 
-def _smooth_noise(rng: np.random.Generator, n: int, rate_hz: float, sigma_s: float) -> np.ndarray:
+def _smooth_noise(rng: np.random.Generator, n: int, fs: float, sigma_s: float) -> np.ndarray:
     """(n, 3) smooth Gaussian noise (Gaussian filter of ``sigma_s`` s), unit RMS per axis."""
-    pad = int(4 * sigma_s * rate_hz) + 1
-    x = gaussian_filter1d(rng.standard_normal((n + 2 * pad, 3)), sigma_s * rate_hz, axis=0)
+    pad = int(4 * sigma_s * fs) + 1
+    x = gaussian_filter1d(rng.standard_normal((n + 2 * pad, 3)), sigma_s * fs, axis=0)
     x = x[pad : pad + n]
     return x / np.sqrt(np.mean(x**2, axis=0))
 
 
+def _checked_scene_and_offset(scene, pen_offset) -> tuple[TaskScene, tuple]:
+    """The scene (default :class:`TaskScene`) and the pen offset as a tuple of 3 floats (m)."""
+    scene = TaskScene() if scene is None else scene
+    if not isinstance(scene, TaskScene):
+        raise TypeError(f"scene must be a TaskScene, got {type(scene).__name__}")
+    offset = as_float_array(pen_offset, "pen_offset", ndim=1)
+    if len(offset) != 3:
+        raise ValueError(f"pen_offset must have 3 entries, got {len(offset)}")
+    return scene, tuple(float(v) for v in offset)
+
+
+def _check_amplitudes(**values) -> dict:
+    """Each (at F = 0, increase at F = 1) pair of :func:`make_demonstrations` as a checked (2,) array."""
+    pairs = {}
+    for name, value in values.items():
+        v = as_float_array(value, name, ndim=1)
+        if v.shape != (2,) or np.any(v < 0):
+            raise ValueError(f"{name} must be two non-negative numbers (base, increase), got {value!r}")
+        pairs[name] = v
+    return pairs
+
+
+def _trial(robot, rng, dur, fs, rms, smoothing, scene, ref, splines):
+    """One fatigued trial: (joints, times, tip, phase, deviation, tremor) of duration ``dur`` s at
+    ``fs`` Hz, with the amplitudes ``rms`` (tremor_m, deviation_m, warp, twist_rad) of its fatigue;
+    ``splines`` interpolate the reference joints and tip over the reference time."""
+    path = ref.path
+    n = int(round(dur * fs)) + 1
+    t = np.arange(n) / fs
+    u = t / t[-1]
+    a = rng.normal(0.0, rms["warp"], 3)
+    if np.abs(a).sum() > 0.6:
+        a *= 0.6 / np.abs(a).sum()
+    m = np.arange(1, 4)
+    phi = u + (a * np.sin(np.pi * np.outer(u, m)) / (np.pi * m)).sum(axis=1)
+    tau = np.clip(phi, 0, 1) * path.times[-1]
+    contact = np.interp(tau, path.times, path.contact)
+    rest = np.interp(tau, path.times, path.rest)
+    gap = np.interp(tau, path.times, path.gap)
+    dev = _smooth_noise(rng, n, fs, smoothing)
+    env_h = (1 - 0.7 * contact) * (1 - rest)
+    dev[:, :2] *= rms["deviation_m"] * env_h[:, None]
+    # Vertically the height above the surface is scaled by a log-normal factor (on the gap softly
+    # capped at the hover height), so the pen hovers higher or lower when tired but never goes
+    # through the table or O's top.
+    h = scene.hover_height
+    soft_gap = gap * h / (gap**4 + h**4) ** 0.25  # = (gap^-4 + h^-4)^(-1/4)
+    dev[:, 2] = soft_gap * np.expm1(rms["deviation_m"] / h * dev[:, 2])
+    trem = rms["tremor_m"] * _band_noise(rng, n, fs)
+    trem[:, :2] *= (1 - rest)[:, None]
+    trem[:, 2] *= gap / np.hypot(gap, 4 * rms["tremor_m"])
+    twist = rms["twist_rad"] * _smooth_noise(rng, n, fs, smoothing)[:, 0] * (1 - rest)
+    offset_x = dev + trem
+    # Pseudo-inverse at the nearest reference sample (the path moves < 1 cm per sample).
+    k = np.clip(np.rint(tau * fs).astype(int), 0, len(path.times) - 1)
+    q = splines[0](tau) + np.einsum("nij,nj->ni", ref.pinv[k], offset_x)
+    q[:, 6] += twist
+    target = splines[1](tau) + offset_x
+    q = _newton_step(robot, q, target, ref.pinv[k])
+    return q, t, robot.tip_path(q), tau, dev, trem
+
+
 def make_demonstrations(
     session: TeachingSession,
-    rate_hz: float = 50.0,
+    fs: float = 50.0,
     *,
     scene: TaskScene | None = None,
     pen_offset=None,
@@ -349,7 +409,7 @@ def make_demonstrations(
     Parameters
     ----------
     session : the teaching session (fatigue ``F_i`` and durations ``T_i`` per trial, seed).
-    rate_hz : joint-recording rate, Hz (> 24 Hz so the 8-12 Hz tremor is below Nyquist).
+    fs : joint-recording rate, Hz (> 24 Hz so the 8-12 Hz tremor is below Nyquist).
     scene : the task scene (default :class:`TaskScene`).
     pen_offset : (3,) pen tip in the gripper frame, m (default ``repro.sim.baxter.DEFAULT_PEN_OFFSET``).
     tremor_m : (at F = 0, increase at F = 1) RMS of the 8-12 Hz tremor per axis, m.
@@ -367,87 +427,24 @@ def make_demonstrations(
 
     if not isinstance(session, TeachingSession):
         raise TypeError(f"session must be a TeachingSession, got {type(session).__name__}")
-    rate_hz = check_sampling_rate(rate_hz, "rate_hz", above_hz=TREMOR_BAND_HZ[1])
-    scene = TaskScene() if scene is None else scene
-    if not isinstance(scene, TaskScene):
-        raise TypeError(f"scene must be a TaskScene, got {type(scene).__name__}")
-    offset = tuple(
-        float(v)
-        for v in as_float_array(
-            DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset, "pen_offset", ndim=1
-        )
-    )
-    if len(offset) != 3:
-        raise ValueError(f"pen_offset must have 3 entries, got {len(offset)}")
-    pairs = {}
-    for name, value in (
-        ("tremor_m", tremor_m),
-        ("deviation_m", deviation_m),
-        ("warp", warp),
-        ("twist_rad", twist_rad),
-    ):
-        v = as_float_array(value, name, ndim=1)
-        if v.shape != (2,) or np.any(v < 0):
-            raise ValueError(f"{name} must be two non-negative numbers (base, increase), got {value!r}")
-        pairs[name] = v
+    fs = check_sampling_rate(fs, "fs", above_hz=TREMOR_BAND_HZ[1])
+    scene, offset = _checked_scene_and_offset(scene, DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset)
+    pairs = _check_amplitudes(tremor_m=tremor_m, deviation_m=deviation_m, warp=warp, twist_rad=twist_rad)
     smoothing = as_positive_float(deviation_smoothing_s, "deviation_smoothing_s")
     base_s = float(session.params.get("base_duration_s", 20.0))
-    ref = _joint_reference(scene, offset, base_s, rate_hz)
+    ref = _joint_reference(scene, offset, base_s, fs)
     path = ref.path
-    spline = CubicSpline(path.times, ref.joints, axis=0)
-    tip_spline = CubicSpline(path.times, path.tip, axis=0)
-
-    joints, times, tips, phases, devs, trems = [], [], [], [], [], []
-    tremor_rms = np.empty(session.n_trials)
-    dev_rms = np.empty(session.n_trials)
-    twist_rms = np.empty(session.n_trials)
+    splines = (CubicSpline(path.times, ref.joints, axis=0), CubicSpline(path.times, path.tip, axis=0))
+    trials = []
     with Baxter(pen_offset=offset) as robot:
         for i, (f, dur) in enumerate(zip(session.fatigue, session.durations_s)):
+            rms = {name: pairs[name][0] + pairs[name][1] * f for name in pairs}
             rng = session.rng("demo", i + 1)
-            n = int(round(dur * rate_hz)) + 1
-            t = np.arange(n) / rate_hz
-            u = t / t[-1]
-            a = rng.normal(0.0, pairs["warp"][0] + pairs["warp"][1] * f, 3)
-            if np.abs(a).sum() > 0.6:
-                a *= 0.6 / np.abs(a).sum()
-            m = np.arange(1, 4)
-            phi = u + (a * np.sin(np.pi * np.outer(u, m)) / (np.pi * m)).sum(axis=1)
-            tau = np.clip(phi, 0, 1) * path.times[-1]
-            contact = np.interp(tau, path.times, path.contact)
-            rest = np.interp(tau, path.times, path.rest)
-            tremor_rms[i] = pairs["tremor_m"][0] + pairs["tremor_m"][1] * f
-            dev_rms[i] = pairs["deviation_m"][0] + pairs["deviation_m"][1] * f
-            twist_rms[i] = pairs["twist_rad"][0] + pairs["twist_rad"][1] * f
-            gap = np.interp(tau, path.times, path.gap)
-            dev = _smooth_noise(rng, n, rate_hz, smoothing)
-            env_h = (1 - 0.7 * contact) * (1 - rest)
-            dev[:, :2] *= dev_rms[i] * env_h[:, None]
-            # Vertically the height above the surface is scaled by a log-normal factor (on the
-            # gap softly capped at the hover height), so the pen hovers higher or lower when tired
-            # but never goes through the table or O's top.
-            h = scene.hover_height
-            soft_gap = gap * h / (gap**4 + h**4) ** 0.25  # = (gap^-4 + h^-4)^(-1/4)
-            dev[:, 2] = soft_gap * np.expm1(dev_rms[i] / h * dev[:, 2])
-            trem = tremor_rms[i] * _band_noise(rng, n, rate_hz)
-            trem[:, :2] *= (1 - rest)[:, None]
-            trem[:, 2] *= gap / np.hypot(gap, 4 * tremor_rms[i])
-            twist = twist_rms[i] * _smooth_noise(rng, n, rate_hz, smoothing)[:, 0] * (1 - rest)
-            offset_x = dev + trem
-            # Pseudo-inverse at the nearest reference sample (the path moves < 1 cm per sample).
-            k = np.clip(np.rint(tau * rate_hz).astype(int), 0, len(path.times) - 1)
-            q = spline(tau) + np.einsum("nij,nj->ni", ref.pinv[k], offset_x)
-            q[:, 6] += twist
-            target = tip_spline(tau) + offset_x
-            q = _newton_step(robot, q, target, ref.pinv[k])
-            tip = robot.tip_path(q)
-            joints.append(q)
-            times.append(t)
-            tips.append(tip)
-            phases.append(tau)
-            devs.append(dev)
-            trems.append(trem)
+            trials.append(_trial(robot, rng, dur, fs, rms, smoothing, scene, ref, splines))
+    joints, times, tips, phases, devs, trems = (list(x) for x in zip(*trials))
+    rms = {name: np.array([v[0] + v[1] * f for f in session.fatigue]) for name, v in pairs.items()}
     return Demonstrations(
-        rate_hz=rate_hz,
+        fs=fs,
         joint_names=ref.joint_names,
         paper_joint_names=ref.paper_joint_names,
         joints=joints,
@@ -458,8 +455,8 @@ def make_demonstrations(
         tremor=trems,
         fatigue=np.asarray(session.fatigue, dtype=float).copy(),
         durations_s=np.asarray(session.durations_s, dtype=float).copy(),
-        tremor_rms_m=tremor_rms,
-        deviation_rms_m=dev_rms,
+        tremor_rms_m=rms["tremor_m"],
+        deviation_rms_m=rms["deviation_m"],
         reference_joints=ref.joints.copy(),
         reference_tip=path.tip.copy(),
         reference_times=path.times.copy(),
@@ -468,11 +465,8 @@ def make_demonstrations(
         pen_offset=np.array(offset),
         seed=session.seed,
         params=dict(
-            tremor_m=tuple(pairs["tremor_m"]),
-            deviation_m=tuple(pairs["deviation_m"]),
-            warp=tuple(pairs["warp"]),
-            twist_rad=tuple(pairs["twist_rad"]),
-            twist_rms_rad=twist_rms,
+            **{name: tuple(v) for name, v in pairs.items()},
+            twist_rms_rad=rms["twist_rad"],
             deviation_smoothing_s=smoothing,
             base_duration_s=base_s,
             reference_ik_max_error_m=float(ref.error_m.max()),
@@ -488,7 +482,7 @@ def _newton_step(robot, q, target, pinv) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------------- measurements
-def tremor_band_power(x, rate_hz: float, band=TREMOR_BAND_HZ) -> np.ndarray:
+def tremor_band_power(x, fs: float, band=TREMOR_BAND_HZ) -> np.ndarray:
     """Mean power (units^2) of ``x`` (samples, channels) in ``band`` (Hz), per channel (Welch).
 
     Used to check that fatigue raises tremor: apply it to joint angles or to the tip path.
@@ -496,9 +490,9 @@ def tremor_band_power(x, rate_hz: float, band=TREMOR_BAND_HZ) -> np.ndarray:
     from scipy.signal import welch  # noqa: PLC0415
 
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=16)
-    rate_hz = check_sampling_rate(rate_hz, "rate_hz", above_hz=band[1])
+    fs = check_sampling_rate(fs, "fs", above_hz=band[1])
     x2 = x if x.ndim == 2 else x[:, None]
-    f, pxx = welch(x2 - x2.mean(axis=0), fs=rate_hz, nperseg=min(256, len(x2)), axis=0)
+    f, pxx = welch(x2 - x2.mean(axis=0), fs=fs, nperseg=min(256, len(x2)), axis=0)
     sel = (f >= band[0]) & (f <= band[1])
     return np.trapezoid(pxx[sel], f[sel], axis=0)
 
