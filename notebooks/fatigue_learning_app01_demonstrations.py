@@ -37,30 +37,29 @@
 # deviation panels are computed at the full rate.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # repro.synthetic.demonstrations (no real recording is available)
-rate_hz = 50.0
-n_trials = 30
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+fs: float = 50.0  # joint-recording rate, Hz
+n_trials: int = 30  # trials of the session
 
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 from matplotlib import cm, colors
 
+from repro.experiments.fatigue_learning import demonstration_summary, demonstration_traces
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.sim.scene import poke_errors
-from repro.synthetic.demonstrations import make_demonstrations, path_deviation, tremor_band_power
+from repro.synthetic.demonstrations import make_demonstrations
 from repro.synthetic.session import make_session
 
+p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, fs=fs, n_trials=n_trials)
 use_style()
-if quick:
-    n_trials = 8  # fewer trials, same generator and robot
-session = make_session(seed, n_trials=n_trials)
-demos = make_demonstrations(session, rate_hz=rate_hz)
-step = int(round(rate_hz / 10))  # draw at 10 Hz
+session = make_session(p.seed, n_trials=8 if p.quick else p.n_trials)  # quick: fewer trials, same generator
+demos = make_demonstrations(session, fs=p.fs)
+step = int(round(p.fs / 10))  # draw at 10 Hz
+summary = demonstration_summary(demos)
 
 # %%
 norm = colors.Normalize(0, 1)
@@ -105,16 +104,13 @@ ax_side.set_xlabel("y (m)")
 ax_side.set_ylabel("z (m)")
 ax_side.set_title("pen paths from the front (table and O)")
 
-power = np.array([tremor_band_power(t, demos.rate_hz).sum() for t in demos.tip])
-deviation = np.array([path_deviation(t, demos.reference_tip).mean() for t in demos.tip])
-pokes = [poke_errors(t, scene) for t in demos.tip]
 trials = np.arange(1, demos.n_trials + 1)
-ax_tremor.scatter(trials, np.sqrt(power / 3) * 1e3, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
+ax_tremor.scatter(trials, summary.tremor_rms_mm, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
 ax_tremor.plot(trials, demos.tremor_rms_m * 1e3, "k--", lw=1, label="truth")
 ax_tremor.set_xlabel("trial")
 ax_tremor.set_ylabel("8-12 Hz tip tremor, RMS (mm)")
 ax_tremor.legend()
-ax_dev.scatter(trials, deviation * 1e3, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
+ax_dev.scatter(trials, summary.mean_distance_mm, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
 ax_dev.set_xlabel("trial")
 ax_dev.set_ylabel("mean distance to reference path (mm)")
 fig.subplots_adjust(hspace=0.55, wspace=0.45, right=0.9)
@@ -123,54 +119,9 @@ fig.colorbar(
     cax=fig.add_axes([0.925, 0.11, 0.012, 0.77]),
     label="latent fatigue of the trial",
 )
-
-traces = pd.concat(
-    [
-        pd.DataFrame(
-            {
-                "trial": i + 1,
-                "fatigue": f,
-                "t_s": t[::step],
-                **{name: q[::step, k] for k, name in enumerate(demos.paper_joint_names)},
-                "tip_x_m": tip[::step, 0],
-                "tip_y_m": tip[::step, 1],
-                "tip_z_m": tip[::step, 2],
-            }
-        )
-        for i, (q, t, tip, f) in enumerate(zip(demos.joints, demos.times, demos.tip, demos.fatigue))
-    ]
-    + [
-        pd.DataFrame(
-            {
-                "trial": 0,
-                "fatigue": 0.0,
-                "t_s": demos.reference_times[::step],
-                **{name: demos.reference_joints[::step, k] for k, name in enumerate(demos.paper_joint_names)},
-                "tip_x_m": demos.reference_tip[::step, 0],
-                "tip_y_m": demos.reference_tip[::step, 1],
-                "tip_z_m": demos.reference_tip[::step, 2],
-            }
-        )
-    ],
-    ignore_index=True,
-)
-ref_pokes = poke_errors(demos.reference_tip, scene)
-summary = pd.DataFrame(
-    {
-        "trial": np.r_[0, trials],
-        "duration_s": np.r_[demos.reference_times[-1], demos.durations_s],
-        "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m],
-        "tremor_rms_measured_m": np.sqrt(
-            np.r_[tremor_band_power(demos.reference_tip, demos.rate_hz).sum(), power] / 3
-        ),
-        "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m],
-        "mean_path_distance_m": np.r_[0.0, deviation],
-        **{f"poke_{c}_m": [p.distance_m[k] for p in [ref_pokes, *pokes]] for k, c in enumerate("ABC")},
-    }
-)
 # One table: every 10 Hz sample of every trial with its trial's summary repeated alongside.
-data = traces.merge(summary, on="trial", how="left", validate="many_to_one")
-save_figure(fig, "fatigue_learning_app01_demonstrations", data, output_dir)
+data = demonstration_traces(demos, step).merge(summary.table, on="trial", how="left", validate="many_to_one")
+save_figure(fig, "fatigue_learning_app01_demonstrations", data, p.output_dir)
 
 # %% [markdown]
 # Trial 0 in the sidecar is the clean reference; each row also carries its trial's summary.  Every trial pokes
@@ -178,4 +129,4 @@ save_figure(fig, "fatigue_learning_app01_demonstrations", data, output_dir)
 # deviation grow with the latent fatigue, as the generator's truth says.
 
 # %%
-summary.round(4)
+summary.table.round(4)

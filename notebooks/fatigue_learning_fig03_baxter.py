@@ -29,24 +29,25 @@
 # gripper's end point, Sec. 5.2's "pen fixed at the end effector").
 
 # %% tags=["parameters"]
-seed = 0  # rendering is deterministic; kept for a uniform interface
-quick = False
-output_dir = "../figures"
-data_source = "model"  # the URDF of example-robot-data, no recording
-width = 720
-height = 720
+seed: int = 0  # rendering is deterministic; kept for a uniform interface
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+width: int = 720  # image size, px
+height: int = 720
 
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from repro.experiments.fatigue_learning import image_stats
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.sim.baxter import Baxter
 
+p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, width=width, height=height)
 use_style()
-if quick:
-    width, height = 320, 320  # same renderer, fewer pixels
+width, height = (320, 320) if p.quick else (p.width, p.height)  # quick: same renderer, fewer pixels
 with Baxter(visual=True) as robot:
     robot.set_joints(robot.rest_pose)
     # PyBullet's yaw: 0 looks from the robot's right side (-y), 90 from its front (+x).
@@ -83,18 +84,6 @@ for (u, v), name in zip(px, (*names, "pen tip")):
 fig.tight_layout()
 
 
-def image_stats(r):
-    img = r.image.astype(float)
-    background = np.all(r.image == r.image[0, 0], axis=2)
-    return dict(
-        mean_red=img[..., 0].mean(),
-        mean_green=img[..., 1].mean(),
-        mean_blue=img[..., 2].mean(),
-        foreground_fraction=1 - background.mean(),
-        **r.camera,
-    )
-
-
 # One long table (panel, item, quantity, value): the panels describe different things.
 rows = [
     ("camera", view, key, float(val))
@@ -110,7 +99,7 @@ for k, name in enumerate(names):
     rows += [("joints", name, f"{axis}_m", float(links[name][i])) for i, axis in enumerate("xyz")]
 rows += [("joints", "pen tip", f"{axis}_m", float(links["tip"][i])) for i, axis in enumerate("xyz")]
 data = pd.DataFrame(rows, columns=["panel", "item", "quantity", "value"])
-save_figure(fig, "fatigue_learning_fig03_baxter", data, output_dir)
+save_figure(fig, "fatigue_learning_fig03_baxter", data, p.output_dir)
 
 # %% [markdown]
 # The sidecar holds what describes the image: camera parameters and image statistics per view, and

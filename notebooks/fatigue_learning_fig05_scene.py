@@ -35,28 +35,29 @@
 # above the table.
 
 # %% tags=["parameters"]
-seed = 0  # rendering is deterministic; kept for a uniform interface
-quick = False
-output_dir = "../figures"
-data_source = "model"  # URDF + the documented scene dimensions, no recording
-width = 800
-height = 600
+seed: int = 0  # rendering is deterministic; kept for a uniform interface
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+width: int = 800  # image size, px
+height: int = 600
 
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from repro.experiments.fatigue_learning import image_stats
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.sim.baxter import Baxter
 from repro.sim.scene import TaskScene
 from repro.synthetic.demonstrations import reference_path
 
+p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, width=width, height=height)
 use_style()
-if quick:
-    width, height = 360, 270  # same renderer, fewer pixels
+width, height = (360, 270) if p.quick else (p.width, p.height)  # quick: same renderer, fewer pixels
 scene = TaskScene()
-path = reference_path(scene, duration_s=20.0, rate_hz=50.0)
+path = reference_path(scene, duration_s=20.0, fs=50.0)
 with Baxter(visual=True, scene=scene) as robot:
     rest = robot.inverse_kinematics(scene.rest_position)
     robot.set_joints(rest.joints)
@@ -98,17 +99,10 @@ axes[1].set_ylim(close.image.shape[0], 0)
 fig.tight_layout()
 
 
-def image_stats(r):
-    img = r.image.astype(float)
-    return dict(
-        mean_red=img[..., 0].mean(), mean_green=img[..., 1].mean(), mean_blue=img[..., 2].mean(), **r.camera
-    )
-
-
 rows = [
     ("camera", view, key, float(val))
     for view, r in (("wide", wide), ("close", close))
-    for key, val in image_stats(r).items()
+    for key, val in image_stats(r, foreground=False).items()
 ]
 for (name, xyz), (u, v) in zip(points.items(), px_points):
     rows += [("scene", name, f"{axis}_m", float(xyz[i])) for i, axis in enumerate("xyz")]
@@ -134,9 +128,9 @@ path_frame = pd.DataFrame(
     }
 )
 long_path = path_frame.melt(id_vars="t_s", var_name="quantity", value_name="value")
-long_path = long_path.assign(panel="path", item=long_path.t_s.map(lambda t: f"t={t:.2f}s"))
+long_path = long_path.assign(panel="path", item="t=" + long_path.t_s.map("{:.2f}".format) + "s")
 data = pd.concat([data, long_path[["panel", "item", "quantity", "value"]]], ignore_index=True)
-save_figure(fig, "fatigue_learning_fig05_scene", data, output_dir)
+save_figure(fig, "fatigue_learning_fig05_scene", data, p.output_dir)
 
 # %% [markdown]
 # The sidecar (long format: panel, item, quantity, value) holds the camera of each view with image

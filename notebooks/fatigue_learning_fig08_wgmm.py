@@ -40,106 +40,75 @@
 # fatigued trials tremble at 8-12 Hz); the components start from 16 equal-weight time slices.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # repro.synthetic.demonstrations.make_demonstrations(make_session(seed))
-rate_hz = 50.0  # joint-recording rate, Hz
-joint = "S0"
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+fs: float = 50.0  # joint-recording rate, Hz
+joint: str = "S0"  # the joint drawn
+n_components: int = 16  # Gaussian components per joint, K (paper 1: 16)
+scheme: str = "paper"  # trial weights: "paper" 0.9 ... 0.2, "factor" (our fatigue factors), "equal"
+channel: int = 1  # onset of fatigue: sEMG channel (0-based; 1 = biceps)
+band: str = "low"  # onset: subband of the AIE ("low" = [0, 10) Hz, the paper's)
+window_s: float = 2.0  # onset: feature window, s
 
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 from matplotlib.patches import Ellipse
 
-from repro.align import dtw, warp_to_reference
-from repro.learning import aligned_errors, aligned_rmse, learn_trajectory, select_trials
+from repro.experiments.fatigue_learning import (
+    joint_errors,
+    learn_session,
+    literal_eq9_change,
+    wgmm_figure_data,
+)
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.synthetic.demonstrations import make_demonstrations
-from repro.synthetic.session import make_session
 
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    fs=fs,
+    joint=joint,
+    n_components=n_components,
+    scheme=scheme,
+    channel=channel,
+    band=band,
+    window_s=window_s,
+)
 use_style()
-if quick:
-    rate_hz = 25.0  # fewer samples, same pipeline
-session = make_session(seed)
-demos = make_demonstrations(session, rate_hz=rate_hz)
-selection = select_trials(session)  # onset from the session's sEMG (paper 1, Sec. 5.3)
-trials = selection.trials.astype(int)
-chosen = [demos.joints[t - 1] for t in trials]
-dt = 1.0 / rate_hz
-weighted = learn_trajectory(chosen, selection.weights, dt)
-equal = learn_trajectory(chosen, np.ones(len(trials)), dt, reference=weighted.alignment.reference)
-j = demos.paper_joint_names.index(joint)
+learning = learn_session(
+    p.seed,
+    fs=25.0 if p.quick else p.fs,  # quick: fewer samples, same pipeline
+    scheme=p.scheme,
+    n_components=p.n_components,
+    channel=p.channel,
+    band=p.band,
+    window_s=p.window_s,
+)
+weighted, equal, trials, weights = (
+    learning.weighted,
+    learning.equal,
+    learning.trials,
+    learning.selection.weights,
+)
+j = learning.demonstrations.paper_joint_names.index(p.joint)
+model = weighted.models[j]
+t = weighted.t
+data = wgmm_figure_data(learning, p.joint)
 
 # %%
-t = weighted.t
-model = weighted.models[j]
-frames = []
-for i, trial in enumerate(trials):
-    frames.append(
-        pd.DataFrame(
-            {
-                "panel": "a_training",
-                "trial": trial,
-                "weight": selection.weights[i],
-                "x": t,
-                "y": weighted.aligned[i, :, j],
-            }
-        )
-    )
-    frames.append(
-        pd.DataFrame(
-            {
-                "panel": "b_samples",
-                "trial": trial,
-                "weight": selection.weights[i],
-                "x": weighted.s,
-                "y": weighted.forcing_targets[i, :, j],
-            }
-        )
-    )
-comp = pd.DataFrame(
-    {
-        "panel": "b_components",
-        "trial": 0,
-        "weight": model.weights_,
-        "x": model.means_[:, 0],
-        "y": model.means_[:, 1],
-        "var_s": model.covariances_[:, 0, 0],
-        "var_f": model.covariances_[:, 1, 1],
-        "cov_sf": model.covariances_[:, 0, 1],
-    }
-)
-frames.append(comp)
-clean_t = demos.reference_times
-# The clean reference has its own clock; show it warped onto the learned time base.
-clean_on_t = warp_to_reference(
-    demos.reference_joints, dtw(weighted.joints, demos.reference_joints).path, len(t)
-)
-for name, traj in (("c_weighted", weighted.joints[:, j]), ("c_equal", equal.joints[:, j])):
-    frames.append(pd.DataFrame({"panel": name, "trial": 0, "weight": np.nan, "x": t, "y": traj}))
-frames.append(
-    pd.DataFrame(
-        {"panel": "c_clean_reference_dtw", "trial": 0, "weight": np.nan, "x": t, "y": clean_on_t[:, j]}
-    )
-)
-data = pd.concat(frames, ignore_index=True)
-
 fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
 cmap = plt.get_cmap("viridis")
 for i, trial in enumerate(trials):
-    colour = cmap(1 - selection.weights[i])
+    colour = cmap(1 - weights[i] / max(weights.max(), 1.0))
     axes[0].plot(
-        t,
-        weighted.aligned[i, :, j],
-        color=colour,
-        lw=1,
-        label=f"trial {trial}, w = {selection.weights[i]:.1f}",
+        t, weighted.aligned[i, :, j], color=colour, lw=1, label=f"trial {trial}, w = {weights[i]:.1f}"
     )
     axes[1].plot(weighted.s, weighted.forcing_targets[i, :, j], ".", ms=1.2, color=colour, alpha=0.5)
     axes[2].plot(t, weighted.aligned[i, :, j], ":", color=colour, lw=0.9)
-for k in range(model.n_components):
+for k in range(len(model.weights_)):
     vals, vecs = np.linalg.eigh(model.covariances_[k])
     angle = np.degrees(np.arctan2(vecs[1, -1], vecs[0, -1]))
     axes[1].add_patch(
@@ -149,54 +118,53 @@ for k in range(model.n_components):
             4 * np.sqrt(vals[0]),
             angle=angle,
             facecolor="tab:red",
-            alpha=0.15 + 2 * model.weights_[k],
+            alpha=min(1.0, 0.15 + 2 * model.weights_[k]),
             edgecolor="tab:red",
         )
     )
 axes[1].plot(weighted.s, weighted.forcing[:, j], color="k", lw=1.2, label="GMR f(s)")
 axes[2].plot(
-    t, clean_on_t[:, j], color="0.5", lw=2.5, alpha=0.6, label="clean reference (DTW onto this clock)"
+    t,
+    learning.clean_on_learned[:, j],
+    color="0.5",
+    lw=2.5,
+    alpha=0.6,
+    label="clean reference (DTW onto this clock)",
 )
 axes[2].plot(t, equal.joints[:, j], color="tab:blue", lw=1.2, label="equal weights")
-axes[2].plot(t, weighted.joints[:, j], color="tab:red", lw=1.6, label="fatigue-weighted")
-axes[0].set_title(f"(a) training data, joint {joint} (DTW-aligned)")
-axes[1].set_title(f"(b) {model.n_components} weighted Gaussian components")
+axes[2].plot(t, weighted.joints[:, j], color="tab:red", lw=1.6, label=f"weighted ({p.scheme})")
+axes[0].set_title(f"(a) training data, joint {p.joint} (DTW-aligned)")
+axes[1].set_title(f"(b) {len(model.weights_)} weighted Gaussian components")
 axes[2].set_title("(c) regenerated trajectory, training samples dotted")
 axes[0].set_xlabel("time (s)")
-axes[0].set_ylabel(f"{joint} (rad)")
-axes[1].set_xlabel("phase s")
-axes[1].set_ylabel("forcing term f")
+axes[0].set_ylabel(f"{p.joint} (rad)")
+axes[1].set_xlabel("phase s (dimensionless)")
+axes[1].set_ylabel("forcing term f (dimensionless; A s f in rad)")
 axes[2].set_xlabel("time (s)")
-axes[2].set_ylabel(f"{joint} (rad)")
+axes[2].set_ylabel(f"{p.joint} (rad)")
 axes[0].legend(loc="best", fontsize=7)
 axes[1].legend(loc="best")
-axes[2].legend(loc="best", fontsize=7)
+# below the axes: inside, the legend covered the curves
+axes[2].legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7, ncol=2, frameon=False)
 fig.tight_layout()
 save_figure(
-    fig, "fatigue_learning_fig08_wgmm", data, output_dir, allow_nan=["weight", "var_s", "var_f", "cov_sf"]
+    fig,
+    "fatigue_learning_fig08_wgmm",
+    data,
+    p.output_dir,
+    allow_nan=["weight", "var_phase", "var_f", "cov_phase_f"],
 )
 
 # %% [markdown]
-# Error of the regenerated S0 (and of all seven joints) to the clean reference, after one
-# seven-joint DTW onto the reference's time base (rad):
+# Error of the regenerated joints to the clean reference, after one seven-joint DTW onto the
+# reference's time base (rad; last row: the Euclidean norm over the joints):
 
 # %%
-ref = demos.reference_joints
-pd.DataFrame(
-    {
-        "model": ["fatigue-weighted", "equal weights"],
-        f"{joint}_rmse_rad": [aligned_errors(weighted.joints, ref)[j], aligned_errors(equal.joints, ref)[j]],
-        "all_joints_rmse_rad": [aligned_rmse(weighted.joints, ref), aligned_rmse(equal.joints, ref)],
-    }
-)
+joint_errors(learning)
 
 # %% [markdown]
 # Eq. (9) read literally: multiplying numerator and denominator by MF_j leaves the responsibilities
 # (and so Eq. 10's means) unchanged -- the largest change over all samples and components:
 
 # %%
-X = np.column_stack([np.tile(weighted.s, len(trials)), weighted.forcing_targets[:, :, j].reshape(-1)])
-gamma = model.predict_proba(X)
-mf = np.repeat(selection.weights, len(weighted.s))[:, None]
-literal = (mf * gamma) / (mf * gamma).sum(axis=1, keepdims=True)
-float(np.max(np.abs(literal - gamma)))
+literal_eq9_change(learning, p.joint)

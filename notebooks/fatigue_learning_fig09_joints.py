@@ -19,7 +19,8 @@
 # # Paper 1, Fig. 9 — the seven learned joint angles of Baxter's right arm
 #
 # *Exploration of Muscle Fatigue Effects in Bioinspired Robot Learning from sEMG Signals*, Sec. 5.3.
-# The pipeline of Fig. 8 (`repro.learning.learn_trajectory`: DTW, DMP targets, 16-component
+# The pipeline of Fig. 8 (`repro.experiments.fatigue_learning.learn_session` over
+# `repro.learning.learn_trajectory`: DTW, DMP targets, 16-component
 # fatigue-weighted GMM and GMR, DMP rollout) for all seven joints S0, S1, E0, E1, W1, W2, W3 of a
 # synthetic session; beside it the same pipeline with equal weights, the six aligned training
 # trials (thin) and the clean, unfatigued reference (warped onto the learned clock by DTW).
@@ -30,64 +31,57 @@
 # those of Fig. 8.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # repro.synthetic.demonstrations.make_demonstrations(make_session(seed))
-rate_hz = 50.0  # joint-recording rate, Hz
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+fs: float = 50.0  # joint-recording rate, Hz
+n_components: int = 16  # Gaussian components per joint, K (paper 1: 16)
+scheme: str = "paper"  # trial weights: "paper" 0.9 ... 0.2, "factor" (our fatigue factors), "equal"
+channel: int = 1  # onset of fatigue: sEMG channel (0-based; 1 = biceps)
+band: str = "low"  # onset: subband of the AIE ("low" = [0, 10) Hz, the paper's)
+window_s: float = 2.0  # onset: feature window, s
 
 # %%
 import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
 
-from repro.align import dtw, warp_to_reference
-from repro.learning import aligned_errors, aligned_rmse, learn_trajectory, select_trials
+from repro.experiments.fatigue_learning import joint_errors, joints_figure_data, learn_session
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.synthetic.demonstrations import make_demonstrations
-from repro.synthetic.session import make_session
 
-use_style()
-if quick:
-    rate_hz = 25.0  # fewer samples, same pipeline
-session = make_session(seed)
-demos = make_demonstrations(session, rate_hz=rate_hz)
-selection = select_trials(session)  # onset from the session's sEMG (paper 1, Sec. 5.3)
-trials = selection.trials.astype(int)
-chosen = [demos.joints[t - 1] for t in trials]
-dt = 1.0 / rate_hz
-weighted = learn_trajectory(chosen, selection.weights, dt)
-equal = learn_trajectory(chosen, np.ones(len(trials)), dt, reference=weighted.alignment.reference)
-t = weighted.t
-clean_on_t = warp_to_reference(
-    demos.reference_joints, dtw(weighted.joints, demos.reference_joints).path, len(t)
+p = check_parameters(
+    seed=seed,
+    quick=quick,
+    output_dir=output_dir,
+    fs=fs,
+    n_components=n_components,
+    scheme=scheme,
+    channel=channel,
+    band=band,
+    window_s=window_s,
 )
-names = demos.paper_joint_names
+use_style()
+learning = learn_session(
+    p.seed,
+    fs=25.0 if p.quick else p.fs,  # quick: fewer samples, same pipeline
+    scheme=p.scheme,
+    n_components=p.n_components,
+    channel=p.channel,
+    band=p.band,
+    window_s=p.window_s,
+)
+weighted, equal, t = learning.weighted, learning.equal, learning.weighted.t
+names = learning.demonstrations.paper_joint_names
+data = joints_figure_data(learning)
 
 # %%
-data = pd.concat(
-    [
-        pd.DataFrame(
-            {
-                "joint": name,
-                "t_s": t,
-                "weighted_rad": weighted.joints[:, j],
-                "equal_rad": equal.joints[:, j],
-                "clean_reference_rad": clean_on_t[:, j],
-            }
-        )
-        for j, name in enumerate(names)
-    ],
-    ignore_index=True,
-)
 fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
 for j, name in enumerate(names):
     ax = axes.flat[j]
-    for i in range(len(trials)):
+    for i in range(len(learning.trials)):
         ax.plot(t, weighted.aligned[i, :, j], color="0.75", lw=0.6)
-    ax.plot(t, clean_on_t[:, j], color="0.35", lw=2.2, alpha=0.6, label="clean reference")
+    ax.plot(t, learning.clean_on_learned[:, j], color="0.35", lw=2.2, alpha=0.6, label="clean reference")
     ax.plot(t, equal.joints[:, j], color="tab:blue", lw=1.0, label="equal weights")
-    ax.plot(t, weighted.joints[:, j], color="tab:red", lw=1.4, label="fatigue-weighted")
+    ax.plot(t, weighted.joints[:, j], color="tab:red", lw=1.4, label=f"weighted ({p.scheme})")
     ax.set_title(name)
     ax.set_ylabel("rad")
 axes.flat[-1].axis("off")
@@ -97,20 +91,11 @@ for ax in axes[-1]:
 axes[2, 1].set_xlabel("time (s)")
 axes[2, 1].xaxis.set_tick_params(labelbottom=True)
 fig.tight_layout()
-save_figure(fig, "fatigue_learning_fig09_joints", data, output_dir)
+save_figure(fig, "fatigue_learning_fig09_joints", data, p.output_dir)
 
 # %% [markdown]
 # RMSE of each learned joint to the clean reference after one seven-joint DTW onto the reference's
 # clock (rad; the last row is the Euclidean norm over the joints, the number used for the claim):
 
 # %%
-ref = demos.reference_joints
-err_w, err_e = aligned_errors(weighted.joints, ref), aligned_errors(equal.joints, ref)
-table = pd.DataFrame(
-    {
-        "joint": [*names, "all (Euclidean)"],
-        "weighted_rad": [*err_w, aligned_rmse(weighted.joints, ref)],
-        "equal_rad": [*err_e, aligned_rmse(equal.joints, ref)],
-    }
-)
-table.assign(ratio=table.weighted_rad / table.equal_rad)
+joint_errors(learning)
