@@ -39,7 +39,7 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 fs: float = 50.0  # joint-recording rate, Hz
 n_trials: int = 30  # trials of the session
 

@@ -31,7 +31,7 @@
 # %% tags=["parameters"]
 seed: int = 0  # rendering is deterministic; kept for a uniform interface
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 width: int = 720  # image size, px
 height: int = 720
 

@@ -34,10 +34,10 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 fs: float = 50.0  # joint-recording rate of the demonstrations, Hz
-channel: int = 1  # onset of fatigue: sEMG channel (0-based; 1 = biceps)
-band: str = "low"  # onset: subband of the AIE ("low" = [0, 10) Hz, the paper's)
+channel: int = 1  # onset of fatigue: sEMG channel, 0-based (1: biceps)
+band: str = "low"  # onset: subband of the AIE ("low": [0, 10) Hz, the paper's)
 window_s: float = 2.0  # onset: feature window, s
 
 # %%

@@ -42,13 +42,13 @@
 # %% tags=["parameters"]
 seed: int = 0
 quick: bool = False
-output_dir: str = ""  # "" = build/figures (git-ignored); make figures passes figures/
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 fs: float = 50.0  # joint-recording rate, Hz
 joint: str = "S0"  # the joint drawn
 n_components: int = 16  # Gaussian components per joint, K (paper 1: 16)
 scheme: str = "paper"  # trial weights: "paper" 0.9 ... 0.2, "factor" (our fatigue factors), "equal"
-channel: int = 1  # onset of fatigue: sEMG channel (0-based; 1 = biceps)
-band: str = "low"  # onset: subband of the AIE ("low" = [0, 10) Hz, the paper's)
+channel: int = 1  # onset of fatigue: sEMG channel, 0-based (1: biceps)
+band: str = "low"  # onset: subband of the AIE ("low": [0, 10) Hz, the paper's)
 window_s: float = 2.0  # onset: feature window, s
 
 # %%
