@@ -46,6 +46,7 @@ import matplotlib.pyplot as plt
 from repro.experiments.fatigue_learning import dtw_example
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.fatigue_learning import draw_dtw_example
 
 p = check_parameters(
     seed=seed, quick=quick, output_dir=output_dir, fs=fs, channel=channel, band=band, window_s=window_s
@@ -55,22 +56,10 @@ use_style()
 example = dtw_example(
     p.seed, fs=25.0 if p.quick else p.fs, channel=p.channel, band=p.band, window_s=p.window_s
 )
-data = example.data
-fatigue = dict(zip(example.table.trial, example.table.fatigue))
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
-for (panel, trial), part in data.groupby(["panel", "trial"]):
-    ax = axes[0 if panel == "a_raw" else 1]
-    raw = panel == "a_raw"
-    label = f"trial {trial} (F = {fatigue[trial]:.2f}, {part.t_s.max():.1f} s)" if raw else f"trial {trial}"
-    ax.plot(part.t_s, part.S0_rad, lw=1.2, label=label)
-axes[0].set_title("(a) raw demonstrations, joint S0")
-axes[1].set_title(f"(b) after DTW onto trial {example.trials[0]}'s time base")
-for ax in axes:
-    ax.set_xlabel("time (s)")
-    ax.legend(loc="best")
-axes[0].set_ylabel("S0 (rad)")
+data = draw_dtw_example(axes, example)
 fig.tight_layout()
 save_figure(fig, "fatigue_learning_fig07_dtw", data, p.output_dir)
 

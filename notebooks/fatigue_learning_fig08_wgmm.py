@@ -53,17 +53,15 @@ window_s: float = 2.0  # onset: feature window, s
 
 # %%
 import matplotlib.pyplot as plt
-import numpy as np
-from matplotlib.patches import Ellipse
 
 from repro.experiments.fatigue_learning import (
     joint_errors,
     learn_session,
     literal_eq9_change,
-    wgmm_figure_data,
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.fatigue_learning import draw_wgmm
 
 p = check_parameters(
     seed=seed,
@@ -87,65 +85,10 @@ learning = learn_session(
     band=p.band,
     window_s=p.window_s,
 )
-weighted, equal, trials, weights = (
-    learning.weighted,
-    learning.equal,
-    learning.trials,
-    learning.selection.weights,
-)
-j = learning.demonstrations.paper_joint_names.index(p.joint)
-model = weighted.models[j]
-t = weighted.t
-data = wgmm_figure_data(learning, p.joint)
 
 # %%
 fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-cmap = plt.get_cmap("viridis")
-for i, trial in enumerate(trials):
-    colour = cmap(1 - weights[i] / max(weights.max(), 1.0))
-    axes[0].plot(
-        t, weighted.aligned[i, :, j], color=colour, lw=1, label=f"trial {trial}, w = {weights[i]:.1f}"
-    )
-    axes[1].plot(weighted.s, weighted.forcing_targets[i, :, j], ".", ms=1.2, color=colour, alpha=0.5)
-    axes[2].plot(t, weighted.aligned[i, :, j], ":", color=colour, lw=0.9)
-for k in range(len(model.weights_)):
-    vals, vecs = np.linalg.eigh(model.covariances_[k])
-    angle = np.degrees(np.arctan2(vecs[1, -1], vecs[0, -1]))
-    axes[1].add_patch(
-        Ellipse(
-            model.means_[k],
-            4 * np.sqrt(vals[-1]),
-            4 * np.sqrt(vals[0]),
-            angle=angle,
-            facecolor="tab:red",
-            alpha=min(1.0, 0.15 + 2 * model.weights_[k]),
-            edgecolor="tab:red",
-        )
-    )
-axes[1].plot(weighted.s, weighted.forcing[:, j], color="k", lw=1.2, label="GMR f(s)")
-axes[2].plot(
-    t,
-    learning.clean_on_learned[:, j],
-    color="0.5",
-    lw=2.5,
-    alpha=0.6,
-    label="clean reference (DTW onto this clock)",
-)
-axes[2].plot(t, equal.joints[:, j], color="tab:blue", lw=1.2, label="equal weights")
-axes[2].plot(t, weighted.joints[:, j], color="tab:red", lw=1.6, label=f"weighted ({p.scheme})")
-axes[0].set_title(f"(a) training data, joint {p.joint} (DTW-aligned)")
-axes[1].set_title(f"(b) {len(model.weights_)} weighted Gaussian components")
-axes[2].set_title("(c) regenerated trajectory, training samples dotted")
-axes[0].set_xlabel("time (s)")
-axes[0].set_ylabel(f"{p.joint} (rad)")
-axes[1].set_xlabel("phase s (dimensionless)")
-axes[1].set_ylabel("forcing term f (dimensionless; A s f in rad)")
-axes[2].set_xlabel("time (s)")
-axes[2].set_ylabel(f"{p.joint} (rad)")
-axes[0].legend(loc="best", fontsize=7)
-axes[1].legend(loc="best")
-# below the axes: inside, the legend covered the curves
-axes[2].legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7, ncol=2, frameon=False)
+data = draw_wgmm(axes, learning, p.joint, p.scheme)
 fig.tight_layout()
 save_figure(
     fig,

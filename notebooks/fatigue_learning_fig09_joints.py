@@ -44,9 +44,10 @@ window_s: float = 2.0  # onset: feature window, s
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.fatigue_learning import joint_errors, joints_figure_data, learn_session
+from repro.experiments.fatigue_learning import joint_errors, learn_session
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
+from repro.plotting.fatigue_learning import draw_learned_joints
 
 p = check_parameters(
     seed=seed,
@@ -69,27 +70,10 @@ learning = learn_session(
     band=p.band,
     window_s=p.window_s,
 )
-weighted, equal, t = learning.weighted, learning.equal, learning.weighted.t
-names = learning.demonstrations.paper_joint_names
-data = joints_figure_data(learning)
 
 # %%
 fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
-for j, name in enumerate(names):
-    ax = axes.flat[j]
-    for i in range(len(learning.trials)):
-        ax.plot(t, weighted.aligned[i, :, j], color="0.75", lw=0.6)
-    ax.plot(t, learning.clean_on_learned[:, j], color="0.35", lw=2.2, alpha=0.6, label="clean reference")
-    ax.plot(t, equal.joints[:, j], color="tab:blue", lw=1.0, label="equal weights")
-    ax.plot(t, weighted.joints[:, j], color="tab:red", lw=1.4, label=f"weighted ({p.scheme})")
-    ax.set_title(name)
-    ax.set_ylabel("rad")
-axes.flat[-1].axis("off")
-axes.flat[0].legend(loc="best", fontsize=7)
-for ax in axes[-1]:
-    ax.set_xlabel("time (s)")
-axes[2, 1].set_xlabel("time (s)")
-axes[2, 1].xaxis.set_tick_params(labelbottom=True)
+data = draw_learned_joints(axes, learning, p.scheme)
 fig.tight_layout()
 save_figure(fig, "fatigue_learning_fig09_joints", data, p.output_dir)
 

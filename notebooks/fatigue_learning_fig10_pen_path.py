@@ -57,20 +57,18 @@ window_s: float = 2.0  # onset: feature window, s
 
 # %%
 import matplotlib.pyplot as plt
-import numpy as np
 import pandas as pd
 
 from repro.experiments.fatigue_learning import (
     SWEEP_COLUMNS,
     claim_over_seeds,
     gmr_floor,
-    pen_path_figure_data,
     session_claim,
     sweep_summary,
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.sim.scene import CIRCLES
+from repro.plotting.fatigue_learning import draw_pen_path
 
 p = check_parameters(
     seed=seed,
@@ -91,54 +89,12 @@ knobs = dict(
 )
 # quick: fewer samples, same pipeline, and no sweep (its table is the default seed's row)
 claim = session_claim(p.seed, fs=25.0 if p.quick else p.fs, **knobs)
-scene = claim.demonstrations.scene
-data = pen_path_figure_data(claim)
 
 # %%
 fig = plt.figure(figsize=(11, 4.8))
 ax3 = fig.add_subplot(1, 2, 1, projection="3d")
 ax2 = fig.add_subplot(1, 2, 2)
-angle = np.linspace(0, 2 * np.pi, 60)
-ox, oy = scene.obstacle_xy
-for r, z0, z1 in scene.cylinders():  # the obstacle O
-    for z in (z0, z1):
-        ax3.plot(ox + r * np.cos(angle), oy + r * np.sin(angle), np.full_like(angle, z), color="0.4", lw=0.8)
-    for a in angle[::10]:
-        ax3.plot([ox + r * np.cos(a)] * 2, [oy + r * np.sin(a)] * 2, [z0, z1], color="0.6", lw=0.5)
-ax2.add_patch(plt.Circle((ox, oy), scene.obstacle_radii[0], color="0.6", alpha=0.5, label="obstacle O"))
-for c in CIRCLES:
-    cx, cy, cz = scene.circle_centers[c]
-    ax3.plot(
-        cx + scene.circle_radius * np.cos(angle),
-        cy + scene.circle_radius * np.sin(angle),
-        np.full_like(angle, cz),
-        color="tab:green",
-        lw=1.2,
-    )
-    ax3.text(cx, cy, cz + 0.01, c, color="tab:green")
-    ax2.add_patch(plt.Circle((cx, cy), scene.circle_radius, fill=False, color="tab:green", lw=1.2))
-    ax2.text(cx + 0.035, cy, c, color="tab:green", va="center")
-ax2.text(ox, oy, "O", ha="center", va="center")
-styles = {
-    "reference": dict(color="0.3", lw=2.4, alpha=0.5, label="clean reference"),
-    "equal": dict(color="tab:blue", lw=0.9, label="equal weights"),
-    "weighted": dict(color="tab:red", lw=1.3, label=f"weighted ({p.scheme}, learned)"),
-}
-for name, style in styles.items():
-    tip = claim.tips[name]
-    if name != "equal":
-        ax3.plot(tip[:, 0], tip[:, 1], tip[:, 2], **style)
-    ax2.plot(tip[:, 0], tip[:, 1], **style)
-ax3.set_xlabel("x (m)")
-ax3.set_ylabel("y (m)")
-ax3.set_zlabel("z (m)")
-ax3.set_title("(a) pen tip executing the learned task")
-ax3.view_init(elev=28, azim=-125)
-ax2.set_aspect("equal")
-ax2.set_xlabel("x (m)")
-ax2.set_ylabel("y (m)")
-ax2.set_title("(b) top view")
-ax2.legend(loc="upper left", fontsize=7)
+data = draw_pen_path(ax3, ax2, claim, p.scheme)
 fig.tight_layout()
 save_figure(fig, "fatigue_learning_fig10_pen_path", data, p.output_dir)
 

@@ -188,3 +188,61 @@ def test_image_stats():
     assert "foreground_fraction" not in image_stats(render, foreground=False)
     with pytest.raises(TypeError, match="render"):
         image_stats("render")
+
+
+# -- the plot helpers (repro.plotting.fatigue_learning) draw what the experiment computed ----------
+
+
+def test_draw_wgmm_and_joints(learning):
+    import matplotlib.pyplot as plt
+
+    from repro.plotting.fatigue_learning import draw_learned_joints, draw_wgmm
+
+    fig, axes = plt.subplots(1, 3)
+    data = draw_wgmm(axes, learning, "E1", "paper")
+    j = learning.demonstrations.paper_joint_names.index("E1")
+    drawn = axes[2].get_lines()[-1].get_ydata()
+    np.testing.assert_array_equal(drawn, learning.weighted.joints[:, j])
+    np.testing.assert_array_equal(data[data.panel == "c_weighted"].y_rad_or_f, drawn)
+    assert len(axes[1].patches) == 16  # one ellipse per component
+    assert "dimensionless" in axes[1].get_ylabel()
+    # the legend of (c) sits below its axes, off the curves
+    assert axes[2].get_legend().get_bbox_to_anchor().y0 < axes[2].get_window_extent().y0
+    with pytest.raises(TypeError, match="axes"):
+        draw_wgmm(axes[:2], learning)
+    plt.close(fig)
+    fig, axes = plt.subplots(4, 2)
+    data = draw_learned_joints(axes, learning)
+    assert len(data) == 7 * len(learning.weighted.t)
+    assert not axes[3, 1].axison
+    plt.close(fig)
+
+
+def test_draw_dtw_pen_path_and_demonstrations(claim):
+    import matplotlib.pyplot as plt
+
+    from repro.experiments.fatigue_learning import DemonstrationSummary
+    from repro.plotting.fatigue_learning import draw_demonstrations, draw_dtw_example, draw_pen_path
+
+    fig, axes = plt.subplots(1, 2)
+    ex = dtw_example(0, fs=25.0)
+    assert draw_dtw_example(axes, ex) is ex.data
+    assert len(axes[0].get_lines()) == len(axes[1].get_lines()) == 3
+    plt.close(fig)
+    fig = plt.figure()
+    ax3, ax2 = fig.add_subplot(1, 2, 1, projection="3d"), fig.add_subplot(1, 2, 2)
+    data = draw_pen_path(ax3, ax2, claim)
+    weighted = data[data.model == "weighted"]
+    np.testing.assert_array_equal(ax2.get_lines()[-1].get_xdata(), weighted.x_m)
+    with pytest.raises(TypeError, match="3-D"):
+        draw_pen_path(ax2, ax2, claim)
+    plt.close(fig)
+    demos = claim.demonstrations
+    fig = plt.figure()
+    summary = demonstration_summary(demos)
+    data = draw_demonstrations(fig, demos, summary, 5)
+    assert isinstance(summary, DemonstrationSummary)
+    assert len(fig.axes) == 12  # 7 joints, 2 pen views, tremor, deviation, colour bar
+    assert set(data.trial) == set(range(demos.n_trials + 1))
+    assert "poke_A_m" in data.columns
+    plt.close(fig)

@@ -5,7 +5,10 @@ selected trials, then DTW, W-GMM/GMR and DMP on Baxter; the figure rows and the 
 from __future__ import annotations
 
 # --- sEMG features and the onset of fatigue (Figs. 1, 2, 6) -------------------------------------
+
+
 # --- robot learning: trial selection, the pipeline, the claims (Figs. 7-10, App. 1) -------------
+# isort: split
 # Each section imports what it uses (the two sections are kept apart so that they can grow apart).
 from dataclasses import dataclass, replace
 

@@ -6,3 +6,261 @@ from __future__ import annotations
 
 
 # --- robot learning (Figs. 3, 5, 7-10, App. 1) --------------------------------------------------
+# isort: split
+# Each section imports what it uses (the two sections are kept apart so that they can grow apart).
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib import cm, colors
+from matplotlib.patches import Ellipse
+
+from repro.experiments.fatigue_learning import (
+    DemonstrationSummary,
+    DTWExample,
+    SessionClaim,
+    SessionLearning,
+    demonstration_traces,
+    joints_figure_data,
+    pen_path_figure_data,
+    wgmm_figure_data,
+)
+from repro.sim.scene import CIRCLES
+
+
+def _check_axes(axes, n: int, name: str = "axes") -> list:
+    flat = list(np.ravel(axes)) if not hasattr(axes, "plot") else [axes]
+    if len(flat) != n or not all(hasattr(ax, "plot") for ax in flat):
+        raise TypeError(f"{name} must be {n} matplotlib axes, got {axes!r}")
+    return flat
+
+
+def draw_dtw_example(axes, example: DTWExample, joint: str = "S0") -> pd.DataFrame:
+    """Fig. 7 on two axes: (a) the raw joint of three trials on their own clocks, (b) after DTW onto
+    the first one's time base.  Returns the plotted rows (``example.data``)."""
+    axes = _check_axes(axes, 2)
+    if not isinstance(example, DTWExample):
+        raise TypeError(f"example must be a DTWExample, got {type(example).__name__}")
+    column = f"{joint}_rad"
+    if column not in example.data.columns:
+        raise ValueError(f"joint {joint!r} is not in the example (columns {list(example.data.columns)})")
+    fatigue = dict(zip(example.table.trial, example.table.fatigue))
+    for (panel, trial), part in example.data.groupby(["panel", "trial"]):
+        raw = panel == "a_raw"
+        label = (
+            f"trial {trial} (F = {fatigue[trial]:.2f}, {part.t_s.max():.1f} s)" if raw else f"trial {trial}"
+        )
+        axes[0 if raw else 1].plot(part.t_s, part[column], lw=1.2, label=label)
+    axes[0].set_title(f"(a) raw demonstrations, joint {joint}")
+    axes[1].set_title(f"(b) after DTW onto trial {example.trials[0]}'s time base")
+    for ax in axes:
+        ax.set_xlabel("time (s)")
+        ax.legend(loc="best")
+    axes[0].set_ylabel(f"{joint} (rad)")
+    return example.data
+
+
+def _draw_components(ax, model) -> None:
+    """2-sigma ellipses of a 2-D mixture's components, shaded by prior."""
+    for k in range(len(model.weights_)):
+        vals, vecs = np.linalg.eigh(model.covariances_[k])
+        angle = np.degrees(np.arctan2(vecs[1, -1], vecs[0, -1]))
+        ax.add_patch(
+            Ellipse(
+                model.means_[k],
+                4 * np.sqrt(vals[-1]),
+                4 * np.sqrt(vals[0]),
+                angle=angle,
+                facecolor="tab:red",
+                alpha=min(1.0, 0.15 + 2 * model.weights_[k]),
+                edgecolor="tab:red",
+            )
+        )
+
+
+def draw_wgmm(axes, learning: SessionLearning, joint: str = "S0", scheme: str = "paper") -> pd.DataFrame:
+    """Fig. 8 on three axes: (a) aligned training data of ``joint``, (b) the weighted Gaussian
+    components over the {s, f} samples with the GMR f(s), (c) the regenerated joint beside equal
+    weights and the clean reference.  ``scheme`` only labels the weighted curve.  Returns the rows
+    of :func:`repro.experiments.fatigue_learning.wgmm_figure_data`."""
+    axes = _check_axes(axes, 3)
+    data = wgmm_figure_data(learning, joint)  # checks learning and joint
+    j = learning.demonstrations.paper_joint_names.index(joint)
+    w, t, weights = learning.weighted, learning.weighted.t, learning.selection.weights
+    cmap = plt.get_cmap("viridis")
+    for i, trial in enumerate(learning.trials):
+        colour = cmap(1 - weights[i] / max(weights.max(), 1.0))
+        axes[0].plot(t, w.aligned[i, :, j], color=colour, lw=1, label=f"trial {trial}, w = {weights[i]:.1f}")
+        axes[1].plot(w.s, w.forcing_targets[i, :, j], ".", ms=1.2, color=colour, alpha=0.5)
+        axes[2].plot(t, w.aligned[i, :, j], ":", color=colour, lw=0.9)
+    _draw_components(axes[1], w.models[j])
+    axes[1].plot(w.s, w.forcing[:, j], color="k", lw=1.2, label="GMR f(s)")
+    clean = learning.clean_on_learned[:, j]
+    axes[2].plot(t, clean, color="0.5", lw=2.5, alpha=0.6, label="clean reference (DTW onto this clock)")
+    axes[2].plot(t, learning.equal.joints[:, j], color="tab:blue", lw=1.2, label="equal weights")
+    axes[2].plot(t, w.joints[:, j], color="tab:red", lw=1.6, label=f"weighted ({scheme})")
+    axes[0].set_title(f"(a) training data, joint {joint} (DTW-aligned)")
+    axes[1].set_title(f"(b) {len(w.models[j].weights_)} weighted Gaussian components")
+    axes[2].set_title("(c) regenerated trajectory, training samples dotted")
+    for ax, xlabel, ylabel in zip(
+        axes,
+        ("time (s)", "phase s (dimensionless)", "time (s)"),
+        (f"{joint} (rad)", "forcing term f (dimensionless)", f"{joint} (rad)"),
+    ):
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+    axes[0].legend(loc="best", fontsize=7)
+    axes[1].legend(loc="best")
+    # Below the axes: inside, the legend covered the curves.
+    axes[2].legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7, ncol=2, frameon=False)
+    return data
+
+
+def draw_learned_joints(axes, learning: SessionLearning, scheme: str = "paper") -> pd.DataFrame:
+    """Fig. 9 on a 4 x 2 grid of axes: every learned joint with the scheme's and equal weights, the
+    six aligned trials (thin) and the clean reference (the eighth axes is switched off).  Returns
+    the rows of :func:`repro.experiments.fatigue_learning.joints_figure_data`."""
+    grid = _check_axes(axes, 8)
+    data = joints_figure_data(learning)
+    w, t = learning.weighted, learning.weighted.t
+    for j, name in enumerate(learning.demonstrations.paper_joint_names):
+        ax = grid[j]
+        for i in range(len(learning.trials)):
+            ax.plot(t, w.aligned[i, :, j], color="0.75", lw=0.6)
+        ax.plot(t, learning.clean_on_learned[:, j], color="0.35", lw=2.2, alpha=0.6, label="clean reference")
+        ax.plot(t, learning.equal.joints[:, j], color="tab:blue", lw=1.0, label="equal weights")
+        ax.plot(t, w.joints[:, j], color="tab:red", lw=1.4, label=f"weighted ({scheme})")
+        ax.set_title(name)
+        ax.set_ylabel("rad")
+    grid[-1].axis("off")
+    grid[0].legend(loc="best", fontsize=7)
+    for ax in grid[-3:-1]:
+        ax.set_xlabel("time (s)")
+        ax.xaxis.set_tick_params(labelbottom=True)
+    return data
+
+
+def _draw_obstacle_and_circles(ax3, ax2, scene) -> None:
+    angle = np.linspace(0, 2 * np.pi, 60)
+    ox, oy = scene.obstacle_xy
+    for r, z0, z1 in scene.cylinders():  # the obstacle O
+        for z in (z0, z1):
+            ax3.plot(
+                ox + r * np.cos(angle), oy + r * np.sin(angle), np.full_like(angle, z), color="0.4", lw=0.8
+            )
+        for a in angle[::10]:
+            ax3.plot([ox + r * np.cos(a)] * 2, [oy + r * np.sin(a)] * 2, [z0, z1], color="0.6", lw=0.5)
+    ax2.add_patch(plt.Circle((ox, oy), scene.obstacle_radii[0], color="0.6", alpha=0.5, label="obstacle O"))
+    for c in CIRCLES:
+        cx, cy, cz = scene.circle_centers[c]
+        ring = scene.circle_radius * np.column_stack([np.cos(angle), np.sin(angle)])
+        ax3.plot(cx + ring[:, 0], cy + ring[:, 1], np.full_like(angle, cz), color="tab:green", lw=1.2)
+        ax3.text(cx, cy, cz + 0.01, c, color="tab:green")
+        ax2.add_patch(plt.Circle((cx, cy), scene.circle_radius, fill=False, color="tab:green", lw=1.2))
+        ax2.text(cx + 0.035, cy, c, color="tab:green", va="center")
+    ax2.text(ox, oy, "O", ha="center", va="center")
+
+
+def draw_pen_path(ax3, ax2, claim: SessionClaim, scheme: str = "paper") -> pd.DataFrame:
+    """Fig. 10: (a) on the 3-D axes ``ax3`` the pen tip of the learned task with the obstacle O and
+    the circles, (b) on ``ax2`` its top view beside equal weights and the clean reference.  Returns
+    the rows of :func:`repro.experiments.fatigue_learning.pen_path_figure_data`."""
+    if not isinstance(claim, SessionClaim):
+        raise TypeError(f"claim must be a SessionClaim, got {type(claim).__name__}")
+    if not hasattr(ax3, "plot3D"):
+        raise TypeError("ax3 must be 3-D axes (projection='3d')")
+    _check_axes(ax2, 1, "ax2")
+    _draw_obstacle_and_circles(ax3, ax2, claim.demonstrations.scene)
+    styles = {
+        "reference": dict(color="0.3", lw=2.4, alpha=0.5, label="clean reference"),
+        "equal": dict(color="tab:blue", lw=0.9, label="equal weights"),
+        "weighted": dict(color="tab:red", lw=1.3, label=f"weighted ({scheme}, learned)"),
+    }
+    for name, style in styles.items():
+        tip = claim.tips[name]
+        if name != "equal":
+            ax3.plot(tip[:, 0], tip[:, 1], tip[:, 2], **style)
+        ax2.plot(tip[:, 0], tip[:, 1], **style)
+    ax3.set_xlabel("x (m)")
+    ax3.set_ylabel("y (m)")
+    ax3.set_zlabel("z (m)")
+    ax3.set_title("(a) pen tip executing the learned task")
+    ax3.view_init(elev=28, azim=-125)
+    ax2.set_aspect("equal")
+    ax2.set_xlabel("x (m)")
+    ax2.set_ylabel("y (m)")
+    ax2.set_title("(b) top view")
+    ax2.legend(loc="upper left", fontsize=7)
+    return pen_path_figure_data(claim)
+
+
+def _draw_pen_views(ax_top, ax_side, demos, step: int, colour) -> None:
+    """Pen paths of every trial from above and from the front, with the circles, O and the table."""
+    for tip, f in zip(demos.tip, demos.fatigue):
+        ax_top.plot(tip[::step, 1], tip[::step, 0], color=colour(f), lw=0.6, alpha=0.8)
+        ax_side.plot(tip[::step, 1], tip[::step, 2], color=colour(f), lw=0.6, alpha=0.8)
+    for ax, (a, b) in ((ax_top, (1, 0)), (ax_side, (1, 2))):
+        ax.plot(demos.reference_tip[:, a], demos.reference_tip[:, b], "k", lw=1.2)
+        ax.invert_xaxis()  # seen from the robot: its right (y < 0) to the right
+    scene = demos.scene
+    for name, c in scene.circle_centers.items():
+        ax_top.add_patch(plt.Circle((c[1], c[0]), scene.circle_radius, fill=False, color="tab:red"))
+        ax_top.annotate(name, (c[1], c[0]), xytext=(0, 10), textcoords="offset points", ha="center")
+    ax_top.add_patch(
+        plt.Circle(scene.obstacle_xy[::-1], scene.obstacle_radii[0], color="tab:blue", alpha=0.4)
+    )
+    ax_top.set_aspect("equal")
+    ax_top.set_xlabel("y (m)")
+    ax_top.set_ylabel("x (m)")
+    ax_top.set_title("pen paths from above")
+    for r, z0, z1 in scene.cylinders():
+        ax_side.add_patch(
+            plt.Rectangle((scene.obstacle_xy[1] - r, z0), 2 * r, z1 - z0, color="tab:blue", alpha=0.4)
+        )
+    ax_side.axhline(scene.table_top_z, color="0.5", lw=1)
+    ax_side.set_aspect("equal")
+    ax_side.set_xlabel("y (m)")
+    ax_side.set_ylabel("z (m)")
+    ax_side.set_title("pen paths from the front (table and O)")
+
+
+def draw_demonstrations(fig, demos, summary: DemonstrationSummary, step: int) -> pd.DataFrame:
+    """App. 1 on ``fig``: the seven joint angles of every trial (colour = latent fatigue) and the
+    clean reference, the pen paths from above and from the front, the measured 8-12 Hz tremor and
+    the mean path distance per trial, drawn every ``step``-th sample.  Returns every drawn sample
+    with its trial's summary (:func:`repro.experiments.fatigue_learning.demonstration_traces` merged
+    with ``summary.table``)."""
+    if not hasattr(fig, "add_gridspec"):
+        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
+    if not isinstance(summary, DemonstrationSummary):
+        raise TypeError(f"summary must be a DemonstrationSummary, got {type(summary).__name__}")
+    traces = demonstration_traces(demos, step)  # checks demos and step
+    norm, cmap = colors.Normalize(0, 1), plt.get_cmap("plasma")
+    grid = fig.add_gridspec(3, 4, height_ratios=[1, 1, 1.1])
+    joint_axes = [fig.add_subplot(grid[k // 4, k % 4]) for k in range(7)]
+    for q, t, f in zip(demos.joints, demos.times, demos.fatigue):
+        for k, ax in enumerate(joint_axes):
+            ax.plot(t[::step], q[::step, k], color=cmap(norm(f)), lw=0.7, alpha=0.8)
+    for k, ax in enumerate(joint_axes):
+        ax.plot(demos.reference_times[::step], demos.reference_joints[::step, k], "k", lw=1.4)
+        ax.set_title(f"{demos.paper_joint_names[k]} ({demos.joint_names[k]})")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("angle (rad)")
+    ax_top, ax_side = fig.add_subplot(grid[1, 3]), fig.add_subplot(grid[2, 0:2])
+    ax_tremor, ax_dev = fig.add_subplot(grid[2, 2]), fig.add_subplot(grid[2, 3])
+    _draw_pen_views(ax_top, ax_side, demos, step, lambda f: cmap(norm(f)))
+    trials = np.arange(1, demos.n_trials + 1)
+    ax_tremor.scatter(trials, summary.tremor_rms_mm, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
+    ax_tremor.plot(trials, demos.tremor_rms_m * 1e3, "k--", lw=1, label="truth")
+    ax_tremor.set_xlabel("trial")
+    ax_tremor.set_ylabel("8-12 Hz tip tremor, RMS (mm)")
+    ax_tremor.legend()
+    ax_dev.scatter(trials, summary.mean_distance_mm, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
+    ax_dev.set_xlabel("trial")
+    ax_dev.set_ylabel("mean distance to reference path (mm)")
+    fig.subplots_adjust(hspace=0.55, wspace=0.45, right=0.9)
+    fig.colorbar(
+        cm.ScalarMappable(norm=norm, cmap=cmap),
+        cax=fig.add_axes([0.925, 0.11, 0.012, 0.77]),
+        label="latent fatigue of the trial",
+    )
+    return traces.merge(summary.table, on="trial", how="left", validate="many_to_one")
