@@ -246,3 +246,14 @@ def test_draw_dtw_pen_path_and_demonstrations(claim):
     assert set(data.trial) == set(range(demos.n_trials + 1))
     assert "poke_A_m" in data.columns
     plt.close(fig)
+
+
+def test_a_given_session_replaces_the_seed(learning):
+    session = make_session(0)
+    again = learn_session(5, fs=25.0, session=session)  # the seed is not used
+    np.testing.assert_array_equal(again.trials, learning.trials)
+    np.testing.assert_allclose(again.weighted.joints, learning.weighted.joints)
+    with pytest.raises(TypeError, match="session"):
+        learn_session(0, session="session")
+    with pytest.raises(ValueError, match="seed"):
+        session_claim(-1)

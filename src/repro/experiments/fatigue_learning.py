@@ -36,7 +36,7 @@ from repro.synthetic.demonstrations import (
     tremor_band_power,
 )
 from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
-from repro.synthetic.session import make_session
+from repro.synthetic.session import TeachingSession, make_session
 
 #: Pen penetration (m) into the obstacle tolerated away from the rest place (contact noise).
 CONTACT_TOLERANCE_M = 0.001
@@ -47,6 +47,15 @@ REST_ZONE_M = 0.02
 SCHEMES = ("paper", "factor", "equal")
 #: Subband names of the onset feature, in the order of :func:`repro.emg.subbands` ([0, 10) Hz first).
 BANDS = ("low", "mid", "high")
+
+
+def _session(seed, session) -> TeachingSession:
+    """``session`` if given (it must be a TeachingSession), else ``make_session(seed)``."""
+    if session is None:
+        return make_session(as_int(seed, "seed", minimum=0))
+    if not isinstance(session, TeachingSession):
+        raise TypeError(f"session must be a TeachingSession, got {type(session).__name__}")
+    return session
 
 
 def _check_choice(value, name: str, allowed) -> str:
@@ -134,13 +143,15 @@ def learn_session(
     channel: int = BICEPS_CHANNEL,
     band: str = "low",
     window_s: float = 2.0,
+    session: TeachingSession | None = None,
 ) -> SessionLearning:
     """Paper 1's pipeline on synthetic session ``seed`` (Figs. 8, 9): select, DTW, W-GMM/GMR, DMP.
 
     ``fs`` is the joint-recording rate (Hz), ``n_components`` the GMM's K (Eq. 6); ``scheme``,
-    ``channel``, ``band``, ``window_s`` as for :func:`select_trials`.
+    ``channel``, ``band``, ``window_s`` as for :func:`select_trials`; ``session`` replaces
+    ``make_session(seed)`` (e.g. a session of another fatigue severity).
     """
-    session = make_session(as_int(seed, "seed", minimum=0))
+    session = _session(seed, session)
     fs = check_sampling_rate(fs)
     demos = make_demonstrations(session, fs=fs)
     selection = select_trials(session, scheme=scheme, channel=channel, band=band, window_s=window_s)
@@ -412,6 +423,7 @@ def session_claim(
     channel: int = BICEPS_CHANNEL,
     band: str = "low",
     window_s: float = 2.0,
+    session: TeachingSession | None = None,
     **learn_kwargs,
 ) -> SessionClaim:
     """Run the pipeline on synthetic session ``seed`` and measure the paper's claim (Sec. 5.3).
@@ -427,9 +439,10 @@ def session_claim(
     scheme, onset_from, channel, band, window_s : as for :func:`select_trials`.
     demonstrations : an already generated ``Demonstrations`` of this session (skips generation).
     check_obstacle : also query the obstacle clearance along both learned trajectories.
+    session : replaces ``make_session(seed)`` (e.g. a session of another fatigue severity).
     learn_kwargs : passed to :func:`repro.learning.learn_trajectory` (e.g. ``n_components``).
     """
-    session = make_session(as_int(seed, "seed", minimum=0))
+    session = _session(seed, session)
     selection = select_trials(
         session, onset_from=onset_from, scheme=scheme, channel=channel, band=band, window_s=window_s
     )
