@@ -5,6 +5,7 @@ Quick-mode figures go to build/test-figures/ (git-ignored), never to figures/.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import jupytext
@@ -54,7 +55,10 @@ def test_notebook_has_parameters_cell(stem):
     tagged = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
     assert len(tagged) == 1, f"{stem}: needs exactly one cell tagged 'parameters'"
     for name in ("seed", "quick", "output_dir"):
-        assert f"{name} =" in tagged[0].source, f"{stem}: parameters cell lacks {name!r}"
+        # typed (``seed: int = 0``) or not
+        assert re.search(rf"^{name}\s*(:[^=\n]*)?=", tagged[0].source, re.M), (
+            f"{stem}: parameters cell lacks {name!r}"
+        )
     assert nb.metadata.get("kernelspec", {}).get("name") == run_notebooks.kernel_name()
 
 
