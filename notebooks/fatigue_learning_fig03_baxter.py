@@ -37,68 +37,21 @@ height: int = 720
 
 # %%
 import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
 
-from repro.experiments.fatigue_learning import image_stats
+from repro.experiments.fatigue_learning import baxter_views
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.sim.baxter import Baxter
+from repro.plotting.fatigue_learning import draw_baxter_views
 
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, width=width, height=height)
 use_style()
-width, height = (320, 320) if p.quick else (p.width, p.height)  # quick: same renderer, fewer pixels
-with Baxter(visual=True) as robot:
-    robot.set_joints(robot.rest_pose)
-    # PyBullet's yaw: 0 looks from the robot's right side (-y), 90 from its front (+x).
-    full = robot.render(
-        width=width, height=height, target=(0.15, -0.05, -0.30), distance=2.9, yaw=70, pitch=-12
-    )
-    arm = robot.render(
-        width=width, height=height, target=(0.35, -0.40, 0.10), distance=1.5, yaw=20, pitch=-12
-    )
-    links = robot.link_positions()
-    q = robot.joints()
-    names = robot.paper_joint_names
+# quick: same renderer, fewer pixels
+views = baxter_views(*((320, 320) if p.quick else (p.width, p.height)))
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(10, 5.2))
-for ax, r, title in zip(
-    axes, (full, arm), ("Baxter (rest pose, pen on the right gripper)", "right arm: the seven joints")
-):
-    ax.imshow(r.image)
-    ax.set_title(title)
-    ax.set_axis_off()
-px = arm.pixels(np.array([links[n] for n in (*names, "tip")]))
-for (u, v), name in zip(px, (*names, "pen tip")):
-    axes[1].plot(u, v, "o", ms=4, color="yellow", mec="k")
-    axes[1].annotate(
-        name,
-        (u, v),
-        xytext=(6, -6),
-        textcoords="offset points",
-        color="w",
-        fontsize=8,
-        bbox=dict(fc="k", alpha=0.5, lw=0, pad=1),
-    )
+data = draw_baxter_views(axes, views)
 fig.tight_layout()
-
-
-# One long table (panel, item, quantity, value): the panels describe different things.
-rows = [
-    ("camera", view, key, float(val))
-    for view, r in (("robot", full), ("arm", arm))
-    for key, val in image_stats(r).items()
-]
-for k, name in enumerate(names):
-    rows += [
-        ("joints", name, "angle_rad", float(q[k])),
-        ("joints", name, "u_px", float(px[k, 0])),
-        ("joints", name, "v_px", float(px[k, 1])),
-    ]
-    rows += [("joints", name, f"{axis}_m", float(links[name][i])) for i, axis in enumerate("xyz")]
-rows += [("joints", "pen tip", f"{axis}_m", float(links["tip"][i])) for i, axis in enumerate("xyz")]
-data = pd.DataFrame(rows, columns=["panel", "item", "quantity", "value"])
 save_figure(fig, "fatigue_learning_fig03_baxter", data, p.output_dir)
 
 # %% [markdown]
@@ -107,4 +60,4 @@ save_figure(fig, "fatigue_learning_fig03_baxter", data, p.output_dir)
 # (long format: panel, item, quantity, value).
 
 # %%
-data.pivot_table(index="item", columns="quantity", values="value").loc[list(names)]
+data[data.panel == "joints"].pivot_table(index="item", columns="quantity", values="value")

@@ -257,3 +257,41 @@ def test_a_given_session_replaces_the_seed(learning):
         learn_session(0, session="session")
     with pytest.raises(ValueError, match="seed"):
         session_claim(-1)
+
+
+def test_rendered_views_of_baxter_and_the_scene():
+    import matplotlib.pyplot as plt
+
+    from repro.experiments.fatigue_learning import baxter_views, scene_views
+    from repro.plotting.fatigue_learning import draw_baxter_views, draw_scene_views
+
+    views = baxter_views(64, 48)
+    assert list(views.renders) == ["robot", "arm"]
+    assert views.renders["arm"].image.shape == (48, 64, 3)
+    assert len(views.labels) == 8 and "pen tip" in views.labels
+    rows = views.rows
+    assert list(rows.columns) == ["panel", "item", "quantity", "value"]
+    angles = rows[(rows.panel == "joints") & (rows.quantity == "angle_rad")]
+    assert len(angles) == 7 and np.all(np.isfinite(angles.value))
+    fractions = rows[rows.quantity == "foreground_fraction"].value
+    assert len(fractions) == 2 and np.all((fractions > 0) & (fractions < 1))
+    fig, axes = plt.subplots(1, 2)
+    assert draw_baxter_views(axes, views) is rows
+    assert len(axes[1].texts) == 8
+    plt.close(fig)
+
+    scene = scene_views(64, 48)
+    assert set(scene.labels) == {"O", "A", "B", "C"}
+    ik = scene.rows[scene.rows.quantity == "ik_error_m"].value.iloc[0]
+    assert ik < 1e-3  # the pen rests on O within 1 mm
+    path = scene.rows[scene.rows.panel == "path"]
+    assert set(path.quantity) == {"x_m", "y_m", "z_m", "u_px", "v_px"}
+    assert "foreground_fraction" not in set(scene.rows.quantity)
+    fig, axes = plt.subplots(1, 2)
+    draw_scene_views(axes, scene)
+    assert len(axes[1].get_lines()) == 1 and len(axes[1].texts) == 4
+    plt.close(fig)
+    with pytest.raises(ValueError, match="width"):
+        baxter_views(0, 10)
+    with pytest.raises(TypeError, match="views"):
+        draw_scene_views(axes, "views")

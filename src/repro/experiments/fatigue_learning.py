@@ -28,11 +28,12 @@ from repro.learning import (
 )
 from repro.mixture import literal_responsibilities
 from repro.sim.baxter import Baxter
-from repro.sim.scene import CIRCLES, poke_errors
+from repro.sim.scene import CIRCLES, TaskScene, poke_errors
 from repro.synthetic.demonstrations import (
     Demonstrations,
     make_demonstrations,
     path_deviation,
+    reference_path,
     tremor_band_power,
 )
 from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
@@ -680,3 +681,117 @@ def image_stats(render, *, foreground: bool = True) -> dict:
     if foreground:
         stats["foreground_fraction"] = 1 - np.all(image == image[0, 0], axis=2).mean()
     return {**stats, **render.camera}
+
+
+@dataclass(frozen=True)
+class RenderedViews:
+    """Two renders of Baxter and what they show (Figs. 3, 5).
+
+    Attributes
+    ----------
+    renders : view name -> :class:`repro.sim.baxter.Render`, in drawing order.
+    labels : point name -> (u, v) pixel position in the second view.
+    path_px : (n, 2) pixels of the reference pen path in the second view (Fig. 5), or ``None``.
+    rows : the figure's rows in long format: ``panel``, ``item``, ``quantity`` (with its unit),
+        ``value``.
+    """
+
+    renders: dict
+    labels: dict
+    path_px: np.ndarray | None
+    rows: pd.DataFrame
+
+
+_LONG = ["panel", "item", "quantity", "value"]
+
+
+def _camera_rows(renders: dict, foreground: bool) -> list:
+    return [
+        ("camera", view, key, float(val))
+        for view, r in renders.items()
+        for key, val in image_stats(r, foreground=foreground).items()
+    ]
+
+
+def _image_size(width, height) -> tuple[int, int]:
+    return as_int(width, "width", minimum=1), as_int(height, "height", minimum=1)
+
+
+def baxter_views(width: int = 720, height: int = 720) -> RenderedViews:
+    """Baxter in the IK rest pose with the pen, rendered whole and around the right arm (Fig. 3).
+
+    ``width``, ``height``: image size, px.  ``labels`` holds the seven joints (paper names) and the
+    pen tip; the rows give each view's camera and image statistics, and per joint its angle (rad),
+    link-frame position (m) and pixel position in the arm view.
+    """
+    width, height = _image_size(width, height)
+    with Baxter(visual=True) as robot:
+        robot.set_joints(robot.rest_pose)
+        # PyBullet's yaw: 0 looks from the robot's right side (-y), 90 from its front (+x).
+        full = robot.render(
+            width=width, height=height, target=(0.15, -0.05, -0.30), distance=2.9, yaw=70, pitch=-12
+        )
+        arm = robot.render(
+            width=width, height=height, target=(0.35, -0.40, 0.10), distance=1.5, yaw=20, pitch=-12
+        )
+        links, q, names = robot.link_positions(), robot.joints(), robot.paper_joint_names
+    px = arm.pixels(np.array([links[n] for n in (*names, "tip")]))
+    rows = _camera_rows({"robot": full, "arm": arm}, foreground=True)
+    for k, name in enumerate(names):
+        rows += [
+            ("joints", name, "angle_rad", float(q[k])),
+            ("joints", name, "u_px", float(px[k, 0])),
+            ("joints", name, "v_px", float(px[k, 1])),
+        ]
+        rows += [("joints", name, f"{axis}_m", float(links[name][i])) for i, axis in enumerate("xyz")]
+    rows += [("joints", "pen tip", f"{axis}_m", float(links["tip"][i])) for i, axis in enumerate("xyz")]
+    labels = {name: tuple(uv) for name, uv in zip((*names, "pen tip"), px)}
+    return RenderedViews({"robot": full, "arm": arm}, labels, None, pd.DataFrame(rows, columns=_LONG))
+
+
+def scene_views(width: int = 800, height: int = 600) -> RenderedViews:
+    """Baxter with the pen at rest on the obstacle O, the table and the circles, rendered wide and
+    close, with the clean reference pen path (Fig. 5).
+
+    ``width``, ``height``: image size, px.  ``labels`` holds O's top (the rest place), A, B, C; the
+    rows give each view's camera and image statistics, the scene's points (m, px), the cylinders of
+    O (m), the pen tip at rest with its IK error (m) and joint angles (rad), and the reference path
+    (s, m, px).
+    """
+    width, height = _image_size(width, height)
+    scene = TaskScene()
+    path = reference_path(scene, duration_s=20.0, fs=50.0)
+    with Baxter(visual=True, scene=scene) as robot:
+        rest = robot.inverse_kinematics(scene.rest_position)
+        robot.set_joints(rest.joints)
+        wide = robot.render(
+            width=width, height=height, target=(0.45, -0.30, -0.20), distance=2.3, yaw=110, pitch=-25
+        )
+        close = robot.render(
+            width=width, height=height, target=(0.66, -0.38, -0.12), distance=0.95, yaw=110, pitch=-38
+        )
+        tip, names = robot.tip_position(), robot.paper_joint_names
+    points = {"O": scene.rest_position, **scene.circle_centers}
+    px_path = close.pixels(path.tip)
+    px_points = close.pixels(np.array(list(points.values())))
+    rows = _camera_rows({"wide": wide, "close": close}, foreground=False)
+    for (name, xyz), (u, v) in zip(points.items(), px_points):
+        rows += [("scene", name, f"{axis}_m", float(xyz[i])) for i, axis in enumerate("xyz")]
+        rows += [("scene", name, "u_px", float(u)), ("scene", name, "v_px", float(v))]
+    for i, (radius, z0, z1) in enumerate(scene.cylinders()):
+        rows += [
+            ("scene", f"cylinder {i + 1}", "radius_m", radius),
+            ("scene", f"cylinder {i + 1}", "z_bottom_m", z0),
+            ("scene", f"cylinder {i + 1}", "z_top_m", z1),
+        ]
+    rows += [("pen", "tip", f"{axis}_m", float(tip[i])) for i, axis in enumerate("xyz")]
+    rows += [("pen", "tip", "ik_error_m", rest.error_m)]
+    rows += [("pen", name, "angle_rad", float(a)) for name, a in zip(names, rest.joints)]
+    track = pd.DataFrame(
+        {"t_s": path.times, **{f"{a}_m": path.tip[:, i] for i, a in enumerate("xyz")}, "u_px": px_path[:, 0]}
+    ).assign(v_px=px_path[:, 1])
+    long_path = track.melt(id_vars="t_s", var_name="quantity", value_name="value")
+    long_path = long_path.assign(panel="path", item="t=" + long_path.t_s.map("{:.2f}".format) + "s")
+    data = pd.concat([pd.DataFrame(rows, columns=_LONG), long_path[_LONG]], ignore_index=True)
+    labels = {name: tuple(uv) for name, uv in zip(points, px_points)}
+    return RenderedViews({"wide": wide, "close": close}, labels, px_path, data)

@@ -17,6 +17,7 @@ from matplotlib.patches import Ellipse
 from repro.experiments.fatigue_learning import (
     DemonstrationSummary,
     DTWExample,
+    RenderedViews,
     SessionClaim,
     SessionLearning,
     demonstration_traces,
@@ -264,3 +265,53 @@ def draw_demonstrations(fig, demos, summary: DemonstrationSummary, step: int) ->
         label="latent fatigue of the trial",
     )
     return traces.merge(summary.table, on="trial", how="left", validate="many_to_one")
+
+
+def _draw_renders(axes, views: RenderedViews, titles) -> list:
+    if not isinstance(views, RenderedViews):
+        raise TypeError(f"views must be RenderedViews, got {type(views).__name__}")
+    axes = _check_axes(axes, 2)
+    for ax, r, title in zip(axes, views.renders.values(), titles):
+        ax.imshow(r.image)
+        ax.set_title(title)
+        ax.set_axis_off()
+    return axes
+
+
+def draw_baxter_views(axes, views: RenderedViews) -> pd.DataFrame:
+    """Fig. 3 on two axes: the whole robot and the right arm with its seven joints and the pen tip
+    labelled.  Returns the rows (``views.rows``)."""
+    axes = _draw_renders(
+        axes, views, ("Baxter (rest pose, pen on the right gripper)", "right arm: the seven joints")
+    )
+    for name, (u, v) in views.labels.items():
+        axes[1].plot(u, v, "o", ms=4, color="yellow", mec="k")
+        label_box = dict(fc="k", alpha=0.5, lw=0, pad=1)
+        axes[1].annotate(
+            name, (u, v), xytext=(6, -6), textcoords="offset points", color="w", fontsize=8, bbox=label_box
+        )
+    return views.rows
+
+
+def draw_scene_views(axes, views: RenderedViews) -> pd.DataFrame:
+    """Fig. 5 on two axes: Baxter, the table and O; the close-up with the reference pen path and
+    the points O, A, B, C labelled.  Returns the rows (``views.rows``)."""
+    titles = ("Baxter, the table and the obstacle O", "pen at rest on O; the task path A → O → B → O → C → O")
+    axes = _draw_renders(axes, views, titles)
+    if views.path_px is not None:
+        axes[1].plot(views.path_px[:, 0], views.path_px[:, 1], color="cyan", lw=1.2, alpha=0.9)
+    for name, (u, v) in views.labels.items():
+        axes[1].annotate(
+            name,
+            (u, v),
+            xytext=(8, 8 if name != "O" else -14),
+            textcoords="offset points",
+            color="w",
+            fontsize=10,
+            weight="bold",
+            bbox=dict(fc="k", alpha=0.55, lw=0, pad=1.5),
+        )
+    image = list(views.renders.values())[1].image
+    axes[1].set_xlim(0, image.shape[1])
+    axes[1].set_ylim(image.shape[0], 0)
+    return views.rows
