@@ -125,7 +125,9 @@ def test_bad_input_raises():
         DMP(k=-1.0)
     with pytest.raises(ValueError, match="scaling"):
         DMP(scaling="nope")
-    with pytest.raises(ValueError, match="not fitted"):
+    from sklearn.exceptions import NotFittedError
+
+    with pytest.raises(NotFittedError, match="not fitted"):
         DMP().rollout(theta0=0.0, goal=0.0, tau=1.0, fs=100.0, amplitude=1.0)
     with pytest.raises(ValueError, match="forcing"):
         DMP().rollout(

@@ -29,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from sklearn.exceptions import NotFittedError
 
 from repro._checks import as_finite_float, as_float_array, as_int, as_positive_float, check_sampling_rate
 
@@ -99,7 +100,8 @@ class DMP:
     the holder of the gains of Eq. (2) that :meth:`rollout` integrates with an external forcing term
     (the GMR of the W-GMM).  So the constructor validates its gains at once (``c`` is the damping
     actually used).  It follows the other conventions: :meth:`fit` returns ``self`` and sets
-    attributes ending in ``_`` (``weights_``, ``targets_``).
+    attributes ending in ``_`` (``weights_``, ``targets_``); an unfitted DMP asked for its RBF
+    forcing term raises scikit-learn's ``NotFittedError`` (a ``ValueError``).
     """
 
     def __init__(
@@ -208,7 +210,7 @@ class DMP:
     def forcing(self, s) -> np.ndarray:
         """``f(s)`` of Eq. (4) with the fitted weights."""
         if not hasattr(self, "weights_"):
-            raise ValueError("this DMP is not fitted; call fit() or pass a forcing callable to rollout()")
+            raise NotFittedError("this DMP is not fitted; call fit() or pass a forcing callable to rollout()")
         s = as_float_array(s, "s", ndim=1)
         return self._basis(s) @ self.weights_
 
