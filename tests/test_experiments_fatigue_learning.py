@@ -136,7 +136,7 @@ def test_dtw_example():
     assert set(ex.trials) <= set(selection.trials.astype(int))
     assert np.any(ex.trials < selection.onset) and np.any(ex.trials > selection.onset)
     assert ex.table.dtw_distance_rad.iloc[0] == 0.0  # the reference against itself
-    assert not ex.table.touches_band.any()
+    assert not ex.table.touches_band.any() and not ex.alignment.any_touches_band
     b = ex.data[ex.data.panel == "b_dtw"]
     assert b.groupby("trial").size().nunique() == 1  # all on the reference's time base
 
