@@ -10,7 +10,7 @@ from repro.arbitration import STATES
 from repro.arbitration.control import (
     CartesianImpedanceController,
     ImpedanceGains,
-    _orientation_error,
+    _quaternion_error,
     impedance_force,
     reference_pose,
     stiffness_for_force,
@@ -42,7 +42,26 @@ def test_orientation_error_matches_scipy_rotvec():
         r_ref = Rotation.random(random_state=rng)
         r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
         expected = (r_ref * r.inv()).as_rotvec()
-        np.testing.assert_allclose(_orientation_error(r_ref.as_matrix(), r.as_matrix()), expected, atol=1e-9)
+        got = _quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat()))
+        np.testing.assert_allclose(got, expected, atol=1e-9)
+
+
+def test_impedance_force_torque_part_and_bad_input():
+    g = ImpedanceGains()
+    down = (1.0, 0.0, 0.0, 0.0)
+    tilted = tuple((Rotation.from_rotvec([0.1, 0.0, 0.0]) * Rotation.from_quat(down)).as_quat())
+    f = impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), g, q=tilted, w=[0.0, 0.0, 0.5], q_ref=down)
+    np.testing.assert_allclose(f[3:], [-g.k_rot * 0.1, 0.0, -g.d_rot * 0.5], atol=1e-9)
+    with pytest.raises(ValueError, match="x_ref"):
+        impedance_force(np.zeros(3), np.zeros(3), [0.0, np.nan, 0.0], g)
+    with pytest.raises(ValueError, match="v"):
+        impedance_force(np.zeros(3), np.zeros(2), np.zeros(3), g)
+    with pytest.raises(ValueError, match="together"):
+        impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), g, q=down)
+    with pytest.raises(ValueError, match="unit quaternion"):
+        impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), g, q=(1, 1, 0, 0), w=np.zeros(3), q_ref=down)
+    with pytest.raises(TypeError, match="gains"):
+        impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), {"k_z": 1.0})
 
 
 def test_gains_reject_negative_and_non_numbers():
@@ -85,20 +104,6 @@ def test_static_impedance_force_equals_k_z_times_penetration_at_every_level():
             np.testing.assert_allclose(ctrl.last["x"], [0.0, -0.5657, 0.059], atol=2e-3)
 
 
-def test_quaternion_error_matches_matrix_form():
-    from repro.arbitration.control import _quaternion_error
-
-    rng = np.random.default_rng(4)
-    for _ in range(20):
-        r_ref = Rotation.random(random_state=rng)
-        r = Rotation.from_rotvec(rng.normal(size=3) * 0.8) * r_ref
-        np.testing.assert_allclose(
-            _quaternion_error(tuple(r_ref.as_quat()), tuple(r.as_quat())),
-            _orientation_error(r_ref.as_matrix(), r.as_matrix()),
-            atol=1e-9,
-        )
-
-
 def test_null_space_torque_adds_no_end_point_wrench():
     """tau_null lies in the null space of J (so J^{+T} tau_null = 0) and the posture spring acts."""
     with IiwaScene() as scene:
@@ -114,3 +119,82 @@ def test_null_space_torque_adds_no_end_point_wrench():
         np.testing.assert_allclose(
             n, np.linalg.svd(jac)[2][-1] * np.sign(n @ np.linalg.svd(jac)[2][-1]), atol=1e-9
         )
+
+
+def test_command_rejects_nan_and_out_of_range_authority():
+    """a is the robot's share of the force, in [0, 1]: NaN gave NaN torques and 5.0 put the
+    reference 0.94 m below the surface; both must raise, as robot_force does."""
+    with IiwaScene() as scene:
+        ctrl = CartesianImpedanceController(scene)
+        for bad in (float("nan"), 5.0, -0.1, float("inf")):
+            with pytest.raises(ValueError, match="a must lie in"):
+                ctrl.command(bad)
+            with pytest.raises(ValueError, match="a must lie in"):
+                ctrl.robot_force(bad)
+        with pytest.raises(TypeError, match="a"):
+            ctrl.command("half")
+        assert np.all(np.isfinite(ctrl.command(1)))  # an int in range is fine
+
+
+class _FakeScene:
+    """A duck-typed scene without physics: fixed joint state, Jacobian, TCP pose and bias."""
+
+    def __init__(self, rng):
+        self.q = rng.normal(0, 0.5, 7).tolist()
+        self.qd = rng.normal(0, 0.2, 7).tolist()
+        self.jac = rng.normal(0, 0.3, (6, 7))
+        self.x = (0.01, -0.56, 0.07)
+        self.quat = tuple(
+            (Rotation.from_rotvec([0.05, -0.02, 0.1]) * Rotation.from_quat((1, 0, 0, 0))).as_quat()
+        )
+        self.bias = rng.normal(0, 1.0, 7).tolist()
+        self.q_home = self.q
+        self.surface_height = 0.059
+        self.tool_down_quaternion = (1.0, 0.0, 0.0, 0.0)
+
+        class _Description:
+            torque_limits = (1e6,) * 7
+
+        self.description = _Description()
+
+    def joint_state(self):
+        return self.q, self.qd
+
+    def jacobian(self, q):
+        return self.jac
+
+    def tcp_pose(self):
+        return self.x, self.quat
+
+    def inverse_dynamics(self, q, qd):
+        return self.bias
+
+
+def test_controller_is_the_impedance_law_on_any_scene():
+    """tau = J^T F + h + N tau_null with F = impedance_force(...) (Eq. 3-4): the controller takes
+    the scene as an argument and computes its wrench with the one law."""
+    scene = _FakeScene(np.random.default_rng(5))
+    ctrl = CartesianImpedanceController(scene)
+    a = 0.6
+    tau = ctrl.command(a)
+    twist = scene.jac @ np.asarray(scene.qd)
+    wrench = impedance_force(
+        scene.x, twist[:3], reference_pose(a), ctrl.gains, q=scene.quat, w=twist[3:], q_ref=(1, 0, 0, 0)
+    )
+    np.testing.assert_allclose(ctrl.last["wrench"], wrench, rtol=1e-12, atol=1e-12)
+    tau_null = np.asarray(ctrl.last["tau_null"])
+    np.testing.assert_allclose(scene.jac @ tau_null, 0.0, atol=1e-9)
+    np.testing.assert_allclose(tau, wrench @ scene.jac + np.asarray(scene.bias) + tau_null, rtol=1e-12)
+
+
+def test_control_module_does_not_need_the_physics_engine():
+    """repro.arbitration.control imports without pybullet (the layer below the robot)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; sys.modules['pybullet'] = None\n"
+        "import repro.arbitration.control as c\n"
+        "assert not any(m == 'pybullet' or m.startswith('repro.sim') for m in sys.modules if sys.modules[m])\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)

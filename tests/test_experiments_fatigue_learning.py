@@ -80,7 +80,7 @@ def test_select_trials_estimates_the_onset_from_semg_and_splits_three_and_three(
     with pytest.raises(ValueError, match="scheme"):
         select_trials(session, scheme="factors")
     with pytest.raises(ValueError, match="band"):
-        select_trials(session, band=0)
+        select_trials(session, band="lowest")
     with pytest.raises(TypeError, match="channel"):
         select_trials(session, channel=1.5)
     # another channel, band or window changes the measured onset (the knobs reach the chain)

@@ -13,18 +13,11 @@ MAX_LINES = 80
 
 #: Functions still over the limit, to be split (empty when the library is clean).
 KNOWN_LONG = {
-    "experiments/closed_loop.py:run_experiment",
-    "fatigue/onset.py:trial_weights",
     "synthetic/human.py:skeleton_stream",
 }
 
 #: Notebooks that still define functions, to be moved into the library (empty when clean).
-KNOWN_DEFS = {
-    "arbitration_fig03_fsm",
-    "arbitration_fig06_pre_experiment",
-    "fatigue_learning_fig01_subbands",
-    "fatigue_learning_fig02_instantaneous_frequency",
-}
+KNOWN_DEFS: set[str] = set()
 
 
 def _functions():

@@ -94,6 +94,62 @@ def check_nonnegative_fields(obj, names, *, why: str = "") -> None:
             raise ValueError(f"{name} must be >= 0{why}, got {value!r}")
 
 
+def check_vector(values, n: int, name: str) -> list:
+    """Return ``values`` as a list of ``n`` finite floats (the form the physics engine takes).
+
+    Cheap enough for a kHz loop: a list (or tuple, or float array) of floats costs one ``sum``
+    (a NaN or inf anywhere makes the sum non-finite); anything else takes the element-wise path.
+    A NaN, an infinity, a wrong length or a non-number raise naming ``name``.
+    """
+    kind = type(values)
+    if kind is np.ndarray and values.ndim == 1 and values.dtype.kind == "f":
+        values, kind = values.tolist(), list
+    if (kind is list or kind is tuple) and len(values) == n:
+        try:
+            total = sum(values)
+        except TypeError:
+            total = None
+        if type(total) is float and total - total == 0.0:
+            return values if kind is list else list(values)
+    return _check_vector_slow(values, n, name)
+
+
+def _check_vector_slow(values, n: int, name: str) -> list:
+    if isinstance(values, (str, bytes)) or values is None:
+        raise TypeError(f"{name} must be a sequence of {n} numbers, got {type(values).__name__}")
+    if isinstance(values, np.ndarray) and values.ndim != 1:
+        raise ValueError(f"{name} must be a flat vector of {n} numbers, got shape {values.shape}")
+    try:
+        out = [float(v) for v in values]
+    except TypeError:
+        raise TypeError(f"{name} must be a sequence of {n} numbers, got {type(values).__name__}") from None
+    except ValueError as exc:
+        raise TypeError(f"{name} must hold numbers: {exc}") from None
+    if len(out) != n:
+        raise ValueError(f"{name} must have {n} components, got {len(out)}")
+    bad = sum(1 for v in out if not abs(v) <= 1.7976931348623157e308)
+    if bad:
+        raise ValueError(f"{name} contains {bad} NaN or infinite value(s)")
+    return out
+
+
+def signal_and_rate(x, fs, name: str = "x"):
+    """Return ``(samples, fs)`` of ``x``: an array with an explicit ``fs`` (Hz), or a recording.
+
+    A recording is any object with ``.emg`` ((samples, channels) array) and ``.fs`` (Hz), e.g.
+    ``repro.io.MyoRecording``; its rate is used, and an ``fs`` given beside it must agree with it.
+    Returns the samples unconverted (the caller checks their shape) and the rate as a float.
+    """
+    if hasattr(x, "emg") and hasattr(x, "fs"):
+        rate = check_sampling_rate(x.fs, f"{name}.fs")
+        if fs is not None and check_sampling_rate(fs) != rate:
+            raise ValueError(f"fs={fs!r} Hz disagrees with {name}.fs={rate:g} Hz of the recording")
+        return x.emg, rate
+    if fs is None:
+        raise TypeError(f"fs (Hz) is required when {name} is an array, not a recording with .emg and .fs")
+    return x, check_sampling_rate(fs)
+
+
 def as_finite_float(value, name: str) -> float:
     """Return ``value`` as a finite float (any sign)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
