@@ -82,7 +82,7 @@ def _demonstrations(seed: int, severity: float, fs: float):
         "warp": (0.05, 0.25 * severity),
         "twist_rad": (0.02, 0.08 * severity),
     }
-    return make_demonstrations(make_session(seed), rate_hz=fs, **scaled)
+    return make_demonstrations(make_session(seed), fs=fs, **scaled)
 
 
 def _selection(seed: int, scheme: str):
@@ -139,7 +139,7 @@ def weighting_view(
         comparison = compare_weighting(
             [demos.joints[t - 1] for t in chosen],
             weights,
-            dt=1.0 / fs,
+            fs=fs,
             clean_reference=demos.reference_joints,
             tip_path=robot.tip_path,
             n_components=n_components,
