@@ -295,3 +295,21 @@ def test_rendered_views_of_baxter_and_the_scene():
         baxter_views(0, 10)
     with pytest.raises(TypeError, match="views"):
         draw_scene_views(axes, "views")
+
+
+def test_claim_over_seeds_parallel_and_cached_equals_serial(tmp_path, monkeypatch):
+    """The Fig. 10 sweep through the runner (2 processes, cache) gives the serial rows exactly."""
+    import numpy as np
+    import pandas as pd
+
+    from repro.experiments.fatigue_learning import claim_over_seeds, session_claim
+
+    monkeypatch.setenv("REPRO_CACHE", str(tmp_path / "cache"))
+    kwargs = dict(fs=25.0, check_obstacle=False)
+    serial = pd.DataFrame([session_claim(s, **kwargs).summary() for s in (0, 1)])
+    parallel = claim_over_seeds([0, 1], jobs=2, cache=True, **kwargs)
+    pd.testing.assert_frame_equal(parallel, serial)
+    again = claim_over_seeds([0, 1], jobs=1, cache=True, **kwargs)  # read back from the cache
+    pd.testing.assert_frame_equal(again, serial)
+    assert any((tmp_path / "cache").rglob("*")), "the sweep stored nothing in the cache"
+    assert np.isfinite(serial["ratio_pen"]).all()

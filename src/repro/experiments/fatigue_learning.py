@@ -1214,12 +1214,26 @@ def session_claim(
     )
 
 
-def claim_over_seeds(seeds, **kwargs) -> pd.DataFrame:
-    """:func:`session_claim` on every seed; one :meth:`SessionClaim.summary` row per seed."""
+def claim_summary(seed: int, **kwargs) -> dict:
+    """:meth:`SessionClaim.summary` of :func:`session_claim` for one seed (one sweep point)."""
+    return session_claim(seed, **kwargs).summary()
+
+
+def claim_over_seeds(seeds, *, jobs: int | None = None, cache: bool = True, **kwargs) -> pd.DataFrame:
+    """:func:`session_claim` on every seed; one :meth:`SessionClaim.summary` row per seed.
+
+    The seeds run in parallel through :func:`repro.runner.sweep` (``jobs`` workers, default
+    ``$REPRO_JOBS`` or all cores) and, with ``cache``, each seed's row is stored under
+    ``build/cache/`` keyed by its arguments and the library source it runs.  ``kwargs`` go to
+    :func:`session_claim`.
+    """
+    from repro.runner import sweep  # noqa: PLC0415 (joblib workers start only when a sweep runs)
+
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
     if not seeds:
         raise ValueError("seeds must not be empty")
-    return pd.DataFrame([session_claim(s, **kwargs).summary() for s in seeds])
+    rows = sweep(claim_summary, [{"seed": s, **kwargs} for s in seeds], jobs=jobs, cache=cache, desc="seeds")
+    return pd.DataFrame(rows)
 
 
 #: Columns of the sweep table of Fig. 10.
