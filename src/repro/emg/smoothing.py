@@ -1,0 +1,81 @@
+"""Generic causal smoothing of sampled signals: a moving average, batch and streaming.
+
+It sits in the signals layer (beside the EMG envelope filters, which are causal streaming filters
+too) because nothing in it is specific to a metric: paper 2 smooths the normalised manipulability
+with it (App. B), and any other sampled signal can use it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from repro._checks import as_float_array, as_int
+
+__all__ = ["moving_average", "MovingAverage"]
+
+
+def moving_average(x, window=300) -> np.ndarray:
+    """Causal moving average over the last ``window`` samples along axis 0.
+
+    Paper 2, App. B smooths the normalised manipulability over 300 values with it.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels) finite values, any unit.
+    window : number of samples averaged (>= 1); the first ``window - 1`` outputs average the
+        samples seen so far.
+
+    Returns
+    -------
+    Array shaped like ``x``, same unit.
+    """
+    arr = as_float_array(x, "x", ndim=(1, 2))
+    window = as_int(window, "window", minimum=1)
+    c = np.cumsum(arr, axis=0)
+    if not np.isfinite(c[-1]).all():
+        raise ValueError("x is too large to average: its running sum overflows")
+    out = c.copy()
+    out[window:] = c[window:] - c[:-window]
+    counts = np.minimum(np.arange(1, len(arr) + 1), window).astype(float)
+    return out / (counts if arr.ndim == 1 else counts[:, None])
+
+
+class MovingAverage:
+    """Streaming form of :func:`moving_average` (same numbers, sample by sample).
+
+    Parameters
+    ----------
+    window : number of samples averaged (>= 1).
+    """
+
+    def __init__(self, window=300):
+        self.window = as_int(window, "window", minimum=1)
+        self._buf = np.zeros(self.window)
+        self._n = 0
+        self._sum = 0.0
+
+    def update(self, x: float) -> float:
+        """Add one value; returns the mean of the last ``window`` values."""
+        x = float(x)
+        if not np.isfinite(x):
+            raise ValueError(f"x must be finite, got {x!r}")
+        i = self._n % self.window
+        total = self._sum - self._buf[i] if self._n >= self.window else self._sum
+        total += x
+        if not math.isfinite(total):
+            # checked before the state changes: an overflowed sum would poison every later mean
+            raise ValueError(f"x={x!r} is too large to average: the running sum overflows")
+        self._buf[i] = x
+        self._sum = total
+        self._n += 1
+        if self._n % (64 * self.window) == 0:
+            self._sum = float(self._buf.sum())  # bound the round-off of the running sum
+        return self._sum / min(self._n, self.window)
+
+    def reset(self) -> None:
+        """Forget every sample (as after construction)."""
+        self._buf[:] = 0.0
+        self._n = 0
+        self._sum = 0.0

@@ -1,0 +1,116 @@
+"""Online manipulability, one Kinect frame at a time (paper 2, App. B; 30 Hz)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from repro._checks import as_float_array, as_positive_float
+from repro.emg.smoothing import MovingAverage
+from repro.manipulability.chain import kinect_chain_raw
+from repro.manipulability.ellipsoid import DEFAULT_FLOOR
+from repro.manipulability.normalization import DEFAULT_SLOPE, MODEL_CENTER, normalize_manipulability
+
+__all__ = ["ManipulabilitySample", "ManipulabilityEstimator"]
+
+
+@dataclass(frozen=True)
+class ManipulabilitySample:
+    """One output of :class:`ManipulabilityEstimator`.
+
+    ``m`` (moving average of the normalised value, what the arbitration uses), ``m_norm``,
+    ``m_raw`` (rad/m) and ``held`` (this frame was a dropout; values held).  Before the first valid
+    frame all values are ``None`` (not measured).
+    """
+
+    m: float | None
+    m_norm: float | None
+    m_raw: float | None
+    held: bool
+
+
+class ManipulabilityEstimator:
+    """Online manipulability from one Kinect frame at a time (paper 2, App. B; 30 Hz).
+
+    Each :meth:`update` takes the Kinect-frame right shoulder, elbow and wrist (and optionally the
+    left shoulder) of one frame and returns a :class:`ManipulabilitySample`; a frame with NaN
+    (dropout) holds the previous values.  It runs the batch chain's own code on each frame
+    (:func:`~repro.manipulability.chain.kinect_chain_raw`), carrying the held humeral rotation from
+    frame to frame, so its numbers are those of :func:`skeleton_manipulability` frame by frame once
+    a valid frame has been seen (before that: ``None``, not measured).
+
+    Parameters are those of :func:`skeleton_manipulability`: ``window`` (frames), ``center``,
+    ``slope`` (sigmoid; ``center=None`` is :data:`MODEL_CENTER`), ``direction``, ``floor`` (m/rad),
+    ``upper_arm_m``, ``forearm_m`` (m; None = measured).
+    """
+
+    def __init__(
+        self,
+        *,
+        window=300,
+        center=None,
+        slope=DEFAULT_SLOPE,
+        direction=(0.0, 0.0, 1.0),
+        floor=DEFAULT_FLOOR,
+        upper_arm_m=None,
+        forearm_m=None,
+    ):
+        self.center = MODEL_CENTER if center is None else float(as_float_array(center, "center", ndim=0))
+        self.slope = as_positive_float(slope, "slope")
+        self.direction = as_float_array(direction, "direction", ndim=1)
+        self.floor = as_positive_float(floor, "floor")
+        self.upper_arm_m = None if upper_arm_m is None else as_positive_float(upper_arm_m, "upper_arm_m")
+        self.forearm_m = None if forearm_m is None else as_positive_float(forearm_m, "forearm_m")
+        self._avg = MovingAverage(window)
+        self._last: tuple[float, float] | None = None
+        self._q3 = 0.0  # last observed humeral rotation (held while the elbow is straight)
+        self.last = ManipulabilitySample(None, None, None, True)
+
+    def update(
+        self, shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect=None
+    ) -> ManipulabilitySample:
+        """Process one skeleton frame ((3,) Kinect-frame positions, m; any NaN = dropout)."""
+        names = ("shoulder_kinect", "elbow_kinect", "wrist_kinect", "left_shoulder_kinect")
+        joints = (shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect)
+        pts = [as_float_array(p, n, finite=False) for n, p in zip(names, joints) if p is not None]
+        if any(p.shape != (3,) for p in pts):
+            raise ValueError(f"each joint must be a (3,) position, got {[p.shape for p in pts]}")
+        stack = np.stack(pts)
+        if np.isinf(stack).any():
+            raise ValueError("a joint position is infinite (a dropout is NaN)")
+        held = not np.isfinite(stack).all()
+        if held:
+            if self._last is None:
+                self.last = ManipulabilitySample(None, None, None, True)
+                return self.last
+            m_raw, m_norm = self._last
+        else:
+            m_raw = self._frame(stack)
+            m_norm = normalize_manipulability(m_raw, self.center, self.slope)
+            self._last = (m_raw, m_norm)
+        self.last = ManipulabilitySample(self._avg.update(m_norm), m_norm, m_raw, held)
+        return self.last
+
+    def _frame(self, stack: np.ndarray) -> float:
+        """Raw m of one valid frame through the batch chain; advances the held rotation."""
+        q, m = kinect_chain_raw(
+            stack[0:1],
+            stack[1:2],
+            stack[2:3],
+            stack[3:4] if len(stack) == 4 else None,
+            upper_arm_m=self.upper_arm_m,
+            forearm_m=self.forearm_m,
+            direction=self.direction,
+            floor=self.floor,
+            rotation_if_straight=self._q3,
+        )
+        self._q3 = float(q[0, 2])
+        return float(m[0])
+
+    def reset(self) -> None:
+        """Forget every frame (as after construction)."""
+        self._avg.reset()
+        self._last = None
+        self._q3 = 0.0
+        self.last = ManipulabilitySample(None, None, None, True)
