@@ -20,7 +20,7 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
     x = np.random.default_rng(0).standard_normal((int(seconds * FS), CH)) * 0.1
     edges = list(range(0, x.shape[0] + 1, chunk))
     chunks = [x[a:b] for a, b in zip(edges[:-1], edges[1:])]
-    dt = chunk / FS
+    rate_hz = FS / chunk  # one update per chunk
     mvc = np.full(CH, 0.2)
 
     def ours():
@@ -28,7 +28,7 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
         model = FatigueModel(fatigue_capacity(40.0), 0.1)
         model.reset(np.zeros(CH))
         for c in chunks:
-            model.update(env.process_activation(c)[-1], dt)
+            model.update(env.process_activation(c)[-1], rate_hz=rate_hz)
 
     hp = signal.butter(2, 20.0, "highpass", fs=FS, output="sos")
     lp = signal.butter(2, 2.0, "lowpass", fs=FS, output="sos")
@@ -43,7 +43,7 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
             e, zl = signal.sosfilt(lp, np.abs(y), axis=0, zi=zl)
             a = np.clip(e[-1] / mvc, 0, 1)
             f = a >= 0.05
-            k = np.exp(-np.where(f, a, 0.1) * dt / cap)
+            k = np.exp(-np.where(f, a, 0.1) / (rate_hz * cap))
             v = np.where(f, 1 - (1 - v) * k, v * k)
 
     return best_time(ours, repeat=3) / seconds, best_time(peer, repeat=3) / seconds

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from repro.emg import StreamingEnvelope, activation, envelope_filters, linear_envelope
+from repro.emg import StreamingEnvelope, activation, envelope_filters, linear_envelope, remove_offset
 from repro.synthetic.human import hold_profile, synthesize_emg
 
 FS = 1500.0
@@ -91,9 +91,37 @@ def test_bad_input():
     st = StreamingEnvelope(FS, n_channels=2)
     with pytest.raises(ValueError, match="NaN"):
         st.process(np.array([[0.0, np.nan]]))
+    with pytest.raises(ValueError, match="NaN"):
+        st.process(np.array([[0.0, np.inf]]))
     with pytest.raises(ValueError, match="channels"):
         st.process(np.zeros((5, 3)))
     with pytest.raises(ValueError, match="mvc"):
         StreamingEnvelope(FS, mvc=0.0)
     with pytest.raises(ValueError, match="highpass_hz"):
         envelope_filters(FS, highpass_hz=0.0)
+
+
+def test_huge_chunk_is_rejected_before_it_touches_the_state():
+    rng = np.random.default_rng(3)
+    x = rng.standard_normal((64, 2))
+    ref = StreamingEnvelope(FS, n_channels=2)
+    expected = ref.process(x)
+    st = StreamingEnvelope(FS, n_channels=2)
+    with pytest.raises(ValueError, match="chunk"):
+        st.process(np.full((8, 2), 1e308))  # finite, but its filtering overflows
+    with pytest.raises(ValueError, match="chunk"):
+        st.process(np.full((8, 2), -1e200))
+    # the state is untouched: later chunks give the numbers of a fresh filter
+    np.testing.assert_allclose(st.process(x), expected, rtol=0, atol=0)
+    assert st.n_seen == 64
+    with pytest.raises(ValueError, match="x holds"):
+        linear_envelope(np.full(100, 1e308), FS)
+
+
+def test_remove_offset():
+    x = np.random.default_rng(4).standard_normal((500, 3))
+    np.testing.assert_allclose(remove_offset(x + [5.0, -2.0, 1e3]), remove_offset(x), atol=1e-12)
+    np.testing.assert_allclose(remove_offset(x).mean(axis=0), 0.0, atol=1e-15)
+    assert remove_offset(x[:, 0]).shape == (500,)
+    with pytest.raises(ValueError, match="x contains"):
+        remove_offset(np.array([0.0, np.nan]))

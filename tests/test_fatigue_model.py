@@ -67,11 +67,11 @@ def test_streaming_equals_batch_and_multichannel():
     model = FatigueModel(fatigue_capacity(94.6), 0.1)
     batch = model.simulate(a, 1500.0, v0=np.array([0.0, 0.2, 0.5]))
     model.reset(np.array([0.0, 0.2, 0.5]))
-    stream = np.array([model.update(row, 1 / 1500.0) for row in a])
+    stream = np.array([model.update(row, rate_hz=1500.0) for row in a])
     np.testing.assert_allclose(stream, batch, rtol=0, atol=1e-13)
     # scalar streaming (fast path) and chunk-wise streaming
     single = FatigueModel(fatigue_capacity(94.6), 0.1)
-    s1 = np.array([single.update(float(x), 1 / 1500.0) for x in a[:, 0]])
+    s1 = np.array([single.update(float(x), rate_hz=1500.0) for x in a[:, 0]])
     single.reset()
     s2 = np.concatenate([single.update_chunk(a[i : i + 8, 0], 1500.0) for i in range(0, 3000, 8)])
     np.testing.assert_allclose(s1, batch[:, 0], atol=1e-13)
@@ -82,9 +82,9 @@ def test_streaming_equals_batch_and_multichannel():
 def test_threshold_switches_modes():
     model = FatigueModel(2.0, 0.5, threshold=0.1)
     model.reset(0.5)
-    assert model.update(0.0999, 1.0) < 0.5  # recovery below the threshold
+    assert model.update(0.0999, rate_hz=1.0) < 0.5  # recovery below the threshold
     model.reset(0.5)
-    assert model.update(0.1, 1.0) > 0.5  # fatigue at the threshold (A >= A_th)
+    assert model.update(0.1, rate_hz=1.0) > 0.5  # fatigue at the threshold (A >= A_th)
 
 
 def test_calibrate_mvc_recovers_truth():
@@ -119,11 +119,15 @@ def test_bad_input():
         FatigueModel(1.0, 0.1, threshold=1.5)
     model = FatigueModel(1.0, 0.1)
     with pytest.raises(ValueError, match="activation"):
-        model.update(1.2, 0.01)
+        model.update(1.2, rate_hz=100.0)
     with pytest.raises(ValueError, match="activation"):
-        model.update(float("nan"), 0.01)
-    with pytest.raises(ValueError, match="dt"):
-        model.update(0.3, 0.0)
+        model.update(float("nan"), rate_hz=100.0)
+    with pytest.raises(ValueError, match="rate_hz"):
+        model.update(0.3, rate_hz=0.0)
+    with pytest.raises(ValueError, match="rate_hz"):
+        model.update(0.3, rate_hz=float("inf"))
+    with pytest.raises(TypeError):
+        model.update(0.3, 0.01)  # a time step in the rate's place fails loudly
     with pytest.raises(ValueError, match="activation"):
         model.simulate(np.array([0.1, np.nan]), 100.0)
     with pytest.raises(ValueError, match="mvc"):
@@ -134,3 +138,30 @@ def test_bad_input():
         calibrate_mvc([np.array([0.0, np.nan, 0.0])], 1500.0)
     with pytest.raises(ValueError, match="fs"):
         calibrate_mvc([np.ones(100)], 30.0)
+
+
+def test_update_rate_is_one_period_and_matches_step_factors():
+    model = FatigueModel(2.0, 0.5, threshold=0.1)
+    v = model.update(0.4, rate_hz=4.0)  # one period of 0.25 s at A = 0.4
+    assert v == pytest.approx(1.0 - np.exp(-0.4 * 0.25 / 2.0), rel=1e-14)
+    factor, fatiguing = model.step_factors(np.array([0.4, 0.05]), rate_hz=4.0)
+    np.testing.assert_allclose(factor, np.exp(-np.array([0.4, 0.5]) * 0.25 / 2.0), rtol=1e-14)
+    assert fatiguing.tolist() == [True, False]
+    # per-channel updates agree with the scalar path
+    multi = FatigueModel(2.0, 0.5, threshold=0.1)
+    multi.reset(np.zeros(2))
+    out = multi.update(np.array([0.4, 0.05]), rate_hz=4.0)
+    assert out[0] == pytest.approx(v, rel=1e-14) and out[1] == 0.0
+
+
+def test_calibrate_mvc_ignores_a_dc_offset():
+    ses = mvc_session("latissimus_dorsi", seed=0)
+    clean = calibrate_mvc(ses.trials, ses.fs)
+    offset = calibrate_mvc([t + 5.0 for t in ses.trials], ses.fs)
+    # before the offset was removed, the high-pass transient of the +5 step read 0.214 mV
+    assert offset.mvc == pytest.approx(clean.mvc, rel=1e-9)
+    assert 0.95 * ses.mvc < offset.mvc < 1.15 * ses.mvc
+    raw = calibrate_mvc([t + 5.0 for t in ses.trials], ses.fs, remove_offset=False)
+    assert raw.mvc > 2 * ses.mvc  # the defect the offset removal fixes, still visible without it
+    with pytest.raises(TypeError, match="remove_offset"):
+        calibrate_mvc(ses.trials, ses.fs, remove_offset="yes")

@@ -92,3 +92,18 @@ def check_nonnegative_fields(obj, names, *, why: str = "") -> None:
             raise TypeError(f"{name} must be a finite real number, got {value!r}")
         if value < 0:
             raise ValueError(f"{name} must be >= 0{why}, got {value!r}")
+
+
+def check_max_abs(arr: np.ndarray, name: str, limit: float) -> np.ndarray:
+    """Return ``arr`` if every ``|value| <= limit``; else ``ValueError`` naming ``name``.
+
+    For inputs that are finite but so large that a filter's state or a sum of them overflows (a
+    sample of 1e308 is finite, twice it is not).  NaN fails the comparison and is rejected too.
+    """
+    peak = float(np.abs(arr).max()) if arr.size else 0.0
+    if not peak <= limit:
+        raise ValueError(
+            f"{name} holds a NaN, infinite or too large value (max |value| = {peak:g} > {limit:g}): "
+            "the filters' state would overflow"
+        )
+    return arr

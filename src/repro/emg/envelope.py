@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
-from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate
+from repro._checks import as_float_array, as_int, as_positive_float, check_max_abs, check_sampling_rate
 
 __all__ = [
     "EnvelopeFilters",
@@ -28,7 +28,14 @@ __all__ = [
     "linear_envelope",
     "activation",
     "StreamingEnvelope",
+    "MAX_ABS_SAMPLE",
+    "remove_offset",
 ]
+
+#: Largest |sample| the envelope chain accepts, in the input's unit.  The filters' gains are of
+#: order one, so below this the states, outputs and their squares stay far from overflow (1e308 is
+#: finite but its filtered transient is not); no amplifier's output comes near it in any unit.
+MAX_ABS_SAMPLE = 1e150
 
 #: Chunks up to this many samples use precomputed block matrices (fast, per-call cost of a few
 #: small matrix products); longer chunks go through ``sosfilt`` with the same state.
@@ -78,7 +85,7 @@ def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeF
 
 def _as_samples(x, name: str) -> tuple[np.ndarray, bool]:
     """(samples,) or (samples, channels) float array, finite; returns (2-D array, was_1d)."""
-    arr = as_float_array(x, name, ndim=(1, 2), min_samples=1)
+    arr = check_max_abs(as_float_array(x, name, ndim=(1, 2), min_samples=1), name, MAX_ABS_SAMPLE)
     if arr.ndim == 1:
         return arr[:, None], True
     return arr, False
@@ -125,6 +132,27 @@ def activation(envelope, mvc) -> np.ndarray:
         raise ValueError(f"mvc has {mvc_arr.shape[0]} channel value(s) but envelope has shape {env.shape}")
     out = np.clip(env / mvc_arr, 0.0, 1.0)
     return float(out) if out.ndim == 0 else out
+
+
+def remove_offset(x) -> np.ndarray:
+    """Subtract each channel's mean: the DC offset of an electrode or amplifier.
+
+    The causal high-pass of :func:`linear_envelope` starts from rest, so an offset present from the
+    first sample enters as a step whose transient the envelope reads as a contraction; removing the
+    offset first (as EMG practice does on recorded trials) makes the envelope of ``x + c`` equal
+    the envelope of ``x`` for any constant ``c``.
+
+    Parameters
+    ----------
+    x : (samples,) or (samples, channels) raw EMG, any unit.
+
+    Returns
+    -------
+    ``x`` minus its mean along axis 0, same shape and unit.
+    """
+    arr, was_1d = _as_samples(x, "x")
+    out = arr - arr.mean(axis=0)
+    return out[:, 0] if was_1d else out
 
 
 class _BlockFilter:
@@ -275,9 +303,9 @@ class StreamingEnvelope:
             )
         if x.shape[0] == 0:
             raise ValueError("chunk is empty")
-        if not np.isfinite(x).all():
-            # checked before filtering: a NaN in the state would poison every later output
-            raise ValueError("chunk contains NaN or infinite samples")
+        # checked before filtering: a NaN, or a finite sample whose filtering overflows, would
+        # poison the state and so every later output
+        check_max_abs(x, "chunk", MAX_ABS_SAMPLE)
         return x, kind
 
     @staticmethod

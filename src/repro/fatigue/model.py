@@ -109,35 +109,55 @@ class FatigueModel:
             raise ValueError(f"v0 must lie in [0, 1], got {v0!r}")
         self.state = float(v) if v.ndim == 0 else v.copy()
 
-    def step_factors(self, activation, dt):
-        """Per-step factors ``(a, fatiguing)``: ``V' = 1 - (1 - V) a`` if fatiguing else ``V a``."""
+    def step_factors(self, activation, *, rate_hz):
+        """Per-step factors ``(a, fatiguing)`` of Eq. (10)'s exact step at ``rate_hz`` (Hz).
+
+        ``V' = 1 - (1 - V) a`` where ``fatiguing`` (A >= A_th), else ``V' = V a``.
+        """
+        rate_hz = check_sampling_rate(rate_hz, "rate_hz")
+        return self._factors(_activation_array(activation), 1.0 / rate_hz)
+
+    def _factors(self, activation, dt: float):
         fatiguing = activation >= self.threshold
         rate = np.where(fatiguing, activation, self.recovery_rate)
         return np.exp(-rate * (dt / self.capacity)), fatiguing
 
-    def update(self, activation, dt):
-        """Advance the streaming state by ``dt`` seconds with ``activation`` held; returns V.
+    def update(self, activation, *, rate_hz):
+        """Advance the streaming state by one loop period ``1 / rate_hz`` with ``activation`` held.
+
+        Eq. (10), exact step.  ``rate_hz`` is keyword-only: it is a rate, not a time step, and a
+        time step passed in its place must fail loudly rather than mean a period of 1/dt seconds.
 
         Parameters
         ----------
         activation : A in [0, 1], a float or one value per channel (channels,).
-        dt : time step, s (> 0), e.g. 1/200 for the 200 Hz control loop.
+        rate_hz : the loop's update rate, Hz (> 0), e.g. 200 for the paper's control loop; a loop
+            whose periods vary passes the rate of each period (samples per second / samples).
+
+        Returns
+        -------
+        V after the step, a float or (channels,).
         """
+        if not (isinstance(rate_hz, float) and 0.0 < rate_hz < math.inf):
+            rate_hz = check_sampling_rate(rate_hz, "rate_hz")
+        return self._step(activation, 1.0 / rate_hz)
+
+    def _step(self, activation, dt: float):
         v = self.state
-        if isinstance(activation, float) and isinstance(dt, float) and isinstance(v, float):
+        if isinstance(activation, float) and isinstance(v, float):
             # Scalar fast path (about 1 us; the 200 Hz loop calls this often), same checks.
             if not 0.0 <= activation <= 1.0:
                 raise ValueError(f"activation must lie in [0, 1] (Eq. 11 clips it), got {activation!r}")
-            if not 0.0 < dt < math.inf:
-                raise ValueError(f"dt must be > 0 and finite, got {dt!r}")
             if activation >= self.threshold:
                 v = 1.0 - (1.0 - v) * math.exp(-activation * dt / self.capacity)
             else:
                 v = v * math.exp(-self.recovery_rate * dt / self.capacity)
             self.state = v
             return v
-        if not (isinstance(dt, float) and 0.0 < dt < math.inf):
-            dt = as_positive_float(dt, "dt")
+        return self._update_array(activation, dt)
+
+    def _update_array(self, activation, dt: float):
+        v = self.state
         if (
             isinstance(activation, np.ndarray)
             and activation.ndim == 1
@@ -162,7 +182,7 @@ class FatigueModel:
         else:
             a = _activation_array(activation)
         if a.ndim == 0 and np.ndim(v) == 0:
-            return self.update(float(a), dt)
+            return self._step(float(a), dt)
         fatiguing = a >= self.threshold
         factor = np.exp(np.where(fatiguing, a, self.recovery_rate) * (-dt / self.capacity))
         v = np.where(fatiguing, 1.0 - (1.0 - v) * factor, v * factor)
@@ -204,7 +224,7 @@ class FatigueModel:
         return self._integrate(a, 1.0 / fs, v)
 
     def _integrate(self, a: np.ndarray, dt: float, v0) -> np.ndarray:
-        factor, fatiguing = self.step_factors(a, dt)
+        factor, fatiguing = self._factors(a, dt)
         f2 = factor.reshape(a.shape[0], -1)
         g2 = fatiguing.reshape(a.shape[0], -1)
         v = np.broadcast_to(np.asarray(v0, dtype=float), (f2.shape[1],)).astype(float)
@@ -254,24 +274,37 @@ def _trials(recordings, name: str) -> list[np.ndarray]:
     return trials
 
 
-def calibrate_mvc(recordings, fs, **envelope_kwargs) -> MvcCalibration:
+def calibrate_mvc(recordings, fs, *, remove_offset=True, **envelope_kwargs) -> MvcCalibration:
     """MVC from maximal-contraction trials (paper 2, App. C.3): envelope, per-trial max, mean.
 
     Parameters
     ----------
     recordings : sequence of 1-D raw EMG trials (paper: three 3 s maximal contractions), or a
-        (trials, samples) array.
+        (trials, samples) array, any unit (paper: mV).
     fs : sampling rate, Hz.
+    remove_offset : subtract each trial's mean first (:func:`repro.emg.remove_offset`): a DC offset
+        would otherwise enter the causal high-pass as a step whose transient reads as contraction
+        (a +5 offset on 0.09 mV trials gave 0.214 instead of 0.096).
     envelope_kwargs : passed to :func:`repro.emg.linear_envelope` (``highpass_hz``, ``lowpass_hz``, ``order``).
+
+    Returns
+    -------
+    :class:`MvcCalibration`; ``mvc`` in the recordings' unit.
     """
     from repro.emg.envelope import linear_envelope  # lazy: keeps repro.fatigue importable alone  # noqa: PLC0415
+    from repro.emg.envelope import remove_offset as _remove_offset  # noqa: PLC0415
 
+    if not isinstance(remove_offset, bool):
+        raise TypeError(f"remove_offset must be True or False, got {remove_offset!r}")
+    fs = check_sampling_rate(fs, "fs")
     trials = _trials(recordings, "recordings")
+    if remove_offset:
+        trials = [_remove_offset(r) for r in trials]
     envs = tuple(linear_envelope(r, fs, **envelope_kwargs) for r in trials)
     peaks = np.array([e.max() for e in envs])
     if np.any(peaks <= 0):
         raise ValueError("a recording has a zero envelope (flat signal): no contraction to calibrate on")
-    times = np.array([np.argmax(e) / float(fs) for e in envs])
+    times = np.array([np.argmax(e) / fs for e in envs])
     return MvcCalibration(float(peaks.mean()), peaks, times, envs)
 
 
