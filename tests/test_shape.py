@@ -18,7 +18,6 @@ KNOWN_LONG = {
     "learning.py:learn_trajectory",
     "learning.py:session_claim",
     "synthetic/demonstrations.py:make_demonstrations",
-    "synthetic/human.py:skeleton_stream",
 }
 
 #: Notebooks that still define functions, to be moved into the library (empty when clean).

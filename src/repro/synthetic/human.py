@@ -292,6 +292,69 @@ def _schedule(schedule):
     return items
 
 
+def _pose_trajectory(items, fs: float, transition_s: float):
+    """(t, q, yaw, labels) of a pose schedule: held poses joined by cosine transitions."""
+    total = sum(d for _, d in items)
+    n = max(int(round(total * fs)), 1)
+    t = np.arange(n) / fs
+    bounds = np.cumsum([0.0] + [d for _, d in items])
+    seg = np.clip(np.searchsorted(bounds, t, side="right") - 1, 0, len(items) - 1)
+    target_q = np.array([p.q for p, _ in items])
+    target_yaw = np.array([p.yaw for p, _ in items])
+    q = target_q[seg].copy()
+    yaw = target_yaw[seg].copy()
+    labels = np.array([items[i][0].name for i in seg], dtype=object)
+    if transition_s > 0:
+        for i in range(1, len(items)):
+            inside = (t >= bounds[i]) & (t < bounds[i] + min(transition_s, items[i][1]))
+            w = 0.5 - 0.5 * np.cos(np.pi * (t[inside] - bounds[i]) / transition_s)
+            q[inside] = target_q[i - 1] + (target_q[i] - target_q[i - 1]) * w[:, None]
+            yaw[inside] = target_yaw[i - 1] + (target_yaw[i] - target_yaw[i - 1]) * w
+            labels[inside] = f"{items[i - 1][0].name}->{items[i][0].name}"
+    return t, q, yaw, labels
+
+
+def _tremor(rng, n: int, fs: float, tremor_rad: float) -> np.ndarray:
+    """(n, 4) slow wander of the joint angles: 0.5 Hz low-passed noise of SD ``tremor_rad``."""
+    sos = signal.butter(2, min(0.5, 0.4 * fs), fs=fs, output="sos")
+    wander = signal.sosfiltfilt(sos, rng.standard_normal((n, 4)), axis=0)
+    wander *= tremor_rad / max(wander.std(), 1e-12)
+    return wander
+
+
+def _kinect_joints(q, yaw, lu, lf, sk, rng, noise_m: float) -> dict:
+    """Kinect-frame positions of every body joint, with Gaussian noise of SD ``noise_m``."""
+    n = q.shape[0]
+    elbow_b, wrist_b = arm_positions(q, lu, lf)
+    body = {"shoulder_right": np.zeros((n, 3)), "elbow_right": elbow_b, "wrist_right": wrist_b}
+    for name, p in _BODY.items():
+        body[name] = np.broadcast_to(np.asarray(p, dtype=float), (n, 3))
+    # torso -> robot frame (heading), robot -> Kinect (inverse of Eq. 1 with the nominal shoulder)
+    c, s_ = np.cos(yaw), np.sin(yaw)
+    rz = np.zeros((n, 3, 3))
+    rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s_, s_, c, 1.0
+    T = kinect_to_robot_transform(sk)
+    Rinv, tr = T[:3, :3].T, T[:3, 3]
+    names = sorted(body)
+    noise = rng.normal(0.0, noise_m, (len(names), n, 3)) if noise_m > 0 else np.zeros((len(names), n, 3))
+    joints = {}
+    for j, name in enumerate(names):
+        robot = np.einsum("nij,nj->ni", rz, body[name])
+        joints[name] = (robot - tr) @ Rinv.T + noise[j]
+    return joints
+
+
+def _dropouts(rng, n: int, rate: float, mean_frames: float) -> np.ndarray:
+    """(n,) bool: bursts that start with probability ``rate`` per frame, geometric lengths."""
+    dropout = np.zeros(n, dtype=bool)
+    if rate > 0:
+        starts = np.flatnonzero(rng.random(n) < rate)
+        lengths = rng.geometric(1.0 / max(mean_frames, 1.0), starts.size)
+        for s0, ln in zip(starts, lengths):
+            dropout[s0 : s0 + ln] = True
+    return dropout
+
+
 def skeleton_stream(
     schedule,
     fs=30.0,
@@ -336,54 +399,13 @@ def skeleton_stream(
     if sk.shape != (3,):
         raise ValueError(f"shoulder_kinect must be a (3,) position, got shape {sk.shape}")
     rng = _rng(seed, "skeleton")
-
-    total = sum(d for _, d in items)
-    n = max(int(round(total * fs)), 1)
-    t = np.arange(n) / fs
-    bounds = np.cumsum([0.0] + [d for _, d in items])
-    seg = np.clip(np.searchsorted(bounds, t, side="right") - 1, 0, len(items) - 1)
-    target_q = np.array([p.q for p, _ in items])
-    target_yaw = np.array([p.yaw for p, _ in items])
-    q = target_q[seg].copy()
-    yaw = target_yaw[seg].copy()
-    labels = np.array([items[i][0].name for i in seg], dtype=object)
-    if transition_s > 0:
-        for i in range(1, len(items)):
-            inside = (t >= bounds[i]) & (t < bounds[i] + min(transition_s, items[i][1]))
-            w = 0.5 - 0.5 * np.cos(np.pi * (t[inside] - bounds[i]) / transition_s)
-            q[inside] = target_q[i - 1] + (target_q[i] - target_q[i - 1]) * w[:, None]
-            yaw[inside] = target_yaw[i - 1] + (target_yaw[i] - target_yaw[i - 1]) * w
-            labels[inside] = f"{items[i - 1][0].name}->{items[i][0].name}"
-    if tremor_rad > 0 and n > 12:
-        sos = signal.butter(2, min(0.5, 0.4 * fs), fs=fs, output="sos")
-        wander = signal.sosfiltfilt(sos, rng.standard_normal((n, 4)), axis=0)
-        wander *= tremor_rad / max(wander.std(), 1e-12)
-        q = q + wander
+    t, q, yaw, labels = _pose_trajectory(items, fs, transition_s)
+    # The draws keep one order (tremor, position noise, dropouts) so a seed gives one stream.
+    if tremor_rad > 0 and t.size > 12:
+        q = q + _tremor(rng, t.size, fs, tremor_rad)
     q[:, 3] = np.abs(q[:, 3])  # the elbow does not hyper-extend
-
-    elbow_b, wrist_b = arm_positions(q, lu, lf)
-    body = {"shoulder_right": np.zeros((n, 3)), "elbow_right": elbow_b, "wrist_right": wrist_b}
-    for name, p in _BODY.items():
-        body[name] = np.broadcast_to(np.asarray(p, dtype=float), (n, 3))
-    # torso -> robot frame (heading), robot -> Kinect (inverse of Eq. 1 with the nominal shoulder)
-    c, s_ = np.cos(yaw), np.sin(yaw)
-    rz = np.zeros((n, 3, 3))
-    rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s_, s_, c, 1.0
-    T = kinect_to_robot_transform(sk)
-    Rinv, tr = T[:3, :3].T, T[:3, 3]
-    joints = {}
-    names = sorted(body)
-    noise = rng.normal(0.0, noise_m, (len(names), n, 3)) if noise_m > 0 else np.zeros((len(names), n, 3))
-    for j, name in enumerate(names):
-        robot = np.einsum("nij,nj->ni", rz, body[name])
-        joints[name] = (robot - tr) @ Rinv.T + noise[j]
-    # dropout bursts: starts with probability dropout_rate, geometric lengths
-    dropout = np.zeros(n, dtype=bool)
-    if dropout_rate > 0:
-        starts = np.flatnonzero(rng.random(n) < dropout_rate)
-        lengths = rng.geometric(1.0 / max(dropout_mean_frames, 1.0), starts.size)
-        for s0, ln in zip(starts, lengths):
-            dropout[s0 : s0 + ln] = True
+    joints = _kinect_joints(q, yaw, lu, lf, sk, rng, noise_m)
+    dropout = _dropouts(rng, t.size, dropout_rate, dropout_mean_frames)
     for name in joints:
         joints[name][dropout] = np.nan
     return SkeletonStream(fs, t, joints, q, yaw, labels, dropout, sk.copy(), lu, lf)
