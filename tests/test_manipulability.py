@@ -5,6 +5,7 @@ import pytest
 
 from repro.manipulability import (
     DEFAULT_FLOOR,
+    DEFAULT_SLOPE,
     LMP_Q,
     MMP_Q,
     MODEL_CENTER,
@@ -14,13 +15,17 @@ from repro.manipulability import (
     arm_jacobian,
     arm_joint_angles,
     arm_positions,
+    calibration_sweep,
     directional_manipulability,
+    directional_terms,
     force_manipulability,
     kinect_to_robot,
     kinect_to_robot_transform,
     manipulability_from_positions,
     moving_average,
     normalize_manipulability,
+    pose_chain,
+    sigmoid_calibration,
     skeleton_manipulability,
     torso_yaw,
 )
@@ -125,9 +130,6 @@ def test_known_poses_are_ordered_as_the_paper_reports():
     assert m["HMP"] > m["MMP"] > m["LMP"]
     assert m["D_HMP"] > m["D_MMP"] > m["D_LMP"]
     assert m["D_MMP_SIDEWAYS"] == pytest.approx(m["D_MMP"])
-    assert MODEL_CENTER == pytest.approx(m["MMP"])
-    n = {k: normalize_manipulability(v, MODEL_CENTER) for k, v in m.items()}
-    assert n["LMP"] < 0.3 and n["MMP"] == pytest.approx(0.5) and n["HMP"] > 0.7
 
 
 def test_sigmoid_normalisation():
@@ -245,3 +247,88 @@ def test_bad_input():
         skeleton_manipulability(nan, nan, nan)
     with pytest.raises(ValueError, match="window"):
         moving_average(np.ones(5), 0)
+
+
+def test_calibration_consistency():
+    """Consistency (holds by construction): the sigmoid's centre and slope are a calibration."""
+    cal = sigmoid_calibration()
+    assert cal.center == MODEL_CENTER
+    assert round(cal.slope) == DEFAULT_SLOPE  # the default is the calibrated 3.97 rounded
+    assert normalize_manipulability(cal.m_low, cal.center, cal.slope) == pytest.approx(0.05)
+    # the high pose's raw m is the floored singular value along the arm: 1 / floor exactly
+    hmp = calibration_sweep({"HMP": POSES["HMP"]}, floors=[0.05, 0.1, 0.2])
+    np.testing.assert_allclose(hmp["m_raw"], [20.0, 10.0, 5.0], rtol=1e-12)
+
+
+def _m_norm(q):
+    return normalize_manipulability(directional_manipulability(arm_jacobian(q)), MODEL_CENTER)
+
+
+def test_poses_not_used_for_the_calibration_fall_in_their_intervals():
+    """Measured: only MMP and LMP set the calibration; every other pose could land anywhere."""
+    n = {name: _m_norm(p.q) for name, p in POSES.items()}
+    assert n["D_LMP"] < 0.3 and n["D_HMP"] > 0.7
+    assert n["HMP"] > 0.7
+    # the sideways medium pose through the whole Kinect chain (torso turned 90 deg, 3 mm noise)
+    sk = skeleton_stream([("D_MMP_SIDEWAYS", 10)], seed=7, dropout_rate=0.0)
+    j = sk.joints
+    df = skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"])
+    assert 0.3 <= np.median(df["m_norm"]) < 0.7
+
+
+@pytest.mark.parametrize("start, end", [("LMP", "MMP"), ("D_LMP", "D_MMP")])
+def test_poses_in_between_are_ordered(start, end):
+    """Measured: bending the elbow from the low to the medium pose raises m monotonically."""
+    qa, qb = np.array(POSES[start].q), np.array(POSES[end].q)
+    path = [_m_norm(qa + (qb - qa) * w) for w in np.linspace(0.0, 1.0, 21)]
+    assert np.all(np.diff(path) > 0)
+    # the intermediate poses leave the low interval only in the last part of the way
+    assert path[10] < 0.3 and path[-1] >= 0.3
+
+
+def test_calibration_sweep_over_floor_and_slope():
+    df = calibration_sweep(POSES, floors=np.linspace(0.05, 0.2, 4))
+    assert len(df) == 4 * len(POSES)
+    lmp = df[df.pose == "LMP"]
+    np.testing.assert_allclose(lmp["m_norm"], 0.05, rtol=1e-9)  # recalibrated at every floor
+    # fixed calibration: the slope moves the low pose, the centre keeps the medium pose at 0.5
+    by_slope = calibration_sweep(POSES, slopes=[1.0, 2.0, 4.0, 8.0], recalibrate=False)
+    low = by_slope[by_slope.pose == "LMP"].m_norm.to_numpy()
+    assert np.all(np.diff(low) < 0) and low[0] > 0.3  # a shallow sigmoid takes LMP out of "low"
+    np.testing.assert_allclose(by_slope[by_slope.pose == "MMP"].m_norm, 0.5)
+    assert set(by_slope["slope"]) == {1.0, 2.0, 4.0, 8.0}
+    with pytest.raises(TypeError, match="poses"):
+        calibration_sweep([POSES["MMP"].q])
+    with pytest.raises(ValueError, match="floors"):
+        calibration_sweep(POSES, floors=[0.0])
+    with pytest.raises(ValueError, match="low_value"):
+        sigmoid_calibration(low_value=0.6)
+    with pytest.raises(ValueError, match="medium pose"):
+        sigmoid_calibration(LMP_Q, MMP_Q)
+
+
+def test_directional_terms_and_pose_chain():
+    J = arm_jacobian(Q[:10])
+    t = directional_terms(J)
+    np.testing.assert_allclose(t.terms.sum(axis=1), directional_manipulability(J), rtol=1e-14)
+    np.testing.assert_allclose(t.sqrt_sigma, 1.0 / np.maximum(t.singular_values, DEFAULT_FLOOR))
+    np.testing.assert_allclose(t.terms, np.abs(t.axes[:, 2, :]) * t.sqrt_sigma, rtol=1e-12)
+    for q in (Q[0], MMP_Q, LMP_Q):
+        c = pose_chain(q, name="x")
+        np.testing.assert_allclose(c.q, q, atol=1e-9)  # positions -> angles round trip
+        assert c.m_raw == pytest.approx(directional_manipulability(arm_jacobian(q)), rel=1e-9)
+        assert c.m_norm == pytest.approx(normalize_manipulability(c.m_raw, MODEL_CENTER))
+        frame = c.frame()
+        assert len(frame) == 3 and frame["term_rad_per_m"].sum() == pytest.approx(c.m_raw)
+    with pytest.raises(ValueError, match="q must hold 4"):
+        pose_chain([0.0, 0.0, 0.0])
+
+
+def test_moving_average_rejects_overflow():
+    with pytest.raises(ValueError, match="too large"):
+        moving_average(np.full(4, 1e308), 2)
+    st = MovingAverage(3)
+    st.update(1e308)
+    with pytest.raises(ValueError, match="too large"):
+        st.update(1e308)
+    assert st.update(0.0) == pytest.approx(1e308 / 2)  # the state survived the refused value

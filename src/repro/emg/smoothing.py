@@ -33,7 +33,8 @@ def moving_average(x, window=300) -> np.ndarray:
     """
     arr = as_float_array(x, "x", ndim=(1, 2))
     window = as_int(window, "window", minimum=1)
-    c = np.cumsum(arr, axis=0)
+    with np.errstate(over="ignore"):  # overflow is reported below, naming the argument
+        c = np.cumsum(arr, axis=0)
     if not np.isfinite(c[-1]).all():
         raise ValueError("x is too large to average: its running sum overflows")
     out = c.copy()
