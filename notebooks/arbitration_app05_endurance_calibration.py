@@ -31,14 +31,13 @@
 # 94.6 s (same code path).
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # repro.synthetic.human.endurance_session
-muscle = "triceps"
-fs = 1500.0
-target = 0.3
-band = 0.1
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
+muscle: str = "triceps"  # a muscle of repro.synthetic.human.MUSCLES
+fs: float = 1500.0  # EMG sampling rate, Hz
+target: float = 0.3  # the held activation, fraction of MVC
+hold_band: float = 0.1  # half-width of the band around the target, fraction of MVC
 
 # %%
 import matplotlib.pyplot as plt
@@ -47,23 +46,27 @@ import pandas as pd
 
 from repro.emg import activation, linear_envelope
 from repro.fatigue import calibrate_endurance, fatigue_capacity
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.synthetic.human import endurance_session, muscle_preset
 
+p = check_parameters(
+    seed=seed, quick=quick, output_dir=output_dir, muscle=muscle, fs=fs, target=target, hold_band=hold_band
+)
 use_style()
-t_end = 30.0 if quick else muscle_preset(muscle).t_end_s
-session = endurance_session(muscle, fs, t_end_s=t_end, target=target, band=band, seed=seed)
-envelopes = [linear_envelope(x, fs) for x in session.takes]
-cal = calibrate_endurance(envelopes, fs, session.mvc, target=target, band=band)
+t_end = 30.0 if p.quick else muscle_preset(p.muscle).t_end_s
+session = endurance_session(p.muscle, p.fs, t_end_s=t_end, target=p.target, band=p.hold_band, seed=p.seed)
+envelopes = [linear_envelope(x, p.fs) for x in session.takes]
+cal = calibrate_endurance(envelopes, p.fs, session.mvc, target=p.target, band=p.hold_band)
 step = 15  # plot every 15th sample (100 Hz); the calibration used every sample
 frames = []
 for i, env in enumerate(envelopes):
-    t = np.arange(env.size) / fs
+    t = np.arange(env.size) / p.fs
     frames.append(
         pd.DataFrame(
             dict(
                 take=i + 1,
-                t=t[::step],
+                t_s=t[::step],
                 activation=activation(env, session.mvc)[::step],
                 activation_true=session.activation[i][::step],
             )
@@ -72,7 +75,7 @@ for i, env in enumerate(envelopes):
 data = pd.concat(frames, ignore_index=True)
 summary = pd.DataFrame(
     dict(
-        take=[1, 2, 3],
+        take=np.arange(1, len(cal.durations_s) + 1),
         hold_estimate_s=cal.durations_s,
         hold_true_s=session.hold_s,
         start_s=cal.start_s,
@@ -84,10 +87,10 @@ summary = pd.DataFrame(
 fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True, sharey=True)
 for i, ax in enumerate(axes):
     d = data[data["take"] == i + 1]
-    ax.axhline(target, color="tab:green", lw=1.5, label=f"target {target} MVC")
-    ax.axhline(target + band, color="tab:blue", lw=1, label="high threshold")
-    ax.axhline(target - band, color="gold", lw=1, label="low threshold")
-    ax.plot(d.t, d.activation, color="tab:red", lw=1, label="normalised linear envelope")
+    ax.axhline(p.target, color="tab:green", lw=1.5, label=f"target {p.target} MVC")
+    ax.axhline(p.target + p.hold_band, color="tab:blue", lw=1, label="high threshold")
+    ax.axhline(p.target - p.hold_band, color="gold", lw=1, label="low threshold")
+    ax.plot(d.t_s, d.activation, color="tab:red", lw=1, label="normalised linear envelope")
     ax.axvspan(cal.start_s[i], cal.stop_s[i], color="0.9", lw=0)
     ax.set_title(f"take {i + 1}: held {cal.durations_s[i]:.1f} s (truth {session.hold_s[i]:.1f} s)")
     ax.set_ylabel("activation (EMG / MVC)")
@@ -95,11 +98,13 @@ for i, ax in enumerate(axes):
 axes[0].legend(loc="upper right", ncol=2, fontsize=7)
 axes[-1].set_xlabel("time (s)")
 fig.suptitle(
-    f"T_end calibration ({muscle}): T_end = {cal.t_end_s:.1f} s (truth {session.t_end_s:.1f} s), "
+    f"T_end calibration ({p.muscle}): T_end = {cal.t_end_s:.1f} s (truth {session.t_end_s:.1f} s), "
     f"C_F = {fatigue_capacity(cal.t_end_s):.2f} s"
 )
 fig.tight_layout()
-save_figure(fig, "arbitration_app05_endurance_calibration", {"signals": data, "summary": summary}, output_dir)
+save_figure(
+    fig, "arbitration_app05_endurance_calibration", {"signals": data, "summary": summary}, p.output_dir
+)
 
 # %%
 summary

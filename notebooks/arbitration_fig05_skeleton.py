@@ -30,38 +30,33 @@
 # Eq. (1) assumes; the sideways medium pose turns the torso 90° more.
 
 # %% tags=["parameters"]
-seed = 0
-quick = False
-output_dir = "../figures"
-data_source = "synthetic"  # repro.synthetic.human.skeleton_stream
-poses = ["HMP", "MMP", "LMP", "D_LMP", "D_MMP", "D_MMP_SIDEWAYS", "D_HMP"]
-seconds_per_pose = 4.0
+seed: int = 0
+quick: bool = False
+output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
+poses: list = ["HMP", "MMP", "LMP", "D_LMP", "D_MMP", "D_MMP_SIDEWAYS", "D_HMP"]
+seconds_per_pose: float = 4.0  # quick mode holds each pose 2 s
 
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
+from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.synthetic.human import BONES, POSES, skeleton_stream
 
+p = check_parameters(
+    seed=seed, quick=quick, output_dir=output_dir, poses=poses, seconds_per_pose=seconds_per_pose
+)
 use_style()
-if quick:
-    seconds_per_pose = 2.0  # same stream and frames, shorter holds
-stream = skeleton_stream([(p, seconds_per_pose) for p in poses], seed=seed, dropout_rate=0.0)
-rows = []
-frames = {}
-for p in poses:
-    k = int(np.flatnonzero(stream.pose == p)[-1])  # last frame of the hold (transition done)
-    frames[p] = k
-    for joint, pos in stream.frame(k).items():
-        rows.append(dict(pose=p, frame=k, t=stream.t[k], joint=joint, x=pos[0], y=pos[1], z=pos[2]))
-data = pd.DataFrame(rows)
+hold_s = 2.0 if p.quick else p.seconds_per_pose  # same stream and frames, shorter holds
+stream = skeleton_stream([(name, hold_s) for name in p.poses], seed=p.seed, dropout_rate=0.0)
+data = stream.pose_snapshot(p.poses)
+frames = data.groupby("pose", sort=False)["frame"].first()
 
 # %%
-fig, axes = plt.subplots(2, len(poses), figsize=(2.0 * len(poses), 6), sharey="row")
-for col, p in enumerate(poses):
-    f = stream.frame(frames[p])
+fig, axes = plt.subplots(2, len(p.poses), figsize=(2.0 * len(p.poses), 6), sharey="row")
+for col, name in enumerate(p.poses):
+    f = stream.frame(frames[name])
     for row, (i, j, label) in enumerate([(0, 1, "camera y (m)"), (0, 2, "camera depth z (m)")]):
         ax = axes[row, col]
         for a, b in BONES:
@@ -80,14 +75,14 @@ for col, p in enumerate(poses):
         if col == 0:
             ax.set_ylabel(label)
         if row == 0:
-            ax.set_title(f"{p}\n{POSES[p].description.split(':')[0]}", fontsize=7)
+            ax.set_title(f"{name}\n{POSES[name].description.split(':')[0]}", fontsize=7)
         if row == 1:
             ax.invert_yaxis()  # the camera looks along +z: nearer is up
 fig.suptitle("Synthetic Kinect skeleton, one frame per pose (right arm in red)")
 fig.tight_layout()
-save_figure(fig, "arbitration_fig05_skeleton", data, output_dir)
+save_figure(fig, "arbitration_fig05_skeleton", data, p.output_dir)
 
 # %%
-data.pivot_table(index="pose", columns="joint", values="y").loc[
-    poses, ["shoulder_right", "elbow_right", "wrist_right"]
+data.pivot_table(index="pose", columns="joint", values="y_m").loc[
+    p.poses, ["shoulder_right", "elbow_right", "wrist_right"]
 ]

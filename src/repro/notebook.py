@@ -63,6 +63,25 @@ def _choice(value, name):
     return value
 
 
+def _pose_names(value, name):
+    from repro.synthetic.human import POSES  # noqa: PLC0415
+
+    if isinstance(value, str) or not isinstance(value, (list, tuple)) or not value:
+        raise TypeError(f"parameter {name} must be a non-empty list of pose names, got {value!r}")
+    unknown = [v for v in value if v not in POSES]
+    if unknown:
+        raise ValueError(f"parameter {name}: unknown pose(s) {unknown}; known: {list(POSES)}")
+    return list(value)
+
+
+def _muscle(value, name):
+    from repro.synthetic.human import MUSCLES  # noqa: PLC0415
+
+    if not isinstance(value, str) or value not in MUSCLES:
+        raise ValueError(f"parameter {name} must be one of {sorted(MUSCLES)}, got {value!r}")
+    return value
+
+
 def _folder(default: Path):
     def check(value, name):
         if not isinstance(value, (str, Path)) or isinstance(value, bool):
@@ -107,6 +126,15 @@ RULES = {
     "mvc": _positive,
     "t_end_s": _positive,
     "severity": _nonnegative,
+    "poses": _pose_names,
+    "seconds_per_pose": _positive,
+    "muscle": _muscle,
+    "fs": _positive,
+    "target": _unit,
+    "hold_band": _unit,
+    "duration_s": _positive,
+    "rate_hz": _positive,
+    "low_value": _unit,
 }
 
 

@@ -274,7 +274,32 @@ class SkeletonStream:
 
     @property
     def n_frames(self) -> int:
+        """Number of frames."""
         return int(self.t.size)
+
+    def pose_snapshot(self, poses):
+        """One frame per pose, the last of its hold (transition done), every joint.
+
+        Parameters
+        ----------
+        poses : names of scheduled poses.
+
+        Returns
+        -------
+        pandas DataFrame with ``pose``, ``frame``, ``t_s``, ``joint`` and the Kinect-frame
+        position ``x_m``, ``y_m``, ``z_m`` (m), one row per pose and joint.
+        """
+        import pandas as pd  # noqa: PLC0415
+
+        rows = []
+        for name in poses:
+            hits = np.flatnonzero(self.pose == name)
+            if not hits.size:
+                raise ValueError(f"pose {name!r} is not in this stream's schedule")
+            k = int(hits[-1])
+            for joint, pos in self.frame(k).items():
+                rows.append((name, k, self.t[k], joint, pos[0], pos[1], pos[2]))
+        return pd.DataFrame(rows, columns=["pose", "frame", "t_s", "joint", "x_m", "y_m", "z_m"])
 
 
 def _schedule(schedule):
