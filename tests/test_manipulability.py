@@ -332,3 +332,14 @@ def test_moving_average_rejects_overflow():
     with pytest.raises(ValueError, match="too large"):
         st.update(1e308)
     assert st.update(0.0) == pytest.approx(1e308 / 2)  # the state survived the refused value
+
+
+def test_huge_or_infinite_positions_are_refused_naming_the_argument():
+    sh = np.full(3, 1e308)
+    with pytest.raises(ValueError, match="shoulder_kinect holds"):
+        kinect_to_robot(np.zeros(3), sh)  # used to give inf
+    with pytest.raises(ValueError, match="points holds"):
+        kinect_to_robot([np.inf, 0.0, 0.0], np.zeros(3))  # NaN marks a dropout, inf is no position
+    with pytest.raises(ValueError, match="elbow holds"):
+        manipulability_from_positions([0, 0, 0], [1e200, 0, -1e200], [1e200, 1e200, 0])  # was "J contains"
+    assert np.isnan(kinect_to_robot([np.nan, 0.0, 0.0], np.zeros(3))).any()  # dropouts still pass

@@ -98,3 +98,10 @@ def test_bad_input():
         skeleton_stream("HMP")
     with pytest.raises(ValueError, match="level"):
         hold_profile([(1.0, 2.0)])
+
+
+def test_overflowing_generator_knobs_are_refused():
+    with pytest.raises(ValueError, match="mvc"):
+        human.synthesize_emg(np.full(3000, 0.5), mvc=1e308)  # used to give inf EMG
+    with pytest.raises(ValueError, match="shoulder_kinect"):
+        human.skeleton_stream([("MMP", 1)], shoulder_kinect=(1e308, 1e308, 1e308))

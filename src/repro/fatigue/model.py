@@ -10,8 +10,9 @@ Eq. (10), for one muscle with activation ``A(t)`` in [0, 1] and fatigue index ``
 Eq. (12): ``C_F = -G_ref T_end / log(1 - 0.993)`` with ``G_ref = 0.3`` (a 0.3 MVC reference
 effort held for the endurance time ``T_end``).
 
-Integration is exact for an activation held constant over each step (zero-order hold):
-``V -> 1 - (1 - V) exp(-A dt / C_F)`` when ``A >= A_th``, ``V -> V exp(-R dt / C_F)`` otherwise,
+Integration is exact for an activation held constant over each step of h seconds (zero-order hold;
+h = 1/fs for a sampled signal, 1/rate_hz for a loop):
+``V -> 1 - (1 - V) exp(-A h / C_F)`` when ``A >= A_th``, ``V -> V exp(-R h / C_F)`` otherwise,
 so ``V`` stays in [0, 1] at any rate (30 Hz Kinect frames or 1500 Hz EMG samples alike).
 
 The activation threshold ``A_th`` is not given in the paper.  Our default is ``0.05`` (5 % MVC):

@@ -28,6 +28,7 @@ __all__ = [
     "MMP_Q",
     "LMP_Q",
     "STRAIGHT_TOL",
+    "MAX_POSITION_M",
     "arm_positions",
     "arm_joint_angles",
     "arm_jacobian",
@@ -37,6 +38,9 @@ __all__ = [
 #: humeral rotation (unobservable from three positions): several times the elbow-angle noise
 #: that a few mm of Kinect position noise cause on a straight arm.
 STRAIGHT_TOL = 0.15
+#: Largest |coordinate| (m) accepted for a body position: far beyond any camera's range, and small
+#: enough that squares and frame changes of positions never overflow.
+MAX_POSITION_M = 1e6
 #: Default segment lengths, m (adult, shoulder-elbow and elbow-wrist).
 UPPER_ARM_M = 0.30
 FOREARM_M = 0.25
@@ -50,6 +54,11 @@ def _frames3(x, name: str, *, finite: bool = True) -> tuple[np.ndarray, bool]:
     arr = as_float_array(x, name, ndim=(1, 2), finite=finite)
     if arr.shape[-1] != 3:
         raise ValueError(f"{name} must have 3 coordinates in its last axis, got shape {arr.shape}")
+    # NaN may mark a dropout (finite=False); an infinite or huge coordinate is never a position
+    if np.any(np.abs(np.where(np.isnan(arr), 0.0, arr)) > MAX_POSITION_M):
+        raise ValueError(
+            f"{name} holds an infinite or implausibly large coordinate (|value| > {MAX_POSITION_M:g} m)"
+        )
     if arr.ndim == 1:
         return arr[None, :], True
     return arr, False

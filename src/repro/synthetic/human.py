@@ -31,10 +31,19 @@ from pathlib import Path
 import numpy as np
 from scipy import signal
 
-from repro._checks import as_float_array, as_int, as_positive_float, as_unit_interval, check_sampling_rate
+from repro._checks import (
+    as_float_array,
+    as_int,
+    as_positive_float,
+    as_unit_interval,
+    check_max_abs,
+    check_sampling_rate,
+)
+from repro.emg.envelope import MAX_ABS_SAMPLE
 from repro.manipulability import (
     FOREARM_M,
     LMP_Q,
+    MAX_POSITION_M,
     MMP_Q,
     UPPER_ARM_M,
     arm_positions,
@@ -420,7 +429,9 @@ def skeleton_stream(
     tremor_rad = as_positive_float(tremor_rad, "tremor_rad", allow_zero=True)
     lu = as_positive_float(upper_arm_m, "upper_arm_m")
     lf = as_positive_float(forearm_m, "forearm_m")
-    sk = as_float_array(shoulder_kinect, "shoulder_kinect", ndim=1)
+    sk = check_max_abs(
+        as_float_array(shoulder_kinect, "shoulder_kinect", ndim=1), "shoulder_kinect", MAX_POSITION_M
+    )
     if sk.shape != (3,):
         raise ValueError(f"shoulder_kinect must be a (3,) position, got shape {sk.shape}")
     rng = _rng(seed, "skeleton")
@@ -508,6 +519,8 @@ def synthesize_emg(
         mvc = np.broadcast_to(as_float_array(mvc, "mvc", ndim=(0, 1)), (k,)).astype(float)
         if np.any(mvc <= 0):
             raise ValueError(f"mvc must be > 0, got {mvc!r}")
+        # the carrier's peaks are a few times mvc: keep the EMG inside what the envelope accepts
+        check_max_abs(mvc, "mvc", MAX_ABS_SAMPLE / 100.0)
     noise_mv = as_positive_float(noise_mv, "noise_mv", allow_zero=True)
     rng = _rng(seed, "emg", *[p.name for p in presets])
     band = signal.butter(4, _BAND_HZ, btype="bandpass", fs=fs, output="sos")
