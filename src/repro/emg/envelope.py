@@ -331,7 +331,10 @@ class StreamingEnvelope:
         return self._shape(y, kind)
 
     def process_activation(self, chunk):
-        """Like :meth:`process` but returns the activation (Eq. 11) using the ``mvc`` given."""
+        """Like :meth:`process` but returns the activation (Eq. 11) using the ``mvc`` given.
+
+        ``chunk`` : as for :meth:`process` (raw EMG, the unit of ``mvc``); returns values in [0, 1].
+        """
         if self.mvc is None:
             raise ValueError("this StreamingEnvelope has no mvc: pass mvc= to the constructor")
         x, kind = self._chunk(chunk)

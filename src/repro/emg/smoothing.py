@@ -58,7 +58,7 @@ class MovingAverage:
         self._sum = 0.0
 
     def update(self, x: float) -> float:
-        """Add one value; returns the mean of the last ``window`` values."""
+        """Add one value ``x`` (finite, any unit); returns the mean of the last ``window`` values."""
         x = float(x)
         if not np.isfinite(x):
             raise ValueError(f"x must be finite, got {x!r}")

@@ -100,7 +100,15 @@ class FatigueModel:
 
     @classmethod
     def from_endurance(cls, t_end_s, recovery_rate=0.1, threshold=DEFAULT_THRESHOLD, g_ref=0.3):
-        """Model with ``C_F`` from an endurance time (Eq. 12)."""
+        """Model with ``C_F`` from an endurance time (Eq. 12).
+
+        Parameters
+        ----------
+        t_end_s : endurance time at ``g_ref`` MVC, s.
+        recovery_rate : R (paper: 0.1 or 0.5).
+        threshold : A_th in [0, 1].
+        g_ref : reference effort, fraction of MVC (paper: 0.3).
+        """
         return cls(fatigue_capacity(t_end_s, g_ref), recovery_rate, threshold)
 
     def reset(self, v0=0.0) -> None:
@@ -114,6 +122,11 @@ class FatigueModel:
         """Per-step factors ``(a, fatiguing)`` of Eq. (10)'s exact step at ``rate_hz`` (Hz).
 
         ``V' = 1 - (1 - V) a`` where ``fatiguing`` (A >= A_th), else ``V' = V a``.
+
+        Parameters
+        ----------
+        activation : A in [0, 1], scalar or array.
+        rate_hz : steps per second, Hz (> 0); each step lasts ``1 / rate_hz``.
         """
         rate_hz = check_sampling_rate(rate_hz, "rate_hz")
         return self._factors(_activation_array(activation), 1.0 / rate_hz)

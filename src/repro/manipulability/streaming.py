@@ -70,7 +70,14 @@ class ManipulabilityEstimator:
     def update(
         self, shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect=None
     ) -> ManipulabilitySample:
-        """Process one skeleton frame ((3,) Kinect-frame positions, m; any NaN = dropout)."""
+        """Process one skeleton frame; returns its :class:`ManipulabilitySample`.
+
+        Parameters
+        ----------
+        shoulder_kinect, elbow_kinect, wrist_kinect : (3,) right-arm Kinect-frame positions, m;
+            any NaN marks a dropout (the previous values are held).
+        left_shoulder_kinect : optional (3,), for the torso heading.
+        """
         names = ("shoulder_kinect", "elbow_kinect", "wrist_kinect", "left_shoulder_kinect")
         joints = (shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect)
         pts = [as_float_array(p, n, finite=False) for n, p in zip(names, joints) if p is not None]

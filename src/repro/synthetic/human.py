@@ -483,6 +483,7 @@ class EmgRecording:
 
     @property
     def t(self) -> np.ndarray:
+        """(samples,) time of each sample, s."""
         return np.arange(self.emg.shape[0]) / self.fs
 
 
@@ -595,6 +596,15 @@ def mvc_session(
 
     Each trial ramps from rest to a peak effort drawn uniformly in ``effort`` (fractions of the
     true maximum) within 0.4 s, holds it, and relaxes in the last 0.3 s.
+
+    Parameters
+    ----------
+    muscle : muscle preset name (:data:`MUSCLES`).
+    fs : sampling rate, Hz (Nyquist above 450 Hz).
+    n_trials : number of contractions; trial_s : duration of each, s (>= 1).
+    seed : random seed.
+    effort : (low, high) range of the peak effort, fractions of the true maximum.
+    mvc : the true MVC, mV (default the preset's).
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     n_trials = as_int(n_trials, "n_trials", minimum=1)
@@ -655,6 +665,17 @@ def endurance_session(
     The truth ``hold_s`` is measured on the true activation (time within target +- band, as the
     paper's rule does on the envelope); the session's ``t_end_s`` is their mean, within about a
     second of the requested one.
+
+    Parameters
+    ----------
+    muscle : muscle preset name (:data:`MUSCLES`).
+    fs : sampling rate, Hz (Nyquist above 450 Hz).
+    n_takes : number of holds.
+    t_end_s : the person's endurance time, s (default the preset's).
+    target : held activation, fraction of MVC; band : half-width of the band, fraction of MVC.
+    spread : relative spread of the takes' durations.
+    seed : random seed.
+    mvc : the true MVC, mV (default the preset's).
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     n_takes = as_int(n_takes, "n_takes", minimum=1)
@@ -695,7 +716,17 @@ def endurance_session(
 
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write a small human dataset: a 2-min manipulability-experiment skeleton (Sec. III-B
-    schedule, 3600 frames) and 30 s of 1500 Hz triceps EMG with its true activation, as CSV."""
+    schedule, 3600 frames) and 30 s of 1500 Hz triceps EMG with its true activation, as CSV.
+
+    Parameters
+    ----------
+    data_dir : folder to write into (created if missing).
+    seed : random seed.
+
+    Returns
+    -------
+    The paths written.
+    """
     import pandas as pd  # noqa: PLC0415
 
     data_dir = Path(data_dir)
