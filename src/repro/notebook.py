@@ -82,6 +82,12 @@ def _muscle(value, name):
     return value
 
 
+def _nonnegative_list(value, name):
+    if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)) or not value:
+        raise TypeError(f"parameter {name} must be a non-empty list of numbers, got {value!r}")
+    return tuple(as_positive_float(v, f"parameter {name}", allow_zero=True) for v in value)
+
+
 def _folder(default: Path):
     def check(value, name):
         if not isinstance(value, (str, Path)) or isinstance(value, bool):
@@ -126,14 +132,18 @@ RULES = {
     "mvc": _positive,
     "t_end_s": _positive,
     "severity": _nonnegative,
+    "duration_s": _positive,
+    "quick_duration_s": _positive,
+    "repetitions": _count,
+    "rate_hz": _positive,
+    "ramp_s": _positive,
+    "recovery_rates": _nonnegative_list,
     "poses": _pose_names,
     "seconds_per_pose": _positive,
     "muscle": _muscle,
     "fs": _positive,
     "target": _unit,
     "hold_band": _unit,
-    "duration_s": _positive,
-    "rate_hz": _positive,
     "low_value": _unit,
 }
 
