@@ -116,6 +116,8 @@ def test_huge_chunk_is_rejected_before_it_touches_the_state():
     assert st.n_seen == 64
     with pytest.raises(ValueError, match="x holds"):
         linear_envelope(np.full(100, 1e308), FS)
+    with pytest.raises(ValueError, match="x holds"):
+        linear_envelope(np.r_[np.zeros(6000), -1e308], FS)  # the large-array path of the check
 
 
 def test_remove_offset():

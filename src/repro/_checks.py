@@ -156,7 +156,10 @@ def check_max_abs(arr: np.ndarray, name: str, limit: float) -> np.ndarray:
     For inputs that are finite but so large that a filter's state or a sum of them overflows (a
     sample of 1e308 is finite, twice it is not).  NaN fails the comparison and is rejected too.
     """
-    peak = float(np.abs(arr).max()) if arr.size else 0.0
+    if not arr.size:
+        return arr
+    # two reductions without a temporary for large arrays; one call is faster for small chunks
+    peak = float(max(arr.max(), -arr.min())) if arr.size > 4096 else float(np.abs(arr).max())
     if not peak <= limit:
         raise ValueError(
             f"{name} holds a NaN, infinite or too large value (max |value| = {peak:g} > {limit:g}): "
