@@ -115,11 +115,11 @@ def test_overview_and_widgets_without_a_front_end():
         (explore_arm, ARM_KNOBS, "elbow_deg", 10.0),
     ):
         e = explorer(callback, knobs)
-        assert len(e.results) == 1  # drawn once at the defaults
+        assert e.calls == 1  # drawn once at the defaults
         assert set(e.controls) == set(knobs)
         e.controls[name].value = value
-        assert len(e.results) == 2  # a change reruns the callback with the new value
-    assert e.results[-1].chain.q_true[3] == pytest.approx(np.deg2rad(10.0))
+        assert e.calls == 2  # a change reruns the callback with the new value
+    assert e.last.chain.q_true[3] == pytest.approx(np.deg2rad(10.0))
 
 
 def test_bad_knobs_name_the_argument():

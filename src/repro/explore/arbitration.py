@@ -17,7 +17,7 @@ the three controls at their defaults into one figure (what papermill saves).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -433,11 +433,13 @@ def controls(knobs: dict) -> dict:
 @dataclass
 class Explorer:
     """An ipywidgets panel (:func:`explorer`): ``widget`` (sliders above the figure), ``controls``
-    (name -> widget) and ``results``, every result the callback returned (the last one drawn)."""
+    (name -> widget), ``last``, the result drawn last, and ``calls``, how often the callback ran
+    (only the last result is kept: each holds a figure)."""
 
-    widget: object
-    controls: dict
-    results: list
+    widget: object = None
+    controls: dict = field(default_factory=dict)
+    last: object = None
+    calls: int = 0
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
@@ -453,12 +455,15 @@ def explorer(callback, knobs: dict) -> Explorer:
     """
     import ipywidgets as widgets  # noqa: PLC0415
 
-    ctrl = controls(knobs)
-    results: list = []
+    panel = Explorer(controls=controls(knobs))
 
     def run(**values):
-        results.append(callback(**values))
+        panel.last = callback(**values)
+        panel.calls += 1
 
-    output = widgets.interactive_output(run, ctrl)
-    grid = widgets.GridBox(list(ctrl.values()), layout=widgets.Layout(grid_template_columns="repeat(3, 33%)"))
-    return Explorer(widgets.VBox([grid, output]), ctrl, results)
+    output = widgets.interactive_output(run, panel.controls)
+    grid = widgets.GridBox(
+        list(panel.controls.values()), layout=widgets.Layout(grid_template_columns="repeat(3, 33%)")
+    )
+    panel.widget = widgets.VBox([grid, output])
+    return panel
