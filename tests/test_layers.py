@@ -38,10 +38,6 @@ LAYERS = {
 }
 
 
-#: Known upward imports still to be removed (empty when the layering is clean).
-KNOWN_UPWARD: set[str] = set()
-
-
 def _top(module: str) -> str | None:
     parts = module.split(".")
     return parts[1] if parts[0] == "repro" and len(parts) > 1 else None
@@ -76,7 +72,7 @@ def _imports(path: Path):
 @pytest.mark.parametrize("path", _modules(), ids=lambda p: str(p.relative_to(SRC)))
 def test_imports_point_down(path):
     own = _own_layer(path)
-    if own == "__init__" or str(path.relative_to(SRC)) in KNOWN_UPWARD:
+    if own == "__init__":
         return
     assert own in LAYERS, f"{own}: add the new module to LAYERS in tests/test_layers.py"
     for target, line in _imports(path):

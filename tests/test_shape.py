@@ -11,14 +11,6 @@ ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "src" / "repro"
 MAX_LINES = 80
 
-#: Functions still over the limit, to be split (empty when the library is clean).
-KNOWN_LONG = {
-    "synthetic/human.py:skeleton_stream",
-}
-
-#: Notebooks that still define functions, to be moved into the library (empty when clean).
-KNOWN_DEFS: set[str] = set()
-
 
 def _functions():
     for path in sorted(SRC.rglob("*.py")):
@@ -28,14 +20,12 @@ def _functions():
 
 
 def test_no_function_over_80_lines():
-    long = {name: n for name, n in _functions() if n > MAX_LINES and name not in KNOWN_LONG}
+    long = {name: n for name, n in _functions() if n > MAX_LINES}
     assert not long, f"functions over {MAX_LINES} lines (split them): {long}"
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("*.py")), ids=lambda p: p.stem)
 def test_notebook_defines_nothing(path):
-    if path.stem in KNOWN_DEFS:
-        pytest.skip("known: logic still to move into the library")
     tree = ast.parse(path.read_text())
     defs = [
         n.name

@@ -174,3 +174,21 @@ def as_index_pairs(x, name: str) -> np.ndarray:
         if arr.dtype.kind != "f" or not np.all(np.isfinite(arr)) or np.any(arr != np.round(arr)):
             raise TypeError(f"{name} must hold integer indices, got dtype {arr.dtype}")
     return arr.astype(np.int64)
+
+
+def check_max_abs(arr: np.ndarray, name: str, limit: float) -> np.ndarray:
+    """Return ``arr`` if every ``|value| <= limit``; else ``ValueError`` naming ``name``.
+
+    For inputs that are finite but so large that a filter's state or a sum of them overflows (a
+    sample of 1e308 is finite, twice it is not).  NaN fails the comparison and is rejected too.
+    """
+    if not arr.size:
+        return arr
+    # two reductions without a temporary for large arrays; one call is faster for small chunks
+    peak = float(max(arr.max(), -arr.min())) if arr.size > 4096 else float(np.abs(arr).max())
+    if not peak <= limit:
+        raise ValueError(
+            f"{name} holds a NaN, infinite or too large value (max |value| = {peak:g} > {limit:g}): "
+            "the filters' state would overflow"
+        )
+    return arr

@@ -64,6 +64,25 @@ def _choice(value, name):
     return value
 
 
+def _pose_names(value, name):
+    from repro.synthetic.human import POSES  # noqa: PLC0415
+
+    if isinstance(value, str) or not isinstance(value, (list, tuple)) or not value:
+        raise TypeError(f"parameter {name} must be a non-empty list of pose names, got {value!r}")
+    unknown = [v for v in value if v not in POSES]
+    if unknown:
+        raise ValueError(f"parameter {name}: unknown pose(s) {unknown}; known: {list(POSES)}")
+    return list(value)
+
+
+def _muscle(value, name):
+    from repro.synthetic.human import MUSCLES  # noqa: PLC0415
+
+    if not isinstance(value, str) or value not in MUSCLES:
+        raise ValueError(f"parameter {name} must be one of {sorted(MUSCLES)}, got {value!r}")
+    return value
+
+
 def _nonnegative_list(value, name):
     if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)) or not value:
         raise TypeError(f"parameter {name} must be a non-empty list of numbers, got {value!r}")
@@ -127,6 +146,12 @@ RULES = {
     "joint": _choice,
     "width": _count,
     "height": _count,
+    "poses": _pose_names,
+    "seconds_per_pose": _positive,
+    "muscle": _muscle,
+    "target": _unit,
+    "hold_band": _unit,
+    "low_value": _unit,
 }
 
 

@@ -31,10 +31,19 @@ from pathlib import Path
 import numpy as np
 from scipy import signal
 
-from repro._checks import as_float_array, as_int, as_positive_float, as_unit_interval, check_sampling_rate
+from repro._checks import (
+    as_float_array,
+    as_int,
+    as_positive_float,
+    as_unit_interval,
+    check_max_abs,
+    check_sampling_rate,
+)
+from repro.emg.envelope import MAX_ABS_SAMPLE
 from repro.manipulability import (
     FOREARM_M,
     LMP_Q,
+    MAX_POSITION_M,
     MMP_Q,
     UPPER_ARM_M,
     arm_positions,
@@ -274,7 +283,32 @@ class SkeletonStream:
 
     @property
     def n_frames(self) -> int:
+        """Number of frames."""
         return int(self.t.size)
+
+    def pose_snapshot(self, poses):
+        """One frame per pose, the last of its hold (transition done), every joint.
+
+        Parameters
+        ----------
+        poses : names of scheduled poses.
+
+        Returns
+        -------
+        pandas DataFrame with ``pose``, ``frame``, ``t_s``, ``joint`` and the Kinect-frame
+        position ``x_m``, ``y_m``, ``z_m`` (m), one row per pose and joint.
+        """
+        import pandas as pd  # noqa: PLC0415
+
+        rows = []
+        for name in poses:
+            hits = np.flatnonzero(self.pose == name)
+            if not hits.size:
+                raise ValueError(f"pose {name!r} is not in this stream's schedule")
+            k = int(hits[-1])
+            for joint, pos in self.frame(k).items():
+                rows.append((name, k, self.t[k], joint, pos[0], pos[1], pos[2]))
+        return pd.DataFrame(rows, columns=["pose", "frame", "t_s", "joint", "x_m", "y_m", "z_m"])
 
 
 def _schedule(schedule):
@@ -290,6 +324,69 @@ def _schedule(schedule):
     if not items:
         raise ValueError("schedule must hold at least one (pose, duration) pair")
     return items
+
+
+def _pose_trajectory(items, fs: float, transition_s: float):
+    """(t, q, yaw, labels) of a pose schedule: held poses joined by cosine transitions."""
+    total = sum(d for _, d in items)
+    n = max(int(round(total * fs)), 1)
+    t = np.arange(n) / fs
+    bounds = np.cumsum([0.0] + [d for _, d in items])
+    seg = np.clip(np.searchsorted(bounds, t, side="right") - 1, 0, len(items) - 1)
+    target_q = np.array([p.q for p, _ in items])
+    target_yaw = np.array([p.yaw for p, _ in items])
+    q = target_q[seg].copy()
+    yaw = target_yaw[seg].copy()
+    labels = np.array([items[i][0].name for i in seg], dtype=object)
+    if transition_s > 0:
+        for i in range(1, len(items)):
+            inside = (t >= bounds[i]) & (t < bounds[i] + min(transition_s, items[i][1]))
+            w = 0.5 - 0.5 * np.cos(np.pi * (t[inside] - bounds[i]) / transition_s)
+            q[inside] = target_q[i - 1] + (target_q[i] - target_q[i - 1]) * w[:, None]
+            yaw[inside] = target_yaw[i - 1] + (target_yaw[i] - target_yaw[i - 1]) * w
+            labels[inside] = f"{items[i - 1][0].name}->{items[i][0].name}"
+    return t, q, yaw, labels
+
+
+def _tremor(rng, n: int, fs: float, tremor_rad: float) -> np.ndarray:
+    """(n, 4) slow wander of the joint angles: 0.5 Hz low-passed noise of SD ``tremor_rad``."""
+    sos = signal.butter(2, min(0.5, 0.4 * fs), fs=fs, output="sos")
+    wander = signal.sosfiltfilt(sos, rng.standard_normal((n, 4)), axis=0)
+    wander *= tremor_rad / max(wander.std(), 1e-12)
+    return wander
+
+
+def _kinect_joints(q, yaw, lu, lf, sk, rng, noise_m: float) -> dict:
+    """Kinect-frame positions of every body joint, with Gaussian noise of SD ``noise_m``."""
+    n = q.shape[0]
+    elbow_b, wrist_b = arm_positions(q, lu, lf)
+    body = {"shoulder_right": np.zeros((n, 3)), "elbow_right": elbow_b, "wrist_right": wrist_b}
+    for name, p in _BODY.items():
+        body[name] = np.broadcast_to(np.asarray(p, dtype=float), (n, 3))
+    # torso -> robot frame (heading), robot -> Kinect (inverse of Eq. 1 with the nominal shoulder)
+    c, s_ = np.cos(yaw), np.sin(yaw)
+    rz = np.zeros((n, 3, 3))
+    rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s_, s_, c, 1.0
+    T = kinect_to_robot_transform(sk)
+    Rinv, tr = T[:3, :3].T, T[:3, 3]
+    names = sorted(body)
+    noise = rng.normal(0.0, noise_m, (len(names), n, 3)) if noise_m > 0 else np.zeros((len(names), n, 3))
+    joints = {}
+    for j, name in enumerate(names):
+        robot = np.einsum("nij,nj->ni", rz, body[name])
+        joints[name] = (robot - tr) @ Rinv.T + noise[j]
+    return joints
+
+
+def _dropouts(rng, n: int, rate: float, mean_frames: float) -> np.ndarray:
+    """(n,) bool: bursts that start with probability ``rate`` per frame, geometric lengths."""
+    dropout = np.zeros(n, dtype=bool)
+    if rate > 0:
+        starts = np.flatnonzero(rng.random(n) < rate)
+        lengths = rng.geometric(1.0 / max(mean_frames, 1.0), starts.size)
+        for s0, ln in zip(starts, lengths):
+            dropout[s0 : s0 + ln] = True
+    return dropout
 
 
 def skeleton_stream(
@@ -332,58 +429,19 @@ def skeleton_stream(
     tremor_rad = as_positive_float(tremor_rad, "tremor_rad", allow_zero=True)
     lu = as_positive_float(upper_arm_m, "upper_arm_m")
     lf = as_positive_float(forearm_m, "forearm_m")
-    sk = as_float_array(shoulder_kinect, "shoulder_kinect", ndim=1)
+    sk = check_max_abs(
+        as_float_array(shoulder_kinect, "shoulder_kinect", ndim=1), "shoulder_kinect", MAX_POSITION_M
+    )
     if sk.shape != (3,):
         raise ValueError(f"shoulder_kinect must be a (3,) position, got shape {sk.shape}")
     rng = _rng(seed, "skeleton")
-
-    total = sum(d for _, d in items)
-    n = max(int(round(total * fs)), 1)
-    t = np.arange(n) / fs
-    bounds = np.cumsum([0.0] + [d for _, d in items])
-    seg = np.clip(np.searchsorted(bounds, t, side="right") - 1, 0, len(items) - 1)
-    target_q = np.array([p.q for p, _ in items])
-    target_yaw = np.array([p.yaw for p, _ in items])
-    q = target_q[seg].copy()
-    yaw = target_yaw[seg].copy()
-    labels = np.array([items[i][0].name for i in seg], dtype=object)
-    if transition_s > 0:
-        for i in range(1, len(items)):
-            inside = (t >= bounds[i]) & (t < bounds[i] + min(transition_s, items[i][1]))
-            w = 0.5 - 0.5 * np.cos(np.pi * (t[inside] - bounds[i]) / transition_s)
-            q[inside] = target_q[i - 1] + (target_q[i] - target_q[i - 1]) * w[:, None]
-            yaw[inside] = target_yaw[i - 1] + (target_yaw[i] - target_yaw[i - 1]) * w
-            labels[inside] = f"{items[i - 1][0].name}->{items[i][0].name}"
-    if tremor_rad > 0 and n > 12:
-        sos = signal.butter(2, min(0.5, 0.4 * fs), fs=fs, output="sos")
-        wander = signal.sosfiltfilt(sos, rng.standard_normal((n, 4)), axis=0)
-        wander *= tremor_rad / max(wander.std(), 1e-12)
-        q = q + wander
+    t, q, yaw, labels = _pose_trajectory(items, fs, transition_s)
+    # The draws keep one order (tremor, position noise, dropouts) so a seed gives one stream.
+    if tremor_rad > 0 and t.size > 12:
+        q = q + _tremor(rng, t.size, fs, tremor_rad)
     q[:, 3] = np.abs(q[:, 3])  # the elbow does not hyper-extend
-
-    elbow_b, wrist_b = arm_positions(q, lu, lf)
-    body = {"shoulder_right": np.zeros((n, 3)), "elbow_right": elbow_b, "wrist_right": wrist_b}
-    for name, p in _BODY.items():
-        body[name] = np.broadcast_to(np.asarray(p, dtype=float), (n, 3))
-    # torso -> robot frame (heading), robot -> Kinect (inverse of Eq. 1 with the nominal shoulder)
-    c, s_ = np.cos(yaw), np.sin(yaw)
-    rz = np.zeros((n, 3, 3))
-    rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s_, s_, c, 1.0
-    T = kinect_to_robot_transform(sk)
-    Rinv, tr = T[:3, :3].T, T[:3, 3]
-    joints = {}
-    names = sorted(body)
-    noise = rng.normal(0.0, noise_m, (len(names), n, 3)) if noise_m > 0 else np.zeros((len(names), n, 3))
-    for j, name in enumerate(names):
-        robot = np.einsum("nij,nj->ni", rz, body[name])
-        joints[name] = (robot - tr) @ Rinv.T + noise[j]
-    # dropout bursts: starts with probability dropout_rate, geometric lengths
-    dropout = np.zeros(n, dtype=bool)
-    if dropout_rate > 0:
-        starts = np.flatnonzero(rng.random(n) < dropout_rate)
-        lengths = rng.geometric(1.0 / max(dropout_mean_frames, 1.0), starts.size)
-        for s0, ln in zip(starts, lengths):
-            dropout[s0 : s0 + ln] = True
+    joints = _kinect_joints(q, yaw, lu, lf, sk, rng, noise_m)
+    dropout = _dropouts(rng, t.size, dropout_rate, dropout_mean_frames)
     for name in joints:
         joints[name][dropout] = np.nan
     return SkeletonStream(fs, t, joints, q, yaw, labels, dropout, sk.copy(), lu, lf)
@@ -425,6 +483,7 @@ class EmgRecording:
 
     @property
     def t(self) -> np.ndarray:
+        """(samples,) time of each sample, s."""
         return np.arange(self.emg.shape[0]) / self.fs
 
 
@@ -461,6 +520,8 @@ def synthesize_emg(
         mvc = np.broadcast_to(as_float_array(mvc, "mvc", ndim=(0, 1)), (k,)).astype(float)
         if np.any(mvc <= 0):
             raise ValueError(f"mvc must be > 0, got {mvc!r}")
+        # the carrier's peaks are a few times mvc: keep the EMG inside what the envelope accepts
+        check_max_abs(mvc, "mvc", MAX_ABS_SAMPLE / 100.0)
     noise_mv = as_positive_float(noise_mv, "noise_mv", allow_zero=True)
     rng = _rng(seed, "emg", *[p.name for p in presets])
     band = signal.butter(4, _BAND_HZ, btype="bandpass", fs=fs, output="sos")
@@ -535,6 +596,15 @@ def mvc_session(
 
     Each trial ramps from rest to a peak effort drawn uniformly in ``effort`` (fractions of the
     true maximum) within 0.4 s, holds it, and relaxes in the last 0.3 s.
+
+    Parameters
+    ----------
+    muscle : muscle preset name (:data:`MUSCLES`).
+    fs : sampling rate, Hz (Nyquist above 450 Hz).
+    n_trials : number of contractions; trial_s : duration of each, s (>= 1).
+    seed : random seed.
+    effort : (low, high) range of the peak effort, fractions of the true maximum.
+    mvc : the true MVC, mV (default the preset's).
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     n_trials = as_int(n_trials, "n_trials", minimum=1)
@@ -595,6 +665,17 @@ def endurance_session(
     The truth ``hold_s`` is measured on the true activation (time within target +- band, as the
     paper's rule does on the envelope); the session's ``t_end_s`` is their mean, within about a
     second of the requested one.
+
+    Parameters
+    ----------
+    muscle : muscle preset name (:data:`MUSCLES`).
+    fs : sampling rate, Hz (Nyquist above 450 Hz).
+    n_takes : number of holds.
+    t_end_s : the person's endurance time, s (default the preset's).
+    target : held activation, fraction of MVC; band : half-width of the band, fraction of MVC.
+    spread : relative spread of the takes' durations.
+    seed : random seed.
+    mvc : the true MVC, mV (default the preset's).
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     n_takes = as_int(n_takes, "n_takes", minimum=1)
@@ -635,7 +716,17 @@ def endurance_session(
 
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write a small human dataset: a 2-min manipulability-experiment skeleton (Sec. III-B
-    schedule, 3600 frames) and 30 s of 1500 Hz triceps EMG with its true activation, as CSV."""
+    schedule, 3600 frames) and 30 s of 1500 Hz triceps EMG with its true activation, as CSV.
+
+    Parameters
+    ----------
+    data_dir : folder to write into (created if missing).
+    seed : random seed.
+
+    Returns
+    -------
+    The paths written.
+    """
     import pandas as pd  # noqa: PLC0415
 
     data_dir = Path(data_dir)
