@@ -48,9 +48,7 @@
 seed: int = 0
 quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored), make figures passes figures/
-data_source: str = (
-    "real"  # "real": session_dir's fist recording beside the synthetic model; "synthetic": model only
-)
+data_source: str = "real"  # real: the fist recording of session_dir beside the model; synthetic: model only
 session_dir: str = ""  # empty: the shipped data/myo-readings-12345-1
 channel: int = 1  # 0-based column of the real recording: the MYO's second channel ("channel 2")
 

@@ -49,9 +49,7 @@
 seed: int = 0
 quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored), make figures passes figures/
-data_source: str = (
-    "synthetic"  # "synthetic": repro.synthetic.semg (30 trials, known onset); "real": session_dir
-)
+data_source: str = "synthetic"  # synthetic: 30 trials with a known onset; real: session_dir
 session_dir: str = ""  # empty: the shipped data/myo-readings-12345-1 (one trial per file)
 channel: int = 1  # 0-based: the MYO's second channel, the biceps
 band: str = "low"  # "low" (< 10 Hz, the paper's), "mid" (10-50 Hz), "high" (> 50 Hz)
