@@ -44,6 +44,7 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 import matplotlib.pyplot as plt
 
 from repro.experiments.arbitration import claims, control_frame, figure_config, figure_run, run_summary
+from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import plot_forces, plot_metrics
@@ -75,7 +76,7 @@ plot_forces(axes[1], result, desired=False)
 axes[1].set_title("(1,0) calculated robot force and measured force")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims(result)
+table = claims_frame(claims(result, "App. Fig. 1"))
 data = {"control": control_frame(result), "claims": table}
 save_figure(fig, "arbitration_app01_manipulability_long", data, p.output_dir, allow_nan=["m", "f"])
 

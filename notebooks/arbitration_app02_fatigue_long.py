@@ -48,9 +48,9 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 
 # %%
 import matplotlib.pyplot as plt
-import pandas as pd
 
 from repro.experiments.arbitration import claims, control_frame, emg_frame, figure_config, figure_run
+from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import plot_emg, plot_forces_compare, plot_metrics
@@ -102,11 +102,16 @@ plot_emg(axes[-1], results[first])
 axes[-1].set_title(f"raw EMG, normalised linear envelope, fatigue f ({first})")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-data = {}
-for r, res in zip(p.recovery_rates, results.values()):
-    data[f"control R={r:g}"] = control_frame(res)
-    data[f"claims R={r:g}"] = claims(res)
+data = {f"control R={r:g}": control_frame(res) for r, res in zip(p.recovery_rates, results.values())}
 data["emg"] = emg_frame(results[first])
+table = claims_frame(
+    [
+        claim
+        for r, res in zip(p.recovery_rates, results.values())
+        for claim in claims(res, f"App. Fig. 2 (R = {r:g})")
+    ]
+)
+data["claims"] = table
 save_figure(fig, "arbitration_app02_fatigue_long", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
@@ -115,4 +120,4 @@ save_figure(fig, "arbitration_app02_fatigue_long", data, p.output_dir, allow_nan
 # lasts longer (the paper's subject preferred R = 0.1 for the anterior deltoid).
 
 # %%
-pd.concat({label: claims(res) for label, res in results.items()})
+table

@@ -58,6 +58,7 @@ from repro.experiments.arbitration import (
     figure_config,
     figure_run,
 )
+from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import plot_emg, plot_forces_compare, plot_metrics
@@ -108,11 +109,16 @@ plot_emg(axes[-1], results[first])
 axes[-1].set_title(f"triceps: raw EMG, normalised linear envelope, fatigue f ({first})")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-data = {}
-for r, res in zip(p.recovery_rates, results.values()):
-    data[f"control R={r:g}"] = control_frame(res)
-    data[f"claims R={r:g}"] = claims(res)
+data = {f"control R={r:g}": control_frame(res) for r, res in zip(p.recovery_rates, results.values())}
 data["emg"] = emg_frame(results[first])
+table = claims_frame(
+    [
+        claim
+        for r, res in zip(p.recovery_rates, results.values())
+        for claim in claims(res, f"App. Fig. 3 (R = {r:g})")
+    ]
+)
+data["claims"] = table
 save_figure(fig, "arbitration_app03_high_manipulability_long", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]

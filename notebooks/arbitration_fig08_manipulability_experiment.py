@@ -59,6 +59,7 @@ from repro.experiments.arbitration import (
     levels_visited,
     run_summary,
 )
+from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import POSE_NAMES, plot_forces, plot_metrics, plot_poses
@@ -92,7 +93,7 @@ plot_forces(axes[2], result, desired=False)
 axes[2].set_title("(2,0) calculated robot force and measured force")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims(result)
+table = claims_frame(claims(result))
 data = {"control": control_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig08_manipulability_experiment", data, p.output_dir, allow_nan=["m", "f"])
 

@@ -66,6 +66,7 @@ from repro.experiments.arbitration import (
     figure_run,
     run_summary,
 )
+from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import POSE_CAPTION, plot_emg, plot_forces, plot_metrics, plot_poses
@@ -114,7 +115,7 @@ plot_emg(axes[3], result)
 axes[3].set_title("(3,0) latissimus dorsi: raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims(result)
+table = claims_frame(claims(result))
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig10_multi_metric_experiment", data, p.output_dir, allow_nan=["m", "f"])
 

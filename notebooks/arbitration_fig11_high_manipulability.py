@@ -62,6 +62,7 @@ from repro.experiments.arbitration import (
     figure_run,
     run_summary,
 )
+from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import plot_emg, plot_forces, plot_metrics
@@ -106,7 +107,7 @@ plot_emg(axes[2], result)
 axes[2].set_title("(2,0) raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims(result)
+table = claims_frame(claims(result))
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig11_high_manipulability", data, p.output_dir, allow_nan=["m", "f"])
 

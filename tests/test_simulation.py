@@ -207,9 +207,11 @@ def test_fatigue_episodes_and_claims_detect_hysteresis():
     broken[700:750] = 0.6  # the FSM leaves 0.9 before f < 0.3: no hysteresis
     ep2 = fatigue_episodes(_fake_result(f, broken))
     assert not ep2["held_max"].iloc[0]
-    table = claims(_fake_result(f, broken))
-    row = table[table["claim"].str.startswith("high-fatigue")].iloc[0]
-    assert not row["met"]
+    rows = [row for row in claims(_fake_result(f, broken)) if "high-fatigue episodes" in row.claim]
+    assert len(rows) == 1 and rows[0].kind == "consistency"
+    assert rows[0].ours == 0.5 and rows[0].status == "fails"
+    (kept,) = [row for row in claims(_fake_result(f, held)) if "high-fatigue episodes" in row.claim]
+    assert kept.ours == 1.0 and kept.status == "holds"
 
 
 def test_figure_helpers_downsample_and_validate(level_run):

@@ -119,6 +119,8 @@ RULES = {
     "rate_hz": _positive,
     "ramp_s": _positive,
     "recovery_rates": _nonnegative_list,
+    "effort_adaptation": _unit,
+    "threshold_weight": _unit,
 }
 
 

@@ -8,11 +8,15 @@ themselves are in :mod:`repro.plotting.arbitration`.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 
 from repro._checks import as_positive_float
+from repro.experiments.claims import Claim
 from repro.experiments.closed_loop import (
+    HIGH_ASSISTANCE,
     ClosedLoopResult,
     ExperimentConfig,
     experiment,
@@ -30,7 +34,22 @@ __all__ = [
     "emg_frame",
     "claims",
     "fatigue_episodes",
+    "high_state_entries",
+    "loop_claims",
+    "adaptation_configs",
+    "loops_frame",
+    "FIGURES",
 ]
+
+#: The paper-2 figure each experiment of Sec. III is shown in (the ``figure`` of its claims).
+FIGURES = {
+    "manipulability": "Fig. 8",
+    "fatigue": "Fig. 9",
+    "multi_metric": "Fig. 10",
+    "high_manipulability": "Fig. 11",
+}
+#: The FSM's minimum-assistance level (m high, f low): a fatigue loop starts when a leaves it.
+MIN_ASSISTANCE = 0.1
 
 #: Sidecar column names (with units) of the control log's columns.
 CONTROL_SIDECAR = {
@@ -200,71 +219,400 @@ def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0
     return pd.DataFrame(rows, columns=["start", "peak_f", "recovered_at", "held_max"])
 
 
-def claims(result: ClosedLoopResult) -> pd.DataFrame:
-    """The closed-loop checks we measure on one run, one row each: claim, value, goal, met.
+def high_state_entries(
+    result: ClosedLoopResult, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
+) -> pd.DataFrame:
+    """The fatigue loops of a run and how often the FSM entered the high state in each (Fig. 11).
 
-    * combined force tracks the desired force in steady states (worst RMS error, N; goal <= 5 N;
-      only when the person pushes);
-    * the measured robot share (load cell minus the person's push) matches the calculated robot
-      force within 5 % in steady states (worst relative error);
-    * fatigue hysteresis: every high-fatigue episode holds a = 0.9 until f < 0.3;
-    * conservative behaviour: whenever m is low (< 0.3) and f measured, the FSM's level is 0.9.
-
-    Only the second could fail against something outside our own code (the physics engine's
-    contact forces against the impedance law); the others are *consistency* checks: they restate
-    the simulated person's force tracking and the FSM's own logic.
+    A loop is a stretch of control periods in which the FSM's level is above the minimum-assistance
+    level ``base`` (0.1: m high and f low): f has left the low interval, the robot assists, and the
+    loop ends when f is low again and the level is back at ``base``.  One row per loop: ``loop``
+    (1, 2, ...), ``start_s``, ``end_s`` (s; NaN when the run ends inside the loop), ``complete``,
+    ``peak_level``, ``high_entries`` (times the level rose to ``high``, 0.9) and ``judged``: the
+    loop is complete or reached the high state (a loop cut short by the end of the run before
+    reaching it says nothing about whether it would have).
     """
-    r = _check(result)
-    ss = steady_states(r)
+    c = _check(result).control
+    base = float(base)
+    high = float(high)
+    if not 0.0 <= base < high <= 1.0:
+        raise ValueError(f"need 0 <= base < high <= 1, got base={base!r}, high={high!r}")
+    t = c["t"].to_numpy(dtype=float)
+    level = c["level"].to_numpy(dtype=float)
+    above = level > base + 1e-9
+    edges = np.diff(np.r_[0, above.astype(np.int8), 0])
     rows = []
-    if r.config.human_pushes and not ss.empty:
-        worst = float(ss["combined_rms_error"].max())
+    for k, (i, j) in enumerate(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)), start=1):
+        seg = level[i:j]
+        at_high = seg >= high - 1e-9
+        entries = int(at_high[0]) + int(np.count_nonzero(at_high[1:] & ~at_high[:-1]))
+        complete = bool(j < len(level))
         rows.append(
             {
-                "claim": "combined force RMS error in steady states (worst), N",
-                "value": worst,
-                "goal": "<= 5 N",
-                "met": worst <= 5.0,
+                "loop": k,
+                "start_s": float(t[i]),
+                "end_s": float(t[j]) if complete else np.nan,
+                "complete": complete,
+                "peak_level": float(seg.max()),
+                "high_entries": entries,
+                "judged": complete or entries > 0,
             }
+        )
+    columns = ["loop", "start_s", "end_s", "complete", "peak_level", "high_entries", "judged"]
+    return pd.DataFrame(rows, columns=columns)
+
+
+def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None = None) -> list:
+    """Fig. 11's observation as :class:`repro.experiments.claims.Claim` rows (all ``measured``).
+
+    Discussion A: "the fatigue level only reaches the maximum state in two loops.  Afterward, it
+    only gets to the intermediate state in every loop."  Rows, over the judged loops of
+    :func:`high_state_entries`: loops reaching the high state among the first two (``== 2``), loops
+    after the second reaching it (``== 0``), and how many loops after the second were judged
+    (``>= 1``: without one the second row says nothing).  ``variant`` labels the claims (e.g.
+    the person model); ``figure`` defaults to the experiment's figure.
+    """
+    r = _check(result)
+    if not isinstance(variant, str):
+        raise TypeError(f"variant must be a string, got {type(variant).__name__}")
+    loops = high_state_entries(r)
+    reached = loops.loc[loops["judged"], "high_entries"].to_numpy() > 0
+    fig = _figure(r, figure)
+    label = f" ({variant})" if variant else ""
+    rows = [
+        ("loops reaching the high state among the first two", "2", reached[:2].sum(), "== 2"),
+        ("loops after the second reaching the high state", "0", reached[2:].sum(), "== 0"),
+        (
+            "loops after the second observed (complete or reaching the high state)",
+            ">= 1",
+            reached[2:].size,
+            ">= 1",
+        ),
+    ]
+    return [
+        Claim("arbitration", fig, claim + label, f"{paper} (Discussion A)", float(ours), tol, "measured")
+        for claim, paper, ours, tol in rows
+    ]
+
+
+def _figure(result: ClosedLoopResult, figure: str | None) -> str:
+    if figure is None:
+        return FIGURES.get(result.config.name, result.config.name)
+    if not isinstance(figure, str) or not figure.strip():
+        raise ValueError(f"figure must be a non-empty string such as 'Fig. 10', got {figure!r}")
+    return figure
+
+
+def _targets(result: ClosedLoopResult) -> np.ndarray:
+    """The pose each control period is in or moving to (labels ``"A->B"`` count as B)."""
+    return np.array([str(p).split("->")[-1] for p in result.control["pose"]], dtype=object)
+
+
+def _stretches(mask: np.ndarray) -> list:
+    """(start, stop) index pairs of the runs of True in ``mask``."""
+    edges = np.diff(np.r_[0, np.asarray(mask, dtype=np.int8), 0])
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)))
+
+
+def _common_claims(r: ClosedLoopResult, fig: str) -> list:
+    """Force tracking, robot share, hysteresis and conservative behaviour (every closed loop)."""
+    out = []
+    ss = steady_states(r)
+    if r.config.human_pushes and not ss.empty:
+        worst = float(ss["combined_rms_error"].max())
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                f"combined force RMS error against the {r.config.desired_force_n:g} N goal in steady "
+                "states (worst), N; restates the simulated person's force tracking",
+                "task performed: constant combined force (Discussion B)",
+                worst,
+                "<= 5",
+                "consistency",
+            )
         )
     if not ss.empty and ss["robot_rel_error"].notna().any():
         worst = float(ss["robot_rel_error"].max())
-        rows.append(
-            {
-                "claim": "measured robot force vs calculated in steady states (worst rel. error)",
-                "value": worst,
-                "goal": "<= 5 %",
-                "met": worst <= 0.05,
-            }
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                "measured robot force (load cell minus push) vs calculated, steady states (worst rel. error)",
+                "measured follows calculated robot force (row 2)",
+                worst,
+                "<= 0.05",
+                "measured",
+            )
         )
-    rows.append(
-        {"claim": "steady states found", "value": float(len(ss)), "goal": ">= 1", "met": len(ss) >= 1}
-    )
     ep = fatigue_episodes(r)
     if not ep.empty:
-        rows.append(
-            {
-                "claim": "high-fatigue episodes holding a = 0.9 until f < 0.3",
-                "value": float(ep["held_max"].sum()),
-                "goal": f"all {len(ep)}",
-                "met": bool(ep["held_max"].all()),
-            }
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                f"share of the {len(ep)} high-fatigue episodes holding a = 0.9 until f < 0.3 (FSM logic)",
+                "a = 0.9 until f < 0.3 (Discussion D)",
+                float(ep["held_max"].mean()),
+                "== 1",
+                "consistency",
+            )
         )
+    frac = _conservative_fraction(r)
+    if frac is not None:
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                "share of periods with m low (>= 10 s) and f measured at level 0.9 (FSM logic)",
+                "m low -> robot takes 90 % (Discussion E)",
+                frac,
+                "== 1",
+                "consistency",
+            )
+        )
+    return out
+
+
+def _conservative_fraction(r: ClosedLoopResult) -> float | None:
+    """Share of the periods with m low for >= dwell + transition (10 s) and f measured at 0.9."""
     c = r.control
-    # m low for at least dwell + transition (10 s): the FSM has had time to reach its state
     low = ((c["m"] < 0.3) & c["f"].notna()).to_numpy()
     run = np.zeros(len(low), dtype=int)
     for i in range(len(low)):
         run[i] = run[i - 1] + 1 if (low[i] and i > 0) else int(low[i])
     settled = run >= int(10.0 * r.config.control_hz)
-    if settled.any():
-        frac = float((c["level"].to_numpy()[settled] == 0.9).mean())
-        rows.append(
-            {
-                "claim": "m low (>= 10 s) and f measured -> level 0.9 (fraction of periods)",
-                "value": frac,
-                "goal": "1.0",
-                "met": frac == 1.0,
-            }
+    if not settled.any():
+        return None
+    return float((c["level"].to_numpy()[settled] == 0.9).mean())
+
+
+def _pose_level_claims(r: ClosedLoopResult, fig: str) -> list:
+    """Fig. 8: the single-metric FSM's level at the end of each pose held >= 15 s."""
+    expected = {"HMP": 0.1, "MMP": 0.5, "LMP": 0.9}
+    targets, level = _targets(r), r.control["level"].to_numpy()
+    hits = []
+    for pose, want in expected.items():
+        for i, j in _stretches(targets == pose):
+            if (j - i) / r.config.control_hz >= 15.0:  # the 10 s average of m, then a 5 s transition
+                hits.append(bool(np.isclose(level[j - 1], want)))
+    if not hits:
+        return []
+    return [
+        Claim(
+            "arbitration",
+            fig,
+            f"share of the {len(hits)} poses held >= 15 s ending at their level (HMP 0.1, MMP 0.5, "
+            "LMP 0.9); the sigmoid of m is calibrated on these poses",
+            "HMP -> 10 %, MMP -> 50 %, LMP -> 90 % (Sec. III-B)",
+            float(np.mean(hits)),
+            "== 1",
+            "consistency",
         )
-    return pd.DataFrame(rows)
+    ]
+
+
+def _lift_claims(r: ClosedLoopResult, fig: str) -> list:
+    """Fig. 9: the short lifts reach the middle interval of f, the long ones the high interval."""
+    from repro.experiments.closed_loop import lift_schedule  # noqa: PLC0415
+
+    c = r.control
+    t, f = c["t"].to_numpy(), c["f"].to_numpy()
+    peaks: dict = {}
+    for i, j in _stretches(lift_schedule(r.config, t)):
+        seconds = round((j - i) / r.config.control_hz, 1)
+        window = (t >= t[i]) & (t <= t[j - 1] + 3.0)  # the 1 Hz envelope lags the lift's end
+        peaks.setdefault(seconds, []).append(float(np.nanmax(np.where(window, f, np.nan))))
+    out = []
+    for seconds, values in sorted(peaks.items()):
+        short = seconds < 7.5
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                f"{'highest' if short else 'lowest'} peak f after the {seconds:g} s lifts "
+                "(our load and muscle calibration)",
+                "lifts of 5 s and 10 s 'achieve two different levels of fatigue' (Sec. III-C)",
+                max(values) if short else min(values),
+                "in [0.3, 0.7]" if short else ">= 0.7",
+                "not comparable",
+            )
+        )
+    return out
+
+
+def _posture_claims(r: ClosedLoopResult, fig: str) -> list:
+    """Fig. 10 / Sec. III-D: m of the medium and high poses; high fatigue in the sideways pose and
+    the maximum assistance it carries into the high manipulability pose."""
+    out = []
+    frames = r.frames
+    poses = (("D_MMP", "oscillates around m = 0.5", "in [0.4, 0.6]"), ("D_HMP", "close to 1", ">= 0.9"))
+    for pose, paper, tol in poses:
+        m = frames.loc[frames["pose"] == pose, "m_norm"].to_numpy()
+        if m.size:
+            out.append(
+                Claim(
+                    "arbitration",
+                    fig,
+                    f"mean normalised m (sigmoid, before the moving average) in {pose}; the sigmoid is "
+                    "calibrated on our arm model's poses",
+                    f"{paper} (Sec. III-D)",
+                    float(np.mean(m)),
+                    tol,
+                    "consistency",
+                )
+            )
+    targets, c = _targets(r), r.control
+    f, level, t = c["f"].to_numpy(), c["level"].to_numpy(), c["t"].to_numpy()
+    sideways = targets == "D_MMP_SIDEWAYS"
+    if not sideways.any():
+        return out
+    out.append(
+        Claim(
+            "arbitration",
+            fig,
+            "highest f in the sideways medium pose (our muscle engagement there is x1.5)",
+            "high fatigue reached in the third posture (Discussion D)",
+            float(np.nanmax(np.where(sideways, f, np.nan))),
+            ">= 0.7",
+            "consistency",
+        )
+    )
+    held = _rest_into_next_pose(targets, level, t, "D_MMP_SIDEWAYS", "D_HMP")
+    if held is not None:
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                "time a stays at 0.9 after the change from the sideways pose to D_HMP (first), s",
+                "additional 5 s of rest (Discussion D)",
+                held,
+                "in [2.5, 7.5]",
+                "measured",
+            )
+        )
+    return out
+
+
+def _rest_into_next_pose(targets, level, t, before: str, after: str) -> float | None:
+    """Seconds the level stays at 0.9 after the first change ``before`` -> ``after`` that finds it
+    at 0.9; None when no such change happens."""
+    change = np.flatnonzero((targets[1:] == after) & (targets[:-1] == before)) + 1
+    for i in change:
+        if np.isclose(level[i], HIGH_ASSISTANCE):
+            left = np.flatnonzero(~np.isclose(level[i:], HIGH_ASSISTANCE))
+            if left.size:
+                return float(t[i + left[0]] - t[i])
+    return None
+
+
+def _high_m_claims(r: ClosedLoopResult, fig: str) -> list:
+    """Fig. 11 / Sec. III-E: m stays high, fatigue builds up anyway; the loops of Discussion A."""
+    c = r.control
+    out = []
+    m_mean = float(c["m"].mean())  # NaN when m was never measured
+    if np.isfinite(m_mean):
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                "mean m in the high manipulability pose; the pose's raw value is our model's 1 / floor",
+                "high manipulability kept (Sec. III-E)",
+                m_mean,
+                ">= 0.7",
+                "consistency",
+            )
+        )
+    f_max = float(c["f"].max())
+    if np.isfinite(f_max):
+        out.append(
+            Claim(
+                "arbitration",
+                fig,
+                "highest f (the simulated person's activation exceeds A_th by its parameters)",
+                "even in a good posture, exerting a force induces fatigue (Sec. III-E)",
+                f_max,
+                ">= 0.3",
+                "consistency",
+            )
+        )
+    person = r.config.person
+    variant = (
+        "unchanging person"
+        if person.effort_adaptation == 1.0
+        else f"effort x{person.effort_adaptation:g} per rest"
+    )
+    return out + loop_claims(r, f"{variant}, A_th = {r.config.fatigue_threshold:.3g}", fig)
+
+
+_EXPERIMENT_CLAIMS = {
+    "manipulability": _pose_level_claims,
+    "fatigue": _lift_claims,
+    "multi_metric": _posture_claims,
+    "high_manipulability": _high_m_claims,
+}
+
+
+def claims(result: ClosedLoopResult, figure: str | None = None) -> list:
+    """Paper 2's quantitative statements checked on one run, as
+    :class:`repro.experiments.claims.Claim` rows (``claims_frame`` makes the sidecar panel).
+
+    Every run: the combined force against the goal (``consistency``: it restates the simulated
+    person's tracking), the measured robot share against the calculated force (``measured``: the
+    physics engine's contact forces against the impedance law), fatigue hysteresis and
+    conservative behaviour (``consistency``: the FSM's own logic).  Then the experiment's own
+    statements (by ``config.name``): Fig. 8 pose levels, Fig. 9 lift peaks, Fig. 10 pose m and the
+    rest carried into the high pose, Fig. 11 fatigue at high m and its loops
+    (:func:`loop_claims`).  ``figure`` labels the rows (default: the experiment's figure).
+    """
+    r = _check(result)
+    fig = _figure(r, figure)
+    extra = _EXPERIMENT_CLAIMS.get(r.config.name)
+    return _common_claims(r, fig) + (extra(r, fig) if extra else [])
+
+
+def adaptation_configs(
+    *,
+    quick: bool = False,
+    duration_s: float = 360.0,
+    quick_duration_s: float = 80.0,
+    effort_adaptation: float = 0.6,
+    threshold_weight: float = 0.5,
+    recovery: float | None = None,
+) -> dict:
+    """App. Fig. 8: Fig. 11's closed loop (high manipulability pose) for three person models.
+
+    Returns ``{label: ExperimentConfig}``: the unchanging person of the figures; hypothesis (a), a
+    person whose effort per newton is scaled by ``effort_adaptation`` after each high-assistance
+    episode (:class:`repro.experiments.closed_loop.PersonConfig`); hypothesis (b), A_th of Eq. (10)
+    from :func:`repro.experiments.closed_loop.calibrated_threshold` at ``threshold_weight`` between
+    the person's activations at 70 % and 90 % of the force.  ``duration_s`` (s) or, with ``quick``,
+    ``quick_duration_s``; ``recovery`` is R (None: the experiment's 0.5).
+    """
+    from repro.experiments.closed_loop import calibrated_threshold  # noqa: PLC0415
+
+    base = figure_config(
+        "high_manipulability",
+        quick=quick,
+        quick_duration_s=quick_duration_s,
+        duration_s=duration_s,
+        recovery=recovery,
+    )
+    adapting = base.replace(person=dataclasses.replace(base.person, effort_adaptation=effort_adaptation))
+    threshold = calibrated_threshold(base, weight=threshold_weight)
+    return {
+        f"unchanging person, A_th = {base.fatigue_threshold:g}": base,
+        f"(a) effort x{effort_adaptation:g} after each rest, A_th = {base.fatigue_threshold:g}": adapting,
+        f"(b) A_th = {threshold:.3f}, between the activations at 70 % and 90 % of the force": base.replace(
+            fatigue_threshold=threshold
+        ),
+    }
+
+
+def loops_frame(results: dict) -> pd.DataFrame:
+    """:func:`high_state_entries` of each run of ``{label: ClosedLoopResult}``, with a ``variant`` column."""
+    if not isinstance(results, dict) or not results:
+        raise TypeError("results must be a non-empty dict label -> ClosedLoopResult")
+    frames = [high_state_entries(r).assign(variant=str(label)) for label, r in results.items()]
+    out = pd.concat(frames, ignore_index=True)
+    return out[["variant", *[c for c in out.columns if c != "variant"]]]

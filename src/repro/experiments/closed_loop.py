@@ -66,7 +66,13 @@ __all__ = [
     "run_experiment",
     "steady_states",
     "lift_schedule",
+    "HIGH_ASSISTANCE",
+    "share_activation",
+    "calibrated_threshold",
 ]
+
+#: The FSM's maximum-assistance level (Sec. II-A): the robot takes 90 % of the force.
+HIGH_ASSISTANCE = 0.9
 
 
 @dataclass(frozen=True)
@@ -80,6 +86,10 @@ class PersonConfig:
         manipulability 1, N; ``capacity_floor`` the fraction left at manipulability 0.
     rest_activation : activation of the muscle while holding a pose without effort (fraction of MVC).
     lift_activation : activation while lifting the load (fatigue experiment), fraction of MVC.
+    effort_adaptation : factor in (0, 1] on the person's activation per newton after each
+        high-assistance episode (the robot's level leaving 0.9): a person who learns to press with
+        less effort after each rest.  1 (the default) is the unchanging person of the figures; the
+        Fig. 11 hypothesis (a) uses 0.6.  Ours: the paper does not model the person.
     """
 
     reaction_delay_s: float = 0.25
@@ -90,9 +100,12 @@ class PersonConfig:
     capacity_floor: float = 0.3
     rest_activation: float = 0.01
     lift_activation: float = 0.45
+    effort_adaptation: float = 1.0
 
     def __post_init__(self):
         check_nonnegative_fields(self, [f.name for f in dataclasses.fields(self)])
+        if not 0.0 < self.effort_adaptation <= 1.0:
+            raise ValueError(f"effort_adaptation must lie in (0, 1], got {self.effort_adaptation!r}")
         for name in ("time_constant_s", "noise_time_constant_s", "max_force_n"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
@@ -351,6 +364,19 @@ class SimulatedPerson:
         self.intended = 0.0
         self.noise = 0.0
         self.force = 0.0
+        self.effort = 1.0  # activation per newton, relative to the first episode
+        self.rest_episodes = 0
+        self._resting = False
+
+    def observe_assistance(self, level: float) -> None:
+        """See the robot's FSM level (its share of the force, in [0, 1]) for this period; when a
+        high-assistance episode (level 0.9) ends, scale the effort per newton by
+        ``config.effort_adaptation``."""
+        resting = level >= HIGH_ASSISTANCE - 1e-9
+        if self._resting and not resting:
+            self.rest_episodes += 1
+            self.effort *= self.config.effort_adaptation
+        self._resting = resting
 
     def step(self, measured_force: float) -> float:
         """One control period: see the (delayed) combined force ``measured_force`` (N, finite),
@@ -371,7 +397,8 @@ class SimulatedPerson:
     ) -> float:
         """True muscle activation (fraction of MVC) for a push ``force`` (N, >= 0) in a pose of
         normalised manipulability ``m_pose`` in [0, 1]: lower manipulability -> more activation for
-        the same force; ``engagement`` (>= 0) scales the muscle's share, ``lifting`` adds the load."""
+        the same force; ``engagement`` (>= 0) scales the muscle's share, ``lifting`` adds the load;
+        the push's part is scaled by the person's current ``effort`` (see :meth:`observe_assistance`)."""
         force = _finite_float(force, "force")
         m_pose = _finite_float(m_pose, "m_pose")
         engagement = _finite_float(engagement, "engagement")
@@ -385,7 +412,7 @@ class SimulatedPerson:
             a += c.lift_activation
         if force > 0:
             capacity = c.max_force_n * (c.capacity_floor + (1.0 - c.capacity_floor) * m_pose)
-            a += engagement * force / capacity
+            a += engagement * self.effort * force / capacity
         return min(1.0, max(0.0, a))
 
 
@@ -692,6 +719,7 @@ class _ClosedLoop:
         """The person's push (N) for this period, and their true muscle activation."""
         plan = self.plan
         force_h = self.person.step(self.measured)
+        self.person.observe_assistance(self.arbiter.level)
         fr = plan.tick_frame[tick]
         self.act_true[tick] = self.person.activation(
             force_h, float(self.m_true[fr]), float(plan.engagement[fr]), bool(plan.tick_lift[tick])
@@ -847,3 +875,64 @@ def steady_states(
             "robot_rel_error",
         ],
     )
+
+
+def _pose_manipulability(pose_name: str) -> float:
+    """Normalised manipulability of a pose's noise-free arm (what the person's activation uses)."""
+    from repro import manipulability as manip  # noqa: PLC0415
+    from repro.synthetic import human  # noqa: PLC0415
+
+    q = np.asarray(human.pose(pose_name).q, dtype=float)[None, :]
+    center = getattr(manip, "MODEL_CENTER", manip.PAPER_CENTER)
+    m = manip.normalize_manipulability(manip.directional_manipulability(manip.arm_jacobian(q)), center)
+    return float(np.atleast_1d(m)[0])
+
+
+def share_activation(config: ExperimentConfig, person_share: float, pose: str | None = None) -> float:
+    """The simulated person's steady activation (fraction of MVC) when they push ``person_share``
+    (in [0, 1]) of the desired force in ``pose`` (None: the experiment's first pose).
+
+    The noise-free value of :meth:`SimulatedPerson.activation` for the force ``person_share *
+    desired_force_n`` at the start of a run (effort 1), the pose's engagement of the experiment's
+    muscle included: the A(t) of Eq. (11) that Eq. (10) compares with A_th.
+    """
+    if not isinstance(config, ExperimentConfig):
+        raise TypeError(f"config must be an ExperimentConfig, got {type(config).__name__}")
+    share = _finite_float(person_share, "person_share")
+    if not 0.0 <= share <= 1.0:
+        raise ValueError(f"person_share must lie in [0, 1], got {person_share!r}")
+    pose = config.poses[0][0] if pose is None else pose
+    if not isinstance(pose, str):
+        raise TypeError(f"pose must be a pose name, got {type(pose).__name__}")
+    m_pose = min(1.0, max(0.0, _pose_manipulability(pose)))
+    person = SimulatedPerson(
+        config.person, config.desired_force_n, config.control_hz, np.random.default_rng(0)
+    )
+    return person.activation(share * config.desired_force_n, m_pose, _engagement(config.muscle, pose))
+
+
+def calibrated_threshold(
+    config: ExperimentConfig, person_shares=(0.7, 0.9), weight: float = 0.5, pose: str | None = None
+) -> float:
+    """An activation threshold A_th of Eq. (10) placed between the person's activations at two shares.
+
+    ``A_th = A(s_lo) + weight (A(s_hi) - A(s_lo))`` with A from :func:`share_activation`.  With the
+    default person shares 70 % and 90 % (the robot's 30 % and 10 % levels when m is high), the
+    person recovers while the robot takes 30 % and fatigues only at 10 %: the Fig. 11 hypothesis (b).
+
+    Parameters
+    ----------
+    config : the experiment (its person, desired force, muscle and first pose).
+    person_shares : (s_lo, s_hi), the person's fractions of the desired force, 0 <= s_lo < s_hi <= 1.
+    weight : where between the two activations, in (0, 1).
+    pose : pose name (None: the experiment's first pose).
+    """
+    if isinstance(person_shares, str) or np.ndim(person_shares) != 1 or len(person_shares) != 2:
+        raise ValueError(f"person_shares must be a pair (s_lo, s_hi), got {person_shares!r}")
+    lo, hi = (share_activation(config, s, pose) for s in person_shares)
+    if not float(person_shares[0]) < float(person_shares[1]):
+        raise ValueError(f"person_shares must be increasing, got {person_shares!r}")
+    w = _finite_float(weight, "weight")
+    if not 0.0 < w < 1.0:
+        raise ValueError(f"weight must lie in (0, 1), got {weight!r}")
+    return lo + w * (hi - lo)

@@ -29,6 +29,7 @@ __all__ = [
     "plot_poses",
     "plot_fsm",
     "plot_pre_experiment",
+    "plot_loop_entries",
 ]
 
 COLOURS = {
@@ -262,3 +263,32 @@ def plot_pre_experiment(axes, shown: pd.DataFrame) -> None:
     for ax in axes[:, 0]:
         ax.set_ylabel("value")
     axes[0, 0].legend(loc="upper right", ncol=3)
+
+
+def plot_loop_entries(ax, loops: pd.DataFrame) -> None:
+    """App. Fig. 8: entries into the high state per fatigue loop, one group of bars per variant.
+
+    ``loops`` : :func:`repro.experiments.arbitration.loops_frame`.  A loop that peaked at the
+    intermediate state shows as an empty bar at 0; loops cut by the end of the run are hatched.
+    """
+    if not isinstance(loops, pd.DataFrame) or not {"variant", "loop", "high_entries", "complete"} <= set(
+        loops
+    ):
+        raise TypeError("loops must be the DataFrame of repro.experiments.arbitration.loops_frame")
+    variants = list(dict.fromkeys(loops["variant"]))
+    width = 0.8 / max(1, len(variants))
+    for k, name in enumerate(variants):
+        rows = loops[loops["variant"] == name]
+        x = rows["loop"].to_numpy() + (k - (len(variants) - 1) / 2) * width
+        bars = ax.bar(x, rows["high_entries"], width, label=name, color=f"C{k}", edgecolor=f"C{k}")
+        for bar, complete in zip(bars, rows["complete"]):
+            if not complete:
+                bar.set_hatch("//")
+                bar.set_edgecolor("0.2")
+                bar.set_alpha(0.6)
+        ax.plot(x, np.zeros(len(x)), "|", color=f"C{k}", ms=8)
+    ax.set_xlabel("fatigue loop (a leaves 0.1 and returns to it)")
+    ax.set_ylabel("entries into the high state")
+    top = int(loops["high_entries"].max()) if len(loops) else 1
+    ax.set_ylim(0, max(1, top) + 0.6)
+    ax.legend(loc="upper right", fontsize=8)

@@ -1,0 +1,254 @@
+"""The Fig. 11 hypotheses: an adapting person, a calibrated activation threshold, fatigue loops."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+
+from repro import manipulability as manip
+from repro.experiments.arbitration import (
+    adaptation_configs,
+    claims,
+    high_state_entries,
+    loop_claims,
+    loops_frame,
+)
+from repro.experiments.claims import Claim, claims_frame
+from repro.experiments.closed_loop import (
+    ClosedLoopResult,
+    PersonConfig,
+    SimulatedPerson,
+    calibrated_threshold,
+    experiment,
+    run_experiment,
+    share_activation,
+)
+from repro.plotting.arbitration import plot_loop_entries
+from repro.synthetic import human
+
+
+def _person(**changes):
+    return SimulatedPerson(PersonConfig(force_noise_n=0.0, **changes), 50.0, 200.0, np.random.default_rng(0))
+
+
+def _result(level, rate_hz=200.0, name="high_manipulability", **fields):
+    """A ClosedLoopResult around a hand-made level trace (one value per control period)."""
+    level = np.asarray(level, dtype=float)
+    n = len(level)
+    control = pd.DataFrame(
+        {
+            "t": np.arange(n) / rate_hz,
+            "pose": "D_HMP",
+            "a": level,
+            "level": level,
+            "m": np.full(n, np.nan),
+            "f": np.full(n, np.nan),
+            "desired_force": 50.0,
+            "robot_force": 50.0 * level,
+            "measured_force": 50.0,
+            "human_force": 50.0 * (1 - level),
+            "activation_true": 0.1,
+        }
+    )
+    config = experiment(name, **fields)
+    return ClosedLoopResult(config, 0, control, pd.DataFrame(), pd.DataFrame(), {"total": 1.0})
+
+
+def _trace(*segments):
+    """Concatenate (level, periods) segments."""
+    return np.concatenate([np.full(n, lv) for lv, n in segments])
+
+
+# -- (a) the adapting person ---------------------------------------------------------------------
+
+
+def test_effort_adapts_once_per_high_assistance_episode():
+    p = _person(effort_adaptation=0.6)
+    for level in (0.0, 0.1, 0.3, 0.9, 0.9, 0.9, 0.1, 0.3, 0.9, 0.3, 0.1):
+        p.observe_assistance(level)
+    assert p.rest_episodes == 2
+    assert p.effort == pytest.approx(0.36, rel=1e-12)
+    c = p.config
+    capacity = c.max_force_n * (c.capacity_floor + (1 - c.capacity_floor) * 0.8)
+    assert p.activation(20.0, 0.8) == pytest.approx(c.rest_activation + 0.36 * 20.0 / capacity, rel=1e-12)
+    # still inside an episode: no adaptation until the robot hands the force back
+    q = _person(effort_adaptation=0.5)
+    for level in (0.1, 0.9, 0.9):
+        q.observe_assistance(level)
+    assert q.effort == 1.0 and q.rest_episodes == 0
+
+
+def test_the_unchanging_person_is_bit_identical_to_the_formula():
+    p = _person()
+    for level in (0.1, 0.9, 0.1, 0.9, 0.3):
+        p.observe_assistance(level)
+    c = p.config
+    for force, m in [(45.0, 1.0), (5.1, 0.3), (33.3, 0.55)]:
+        capacity = c.max_force_n * (c.capacity_floor + (1.0 - c.capacity_floor) * m)
+        assert p.activation(force, m) == c.rest_activation + 1.0 * force / capacity
+    assert p.effort == 1.0 and p.rest_episodes == 2
+
+
+@pytest.mark.parametrize("value", [0.0, -0.1, 1.2])
+def test_effort_adaptation_is_checked(value):
+    with pytest.raises(ValueError, match="effort_adaptation"):
+        PersonConfig(effort_adaptation=value)
+
+
+def test_adaptation_lowers_the_activation_after_a_rest_in_closed_loop():
+    # The FSM is driven by hand: f high for 1 s (latched maximum assistance), then low.
+    config = experiment("high_manipulability", person=PersonConfig(effort_adaptation=0.5))
+    r = run_experiment(config, duration_s=18.0, metrics=lambda t: (1.0, 0.8 if t < 1.0 else 0.0))
+    c = r.control
+    rest = config.person.rest_activation
+    per_newton = (c["activation_true"] - rest) / c["human_force"]
+    left = np.flatnonzero((c["level"].shift() == 0.9) & (c["level"] < 0.9))
+    assert left.size == 1
+    i = int(left[0])
+    before = per_newton.iloc[:i][c["human_force"].iloc[:i] > 1.0]
+    after = per_newton.iloc[i + 1 :][c["human_force"].iloc[i + 1 :] > 1.0]
+    assert np.allclose(after / before.mean(), 0.5, rtol=1e-6)
+
+
+# -- (b) the calibrated threshold ----------------------------------------------------------------
+
+
+def test_share_activation_matches_the_person_model():
+    config = experiment("high_manipulability")
+    c = config.person
+    m = float(
+        manip.normalize_manipulability(
+            manip.directional_manipulability(manip.arm_jacobian(np.array([human.pose("D_HMP").q]))),
+            getattr(manip, "MODEL_CENTER", manip.PAPER_CENTER),
+        )[0]
+    )
+    for share in (0.0, 0.1, 0.7, 1.0):
+        capacity = c.max_force_n * (c.capacity_floor + (1 - c.capacity_floor) * m)
+        want = c.rest_activation + share * 50.0 / capacity
+        assert share_activation(config, share) == pytest.approx(want, rel=1e-12)
+    # the latissimus works 1.5 times harder in the sideways pose
+    mm = experiment("multi_metric")
+    side = share_activation(mm, 0.5, "D_MMP_SIDEWAYS") - mm.person.rest_activation
+    front = share_activation(mm, 0.5, "D_MMP") - mm.person.rest_activation
+    assert side == pytest.approx(1.5 * front, rel=1e-12)
+
+
+def test_calibrated_threshold_lies_between_the_two_activations():
+    config = experiment("high_manipulability")
+    lo, hi = share_activation(config, 0.7), share_activation(config, 0.9)
+    assert calibrated_threshold(config) == pytest.approx((lo + hi) / 2, rel=1e-12)
+    assert calibrated_threshold(config, weight=0.25) == pytest.approx(lo + 0.25 * (hi - lo), rel=1e-12)
+    assert lo < calibrated_threshold(config) < hi
+
+
+def test_threshold_and_share_reject_bad_input():
+    config = experiment("high_manipulability")
+    with pytest.raises(ValueError, match="person_share"):
+        share_activation(config, 1.5)
+    with pytest.raises(ValueError, match="person_share"):
+        share_activation(config, float("nan"))
+    with pytest.raises(TypeError, match="config"):
+        share_activation("high_manipulability", 0.5)
+    with pytest.raises(ValueError, match="unknown pose"):
+        share_activation(config, 0.5, "SQUAT")
+    with pytest.raises(ValueError, match="weight"):
+        calibrated_threshold(config, weight=1.0)
+    with pytest.raises(ValueError, match="person_shares"):
+        calibrated_threshold(config, (0.9, 0.7))
+    with pytest.raises(ValueError, match="person_shares"):
+        calibrated_threshold(config, (0.7,))
+
+
+def test_adaptation_configs_hold_the_three_person_models():
+    configs = adaptation_configs(quick=True, quick_duration_s=30.0, effort_adaptation=0.6)
+    base, adapting, threshold = configs.values()
+    assert [c.duration_s for c in configs.values()] == [30.0] * 3
+    assert base.person.effort_adaptation == 1.0 and adapting.person.effort_adaptation == 0.6
+    assert adapting.fatigue_threshold == base.fatigue_threshold == 0.05
+    assert threshold.fatigue_threshold == pytest.approx(calibrated_threshold(base))
+    assert dataclasses.replace(adapting.person, effort_adaptation=1.0) == base.person
+    labels = list(adaptation_configs(duration_s=99.0))
+    assert labels[0].startswith("unchanging person") and labels[1].startswith("(a) effort x0.6")
+    assert adaptation_configs(duration_s=99.0)[labels[0]].duration_s == 99.0
+
+
+# -- loops and the paper's observation -----------------------------------------------------------
+
+#: Two loops through the high state, then two through the intermediate state only, then a loop
+#: still rising when the run ends.
+PAPER_LIKE = _trace((0.0, 1), (0.1, 50), (0.3, 40), (0.9, 30), (0.1, 50), (0.3, 20), (0.9, 10), (0.1, 30),
+                    (0.3, 20), (0.1, 20), (0.3, 20), (0.1, 20), (0.3, 10))  # fmt: skip
+
+
+def test_high_state_entries_count_per_loop():
+    loops = high_state_entries(_result(PAPER_LIKE))
+    assert loops["loop"].tolist() == [1, 2, 3, 4, 5]
+    assert loops["high_entries"].tolist() == [1, 1, 0, 0, 0]
+    assert loops["peak_level"].tolist() == [0.9, 0.9, 0.3, 0.3, 0.3]
+    assert loops["complete"].tolist() == [True, True, True, True, False]
+    assert loops["judged"].tolist() == [True, True, True, True, False]
+    assert loops["start_s"].iloc[0] == pytest.approx(51 / 200)
+    assert loops["end_s"].iloc[0] == pytest.approx(121 / 200) and np.isnan(loops["end_s"].iloc[-1])
+    # a loop that returns to the high state twice (0.9 -> 0.6 -> 0.9) counts two entries
+    twice = high_state_entries(_result(_trace((0.1, 5), (0.9, 5), (0.6, 5), (0.9, 5), (0.1, 5))))
+    assert twice["high_entries"].tolist() == [2]
+    assert high_state_entries(_result(np.full(50, 0.1))).empty
+
+
+def test_high_state_entries_rejects_bad_input():
+    with pytest.raises(TypeError, match="result"):
+        high_state_entries(pd.DataFrame({"level": [0.1]}))
+    with pytest.raises(ValueError, match="base"):
+        high_state_entries(_result(PAPER_LIKE), base=0.95)
+
+
+def _status(rows):
+    return [row.status for row in rows]
+
+
+def test_loop_claims_hold_for_the_paper_pattern_and_fail_for_recurring_highs():
+    rows = loop_claims(_result(PAPER_LIKE), "paper-like")
+    assert all(isinstance(r, Claim) and r.kind == "measured" for r in rows)
+    assert [r.ours for r in rows] == [2.0, 0.0, 2.0]
+    assert _status(rows) == ["holds", "holds", "holds"]
+    assert all("(paper-like)" in r.claim and r.figure == "Fig. 11" for r in rows)
+    recurring = _trace(
+        (0.1, 20), (0.3, 20), (0.9, 20), (0.1, 20), (0.3, 20), (0.9, 20), (0.1, 20), (0.9, 20), (0.1, 5)
+    )
+    assert _status(loop_claims(_result(recurring))) == ["holds", "fails", "holds"]
+    # the run ends before a third loop can be judged: the claim cannot be checked
+    short = _trace((0.1, 20), (0.9, 20), (0.1, 20), (0.9, 20), (0.1, 20), (0.3, 20))
+    assert _status(loop_claims(_result(short))) == ["holds", "holds", "fails"]
+    with pytest.raises(TypeError, match="variant"):
+        loop_claims(_result(short), 3)
+    with pytest.raises(ValueError, match="figure"):
+        loop_claims(_result(short), "x", " ")
+
+
+def test_claims_are_rows_of_the_schema():
+    rows = claims(_result(PAPER_LIKE), "App. Fig. 3")
+    frame = claims_frame(rows)
+    assert set(frame["figure"]) == {"App. Fig. 3"}
+    assert set(frame["kind"]) <= {"measured", "consistency", "not comparable"}
+    loops = frame[frame["claim"].str.startswith("loops")]
+    assert len(loops) == 3 and loops["claim"].str.contains("unchanging person").all()
+
+
+def test_loops_frame_and_plot():
+    results = {"x": _result(PAPER_LIKE), "y": _result(_trace((0.1, 5), (0.9, 5), (0.1, 5)))}
+    frame = loops_frame(results)
+    assert frame.columns[0] == "variant" and frame.groupby("variant").size().to_dict() == {"x": 5, "y": 1}
+    fig, ax = plt.subplots()
+    plot_loop_entries(ax, frame)
+    heights = [bar.get_height() for bar in ax.patches]
+    assert heights == frame["high_entries"].tolist()
+    assert sum(bool(bar.get_hatch()) for bar in ax.patches) == int((~frame["complete"]).sum())
+    plt.close(fig)
+    with pytest.raises(TypeError, match="loops"):
+        plot_loop_entries(ax, frame.drop(columns="variant"))
+    with pytest.raises(TypeError, match="results"):
+        loops_frame({})
