@@ -65,6 +65,7 @@ from repro.experiments.arbitration import (
     control_frame,
     figure_run,
     loop_claims,
+    loop_verdicts,
     loops_frame,
 )
 from repro.experiments.claims import claims_frame
@@ -119,10 +120,26 @@ data["claims"] = table
 save_figure(fig, "arbitration_app08_fatigue_adaptation", data, p.output_dir, allow_nan=["m", "f", "end_s"])
 
 # %% [markdown]
-# The loops per variant and the paper's observation as claims (status from the numbers above).
-# A variant matches the paper's account when all three of its rows hold: the high state in the
-# first two loops, none after, and at least one later loop to judge.
+# The loops per variant, and the paper's observation as three `measured` claims per variant: the
+# high state in the first two loops (`== 2`), none after them (`== 0`), and at least one loop after
+# the second to judge (`>= 1`).  `matches_paper` is True only when all three hold.
+#
+# **Which variant matches the paper's account** (with the default parameters; the table below is
+# the evidence and is recomputed on every run):
+# - the unchanging person reaches the high state in every loop: it does not match;
+# - (a), the adapting person, reaches the high state in the first two loops and never after, the
+#   first half of the paper's account; but after two rests the person's activation at the robot's
+#   10 % share is about A_th, so with the envelope's noise rise and recovery of Eq. (10) balance, f
+#   settles in the low interval and no later loop starts: the "intermediate state in every loop"
+#   part is not seen;
+# - (b), the calibrated threshold, cycles between 10 % and 30 % assistance from the first loop on
+#   and never reaches the high state: the second half of the account without the first.
+#
+# So neither hypothesis alone reproduces the whole observation; (a) comes closest to "high state
+# only in the first two loops".  Both are hypotheses about the paper's subject, not findings: the
+# paper reports neither the subject's effort over time nor their activation at each share.
 
 # %%
 print(loops.to_string())
+print(loop_verdicts(results).to_string())
 pd.DataFrame(table)

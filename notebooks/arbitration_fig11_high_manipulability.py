@@ -113,13 +113,15 @@ save_figure(fig, "arbitration_fig11_high_manipulability", data, p.output_dir, al
 
 # %% [markdown]
 # Does fatigue reach the high state only in the first loops and the intermediate state later, as
-# the paper observed?  The episodes below say what our simulation does.  In three minutes it
-# reaches the high state twice (about 60 s and 125 s) and is climbing again when the run ends, so
-# this run alone looks like the paper's "two loops"; but the five-minute run of App. Fig. 3 shows
-# that every loop is the same: with Eq. (10) and a person whose strength and strategy do not
-# change, f climbs through the middle interval at a = 0.3 until it reaches 0.7, the robot takes
-# 90 % until f < 0.3, and the loop repeats.  The paper's observation is not produced by the model
-# alone; it would need a person who adapts (e.g. relaxes sooner) after the first loops.
+# the paper observed?  The episodes and the claims below say what our simulation does (the loop
+# rows are `measured`; the others restate our model and the FSM's logic, `consistency`).  In three
+# minutes our unchanging person reaches the high state twice and is climbing again when the run
+# ends, so this run alone cannot judge a third loop; the five-minute runs of App. Fig. 3 show that
+# every loop is the same: with Eq. (10) and a person whose strength and strategy do not change, f
+# climbs through the middle interval at a = 0.3 until it reaches 0.7, the robot takes 90 % until
+# f < 0.3, and the loop repeats.  App. Fig. 8 (`arbitration_app08_fatigue_adaptation`) tests two
+# hypotheses that could produce the paper's observation: a person who adapts their effort after
+# each rest, and an activation threshold between their activations at 70 % and 90 % of the force.
 
 # %%
 episodes = fatigue_episodes(result)

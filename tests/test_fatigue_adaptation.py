@@ -15,6 +15,7 @@ from repro.experiments.arbitration import (
     claims,
     high_state_entries,
     loop_claims,
+    loop_verdicts,
     loops_frame,
 )
 from repro.experiments.claims import Claim, claims_frame
@@ -252,3 +253,16 @@ def test_loops_frame_and_plot():
         plot_loop_entries(ax, frame.drop(columns="variant"))
     with pytest.raises(TypeError, match="results"):
         loops_frame({})
+
+
+def test_loop_verdicts_name_the_variant_that_matches():
+    recurring = _trace((0.1, 20), (0.9, 20), (0.1, 20), (0.9, 20), (0.1, 20), (0.9, 20), (0.1, 5))
+    verdicts = loop_verdicts({"paper-like": _result(PAPER_LIKE), "recurring": _result(recurring)})
+    assert verdicts["matches_paper"].tolist() == [True, False]
+    assert verdicts.loc[1, ["high_in_first_two", "high_after_second", "judged_after_second"]].tolist() == [
+        2,
+        1,
+        1,
+    ]
+    with pytest.raises(TypeError, match="results"):
+        loop_verdicts([])

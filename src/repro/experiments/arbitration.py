@@ -38,6 +38,7 @@ __all__ = [
     "loop_claims",
     "adaptation_configs",
     "loops_frame",
+    "loop_verdicts",
     "FIGURES",
 ]
 
@@ -616,3 +617,27 @@ def loops_frame(results: dict) -> pd.DataFrame:
     frames = [high_state_entries(r).assign(variant=str(label)) for label, r in results.items()]
     out = pd.concat(frames, ignore_index=True)
     return out[["variant", *[c for c in out.columns if c != "variant"]]]
+
+
+def loop_verdicts(results: dict) -> pd.DataFrame:
+    """Per run of ``{label: ClosedLoopResult}``, the three numbers of :func:`loop_claims` and
+    whether the run matches the paper's account of Fig. 11 (all three rows hold).
+
+    Columns: ``variant``, ``high_in_first_two``, ``high_after_second``, ``judged_after_second``,
+    ``matches_paper``.
+    """
+    if not isinstance(results, dict) or not results:
+        raise TypeError("results must be a non-empty dict label -> ClosedLoopResult")
+    rows = []
+    for label, result in results.items():
+        first, later, judged = loop_claims(result, str(label))
+        rows.append(
+            {
+                "variant": str(label),
+                "high_in_first_two": int(first.ours),
+                "high_after_second": int(later.ours),
+                "judged_after_second": int(judged.ours),
+                "matches_paper": all(c.status == "holds" for c in (first, later, judged)),
+            }
+        )
+    return pd.DataFrame(rows)
