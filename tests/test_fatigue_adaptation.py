@@ -266,3 +266,56 @@ def test_loop_verdicts_name_the_variant_that_matches():
     ]
     with pytest.raises(TypeError, match="results"):
         loop_verdicts([])
+
+
+# -- the experiment-specific claims on hand-made logs --------------------------------------------
+
+
+def _log(name, pose, level, f, frames=None, **fields):
+    r = _result(level, name=name, **fields)
+    control = r.control.assign(pose=pose, f=f)
+    frames = pd.DataFrame() if frames is None else frames
+    return ClosedLoopResult(r.config, 0, control, frames, r.emg, r.timing)
+
+
+def _row(rows, start):
+    (row,) = [r for r in rows if r.claim.startswith(start)]
+    return row
+
+
+def test_fig9_lift_peaks_are_read_per_lift_length():
+    t = np.arange(90 * 200) / 200.0
+    # f peaks at 0.5 just after the 5 s lift (10-15 s) and at 0.8 after the 10 s lift (40-50 s)
+    f = np.interp(t, [0, 10, 15.5, 30, 40, 50.5, 70, 90], [0, 0, 0.5, 0.1, 0.1, 0.8, 0.2, 0.1])
+    rows = claims(_log("fatigue", "HMP", np.full(t.size, 0.1), f))
+    short, long = _row(rows, "highest peak f after the 5 s"), _row(rows, "lowest peak f after the 10 s")
+    assert short.ours == pytest.approx(0.5, abs=1e-3) and short.status == "holds"
+    assert long.ours == pytest.approx(0.8, abs=1e-3) and long.status == "holds"
+    assert {short.kind, long.kind} == {"not comparable"}
+
+
+def test_fig8_pose_levels_count_poses_held_long_enough():
+    pose = np.r_[np.full(4000, "HMP"), np.full(4000, "MMP"), np.full(2000, "LMP")].astype(object)
+    level = np.r_[np.full(4000, 0.1), np.full(3000, 0.1), np.full(1000, 0.5), np.full(2000, 0.5)]
+    row = _row(claims(_log("manipulability", pose, level, np.full(10000, np.nan))), "share of the 2 poses")
+    assert row.ours == 1.0 and row.kind == "consistency"
+    level[7000:8000] = 0.9  # MMP ends at the wrong level
+    row = _row(claims(_log("manipulability", pose, level, np.full(10000, np.nan))), "share of the 2 poses")
+    assert row.ours == 0.5 and row.status == "fails"
+
+
+def test_fig10_rest_carried_into_the_high_pose():
+    pose = np.r_[np.full(3000, "D_MMP_SIDEWAYS"), np.full(3000, "D_HMP")].astype(object)
+    level = np.r_[np.full(2000, 0.6), np.full(1600, 0.9), np.full(2400, 0.3)]  # 0.9 for 3 s into D_HMP
+    f = np.r_[np.linspace(0.2, 0.75, 3000), np.linspace(0.75, 0.1, 3000)]
+    frames = pd.DataFrame({"pose": ["D_MMP", "D_MMP", "D_HMP"], "m_norm": [0.45, 0.55, 0.97]})
+    rows = claims(_log("multi_metric", pose, level, f, frames))
+    rest = _row(rows, "time a stays at 0.9")
+    assert rest.ours == pytest.approx(3.0) and rest.kind == "measured" and rest.status == "holds"
+    assert _row(rows, "highest f in the sideways").ours == pytest.approx(0.75, abs=1e-3)
+    assert _row(
+        rows, "mean normalised m (sigmoid, before the moving average) in D_MMP"
+    ).ours == pytest.approx(0.5)
+    assert _row(
+        rows, "mean normalised m (sigmoid, before the moving average) in D_HMP"
+    ).ours == pytest.approx(0.97)

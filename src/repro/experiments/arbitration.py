@@ -446,7 +446,7 @@ def _posture_claims(r: ClosedLoopResult, fig: str) -> list:
     """Fig. 10 / Sec. III-D: m of the medium and high poses; high fatigue in the sideways pose and
     the maximum assistance it carries into the high manipulability pose."""
     out = []
-    frames = r.frames
+    frames = r.frames if "pose" in r.frames else pd.DataFrame({"pose": [], "m_norm": []})
     poses = (("D_MMP", "oscillates around m = 0.5", "in [0.4, 0.6]"), ("D_HMP", "close to 1", ">= 0.9"))
     for pose, paper, tol in poses:
         m = frames.loc[frames["pose"] == pose, "m_norm"].to_numpy()

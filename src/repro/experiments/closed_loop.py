@@ -31,7 +31,9 @@ activation is their force relative to what the pose allows:
 ``A = A_rest + engagement * F_h / (F_max * (c0 + (1 - c0) m_pose))`` with ``m_pose`` the pose's
 normalised manipulability (noise-free), so a pose of lower manipulability needs more activation
 for the same force.  In the fatigue experiment the person does not press: they lift a load
-intermittently (activation ``lift_activation`` during each bout).
+intermittently (activation ``lift_activation`` during each bout).  Optionally (a hypothesis for
+Fig. 11, off by default) the push's share of the activation is scaled by
+``PersonConfig.effort_adaptation`` each time a high-assistance episode ends.
 
 Experiments (Sec. III) are named :class:`ExperimentConfig` s in :data:`EXPERIMENTS`; run one with
 :func:`run_experiment`; results come back as pandas DataFrames in a :class:`ClosedLoopResult`.
