@@ -80,3 +80,16 @@ def test_bad_environment_file_is_rejected(tmp_path):
     )
     with pytest.raises(ValueError, match="exact version"):
         env.load(bad)
+
+
+def test_docs_group_is_pinned_and_not_set_up():
+    spec = env.load()
+    assert {"sphinx", "myst-nb"} <= set(spec["packages"]["docs"])
+    assert "docs" not in SETUP_GROUPS, "make setup must not install the docs group (make book does)"
+    makefile = (ROOT / "Makefile").read_text()
+    assert "requirements runtime test bench >" in makefile and "requirements docs >" in makefile
+
+
+def test_test_group_pins_the_dask_cluster():
+    test = env.load()["packages"]["test"]
+    assert {"dask", "distributed"} <= set(test)

@@ -17,6 +17,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "repro"
 LAYERS = {
     "_checks": 0,
     "paths": 0,
+    "runner": 0,
     "io": 1,
     "emg": 1,
     "fatigue": 2,
@@ -38,7 +39,7 @@ LAYERS = {
 
 
 #: Known upward imports still to be removed (empty when the layering is clean).
-KNOWN_UPWARD = {"learning.py"}
+KNOWN_UPWARD: set[str] = set()
 
 
 def _top(module: str) -> str | None:

@@ -13,20 +13,11 @@ MAX_LINES = 80
 
 #: Functions still over the limit, to be split (empty when the library is clean).
 KNOWN_LONG = {
-    "fatigue/onset.py:trial_weights",
-    "learning.py:learn_trajectory",
-    "learning.py:session_claim",
-    "synthetic/demonstrations.py:make_demonstrations",
     "synthetic/human.py:skeleton_stream",
 }
 
 #: Notebooks that still define functions, to be moved into the library (empty when clean).
-KNOWN_DEFS = {
-    "fatigue_learning_fig01_subbands",
-    "fatigue_learning_fig02_instantaneous_frequency",
-    "fatigue_learning_fig03_baxter",
-    "fatigue_learning_fig05_scene",
-}
+KNOWN_DEFS: set[str] = set()
 
 
 def _functions():

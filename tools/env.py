@@ -20,7 +20,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 ENV_FILE = ROOT / "environment.toml"
 PYPROJECT = ROOT / "pyproject.toml"
-GROUPS = ("runtime", "test", "bench", "interactive")
+GROUPS = ("runtime", "test", "bench", "interactive", "docs")
 _BEGIN = "# BEGIN generated from environment.toml (python tools/env.py sync-pyproject)"
 _END = "# END generated from environment.toml"
 _VERSION = re.compile(r"^[0-9][0-9A-Za-z.+!-]*$")

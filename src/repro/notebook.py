@@ -23,6 +23,7 @@ CHOICES = {
     "data_source": ("real", "synthetic"),
     "scheme": ("paper", "factor", "equal"),
     "band": ("low", "mid", "high"),
+    "joint": ("S0", "S1", "E0", "E1", "W1", "W2", "W3"),
 }
 
 
@@ -119,6 +120,13 @@ RULES = {
     "rate_hz": _positive,
     "ramp_s": _positive,
     "recovery_rates": _nonnegative_list,
+    "fs": _positive,
+    "sweep_fs": _positive,
+    "n_seeds": _index,
+    "n_trials": _count,
+    "joint": _choice,
+    "width": _count,
+    "height": _count,
     "effort_adaptation": _unit,
     "threshold_weight": _unit,
 }
