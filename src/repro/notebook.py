@@ -152,6 +152,8 @@ RULES = {
     "target": _unit,
     "hold_band": _unit,
     "low_value": _unit,
+    "effort_adaptation": _unit,
+    "threshold_weight": _unit,
 }
 
 
