@@ -1,0 +1,528 @@
+"""The ``repro`` command line: the library's pipelines on your own recordings.
+
+    repro features FILE... [--fs 200] [--channel N] [--band low|mid|high] [--window 2] [-o out.csv]
+    repro onset SESSION_DIR [--channel 2] [--band low] [--window 2] [-o OUT_DIR]
+    repro fatigue EMG.csv --fs HZ --mvc MV --t-end S [--recovery R] [-o out.csv]
+    repro arbitrate METRICS.csv [--rate 200] [-o out.csv]
+
+Each subcommand is a thin layer over public library functions (``repro.io`` readers,
+``repro.emg.aie_aif``, ``repro.fatigue.fatigue_onset``/``trial_weights``/``FatigueModel``,
+``repro.emg.linear_envelope``/``activation``, ``repro.arbitration.Arbiter``).  Bad input exits with
+code 2 and one line on stderr (``repro <command>: error: ...``), never a traceback.  Channels are
+numbered from 1 on the command line (the MYO's "channel 2" is the biceps), from 0 in the library.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["main", "build_parser", "BANDS"]
+
+#: Band names of the command line -> subband index of :func:`repro.emg.subbands` (default edges).
+BANDS = {"low": 0, "mid": 1, "high": 2}
+_CSV_SUFFIXES = (".csv", ".tsv")
+
+
+class UsageError(Exception):
+    """Bad command-line input: reported as one line with exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line instead of argparse's usage block
+        raise UsageError(f"{message} (see {self.prog} --help)")
+
+
+def _progress(iterable, **kwargs):
+    from tqdm import tqdm  # noqa: PLC0415 (only the long loops need it)
+
+    # disable=None: a bar on a terminal, nothing when stderr is a file or a pipe (tests, scripts).
+    return tqdm(iterable, disable=None, leave=False, file=sys.stderr, **kwargs)
+
+
+def _note(args, text: str) -> None:
+    print(f"repro {args.command}: {text}", file=sys.stderr)
+
+
+# --------------------------------------------------------------------------------------------
+# reading
+# --------------------------------------------------------------------------------------------
+
+
+def _read(path: Path, fs, fmt: str, columns=None):
+    """One recording: a MYO text file (fs default 200 Hz) or a CSV/TSV export (fs required)."""
+    from repro.io import read_emg_csv, read_myo  # noqa: PLC0415
+
+    as_csv = fmt == "csv" or (fmt == "auto" and path.suffix.lower() in _CSV_SUFFIXES)
+    if as_csv:
+        if fs is None:
+            raise UsageError(
+                f"{path}: --fs is required for CSV/TSV files (the sampling rate is never guessed)"
+            )
+        return read_emg_csv(path, fs, columns=columns)
+    rec = read_myo(path, 200.0 if fs is None else fs)
+    if columns is None:
+        return rec
+    unknown = [c for c in columns if c not in rec.channels]
+    if unknown:
+        raise UsageError(f"--column {unknown[0]}: a MYO file has the channels 1..8")
+    idx = [rec.channels.index(c) for c in columns]
+    return dataclasses.replace(rec, emg=rec.emg[:, idx], channels=tuple(columns))
+
+
+def _read_session(directory: Path, fs, fmt: str) -> dict:
+    """{trial number: recording} of a session folder of ``<number>.txt`` (MYO) or ``.csv``/``.tsv`` files."""
+    from repro.io import SkippedFileWarning, read_myo_session  # noqa: PLC0415
+
+    if not directory.is_dir():
+        raise FileNotFoundError(f"SESSION_DIR {directory} is not a folder")
+    tables = [
+        f
+        for f in directory.iterdir()
+        if f.suffix.lower() in _CSV_SUFFIXES and f.stem.isascii() and f.stem.isdigit()
+    ]
+    if fmt == "myo" or (fmt == "auto" and not tables):
+        return read_myo_session(directory, 200.0 if fs is None else fs)
+    out = {}
+    for f in sorted(tables, key=lambda f: int(f.stem)):
+        try:
+            out[int(f.stem)] = _read(f, fs, "csv")
+        except (ValueError, OSError) as exc:
+            warnings.warn(f"skipped {f}: {exc}", SkippedFileWarning, stacklevel=2)
+    if not out:
+        raise ValueError(f"SESSION_DIR {directory}: none of its <number>.csv/.tsv files could be read")
+    return out
+
+
+def _channel_index(channel, n_channels: int) -> int:
+    if channel is None:
+        return None
+    if not 1 <= channel <= n_channels:
+        raise UsageError(f"--channel {channel}: the recording has channels 1..{n_channels}")
+    return channel - 1
+
+
+def _write_table(frame: pd.DataFrame, output, args, what: str) -> None:
+    if output is None:
+        frame.to_csv(sys.stdout, index=False, float_format="%.10g")
+        return
+    out = Path(output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    frame.to_csv(out, index=False, float_format="%.10g")
+    _note(args, f"wrote {len(frame)} rows ({what}) to {out}")
+
+
+# --------------------------------------------------------------------------------------------
+# repro features
+# --------------------------------------------------------------------------------------------
+
+
+def cmd_features(args) -> int:
+    """AIE/AIF per window, band and channel of each file (paper 1, Eq. 1), one tidy CSV."""
+    from repro.emg import aie_aif, band_limits  # noqa: PLC0415
+
+    frames = []
+    for path in _progress(args.files, desc="features", unit="file"):
+        rec = _read(Path(path), args.fs, args.format)
+        ch = _channel_index(args.channel, rec.emg.shape[1])
+        cols = list(range(rec.emg.shape[1])) if ch is None else [ch]
+        try:
+            table = aie_aif(rec.emg[:, cols], rec.fs, window_s=args.window, method=args.method)
+        except ValueError as exc:
+            raise ValueError(f"{path}: {exc}") from None
+        if args.band is not None:
+            table = table[table.band == BANDS[args.band]]
+        limits = band_limits(rec.fs)
+        names = rec.channels or tuple(str(c + 1) for c in range(rec.emg.shape[1]))
+        frames.append(
+            pd.DataFrame(
+                {
+                    "file": str(path),
+                    "channel": [cols[c] + 1 for c in table.channel],
+                    "channel_name": [names[cols[c]] for c in table.channel],
+                    "band": [list(BANDS)[b] for b in table.band],
+                    "band_low_hz": [limits[b][0] for b in table.band],
+                    "band_high_hz": [limits[b][1] for b in table.band],
+                    "t_start_s": table.t_start.to_numpy(),
+                    "aie": table.aie.to_numpy(),
+                    "aif_hz": table.aif.to_numpy(),
+                    "invalid_fraction": table.invalid_fraction.to_numpy(),
+                }
+            )
+        )
+    out = pd.concat(frames, ignore_index=True)
+    _write_table(out, args.output, args, f"{len(args.files)} file(s), {args.window:g} s windows")
+    return 0
+
+
+# --------------------------------------------------------------------------------------------
+# repro onset
+# --------------------------------------------------------------------------------------------
+
+
+def trust_flags(onset) -> dict[str, bool]:
+    """Every boolean field and property of an onset result, by name (fields first, then properties)."""
+    flags = {}
+    for f in dataclasses.fields(onset):
+        value = getattr(onset, f.name)
+        if isinstance(value, (bool, np.bool_)):
+            flags[f.name] = bool(value)
+    for name in sorted(vars(type(onset))):
+        if isinstance(getattr(type(onset), name), property) and not name.startswith("_"):
+            value = getattr(onset, name)
+            if isinstance(value, (bool, np.bool_)):
+                flags[name] = bool(value)
+    return flags
+
+
+def _onset_tables(session: dict, args):
+    from repro.fatigue import fatigue_onset, feature_by_trial, trial_weights  # noqa: PLC0415
+
+    numbers = sorted(session)
+    fs = session[numbers[0]].fs
+    n_ch = session[numbers[0]].emg.shape[1]
+    ch = _channel_index(args.channel, n_ch)
+    parts = []
+    for n in _progress(numbers, desc="onset", unit="trial"):
+        parts.append(
+            feature_by_trial(
+                [session[n].emg], fs, channel=ch, band=BANDS[args.band], window_s=args.window, trials=[n]
+            )
+        )
+    feature = pd.concat(parts, ignore_index=True)
+    onset = fatigue_onset(feature.trial, feature.value)
+    try:
+        weights, why = trial_weights(onset), ""
+    except ValueError as exc:
+        weights, why = None, str(exc)
+    per_trial = pd.DataFrame({"trial": onset.trials, "fitted": onset.fitted})
+    per_trial.insert(1, "mean", feature.groupby("trial").value.mean().to_numpy())
+    per_trial["factor"] = np.nan if weights is None else weights.factors
+    per_trial["selected"] = False if weights is None else np.isin(onset.trials, weights.trials)
+    chosen = {} if weights is None else dict(zip(weights.trials.tolist(), weights.weights.tolist()))
+    per_trial["weight"] = [chosen.get(t, np.nan) for t in onset.trials.tolist()]
+    per_trial["onset"] = onset.onset
+    return feature, onset, weights, why, per_trial
+
+
+def _plot_onset(feature, onset, per_trial, title: str):
+    import matplotlib.pyplot as plt  # noqa: PLC0415
+
+    from repro.plotting import use_style  # noqa: PLC0415
+
+    use_style()
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.scatter(feature.trial, feature.value, s=6, color="0.65", label="feature, one window")
+    ax.plot(per_trial.trial, per_trial["mean"], "o", color="tab:blue", ms=4, label="per-trial mean")
+    fine = np.linspace(onset.trials[0], onset.trials[-1], 300)
+    ax.plot(fine, onset.polynomial(fine), color="k", lw=1.6, label="cubic fit")
+    if np.isfinite(onset.onset):
+        ax.axvline(onset.onset, color="tab:red", lw=1.3, label=f"onset of fatigue = {onset.onset:.2f}")
+    sel = per_trial[per_trial.selected]
+    ax.plot(sel.trial, sel.fitted, "D", color="tab:orange", ms=7, label="selected trials")
+    for r in sel.itertuples():
+        ax.annotate(
+            f"{r.weight:.2f}", (r.trial, r.fitted), textcoords="offset points", xytext=(0, 8), ha="center"
+        )
+    ax.set_xlabel("trial")
+    ax.set_ylabel("AIE (recording units)")
+    ax.set_title(title)
+    ax.legend(loc="best", fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def cmd_onset(args) -> int:
+    """Per-trial feature, cubic, onset of fatigue, selected trials and weights (paper 1, Sec. 5.3)."""
+    from repro.plotting import save_figure  # noqa: PLC0415
+
+    session = _read_session(Path(args.session_dir), args.fs, args.format)
+    feature, onset, weights, why, per_trial = _onset_tables(session, args)
+    ch = args.channel
+    title = f"{Path(args.session_dir).name}: channel {ch}, band {args.band}, {args.window:g} s windows"
+    fig = _plot_onset(feature, onset, per_trial, title)
+    data = {"windows": feature, "trials": per_trial}
+    files = save_figure(fig, "onset", data, args.output, allow_nan=("factor", "weight", "onset"), show=False)
+    t = onset.trials
+    print(
+        f"session {args.session_dir}: {t.size} trials ({t[0]:g}..{t[-1]:g}), {len(feature)} windows; {title}"
+    )
+    print("cubic c0..c3 (trial units): " + ", ".join(f"{c:.6g}" for c in onset.coefficients))
+    print(f"onset of fatigue: trial {onset.onset:.3f}")
+    print("trust flags: " + ", ".join(f"{k}={v}" for k, v in trust_flags(onset).items()))
+    if weights is None:
+        print(f"no trials selected: {why}")
+    else:
+        pairs = ", ".join(f"{tr:g} ({w:.3f})" for tr, w in zip(weights.trials, weights.weights))
+        print(f"selected trials (weight): {pairs}")
+    print(f"wrote {files.png}, {files.pdf}, {files.data}")
+    return 0
+
+
+# --------------------------------------------------------------------------------------------
+# repro fatigue
+# --------------------------------------------------------------------------------------------
+
+
+def _mvc(text: str, n_channels: int) -> np.ndarray:
+    try:
+        values = np.array([float(v) for v in str(text).split(",")])
+    except ValueError:
+        raise UsageError(
+            f"--mvc must be a number or one comma-separated number per channel, got {text!r}"
+        ) from None
+    if values.size not in (1, n_channels):
+        raise UsageError(f"--mvc has {values.size} values for {n_channels} channel(s)")
+    return values
+
+
+def cmd_fatigue(args) -> int:
+    """EMG -> linear envelope -> activation (Eq. 11) -> fatigue f(t) (paper 2, Eq. 10-12)."""
+    from repro.emg import activation, linear_envelope  # noqa: PLC0415
+    from repro.fatigue import FatigueModel  # noqa: PLC0415
+
+    rec = _read(Path(args.emg), args.fs, args.format, columns=args.column)
+    x = rec.emg.astype(float)
+    mvc = _mvc(args.mvc, x.shape[1])
+    model = FatigueModel.from_endurance(args.t_end, recovery_rate=args.recovery, threshold=args.threshold)
+    env = linear_envelope(x, rec.fs)
+    act = activation(env, mvc if mvc.size > 1 else float(mvc[0]))
+    model.reset(np.zeros(x.shape[1]))
+    chunk = max(1, int(round(10.0 * rec.fs)))  # 10 s per progress step
+    v = np.concatenate(
+        [
+            model.update_chunk(act[i : i + chunk], rec.fs)
+            for i in _progress(range(0, act.shape[0], chunk), desc="fatigue", unit="chunk")
+        ]
+    )
+    t = np.arange(1, x.shape[0] + 1) / rec.fs  # V[k] is the fatigue at the end of sample k
+    names = rec.channels or tuple(str(c + 1) for c in range(x.shape[1]))
+    out = pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "t_s": t,
+                    "channel": names[c],
+                    "envelope": env[:, c],
+                    "activation": act[:, c],
+                    "fatigue": v[:, c],
+                }
+            )
+            for c in range(x.shape[1])
+        ],
+        ignore_index=True,
+    )
+    for c, name in enumerate(names):
+        busy = np.count_nonzero(act[:, c] >= model.threshold) / rec.fs
+        _note(
+            args,
+            f"channel {name}: {t[-1]:.1f} s, C_F = {model.capacity:.3g} s, fatigue at the end "
+            f"{v[-1, c]:.4f}, max {v[:, c].max():.4f}, {busy:.1f} s at or above A_th = {model.threshold:g}",
+        )
+    _write_table(out, args.output, args, "fatigue per sample")
+    return 0
+
+
+# --------------------------------------------------------------------------------------------
+# repro arbitrate
+# --------------------------------------------------------------------------------------------
+
+
+_METRIC_ALIASES = {"manipulability": "m", "fatigue": "f"}
+
+
+def _metrics(path: Path) -> pd.DataFrame:
+    if not path.is_file():
+        raise FileNotFoundError(f"METRICS {path} is not a file")
+    sep = "\t" if path.suffix.lower() == ".tsv" else ","
+    try:
+        frame = pd.read_csv(path, sep=sep, encoding="utf-8-sig", dtype=str, keep_default_na=False)
+    except pd.errors.EmptyDataError:
+        raise ValueError(f"METRICS {path} is empty") from None
+    frame.columns = [str(c).strip() for c in frame.columns]
+    # The output of `repro fatigue` can be fed straight in: its column "fatigue" is f.
+    frame = frame.rename(columns={k: v for k, v in _METRIC_ALIASES.items() if v not in frame.columns})
+    if "m" not in frame.columns and "f" not in frame.columns:
+        raise ValueError(f"METRICS {path} needs a column m and/or f (has {list(frame.columns)})")
+    if "channel" in frame.columns and frame["channel"].nunique() > 1:
+        raise ValueError(
+            f"METRICS {path} holds {frame['channel'].nunique()} channels; keep one (repro fatigue --column)"
+        )
+    if frame.empty:
+        raise ValueError(f"METRICS {path} has a header but no rows")
+    out = {}
+    for name in ("m", "f"):
+        raw = frame[name].str.strip() if name in frame.columns else pd.Series([""] * len(frame))
+        values = pd.to_numeric(raw.where(raw != "", "nan"), errors="coerce")
+        bad = values.isna() & ~raw.str.lower().isin(["", "nan", "na"])
+        if bad.any():
+            i = int(np.flatnonzero(bad.to_numpy())[0])
+            raise ValueError(
+                f"METRICS {path}, line {i + 2}: column {name} must be a number or empty, got {raw.iloc[i]!r}"
+            )
+        values = values.to_numpy(dtype=float)
+        outside = ~np.isnan(values) & ~((values >= 0) & (values <= 1))
+        if outside.any():
+            i = int(np.flatnonzero(outside)[0])
+            raise ValueError(
+                f"METRICS {path}, line {i + 2}: column {name} must lie in [0, 1], got {raw.iloc[i]!r}"
+            )
+        out[name] = values
+    return pd.DataFrame(out)
+
+
+def cmd_arbitrate(args) -> int:
+    """Manipulability m and fatigue f (empty = not measured) -> a(t) through the FSM (paper 2, Sec. II-A)."""
+    from repro.arbitration import Arbiter  # noqa: PLC0415
+
+    metrics = _metrics(Path(args.metrics))
+    m, f = metrics.m.to_numpy(), metrics.f.to_numpy()
+    arb = Arbiter(rate_hz=args.rate)
+    a, state = np.empty(m.size), []
+    steps = zip(m.tolist(), f.tolist())
+    for i, (mi, fi) in enumerate(_progress(steps, total=m.size, desc="arbitrate", unit="step")):
+        a[i] = arb.step(mi, fi)
+        state.append(arb.state)
+    out = pd.DataFrame({"t_s": np.arange(m.size) / args.rate, "m": m, "f": f, "a": a, "state": state})
+    _note(
+        args,
+        f"{m.size} steps at {args.rate:g} Hz ({m.size / args.rate:.1f} s): a ends at {a[-1]:.3f} ({state[-1]})",
+    )
+    _write_table(out, args.output, args, "arbitration per step")
+    return 0
+
+
+# --------------------------------------------------------------------------------------------
+# parser and entry point
+# --------------------------------------------------------------------------------------------
+
+
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (np.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"expected a finite number > 0, got {text!r}")
+    return v
+
+
+def _nonnegative(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (np.isfinite(v) and v >= 0):
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return v
+
+
+def _add_common(p, *, fs_required=False, fs_help="sampling rate, Hz"):
+    p.add_argument("--fs", type=_positive, required=fs_required, default=None, help=fs_help)
+    p.add_argument(
+        "--format",
+        choices=("auto", "myo", "csv"),
+        default="auto",
+        help="file format: MYO text (8 channels + label) or CSV/TSV; auto: by the extension (.csv/.tsv)",
+    )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``repro`` argument parser (every subcommand has ``--help``)."""
+    parser = _Parser(prog="repro", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+    fs_myo = "sampling rate, Hz (MYO files: 200 by default; required for CSV/TSV)"
+    p = sub.add_parser("features", help="AIE/AIF per window, band and channel (paper 1, Eq. 1)")
+    p.add_argument("files", nargs="+", metavar="FILE", help="MYO .txt or CSV/TSV recordings")
+    _add_common(p, fs_help=fs_myo)
+    p.add_argument("--channel", type=int, default=None, help="one channel, 1-based (default: all)")
+    p.add_argument(
+        "--band", choices=tuple(BANDS), default=None, help="one band: low <10, mid 10-50, high >50 Hz"
+    )
+    p.add_argument("--window", type=_positive, default=2.0, help="window length, s (paper 1: 2)")
+    p.add_argument("--method", choices=("desa1", "desa2", "hilbert"), default="desa1", help="estimator")
+    p.add_argument("-o", "--output", default=None, help="output CSV (default: standard output)")
+    p.set_defaults(run=cmd_features)
+    p = sub.add_parser("onset", help="onset of fatigue over the trials of a session (paper 1, Sec. 5.3)")
+    p.add_argument(
+        "session_dir", metavar="SESSION_DIR", help="folder of <trial>.txt (MYO) or <trial>.csv files"
+    )
+    _add_common(p, fs_help=fs_myo)
+    p.add_argument("--channel", type=int, default=2, help="channel, 1-based (paper 1: 2, the biceps)")
+    p.add_argument("--band", choices=tuple(BANDS), default="low", help="band of the feature (paper 1: low)")
+    p.add_argument("--window", type=_positive, default=2.0, help="window length, s (paper 1: 2)")
+    p.add_argument("-o", "--output", default=".", metavar="OUT_DIR", help="folder for onset.png/.pdf/.csv")
+    p.set_defaults(run=cmd_onset)
+    p = sub.add_parser("fatigue", help="EMG -> envelope -> activation -> fatigue f(t) (paper 2, Eq. 10-12)")
+    p.add_argument("emg", metavar="EMG", help="CSV/TSV (one column per muscle) or MYO .txt recording")
+    _add_common(p, fs_required=True)
+    p.add_argument(
+        "--column",
+        action="append",
+        default=None,
+        help="channel column: a CSV header name, or 1-8 for a MYO file (repeatable; default: all)",
+    )
+    p.add_argument(
+        "--mvc", required=True, help="MVC in the recording's unit: one value, or one per channel (a,b)"
+    )
+    p.add_argument(
+        "--t-end", dest="t_end", type=_positive, required=True, help="endurance time at 0.3 MVC, s (Eq. 12)"
+    )
+    p.add_argument("--recovery", type=_nonnegative, default=0.1, help="recovery rate R (paper 2: 0.1 or 0.5)")
+    p.add_argument("--threshold", type=float, default=0.05, help="activation threshold A_th in [0, 1]")
+    p.add_argument("-o", "--output", default=None, help="output CSV (default: standard output)")
+    p.set_defaults(run=cmd_fatigue)
+    p = sub.add_parser("arbitrate", help="metrics m, f -> arbitration a(t) through the FSM (paper 2)")
+    p.add_argument(
+        "metrics", metavar="METRICS", help="CSV with columns m and/or f in [0, 1]; empty = not measured"
+    )
+    p.add_argument("--rate", type=_positive, default=200.0, help="rate of the rows (control rate), Hz")
+    p.add_argument("-o", "--output", default=None, help="output CSV (default: standard output)")
+    p.set_defaults(run=cmd_arbitrate)
+    return parser
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__
+
+
+def _command_of(argv) -> str:
+    names = ("features", "onset", "fatigue", "arbitrate")
+    return next((a for a in argv if a in names), "")
+
+
+def main(argv=None) -> int:
+    """Run ``repro`` with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    prog = " ".join(filter(None, ("repro", _command_of(argv))))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            args = build_parser().parse_args(argv)
+            code = args.run(args)
+        except SystemExit as exc:  # --help
+            code = int(exc.code or 0)
+        except BrokenPipeError:  # `repro ... | head`: the reader has what it wanted
+            sys.stdout = open(os.devnull, "w")  # stops the interpreter failing on its final flush
+            code = 0
+        except (UsageError, ValueError, TypeError, OSError) as exc:
+            print(f"{prog}: error: {_one_line(exc)}", file=sys.stderr)
+            code = 2
+        except KeyboardInterrupt:
+            print(f"{prog}: interrupted", file=sys.stderr)
+            code = 130
+        except Exception as exc:  # a bug, not bad input: one line unless asked for the traceback
+            if os.environ.get("REPRO_DEBUG"):
+                raise
+            print(f"{prog}: internal error: {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
+            code = 1
+    for w in caught:
+        print(f"{prog}: warning: {_one_line(w.message)}", file=sys.stderr)
+    return code
