@@ -6,22 +6,48 @@ the argument and what was wrong, so bad input never turns into a silent NaN down
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
+
+#: Largest magnitude accepted in an array of inputs.  No quantity of this library (mV, counts, N,
+#: m, rad, s, weights) comes near it, and beyond it squares overflow (energy operator, covariances,
+#: DTW costs): such values are a units or parsing mistake, refused here instead of becoming inf.
+MAX_MAGNITUDE = 1e150
+
+#: Highest sampling or loop rate accepted, Hz: far above any EMG amplifier, camera or control loop;
+#: beyond it sample counts of a few seconds no longer fit in memory.
+MAX_RATE_HZ = 1e6
+
+
+def _numeric_array(x, name: str) -> np.ndarray:
+    """``x`` as a float64 array; strings, bytes, complex numbers and ragged nesting are refused."""
+    if isinstance(x, (str, bytes)) or x is None:
+        raise TypeError(f"{name} must be array-like of numbers, got {type(x).__name__}")
+    try:
+        raw = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be array-like of numbers: {' '.join(str(exc).split()[:12])}") from None
+    kind = raw.dtype.kind
+    if kind in "USV" or (kind == "O" and any(isinstance(v, (str, bytes)) for v in raw.ravel())):
+        raise TypeError(f"{name} must hold numbers, not text (got {raw.dtype} values)")
+    if kind == "c":
+        raise TypeError(f"{name} must hold real numbers, got complex values")
+    try:
+        return np.asarray(raw, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be array-like of numbers: {exc}") from None
 
 
 def as_float_array(x, name: str, *, ndim=None, min_samples: int = 1, finite: bool = True) -> np.ndarray:
     """Return ``x`` as a float64 array, checking dimensionality, length and finiteness.
 
-    ``ndim`` is an int or a tuple of allowed ints; ``min_samples`` applies to axis 0.
+    ``ndim`` is an int or a tuple of allowed ints; ``min_samples`` applies to axis 0.  Finite values
+    beyond :data:`MAX_MAGNITUDE` are refused; with ``finite=False`` NaN and inf pass (for inputs
+    where NaN means "missing").
     """
-    if isinstance(x, (str, bytes)) or x is None:
-        raise TypeError(f"{name} must be array-like of numbers, got {type(x).__name__}")
-    try:
-        arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be array-like of numbers: {exc}") from None
+    arr = _numeric_array(x, name)
     if ndim is not None:
         allowed = (ndim,) if isinstance(ndim, int) else tuple(ndim)
         if arr.ndim not in allowed:
@@ -33,10 +59,41 @@ def as_float_array(x, name: str, *, ndim=None, min_samples: int = 1, finite: boo
             raise ValueError(f"{name} must be a sequence, got a scalar")
     elif arr.shape[0] < min_samples:
         raise ValueError(f"{name} needs at least {min_samples} samples along axis 0, got {arr.shape[0]}")
-    if finite and not np.all(np.isfinite(arr)):
-        bad = int(np.size(arr) - np.count_nonzero(np.isfinite(arr)))
+    ok = np.isfinite(arr)
+    if finite and not np.all(ok):
+        bad = int(np.size(arr) - np.count_nonzero(ok))
         raise ValueError(f"{name} contains {bad} NaN or infinite value(s)")
+    if arr.size and np.any(np.abs(arr[ok]) > MAX_MAGNITUDE):
+        raise ValueError(
+            f"{name} has values up to {np.max(np.abs(arr[ok])):.3g} in magnitude, beyond "
+            f"{MAX_MAGNITUDE:g}: check the units (their squares would overflow)"
+        )
     return arr
+
+
+def as_float(value, name: str, *, finite: bool = True) -> float:
+    """Return a real number ``value`` as a float, naming ``name`` when it is not one.
+
+    Strings, bools, None, sequences and complex numbers raise ``TypeError``; NaN/inf raise
+    ``ValueError`` unless ``finite=False``.  Use it instead of a bare ``float(value)``, whose
+    message ("could not convert string to float") does not say which argument was wrong.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.40}")
+    v = float(value)
+    if finite and not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return v
+
+
+def as_float_sequence(values, name: str, *, min_length: int = 1) -> tuple[float, ...]:
+    """Return a sequence of finite real numbers (e.g. band edges in Hz) as a tuple of floats."""
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise TypeError(f"{name} must be a sequence of numbers, got {type(values).__name__}")
+    out = tuple(as_float(v, f"{name}[{i}]") for i, v in enumerate(values))
+    if len(out) < min_length:
+        raise ValueError(f"{name} must hold at least {min_length} value(s), got {len(out)}")
+    return out
 
 
 def as_positive_float(value, name: str, *, allow_zero: bool = False) -> float:
@@ -69,13 +126,21 @@ def as_int(value, name: str, *, minimum: int | None = None) -> int:
     return v
 
 
-def check_sampling_rate(fs, name: str = "fs", *, above_hz: float | None = None) -> float:
-    """Return ``fs`` (Hz) as a positive float; with ``above_hz``, require fs / 2 > above_hz (Nyquist)."""
+def check_sampling_rate(
+    fs, name: str = "fs", *, above_hz: float | None = None, above_name: str = ""
+) -> float:
+    """Return ``fs`` (Hz) as a positive float <= :data:`MAX_RATE_HZ`.
+
+    With ``above_hz``, require fs / 2 > above_hz (Nyquist); ``above_name`` (e.g. "highpass_hz")
+    names the argument that set it in the message.
+    """
     rate = as_positive_float(fs, name)
+    if rate > MAX_RATE_HZ:
+        raise ValueError(f"{name}={rate:g} Hz is beyond {MAX_RATE_HZ:g} Hz: check the units (Hz, not s)")
     if above_hz is not None and rate / 2.0 <= above_hz:
         raise ValueError(
             f"{name}={rate:g} Hz is too low: its Nyquist frequency {rate / 2:g} Hz must "
-            f"exceed {above_hz:g} Hz"
+            f"exceed {above_name + '=' if above_name else ''}{above_hz:g} Hz"
         )
     return rate
 

@@ -270,14 +270,15 @@ def _table(p: Path, delimiter) -> tuple[list[str], list[list[str]], int]:
     return names, rows, 2 if has_header else 1
 
 
-def _column_index(names: list[str], key, p: Path) -> int:
+def _column_index(names: list[str], key, p: Path, arg: str) -> int:
+    """0-based index of column ``key`` (a header name or an index) given as argument ``arg``."""
     if isinstance(key, str):
         if key not in names:
-            raise ValueError(f"columns: {p} has no column {key!r} (it has {names})")
+            raise ValueError(f"{arg}: {p} has no column {key!r} (it has {names})")
         return names.index(key)
-    i = as_int(key, "columns", minimum=0)
+    i = as_int(key, arg, minimum=0)
     if i >= len(names):
-        raise ValueError(f"columns: index {i} but {p} has {len(names)} columns (0-based)")
+        raise ValueError(f"{arg}: index {i} but {p} has {len(names)} columns (0-based)")
     return i
 
 
@@ -335,15 +336,15 @@ def read_emg_csv(path, fs, columns=None, *, label_column=None, time_column=None,
     fs = check_sampling_rate(fs)
     p = _existing_file(path)
     names, rows, offset = _table(p, delimiter)
-    t_idx = None if time_column is None else _column_index(names, time_column, p)
+    t_idx = None if time_column is None else _column_index(names, time_column, p, "time_column")
     if t_idx is None:
         t_idx = next((i for i, n in enumerate(names) if n.strip().lower() in _TIME_NAMES), None)
-    l_idx = None if label_column is None else _column_index(names, label_column, p)
+    l_idx = None if label_column is None else _column_index(names, label_column, p, "label_column")
     if columns is None:
         idx = [i for i in range(len(names)) if i not in (t_idx, l_idx)]
     else:
         keys = [columns] if isinstance(columns, (str, int, np.integer)) else list(columns)
-        idx = [_column_index(names, k, p) for k in keys]
+        idx = [_column_index(names, k, p, "columns") for k in keys]
     if not idx:
         raise ValueError(f"columns: {p} has no channel column left")
     emg = _numeric(rows, idx, names, p, offset)

@@ -1,0 +1,752 @@
+"""The library's contract, drawn by hypothesis: every public call of the signal, human-model and
+learning layers returns finite, meaningful output or raises ``ValueError``/``TypeError`` naming the
+argument it was given wrong.
+
+Each case is one public callable with a small valid call; hypothesis replaces one argument by a bad
+or edge-case value (NaN, inf, huge and tiny magnitudes, empty, wrong shapes and lengths, wrong
+types, strings, bad sampling rates) and checks the outcome.  Profiles: ``ci`` (default, few
+examples, derandomised so a run is reproducible) and ``thorough`` (``REPRO_HYPOTHESIS=thorough``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import signal
+import warnings
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+
+from repro import align, dmp, emg, fatigue, io, manipulability, mixture
+from repro.arbitration import fsm
+
+settings.register_profile(
+    "ci",
+    max_examples=12,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    phases=(Phase.explicit, Phase.generate),  # no shrinking: the first failing draw is reported
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+settings.register_profile(
+    "thorough",
+    max_examples=300,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+settings.load_profile(os.environ.get("REPRO_HYPOTHESIS", "ci"))
+
+ROOT = Path(__file__).resolve().parents[1]
+MYO = ROOT / "data" / "myo-readings-12345-1"
+RNG = np.random.default_rng(7)
+X1 = RNG.normal(size=400)
+X2 = RNG.normal(size=(400, 2))
+FS = 200.0
+
+# --------------------------------------------------------------------------------------------
+# bad values
+# --------------------------------------------------------------------------------------------
+
+JUNK = ["abc", "", None, b"1", {"a": 1}, [["a", "b"]], [[1.0, 2.0], [3.0]], object(), 1 + 2j, True]
+SCALARS = [
+    0,
+    0.0,
+    -1,
+    -1e-300,
+    1e-300,
+    1e300,
+    -1e300,
+    math.nan,
+    math.inf,
+    -math.inf,
+    "200",
+    "1e3",
+    [1.0],
+    np.nan,
+]
+
+
+def _array_variants(v: np.ndarray):
+    """Strategies of arrays built from a valid array ``v``: defects of content, shape and type."""
+    v = np.asarray(v, dtype=float)
+    n = v.shape[0] if v.ndim else 1
+
+    def inject(value):
+        return st.integers(0, max(v.size - 1, 0)).map(lambda i: _put(v, i, value))
+
+    return st.one_of(
+        inject(math.nan),
+        inject(math.inf),
+        inject(-math.inf),
+        st.sampled_from([1e-300, 1e-30, 1e30, 1e200, -1e300]).map(lambda s: v * s),
+        st.integers(0, min(3, n)).map(lambda k: v[:k]),
+        st.just(np.zeros_like(v)),
+        st.just(v[..., None]),
+        st.just(v.ravel()[:1].reshape(()) if v.size else np.float64(1.0)),
+        st.just(np.concatenate([v, v[..., :1]], axis=-1) if v.ndim else v),
+        st.just(v.astype(complex) + 1j),
+        st.just(v.tolist() + ["x"] if v.ndim == 1 else [["x"] * v.shape[-1]] * max(n, 1)),
+        st.sampled_from(JUNK),
+    )
+
+
+def _put(v, i, value):
+    out = np.array(v, dtype=float, copy=True)
+    out.flat[i] = value
+    return out
+
+
+def bad(kind: str, valid):
+    """A strategy of bad or edge-case values for an argument of ``kind`` whose valid value is ``valid``."""
+    if kind == "array":
+        return _array_variants(valid)
+    if kind == "count":
+        return st.sampled_from([0, -1, 2.5, "3", None, True, math.nan, [2]])
+    if kind == "choice":
+        return st.sampled_from(["bogus", "", None, 3, b"desa1", "DESA1", ["desa1"]])
+    if kind == "bool":
+        return st.sampled_from(["yes", 0.5, None, 2, "False"])
+    if kind == "path":
+        return st.sampled_from([None, 3.0, "", "/nonexistent/file.txt", ["a"], b"x", True])
+    # scalars: rates, durations, gains, fractions
+    return st.one_of(st.sampled_from(SCALARS + JUNK), st.floats(allow_nan=True, allow_infinity=True))
+
+
+# --------------------------------------------------------------------------------------------
+# outcome check
+# --------------------------------------------------------------------------------------------
+
+
+def assert_finite(obj, where="output", depth=0, allow=()):
+    """Every number reachable from ``obj`` is finite (arrays, frames, dataclasses, containers)."""
+    if depth > 4 or obj is None or isinstance(obj, (str, bytes, bool, np.bool_, Path, Callable)):
+        return
+    if isinstance(obj, (int, float, np.number)):
+        assert np.isfinite(obj), f"{where} = {obj!r}"
+    elif isinstance(obj, np.ndarray):
+        if obj.dtype.kind in "fc":
+            assert np.all(np.isfinite(obj)), f"{where} has {np.size(obj) - np.isfinite(obj).sum()} non-finite"
+    elif isinstance(obj, pd.DataFrame):
+        for c in obj.select_dtypes(include=[np.number]).columns:
+            if c not in allow:
+                assert np.all(np.isfinite(obj[c].to_numpy(dtype=float))), f"{where}[{c!r}] not finite"
+    elif dataclasses.is_dataclass(obj):
+        for f in dataclasses.fields(obj):
+            if f.name not in allow:
+                assert_finite(getattr(obj, f.name), f"{where}.{f.name}", depth + 1, allow)
+    elif isinstance(obj, (list, tuple)):
+        for i, item in enumerate(obj):
+            assert_finite(item, f"{where}[{i}]", depth + 1, allow)
+    elif isinstance(obj, dict):
+        for k, item in obj.items():
+            assert_finite(item, f"{where}[{k!r}]", depth + 1, allow)
+    elif type(obj).__module__.startswith("repro"):
+        for k, item in vars(obj).items():
+            if not k.startswith("_") and k not in allow:
+                assert_finite(item, f"{where}.{k}", depth + 1, allow)
+
+
+def check_amfm(out, kwargs):
+    v = out.valid
+    assert np.all(np.isfinite(out.amplitude[v])) and np.all(np.isfinite(out.frequency[v]))
+    assert np.all(np.isnan(out.amplitude[~v])) and np.all(np.isnan(out.frequency[~v]))
+
+
+def check_aie(out, kwargs):
+    assert_finite(out, allow=("aie", "aif"))
+    nan = out.aie.isna() | out.aif.isna()
+    assert np.all(out.invalid_fraction[nan] == 1.0), "NaN AIE/AIF in a window with valid samples"
+
+
+def check_onset(out, kwargs):
+    assert_finite(out, allow=("onset",))
+    assert np.isfinite(out.onset) or out.degenerate
+
+
+def check_kinect_points(out, kwargs):
+    # NaN coordinates are the documented Kinect dropouts: they stay NaN, nothing else may.
+    pts = np.asarray(kwargs["points"], dtype=float)
+    assert np.array_equal(
+        np.isnan(out), np.broadcast_to(np.isnan(pts).any(axis=-1, keepdims=True), out.shape)
+    )
+
+
+@dataclasses.dataclass
+class Case:
+    """One public callable: ``call(**kwargs)`` with valid ``kwargs``; ``kinds`` names the perturbable ones."""
+
+    name: str
+    call: Callable
+    kwargs: dict
+    kinds: dict
+    check: Callable | None = None
+    names: dict = dataclasses.field(default_factory=dict)  # argument -> words its errors may use
+    xfail: dict = dataclasses.field(default_factory=dict)  # argument -> reason (another helper's file)
+
+    def __str__(self):
+        return self.name
+
+
+#: A call that runs this long on a bad value is a runaway (e.g. a loop over 1e12 samples).
+SECONDS = 10
+
+
+class Runaway(Exception):
+    pass
+
+
+def _alarm(signum, frame):
+    raise Runaway(f"still running after {SECONDS} s")
+
+
+def _call(case: Case, kwargs: dict):
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(SECONDS)
+    try:
+        return case.call(**kwargs)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def run_case(case: Case, arg: str, value):
+    kwargs = dict(case.kwargs, **{arg: value})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            out = _call(case, kwargs)
+        except (ValueError, TypeError, OSError) as exc:
+            # A missing file is a FileNotFoundError (an OSError), as Python's own readers raise;
+            # only arguments that are paths may raise it.
+            if isinstance(exc, OSError) and case.kinds[arg] != "path":
+                raise
+            words = case.names.get(arg, (arg,))
+            msg = str(exc)
+            assert any(w in msg for w in words), (
+                f"{case.name}({arg}={_short(value)}): message does not name {arg}: {msg}"
+            )
+            return
+        except Exception as exc:  # the contract allows only ValueError/TypeError
+            pytest.fail(f"{case.name}({arg}={_short(value)}) raised {type(exc).__name__}: {exc}")
+    try:
+        if case.check is not None:
+            case.check(out, kwargs)
+        else:
+            assert_finite(out)
+    except AssertionError as exc:
+        pytest.fail(f"{case.name}({arg}={_short(value)}) returned garbage: {exc}")
+
+
+def _short(value):
+    """A one-line description of a drawn value (arrays by shape, range and defects)."""
+    if isinstance(value, np.ndarray) and value.dtype.kind in "fc" and value.size > 3:
+        v = value.real
+        ok = np.isfinite(v)
+        rng = f"{v[ok].min():.3g}..{v[ok].max():.3g}" if ok.any() else "no finite value"
+        return f"<array {value.shape} {value.dtype}, {rng}, {np.size(v) - ok.sum()} non-finite>"
+    text = repr(value)
+    return text if len(text) < 80 else text[:77] + "..."
+
+
+# --------------------------------------------------------------------------------------------
+# the cases: one small valid call per public callable
+# --------------------------------------------------------------------------------------------
+
+A = "array"
+S = "scalar"
+TRIALS = np.repeat(np.arange(1.0, 9.0), 3)
+FEATURE = 1.0 + 0.02 * (TRIALS - 4.5) ** 3 + 0.1 * TRIALS + RNG.normal(0, 0.01, TRIALS.size)
+ONSET = fatigue.fatigue_onset(TRIALS, FEATURE)
+ACT = np.clip(0.3 + 0.2 * np.sin(np.arange(400) / 40), 0, 1)
+ENV = np.concatenate([np.linspace(0, 0.3, 100), np.full(200, 0.3), np.linspace(0.3, 0, 100)])
+Q = np.array([0.3, 0.2, 0.1, 1.2])
+J = manipulability.arm_jacobian(Q)
+SH, EL, WR = np.zeros(3), np.array([0.0, -0.05, -0.29]), np.array([0.2, -0.05, -0.45])
+KIN = np.array([0.1, 1.3, 2.0])
+FRAMES = 40
+SKEL = {
+    "shoulder_kinect": np.tile(KIN, (FRAMES, 1)),
+    "elbow_kinect": np.tile(KIN + [0.05, -0.28, 0.05], (FRAMES, 1)) + RNG.normal(0, 0.005, (FRAMES, 3)),
+    "wrist_kinect": np.tile(KIN + [0.25, -0.40, -0.1], (FRAMES, 1)) + RNG.normal(0, 0.005, (FRAMES, 3)),
+}
+T = np.linspace(0, 1, 101)
+THETA = np.sin(np.pi * T) * 0.8 + 0.2 * T
+DEMO_A = np.column_stack([np.sin(np.linspace(0, 3, 60)), np.cos(np.linspace(0, 3, 60))])
+DEMO_B = np.column_stack([np.sin(np.linspace(0, 3, 75)), np.cos(np.linspace(0, 3, 75))])
+PATH = align.dtw(DEMO_A, DEMO_B).path
+GMM_X = np.column_stack([np.linspace(0, 1, 120), np.sin(np.linspace(0, 6, 120))]) + RNG.normal(
+    0, 0.01, (120, 2)
+)
+GMM = mixture.WeightedGMM(n_components=3, random_state=0).fit(GMM_X)
+DMP_FIT = dmp.DMP(n_basis=10).fit(THETA, 0.01)
+#: Positions that coincide make a zero-length limb: the error names the limb, not the argument.
+LIMBS = {k: (k, "zero-length limb") for k in ("shoulder", "elbow", "wrist")}
+
+
+def _method(factory, name):
+    def call(**kwargs):
+        return getattr(factory(), name)(**kwargs)
+
+    return call
+
+
+def _ctor_then(cls, method, ctor_kwargs):
+    def call(**kwargs):
+        ctor = {k: kwargs.pop(k) for k in list(kwargs) if k in ctor_kwargs}
+        return getattr(cls(**ctor), method)(**kwargs)
+
+    return call
+
+
+def _signal_cases():
+    return [
+        Case(
+            "subbands",
+            emg.subbands,
+            {"x": X2, "fs": FS, "edges": (10.0, 50.0), "order": 4},
+            {"x": A, "fs": S, "edges": A, "order": "count"},
+        ),
+        Case("band_limits", emg.band_limits, {"fs": FS, "edges": (10.0, 50.0)}, {"fs": S, "edges": A}),
+        Case("teager_kaiser", emg.teager_kaiser, {"x": X2}, {"x": A}),
+        Case(
+            "energy_separation",
+            emg.energy_separation,
+            {"x": X1, "fs": FS, "method": "desa1"},
+            {"x": A, "fs": S, "method": "choice"},
+            check=check_amfm,
+        ),
+        Case("hilbert_am_fm", emg.hilbert_am_fm, {"x": X1, "fs": FS}, {"x": A, "fs": S}),
+        Case(
+            "aie_aif",
+            emg.aie_aif,
+            {"x": X2, "fs": FS, "window_s": 0.5, "method": "desa1", "order": 4},
+            {"x": A, "fs": S, "window_s": S, "method": "choice", "order": "count"},
+            check=check_aie,
+        ),
+        Case(
+            "median_frequency",
+            emg.median_frequency,
+            {"x": X2, "fs": FS, "window_s": 0.5, "step_s": 0.25},
+            {"x": A, "fs": S, "window_s": S, "step_s": S},
+        ),
+        Case(
+            "mean_frequency",
+            emg.mean_frequency,
+            {"x": X1, "fs": FS, "window_s": 0.5},
+            {"x": A, "fs": S, "window_s": S},
+        ),
+        Case(
+            "envelope_filters",
+            emg.envelope_filters,
+            {"fs": 1000.0, "highpass_hz": 20.0, "lowpass_hz": 2.0, "order": 2},
+            {"fs": S, "highpass_hz": S, "lowpass_hz": S, "order": "count"},
+        ),
+        Case(
+            "linear_envelope",
+            emg.linear_envelope,
+            {"x": X2, "fs": FS, "highpass_hz": 20.0, "lowpass_hz": 2.0},
+            {"x": A, "fs": S, "highpass_hz": S, "lowpass_hz": S},
+        ),
+        Case("activation", emg.activation, {"envelope": np.abs(X2), "mvc": 2.0}, {"envelope": A, "mvc": S}),
+        Case(
+            "StreamingEnvelope.process",
+            _ctor_then(emg.StreamingEnvelope, "process", ("fs", "n_channels")),
+            {"fs": FS, "n_channels": 2, "chunk": X2[:10]},
+            {"fs": S, "n_channels": "count", "chunk": A},
+        ),
+    ]
+
+
+def _human_cases():
+    return [
+        Case(
+            "fatigue_onset",
+            fatigue.fatigue_onset,
+            {"trial": TRIALS, "value": FEATURE},
+            {"trial": A, "value": A},
+            check=check_onset,
+        ),
+        Case(
+            "trial_weights",
+            fatigue.trial_weights,
+            {"onset": ONSET, "n_before": 3, "n_after": 3, "floor": 0.1},
+            {
+                "onset": "path",
+                "n_before": "count",
+                "n_after": "count",
+                "floor": S,
+                "preset": "choice",
+                "increasing": "bool",
+                "monotone": "bool",
+            },
+        ),
+        Case(
+            "feature_by_trial",
+            fatigue.feature_by_trial,
+            {"recordings": [X2] * 4, "fs": FS, "channel": 1, "band": 0, "window_s": 0.5},
+            {
+                "fs": S,
+                "channel": "count",
+                "band": "count",
+                "window_s": S,
+                "feature": "choice",
+                "method": "choice",
+            },
+        ),
+        Case(
+            "fatigue_capacity",
+            fatigue.fatigue_capacity,
+            {"t_end_s": 40.0, "g_ref": 0.3, "v_max": 0.993},
+            {"t_end_s": S, "g_ref": S, "v_max": S},
+        ),
+        Case(
+            "FatigueModel",
+            fatigue.FatigueModel,
+            {"capacity": 2.4, "recovery_rate": 0.1, "threshold": 0.05},
+            {"capacity": S, "recovery_rate": S, "threshold": S},
+        ),
+        Case(
+            "FatigueModel.simulate",
+            _method(lambda: fatigue.FatigueModel(2.4), "simulate"),
+            {"activation": ACT, "fs": FS, "v0": 0.0},
+            {"activation": A, "fs": S, "v0": S},
+        ),
+        Case(
+            "FatigueModel.update_chunk",
+            _method(lambda: fatigue.FatigueModel(2.4), "update_chunk"),
+            {"activation": ACT[:20], "fs": FS},
+            {"activation": A, "fs": S},
+        ),
+        Case(
+            "FatigueModel.update",
+            _method(lambda: fatigue.FatigueModel(2.4), "update"),
+            {"activation": 0.3, "dt": 0.005},
+            {"activation": S, "dt": S},
+        ),
+        Case(
+            "calibrate_mvc",
+            fatigue.calibrate_mvc,
+            {"recordings": [X1, X1 * 2], "fs": FS},
+            {"recordings": A, "fs": S},
+            names={"recordings": ("recording",)},
+        ),
+        Case(
+            "calibrate_endurance",
+            fatigue.calibrate_endurance,
+            {"envelope": ENV, "fs": FS, "mvc": 1.0},
+            {"envelope": A, "fs": S, "mvc": S, "target": S, "band": S},
+            names={"mvc": ("mvc", "never enters the band")},
+        ),
+        Case(
+            "torso_yaw",
+            manipulability.torso_yaw,
+            {"right_shoulder": SH, "left_shoulder": SH + [0, 0.35, 0]},
+            {"right_shoulder": A, "left_shoulder": A},
+            names={k: (k, "shoulders coincide") for k in ("right_shoulder", "left_shoulder")},
+        ),
+        Case(
+            "arm_positions",
+            manipulability.arm_positions,
+            {"q": Q, "upper_arm_m": 0.3, "forearm_m": 0.25},
+            {"q": A, "upper_arm_m": S, "forearm_m": S},
+        ),
+        Case(
+            "arm_joint_angles",
+            manipulability.arm_joint_angles,
+            {"shoulder": SH, "elbow": EL, "wrist": WR},
+            {"shoulder": A, "elbow": A, "wrist": A},
+            names=LIMBS,
+        ),
+        Case(
+            "arm_jacobian", manipulability.arm_jacobian, {"q": Q}, {"q": A, "upper_arm_m": S, "forearm_m": S}
+        ),
+        Case("force_manipulability", manipulability.force_manipulability, {"J": J}, {"J": A, "rcond": S}),
+        Case(
+            "directional_manipulability",
+            manipulability.directional_manipulability,
+            {"J": J, "direction": (0.0, 0.0, 1.0), "floor": 0.1},
+            {"J": A, "direction": A, "floor": S},
+        ),
+        Case(
+            "normalize_manipulability",
+            manipulability.normalize_manipulability,
+            {"m": np.array([0.5, 1.0, 2.0]), "center": 1.0283, "slope": 4.0},
+            {"m": A, "center": S, "slope": S},
+        ),
+        Case(
+            "moving_average",
+            manipulability.moving_average,
+            {"x": X1, "window": 30},
+            {"x": A, "window": "count"},
+        ),
+        Case(
+            "MovingAverage.update",
+            _ctor_then(manipulability.MovingAverage, "update", ("window",)),
+            {"window": 5, "x": 0.3},
+            {"window": "count", "x": S},
+        ),
+        Case(
+            "kinect_to_robot_transform",
+            manipulability.kinect_to_robot_transform,
+            {"shoulder_kinect": KIN},
+            {"shoulder_kinect": A},
+        ),
+        Case(
+            "kinect_to_robot",
+            manipulability.kinect_to_robot,
+            {"points": SKEL["wrist_kinect"], "shoulder_kinect": SKEL["shoulder_kinect"]},
+            {"points": A, "shoulder_kinect": A},
+            check=check_kinect_points,
+        ),
+        Case(
+            "manipulability_from_positions",
+            manipulability.manipulability_from_positions,
+            {"shoulder": SH, "elbow": EL, "wrist": WR},
+            {"shoulder": A, "elbow": A, "wrist": A, "floor": S},
+            names=LIMBS,
+        ),
+        Case(
+            "skeleton_manipulability",
+            manipulability.skeleton_manipulability,
+            dict(SKEL, window=10),
+            {"shoulder_kinect": A, "window": "count", "slope": S, "floor": S},
+        ),
+    ]
+
+
+def _learning_cases():
+    return [
+        Case(
+            "dtw", align.dtw, {"a": DEMO_A, "b": DEMO_B, "window": None}, {"a": A, "b": A, "window": "count"}
+        ),
+        Case(
+            "warp_to_reference",
+            align.warp_to_reference,
+            {"series": DEMO_B, "path": PATH, "n_reference": 60},
+            {"series": A, "path": A, "n_reference": "count"},
+        ),
+        Case(
+            "align_demonstrations",
+            align.align_demonstrations,
+            {"demonstrations": [DEMO_A, DEMO_B], "reference": 0},
+            {"reference": "count", "window": "count"},
+        ),
+        Case(
+            "DMP",
+            dmp.DMP,
+            {"k": 100.0, "alpha_s": 1.0, "n_basis": 10, "scaling": "auto"},
+            {"k": S, "c": S, "alpha_s": S, "n_basis": "count", "scaling": "choice"},
+        ),
+        Case(
+            "DMP.fit",
+            _method(lambda: dmp.DMP(n_basis=10), "fit"),
+            {"theta": THETA, "dt": 0.01},
+            {"theta": A, "dt": S, "goal": S, "theta0": S, "amplitude": S},
+        ),
+        Case(
+            "DMP.rollout",
+            DMP_FIT.rollout,
+            {"goal": 0.5, "tau": 1.0},
+            {"goal": S, "theta0": S, "tau": S, "dt": S, "amplitude": S, "n_steps": "count", "max_step": S},
+        ),
+        Case("DMP.forcing", DMP_FIT.forcing, {"s": np.linspace(0.01, 1, 20)}, {"s": A}),
+        Case(
+            "canonical_phase",
+            dmp.canonical_phase,
+            {"t": T, "tau": 1.0, "alpha_s": 1.0},
+            {"t": A, "tau": S, "alpha_s": S},
+        ),
+        Case(
+            "WeightedGMM",
+            mixture.WeightedGMM,
+            {"n_components": 3},
+            {"n_components": "count", "reg_covar": S, "max_iter": "count", "tol": S},
+        ),
+        Case(
+            "WeightedGMM.fit",
+            _method(lambda: mixture.WeightedGMM(n_components=3, max_iter=30), "fit"),
+            {"X": GMM_X, "sample_weight": np.linspace(0.1, 1, 120)},
+            {"X": A, "sample_weight": A},
+        ),
+        Case("WeightedGMM.score_samples", GMM.score_samples, {"X": GMM_X[:10]}, {"X": A}),
+        Case("WeightedGMM.predict_proba", GMM.predict_proba, {"X": GMM_X[:10]}, {"X": A}),
+        Case(
+            "gmr",
+            mixture.gmr,
+            {"model": GMM, "x": np.linspace(0, 1, 9), "in_dims": [0], "out_dims": [1]},
+            {"x": A, "in_dims": A, "out_dims": A, "covariance": "choice", "model": "path"},
+        ),
+    ]
+
+
+def _fsm_io_cases():
+    m = np.linspace(0, 1, 50)
+    return [
+        Case(
+            "Arbiter",
+            fsm.Arbiter,
+            {"rate_hz": 200.0},
+            {"rate_hz": S, "low": S, "high": S, "dwell_s": S, "transition_s": S, "steepness": S},
+            names={"low": ("low", "threshold"), "high": ("high", "threshold")},
+        ),
+        Case("Arbiter.step", _method(fsm.Arbiter, "step"), {"m": 0.5, "f": 0.2}, {"m": S, "f": S}),
+        Case(
+            "simulate", fsm.simulate, {"m": m, "f": m[::-1], "rate_hz": 200.0}, {"m": A, "f": A, "rate_hz": S}
+        ),
+        Case("interval", fsm.interval, {"value": 0.5}, {"value": S, "low": S, "high": S}),
+        Case("target_level", fsm.target_level, {"m": 0.5, "f": 0.5}, {"m": S, "f": S, "low": S, "high": S}),
+        Case(
+            "pre_experiment",
+            fsm.pre_experiment,
+            {"rate_hz": 20.0, "ramp_s": 2.0, "hold_s": 1.0},
+            {"rate_hz": S, "ramp_s": S, "hold_s": S},
+            check=lambda o, k: assert_finite(o, allow=("m", "f")),
+        ),
+        Case("read_myo", io.read_myo, {"path": MYO / "0.txt", "fs": FS}, {"path": "path", "fs": S}),
+        Case(
+            "read_myo_session",
+            io.read_myo_session,
+            {"directory": MYO, "fs": FS, "strict": True},
+            {"directory": "path", "fs": S, "strict": "bool"},
+        ),
+        Case(
+            "read_emg_csv",
+            io.read_emg_csv,
+            {"path": MYO / "1.txt", "fs": FS, "label_column": 8},
+            {"path": "path", "fs": S, "columns": "choice", "label_column": "choice", "delimiter": "choice"},
+        ),
+        Case("Recording.segments", io.read_myo(MYO / "7.txt").segments, {"label": 7}, {"label": "count"}),
+    ]
+
+
+CASES = _signal_cases() + _human_cases() + _learning_cases() + _fsm_io_cases()
+PAIRS = [(case, arg) for case in CASES for arg in case.kinds]
+
+_RAW_FLOAT = "a bare float() on the value: its message does not name the argument (use _checks.as_float)"
+_NYQUIST = "the Nyquist error names fs only: pass above_name= to check_sampling_rate"
+
+#: Defects the contract finds in files other helpers are refactoring now: (case, argument) -> reason.
+KNOWN = {
+    # emg/features.py
+    ("subbands", "edges"): "_check_edges: " + _RAW_FLOAT + " (as_float_sequence)",
+    ("band_limits", "edges"): "_check_edges: " + _RAW_FLOAT + " (as_float_sequence)",
+    # emg/envelope.py, fatigue/model.py, manipulability/
+    ("envelope_filters", "highpass_hz"): _NYQUIST,
+    ("envelope_filters", "lowpass_hz"): _NYQUIST,
+    ("linear_envelope", "highpass_hz"): _NYQUIST,
+    ("linear_envelope", "lowpass_hz"): _NYQUIST,
+    ("StreamingEnvelope.process", "chunk"): "_chunk: np.asarray(chunk, float) on text gives numpy's message",
+    ("fatigue_capacity", "v_max"): "a tiny v_max makes log(1 - v_max) == 0: ZeroDivisionError",
+    ("FatigueModel.update_chunk", "activation"): "a 0-d activation raises IndexError",
+    ("calibrate_endurance", "envelope"): "a 0-d envelope: 'iteration over a 0-d array'",
+    ("MovingAverage.update", "x"): _RAW_FLOAT,
+    (
+        "kinect_to_robot",
+        "points",
+    ): "an infinite coordinate comes out as inf (only NaN is a documented dropout)",
+    ("kinect_to_robot", "shoulder_kinect"): "a NaN shoulder silently turns every point into NaN",
+    ("skeleton_manipulability", "shoulder_kinect"): "a wrong shape is reported as 'the joints', not by name",
+    # align.py, dmp.py, mixture.py
+    ("warp_to_reference", "path"): "a path with NaN or non-integer entries raises IndexError",
+    ("DMP.fit", "dt"): "a tiny dt gives NaN weights",
+    ("DMP.fit", "goal"): "an infinite goal is reported as 'amplitude ... got None'",
+    ("DMP.fit", "theta0"): _RAW_FLOAT,
+    ("DMP.fit", "amplitude"): _RAW_FLOAT,
+    ("DMP.rollout", "theta0"): _RAW_FLOAT,
+    ("DMP.rollout", "tau"): _RAW_FLOAT,
+    ("DMP.rollout", "amplitude"): _RAW_FLOAT,
+    (
+        "DMP.rollout",
+        "dt",
+    ): "a tiny dt asks for an impossible number of samples ('Maximum allowed size exceeded')",
+    ("WeightedGMM", "n_components"): "NaN/inf hyper-parameters are stored unchecked",
+    ("WeightedGMM", "reg_covar"): "NaN/inf hyper-parameters are stored unchecked",
+    ("WeightedGMM", "max_iter"): "NaN/inf hyper-parameters are stored unchecked",
+    # arbitration/fsm.py
+    ("Arbiter", "low"): _RAW_FLOAT,
+    ("Arbiter", "high"): _RAW_FLOAT,
+    ("simulate", "m"): "_metric_codes: np.asarray(x, float) on text gives numpy's message",
+    ("interval", "low"): "the thresholds are not checked (a string fails inside '<')",
+    ("interval", "high"): "the thresholds are not checked (a string fails inside '<')",
+    ("target_level", "low"): "the thresholds are not checked (a string fails inside '<')",
+    ("target_level", "high"): "the thresholds are not checked (a string fails inside '<')",
+    ("pre_experiment", "rate_hz"): "a huge rate allocates without limit (MemoryError): check_sampling_rate",
+    ("pre_experiment", "ramp_s"): "a huge duration allocates without limit (MemoryError)",
+    ("pre_experiment", "hold_s"): "a huge duration allocates without limit (MemoryError)",
+}
+
+
+def _param(case, arg):
+    marks = []
+    reason = KNOWN.get((case.name, arg))
+    if reason:
+        marks.append(pytest.mark.xfail(reason=reason, strict=False))
+    return pytest.param(case, arg, id=f"{case.name}-{arg}", marks=marks)
+
+
+@pytest.mark.parametrize(("case", "arg"), [_param(c, a) for c, a in PAIRS])
+@given(data=st.data())
+def test_contract(case, arg, data):
+    value = data.draw(bad(case.kinds[arg], case.kwargs.get(arg, 1.0)), label=arg)
+    run_case(case, arg, value)
+
+
+def test_every_valid_call_is_clean():
+    """The unperturbed calls are valid (so the contract's failures come from the bad value)."""
+    for case in CASES:
+        out = case.call(**case.kwargs)
+        (case.check or (lambda o, k: assert_finite(o)))(out, case.kwargs)
+
+
+# --------------------------------------------------------------------------------------------
+# the shared checks themselves (the root of most of the contract)
+# --------------------------------------------------------------------------------------------
+
+
+def test_shared_array_check_refuses_text_complex_and_overflowing_values():
+    from repro._checks import MAX_MAGNITUDE, as_float_array
+
+    with pytest.raises(TypeError, match="x must hold numbers, not text"):
+        as_float_array(["1.5", "2"], "x")  # numpy would parse these silently
+    with pytest.raises(TypeError, match="x must hold numbers, not text"):
+        as_float_array(np.array([1.0, "a"], dtype=object), "x")
+    with pytest.raises(TypeError, match="x must hold real numbers"):
+        as_float_array(np.array([1 + 2j]), "x")  # numpy would drop the imaginary part
+    with pytest.raises(TypeError, match="x must be array-like"):
+        as_float_array([[1.0, 2.0], [3.0]], "x")
+    with pytest.raises(ValueError, match="x has values up to 1e\\+200"):
+        as_float_array([1.0, 1e200], "x")
+    assert as_float_array([MAX_MAGNITUDE, -1e-300], "x").tolist() == [MAX_MAGNITUDE, -1e-300]
+    assert np.isnan(as_float_array([np.nan, 1.0], "x", finite=False)[0])
+    assert as_float_array([True, False], "x").tolist() == [1.0, 0.0]
+
+
+def test_shared_scalar_checks_name_the_argument():
+    from repro._checks import as_float, as_float_sequence, check_sampling_rate
+
+    for bad in ("abc", "", None, [1.0], 1 + 2j, True):
+        with pytest.raises(TypeError, match="^goal must be a real number"):
+            as_float(bad, "goal")
+    with pytest.raises(ValueError, match="goal must be finite"):
+        as_float(math.inf, "goal")
+    assert math.isnan(as_float(math.nan, "goal", finite=False))
+    assert as_float(np.float32(2.5), "goal") == 2.5
+    assert as_float_sequence([10, 50.0], "edges") == (10.0, 50.0)
+    with pytest.raises(TypeError, match=r"edges\[2\] must be a real number"):
+        as_float_sequence([10, 50, "x"], "edges")
+    with pytest.raises(TypeError, match="edges must be a sequence"):
+        as_float_sequence("10,50", "edges")
+    with pytest.raises(ValueError, match="fs=1e\\+07 Hz is beyond"):
+        check_sampling_rate(1e7)
+    with pytest.raises(ValueError, match="must exceed highpass_hz=20 Hz"):
+        check_sampling_rate(30.0, above_hz=20.0, above_name="highpass_hz")
+    with pytest.raises(ValueError, match="must exceed 20 Hz"):
+        check_sampling_rate(30.0, above_hz=20.0)
