@@ -245,14 +245,13 @@ def cmd_onset(args) -> int:
 
     session = _read_session(Path(args.session_dir), args.fs, args.format)
     feature, onset, weights, why, per_trial = _onset_tables(session, args)
-    ch = args.channel
-    title = f"{Path(args.session_dir).name}: channel {ch}, band {args.band}, {args.window:g} s windows"
-    fig = _plot_onset(feature, onset, per_trial, title)
+    what = f"channel {args.channel}, band {args.band}, {args.window:g} s windows"
+    fig = _plot_onset(feature, onset, per_trial, f"{Path(args.session_dir).name}: {what}")
     data = {"windows": feature, "trials": per_trial}
     files = save_figure(fig, "onset", data, args.output, allow_nan=("factor", "weight", "onset"), show=False)
     t = onset.trials
     print(
-        f"session {args.session_dir}: {t.size} trials ({t[0]:g}..{t[-1]:g}), {len(feature)} windows; {title}"
+        f"session {args.session_dir}: {t.size} trials ({t[0]:g}..{t[-1]:g}), {len(feature)} windows; {what}"
     )
     print("cubic c0..c3 (trial units): " + ", ".join(f"{c:.6g}" for c in onset.coefficients))
     print(f"onset of fatigue: trial {onset.onset:.3f}")
@@ -436,7 +435,10 @@ def _add_common(p, *, fs_required=False, fs_help="sampling rate, Hz"):
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``repro`` argument parser (every subcommand has ``--help``)."""
-    parser = _Parser(prog="repro", description=__doc__.split("\n\n")[0])
+    parser = _Parser(
+        prog="repro",
+        description='The reproduction\'s pipelines on your own recordings (README: "Your own recordings").',
+    )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
     fs_myo = "sampling rate, Hz (MYO files: 200 by default; required for CSV/TSV)"
     p = sub.add_parser("features", help="AIE/AIF per window, band and channel (paper 1, Eq. 1)")
