@@ -110,8 +110,8 @@ def test_features_fatigue_on_an_empty_file_exit_2(capsys, tmp_path):
     assert code == 2 and out == "" and len(err.splitlines()) == 1 and "empty file" in err
 
 
-def test_onset_without_a_usable_onset_reports_flags(capsys, tmp_path):
-    # A cubic whose inflection lies outside the trials: flags say so and no trial is selected.
+def test_onset_without_a_selection_still_writes_and_says_why(capsys, tmp_path):
+    # Five trials: whatever the cubic, three trials cannot lie on each side of its inflection.
     d = tmp_path / "s"
     d.mkdir()
     rng = np.random.default_rng(0)
@@ -121,8 +121,10 @@ def test_onset_without_a_usable_onset_reports_flags(capsys, tmp_path):
     code, out, _ = run(capsys, "onset", d, "-o", tmp_path)
     ref = _onset_of(d)
     assert code == 0 and f"ok={ref.ok}" in out
-    if not ref.ok:
-        assert "no trials selected" in out
+    assert "no trials selected: " in out and "selected trials (weight)" not in out
+    trials = pd.read_csv(tmp_path / "onset.csv").query("panel == 'trials'")
+    assert trials.trial.tolist() == [1, 2, 3, 4, 5] and not trials.selected.any()
+    assert trials.weight.isna().all()
 
 
 def test_fatigue_matches_the_model(capsys, tmp_path):
