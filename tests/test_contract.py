@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import resource
 import signal
 import warnings
 from collections.abc import Callable
@@ -207,13 +208,27 @@ def _alarm(signum, frame):
     raise Runaway(f"still running after {SECONDS} s")
 
 
+#: Extra address space a call may map, bytes: a bad size (1e12 samples) then fails as a
+#: MemoryError in this process instead of driving the shared machine into swap.
+HEADROOM = 2 << 30
+
+
+def _vm_size() -> int:
+    with open("/proc/self/status") as fh:
+        kb = next(int(line.split()[1]) for line in fh if line.startswith("VmSize:"))
+    return kb * 1024
+
+
 def _call(case: Case, kwargs: dict):
     old = signal.signal(signal.SIGALRM, _alarm)
+    limits = resource.getrlimit(resource.RLIMIT_AS)
+    resource.setrlimit(resource.RLIMIT_AS, (_vm_size() + HEADROOM, limits[1]))
     signal.alarm(SECONDS)
     try:
         return case.call(**kwargs)
     finally:
         signal.alarm(0)
+        resource.setrlimit(resource.RLIMIT_AS, limits)
         signal.signal(signal.SIGALRM, old)
 
 
