@@ -235,3 +235,19 @@ def test_bad_input_exits_2_with_one_line(capsys, tmp_path, argv):
 
 def test_bands_match_the_library_order():
     assert list(BANDS.values()) == [0, 1, 2]
+
+
+def test_onset_on_a_csv_session_matches_the_myo_files(capsys, tmp_path):
+    d = tmp_path / "csv"
+    d.mkdir()
+    for k in (1, 2, 4, 5, 7):
+        rec = read_myo(MYO / f"{k}.txt")
+        pd.DataFrame(rec.emg, columns=[f"EMG {c}" for c in range(1, 9)]).to_csv(d / f"{k}.csv", index=False)
+    (d / "9.csv").write_text("")
+    code, out, err = run(capsys, "onset", d, "-o", tmp_path)
+    assert code == 2 and "--fs is required" in err  # the rate of a CSV is never guessed
+    code, out, err = run(capsys, "onset", d, "--fs", 200, "-o", tmp_path)
+    assert code == 0, err
+    assert "skipped" in err and "9.csv" in err
+    ref = _onset_of(MYO, skip=(0, 3, 6))
+    assert f"onset of fatigue: trial {ref.onset:.3f}" in out and "5 trials (1..7)" in out
