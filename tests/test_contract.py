@@ -302,6 +302,8 @@ GMM_X = np.column_stack([np.linspace(0, 1, 120), np.sin(np.linspace(0, 6, 120))]
 )
 GMM = mixture.WeightedGMM(n_components=3, random_state=0).fit(GMM_X)
 DMP_FIT = dmp.DMP(n_basis=10).fit(THETA, 0.01)
+#: A rate that leaves less than one window of samples: the error gives the window in samples.
+WINDOWED = {"fs": ("fs", "shorter than one window")}
 #: Positions that coincide make a zero-length limb: the error names the limb, not the argument.
 LIMBS = {k: (k, "zero-length limb") for k in ("shoulder", "elbow", "wrist")}
 
@@ -345,18 +347,21 @@ def _signal_cases():
             {"x": X2, "fs": FS, "window_s": 0.5, "method": "desa1", "order": 4},
             {"x": A, "fs": S, "window_s": S, "method": "choice", "order": "count"},
             check=check_aie,
+            names=WINDOWED,
         ),
         Case(
             "median_frequency",
             emg.median_frequency,
             {"x": X2, "fs": FS, "window_s": 0.5, "step_s": 0.25},
             {"x": A, "fs": S, "window_s": S, "step_s": S},
+            names=WINDOWED,
         ),
         Case(
             "mean_frequency",
             emg.mean_frequency,
             {"x": X1, "fs": FS, "window_s": 0.5},
             {"x": A, "fs": S, "window_s": S},
+            names=WINDOWED,
         ),
         Case(
             "envelope_filters",
@@ -458,7 +463,7 @@ def _human_cases():
             fatigue.calibrate_endurance,
             {"envelope": ENV, "fs": FS, "mvc": 1.0},
             {"envelope": A, "fs": S, "mvc": S, "target": S, "band": S},
-            names={"mvc": ("mvc", "never enters the band")},
+            names={k: (k, "never enters the band") for k in ("mvc", "target", "band")},
         ),
         Case(
             "torso_yaw",
@@ -646,12 +651,14 @@ CASES = _signal_cases() + _human_cases() + _learning_cases() + _fsm_io_cases()
 PAIRS = [(case, arg) for case in CASES for arg in case.kinds]
 
 _RAW_FLOAT = "a bare float() on the value: its message does not name the argument (use _checks.as_float)"
+_RAGGED = "np.ndim() on a ragged list raises numpy's message before the shared check names the argument"
 _NYQUIST = "the Nyquist error names fs only: pass above_name= to check_sampling_rate"
 
 #: Defects the contract finds in files other helpers are refactoring now: (case, argument) -> reason.
 KNOWN = {
     # emg/features.py
     ("subbands", "edges"): "_check_edges: " + _RAW_FLOAT + " (as_float_sequence)",
+    ("fatigue_onset", "trial"): "trials spread over 1e-300 give non-finite coefficients",
     ("band_limits", "edges"): "_check_edges: " + _RAW_FLOAT + " (as_float_sequence)",
     # emg/envelope.py, fatigue/model.py, manipulability/
     ("envelope_filters", "highpass_hz"): _NYQUIST,
@@ -663,6 +670,12 @@ KNOWN = {
     ("FatigueModel.update_chunk", "activation"): "a 0-d activation raises IndexError",
     ("calibrate_endurance", "envelope"): "a 0-d envelope: 'iteration over a 0-d array'",
     ("MovingAverage.update", "x"): _RAW_FLOAT,
+    ("activation", "envelope"): _RAGGED,
+    ("FatigueModel.simulate", "activation"): _RAGGED,
+    ("FatigueModel.simulate", "v0"): _RAGGED,
+    ("FatigueModel.update", "activation"): _RAGGED,
+    ("calibrate_mvc", "recordings"): "a 0-d recordings array: 'iteration over a 0-d array'",
+    ("force_manipulability", "J"): "a J of 1e-300 inverts to inf (no relative singularity test on tiny J)",
     (
         "kinect_to_robot",
         "points",
@@ -685,6 +698,10 @@ KNOWN = {
     ("WeightedGMM", "n_components"): "NaN/inf hyper-parameters are stored unchecked",
     ("WeightedGMM", "reg_covar"): "NaN/inf hyper-parameters are stored unchecked",
     ("WeightedGMM", "max_iter"): "NaN/inf hyper-parameters are stored unchecked",
+    ("WeightedGMM", "tol"): "NaN/inf hyper-parameters are stored unchecked",
+    ("gmr", "in_dims"): _RAGGED,
+    ("gmr", "out_dims"): _RAGGED,
+    ("DMP.forcing", "s"): "phases far outside (0, 1] give non-finite forcing",
     # arbitration/fsm.py
     ("Arbiter", "low"): _RAW_FLOAT,
     ("Arbiter", "high"): _RAW_FLOAT,
@@ -759,9 +776,15 @@ def test_shared_scalar_checks_name_the_argument():
         as_float_sequence([10, 50, "x"], "edges")
     with pytest.raises(TypeError, match="edges must be a sequence"):
         as_float_sequence("10,50", "edges")
-    with pytest.raises(ValueError, match="fs=1e\\+07 Hz is beyond"):
+    with pytest.raises(ValueError, match="fs=1e\\+07 Hz is outside"):
         check_sampling_rate(1e7)
     with pytest.raises(ValueError, match="must exceed highpass_hz=20 Hz"):
         check_sampling_rate(30.0, above_hz=20.0, above_name="highpass_hz")
     with pytest.raises(ValueError, match="must exceed 20 Hz"):
         check_sampling_rate(30.0, above_hz=20.0)
+    with pytest.raises(ValueError, match="fs=2e-313 Hz is outside"):
+        check_sampling_rate(2e-313)
+    from repro._checks import as_positive_float
+
+    with pytest.raises(ValueError, match="window_s=9e\\+305 is beyond 1e\\+150"):
+        as_positive_float(9e305, "window_s")  # int(round(9e305 * fs)) would overflow

@@ -20,6 +20,9 @@ MAX_MAGNITUDE = 1e150
 #: beyond it sample counts of a few seconds no longer fit in memory.
 MAX_RATE_HZ = 1e6
 
+#: Lowest rate accepted, Hz (one sample in 11.6 days): below it durations n / fs overflow.
+MIN_RATE_HZ = 1e-6
+
 
 def _numeric_array(x, name: str) -> np.ndarray:
     """``x`` as a float64 array; strings, bytes, complex numbers and ragged nesting are refused."""
@@ -103,6 +106,8 @@ def as_positive_float(value, name: str, *, allow_zero: bool = False) -> float:
     v = float(value)
     if not np.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
         raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'} and finite, got {value!r}")
+    if v > MAX_MAGNITUDE:
+        raise ValueError(f"{name}={v:g} is beyond {MAX_MAGNITUDE:g}: check the units")
     return v
 
 
@@ -135,8 +140,10 @@ def check_sampling_rate(
     names the argument that set it in the message.
     """
     rate = as_positive_float(fs, name)
-    if rate > MAX_RATE_HZ:
-        raise ValueError(f"{name}={rate:g} Hz is beyond {MAX_RATE_HZ:g} Hz: check the units (Hz, not s)")
+    if not MIN_RATE_HZ <= rate <= MAX_RATE_HZ:
+        raise ValueError(
+            f"{name}={rate:g} Hz is outside [{MIN_RATE_HZ:g}, {MAX_RATE_HZ:g}] Hz: check the units (Hz, not s)"
+        )
     if above_hz is not None and rate / 2.0 <= above_hz:
         raise ValueError(
             f"{name}={rate:g} Hz is too low: its Nyquist frequency {rate / 2:g} Hz must "
