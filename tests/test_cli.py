@@ -96,8 +96,8 @@ def test_onset_on_a_folder_with_an_empty_file(capsys, tmp_path):
     folder = _session_dir(tmp_path, empty=3)
     code, out, err = run(capsys, "onset", folder, "-o", tmp_path / "out")
     assert code == 0, err
-    warning = [line for line in err.splitlines() if "warning" in line]
-    assert len(warning) == 1 and "3.txt" in warning[0] and "empty file" in warning[0]
+    skipped = [line for line in err.splitlines() if "warning: skipped" in line]
+    assert len(skipped) == 1 and "3.txt" in skipped[0] and "empty file" in skipped[0]
     assert "7 trials (0..7)" in out
     with pytest.warns(UserWarning):
         ref = _onset_of(folder)

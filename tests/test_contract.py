@@ -301,7 +301,7 @@ GMM_X = np.column_stack([np.linspace(0, 1, 120), np.sin(np.linspace(0, 6, 120))]
     0, 0.01, (120, 2)
 )
 GMM = mixture.WeightedGMM(n_components=3, random_state=0).fit(GMM_X)
-DMP_FIT = dmp.DMP(n_basis=10).fit(THETA, 0.01)
+DMP_FIT = dmp.DMP(n_basis=10).fit(THETA, 100.0)
 #: A rate that leaves less than one window of samples: the error gives the window in samples.
 WINDOWED = {"fs": ("fs", "shorter than one window")}
 #: Positions that coincide make a zero-length limb: the error names the limb, not the argument.
@@ -448,8 +448,8 @@ def _human_cases():
         Case(
             "FatigueModel.update",
             _method(lambda: fatigue.FatigueModel(2.4), "update"),
-            {"activation": 0.3, "dt": 0.005},
-            {"activation": S, "dt": S},
+            {"activation": 0.3, "rate_hz": 200.0},
+            {"activation": S, "rate_hz": S},
         ),
         Case(
             "calibrate_mvc",
@@ -568,14 +568,14 @@ def _learning_cases():
         Case(
             "DMP.fit",
             _method(lambda: dmp.DMP(n_basis=10), "fit"),
-            {"theta": THETA, "dt": 0.01},
-            {"theta": A, "dt": S, "goal": S, "theta0": S, "amplitude": S},
+            {"theta": THETA, "fs": 100.0},
+            {"theta": A, "fs": S, "goal": S, "theta0": S, "amplitude": S},
         ),
         Case(
             "DMP.rollout",
             DMP_FIT.rollout,
             {"goal": 0.5, "tau": 1.0},
-            {"goal": S, "theta0": S, "tau": S, "dt": S, "amplitude": S, "n_steps": "count", "max_step": S},
+            {"goal": S, "theta0": S, "tau": S, "fs": S, "amplitude": S, "n_steps": "count", "max_step": S},
         ),
         Case("DMP.forcing", DMP_FIT.forcing, {"s": np.linspace(0.01, 1, 20)}, {"s": A}),
         Case(
@@ -684,7 +684,7 @@ KNOWN = {
     ("skeleton_manipulability", "shoulder_kinect"): "a wrong shape is reported as 'the joints', not by name",
     # align.py, dmp.py, mixture.py
     ("warp_to_reference", "path"): "a path with NaN or non-integer entries raises IndexError",
-    ("DMP.fit", "dt"): "a tiny dt gives NaN weights",
+    ("DMP.fit", "fs"): "a huge fs gives NaN weights",
     ("DMP.fit", "goal"): "an infinite goal is reported as 'amplitude ... got None'",
     ("DMP.fit", "theta0"): _RAW_FLOAT,
     ("DMP.fit", "amplitude"): _RAW_FLOAT,
@@ -693,8 +693,8 @@ KNOWN = {
     ("DMP.rollout", "amplitude"): _RAW_FLOAT,
     (
         "DMP.rollout",
-        "dt",
-    ): "a tiny dt asks for an impossible number of samples ('Maximum allowed size exceeded')",
+        "fs",
+    ): "a huge fs asks for an impossible number of samples ('Maximum allowed size exceeded')",
     ("WeightedGMM", "n_components"): "NaN/inf hyper-parameters are stored unchecked",
     ("WeightedGMM", "reg_covar"): "NaN/inf hyper-parameters are stored unchecked",
     ("WeightedGMM", "max_iter"): "NaN/inf hyper-parameters are stored unchecked",

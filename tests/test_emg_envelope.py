@@ -114,9 +114,9 @@ def test_huge_chunk_is_rejected_before_it_touches_the_state():
     # the state is untouched: later chunks give the numbers of a fresh filter
     np.testing.assert_allclose(st.process(x), expected, rtol=0, atol=0)
     assert st.n_seen == 64
-    with pytest.raises(ValueError, match="x holds"):
+    with pytest.raises(ValueError, match="x (holds|has values up to)"):
         linear_envelope(np.full(100, 1e308), FS)
-    with pytest.raises(ValueError, match="x holds"):
+    with pytest.raises(ValueError, match="x (holds|has values up to)"):
         linear_envelope(np.r_[np.zeros(6000), -1e308], FS)  # the large-array path of the check
 
 

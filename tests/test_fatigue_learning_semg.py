@@ -256,7 +256,11 @@ def test_onset_report_names_the_truth_only_when_known():
 @pytest.mark.parametrize(
     "call, error, match",
     [
-        (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=1e308), ValueError, "outside the signal"),
+        (
+            lambda: fl.band_segment(np.ones(2000), 200.0, start_s=1e308),
+            ValueError,
+            r"outside the signal|start_s=1e\+308 is beyond",
+        ),
         (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=np.nan), ValueError, "start_s"),
         (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=0.0, segment_s=0.01), ValueError, "segment_s"),
         (

@@ -325,18 +325,18 @@ def test_directional_terms_and_pose_chain():
 
 
 def test_moving_average_rejects_overflow():
-    with pytest.raises(ValueError, match="too large"):
+    with pytest.raises(ValueError, match="too large|x has values up to"):
         moving_average(np.full(4, 1e308), 2)
     st = MovingAverage(3)
     st.update(1e308)
-    with pytest.raises(ValueError, match="too large"):
+    with pytest.raises(ValueError, match="too large|x has values up to"):
         st.update(1e308)
     assert st.update(0.0) == pytest.approx(1e308 / 2)  # the state survived the refused value
 
 
 def test_huge_or_infinite_positions_are_refused_naming_the_argument():
     sh = np.full(3, 1e308)
-    with pytest.raises(ValueError, match="shoulder_kinect holds"):
+    with pytest.raises(ValueError, match="shoulder_kinect (holds|has values up to)"):
         kinect_to_robot(np.zeros(3), sh)  # used to give inf
     with pytest.raises(ValueError, match="points holds"):
         kinect_to_robot([np.inf, 0.0, 0.0], np.zeros(3))  # NaN marks a dropout, inf is no position

@@ -153,7 +153,10 @@ class WeightedGMM(DensityMixin, BaseEstimator):
         if sparse.issparse(X):
             raise TypeError("X must be a dense array; WeightedGMM does not accept sparse data")
         if not isinstance(X, (str, bytes)) and X is not None:
-            X = np.asarray(X)  # once: array-likes without numpy's array functions are accepted
+            try:
+                X = np.asarray(X)  # once: array-likes without numpy's array functions are accepted
+            except ValueError as exc:  # ragged nested lists
+                raise ValueError(f"X must be a rectangular (n_samples, n_features) array: {exc}") from None
             if X.dtype.kind == "c":
                 raise ValueError("X: Complex data not supported")
         if np.ndim(X) == 1:
