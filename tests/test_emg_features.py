@@ -363,7 +363,7 @@ def test_absurd_rates_and_windows_are_clear_errors():
     x = np.ones((2000, 2))
     with pytest.raises(ValueError, match=r"too high for the band edge|fs=1e\+308 is beyond"):
         subbands(x, 1e308)
-    with pytest.raises(ValueError, match="shorter than one window"):
+    with pytest.raises(ValueError, match=r"shorter than one window|window_s=1e\+308 is beyond"):
         aie_aif(x, 200.0, window_s=1e308)
     with pytest.raises(ValueError, match="method"):
         aie_aif(x, 200.0, method=np.array(["desa1", "desa2"]))

@@ -340,6 +340,6 @@ def test_huge_or_infinite_positions_are_refused_naming_the_argument():
         kinect_to_robot(np.zeros(3), sh)  # used to give inf
     with pytest.raises(ValueError, match="points holds"):
         kinect_to_robot([np.inf, 0.0, 0.0], np.zeros(3))  # NaN marks a dropout, inf is no position
-    with pytest.raises(ValueError, match="elbow holds"):
+    with pytest.raises(ValueError, match="elbow (holds|has values up to)"):
         manipulability_from_positions([0, 0, 0], [1e200, 0, -1e200], [1e200, 1e200, 0])  # was "J contains"
     assert np.isnan(kinect_to_robot([np.nan, 0.0, 0.0], np.zeros(3))).any()  # dropouts still pass
