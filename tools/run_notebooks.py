@@ -1,6 +1,6 @@
 """Execute notebooks with papermill: ``make figures`` (full, one call per figure) and the tests (quick).
 
-Usage: ``python tools/run_notebooks.py [--quick] [--output-dir figures] [--build-dir build/notebooks]
+Usage: ``python tools/run_notebooks.py [--quick] [--output-dir build/figures] [--build-dir build/notebooks]
 [--seed 0] [-p KEY=VALUE ...] [--log-output] [STEM ...]``.  Executed copies go to the build folder (git-ignored),
 never over the sources; each notebook writes its figures to ``--output-dir`` (passed as an absolute
 path).  ``-p`` sets any other parameter of the notebook's ``parameters`` cell (values are read as
@@ -121,8 +121,8 @@ def execute(
             str(target),
             parameters=params,
             kernel_name=kernel_name(),
-            # Still the notebooks' folder: some notebooks read ../data relative to it.
-            cwd=str(NOTEBOOKS),
+            # No cwd: notebooks resolve their folders from the package (repro.paths), so the
+            # build runs them from wherever make runs, as a user's papermill call would.
             progress_bar=False,
             log_output=log_output,
         )
@@ -141,7 +141,7 @@ def main(argv=None) -> int:
     parser.add_argument("stems", nargs="*", help="notebook stems (default: all)")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--output-dir", type=Path, default=ROOT / "figures")
+    parser.add_argument("--output-dir", type=Path, default=ROOT / "build" / "figures")
     parser.add_argument("--build-dir", type=Path, default=ROOT / "build" / "notebooks")
     parser.add_argument("-p", "--parameter", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument(
