@@ -50,12 +50,14 @@ quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored), make figures passes figures/
 
 # %%
+from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import (
     feature_noise_ratio,
     onset_analysis,
     onset_error_grid,
     onset_error_summary,
     onset_grid_axes,
+    onset_limits_claims,
     onset_trials,
     reliable_onsets,
 )
@@ -72,13 +74,19 @@ summary = onset_error_summary(runs)
 default = onset_trials(seed=p.seed, quick=p.quick)
 noise_ratio = feature_noise_ratio(onset_analysis(default), default)
 print(f"{len(runs)} fits over {len(summary)} cells; default synthetic session: noise ratio {noise_ratio:.2f}")
+session = make_session(p.seed)
+claims = claims_frame(
+    onset_limits_claims(
+        summary, width=session.width, noise=noise_ratio, n_trials=session.n_trials, quick=p.quick
+    )
+)
 
 # %%
 fig = onset_limits_figure(summary, noise_mark=noise_ratio)
 save_figure(
     fig,
     "fatigue_learning_app03_onset_limits",
-    summary,
+    {"cells": summary, "claims": claims},
     p.output_dir,
     allow_nan=["median_abs_error_trials", "median_abs_error_trusted_trials"],
 )
@@ -88,7 +96,6 @@ save_figure(
 # against the generator's default draw range:
 
 # %%
-session = make_session(p.seed)
 n = session.n_trials
 width = session.width if session.width in grid["widths"] else grid["widths"][0]
 print(f"default draw range: {0.4 * n:.1f}..{0.65 * n:.1f} of {n} trials (0.40..0.65 of the session)")
@@ -104,3 +111,10 @@ summary
 # flags catch most of those failures when the transition is sharp (width 1–2 trials: share trusted near
 # 0 at the ends) but not when it is wide (width 4–6), where trusted answers near the ends are still
 # many trials off (bottom row): a trusted flag is necessary, not sufficient.
+
+# %% [markdown]
+# The claims rows (`measured`): the reliable range of true onsets at the grid cell nearest the default
+# session's width and noise, against the range 0.40..0.65 of the session the synthetic onset is drawn from.
+
+# %%
+claims

@@ -53,7 +53,14 @@ session_dir: str = ""  # empty: the shipped data/myo-readings-12345-1
 channel: int = 1  # 0-based column of the real recording: the MYO's second channel ("channel 2")
 
 # %%
-from repro.experiments.fatigue_learning import aie_comparison, example_bands, example_signals, segment_aie
+from repro.experiments.claims import claims_frame
+from repro.experiments.fatigue_learning import (
+    aie_comparison,
+    example_bands,
+    example_signals,
+    segment_aie,
+    subband_claims,
+)
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import subbands_figure
@@ -90,8 +97,13 @@ data = example_bands(signals)
 print("AIE of the drawn 2 s segment (counts), per band:")
 print(segment_aie(data).round(2).to_string())
 fig = subbands_figure(data)
+claims = claims_frame(subband_claims(comparison, signals[0].label))
 save_figure(
-    fig, "fatigue_learning_fig01_subbands", data, p.output_dir, allow_nan=["envelope_counts", "aie_counts"]
+    fig,
+    "fatigue_learning_fig01_subbands",
+    {"bands": data, "claims": claims},
+    p.output_dir,
+    allow_nan=["envelope_counts", "aie_counts"],
 )
 
 # %% [markdown]
@@ -100,6 +112,8 @@ save_figure(
 # carries movement artefact of the drawing task, which a gesture recording at rest posture does not have.
 # The dominant frequencies agree better (within each band), and the Hilbert estimate sits closer to the
 # paper's 4.57 / 31.36 / 62.95 Hz than DESA-1, whose energy weighting favours the upper part of each band.
+# The claims rows below are `not comparable`: the paper's recording is not public; each tests only
+# whether our AIE is of the paper's size (within a factor 2).
 
 # %%
-comparison
+claims

@@ -45,7 +45,13 @@ session_dir: str = ""  # empty: the shipped data/myo-readings-12345-1
 channel: int = 1  # 0-based column of the real recording: the MYO's second channel ("channel 2")
 
 # %%
-from repro.experiments.fatigue_learning import aif_comparison, example_frequencies, example_signals
+from repro.experiments.claims import claims_frame
+from repro.experiments.fatigue_learning import (
+    aif_comparison,
+    example_frequencies,
+    example_signals,
+    frequency_claims,
+)
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import frequency_figure
@@ -65,17 +71,23 @@ signals = example_signals(
 
 # %%
 data = example_frequencies(signals)
+summary = aif_comparison(signals[0])
+claims = claims_frame(frequency_claims(summary, signals[0].label))
 fig = frequency_figure(data, signals[0].fs)
 save_figure(
-    fig, "fatigue_learning_fig02_instantaneous_frequency", data, p.output_dir, allow_nan=["f_desa1_hz"]
+    fig,
+    "fatigue_learning_fig02_instantaneous_frequency",
+    {"frequencies": data, "claims": claims},
+    p.output_dir,
+    allow_nan=["f_desa1_hz"],
 )
 
 # %% [markdown]
 # Dominant frequencies of the first column's recording over all 2 s windows of its contractions
-# (channel 2), beside the paper's 4.57 / 31.36 / 62.95 Hz.
+# (channel 2), beside the paper's 4.57 / 31.36 / 62.95 Hz. The claims rows are `not comparable` (the
+# paper's recording is not public); each tests ours within 20 % of the paper's value.
 
 # %%
-summary = aif_comparison(signals[0])
 print(f"{signals[0].label}, whole contractions (mean over every 2 s window):")
 print(summary.to_string(index=False))
-summary
+claims

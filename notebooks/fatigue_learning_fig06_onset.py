@@ -56,7 +56,14 @@ band: str = "low"  # "low" (< 10 Hz, the paper's), "mid" (10-50 Hz), "high" (> 5
 window_s: float = 2.0  # feature window, s (the paper's 2 s)
 
 # %%
-from repro.experiments.fatigue_learning import onset_analysis, onset_report, onset_sidecar, onset_trials
+from repro.experiments.claims import claims_frame
+from repro.experiments.fatigue_learning import (
+    onset_analysis,
+    onset_claims,
+    onset_report,
+    onset_sidecar,
+    onset_trials,
+)
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import onset_figure
@@ -80,13 +87,21 @@ print(onset_report(analysis, trials))
 # %%
 fig = onset_figure(analysis, trials)
 sidecar = onset_sidecar(analysis, trials)
+claims = claims_frame(onset_claims(analysis, trials, quick=p.quick))
 save_figure(
     fig,
     "fatigue_learning_fig06_onset",
-    sidecar,
+    {**sidecar, "claims": claims},
     p.output_dir,
     allow_nan=["factor", "truth_fatigue", "onset_trial", "true_onset_trial"],
 )
 
 # %%
 sidecar.get("selected", "no trials selected: the onset leaves fewer than 3 trials on a side")
+
+# %% [markdown]
+# The claims rows. On the synthetic session they are `consistency`: its true onset was placed
+# mid-session by design, where the cubic's flex point can find it (App. 3 shows where it cannot).
+
+# %%
+claims

@@ -54,10 +54,12 @@ window_s: float = 2.0  # onset: feature window, s
 # %%
 import matplotlib.pyplot as plt
 
+from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import (
     joint_errors,
     learn_session,
     literal_eq9_change,
+    wgmm_claims,
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -89,11 +91,12 @@ learning = learn_session(
 # %%
 fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
 data = draw_wgmm(axes, learning, p.joint, p.scheme)
+claims = claims_frame(wgmm_claims(learning, p.joint))
 fig.tight_layout()
 save_figure(
     fig,
     "fatigue_learning_fig08_wgmm",
-    data,
+    {"wgmm": data, "claims": claims},
     p.output_dir,
     allow_nan=["weight", "var_phase", "var_f", "cov_phase_f"],
 )
@@ -111,3 +114,11 @@ joint_errors(learning)
 
 # %%
 literal_eq9_change(learning, p.joint)
+
+# %% [markdown]
+# The claims rows: the literal Eq. (9) and the equal-weight W-GMM against sklearn are `consistency`
+# checks of the formula and of our EM; whether the weighted model ends nearer the three highest-weight
+# trials than the equal one (the paper's "counts more") is `measured`.
+
+# %%
+claims

@@ -59,10 +59,12 @@ window_s: float = 2.0  # onset: feature window, s
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import (
     SWEEP_COLUMNS,
     claim_over_seeds,
     gmr_floor,
+    pen_path_claims,
     session_claim,
     sweep_summary,
 )
@@ -89,6 +91,12 @@ knobs = dict(
 )
 # quick: fewer samples, same pipeline, and no sweep (its table is the default seed's row)
 claim = session_claim(p.seed, fs=25.0 if p.quick else p.fs, **knobs)
+# the claim over seeds (full mode: n_seeds sessions at sweep_fs, cached; quick: the default seed)
+if p.n_seeds and not p.quick:
+    sweep = claim_over_seeds(range(p.n_seeds), fs=p.sweep_fs, check_obstacle=False, **knobs)
+else:
+    sweep = pd.DataFrame([claim.summary()])
+claims = claims_frame(pen_path_claims(claim, sweep, quick=p.quick, sweep_fs=None if p.quick else p.sweep_fs))
 
 # %%
 fig = plt.figure(figsize=(11, 4.8))
@@ -96,7 +104,7 @@ ax3 = fig.add_subplot(1, 2, 1, projection="3d")
 ax2 = fig.add_subplot(1, 2, 2)
 data = draw_pen_path(ax3, ax2, claim, p.scheme)
 fig.tight_layout()
-save_figure(fig, "fatigue_learning_fig10_pen_path", data, p.output_dir)
+save_figure(fig, "fatigue_learning_fig10_pen_path", {"pen_path": data, "claims": claims}, p.output_dir)
 
 # %% [markdown]
 # Pokes (closest approach of the pen tip to each circle's centre, m) and obstacle clearance (m):
@@ -119,10 +127,6 @@ pd.Series(claim.summary())
 # session: onset, trials, demonstrations).
 
 # %%
-if p.n_seeds and not p.quick:
-    sweep = claim_over_seeds(range(p.n_seeds), fs=p.sweep_fs, check_obstacle=False, **knobs)
-else:
-    sweep = pd.DataFrame([claim.summary()])
 sweep[SWEEP_COLUMNS]
 
 # %%
@@ -137,3 +141,10 @@ sweep_summary(sweep)
 
 # %%
 gmr_floor(claim, n_components=p.n_components, more_components=None if p.quick else 32)
+
+# %% [markdown]
+# The claims rows, all `measured`: on the default seed and over seeds, weighted against equal
+# weights (ratio < 1 and a majority of seeds below 1), the pokes inside the circles, no collision.
+
+# %%
+claims

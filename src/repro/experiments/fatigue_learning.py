@@ -1536,3 +1536,403 @@ def scene_views(width: int = 800, height: int = 600) -> RenderedViews:
     data = pd.concat([pd.DataFrame(rows, columns=_LONG), long_path[_LONG]], ignore_index=True)
     labels = {name: tuple(uv) for name, uv in zip(points, px_points)}
     return RenderedViews({"wide": wide, "close": close}, labels, px_path, data)
+
+
+# --- claims: paper 1's rows of figures/claims.csv (one function per figure) ---------------------
+#: Factor within which our AIE per band is read as "of the paper's size" (Fig. 1).
+AIE_FACTOR = 2.0
+#: Relative distance within which our dominant frequency per band is read as the paper's (Fig. 2).
+AIF_RELATIVE = 0.2
+#: Onset error (trials) within which the estimate is read as the truth (Fig. 6, App. 3).
+ONSET_TOLERANCE_TRIALS = 1.5
+#: The share of the session from which the synthetic true onset is drawn (App. 3).
+DEFAULT_ONSET_RANGE = (0.4, 0.65)
+_BAND_NAMES = ("< 10 Hz", "10-50 Hz", "> 50 Hz")
+
+
+def _claim(figure: str, claim: str, paper_value: str, ours, tolerance: str, kind: str):
+    from repro.experiments.claims import Claim  # noqa: PLC0415 (same layer, imported where used)
+
+    return Claim("fatigue_learning", figure, claim, paper_value, float(ours), tolerance, kind)
+
+
+def _table_column(table, column: str, name: str) -> np.ndarray:
+    if not isinstance(table, pd.DataFrame) or len(table) != len(_BAND_NAMES):
+        raise TypeError(f"{name} must be a DataFrame with one row per band ({len(_BAND_NAMES)} rows)")
+    if column not in table.columns:
+        raise ValueError(f"{name} lacks the column {column!r}")
+    values = as_float_array(table[column].to_numpy(), name)
+    if not np.all(np.isfinite(values)):
+        raise ValueError(f"{name}[{column!r}] must be finite")
+    return values
+
+
+def subband_claims(comparison: pd.DataFrame, label: str = "ours") -> list:
+    """Fig. 1's AIE per band, the paper's against ours (``not comparable``: the paper's biceps
+    recording is not public; ours is the MYO forearm data or the synthetic model).
+
+    Parameters
+    ----------
+    comparison : :func:`aie_comparison` (its ``ours AIE ch2`` column, counts, DESA-1).
+    label : the recording, written into each row's claim.
+
+    Each row tests whether ours is of the paper's size: within a factor :data:`AIE_FACTOR`.
+    """
+    ours = _table_column(comparison, "ours AIE ch2", "comparison")
+    rows = []
+    for name, paper, value in zip(_BAND_NAMES, PAPER_BAND_AIE, ours):
+        rows.append(
+            _claim(
+                "Fig. 1",
+                f"AIE of the {name} band, whole contractions, channel 2, {label} (counts); "
+                f"within a factor {AIE_FACTOR:g} of the paper's",
+                f"{paper:g}",
+                value,
+                f"in [{paper / AIE_FACTOR:.4g}, {paper * AIE_FACTOR:.4g}]",
+                "not comparable",
+            )
+        )
+    return rows
+
+
+def frequency_claims(summary: pd.DataFrame, label: str = "ours") -> list:
+    """Fig. 2's dominant frequency (AIF) per band, the paper's against ours (``not comparable``).
+
+    Parameters
+    ----------
+    summary : :func:`aif_comparison` (its ``ours DESA-1 (Hz)`` column).
+    label : the recording, written into each row's claim.
+
+    Each row tests ours within :data:`AIF_RELATIVE` (relative) of the paper's value.
+    """
+    ours = _table_column(summary, "ours DESA-1 (Hz)", "summary")
+    rows = []
+    for name, paper, value in zip(_BAND_NAMES, PAPER_BAND_AIF, ours):
+        lo, hi = paper * (1 - AIF_RELATIVE), paper * (1 + AIF_RELATIVE)
+        rows.append(
+            _claim(
+                "Fig. 2",
+                f"dominant frequency of the {name} band, DESA-1, channel 2, {label} (Hz); "
+                f"within {AIF_RELATIVE:.0%} of the paper's",
+                f"{paper:g} Hz",
+                value,
+                f"in [{lo:.4g}, {hi:.4g}]",
+                "not comparable",
+            )
+        )
+    return rows
+
+
+def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = False) -> list:
+    """Fig. 6: the onset against the truth (synthetic data) and the onset's trust flags.
+
+    On synthetic data every row is ``consistency``: the session's onset was placed mid-session by
+    design, so that the cubic's inflection can find it (App. 3 shows where it cannot).  On real
+    data there is no truth; the trust flags are then ``measured``.
+
+    Parameters
+    ----------
+    analysis : :func:`onset_analysis` of ``trials`` (:func:`onset_trials`).
+    quick : the trials were cut to their first 10 s (written into the rows).
+    """
+    if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
+        raise TypeError("analysis and trials must be OnsetAnalysis and OnsetTrials")
+    onset = analysis.onset
+    synthetic = trials.source == "synthetic"
+    kind = "consistency" if synthetic else "measured"
+    where = f"{trials.source} session of {len(trials.trials)} trials" + (
+        ", quick: first 10 s of each trial" if _flag(quick, "quick") else ""
+    )
+    rows = []
+    if synthetic:
+        error = (
+            abs(onset.onset - trials.true_onset) if np.isfinite(onset.onset) else float(len(trials.trials))
+        )
+        rows.append(
+            _claim(
+                "Fig. 6",
+                f"|estimated - true onset| (trials), flex point of the cubic, {where}",
+                "onset of fatigue = flex point of the cubic fitted to the AIE of 30 trials",
+                error,
+                f"<= {ONSET_TOLERANCE_TRIALS:g}",
+                kind,
+            )
+        )
+    flags = (
+        (
+            "the onset can be trusted (1 = inside the trials, rising, trend above the spread)",
+            onset.trusted,
+            "== 1",
+        ),
+        ("the cubic rises through its flex point (1 = yes)", onset.rising, "== 1"),
+        (
+            "the six trial weights do not collapse in one step (1 = they do)",
+            analysis.weights is not None and analysis.weights.collapsed,
+            "== 0",
+        ),
+    )
+    for text, value, tolerance in flags:
+        rows.append(_claim("Fig. 6", f"{text}, {where}", "", float(bool(value)), tolerance, kind))
+    return rows
+
+
+def _sklearn_gap(learning: SessionLearning, joint: str, max_iter: int) -> float:
+    """Largest parameter difference between our W-GMM with equal weights and sklearn's
+    GaussianMixture, both run ``max_iter`` EM steps from the fitted model of ``joint``."""
+    from sklearn.exceptions import ConvergenceWarning  # noqa: PLC0415
+    from sklearn.mixture import GaussianMixture  # noqa: PLC0415
+
+    from repro.mixture import WeightedGMM  # noqa: PLC0415
+
+    j = _joint_index(learning, joint)
+    w = learning.weighted
+    X = np.column_stack([np.tile(w.s, len(learning.trials)), w.forcing_targets[:, :, j].reshape(-1)])
+    start = w.models[j]
+    init = {"weights": start.weights_, "means": start.means_, "covariances": start.covariances_}
+    ours = WeightedGMM(len(start.weights_), init=init, max_iter=max_iter, tol=0.0).fit(
+        X, sample_weight=np.ones(len(X))
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        sk = GaussianMixture(
+            len(start.weights_),
+            covariance_type="full",
+            reg_covar=ours.reg_covar,
+            tol=0.0,
+            max_iter=max_iter,
+            weights_init=init["weights"],
+            means_init=init["means"],
+            precisions_init=np.linalg.inv(init["covariances"]),
+        ).fit(X)
+    return float(
+        max(
+            np.max(np.abs(ours.weights_ - sk.weights_)),
+            np.max(np.abs(ours.means_ - sk.means_)),
+            np.max(np.abs(ours.covariances_ - sk.covariances_)),
+        )
+    )
+
+
+def high_weight_ratio(learning: SessionLearning) -> float:
+    """RMSE (after DTW) of the weighted model's joints to the three highest-weight trials, over the
+    same RMSE of the equal-weight model (rad/rad): below 1 when those trials "count more" (Sec. 5.3)."""
+    order = np.argsort(-np.asarray(learning.selection.weights, dtype=float), kind="stable")[:3]
+    aligned = learning.weighted.aligned
+
+    def distance(model: LearnedTrajectory) -> float:
+        return float(np.mean([aligned_rmse(model.joints, aligned[i]) for i in order]))
+
+    return distance(learning.weighted) / distance(learning.equal)
+
+
+def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int = 20) -> list:
+    """Fig. 8: Eq. (9) read literally, W-GMM with equal weights against sklearn, and the paper's
+    statement that the trials with larger weights count more.
+
+    Parameters
+    ----------
+    learning : :func:`learn_session`.
+    joint : the joint checked (``"S0"`` ... ``"W3"``).
+    max_iter : EM steps of the sklearn comparison, both from the same start.
+
+    The first two rows are ``consistency`` (a property of the formula; two implementations of one
+    EM); the third is ``measured``: DTW, the DMP and a 16-component GMR stand between the weights and
+    the learned joints, so the weighted model need not end nearer the high-weight trials.
+    """
+    if not isinstance(learning, SessionLearning):
+        raise TypeError(f"learning must be SessionLearning (learn_session), got {type(learning).__name__}")
+    max_iter = as_int(max_iter, "max_iter", minimum=1)
+    weights = ", ".join(f"{w:.2g}" for w in learning.selection.weights)
+    return [
+        _claim(
+            "Fig. 8",
+            f"largest change of a responsibility when Eq. (9) is read literally (MF_j in its numerator "
+            f"and denominator), joint {joint}",
+            "Eq. (9)",
+            literal_eq9_change(learning, joint),
+            "<= 1e-12",
+            "consistency",
+        ),
+        _claim(
+            "Fig. 8",
+            f"largest parameter difference, our W-GMM with equal weights vs sklearn GaussianMixture, "
+            f"{max_iter} EM steps from one start, joint {joint}",
+            "W-GMM reduces to the GMM with equal weights",
+            _sklearn_gap(learning, joint, max_iter),
+            "<= 1e-8",
+            "consistency",
+        ),
+        _claim(
+            "Fig. 8",
+            f"RMSE to the three highest-weight trials, weighted / equal model, all joints after DTW, "
+            f"weights {weights}, seed {learning.session.seed}",
+            "the training data with larger weights counts more in the training results",
+            high_weight_ratio(learning),
+            "< 1",
+            "measured",
+        ),
+    ]
+
+
+def pen_path_claims(
+    claim: SessionClaim,
+    sweep: pd.DataFrame | None = None,
+    *,
+    quick: bool = False,
+    sweep_fs: float | None = None,
+) -> list:
+    """Fig. 10: the weighting claim on one seed and over seeds, the pokes and the obstacle.
+
+    All ``measured``: the synthetic fatigue does not decide whether the weighted model ends nearer
+    the clean reference (App. 2 shows when it does).
+
+    Parameters
+    ----------
+    claim : :func:`session_claim` (its seed's ratios, pokes and clearance).
+    sweep : :func:`claim_over_seeds` rows (None: no over-seeds rows).
+    quick : the run is the quick one (written into the rows).
+    sweep_fs : the sweep's recording rate, Hz, when it differs from the seed's (written into the rows).
+    """
+    if not isinstance(claim, SessionClaim):
+        raise TypeError(f"claim must be SessionClaim (session_claim), got {type(claim).__name__}")
+    mode = ", quick run" if _flag(quick, "quick") else ""
+    s = claim.summary()
+    paper = "the regenerated trajectory is much closer to the desirable condition where little fatigue exists"
+    radius = claim.demonstrations.scene.circle_radius
+    rows = [
+        _claim(
+            "Fig. 10",
+            f"pen-path RMSE weighted / equal, seed {claim.seed}{mode}",
+            paper,
+            s["ratio_pen"],
+            "< 1",
+            "measured",
+        ),
+        _claim(
+            "Fig. 10",
+            f"joint RMSE weighted / equal, seed {claim.seed}{mode}",
+            paper,
+            s["ratio_joint"],
+            "< 1",
+            "measured",
+        ),
+        _claim(
+            "Fig. 10",
+            f"worst poke of the weighted model, distance to the circle's centre (m), seed {claim.seed}{mode}; "
+            f"inside the circle of radius {radius:g} m",
+            "Baxter successfully accomplishes the taught task",
+            s["worst_poke_weighted_m"],
+            f"< {radius:g}",
+            "measured",
+        ),
+    ]
+    if len(claim.clearance):
+        rows.append(
+            _claim(
+                "Fig. 10",
+                f"the weighted model hits the obstacle O (1 = yes), seed {claim.seed}{mode}",
+                "Baxter successfully accomplishes the taught task",
+                float(s["hits_obstacle_weighted"]),
+                "== 0",
+                "measured",
+            )
+        )
+    if sweep is not None:
+        at = "" if sweep_fs is None else f" at {as_positive_float(sweep_fs, 'sweep_fs'):g} Hz"
+        rows += _sweep_claims(sweep, paper, at + mode, radius)
+    return rows
+
+
+def _sweep_claims(sweep: pd.DataFrame, paper: str, mode: str, radius: float) -> list:
+    summary = sweep_summary(sweep)
+    n = int(summary["seeds"])
+    seeds = f"over {n} seed{'s' if n != 1 else ''}{mode}"
+    rows = []
+    for what, column in (("pen-path", "ratio_pen"), ("joint", "ratio_joint")):
+        rows.append(
+            _claim(
+                "Fig. 10",
+                f"median {what} RMSE ratio weighted / equal, {seeds}",
+                paper,
+                float(sweep[column].median()),
+                "< 1",
+                "measured",
+            )
+        )
+        rows.append(
+            _claim(
+                "Fig. 10",
+                f"share of seeds with {what} RMSE ratio weighted / equal < 1, {seeds}",
+                paper,
+                float((sweep[column] < 1).mean()),
+                "> 0.5",
+                "measured",
+            )
+        )
+    rows.append(
+        _claim(
+            "Fig. 10",
+            f"worst poke of the weighted model (m), {seeds}",
+            "Baxter successfully accomplishes the taught task",
+            float(summary["worst poke, weighted (m)"]),
+            f"< {radius:g}",
+            "measured",
+        )
+    )
+    return rows
+
+
+def onset_limits_claims(
+    summary: pd.DataFrame, *, width: float, noise: float, n_trials: int = 30, quick: bool = False
+) -> list:
+    """App. 3: the range of true onsets over which the cubic's inflection is reliable
+    (:func:`reliable_onsets`), against the range from which the synthetic onset is drawn.
+
+    ``measured``: the grid of :func:`onset_error_grid` could have shown a narrower range.  With no
+    reliable onset, the lowest is written as 1 and the highest as 0 (both rows fail).
+
+    Parameters
+    ----------
+    summary : :func:`onset_error_summary`.
+    width, noise : transition width (trials) and noise (spread / rise) of the session judged; the
+        grid's nearest width and noise are used (and written into the rows).
+    n_trials : trials of the session.
+    quick : the grid is the quick one (written into the rows).
+    """
+    n_trials = as_int(n_trials, "n_trials", minimum=2)
+    if not isinstance(summary, pd.DataFrame) or summary.empty:
+        raise ValueError("summary must be a non-empty onset_error_summary")
+    width = _nearest(summary.width_trials, as_positive_float(width, "width"))
+    noise = _nearest(summary.noise, as_positive_float(noise, "noise", allow_zero=True))
+    ok = reliable_onsets(summary, width=width, noise=noise, max_error_trials=ONSET_TOLERANCE_TRIALS)
+    lowest, highest = (ok.min() / n_trials, ok.max() / n_trials) if ok.size else (1.0, 0.0)
+    runs = int(summary.runs.max()) if "runs" in summary.columns and len(summary) else 0
+    onsets = summary.true_onset_trial.nunique()
+    grid = f"width {width:g} trials, noise {noise:g}, {onsets} true onsets x {runs} runs" + (
+        " (quick grid)" if _flag(quick, "quick") else ""
+    )
+    reliable = f"|error| <= {ONSET_TOLERANCE_TRIALS:g} trials (median) and >= 90 % trusted"
+    lo, hi = DEFAULT_ONSET_RANGE
+    return [
+        _claim(
+            "App. 3",
+            f"lowest reliable true onset (share of the session), {reliable}, {grid}",
+            "",
+            lowest,
+            f"<= {lo:g}",
+            "measured",
+        ),
+        _claim(
+            "App. 3",
+            f"highest reliable true onset (share of the session), {reliable}, {grid}",
+            "",
+            highest,
+            f">= {hi:g}",
+            "measured",
+        ),
+    ]
+
+
+def _nearest(levels: pd.Series, value: float) -> float:
+    levels = np.unique(levels.to_numpy(dtype=float))
+    return float(levels[np.argmin(np.abs(levels - value))])
