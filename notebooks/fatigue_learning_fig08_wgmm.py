@@ -59,6 +59,7 @@ from repro.experiments.fatigue_learning import (
     joint_errors,
     learn_session,
     literal_eq9_change,
+    panels_with_claims,
     wgmm_claims,
 )
 from repro.notebook import check_parameters
@@ -96,7 +97,7 @@ fig.tight_layout()
 save_figure(
     fig,
     "fatigue_learning_fig08_wgmm",
-    {"wgmm": data, "claims": claims},
+    panels_with_claims(data, claims),
     p.output_dir,
     allow_nan=["weight", "var_phase", "var_f", "cov_phase_f"],
 )

@@ -1677,7 +1677,7 @@ def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = 
 
 
 def _sklearn_gap(learning: SessionLearning, joint: str, max_iter: int) -> float:
-    """Largest parameter difference between our W-GMM with equal weights and sklearn's
+    """Largest relative parameter difference between our W-GMM with equal weights and sklearn's
     GaussianMixture, both run ``max_iter`` EM steps from the fitted model of ``joint``."""
     from sklearn.exceptions import ConvergenceWarning  # noqa: PLC0415
     from sklearn.mixture import GaussianMixture  # noqa: PLC0415
@@ -1704,13 +1704,9 @@ def _sklearn_gap(learning: SessionLearning, joint: str, max_iter: int) -> float:
             means_init=init["means"],
             precisions_init=np.linalg.inv(init["covariances"]),
         ).fit(X)
-    return float(
-        max(
-            np.max(np.abs(ours.weights_ - sk.weights_)),
-            np.max(np.abs(ours.means_ - sk.means_)),
-            np.max(np.abs(ours.covariances_ - sk.covariances_)),
-        )
-    )
+    pairs = ((ours.weights_, sk.weights_), (ours.means_, sk.means_), (ours.covariances_, sk.covariances_))
+    # relative to each parameter's scale: the forcing targets' covariances reach ~1e7
+    return float(max(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300) for a, b in pairs))
 
 
 def high_weight_ratio(learning: SessionLearning) -> float:
@@ -1755,11 +1751,12 @@ def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int =
         ),
         _claim(
             "Fig. 8",
-            f"largest parameter difference, our W-GMM with equal weights vs sklearn GaussianMixture, "
+            f"largest parameter difference relative to its scale, our W-GMM with equal weights vs sklearn "
+            f"GaussianMixture, "
             f"{max_iter} EM steps from one start, joint {joint}",
             "W-GMM reduces to the GMM with equal weights",
             _sklearn_gap(learning, joint, max_iter),
-            "<= 1e-8",
+            "<= 1e-9",
             "consistency",
         ),
         _claim(
@@ -1936,3 +1933,14 @@ def onset_limits_claims(
 def _nearest(levels: pd.Series, value: float) -> float:
     levels = np.unique(levels.to_numpy(dtype=float))
     return float(levels[np.argmin(np.abs(levels - value))])
+
+
+def panels_with_claims(data: pd.DataFrame, claims: pd.DataFrame) -> dict:
+    """A figure's sidecar rows as a mapping panel -> DataFrame with ``claims`` added: a frame that
+    already has a ``panel`` column is split by it (its columns and their order kept)."""
+    if not isinstance(data, pd.DataFrame) or not isinstance(claims, pd.DataFrame):
+        raise TypeError("data and claims must be DataFrames")
+    if "panel" not in data.columns:
+        return {"figure": data, "claims": claims}
+    groups = data.groupby("panel", sort=False)
+    return {**{str(k): g.drop(columns="panel").reset_index(drop=True) for k, g in groups}, "claims": claims}
