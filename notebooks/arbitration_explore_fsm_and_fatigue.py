@@ -40,11 +40,16 @@
 #
 # **Where we differ from the paper.** The paper has no explorer; the profiles, the lifting schedule
 # and the arm model are ours (as in the other notebooks of paper 2).
+#
+# With `interactive=False` (what `make figures` and the tests pass, and what to pass to papermill:
+# `-p interactive False`) the widgets are not created: nbclient, which papermill runs on, can
+# block for ever on a cell that creates widgets, with no front end to answer them.
 
 # %% tags=["parameters"]
 seed: int = 0  # seed of the synthetic EMG
 quick: bool = False  # the defaults are already quick: the same run in both modes
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
+interactive: bool = True  # False: no widgets (make figures and the tests run it so, see below)
 
 # %%
 from repro.explore.arbitration import (
@@ -60,7 +65,7 @@ from repro.explore.arbitration import (
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 
-p = check_parameters(seed=seed, quick=quick, output_dir=output_dir)
+p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, interactive=interactive)
 use_style()
 overview = explorer_overview(seed=p.seed)
 save_figure(overview.figure, "arbitration_explore_fsm_and_fatigue", overview.data, p.output_dir)
@@ -69,16 +74,19 @@ save_figure(overview.figure, "arbitration_explore_fsm_and_fatigue", overview.dat
 # ## 1. FSM: m and f profiles, thresholds, dwell and transition → a(t)
 
 # %%
-explorer(explore_fsm, FSM_KNOBS)
+if p.interactive:
+    explorer(explore_fsm, FSM_KNOBS)
 
 # %% [markdown]
 # ## 2. Fatigue: activation schedule, MVC, T_end, R, threshold → f(t) and time in high assistance
 
 # %%
-explorer(explore_fatigue, FATIGUE_KNOBS)
+if p.interactive:
+    explorer(explore_fatigue, FATIGUE_KNOBS)
 
 # %% [markdown]
 # ## 3. Arm: four joint angles → force ellipsoid and m
 
 # %%
-explorer(explore_arm, ARM_KNOBS)
+if p.interactive:
+    explorer(explore_arm, ARM_KNOBS)

@@ -35,6 +35,10 @@
 #
 # Run top to bottom in JupyterLab (`make lab`) to get the widgets. Under papermill (no front end)
 # the notebook draws the onset view at its parameters and saves that one figure.
+#
+# With `interactive=False` (what `make figures` and the tests pass, and what to pass to papermill:
+# `-p interactive False`) the widgets are not created: nbclient, which papermill runs on, can
+# block for ever on a cell that creates widgets, with no front end to answer them.
 
 # %% tags=["parameters"]
 seed: int = 0
@@ -46,6 +50,7 @@ band: str = "low"  # "low" (< 10 Hz), "mid" (10-50 Hz), "high" (> 50 Hz)
 window_s: float = 2.0  # feature window, s
 n_components: int = 16  # K, Gaussians per joint (paper: 16)
 scheme: str = "paper"  # "paper", "factor" or "equal"
+interactive: bool = True  # False: no widgets (make figures and the tests run it so, see below)
 
 # %%
 from ipywidgets import Dropdown, FloatSlider, IntSlider, fixed, interact, interact_manual
@@ -64,6 +69,7 @@ p = check_parameters(
     window_s=window_s,
     n_components=n_components,
     scheme=scheme,
+    interactive=interactive,
 )
 use_style()
 
@@ -87,25 +93,27 @@ files = save_figure(
 # ## 1. Onset of fatigue
 
 # %%
-onset_widget = interact(
-    show_onset,
-    seed=IntSlider(value=p.seed, min=0, max=50),
-    severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
-    channel=IntSlider(value=p.channel, min=0, max=7),
-    band=Dropdown(options=["low", "mid", "high"], value=p.band),
-    window_s=FloatSlider(value=p.window_s, min=0.5, max=5.0, step=0.5),
-    quick=fixed(p.quick),
-)
+if p.interactive:
+    onset_widget = interact(
+        show_onset,
+        seed=IntSlider(value=p.seed, min=0, max=50),
+        severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
+        channel=IntSlider(value=p.channel, min=0, max=7),
+        band=Dropdown(options=["low", "mid", "high"], value=p.band),
+        window_s=FloatSlider(value=p.window_s, min=0.5, max=5.0, step=0.5),
+        quick=fixed(p.quick),
+    )
 
 # %% [markdown]
 # ## 2. Weighting: K, scheme and severity → learned vs reference pen path
 
 # %%
-weighting_widget = interact_manual(
-    show_weighting,
-    seed=IntSlider(value=p.seed, min=0, max=50),
-    severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
-    n_components=IntSlider(value=p.n_components, min=1, max=max(64, p.n_components)),
-    scheme=Dropdown(options=["paper", "factor", "equal"], value=p.scheme),
-    fs=fixed(25.0),
-)
+if p.interactive:
+    weighting_widget = interact_manual(
+        show_weighting,
+        seed=IntSlider(value=p.seed, min=0, max=50),
+        severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
+        n_components=IntSlider(value=p.n_components, min=1, max=max(64, p.n_components)),
+        scheme=Dropdown(options=["paper", "factor", "equal"], value=p.scheme),
+        fs=fixed(25.0),
+    )

@@ -69,7 +69,7 @@ def test_notebook_has_parameters_cell(stem):
 # The numbers each sidecar must carry: columns that must be present and hold finite values (a
 # long-format sidecar leaves a column empty in the other panels' rows, so: no inf, at least one
 # finite value).  A key matches a column of that name or with a unit suffix (`t` matches `t_s`).
-_CLOSED_LOOP = ("t", "a", "m", "f", "desired_force", "robot_force", "measured_force", "value")
+_CLOSED_LOOP = ("t", "a", "m", "f", "desired_force", "robot_force", "measured_force", "ours")
 _EMG_LOOP = (*_CLOSED_LOOP, "emg", "activation", "fatigue")
 # one metric is not measured in the single-metric experiments (its column is all NaN)
 _NO_F = tuple(k for k in _CLOSED_LOOP if k != "f")

@@ -114,6 +114,10 @@ def execute(
     build_dir.mkdir(parents=True, exist_ok=True)
     target = build_dir / f"{stem}.ipynb"
     params = {"seed": seed, "quick": quick, "output_dir": str(Path(output_dir).resolve())}
+    if "_explore_" in stem:
+        # No widgets under papermill: nbclient can block for ever on a cell that creates them
+        # (jupyter/nbclient#312); the explorer then only saves its figure at the defaults.
+        params["interactive"] = False
     params.update(extra or {})
     with filtered_stderr():
         pm.execute_notebook(

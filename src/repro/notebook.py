@@ -116,6 +116,7 @@ def _existing_folder(default: Path):
 RULES = {
     "seed": _seed,
     "quick": _bool,
+    "interactive": _bool,
     "output_dir": _folder(paths.BUILD_FIGURES),
     "data_source": _choice,
     "session_dir": _existing_folder(paths.MYO_SESSION),
