@@ -22,6 +22,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
+#: Longest a single cell may run (s); the longest today is the 20-seed sweep of paper 1's Fig. 10.
+CELL_TIMEOUT_S = 1800
 
 # Lines the kernel process writes to our stderr that carry no information for this use: the kernel
 # runs on localhost for one notebook and is shut down by us.
@@ -128,6 +130,8 @@ def execute(
             # No cwd: notebooks resolve their folders from the package (repro.paths), so the
             # build runs them from wherever make runs, as a user's papermill call would.
             progress_bar=False,
+            # A cell that never ends fails the run instead of blocking the build for ever.
+            execution_timeout=CELL_TIMEOUT_S,
             log_output=log_output,
         )
     return target
