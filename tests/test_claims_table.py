@@ -62,3 +62,16 @@ def test_every_measured_claim_holds_or_is_listed():
     listed = {_key(r) for r in measured.itertuples() if r.status == "fails"}
     stale = sorted(set(NOT_REPRODUCED) - listed)
     assert not stale, f"NOT_REPRODUCED lists claims that now hold or are gone: {stale}"
+
+
+def test_readme_section_is_the_table():
+    """figures/README.md shows claims.csv as generated, not as typed."""
+    import sys
+
+    sys.path.insert(0, str(TABLE.parents[1] / "tools"))
+    import collect_claims
+
+    table = _table()
+    text = (TABLE.parent / "README.md").read_text()
+    section = text.split(collect_claims.START, 1)[1].split(collect_claims.END, 1)[0].strip()
+    assert section == collect_claims.claims_markdown(table)

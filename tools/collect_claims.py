@@ -15,6 +15,41 @@ from repro.experiments.claims import collect_claims
 ROOT = Path(__file__).resolve().parents[1]
 
 
+START, END = "<!-- claims:start -->", "<!-- claims:end -->"
+
+
+def claims_markdown(table) -> str:
+    """The claims table as markdown rows (the section of figures/README.md between the markers)."""
+    lines = [
+        "| figure | claim | paper | ours | tolerance | kind | status |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for row in table.itertuples():
+        paper = "1" if row.paper == "fatigue_learning" else "2"
+        cells = [
+            f"P{paper} {row.figure}",
+            row.claim,
+            str(row.paper_value),
+            f"{float(row.ours):.4g}",
+            row.tolerance,
+            row.kind,
+            f"**{row.status}**" if row.status == "fails" else row.status,
+        ]
+        lines.append("| " + " | ".join(c.replace("|", "\\|").replace("`", "'") for c in cells) + " |")
+    return "\n".join(lines)
+
+
+def write_readme_section(readme: Path, table) -> bool:
+    """Replace the text between the claims markers of ``readme``; False if it has no markers."""
+    text = readme.read_text(encoding="utf-8")
+    if START not in text or END not in text:
+        return False
+    head, rest = text.split(START, 1)
+    _, tail = rest.split(END, 1)
+    readme.write_text(f"{head}{START}\n{claims_markdown(table)}\n{END}{tail}", encoding="utf-8")
+    return True
+
+
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     folder = Path(argv[0]) if argv else ROOT / "figures"
@@ -22,6 +57,8 @@ def main(argv=None) -> int:
     out = folder / "claims.csv"
     table.to_csv(out, index=False, float_format="%.10g")
     print(f"wrote {out}: {len(table)} claim(s) from {table['stem'].nunique()} figure(s)")
+    if folder.resolve() == (ROOT / "figures").resolve() and write_readme_section(folder / "README.md", table):
+        print(f"updated the claims section of {folder / 'README.md'}")
     return 0
 
 
