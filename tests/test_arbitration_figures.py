@@ -170,3 +170,22 @@ def test_new_notebook_parameters_have_rules():
         check_parameters(recovery_rates=[0.1, -0.5])
     with pytest.raises(ValueError, match="duration_s"):
         check_parameters(duration_s=0.0)
+
+
+def test_figure_run_is_cached_and_equal_to_a_fresh_run(tmp_path, monkeypatch):
+    """Figures drawing the same run share one cached result, equal to a run without the cache."""
+    import pandas as pd
+
+    from repro.experiments.arbitration import figure_config, figure_run
+
+    monkeypatch.setenv("REPRO_CACHE", str(tmp_path))
+    config = figure_config("multi_metric", duration_s=4.0)
+    first = figure_run(config, seed=0)
+    assert any(tmp_path.rglob("*.pkl")) or any(tmp_path.rglob("output*")), "nothing was cached"
+    again = figure_run(config, seed=0)
+    fresh = figure_run(config, seed=0, cache=False)
+    for frame in ("control", "emg"):
+        pd.testing.assert_frame_equal(getattr(again, frame), getattr(fresh, frame))
+        pd.testing.assert_frame_equal(getattr(first, frame), getattr(fresh, frame))
+    other = figure_run(config, seed=1)
+    assert not other.emg.equals(first.emg), "another seed must not read the same entry"

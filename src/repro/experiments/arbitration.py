@@ -126,10 +126,25 @@ def figure_config(
     return config.replace(duration_s=quick_duration_s)
 
 
-def figure_run(config: ExperimentConfig, seed: int = 0, fsm: dict | None = None) -> ClosedLoopResult:
+def figure_run(
+    config: ExperimentConfig, seed: int = 0, fsm: dict | None = None, *, cache: bool = True
+) -> ClosedLoopResult:
     """Run a figure's configuration in closed loop; ``fsm`` holds the FSM's ``low``, ``high``,
-    ``dwell_s`` and ``transition_s`` (:class:`repro.arbitration.Arbiter`; None: the paper's)."""
-    return run_experiment(config, seed=seed, arbiter_kwargs=dict(fsm or {}))
+    ``dwell_s`` and ``transition_s`` (:class:`repro.arbitration.Arbiter`; None: the paper's).
+
+    With ``cache`` (the default) the run is computed once per configuration, seed and FSM setting
+    and stored under ``build/cache/`` (:func:`repro.runner.cached`, keyed also by the source of
+    the library code it runs), so figures drawing the same run (Fig. 10 and App. Fig. 7; Fig. 9
+    and App. Fig. 2's R = 0.1) share it.  The stored ``timing`` is the one of the run that made it.
+    """
+    if not isinstance(config, ExperimentConfig):
+        raise TypeError(f"config must be an ExperimentConfig, got {type(config).__name__}")
+    arbiter_kwargs = dict(fsm or {})
+    if not cache:
+        return run_experiment(config, seed=seed, arbiter_kwargs=arbiter_kwargs)
+    from repro.runner import cached  # noqa: PLC0415 (joblib only when a figure runs)
+
+    return cached(run_experiment, config, seed=seed, arbiter_kwargs=arbiter_kwargs)
 
 
 def run_summary(result: ClosedLoopResult) -> str:
