@@ -42,7 +42,7 @@ FIG_CSVS := $(ORDERED:%=$(FIGDIR)/%.csv)
 FIG_PDFS := $(ORDERED:%=$(FIGDIR)/%.pdf)
 MANIFEST := figures/MANIFEST.sha256
 
-.PHONY: setup data figures figure-files list verify manifest test lint bench sync lab book book-check docs-setup clean help
+.PHONY: setup data figures figure-files list verify manifest test lint bench sync lab book book-check docs-setup clean help sweeps
 
 help:
 	@echo "make figures             - set up, execute the notebooks whose inputs changed, write figures/ and its manifest"
@@ -55,6 +55,7 @@ help:
 	@echo "make lint                - ruff: lint and format check (part of make test)"
 	@echo "make bench               - set up, run benchmarks/ and print the table"
 	@echo "make data                - write the cached synthetic datasets to data/synthetic/"
+	@echo "make sweeps              - compute paper 1's weighting-sensitivity grid into data/sweeps/ (parallel, REPRO_JOBS)"
 	@echo "make sync                - re-pair notebooks/*.py with their .ipynb (jupytext)"
 	@echo "make list                - print the notebook stems"
 	@echo "make lab                 - install the pinned JupyterLab (once) and open it on notebooks/ with the repro kernel"
@@ -154,6 +155,9 @@ test: lint
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
+
+sweeps: $(STAMP)
+	$(PY) tools/sweeps.py
 
 # JupyterLab is pinned in environment.toml's `interactive` group; installed once, on first `make lab`.
 $(LAB_STAMP): $(STAMP) environment.toml

@@ -219,3 +219,79 @@ def test_bad_input_is_rejected():
         make_demonstrations(session, tremor_m=(-1e-4, 1e-3))
     with pytest.raises(ValueError, match="duration_s"):
         reference_path(TaskScene(), duration_s=2.0)
+
+
+# --------------------------------------------------------------- systematic error, trial subsets
+#: SHA-256 of session 0's joints (rounded to 1e-9 rad) as generated before the systematic error and
+#: the trial subsets were added: the defaults must keep every output bit-identical.
+_DEFAULT_JOINTS_SHA256 = "7f6f5c1fd9e39bc7f9bae584b759e3c378814b5fc35a098a30f8005063704c30"
+
+
+def test_default_output_is_unchanged_by_the_new_options(demos):
+    import hashlib
+
+    digest = hashlib.sha256()
+    for q in demos.joints:
+        digest.update(np.round(q, 9).tobytes())
+    assert digest.hexdigest() == _DEFAULT_JOINTS_SHA256
+    assert all(not np.any(s) for s in demos.systematic)
+    assert "systematic" not in demos.params and "trials" not in demos.params
+
+
+def test_a_subset_of_trials_is_the_same_as_in_the_full_session(demos):
+    sub = make_demonstrations(make_session(0), fs=FS, trials=[23, 1, 8])
+    for k, t in enumerate([23, 1, 8]):
+        assert np.array_equal(sub.joints[k], demos.joints[t - 1])
+        assert np.array_equal(sub.deviation[k], demos.deviation[t - 1])
+    assert sub.params["trials"] == (23, 1, 8)
+
+
+@pytest.fixture(scope="module")
+def tired_pair():
+    """The two most fatigued trials of session 0, without and with the systematic error (severity 1)."""
+    session = make_session(0)
+    trials = [29, 30]
+    off = make_demonstrations(session, fs=FS, trials=trials)
+    on = make_demonstrations(session, fs=FS, trials=trials, systematic=1.0)
+    return session, trials, off, on
+
+
+def test_systematic_error_moves_the_pen_by_its_truth(tired_pair):
+    _, _, off, on = tired_pair
+    for k in range(2):
+        # the random components are drawn exactly as without it: the tip moves by the truth alone
+        assert np.array_equal(on.deviation[k], off.deviation[k])
+        moved = on.tip[k] - off.tip[k]
+        assert np.max(np.linalg.norm(moved - on.systematic[k], axis=1)) < 1e-3
+
+
+def test_systematic_error_sags_the_lifted_segments_and_shortens_the_pokes(tired_pair):
+    from repro.synthetic.demonstrations import SAG_M, UNDERSHOOT_M
+
+    session, trials, _, on = tired_pair
+    scene = on.scene
+    for k, t in enumerate(trials):
+        f = session.fatigue[t - 1]
+        sys_k, tip = on.systematic[k], on.tip[k]
+        # sag: down (never up), as deep as SAG_M * F where the pen is lifted well above the table
+        assert np.all(sys_k[:, 2] <= 0)
+        assert -sys_k[:, 2].min() == pytest.approx(SAG_M * f, rel=0.1)
+        # shortfall: horizontal, at most UNDERSHOOT_M * F, pointing towards O where the pen touches
+        horizontal = np.linalg.norm(sys_k[:, :2], axis=1)
+        assert horizontal.max() == pytest.approx(UNDERSHOOT_M * f, rel=0.1)
+        big = horizontal > 0.5 * horizontal.max()
+        towards = np.asarray(scene.obstacle_xy) - tip[big, :2]
+        assert np.all(np.sum(towards * sys_k[big, :2], axis=1) > 0)
+        # the systematic error does not average out over a trial (mean sag clearly below zero)
+        assert sys_k[:, 2].mean() < -0.2 * SAG_M * f
+
+
+def test_systematic_and_trials_bad_input_is_rejected():
+    session = make_session(0)
+    with pytest.raises(ValueError, match="systematic"):
+        make_demonstrations(session, systematic=-1.0)
+    with pytest.raises(ValueError, match="systematic"):
+        make_demonstrations(session, systematic=float("nan"))
+    for bad in ([0], [31], [2, 2], [], [1.5]):
+        with pytest.raises(ValueError, match="trials"):
+            make_demonstrations(session, trials=bad)

@@ -49,7 +49,8 @@ Public API (stable; used by ``repro.experiments.fatigue_learning`` and the noteb
 ``fs``; ``joint_names`` (URDF names) and ``paper_joint_names`` (S0 ... W3); per trial (lists
 of n_trials arrays): ``joints`` (samples_i, 7) rad, ``times`` (samples_i,) s from 0, ``tip``
 (samples_i, 3) m, ``phase_s`` (samples_i,) the reference time each sample shows (truth of the time
-warp), ``deviation`` and ``tremor`` (samples_i, 3) m (truth of the two offsets); per session:
+warp), ``deviation`` and ``tremor`` (samples_i, 3) m (truth of the two offsets), ``systematic``
+(samples_i, 3) m (truth of the systematic error, zeros when off); per session:
 ``fatigue`` (n_trials,), ``durations_s``, ``tremor_rms_m``, ``deviation_rms_m`` (truth amplitudes);
 ``reference_joints`` (samples, 7), ``reference_tip`` (samples, 3), ``reference_times`` (samples,),
 ``reference_events`` (DataFrame: event, time_s -- the pokes and rest dwells); ``scene``,
@@ -91,6 +92,10 @@ TREMOR_BAND_HZ = (8.0, 12.0)
 _DWELL_POKE_S = 0.4
 _DWELL_REST_S = 0.5
 _REFERENCE_TWIST_RAD = 0.3
+#: Sag (m) of the lifted segments at full fatigue and ``systematic = 1``.
+SAG_M = 0.01
+#: Shortfall (m) of the pokes, towards O, at full fatigue and ``systematic = 1``.
+UNDERSHOOT_M = 0.005
 
 
 @dataclass(frozen=True)
@@ -133,6 +138,7 @@ class Demonstrations:
     pen_offset: np.ndarray
     seed: int
     params: dict = field(default_factory=dict)
+    systematic: list = field(default_factory=list)
 
     @property
     def n_trials(self) -> int:
@@ -352,10 +358,25 @@ def _check_amplitudes(**values) -> dict:
     return pairs
 
 
+def _systematic_offset(scene, ref_tip, soft_gap, contact, rest, amount: float) -> np.ndarray:
+    """(n, 3) systematic error (m) of a trial: sag where lifted, shortfall of the pokes (module doc).
+
+    ``amount`` = systematic severity x the trial's fatigue."""
+    out = np.zeros((len(ref_tip), 3))
+    h = scene.hover_height
+    out[:, 2] = -min(amount * SAG_M, 0.9 * h) * soft_gap / h
+    towards = np.asarray(scene.obstacle_xy, dtype=float) - ref_tip[:, :2]
+    norm = np.linalg.norm(towards, axis=1, keepdims=True)
+    unit = np.divide(towards, norm, out=np.zeros_like(towards), where=norm > 1e-9)
+    out[:, :2] = amount * UNDERSHOOT_M * (contact * (1 - rest))[:, None] * unit
+    return out
+
+
 def _trial(robot, rng, dur, fs, rms, smoothing, scene, ref, splines):
-    """One fatigued trial: (joints, times, tip, phase, deviation, tremor) of duration ``dur`` s at
-    ``fs`` Hz, with the amplitudes ``rms`` (tremor_m, deviation_m, warp, twist_rad) of its fatigue;
-    ``splines`` interpolate the reference joints and tip over the reference time."""
+    """One fatigued trial: (joints, times, tip, phase, deviation, tremor, systematic) of duration
+    ``dur`` s at ``fs`` Hz, with the amplitudes ``rms`` (tremor_m, deviation_m, warp, twist_rad,
+    systematic) of its fatigue; ``splines`` interpolate the reference joints and tip over the
+    reference time."""
     path = ref.path
     n = int(round(dur * fs)) + 1
     t = np.arange(n) / fs
@@ -383,13 +404,39 @@ def _trial(robot, rng, dur, fs, rms, smoothing, scene, ref, splines):
     trem[:, 2] *= gap / np.hypot(gap, 4 * rms["tremor_m"])
     twist = rms["twist_rad"] * _smooth_noise(rng, n, fs, smoothing)[:, 0] * (1 - rest)
     offset_x = dev + trem
+    sys_x = np.zeros((n, 3))
+    if rms["systematic"] > 0:  # skipped when off, so the default output stays bit-identical
+        sys_x = _systematic_offset(scene, splines[1](tau), soft_gap, contact, rest, rms["systematic"])
+        offset_x = offset_x + sys_x
     # Pseudo-inverse at the nearest reference sample (the path moves < 1 cm per sample).
     k = np.clip(np.rint(tau * fs).astype(int), 0, len(path.times) - 1)
     q = splines[0](tau) + np.einsum("nij,nj->ni", ref.pinv[k], offset_x)
     q[:, 6] += twist
     target = splines[1](tau) + offset_x
     q = _newton_step(robot, q, target, ref.pinv[k])
-    return q, t, robot.tip_path(q), tau, dev, trem
+    return q, t, robot.tip_path(q), tau, dev, trem, sys_x
+
+
+def _session_trials(session, fs, offset, scene, ref, amounts, chosen) -> list:
+    """Every trial of :func:`make_demonstrations` (or the ``chosen`` ones, in their order), each
+    from its own random stream; ``amounts``: the checked amplitude pairs, systematic, smoothing."""
+    from repro.sim.baxter import Baxter  # noqa: PLC0415
+
+    path, pairs = ref.path, amounts["pairs"]
+    splines = (CubicSpline(path.times, ref.joints, axis=0), CubicSpline(path.times, path.tip, axis=0))
+    trials = []
+    with Baxter(pen_offset=offset) as robot:
+        for i, (f, dur) in enumerate(zip(session.fatigue, session.durations_s)):
+            if chosen is not None and i + 1 not in chosen:
+                continue
+            rms = {name: pairs[name][0] + pairs[name][1] * f for name in pairs}
+            rms["systematic"] = amounts["systematic"] * f
+            rng = session.rng("demo", i + 1)
+            trials.append(_trial(robot, rng, dur, fs, rms, amounts["smoothing"], scene, ref, splines))
+    if chosen is not None:  # the loop ran in session order; return the trials in the asked order
+        order = sorted(chosen)
+        trials = [trials[order.index(t)] for t in chosen]
+    return trials
 
 
 def make_demonstrations(
@@ -403,6 +450,8 @@ def make_demonstrations(
     warp=(0.05, 0.25),
     twist_rad=(0.02, 0.08),
     deviation_smoothing_s: float = 0.35,
+    systematic: float = 0.0,
+    trials=None,
 ) -> Demonstrations:
     """Generate one session's demonstrations (joint trajectories of Baxter's right arm) and truth.
 
@@ -418,12 +467,17 @@ def make_demonstrations(
     twist_rad : (at F = 0, increase at F = 1) RMS of the smooth extra turn of the wrist W3 about
         the pen, rad (the pen is coaxial with W3, so the turn leaves the tip in place).
     deviation_smoothing_s : time scale of the path deviation, s.
+    systematic : severity of the systematic error (dimensionless, >= 0; 0: off, the default): at
+        full fatigue and 1 the lifted segments sag by :data:`SAG_M` and the pokes fall short by
+        :data:`UNDERSHOOT_M` (see the module doc).
+    trials : optional 1-based trial numbers to generate (default all), each the same as in the full
+        session; the per-trial lists hold them in this order (``params["trials"]``).
 
     Returns
     -------
     :class:`Demonstrations` (see the module doc for every field).
     """
-    from repro.sim.baxter import DEFAULT_PEN_OFFSET, Baxter  # noqa: PLC0415
+    from repro.sim.baxter import DEFAULT_PEN_OFFSET  # noqa: PLC0415
 
     if not isinstance(session, TeachingSession):
         raise TypeError(f"session must be a TeachingSession, got {type(session).__name__}")
@@ -431,17 +485,15 @@ def make_demonstrations(
     scene, offset = _checked_scene_and_offset(scene, DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset)
     pairs = _check_amplitudes(tremor_m=tremor_m, deviation_m=deviation_m, warp=warp, twist_rad=twist_rad)
     smoothing = as_positive_float(deviation_smoothing_s, "deviation_smoothing_s")
+    systematic = as_positive_float(systematic, "systematic", allow_zero=True)
     base_s = float(session.params.get("base_duration_s", 20.0))
+    chosen = _checked_trials(trials, session.n_trials)
     ref = _joint_reference(scene, offset, base_s, fs)
     path = ref.path
-    splines = (CubicSpline(path.times, ref.joints, axis=0), CubicSpline(path.times, path.tip, axis=0))
-    trials = []
-    with Baxter(pen_offset=offset) as robot:
-        for i, (f, dur) in enumerate(zip(session.fatigue, session.durations_s)):
-            rms = {name: pairs[name][0] + pairs[name][1] * f for name in pairs}
-            rng = session.rng("demo", i + 1)
-            trials.append(_trial(robot, rng, dur, fs, rms, smoothing, scene, ref, splines))
-    joints, times, tips, phases, devs, trems = (list(x) for x in zip(*trials))
+    trials = _session_trials(
+        session, fs, offset, scene, ref, dict(pairs=pairs, systematic=systematic, smoothing=smoothing), chosen
+    )
+    joints, times, tips, phases, devs, trems, syss = (list(x) for x in zip(*trials))
     rms = {name: np.array([v[0] + v[1] * f for f in session.fatigue]) for name, v in pairs.items()}
     return Demonstrations(
         fs=fs,
@@ -464,14 +516,36 @@ def make_demonstrations(
         scene=scene,
         pen_offset=np.array(offset),
         seed=session.seed,
-        params=dict(
-            **{name: tuple(v) for name, v in pairs.items()},
-            twist_rms_rad=rms["twist_rad"],
-            deviation_smoothing_s=smoothing,
-            base_duration_s=base_s,
-            reference_ik_max_error_m=float(ref.error_m.max()),
-        ),
+        params=_params(pairs, rms, smoothing, base_s, ref, systematic, chosen),
+        systematic=syss,
     )
+
+
+def _params(pairs, rms, smoothing, base_s, ref, systematic, chosen) -> dict:
+    """The generator's settings recorded on :class:`Demonstrations` (the optional ones only when set,
+    so the default output is unchanged)."""
+    return dict(
+        **{name: tuple(v) for name, v in pairs.items()},
+        twist_rms_rad=rms["twist_rad"],
+        deviation_smoothing_s=smoothing,
+        base_duration_s=base_s,
+        reference_ik_max_error_m=float(ref.error_m.max()),
+        **({"systematic": systematic} if systematic > 0 else {}),
+        **({"trials": tuple(chosen)} if chosen is not None else {}),
+    )
+
+
+def _checked_trials(trials, n_trials: int) -> list | None:
+    """``trials`` as a list of distinct 1-based ints within 1..n_trials (None stays None)."""
+    if trials is None:
+        return None
+    values = np.atleast_1d(np.asarray(trials))
+    if values.size == 0 or values.ndim != 1 or not np.issubdtype(values.dtype, np.integer):
+        raise ValueError(f"trials must be a non-empty sequence of trial numbers, got {trials!r}")
+    chosen = [int(t) for t in values]
+    if len(set(chosen)) != len(chosen) or min(chosen) < 1 or max(chosen) > n_trials:
+        raise ValueError(f"trials must be distinct numbers in 1..{n_trials}, got {chosen}")
+    return chosen
 
 
 def _newton_step(robot, q, target, pinv) -> np.ndarray:

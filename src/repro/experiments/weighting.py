@@ -1,0 +1,306 @@
+"""Paper 1's weighting claim measured on a grid, where it can fail (Sec. 5.3).
+
+Does weighting the six selected demonstrations by their fatigue factors bring the learned trajectory
+closer to the clean (unfatigued) reference than equal weights?  One grid point is one synthetic
+session (``seed``) at one fatigue ``severity`` (a scale of the generator's fatigue-driven increases:
+0 none, 1 the defaults), with or without the systematic error of
+:func:`repro.synthetic.demonstrations.make_demonstrations` (``systematic`` at the same severity).
+What the schemes and K share is computed once per point: the demonstrations, the trial selection
+and one DTW alignment (onto the trial with the largest preset weight, the same for every scheme);
+then per K (GMM components) x scheme one W-GMM/GMR/DMP fit (:func:`repro.learning.learn_trajectory`
+on the aligned trials), and per scheme the no-model weighted average of the aligned trials.
+
+Schemes: ``paper`` (preset 0.9 ... 0.2), ``factor`` (our fatigue factors from the cubic), ``equal``
+and ``oracle`` (inverse-variance weights from the truth: 1 / mean squared offset of the trial's pen
+path from the clean reference, path deviation plus systematic error; the tremor is left out because
+the pipeline's 3 Hz low-pass removes it).
+
+Metrics per row: ``pen_rmse_m`` (pen path from Baxter's forward kinematics, RMSE after DTW onto the
+clean reference's tip path; first), ``joint_rmse_rad`` (joints S0..W2, W3 left out since its turn
+leaves the pen in place; second), and for the paper's literal claim ``closeness_m``: the mean pen
+distance of the model to the six aligned trials, weighted by the scheme's weights, with
+``closeness_equal_m`` the same for the equal-weight model (ratio < 1: the weighted model is closer to
+the high-weight trials).  :func:`weighting_summary` gives ratios against ``equal`` per seed, their
+medians and the share of seeds below 1.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_int, as_positive_float
+from repro.experiments.fatigue_learning import select_trials
+from repro.learning import aligned_rmse, learn_trajectory
+from repro.runner import source_hash, sweep
+from repro.sim.baxter import Baxter
+from repro.synthetic.demonstrations import Demonstrations, make_demonstrations
+from repro.synthetic.session import make_session
+
+__all__ = [
+    "SCHEMES",
+    "KS",
+    "ROW_COLUMNS",
+    "demonstrations_at",
+    "oracle_weights",
+    "weighting_point",
+    "weighting_grid",
+    "gmr_floor_by_k",
+    "weighting_summary",
+    "ratio_table",
+    "code_hash",
+    "save_dataset",
+    "load_dataset",
+]
+
+SCHEMES = ("paper", "factor", "equal", "oracle")
+KS = (8, 16, 32, 64)
+ROW_COLUMNS = [
+    "severity",
+    "systematic",
+    "seed",
+    "method",
+    "n_components",
+    "scheme",
+    "pen_rmse_m",
+    "joint_rmse_rad",
+    "closeness_m",
+    "closeness_equal_m",
+]
+_AMPLITUDES = ("tremor_m", "deviation_m", "warp", "twist_rad")
+
+
+def demonstrations_at(
+    seed: int, severity: float, systematic: bool = False, fs: float = 50.0, trials=None
+) -> Demonstrations:
+    """Session ``seed``'s demonstrations with the fatigue-driven increases scaled by ``severity``
+    (dimensionless, >= 0) and, if ``systematic``, the systematic error at the same severity; fs in
+    Hz; ``trials``: only these 1-based trials (as in ``make_demonstrations``)."""
+    severity = as_positive_float(severity, "severity", allow_zero=True)
+    if not isinstance(systematic, (bool, np.bool_)):
+        raise TypeError(f"systematic must be a bool, got {type(systematic).__name__}")
+    defaults = inspect.signature(make_demonstrations).parameters
+    amps = {k: (defaults[k].default[0], defaults[k].default[1] * severity) for k in _AMPLITUDES}
+    session = make_session(as_int(seed, "seed", minimum=0))
+    return make_demonstrations(
+        session, fs=fs, systematic=severity if systematic else 0.0, trials=trials, **amps
+    )
+
+
+def _position(demos: Demonstrations, trial: int) -> int:
+    """Index into the per-trial lists of ``demos`` of the 1-based ``trial``."""
+    numbers = demos.params.get("trials", range(1, demos.n_trials + 1))
+    if trial not in numbers:
+        raise ValueError(f"trials must be among the generated trials {list(numbers)}, got {trial}")
+    return list(numbers).index(trial)
+
+
+@lru_cache(maxsize=64)
+def _selection(seed: int) -> tuple:
+    """The six trials of session ``seed`` (from its sEMG onset) with the paper and factor weights."""
+    session = make_session(seed)
+    paper = select_trials(session, scheme="paper")
+    factor = select_trials(session, scheme="factor")
+    if not np.array_equal(paper.trials, factor.trials):
+        raise RuntimeError("the paper and factor schemes selected different trials")
+    return paper.trials.astype(int), np.asarray(paper.weights, float), np.asarray(factor.weights, float)
+
+
+def oracle_weights(demos: Demonstrations, trials) -> np.ndarray:
+    """Inverse-variance weights (6,) of the 1-based ``trials`` from the truth: 1 / mean squared
+    (path deviation + systematic error) of each trial's pen path (m^-2)."""
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
+    out = []
+    for t in np.atleast_1d(np.asarray(trials, dtype=int)):
+        i = _position(demos, int(t))
+        offset = demos.deviation[i] + (demos.systematic[i] if demos.systematic else 0.0)
+        out.append(1.0 / max(float(np.mean(np.sum(offset**2, axis=1))), 1e-12))
+    return np.array(out)
+
+
+def _errors(robot, joints, demos, aligned_tips, w) -> dict:
+    """The row's metrics for one learned (or averaged) joint trajectory on the reference clock."""
+    tip = robot.tip_path(joints)
+    dist = np.sqrt(np.mean(np.sum((aligned_tips - tip[None]) ** 2, axis=2), axis=1))
+    return dict(
+        pen_rmse_m=aligned_rmse(tip, demos.reference_tip),
+        joint_rmse_rad=aligned_rmse(joints[:, :6], demos.reference_joints[:, :6]),
+        closeness=dist,
+    )
+
+
+def _close(rows: list, weights: dict) -> None:
+    """Fill ``closeness_m`` (scheme weights on the model's distances) and its equal-model twin."""
+    by_key = {(r["method"], r["n_components"], r["scheme"]): r for r in rows}
+    for r in rows:
+        w = weights[r["scheme"]] / weights[r["scheme"]].sum()
+        r["closeness_equal_m"] = float(w @ by_key[(r["method"], r["n_components"], "equal")]["closeness"])
+    for r in rows:
+        w = weights[r["scheme"]] / weights[r["scheme"]].sum()
+        r["closeness_m"] = float(w @ r.pop("closeness"))
+
+
+def weighting_point(
+    seed: int, severity: float, systematic: bool = False, *, n_components=KS, fs: float = 50.0
+) -> pd.DataFrame:
+    """One grid point: every K x scheme of the pipeline and every scheme of the no-model average.
+
+    Parameters
+    ----------
+    seed : session seed.    severity : fatigue severity (>= 0; 1 = the generator's defaults).
+    systematic : add the systematic error at ``severity``.
+    n_components : the K values (Gaussians per joint, Eq. 6).    fs : joint-recording rate, Hz.
+
+    Returns one row per (method, K, scheme) with :data:`ROW_COLUMNS` (K = 0 for the average).
+    """
+    ks = [as_int(k, "n_components", minimum=1) for k in np.atleast_1d(n_components)]
+    if not ks:
+        raise ValueError("n_components must not be empty")
+    trials, paper, factor = _selection(as_int(seed, "seed", minimum=0))
+    demos = demonstrations_at(seed, severity, systematic, fs, trials=trials)
+    weights = {"paper": paper, "factor": factor, "equal": np.ones(len(trials))}
+    weights["oracle"] = oracle_weights(demos, trials)
+    chosen = [demos.joints[_position(demos, int(t))] for t in trials]
+    first = learn_trajectory(chosen, weights["equal"], demos.fs, reference=0, n_components=ks[0])
+    aligned = list(first.aligned)
+    rows = []
+    with Baxter(pen_offset=demos.pen_offset) as robot:
+        aligned_tips = np.stack([robot.tip_path(a) for a in aligned])
+        for k in ks:
+            for scheme in SCHEMES:
+                if k == ks[0] and scheme == "equal":
+                    learned = first
+                else:
+                    learned = learn_trajectory(
+                        aligned, weights[scheme], demos.fs, n_components=k, align=False, lowpass_hz=None
+                    )
+                rows.append(
+                    dict(method="pipeline", n_components=k, scheme=scheme)
+                    | _errors(robot, learned.joints, demos, aligned_tips, weights[scheme])
+                )
+        for scheme in SCHEMES:
+            w = weights[scheme] / weights[scheme].sum()
+            avg = np.einsum("i,inj->nj", w, first.aligned)
+            rows.append(
+                dict(method="average", n_components=0, scheme=scheme)
+                | _errors(robot, avg, demos, aligned_tips, weights[scheme])
+            )
+    _close(rows, weights)
+    frame = pd.DataFrame(rows).assign(severity=float(severity), systematic=bool(systematic), seed=int(seed))
+    return frame[ROW_COLUMNS]
+
+
+def weighting_grid(
+    seeds, severities, systematic=(False, True), *, n_components=KS, jobs=None, cache=True, progress=True
+) -> pd.DataFrame:
+    """:func:`weighting_point` on every seed x severity x systematic (systematic at severity 0 is
+    the same as without, so it is skipped), in parallel through :func:`repro.runner.sweep`."""
+    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
+    sevs = [as_positive_float(s, "severities", allow_zero=True) for s in severities]
+    if not seeds or not sevs:
+        raise ValueError("seeds and severities must not be empty")
+    ks = [as_int(k, "n_components", minimum=1) for k in n_components]
+    points = [
+        dict(seed=s, severity=v, systematic=bool(y), n_components=tuple(ks))
+        for y in systematic
+        for v in sevs
+        for s in seeds
+        if not (y and v == 0)
+    ]
+    frames = sweep(weighting_point, points, jobs=jobs, cache=cache, progress=progress, desc="weighting")
+    return pd.concat(frames, ignore_index=True)
+
+
+def gmr_floor_by_k(n_components=KS, fs: float = 50.0) -> pd.DataFrame:
+    """The GMR floor per K: the pipeline learned from six copies of the clean reference; columns
+    ``n_components``, ``pen_rmse_m``, ``joint_rmse_rad`` (S0..W2), as in :func:`weighting_point`."""
+    demos = demonstrations_at(0, 0.0, False, fs)
+    ref = demos.reference_joints
+    rows = []
+    with Baxter(pen_offset=demos.pen_offset) as robot:
+        for k in n_components:
+            k = as_int(k, "n_components", minimum=1)
+            learned = learn_trajectory([ref] * 6, np.ones(6), demos.fs, n_components=k)
+            rows.append(
+                dict(
+                    n_components=k,
+                    pen_rmse_m=aligned_rmse(robot.tip_path(learned.joints), demos.reference_tip),
+                    joint_rmse_rad=aligned_rmse(learned.joints[:, :6], ref[:, :6]),
+                )
+            )
+    return pd.DataFrame(rows)
+
+
+_KEY = ["severity", "systematic", "seed", "method", "n_components"]
+_GROUP = ["systematic", "severity", "method", "n_components", "scheme"]
+
+
+def ratio_table(rows: pd.DataFrame) -> pd.DataFrame:
+    """``rows`` of :func:`weighting_point` with per-seed ratios against ``equal`` (same severity,
+    systematic, seed, method, K): ``ratio_pen``, ``ratio_joint`` and ``ratio_literal``
+    (``closeness_m / closeness_equal_m``)."""
+    if not isinstance(rows, pd.DataFrame) or len(rows) == 0:
+        raise ValueError("rows must be a non-empty DataFrame of weighting_point rows")
+    missing = set(ROW_COLUMNS) - set(rows.columns)
+    if missing:
+        raise ValueError(f"rows lacks the columns {sorted(missing)}")
+    equal = rows[rows.scheme == "equal"].set_index(_KEY)[["pen_rmse_m", "joint_rmse_rad"]]
+    if equal.index.has_duplicates:
+        raise ValueError("rows has more than one equal-weight row per seed and setting")
+    joined = rows.join(equal.add_suffix("_equal"), on=_KEY)
+    if joined.pen_rmse_m_equal.isna().any():
+        raise ValueError("rows lacks the equal-weight row of some seed and setting")
+    return joined.assign(
+        ratio_pen=joined.pen_rmse_m / joined.pen_rmse_m_equal,
+        ratio_joint=joined.joint_rmse_rad / joined.joint_rmse_rad_equal,
+        ratio_literal=joined.closeness_m / joined.closeness_equal_m,
+    )
+
+
+def weighting_summary(rows: pd.DataFrame) -> pd.DataFrame:
+    """Per (systematic, severity, method, K, scheme): seeds, median ratios weighted/equal (pen,
+    joint, literal) and the share of seeds with ratio < 1 (``share_pen_below_1`` ...)."""
+    table = ratio_table(rows)
+    table = table[table.scheme != "equal"]
+    grouped = table.groupby(_GROUP)
+    out = grouped.size().rename("seeds").to_frame()
+    for m in ("pen", "joint", "literal"):
+        out[f"median_ratio_{m}"] = grouped[f"ratio_{m}"].median()
+        out[f"share_{m}_below_1"] = grouped[f"ratio_{m}"].apply(lambda r: float(np.mean(r < 1)))
+    return out.reset_index()
+
+
+def code_hash() -> str:
+    """SHA-256 of the library code that computes a grid point (:func:`weighting_point` and its imports)."""
+    return source_hash(weighting_point)
+
+
+def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) -> Path:
+    """Write ``weighting.csv`` (the per-seed rows), ``weighting_floor.csv`` and ``weighting.json``
+    (``params``, the code hash, row count) into ``folder``; returns the JSON's path."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    rows[ROW_COLUMNS].to_csv(folder / "weighting.csv", index=False, float_format="%.6g")
+    floor.to_csv(folder / "weighting_floor.csv", index=False, float_format="%.6g")
+    meta = dict(params=params, code_sha256=code_hash(), rows=len(rows))
+    (folder / "weighting.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n")
+    return folder / "weighting.json"
+
+
+def load_dataset(folder) -> tuple[pd.DataFrame, pd.DataFrame, dict, bool]:
+    """The stored grid of ``folder``: (rows, floor, metadata, stale); ``stale`` is True when the
+    code hash stored with it differs from :func:`code_hash` of the current library."""
+    folder = Path(folder)
+    meta_path = folder / "weighting.json"
+    if not meta_path.is_file():
+        raise ValueError(f"folder {folder} holds no weighting.json (run make sweeps)")
+    meta = json.loads(meta_path.read_text())
+    rows = pd.read_csv(folder / "weighting.csv")
+    floor = pd.read_csv(folder / "weighting_floor.csv")
+    return rows, floor, meta, meta.get("code_sha256") != code_hash()

@@ -1,0 +1,88 @@
+"""Plots of paper 1's weighting-sensitivity grid (:mod:`repro.experiments.weighting`): heat maps of
+the median ratio weighted/equal and of the share of seeds below 1, the GMR floor per K and the
+literal claim."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+__all__ = ["heat_map", "weighting_figure"]
+
+_SCHEMES = ("paper", "factor", "oracle")
+
+
+def heat_map(ax, table: pd.DataFrame, x: str, y: str, value: str, *, vmin: float, vmax: float, cmap: str):
+    """Draw ``table[value]`` on the grid ``y`` (rows) x ``x`` (columns) of ``ax``, each cell annotated;
+    returns the image.  Missing cells stay blank."""
+    grid = table.pivot_table(index=y, columns=x, values=value, aggfunc="first")
+    image = ax.imshow(grid.to_numpy(float), origin="lower", aspect="auto", vmin=vmin, vmax=vmax, cmap=cmap)
+    ax.set_xticks(range(grid.shape[1]), [str(c) for c in grid.columns])
+    ax.set_yticks(range(grid.shape[0]), [f"{r:g}" for r in grid.index])
+    ax.grid(False)
+    for (i, j), v in np.ndenumerate(grid.to_numpy(float)):
+        if np.isfinite(v):
+            ax.text(j, i, f"{v:.2f}", ha="center", va="center", fontsize=7)
+    return image
+
+
+def _maps(axes, summary: pd.DataFrame, value: str, vmin, vmax, cmap) -> object:
+    """One row per systematic setting: the pipeline's severity x K per scheme, then the average's
+    severity x scheme."""
+    image = None
+    for r, systematic in enumerate((False, True)):
+        part = summary[summary.systematic == systematic]
+        for c, scheme in enumerate(_SCHEMES):
+            sel = part[(part.method == "pipeline") & (part.scheme == scheme)]
+            image = heat_map(
+                axes[r, c], sel, "n_components", "severity", value, vmin=vmin, vmax=vmax, cmap=cmap
+            )
+            axes[r, c].set_title(f"pipeline, {scheme}, {'with' if systematic else 'no'} systematic")
+            axes[r, c].set_xlabel("K")
+        avg = part[part.method == "average"]
+        heat_map(axes[r, 3], avg, "scheme", "severity", value, vmin=vmin, vmax=vmax, cmap=cmap)
+        axes[r, 3].set_title(f"no model, {'with' if systematic else 'no'} systematic")
+        axes[r, 0].set_ylabel("severity")
+    return image
+
+
+def weighting_figure(summary: pd.DataFrame, floor: pd.DataFrame, *, title: str):
+    """The grid's figure: median pen ratio (rows 1-2), share of seeds below 1 (rows 3-4), GMR floor
+    per K and the literal claim per severity (row 5); ``title`` names the data's origin."""
+    fig, axes = plt.subplots(5, 4, figsize=(13, 15), layout="constrained")
+    im = _maps(axes[:2], summary, "median_ratio_pen", 0.4, 1.6, "RdBu_r")
+    fig.colorbar(im, ax=axes[:2].ravel().tolist(), label="median pen-path ratio weighted/equal")
+    im = _maps(axes[2:4], summary, "share_pen_below_1", 0.0, 1.0, "viridis")
+    fig.colorbar(im, ax=axes[2:4].ravel().tolist(), label="share of seeds with ratio < 1")
+    ax = axes[4, 0]
+    ax.semilogy(floor.n_components, 1e3 * floor.pen_rmse_m, "o-", label="pen path (mm)")
+    ax.set(xlabel="K", ylabel="GMR floor, pen RMSE (mm)", title="GMR floor: 6 x clean reference")
+    ax.set_xscale("log", base=2)
+    ax = axes[4, 1]
+    lit = summary[(summary.method == "pipeline") & (summary.scheme == "paper")]
+    for (systematic, k), part in lit.groupby(["systematic", "n_components"]):
+        ax.plot(
+            part.severity,
+            part.median_ratio_literal,
+            "o-",
+            label=f"K={k}, {'with' if systematic else 'no'} sys.",
+        )
+    ax.axhline(1, color="k", lw=0.8)
+    ax.set(xlabel="severity", ylabel="median literal ratio", title="closer to the high-weight trials (< 1)")
+    ax.legend(fontsize=7)
+    ax = axes[4, 2]
+    jt = summary[(summary.method == "pipeline") & (summary.scheme == "paper")]
+    for (systematic, k), part in jt.groupby(["systematic", "n_components"]):
+        ax.plot(
+            part.severity,
+            part.median_ratio_joint,
+            "o-",
+            label=f"K={k}, {'with' if systematic else 'no'} sys.",
+        )
+    ax.axhline(1, color="k", lw=0.8)
+    ax.set(xlabel="severity", ylabel="median joint ratio (S0-W2)", title="second metric, preset weights")
+    ax.legend(fontsize=7)
+    axes[4, 3].axis("off")
+    fig.suptitle(title)
+    return fig
