@@ -46,7 +46,7 @@
 # says so plainly when it is stale against the current code. In the pipeline K = 32 and 64 are in the
 # GMR floor only: one fit costs 2.6 s and 23 s against 0.7 s and 1.3 s for K = 8 and 16 (7 joints,
 # 2-core machine); the no-model average is the many-components limit. Quick mode computes a tiny
-# grid live (two seeds, severities 0 and 1, K = 16).
+# grid live (one seed, severities 0 and 1, K = 16).
 
 # %% tags=["parameters"]
 seed: int = 0

@@ -34,9 +34,9 @@ PAPER_SETTING = dict(n_components=16, scheme="paper", severity=1.0)
 
 
 def quick_grid(seed: int = 0) -> dict:
-    """The tiny live grid of quick mode: two seeds from ``seed``, severities 0 and 1, K = 16."""
+    """The tiny live grid of quick mode: seed ``seed``, severities 0 and 1, K = 16 (three points)."""
     seed = as_int(seed, "seed", minimum=0)
-    return dict(seeds=[seed, seed + 1], severities=[0.0, 1.0], n_components=[16])
+    return dict(seeds=[seed], severities=[0.0, 1.0], n_components=[16])
 
 
 def stored_grid(folder=None):

@@ -23,7 +23,9 @@ def heat_map(ax, table: pd.DataFrame, x: str, y: str, value: str, *, vmin: float
     ax.grid(False)
     for (i, j), v in np.ndenumerate(grid.to_numpy(float)):
         if np.isfinite(v):
-            ax.text(j, i, f"{v:.2f}", ha="center", va="center", fontsize=7)
+            ax.text(
+                j, i, f"{v:.2f}", ha="center", va="center", fontsize=7, bbox=dict(fc="w", alpha=0.6, lw=0)
+            )
     return image
 
 
