@@ -100,3 +100,12 @@ save_figure(
 # %%
 print(floor.to_string(index=False))
 claims
+
+# %% [markdown]
+# **Conclusion** (the numbers are in the sentence printed above and in the heat maps): fatigue
+# weighting helps only where the fatigue effect is larger than the learner's own error — with K = 8
+# (the GMR floor is the largest error) the ratio stays at 1 at every severity, with K = 16 it drops
+# below 1 as the severity grows, and without a model (the many-components limit) every weighting cuts
+# the pen-path error at every severity above 0, the oracle most — while at severity 0 it cannot be seen,
+# and the systematic error, which grows with fatigue as the zero-mean effects do, changes the picture
+# little.
