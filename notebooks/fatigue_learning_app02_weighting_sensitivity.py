@@ -82,7 +82,7 @@ else:
 summary = weighting_summary(rows)
 claims = claims_frame(weighting_claims(summary))
 print(note)
-print(f"{rows.seed.nunique()} seeds, severities {sorted(rows.severity.unique())}, {len(rows)} rows")
+print(f"{rows.seed.nunique()} seeds, severities {sorted(rows.severity.unique().tolist())}, {len(rows)} rows")
 print(weighting_conclusion(summary))
 
 # %%
