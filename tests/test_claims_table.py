@@ -19,11 +19,32 @@ TABLE = Path(__file__).resolve().parents[1] / "figures" / "claims.csv"
 
 #: (stem, start of the claim text) -> why ours does not confirm it (stated in the notebook too).
 NOT_REPRODUCED = {
-    ("fatigue_learning_fig10_pen_path", "pen-path RMSE ratio weighted / equal, seed 0"): (
+    ("fatigue_learning_fig10_pen_path", "pen-path RMSE weighted / equal, seed 0"): (
         "on seed 0 the weighted pen path is 5 % worse; over 20 seeds the median ratio is below 1"
     ),
     ("fatigue_learning_app03_onset_limits", "highest reliable true onset"): (
-        "the cubic's onset is reliable up to 0.60 of the session, the generator draws up to 0.65"
+        "the cubic's onset is reliable up to 0.60 of the session; the generator draws up to 0.65"
+    ),
+    ("arbitration_fig01_task", "time a stays at 0.9 after the change from the sideways pose"): (
+        "our person needs 14.8 s to recover below f = 0.3, not the paper's additional 5 s"
+    ),
+    ("arbitration_fig10_multi_metric_experiment", "time a stays at 0.9 after the change from the"): (
+        "the same run as Fig. 1: 14.8 s instead of about 5 s"
+    ),
+    ("arbitration_fig11_high_manipulability", "loops after the second observed"): (
+        "in the 180 s run the third loop is not finished: nothing to judge (App. 3 and App. 8 run longer)"
+    ),
+    ("arbitration_app03_high_manipulability_long", "loops after the second reaching the high state"): (
+        "Eq. (10) has no equilibrium below 1 above A_th: the unchanging person fatigues in every loop"
+    ),
+    ("arbitration_app08_fatigue_adaptation", "loops after the second reaching the high state"): (
+        "the unchanging person, as in App. 3"
+    ),
+    ("arbitration_app08_fatigue_adaptation", "loops after the second observed"): (
+        "hypothesis (a): after two rests the person no longer fatigues, so no later loop starts"
+    ),
+    ("arbitration_app08_fatigue_adaptation", "loops reaching the high state among the first two"): (
+        "hypothesis (b): with A_th between the 70 % / 90 % activations the high state is never reached"
     ),
 }
 
