@@ -198,3 +198,21 @@ def test_control_module_does_not_need_the_physics_engine():
         "assert not any(m == 'pybullet' or m.startswith('repro.sim') for m in sys.modules if sys.modules[m])\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_null_vector_spans_the_null_space_and_refuses_a_lower_rank():
+    """_null_vector (plain-float Gauss-Jordan) against numpy's SVD on random 6 x 7 matrices, and
+    None for rank 5 (two equal rows) and for the zero matrix."""
+    from repro.arbitration.control import _null_vector
+
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        jac = rng.normal(size=(6, 7)) * rng.uniform(0.01, 3.0)
+        n = np.array(_null_vector(jac.tolist()))
+        ref = np.linalg.svd(jac)[2][-1]
+        assert abs(np.linalg.norm(n) - 1.0) < 1e-12
+        np.testing.assert_allclose(n * np.sign(n @ ref), ref, atol=1e-9)
+    low = rng.normal(size=(6, 7))
+    low[5] = low[2]
+    assert _null_vector(low.tolist()) is None
+    assert _null_vector(np.zeros((6, 7)).tolist()) is None

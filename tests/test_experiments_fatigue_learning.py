@@ -313,3 +313,23 @@ def test_claim_over_seeds_parallel_and_cached_equals_serial(tmp_path, monkeypatc
     pd.testing.assert_frame_equal(again, serial)
     assert any((tmp_path / "cache").rglob("*")), "the sweep stored nothing in the cache"
     assert np.isfinite(serial["ratio_pen"]).all()
+
+
+def test_learn_session_cache_returns_the_uncached_result(tmp_path, monkeypatch):
+    """learn_session's disk cache (shared by Figs. 8 and 9) gives the numbers of an uncached run,
+    and a second call reads the entry instead of learning again."""
+    import repro.experiments.fatigue_learning as fl
+
+    monkeypatch.setenv("REPRO_CACHE", str(tmp_path))
+    fresh = learn_session(1, fs=25.0, n_components=4, cache=False)
+    first = learn_session(1, fs=25.0, n_components=4)
+    calls = []
+    monkeypatch.setattr(fl, "make_demonstrations", lambda *a, **k: calls.append(a))
+    again = learn_session(1, fs=25.0, n_components=4)
+    assert calls == []  # read from the cache: nothing was generated again
+    for got in (first, again):
+        np.testing.assert_array_equal(got.weighted.joints, fresh.weighted.joints)
+        np.testing.assert_array_equal(got.equal.joints, fresh.equal.joints)
+        np.testing.assert_array_equal(got.trials, fresh.trials)
+    with pytest.raises(TypeError, match="cache"):
+        learn_session(1, fs=25.0, cache="yes")

@@ -283,3 +283,41 @@ def test_run_columns_and_timing_parts():
     assert set(r.timing) == parts
     assert sum(r.timing[k] for k in parts - {"total"}) <= r.timing["total"] * 1.01
     np.testing.assert_allclose(r.control["robot_force_nominal"], 50.0 * r.control["a"], rtol=1e-12)
+
+
+_KERNEL_RUN = """
+import sys
+import numpy as np
+from repro.experiments.arbitration import figure_config
+from repro.experiments.closed_loop import run_experiment
+r = run_experiment(figure_config("high_manipulability").replace(duration_s=4.0), seed=0)
+e = r.emg[["activation", "fatigue"]].to_numpy(float)
+np.save(sys.argv[1], np.concatenate([r.control.select_dtypes("number").to_numpy(float).ravel(), e.ravel()]))
+"""
+
+
+def test_closed_loop_is_the_same_number_for_number_under_another_blas_kernel(tmp_path):
+    """A run does not depend on the BLAS kernel OpenBLAS picks for the CPU: the same loop under
+    OpenBLAS's SandyBridge kernels and numpy's AVX-512 loops switched off gives identical numbers
+    (the committed Fig. 11 PNG once differed from a fresh build for this reason: controller and
+    envelope products went through BLAS)."""
+    import os
+    import subprocess
+    import sys
+
+    script = tmp_path / "run.py"
+    script.write_text(_KERNEL_RUN)
+    other = {
+        "OPENBLAS_CORETYPE": "SandyBridge",
+        "NPY_DISABLE_CPU_FEATURES": "AVX512F AVX512CD AVX512_SKX AVX512_CLX AVX512_CNL AVX512_ICL",
+    }
+    runs = []
+    for name, extra in (("default", {}), ("other", other)):
+        out = tmp_path / f"{name}.npy"
+        env = {k: v for k, v in os.environ.items() if k not in other} | extra
+        runs.append((subprocess.Popen([sys.executable, str(script), str(out)], env=env), out))
+    for proc, _ in runs:
+        assert proc.wait(timeout=300) == 0
+    a, b = (np.load(out) for _, out in runs)
+    assert a.shape == b.shape and a.size > 1000
+    np.testing.assert_array_equal(a, b)

@@ -234,8 +234,6 @@ class CartesianImpedanceController:
         self._limits_list = self.torque_limits.tolist()
         self._n = None
         self._n_at = None
-        self._minor_cols = np.array([[c for c in range(7) if c != i] for i in range(7)])
-        self._minor_sign = np.array([(-1.0) ** i for i in range(7)])
         self._k = gains.stiffness.tolist()
         self._d = gains.damping.tolist()
         self.last: dict = {}
@@ -256,13 +254,22 @@ class CartesianImpedanceController:
             a = as_unit_interval(a, "a")
         scene = self.scene
         q, qd = scene.joint_state()
-        jac = scene.jacobian(q)
+        rows = scene.jacobian(q).tolist()
         x, quat = scene.tcp_pose()
-        twist = (jac @ qd).tolist()
+        # Products on plain floats in a fixed order (not BLAS): the run is then the same number for
+        # number on every machine, whatever kernel OpenBLAS picks for the CPU.
+        q0, q1, q2, q3, q4, q5, q6 = qd
+        twist = [
+            r0 * q0 + r1 * q1 + r2 * q2 + r3 * q3 + r4 * q4 + r5 * q5 + r6 * q6
+            for r0, r1, r2, r3, r4, r5, r6 in rows
+        ]
         x_ref = (REFERENCE_XY[0], REFERENCE_XY[1], self.height - self.depth * a)
         wrench = _wrench(self._k, self._d, x, x_ref, twist, _quaternion_error(self.q_ref, quat))
-        tau_task = (np.array(wrench) @ jac).tolist()
-        tau_null = self._null_torque(q, qd, jac)
+        w0, w1, w2, w3, w4, w5 = wrench
+        tau_task = [
+            w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 for c0, c1, c2, c3, c4, c5 in zip(*rows)
+        ]
+        tau_null = self._null_torque(q, qd, rows)
         bias = scene.inverse_dynamics(q, qd)
         tau = np.array(
             [
@@ -281,17 +288,15 @@ class CartesianImpedanceController:
         }
         return tau
 
-    def _null_torque(self, q, qd, jac) -> list:
+    def _null_torque(self, q, qd, rows) -> list:
         """Posture spring-damper towards ``q_home`` projected with ``N = I - J^T (J J^T)^-1 J``.
 
-        For a full-rank 6 x 7 J, N = n n^T with n the unit null vector of J, whose components are
-        the signed 6 x 6 minors of J (one batched determinant).  n is recomputed when a joint has
-        moved by more than 1e-3 rad since (the pressing robot barely moves).
+        For a full-rank 6 x 7 J (``rows``: its six rows as lists), N = n n^T with n the unit null
+        vector of J (:func:`_null_vector`).  n is recomputed when a joint has moved by more than
+        1e-3 rad since (the pressing robot barely moves).
         """
         if self._n_at is None or max(abs(u - v) for u, v in zip(q, self._n_at)) > 1e-3:
-            n = np.linalg.det(jac[:, self._minor_cols].transpose(1, 0, 2)) * self._minor_sign
-            nn = float(n @ n)
-            self._n = (n / math.sqrt(nn)).tolist() if nn > 1e-24 else None  # None: singular J
+            self._n = _null_vector(rows)  # None: singular J
             self._n_at = list(q)
         if self._n is None:
             return [0.0] * 7
@@ -299,6 +304,46 @@ class CartesianImpedanceController:
         raw = [kn * (q0 - qi) - dn * vi for q0, qi, vi in zip(self._q_null_list, q, qd)]
         proj = sum(ni * ri for ni, ri in zip(self._n, raw))
         return [ni * proj for ni in self._n]
+
+
+def _null_vector(rows) -> list | None:
+    """Unit vector spanning the null space of a 6 x 7 matrix of rank 6, or None if its rank is lower.
+
+    ``rows``: the matrix as six lists of seven floats.  Gauss-Jordan elimination with partial
+    pivoting on plain floats (no LAPACK: the same numbers on every machine); a pivot below 1e-12
+    of the largest entry counts as zero.  The sign of the vector is arbitrary (N = n n^T).
+    """
+    a = [list(map(float, r)) for r in rows]
+    m, n = len(a), len(a[0])
+    scale = max(abs(v) for r in a for v in r)
+    if not scale > 0:
+        return None
+    pivots: list[int] = []
+    for c in range(n):
+        r = len(pivots)
+        if r == m:
+            break
+        p = max(range(r, m), key=lambda i: abs(a[i][c]))
+        if abs(a[p][c]) <= 1e-12 * scale:
+            continue  # a free column
+        a[r], a[p] = a[p], a[r]
+        top = a[r]
+        for i in range(m):
+            f = a[i][c] / top[c] if i != r else 0.0
+            if f:
+                row = a[i]
+                for j in range(c, n):
+                    row[j] -= f * top[j]
+        pivots.append(c)
+    if len(pivots) < m:
+        return None
+    free = next(c for c in range(n) if c not in pivots)
+    x = [0.0] * n
+    x[free] = 1.0
+    for i, c in enumerate(pivots):
+        x[c] = -a[i][free] / a[i][c]
+    norm = math.sqrt(sum(v * v for v in x))
+    return [v / norm for v in x]
 
 
 def _finite(value, name: str) -> float:

@@ -155,6 +155,12 @@ def remove_offset(x) -> np.ndarray:
     return out[:, 0] if was_1d else out
 
 
+def _product(m: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``m @ b`` through numpy's own einsum loop, not BLAS: the envelope (and so a closed-loop run)
+    is then the same number for number whichever kernel OpenBLAS picks for the machine's CPU."""
+    return np.einsum("ij,jk->ik", m, b)
+
+
 class _BlockFilter:
     """A causal SOS cascade on fixed-size blocks, written as exact block matrices.
 
@@ -192,7 +198,7 @@ class _BlockFilter:
     def __call__(self, x: np.ndarray) -> np.ndarray:
         n = x.shape[0]
         if n <= _BLOCK_MAX:
-            out = self._matrices(n) @ np.concatenate((self.z, x))
+            out = _product(self._matrices(n), np.concatenate((self.z, x)))
             self.z = out[n:]
             return out[:n]
         zi = self.z.reshape(self.n_sections, 2, -1)
@@ -271,11 +277,11 @@ class StreamingEnvelope:
         # low-pass input buffer (no intermediate arrays on the per-period path).
         bh[: hp.n_state] = hp.z
         bh[hp.n_state :] = x
-        out = mh @ bh
+        out = _product(mh, bh)
         hp.z = out[n:]
         np.abs(out[:n], out=bl[lp.n_state :])
         bl[: lp.n_state] = lp.z
-        out = ml @ bl
+        out = _product(ml, bl)
         lp.z = out[n:]
         return out[:n]
 

@@ -301,14 +301,15 @@ def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
     samples = window_s * fs
     if samples >= n + 0.5:  # round(samples) > n, without overflowing on a huge window
         raise ValueError(
-            f"x has {n} samples ({n / fs:.3g} s), shorter than one window ({name}={window_s:g} s)"
+            f"x has {n} samples ({n / fs:.3g} s at fs={fs:g} Hz), shorter than one window "
+            f"({name}={window_s:g} s)"
         )
     length = int(round(samples))
     if length < 5:
         raise ValueError(f"{name}={window_s:g} s is only {length} samples at fs={fs:g} Hz; need >= 5")
     if length > n:
         raise ValueError(
-            f"x has {n} samples ({n / fs:.3g} s), shorter than one window "
+            f"x has {n} samples ({n / fs:.3g} s at fs={fs:g} Hz), shorter than one window "
             f"({name}={window_s:g} s = {length} samples)"
         )
     return length

@@ -872,13 +872,27 @@ def learn_session(
     band: str = "low",
     window_s: float = 2.0,
     session: TeachingSession | None = None,
+    cache: bool = True,
 ) -> SessionLearning:
     """Paper 1's pipeline on synthetic session ``seed`` (Figs. 8, 9): select, DTW, W-GMM/GMR, DMP.
 
     ``fs`` is the joint-recording rate (Hz), ``n_components`` the GMM's K (Eq. 6); ``scheme``,
     ``channel``, ``band``, ``window_s`` as for :func:`select_trials`; ``session`` replaces
-    ``make_session(seed)`` (e.g. a session of another fatigue severity).
+    ``make_session(seed)`` (e.g. a session of another fatigue severity).  With ``cache`` (the
+    default) the result is computed once per arguments and library source and kept under
+    ``build/cache/`` (:func:`repro.runner.cached`), so Figs. 8 and 9 share one run.
     """
+    kwargs = dict(
+        fs=fs, scheme=scheme, n_components=n_components, channel=channel, band=band, window_s=window_s
+    )
+    if not _flag(cache, "cache"):
+        return _learn_session(seed, session=session, **kwargs)
+    from repro.runner import cached  # noqa: PLC0415 (joblib only when a session is learned)
+
+    return cached(_learn_session, seed, session=session, **kwargs)
+
+
+def _learn_session(seed, *, fs, scheme, n_components, channel, band, window_s, session) -> SessionLearning:
     session = _session(seed, session)
     fs = check_sampling_rate(fs)
     demos = make_demonstrations(session, fs=fs)

@@ -268,6 +268,18 @@ class _JointReference:
 
 @lru_cache(maxsize=8)
 def _joint_reference(scene: TaskScene, pen_offset: tuple, duration_s: float, fs: float) -> _JointReference:
+    """The clean reference solved by IK, once per process and kept in the disk cache
+    (:func:`repro.runner.cached`, keyed by the arguments and the library source it runs): its
+    ~1000-sample IK costs about 2 s, which every notebook and sweep worker that makes
+    demonstrations would otherwise repeat."""
+    from repro.runner import cached  # noqa: PLC0415 (joblib only when demonstrations are made)
+
+    return cached(_solve_joint_reference, scene, pen_offset, duration_s, fs)
+
+
+def _solve_joint_reference(
+    scene: TaskScene, pen_offset: tuple, duration_s: float, fs: float
+) -> _JointReference:
     from repro.sim.baxter import PEN_DOWN, Baxter  # noqa: PLC0415
 
     path = reference_path(scene, duration_s, fs)
