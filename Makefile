@@ -87,6 +87,16 @@ list:
 $(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.py $(LIB_SRC) $(DATA_SRC) | $(STAMP)
 	$(PY) tools/run_notebooks.py --output-dir $(FIGDIR) --build-dir $(NBDIR) $(RUN_ARGS) $*
 
+# Notebooks that draw a cached result another notebook computes (build/cache, repro.runner.cached)
+# start after it, so that under -j2 the two never compute it at the same time.  Order-only: the
+# reader is not rebuilt when the producer is; `make figures/<reader>.png` on a fresh clone builds
+# the producer first.  reader:producer pairs (the run they share):
+SHARED_RUNS := fatigue_learning_fig09_joints:fatigue_learning_fig08_wgmm \
+	arbitration_fig09_fatigue_experiment:arbitration_app02_fatigue_long \
+	arbitration_fig10_multi_metric_experiment:arbitration_app07_force_feedback
+$(foreach pair,$(SHARED_RUNS),$(eval $(FIGDIR)/$(firstword $(subst :, ,$(pair))).csv: | \
+	$(FIGDIR)/$(lastword $(subst :, ,$(pair))).csv))
+
 # Keep every file a rule made: `make figures/<stem>.png` builds the sidecar, PDF and executed
 # notebook on the way, and make would otherwise delete them as intermediate files.
 .PRECIOUS: $(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb
