@@ -76,6 +76,37 @@ def test_replay_equals_forward_kinematics_sample_by_sample(robot):
     np.testing.assert_allclose(path, single, atol=1e-7)
 
 
+def test_vectorised_tip_path_equals_pybullet_sample_by_sample(robot):
+    # Anywhere inside the limits, several pen offsets: the numpy chain against PyBullet's own state.
+    rng = np.random.default_rng(11)
+    q = rng.uniform(robot.lower, robot.upper, size=(400, 7))
+    np.testing.assert_allclose(robot.tip_path(q), robot._tip_path_pybullet(q), rtol=0, atol=1e-9)
+    with Baxter(pen_offset=(0.03, -0.02, 0.11)) as other:
+        np.testing.assert_allclose(other.tip_path(q), other._tip_path_pybullet(q), rtol=0, atol=1e-9)
+    # getLinkState's own link frame ([4], [5]) is composed in single precision: equal to ~1e-7 m.
+    link = []
+    for qi in q[:50]:
+        robot.set_joints(qi)
+        st = p.getLinkState(
+            robot.body, robot._tip_link, computeForwardKinematics=True, physicsClientId=robot.client
+        )
+        rot = np.array(p.getMatrixFromQuaternion(st[5])).reshape(3, 3)
+        link.append(np.array(st[4]) + rot @ robot.pen_offset)
+    np.testing.assert_allclose(robot.tip_path(q[:50]), link, rtol=0, atol=2e-7)
+    assert robot.tip_path(q[0]).shape == (1, 3)
+
+
+def test_vectorised_tip_path_equals_pybullet_on_the_demonstrations(robot):
+    from repro.synthetic.demonstrations import make_demonstrations
+    from repro.synthetic.session import make_session
+
+    demos = make_demonstrations(make_session(0), fs=25.0, trials=[1, 12, 30])
+    for q in [demos.reference_joints, *demos.joints]:
+        np.testing.assert_allclose(robot.tip_path(q), robot._tip_path_pybullet(q), rtol=0, atol=1e-9)
+    # The demonstrations' tips were computed by the same forward kinematics.
+    np.testing.assert_allclose(demos.tip[2], robot._tip_path_pybullet(demos.joints[2]), rtol=0, atol=1e-9)
+
+
 def test_jacobian_matches_finite_differences(robot):
     eps = 1e-3  # PyBullet's link states are single precision: a smaller step only adds noise
     for q in _random_configs(robot, 3, seed=2):

@@ -247,6 +247,54 @@ class Baxter(OwnsClient):
         st = p.getLinkState(self.body, self._tip_link, physicsClientId=c)
         self._inertial_pos = np.array(st[2])
         self._inertial_rot = np.array(p.getMatrixFromQuaternion(st[3])).reshape(3, 3)
+        self._chain = self._read_chain()
+
+    def _read_chain(self) -> list[tuple[np.ndarray, np.ndarray, int, np.ndarray | None]]:
+        # The kinematic chain base -> tip link as PyBullet models it, one (offset d, rotation A,
+        # arm column, axis) per joint: frame (o, R) -> (o + R d, R A Rot(axis, q)).  (o, R) is the
+        # joint's pivot (the URDF link origin) with the link's *inertial* orientation, since
+        # PyBullet expresses each joint frame in its parent's centre-of-mass frame; d adds the
+        # parent's pivot-to-COM offset.  Fixed joints are folded into the next movable one.
+        p, c = self._p, self.client
+        links, j = [], self._tip_link
+        while j >= 0:
+            links.append(j)
+            j = p.getJointInfo(self.body, j, physicsClientId=c)[16]
+        base_pos, base_orn = p.getBasePositionAndOrientation(self.body, physicsClientId=c)
+        self._chain_origin = (np.array(base_pos), _matrix(base_orn))
+        column = dict(zip(self._arm_idx, range(7)))
+        chain, d, a, com = [], np.zeros(3), np.eye(3), np.zeros(3)
+        for j in reversed(links):
+            info = p.getJointInfo(self.body, j, physicsClientId=c)
+            d, a = d + a @ (com + np.array(info[14])), a @ _matrix(info[15]).T
+            if info[2] == p.JOINT_REVOLUTE:
+                chain.append((d, a, column[j], np.array(info[13])))
+                d, a = np.zeros(3), np.eye(3)
+            elif info[2] != p.JOINT_FIXED:
+                raise RuntimeError(f"unexpected joint type {info[2]} on the arm chain")
+            dyn = p.getDynamicsInfo(self.body, j, physicsClientId=c)
+            com = _matrix(dyn[4]).T @ np.array(dyn[3])  # pivot -> COM, in the COM frame
+        # The last entry maps the last movable frame to the tip link's pivot; its A to the URDF
+        # link frame (the inertial orientation undone).
+        chain.append((d, a @ _matrix(dyn[4]).T, -1, None))
+        return chain
+
+    def _fk_frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tip-link frames (URDF link frame) at ``q`` (n, 7) rad: origins (n, 3) m, rotations (n, 3, 3).
+
+        Forward kinematics vectorised over the samples on the chain read from PyBullet; equals
+        :meth:`_tip_path_pybullet`'s frames to round-off (test_baxter).
+        """
+        o0, r0 = self._chain_origin
+        n = len(q)
+        o = np.broadcast_to(o0, (n, 3))
+        r = np.broadcast_to(r0, (n, 3, 3))
+        for d, a, k, axis in self._chain:
+            o = o + r @ d
+            r = r @ a
+            if axis is not None:
+                r = r @ _axis_rotations(axis, q[:, k])
+        return o, r
 
     def _check_q(self, q, name: str) -> np.ndarray:
         q = as_float_array(q, name, ndim=1)
@@ -317,21 +365,25 @@ class Baxter(OwnsClient):
         """(samples, 3) pen-tip positions (m) for a joint trajectory ``joints`` (samples, 7) rad."""
         q = _joints_2d(joints)
         if self._pen_body >= 0:  # renders: keep the pen body in step, sample by sample
-            out = np.empty((len(q), 3))
-            for i, qi in enumerate(q):
-                self._set(qi)
-                out[i] = self._tip_and_axis()[0]
-            return out
-        p, c, body, idx, link = self._p, self.client, self.body, self._arm_idx, self._tip_link
-        pos = np.empty((len(q), 3))
-        quat = np.empty((len(q), 4))
-        # The hot loop of replay: two PyBullet calls per sample, the rotation done vectorised.
-        for i, qi in enumerate(q.tolist()):
-            p.resetJointStatesMultiDof(body, idx, [[v] for v in qi], physicsClientId=c)
-            st = p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=c)
-            pos[i] = st[4]
-            quat[i] = st[5]
-        return pos + _rotate(quat, self.pen_offset)
+            return self._tip_path_pybullet(q)
+        o, r = self._fk_frames(q)
+        return o + r @ self.pen_offset
+
+    def _tip_path_pybullet(self, q: np.ndarray) -> np.ndarray:
+        """Tip path through PyBullet, sample by sample (the reference of :meth:`_fk_frames`).
+
+        The link frame is composed here from ``getLinkState``'s centre-of-mass frame and local
+        inertial frame ([0]-[3], double precision): its own link frame ([4], [5]) is composed in
+        single precision (errors ~3e-8 m).
+        """
+        p, c, link = self._p, self.client, self._tip_link
+        out = np.empty((len(q), 3))
+        for i, qi in enumerate(q):
+            self._set(qi)
+            st = p.getLinkState(self.body, link, computeForwardKinematics=True, physicsClientId=c)
+            rot = _matrix(st[1]) @ _matrix(st[3]).T
+            out[i] = np.array(st[0]) + rot @ (self.pen_offset - np.array(st[2]))
+        return out
 
     def replay(self, joints) -> np.ndarray:
         """Kinematic replay of ``joints`` (samples, 7) rad: set each sample, record the pen tip.
@@ -801,11 +853,23 @@ def _cross3(a, b) -> np.ndarray:
     return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
-def _rotate(quat: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Rotate the vector ``v`` (3,) by each (x, y, z, w) quaternion in ``quat`` (n, 4)."""
-    u, w = quat[:, :3], quat[:, 3:4]
-    t = 2 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
+def _matrix(quat) -> np.ndarray:
+    """(3, 3) rotation matrix of an (x, y, z, w) unit quaternion (as PyBullet's, in numpy)."""
+    x, y, z, w = (float(v) for v in quat)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def _axis_rotations(axis: np.ndarray, angles: np.ndarray) -> np.ndarray:
+    """(n, 3, 3) rotations by ``angles`` (n,) rad about the unit ``axis`` (3,) (Rodrigues)."""
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    s, c = np.sin(angles)[:, None, None], np.cos(angles)[:, None, None]
+    return np.eye(3) + s * k + (1 - c) * (k @ k)
 
 
 def _quat_from_matrix(r) -> np.ndarray:
