@@ -51,6 +51,32 @@ def test_session_claim_on_baxter(claim):
     assert claim.tips["weighted"].shape == (claim.comparison.weighted.joints.shape[0], 3)
 
 
+def _same_row(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(a[k] == b[k] or (a[k] != a[k] and b[k] != b[k]) for k in a)
+
+
+def test_claim_summary_from_the_selected_trials_only_equals_the_full_session(claim):
+    from repro.experiments.fatigue_learning import claim_summary
+
+    # The summary path generates the six selected trials only: the row is identical (==).
+    assert _same_row(claim_summary(0, fs=25.0), claim.summary())
+    kwargs = dict(fs=25.0, check_obstacle=False, n_components=16)
+    for seed in (1, 2):
+        full = session_claim(seed, **kwargs)
+        short = session_claim(seed, selected_only=True, **kwargs)
+        assert _same_row(claim_summary(seed, **kwargs), full.summary())
+        assert _same_row(short.summary(), full.summary())
+        # The shortcut's demonstrations are the selected trials, in the order of ``trials``.
+        assert short.demonstrations.n_trials == 6 and full.demonstrations.n_trials == 30
+        for k, trial in enumerate(full.trials):
+            np.testing.assert_array_equal(
+                short.demonstrations.joints[k], full.demonstrations.joints[trial - 1]
+            )
+    # Given demonstrations win over the shortcut.
+    given = session_claim(0, fs=25.0, demonstrations=claim.demonstrations, selected_only=True)
+    assert given.demonstrations is claim.demonstrations and _same_row(given.summary(), claim.summary())
+
+
 def test_session_claim_errors_on_the_default_seed(claim):
     # Measured on seed 0 at 25 Hz: joint RMSE 0.0228 rad weighted vs 0.0264 equal (ratio 0.86);
     # pen 8.1 mm vs 8.6 mm (0.94; at 50 Hz 1.05): the 16-component GMR's own error (6 mm on the

@@ -1152,6 +1152,7 @@ def session_claim(
     band: str = "low",
     window_s: float = 2.0,
     session: TeachingSession | None = None,
+    selected_only: bool = False,
     **learn_kwargs,
 ) -> SessionClaim:
     """Run the pipeline on synthetic session ``seed`` and measure the paper's claim (Sec. 5.3).
@@ -1168,17 +1169,17 @@ def session_claim(
     demonstrations : an already generated ``Demonstrations`` of this session (skips generation).
     check_obstacle : also query the obstacle clearance along both learned trajectories.
     session : replaces ``make_session(seed)`` (e.g. a session of another fatigue severity).
+    selected_only : generate only the six selected trials (each the same as in the full session),
+        all the pipeline uses; ``demonstrations`` of the result then holds those six, in the order
+        of ``trials``.  Ignored when ``demonstrations`` is given.
     learn_kwargs : passed to :func:`repro.learning.learn_trajectory` (e.g. ``n_components``).
     """
     session = _session(seed, session)
     selection = select_trials(
         session, onset_from=onset_from, scheme=scheme, channel=channel, band=band, window_s=window_s
     )
-    demos = make_demonstrations(session, fs=fs) if demonstrations is None else demonstrations
-    if not isinstance(demos, Demonstrations):
-        raise TypeError(f"demonstrations must be a Demonstrations, got {type(demos).__name__}")
     trials = selection.trials.astype(int)
-    chosen = [demos.joints[t - 1] for t in trials]
+    demos, chosen = _claim_demonstrations(session, trials, fs, demonstrations, bool(selected_only))
     scene = demos.scene if check_obstacle else None
     with Baxter(pen_offset=demos.pen_offset, scene=scene) as robot:
         comparison = compare_weighting(
@@ -1214,8 +1215,24 @@ def session_claim(
     )
 
 
+def _claim_demonstrations(session, trials, fs, demonstrations, selected_only) -> tuple:
+    """The demonstrations of :func:`session_claim` and the joints of its selected ``trials``."""
+    if demonstrations is None and selected_only:
+        demos = make_demonstrations(session, fs=fs, trials=trials)
+        return demos, list(demos.joints)
+    demos = make_demonstrations(session, fs=fs) if demonstrations is None else demonstrations
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demonstrations must be a Demonstrations, got {type(demos).__name__}")
+    return demos, [demos.joints[t - 1] for t in trials]
+
+
 def claim_summary(seed: int, **kwargs) -> dict:
-    """:meth:`SessionClaim.summary` of :func:`session_claim` for one seed (one sweep point)."""
+    """:meth:`SessionClaim.summary` of :func:`session_claim` for one seed (one sweep point).
+
+    Only the six selected trials are generated (``selected_only``, default here): the summary
+    is the same as from the full session.
+    """
+    kwargs.setdefault("selected_only", True)
     return session_claim(seed, **kwargs).summary()
 
 
