@@ -10,15 +10,17 @@ right_w2`` -- the paper's S0, S1, E0, E1, W1, W2, W3 (the paper numbers the wris
 A pen is fixed to the gripper's end point (link ``right_gripper``); its tip is ``pen_offset`` (m) in
 that link's frame (default 5 cm along the gripper axis, beyond the fingers).
 
-* forward kinematics of the tip: :meth:`Baxter.tip_position`, :meth:`Baxter.tip_path`;
+* forward kinematics of the tip: :meth:`Baxter.tip_position` (PyBullet's link state) and
+  :meth:`Baxter.tip_path` (vectorised over the samples in numpy, on the kinematic chain read from
+  PyBullet at construction; equal to PyBullet's double-precision link state to ~1e-15 m);
 * inverse kinematics (:meth:`Baxter.inverse_kinematics`, :meth:`Baxter.inverse_kinematics_path`):
   PyBullet's null-space IK (joint limits, rest pose) as the first guess, then damped least-squares
   Newton steps on the exact tip Jacobian (5 task rows: tip position and pen-axis direction, the
   rotation about the pen left free), with a null-space pull towards the rest pose and clamping to
   the joint limits, until the tip error is below ``tolerance_m`` (default 0.1 mm; the task needs
   for < 1 mm);
-* kinematic replay (:meth:`Baxter.replay`): joint states are set sample by sample, which is exact
-  (position control at PyBullet's default force cap lags the reference);
+* kinematic replay (:meth:`Baxter.replay`): the exact kinematics of the joint path (position
+  control at PyBullet's default force cap lags the reference);
 * collision query against the task scene's obstacle (:meth:`Baxter.obstacle_clearance`), and
   :func:`check_task`: replay a (learned) joint trajectory and report how it pokes A, B, C and
   how close it comes to the obstacle and the table (:class:`TaskCheck`);
@@ -362,7 +364,11 @@ class Baxter(OwnsClient):
         return self._tip_and_axis()[1]
 
     def tip_path(self, joints) -> np.ndarray:
-        """(samples, 3) pen-tip positions (m) for a joint trajectory ``joints`` (samples, 7) rad."""
+        """(samples, 3) pen-tip positions (m) for a joint trajectory ``joints`` (samples, 7) rad.
+
+        Forward kinematics vectorised over the samples; a robot with visual meshes instead sets
+        each sample in PyBullet, so its drawn pen follows (then the arm is left at the last one).
+        """
         q = _joints_2d(joints)
         if self._pen_body >= 0:  # renders: keep the pen body in step, sample by sample
             return self._tip_path_pybullet(q)
@@ -386,10 +392,10 @@ class Baxter(OwnsClient):
         return out
 
     def replay(self, joints) -> np.ndarray:
-        """Kinematic replay of ``joints`` (samples, 7) rad: set each sample, record the pen tip.
+        """Kinematic replay of ``joints`` (samples, 7) rad: the pen tip at each sample.
 
-        Returns the (samples, 3) tip path, m.  Setting joint states is exact; it is what a
-        well-tuned joint position controller converges to, without its tracking lag.
+        Returns the (samples, 3) tip path, m (:meth:`tip_path`).  Kinematic replay is exact; it is
+        what a well-tuned joint position controller converges to, without its tracking lag.
         """
         return self.tip_path(joints)
 
