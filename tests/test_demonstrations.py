@@ -222,9 +222,11 @@ def test_bad_input_is_rejected():
 
 
 # --------------------------------------------------------------- systematic error, trial subsets
-#: SHA-256 of session 0's joints (rounded to 1e-9 rad) as generated before the systematic error and
-#: the trial subsets were added: the defaults must keep every output bit-identical.
-_DEFAULT_JOINTS_SHA256 = "7f6f5c1fd9e39bc7f9bae584b759e3c378814b5fc35a098a30f8005063704c30"
+#: SHA-256 of session 0's joints (rounded to 1e-9 rad) with the defaults: the systematic error and
+#: the trial subsets must leave them bit-identical.  (Updated once when the pen tip's forward
+#: kinematics moved from PyBullet's single-precision link frame to double precision, which moves
+#: the joints by up to 2.2e-7 rad through the Newton correction.)
+_DEFAULT_JOINTS_SHA256 = "fdb3491a3c22add6092bf4f2d9a5a6c30a4951ec70914955fca2aaf0f3ea29a0"
 
 
 def test_default_output_is_unchanged_by_the_new_options(demos):
