@@ -1333,7 +1333,7 @@ def gmr_floor(
             )
     if more_components is not None:
         k = as_int(more_components, "more_components", minimum=1)
-        more = session_claim(claim.seed, fs=demos.fs, n_components=k, check_obstacle=False).summary()
+        more = claim_summary(claim.seed, fs=demos.fs, n_components=k, check_obstacle=False)
         for name in ("weighted", "equal"):
             rows.append(
                 dict(
