@@ -32,33 +32,102 @@ __all__ = ["WeightedGMM", "gmr", "literal_responsibilities"]
 
 _INITS = ("kmeans", "quantile", "random")
 _LOG_2PI = np.log(2.0 * np.pi)
+#: Up to this many features the precision factors are computed column by column over all
+#: components at once: for small matrices LAPACK's per-call overhead dominates.
+_SMALL_D = 3
+#: E-step responsibilities below ``exp(_LOG_NEGLIGIBLE)`` ~ 3e-261 times the largest one (which is
+#: 1 after the shift) are set to 0 instead of being left to exp's underflow: they are far below
+#: the round-off of every sum they enter, and exp (and later arithmetic) is several times slower
+#: on arguments that underflow to subnormals or 0 -- a quarter of them on time-sliced {s, f} data.
+_LOG_NEGLIGIBLE = -600.0
+
+
+def _not_positive_definite() -> ValueError:
+    return ValueError("a covariance matrix is not positive definite; increase reg_covar")
+
+
+def _small_precision_cholesky(covariances: np.ndarray) -> np.ndarray:
+    """:func:`_precision_cholesky` by Cholesky-Banachiewicz and forward substitution, each entry
+    computed for all K matrices at once, (K, d, d) -> (K, d, d); reads the lower triangle, as
+    LAPACK does.  O(d^3) array operations: meant for d <= ``_SMALL_D``."""
+    d = covariances.shape[-1]
+    chol = np.zeros_like(covariances)
+    for j in range(d):
+        pivot = covariances[:, j, j].copy()
+        for m in range(j):
+            pivot -= chol[:, j, m] ** 2
+        if not (pivot > 0).all():  # also catches NaN, as LAPACK's potrf
+            raise _not_positive_definite()
+        chol[:, j, j] = np.sqrt(pivot)
+        for i in range(j + 1, d):
+            num = covariances[:, i, j].copy()
+            for m in range(j):
+                num -= chol[:, i, m] * chol[:, j, m]
+            chol[:, i, j] = num / chol[:, j, j]
+    inv_lower = np.zeros_like(covariances)  # L^{-1}, lower triangular
+    for j in range(d):
+        inv_lower[:, j, j] = 1.0 / chol[:, j, j]
+        for i in range(j + 1, d):
+            num = chol[:, i, j] * inv_lower[:, j, j]
+            for m in range(j + 1, i):
+                num += chol[:, i, m] * inv_lower[:, m, j]
+            inv_lower[:, i, j] = -num / chol[:, i, i]
+    return np.swapaxes(inv_lower, -1, -2)
 
 
 def _precision_cholesky(covariances: np.ndarray) -> np.ndarray:
-    """Upper-triangular ``P_k`` with ``P_k P_k^T = Sigma_k^{-1}`` (scikit-learn's convention)."""
+    """Upper-triangular ``P_k`` with ``P_k P_k^T = Sigma_k^{-1}`` (scikit-learn's convention), for
+    ``covariances`` of shape (K, d, d)."""
+    d = covariances.shape[-1]
+    if d <= _SMALL_D:
+        return _small_precision_cholesky(covariances)
     try:
         chol = np.linalg.cholesky(covariances)
     except np.linalg.LinAlgError:
-        raise ValueError("a covariance matrix is not positive definite; increase reg_covar") from None
-    d = covariances.shape[-1]
+        raise _not_positive_definite() from None
     eye = np.broadcast_to(np.eye(d), covariances.shape)
     inv_lower = np.linalg.solve(chol, eye)  # L^{-1}
     return np.swapaxes(inv_lower, -1, -2)
 
 
-def _log_gaussian(X: np.ndarray, means: np.ndarray, prec_chol: np.ndarray) -> np.ndarray:
-    """(n, K) log N(x_j; mu_k, Sigma_k) from the precision Cholesky factors."""
-    n, d = X.shape
+def _with_ones(X: np.ndarray) -> np.ndarray:
+    """(d + 1, n) transposed data with a last row of ones, the layout of the EM's products."""
+    Xt1 = np.empty((X.shape[1] + 1, X.shape[0]))
+    Xt1[:-1] = X.T
+    Xt1[-1] = 1.0
+    return Xt1
+
+
+def _log_joint(Xt1: np.ndarray, means: np.ndarray, prec_chol: np.ndarray, log_weights) -> np.ndarray:
+    """(K, n) ``log alpha_k + log N(x_j; mu_k, Sigma_k)`` from the precision Cholesky factors.
+
+    ``Xt1`` is the (d + 1, n) output of :func:`_with_ones`.  Components lie along the first axis so
+    that the reductions over them (log-sum-exp, M-step sums) run over contiguous rows: reducing the
+    short trailing axis of an (n, K) array is several times slower.
+    """
+    d, n = Xt1.shape[0] - 1, Xt1.shape[1]
     K = means.shape[0]
     log_det = np.log(np.diagonal(prec_chol, axis1=1, axis2=2)).sum(axis=1)  # = -1/2 log|Sigma|
-    # One (n, d) x (d, K d) product instead of K small ones.
-    P = np.transpose(prec_chol, (1, 0, 2)).reshape(d, K * d)
-    y = X @ P - np.einsum("kd,kde->ke", means, prec_chol).reshape(K * d)
+    # Row e K + k holds column e of P_k and -mu_k^T P_k[:, e]: y = (x - mu_k)^T P_k in one
+    # (K d, d + 1) x (d + 1, n) product instead of K small ones and a subtraction.
+    P = np.empty((d, K, d + 1))
+    P[:, :, :d] = np.transpose(prec_chol, (2, 0, 1))
+    P[:, :, d] = -np.einsum("kd,kde->ek", means, prec_chol)
+    y = P.reshape(d * K, d + 1) @ Xt1
     y *= y
-    maha = y[:, 0::d].copy()
-    for e in range(1, d):  # a strided add per feature beats a reduction over a length-d axis
-        maha += y[:, e::d]
-    return -0.5 * (d * _LOG_2PI + maha) + log_det
+    y = y.reshape(d, K, n)
+    maha = y[0]
+    for e in range(1, d):
+        maha += y[e]
+    maha *= -0.5
+    maha += (log_det + log_weights - 0.5 * d * _LOG_2PI)[:, None]
+    return maha
+
+
+def _log_gaussian(X: np.ndarray, means: np.ndarray, prec_chol: np.ndarray) -> np.ndarray:
+    """(n, K) log N(x_j; mu_k, Sigma_k) from the precision Cholesky factors."""
+    log_prob = _log_joint(_with_ones(X), means, prec_chol, np.zeros(means.shape[0]))
+    return np.ascontiguousarray(log_prob.T)
 
 
 def _power_of_two_scaled(w: np.ndarray) -> np.ndarray:
@@ -186,48 +255,66 @@ class WeightedGMM(DensityMixin, BaseEstimator):
 
     # -- EM steps ------------------------------------------------------------------------------
     @staticmethod
-    def _m_step(X, w, resp, reg_covar):
-        r = resp * w[:, None]
+    def _m_step(Xt1, r, w_mean, reg_covar):
+        """Weighted M-step, Eq. (10): ``Xt1`` (d + 1, n) from :func:`_with_ones`, ``r`` (K, n)
+        weighted responsibilities ``w_j g_jk``, ``w_mean`` the mean sample weight."""
+        sums = r @ Xt1.T  # (K, d + 1): sum_j r_jk x_j and, from the row of ones, sum_j r_jk
+        d = Xt1.shape[0] - 1
         # An empty component gets a finite mean; the guard scales with the weights, so that the
         # fit does not depend on their overall scale.
-        nk = r.sum(axis=0) + 10 * np.finfo(float).eps * w.mean()
-        means = (r.T @ X) / nk[:, None]
-        K, d = means.shape
+        nk = sums[:, d] + 10 * np.finfo(float).eps * w_mean
+        means = sums[:, :d] / nk[:, None]
+        K = means.shape[0]
+        # Centred per component, as scikit-learn (no cancellation far from 0), but over all
+        # components at once: one (K, n) array per feature, one row-wise dot per feature pair.
+        diff = np.empty((d,) + r.shape)
+        for a in range(d):
+            np.subtract(Xt1[a], means[:, a, None], out=diff[a])
+        weighted = np.empty_like(r)
         cov = np.empty((K, d, d))
-        for k in range(K):  # centred per component, as scikit-learn (no cancellation far from 0)
-            diff = X - means[k]
-            cov[k] = (r[:, k] * diff.T) @ diff / nk[k]
+        for a in range(d):
+            np.multiply(r, diff[a], out=weighted)
+            for b in range(a, d):
+                cov[:, a, b] = cov[:, b, a] = np.matmul(weighted[:, None, :], diff[b][:, :, None])[:, 0, 0]
+        cov /= nk[:, None, None]
         cov += reg_covar * np.eye(d)
         weights = nk / nk.sum()
         return weights, means, cov
 
-    def _e_step(self, X, w):
-        log_prob = _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
-        top = np.max(log_prob, axis=1, keepdims=True)
+    def _e_step(self, Xt1, w):
+        """E-step, Eq. (9): the weighted mean log-likelihood and the (K, n) weighted
+        responsibilities ``w_j g_jk`` (the M-step's input); ``Xt1`` (d + 1, n), ``w`` (n,)."""
+        log_resp = _log_joint(Xt1, self.means_, self.precisions_cholesky_, np.log(self.weights_))
+        top = log_resp.max(axis=0)
         top[~np.isfinite(top)] = 0.0
-        resp = np.exp(log_prob - top)
-        total = resp.sum(axis=1, keepdims=True)
-        resp /= total
-        log_norm = np.log(total[:, 0]) + top[:, 0]
+        log_resp -= top
+        resp = np.zeros_like(log_resp)
+        negligible = np.less_equal(log_resp, _LOG_NEGLIGIBLE)
+        np.exp(log_resp, out=resp, where=np.logical_not(negligible, out=negligible))
+        total = resp.sum(axis=0)
+        resp *= w / total
+        log_norm = np.log(total)
+        log_norm += top
         return float(np.dot(w, log_norm) / w.sum()), resp
 
     def _initial_resp(self, X, w, K, rng):
+        """(K, n) initial responsibilities (components along the first axis, as in the EM)."""
         n = X.shape[0]
         if self.init == "random":
             resp = rng.uniform(size=(n, K))
-            return resp / resp.sum(axis=1, keepdims=True)
+            resp /= resp.sum(axis=1, keepdims=True)
+            return np.ascontiguousarray(resp.T)
+        resp = np.zeros((K, n))
         if self.init == "quantile":
             order = np.argsort(X[:, 0], kind="stable")
             cum = np.cumsum(w[order]) / w.sum()
             labels = np.minimum((cum * K - 1e-12).astype(int), K - 1)
             labels = np.maximum(labels, 0)
-            resp = np.zeros((n, K))
-            resp[order, labels] = 1.0
+            resp[labels, order] = 1.0
             return resp
         km = KMeans(n_clusters=K, n_init=1, random_state=rng.integers(2**31 - 1))
         labels = km.fit(X, sample_weight=w).labels_
-        resp = np.zeros((n, K))
-        resp[np.arange(n), labels] = 1.0
+        resp[labels, np.arange(n)] = 1.0
         return resp
 
     def _set_fitted(self, weights, means, covariances):
@@ -257,17 +344,21 @@ class WeightedGMM(DensityMixin, BaseEstimator):
         if n_eff < K:
             raise ValueError(f"X has {n_eff} sample(s) with positive weight, fewer than n_components={K}")
         w = _power_of_two_scaled(w)
+        w_mean, reg_covar = w.mean(), params["reg_covar"]
+        Xt1 = _with_ones(X)
         if isinstance(self.init, dict):
             self._set_fitted(*self._check_init_dict(K, X.shape[1]))
         else:
             rng = np.random.default_rng(self.random_state)
-            self._set_fitted(*self._m_step(X, w, self._initial_resp(X, w, K, rng), params["reg_covar"]))
+            resp = self._initial_resp(X, w, K, rng)
+            resp *= w
+            self._set_fitted(*self._m_step(Xt1, resp, w_mean, reg_covar))
         lower_bound = -np.inf
         self.converged_ = False
         for n_iter in range(1, params["max_iter"] + 1):  # noqa: B007 (n_iter_ is read after the loop)
             prev = lower_bound
-            lower_bound, resp = self._e_step(X, w)
-            self._set_fitted(*self._m_step(X, w, resp, params["reg_covar"]))
+            lower_bound, resp = self._e_step(Xt1, w)
+            self._set_fitted(*self._m_step(Xt1, resp, w_mean, reg_covar))
             if abs(lower_bound - prev) < params["tol"]:
                 self.converged_ = True
                 break
@@ -353,13 +444,13 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     cond_cov = s_oo - gain @ np.swapaxes(s_oi, 1, 2)  # Eq. (12), sigma_k^2
     diff = x[None, :, :] - mu_i[:, None, :]  # (K, n, i)
     eta = mu_o[:, None, :] + np.einsum("koi,kni->kno", gain, diff)  # Eq. (12), eta_k
-    log_beta = _log_gaussian(x, mu_i, _precision_cholesky(s_ii)) + np.log(weights)  # (n, K)
-    beta = np.exp(log_beta - logsumexp(log_beta, axis=1, keepdims=True))
-    mean = np.einsum("nk,kno->no", beta, eta)
+    log_beta = _log_joint(_with_ones(x), mu_i, _precision_cholesky(s_ii), np.log(weights))  # (K, n)
+    beta = np.exp(log_beta - logsumexp(log_beta, axis=0))
+    mean = np.einsum("kn,kno->no", beta, eta)
     if covariance == "paper":
-        cov = np.einsum("nk,koq->noq", beta**2, cond_cov)
+        cov = np.einsum("kn,koq->noq", beta**2, cond_cov)
     else:
-        second = np.einsum("nk,koq->noq", beta, cond_cov) + np.einsum("nk,kno,knq->noq", beta, eta, eta)
+        second = np.einsum("kn,koq->noq", beta, cond_cov) + np.einsum("kn,kno,knq->noq", beta, eta, eta)
         cov = second - mean[:, :, None] * mean[:, None, :]
     return mean, cov
 
