@@ -272,3 +272,141 @@ def test_weight_scale_invariance(init):
         np.testing.assert_allclose(m.means_, ref.means_, rtol=1e-7, atol=1e-10)
         np.testing.assert_allclose(m.covariances_, ref.covariances_, rtol=1e-7, atol=1e-10)
         assert m.score(X, sample_weight=w * scale) == pytest.approx(ref.score(X, sample_weight=w))
+
+
+# -- the vectorised EM against a plain per-component reference ------------------------------------
+
+
+def reference_em(X, w, init, *, reg_covar, max_iter, tol):
+    """Weighted-likelihood EM written the straightforward way: one component at a time, log N from
+    each covariance's Cholesky factor, logsumexp over components.  ``init`` is "quantile" (time
+    slices of equal weight along the first feature) or a dict of initial parameters."""
+    from scipy.linalg import solve_triangular
+    from scipy.special import logsumexp
+
+    n, d = X.shape
+    guard = 10 * np.finfo(float).eps * w.mean()
+
+    def m_step(resp):
+        K = resp.shape[1]
+        nk, means, covs = np.empty(K), np.empty((K, d)), np.empty((K, d, d))
+        for k in range(K):
+            r = resp[:, k] * w
+            nk[k] = r.sum() + guard
+            means[k] = r @ X / nk[k]
+            diff = X - means[k]
+            covs[k] = (r[:, None] * diff).T @ diff / nk[k] + reg_covar * np.eye(d)
+        return nk / nk.sum(), means, covs
+
+    def e_step(weights, means, covs):
+        log_prob = np.empty((n, len(weights)))
+        for k in range(len(weights)):
+            chol = np.linalg.cholesky(covs[k])
+            z = solve_triangular(chol, (X - means[k]).T, lower=True, check_finite=False)
+            log_det = np.log(np.diag(chol)).sum()
+            log_prob[:, k] = np.log(weights[k]) - 0.5 * (d * np.log(2 * np.pi) + (z**2).sum(axis=0)) - log_det
+        log_norm = logsumexp(log_prob, axis=1)
+        return np.dot(w, log_norm) / w.sum(), np.exp(log_prob - log_norm[:, None])
+
+    if isinstance(init, dict):
+        params = (init["weights"] / init["weights"].sum(), init["means"], init["covariances"])
+    else:
+        K = init_K = init[1]
+        order = np.argsort(X[:, 0], kind="stable")
+        labels = np.clip((np.cumsum(w[order]) / w.sum() * K - 1e-12).astype(int), 0, init_K - 1)
+        resp = np.zeros((n, K))
+        resp[order, labels] = 1.0
+        params = m_step(resp)
+    lower_bound, converged = -np.inf, False
+    for n_iter in range(1, max_iter + 1):  # noqa: B007
+        prev = lower_bound
+        lower_bound, resp = e_step(*params)
+        params = m_step(resp)
+        if abs(lower_bound - prev) < tol:
+            converged = True
+            break
+    return params, n_iter, converged, lower_bound
+
+
+def clustered(d, seed, n_per=150, spacing=6.0):
+    """Four anisotropic clusters in d dimensions; ``spacing`` (in standard deviations) 40 leaves most
+    responsibilities below exp(-600), the E-step's negligible threshold."""
+    rng = np.random.default_rng(seed)
+    centres = rng.uniform(-1, 1, (4, d)) * spacing
+    scales = rng.uniform(0.3, 1.5, (4, d))
+    return np.concatenate([rng.normal(c, s, (n_per, d)) for c, s in zip(centres, scales, strict=True)])
+
+
+def assert_matches_reference(model, ref, rtol=1e-10):
+    (weights, means, covs), n_iter, converged, lower_bound = ref
+    assert model.n_iter_ == n_iter and model.converged_ == converged
+    for ours, theirs in ((model.weights_, weights), (model.means_, means), (model.covariances_, covs)):
+        assert np.max(np.abs(ours - theirs)) <= rtol * np.max(np.abs(theirs))
+    assert abs(model.lower_bound_ - lower_bound) <= rtol * abs(lower_bound)
+    expected_prec = np.swapaxes(np.linalg.inv(np.linalg.cholesky(covs)), -1, -2)
+    np.testing.assert_allclose(model.precisions_cholesky_, expected_prec, rtol=1e-8, atol=1e-10)
+
+
+@pytest.mark.parametrize("weighted", [False, True])
+@pytest.mark.parametrize("K", [1, 4, 16])
+@pytest.mark.parametrize("d", [1, 2, 3, 5])
+def test_em_equals_per_component_reference(d, K, weighted):
+    X = clustered(d, seed=10 * d + K)
+    w = np.random.default_rng(K).uniform(0.1, 1.0, len(X)) if weighted else np.ones(len(X))
+    kwargs = dict(reg_covar=1e-6, max_iter=150, tol=1e-7)
+    model = WeightedGMM(K, init="quantile", **kwargs).fit(X, sample_weight=w if weighted else None)
+    assert_matches_reference(model, reference_em(X, w, ("quantile", K), **kwargs))
+    init = initial_params(X, K, seed=d)
+    model = WeightedGMM(K, init=init, **kwargs).fit(X, sample_weight=w)
+    assert_matches_reference(model, reference_em(X, w, init, **kwargs))
+
+
+@pytest.mark.parametrize("d", [1, 2, 3, 5])
+def test_em_equals_reference_when_responsibilities_underflow(d):
+    # Clusters 40 standard deviations apart: most log-responsibilities are below -600 (set to 0
+    # by the fast E-step, left to exp's underflow by the reference).
+    X = clustered(d, seed=d, spacing=40.0)
+    w = np.random.default_rng(d).uniform(0.2, 0.9, len(X))
+    kwargs = dict(reg_covar=1e-6, max_iter=200, tol=1e-8)
+    model = WeightedGMM(8, init="quantile", **kwargs).fit(X, sample_weight=w)
+    ref = reference_em(X, w, ("quantile", 8), **kwargs)
+    assert_matches_reference(model, ref)
+
+
+def test_em_equals_reference_on_time_sliced_demonstrations():
+    # The shape of paper 1's fits: {s, f} rows of six weighted demonstrations, 16 components.
+    s = np.tile(np.exp(-np.linspace(0, 1, 500)), 6)
+    rng = np.random.default_rng(3)
+    f = np.sin(8 * s) * 1e3 + rng.normal(0, 50, s.size) + np.repeat(np.arange(6) * 20.0, 500)
+    X = np.column_stack([s, f])
+    w = np.repeat(PAPER_WEIGHTS, 500)
+    kwargs = dict(reg_covar=1e-6, max_iter=300, tol=1e-5)
+    model = WeightedGMM(16, init="quantile", **kwargs).fit(X, sample_weight=w)
+    assert model.n_iter_ > 10
+    assert_matches_reference(model, reference_em(X, w, ("quantile", 16), **kwargs))
+
+
+@pytest.mark.parametrize("d", [1, 2, 3, 5])
+def test_precision_cholesky_equals_numpy(d):
+    from repro.mixture import _precision_cholesky, _small_precision_cholesky
+
+    rng = np.random.default_rng(d)
+    A = rng.normal(size=(16, d, d))
+    covs = A @ np.swapaxes(A, 1, 2) + 1e-3 * np.eye(d)
+    expected = np.swapaxes(np.linalg.inv(np.linalg.cholesky(covs)), -1, -2)
+    for fn in (_precision_cholesky, _small_precision_cholesky):  # d = 5: numpy's path, and the loop
+        P = fn(covs)
+        np.testing.assert_allclose(P, expected, rtol=1e-9, atol=1e-12 * np.abs(expected).max())
+        if fn is _small_precision_cholesky:
+            assert np.all(np.tril(P, -1) == 0)
+        np.testing.assert_allclose(
+            P @ np.swapaxes(P, 1, 2) @ covs, np.broadcast_to(np.eye(d), covs.shape), atol=1e-8
+        )
+    bad = covs.copy()
+    bad[3] = -np.eye(d)  # not positive definite
+    for fn in (_precision_cholesky, _small_precision_cholesky):
+        with pytest.raises(ValueError, match="positive definite"):
+            fn(bad)
+    bad[3, 0, 0] = np.nan  # a NaN pivot fails the loop's check too (LAPACK's potrf may let it pass)
+    with pytest.raises(ValueError, match="positive definite"):
+        _small_precision_cholesky(bad)
