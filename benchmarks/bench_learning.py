@@ -4,6 +4,9 @@
   two-dimensional {s, f} points): time per EM iteration from the same initial parameters (both run
   the same number of iterations, tol = 0), goal <= sklearn's; plus one default fit of each for
   reference (our time-slice init vs sklearn's k-means init; iteration counts differ).
+* ``WeightedGMM.fit`` on paper 1's per-joint shape (6 x 500 {s, f} rows, K = 16) vs
+  ``GaussianMixture`` from the same initial parameters with the same tol: whole fits, which run the
+  same number of iterations (equal weights make the two EMs the same algorithm).
 * GMR of 2000 queries (``repro.mixture.gmr``) vs the ``gmr`` package's ``GMM.predict``.
 * DTW path of 7-D series of 2000 x 2400 samples (``repro.align.dtw``) vs dtaidistance's C path
   (``dtw_ndim.warping_path(use_c=True)``), which ours wraps (overhead: validation + path array).
@@ -22,12 +25,13 @@ from repro.mixture import WeightedGMM, gmr
 K = 16
 
 
-def _gmm_data():
+def _gmm_data(n_per_demo: int = 2000):
+    """Six demonstrations of ``n_per_demo`` {s, f} rows with paper 1's weights."""
     rng = np.random.default_rng(0)
-    s = np.tile(np.exp(-np.linspace(0, 1, 2000)), 6)
-    f = np.sin(8 * s) * 1e3 + rng.normal(0, 50, s.size) + np.repeat(np.arange(6) * 20.0, 2000)
+    s = np.tile(np.exp(-np.linspace(0, 1, n_per_demo)), 6)
+    f = np.sin(8 * s) * 1e3 + rng.normal(0, 50, s.size) + np.repeat(np.arange(6) * 20.0, n_per_demo)
     X = np.column_stack([s, f])
-    w = np.repeat([0.9, 0.8, 0.7, 0.4, 0.3, 0.2], 2000)
+    w = np.repeat([0.9, 0.8, 0.7, 0.4, 0.3, 0.2], n_per_demo)
     return X, w
 
 
@@ -38,6 +42,40 @@ def _interleaved(ours, peer, rounds: int) -> tuple[float, float]:
         for k, fn in enumerate((ours, peer)):
             best[k] = min(best[k], best_time(fn, repeat=1))
     return best[0], best[1]
+
+
+def _paper_shape_fit_row(GaussianMixture, ConvergenceWarning) -> dict:
+    """Whole fits on (3000, 2), K = 16, tol 1e-4, both EMs started from our time-slice initialisation."""
+    X, _ = _gmm_data(500)
+    w = np.ones(len(X))
+    start = WeightedGMM(K, init="quantile", max_iter=1).fit(X)
+    init = dict(weights=start.weights_, means=start.means_, covariances=start.covariances_)
+    ours = WeightedGMM(K, init=init, tol=1e-4)
+    peer = GaussianMixture(
+        K,
+        covariance_type="full",
+        tol=1e-4,
+        max_iter=ours.max_iter,
+        weights_init=init["weights"],
+        means_init=init["means"],
+        precisions_init=np.linalg.inv(init["covariances"]),
+    )
+
+    def sk_fit():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ConvergenceWarning)
+            peer.fit(X)
+
+    t_ours, t_peer = _interleaved(lambda: ours.fit(X, sample_weight=w), sk_fit, 5)
+    return row(
+        "WeightedGMM.fit, 3000 x 2 {s, f}, K=16, tol 1e-4",
+        t_ours,
+        peer="sklearn GaussianMixture, same start and tol",
+        peer_s=t_peer,
+        goal="<= sklearn per fit",
+        met=t_ours <= t_peer and ours.n_iter_ == peer.n_iter_,
+        note=f"iterations: ours {ours.n_iter_}, sklearn {peer.n_iter_}",
+    )
 
 
 def run() -> list[dict]:
@@ -98,6 +136,8 @@ def run() -> list[dict]:
             note=f"iterations: ours {ours_fit.n_iter_}, sklearn {sk.n_iter_}; different stopping rules",
         )
     )
+
+    rows.append(_paper_shape_fit_row(GaussianMixture, ConvergenceWarning))
 
     model = ours_fit
     q = np.linspace(X[:, 0].min(), 1.0, 2000)

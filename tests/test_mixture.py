@@ -311,9 +311,9 @@ def reference_em(X, w, init, *, reg_covar, max_iter, tol):
     if isinstance(init, dict):
         params = (init["weights"] / init["weights"].sum(), init["means"], init["covariances"])
     else:
-        K = init_K = init[1]
+        K = init[1]
         order = np.argsort(X[:, 0], kind="stable")
-        labels = np.clip((np.cumsum(w[order]) / w.sum() * K - 1e-12).astype(int), 0, init_K - 1)
+        labels = np.clip((np.cumsum(w[order]) / w.sum() * K - 1e-12).astype(int), 0, K - 1)
         resp = np.zeros((n, K))
         resp[order, labels] = 1.0
         params = m_step(resp)
