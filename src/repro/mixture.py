@@ -12,7 +12,9 @@ ordinary one (computed with log-sum-exp), the weights enter the M-step::
 With equal weights this is exactly scikit-learn's ``GaussianMixture`` (full covariances); integer
 weights equal duplicated rows and zero weights equal removed rows.  ``lower_bound_`` is the
 weighted mean log-likelihood ``sum_j w_j log p(x_j) / sum_j w_j`` of the parameters *before* the last
-M-step, as in scikit-learn.
+M-step, as in scikit-learn.  The EM works on (K, n) arrays (components along the first axis) and sets
+responsibilities below ``exp(-600)`` times a sample's largest one to 0 (exp would underflow to 0 or a
+subnormal there, slowly); the tests check it against a per-component reference EM to 1e-10.
 
 :func:`gmr` conditions the fitted mixture on input dimensions, Eq. (11)-(13), vectorised over queries.
 """
