@@ -386,27 +386,18 @@ def test_em_equals_reference_on_time_sliced_demonstrations():
     assert_matches_reference(model, reference_em(X, w, ("quantile", 16), **kwargs))
 
 
-@pytest.mark.parametrize("d", [1, 2, 3, 5])
-def test_precision_cholesky_equals_numpy(d):
-    from repro.mixture import _precision_cholesky, _small_precision_cholesky
+@pytest.mark.parametrize("d", [1, 2, 5])
+def test_precision_cholesky(d):
+    from repro.mixture import _precision_cholesky
 
     rng = np.random.default_rng(d)
     A = rng.normal(size=(16, d, d))
     covs = A @ np.swapaxes(A, 1, 2) + 1e-3 * np.eye(d)
-    expected = np.swapaxes(np.linalg.inv(np.linalg.cholesky(covs)), -1, -2)
-    for fn in (_precision_cholesky, _small_precision_cholesky):  # d = 5: numpy's path, and the loop
-        P = fn(covs)
-        np.testing.assert_allclose(P, expected, rtol=1e-9, atol=1e-12 * np.abs(expected).max())
-        if fn is _small_precision_cholesky:
-            assert np.all(np.tril(P, -1) == 0)
-        np.testing.assert_allclose(
-            P @ np.swapaxes(P, 1, 2) @ covs, np.broadcast_to(np.eye(d), covs.shape), atol=1e-8
-        )
-    bad = covs.copy()
-    bad[3] = -np.eye(d)  # not positive definite
-    for fn in (_precision_cholesky, _small_precision_cholesky):
-        with pytest.raises(ValueError, match="positive definite"):
-            fn(bad)
-    bad[3, 0, 0] = np.nan  # a NaN pivot fails the loop's check too (LAPACK's potrf may let it pass)
+    P = _precision_cholesky(covs)
+    np.testing.assert_allclose(np.tril(P, -1), 0.0, atol=1e-12 * np.abs(P).max())
+    np.testing.assert_allclose(
+        P @ np.swapaxes(P, 1, 2) @ covs, np.broadcast_to(np.eye(d), covs.shape), atol=1e-8
+    )
+    covs[3] = -np.eye(d)
     with pytest.raises(ValueError, match="positive definite"):
-        _small_precision_cholesky(bad)
+        _precision_cholesky(covs)

@@ -34,9 +34,6 @@ __all__ = ["WeightedGMM", "gmr", "literal_responsibilities"]
 
 _INITS = ("kmeans", "quantile", "random")
 _LOG_2PI = np.log(2.0 * np.pi)
-#: Up to this many features the precision factors are computed column by column over all
-#: components at once: for small matrices LAPACK's per-call overhead dominates.
-_SMALL_D = 3
 #: E-step responsibilities below ``exp(_LOG_NEGLIGIBLE)`` ~ 3e-261 times the largest one (which is
 #: 1 after the shift) are set to 0 instead of being left to exp's underflow: they are far below
 #: the round-off of every sum they enter, and exp (and later arithmetic) is several times slower
@@ -44,49 +41,13 @@ _SMALL_D = 3
 _LOG_NEGLIGIBLE = -600.0
 
 
-def _not_positive_definite() -> ValueError:
-    return ValueError("a covariance matrix is not positive definite; increase reg_covar")
-
-
-def _small_precision_cholesky(covariances: np.ndarray) -> np.ndarray:
-    """:func:`_precision_cholesky` by Cholesky-Banachiewicz and forward substitution, each entry
-    computed for all K matrices at once, (K, d, d) -> (K, d, d); reads the lower triangle, as
-    LAPACK does.  O(d^3) array operations: meant for d <= ``_SMALL_D``."""
-    d = covariances.shape[-1]
-    chol = np.zeros_like(covariances)
-    for j in range(d):
-        pivot = covariances[:, j, j].copy()
-        for m in range(j):
-            pivot -= chol[:, j, m] ** 2
-        if not (pivot > 0).all():  # also catches NaN, as LAPACK's potrf
-            raise _not_positive_definite()
-        chol[:, j, j] = np.sqrt(pivot)
-        for i in range(j + 1, d):
-            num = covariances[:, i, j].copy()
-            for m in range(j):
-                num -= chol[:, i, m] * chol[:, j, m]
-            chol[:, i, j] = num / chol[:, j, j]
-    inv_lower = np.zeros_like(covariances)  # L^{-1}, lower triangular
-    for j in range(d):
-        inv_lower[:, j, j] = 1.0 / chol[:, j, j]
-        for i in range(j + 1, d):
-            num = chol[:, i, j] * inv_lower[:, j, j]
-            for m in range(j + 1, i):
-                num += chol[:, i, m] * inv_lower[:, m, j]
-            inv_lower[:, i, j] = -num / chol[:, i, i]
-    return np.swapaxes(inv_lower, -1, -2)
-
-
 def _precision_cholesky(covariances: np.ndarray) -> np.ndarray:
-    """Upper-triangular ``P_k`` with ``P_k P_k^T = Sigma_k^{-1}`` (scikit-learn's convention), for
-    ``covariances`` of shape (K, d, d)."""
-    d = covariances.shape[-1]
-    if d <= _SMALL_D:
-        return _small_precision_cholesky(covariances)
+    """Upper-triangular ``P_k`` with ``P_k P_k^T = Sigma_k^{-1}`` (scikit-learn's convention)."""
     try:
         chol = np.linalg.cholesky(covariances)
     except np.linalg.LinAlgError:
-        raise _not_positive_definite() from None
+        raise ValueError("a covariance matrix is not positive definite; increase reg_covar") from None
+    d = covariances.shape[-1]
     eye = np.broadcast_to(np.eye(d), covariances.shape)
     inv_lower = np.linalg.solve(chol, eye)  # L^{-1}
     return np.swapaxes(inv_lower, -1, -2)
