@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import ast
 import contextlib
+import functools
 import hashlib
 import importlib
 import importlib.util
@@ -67,6 +68,13 @@ def _module_file(name: str) -> Path | None:
 
 def _imported_names(path: Path, module: str) -> set[str]:
     """Every module name an ``import`` in ``path`` may refer to (relative ones resolved)."""
+    st = path.stat()
+    # Parsing is the cost of a cache key; a file that changed (time or size) is parsed again.
+    return set(_parsed_imports(path, module, st.st_mtime_ns, st.st_size))
+
+
+@functools.lru_cache(maxsize=512)
+def _parsed_imports(path: Path, module: str, mtime_ns: int, size: int) -> frozenset[str]:
     is_package = path.name == "__init__.py"
     parts = module.split(".") if is_package else module.split(".")[:-1]
     names: set[str] = set()
@@ -83,7 +91,7 @@ def _imported_names(path: Path, module: str) -> set[str]:
     for name in list(names):
         pieces = name.split(".")
         names.update(".".join(pieces[:i]) for i in range(1, len(pieces)))
-    return names
+    return frozenset(names)
 
 
 def source_files(fn: Callable) -> list[Path]:

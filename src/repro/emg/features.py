@@ -23,6 +23,7 @@ Arrays are shaped (samples,) or (samples, channels); the sampling rate ``fs`` (H
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -87,12 +88,14 @@ def band_limits(fs, edges=(10.0, 50.0)) -> list[tuple[float, float]]:
     return [(bounds[i], bounds[i + 1]) for i in range(len(bounds) - 1)]
 
 
-def _band_filters(fs: float, edges: tuple[float, ...], order: int) -> list[np.ndarray]:
+@lru_cache(maxsize=64)
+def _band_filters(fs: float, edges: tuple[float, ...], order: int) -> tuple[np.ndarray, ...]:
+    # Designed once per (rate, edges, order): a session filters 30 trials with the same bank.
     sos = [signal.butter(order, edges[0], btype="lowpass", fs=fs, output="sos")]
     for lo, hi in zip(edges, edges[1:]):
         sos.append(signal.butter(order, [lo, hi], btype="bandpass", fs=fs, output="sos"))
     sos.append(signal.butter(order, edges[-1], btype="highpass", fs=fs, output="sos"))
-    return sos
+    return tuple(sos)  # shared between calls: callers only read them
 
 
 def _padlen(sos: np.ndarray) -> int:
