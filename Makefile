@@ -29,10 +29,9 @@ DATA_SRC := $(shell find data -type f -not -path 'data/synthetic/*' 2>/dev/null)
 # Slowest first, so that under -j2 the longest notebook does not start last: the durations that
 # run_notebooks.py measured last time ($(NBDIR)/<stem>.seconds), else this guess for a fresh clone
 # (the 20-seed sweep of paper 1's Fig. 10, then the longest closed-loop runs), then the rest.
-SLOW_GUESS := fatigue_learning_fig10_pen_path arbitration_app02_fatigue_long \
-	arbitration_app03_high_manipulability_long arbitration_app01_manipulability_long \
-	arbitration_fig09_fatigue_experiment arbitration_app07_force_feedback \
-	arbitration_fig10_multi_metric_experiment
+SLOW_GUESS := fatigue_learning_fig10_pen_path arbitration_app08_fatigue_adaptation \
+	arbitration_app02_fatigue_long arbitration_app07_force_feedback \
+	arbitration_app01_manipulability_long arbitration_app03_high_manipulability_long
 MEASURED := $(shell for f in $(NBDIR)/*.seconds; do [ -f "$$f" ] && printf '%s %s\n' "$$(cat "$$f")" \
 	"$$(basename "$$f" .seconds)"; done 2>/dev/null | sort -rn | cut -d' ' -f2)
 uniq = $(if $1,$(firstword $1) $(call uniq,$(filter-out $(firstword $1),$1)))
@@ -91,9 +90,15 @@ $(FIGDIR)/%.csv $(FIGDIR)/%.pdf $(NBDIR)/%.ipynb: notebooks/%.ipynb notebooks/%.
 # start after it, so that under -j2 the two never compute it at the same time.  Order-only: the
 # reader is not rebuilt when the producer is; `make figures/<reader>.png` on a fresh clone builds
 # the producer first.  reader:producer pairs (the run they share):
+# (a shorter closed-loop run is read as the start of a longer one of the same experiment:
+# repro.experiments.arbitration.figure_run)
 SHARED_RUNS := fatigue_learning_fig09_joints:fatigue_learning_fig08_wgmm \
 	arbitration_fig09_fatigue_experiment:arbitration_app02_fatigue_long \
-	arbitration_fig10_multi_metric_experiment:arbitration_app07_force_feedback
+	arbitration_fig10_multi_metric_experiment:arbitration_app07_force_feedback \
+	arbitration_fig01_task:arbitration_app07_force_feedback \
+	arbitration_app03_high_manipulability_long:arbitration_app08_fatigue_adaptation \
+	arbitration_fig11_high_manipulability:arbitration_app08_fatigue_adaptation \
+	arbitration_fig08_manipulability_experiment:arbitration_app01_manipulability_long
 $(foreach pair,$(SHARED_RUNS),$(eval $(FIGDIR)/$(firstword $(subst :, ,$(pair))).csv: | \
 	$(FIGDIR)/$(lastword $(subst :, ,$(pair))).csv))
 

@@ -189,3 +189,57 @@ def test_figure_run_is_cached_and_equal_to_a_fresh_run(tmp_path, monkeypatch):
         pd.testing.assert_frame_equal(getattr(first, frame), getattr(fresh, frame))
     other = figure_run(config, seed=1)
     assert not other.emg.equals(first.emg), "another seed must not read the same entry"
+
+
+def _frames_equal(a, b) -> None:
+    import pandas as pd
+
+    for frame in ("control", "frames", "emg"):
+        pd.testing.assert_frame_equal(
+            getattr(a, frame).reset_index(drop=True),
+            getattr(b, frame).reset_index(drop=True),
+            check_exact=True,
+        )
+
+
+@pytest.mark.parametrize("name", ["high_manipulability", "fatigue", "manipulability"])
+def test_a_run_is_the_start_of_a_longer_run_number_for_number(name):
+    """The loop is causal and its open-loop streams are drawn on a fixed horizon, so the first
+    30 s of a 34 s run are the 30 s run exactly (every column of control, frames and emg)."""
+    from repro.experiments.arbitration import figure_config
+    from repro.experiments.closed_loop import SHARED_FROM_S, run_experiment
+
+    config = figure_config(name)
+    short = run_experiment(config.replace(duration_s=SHARED_FROM_S), seed=2)
+    longer = run_experiment(config.replace(duration_s=SHARED_FROM_S + 4.0), seed=2)
+    head = longer.first(SHARED_FROM_S)
+    assert head.config == short.config
+    _frames_equal(head, short)
+    with pytest.raises(ValueError, match="longer than the run"):
+        short.first(SHARED_FROM_S + 1.0)
+    with pytest.raises(ValueError, match="SHARED_FROM_S"):
+        longer.first(SHARED_FROM_S - 1.0)
+
+
+def test_figure_run_reads_a_shorter_run_from_a_longer_cached_one(tmp_path, monkeypatch):
+    """figure_run(D) after figure_run(D + 4) reads the longer entry (no new simulation) and gives
+    the uncached D-second run; fsm=None and the defaults spelled out share it."""
+    import repro.sim.iiwa
+    from repro.experiments.arbitration import figure_config, figure_run
+    from repro.experiments.closed_loop import SHARED_FROM_S
+
+    monkeypatch.setenv("REPRO_CACHE", str(tmp_path))
+    config = figure_config("high_manipulability")
+    figure_run(config.replace(duration_s=SHARED_FROM_S + 4.0), seed=1)
+    fresh = figure_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
+    # a simulation would need a scene: none may be made from here on
+    monkeypatch.setattr(repro.sim.iiwa, "IiwaScene", None)
+    defaults = dict(low=0.3, high=0.7, dwell_s=5.0, transition_s=5.0)
+    for fsm in (None, defaults):
+        shared = figure_run(config.replace(duration_s=SHARED_FROM_S), seed=1, fsm=fsm)
+        _frames_equal(shared, fresh)
+        assert shared.config.duration_s == SHARED_FROM_S
+    with pytest.raises(TypeError):  # the spy works: an uncached run needs the scene
+        figure_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
+    with pytest.raises(TypeError, match="fsm"):
+        figure_run(config, fsm=[0.3, 0.7])

@@ -16,8 +16,10 @@ another CPU: see below), beyond that, or missing, or not listed, it fails.  A PN
 warns, with the largest pixel difference against the committed PNG.
 
 Why bytes alone cannot decide: numpy's OpenBLAS picks a kernel for the CPU it runs on (SandyBridge,
-Haswell, SkylakeX, ...); they round differently in the last bit, and a closed-loop simulation feeds
-those bits back, so the same code on two machines writes sidecars that differ in the 10th digit.
+Haswell, SkylakeX, ...) and numpy dispatches some of its own loops on the CPU's features; they can
+round differently in the last bit.  The closed loop, which would feed such bits back through the
+physics, computes its products without BLAS (tested under another kernel), so on one machine a
+rebuild is byte-identical; another CPU may still move a last digit of the vectorised steps.
 """
 
 from __future__ import annotations
@@ -213,7 +215,10 @@ def verify(new: Path, reference: Path, stems: list[str] | None = None) -> int:
     for line in warnings:
         print(f"warning: {line}")
     if warnings:
-        print(f"warning: last-digit and rendering differences come from the CPU's BLAS kernel; {blas_note()}")
+        print(
+            "warning: last-digit and rendering differences come from the CPU (BLAS kernel, numpy's "
+            f"dispatched loops); {blas_note()}"
+        )
     for line in errors:
         print(f"error:   {line}")
     matched = sum(have.get(n) == d for n, d in want.items())

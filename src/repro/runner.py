@@ -40,7 +40,16 @@ from tqdm import tqdm
 
 from repro import paths
 
-__all__ = ["cache_dir", "memory", "source_files", "source_hash", "cached", "resolve_jobs", "sweep"]
+__all__ = [
+    "cache_dir",
+    "memory",
+    "source_files",
+    "source_hash",
+    "cached",
+    "is_cached",
+    "resolve_jobs",
+    "sweep",
+]
 
 _DIGEST = "repro.sha256"
 
@@ -195,6 +204,15 @@ def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), locat
     value, _ = mf.call(*key)
     (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
     return value
+
+
+def is_cached(
+    fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), location=None, **kwargs
+) -> bool:
+    """Whether :func:`cached` with these arguments would read an intact stored entry (compute nothing)."""
+    mf = memory(location).cache(_call)
+    key = (_target(fn), source_hash(fn, sources), tuple(args), dict(kwargs))
+    return bool(mf.check_call_in_cache(*key)) and _intact(_entry(mf, key))
 
 
 class _WarnHandler(logging.Handler):

@@ -9,14 +9,18 @@ themselves are in :mod:`repro.plotting.arbitration`.
 from __future__ import annotations
 
 import dataclasses
+import json
+import os
 
 import numpy as np
 import pandas as pd
 
 from repro._checks import as_positive_float
+from repro.arbitration import Arbiter
 from repro.experiments.claims import Claim
 from repro.experiments.closed_loop import (
     HIGH_ASSISTANCE,
+    SHARED_FROM_S,
     ClosedLoopResult,
     ExperimentConfig,
     experiment,
@@ -135,16 +139,77 @@ def figure_run(
     With ``cache`` (the default) the run is computed once per configuration, seed and FSM setting
     and stored under ``build/cache/`` (:func:`repro.runner.cached`, keyed also by the source of
     the library code it runs), so figures drawing the same run (Fig. 10 and App. Fig. 7; Fig. 9
-    and App. Fig. 2's R = 0.1) share it.  The stored ``timing`` is the one of the run that made it.
+    and App. Fig. 2's R = 0.1) share it.  A run of at least
+    :data:`~repro.experiments.closed_loop.SHARED_FROM_S` s is also read from a stored *longer* run
+    of the same experiment, seed and FSM setting, as its first ``duration_s`` s (the same numbers:
+    :meth:`ClosedLoopResult.first`): Fig. 11 (180 s) and App. Fig. 3's R = 0.5 (300 s) are the
+    start of App. Fig. 8's 360 s run.  The stored ``timing`` is the one of the run that made it
+    (scaled to the part read).
     """
     if not isinstance(config, ExperimentConfig):
         raise TypeError(f"config must be an ExperimentConfig, got {type(config).__name__}")
-    arbiter_kwargs = dict(fsm or {})
+    arbiter_kwargs = _fsm_settings(fsm)
     if not cache:
         return run_experiment(config, seed=seed, arbiter_kwargs=arbiter_kwargs)
-    from repro.runner import cached  # noqa: PLC0415 (joblib only when a figure runs)
+    from repro.runner import cached, is_cached  # noqa: PLC0415 (joblib only when a figure runs)
 
-    return cached(run_experiment, config, seed=seed, arbiter_kwargs=arbiter_kwargs)
+    run = dict(seed=seed, arbiter_kwargs=arbiter_kwargs)
+    if config.duration_s < SHARED_FROM_S:
+        return cached(run_experiment, config, **run)
+    family = _RunFamily(config, run)
+    for longer in family.durations():  # the shortest stored run that covers this one
+        if longer >= config.duration_s and is_cached(
+            run_experiment, config.replace(duration_s=longer), **run
+        ):
+            result = cached(run_experiment, config.replace(duration_s=longer), **run)
+            return result if longer == config.duration_s else result.first(config.duration_s)
+    result = cached(run_experiment, config, **run)
+    family.add(config.duration_s)
+    return result
+
+
+def _fsm_settings(fsm) -> dict:
+    """The FSM's ``low``, ``high``, ``dwell_s``, ``transition_s`` with the paper's defaults filled
+    in, so that ``fsm=None`` and the defaults spelled out are the same run (one cache entry)."""
+    import inspect  # noqa: PLC0415
+
+    if fsm is not None and not isinstance(fsm, dict):
+        raise TypeError(f"fsm must be a dict of Arbiter settings or None, got {type(fsm).__name__}")
+    defaults = {
+        name: par.default
+        for name, par in inspect.signature(Arbiter).parameters.items()
+        if name in ("low", "high", "dwell_s", "transition_s")
+    }
+    return {**defaults, **(fsm or {})}
+
+
+class _RunFamily:
+    """The durations stored in the cache for one experiment, seed and FSM setting (everything but
+    the duration): a small JSON index beside the joblib entries, so that a shorter run is read as
+    the start of a longer one (:meth:`ClosedLoopResult.first`).  A lost or stale index only costs
+    a recomputation: every entry it names is checked with :func:`repro.runner.is_cached`."""
+
+    def __init__(self, config: ExperimentConfig, run: dict):
+        import joblib  # noqa: PLC0415
+
+        from repro.runner import cache_dir, source_hash  # noqa: PLC0415
+
+        fields = dataclasses.asdict(config)
+        fields.pop("duration_s")
+        key = joblib.hash((fields, run, source_hash(run_experiment)))
+        self.path = cache_dir() / "run_families" / f"{key}.json"
+
+    def durations(self) -> list[float]:
+        try:
+            return sorted(float(d) for d in json.loads(self.path.read_text())["durations_s"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return []
+
+    def add(self, duration_s: float) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = self.path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(json.dumps({"durations_s": sorted({*self.durations(), float(duration_s)})}))
+        os.replace(tmp, self.path)  # atomic: a reader sees the old or the new index, never half
 
 
 def run_summary(result: ClosedLoopResult) -> str:

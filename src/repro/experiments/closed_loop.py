@@ -69,12 +69,23 @@ __all__ = [
     "steady_states",
     "lift_schedule",
     "HIGH_ASSISTANCE",
+    "OPEN_LOOP_HORIZON_S",
+    "SHARED_FROM_S",
     "share_activation",
     "calibrated_threshold",
 ]
 
 #: The FSM's maximum-assistance level (Sec. II-A): the robot takes 90 % of the force.
 HIGH_ASSISTANCE = 0.9
+
+#: Runs of at least :data:`SHARED_FROM_S` s draw their open-loop streams (skeleton, EMG carrier)
+#: on a horizon of at least :data:`OPEN_LOOP_HORIZON_S` s and cut them to the run.  The loop is
+#: causal, so such a run's first T seconds are then the T-second run number for number (a 180 s
+#: run is the first 180 s of a 360 s one): runs of one experiment that differ only in duration can
+#: share one simulation (:meth:`ClosedLoopResult.first`).  Shorter runs (quick runs, tests) draw
+#: only what they use.
+OPEN_LOOP_HORIZON_S = 600.0
+SHARED_FROM_S = 30.0
 
 
 @dataclass(frozen=True)
@@ -466,6 +477,35 @@ class ClosedLoopResult:
         """Simulated seconds per wall-clock second of the loop."""
         return self.config.duration_s / self.timing["total"]
 
+    def first(self, duration_s: float) -> ClosedLoopResult:
+        """The first ``duration_s`` s of this run: the run of that duration (same configuration
+        otherwise), number for number, when both last at least :data:`SHARED_FROM_S` s.
+
+        ``timing`` is this run's, scaled by the share of its control periods kept.
+        """
+        duration_s = as_positive_float(duration_s, "duration_s")
+        c = self.config
+        if duration_s > c.duration_s:
+            raise ValueError(f"duration_s={duration_s:g} s is longer than the run ({c.duration_s:g} s)")
+        if duration_s < SHARED_FROM_S:
+            raise ValueError(
+                f"duration_s={duration_s:g} s: runs shorter than SHARED_FROM_S={SHARED_FROM_S:g} s "
+                "draw their own open-loop streams and are not a part of a longer run"
+            )
+        short = c.replace(duration_s=duration_s)
+        n_ticks, n_frames, _, emg_block = _clocks(short)
+        n_emg = n_frames * emg_block if c.muscle is not None else 0
+        share = n_ticks / max(len(self.control), 1)
+        return ClosedLoopResult(
+            config=short,
+            seed=self.seed,
+            control=self.control.iloc[:n_ticks].copy(),
+            frames=self.frames.iloc[:n_frames].copy(),
+            emg=self.emg.iloc[:n_emg].copy(),
+            timing={k: v * share for k, v in self.timing.items()},
+            seeds=dict(self.seeds),
+        )
+
 
 class ControlSample(NamedTuple):
     """One control period's numbers (SI units; m and f NaN when not measured)."""
@@ -539,16 +579,17 @@ def _plan(c: ExperimentConfig, seed_skeleton: int, seed_emg: int) -> _Plan:
     """Clocks and the open-loop streams of a run (skeleton, manipulability, EMG carrier)."""
     from repro.synthetic import human  # noqa: PLC0415
 
-    frame_every = int(round(c.physics_hz / c.skeleton_hz))
-    emg_block = int(round(c.emg_hz / c.skeleton_hz))
-    n_ticks = int(round(c.duration_s * c.control_hz))
-    n_frames = n_ticks * c.substeps // frame_every
+    n_ticks, n_frames, frame_every, emg_block = _clocks(c)
     if n_frames < 2:
         raise ValueError(
             f"duration_s={c.duration_s:g} s is too short: it must cover at least two skeleton "
             f"frames ({2 / c.skeleton_hz:.3g} s)"
         )
-    frames = _skeleton_frames(c, n_frames, seed_skeleton)
+    # Streams drawn on the shared horizon and cut: see OPEN_LOOP_HORIZON_S.
+    drawn = n_frames
+    if c.duration_s >= SHARED_FROM_S:
+        drawn = max(n_frames, _clocks(c.replace(duration_s=OPEN_LOOP_HORIZON_S))[1])
+    frames = _skeleton_frames(c, drawn, seed_skeleton).iloc[:n_frames].reset_index(drop=True)
     tick_t = np.arange(n_ticks) / c.control_hz
     mvc = t_end = carrier = None
     if c.muscle is not None:
@@ -559,8 +600,8 @@ def _plan(c: ExperimentConfig, seed_skeleton: int, seed_emg: int) -> _Plan:
         # once (activation 1, MVC 1) and modulate it online by the closed-loop activation, which
         # gives exactly synthesize_emg(activation_true, mvc=mvc, seed=...) (tested).
         carrier = human.synthesize_emg(
-            np.ones(n_frames * emg_block), c.emg_hz, muscle.name, mvc=1.0, seed=seed_emg
-        ).emg
+            np.ones(drawn * emg_block), c.emg_hz, muscle.name, mvc=1.0, seed=seed_emg
+        ).emg[: n_frames * emg_block]
     return _Plan(
         config=c,
         n_ticks=n_ticks,
@@ -580,6 +621,14 @@ def _plan(c: ExperimentConfig, seed_skeleton: int, seed_emg: int) -> _Plan:
         t_end_s=t_end,
         seeds={"skeleton": seed_skeleton, "emg": seed_emg},
     )
+
+
+def _clocks(c: ExperimentConfig) -> tuple[int, int, int, int]:
+    """(control periods, skeleton frames, physics steps per frame, EMG samples per frame) of a run."""
+    frame_every = int(round(c.physics_hz / c.skeleton_hz))
+    emg_block = int(round(c.emg_hz / c.skeleton_hz))
+    n_ticks = int(round(c.duration_s * c.control_hz))
+    return n_ticks, n_ticks * c.substeps // frame_every, frame_every, emg_block
 
 
 def _skeleton_frames(c: ExperimentConfig, n_frames: int, seed: int) -> pd.DataFrame:
