@@ -130,6 +130,9 @@ def execute(
             # No cwd: notebooks resolve their folders from the package (repro.paths), so the
             # build runs them from wherever make runs, as a user's papermill call would.
             progress_bar=False,
+            # Written once at the end (also when a cell fails), not after every cell: each write
+            # validates and serialises the whole notebook, about 0.5 s of CPU per notebook.
+            request_save_on_cell_execute=False,
             # A cell that never ends fails the run instead of blocking the build for ever.
             execution_timeout=CELL_TIMEOUT_S,
             log_output=log_output,
