@@ -205,8 +205,10 @@ class CartesianImpedanceController:
     height : reference height at a = 0 (Eq. 4), m; default the scene's surface height.
     depth : reference depth at a = 1, m (Eq. 4: 0.2).
 
-    After each :meth:`command`, ``last`` holds the numbers of that control period (TCP position,
-    reference, wrench, torques, null-space torque) for logging.  Torques are clipped to the robot's
+    After each :meth:`command`, ``last`` holds the numbers of that control period for logging:
+    ``x``, ``x_ref`` (3-tuples, m), ``wrench`` (6 floats), ``tau`` (the returned (7,) array),
+    ``twist``, ``tau_null`` and ``null_vector`` (lists of floats; ``null_vector`` None at a
+    singular Jacobian).  Torques are clipped to the robot's
     limits; the null-space spring pulls towards the scene's start pose ``q_home``; the orientation
     reference is the scene's tool-down quaternion.
     """
@@ -236,6 +238,12 @@ class CartesianImpedanceController:
         self._n_at = None
         self._k = gains.stiffness.tolist()
         self._d = gains.damping.tolist()
+        # The per-period calls on the scene's own joint state (already checked for finiteness in
+        # command): a scene may offer list-returning, unchecked versions (IiwaScene does).
+        jacobian = getattr(scene, "_jacobian_rows", None)
+        self._rows = jacobian if jacobian is not None else (lambda q: scene.jacobian(q).tolist())
+        bias = getattr(scene, "_bias_torques", None)
+        self._bias = bias if bias is not None else scene.inverse_dynamics
         self.last: dict = {}
 
     def robot_force(self, a: float) -> float:
@@ -252,10 +260,11 @@ class CartesianImpedanceController:
         """
         if type(a) is not float or not 0.0 <= a <= 1.0:  # a float in range: the per-period fast path
             a = as_unit_interval(a, "a")
-        scene = self.scene
-        q, qd = scene.joint_state()
-        rows = scene.jacobian(q).tolist()
-        x, quat = scene.tcp_pose()
+        q, qd = self.scene.joint_state()
+        if not math.isfinite(sum(q) + sum(qd)):
+            raise ValueError("the scene's joint state is not finite (the simulation diverged)")
+        rows = self._rows(q)
+        x, quat = self.scene.tcp_pose()
         # Products on plain floats in a fixed order (not BLAS): the run is then the same number for
         # number on every machine, whatever kernel OpenBLAS picks for the CPU.
         q0, q1, q2, q3, q4, q5, q6 = qd
@@ -270,7 +279,7 @@ class CartesianImpedanceController:
             w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 for c0, c1, c2, c3, c4, c5 in zip(*rows)
         ]
         tau_null = self._null_torque(q, qd, rows)
-        bias = scene.inverse_dynamics(q, qd)
+        bias = self._bias(q, qd)
         tau = np.array(
             [
                 min(max(t1 + t2 + t3, -lim), lim)
@@ -278,8 +287,8 @@ class CartesianImpedanceController:
             ]
         )
         self.last = {
-            "x": np.array(x),
-            "x_ref": np.array(x_ref),
+            "x": x,
+            "x_ref": x_ref,
             "wrench": wrench,
             "tau": tau,
             "twist": twist,

@@ -390,6 +390,19 @@ class IiwaScene(OwnsClient):
         )
         return np.array(lin + ang)
 
+    def _jacobian_rows(self, q) -> tuple:
+        """:meth:`jacobian` as six tuples of seven floats, for ``q`` the engine's own joint positions.
+
+        The controller's per-period path: ``q`` comes from :meth:`joint_state` (a list of the
+        engine's floats), so it is not re-checked, and the rows are not turned into an array and
+        back (the same numbers as ``jacobian(q).tolist()``).
+        """
+        zeros = self._zeros
+        lin, ang = p.calculateJacobian(
+            self.robot, self.tool_link, self._tcp_local, q, zeros, zeros, physicsClientId=self.client
+        )
+        return lin + ang
+
     def mass_matrix(self, q) -> np.ndarray:
         """(7, 7) joint-space inertia matrix, kg m^2."""
         return np.asarray(
@@ -405,6 +418,11 @@ class IiwaScene(OwnsClient):
         return p.calculateInverseDynamics(
             self.robot, check_vector(q, n, "q"), check_vector(qd, n, "qd"), qdd, physicsClientId=self.client
         )
+
+    def _bias_torques(self, q, qd) -> tuple:
+        """:meth:`inverse_dynamics` at zero acceleration (gravity plus Coriolis, N m) for the engine's
+        own joint state ``q``, ``qd`` (lists from :meth:`joint_state`, so not re-checked)."""
+        return p.calculateInverseDynamics(self.robot, q, qd, self._zeros, physicsClientId=self.client)
 
     def inverse_kinematics(
         self, tcp_position, orientation=TCP_DOWN_QUATERNION, iterations: int = 20
