@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -234,6 +235,7 @@ class CartesianImpedanceController:
         self.torque_limits = np.asarray(scene.description.torque_limits, dtype=float)
         self._q_null_list = self.q_null.tolist()
         self._limits_list = self.torque_limits.tolist()
+        self._neg_limits = [-v for v in self._limits_list]
         self._n = None
         self._n_at = None
         self._k = gains.stiffness.tolist()
@@ -275,17 +277,14 @@ class CartesianImpedanceController:
         x_ref = (REFERENCE_XY[0], REFERENCE_XY[1], self.height - self.depth * a)
         wrench = _wrench(self._k, self._d, x, x_ref, twist, _quaternion_error(self.q_ref, quat))
         w0, w1, w2, w3, w4, w5 = wrench
-        tau_task = [
-            w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 for c0, c1, c2, c3, c4, c5 in zip(*rows)
-        ]
         tau_null = self._null_torque(q, qd, rows)
-        bias = self._bias(q, qd)
-        tau = np.array(
-            [
-                min(max(t1 + t2 + t3, -lim), lim)
-                for t1, t2, t3, lim in zip(tau_task, tau_null, bias, self._limits_list)
-            ]
-        )
+        # J^T F + N tau_null + h, column by column of J, summed left to right
+        tau = [
+            w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 + tn + h
+            for c0, c1, c2, c3, c4, c5, tn, h in zip(*rows, tau_null, self._bias(q, qd))
+        ]
+        # min(max(t, -lim), lim) written as comparisons: the same value for every t, NaN included
+        tau = np.array([h if t > h else lo if t < lo else t for t, h, lo in self._limits(tau)])
         self.last = {
             "x": x,
             "x_ref": x_ref,
@@ -297,6 +296,10 @@ class CartesianImpedanceController:
         }
         return tau
 
+    def _limits(self, tau):
+        """(tau_i, limit_i, -limit_i) for each joint."""
+        return zip(tau, self._limits_list, self._neg_limits)
+
     def _null_torque(self, q, qd, rows) -> list:
         """Posture spring-damper towards ``q_home`` projected with ``N = I - J^T (J J^T)^-1 J``.
 
@@ -304,15 +307,16 @@ class CartesianImpedanceController:
         vector of J (:func:`_null_vector`).  n is recomputed when a joint has moved by more than
         1e-3 rad since (the pressing robot barely moves).
         """
-        if self._n_at is None or max(abs(u - v) for u, v in zip(q, self._n_at)) > 1e-3:
+        if self._n_at is None or max(map(abs, map(operator.sub, q, self._n_at))) > 1e-3:
             self._n = _null_vector(rows)  # None: singular J
             self._n_at = list(q)
-        if self._n is None:
+        n = self._n
+        if n is None:
             return [0.0] * 7
         kn, dn = self.gains.k_null, self.gains.d_null
         raw = [kn * (q0 - qi) - dn * vi for q0, qi, vi in zip(self._q_null_list, q, qd)]
-        proj = sum(ni * ri for ni, ri in zip(self._n, raw))
-        return [ni * proj for ni in self._n]
+        proj = sum(map(operator.mul, n, raw))
+        return [ni * proj for ni in n]
 
 
 def _null_vector(rows) -> list | None:
