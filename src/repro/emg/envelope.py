@@ -352,6 +352,18 @@ class StreamingEnvelope:
         np.maximum(a, 0.0, out=a)
         return self._shape(a, kind)
 
+    def _activation_1d(self, x: np.ndarray) -> np.ndarray:
+        """:meth:`process_activation` on one channel's (samples,) chunk that the caller has checked
+        (float64, at least one sample, every |sample| <= :data:`MAX_ABS_SAMPLE`, an ``mvc`` given):
+        the same numbers without checking it again."""
+        y = self._run(x[:, None])
+        self.last = y[-1].copy()
+        self.n_seen += x.shape[0]
+        a = y * self._inv_mvc
+        np.minimum(a, 1.0, out=a)
+        np.maximum(a, 0.0, out=a)
+        return a[:, 0]
+
     def reset(self) -> None:
         """Return the filters to rest (as before the first sample)."""
         self._hp.reset()

@@ -14,11 +14,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import as_float_array, check_sampling_rate
-from repro.emg.envelope import StreamingEnvelope
+from repro._checks import MAX_MAGNITUDE, as_float_array, check_sampling_rate
+from repro.emg.envelope import MAX_ABS_SAMPLE, StreamingEnvelope
 from repro.fatigue.model import DEFAULT_THRESHOLD, FatigueModel
 
 __all__ = ["EmgFatigueChain", "ChainBlock"]
+
+#: A raw sample within both the input check's bound and the envelope's.
+_MAX_SAMPLE = min(MAX_MAGNITUDE, MAX_ABS_SAMPLE)
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,7 @@ class EmgFatigueChain:
         self.fs = check_sampling_rate(fs, "fs")
         self.envelope = StreamingEnvelope(self.fs, mvc=mvc)
         self.model = FatigueModel.from_endurance(t_end_s, recovery_rate, threshold)
+        self._dt = 1.0 / self.fs
 
     @property
     def fatigue(self) -> float:
@@ -68,9 +72,24 @@ class EmgFatigueChain:
 
     def process(self, raw) -> ChainBlock:
         """Run the next block of raw EMG, (samples,) mV, through the chain (Eq. 11, then Eq. 10)."""
-        x = as_float_array(raw, "raw", ndim=1)
-        activation = self.envelope.process_activation(x)
-        return ChainBlock(activation=activation, fatigue=self.model.update_chunk(activation, self.fs))
+        if (
+            type(raw) is np.ndarray
+            and raw.dtype == np.float64
+            and raw.ndim == 1
+            and raw.size
+            and float(np.abs(raw).max()) <= _MAX_SAMPLE  # NaN fails this too
+        ):
+            # A float block that passes both the input check and the envelope's (the 200 Hz loop's
+            # case): one check, then the stages' private paths, with the same numbers.
+            activation = self.envelope._activation_1d(raw)
+        else:
+            activation = self.envelope.process_activation(as_float_array(raw, "raw", ndim=1))
+        model = self.model
+        if type(model.state) is float:
+            fatigue = model._chunk_1d(activation, self._dt)
+        else:
+            fatigue = model.update_chunk(activation, self.fs)
+        return ChainBlock(activation=activation, fatigue=fatigue)
 
     def reset(self) -> None:
         """Back to rest: filters at rest, V = 0."""

@@ -213,6 +213,21 @@ class FatigueModel:
         self.state = float(out[-1]) if out.ndim == 1 else out[-1].copy()
         return out
 
+    def _chunk_1d(self, a: np.ndarray, dt: float) -> np.ndarray:
+        """:meth:`update_chunk` for one channel with a float state, on an activation already known
+        to be a (samples,) float array in [0, 1] sampled every ``dt`` s (the EMG chain's per-block
+        path: its rate is fixed and its activation is clipped).  The same numbers, step for step."""
+        fatiguing = a >= self.threshold
+        factor = np.exp(-np.where(fatiguing, a, self.recovery_rate) * (dt / self.capacity))
+        v = self.state
+        out = []
+        append = out.append
+        for f, g in zip(factor.tolist(), fatiguing.tolist()):
+            v = 1.0 - (1.0 - v) * f if g else v * f
+            append(v)
+        self.state = v
+        return np.array(out)
+
     def simulate(self, activation, fs, v0=0.0) -> np.ndarray:
         """Batch solution of Eq. (10) for an activation signal (does not touch :attr:`state`).
 
