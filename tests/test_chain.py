@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from repro.emg.envelope import linear_envelope
+from repro.emg.envelope import StreamingEnvelope, linear_envelope
 from repro.fatigue.chain import ChainBlock, EmgFatigueChain
 from repro.fatigue.model import FatigueModel
 from repro.synthetic import human
@@ -51,3 +51,41 @@ def test_reset_and_bad_input():
         EmgFatigueChain(1500.0, -1.0, 94.6)
     with pytest.raises(ValueError, match="recovery_rate"):
         EmgFatigueChain(1500.0, 0.17, 94.6, recovery_rate=-0.1)
+
+
+def test_per_block_path_is_the_validated_stages_number_for_number():
+    """A float block takes the chain's one-check path; a list the validated stages: both give
+    exactly what StreamingEnvelope.process_activation and FatigueModel.update_chunk give."""
+    fs, mvc, t_end, r, a_th = 1500.0, 0.17, 40.0, 0.5, 0.05
+    raw = _emg(6.0, fs=fs, seed=3) * 3.0  # saturates some of the time: activation 1 reached
+    fast, slow = EmgFatigueChain(fs, mvc, t_end, r, a_th), EmgFatigueChain(fs, mvc, t_end, r, a_th)
+    envelope = StreamingEnvelope(fs, mvc=mvc)
+    model = FatigueModel.from_endurance(t_end, r, a_th)
+    saw_one = False
+    for block in np.split(raw, np.arange(50, raw.size, 50)):
+        expected_a = envelope.process_activation(block)
+        expected_v = model.update_chunk(expected_a, fs)
+        for chain, given in ((fast, block), (slow, block.tolist())):
+            out = chain.process(given)
+            assert np.array_equal(out.activation, expected_a)
+            assert np.array_equal(out.fatigue, expected_v)
+            assert chain.fatigue == model.state and chain.n_seen == envelope.n_seen
+        saw_one |= bool((expected_a == 1.0).any())
+    assert saw_one and 0.0 < fast.fatigue < 1.0
+
+
+def test_bad_blocks_raise_the_same_errors_on_the_fast_path():
+    chain = EmgFatigueChain(1500.0, 0.17, 94.6)
+    good = _emg(0.1)
+    for bad, err, match in (
+        (np.r_[good, np.nan], ValueError, "raw contains 1 NaN"),
+        (np.r_[good, -np.inf], ValueError, "raw contains 1 NaN"),
+        (np.r_[good, 1e200], ValueError, "raw has values up to"),
+        (np.zeros(0), ValueError, "raw needs at least 1"),
+        (np.zeros((10, 1)), ValueError, "raw must have 1 dimension"),
+        (np.array(["a", "b"]), TypeError, "raw must hold numbers"),
+    ):
+        with pytest.raises(err, match=match):
+            chain.process(bad)
+    assert chain.n_seen == 0 and chain.fatigue == 0.0  # nothing bad reached the state
+    assert chain.process(good.astype(np.float32)).fatigue.shape == good.shape  # other floats: public path

@@ -8,9 +8,12 @@ from scipy.spatial.transform import Rotation
 
 from repro.arbitration import STATES
 from repro.arbitration.control import (
+    REFERENCE_XY,
     CartesianImpedanceController,
     ImpedanceGains,
+    _null_vector,
     _quaternion_error,
+    _wrench,
     impedance_force,
     reference_pose,
     stiffness_for_force,
@@ -216,3 +219,104 @@ def test_null_vector_spans_the_null_space_and_refuses_a_lower_rank():
     low[5] = low[2]
     assert _null_vector(low.tolist()) is None
     assert _null_vector(np.zeros((6, 7)).tolist()) is None
+
+
+class _OldController(CartesianImpedanceController):
+    """The controller's earlier formulation, kept as the reference of its per-period fast path:
+    the scene's public, checked calls, an array round trip for J, and min/max clipping."""
+
+    def command(self, a):
+        scene = self.scene
+        q, qd = scene.joint_state()
+        rows = scene.jacobian(q).tolist()
+        x, quat = scene.tcp_pose()
+        q0, q1, q2, q3, q4, q5, q6 = qd
+        twist = [
+            r0 * q0 + r1 * q1 + r2 * q2 + r3 * q3 + r4 * q4 + r5 * q5 + r6 * q6
+            for r0, r1, r2, r3, r4, r5, r6 in rows
+        ]
+        x_ref = (REFERENCE_XY[0], REFERENCE_XY[1], self.height - self.depth * a)
+        wrench = _wrench(self._k, self._d, x, x_ref, twist, _quaternion_error(self.q_ref, quat))
+        w0, w1, w2, w3, w4, w5 = wrench
+        tau_task = [
+            w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 for c0, c1, c2, c3, c4, c5 in zip(*rows)
+        ]
+        if self._n_at is None or max(abs(u - v) for u, v in zip(q, self._n_at)) > 1e-3:
+            self._n = _null_vector(rows)
+            self._n_at = list(q)
+        tau_null = [0.0] * 7
+        if self._n is not None:
+            kn, dn = self.gains.k_null, self.gains.d_null
+            raw = [kn * (q0 - qi) - dn * vi for q0, qi, vi in zip(self._q_null_list, q, qd)]
+            proj = sum(ni * ri for ni, ri in zip(self._n, raw))
+            tau_null = [ni * proj for ni in self._n]
+        bias = scene.inverse_dynamics(q, qd)
+        tau = np.array(
+            [
+                min(max(t1 + t2 + t3, -lim), lim)
+                for t1, t2, t3, lim in zip(tau_task, tau_null, bias, self._limits_list)
+            ]
+        )
+        self.last = {
+            "x": x,
+            "x_ref": x_ref,
+            "wrench": wrench,
+            "tau": tau,
+            "twist": twist,
+            "tau_null": tau_null,
+        }
+        return tau
+
+
+class _PublicOnly:
+    """A scene seen through its public interface only (the controller's general path)."""
+
+    def __init__(self, scene):
+        self._scene = scene
+        for name in ("q_home", "surface_height", "tool_down_quaternion", "description"):
+            setattr(self, name, getattr(scene, name))
+        self.joint_state, self.jacobian = scene.joint_state, scene.jacobian
+        self.tcp_pose, self.inverse_dynamics = scene.tcp_pose, scene.inverse_dynamics
+
+
+def _same_period(ctrl, ref, a):
+    tau, expected = ctrl.command(a), ref.command(a)
+    assert np.array_equal(tau, expected)
+    for key, value in ref.last.items():
+        assert list(ctrl.last[key]) == list(value), key
+    return tau
+
+
+def test_per_period_fast_path_is_the_earlier_formulation_number_for_number():
+    """The controller on the iiwa's unchecked list calls, and on the public calls of any scene,
+    gives exactly the torques and logged numbers of its earlier formulation, period after period
+    while the person pushes the arm around (null vector recomputed on the way)."""
+    rng = np.random.default_rng(8)
+    with IiwaScene(physics_hz=1200.0) as scene:
+        fast, general, ref = (
+            CartesianImpedanceController(scene),
+            CartesianImpedanceController(_PublicOnly(scene)),
+            _OldController(scene),
+        )
+        recomputed = 0
+        for k in range(600):
+            a = float(np.clip(0.5 + 0.5 * np.sin(k / 40.0), 0.0, 1.0))
+            before = fast._n_at
+            tau = _same_period(fast, ref, a)
+            assert np.array_equal(general.command(a), tau)
+            recomputed += fast._n_at is not before
+            push = (rng.normal(0, 20.0), rng.normal(0, 20.0), -abs(rng.normal(0, 30.0)))
+            scene.advance(tau, 6, tool_force=push, at=fast.last["x"])
+        assert recomputed > 3
+
+
+def test_per_period_fast_path_clips_like_the_earlier_formulation():
+    """At torque limits the comparisons clip exactly as min(max(t, -lim), lim) did."""
+    rng = np.random.default_rng(9)
+    for _ in range(20):
+        scene = _FakeScene(rng)
+        scene.description.torque_limits = tuple(rng.uniform(0.01, 2.0, 7))
+        scene.jac = rng.normal(0, 0.3, (6, 7))
+        ctrl, ref = CartesianImpedanceController(scene), _OldController(scene)
+        tau = _same_period(ctrl, ref, float(rng.uniform(0, 1)))
+        assert np.any(np.abs(tau) == np.asarray(scene.description.torque_limits))

@@ -127,3 +127,19 @@ def test_remove_offset():
     assert remove_offset(x[:, 0]).shape == (500,)
     with pytest.raises(ValueError, match="x contains"):
         remove_offset(np.array([0.0, np.nan]))
+
+
+def test_per_block_activation_path_is_process_activation_number_for_number():
+    """The EMG chain's private per-block path (input checked by the chain) gives exactly the
+    validated process_activation's activation, state, last value and sample count."""
+    rng = np.random.default_rng(4)
+    public, fast = StreamingEnvelope(FS, mvc=0.05), StreamingEnvelope(FS, mvc=0.05)
+    for n in (50, 1, 7, 50, 300, 50, 2):
+        x = rng.standard_normal(n) * rng.choice([0.01, 0.1, 1.0])
+        expected = public.process_activation(x)
+        got = fast._activation_1d(x)
+        assert np.array_equal(got, expected) and got.shape == (n,)
+        assert np.array_equal(fast.last, public.last) and fast.n_seen == public.n_seen
+        for mine, theirs in ((fast._hp, public._hp), (fast._lp, public._lp)):
+            assert np.array_equal(mine.z, theirs.z)
+    assert 0.0 < got.max() <= 1.0

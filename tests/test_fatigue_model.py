@@ -165,3 +165,25 @@ def test_calibrate_mvc_ignores_a_dc_offset():
     assert raw.mvc > 2 * ses.mvc  # the defect the offset removal fixes, still visible without it
     with pytest.raises(TypeError, match="remove_offset"):
         calibrate_mvc(ses.trials, ses.fs, remove_offset="yes")
+
+
+def test_per_block_path_is_update_chunk_number_for_number():
+    """The EMG chain's private per-block step (rate fixed, activation known in [0, 1]) gives
+    exactly what the validated update_chunk gives, block after block, state included."""
+    rng = np.random.default_rng(11)
+    th = 0.05
+    public, fast = (
+        FatigueModel(fatigue_capacity(40.0), 0.5, th),
+        FatigueModel(fatigue_capacity(40.0), 0.5, th),
+    )
+    fs = 1500.0
+    for n in (1, 7, 50, 50, 3, 256, 50, 1000):
+        a = rng.random(n) * rng.choice([0.08, 0.4, 1.0])
+        a[rng.random(n) < 0.2] = th  # exactly at the threshold: fatigue (A >= A_th)
+        a[rng.random(n) < 0.1] = 0.0
+        a[rng.random(n) < 0.05] = 1.0
+        expected = public.update_chunk(a, fs)
+        got = fast._chunk_1d(a, 1.0 / fs)
+        assert np.array_equal(got, expected)
+        assert type(fast.state) is float and fast.state == public.state
+    assert 0.0 < fast.state < 1.0

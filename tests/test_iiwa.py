@@ -253,3 +253,14 @@ def test_tcp_pose_is_the_flange_plus_the_tool_along_its_axis(scene):
     axis = Rotation.from_quat(quat).as_matrix()[:, 2]
     np.testing.assert_allclose(x, flange + IIWA7.tool_length * axis, atol=1e-9)
     scene.reset(scene.q_home)
+
+
+def test_per_period_jacobian_and_bias_are_the_public_calls_number_for_number(scene):
+    """The controller's unchecked list calls give exactly what jacobian(q).tolist() and
+    inverse_dynamics(q, qd) give."""
+    rng = np.random.default_rng(7)
+    for _ in range(10):
+        q = (np.asarray(scene.q_home) + rng.normal(0, 0.3, 7)).tolist()
+        qd = rng.normal(0, 0.5, 7).tolist()
+        assert [list(r) for r in scene._jacobian_rows(q)] == scene.jacobian(q).tolist()
+        assert list(scene._bias_torques(q, qd)) == list(scene.inverse_dynamics(q, qd))

@@ -252,6 +252,7 @@ class StreamingEnvelope:
                 raise ValueError(f"mvc must be a scalar or have {self.n_channels} values")
             self.mvc = np.array(m)
         self._inv_mvc = None if self.mvc is None else 1.0 / self.mvc
+        self._inv_mvc_1 = None if self._inv_mvc is None else float(self._inv_mvc[0])
         self._bufs: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.last = np.zeros(self.n_channels)
         self.n_seen = 0
@@ -359,10 +360,10 @@ class StreamingEnvelope:
         y = self._run(x[:, None])
         self.last = y[-1].copy()
         self.n_seen += x.shape[0]
-        a = y * self._inv_mvc
+        a = y[:, 0] * self._inv_mvc_1
         np.minimum(a, 1.0, out=a)
         np.maximum(a, 0.0, out=a)
-        return a[:, 0]
+        return a
 
     def reset(self) -> None:
         """Return the filters to rest (as before the first sample)."""
