@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -205,8 +206,10 @@ class CartesianImpedanceController:
     height : reference height at a = 0 (Eq. 4), m; default the scene's surface height.
     depth : reference depth at a = 1, m (Eq. 4: 0.2).
 
-    After each :meth:`command`, ``last`` holds the numbers of that control period (TCP position,
-    reference, wrench, torques, null-space torque) for logging.  Torques are clipped to the robot's
+    After each :meth:`command`, ``last`` holds the numbers of that control period for logging:
+    ``x``, ``x_ref`` (3-tuples, m), ``wrench`` (6 floats), ``tau`` (the returned (7,) array),
+    ``twist``, ``tau_null`` and ``null_vector`` (lists of floats; ``null_vector`` None at a
+    singular Jacobian).  Torques are clipped to the robot's
     limits; the null-space spring pulls towards the scene's start pose ``q_home``; the orientation
     reference is the scene's tool-down quaternion.
     """
@@ -232,10 +235,17 @@ class CartesianImpedanceController:
         self.torque_limits = np.asarray(scene.description.torque_limits, dtype=float)
         self._q_null_list = self.q_null.tolist()
         self._limits_list = self.torque_limits.tolist()
+        self._neg_limits = [-v for v in self._limits_list]
         self._n = None
         self._n_at = None
         self._k = gains.stiffness.tolist()
         self._d = gains.damping.tolist()
+        # The per-period calls on the scene's own joint state (already checked for finiteness in
+        # command): a scene may offer list-returning, unchecked versions (IiwaScene does).
+        jacobian = getattr(scene, "_jacobian_rows", None)
+        self._rows = jacobian if jacobian is not None else (lambda q: scene.jacobian(q).tolist())
+        bias = getattr(scene, "_bias_torques", None)
+        self._bias = bias if bias is not None else scene.inverse_dynamics
         self.last: dict = {}
 
     def robot_force(self, a: float) -> float:
@@ -252,10 +262,11 @@ class CartesianImpedanceController:
         """
         if type(a) is not float or not 0.0 <= a <= 1.0:  # a float in range: the per-period fast path
             a = as_unit_interval(a, "a")
-        scene = self.scene
-        q, qd = scene.joint_state()
-        rows = scene.jacobian(q).tolist()
-        x, quat = scene.tcp_pose()
+        q, qd = self.scene.joint_state()
+        if not math.isfinite(sum(q) + sum(qd)):
+            raise ValueError("the scene's joint state is not finite (the simulation diverged)")
+        rows = self._rows(q)
+        x, quat = self.scene.tcp_pose()
         # Products on plain floats in a fixed order (not BLAS): the run is then the same number for
         # number on every machine, whatever kernel OpenBLAS picks for the CPU.
         q0, q1, q2, q3, q4, q5, q6 = qd
@@ -266,20 +277,17 @@ class CartesianImpedanceController:
         x_ref = (REFERENCE_XY[0], REFERENCE_XY[1], self.height - self.depth * a)
         wrench = _wrench(self._k, self._d, x, x_ref, twist, _quaternion_error(self.q_ref, quat))
         w0, w1, w2, w3, w4, w5 = wrench
-        tau_task = [
-            w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 for c0, c1, c2, c3, c4, c5 in zip(*rows)
-        ]
         tau_null = self._null_torque(q, qd, rows)
-        bias = scene.inverse_dynamics(q, qd)
-        tau = np.array(
-            [
-                min(max(t1 + t2 + t3, -lim), lim)
-                for t1, t2, t3, lim in zip(tau_task, tau_null, bias, self._limits_list)
-            ]
-        )
+        # J^T F + N tau_null + h, column by column of J, summed left to right
+        tau = [
+            w0 * c0 + w1 * c1 + w2 * c2 + w3 * c3 + w4 * c4 + w5 * c5 + tn + h
+            for c0, c1, c2, c3, c4, c5, tn, h in zip(*rows, tau_null, self._bias(q, qd))
+        ]
+        # min(max(t, -lim), lim) written as comparisons: the same value for every t, NaN included
+        tau = np.array([h if t > h else lo if t < lo else t for t, h, lo in self._limits(tau)])
         self.last = {
-            "x": np.array(x),
-            "x_ref": np.array(x_ref),
+            "x": x,
+            "x_ref": x_ref,
             "wrench": wrench,
             "tau": tau,
             "twist": twist,
@@ -288,6 +296,10 @@ class CartesianImpedanceController:
         }
         return tau
 
+    def _limits(self, tau):
+        """(tau_i, limit_i, -limit_i) for each joint."""
+        return zip(tau, self._limits_list, self._neg_limits)
+
     def _null_torque(self, q, qd, rows) -> list:
         """Posture spring-damper towards ``q_home`` projected with ``N = I - J^T (J J^T)^-1 J``.
 
@@ -295,15 +307,16 @@ class CartesianImpedanceController:
         vector of J (:func:`_null_vector`).  n is recomputed when a joint has moved by more than
         1e-3 rad since (the pressing robot barely moves).
         """
-        if self._n_at is None or max(abs(u - v) for u, v in zip(q, self._n_at)) > 1e-3:
+        if self._n_at is None or max(map(abs, map(operator.sub, q, self._n_at))) > 1e-3:
             self._n = _null_vector(rows)  # None: singular J
             self._n_at = list(q)
-        if self._n is None:
+        n = self._n
+        if n is None:
             return [0.0] * 7
         kn, dn = self.gains.k_null, self.gains.d_null
         raw = [kn * (q0 - qi) - dn * vi for q0, qi, vi in zip(self._q_null_list, q, qd)]
-        proj = sum(ni * ri for ni, ri in zip(self._n, raw))
-        return [ni * proj for ni in self._n]
+        proj = sum(map(operator.mul, n, raw))
+        return [ni * proj for ni in n]
 
 
 def _null_vector(rows) -> list | None:
