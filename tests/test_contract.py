@@ -219,10 +219,26 @@ def _vm_size() -> int:
     return kb * 1024
 
 
+#: Address space the examples of one test may reach, bytes (set per test by the fixture below):
+#: hypothesis keeps the traceback of a failing example, and with it the arrays its frames held,
+#: so without a ceiling every failing example of a runaway size could add another HEADROOM.
+_CEILING = math.inf
+
+
+@pytest.fixture(autouse=True)
+def _address_space_ceiling():
+    global _CEILING
+    _CEILING = _vm_size() + 2 * HEADROOM
+    yield
+    _CEILING = math.inf
+
+
 def _call(case: Case, kwargs: dict):
     old = signal.signal(signal.SIGALRM, _alarm)
     limits = resource.getrlimit(resource.RLIMIT_AS)
-    resource.setrlimit(resource.RLIMIT_AS, (_vm_size() + HEADROOM, limits[1]))
+    hard = math.inf if limits[1] == resource.RLIM_INFINITY else limits[1]
+    soft = int(min(_vm_size() + HEADROOM, _CEILING, hard))
+    resource.setrlimit(resource.RLIMIT_AS, (soft, limits[1]))
     signal.alarm(SECONDS)
     try:
         return case.call(**kwargs)
@@ -585,9 +601,11 @@ def _learning_cases():
             {"t": A, "tau": S, "alpha_s": S},
         ),
         Case(
+            # a scikit-learn estimator: its constructor only stores (sklearn's check_estimator
+            # requires that it never raises), fit validates, so the contract is on fit
             "WeightedGMM",
-            mixture.WeightedGMM,
-            {"n_components": 3},
+            _ctor_then(mixture.WeightedGMM, "fit", ("n_components", "reg_covar", "max_iter", "tol")),
+            {"n_components": 3, "max_iter": 30, "X": GMM_X},
             {"n_components": "count", "reg_covar": S, "max_iter": "count", "tol": S},
         ),
         Case(
@@ -650,17 +668,12 @@ def _fsm_io_cases():
 CASES = _signal_cases() + _human_cases() + _learning_cases() + _fsm_io_cases()
 PAIRS = [(case, arg) for case in CASES for arg in case.kinds]
 
-_RAW_FLOAT = "a bare float() on the value: its message does not name the argument (use _checks.as_float)"
 _RAGGED = "np.ndim() on a ragged list raises numpy's message before the shared check names the argument"
 _NYQUIST = "the Nyquist error names fs only: pass above_name= to check_sampling_rate"
 
 #: Defects the contract finds in files other helpers are refactoring now: (case, argument) -> reason.
 KNOWN = {
-    # emg/features.py
-    ("subbands", "edges"): "_check_edges: " + _RAW_FLOAT + " (as_float_sequence)",
-    ("fatigue_onset", "trial"): "trials spread over 1e-300 give non-finite coefficients",
-    ("band_limits", "edges"): "_check_edges: " + _RAW_FLOAT + " (as_float_sequence)",
-    # emg/envelope.py, fatigue/model.py, manipulability/
+    # emg/envelope.py, fatigue/model.py
     ("envelope_filters", "highpass_hz"): _NYQUIST,
     ("envelope_filters", "lowpass_hz"): _NYQUIST,
     ("linear_envelope", "highpass_hz"): _NYQUIST,
@@ -669,50 +682,11 @@ KNOWN = {
     ("fatigue_capacity", "v_max"): "a tiny v_max makes log(1 - v_max) == 0: ZeroDivisionError",
     ("FatigueModel.update_chunk", "activation"): "a 0-d activation raises IndexError",
     ("calibrate_endurance", "envelope"): "a 0-d envelope: 'iteration over a 0-d array'",
-    ("MovingAverage.update", "x"): _RAW_FLOAT,
     ("activation", "envelope"): _RAGGED,
     ("FatigueModel.simulate", "activation"): _RAGGED,
     ("FatigueModel.simulate", "v0"): _RAGGED,
     ("FatigueModel.update", "activation"): _RAGGED,
     ("calibrate_mvc", "recordings"): "a 0-d recordings array: 'iteration over a 0-d array'",
-    ("force_manipulability", "J"): "a J of 1e-300 inverts to inf (no relative singularity test on tiny J)",
-    (
-        "kinect_to_robot",
-        "points",
-    ): "an infinite coordinate comes out as inf (only NaN is a documented dropout)",
-    ("kinect_to_robot", "shoulder_kinect"): "a NaN shoulder silently turns every point into NaN",
-    ("skeleton_manipulability", "shoulder_kinect"): "a wrong shape is reported as 'the joints', not by name",
-    # align.py, dmp.py, mixture.py
-    ("warp_to_reference", "path"): "a path with NaN or non-integer entries raises IndexError",
-    ("DMP.fit", "fs"): "a huge fs gives NaN weights",
-    ("DMP.fit", "goal"): "an infinite goal is reported as 'amplitude ... got None'",
-    ("DMP.fit", "theta0"): _RAW_FLOAT,
-    ("DMP.fit", "amplitude"): _RAW_FLOAT,
-    ("DMP.rollout", "theta0"): _RAW_FLOAT,
-    ("DMP.rollout", "tau"): _RAW_FLOAT,
-    ("DMP.rollout", "amplitude"): _RAW_FLOAT,
-    (
-        "DMP.rollout",
-        "fs",
-    ): "a huge fs asks for an impossible number of samples ('Maximum allowed size exceeded')",
-    ("WeightedGMM", "n_components"): "NaN/inf hyper-parameters are stored unchecked",
-    ("WeightedGMM", "reg_covar"): "NaN/inf hyper-parameters are stored unchecked",
-    ("WeightedGMM", "max_iter"): "NaN/inf hyper-parameters are stored unchecked",
-    ("WeightedGMM", "tol"): "NaN/inf hyper-parameters are stored unchecked",
-    ("gmr", "in_dims"): _RAGGED,
-    ("gmr", "out_dims"): _RAGGED,
-    ("DMP.forcing", "s"): "phases far outside (0, 1] give non-finite forcing",
-    # arbitration/fsm.py
-    ("Arbiter", "low"): _RAW_FLOAT,
-    ("Arbiter", "high"): _RAW_FLOAT,
-    ("simulate", "m"): "_metric_codes: np.asarray(x, float) on text gives numpy's message",
-    ("interval", "low"): "the thresholds are not checked (a string fails inside '<')",
-    ("interval", "high"): "the thresholds are not checked (a string fails inside '<')",
-    ("target_level", "low"): "the thresholds are not checked (a string fails inside '<')",
-    ("target_level", "high"): "the thresholds are not checked (a string fails inside '<')",
-    ("pre_experiment", "rate_hz"): "a huge rate allocates without limit (MemoryError): check_sampling_rate",
-    ("pre_experiment", "ramp_s"): "a huge duration allocates without limit (MemoryError)",
-    ("pre_experiment", "hold_s"): "a huge duration allocates without limit (MemoryError)",
 }
 
 

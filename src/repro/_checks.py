@@ -91,7 +91,11 @@ def as_float(value, name: str, *, finite: bool = True) -> float:
 
 def as_float_sequence(values, name: str, *, min_length: int = 1) -> tuple[float, ...]:
     """Return a sequence of finite real numbers (e.g. band edges in Hz) as a tuple of floats."""
-    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+    if (
+        isinstance(values, (str, bytes))
+        or not hasattr(values, "__iter__")
+        or (isinstance(values, np.ndarray) and values.ndim == 0)  # iterating it raises unnamed
+    ):
         raise TypeError(f"{name} must be a sequence of numbers, got {type(values).__name__}")
     out = tuple(as_float(v, f"{name}[{i}]") for i, v in enumerate(values))
     if len(out) < min_length:
@@ -262,5 +266,69 @@ def check_max_abs(arr: np.ndarray, name: str, limit: float) -> np.ndarray:
         raise ValueError(
             f"{name} holds a NaN, infinite or too large value (max |value| = {peak:g} > {limit:g}): "
             "the filters' state would overflow"
+        )
+    return arr
+
+
+#: Most samples (or integration sub-steps) one call may generate: 2e6 float64 values are 16 MB per
+#: array and about a second of a Python-level loop (an FSM or DMP step).  Beyond it a duration or
+#: a rate is a units mistake (ms for s, kHz for Hz) that would exhaust memory or never finish.
+MAX_SAMPLES = 2_000_000
+
+
+def check_count(count, what: str, *, limit: float = MAX_SAMPLES) -> None:
+    """Refuse a number of samples ``count`` (int or float, possibly inf/NaN) above ``limit``.
+
+    ``what`` says where the count comes from and must name the arguments that set it.
+    """
+    if not count <= limit:
+        raise ValueError(f"{what} gives {float(count):.3g} samples, more than {limit:g}: check the units")
+
+
+def sample_count(
+    duration_s: float, fs: float, name: str, *, fs_name: str = "fs", limit: float = MAX_SAMPLES
+) -> int:
+    """Return ``round(duration_s * fs)``, the samples of ``duration_s`` seconds at ``fs`` Hz.
+
+    Both are checked floats already; more than ``limit`` samples raise a ``ValueError`` that names
+    ``name`` (the duration) and ``fs_name`` (the rate) with their values.
+    """
+    n = duration_s * fs
+    check_count(n, f"{name}={duration_s:g} s at {fs_name}={fs:g} Hz", limit=limit)
+    return int(round(n))
+
+
+def as_bounded_float(value, name: str, *, nonzero: bool = False) -> float:
+    """Return ``value`` as a finite float with ``|value| <= MAX_MAGNITUDE`` (any sign).
+
+    For quantities that enter products and squares (angles, amplitudes, goals): beyond
+    :data:`MAX_MAGNITUDE` they overflow downstream.  With ``nonzero`` the magnitude must also be at
+    least ``1 / MAX_MAGNITUDE`` (the value divides something).
+    """
+    v = as_finite_float(value, name)
+    if abs(v) > MAX_MAGNITUDE:
+        raise ValueError(f"{name}={v:g} is beyond {MAX_MAGNITUDE:g} in magnitude: check the units")
+    if nonzero and not abs(v) >= 1.0 / MAX_MAGNITUDE:
+        raise ValueError(f"{name} must be non-zero (|{name}| >= {1.0 / MAX_MAGNITUDE:g}), got {v:g}")
+    return v
+
+
+def as_index_vector(values, name: str) -> np.ndarray:
+    """Return an int or a sequence of ints (feature indices) as a non-empty 1-D integer array.
+
+    Ragged nesting, text, floats and bools raise ``TypeError`` naming ``name`` (numpy's own
+    message for a ragged list does not say which argument it was).
+    """
+    if isinstance(values, (str, bytes)) or values is None:
+        raise TypeError(f"{name} must be a sequence of integer indices, got {type(values).__name__}")
+    try:
+        arr = np.atleast_1d(np.asarray(values))
+    except (TypeError, ValueError) as exc:
+        raise TypeError(
+            f"{name} must be a sequence of integer indices: {' '.join(str(exc).split()[:12])}"
+        ) from None
+    if arr.ndim != 1 or arr.size == 0 or not np.issubdtype(arr.dtype, np.integer):
+        raise TypeError(
+            f"{name} must be a non-empty sequence of integer indices, got {arr.dtype} of shape {arr.shape}"
         )
     return arr

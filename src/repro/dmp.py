@@ -31,7 +31,16 @@ from dataclasses import dataclass
 import numpy as np
 from sklearn.exceptions import NotFittedError
 
-from repro._checks import as_finite_float, as_float_array, as_int, as_positive_float, check_sampling_rate
+from repro._checks import (
+    MAX_MAGNITUDE,
+    as_bounded_float,
+    as_float_array,
+    as_int,
+    as_positive_float,
+    check_count,
+    check_sampling_rate,
+    sample_count,
+)
 
 __all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
 
@@ -124,8 +133,8 @@ class DMP:
     def amplitude_for(self, theta, theta0: float | None = None, goal: float | None = None) -> float:
         """The forcing-term scale ``A`` for a demonstration ``theta`` (see the module docstring)."""
         theta = as_float_array(theta, "theta", ndim=1, min_samples=2)
-        theta0 = float(theta[0]) if theta0 is None else as_finite_float(theta0, "theta0")
-        goal = float(theta[-1]) if goal is None else as_finite_float(goal, "goal")
+        theta0 = float(theta[0]) if theta0 is None else as_bounded_float(theta0, "theta0")
+        goal = float(theta[-1]) if goal is None else as_bounded_float(goal, "goal")
         span = float(np.ptp(theta))
         offset = goal - theta0
         if self.scaling == "goal":
@@ -166,15 +175,15 @@ class DMP:
         theta = as_float_array(theta, "theta", ndim=1, min_samples=3)
         fs = check_sampling_rate(fs)
         dt = 1.0 / fs
-        theta0 = float(theta[0]) if theta0 is None else as_finite_float(theta0, "theta0")
-        goal = float(theta[-1]) if goal is None else as_finite_float(goal, "goal")
+        theta0 = float(theta[0]) if theta0 is None else as_bounded_float(theta0, "theta0")
+        goal = float(theta[-1]) if goal is None else as_bounded_float(goal, "goal")
         amp = (
             self.amplitude_for(theta, theta0, goal)
             if amplitude is None
-            else as_finite_float(amplitude, "amplitude")
+            else as_bounded_float(amplitude, "amplitude", nonzero=True)
         )
-        if amp == 0.0:
-            raise ValueError("amplitude must be non-zero")
+        if not abs(amp) >= 1.0 / MAX_MAGNITUDE:  # a goal-scaled amplitude of a near-return demo
+            raise ValueError(f"amplitude must be non-zero (|A| >= {1.0 / MAX_MAGNITUDE:g}), got {amp:g}")
         n = theta.size
         tau = (n - 1) * dt
         t = np.arange(n) * dt
@@ -193,7 +202,13 @@ class DMP:
         else:
             widths = np.ones(1)
         psi = np.exp(-widths * (s[:, None] - centres) ** 2)
-        return psi / psi.sum(axis=1, keepdims=True)
+        total = psi.sum(axis=1, keepdims=True)
+        if not np.all(total > 0.0):
+            far = s[np.flatnonzero(~(total[:, 0] > 0.0))[0]]
+            raise ValueError(
+                f"s holds phases too far from (0, 1] (e.g. {far:g}): every basis function underflows to 0"
+            )
+        return psi / total
 
     def fit(self, theta, fs: float, **kwargs) -> DMP:
         """Learn the RBF weights ``gamma`` of Eq. (4)-(5) by least squares on the forcing targets.
@@ -246,7 +261,7 @@ class DMP:
 
         def pick(value, attr, name):
             if value is not None:
-                return as_finite_float(value, name)
+                return as_bounded_float(value, name)
             if fitted is None:
                 raise ValueError(f"{name} is required (no fitted demonstration to take it from)")
             return float(getattr(fitted, attr))
@@ -258,9 +273,18 @@ class DMP:
         fs = check_sampling_rate(pick(fs, "fs", "fs"))
         dt = 1.0 / fs
         max_step = as_positive_float(max_step, "max_step")
-        n = int(round(tau * fs)) + 1 if n_steps is None else as_int(n_steps, "n_steps", minimum=2)
+        if n_steps is None:
+            n = sample_count(tau, fs, "tau") + 1
+        else:
+            n = as_int(n_steps, "n_steps", minimum=2)
+            check_count(n, f"n_steps={n}")
         dx = dt / tau
-        sub = max(1, int(np.ceil(np.sqrt(self.k) * dx / max_step)))
+        sub_steps = np.ceil(np.sqrt(self.k) * dx / max_step)  # may be inf for a tiny tau
+        check_count(
+            (n - 1) * max(sub_steps, 1.0),
+            f"the integration grid of tau={tau:g} s, fs={fs:g} Hz, max_step={max_step:g}",
+        )
+        sub = max(1, int(sub_steps))
         t = np.arange(n) * dt
         s = np.exp(-self.alpha_s * t / tau)
         # integration grid: `sub` sub-steps per output interval

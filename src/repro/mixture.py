@@ -28,7 +28,7 @@ from sklearn.base import BaseEstimator, DensityMixin
 from sklearn.cluster import KMeans
 from sklearn.utils.validation import check_is_fitted
 
-from repro._checks import as_float_array, as_int, as_positive_float
+from repro._checks import as_float_array, as_index_vector, as_int, as_positive_float
 
 __all__ = ["WeightedGMM", "gmr", "literal_responsibilities"]
 
@@ -381,11 +381,9 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     if covs.ndim != 3:
         raise ValueError("model must have full covariances of shape (K, D, D)")
     D = means.shape[1]
-    in_dims = np.atleast_1d(np.asarray(in_dims))
-    out_dims = np.atleast_1d(np.asarray(out_dims))
+    in_dims = as_index_vector(in_dims, "in_dims")
+    out_dims = as_index_vector(out_dims, "out_dims")
     for name, dims in (("in_dims", in_dims), ("out_dims", out_dims)):
-        if dims.size == 0 or not np.issubdtype(dims.dtype, np.integer):
-            raise TypeError(f"{name} must be a non-empty sequence of integer feature indices")
         if dims.min() < 0 or dims.max() >= D or np.unique(dims).size != dims.size:
             raise ValueError(f"{name} must hold distinct indices in 0..{D - 1}, got {dims.tolist()}")
     if np.intersect1d(in_dims, out_dims).size:

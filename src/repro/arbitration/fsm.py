@@ -45,7 +45,13 @@ import math
 import numpy as np
 import pandas as pd
 
-from repro._checks import as_positive_float, as_unit_interval
+from repro._checks import (
+    as_float_array,
+    as_positive_float,
+    as_unit_interval,
+    check_count,
+    check_sampling_rate,
+)
 
 __all__ = [
     "Arbiter",
@@ -124,8 +130,18 @@ def _check_metric(value, name: str) -> float | None:
     return v
 
 
+def _thresholds(low, high) -> tuple[float, float]:
+    """The interval thresholds, checked: 0 < low < high < 1."""
+    low = as_unit_interval(low, "low")
+    high = as_unit_interval(high, "high")
+    if not 0.0 < low < high < 1.0:
+        raise ValueError(f"thresholds must satisfy 0 < low < high < 1, got low={low}, high={high}")
+    return low, high
+
+
 def interval(value, low: float = 0.3, high: float = 0.7) -> str:
     """Name of the interval holding a metric value: 'low', 'middle', 'high', or 'none' if not measured."""
+    low, high = _thresholds(low, high)
     v = _check_metric(value, "value")
     return "none" if v is None else INTERVALS[_code(v, low, high)]
 
@@ -135,6 +151,7 @@ def target_level(m, f, *, latched: bool = False, low: float = 0.3, high: float =
 
     ``latched`` is the fatigue-hysteresis latch (f reached high and has not yet fallen below low).
     """
+    low, high = _thresholds(low, high)
     mv, fv = _check_metric(m, "m"), _check_metric(f, "f")
     if latched and fv is not None:
         return 0.9
@@ -196,11 +213,7 @@ class Arbiter:
         steepness: float = 0.02,
     ):
         self.rate_hz = as_positive_float(rate_hz, "rate_hz")
-        low = as_unit_interval(low, "low")
-        high = as_unit_interval(high, "high")
-        if not 0.0 < low < high < 1.0:
-            raise ValueError(f"thresholds must satisfy 0 < low < high < 1, got low={low}, high={high}")
-        self.low, self.high = low, high
+        self.low, self.high = _thresholds(low, high)
         self.dwell_s = as_positive_float(dwell_s, "dwell_s", allow_zero=True)
         self.transition_s = as_positive_float(transition_s, "transition_s")
         self.steepness = as_positive_float(steepness, "steepness")
@@ -288,7 +301,7 @@ class Arbiter:
 
 
 def _metric_codes(x, name: str, n: int | None, low: float, high: float) -> np.ndarray:
-    arr = np.asarray(x, dtype=float)
+    arr = as_float_array(x, name, finite=False)  # NaN: not measured
     if arr.ndim != 1:
         raise ValueError(f"{name} must be a 1-D array of samples, got shape {arr.shape}")
     if n is not None and arr.shape[0] != n:
@@ -352,9 +365,15 @@ def pre_experiment(
     Returns a long DataFrame: ``row``, ``column``, ``panel`` ('(row,col)'), ``t`` (s), ``m``, ``f``
     (NaN where not measured), ``a`` and ``level`` (the target level of the current state).
     """
-    rate_hz = as_positive_float(rate_hz, "rate_hz")
+    rate_hz = check_sampling_rate(rate_hz, "rate_hz")
     ramp_s = as_positive_float(ramp_s, "ramp_s")
     hold_s = as_positive_float(hold_s, "hold_s", allow_zero=True)
+    # the runs step the FSM sample by sample: bound all of them together, not one run
+    n_runs = 2 * len(held_values)
+    check_count(
+        n_runs * 2.0 * (hold_s + ramp_s) * rate_hz,
+        f"{n_runs} runs of 2 * (hold_s={hold_s:g} s + ramp_s={ramp_s:g} s) at rate_hz={rate_hz:g} Hz",
+    )
     n_hold, n_ramp = int(round(hold_s * rate_hz)), int(round(ramp_s * rate_hz))
     sweep = np.concatenate(
         [np.zeros(n_hold), np.linspace(0, 1, n_ramp), np.linspace(1, 0, n_ramp), np.zeros(n_hold)]

@@ -29,7 +29,14 @@ import numpy as np
 import pandas as pd
 from scipy import signal
 
-from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate, signal_and_rate
+from repro._checks import (
+    as_float_array,
+    as_float_sequence,
+    as_int,
+    as_positive_float,
+    check_sampling_rate,
+    signal_and_rate,
+)
 
 __all__ = [
     "AmFm",
@@ -53,21 +60,14 @@ _METHODS = ("desa1", "desa2", "hilbert")
 
 
 def _check_edges(edges, fs: float) -> tuple[float, ...]:
-    try:
-        values = tuple(float(e) for e in edges)
-    except TypeError:
-        raise TypeError(
-            f"edges must be a sequence of frequencies in Hz, got {type(edges).__name__}"
-        ) from None
-    if not values:
-        raise ValueError("edges must hold at least one band edge (Hz)")
-    if not all(np.isfinite(values)) or values[0] <= 0 or any(b <= a for a, b in zip(values, values[1:])):
+    values = as_float_sequence(edges, "edges")
+    if values[0] <= 0 or any(b <= a for a, b in zip(values, values[1:])):
         raise ValueError(f"edges must be positive, finite and strictly increasing (Hz), got {edges!r}")
-    check_sampling_rate(fs, "fs", above_hz=values[-1])
+    check_sampling_rate(fs, "fs", above_hz=values[-1], above_name="the last band edge in edges")
     # a Butterworth design needs its cut-offs well above 0 in units of Nyquist (else singular)
     if values[0] / (fs / 2.0) < 1e-6:
         raise ValueError(
-            f"fs={fs:g} Hz is too high for the band edge {values[0]:g} Hz (below 1e-6 of Nyquist)"
+            f"fs={fs:g} Hz is too high for the band edge edges[0]={values[0]:g} Hz (below 1e-6 of Nyquist)"
         )
     return values
 

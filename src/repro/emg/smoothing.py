@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from repro._checks import as_float_array, as_int
+from repro._checks import as_float, as_float_array, as_int
 
 __all__ = ["moving_average", "MovingAverage"]
 
@@ -59,9 +59,7 @@ class MovingAverage:
 
     def update(self, x: float) -> float:
         """Add one value ``x`` (finite, any unit); returns the mean of the last ``window`` values."""
-        x = float(x)
-        if not np.isfinite(x):
-            raise ValueError(f"x must be finite, got {x!r}")
+        x = as_float(x, "x")
         i = self._n % self.window
         total = self._sum - self._buf[i] if self._n >= self.window else self._sum
         total += x

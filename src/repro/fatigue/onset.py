@@ -189,6 +189,12 @@ def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -
     coefficients = np.zeros(4)
     conv = poly.convert().coef
     coefficients[: conv.size] = conv
+    if not np.all(np.isfinite(coefficients)):
+        # the fit is done in [-1, 1]; mapped back, a tiny spread of trials scales by (2 / spread)^3
+        raise ValueError(
+            f"trial spans only {trials[-1] - trials[0]:.3g}: the cubic's coefficients in trial "
+            "units overflow (trial must hold trial numbers, e.g. 1..30)"
+        )
     r2, p_value = _trend_test(poly, t, v, trials)
     result = OnsetResult(
         coefficients=coefficients,

@@ -225,9 +225,14 @@ def skeleton_manipulability(
     if left_shoulder_kinect is not None:
         joints["left_shoulder_kinect"] = left_shoulder_kinect
     arrs = {k: as_float_array(v, k, ndim=2, finite=False) for k, v in joints.items()}
-    shapes = {a.shape for a in arrs.values()}
-    if len(shapes) != 1 or next(iter(shapes))[1] != 3:
-        raise ValueError(f"the joints must be (frames, 3) arrays of equal shape, got {sorted(shapes)}")
+    ref = arrs["shoulder_kinect"].shape
+    for k, a in arrs.items():
+        if a.shape[1] != 3:
+            raise ValueError(f"{k} must be a (frames, 3) array of positions, got shape {a.shape}")
+        if a.shape != ref:
+            raise ValueError(
+                f"{k} has shape {a.shape}, shoulder_kinect {ref}: the joints must have equal shapes"
+            )
     valid = np.logical_and.reduce([np.isfinite(a).all(1) for a in arrs.values()])
     if not valid.any():
         raise ValueError("no valid skeleton frame: every frame has a NaN (dropout)")

@@ -42,6 +42,11 @@ def _jacobians(J) -> tuple[np.ndarray, bool]:
     return (arr[None], True) if arr.ndim == 2 else (arr, False)
 
 
+#: Smallest singular value of J (m/rad) whose 1 / s^2 is finite with room to spare; the relative
+#: test (rcond) cannot see a J that is uniformly tiny (e.g. given in km/rad by mistake).
+_MIN_SINGULAR = 1e-150
+
+
 @dataclass(frozen=True)
 class ForceManipulability:
     """Force manipulability ellipsoid ``(J J^T)^-1 = U S V*`` (paper 2, Eq. 5-8).
@@ -85,6 +90,12 @@ def force_manipulability(J, rcond=1e-8) -> ForceManipulability:
             f"J J^T is singular at {bad.size} frame(s) (first: frame {int(bad[0])}, "
             f"s_min/s_max = {ratio[bad[0]]:.3g} < rcond={rcond:g}): the force ellipsoid is "
             "unbounded there (straight elbow?); use directional_manipulability"
+        )
+    tiny = np.flatnonzero(s[:, -1] < _MIN_SINGULAR)
+    if tiny.size:
+        raise ValueError(
+            f"J is too small at {tiny.size} frame(s) (first: frame {int(tiny[0])}, s_min = "
+            f"{s[tiny[0], -1]:.3g} m/rad < {_MIN_SINGULAR:g}): 1 / s^2 would overflow; check the units"
         )
     # (J J^T)^-1 = U diag(1/s^2) U^T: the largest sigma is along the smallest s.
     sigma = 1.0 / s[:, ::-1] ** 2

@@ -47,10 +47,11 @@ def kinect_to_robot(points, shoulder_kinect) -> np.ndarray:
     Parameters
     ----------
     points : (3,) or (frames, 3) positions in the Kinect frame, m (NaN allowed: dropouts stay NaN).
-    shoulder_kinect : (3,) or (frames, 3) the right shoulder in the Kinect frame, m.
+    shoulder_kinect : (3,) or (frames, 3) the right shoulder in the Kinect frame, m (finite: it
+        defines the frame, a NaN would turn every point of its frames into NaN).
     """
     p, single = _frames3(points, "points", finite=False)
-    sh, _ = _frames3(shoulder_kinect, "shoulder_kinect", finite=False)
+    sh, _ = _frames3(shoulder_kinect, "shoulder_kinect")
     if sh.shape[0] not in (1, p.shape[0]):
         raise ValueError(f"shoulder_kinect has {sh.shape[0]} frames, points {p.shape[0]}")
     offset = np.stack([(sh[:, 2] - sh[:, 0]) * _C, (sh[:, 2] + sh[:, 0]) * _C, -sh[:, 1]], axis=1)
