@@ -762,3 +762,36 @@ def test_shared_scalar_checks_name_the_argument():
 
     with pytest.raises(ValueError, match="window_s=9e\\+305 is beyond 1e\\+150"):
         as_positive_float(9e305, "window_s")  # int(round(9e305 * fs)) would overflow
+
+
+def test_shared_size_and_magnitude_checks_name_the_argument():
+    from repro._checks import (
+        MAX_SAMPLES,
+        as_bounded_float,
+        as_float_sequence,
+        as_index_vector,
+        check_count,
+        sample_count,
+    )
+
+    assert sample_count(2.5, 200.0, "ramp_s") == 500
+    assert sample_count(MAX_SAMPLES / 200.0, 200.0, "ramp_s") == MAX_SAMPLES
+    with pytest.raises(ValueError, match=r"ramp_s=1e\+09 s at rate_hz=200 Hz gives 2e\+11 samples"):
+        sample_count(1e9, 200.0, "ramp_s", fs_name="rate_hz")
+    for bad in (math.inf, math.nan, MAX_SAMPLES + 1):
+        with pytest.raises(ValueError, match="^the grid of tau gives"):
+            check_count(bad, "the grid of tau")
+    assert as_bounded_float(-2, "goal") == -2.0
+    with pytest.raises(ValueError, match=r"goal=1e\+200 is beyond 1e\+150"):
+        as_bounded_float(1e200, "goal")
+    with pytest.raises(ValueError, match="amplitude must be non-zero"):
+        as_bounded_float(1e-300, "amplitude", nonzero=True)
+    with pytest.raises(TypeError, match="^amplitude must be a real number"):
+        as_bounded_float("1", "amplitude")
+    assert as_index_vector(1, "in_dims").tolist() == [1]
+    assert as_index_vector(np.array([0, 2]), "in_dims").tolist() == [0, 2]
+    for bad in ([[1, 2], [3]], [], [0.5], [True], "0", None):
+        with pytest.raises(TypeError, match="^in_dims must be"):
+            as_index_vector(bad, "in_dims")
+    with pytest.raises(TypeError, match="^edges must be a sequence"):
+        as_float_sequence(np.array(10.0), "edges")

@@ -286,16 +286,25 @@ def check_count(count, what: str, *, limit: float = MAX_SAMPLES) -> None:
 
 
 def sample_count(
-    duration_s: float, fs: float, name: str, *, fs_name: str = "fs", limit: float = MAX_SAMPLES
+    duration_s: float,
+    fs: float,
+    name: str,
+    *,
+    fs_name: str = "fs",
+    minimum: int = 0,
+    limit: float = MAX_SAMPLES,
 ) -> int:
     """Return ``round(duration_s * fs)``, the samples of ``duration_s`` seconds at ``fs`` Hz.
 
-    Both are checked floats already; more than ``limit`` samples raise a ``ValueError`` that names
-    ``name`` (the duration) and ``fs_name`` (the rate) with their values.
+    Both are checked floats already; more than ``limit`` or fewer than ``minimum`` samples raise a
+    ``ValueError`` that names ``name`` (the duration) and ``fs_name`` (the rate) with their values.
     """
-    n = duration_s * fs
-    check_count(n, f"{name}={duration_s:g} s at {fs_name}={fs:g} Hz", limit=limit)
-    return int(round(n))
+    what = f"{name}={duration_s:g} s at {fs_name}={fs:g} Hz"
+    check_count(duration_s * fs, what, limit=limit)
+    n = int(round(duration_s * fs))
+    if n < minimum:
+        raise ValueError(f"{what} gives {n} samples, fewer than {minimum}")
+    return n
 
 
 def as_bounded_float(value, name: str, *, nonzero: bool = False) -> float:

@@ -182,8 +182,11 @@ class DMP:
             if amplitude is None
             else as_bounded_float(amplitude, "amplitude", nonzero=True)
         )
-        if not abs(amp) >= 1.0 / MAX_MAGNITUDE:  # a goal-scaled amplitude of a near-return demo
-            raise ValueError(f"amplitude must be non-zero (|A| >= {1.0 / MAX_MAGNITUDE:g}), got {amp:g}")
+        if not abs(amp) >= 1.0 / MAX_MAGNITUDE:  # only a computed A: a given one is checked above
+            raise ValueError(
+                f"the forcing scale A={amp:g} taken from theta (its range or goal - theta0) is below "
+                f"{1.0 / MAX_MAGNITUDE:g}: the targets f / A would overflow (check the units of theta)"
+            )
         n = theta.size
         tau = (n - 1) * dt
         t = np.arange(n) * dt

@@ -51,6 +51,7 @@ from repro._checks import (
     as_unit_interval,
     check_count,
     check_sampling_rate,
+    sample_count,
 )
 
 __all__ = [
@@ -374,7 +375,8 @@ def pre_experiment(
         n_runs * 2.0 * (hold_s + ramp_s) * rate_hz,
         f"{n_runs} runs of 2 * (hold_s={hold_s:g} s + ramp_s={ramp_s:g} s) at rate_hz={rate_hz:g} Hz",
     )
-    n_hold, n_ramp = int(round(hold_s * rate_hz)), int(round(ramp_s * rate_hz))
+    n_hold = int(round(hold_s * rate_hz))
+    n_ramp = sample_count(ramp_s, rate_hz, "ramp_s", fs_name="rate_hz", minimum=1)
     sweep = np.concatenate(
         [np.zeros(n_hold), np.linspace(0, 1, n_ramp), np.linspace(1, 0, n_ramp), np.zeros(n_hold)]
     )
