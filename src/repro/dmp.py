@@ -233,6 +233,20 @@ class DMP:
         return self._basis(s) @ self.weights_
 
     # -- reproduction --------------------------------------------------------------------------
+    def _grid(self, tau: float, fs: float, n_steps, max_step: float) -> tuple[int, int]:
+        """Output samples ``n`` and sub-steps per output interval of :meth:`rollout`, both bounded."""
+        if n_steps is None:
+            n = sample_count(tau, fs, "tau") + 1
+        else:
+            n = as_int(n_steps, "n_steps", minimum=2)
+            check_count(n, f"n_steps={n}")
+        sub_steps = np.ceil(np.sqrt(self.k) * (1.0 / fs / tau) / max_step)  # inf for a tiny tau
+        check_count(
+            (n - 1) * max(sub_steps, 1.0),
+            f"the integration grid of tau={tau:g} s, fs={fs:g} Hz, max_step={max_step:g}",
+        )
+        return n, max(1, int(sub_steps))
+
     def rollout(
         self,
         forcing=None,
@@ -276,18 +290,8 @@ class DMP:
         fs = check_sampling_rate(pick(fs, "fs", "fs"))
         dt = 1.0 / fs
         max_step = as_positive_float(max_step, "max_step")
-        if n_steps is None:
-            n = sample_count(tau, fs, "tau") + 1
-        else:
-            n = as_int(n_steps, "n_steps", minimum=2)
-            check_count(n, f"n_steps={n}")
+        n, sub = self._grid(tau, fs, n_steps, max_step)
         dx = dt / tau
-        sub_steps = np.ceil(np.sqrt(self.k) * dx / max_step)  # may be inf for a tiny tau
-        check_count(
-            (n - 1) * max(sub_steps, 1.0),
-            f"the integration grid of tau={tau:g} s, fs={fs:g} Hz, max_step={max_step:g}",
-        )
-        sub = max(1, int(sub_steps))
         t = np.arange(n) * dt
         s = np.exp(-self.alpha_s * t / tau)
         # integration grid: `sub` sub-steps per output interval

@@ -182,6 +182,18 @@ def manipulability_from_positions(
     return float(m[0]) if single else m
 
 
+def _check_joint_shapes(arrs: dict) -> None:
+    """Every joint is (frames, 3) with the frames of ``shoulder_kinect``; errors name the joint."""
+    ref = arrs["shoulder_kinect"].shape
+    for k, a in arrs.items():
+        if a.shape[1] != 3:
+            raise ValueError(f"{k} must be a (frames, 3) array of positions, got shape {a.shape}")
+        if a.shape != ref:
+            raise ValueError(
+                f"{k} has shape {a.shape}, shoulder_kinect {ref}: the joints must have equal shapes"
+            )
+
+
 def skeleton_manipulability(
     shoulder_kinect,
     elbow_kinect,
@@ -225,14 +237,7 @@ def skeleton_manipulability(
     if left_shoulder_kinect is not None:
         joints["left_shoulder_kinect"] = left_shoulder_kinect
     arrs = {k: as_float_array(v, k, ndim=2, finite=False) for k, v in joints.items()}
-    ref = arrs["shoulder_kinect"].shape
-    for k, a in arrs.items():
-        if a.shape[1] != 3:
-            raise ValueError(f"{k} must be a (frames, 3) array of positions, got shape {a.shape}")
-        if a.shape != ref:
-            raise ValueError(
-                f"{k} has shape {a.shape}, shoulder_kinect {ref}: the joints must have equal shapes"
-            )
+    _check_joint_shapes(arrs)
     valid = np.logical_and.reduce([np.isfinite(a).all(1) for a in arrs.values()])
     if not valid.any():
         raise ValueError("no valid skeleton frame: every frame has a NaN (dropout)")
