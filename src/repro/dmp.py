@@ -31,7 +31,16 @@ from dataclasses import dataclass
 import numpy as np
 from sklearn.exceptions import NotFittedError
 
-from repro._checks import as_finite_float, as_float_array, as_int, as_positive_float, check_sampling_rate
+from repro._checks import (
+    MAX_MAGNITUDE,
+    as_bounded_float,
+    as_float_array,
+    as_int,
+    as_positive_float,
+    check_count,
+    check_sampling_rate,
+    sample_count,
+)
 
 __all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
 
@@ -124,8 +133,8 @@ class DMP:
     def amplitude_for(self, theta, theta0: float | None = None, goal: float | None = None) -> float:
         """The forcing-term scale ``A`` for a demonstration ``theta`` (see the module docstring)."""
         theta = as_float_array(theta, "theta", ndim=1, min_samples=2)
-        theta0 = float(theta[0]) if theta0 is None else as_finite_float(theta0, "theta0")
-        goal = float(theta[-1]) if goal is None else as_finite_float(goal, "goal")
+        theta0 = float(theta[0]) if theta0 is None else as_bounded_float(theta0, "theta0")
+        goal = float(theta[-1]) if goal is None else as_bounded_float(goal, "goal")
         span = float(np.ptp(theta))
         offset = goal - theta0
         if self.scaling == "goal":
@@ -166,15 +175,18 @@ class DMP:
         theta = as_float_array(theta, "theta", ndim=1, min_samples=3)
         fs = check_sampling_rate(fs)
         dt = 1.0 / fs
-        theta0 = float(theta[0]) if theta0 is None else as_finite_float(theta0, "theta0")
-        goal = float(theta[-1]) if goal is None else as_finite_float(goal, "goal")
+        theta0 = float(theta[0]) if theta0 is None else as_bounded_float(theta0, "theta0")
+        goal = float(theta[-1]) if goal is None else as_bounded_float(goal, "goal")
         amp = (
             self.amplitude_for(theta, theta0, goal)
             if amplitude is None
-            else as_finite_float(amplitude, "amplitude")
+            else as_bounded_float(amplitude, "amplitude", nonzero=True)
         )
-        if amp == 0.0:
-            raise ValueError("amplitude must be non-zero")
+        if not abs(amp) >= 1.0 / MAX_MAGNITUDE:  # only a computed A: a given one is checked above
+            raise ValueError(
+                f"the forcing scale A={amp:g} taken from theta (its range or goal - theta0) is below "
+                f"{1.0 / MAX_MAGNITUDE:g}: the targets f / A would overflow (check the units of theta)"
+            )
         n = theta.size
         tau = (n - 1) * dt
         t = np.arange(n) * dt
@@ -193,7 +205,13 @@ class DMP:
         else:
             widths = np.ones(1)
         psi = np.exp(-widths * (s[:, None] - centres) ** 2)
-        return psi / psi.sum(axis=1, keepdims=True)
+        total = psi.sum(axis=1, keepdims=True)
+        if not np.all(total > 0.0):
+            far = s[np.flatnonzero(~(total[:, 0] > 0.0))[0]]
+            raise ValueError(
+                f"s holds phases too far from (0, 1] (e.g. {far:g}): every basis function underflows to 0"
+            )
+        return psi / total
 
     def fit(self, theta, fs: float, **kwargs) -> DMP:
         """Learn the RBF weights ``gamma`` of Eq. (4)-(5) by least squares on the forcing targets.
@@ -215,6 +233,20 @@ class DMP:
         return self._basis(s) @ self.weights_
 
     # -- reproduction --------------------------------------------------------------------------
+    def _grid(self, tau: float, fs: float, n_steps, max_step: float) -> tuple[int, int]:
+        """Output samples ``n`` and sub-steps per output interval of :meth:`rollout`, both bounded."""
+        if n_steps is None:
+            n = sample_count(tau, fs, "tau") + 1
+        else:
+            n = as_int(n_steps, "n_steps", minimum=2)
+            check_count(n, f"n_steps={n}")
+        sub_steps = np.ceil(np.sqrt(self.k) * (1.0 / fs / tau) / max_step)  # inf for a tiny tau
+        check_count(
+            (n - 1) * max(sub_steps, 1.0),
+            f"the integration grid of tau={tau:g} s, fs={fs:g} Hz, max_step={max_step:g}",
+        )
+        return n, max(1, int(sub_steps))
+
     def rollout(
         self,
         forcing=None,
@@ -246,7 +278,7 @@ class DMP:
 
         def pick(value, attr, name):
             if value is not None:
-                return as_finite_float(value, name)
+                return as_bounded_float(value, name)
             if fitted is None:
                 raise ValueError(f"{name} is required (no fitted demonstration to take it from)")
             return float(getattr(fitted, attr))
@@ -258,9 +290,8 @@ class DMP:
         fs = check_sampling_rate(pick(fs, "fs", "fs"))
         dt = 1.0 / fs
         max_step = as_positive_float(max_step, "max_step")
-        n = int(round(tau * fs)) + 1 if n_steps is None else as_int(n_steps, "n_steps", minimum=2)
+        n, sub = self._grid(tau, fs, n_steps, max_step)
         dx = dt / tau
-        sub = max(1, int(np.ceil(np.sqrt(self.k) * dx / max_step)))
         t = np.arange(n) * dt
         s = np.exp(-self.alpha_s * t / tau)
         # integration grid: `sub` sub-steps per output interval
