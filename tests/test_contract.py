@@ -672,21 +672,8 @@ _RAGGED = "np.ndim() on a ragged list raises numpy's message before the shared c
 _NYQUIST = "the Nyquist error names fs only: pass above_name= to check_sampling_rate"
 
 #: Defects the contract finds in files other helpers are refactoring now: (case, argument) -> reason.
-KNOWN = {
-    # emg/envelope.py, fatigue/model.py
-    ("envelope_filters", "highpass_hz"): _NYQUIST,
-    ("envelope_filters", "lowpass_hz"): _NYQUIST,
-    ("linear_envelope", "highpass_hz"): _NYQUIST,
-    ("linear_envelope", "lowpass_hz"): _NYQUIST,
-    ("StreamingEnvelope.process", "chunk"): "_chunk: np.asarray(chunk, float) on text gives numpy's message",
-    ("fatigue_capacity", "v_max"): "a tiny v_max makes log(1 - v_max) == 0: ZeroDivisionError",
-    ("FatigueModel.update_chunk", "activation"): "a 0-d activation raises IndexError",
-    ("calibrate_endurance", "envelope"): "a 0-d envelope: 'iteration over a 0-d array'",
-    ("activation", "envelope"): _RAGGED,
-    ("FatigueModel.simulate", "activation"): _RAGGED,
-    ("FatigueModel.simulate", "v0"): _RAGGED,
-    ("FatigueModel.update", "activation"): _RAGGED,
-    ("calibrate_mvc", "recordings"): "a 0-d recordings array: 'iteration over a 0-d array'",
+KNOWN: dict = {
+    # (function, argument) -> why the contract does not hold yet; every case holds today.
 }
 
 

@@ -20,7 +20,14 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
-from repro._checks import as_float_array, as_int, as_positive_float, check_max_abs, check_sampling_rate
+from repro._checks import (
+    as_bounded_float,
+    as_float_array,
+    as_int,
+    as_positive_float,
+    check_max_abs,
+    check_sampling_rate,
+)
 
 __all__ = [
     "EnvelopeFilters",
@@ -74,10 +81,12 @@ def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeF
         App. C.2; default 2 Hz).
     order : Butterworth order of each filter (paper: 2).
     """
-    highpass_hz = as_positive_float(highpass_hz, "highpass_hz")
-    lowpass_hz = as_positive_float(lowpass_hz, "lowpass_hz")
+    # positive and not so tiny that the filter design's normalised cut-off underflows to 0
+    highpass_hz = as_bounded_float(as_positive_float(highpass_hz, "highpass_hz"), "highpass_hz", nonzero=True)
+    lowpass_hz = as_bounded_float(as_positive_float(lowpass_hz, "lowpass_hz"), "lowpass_hz", nonzero=True)
     order = as_int(order, "order", minimum=1)
-    fs = check_sampling_rate(fs, "fs", above_hz=max(highpass_hz, lowpass_hz))
+    above, name = max((highpass_hz, "highpass_hz"), (lowpass_hz, "lowpass_hz"))
+    fs = check_sampling_rate(fs, "fs", above_hz=above, above_name=name)
     hp = signal.butter(order, highpass_hz, btype="highpass", fs=fs, output="sos")
     lp = signal.butter(order, lowpass_hz, btype="lowpass", fs=fs, output="sos")
     return EnvelopeFilters(fs, hp, lp, highpass_hz, lowpass_hz, order)
@@ -124,7 +133,7 @@ def activation(envelope, mvc) -> np.ndarray:
     -------
     Activation in [0, 1], shaped like ``envelope`` (a float for a scalar envelope).
     """
-    env = as_float_array(envelope, "envelope", min_samples=1 if np.ndim(envelope) else 0)
+    env = as_float_array(envelope, "envelope")
     mvc_arr = as_float_array(mvc, "mvc", ndim=(0, 1))
     if np.any(mvc_arr <= 0):
         raise ValueError(f"mvc must be > 0, got {mvc!r}")
@@ -287,7 +296,8 @@ class StreamingEnvelope:
         return out[:n]
 
     def _chunk(self, chunk) -> tuple[np.ndarray, str]:
-        x = np.asarray(chunk, dtype=float)
+        # NaN/inf and huge values are refused below with the message that explains the state
+        x = as_float_array(chunk, "chunk", min_samples=0, finite=False)
         if x.ndim == 0:
             if self.n_channels != 1:
                 raise ValueError(f"a scalar chunk needs n_channels=1, this filter has {self.n_channels}")

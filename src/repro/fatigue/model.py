@@ -59,11 +59,13 @@ def fatigue_capacity(t_end_s, g_ref=0.3, v_max=0.993) -> float:
     v_max = as_unit_interval(v_max, "v_max")
     if not 0.0 < v_max < 1.0:
         raise ValueError(f"v_max must lie strictly between 0 and 1, got {v_max!r}")
+    if 1.0 - v_max == 1.0:
+        raise ValueError(f"v_max={v_max!r} is too small: 1 - v_max rounds to 1 and C_F would be infinite")
     return -g_ref * t_end_s / math.log(1.0 - v_max)
 
 
 def _activation_array(a, name="activation") -> np.ndarray:
-    arr = as_float_array(a, name, min_samples=1 if np.ndim(a) else 0)
+    arr = as_float_array(a, name)
     if np.any(arr < 0) or np.any(arr > 1):
         raise ValueError(
             f"{name} must lie in [0, 1] (Eq. 11 clips it), got values in [{arr.min():g}, {arr.max():g}]"
@@ -113,7 +115,7 @@ class FatigueModel:
 
     def reset(self, v0=0.0) -> None:
         """Set the streaming state to ``v0`` (a value or one per channel, in [0, 1])."""
-        v = as_float_array(v0, "v0", ndim=(0, 1), min_samples=1 if np.ndim(v0) else 0)
+        v = as_float_array(v0, "v0", ndim=(0, 1))
         if np.any(v < 0) or np.any(v > 1):
             raise ValueError(f"v0 must lie in [0, 1], got {v0!r}")
         self.state = float(v) if v.ndim == 0 else v.copy()
@@ -209,7 +211,10 @@ class FatigueModel:
         ``activation`` : (samples,) or (samples, channels); each sample is held for 1/fs.
         """
         fs = check_sampling_rate(fs, "fs")
-        out = self._integrate(_activation_array(activation), 1.0 / fs, self.state)
+        a = _activation_array(activation)
+        if a.ndim == 0 or a.ndim > 2:
+            raise ValueError(f"activation must be (samples,) or (samples, channels), got shape {a.shape}")
+        out = self._integrate(a, 1.0 / fs, self.state)
         self.state = float(out[-1]) if out.ndim == 1 else out[-1].copy()
         return out
 
@@ -247,7 +252,7 @@ class FatigueModel:
         a = _activation_array(activation)
         if a.ndim == 0 or a.ndim > 2:
             raise ValueError(f"activation must be (samples,) or (samples, channels), got shape {a.shape}")
-        v = as_float_array(v0, "v0", ndim=(0, 1), min_samples=1 if np.ndim(v0) else 0)
+        v = as_float_array(v0, "v0", ndim=(0, 1))
         if np.any(v < 0) or np.any(v > 1):
             raise ValueError(f"v0 must lie in [0, 1], got {v0!r}")
         return self._integrate(a, 1.0 / fs, v)
@@ -295,7 +300,8 @@ def _trials(recordings, name: str) -> list[np.ndarray]:
         recordings = [recordings]
     elif isinstance(recordings, np.ndarray) and recordings.ndim == 2:
         recordings = list(recordings)
-    if isinstance(recordings, (str, bytes)) or not hasattr(recordings, "__iter__"):
+    scalar = isinstance(recordings, np.ndarray) and recordings.ndim == 0
+    if scalar or isinstance(recordings, (str, bytes)) or not hasattr(recordings, "__iter__"):
         raise TypeError(f"{name} must be a sequence of 1-D recordings")
     trials = [as_float_array(r, f"{name}[{i}]", ndim=1, min_samples=2) for i, r in enumerate(recordings)]
     if not trials:
