@@ -66,7 +66,7 @@ def test_degenerate_cubic_is_flagged(values):
 
 
 def test_onset_within_two_trials_on_synthetic_sessions():
-    # issue item 6: at least 9 of 10 seeds.  Measured: all 10, max error 1.2 trials.
+    # the ground-truth bound: at least 9 of 10 seeds.  Measured: all 10, max error 1.2 trials.
     errors = []
     for seed in range(10):
         data = semg_session(seed)
@@ -248,7 +248,7 @@ def test_warn_flag_silences_and_must_be_bool():
 
 
 def test_weights_collapse_on_data_without_a_trend_and_warn():
-    # the issue's case: noise only, the cubic's early rise turns the factors into 1.0 then 0.1
+    # noise only: the cubic's early rise turns the factors into 1.0 then 0.1
     t, v = _windows(np.zeros(TRIALS.size), noise=1.0, seed=1)
     onset = fatigue_onset(t, v, warn=False)
     assert onset.ok

@@ -80,3 +80,17 @@ def test_bad_parameter_fails_the_run_naming_it(tmp_path):
     run = _papermill("arbitration_fig06_pre_experiment", tmp_path / "bad.ipynb", tmp_path, "-p", "low", "2.0")
     assert run.returncode != 0
     assert "parameter low" in run.stderr + run.stdout
+
+
+def test_choices_are_the_librarys_own():
+    """The notebook's choice lists are written out (so that ``repro.notebook`` stays light to
+    import) but must equal the library's constants they stand for; so must the command line's bands."""
+    from repro.cli import BANDS
+    from repro.experiments.fatigue_learning import BAND_INDEX, SCHEMES
+    from repro.notebook import CHOICES
+    from repro.sim.baxter import PAPER_JOINT_NAMES
+
+    assert CHOICES["scheme"] == SCHEMES
+    assert CHOICES["band"] == tuple(BAND_INDEX)
+    assert CHOICES["joint"] == PAPER_JOINT_NAMES
+    assert BANDS == BAND_INDEX
