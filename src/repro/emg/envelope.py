@@ -165,9 +165,16 @@ def remove_offset(x) -> np.ndarray:
 
 
 def _product(m: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``m @ b`` through numpy's own einsum loop, not BLAS: the envelope (and so a closed-loop run)
-    is then the same number for number whichever kernel OpenBLAS picks for the machine's CPU."""
-    return np.einsum("ij,jk->ik", m, b)
+    """``m @ b`` for a block of ``b.shape[1]`` channels.
+
+    One channel (the closed loop's): numpy's own einsum loop, not BLAS, so the envelope, and a
+    closed-loop run that feeds its last bits back through the physics, is the same number for
+    number whichever kernel OpenBLAS picks for the CPU (about 2 us slower per block).  Several
+    channels (offline streaming, no feedback): BLAS, about 9x faster than einsum at 8 channels.
+    """
+    if b.shape[1] == 1:
+        return np.einsum("ij,jk->ik", m, b)
+    return m @ b
 
 
 class _BlockFilter:
@@ -296,8 +303,12 @@ class StreamingEnvelope:
         return out[:n]
 
     def _chunk(self, chunk) -> tuple[np.ndarray, str]:
-        # NaN/inf and huge values are refused below with the message that explains the state
-        x = as_float_array(chunk, "chunk", min_samples=0, finite=False)
+        # NaN/inf and huge values are refused below with the message that explains the state; a
+        # float64 array (every call of a streaming loop) needs no conversion
+        if isinstance(chunk, np.ndarray) and chunk.dtype == np.float64:
+            x = chunk
+        else:
+            x = as_float_array(chunk, "chunk", min_samples=0, finite=False)
         if x.ndim == 0:
             if self.n_channels != 1:
                 raise ValueError(f"a scalar chunk needs n_channels=1, this filter has {self.n_channels}")
