@@ -54,7 +54,7 @@ help:
 	@echo "make lint                - ruff: lint and format check (part of make test)"
 	@echo "make bench               - set up, run benchmarks/ and print the table"
 	@echo "make data                - write the cached synthetic datasets to data/synthetic/"
-	@echo "make sweeps              - compute paper 1's weighting-sensitivity grid into data/sweeps/ (parallel, REPRO_JOBS)"
+	@echo "make sweeps              - compute the stored grids into data/sweeps/ (paper 1's weighting, paper 2's loops; REPRO_JOBS)"
 	@echo "make sync                - re-pair notebooks/*.py with their .ipynb (jupytext)"
 	@echo "make list                - print the notebook stems"
 	@echo "make lab                 - install the pinned JupyterLab (once) and open it on notebooks/ with the repro kernel"
@@ -144,7 +144,8 @@ verify: $(STAMP)
 	REPRO_CACHE=$$tmp/cache $(MAKE) --no-print-directory FIGDIR=$$tmp/figures NBDIR=$$tmp/notebooks \
 		figure-files && \
 	$(PY) tools/manifest.py verify $$tmp/figures --reference figures $(VERIFY_STEMS); \
-	status=$$?; rm -rf "$$tmp"; exit $$status
+	status=$$?; mkdir -p $(BUILD); cp -f $$tmp/figures/claims.csv $(BUILD)/verify-claims.csv 2>/dev/null; \
+	rm -rf "$$tmp"; exit $$status
 
 # Sphinx + myst-nb are pinned in environment.toml's `docs` group; installed once, on first `make book`.
 $(DOCS_STAMP): $(STAMP) environment.toml
@@ -173,6 +174,7 @@ bench: $(STAMP)
 
 sweeps: $(STAMP)
 	$(PY) tools/sweeps.py
+	$(PY) tools/sweeps_loops.py
 
 # JupyterLab is pinned in environment.toml's `interactive` group; installed once, on first `make lab`.
 $(LAB_STAMP): $(STAMP) environment.toml

@@ -108,6 +108,7 @@ table = claims_frame(
     [
         claim
         for r, res in zip(p.recovery_rates, results.values())
+        if r != 0.1  # the R = 0.1 run is Fig. 9's: its rows are there
         for claim in claims(res, f"App. Fig. 2 (R = {r:g})")
     ]
 )

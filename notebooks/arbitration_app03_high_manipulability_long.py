@@ -57,6 +57,7 @@ from repro.experiments.arbitration import (
     fatigue_episodes,
     figure_config,
     figure_run,
+    recovery_transitions_claim,
 )
 from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
@@ -111,11 +112,21 @@ axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
 data = {f"control R={r:g}": control_frame(res) for r, res in zip(p.recovery_rates, results.values())}
 data["emg"] = emg_frame(results[first])
+# The R = 0.5 run is the start of App. Fig. 8's (its loops are there); this figure's own rows:
+# the R = 0.1 run and the paper's reason for preferring R = 0.5 here (more transitions).
 table = claims_frame(
     [
-        claim
-        for r, res in zip(p.recovery_rates, results.values())
-        for claim in claims(res, f"App. Fig. 3 (R = {r:g})")
+        *[
+            claim
+            for r, res in zip(p.recovery_rates, results.values())
+            if r != 0.5
+            for claim in claims(res, f"App. Fig. 3 (R = {r:g})")
+        ],
+        *(
+            [recovery_transitions_claim(dict(zip(p.recovery_rates, results.values())))]
+            if {0.1, 0.5} <= set(p.recovery_rates)
+            else []
+        ),
     ]
 )
 data["claims"] = table

@@ -44,6 +44,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from repro.experiments.calibration_claims import mvc_claims
+from repro.experiments.claims import claims_frame
 from repro.fatigue import calibrate_mvc
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -86,7 +88,16 @@ axes[0, 0].set_ylabel("EMG (mV)")
 axes[1, 0].set_ylabel("envelope (mV)")
 fig.suptitle(f"MVC calibration, {p.muscle.replace('_', ' ')}: three 3 s maximal contractions")
 fig.tight_layout()
-save_figure(fig, "arbitration_app04_mvc_calibration", {"signals": data, "summary": summary}, p.output_dir)
+claims = claims_frame(mvc_claims(cal, session.mvc, p.muscle))
+save_figure(
+    fig,
+    "arbitration_app04_mvc_calibration",
+    {"signals": data, "summary": summary, "claims": claims},
+    p.output_dir,
+)
+
+# %% [markdown]
+# Goal, stated before the run: the protocol recovers the synthetic MVC within 10%.
 
 # %%
-summary.assign(relative_error=(cal.mvc - session.mvc) / session.mvc)
+claims

@@ -45,6 +45,8 @@ import numpy as np
 import pandas as pd
 
 from repro.emg import activation, linear_envelope
+from repro.experiments.calibration_claims import endurance_claims
+from repro.experiments.claims import claims_frame
 from repro.fatigue import calibrate_endurance, fatigue_capacity
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -102,9 +104,19 @@ fig.suptitle(
     f"C_F = {fatigue_capacity(cal.t_end_s):.2f} s"
 )
 fig.tight_layout()
+claims = claims_frame(endurance_claims(cal, session.t_end_s, p.muscle))
 save_figure(
-    fig, "arbitration_app05_endurance_calibration", {"signals": data, "summary": summary}, p.output_dir
+    fig,
+    "arbitration_app05_endurance_calibration",
+    {"signals": data, "summary": summary, "claims": claims},
+    p.output_dir,
 )
+
+# %% [markdown]
+# Goal, stated before the run: the protocol recovers the synthetic T_end within 10%.
 
 # %%
 summary
+
+# %%
+claims

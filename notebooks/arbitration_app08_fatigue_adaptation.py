@@ -16,35 +16,37 @@
 # ---
 
 # %% [markdown]
-# # Paper 2, App. Fig. 8 — why does fatigue reach the high state only in the first loops? Two hypotheses
+# # Paper 2, App. Fig. 8 — Fig. 11's loops and Fig. 10's rest as mechanisms
 #
 # *Combining Manipulability and Fatigue for Multi-Metric Authority Arbitration*, Sec. III-E and
-# Discussion A.  In Fig. 11 (high manipulability pose, triceps, R = 0.5) the paper observed that
-# "the fatigue level only reaches the maximum state in two loops.  Afterward, it only gets to the
-# intermediate state in every loop."  Our unchanging simulated person cannot show this: Eq. (10)
-# has no equilibrium below 1 while the activation stays above A_th (tested in
-# `tests/test_fatigue_equilibrium.py`), and the person's activation is above A_th = 0.05 at the
-# robot's 10 % and 30 % shares, so f climbs to the high state in every loop.
+# Discussion A: in Fig. 11 (high manipulability pose, triceps, R = 0.5) "the fatigue level only
+# reaches the maximum state in two loops.  Afterward, it only gets to the intermediate state in
+# every loop".  Discussion D: after Fig. 10's sideways pose the robot keeps maximum assistance in
+# the high pose, "providing additional 5 seconds of rest".
 #
-# Here the same closed loop (`repro.experiments.arbitration.adaptation_configs`) runs for three
-# person models:
-# - the **unchanging person** of Fig. 11 and App. Fig. 3;
-# - **(a)** a person whose activation per newton is scaled by `effort_adaptation` after each
-#   high-assistance episode (they learn to press with less effort after each rest;
-#   `PersonConfig.effort_adaptation`);
-# - **(b)** the unchanging person with A_th of Eq. (10) calibrated between their activations at
-#   70 % and 90 % of the force, i.e. at the robot's 30 % and 10 % levels
-#   (`repro.experiments.closed_loop.calibrated_threshold`): the muscle rests while the robot
-#   takes 30 %.
+# **The structural result** (`repro.experiments.fatigue_loops`): for a time-invariant person every
+# loop from f = 0.3 on starts from the same state (f at the threshold, the FSM at 0.1), so it is
+# the same loop; "two high loops, then intermediate ones" needs a change over time.  The first
+# claim row checks it without noise (Eq. (10) on the true activation, with the FSM).
 #
-# Rows: a(t) and f(t) per variant; entries into the high state per fatigue loop (a loop: a leaves
-# the minimum-assistance level 0.1 and returns to it; `high_state_entries`).  The paper's
-# observation is checked as `measured` claims for each variant.  **These are hypotheses about
-# the paper's subject, not findings**: the paper reports neither the person's effort nor an
-# adaptation, and either mechanism (or another) could be at work.
+# **The regions.** Stored grids (`make sweeps`, `data/sweeps/fig11_*.csv`, `fig10_rest.csv`): Fig. 11's
+# experiment over the activation threshold A_th (the paper does not state it) x an effort factor
+# (the person's activation per newton scaled after each rest, `PersonConfig.effort_adaptation`;
+# 1 = the unchanging person), 20 seeds each, with the EMG noise, the envelope and recovery; the
+# same without noise on a finer grid; and the rest carried into Fig. 10's high pose over R in
+# [0.1, 0.5].  A cell "matches" when the first two loops reach the high state, no later loop does,
+# and at least one later loop is seen (240 s runs).  Goals, stated before the sweep: the account
+# holds on at least 50% of seeds for some A_th and effort factor; no A_th reproduces the account
+# without a change over time (share <= 0.1); hypothesis (a) holds on at least 90% of seeds; a band
+# of effort factors at least 0.05 wide reproduces the account at A_th = 0.05; 5 s +/- 50 % is
+# reached for some R in [0.1, 0.5].
 #
-# **Where we differ from the paper.** Simulated person, EMG and skeleton as in Fig. 11; we run
-# six minutes (the paper: 3-minute repetitions) so that loops after the second can be judged.
+# **Where we differ from the paper.** The sweeps run the closed loop with the robot replaced by an
+# ideal force split (`repro.experiments.ideal_loop`; it gives Fig. 10's 14.835 s rest at R = 0.1
+# exactly as the PyBullet run does, tested); the three example runs below are the full closed loop
+# with PyBullet (six minutes).  The person models are hypotheses about the paper's subject: the
+# paper reports neither the effort over time nor A_th.  Quick mode draws the stored grids and runs
+# the example for 70 s.
 
 # %% tags=["parameters"]
 seed: int = 0
@@ -58,21 +60,27 @@ threshold_weight: float = 0.5  # (b): where A_th lies between the activations at
 
 # %%
 import matplotlib.pyplot as plt
-import pandas as pd
 
 from repro.experiments.arbitration import (
     adaptation_configs,
     control_frame,
     figure_run,
     loop_claims,
-    loop_verdicts,
     loops_frame,
 )
 from repro.experiments.claims import claims_frame
-from repro.experiments.closed_loop import calibrated_threshold, share_activation
+from repro.experiments.fatigue_loops import (
+    load_loops,
+    loop_regions,
+    loop_sentences,
+    region_claims,
+    rest_claims,
+    rest_summary,
+    structural_claim,
+)
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_loop_entries, plot_metrics
+from repro.plotting.arbitration import plot_loop_entries, plot_loop_regions, plot_metrics, plot_rest_vs_rate
 
 p = check_parameters(
     seed=seed,
@@ -85,6 +93,14 @@ p = check_parameters(
     threshold_weight=threshold_weight,
 )
 use_style()
+grids, meta, stale = load_loops()
+print(
+    "STALE: the stored grids were made by other library code (run make sweeps)"
+    if stale
+    else "stored grids, current code"
+)
+regions = loop_regions(grids["loops"])
+rest = rest_summary(grids["rest"])
 configs = adaptation_configs(
     quick=p.quick,
     duration_s=p.duration_s,
@@ -94,52 +110,43 @@ configs = adaptation_configs(
     recovery=p.recovery,
 )
 results = {label: figure_run(config, seed=p.seed) for label, config in configs.items()}
-base = next(iter(configs.values()))
-print(
-    "person's activation at 90 / 70 / 10 % of the force:",
-    ", ".join(f"{share_activation(base, s):.4f}" for s in (0.9, 0.7, 0.1)),
-)
-print(f"A_th between the robot's 70 % and 90 % shares instead: {calibrated_threshold(base, (0.1, 0.3)):.4f}")
+for sentence in loop_sentences(regions, grids["noise_free"], rest):
+    print("-", sentence)
 
 # %%
-fig, axes = plt.subplots(len(results) + 1, 1, figsize=(11, 9), sharex=False)
-for ax, (label, res) in zip(axes, results.items()):
+fig = plt.figure(figsize=(12, 11))
+grid = fig.add_gridspec(3, 3)
+plot_loop_regions(fig.add_subplot(grid[0, 0]), regions, title="share of 20 seeds matching (EMG noise)")
+plot_loop_regions(
+    fig.add_subplot(grid[0, 1]),
+    grids["noise_free"],
+    value="matches_paper",
+    title="matches without noise (1 = yes)",
+)
+plot_rest_vs_rate(fig.add_subplot(grid[0, 2]), grids["rest"], rest)
+for k, (label, res) in enumerate(results.items()):
+    ax = fig.add_subplot(grid[1, k])
     plot_metrics(ax, res)
-    ax.set_title(f"f, m and a: {label}")
+    ax.set_title(label, fontsize=8)
     ax.set_xlabel("time (s)")
 loops = loops_frame(results)
-plot_loop_entries(axes[-1], loops)
-axes[-1].set_title("entries into the high state per fatigue loop (hatched: cut by the end of the run)")
+plot_loop_entries(fig.add_subplot(grid[2, :]), loops)
 fig.tight_layout()
 table = claims_frame(
-    [claim for label, res in results.items() for claim in loop_claims(res, label, "App. Fig. 8")]
+    [
+        structural_claim(),
+        *region_claims(regions, grids["noise_free"]),
+        *rest_claims(rest),
+        *[claim for label, res in results.items() for claim in loop_claims(res, label, "App. Fig. 8")],
+    ]
 )
 data = {f"control {label}": control_frame(res, every_s=0.1) for label, res in results.items()}
-data["loops"] = loops
-data["claims"] = table
+data |= {"loops": loops, "regions": regions, "noise_free": grids["noise_free"], "rest": rest, "claims": table}
 save_figure(fig, "arbitration_app08_fatigue_adaptation", data, p.output_dir, allow_nan=["m", "f", "end_s"])
 
 # %% [markdown]
-# The loops per variant, and the paper's observation as three `measured` claims per variant: the
-# high state in the first two loops (`== 2`), none after them (`== 0`), and at least one loop after
-# the second to judge (`>= 1`).  `matches_paper` is True only when all three hold.
-#
-# **Which variant matches the paper's account** (with the default parameters; the table below is
-# the evidence and is recomputed on every run):
-# - the unchanging person reaches the high state in every loop: it does not match;
-# - (a), the adapting person, reaches the high state in the first two loops and never after, the
-#   first half of the paper's account; but after two rests the person's activation at the robot's
-#   10 % share is about A_th, so with the envelope's noise rise and recovery of Eq. (10) balance, f
-#   settles in the low interval and no later loop starts: the "intermediate state in every loop"
-#   part is not seen;
-# - (b), the calibrated threshold, cycles between 10 % and 30 % assistance from the first loop on
-#   and never reaches the high state: the second half of the account without the first.
-#
-# So neither hypothesis alone reproduces the whole observation; (a) comes closest to "high state
-# only in the first two loops".  Both are hypotheses about the paper's subject, not findings: the
-# paper reports neither the subject's effort over time nor their activation at each share.
+# The claims (the sentences printed above are written from the same grids by
+# `repro.experiments.fatigue_loops.loop_sentences`, tested against them):
 
 # %%
-print(loops.to_string())
-print(loop_verdicts(results).to_string())
-pd.DataFrame(table)
+table

@@ -43,6 +43,8 @@ low_value: float = 0.05  # the low pose's normalised value in the calibration
 import matplotlib.pyplot as plt
 import numpy as np
 
+from repro.experiments.calibration_claims import sigmoid_centre_claim
+from repro.experiments.claims import claims_frame
 from repro.manipulability import DEFAULT_FLOOR, DEFAULT_SLOPE, calibration_sweep, sigmoid_calibration
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -89,7 +91,8 @@ fig.suptitle(
     f"per rad/m puts the low pose at {calibration.low_value:g} (default slope {DEFAULT_SLOPE:g})"
 )
 fig.tight_layout()
-save_figure(fig, "arbitration_app09_manipulability_calibration", data, p.output_dir)
+claims = claims_frame([sigmoid_centre_claim()])
+save_figure(fig, "arbitration_app09_manipulability_calibration", {**data, "claims": claims}, p.output_dir)
 
 # %% [markdown]
 # Over 0.05-0.2 m/rad the floor moves only the raw m of the straight, vertical arms (HMP:

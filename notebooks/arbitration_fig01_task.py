@@ -47,8 +47,7 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import claims, control_frame, figure_config, figure_run
-from repro.experiments.claims import claims_frame
+from repro.experiments.arbitration import control_frame, figure_config, figure_run
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.sim.iiwa import IiwaScene
@@ -89,9 +88,6 @@ ax.legend(loc="upper right")
 ax.set_title("desired, robot and combined force")
 fig.tight_layout()
 columns = ["t_s", "desired_force_N", "robot_force_N", "measured_force_N", "human_force_N", "a"]
-table = claims_frame(claims(result, "Fig. 1"))
-data = {"control": control_frame(result)[columns], "claims": table}
+# This run is Fig. 10's: its claims are Fig. 10's rows (listed there as "Fig. 1, Fig. 10").
+data = {"control": control_frame(result)[columns]}
 save_figure(fig, "arbitration_fig01_task", data, p.output_dir)
-
-# %%
-table

@@ -40,6 +40,8 @@ output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes 
 import matplotlib.pyplot as plt
 
 from repro.arbitration import state_conditions
+from repro.experiments.claims import claims_frame
+from repro.experiments.fsm_claims import fsm_claims
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import plot_fsm
@@ -52,4 +54,13 @@ conditions
 # %%
 fig, ax = plt.subplots(figsize=(11, 4.6))
 plot_fsm(ax, conditions)
-save_figure(fig, "arbitration_fig03_fsm", conditions, p.output_dir)
+claims = claims_frame(fsm_claims())
+save_figure(fig, "arbitration_fig03_fsm", {"figure": conditions, "claims": claims}, p.output_dir)
+
+# %% [markdown]
+# The claims: Fig. 3's intervals (a consistency check of our FSM) and Eq. (1)-(2) read literally
+# (a measured failure: the step never leaves a₀, which is why we use the ramp of
+# `repro.arbitration.fsm`, see Fig. 6).
+
+# %%
+claims

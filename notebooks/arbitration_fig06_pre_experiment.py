@@ -47,6 +47,8 @@ import matplotlib.pyplot as plt
 
 from repro.arbitration import pre_experiment
 from repro.experiments.arbitration import levels_visited, pre_experiment_frame
+from repro.experiments.claims import claims_frame
+from repro.experiments.fsm_claims import pre_experiment_claims
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.arbitration import plot_pre_experiment
@@ -73,7 +75,14 @@ shown = pre_experiment_frame(data, every=10)  # 20 Hz at 200 Hz: the 5 s transit
 fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True, sharey=True)
 plot_pre_experiment(axes, shown)
 fig.tight_layout()
-save_figure(fig, "arbitration_fig06_pre_experiment", shown, p.output_dir, allow_nan=["m", "f"])
+claims = claims_frame(pre_experiment_claims(data, rate_hz=p.rate_hz, ramp_s=sweep_s))
+save_figure(
+    fig,
+    "arbitration_fig06_pre_experiment",
+    {"figure": shown, "claims": claims},
+    p.output_dir,
+    allow_nan=["m", "f"],
+)
 
 # %% [markdown]
 # Read the panels against the paper's functionalities: **fatigue hysteresis** — in every left
@@ -83,3 +92,10 @@ save_figure(fig, "arbitration_fig06_pre_experiment", shown, p.output_dir, allow_
 
 # %%
 {panel: levels_visited(group["level"]) for panel, group in data.groupby("panel")}
+
+# %% [markdown]
+# The claims of this figure (consistency checks: they hold by our FSM's rules; the dwell row
+# probes the FSM with f switching every second, since the slow ramps never test it):
+
+# %%
+claims

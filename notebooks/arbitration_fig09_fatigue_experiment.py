@@ -111,7 +111,7 @@ plot_emg(axes[2], result)
 axes[2].set_title("(2,0) raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result))
+table = claims_frame(claims(result, "Fig. 9, App. Fig. 2 (R = 0.1)"))
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig09_fatigue_experiment", data, p.output_dir, allow_nan=["m", "f"])
 

@@ -115,7 +115,7 @@ plot_emg(axes[3], result)
 axes[3].set_title("(3,0) latissimus dorsi: raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result))
+table = claims_frame(claims(result, "Fig. 1, Fig. 10"))
 data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
 save_figure(fig, "arbitration_fig10_multi_metric_experiment", data, p.output_dir, allow_nan=["m", "f"])
 

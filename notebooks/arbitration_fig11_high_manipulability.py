@@ -113,15 +113,14 @@ save_figure(fig, "arbitration_fig11_high_manipulability", data, p.output_dir, al
 
 # %% [markdown]
 # Does fatigue reach the high state only in the first loops and the intermediate state later, as
-# the paper observed?  The episodes and the claims below say what our simulation does (the loop
-# rows are `measured`; the others restate our model and the FSM's logic, `consistency`).  In three
-# minutes our unchanging person reaches the high state twice and is climbing again when the run
-# ends, so this run alone cannot judge a third loop; the five-minute runs of App. Fig. 3 show that
-# every loop is the same: with Eq. (10) and a person whose strength and strategy do not change, f
-# climbs through the middle interval at a = 0.3 until it reaches 0.7, the robot takes 90 % until
-# f < 0.3, and the loop repeats.  App. Fig. 8 (`arbitration_app08_fatigue_adaptation`) tests two
-# hypotheses that could produce the paper's observation: a person who adapts their effort after
-# each rest, and an activation threshold between their activations at 70 % and 90 % of the force.
+# the paper observed?  The episodes below say what our simulation does; the claims restate our
+# model and the FSM's logic (`consistency`), and the loops started in three minutes are `not
+# comparable` (they depend on A_th, which the paper does not state).  For a person whose strength
+# and strategy do not change, every loop from f = 0.3 on starts from the same state and is the same
+# loop: f climbs through the middle interval at a = 0.3 until it reaches 0.7, the robot takes 90 %
+# until f < 0.3, and the loop repeats.  So the paper's account needs a change over time; App. Fig. 8
+# (`arbitration_app08_fatigue_adaptation`) shows this without noise and maps, over 20 seeds with
+# the EMG noise, the activation thresholds and effort changes for which the account holds.
 
 # %%
 episodes = fatigue_episodes(result)

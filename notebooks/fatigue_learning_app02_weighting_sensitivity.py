@@ -36,17 +36,27 @@
 # - the full **pipeline** and the **no-model** weighted average of the aligned trials.
 #
 # Metrics: pen-path RMSE after DTW against the clean reference (heat maps), joint RMSE without W3
-# (bottom row), each as a per-seed ratio weighted/equal; the **GMR floor** per K (the pipeline learned
-# from six clean copies); and the paper's **literal claim** (the weighted model is closer to the
-# high-weight trials than the equal one: the weight-averaged pen distance to the six trials, as a
-# ratio weighted/equal model).
+# (bottom row), each as a per-seed ratio weighted/equal; the **learner's floor** per seed and K (the
+# pipeline learned with equal weights from that seed's six selected trials with every spatial error
+# removed: they differ only in timing, `learner_floor`); and the paper's **literal claim** (the
+# weighted model is closer to the high-weight trials than the equal one: the weight-averaged pen
+# distance to the six trials, as a ratio weighted/equal model).
+#
+# **A model of the ratio.** Errors that add in quadrature, the learner's own L (its floor at K) and
+# the part E the weights can reduce (the no-model equal-weight error) with the no-model ratio r,
+# predict the pipeline ratio sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2): weighting is diluted by the
+# learner's error, not switched off below a threshold.  The bottom-right panel shows observed
+# against predicted per seed.  Goals, stated before the grid: weighted / equal below 1; weighting
+# costs nothing without fatigue (ratio <= 1.01); the quadrature dilution predicts the pipeline
+# ratio within 0.05 (RMS).
 #
 # **Where we differ / what was sized.** The full grid is stored in `data/sweeps/` (`make sweeps`, with
 # its parameters and the hash of the code that made it); the notebook draws from it in full mode and
-# says so plainly when it is stale against the current code. In the pipeline K = 32 and 64 are in the
-# GMR floor only: one fit costs 2.6 s and 23 s against 0.7 s and 1.3 s for K = 8 and 16 (7 joints,
-# 2-core machine); the no-model average is the many-components limit. Quick mode computes a tiny
-# grid live (one seed, severities 0 and 1, K = 16).
+# says so plainly when it is stale against the current code.  K = 8, 16 and 32 run on every seed;
+# K = 64 only on the first four seeds without the systematic error (one K = 64 point of four W-GMM
+# fits costs about 120 s here against 2 / 3 / 6 s for K = 8 / 16 / 32, so the full grid at K = 64
+# would cost about 4.7 CPU-hours).  Quick mode computes a tiny grid live (one seed, severities 0
+# and 1, K = 16).
 
 # %% tags=["parameters"]
 seed: int = 0
@@ -55,13 +65,15 @@ output_dir: str = ""  # empty: build/figures (git-ignored), make figures passes 
 
 # %%
 from repro.experiments.claims import claims_frame
-from repro.experiments.weighting import gmr_floor_by_k, weighting_grid, weighting_summary
+from repro.experiments.weighting import learner_floor_grid, weighting_grid, weighting_summary
 from repro.experiments.weighting_report import (
+    dilution_table,
     quick_grid,
     staleness_note,
     stored_grid,
     weighting_claims,
-    weighting_conclusion,
+    weighting_facts,
+    weighting_sentences,
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -74,38 +86,39 @@ if p.quick:
     rows = weighting_grid(
         grid["seeds"], grid["severities"], n_components=grid["n_components"], progress=False
     )
-    floor = gmr_floor_by_k(grid["n_components"])
+    floor = learner_floor_grid(grid["seeds"], grid["n_components"], progress=False)
     note = "quick mode: tiny grid computed live"
 else:
     rows, floor, meta, stale = stored_grid()
     note = staleness_note(meta, stale)
 summary = weighting_summary(rows)
-claims = claims_frame(weighting_claims(summary))
+dilution = dilution_table(rows, floor)
+claims = claims_frame(weighting_claims(summary, rows, floor))
 print(note)
 print(f"{rows.seed.nunique()} seeds, severities {sorted(rows.severity.unique().tolist())}, {len(rows)} rows")
-print(weighting_conclusion(summary))
+
+# %% [markdown]
+# **Conclusion**, written from the grid by `repro.experiments.weighting_report.weighting_sentences`
+# (the README's "What the reproduction finds" prints the same sentences; a test checks both against
+# the stored grid):
 
 # %%
-fig = weighting_figure(summary, floor, title=f"Paper 1, weighting sensitivity ({note})")
+if not p.quick:
+    for sentence in weighting_sentences(weighting_facts(rows, floor)):
+        print("-", sentence)
+
+# %%
+fig = weighting_figure(summary, floor, title=f"Paper 1, weighting sensitivity ({note})", dilution=dilution)
 save_figure(
     fig,
     "fatigue_learning_app02_weighting_sensitivity",
-    {"summary": summary, "floor": floor, "claims": claims},
+    {"summary": summary, "floor": floor, "dilution": dilution, "claims": claims},
     p.output_dir,
 )
 
 # %% [markdown]
-# The claims at the paper's setting (K = 16, preset weights, severity 1) and the GMR floor per K:
+# The claims and the learner's floor per K (median over seeds):
 
 # %%
-print(floor.to_string(index=False))
+print(floor.groupby("n_components")[["pen_rmse_m", "joint_rmse_rad"]].median().to_string())
 claims
-
-# %% [markdown]
-# **Conclusion** (the numbers are in the sentence printed above and in the heat maps): fatigue
-# weighting helps only where the fatigue effect is larger than the learner's own error — with K = 8
-# (the GMR floor is the largest error) the ratio stays at 1 at every severity, with K = 16 it drops
-# below 1 as the severity grows, and without a model (the many-components limit) every weighting cuts
-# the pen-path error at every severity above 0, the oracle most — while at severity 0 it cannot be seen,
-# and the systematic error, which grows with fatigue as the zero-mean effects do, changes the picture
-# little.

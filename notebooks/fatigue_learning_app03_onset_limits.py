@@ -37,12 +37,12 @@
 # rises through it, and the cubic explains the per-trial means better than a constant (F-test,
 # p < 0.01). The bottom row shows how wrong the *trusted* answers still are.
 #
-# **Why the synthetic session draws its true onset from [0.4, 0.65] of the session**
-# (`repro.synthetic.session.make_session`): the generator's sessions are meant to test the rest of
-# the pipeline on an onset the paper's method can find; the range of true onsets where it does
-# (median |error| ≤ 1.5 trials and ≥ 90 % of runs trusted, at the generator's width of 2 trials and
-# its measured noise) is printed below beside the default range. Outside it the method, not the data,
-# is the limit — which is what this notebook shows instead of avoiding it.
+# **The synthetic session draws its true onset from [0.4, 0.65] of the session**
+# (`repro.synthetic.session.make_session`), meant to be an onset the paper's method can find; the
+# range of true onsets where it does (median |error| ≤ 1.5 trials and ≥ 90 % of runs trusted, at the
+# generator's width of 2 trials and its measured noise) is printed below beside the draw range, and
+# the claims rows say whether the draw range lies inside it. Outside it the method, not the data, is
+# the limit — which is what this notebook shows instead of avoiding it.
 
 # %% tags=["parameters"]
 seed: int = 0
@@ -113,8 +113,10 @@ summary
 # many trials off (bottom row): a trusted flag is necessary, not sufficient.
 
 # %% [markdown]
-# The claims rows (`measured`): the reliable range of true onsets at the grid cell nearest the default
-# session's width and noise, against the range 0.40..0.65 of the session the synthetic onset is drawn from.
+# The claims rows (findings of ours: the paper states no range): the reliable range of true onsets at
+# the grid cell nearest the default session's width and noise.  Goal, stated before the grid:
+# reliable over the generator's draw range [0.4, 0.65].  Where the rows fail, the generator draws
+# onsets the method cannot find reliably (printed above).
 
 # %%
 claims

@@ -38,6 +38,7 @@
 #
 # **Where we differ from the paper.** The paper's recording (biceps, a drawing task) is not public; the real
 # data here are forearm gestures, so the AIE values differ (printed below beside the paper's).
+# Goal of the rows (not comparable: the recordings differ): AIE within a factor 2 of the paper's.
 # DESA samples where the energy is not positive or the arccos argument leaves (−1, 1) are masked
 # (gaps in the envelope), not clipped; their share is printed. Each channel's mean (the MYO's DC
 # offset) is removed before filtering. DESA-1 is ill-conditioned where the band's instantaneous

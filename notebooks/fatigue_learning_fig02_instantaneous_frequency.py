@@ -32,7 +32,8 @@
 # not the one segment drawn.
 #
 # **Where we differ from the paper.** Different subject and task (the paper's recording is not
-# public); masked DESA samples (non-positive energy or arccos argument outside (−1, 1)) are gaps in
+# public; goal of the rows, not comparable: AIF within 20% of the paper's); masked DESA samples
+# (non-positive energy or arccos argument outside (−1, 1)) are gaps in
 # the trace, never clipped to 0 or fs/2. DESA-2 is not used: it aliases above fs/4 = 50 Hz (a 70 Hz
 # tone reads 30 Hz), so it cannot track the > 50 Hz band at the MYO's rate; DESA-1 is exact to fs/2.
 

@@ -58,11 +58,13 @@ window_s: float = 2.0  # feature window, s (the paper's 2 s)
 # %%
 from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import (
+    band_claims,
     onset_analysis,
     onset_claims,
     onset_report,
     onset_sidecar,
     onset_trials,
+    selection_claims,
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -87,7 +89,11 @@ print(onset_report(analysis, trials))
 # %%
 fig = onset_figure(analysis, trials)
 sidecar = onset_sidecar(analysis, trials)
-claims = claims_frame(onset_claims(analysis, trials, quick=p.quick))
+claims = claims_frame(
+    onset_claims(analysis, trials, quick=p.quick)
+    + selection_claims(analysis, trials)
+    + band_claims(trials, channel=p.channel, window_s=p.window_s)
+)
 save_figure(
     fig,
     "fatigue_learning_fig06_onset",

@@ -43,7 +43,8 @@ window_s: float = 2.0  # onset: feature window, s
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.fatigue_learning import dtw_example
+from repro.experiments.claims import claims_frame
+from repro.experiments.fatigue_learning import dtw_claims, dtw_example, panels_with_claims, timing_errors
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import draw_dtw_example
@@ -61,7 +62,8 @@ example = dtw_example(
 fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
 data = draw_dtw_example(axes, example)
 fig.tight_layout()
-save_figure(fig, "fatigue_learning_fig07_dtw", data, p.output_dir)
+claims = claims_frame(dtw_claims(example))
+save_figure(fig, "fatigue_learning_fig07_dtw", panels_with_claims(data, claims), p.output_dir)
 
 # %% [markdown]
 # DTW distances (sqrt of the summed squared joint-space distances along the path, rad) and whether
@@ -69,3 +71,16 @@ save_figure(fig, "fatigue_learning_fig07_dtw", data, p.output_dir)
 
 # %%
 example.table
+
+# %% [markdown]
+# Against the generator's truth (each sample's time on the reference clock, `phase_s`): the mean
+# timing error of each trial to the first on the raw clock, after stretching both to one length and
+# along the DTW path, in seconds of reference time.  Goal, stated before the numbers: DTW removes
+# at least half of the timing error (ratio <= 0.5); and DTW aligns better than stretching the trials
+# to one length.
+
+# %%
+timing_errors(example)
+
+# %%
+claims

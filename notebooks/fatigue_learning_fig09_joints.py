@@ -44,7 +44,8 @@ window_s: float = 2.0  # onset: feature window, s
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.fatigue_learning import joint_errors, learn_session
+from repro.experiments.claims import claims_frame
+from repro.experiments.fatigue_learning import joint_claims, joint_errors, learn_session, panels_with_claims
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import draw_learned_joints
@@ -75,7 +76,8 @@ learning = learn_session(
 fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
 data = draw_learned_joints(axes, learning, p.scheme)
 fig.tight_layout()
-save_figure(fig, "fatigue_learning_fig09_joints", data, p.output_dir)
+claims = claims_frame(joint_claims(learning))
+save_figure(fig, "fatigue_learning_fig09_joints", panels_with_claims(data, claims), p.output_dir)
 
 # %% [markdown]
 # RMSE of each learned joint to the clean reference after one seven-joint DTW onto the reference's
@@ -83,3 +85,10 @@ save_figure(fig, "fatigue_learning_fig09_joints", data, p.output_dir)
 
 # %%
 joint_errors(learning)
+
+# %% [markdown]
+# Per joint, weighted / equal (findings of ours: the paper shows the joints and states no error).
+# Goal: weighted / equal below 1 on every joint.
+
+# %%
+claims

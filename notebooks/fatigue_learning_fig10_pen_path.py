@@ -30,8 +30,12 @@
 # of the desirable condition where little fatigue exists". Our synthetic sessions know that
 # condition (the clean reference), so we measure the RMSE of the reproduction to it (after DTW onto
 # the reference's clock) in joint space and along the pen path, weighted vs equal weights, on the
-# default seed and (full mode) on 20 seeds. Our goal was a ratio <= 0.8 on the default seed and < 1
-# on at least 18 of 20 seeds; the tables below give what we measure, met or not.
+# default seed and (full mode) on 20 seeds. Goals, stated before the numbers: ratio <= 0.8 on the
+# default seed; weighted / equal below 1 (the median over seeds); at least 18 of 20 seeds below 1
+# (share >= 0.9); every poke inside our scene's circle of radius 0.03 m.  The tables below give
+# what we measure, met or not; these rows are findings of ours (the generator makes later trials
+# worse with the same fatigue factor that lowers their weights, so the direction is built in and
+# only the learner's own error can hide it).
 #
 # **Where we differ from the paper.** Synthetic demonstrations and a kinematic replay in
 # simulation (no real Baxter); the paper reports no numbers for its claim.  The trials are selected

@@ -242,7 +242,19 @@ def test_book_reads_every_figure_row_from_the_one_status_table():
 def test_book_page_header_carries_caption_claims_and_source(tmp_path):
     build = _docs_build()
     claims = claims_frame(
-        [Claim("arbitration", "Fig. 10", "RMS force error (N)", "< 5", 0.92, "<= 5", "measured")]
+        [
+            Claim(
+                "arbitration",
+                "Fig. 10",
+                "RMS force error (N)",
+                "< 5",
+                0.92,
+                "<= 5",
+                "measured",
+                "could fail: the force may drift",
+                "paper: 'a constant force'",
+            )
+        ]
     )
     claims.insert(0, "panel", "claims")
     pd.concat([pd.DataFrame({"panel": ["control"], "t_s": [0.0]}), claims]).to_csv(

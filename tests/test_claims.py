@@ -45,6 +45,8 @@ def _claim(**changes):
         ours=0.9,
         tolerance="<= 5",
         kind="measured",
+        because="could fail: the controller may not track",
+        tolerance_from="paper: 'a constant force'",
     )
     return Claim(**{**base, **changes})
 
@@ -61,7 +63,17 @@ def test_claim_fields_are_checked():
 
 def test_claims_round_trip_through_a_sidecar(tmp_path):
     frame = claims_frame(
-        [_claim(), _claim(claim="hysteresis episodes", ours=3.0, tolerance="== 3", kind="consistency")]
+        [
+            _claim(),
+            _claim(
+                claim="hysteresis episodes",
+                ours=3.0,
+                tolerance="== 3",
+                kind="consistency",
+                because="holds by: the FSM's rule",
+                tolerance_from="model: the FSM",
+            ),
+        ]
     )
     assert list(frame.columns) == COLUMNS
     sidecar = pd.concat(
@@ -79,4 +91,28 @@ def test_tampered_status_is_detected(tmp_path):
     frame = claims_frame([_claim()]).assign(status="fails", panel="claims")
     frame.to_csv(tmp_path / "s.csv", index=False)
     with pytest.raises(ValueError, match="disagrees"):
+        collect_claims(tmp_path)
+
+
+def test_kinds_are_defined_by_what_makes_them_fail():
+    with pytest.raises(ValueError, match="could fail"):
+        _claim(because="holds by: our model")  # a measured row says how it could fail
+    with pytest.raises(ValueError, match="holds by"):
+        _claim(kind="consistency", because="could fail: maybe", tolerance_from="model: x")
+    with pytest.raises(ValueError, match="needs"):
+        _claim(kind="not comparable", because="could fail: maybe")
+    with pytest.raises(ValueError, match="paper_value"):
+        _claim(paper_value="")  # a measured row always states the paper's words
+    assert _claim(kind="finding", paper_value="").status == "holds"  # a finding may have no paper value
+    with pytest.raises(ValueError, match="tolerance_from"):
+        _claim(tolerance_from="chosen after the numbers")
+    with pytest.raises(ValueError, match="consistency"):
+        _claim(kind="consistency", because="holds by: x", tolerance_from="goal: anything")
+
+
+def test_a_claim_from_two_notebooks_is_refused(tmp_path):
+    frame = claims_frame([_claim()]).assign(panel="claims")
+    frame.to_csv(tmp_path / "arbitration_fig01_a.csv", index=False)
+    frame.to_csv(tmp_path / "arbitration_fig10_b.csv", index=False)
+    with pytest.raises(ValueError, match="appears once"):
         collect_claims(tmp_path)

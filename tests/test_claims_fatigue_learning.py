@@ -129,7 +129,9 @@ def learning():
 
 def test_wgmm_claims(learning):
     rows = frame(wgmm_claims(learning, "S0", max_iter=5))
-    assert rows.kind.tolist() == ["consistency", "consistency", "measured"]
+    # the high-weight ratio holds by construction (any weighted fit leans to its heavy data)
+    assert rows.kind.tolist() == ["consistency"] * 4
+    assert rows.ours[3] == 16 and rows.status[3] == "holds"
     # Eq. (9) read literally cancels the weights; equal weights reproduce sklearn's EM
     assert rows.status[0] == "holds" and rows.status[1] == "holds"
     assert rows.ours[2] > 0
@@ -144,13 +146,21 @@ def test_pen_path_claims_on_known_sweep():
         {"ratio_pen": [0.9, 0.8, 1.1], "ratio_joint": [0.9, 0.95, 0.99], "worst_poke_weighted_m": 0.01}
     )
     rows = frame(pen_path_claims(claim, good, sweep_fs=25.0))
-    assert (rows.kind == "measured").all()
+    # built-in direction: findings; the pokes need the paper's circles: not comparable
+    assert set(rows.kind) == {"finding", "not comparable"}
+    assert (rows[rows.claim.str.contains("poke")].kind == "not comparable").all()
     # no clearance computed: no obstacle row
     assert not rows.claim.str.contains("obstacle").any()
     assert rows.ours[0] == pytest.approx(s["ratio_pen"])
     over = rows[rows.claim.str.contains("over 3 seeds at 25 Hz")]
     assert over.ours.tolist() == pytest.approx([0.9, 2 / 3, 0.95, 1.0, 0.01])
-    assert list(over.status) == ["holds"] * 5
+    assert list(over.status) == [
+        "holds",
+        "fails",
+        "holds",
+        "holds",
+        "holds",
+    ]  # 2 of 3 is below the 18-of-20 goal
     bad = good.assign(ratio_pen=[1.2, 1.3, 0.9], worst_poke_weighted_m=0.05)
     over_bad = frame(pen_path_claims(claim, bad, quick=True))
     tail = over_bad[over_bad.claim.str.contains("over 3 seeds, quick run")]

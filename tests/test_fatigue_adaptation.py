@@ -213,7 +213,7 @@ def _status(rows):
 
 def test_loop_claims_hold_for_the_paper_pattern_and_fail_for_recurring_highs():
     rows = loop_claims(_result(PAPER_LIKE), "paper-like")
-    assert all(isinstance(r, Claim) and r.kind == "measured" for r in rows)
+    assert all(isinstance(r, Claim) and r.kind == "finding" for r in rows)
     assert [r.ours for r in rows] == [2.0, 0.0, 2.0]
     assert _status(rows) == ["holds", "holds", "holds"]
     assert all("(paper-like)" in r.claim and r.figure == "Fig. 11" for r in rows)
@@ -235,8 +235,9 @@ def test_claims_are_rows_of_the_schema():
     frame = claims_frame(rows)
     assert set(frame["figure"]) == {"App. Fig. 3"}
     assert set(frame["kind"]) <= {"measured", "consistency", "not comparable"}
-    loops = frame[frame["claim"].str.startswith("loops")]
-    assert len(loops) == 3 and loops["claim"].str.contains("unchanging person").all()
+    # the loops of Discussion A are App. Fig. 8's rows (a mechanism), not one run's
+    assert not frame["claim"].str.startswith("loops reaching").any()
+    assert frame["claim"].str.contains(r"\[high-manipulability run").all()
 
 
 def test_loops_frame_and_plot():
@@ -311,7 +312,7 @@ def test_fig10_rest_carried_into_the_high_pose():
     frames = pd.DataFrame({"pose": ["D_MMP", "D_MMP", "D_HMP"], "m_norm": [0.45, 0.55, 0.97]})
     rows = claims(_log("multi_metric", pose, level, f, frames))
     rest = _row(rows, "time a stays at 0.9")
-    assert rest.ours == pytest.approx(3.0) and rest.kind == "measured" and rest.status == "holds"
+    assert rest.ours == pytest.approx(3.0) and rest.kind == "not comparable" and rest.status == "holds"
     assert _row(rows, "highest f in the sideways").ours == pytest.approx(0.75, abs=1e-3)
     assert _row(
         rows, "mean normalised m (sigmoid, before the moving average) in D_MMP"

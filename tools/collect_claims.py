@@ -21,8 +21,8 @@ START, END = "<!-- claims:start -->", "<!-- claims:end -->"
 def claims_markdown(table) -> str:
     """The claims table as markdown rows (the section of figures/README.md between the markers)."""
     lines = [
-        "| figure | claim | paper | ours | tolerance | kind | status |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| figure | claim | paper | ours | tolerance | kind | status | why | source |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for row in table.itertuples():
         paper = "1" if row.paper == "fatigue_learning" else "2"
@@ -34,6 +34,8 @@ def claims_markdown(table) -> str:
             row.tolerance,
             row.kind,
             f"**{row.status}**" if row.status == "fails" else row.status,
+            row.because,
+            row.tolerance_from,
         ]
         lines.append("| " + " | ".join(c.replace("|", "\\|").replace("`", "'") for c in cells) + " |")
     return "\n".join(lines)
@@ -59,6 +61,11 @@ def main(argv=None) -> int:
     print(f"wrote {out}: {len(table)} claim(s) from {table['stem'].nunique()} figure(s)")
     if folder.resolve() == (ROOT / "figures").resolve() and write_readme_section(folder / "README.md", table):
         print(f"updated the claims section of {folder / 'README.md'}")
+    if folder.resolve() == (ROOT / "figures").resolve():
+        from repro.experiments.findings import write_findings
+
+        if write_findings(ROOT / "README.md", table):
+            print("updated the findings section of README.md")
     return 0
 
 

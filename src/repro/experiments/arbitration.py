@@ -39,10 +39,15 @@ __all__ = [
     "claims",
     "fatigue_episodes",
     "high_state_entries",
+    "loops_from_levels",
     "loop_claims",
     "adaptation_configs",
     "loops_frame",
     "loop_verdicts",
+    "loops_from_levels",
+    "run_label",
+    "transition_count",
+    "recovery_transitions_claim",
     "FIGURES",
 ]
 
@@ -314,12 +319,23 @@ def high_state_entries(
     reaching it says nothing about whether it would have).
     """
     c = _check(result).control
+    return loops_from_levels(
+        c["t"].to_numpy(dtype=float), c["level"].to_numpy(dtype=float), base=base, high=high
+    )
+
+
+def loops_from_levels(
+    t, level, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
+) -> pd.DataFrame:
+    """:func:`high_state_entries` on a time axis ``t`` (s) and the FSM's ``level`` per period."""
     base = float(base)
     high = float(high)
     if not 0.0 <= base < high <= 1.0:
         raise ValueError(f"need 0 <= base < high <= 1, got base={base!r}, high={high!r}")
-    t = c["t"].to_numpy(dtype=float)
-    level = c["level"].to_numpy(dtype=float)
+    t = np.asarray(t, dtype=float)
+    level = np.asarray(level, dtype=float)
+    if t.shape != level.shape or t.ndim != 1:
+        raise ValueError(f"t and level must be 1-D of one length, got shapes {t.shape} and {level.shape}")
     above = level > base + 1e-9
     edges = np.diff(np.r_[0, above.astype(np.int8), 0])
     rows = []
@@ -344,7 +360,8 @@ def high_state_entries(
 
 
 def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None = None) -> list:
-    """Fig. 11's observation as :class:`repro.experiments.claims.Claim` rows (all ``measured``).
+    """Fig. 11's observation on one run, as :class:`repro.experiments.claims.Claim` rows (``finding``:
+    they describe our person model at one setting; the paper's A_th is not stated).
 
     Discussion A: "the fatigue level only reaches the maximum state in two loops.  Afterward, it
     only gets to the intermediate state in every loop."  Rows, over the judged loops of
@@ -370,10 +387,43 @@ def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None 
             ">= 1",
         ),
     ]
+    because = (
+        "could fail: the loops follow from our person's activation against A_th and its change over "
+        "time (App. Fig. 8's regions)"
+    )
+    source = (
+        "paper: 'the fatigue level only reaches the maximum state in two loops. Afterward, it only gets "
+        "to the intermediate state in every loop'"
+    )
     return [
-        Claim("arbitration", fig, claim + label, f"{paper} (Discussion A)", float(ours), tol, "measured")
+        _claim(
+            fig,
+            f"{claim}{label} {run_label(r)}",
+            f"{paper} (Discussion A)",
+            ours,
+            tol,
+            "finding",
+            because,
+            source,
+        )
         for claim, paper, ours, tol in rows
     ]
+
+
+def run_label(result: ClosedLoopResult) -> str:
+    """The run a claim is measured on, as written into its text: experiment, duration, R, A_th, seed
+    (two notebooks drawing the same run write the same label, so :func:`collect_claims` sees the
+    row twice and refuses it)."""
+    c = _check(result).config
+    person = "" if c.person.effort_adaptation == 1.0 else f", effort x{c.person.effort_adaptation:g} per rest"
+    return (
+        f"[{c.name.replace('_', '-')} run, {c.duration_s:g} s, R = {c.recovery_rate:g}, "
+        f"A_th = {c.fatigue_threshold:.3g}{person}, seed {result.seed}]"
+    )
+
+
+def _claim(fig, claim, paper_value, ours, tolerance, kind, because, source) -> Claim:
+    return Claim("arbitration", fig, claim, paper_value, float(ours), tolerance, kind, because, source)
 
 
 def _figure(result: ClosedLoopResult, figure: str | None) -> str:
@@ -398,58 +448,65 @@ def _stretches(mask: np.ndarray) -> list:
 def _common_claims(r: ClosedLoopResult, fig: str) -> list:
     """Force tracking, robot share, hysteresis and conservative behaviour (every closed loop)."""
     out = []
+    label = run_label(r)
     ss = steady_states(r)
     if r.config.human_pushes and not ss.empty:
         worst = float(ss["combined_rms_error"].max())
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
                 f"combined force RMS error against the {r.config.desired_force_n:g} N goal in steady "
-                "states (worst), N; restates the simulated person's force tracking",
+                f"states (worst), N {label}",
                 "task performed: constant combined force (Discussion B)",
                 worst,
                 "<= 5",
                 "consistency",
+                "holds by: the simulated person tracks the total force it sees (SimulatedPerson)",
+                "model: the person's motor noise (PersonConfig.force_noise_n) and tracking lag",
             )
         )
     if not ss.empty and ss["robot_rel_error"].notna().any():
         worst = float(ss["robot_rel_error"].max())
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                "measured robot force (load cell minus push) vs calculated, steady states (worst rel. error)",
-                "measured follows calculated robot force (row 2)",
+                f"robot force from the load cell minus the push vs the impedance law's, steady states "
+                f"(worst rel. error) {label}",
+                "the load cell measures the combined exerted force (Sec. III-B, D)",
                 worst,
                 "<= 0.05",
-                "measured",
+                "consistency",
+                "holds by: static force balance inside PyBullet: our load cell is the scene's contact "
+                "force and the push is its input; the paper states no such comparison",
+                "model: steady contact under the impedance law",
             )
         )
     ep = fatigue_episodes(r)
     if not ep.empty:
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                f"share of the {len(ep)} high-fatigue episodes holding a = 0.9 until f < 0.3 (FSM logic)",
-                "a = 0.9 until f < 0.3 (Discussion D)",
+                f"share of the {len(ep)} high-fatigue episodes holding a = 0.9 until f < 0.3 {label}",
+                "a = 0.9 until f < 0.3 (Sec. III, fatigue hysteresis)",
                 float(ep["held_max"].mean()),
                 "== 1",
                 "consistency",
+                "holds by: the FSM's hysteresis rule (repro.arbitration.fsm)",
+                "paper: 'takes over 90% of the force until muscle fatigue decreases below a lower threshold'",
             )
         )
     frac = _conservative_fraction(r)
     if frac is not None:
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                "share of periods with m low (>= 10 s) and f measured at level 0.9 (FSM logic)",
-                "m low -> robot takes 90 % (Discussion E)",
+                f"share of periods with m low (>= 10 s) and f measured at level 0.9 {label}",
+                "m low -> robot takes 90 % (Sec. III, conservative behavior)",
                 frac,
                 "== 1",
                 "consistency",
+                "holds by: the FSM's conservative rule (repro.arbitration.fsm)",
+                "paper: 'if the manipulability value is below the low threshold, the robot takes over 90%'",
             )
         )
     return out
@@ -480,21 +537,23 @@ def _pose_level_claims(r: ClosedLoopResult, fig: str) -> list:
     if not hits:
         return []
     return [
-        Claim(
-            "arbitration",
+        _claim(
             fig,
             f"share of the {len(hits)} poses held >= 15 s ending at their level (HMP 0.1, MMP 0.5, "
-            "LMP 0.9); the sigmoid of m is calibrated on these poses",
-            "HMP -> 10 %, MMP -> 50 %, LMP -> 90 % (Sec. III-B)",
+            f"LMP 0.9) {run_label(r)}",
+            "HMP -> 10 %, MMP -> 50 %, LMP -> 90 % (Sec. II-A, III-B)",
             float(np.mean(hits)),
             "== 1",
             "consistency",
+            "holds by: the sigmoid of m is calibrated on these poses of our arm model",
+            "model: Fig. 3's single-metric levels",
         )
     ]
 
 
 def _lift_claims(r: ClosedLoopResult, fig: str) -> list:
-    """Fig. 9: the short lifts reach the middle interval of f, the long ones the high interval."""
+    """Fig. 9: the short lifts reach the middle interval of f, the long ones the high interval;
+    Discussion C: the single-metric intermediate state (0.5) is visited."""
     from repro.experiments.closed_loop import lift_schedule  # noqa: PLC0415
 
     c = r.control
@@ -505,71 +564,117 @@ def _lift_claims(r: ClosedLoopResult, fig: str) -> list:
         window = (t >= t[i]) & (t <= t[j - 1] + 3.0)  # the 1 Hz envelope lags the lift's end
         peaks.setdefault(seconds, []).append(float(np.nanmax(np.where(window, f, np.nan))))
     out = []
+    label = run_label(r)
     for seconds, values in sorted(peaks.items()):
         short = seconds < 7.5
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                f"{'highest' if short else 'lowest'} peak f after the {seconds:g} s lifts "
-                "(our load and muscle calibration)",
+                f"{'highest' if short else 'lowest'} peak f after the {seconds:g} s lifts {label}",
                 "lifts of 5 s and 10 s 'achieve two different levels of fatigue' (Sec. III-C)",
                 max(values) if short else min(values),
                 "in [0.3, 0.7]" if short else ">= 0.7",
                 "not comparable",
+                "needs: the paper's load, lift schedule and muscle calibration (not stated); ours are set",
+                "paper: 'intermittently lifting a load for 5 and 10 seconds to achieve two different levels "
+                "of fatigue' (read as the FSM's middle and high intervals)",
             )
         )
+    at_half = float(np.mean(np.isclose(c["level"].to_numpy(), 0.5)))
+    out.append(
+        _claim(
+            fig,
+            f"share of the run at the single-metric intermediate level 0.5 {label}",
+            "an intermediate assistance state when fatigue is moderate, seen in Fig. 9 (Discussion C)",
+            at_half,
+            "> 0",
+            "consistency",
+            "holds by: the FSM's single-metric rule (f middle, m not measured -> 0.5) and our lifts, "
+            "which leave f in the middle interval",
+            "paper: 'by adding an intermediate assistance state when fatigue is moderate'",
+        )
+    )
     return out
 
 
 def _posture_claims(r: ClosedLoopResult, fig: str) -> list:
-    """Fig. 10 / Sec. III-D: m of the medium and high poses; high fatigue in the sideways pose and
-    the maximum assistance it carries into the high manipulability pose."""
-    out = []
+    """Fig. 10 / Sec. III-D: m of the poses; high fatigue in the sideways pose and the maximum
+    assistance it carries into the high manipulability pose."""
+    label = run_label(r)
     frames = r.frames if "pose" in r.frames else pd.DataFrame({"pose": [], "m_norm": []})
-    poses = (("D_MMP", "oscillates around m = 0.5", "in [0.4, 0.6]"), ("D_HMP", "close to 1", ">= 0.9"))
-    for pose, paper, tol in poses:
-        m = frames.loc[frames["pose"] == pose, "m_norm"].to_numpy()
-        if m.size:
+    m_of = {pose: frames.loc[frames["pose"] == pose, "m_norm"].to_numpy() for pose in set(frames["pose"])}
+    poses = (
+        (
+            "D_LMP",
+            "the manipulability quickly drops (Sec. III-D)",
+            "< 0.3",
+            "the moment the user exerts force",
+        ),
+        ("D_MMP", "oscillates around m = 0.5 (Sec. III-D)", "in [0.4, 0.6]", "oscillates around $m = 0.5$"),
+        ("D_HMP", "close to 1 (Sec. III-D)", ">= 0.9", "Thus the manipulability level is close to 1"),
+    )
+    out = []
+    for pose, paper, tol, quote in poses:
+        if pose in m_of and m_of[pose].size:
             out.append(
-                Claim(
-                    "arbitration",
+                _claim(
                     fig,
-                    f"mean normalised m (sigmoid, before the moving average) in {pose}; the sigmoid is "
-                    "calibrated on our arm model's poses",
-                    f"{paper} (Sec. III-D)",
-                    float(np.mean(m)),
+                    f"mean normalised m (sigmoid, before the moving average) in {pose} {label}",
+                    paper,
+                    float(np.mean(m_of[pose])),
                     tol,
                     "consistency",
+                    "holds by: the sigmoid is calibrated on our arm model's poses (repro.manipulability)",
+                    f"paper: '{quote}'",
                 )
             )
+    if m_of.get("D_MMP_SIDEWAYS", np.zeros(0)).size and m_of.get("D_MMP", np.zeros(0)).size:
+        out.append(
+            _claim(
+                fig,
+                f"|mean m in the sideways medium pose - mean m in D_MMP| {label}",
+                "the manipulability level keeps invariable (Sec. III-D)",
+                abs(float(np.mean(m_of["D_MMP_SIDEWAYS"])) - float(np.mean(m_of["D_MMP"]))),
+                "<= 0.05",
+                "consistency",
+                "holds by: our sideways pose turns D_MMP's arm with the body (the same joint angles)",
+                "paper: 'This way, the manipulability level keeps invariable'",
+            )
+        )
+    return out + _sideways_claims(r, fig, label)
+
+
+def _sideways_claims(r: ClosedLoopResult, fig: str, label: str) -> list:
     targets, c = _targets(r), r.control
     f, level, t = c["f"].to_numpy(), c["level"].to_numpy(), c["t"].to_numpy()
     sideways = targets == "D_MMP_SIDEWAYS"
     if not sideways.any():
-        return out
-    out.append(
-        Claim(
-            "arbitration",
+        return []
+    out = [
+        _claim(
             fig,
-            "highest f in the sideways medium pose (our muscle engagement there is x1.5)",
+            f"highest f in the sideways medium pose {label}",
             "high fatigue reached in the third posture (Discussion D)",
             float(np.nanmax(np.where(sideways, f, np.nan))),
             ">= 0.7",
             "consistency",
+            "holds by: our muscle engagement in the sideways pose (x1.5) and the paper's T_end = 40 s",
+            "paper: 'In the third posture, high fatigue level is reached'",
         )
-    )
+    ]
     held = _rest_into_next_pose(targets, level, t, "D_MMP_SIDEWAYS", "D_HMP")
     if held is not None:
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                "time a stays at 0.9 after the change from the sideways pose to D_HMP (first), s",
+                f"time a stays at 0.9 after the change from the sideways pose to D_HMP (first), s {label}",
                 "additional 5 s of rest (Discussion D)",
                 held,
                 "in [2.5, 7.5]",
-                "measured",
+                "not comparable",
+                "needs: the R of the repetition Fig. 10 shows (the paper ran R = 0.1 and 0.5) and when its "
+                "subject changed pose; App. Fig. 8 gives the R where our person rests 5 s",
+                "paper: 'providing additional 5 seconds of rest' (read as 5 s +/- 50 %)",
             )
         )
     return out
@@ -588,42 +693,56 @@ def _rest_into_next_pose(targets, level, t, before: str, after: str) -> float | 
 
 
 def _high_m_claims(r: ClosedLoopResult, fig: str) -> list:
-    """Fig. 11 / Sec. III-E: m stays high, fatigue builds up anyway; the loops of Discussion A."""
+    """Fig. 11 / Sec. III-E: m stays high, fatigue builds up anyway; the loops in 3 minutes (the
+    loops' mechanism is App. Fig. 8's, :mod:`repro.experiments.fatigue_loops`)."""
     c = r.control
+    label = run_label(r)
     out = []
     m_mean = float(c["m"].mean())  # NaN when m was never measured
     if np.isfinite(m_mean):
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                "mean m in the high manipulability pose; the pose's raw value is our model's 1 / floor",
+                f"mean m in the high manipulability pose {label}",
                 "high manipulability kept (Sec. III-E)",
                 m_mean,
                 ">= 0.7",
                 "consistency",
+                "holds by: the pose's raw m is our arm model's 1 / floor, far above the sigmoid's centre",
+                "paper: 'constantly keeping a high manipulability pose'",
             )
         )
     f_max = float(c["f"].max())
     if np.isfinite(f_max):
         out.append(
-            Claim(
-                "arbitration",
+            _claim(
                 fig,
-                "highest f (the simulated person's activation exceeds A_th by its parameters)",
+                f"highest f {label}",
                 "even in a good posture, exerting a force induces fatigue (Sec. III-E)",
                 f_max,
                 ">= 0.3",
                 "consistency",
+                "holds by: the simulated person's activation in the pose exceeds our A_th = 0.05",
+                "paper: 'even while keeping a good posture, exerting a force induces fatigue'",
             )
         )
-    person = r.config.person
-    variant = (
-        "unchanging person"
-        if person.effort_adaptation == 1.0
-        else f"effort x{person.effort_adaptation:g} per rest"
-    )
-    return out + loop_claims(r, f"{variant}, A_th = {r.config.fatigue_threshold:.3g}", fig)
+    if r.config.duration_s >= 180.0:
+        loops = high_state_entries(r.first(180.0) if r.config.duration_s > 180.0 else r)
+        out.append(
+            _claim(
+                fig,
+                f"fatigue loops started in the first 3 minutes {label}",
+                ">= 3: two reaching the maximum state, then intermediate ones 'in every loop' (Discussion A)",
+                float(len(loops)),
+                ">= 3",
+                "not comparable",
+                "needs: the paper's A_th (not stated) and its subject's activation; the loop period is "
+                "set by both (App. Fig. 8)",
+                "paper: 'the fatigue level only reaches the maximum state in two loops. Afterward, it only "
+                "gets to the intermediate state in every loop'",
+            )
+        )
+    return out
 
 
 _EXPERIMENT_CLAIMS = {
@@ -721,3 +840,33 @@ def loop_verdicts(results: dict) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows)
+
+
+def transition_count(result: ClosedLoopResult) -> int:
+    """How many times the FSM's target level changed during a run."""
+    level = _check(result).control["level"].to_numpy(dtype=float)
+    return int(np.count_nonzero(np.diff(level) != 0))
+
+
+def recovery_transitions_claim(results: dict, figure: str = "Sec. III-E") -> Claim:
+    """Sec. III-E, "we selected R = 0.5 since it allowed us to see more transitions": the FSM's
+    transitions in the run at R = 0.5 over those at R = 0.1 (``measured``).
+
+    ``results`` : ``{R: ClosedLoopResult}`` holding R = 0.1 and R = 0.5, runs of one duration.
+    """
+    if not isinstance(results, dict) or not {0.1, 0.5} <= {float(k) for k in results}:
+        raise ValueError("results must map R = 0.1 and R = 0.5 to their runs")
+    fast, slow = (_check(results[next(k for k in results if float(k) == r)]) for r in (0.5, 0.1))
+    if fast.config.duration_s != slow.config.duration_s:
+        raise ValueError("the runs at R = 0.1 and R = 0.5 must last as long")
+    n_fast, n_slow = transition_count(fast), transition_count(slow)
+    return _claim(
+        figure,
+        f"FSM transitions at R = 0.5 over R = 0.1 ({n_fast} / {n_slow}) {run_label(fast)}",
+        "R = 0.5 'allowed us to see more transitions in the system' (Sec. III-E)",
+        n_fast / max(n_slow, 1),
+        "> 1",
+        "measured",
+        "could fail: faster recovery shortens each rest but also each loop's rise; the count need not grow",
+        "paper: 'we selected $R = 0.5$ since it allowed us to see more transitions in the system'",
+    )

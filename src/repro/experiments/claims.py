@@ -1,17 +1,26 @@
-"""One schema for every quantitative statement we check, for both papers.
+"""One schema for every statement we check, for both papers.
 
 Each notebook that checks a claim puts a ``claims`` panel in its figure sidecar, made by
 :func:`claims_frame`; ``figures/claims.csv`` is collected from those panels by :func:`collect_claims`
-(never typed by hand).  A claim's ``kind`` says what its outcome means:
+(never typed by hand).  A row's ``kind`` is defined by what can make it fail:
 
-- ``measured``: could have failed; our model does not decide the answer;
-- ``consistency``: holds by construction of our own model (a check of the code, not evidence that
-  the paper's claim holds);
-- ``not comparable``: the paper's setting is not public, so its number cannot be compared.
+- ``measured``: a statement of the paper against a computation of ours that could contradict it;
+  it always has a ``paper_value``, and ``because`` starts ``could fail:`` and says how;
+- ``consistency``: holds by construction (of our model, our generator or our code); ``because``
+  starts ``holds by:`` and names the piece that makes it hold.  It checks the code, it is never
+  evidence that the paper's statement holds;
+- ``not comparable``: the paper's statement needs what we cannot have (its recording, its
+  subject, a parameter it does not state); ``because`` starts ``needs:`` and says what;
+- ``finding``: a result of our own study that the paper does not state (a sweep, a region, a
+  model of a ratio); ``because`` starts ``could fail:``.
 
 ``tolerance`` is a test on ``ours``, written ``<= x``, ``< x``, ``>= x``, ``> x``, ``== x`` or
-``in [a, b]``; ``status`` is ``holds`` or ``fails`` from that test (``not comparable`` rows too are
-tested, their status says whether our number meets the stated bound).
+``in [a, b]``; ``status`` is ``holds`` or ``fails`` from that test.  ``tolerance_from`` says where
+the tolerance comes from, written before the number was seen: ``paper: <its words>`` (the
+statement read as a bound), ``goal: <the notebook's stated goal>`` (the notebook's text holds the
+same words, tested) or ``model: <the property>`` (consistency rows: what our model guarantees).
+A row that supports several figures appears once and lists them in ``figure``
+(``"Fig. 1, Fig. 10"``): :func:`collect_claims` refuses the same claim from two notebooks.
 """
 
 from __future__ import annotations
@@ -24,11 +33,41 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["KINDS", "PAPERS", "COLUMNS", "Claim", "satisfies", "claims_frame", "collect_claims"]
+__all__ = [
+    "KINDS",
+    "BECAUSE",
+    "SOURCES",
+    "PAPERS",
+    "COLUMNS",
+    "Claim",
+    "satisfies",
+    "claims_frame",
+    "collect_claims",
+]
 
-KINDS = ("measured", "consistency", "not comparable")
+KINDS = ("measured", "consistency", "not comparable", "finding")
+#: The start of ``because`` for each kind.
+BECAUSE = {
+    "measured": "could fail:",
+    "consistency": "holds by:",
+    "not comparable": "needs:",
+    "finding": "could fail:",
+}
+#: The starts of ``tolerance_from``.
+SOURCES = ("paper:", "goal:", "model:")
 PAPERS = ("fatigue_learning", "arbitration")
-COLUMNS = ["paper", "figure", "claim", "paper_value", "ours", "tolerance", "kind", "status"]
+COLUMNS = [
+    "paper",
+    "figure",
+    "claim",
+    "paper_value",
+    "ours",
+    "tolerance",
+    "kind",
+    "status",
+    "because",
+    "tolerance_from",
+]
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 _BOUND = re.compile(rf"^\s*(<=|<|>=|>|==)\s*({_NUMBER})\s*$")
@@ -62,17 +101,36 @@ def satisfies(value: float, tolerance: str) -> bool:
 
 @dataclass(frozen=True)
 class Claim:
-    """One quantitative statement and our number for it.
+    """One statement (of a paper, or of our own study) and our number for it.
 
     Parameters
     ----------
-    paper : ``"fatigue_learning"`` (paper 1) or ``"arbitration"`` (paper 2).
-    figure : where the paper makes it, e.g. ``"Fig. 10"`` or ``"Sec. 5.3"``.
-    claim : the statement, with the unit of ``ours``.
-    paper_value : the paper's number or wording (text; ``""`` when the paper states none).
-    ours : our measured value (finite).
-    tolerance : the test on ``ours`` (see :func:`satisfies`).
-    kind : one of :data:`KINDS`.
+    paper : str
+        ``"fatigue_learning"`` (paper 1) or ``"arbitration"`` (paper 2).
+    figure : str
+        Where the paper makes it, e.g. ``"Fig. 10"`` or ``"Sec. 5.3"``; several, comma-separated,
+        when the row supports several figures.
+    claim : str
+        The statement, with the unit of ``ours``.
+    paper_value : str
+        The paper's number or wording (``""`` only for ``finding`` rows).
+    ours : float
+        Our value (finite).
+    tolerance : str
+        The test on ``ours`` (see :func:`satisfies`).
+    kind : str
+        One of :data:`KINDS`.
+    because : str
+        Why the row can fail or why it holds, starting as :data:`BECAUSE` says for ``kind``.
+    tolerance_from : str
+        Where ``tolerance`` comes from, starting with one of :data:`SOURCES`.
+
+    Examples
+    --------
+    >>> c = Claim("arbitration", "Fig. 3", "arbitration levels", "0.1, 0.3, 0.5, 0.6, 0.9", 5.0, "== 5",
+    ...           "consistency", "holds by: the FSM's table of levels", "model: Fig. 3's states")
+    >>> c.status
+    'holds'
     """
 
     paper: str
@@ -82,17 +140,30 @@ class Claim:
     ours: float
     tolerance: str
     kind: str
+    because: str
+    tolerance_from: str
 
     def __post_init__(self):
         if self.paper not in PAPERS:
             raise ValueError(f"paper must be one of {PAPERS}, got {self.paper!r}")
         if self.kind not in KINDS:
             raise ValueError(f"kind must be one of {KINDS}, got {self.kind!r}")
-        for name in ("figure", "claim"):
+        for name in ("figure", "claim", "because", "tolerance_from"):
             if not isinstance(getattr(self, name), str) or not getattr(self, name).strip():
                 raise ValueError(f"{name} must be a non-empty string")
         if not isinstance(self.paper_value, str):
             raise TypeError(f"paper_value must be text, got {type(self.paper_value).__name__}")
+        if self.kind != "finding" and not self.paper_value.strip():
+            raise ValueError(
+                f"paper_value must state the paper's words for a {self.kind!r} row ({self.claim!r})"
+            )
+        start = BECAUSE[self.kind]
+        if not self.because.startswith(start + " ") or len(self.because) <= len(start) + 1:
+            raise ValueError(f"because of a {self.kind!r} row must start {start!r}, got {self.because!r}")
+        if not self.tolerance_from.startswith(SOURCES):
+            raise ValueError(f"tolerance_from must start with one of {SOURCES}, got {self.tolerance_from!r}")
+        if self.kind == "consistency" and self.tolerance_from.startswith("goal:"):
+            raise ValueError("a consistency row's tolerance comes from the model or the paper, not a goal")
         satisfies(self.ours, self.tolerance)  # validates both
 
     @property
@@ -132,10 +203,28 @@ def collect_claims(sidecar_dir) -> pd.DataFrame:
         frame = frame[frame["panel"] == "claims"][COLUMNS].copy()
         frame["ours"] = frame["ours"].astype(float)
         for row in frame.itertuples():
-            Claim(row.paper, row.figure, row.claim, str(row.paper_value), row.ours, row.tolerance, row.kind)
+            Claim(
+                row.paper,
+                row.figure,
+                row.claim,
+                str(row.paper_value),
+                row.ours,
+                row.tolerance,
+                row.kind,
+                row.because,
+                row.tolerance_from,
+            )
             if row.status != ("holds" if satisfies(row.ours, row.tolerance) else "fails"):
                 raise ValueError(f"{path.name}: status of claim {row.claim!r} disagrees with its tolerance")
         frames.append(frame.assign(stem=path.stem)[["stem", *COLUMNS]])
     if not frames:
         return pd.DataFrame(columns=["stem", *COLUMNS])
-    return pd.concat(frames, ignore_index=True)
+    table = pd.concat(frames, ignore_index=True)
+    twice = table[table.duplicated(["paper", "claim"], keep=False)]
+    if len(twice):
+        first = twice.iloc[0]
+        stems = sorted(set(twice[twice.claim == first.claim].stem))
+        raise ValueError(
+            f"claim {first.claim!r} comes from {stems}: a row appears once and lists its figures"
+        )
+    return table

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 # --- sEMG features and the onset of fatigue (Figs. 1, 2, 6) -------------------------------------
 import warnings
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +16,15 @@ from repro import paths
 from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate, signal_and_rate
 from repro.align import align_demonstrations, dtw, warp_to_reference
 from repro.emg.features import aie_aif, band_limits, energy_separation, hilbert_am_fm, subbands
+from repro.experiments.selection import (  # noqa: F401  (re-exported for the notebooks)
+    BAND_INDEX,
+    SCHEMES,
+    _choice,
+    _flag,
+    _session,
+    band_index,
+    select_trials,
+)
 from repro.fatigue.onset import (
     OnsetResult,
     OnsetWarning,
@@ -50,29 +59,8 @@ from repro.synthetic.session import TeachingSession, latent_fatigue, make_sessio
 PAPER_BAND_AIE: tuple[float, ...] = (39.55, 22.29, 16.81)
 #: Paper 1's AIF per band (Fig. 2), Hz.
 PAPER_BAND_AIF: tuple[float, ...] = (4.57, 31.36, 62.95)
-#: Band names of the notebooks' ``band`` parameter -> index of :func:`repro.emg.subbands`.
-BAND_INDEX = {"low": 0, "mid": 1, "high": 2}
 #: The MYO gesture whose contractions Figs. 1 and 2 show (7: fist).
 FIST = 7
-
-
-def _flag(value, name: str) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name} must be True or False, got {type(value).__name__}")
-    return bool(value)
-
-
-def _choice(value, name: str, allowed) -> str:
-    if not isinstance(value, str) or value not in allowed:
-        raise ValueError(f"{name} must be one of {list(allowed)}, got {value!r}")
-    return value
-
-
-def band_index(band) -> int:
-    """Index of a band of :func:`repro.emg.subbands` given by name ("low", "mid", "high") or index (0, 1, 2)."""
-    if isinstance(band, str):
-        return BAND_INDEX[_choice(band, "band", tuple(BAND_INDEX))]
-    return as_int(band, "band", minimum=0)
 
 
 @dataclass(frozen=True)
@@ -780,63 +768,6 @@ def reliable_onsets(
 CONTACT_TOLERANCE_M = 0.001
 #: Radius (m) around the rest place (centre of O's top) inside which the pen touching O is the task.
 REST_ZONE_M = 0.02
-#: Weighting schemes of the six selected trials: the paper's preset 0.9 ... 0.2, the fatigue
-#: factors computed from the cubic, or equal weights.
-SCHEMES = ("paper", "factor", "equal")
-
-
-def _session(seed, session) -> TeachingSession:
-    """``session`` if given (it must be a TeachingSession), else ``make_session(seed)``."""
-    if session is None:
-        return make_session(as_int(seed, "seed", minimum=0))
-    if not isinstance(session, TeachingSession):
-        raise TypeError(f"session must be a TeachingSession, got {type(session).__name__}")
-    return session
-
-
-def select_trials(
-    session,
-    *,
-    onset_from: str = "semg",
-    scheme: str = "paper",
-    channel: int = BICEPS_CHANNEL,
-    band: str = "low",
-    window_s: float = 2.0,
-) -> TrialWeights:
-    """The onset of fatigue of a teaching session and its six weighted trials (paper 1, Sec. 5.3).
-
-    Parameters
-    ----------
-    session : a :class:`repro.synthetic.session.TeachingSession`.
-    onset_from : "semg" -- the paper's chain on the session's synthetic sEMG
-        (:func:`repro.synthetic.semg.semg_session`): AIE of ``band`` on ``channel`` in ``window_s``
-        windows (Eq. 1), a cubic over the trials, its inflection; "truth" -- the cubic fitted to the
-        session's latent fatigue (what the sEMG estimates).
-    scheme : "paper" (0.9, 0.8, 0.7, 0.4, 0.3, 0.2), "factor" (the fatigue factors mapped from the
-        fitted cubic, :func:`repro.fatigue.trial_weights`) or "equal" (all 1).
-    channel : 0-based sEMG column (default the biceps, 1).
-    band : "low" ([0, 10) Hz, the paper's), "mid" or "high" subband (or its index, :func:`band_index`).
-    window_s : feature window, s (paper 1: 2 s).
-
-    Returns
-    -------
-    :class:`repro.fatigue.onset.TrialWeights` (``.trials``, ``.weights``, ``.onset``).
-    """
-    scheme = _choice(scheme, "scheme", SCHEMES)
-    band = band_index(band)
-    channel = as_int(channel, "channel", minimum=0)
-    if onset_from == "semg":
-        semg = semg_session(session)
-        feature = feature_by_trial(semg.recordings, semg.fs, channel=channel, band=band, window_s=window_s)
-        onset = fatigue_onset(feature.trial, feature.value)
-    elif onset_from == "truth":
-        onset = fatigue_onset(session.trials, session.fatigue)
-    else:
-        raise ValueError(f"onset_from must be 'semg' or 'truth', got {onset_from!r}")
-    selection = trial_weights(onset, preset="paper" if scheme == "paper" else None)
-    if scheme == "equal":
-        selection = replace(selection, weights=np.ones(len(selection.trials)), preset="custom")
-    return selection
 
 
 @dataclass(frozen=True)
@@ -919,6 +850,7 @@ class DTWExample:
     alignment: object
     data: pd.DataFrame
     table: pd.DataFrame
+    phase_s: tuple = ()  # the generator's truth: each shown trial's reference time per sample, s
 
 
 def dtw_example(
@@ -969,7 +901,67 @@ def dtw_example(
             "touches_band": [r.touches_band for r in alignment.results],
         }
     )
-    return DTWExample(shown, raw, alignment, pd.concat(rows, ignore_index=True), table)
+    phase = tuple(np.asarray(demos.phase_s[t - 1], dtype=float) for t in shown)
+    return DTWExample(shown, raw, alignment, pd.concat(rows, ignore_index=True), table, phase)
+
+
+def timing_errors(example: DTWExample) -> pd.DataFrame:
+    """How far the shown trials are from the reference trial (the first) in the generator's true
+    time (its reference clock ``phase_s``, s), per trial: on the raw clock (same sample index, over
+    the shorter trial), after linear time normalisation (both stretched to the reference's length)
+    and along the DTW path (mean |tau_ref(i) - tau_k(j)| over the path's pairs)."""
+    if not isinstance(example, DTWExample) or len(example.phase_s) != len(example.trials):
+        raise TypeError("example must be a DTWExample of dtw_example (with its phase_s truth)")
+    ref = example.phase_s[0]
+    rows = []
+    for k in range(1, len(example.trials)):
+        tau = example.phase_s[k]
+        n = min(len(ref), len(tau))
+        linear = np.interp(np.linspace(0, 1, len(ref)), np.linspace(0, 1, len(tau)), tau)
+        path = example.alignment.results[k].path
+        rows.append(
+            dict(
+                trial=int(example.trials[k]),
+                raw_s=float(np.mean(np.abs(ref[:n] - tau[:n]))),
+                linear_s=float(np.mean(np.abs(ref - linear))),
+                dtw_s=float(np.mean(np.abs(ref[path[:, 0]] - tau[path[:, 1]]))),
+            )
+        )
+    return pd.DataFrame(rows, columns=["trial", "raw_s", "linear_s", "dtw_s"])
+
+
+#: Fig. 7's goal, stated before the numbers: DTW removes at least half of the timing error.
+DTW_GOAL = 0.5
+
+
+def dtw_claims(example: DTWExample) -> list:
+    """Fig. 7: DTW aligns trials of different durations, measured against the generator's true
+    warp (:func:`timing_errors`): the worst DTW / raw-clock error ratio (``measured``) and DTW
+    against linear time normalisation (``finding``)."""
+    errors = timing_errors(example)
+    trials = ", ".join(str(int(t)) for t in example.trials)
+    return [
+        _claim(
+            "Fig. 7",
+            f"worst timing error after DTW / on the raw clock, trials {trials} onto the first",
+            "DTW is applied to align the data along the timeline (Sec. 5.3)",
+            float((errors.dtw_s / errors.raw_s).max()),
+            f"<= {DTW_GOAL:g}",
+            "measured",
+            "could fail: a joint-space DTW can match samples that are close in angle but not in time",
+            f"goal: DTW removes at least half of the timing error (ratio <= {DTW_GOAL:g})",
+        ),
+        _claim(
+            "Fig. 7",
+            f"worst timing error after DTW / after linear time normalisation, trials {trials}",
+            "",
+            float((errors.dtw_s / errors.linear_s).max()),
+            "< 1",
+            "finding",
+            "could fail: the trials' warps are smooth, so stretching them linearly may already align them",
+            "goal: DTW aligns better than stretching the trials to one length",
+        ),
+    ]
 
 
 def _joint_index(learning: SessionLearning, joint: str) -> int:
@@ -1581,10 +1573,14 @@ DEFAULT_ONSET_RANGE = (0.4, 0.65)
 _BAND_NAMES = ("< 10 Hz", "10-50 Hz", "> 50 Hz")
 
 
-def _claim(figure: str, claim: str, paper_value: str, ours, tolerance: str, kind: str):
+def _claim(
+    figure: str, claim: str, paper_value: str, ours, tolerance: str, kind: str, because: str, source: str
+):
     from repro.experiments.claims import Claim  # noqa: PLC0415 (same layer, imported where used)
 
-    return Claim("fatigue_learning", figure, claim, paper_value, float(ours), tolerance, kind)
+    return Claim(
+        "fatigue_learning", figure, claim, paper_value, float(ours), tolerance, kind, because, source
+    )
 
 
 def _table_column(table, column: str, name: str) -> np.ndarray:
@@ -1621,6 +1617,8 @@ def subband_claims(comparison: pd.DataFrame, label: str = "ours") -> list:
                 value,
                 f"in [{paper / AIE_FACTOR:.4g}, {paper * AIE_FACTOR:.4g}]",
                 "not comparable",
+                f"needs: the paper's biceps recording (not public); ours is {label}",
+                f"goal: AIE within a factor {AIE_FACTOR:g} of the paper's",
             )
         )
     return rows
@@ -1649,6 +1647,8 @@ def frequency_claims(summary: pd.DataFrame, label: str = "ours") -> list:
                 value,
                 f"in [{lo:.4g}, {hi:.4g}]",
                 "not comparable",
+                f"needs: the paper's biceps recording (not public); ours is {label}",
+                f"goal: AIF within {AIF_RELATIVE:.0%} of the paper's",
             )
         )
     return rows
@@ -1687,6 +1687,9 @@ def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = 
                 error,
                 f"<= {ONSET_TOLERANCE_TRIALS:g}",
                 kind,
+                "holds by: the generator draws the onset mid-session (repro.synthetic.session), where the "
+                "cubic's inflection finds it; App. 3 shows where it does not",
+                f"model: the onset is found within {ONSET_TOLERANCE_TRIALS:g} trials in App. 3's reliable range",
             )
         )
     flags = (
@@ -1702,8 +1705,130 @@ def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = 
             "== 0",
         ),
     )
+    because = (
+        "holds by: the synthetic session's onset lies in App. 3's reliable range"
+        if synthetic
+        else "could fail: the AIE of a real session need not follow a rising cubic"
+    )
+    paper = "onset of fatigue = flex point of the cubic fitted to the AIE of 30 trials (Sec. 5.3)"
+    source = "paper: 'We define an Onset of Fatigue (OF) index as the flex point of the cubic function'"
     for text, value, tolerance in flags:
-        rows.append(_claim("Fig. 6", f"{text}, {where}", "", float(bool(value)), tolerance, kind))
+        rows.append(
+            _claim("Fig. 6", f"{text}, {where}", paper, float(bool(value)), tolerance, kind, because, source)
+        )
+    return rows
+
+
+def band_rise(
+    trials: OnsetTrials, *, channel: int = 1, window_s: float = 2.0, n_edge: int = 5
+) -> pd.DataFrame:
+    """Per subband: the mean windowed AIE of the last ``n_edge`` trials over that of the first
+    ``n_edge`` (``rise``): how much each band's amplitude grows over the session (Sec. 2)."""
+    if not isinstance(trials, OnsetTrials):
+        raise TypeError(f"trials must be OnsetTrials (onset_trials), got {type(trials).__name__}")
+    n_edge = as_int(n_edge, "n_edge", minimum=1)
+    if 2 * n_edge > len(trials.trials):
+        raise ValueError(f"n_edge={n_edge} needs at least {2 * n_edge} trials, got {len(trials.trials)}")
+    rows = []
+    for name, b in BAND_INDEX.items():
+        feat = feature_by_trial(
+            trials.recordings,
+            trials.fs,
+            channel=channel,
+            band=b,
+            window_s=window_s,
+            trials=[int(t) for t in trials.trials],
+        )
+        per = feat.groupby("trial").value.mean()
+        rows.append(dict(band=name, rise=float(per.iloc[-n_edge:].mean() / per.iloc[:n_edge].mean())))
+    return pd.DataFrame(rows)
+
+
+def band_claims(trials: OnsetTrials, *, channel: int = 1, window_s: float = 2.0) -> list:
+    """Sec. 2, "lower frequency sEMG signals have been found more prominent in identifying muscle
+    fatigue": the low band's AIE rise over the larger of the other two bands' (``consistency`` on
+    synthetic data, whose generator puts most of the fatigue there; ``not comparable`` on the real
+    MYO session, which holds gestures, not a fatiguing task)."""
+    rise = band_rise(trials, channel=channel, window_s=window_s).set_index("band").rise
+    synthetic = trials.source == "synthetic"
+    return [
+        _claim(
+            "Sec. 2",
+            f"rise of the low band's AIE (last 5 / first 5 trials) over the largest rise of the mid and high "
+            f"bands, {trials.source} session",
+            "lower frequency sEMG signals more prominent in identifying muscle fatigue",
+            float(rise["low"] / max(rise["mid"], rise["high"])),
+            "> 1",
+            "consistency" if synthetic else "not comparable",
+            "holds by: our sEMG generator raises the low band most with fatigue (repro.synthetic.semg)"
+            if synthetic
+            else "needs: a fatiguing recording; the MYO session holds gestures",
+            "paper: 'Lower frequency sEMG signals have been found more prominent in identifying muscle fatigue'",
+        )
+    ]
+
+
+#: Paper 1's weights of the six selected trials (Sec. 5.3).
+PAPER_WEIGHTS = (0.9, 0.8, 0.7, 0.4, 0.3, 0.2)
+
+
+def selection_claims(analysis: OnsetAnalysis, trials: OnsetTrials) -> list:
+    """Sec. 5.3: three trials before and three after the onset (``consistency``: our selection
+    rule) and the computed fatigue factors against the paper's "calculated and normalized" weights
+    0.9 ... 0.2 (``measured``: our factors come from the cubic of our AIE).  Empty when the onset is
+    unusable."""
+    if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
+        raise TypeError("analysis and trials must be OnsetAnalysis and OnsetTrials")
+    sel = analysis.weights
+    if sel is None:
+        return []
+    before = int(np.sum(np.asarray(sel.trials, float) < sel.onset))
+    where = f"{trials.source} session of {len(trials.trials)} trials"
+    gap = float(np.max(np.abs(np.asarray(sel.weights, float) - np.asarray(PAPER_WEIGHTS))))
+    return [
+        _claim(
+            "Sec. 5.3",
+            f"selected trials before the onset (of six), {where}",
+            "three of them are from demonstrations before the OF, while the others are from trials after",
+            float(before),
+            "== 3",
+            "consistency",
+            "holds by: our selection rule (repro.fatigue.trial_weights) takes three on each side",
+            "paper: 'three of them are from demonstrations before the OF'",
+        ),
+        _claim(
+            "Sec. 5.3",
+            f"largest |our fatigue factor - the paper's weight| over the six trials, {where}",
+            "weights calculated and normalized to be 0.9, 0.8, 0.7, 0.4, 0.3 and 0.2",
+            gap,
+            "<= 0.05",
+            "measured",
+            "could fail: our factors come from the cubic fitted to our AIE, not from the paper's numbers",
+            "paper: 'are calculated and normalized to be 0.9, 0.8, 0.7, 0.4, 0.3, and 0.2' (to one decimal)",
+        ),
+    ]
+
+
+def joint_claims(learning: SessionLearning) -> list:
+    """Fig. 9: per joint, the weighted model's RMSE to the clean reference over the equal model's
+    (``finding``: the paper shows the seven learned joints, it states no error)."""
+    table = joint_errors(learning)
+    rows = []
+    for r in table.itertuples():
+        if r.joint.startswith("all"):
+            continue
+        rows.append(
+            _claim(
+                "Fig. 9",
+                f"joint {r.joint}: RMSE to the clean reference, weighted / equal model, seed {learning.session.seed}",
+                "",
+                float(r.ratio),
+                "< 1",
+                "finding",
+                _BUILT_IN,
+                _GOAL_SEED,
+            )
+        )
     return rows
 
 
@@ -1779,6 +1904,8 @@ def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int =
             literal_eq9_change(learning, joint),
             "<= 1e-12",
             "consistency",
+            "holds by: algebra: MF_j multiplies the numerator and every term of the denominator",
+            "model: float rounding",
         ),
         _claim(
             "Fig. 8",
@@ -1789,6 +1916,8 @@ def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int =
             _sklearn_gap(learning, joint, max_iter),
             "<= 1e-9",
             "consistency",
+            "holds by: two implementations of one EM (ours and scikit-learn's) from one start",
+            "model: float rounding over the EM steps",
         ),
         _claim(
             "Fig. 8",
@@ -1797,7 +1926,20 @@ def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int =
             "the training data with larger weights counts more in the training results",
             high_weight_ratio(learning),
             "< 1",
-            "measured",
+            "consistency",
+            "holds by: any weighted fit is pulled toward its heavy data; it holds without fatigue too "
+            "(App. 2's literal rows at severity 0)",
+            "paper: 'the training data with larger weights counts more in the training results'",
+        ),
+        _claim(
+            "Fig. 8",
+            f"Gaussian components of the W-GMM of joint {joint}",
+            "sixteen Gaussian components (Fig. 8(b))",
+            float(len(learning.weighted.models[_joint_index(learning, joint)].weights_)),
+            "== 16",
+            "consistency",
+            "holds by: our K parameter, set to the paper's 16 (learn_session's n_components)",
+            "paper: 'encodes the joint distribution with sixteen Gaussian components'",
         ),
     ]
 
@@ -1833,16 +1975,20 @@ def pen_path_claims(
             f"pen-path RMSE weighted / equal, seed {claim.seed}{mode}",
             paper,
             s["ratio_pen"],
-            "< 1",
-            "measured",
+            f"<= {SEED_RATIO_GOAL:g}",
+            "finding",
+            _BUILT_IN,
+            _GOAL_DEFAULT_SEED,
         ),
         _claim(
             "Fig. 10",
             f"joint RMSE weighted / equal, seed {claim.seed}{mode}",
             paper,
             s["ratio_joint"],
-            "< 1",
-            "measured",
+            f"<= {SEED_RATIO_GOAL:g}",
+            "finding",
+            _BUILT_IN,
+            _GOAL_DEFAULT_SEED,
         ),
         _claim(
             "Fig. 10",
@@ -1851,7 +1997,9 @@ def pen_path_claims(
             "Baxter successfully accomplishes the taught task",
             s["worst_poke_weighted_m"],
             f"< {radius:g}",
-            "measured",
+            "not comparable",
+            _POKE_NEEDS,
+            f"goal: every poke inside our scene's circle of radius {radius:g} m",
         ),
     ]
     if len(claim.clearance):
@@ -1863,12 +2011,28 @@ def pen_path_claims(
                 float(s["hits_obstacle_weighted"]),
                 "== 0",
                 "measured",
+                "could fail: the learned path can cut through the obstacle between the pokes",
+                "paper: 'the Baxter robot then successfully accomplishes the taught task'",
             )
         )
     if sweep is not None:
         at = "" if sweep_fs is None else f" at {as_positive_float(sweep_fs, 'sweep_fs'):g} Hz"
         rows += _sweep_claims(sweep, paper, at + mode, radius)
     return rows
+
+
+#: Fig. 10's goals: the share of seeds whose weighted model is nearer the clean reference, and the
+#: default seed's ratio weighted / equal.
+SEED_SHARE_GOAL = 0.9
+SEED_RATIO_GOAL = 0.8
+_BUILT_IN = (
+    "could fail: the generator makes later trials worse with the same fatigue factor that lowers "
+    "their weights (the direction is built in); the learner's own error can hide it"
+)
+_GOAL_SEED = "goal: weighted / equal below 1"
+_GOAL_DEFAULT_SEED = f"goal: ratio <= {SEED_RATIO_GOAL:g} on the default seed"
+_GOAL_SHARE = f"goal: at least 18 of 20 seeds below 1 (share >= {SEED_SHARE_GOAL:g})"
+_POKE_NEEDS = "needs: the size of the paper's circles (not stated); ours are our scene's"
 
 
 def _sweep_claims(sweep: pd.DataFrame, paper: str, mode: str, radius: float) -> list:
@@ -1884,7 +2048,9 @@ def _sweep_claims(sweep: pd.DataFrame, paper: str, mode: str, radius: float) -> 
                 paper,
                 float(sweep[column].median()),
                 "< 1",
-                "measured",
+                "finding",
+                _BUILT_IN,
+                _GOAL_SEED,
             )
         )
         rows.append(
@@ -1893,8 +2059,10 @@ def _sweep_claims(sweep: pd.DataFrame, paper: str, mode: str, radius: float) -> 
                 f"share of seeds with {what} RMSE ratio weighted / equal < 1, {seeds}",
                 paper,
                 float((sweep[column] < 1).mean()),
-                "> 0.5",
-                "measured",
+                f">= {SEED_SHARE_GOAL:g}",
+                "finding",
+                _BUILT_IN,
+                _GOAL_SHARE,
             )
         )
     rows.append(
@@ -1904,7 +2072,9 @@ def _sweep_claims(sweep: pd.DataFrame, paper: str, mode: str, radius: float) -> 
             "Baxter successfully accomplishes the taught task",
             float(summary["worst poke, weighted (m)"]),
             f"< {radius:g}",
-            "measured",
+            "not comparable",
+            _POKE_NEEDS,
+            f"goal: every poke inside our scene's circle of radius {radius:g} m",
         )
     )
     return rows
@@ -1948,7 +2118,9 @@ def onset_limits_claims(
             "",
             lowest,
             f"<= {lo:g}",
-            "measured",
+            "finding",
+            "could fail: the cubic's inflection drifts toward the middle for onsets near the session's ends",
+            f"goal: reliable over the generator's draw range [{lo:g}, {hi:g}]",
         ),
         _claim(
             "App. 3",
@@ -1956,7 +2128,9 @@ def onset_limits_claims(
             "",
             highest,
             f">= {hi:g}",
-            "measured",
+            "finding",
+            "could fail: the cubic's inflection drifts toward the middle for onsets near the session's ends",
+            f"goal: reliable over the generator's draw range [{lo:g}, {hi:g}]",
         ),
     ]
 

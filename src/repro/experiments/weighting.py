@@ -35,7 +35,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, as_positive_float
-from repro.experiments.fatigue_learning import select_trials
+from repro.experiments.selection import select_trials
 from repro.learning import aligned_rmse, learn_trajectory
 from repro.runner import source_hash, sweep
 from repro.sim.baxter import Baxter
@@ -50,6 +50,9 @@ __all__ = [
     "oracle_weights",
     "weighting_point",
     "weighting_grid",
+    "clean_demonstrations",
+    "learner_floor",
+    "learner_floor_grid",
     "gmr_floor_by_k",
     "weighting_summary",
     "ratio_table",
@@ -199,22 +202,80 @@ def weighting_point(
 def weighting_grid(
     seeds, severities, systematic=(False, True), *, n_components=KS, jobs=None, cache=True, progress=True
 ) -> pd.DataFrame:
-    """:func:`weighting_point` on every seed x severity x systematic (systematic at severity 0 is
-    the same as without, so it is skipped), in parallel through :func:`repro.runner.sweep`."""
+    """:func:`weighting_point` on every seed x severity x systematic x K (systematic at severity 0
+    is the same as without, so it is skipped), in parallel through :func:`repro.runner.sweep`.
+
+    One sweep point per K, so that the costly K = 64 fits spread over the workers and a grid
+    extended by a K reuses the cached points of the others; the no-model average rows (K = 0), the
+    same at every K, are kept once (from the first K).
+    """
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
     sevs = [as_positive_float(s, "severities", allow_zero=True) for s in severities]
     if not seeds or not sevs:
         raise ValueError("seeds and severities must not be empty")
     ks = [as_int(k, "n_components", minimum=1) for k in n_components]
+    if not ks:
+        raise ValueError("n_components must not be empty")
     points = [
-        dict(seed=s, severity=v, systematic=bool(y), n_components=tuple(ks))
+        dict(seed=s, severity=v, systematic=bool(y), n_components=(k,))
+        for k in ks
         for y in systematic
         for v in sevs
         for s in seeds
         if not (y and v == 0)
     ]
     frames = sweep(weighting_point, points, jobs=jobs, cache=cache, progress=progress, desc="weighting")
-    return pd.concat(frames, ignore_index=True)
+    frames = [
+        f if p["n_components"][0] == ks[0] else f[f.method != "average"] for f, p in zip(frames, points)
+    ]
+    rows = pd.concat(frames, ignore_index=True)
+    return rows.sort_values(
+        ["systematic", "severity", "seed", "method", "n_components"], kind="stable"
+    ).reset_index(drop=True)
+
+
+def clean_demonstrations(seed: int, fs: float = 50.0) -> tuple[Demonstrations, np.ndarray]:
+    """The six selected trials of session ``seed`` with every spatial error removed (no tremor,
+    path deviation or wrist twist; the timing warp kept at its fatigue-free level) and their
+    1-based trial numbers: what the learner gets when the demonstrations differ only in timing."""
+    trials, _, _ = _selection(as_int(seed, "seed", minimum=0))
+    defaults = inspect.signature(make_demonstrations).parameters
+    amps = {k: (0.0, 0.0) for k in _AMPLITUDES if k != "warp"}
+    amps["warp"] = (defaults["warp"].default[0], 0.0)
+    return make_demonstrations(make_session(seed), fs=fs, trials=trials, **amps), trials
+
+
+def learner_floor(seed: int, n_components=KS, fs: float = 50.0) -> pd.DataFrame:
+    """The learner's own error on session ``seed``: the pipeline (DTW, W-GMM/GMR, DMP) learned with
+    equal weights from :func:`clean_demonstrations`, per K; columns ``seed``, ``n_components``,
+    ``pen_rmse_m``, ``joint_rmse_rad`` (S0..W2), measured as in :func:`weighting_point`."""
+    demos, trials = clean_demonstrations(seed, fs)
+    chosen = [demos.joints[_position(demos, int(t))] for t in trials]
+    rows = []
+    with Baxter(pen_offset=demos.pen_offset) as robot:
+        for k in n_components:
+            k = as_int(k, "n_components", minimum=1)
+            learned = learn_trajectory(chosen, np.ones(len(chosen)), demos.fs, reference=0, n_components=k)
+            rows.append(
+                dict(
+                    seed=int(seed),
+                    n_components=k,
+                    pen_rmse_m=aligned_rmse(robot.tip_path(learned.joints), demos.reference_tip),
+                    joint_rmse_rad=aligned_rmse(learned.joints[:, :6], demos.reference_joints[:, :6]),
+                )
+            )
+    return pd.DataFrame(rows)
+
+
+def learner_floor_grid(seeds, n_components=KS, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
+    """:func:`learner_floor` for every seed, in parallel (one sweep point per seed and K)."""
+    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
+    ks = [as_int(k, "n_components", minimum=1) for k in n_components]
+    if not seeds or not ks:
+        raise ValueError("seeds and n_components must not be empty")
+    points = [dict(seed=s, n_components=(k,)) for k in ks for s in seeds]
+    frames = sweep(learner_floor, points, jobs=jobs, cache=cache, progress=progress, desc="learner floor")
+    return pd.concat(frames, ignore_index=True).sort_values(["seed", "n_components"]).reset_index(drop=True)
 
 
 def gmr_floor_by_k(n_components=KS, fs: float = 50.0) -> pd.DataFrame:

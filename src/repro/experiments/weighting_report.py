@@ -14,7 +14,7 @@ import pandas as pd
 from repro import paths
 from repro._checks import as_int
 from repro.experiments.claims import Claim
-from repro.experiments.weighting import load_dataset
+from repro.experiments.weighting import load_dataset, ratio_table, weighting_summary
 
 __all__ = [
     "DATASET",
@@ -24,7 +24,10 @@ __all__ = [
     "staleness_note",
     "setting_row",
     "weighting_claims",
-    "weighting_conclusion",
+    "dilution_table",
+    "dilution_fit",
+    "weighting_facts",
+    "weighting_sentences",
 ]
 
 #: Folder of the stored grid (``make sweeps``).
@@ -72,12 +75,23 @@ def setting_row(summary: pd.DataFrame, *, systematic: bool, method: str = "pipel
     return summary[sel].iloc[0]
 
 
-def weighting_claims(summary: pd.DataFrame) -> list[Claim]:
-    """Paper 1's weighting claims measured at the paper's setting (K = 16, preset weights,
-    severity 1), without and with the systematic error: the median pen-path ratio weighted/equal
-    (< 1: weighting helps) and the literal claim (the weighted model is closer to the high-weight
-    trials than the equal one: median ratio < 1)."""
+def weighting_claims(
+    summary: pd.DataFrame, rows: pd.DataFrame | None = None, floor: pd.DataFrame | None = None
+):
+    """Paper 1's weighting statements on the grid (Sec. 5.3), each with the kind its definition
+    supports (:mod:`repro.experiments.claims`).
+
+    At the paper's setting (K = 16, preset weights, severity 1), without and with the systematic
+    error: the pipeline's median pen ratio weighted/equal (``finding``: the generator builds the
+    direction in, the learner's error can hide it) and the literal claim (``consistency``: it
+    holds without fatigue too).  With ``rows`` and ``floor`` (the full grid): the no-model average
+    at severity 1 (``consistency``), the cost at severity 0 and the quadrature dilution model's
+    residual (``finding``).
+    """
     claims = []
+    zero = summary[(summary.severity == 0) & (summary.method == "pipeline") & (summary.scheme == "paper")]
+    zero = zero[(zero.n_components == 16) & ~zero.systematic]
+    without = f"median {zero.median_ratio_literal.iloc[0]:.3f} at severity 0" if len(zero) else "App. 2"
     for systematic in (False, True):
         row = setting_row(summary, systematic=systematic)
         where = "with" if systematic else "without"
@@ -87,10 +101,13 @@ def weighting_claims(summary: pd.DataFrame) -> list[Claim]:
                 "Sec. 5.3",
                 f"median pen-path RMSE ratio weighted/equal, K = 16, preset weights, severity 1, {where}"
                 f" systematic error ({int(row.seeds)} seeds)",
-                "weighting reduces the fatigue effect",
+                "the regenerated trajectory is much closer to the desirable condition where little fatigue exists",
                 float(row.median_ratio_pen),
                 "< 1",
-                "measured",
+                "finding",
+                "could fail: the generator makes later trials worse with the same fatigue factor that lowers "
+                "their weights (built in); the learner's own error can hide it",
+                "goal: weighted / equal below 1",
             )
         )
         claims.append(
@@ -99,27 +116,220 @@ def weighting_claims(summary: pd.DataFrame) -> list[Claim]:
                 "Sec. 5.3",
                 f"literal claim: median ratio of the weight-averaged pen distance to the six trials,"
                 f" weighted/equal model, K = 16, severity 1, {where} systematic error",
-                "trials with larger weights count more",
+                "the training data with larger weights counts more in the training results",
                 float(row.median_ratio_literal),
                 "< 1",
-                "measured",
+                "consistency",
+                f"holds by: any weighted fit is pulled toward its heavy data; it holds without fatigue ({without})",
+                "paper: 'the training data with larger weights counts more in the training results'",
             )
         )
+    if rows is not None and floor is not None:
+        claims += _grid_claims(summary, rows, floor)
     return claims
 
 
-def weighting_conclusion(summary: pd.DataFrame) -> str:
-    """One sentence, from the numbers, on when fatigue weighting helps and when it cannot be seen."""
-    parts = []
-    for systematic in (False, True):
-        p16 = setting_row(summary, systematic=systematic)
-        avg = setting_row(summary, systematic=systematic, method="average")
-        parts.append(
-            f"{'with' if systematic else 'without'} the systematic error, at severity 1 the preset weights"
-            f" give a median pen-path ratio of {p16.median_ratio_pen:.2f} at K = 16"
-            f" ({p16.share_pen_below_1:.0%} of seeds below 1) and {avg.median_ratio_pen:.2f} for the"
-            " no-model average"
+def _grid_claims(summary, rows, floor) -> list:
+    avg = setting_row(summary, systematic=False, method="average")
+    avg0 = setting_row(summary, systematic=False, method="average", severity=0.0)
+    fit = dilution_fit(dilution_table(rows, floor).query("not systematic")).set_index("n_components")
+    paper = "the regenerated trajectory is much closer to the desirable condition where little fatigue exists"
+    out = [
+        Claim(
+            "fatigue_learning",
+            "Sec. 5.3",
+            f"no-model weighted average of the aligned trials: median pen ratio weighted/equal, preset"
+            f" weights, severity 1 ({int(avg.seeds)} seeds)",
+            paper,
+            float(avg.median_ratio_pen),
+            "< 1",
+            "consistency",
+            "holds by: the generator's trial noise grows with the fatigue factor the weights fall with "
+            "(the ratio follows in closed form)",
+            "model: inverse weights on noisier trials",
+        ),
+        Claim(
+            "fatigue_learning",
+            "App. 2",
+            f"cost without fatigue: median pen ratio weighted/equal of the no-model average at severity 0,"
+            f" preset weights ({int(avg0.seeds)} seeds)",
+            "",
+            float(avg0.median_ratio_pen),
+            f"<= {NO_COST_GOAL:g}",
+            "finding",
+            "could fail: unequal weights average fewer effective trials, so without fatigue they add noise",
+            f"goal: weighting costs nothing without fatigue (ratio <= {NO_COST_GOAL:g})",
+        ),
+    ]
+    if 16 in fit.index:
+        out.append(
+            Claim(
+                "fatigue_learning",
+                "App. 2",
+                "quadrature dilution model of the pipeline's pen ratio, K = 16, preset weights: per-seed RMS"
+                f" residual ({int(fit.loc[16, 'seeds'])} seeds, severities > 0)",
+                "",
+                float(fit.loc[16, "rms_residual"]),
+                f"<= {DILUTION_GOAL:g}",
+                "finding",
+                "could fail: the learner's error and the trials' need not add in quadrature",
+                f"goal: the quadrature dilution predicts the pipeline ratio within {DILUTION_GOAL:g} (RMS)",
+            )
         )
-    zero = summary[(summary.severity == 0) & (summary.scheme == "paper") & (summary.method == "pipeline")]
-    sev0 = f"; at severity 0 the ratio is {zero.median_ratio_pen.median():.2f}" if len(zero) else ""
-    return "; ".join(parts) + sev0 + "."
+    return out
+
+
+# --- the dilution model of the ratio and the sentences of the conclusion ------------------------
+
+#: The goal of the dilution model, stated before the fit: per-seed RMS residual of the ratio.
+DILUTION_GOAL = 0.05
+#: The goal at severity 0: weighting costs nothing without fatigue (median ratio at most this).
+NO_COST_GOAL = 1.01
+
+
+def _floor_at(floor: pd.DataFrame) -> pd.Series:
+    """The learner's floor (pen RMSE, m) indexed by (seed, n_components)."""
+    need = {"seed", "n_components", "pen_rmse_m"}
+    if not isinstance(floor, pd.DataFrame) or not need <= set(floor.columns):
+        raise ValueError(f"floor must be a DataFrame with the columns {sorted(need)} (learner_floor_grid)")
+    return floor.set_index(["seed", "n_components"]).pen_rmse_m
+
+
+def dilution_table(rows: pd.DataFrame, floor: pd.DataFrame, scheme: str = "paper") -> pd.DataFrame:
+    """Per seed, severity > 0, systematic and K: the observed pipeline pen ratio weighted/equal
+    (``observed``) against the quadrature dilution of the no-model effect by the learner's floor,
+
+    ``predicted = sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2)``,
+
+    with ``L`` the seed's learner floor at K (:func:`repro.experiments.weighting.learner_floor`),
+    ``E`` the equal-weight no-model pen error and ``r`` the no-model ratio of ``scheme`` (errors
+    that add in quadrature: the learner's own and the one the weights can reduce).  Columns
+    ``systematic``, ``severity``, ``seed``, ``n_components``, ``L_m``, ``E_m``, ``r``, ``observed``,
+    ``predicted``, ``residual`` (observed - predicted)."""
+    table = ratio_table(rows)
+    table = table[(table.scheme == scheme) & (table.severity > 0)]
+    avg = table[table.method == "average"].set_index(["systematic", "severity", "seed"])
+    pipe = table[table.method == "pipeline"]
+    if pipe.empty or avg.empty:
+        raise ValueError(f"rows hold no pipeline and no-model rows of scheme {scheme!r} above severity 0")
+    at = _floor_at(floor)
+    key = list(zip(pipe.systematic, pipe.severity, pipe.seed))
+    E = avg.pen_rmse_m_equal.reindex(key).to_numpy()
+    r = avg.ratio_pen.reindex(key).to_numpy()
+    L = at.reindex(list(zip(pipe.seed, pipe.n_components))).to_numpy()
+    out = pipe[["systematic", "severity", "seed", "n_components"]].assign(L_m=L, E_m=E, r=r)
+    out = out.assign(
+        observed=pipe.ratio_pen.to_numpy(), predicted=np.sqrt((L**2 + (r * E) ** 2) / (L**2 + E**2))
+    )
+    out = out.dropna(subset=["L_m"])
+    return out.assign(residual=out.observed - out.predicted).reset_index(drop=True)
+
+
+def dilution_fit(table: pd.DataFrame) -> pd.DataFrame:
+    """Per K: the quadrature model as written (``rms_residual``) and with the learner's floor
+    scaled by a factor ``alpha`` fitted by least squares (``alpha``, ``rms_residual_fitted``), and
+    the median observed and predicted ratio at each severity (no systematic error)."""
+    from scipy.optimize import minimize_scalar  # noqa: PLC0415 (only the fit needs it)
+
+    rows = []
+    for k, g in table.groupby("n_components"):
+        L, E, r, obs = (g[c].to_numpy() for c in ("L_m", "E_m", "r", "observed"))
+
+        def sse(log_a, L=L, E=E, r=r, obs=obs):
+            La = np.exp(log_a) * L
+            return float(np.sum((obs - np.sqrt((La**2 + (r * E) ** 2) / (La**2 + E**2))) ** 2))
+
+        fit = minimize_scalar(sse, bounds=(-5.0, 5.0), method="bounded")
+        rows.append(
+            dict(
+                n_components=int(k),
+                seeds=int(g.seed.nunique()),
+                rms_residual=float(np.sqrt(np.mean(g.residual**2))),
+                alpha=float(np.exp(fit.x)),
+                rms_residual_fitted=float(np.sqrt(fit.fun / len(g))),
+            )
+        )
+    return pd.DataFrame(rows)
+
+
+def _median(summary, **where) -> float:
+    return float(setting_row(summary, **where).median_ratio_pen)
+
+
+def weighting_facts(rows: pd.DataFrame, floor: pd.DataFrame) -> dict:
+    """The numbers the conclusion states, each read from the grid (a test checks the sentences
+    against them): medians at the paper's setting, at K = 8, of the no-model average, at severity
+    0, of the literal claim, the learner's floor and the dilution model."""
+    summary = weighting_summary(rows)
+    table = dilution_table(rows, floor)
+    fit = dilution_fit(table[~table.systematic])
+    sev = sorted(v for v in rows.severity.unique() if v > 0)
+    ks = sorted(int(k) for k in rows[rows.method == "pipeline"].n_components.unique())
+    pipe0 = summary[(summary.severity == 0) & (summary.method == "pipeline") & (summary.scheme == "paper")]
+    sev0_pipe = {int(k): float(v) for k, v in zip(pipe0.n_components, pipe0.median_ratio_pen)}
+    ratio = ratio_table(rows)
+    eq0 = ratio[(ratio.severity == 0) & (ratio.method == "pipeline") & (ratio.scheme == "equal")]
+    return dict(
+        seeds=int(rows.seed.nunique()),
+        severities=sev,
+        ks=ks,
+        paper=[_median(summary, systematic=False, severity=v) for v in sev],
+        paper_share_1=float(setting_row(summary, systematic=False).share_pen_below_1),
+        k8=[_median(summary, systematic=False, severity=v, n_components=8) for v in sev],
+        average=[_median(summary, systematic=False, severity=v, method="average") for v in sev],
+        sev0_average=_median(summary, systematic=False, severity=0.0, method="average"),
+        sev0_average_factor=_median(
+            summary, systematic=False, severity=0.0, method="average", scheme="factor"
+        ),
+        sev0_pipeline=sev0_pipe,
+        literal_0=float(setting_row(summary, systematic=False, severity=0.0).median_ratio_literal),
+        literal_1=float(setting_row(summary, systematic=False).median_ratio_literal),
+        floor_m={int(k): float(v) for k, v in floor.groupby("n_components").pen_rmse_m.median().items()},
+        sev0_error_m={int(k): float(v) for k, v in eq0.groupby("n_components").pen_rmse_m.median().items()},
+        dilution=fit,
+        dilution_by_severity={
+            v: (float(g.observed.median()), float(g.predicted.median()))
+            for v, g in table[(~table.systematic) & (table.n_components == 16)].groupby("severity")
+        },
+    )
+
+
+def _list(values, fmt="{:.2f}") -> str:
+    return " / ".join(fmt.format(v) for v in values)
+
+
+def weighting_sentences(facts: dict) -> list[str]:
+    """The conclusion of the grid as sentences (the README's and App. 2's), every number from
+    ``facts`` (:func:`weighting_facts`)."""
+    sev = _list(facts["severities"], "{:g}")
+    fit16 = facts["dilution"].set_index("n_components").loc[16]
+    by_sev = "; ".join(
+        f"{o:.3f} observed vs {p:.3f} predicted at severity {v:g}"
+        for v, (o, p) in facts["dilution_by_severity"].items()
+    )
+    floors = ", ".join(f"{1e3 * facts['floor_m'][k]:.1f} mm at K = {k}" for k in sorted(facts["floor_m"]))
+    sev0_pipe = _list([facts["sev0_pipeline"][k] for k in sorted(facts["sev0_pipeline"])], "{:.3f}")
+    sev0 = ", ".join(
+        f"{1e3 * facts['sev0_error_m'][k]:.1f} mm at K = {k}" for k in sorted(facts["sev0_error_m"])
+    )
+    return [
+        f"At the paper's setting (K = 16, preset weights) the median pen-path ratio weighted/equal over"
+        f" {facts['seeds']} seeds is {_list(facts['paper'])} at fatigue severity {sev}"
+        f" ({facts['paper_share_1']:.0%} of seeds below 1 at severity 1); without a model, the weighted"
+        f" average of the aligned trials gives {_list(facts['average'])}.",
+        f"The gain is diluted, not switched off: errors that add in quadrature,"
+        f" sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2) with L the seed's learner floor and E, r the no-model"
+        f" error and ratio, give {by_sev} at K = 16 (per-seed RMS residual {fit16.rms_residual:.3f};"
+        f" with L scaled by a fitted {fit16.alpha:.2f}, {fit16.rms_residual_fitted:.3f}).",
+        f"With K = 8 the preset weights give {_list(facts['k8'])}: the learner's own error (floor {floors})"
+        f" hides the gain, and at severity 1 the weighted path is worse on the median.",
+        f"Without fatigue weighting costs: at severity 0 the no-model weighted average is"
+        f" {facts['sev0_average']:.3f} (preset) and {facts['sev0_average_factor']:.3f} (factor weights) of"
+        f" the equal one, and the pipeline {sev0_pipe} at K = {_list(sorted(facts['sev0_pipeline']), '{:d}')}.",
+        f"The learner's floor (clean trials that differ only in timing) is {floors}, while the pipeline's"
+        f" error at severity 0 is {sev0}: below the floor, so the learner's error is not a fixed floor"
+        f" that adds to the trials' own.",
+        f"The paper's literal claim (the weighted model is closer to the high-weight trials) holds with a"
+        f" median ratio of {facts['literal_1']:.3f} at severity 1 and {facts['literal_0']:.3f} at severity 0,"
+        f" without fatigue: any weighted fit is pulled toward its heavy data, so it is a consistency check.",
+    ]

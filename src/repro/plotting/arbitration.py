@@ -292,3 +292,46 @@ def plot_loop_entries(ax, loops: pd.DataFrame) -> None:
     top = int(loops["high_entries"].max()) if len(loops) else 1
     ax.set_ylim(0, max(1, top) + 0.6)
     ax.legend(loc="upper right", fontsize=8)
+
+
+def plot_loop_regions(ax, regions: pd.DataFrame, *, value: str = "share_matching", title: str = "") -> None:
+    """App. Fig. 8: a heat map over A_th (x) x effort factor (y) of ``value`` (default the share of
+    seeds matching the paper's account of Fig. 11, :func:`repro.experiments.fatigue_loops.loop_regions`;
+    for the noise-free grid, ``matches_paper`` as 0/1), each cell labelled."""
+    need = {"activation_threshold", "effort_adaptation", value}
+    if not isinstance(regions, pd.DataFrame) or not need <= set(regions.columns):
+        raise TypeError(f"regions must be a DataFrame with the columns {sorted(need)}")
+    grid = regions.pivot_table(index="effort_adaptation", columns="activation_threshold", values=value)
+    image = ax.imshow(
+        grid.to_numpy(dtype=float), origin="lower", aspect="auto", vmin=0, vmax=1, cmap="viridis"
+    )
+    ax.set_xticks(range(grid.shape[1]), [f"{v:g}" for v in grid.columns])
+    ax.set_yticks(range(grid.shape[0]), [f"{v:g}" for v in grid.index])
+    for (i, j), v in np.ndenumerate(grid.to_numpy(dtype=float)):
+        ax.text(
+            j,
+            i,
+            f"{v:.2f}" if np.isfinite(v) else "",
+            ha="center",
+            va="center",
+            fontsize=7,
+            color="k" if v > 0.5 else "w",
+        )
+    ax.set(xlabel="activation threshold A_th", ylabel="effort factor per rest", title=title)
+    ax.figure.colorbar(image, ax=ax, shrink=0.8)
+
+
+def plot_rest_vs_rate(ax, grid: pd.DataFrame, summary: pd.DataFrame, *, paper_s: float = 5.0) -> None:
+    """App. Fig. 8: the rest carried into the high pose (Fig. 10's schedule) against R, one dot per
+    seed and the median, with the paper's 5 s +/- 50 % shaded."""
+    if not {"recovery_rate", "rest_s"} <= set(grid.columns) or "median_rest_s" not in summary.columns:
+        raise TypeError("grid and summary must be rest_grid and rest_summary tables")
+    ax.axhspan(paper_s / 2, 1.5 * paper_s, color="tab:green", alpha=0.15, label="paper: 5 s +/- 50 %")
+    ax.plot(grid.recovery_rate, grid.rest_s, ".", color="0.5", ms=4, label="one seed")
+    ax.plot(summary.recovery_rate, summary.median_rest_s, "o-", color="tab:red", label="median")
+    ax.set(
+        xlabel="recovery rate R",
+        ylabel="a = 0.9 after the change to D_HMP (s)",
+        title="rest carried into the high pose (Fig. 10's schedule)",
+    )
+    ax.legend(fontsize=7)

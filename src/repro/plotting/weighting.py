@@ -49,18 +49,25 @@ def _maps(axes, summary: pd.DataFrame, value: str, vmin, vmax, cmap) -> object:
     return image
 
 
-def weighting_figure(summary: pd.DataFrame, floor: pd.DataFrame, *, title: str):
-    """The grid's figure: median pen ratio (rows 1-2), share of seeds below 1 (rows 3-4), GMR floor
-    per K and the literal claim per severity (row 5); ``title`` names the data's origin."""
+def weighting_figure(
+    summary: pd.DataFrame, floor: pd.DataFrame, *, title: str, dilution: pd.DataFrame | None = None
+):
+    """The grid's figure: median pen ratio (rows 1-2), share of seeds below 1 (rows 3-4), the
+    learner's floor per K (median over seeds, each seed a dot), the literal claim and the joint
+    ratio per severity, and the quadrature dilution model's residuals (row 5); ``title`` names the
+    data's origin; ``dilution``: :func:`repro.experiments.weighting_report.dilution_table`."""
     fig, axes = plt.subplots(5, 4, figsize=(13, 15), layout="constrained")
     im = _maps(axes[:2], summary, "median_ratio_pen", 0.4, 1.6, "RdBu_r")
     fig.colorbar(im, ax=axes[:2].ravel().tolist(), label="median pen-path ratio weighted/equal")
     im = _maps(axes[2:4], summary, "share_pen_below_1", 0.0, 1.0, "viridis")
     fig.colorbar(im, ax=axes[2:4].ravel().tolist(), label="share of seeds with ratio < 1")
     ax = axes[4, 0]
-    ax.semilogy(floor.n_components, 1e3 * floor.pen_rmse_m, "o-", label="pen path (mm)")
-    ax.set(xlabel="K", ylabel="GMR floor, pen RMSE (mm)", title="GMR floor: 6 x clean reference")
+    ax.semilogy(floor.n_components, 1e3 * floor.pen_rmse_m, ".", color="0.6", label="one seed")
+    med = floor.groupby("n_components").pen_rmse_m.median()
+    ax.semilogy(med.index, 1e3 * med.to_numpy(), "o-", label="median")
+    ax.set(xlabel="K", ylabel="learner floor, pen RMSE (mm)", title="learner floor: the seed's clean trials")
     ax.set_xscale("log", base=2)
+    ax.legend(fontsize=7)
     ax = axes[4, 1]
     lit = summary[(summary.method == "pipeline") & (summary.scheme == "paper")]
     for (systematic, k), part in lit.groupby(["systematic", "n_components"]):
@@ -85,6 +92,19 @@ def weighting_figure(summary: pd.DataFrame, floor: pd.DataFrame, *, title: str):
     ax.axhline(1, color="k", lw=0.8)
     ax.set(xlabel="severity", ylabel="median joint ratio (S0-W2)", title="second metric, preset weights")
     ax.legend(fontsize=7)
-    axes[4, 3].axis("off")
+    ax = axes[4, 3]
+    if dilution is not None and len(dilution):
+        for k, part in dilution[~dilution.systematic].groupby("n_components"):
+            ax.plot(part.predicted, part.observed, ".", ms=4, label=f"K={k}")
+        lo = float(min(dilution.predicted.min(), dilution.observed.min()))
+        ax.plot([lo, 1.1], [lo, 1.1], "k-", lw=0.8)
+        ax.set(
+            xlabel="quadrature dilution, predicted",
+            ylabel="pipeline ratio, observed",
+            title="per seed: sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2)",
+        )
+        ax.legend(fontsize=7)
+    else:
+        ax.axis("off")
     fig.suptitle(title)
     return fig

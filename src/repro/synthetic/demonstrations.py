@@ -413,7 +413,8 @@ def _trial(robot, rng, dur, fs, rms, smoothing, scene, ref, splines):
     dev[:, 2] = soft_gap * np.expm1(rms["deviation_m"] / h * dev[:, 2])
     trem = rms["tremor_m"] * _band_noise(rng, n, fs)
     trem[:, :2] *= (1 - rest)[:, None]
-    trem[:, 2] *= gap / np.hypot(gap, 4 * rms["tremor_m"])
+    scale = np.hypot(gap, 4 * rms["tremor_m"])  # 0 only where the gap and the tremor are both 0
+    trem[:, 2] *= gap / np.where(scale > 0, scale, 1.0)
     twist = rms["twist_rad"] * _smooth_noise(rng, n, fs, smoothing)[:, 0] * (1 - rest)
     offset_x = dev + trem
     sys_x = np.zeros((n, 3))

@@ -1,0 +1,100 @@
+"""The onset of fatigue of a teaching session and its six weighted trials (paper 1, Sec. 5.3).
+
+Kept apart from the figure code of :mod:`repro.experiments.fatigue_learning`: the weighting grid
+(:mod:`repro.experiments.weighting`) depends on it, and its stored dataset is stale when any module
+it imports changes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from repro._checks import as_int
+from repro.fatigue.onset import TrialWeights, fatigue_onset, feature_by_trial, trial_weights
+from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
+from repro.synthetic.session import TeachingSession, make_session
+
+__all__ = ["BAND_INDEX", "SCHEMES", "band_index", "select_trials"]
+
+#: Band names of the notebooks' ``band`` parameter -> index of :func:`repro.emg.subbands`.
+BAND_INDEX = {"low": 0, "mid": 1, "high": 2}
+
+
+def _flag(value, name: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {type(value).__name__}")
+    return bool(value)
+
+
+def _choice(value, name: str, allowed) -> str:
+    if not isinstance(value, str) or value not in allowed:
+        raise ValueError(f"{name} must be one of {list(allowed)}, got {value!r}")
+    return value
+
+
+def band_index(band) -> int:
+    """Index of a band of :func:`repro.emg.subbands` given by name ("low", "mid", "high") or index (0, 1, 2)."""
+    if isinstance(band, str):
+        return BAND_INDEX[_choice(band, "band", tuple(BAND_INDEX))]
+    return as_int(band, "band", minimum=0)
+
+
+#: Weighting schemes of the six selected trials: the paper's preset 0.9 ... 0.2, the fatigue
+#: factors computed from the cubic, or equal weights.
+SCHEMES = ("paper", "factor", "equal")
+
+
+def _session(seed, session) -> TeachingSession:
+    """``session`` if given (it must be a TeachingSession), else ``make_session(seed)``."""
+    if session is None:
+        return make_session(as_int(seed, "seed", minimum=0))
+    if not isinstance(session, TeachingSession):
+        raise TypeError(f"session must be a TeachingSession, got {type(session).__name__}")
+    return session
+
+
+def select_trials(
+    session,
+    *,
+    onset_from: str = "semg",
+    scheme: str = "paper",
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+) -> TrialWeights:
+    """The onset of fatigue of a teaching session and its six weighted trials (paper 1, Sec. 5.3).
+
+    Parameters
+    ----------
+    session : a :class:`repro.synthetic.session.TeachingSession`.
+    onset_from : "semg" -- the paper's chain on the session's synthetic sEMG
+        (:func:`repro.synthetic.semg.semg_session`): AIE of ``band`` on ``channel`` in ``window_s``
+        windows (Eq. 1), a cubic over the trials, its inflection; "truth" -- the cubic fitted to the
+        session's latent fatigue (what the sEMG estimates).
+    scheme : "paper" (0.9, 0.8, 0.7, 0.4, 0.3, 0.2), "factor" (the fatigue factors mapped from the
+        fitted cubic, :func:`repro.fatigue.trial_weights`) or "equal" (all 1).
+    channel : 0-based sEMG column (default the biceps, 1).
+    band : "low" ([0, 10) Hz, the paper's), "mid" or "high" subband (or its index, :func:`band_index`).
+    window_s : feature window, s (paper 1: 2 s).
+
+    Returns
+    -------
+    :class:`repro.fatigue.onset.TrialWeights` (``.trials``, ``.weights``, ``.onset``).
+    """
+    scheme = _choice(scheme, "scheme", SCHEMES)
+    band = band_index(band)
+    channel = as_int(channel, "channel", minimum=0)
+    if onset_from == "semg":
+        semg = semg_session(session)
+        feature = feature_by_trial(semg.recordings, semg.fs, channel=channel, band=band, window_s=window_s)
+        onset = fatigue_onset(feature.trial, feature.value)
+    elif onset_from == "truth":
+        onset = fatigue_onset(session.trials, session.fatigue)
+    else:
+        raise ValueError(f"onset_from must be 'semg' or 'truth', got {onset_from!r}")
+    selection = trial_weights(onset, preset="paper" if scheme == "paper" else None)
+    if scheme == "equal":
+        selection = replace(selection, weights=np.ones(len(selection.trials)), preset="custom")
+    return selection
