@@ -1,6 +1,6 @@
 """The ``repro`` command line: the library's pipelines on your own recordings.
 
-    repro features FILE... [--fs 200] [--channel N] [--band low|mid|high] [--window 2] [-o out.csv]
+    repro features FILE... [--fs HZ] [--channel N] [--band low|mid|high] [--window 2] [--resample HZ]
     repro onset SESSION_DIR [--channel 2] [--band low] [--window 2] [-o OUT_DIR]
     repro fatigue EMG.csv --fs HZ --mvc MV --t-end S [--recovery R] [-o out.csv]
     repro arbitrate METRICS.csv [--rate 200] [-o out.csv]
@@ -28,7 +28,6 @@ __all__ = ["main", "build_parser", "BANDS"]
 
 #: Band names of the command line -> subband index of :func:`repro.emg.subbands` (default edges).
 BANDS = {"low": 0, "mid": 1, "high": 2}
-_CSV_SUFFIXES = (".csv", ".tsv")
 
 
 class UsageError(Exception):
@@ -56,56 +55,72 @@ def _note(args, text: str) -> None:
 # --------------------------------------------------------------------------------------------
 
 
-def _read(path: Path, fs, fmt: str, columns=None):
-    """One recording: a MYO text file (fs default 200 Hz) or a CSV/TSV export (fs required)."""
-    from repro.io import read_emg_csv, read_myo  # noqa: PLC0415
+def _read(path: Path, fs, fmt: str, channels=None, stream=None, resample=None):
+    """One recording of any format (``repro.io.read_recording``); CSV/TSV need ``--fs``."""
+    from repro.io import ChannelError, detect_format, read_recording  # noqa: PLC0415
 
-    as_csv = fmt == "csv" or (fmt == "auto" and path.suffix.lower() in _CSV_SUFFIXES)
-    if as_csv:
-        if fs is None:
-            raise UsageError(
-                f"{path}: --fs is required for CSV/TSV files (the sampling rate is never guessed)"
-            )
-        return read_emg_csv(path, fs, columns=columns)
-    rec = read_myo(path, 200.0 if fs is None else fs)
-    if columns is None:
-        return rec
-    unknown = [c for c in columns if c not in rec.channels]
-    if unknown:
-        raise UsageError(f"--column {unknown[0]}: a MYO file has the channels 1..8")
-    idx = [rec.channels.index(c) for c in columns]
-    return dataclasses.replace(rec, emg=rec.emg[:, idx], channels=tuple(columns))
+    kind = detect_format(path) if fmt == "auto" else fmt
+    if kind == "csv" and fs is None:
+        raise UsageError(f"{path}: --fs is required for CSV/TSV files (the sampling rate is never guessed)")
+    try:
+        rec = read_recording(path, fs=fs, channels=channels, stream=stream, format=kind)
+    except ChannelError as exc:
+        if not all(isinstance(c, int) for c in channels):
+            raise
+        asked = ", ".join(str(c + 1) for c in channels)
+        raise UsageError(f"--channel {asked}: {path} has channels 1..{exc.n_channels}") from None
+    return rec if resample is None else rec.resample(resample)
 
 
-def _read_session(directory: Path, fs, fmt: str) -> dict:
-    """{trial number: recording} of a session folder of ``<number>.txt`` (MYO) or ``.csv``/``.tsv`` files."""
-    from repro.io import SkippedFileWarning, read_myo_session  # noqa: PLC0415
+def _session_files(directory: Path) -> list[Path]:
+    from repro.io import EXTENSIONS  # noqa: PLC0415
+
+    files = [f for f in directory.iterdir() if f.suffix.lower() in EXTENSIONS and f.stem.isascii()]
+    return sorted((f for f in files if f.stem.isdigit()), key=lambda f: int(f.stem))
+
+
+def _read_session(directory: Path, args, channel: int) -> dict:
+    """{trial number: recording of ``channel`` (0-based)} of a folder of ``<number>.<ext>`` files.
+
+    A folder of MYO ``<number>.txt`` files only is read by ``read_myo_session``; any other folder
+    file by file through ``read_recording`` (unreadable files are skipped with a warning).
+    """
+    from repro.io import ChannelError, SkippedFileWarning, read_myo_session  # noqa: PLC0415
 
     if not directory.is_dir():
         raise FileNotFoundError(f"SESSION_DIR {directory} is not a folder")
-    tables = [
-        f
-        for f in directory.iterdir()
-        if f.suffix.lower() in _CSV_SUFFIXES and f.stem.isascii() and f.stem.isdigit()
-    ]
-    if fmt == "myo" or (fmt == "auto" and not tables):
-        return read_myo_session(directory, 200.0 if fs is None else fs)
-    out = {}
-    for f in sorted(tables, key=lambda f: int(f.stem)):
+    files = _session_files(directory)
+    fs, fmt = args.fs, args.format
+    if fmt == "myo" or (fmt == "auto" and all(f.suffix.lower() == ".txt" for f in files)):
+        session = read_myo_session(directory, 200.0 if fs is None else fs)
         try:
-            out[int(f.stem)] = _read(f, fs, "csv")
+            chosen = {k: r.select([channel]) for k, r in session.items()}
+        except ChannelError as exc:
+            raise UsageError(
+                f"--channel {channel + 1}: {directory} has channels 1..{exc.n_channels}"
+            ) from None
+        return {k: (r if args.resample is None else r.resample(args.resample)) for k, r in chosen.items()}
+    if fmt == "auto" and any(f.suffix.lower() in (".csv", ".tsv") for f in files) and fs is None:
+        raise UsageError(
+            f"{directory}: --fs is required for CSV/TSV files (the sampling rate is never guessed)"
+        )
+    out = {}
+    for f in files:
+        try:
+            out[int(f.stem)] = _read(
+                f, fs, fmt, channels=[channel], stream=args.stream, resample=args.resample
+            )
         except (ValueError, OSError) as exc:
             warnings.warn(f"skipped {f}: {exc}", SkippedFileWarning, stacklevel=2)
     if not out:
-        raise ValueError(f"SESSION_DIR {directory}: none of its <number>.csv/.tsv files could be read")
+        raise ValueError(f"SESSION_DIR {directory}: none of its <number>.<ext> recordings could be read")
     return out
 
 
-def _channel_index(channel, n_channels: int) -> int:
-    if channel is None:
-        return None
-    if not 1 <= channel <= n_channels:
-        raise UsageError(f"--channel {channel}: the recording has channels 1..{n_channels}")
+def _channel_index(channel: int) -> int:
+    """The 0-based index of a 1-based ``--channel`` (its upper bound is the file's, checked on reading)."""
+    if channel < 1:
+        raise UsageError(f"--channel {channel}: channels are numbered from 1")
     return channel - 1
 
 
@@ -130,23 +145,23 @@ def cmd_features(args) -> int:
 
     frames = []
     for path in _progress(args.files, desc="features", unit="file"):
-        rec = _read(Path(path), args.fs, args.format)
-        ch = _channel_index(args.channel, rec.emg.shape[1])
-        cols = list(range(rec.emg.shape[1])) if ch is None else [ch]
+        chosen = None if args.channel is None else [_channel_index(args.channel)]
+        rec = _read(Path(path), args.fs, args.format, chosen, args.stream, args.resample)
+        numbers = list(range(1, rec.n_channels + 1)) if chosen is None else [args.channel]
         try:
-            table = aie_aif(rec.emg[:, cols], rec.fs, window_s=args.window, method=args.method)
+            table = aie_aif(rec, window_s=args.window, method=args.method)
         except ValueError as exc:
             raise ValueError(f"{path}: {exc}") from None
         if args.band is not None:
             table = table[table.band == BANDS[args.band]]
         limits = band_limits(rec.fs)
-        names = rec.channels or tuple(str(c + 1) for c in range(rec.emg.shape[1]))
+        names = rec.channels or tuple(str(n) for n in numbers)
         frames.append(
             pd.DataFrame(
                 {
                     "file": str(path),
-                    "channel": [cols[c] + 1 for c in table.channel],
-                    "channel_name": [names[cols[c]] for c in table.channel],
+                    "channel": [numbers[c] for c in table.channel],
+                    "channel_name": [names[c] for c in table.channel],
                     "band": [list(BANDS)[b] for b in table.band],
                     "band_low_hz": [limits[b][0] for b in table.band],
                     "band_high_hz": [limits[b][1] for b in table.band],
@@ -186,15 +201,13 @@ def _onset_tables(session: dict, args):
     from repro.fatigue import fatigue_onset, feature_by_trial, trial_weights  # noqa: PLC0415
 
     numbers = sorted(session)
-    fs = session[numbers[0]].fs
-    n_ch = session[numbers[0]].emg.shape[1]
-    ch = _channel_index(args.channel, n_ch)
+    rates = {session[n].fs for n in numbers}
+    if len(rates) > 1:
+        raise ValueError(f"the trials have different rates ({sorted(rates)} Hz); use --resample HZ")
     parts = []
     for n in _progress(numbers, desc="onset", unit="trial"):
         parts.append(
-            feature_by_trial(
-                [session[n].emg], fs, channel=ch, band=BANDS[args.band], window_s=args.window, trials=[n]
-            )
+            feature_by_trial([session[n]], channel=0, band=BANDS[args.band], window_s=args.window, trials=[n])
         )
     feature = pd.concat(parts, ignore_index=True)
     onset = fatigue_onset(feature.trial, feature.value)
@@ -243,7 +256,7 @@ def cmd_onset(args) -> int:
     """Per-trial feature, cubic, onset of fatigue, selected trials and weights (paper 1, Sec. 5.3)."""
     from repro.plotting import save_figure  # noqa: PLC0415
 
-    session = _read_session(Path(args.session_dir), args.fs, args.format)
+    session = _read_session(Path(args.session_dir), args, _channel_index(args.channel))
     feature, onset, weights, why, per_trial = _onset_tables(session, args)
     what = f"channel {args.channel}, band {args.band}, {args.window:g} s windows"
     fig = _plot_onset(feature, onset, per_trial, f"{Path(args.session_dir).name}: {what}")
@@ -287,7 +300,7 @@ def cmd_fatigue(args) -> int:
     from repro.emg import activation, linear_envelope  # noqa: PLC0415
     from repro.fatigue import FatigueModel  # noqa: PLC0415
 
-    rec = _read(Path(args.emg), args.fs, args.format, columns=args.column)
+    rec = _read(Path(args.emg), args.fs, args.format, args.column, args.stream, args.resample)
     x = rec.emg.astype(float)
     mvc = _mvc(args.mvc, x.shape[1])
     model = FatigueModel.from_endurance(args.t_end, recovery_rate=args.recovery, threshold=args.threshold)
@@ -424,12 +437,22 @@ def _nonnegative(text: str) -> float:
 
 
 def _add_common(p, *, fs_required=False, fs_help="sampling rate, Hz"):
+    from repro.io import FORMATS  # noqa: PLC0415
+
     p.add_argument("--fs", type=_positive, required=fs_required, default=None, help=fs_help)
     p.add_argument(
         "--format",
-        choices=("auto", "myo", "csv"),
+        choices=("auto", *FORMATS),
         default="auto",
-        help="file format: MYO text (8 channels + label) or CSV/TSV; auto: by the extension (.csv/.tsv)",
+        help="file format (auto: by the file's first bytes, else its extension; README: Your own recordings)",
+    )
+    p.add_argument("--stream", default=None, help="XDF: the stream to read, by name or type")
+    p.add_argument(
+        "--resample",
+        type=_positive,
+        default=None,
+        metavar="HZ",
+        help="resample to HZ first (scipy.signal.resample_poly; paper 1 analyses at 200 Hz)",
     )
 
 
@@ -440,9 +463,11 @@ def build_parser() -> argparse.ArgumentParser:
         description='The reproduction\'s pipelines on your own recordings (README: "Your own recordings").',
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
-    fs_myo = "sampling rate, Hz (MYO files: 200 by default; required for CSV/TSV)"
+    fs_myo = "sampling rate, Hz (required for CSV/TSV; MYO text: 200 by default; other formats state it)"
     p = sub.add_parser("features", help="AIE/AIF per window, band and channel (paper 1, Eq. 1)")
-    p.add_argument("files", nargs="+", metavar="FILE", help="MYO .txt or CSV/TSV recordings")
+    p.add_argument(
+        "files", nargs="+", metavar="FILE", help="recordings: EDF/BDF, XDF, C3D, WAV, CSV/TSV, MYO .txt"
+    )
     _add_common(p, fs_help=fs_myo)
     p.add_argument("--channel", type=int, default=None, help="one channel, 1-based (default: all)")
     p.add_argument(
@@ -454,7 +479,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_features)
     p = sub.add_parser("onset", help="onset of fatigue over the trials of a session (paper 1, Sec. 5.3)")
     p.add_argument(
-        "session_dir", metavar="SESSION_DIR", help="folder of <trial>.txt (MYO) or <trial>.csv files"
+        "session_dir",
+        metavar="SESSION_DIR",
+        help="folder of <trial>.<ext> recordings (MYO .txt, CSV, EDF, ...)",
     )
     _add_common(p, fs_help=fs_myo)
     p.add_argument("--channel", type=int, default=2, help="channel, 1-based (paper 1: 2, the biceps)")
@@ -463,13 +490,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", default=".", metavar="OUT_DIR", help="folder for onset.png/.pdf/.csv")
     p.set_defaults(run=cmd_onset)
     p = sub.add_parser("fatigue", help="EMG -> envelope -> activation -> fatigue f(t) (paper 2, Eq. 10-12)")
-    p.add_argument("emg", metavar="EMG", help="CSV/TSV (one column per muscle) or MYO .txt recording")
-    _add_common(p, fs_required=True)
+    p.add_argument("emg", metavar="EMG", help="a recording of any format (one channel per muscle)")
+    _add_common(p, fs_help="sampling rate, Hz (required for CSV/TSV; MYO text: 200; other formats state it)")
     p.add_argument(
         "--column",
         action="append",
         default=None,
-        help="channel column: a CSV header name, or 1-8 for a MYO file (repeatable; default: all)",
+        help="a channel by name: a CSV header, an EDF/C3D label, 1..n for MYO, WAV or header-less CSV (repeatable)",
     )
     p.add_argument(
         "--mvc", required=True, help="MVC in the recording's unit: one value, or one per channel (a,b)"

@@ -18,6 +18,7 @@ from repro.io.binary import read_c3d, read_edf, read_wav
 from repro.io.read import EXTENSIONS, FORMATS, detect_format, read_recording
 from repro.io.recording import (
     MAX_RESAMPLE_FACTOR,
+    ChannelError,
     MyoRecording,
     Recording,
     RecordingWarning,
@@ -27,6 +28,7 @@ from repro.io.text import MAX_CSV_COLUMNS, MYO_GESTURES, csv_columns, read_emg_c
 from repro.io.xdf import read_xdf, xdf_streams
 
 __all__ = [
+    "ChannelError",
     "EXTENSIONS",
     "FORMATS",
     "MAX_CSV_COLUMNS",

@@ -16,7 +16,14 @@ import numpy as np
 
 from repro._checks import as_int, check_sampling_rate
 
-__all__ = ["Recording", "MyoRecording", "SkippedFileWarning", "RecordingWarning", "MAX_RESAMPLE_FACTOR"]
+__all__ = [
+    "Recording",
+    "MyoRecording",
+    "ChannelError",
+    "SkippedFileWarning",
+    "RecordingWarning",
+    "MAX_RESAMPLE_FACTOR",
+]
 
 #: Largest up or down factor of :meth:`Recording.resample` (the polyphase filter has
 #: 20 * max(up, down) + 1 taps, so larger factors cost memory and time without purpose).
@@ -25,6 +32,14 @@ MAX_RESAMPLE_FACTOR = 100_000
 
 class SkippedFileWarning(UserWarning):
     """A file of a session folder was skipped because it is empty or cannot be read."""
+
+
+class ChannelError(ValueError):
+    """A channel asked for that the file does not have; ``n_channels`` says how many it has."""
+
+    def __init__(self, message: str, n_channels: int):
+        super().__init__(message)
+        self.n_channels = n_channels
 
 
 class RecordingWarning(UserWarning):
@@ -182,11 +197,13 @@ def choose_channels(names: list[str], channels, p: Path) -> list[int]:
     for key in keys:
         if isinstance(key, str):
             if key not in names:
-                raise ValueError(f"channels: {p} has no channel {key!r} (it has {names[:20]})")
+                raise ChannelError(f"channels: {p} has no channel {key!r} (it has {names[:20]})", len(names))
             out.append(names.index(key))
         elif isinstance(key, (int, np.integer)) and not isinstance(key, bool):
             if not 0 <= key < len(names):
-                raise ValueError(f"channels: index {key} but {p} has {len(names)} channels (0-based)")
+                raise ChannelError(
+                    f"channels: index {key} but {p} has {len(names)} channels (0-based)", len(names)
+                )
             out.append(int(key))
         else:
             raise TypeError(
