@@ -110,6 +110,7 @@ KEY_COLUMNS = {
         "median_abs_error",
         "share_trusted",
     ),
+    "fatigue_learning_app04_real_recordings": ("t_mid", "aif", "aie", "mdf", "slope_hz_per_s", "ours"),
     "fatigue_learning_explore_onset_and_weights": ("trial", "aie", "fitted", "onset", "true_onset", "weight"),
     "fatigue_learning_fig06_onset": ("trial", "aie", "fitted", "onset", "true_onset", "weight"),
     "fatigue_learning_fig07_dtw": ("t", "S0"),

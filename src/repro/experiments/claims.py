@@ -7,7 +7,9 @@ Each notebook that checks a claim puts a ``claims`` panel in its figure sidecar,
 - ``measured``: could have failed; our model does not decide the answer;
 - ``consistency``: holds by construction of our own model (a check of the code, not evidence that
   the paper's claim holds);
-- ``not comparable``: the paper's setting is not public, so its number cannot be compared.
+- ``not comparable``: the paper's setting is not public, so its number cannot be compared;
+- ``finding``: a result of our own study that the paper does not state (its status says what the
+  data show, not whether the paper holds).
 
 ``tolerance`` is a test on ``ours``, written ``<= x``, ``< x``, ``>= x``, ``> x``, ``== x`` or
 ``in [a, b]``; ``status`` is ``holds`` or ``fails`` from that test (``not comparable`` rows too are
@@ -26,7 +28,7 @@ import pandas as pd
 
 __all__ = ["KINDS", "PAPERS", "COLUMNS", "Claim", "satisfies", "claims_frame", "collect_claims"]
 
-KINDS = ("measured", "consistency", "not comparable")
+KINDS = ("measured", "consistency", "not comparable", "finding")
 PAPERS = ("fatigue_learning", "arbitration")
 COLUMNS = ["paper", "figure", "claim", "paper_value", "ours", "tolerance", "kind", "status"]
 

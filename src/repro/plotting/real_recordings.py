@@ -1,0 +1,55 @@
+"""The figure of paper 1's features on real recordings (:mod:`repro.experiments.real_recordings`)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+
+from repro.experiments.real_recordings import RealStudy
+
+__all__ = ["real_recordings_figure"]
+
+_RATES = {"native": "tab:blue", "200 Hz": "tab:orange"}
+
+
+def real_recordings_figure(study: RealStudy):
+    """One row per recording: the low band's AIF over the hold (native and 200 Hz, with the fitted
+    lines) and the median frequency of the whole signal (with its line)."""
+    names = list(dict.fromkeys(study.windows.recording))
+    fig, axes = plt.subplots(len(names), 2, figsize=(10, 2.6 * len(names) + 0.6), squeeze=False)
+    for row, name in zip(axes, names):
+        w = study.windows[(study.windows.recording == name) & (study.windows.band == "low")]
+        tr = study.trends[study.trends.recording == name]
+        for rate, color in _RATES.items():
+            part = w[w.rate == rate]
+            fit = tr[(tr.rate == rate) & (tr.band == "low")].iloc[0]
+            t = part.t_mid_s.to_numpy()
+            centre = part.aif_hz.mean() + fit.slope_hz_per_s * (t - t.mean())
+            row[0].plot(
+                t,
+                part.aif_hz,
+                "o",
+                ms=3,
+                color=color,
+                label=f"{'native, ' if rate == 'native' else 'resampled to '}{part.fs_hz.iloc[0]:g} Hz",
+            )
+            row[0].plot(t, centre, color=color, lw=1.2, label=f"slope {fit.slope_hz_per_s:+.3f} Hz/s")
+        row[0].set_ylabel("AIF, band < 10 Hz (Hz)")
+        row[0].set_title(name, fontsize=9)
+        row[0].legend(fontsize=7, loc="best")
+        m = study.median_frequency[study.median_frequency.recording == name]
+        fit = tr[tr.band == "median frequency"].iloc[0]
+        t = m.t_mid_s.to_numpy()
+        row[1].plot(t, m.mdf_hz, "o", ms=3, color="0.3", label="median frequency (native)")
+        row[1].plot(
+            t,
+            m.mdf_hz.mean() + fit.slope_hz_per_s * (t - t.mean()),
+            color="tab:red",
+            lw=1.2,
+            label=f"slope {fit.slope_hz_per_s:+.3f} [{fit.ci_low_hz_per_s:+.3f}, {fit.ci_high_hz_per_s:+.3f}] Hz/s",
+        )
+        row[1].set_ylabel("median frequency (Hz)")
+        row[1].legend(fontsize=7, loc="best")
+    for ax in axes[-1]:
+        ax.set_xlabel("time within the hold (s)")
+    fig.tight_layout()
+    return fig
