@@ -165,8 +165,10 @@ def _c3d_values(param: dict, key: str) -> list:
 def read_c3d(path: Path, *, fs=None, channels=None) -> Recording:
     """The analog channels of a C3D file (force plates, EMG) through ``ezc3d``, scaled to their units.
 
-    ``ezc3d`` applies the file's ANALOG:SCALE, GEN_SCALE and OFFSET; names and units come from
-    ANALOG:LABELS and ANALOG:UNITS, the rate from ANALOG:RATE.  The marker points are not read.
+    The values are those ``ezc3d`` returns (it applies the file's analog scale factors; how it treats
+    ANALOG:OFFSET and GEN_SCALE has changed between its versions, so the pinned version matters: the
+    round-trip test covers unit scale only).  Names and units come from ANALOG:LABELS and
+    ANALOG:UNITS, the rate from ANALOG:RATE.  The marker points are not read.
     """
     import ezc3d  # noqa: PLC0415
 
