@@ -47,7 +47,7 @@ import matplotlib.pyplot as plt
 
 from repro.arbitration import pre_experiment
 from repro.experiments.arbitration import levels_visited, pre_experiment_frame
-from repro.experiments.claims import claims_frame
+from repro.experiments.claims import claims_frame, panels_with_claims
 from repro.experiments.fsm_claims import pre_experiment_claims
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -79,7 +79,7 @@ claims = claims_frame(pre_experiment_claims(data, rate_hz=p.rate_hz, ramp_s=swee
 save_figure(
     fig,
     "arbitration_fig06_pre_experiment",
-    {"figure": shown, "claims": claims},
+    panels_with_claims(shown, claims),
     p.output_dir,
     allow_nan=["m", "f"],
 )

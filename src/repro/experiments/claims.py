@@ -43,6 +43,7 @@ __all__ = [
     "satisfies",
     "claims_frame",
     "collect_claims",
+    "panels_with_claims",
 ]
 
 KINDS = ("measured", "consistency", "not comparable", "finding")
@@ -228,3 +229,14 @@ def collect_claims(sidecar_dir) -> pd.DataFrame:
             f"claim {first.claim!r} comes from {stems}: a row appears once and lists its figures"
         )
     return table
+
+
+def panels_with_claims(data: pd.DataFrame, claims: pd.DataFrame) -> dict:
+    """A figure's sidecar rows as a mapping panel -> DataFrame with ``claims`` added: a frame that
+    already has a ``panel`` column is split by it (its columns and their order kept)."""
+    if not isinstance(data, pd.DataFrame) or not isinstance(claims, pd.DataFrame):
+        raise TypeError("data and claims must be DataFrames")
+    if "panel" not in data.columns:
+        return {"figure": data, "claims": claims}
+    groups = data.groupby("panel", sort=False)
+    return {**{str(k): g.drop(columns="panel").reset_index(drop=True) for k, g in groups}, "claims": claims}

@@ -16,6 +16,7 @@ from repro import paths
 from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate, signal_and_rate
 from repro.align import align_demonstrations, dtw, warp_to_reference
 from repro.emg.features import aie_aif, band_limits, energy_separation, hilbert_am_fm, subbands
+from repro.experiments.claims import panels_with_claims  # noqa: F401  (re-exported for the notebooks)
 from repro.experiments.selection import (  # noqa: F401  (re-exported for the notebooks)
     BAND_INDEX,
     SCHEMES,
@@ -2138,14 +2139,3 @@ def onset_limits_claims(
 def _nearest(levels: pd.Series, value: float) -> float:
     levels = np.unique(levels.to_numpy(dtype=float))
     return float(levels[np.argmin(np.abs(levels - value))])
-
-
-def panels_with_claims(data: pd.DataFrame, claims: pd.DataFrame) -> dict:
-    """A figure's sidecar rows as a mapping panel -> DataFrame with ``claims`` added: a frame that
-    already has a ``panel`` column is split by it (its columns and their order kept)."""
-    if not isinstance(data, pd.DataFrame) or not isinstance(claims, pd.DataFrame):
-        raise TypeError("data and claims must be DataFrames")
-    if "panel" not in data.columns:
-        return {"figure": data, "claims": claims}
-    groups = data.groupby("panel", sort=False)
-    return {**{str(k): g.drop(columns="panel").reset_index(drop=True) for k, g in groups}, "claims": claims}
