@@ -33,6 +33,7 @@ LAYERS = {
     "plotting": 7,
     "notebook": 8,
     "explore": 8,
+    "live": 8,
     "cli": 8,
     "__main__": 8,
 }

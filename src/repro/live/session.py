@@ -1,0 +1,351 @@
+"""A live session: start the modules as processes, supervise them, stop them, keep the recording.
+
+:func:`run_session` writes the session's LSL configuration (:func:`repro.live.streams.write_lsl_config`)
+and one configuration file per module into its folder, starts every module with
+``python -m repro.live.worker`` (``LSLAPICFG`` set; the pids are kept), waits until each has
+connected (``READY``), starts them together (``go``), and then watches them: a module that dies is
+said on stderr and started again (``restart``; up to 3 times per module) while the others keep
+running; a module that refuses its input (exit code 2: a malformed stream, bad configuration) ends
+the session with that message.  At the end (``duration_s`` of source time, Ctrl-C, or an error)
+it stops the source first, lets the pipeline drain, then the modules and last the recorder, each
+by its pid (SIGTERM, then SIGKILL after 5 s).
+
+Every session is recorded (:mod:`repro.live.record`) into ``record_dir``, or into a temporary
+folder that is removed afterwards.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from repro.live.streams import lsl_environment, write_lsl_config
+
+__all__ = ["LiveConfig", "LiveResult", "run_session", "netns_command", "socket_table", "module_plan"]
+
+
+@dataclass(frozen=True)
+class LiveConfig:
+    """What a live session runs.
+
+    source : ``"synthetic"`` (the simulated person) or the folder of a recorded session (replayed
+        at its pace).
+    duration_s : source time to run, s.
+    record_dir : where the recording is kept (None: a temporary folder, removed at the end).
+    experiment, seed : the synthetic person's experiment (:data:`repro.experiments.closed_loop.EXPERIMENTS`)
+        and seed.
+    calibration : mapping with ``mvc`` (mV) and ``t_end_s`` (s) for the fatigue model (what
+        ``repro calibrate`` writes); None: the muscle's preset.
+    views : start the live views (:mod:`repro.live.views`) on ``views_port`` (0: any free port).
+    stale_s : a metric not heard of for this long is "not measured".
+    restart : restart a module that dies.
+    faults : ((t_s, action, module), ...) with action ``kill`` / ``stop`` / ``cont``: signals sent
+        to a module's pid ``t_s`` s after the start (demonstrations and tests of the fault handling).
+    arbiter : keyword arguments of :class:`repro.arbitration.Arbiter`.
+    timeout_s : how long a module waits for the streams it reads.
+    """
+
+    source: str = "synthetic"
+    duration_s: float = 60.0
+    record_dir: str | None = None
+    experiment: str = "multi_metric"
+    seed: int = 0
+    calibration: dict | None = None
+    views: bool = False
+    views_port: int = 0
+    stale_s: float = 0.5
+    restart: bool = True
+    faults: tuple = ()
+    arbiter: dict = field(default_factory=dict)
+    timeout_s: float = 30.0
+
+
+@dataclass
+class LiveResult:
+    """What a session left: ``path`` (the recording, None if it was temporary), ``recording``
+    (:class:`repro.live.record.LiveRecording`, read before a temporary folder is removed),
+    ``pids`` (module -> every pid it had), ``restarts``, ``exit_codes``, ``views_url``,
+    ``sockets`` (the socket table while the modules ran: :func:`socket_table`) and
+    ``interfaces`` (the network interfaces the session could see)."""
+
+    path: Path | None
+    recording: object
+    pids: dict
+    restarts: dict
+    exit_codes: dict
+    views_url: str | None
+    sockets: list
+    interfaces: list
+
+
+def _experiment_of(cfg: LiveConfig) -> dict:
+    """The fatigue calibration and metric flags of the session's experiment (or recording)."""
+    from repro.experiments.closed_loop import experiment  # noqa: PLC0415
+    from repro.synthetic.human import muscle_preset  # noqa: PLC0415
+
+    c = experiment(cfg.experiment)
+    out = {"use_manipulability": c.use_manipulability, "use_fatigue": c.use_fatigue, "muscle": c.muscle}
+    if c.muscle is not None:
+        preset = muscle_preset(c.muscle)
+        out.update(
+            mvc=c.mvc or preset.mvc, t_end_s=c.t_end_s or preset.t_end_s, recovery_rate=c.recovery_rate
+        )
+        out["threshold"] = c.fatigue_threshold
+    if cfg.calibration:
+        out.update({k: float(cfg.calibration[k]) for k in ("mvc", "t_end_s") if k in cfg.calibration})
+    return out
+
+
+def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
+    """instance name -> (worker module, its configuration) for a session."""
+    exp = _experiment_of(cfg)
+    common = {"session": session, "timeout_s": cfg.timeout_s, "stats_dir": str(work / "stats")}
+    synthetic = cfg.source == "synthetic"
+    if synthetic:
+        src = ("source", {"experiment": cfg.experiment, "seed": cfg.seed, "duration_s": cfg.duration_s})
+    else:
+        src = ("replay", {"path": str(Path(cfg.source).resolve())})
+    plan = {"source": src}
+    keys = ["skeleton", "push", "manipulability", "arbitration", "robot", "events"]
+    if exp["use_fatigue"] or exp["muscle"] is not None:
+        plan["fatigue"] = ("fatigue", {k: exp[k] for k in ("mvc", "t_end_s", "recovery_rate", "threshold")})
+        keys[:0] = ["emg"]
+        keys.insert(3, "fatigue")
+    plan["manipulability"] = ("manipulability", {})
+    arb = {
+        "use_manipulability": exp["use_manipulability"],
+        "use_fatigue": exp["use_fatigue"],
+        "stale_s": cfg.stale_s,
+    }
+    plan["arbitration"] = ("arbitration", {**arb, "arbiter": dict(cfg.arbiter)})
+    plan["robot"] = ("robot", {"push": True})
+    session_config = {**dataclasses.asdict(cfg), "fatigue": exp, "session": session}
+    plan["recorder"] = ("recorder", {"dir": str(work), "keys": keys, "session_config": session_config})
+    if cfg.views:
+        plan["views"] = ("views", {"port": cfg.views_port, "fatigue": exp})
+    return {name: (mod, {**common, **conf, "instance": name}) for name, (mod, conf) in plan.items()}
+
+
+class _Child:
+    """One module process: spawn, READY, go, stop (by its pid)."""
+
+    def __init__(self, name: str, module: str, config_path: Path, env: dict):
+        self.name, self.module, self.config_path, self.env = name, module, config_path, env
+        self.pids: list[int] = []
+        self.restarts = 0
+        self.stopping = False
+        self.url = None
+
+    def spawn(self) -> None:
+        self.ready = threading.Event()
+        cmd = [sys.executable, "-m", "repro.live.worker", self.module, str(self.config_path)]
+        self.proc = subprocess.Popen(
+            cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=self.env, text=True
+        )
+        self.pids.append(self.proc.pid)
+        threading.Thread(target=self._read, args=(self.proc,), daemon=True).start()
+
+    def _read(self, proc) -> None:
+        for line in proc.stdout:
+            if line.strip() == "READY":
+                self.ready.set()
+            elif line.startswith("VIEWS "):
+                self.url = line.split(None, 1)[1].strip()
+                print(f"repro live: views at {self.url}", file=sys.stderr, flush=True)
+
+    def go(self) -> None:
+        try:
+            self.proc.stdin.write("go\n")
+            self.proc.stdin.flush()
+        except (BrokenPipeError, OSError):
+            pass  # it died already: the supervisor sees its exit code
+
+    def signal(self, signum) -> None:
+        if self.proc.poll() is None:
+            os.kill(self.proc.pid, signum)
+
+    def terminate(self) -> None:
+        """SIGTERM (after SIGCONT: a stopped process cannot handle it), once."""
+        if hasattr(self, "proc") and not self.stopping and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGCONT)
+            self.proc.terminate()
+        self.stopping = True
+
+    def stop(self, timeout_s: float = 5.0) -> int | None:
+        """Terminate (if not yet) and wait up to ``timeout_s``, then SIGKILL; the exit code."""
+        self.terminate()
+        if not hasattr(self, "proc"):
+            return None
+        try:
+            self.proc.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        return self.proc.returncode
+
+
+def netns_command(argv: list) -> list:
+    """``argv`` run in a network namespace of its own with only the loopback interface, up
+    (``unshare -n``; needs root or user namespaces)."""
+    return ["unshare", "-n", "sh", "-c", 'ip link set lo up && exec "$@"', "sh", *map(str, argv)]
+
+
+def socket_table() -> list:
+    """Every TCP/UDP socket of this network namespace: dicts with ``proto``, ``local``, ``remote``
+    (``address:port``) and ``state`` (read from /proc/net; IPv4 and IPv6)."""
+    rows = []
+    for proto in ("tcp", "udp", "tcp6", "udp6"):
+        path = Path("/proc/net") / proto
+        if not path.is_file():
+            continue
+        for line in path.read_text().splitlines()[1:]:
+            parts = line.split()
+            rows.append(
+                {"proto": proto, "local": _addr(parts[1]), "remote": _addr(parts[2]), "state": parts[3]}
+            )
+    return rows
+
+
+def _addr(hexaddr: str) -> str:
+    import ipaddress  # noqa: PLC0415
+
+    host, port = hexaddr.split(":")
+    raw = bytes.fromhex(host)
+    if len(raw) == 4:
+        ip = ipaddress.IPv4Address(raw[::-1])
+    else:  # four little-endian 32-bit words
+        ip = ipaddress.IPv6Address(b"".join(raw[i : i + 4][::-1] for i in range(0, 16, 4)))
+    return f"{ip}:{int(port, 16)}"
+
+
+def _spawn_all(children: dict, timeout_s: float) -> None:
+    for child in children.values():
+        child.spawn()
+    deadline = time.monotonic() + timeout_s + 30.0
+    for child in children.values():
+        while not child.ready.wait(0.1):
+            code = child.proc.poll()
+            if code is not None:
+                raise ValueError(
+                    f"module {child.name} ended before it was ready (exit code {code}; see above)"
+                )
+            if time.monotonic() > deadline:
+                raise ValueError(f"module {child.name} was not ready within {timeout_s + 30:g} s")
+    order = sorted(children, key=lambda n: n == "source")  # the source last: everything listens
+    for name in order:
+        children[name].go()
+
+
+def _watch(children: dict, cfg: LiveConfig, t_go: float) -> list:
+    """Supervise until the source's time is up; returns the socket table seen while running."""
+    faults = sorted(cfg.faults)
+    sockets: list = []
+    while time.monotonic() - t_go < cfg.duration_s + 0.1:
+        now = time.monotonic() - t_go
+        while faults and faults[0][0] <= now:
+            _, action, name = faults.pop(0)
+            sig = {"kill": signal.SIGKILL, "stop": signal.SIGSTOP, "cont": signal.SIGCONT}[action]
+            print(
+                f"repro live: fault at {now:.1f} s: {action} {name} (pid {children[name].proc.pid})",
+                file=sys.stderr,
+            )
+            children[name].signal(sig)
+        for child in children.values():
+            _check_child(child, cfg)
+        if not sockets and now > min(2.0, cfg.duration_s / 2):
+            sockets = socket_table()
+        time.sleep(0.05)
+    return sockets
+
+
+def _check_child(child: _Child, cfg: LiveConfig) -> None:
+    code = child.proc.poll()
+    if code is None or child.stopping:
+        return
+    if code == 2:
+        raise ValueError(f"module {child.name} refused its input (exit code 2; its message is above)")
+    if not cfg.restart or child.restarts >= 3:
+        raise ValueError(f"module {child.name} (pid {child.proc.pid}) died with exit code {code}")
+    print(
+        f"repro live: module {child.name} (pid {child.proc.pid}) died (exit code {code}); restarting it",
+        file=sys.stderr,
+    )
+    child.restarts += 1
+    child.spawn()
+    threading.Thread(target=lambda: child.ready.wait(cfg.timeout_s + 30) and child.go(), daemon=True).start()
+
+
+def _stop_all(children: dict) -> dict:
+    """The source first, the modules 0.2 s later (what is in flight has arrived), the recorder last."""
+    if "source" in children:
+        children["source"].terminate()
+        time.sleep(0.2)
+    for name, child in children.items():
+        if name != "recorder":
+            child.terminate()
+    codes = {name: child.stop() for name, child in children.items() if name != "recorder"}
+    if "recorder" in children:
+        time.sleep(0.1)
+        codes["recorder"] = children["recorder"].stop()
+    return codes
+
+
+def run_session(cfg: LiveConfig) -> LiveResult:
+    """Run one live session (see the module docstring); returns a :class:`LiveResult`.
+
+    Raises ValueError when a module refuses its input or cannot start.
+    """
+    from repro.live.record import read_session  # noqa: PLC0415
+
+    if not isinstance(cfg, LiveConfig):
+        raise TypeError(f"cfg must be a LiveConfig, got {type(cfg).__name__}")
+    if not cfg.duration_s > 0:
+        raise ValueError(f"duration_s must be > 0, got {cfg.duration_s!r}")
+    keep = cfg.record_dir is not None
+    work = Path(cfg.record_dir) if keep else Path(tempfile.mkdtemp(prefix="repro-live-"))
+    work.mkdir(parents=True, exist_ok=True)
+    session = f"repro-{uuid.uuid4().hex[:12]}"
+    env = lsl_environment(write_lsl_config(work, session))
+    children = {}
+    for name, (module, conf) in module_plan(cfg, work, session).items():
+        path = work / "config" / f"{name}.json"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(conf, indent=1) + "\n")
+        children[name] = _Child(name, module, path, env)
+    sockets, codes = [], {}
+    try:
+        _spawn_all(children, cfg.timeout_s)
+        sockets = _watch(children, cfg, time.monotonic())
+    finally:
+        codes = _stop_all(children)
+    recording = read_session(work)
+    result = LiveResult(
+        path=work if keep else None,
+        recording=recording,
+        pids={n: c.pids for n, c in children.items()},
+        restarts={n: c.restarts for n, c in children.items()},
+        exit_codes=codes,
+        views_url=children["views"].url if "views" in children else None,
+        sockets=sockets,
+        interfaces=sorted(name for _, name in socket.if_nameindex()),
+    )
+    summary = {
+        k: getattr(result, k)
+        for k in ("pids", "restarts", "exit_codes", "views_url", "sockets", "interfaces")
+    }
+    (work / "supervisor.json").write_text(json.dumps(summary, indent=1) + "\n")
+    if not keep:
+        shutil.rmtree(work, ignore_errors=True)
+    return result
