@@ -4,6 +4,7 @@
     repro onset SESSION_DIR [--channel 2] [--band low] [--window 2] [-o OUT_DIR]
     repro fatigue EMG.csv --fs HZ --mvc MV --t-end S [--recovery R] [-o out.csv]
     repro arbitrate METRICS.csv [--rate 200] [-o out.csv]
+    repro live | replay | calibrate ...   (paper 2 online: repro.live.cli)
 
 Each subcommand is a thin layer over public library functions (``repro.io`` readers,
 ``repro.emg.aie_aif``, ``repro.fatigue.fatigue_onset``/``trial_weights``/``FatigueModel``,
@@ -488,6 +489,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rate", type=_positive, default=200.0, help="rate of the rows (control rate), Hz")
     p.add_argument("-o", "--output", default=None, help="output CSV (default: standard output)")
     p.set_defaults(run=cmd_arbitrate)
+    from repro.live.cli import add_commands  # noqa: PLC0415 (live, replay, calibrate)
+
+    add_commands(sub, _positive)
     return parser
 
 
@@ -496,7 +500,7 @@ def _one_line(exc: BaseException) -> str:
 
 
 def _command_of(argv) -> str:
-    names = ("features", "onset", "fatigue", "arbitrate")
+    names = ("features", "onset", "fatigue", "arbitrate", "live", "replay", "calibrate")
     return next((a for a in argv if a in names), "")
 
 

@@ -1,0 +1,162 @@
+"""The live commands of ``repro``: ``live``, ``replay``, ``calibrate`` (added to :mod:`repro.cli`).
+
+repro live [--source synthetic|DIR] [--duration S] [--record DIR] [--calibration JSON]
+           [--views [--port N]] [--fault T:ACTION:MODULE] [--netns]
+repro replay DIR [-o OUT.csv]
+repro calibrate mvc|tend [--source synthetic] [--muscle NAME] [-o calibration.json]
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+__all__ = ["add_commands", "cmd_live", "cmd_replay", "cmd_calibrate", "summary_lines"]
+
+_FAULT_ACTIONS = ("kill", "stop", "cont")
+
+
+def _fault(text: str) -> tuple:
+    parts = text.split(":")
+    if len(parts) != 3 or parts[1] not in _FAULT_ACTIONS:
+        raise ValueError(
+            f"--fault {text!r}: expected T:ACTION:MODULE with ACTION one of {', '.join(_FAULT_ACTIONS)}"
+        )
+    try:
+        t = float(parts[0])
+    except ValueError:
+        raise ValueError(f"--fault {text!r}: T must be seconds, got {parts[0]!r}") from None
+    return (t, parts[1], parts[2])
+
+
+def add_commands(sub, positive) -> None:
+    """Add ``live``, ``replay`` and ``calibrate`` to the subparsers ``sub``."""
+    from repro.experiments.closed_loop import EXPERIMENTS  # noqa: PLC0415
+
+    p = sub.add_parser("live", help="paper 2's modules as processes on LSL streams, in real time (Fig. 2)")
+    p.add_argument("--source", default="synthetic", help="synthetic (the simulated person) or a recorded DIR")
+    p.add_argument("--duration", type=positive, default=60.0, help="seconds of source time (default 60)")
+    p.add_argument("--record", default=None, metavar="DIR", help="keep the recording in DIR")
+    p.add_argument("--experiment", choices=sorted(EXPERIMENTS), default="multi_metric", help="the person's")
+    p.add_argument("--seed", type=int, default=0, help="the simulated person's seed")
+    p.add_argument("--calibration", default=None, metavar="JSON", help="MVC / T_end from repro calibrate")
+    p.add_argument("--views", action="store_true", help="serve the live views on 127.0.0.1")
+    p.add_argument("--port", type=int, default=0, help="the views' port (default: any free one)")
+    p.add_argument("--fault", action="append", default=[], metavar="T:ACTION:MODULE", help="kill/stop/cont")
+    p.add_argument("--netns", action="store_true", help="in a network namespace of its own (unshare -n)")
+    p.set_defaults(run=cmd_live)
+    p = sub.add_parser("replay", help="the offline chain on a session recorded by repro live --record")
+    p.add_argument("dir", metavar="DIR", help="the recording's folder")
+    p.add_argument("-o", "--output", default=None, help="CSV of a(t) live / replayed / offline")
+    p.set_defaults(run=cmd_replay)
+    p = sub.add_parser("calibrate", help="App. C.3's live exercises: MVC, then T_end at 0.3 MVC")
+    p.add_argument("exercise", choices=("mvc", "tend"), help="mvc: 3 maximal 3 s pushes; tend: 3 holds")
+    p.add_argument("--source", default="synthetic", help="synthetic, or lsl (a repro-emg stream of yours)")
+    p.add_argument("--muscle", default="latissimus_dorsi", help="the synthetic person's muscle")
+    p.add_argument("--takes", type=int, default=3, help="trials / takes (paper: 3)")
+    p.add_argument("--person-t-end", type=positive, default=None, help="the synthetic person's true T_end, s")
+    p.add_argument("--views", action="store_true", help="serve the T_end view on 127.0.0.1")
+    p.add_argument("-o", "--output", default="calibration.json", help="the calibration JSON (updated)")
+    p.set_defaults(run=cmd_calibrate)
+
+
+def summary_lines(metrics: dict, replay_summary: dict | None = None) -> list:
+    """What ``repro live`` prints at the end (one line per measurement)."""
+    out = []
+    for key, label in (("latency_emg_ms", "EMG sample"), ("latency_skeleton_ms", "skeleton frame")):
+        q = metrics[key]
+        if q.get("n"):
+            out.append(
+                f"latency {label} -> a(t): p50 {q['p50']:.2f} ms, p99 {q['p99']:.2f} ms, "
+                f"max {q['max']:.2f} ms (n={q['n']})"
+            )
+    out.append("samples dropped: " + ", ".join(f"{k} {v}" for k, v in metrics["dropped"].items()))
+    out.append(
+        "CPU share: " + ", ".join(f"{k} {100 * v:.1f} %" for k, v in sorted(metrics["cpu_share"].items()))
+    )
+    out.append(f"robot: {metrics['robot_overruns']} of {metrics['robot_periods']} control periods overran")
+    if replay_summary and "max_abs_a_replay" in replay_summary:
+        r = replay_summary
+        out.append(
+            f"replay: a(t) equals the live one to {r['max_abs_a_replay']:.3g}; with ideal offline timing "
+            f"|diff| <= {r['max_abs_a_offline']:.3g} "
+            f"(states differ in {100 * r['state_differs_offline']:.2f} % of periods)"
+        )
+    return out
+
+
+def cmd_live(args) -> int:
+    import subprocess  # noqa: PLC0415
+
+    from repro.live.analysis import session_metrics  # noqa: PLC0415
+    from repro.live.replay import replay  # noqa: PLC0415
+    from repro.live.session import LiveConfig, netns_command, run_session  # noqa: PLC0415
+
+    if args.netns:
+        argv = [a for a in sys.argv[1:] if a != "--netns"]
+        return subprocess.run(netns_command([sys.executable, "-m", "repro", *argv])).returncode
+    faults = tuple(_fault(f) for f in args.fault)
+    calibration = json.loads(Path(args.calibration).read_text()) if args.calibration else None
+    source = args.source if args.source == "synthetic" else str(Path(args.source))
+    cfg = LiveConfig(
+        source=source, duration_s=args.duration, record_dir=args.record, experiment=args.experiment,
+        seed=args.seed, calibration=calibration, views=args.views, views_port=args.port, faults=faults,
+    )  # fmt: skip
+    result = run_session(cfg)
+    rec = result.recording
+    counts = ", ".join(f"{k} {len(d)}" for k, d in rec.streams.items())
+    print(f"repro live: {args.duration:g} s; samples recorded: {counts}", file=sys.stderr)
+    restarts = {k: v for k, v in result.restarts.items() if v}
+    if restarts:
+        print(f"repro live: modules restarted: {restarts}", file=sys.stderr)
+    for line in summary_lines(session_metrics(rec), replay(rec).summary):
+        print(f"repro live: {line}", file=sys.stderr)
+    if result.path is not None:
+        print(f"repro live: recording in {result.path} (repro replay {result.path})", file=sys.stderr)
+    return 0
+
+
+def cmd_replay(args) -> int:
+    from repro.live.replay import replay  # noqa: PLC0415
+
+    result = replay(args.dir)
+    s = result.summary
+    print(
+        f"repro replay: {s['n_periods']} control periods, {s['fatigue_blocks']} EMG blocks, "
+        f"{s['skeleton_frames']} frames",
+        file=sys.stderr,
+    )
+    for key in (
+        "max_abs_f",
+        "max_abs_m",
+        "max_abs_a_replay",
+        "max_abs_a_offline",
+        "state_differs_offline",
+        "state_lag_offline_s",
+    ):
+        if key in s:
+            print(f"repro replay: {key} = {s[key]:.6g}", file=sys.stderr)
+    if args.output:
+        result.control.to_csv(args.output, index=False)
+        print(f"repro replay: wrote {len(result.control)} rows to {args.output}", file=sys.stderr)
+    return 0
+
+
+def cmd_calibrate(args) -> int:
+    from repro.live.calibrate import run_calibration  # noqa: PLC0415
+
+    out = Path(args.output)
+    current = json.loads(out.read_text()) if out.is_file() else {}
+    result = run_calibration(
+        args.exercise, source=args.source, muscle=args.muscle, takes=args.takes,
+        mvc=current.get("mvc"), person_t_end_s=args.person_t_end, views=args.views,
+    )  # fmt: skip
+    current.update(result)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(current, indent=1) + "\n")
+    print(
+        f"repro calibrate: wrote {out} ({', '.join(f'{k}={v}' for k, v in result.items() if not isinstance(v, list))})",
+        file=sys.stderr,
+    )
+    return 0
