@@ -10,8 +10,8 @@ name                              type            rate     channels
 ``repro-skeleton``                MoCap           30 Hz    {shoulder,elbow,wrist}_right_{x,y,z},
                                                            shoulder_left_{x,y,z} (m, Kinect frame)
 ``repro-push``                    Force           200 Hz   push (N; the simulated person only)
-``repro-fatigue``                 Fatigue         30 Hz    f, activation
-``repro-manipulability``          Manipulability  30 Hz    m, m_norm, m_raw (rad/m), held
+``repro-fatigue``                 Fatigue         30 Hz    f, activation, n
+``repro-manipulability``          Manipulability  30 Hz    m, m_norm, m_raw (rad/m), held, n
 ``repro-arbitration``             Arbitration     200 Hz   a, level, state, m, f, m_measured,
                                                            f_measured, emg_t, skeleton_t (s)
 ``repro-robot``                   Robot           200 Hz   force, robot_force (N), tip_x, tip_y,

@@ -92,9 +92,10 @@ class FatigueModule:
         n = self.block
         while len(self.buffer) >= n:
             out = self.chain.process(np.array(self.buffer[:n]))
-            self.outlet.push_sample([float(out.fatigue[-1]), float(out.activation[-1])], self.stamps[n - 1])
-            del self.buffer[:n], self.stamps[:n]
             self.n_blocks += 1
+            sample = [float(out.fatigue[-1]), float(out.activation[-1]), float(self.n_blocks)]
+            self.outlet.push_sample(sample, self.stamps[n - 1])
+            del self.buffer[:n], self.stamps[:n]
 
     def stats(self) -> dict:
         return {"emg_samples": self.n_samples, "blocks": self.n_blocks, "f_last": self.chain.fatigue}
@@ -125,14 +126,14 @@ class ManipulabilityModule:
                 self.outlet.push_sample(self.process(frame), ts)
 
     def process(self, frame) -> list:
-        """One skeleton frame (12 values, STREAMS['skeleton'] order) -> the stream's 4 values."""
+        """One skeleton frame (12 values, STREAMS['skeleton'] order) -> the stream's 5 values."""
         j = np.asarray(frame, dtype=float).reshape(4, 3)
         s = self.estimator.update(j[0], j[1], j[2], j[3])
         self.n_frames += 1
-        nan = math.nan
+        nan, n = math.nan, float(self.n_frames)
         if s.m is None:
-            return [nan, nan, nan, 1.0]
-        return [s.m, s.m_norm, s.m_raw, float(s.held)]
+            return [nan, nan, nan, 1.0, n]
+        return [s.m, s.m_norm, s.m_raw, float(s.held), n]
 
     def stats(self) -> dict:
         return {"frames": self.n_frames}

@@ -10,7 +10,8 @@ frames through the streaming manipulability estimator, and the FSM
   ``f_measured`` say whether it had one).  With no sample lost on the way, this is a(t) number for
   number: it checks that the processes computed what the offline chain computes.
 * ``a_offline``: the ideal timing of an offline run: a metric sample counts from its own timestamp
-  (zero latency), and a metric is "not measured" when its last sample is older than ``stale_s``.
+  (zero latency), and a metric is "not measured" when its last sample is older than ``stale_s``;
+  only the samples the live modules produced count (a module that was down produced none).
   It differs from the live a(t) by timing alone: a metric sample reaches the FSM one control
   period later when its latency (a few ms) carries it past a period boundary, which shifts a state
   change by one period (5 ms) and the sigmoid after it; the summary reports by how much.
@@ -41,33 +42,55 @@ class ReplayResult:
     summary: dict
 
 
+def _starts(stamps: np.ndarray, live, per: int) -> list:
+    """Indices (into the raw stream with timestamps ``stamps``) where a live module instance
+    started: from each output's ``n`` (outputs of this instance so far), ``per`` raw samples each.
+    A restarted module starts from rest; outputs the recorder missed change nothing."""
+    if live is None or not len(live) or "n" not in live:
+        return [0]
+    index = {t: i for i, t in enumerate(stamps)}
+    starts = set()
+    for t, n in zip(live["timestamp"].to_numpy(float), live["n"].to_numpy(float)):
+        if t in index:
+            starts.add(index[t] - per * int(n) + 1)
+    return sorted(starts) or [0]
+
+
 def _fatigue(rec, fat: dict) -> pd.DataFrame:
+    """f per 50-sample block, with a fresh chain where a live fatigue module (re)started."""
     from repro.fatigue.chain import EmgFatigueChain  # noqa: PLC0415
 
     emg = rec.streams.get("emg")
     if emg is None or not len(emg) or fat.get("mvc") is None:
         return pd.DataFrame(columns=["timestamp", "f", "activation"])
-    chain = EmgFatigueChain(
-        1500.0, fat["mvc"], fat["t_end_s"], fat.get("recovery_rate", 0.1), fat.get("threshold", 0.05)
-    )
     x, ts, n = emg["emg"].to_numpy(float), emg["timestamp"].to_numpy(float), 50
+    starts = _starts(ts, rec.streams.get("fatigue"), n)
     rows = []
-    for b in range(len(x) // n):
-        out = chain.process(x[b * n : (b + 1) * n])
-        rows.append((ts[(b + 1) * n - 1], float(out.fatigue[-1]), float(out.activation[-1])))
+    for lo, hi in zip(starts, [*starts[1:], len(x)]):
+        chain = EmgFatigueChain(
+            1500.0, fat["mvc"], fat["t_end_s"], fat.get("recovery_rate", 0.1), fat.get("threshold", 0.05)
+        )
+        for b in range((hi - lo) // n):
+            out = chain.process(x[lo + b * n : lo + (b + 1) * n])
+            rows.append((ts[lo + (b + 1) * n - 1], float(out.fatigue[-1]), float(out.activation[-1])))
     return pd.DataFrame(rows, columns=["timestamp", "f", "activation"])
 
 
 def _manipulability(rec) -> pd.DataFrame:
+    """m per frame, with a fresh estimator where a live manipulability module (re)started."""
     from repro.live.modules import ManipulabilityModule  # noqa: PLC0415
 
     sk = rec.streams.get("skeleton")
     if sk is None or not len(sk):
         return pd.DataFrame(columns=["timestamp", "m"])
-    module = ManipulabilityModule({"session": "replay"})  # its estimator only: no stream is opened
-    frames = sk.drop(columns="timestamp").to_numpy(float)
-    m = [module.process(frame)[0] for frame in frames]
-    return pd.DataFrame({"timestamp": sk["timestamp"].to_numpy(float), "m": m})
+    stamps, frames = sk["timestamp"].to_numpy(float), sk.drop(columns="timestamp").to_numpy(float)
+    starts = set(_starts(stamps, rec.streams.get("manipulability"), 1))
+    m = []
+    for i, frame in enumerate(frames):
+        if i in starts or i == 0:
+            module = ManipulabilityModule({"session": "replay"})  # its estimator only: no stream
+        m.append(module.process(frame)[0])
+    return pd.DataFrame({"timestamp": stamps, "m": m})
 
 
 def _as_live(arb: pd.DataFrame, table: pd.DataFrame, stamp_col: str, flag_col: str, value: str) -> list:
@@ -78,6 +101,15 @@ def _as_live(arb: pd.DataFrame, table: pd.DataFrame, stamp_col: str, flag_col: s
         v = lookup.get(t, math.nan) if ok else math.nan
         out.append(None if math.isnan(v) else v)
     return out
+
+
+def _published(table: pd.DataFrame, rec, key: str) -> pd.DataFrame:
+    """The rows of ``table`` whose sample the live module also produced (all without a live
+    stream): a module that was down produced nothing, which is a fault, not a timing effect."""
+    live = rec.streams.get(key)
+    if live is None or not len(live) or not len(table):
+        return table
+    return table[table["timestamp"].isin(live["timestamp"])]
 
 
 def _ideal(ticks: np.ndarray, table: pd.DataFrame, value: str, stale_s: float) -> list:
@@ -107,14 +139,16 @@ def _run_fsm(m_seq, f_seq, arbiter: dict) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _state_lag_s(t: np.ndarray, live: np.ndarray, other: np.ndarray) -> float:
-    """Largest time between a state change of ``live`` and the same change in ``other``, s."""
-    lags = []
-    changes_o = np.flatnonzero(np.diff(other) != 0) + 1
-    for i in np.flatnonzero(np.diff(live) != 0) + 1:
-        same = changes_o[other[changes_o] == live[i]]
-        if same.size:
-            lags.append(float(np.min(np.abs(t[same] - t[i]))))
-    return max(lags, default=0.0)
+    """Longest stretch of consecutive control periods in which the two FSM states differ, s: a
+    state change that happens a few periods later in one run than in the other shows as such a
+    stretch, a state one run has and the other not as a long one."""
+    differs = np.r_[False, live != other, False]
+    edges = np.flatnonzero(np.diff(differs.astype(np.int8)))
+    if not edges.size:
+        return 0.0
+    starts, ends = edges[::2], edges[1::2]  # [start, end) of each stretch
+    period = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    return float((ends - starts).max()) * period
 
 
 def replay(recording, stale_s: float | None = None) -> ReplayResult:
@@ -154,8 +188,10 @@ def replay(recording, stale_s: float | None = None) -> ReplayResult:
         )
         ticks, arb = first + np.arange(int((last - first) * 200.0) + 1) / 200.0, None
     use_m, use_f = fat.get("use_manipulability", True), fat.get("use_fatigue", True)
-    m_ideal = _ideal(ticks, manip, "m", stale) if use_m else [None] * len(ticks)
-    f_ideal = _ideal(ticks, fatigue, "f", stale) if use_f else [None] * len(ticks)
+    m_ideal = (
+        _ideal(ticks, _published(manip, rec, "manipulability"), "m", stale) if use_m else [None] * len(ticks)
+    )
+    f_ideal = _ideal(ticks, _published(fatigue, rec, "fatigue"), "f", stale) if use_f else [None] * len(ticks)
     a_off, s_off = _run_fsm(m_ideal, f_ideal, arbiter)
     control = pd.DataFrame(
         {"t": ticks - ticks[0], "timestamp": ticks, "a_offline": a_off, "state_offline": s_off}

@@ -134,7 +134,8 @@ def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
     session_config = {**dataclasses.asdict(cfg), "fatigue": exp, "session": session}
     plan["recorder"] = ("recorder", {"dir": str(work), "keys": keys, "session_config": session_config})
     if cfg.views:
-        plan["views"] = ("views", {"port": cfg.views_port, "fatigue": exp})
+        shown = [k for k in ("emg", "fatigue", "manipulability", "arbitration", "robot") if k in keys]
+        plan["views"] = ("views", {"port": cfg.views_port, "fatigue": exp, "streams": shown})
     return {name: (mod, {**common, **conf, "instance": name}) for name, (mod, conf) in plan.items()}
 
 
@@ -149,6 +150,13 @@ class _Child:
         self.url = None
 
     def spawn(self) -> None:
+        old = getattr(self, "proc", None)
+        if old is not None:
+            for pipe in (old.stdin, old.stdout):
+                try:
+                    pipe.close()
+                except OSError:
+                    pass
         self.ready = threading.Event()
         cmd = [sys.executable, "-m", "repro.live.worker", self.module, str(self.config_path)]
         self.proc = subprocess.Popen(
@@ -158,7 +166,13 @@ class _Child:
         threading.Thread(target=self._read, args=(self.proc,), daemon=True).start()
 
     def _read(self, proc) -> None:
-        for line in proc.stdout:
+        while True:
+            try:
+                line = proc.stdout.readline()
+            except (ValueError, OSError):  # the pipe was closed: the module was stopped
+                return
+            if not line:
+                return
             if line.strip() == "READY":
                 self.ready.set()
             elif line.startswith("VIEWS "):
@@ -193,6 +207,11 @@ class _Child:
         except subprocess.TimeoutExpired:
             self.proc.kill()
             self.proc.wait()
+        for pipe in (self.proc.stdin, self.proc.stdout):
+            try:
+                pipe.close()
+            except OSError:
+                pass
         return self.proc.returncode
 
 

@@ -107,23 +107,24 @@ STREAMS = {
         "repro-fatigue",
         "Fatigue",
         30.0,
-        ("f", "activation"),
-        ("1", "1"),
+        ("f", "activation", "n"),
+        ("1", "1", "count"),
         "double64",
         "fatigue",
         "fatigue V (Eq. 10) and activation (Eq. 11) after each 50-sample EMG block, stamped with "
-        "the block's last EMG sample",
+        "the block's last EMG sample; n: blocks this module instance has processed (from 1 again "
+        "after a restart)",
     ),
     "manipulability": StreamSpec(
         "repro-manipulability",
         "Manipulability",
         30.0,
-        ("m", "m_norm", "m_raw", "held"),
-        ("1", "1", "rad/m", "1"),
+        ("m", "m_norm", "m_raw", "held", "n"),
+        ("1", "1", "rad/m", "1", "count"),
         "double64",
         "manipulability",
         "moving-average m (what the FSM reads), the frame's normalised and raw value, dropout held; "
-        "stamped with the skeleton frame",
+        "stamped with the skeleton frame; n: frames this module instance has processed",
     ),
     "arbitration": StreamSpec(
         "repro-arbitration",

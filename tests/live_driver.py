@@ -1,0 +1,92 @@
+"""Run inside a network namespace by tests/test_live.py: a refused stream, then a short live session.
+
+Usage: python tests/live_driver.py OUT_DIR DURATION_S.  Writes OUT_DIR/driver.json (what happened),
+OUT_DIR/rec (the recording), OUT_DIR/views/*.png (the views fetched over HTTP while it ran).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import threading
+import time
+import urllib.request
+from pathlib import Path
+
+from repro.live.streams import lsl_environment, write_lsl_config
+
+
+def refused_stream(out: Path) -> dict:
+    """A repro-emg with 2 channels at 1000 Hz: the fatigue module must refuse it, naming it."""
+    env = lsl_environment(write_lsl_config(out / "bad", "repro-bad-stream"))
+    cfg = out / "bad" / "fatigue.json"
+    cfg.write_text(json.dumps({"session": "bad", "mvc": 0.09, "t_end_s": 40.0, "timeout_s": 10.0}))
+    maker = (
+        "import pylsl, time, sys\n"
+        "o = pylsl.StreamOutlet(pylsl.StreamInfo('repro-emg', 'EMG', 2, 1000.0, 'double64', 'bad-emg'))\n"
+        "print('up', flush=True); time.sleep(30)\n"
+    )
+    bad = subprocess.Popen([sys.executable, "-c", maker], env=env, stdout=subprocess.PIPE, text=True)
+    try:
+        bad.stdout.readline()
+        run = subprocess.run(
+            [sys.executable, "-m", "repro.live.worker", "fatigue", str(cfg)],
+            env=env, capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL,
+        )  # fmt: skip
+    finally:
+        bad.terminate()
+        bad.wait()
+    return {"code": run.returncode, "stderr": run.stderr}
+
+
+def fetch_views(url: str, out: Path, stop: threading.Event) -> None:
+    (out / "views").mkdir(exist_ok=True)
+    stop.wait(6.0)  # some data first
+    for name in ("index.html", "tend.png", "fatigue.png", "force.png", "overview.png", "data.json"):
+        path = "" if name == "index.html" else name
+        with urllib.request.urlopen(url + path, timeout=10) as r:
+            (out / "views" / name).write_bytes(r.read())
+    chrome = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chrome:
+        shot = out / "views" / "page.png"
+        flags = [
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-dev-shm-usage",
+            "--window-size=1400,900",
+        ]
+        subprocess.run([chrome, *flags, f"--screenshot={shot}", url], capture_output=True, timeout=60)
+
+
+def live_session(out: Path, duration: float) -> dict:
+    faults = ["3:kill:manipulability", f"{duration - 5:g}:stop:source", f"{duration - 3.5:g}:cont:source"]
+    cmd = [sys.executable, "-m", "repro", "live", "--duration", str(duration), "--record", str(out / "rec")]
+    cmd += ["--views", *[a for f in faults for a in ("--fault", f)]]
+    t0 = time.monotonic()
+    proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True)
+    lines, stop, fetcher = [], threading.Event(), None
+    for line in proc.stderr:
+        lines.append(line.rstrip("\n"))
+        if "views at " in line and fetcher is None:
+            url = line.split("views at ", 1)[1].strip()
+            fetcher = threading.Thread(target=fetch_views, args=(url, out, stop))
+            fetcher.start()
+    code = proc.wait()
+    if fetcher is not None:
+        fetcher.join()
+    return {"code": code, "stderr": lines, "seconds": time.monotonic() - t0}
+
+
+def main() -> int:
+    out, duration = Path(sys.argv[1]), float(sys.argv[2])
+    out.mkdir(parents=True, exist_ok=True)
+    report = {"refused": refused_stream(out), "live": live_session(out, duration)}
+    (out / "driver.json").write_text(json.dumps(report, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
