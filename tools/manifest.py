@@ -34,6 +34,12 @@ NUMBERS = "MANIFEST.numbers.json"
 KINDS = ("*.csv", "*.png")
 BLOCKS = 8
 RTOL = 1e-6
+#: Sidecar panels left out of the numeric comparison: what a figure measured on this machine in
+#: this run (the live session's latencies and CPU shares, arbitration_fig02_network), which no
+#: rebuild reproduces.  The rows of such a panel are dropped before fingerprinting; the figure's
+#: other panels (its deterministic structure) are compared as usual.  The PNG of such a figure
+#: differs on every rebuild, which `verify` reports as a warning only.
+EXCLUDED_PANELS = ("timing",)
 
 
 def sha256(path: Path) -> str:
@@ -58,6 +64,8 @@ def fingerprint(csv: Path) -> dict:
     import pandas as pd
 
     frame = pd.read_csv(csv, low_memory=False)
+    if "panel" in frame.columns:
+        frame = frame[~frame["panel"].isin(EXCLUDED_PANELS)].dropna(axis=1, how="all")
     out = {"rows": len(frame), "columns": {}}
     for name in frame.columns:
         column = frame[name]

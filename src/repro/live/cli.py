@@ -35,7 +35,11 @@ def add_commands(sub, positive) -> None:
     from repro.experiments.closed_loop import EXPERIMENTS  # noqa: PLC0415
 
     p = sub.add_parser("live", help="paper 2's modules as processes on LSL streams, in real time (Fig. 2)")
-    p.add_argument("--source", default="synthetic", help="synthetic (the simulated person) or a recorded DIR")
+    p.add_argument(
+        "--source",
+        default="synthetic",
+        help="synthetic (the simulated person), a recorded DIR, or lsl (your own outlets)",
+    )
     p.add_argument("--duration", type=positive, default=60.0, help="seconds of source time (default 60)")
     p.add_argument("--record", default=None, metavar="DIR", help="keep the recording in DIR")
     p.add_argument("--experiment", choices=sorted(EXPERIMENTS), default="multi_metric", help="the person's")
@@ -98,7 +102,7 @@ def cmd_live(args) -> int:
         return subprocess.run(netns_command([sys.executable, "-m", "repro", *argv])).returncode
     faults = tuple(_fault(f) for f in args.fault)
     calibration = json.loads(Path(args.calibration).read_text()) if args.calibration else None
-    source = args.source if args.source == "synthetic" else str(Path(args.source))
+    source = args.source if args.source in ("synthetic", "lsl") else str(Path(args.source))
     cfg = LiveConfig(
         source=source, duration_s=args.duration, record_dir=args.record, experiment=args.experiment,
         seed=args.seed, calibration=calibration, views=args.views, views_port=args.port, faults=faults,

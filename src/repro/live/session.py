@@ -40,8 +40,10 @@ __all__ = ["LiveConfig", "LiveResult", "run_session", "netns_command", "socket_t
 class LiveConfig:
     """What a live session runs.
 
-    source : ``"synthetic"`` (the simulated person) or the folder of a recorded session (replayed
-        at its pace).
+    source : ``"synthetic"`` (the simulated person), the folder of a recorded session (replayed
+        at its pace), or ``"lsl"``: no source process, the modules read ``repro-emg`` /
+        ``repro-skeleton`` outlets of the user's own (real sensors), with this session's
+        ``LSLAPICFG`` (written to its folder; the session waits ``timeout_s`` for them).
     duration_s : source time to run, s.
     record_dir : where the recording is kept (None: a temporary folder, removed at the end).
     experiment, seed : the synthetic person's experiment (:data:`repro.experiments.closed_loop.EXPERIMENTS`)
@@ -112,13 +114,16 @@ def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
     """instance name -> (worker module, its configuration) for a session."""
     exp = _experiment_of(cfg)
     common = {"session": session, "timeout_s": cfg.timeout_s, "stats_dir": str(work / "stats")}
-    synthetic = cfg.source == "synthetic"
-    if synthetic:
-        src = ("source", {"experiment": cfg.experiment, "seed": cfg.seed, "duration_s": cfg.duration_s})
-    else:
-        src = ("replay", {"path": str(Path(cfg.source).resolve())})
-    plan = {"source": src}
-    keys = ["skeleton", "push", "manipulability", "arbitration", "robot", "events"]
+    plan = {}
+    if cfg.source == "synthetic":
+        plan["source"] = (
+            "source",
+            {"experiment": cfg.experiment, "seed": cfg.seed, "duration_s": cfg.duration_s},
+        )
+    elif cfg.source != "lsl":  # "lsl": the user's own repro-emg / repro-skeleton outlets
+        plan["source"] = ("replay", {"path": str(Path(cfg.source).resolve())})
+    pushes = cfg.source != "lsl"
+    keys = ["skeleton", *(["push"] if pushes else []), "manipulability", "arbitration", "robot", "events"]
     if exp["use_fatigue"] or exp["muscle"] is not None:
         plan["fatigue"] = ("fatigue", {k: exp[k] for k in ("mvc", "t_end_s", "recovery_rate", "threshold")})
         keys[:0] = ["emg"]
@@ -130,7 +135,7 @@ def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
         "stale_s": cfg.stale_s,
     }
     plan["arbitration"] = ("arbitration", {**arb, "arbiter": dict(cfg.arbiter)})
-    plan["robot"] = ("robot", {"push": True})
+    plan["robot"] = ("robot", {"push": pushes})
     session_config = {**dataclasses.asdict(cfg), "fatigue": exp, "session": session}
     plan["recorder"] = ("recorder", {"dir": str(work), "keys": keys, "session_config": session_config})
     if cfg.views:
@@ -335,7 +340,8 @@ def run_session(cfg: LiveConfig) -> LiveResult:
     keep = cfg.record_dir is not None
     work = Path(cfg.record_dir) if keep else Path(tempfile.mkdtemp(prefix="repro-live-"))
     work.mkdir(parents=True, exist_ok=True)
-    session = f"repro-{uuid.uuid4().hex[:12]}"
+    # REPRO_LSL_SESSION: a session ID of the user's, shared with their own sensor apps (--source lsl)
+    session = os.environ.get("REPRO_LSL_SESSION") or f"repro-{uuid.uuid4().hex[:12]}"
     env = lsl_environment(write_lsl_config(work, session))
     children = {}
     for name, (module, conf) in module_plan(cfg, work, session).items():
