@@ -97,7 +97,7 @@ save_figure(
 )
 
 # %% [markdown]
-# Goal, stated before the run: the protocol recovers the synthetic MVC within 10%.
+# Goal, stated before the run: the protocol recovers the synthetic MVC within 10% (relative error <= 0.1).
 
 # %%
 claims

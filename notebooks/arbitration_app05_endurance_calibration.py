@@ -113,7 +113,7 @@ save_figure(
 )
 
 # %% [markdown]
-# Goal, stated before the run: the protocol recovers the synthetic T_end within 10%.
+# Goal, stated before the run: the protocol recovers the synthetic T_end within 10% (relative error <= 0.1).
 
 # %%
 summary

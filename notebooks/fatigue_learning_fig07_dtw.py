@@ -77,7 +77,7 @@ example.table
 # timing error of each trial to the first on the raw clock, after stretching both to one length and
 # along the DTW path, in seconds of reference time.  Goal, stated before the numbers: DTW removes
 # at least half of the timing error (ratio <= 0.5); and DTW aligns better than stretching the trials
-# to one length.
+# to one length (ratio < 1).
 
 # %%
 timing_errors(example)

@@ -115,7 +115,7 @@ def test_paper_tolerances_quote_the_paper():
     rows = table[table.tolerance_from.str.startswith("paper:")]
     assert len(rows) >= 10
     for row in rows.itertuples():
-        quote = re.search(r"'(.+)'", row.tolerance_from)
+        quote = re.search(r"'(.+?)'(?=\s|$|\()", row.tolerance_from)
         assert quote, f"{row.stem}: {row.tolerance_from!r} quotes nothing"
         assert _words(quote.group(1)) in papers[row.paper], (
             f"{row.stem}: not the paper's words: {quote.group(1)!r}"

@@ -19,6 +19,7 @@ __all__ = ["CALIBRATION_GOAL", "mvc_claims", "endurance_claims", "sigmoid_centre
 #: The goal of both exercises, stated before running them: the protocol recovers the truth within 10 %.
 CALIBRATION_GOAL = 0.10
 
+_GOAL = f"{CALIBRATION_GOAL:.0%} (relative error <= {CALIBRATION_GOAL:g})"
 _SET = "holds by: our experiments take the paper's value (repro.experiments.closed_loop.EXPERIMENTS)"
 
 
@@ -55,7 +56,7 @@ def mvc_claims(cal: MvcCalibration, true_mvc: float, muscle: str) -> list[Claim]
             f"<= {CALIBRATION_GOAL:g}",
             "finding",
             "could fail: the maximum of a noisy envelope over-reads the contraction level",
-            f"goal: the protocol recovers the synthetic MVC within {CALIBRATION_GOAL:.0%}",
+            f"goal: the protocol recovers the synthetic MVC within {_GOAL}",
         ),
         _claim(
             "Sec. III-D, III-E",
@@ -85,7 +86,7 @@ def endurance_claims(cal: EnduranceCalibration, true_t_end_s: float, muscle: str
             f"<= {CALIBRATION_GOAL:g}",
             "finding",
             "could fail: the envelope's ripple leaves the band before the activation does",
-            f"goal: the protocol recovers the synthetic T_end within {CALIBRATION_GOAL:.0%}",
+            f"goal: the protocol recovers the synthetic T_end within {_GOAL}",
         ),
         _claim(
             "Sec. III-D, III-E",

@@ -960,7 +960,7 @@ def dtw_claims(example: DTWExample) -> list:
             "< 1",
             "finding",
             "could fail: the trials' warps are smooth, so stretching them linearly may already align them",
-            "goal: DTW aligns better than stretching the trials to one length",
+            "goal: DTW aligns better than stretching the trials to one length (ratio < 1)",
         ),
     ]
 
