@@ -335,7 +335,6 @@ def region_claims(regions: pd.DataFrame, noise_free: pd.DataFrame) -> list:
     ]
     nf = noise_free[np.isclose(noise_free.activation_threshold, 0.05)]
     band = nf[nf.matches_paper].effort_adaptation
-    lo, hi = (float(band.min()), float(band.max())) if len(band) else (np.nan, np.nan)
     rows = [
         (
             f"cells of A_th x effort factor ({len(regions)} cells) where the account holds on >= "
@@ -362,10 +361,10 @@ def region_claims(regions: pd.DataFrame, noise_free: pd.DataFrame) -> list:
         ),
         (
             f"width of the band of effort factors reproducing the account without noise at A_th = 0.05 "
-            f"(factors {lo:.2f} to {hi:.2f} of the grid)",
-            hi - lo if len(band) else 0.0,
+            f"(factors {', '.join(f'{k:g}' for k in band) or 'none'} of the grid; its spacing there is 0.04)",
+            float(band.max() - band.min()) if len(band) else 0.0,
             ">= 0.05",
-            "could fail: without noise the band could be a single value",
+            "could fail: without noise the band could be a single value, or narrower than the grid resolves",
             "goal: a band of effort factors at least 0.05 wide reproduces the account at A_th = 0.05",
         ),
     ]
@@ -424,13 +423,14 @@ def loop_sentences(regions: pd.DataFrame, noise_free: pd.DataFrame, rest: pd.Dat
     nf = noise_free[noise_free.matches_paper]
     nf_cells = ", ".join(f"({r.activation_threshold:g}, {r.effort_adaptation:g})" for r in nf.itertuples())
     near = rest[(rest.median_rest_s >= 2.5) & (rest.median_rest_s <= 7.5)]
+    near_r = ", ".join(f"{r:g}" for r in near.recovery_rate)
     by_r = ", ".join(f"{r.median_rest_s:.1f} s at R = {r.recovery_rate:g}" for r in rest.itertuples())
     chosen_share = float(chosen.share_matching.iloc[0]) if len(chosen) else float("nan")
     return [
         "For a time-invariant person every loop from f = 0.3 on is the same loop (the structural result,"
         " tested without noise), so the paper's account of Fig. 11 (two loops reaching the maximum state,"
         f" then intermediate ones) needs a change over time: the unchanging person matches it on at most"
-        f" {unchanging:.0%} of {seeds} seeds at any A_th swept.",
+        f" {unchanging:.0%} of {seeds} seeds at each A_th swept.",
         f"With the effort scaled after each rest, the account holds on at least {REGION_SHARE:.0%} of {seeds}"
         f" seeds in {len(holds)} of {len(regions)} cells of A_th x effort factor"
         + (f" ({cells})" if len(holds) else "")
@@ -438,8 +438,8 @@ def loop_sentences(regions: pd.DataFrame, noise_free: pd.DataFrame, rest: pd.Dat
         "Without noise the account holds at (A_th, factor) = " + (nf_cells or "no cell of the grid") + ".",
         f"The rest carried into the high pose of Fig. 10 falls with R: median {by_r};"
         + (
-            f" the paper's 5 s (+/- 50 %) is met from R = {near.recovery_rate.min():g} on, not at the"
-            " preferred R = 0.1."
+            f" the paper's 5 s (+/- 50 %) is met at R = {near_r} only"
+            + (", not at the preferred R = 0.1." if 0.1 not in set(near.recovery_rate) else ".")
             if len(near)
             else " no swept R gives the paper's 5 s (+/- 50 %)."
         ),
