@@ -216,4 +216,4 @@ def test_sentences_state_the_grids_numbers(grid):
         assert f"{1e3 * v:.1f} mm at K = {k}" in text
     # the sentence says the gain is diluted, not switched off, only while the data say so
     fit16 = facts["dilution"].set_index("n_components").loc[16]
-    assert f"RMS residual {fit16.rms_residual:.3f}" in text
+    assert f"misses by {fit16.rms_residual:.3f} RMS" in text

@@ -298,38 +298,76 @@ def _list(values, fmt="{:.2f}") -> str:
     return " / ".join(fmt.format(v) for v in values)
 
 
+def _versus(observed: float, predicted: float, close: float = 0.02) -> str:
+    gap = observed - predicted
+    if abs(gap) <= close:
+        return f"{observed:.3f} observed vs {predicted:.3f} predicted"
+    return f"{observed:.3f} observed vs {predicted:.3f} predicted ({'above' if gap > 0 else 'below'} by {abs(gap):.3f})"
+
+
+def _floor_sentence(facts: dict) -> str:
+    floor, sev0 = facts["floor_m"], facts["sev0_error_m"]
+    ks = sorted(set(floor) & set(sev0))
+    below = [k for k in ks if sev0[k] < floor[k]]
+    above = [k for k in ks if sev0[k] >= floor[k]]
+    pairs = ", ".join(f"{1e3 * sev0[k]:.1f} vs {1e3 * floor[k]:.1f} mm at K = {k}" for k in ks)
+    parts = []
+    if below:
+        parts.append(f"below it at K = {', '.join(map(str, below))}")
+    if above:
+        parts.append(f"above it at K = {', '.join(map(str, above))}")
+    return (
+        "The learner's floor (the pipeline on the seed's six trials with every spatial error removed, so"
+        f" that they differ only in timing; median over seeds) against its error at severity 0: {pairs}:"
+        f" the error without fatigue is {' and '.join(parts)}, so the learner's error is not a fixed floor"
+        " that the trials' own errors add to."
+    )
+
+
 def weighting_sentences(facts: dict) -> list[str]:
     """The conclusion of the grid as sentences (the README's and App. 2's), every number from
-    ``facts`` (:func:`weighting_facts`)."""
+    ``facts`` (:func:`weighting_facts`); a qualitative word (worse, costs, holds) is written only
+    where the number it rests on says so."""
     sev = _list(facts["severities"], "{:g}")
-    fit16 = facts["dilution"].set_index("n_components").loc[16]
+    fit = facts["dilution"].set_index("n_components")
+    fit16 = fit.loc[16]
     by_sev = "; ".join(
-        f"{o:.3f} observed vs {p:.3f} predicted at severity {v:g}"
-        for v, (o, p) in facts["dilution_by_severity"].items()
+        f"{_versus(o, p)} at severity {v:g}" for v, (o, p) in facts["dilution_by_severity"].items()
     )
-    floors = ", ".join(f"{1e3 * facts['floor_m'][k]:.1f} mm at K = {k}" for k in sorted(facts["floor_m"]))
+    k8 = dict(zip(facts["severities"], facts["k8"]))
+    k8_1 = k8.get(1.0, float("nan"))
     sev0_pipe = _list([facts["sev0_pipeline"][k] for k in sorted(facts["sev0_pipeline"])], "{:.3f}")
-    sev0 = ", ".join(
-        f"{1e3 * facts['sev0_error_m'][k]:.1f} mm at K = {k}" for k in sorted(facts["sev0_error_m"])
-    )
-    return [
+    k64 = int(fit.loc[64, "seeds"]) if 64 in fit.index else 0
+    cost = facts["sev0_average"] > 1.0
+    out = [
         f"At the paper's setting (K = 16, preset weights) the median pen-path ratio weighted/equal over"
         f" {facts['seeds']} seeds is {_list(facts['paper'])} at fatigue severity {sev}"
         f" ({facts['paper_share_1']:.0%} of seeds below 1 at severity 1); without a model, the weighted"
         f" average of the aligned trials gives {_list(facts['average'])}.",
-        f"The gain is diluted, not switched off: errors that add in quadrature,"
-        f" sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2) with L the seed's learner floor and E, r the no-model"
-        f" error and ratio, give {by_sev} at K = 16 (per-seed RMS residual {fit16.rms_residual:.3f};"
-        f" with L scaled by a fitted {fit16.alpha:.2f}, {fit16.rms_residual_fitted:.3f}).",
-        f"With K = 8 the preset weights give {_list(facts['k8'])}: the learner's own error (floor {floors})"
-        f" hides the gain, and at severity 1 the weighted path is worse on the median.",
-        f"Without fatigue weighting costs: at severity 0 the no-model weighted average is"
-        f" {facts['sev0_average']:.3f} (preset) and {facts['sev0_average_factor']:.3f} (factor weights) of"
-        f" the equal one, and the pipeline {sev0_pipe} at K = {_list(sorted(facts['sev0_pipeline']), '{:d}')}.",
-        f"The learner's floor (clean trials that differ only in timing) is {floors}, while the pipeline's"
-        f" error at severity 0 is {sev0}: below the floor, so the learner's error is not a fixed floor"
-        f" that adds to the trials' own.",
-        f"The paper's literal claim (the weighted model is closer to the high-weight trials) holds with a"
-        f" median ratio of {facts['literal_1']:.3f} at severity 1 and {facts['literal_0']:.3f} at severity 0,"
-        f" without fatigue: any weighted fit is pulled toward its heavy data, so it is a consistency check.",
+        "Errors that add in quadrature, sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2) with L the seed's learner floor"
+        f" and E, r the no-model error and ratio, give at K = 16 {by_sev}; per seed the model misses by"
+        f" {fit16.rms_residual:.3f} RMS ({fit16.rms_residual_fitted:.3f} with L scaled by a fitted"
+        f" {fit16.alpha:.2f}), {'within' if fit16.rms_residual <= DILUTION_GOAL else 'above'} the goal of"
+        f" {DILUTION_GOAL:g}.",
+        f"With K = 8 the preset weights give {_list(facts['k8'])}"
+        + (": at severity 1 the weighted path is worse on the median." if k8_1 > 1 else "."),
+        f"At severity 0 the no-model weighted average is {facts['sev0_average']:.3f} (preset) and"
+        f" {facts['sev0_average_factor']:.3f} (factor weights) of the equal one"
+        + (" (weighting costs without fatigue)" if cost else "")
+        + f", and the pipeline {sev0_pipe} at K = {_list(sorted(facts['sev0_pipeline']), '{:d}')}"
+        + (f" (K = 64 on {k64} seeds)." if k64 else "."),
+        _floor_sentence(facts),
     ]
+    if facts["literal_1"] < 1 and facts["literal_0"] < 1:
+        out.append(
+            f"The paper's literal claim (the weighted model is closer to the high-weight trials) holds with a"
+            f" median ratio of {facts['literal_1']:.3f} at severity 1 and {facts['literal_0']:.3f} at"
+            " severity 0, without fatigue: any weighted fit is pulled toward its heavy data, so it is a"
+            " consistency check."
+        )
+    else:
+        out.append(
+            f"The paper's literal claim has a median ratio of {facts['literal_1']:.3f} at severity 1 and"
+            f" {facts['literal_0']:.3f} at severity 0."
+        )
+    return out
