@@ -36,8 +36,9 @@
 # same without noise on a finer grid; and the rest carried into Fig. 10's high pose over R in
 # [0.1, 0.5].  A cell "matches" when the first two loops reach the high state, no later loop does,
 # and at least one later loop is seen (240 s runs).  Goals, stated before the sweep: the account
-# holds on at least 50% of seeds for some A_th and effort factor; no A_th reproduces the account
-# without a change over time (share <= 0.1); hypothesis (a) holds on at least 90% of seeds; a band
+# holds on at least 50% of seeds for some A_th and effort factor (>= 1 cell); no A_th reproduces the
+# account without a change over time (share <= 0.1); hypothesis (a) holds on at least 90% of seeds
+# (share >= 0.9); a band
 # of effort factors at least 0.05 wide reproduces the account at A_th = 0.05; 5 s +/- 50 % is
 # reached for some R in [0.1, 0.5].
 #

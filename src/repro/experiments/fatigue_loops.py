@@ -342,7 +342,8 @@ def region_claims(regions: pd.DataFrame, noise_free: pd.DataFrame) -> list:
             float(len(holds)),
             ">= 1",
             "could fail: the EMG envelope's noise can blur the thresholds' crossings in every cell",
-            f"goal: the account holds on at least {REGION_SHARE:.0%} of seeds for some A_th and effort factor",
+            f"goal: the account holds on at least {REGION_SHARE:.0%} of seeds for some A_th and effort factor"
+            " (>= 1 cell)",
         ),
         (
             f"largest share of {seeds} seeds matching the account for the unchanging person (effort factor 1), "
@@ -357,7 +358,7 @@ def region_claims(regions: pd.DataFrame, noise_free: pd.DataFrame) -> list:
             float(chosen.share_matching.iloc[0]) if len(chosen) else np.nan,
             ">= 0.9",
             "could fail: after two rests the activation at the 70 % share lies close to A_th (knife-edge)",
-            "goal: hypothesis (a) holds on at least 90% of seeds",
+            "goal: hypothesis (a) holds on at least 90% of seeds (share >= 0.9)",
         ),
         (
             f"width of the band of effort factors reproducing the account without noise at A_th = 0.05 "
