@@ -66,6 +66,7 @@ from repro.experiments.fatigue_learning import (
     onset_trials,
     selection_claims,
 )
+from repro.experiments.realtime import load_timing, realtime_claim
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.plotting.fatigue_learning import onset_figure
@@ -93,6 +94,7 @@ claims = claims_frame(
     onset_claims(analysis, trials, quick=p.quick)
     + selection_claims(analysis, trials)
     + band_claims(trials, channel=p.channel, window_s=p.window_s)
+    + [realtime_claim(load_timing())]
 )
 save_figure(
     fig,
