@@ -726,7 +726,7 @@ def _high_m_claims(r: ClosedLoopResult, fig: str) -> list:
                 "paper: 'even while keeping a good posture, exerting a force induces fatigue'",
             )
         )
-    if r.config.duration_s >= 180.0:
+    if r.config.duration_s >= 180.0 and r.config.recovery_rate == 0.5:  # Fig. 11's R
         loops = high_state_entries(r.first(180.0) if r.config.duration_s > 180.0 else r)
         out.append(
             _claim(

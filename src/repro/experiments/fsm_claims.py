@@ -190,13 +190,14 @@ def pre_experiment_claims(data: pd.DataFrame, *, rate_hz: float = 200.0, ramp_s:
             "0.1, 0.3, 0.5, 0.6, 0.9 (Sec. II-A)",
             len(visited),
             "== 5",
-            "paper: 'providing minimum assistance'",
+            "paper: '$a = 0.6$ providing a robot-dominated intermediate assistance'",
         ),
         (
             "Fig. 6",
-            "shortest time between the starts of two transitions, s",
+            "shortest time between the starts of two transitions, f switching between 0.2 and 0.5 every 1 s "
+            "(m not measured), s",
             "minimum time in a state 5 s",
-            float(np.nanmin(t.next_s - t.start_s)),
+            dwell_probe(rate_hz),
             ">= 5",
             "paper: 'The minimum time in each state after a transition is'",
         ),
