@@ -26,6 +26,7 @@ medians and the share of seeds below 1.
 
 from __future__ import annotations
 
+import hashlib
 import inspect
 import json
 from functools import lru_cache
@@ -37,7 +38,7 @@ import pandas as pd
 from repro._checks import as_int, as_positive_float
 from repro.experiments.selection import select_trials
 from repro.learning import aligned_rmse, learn_trajectory
-from repro.runner import source_hash, sweep
+from repro.runner import source_files, sweep
 from repro.sim.baxter import Baxter
 from repro.synthetic.demonstrations import Demonstrations, make_demonstrations
 from repro.synthetic.session import make_session
@@ -337,9 +338,21 @@ def weighting_summary(rows: pd.DataFrame) -> pd.DataFrame:
     return out.reset_index()
 
 
+#: Library files a grid point imports that compute nothing (scheduling and caching, folders): left out
+#: of :func:`code_hash`, so that a change to how points are run does not make the stored grid stale.
+_NOT_COMPUTING = ("runner.py", "paths.py")
+
+
 def code_hash() -> str:
-    """SHA-256 of the library code that computes a grid point (:func:`weighting_point` and its imports)."""
-    return source_hash(weighting_point)
+    """SHA-256 of the library code that computes a grid point (:func:`weighting_point` and its imports,
+    without :data:`_NOT_COMPUTING`)."""
+    digest = hashlib.sha256()
+    for path in sorted(source_files(weighting_point)):
+        if path.parent.name == "repro" and path.name in _NOT_COMPUTING:
+            continue
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
 
 
 def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) -> Path:
