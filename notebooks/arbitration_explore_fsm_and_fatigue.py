@@ -35,7 +35,8 @@
 # 3. **Arm** (`explore_arm`): the four joint angles of our arm model → force ellipsoid, the terms
 #    of Eq. (9) and m (raw and normalised with our calibrated sigmoid, see App. 9).
 #
-# Run in JupyterLab (`make lab`) to move the sliders.  Under papermill (no front end) the
+# Run in JupyterLab (`make lab`) to move the sliders (`repro.explore.explorer` builds and shows each
+# panel: the same widget layer as paper 1's explorer).  Under papermill (no front end) the
 # notebook draws the three controls at their defaults into one saved figure.
 #
 # **Where we differ from the paper.** The paper has no explorer; the profiles, the lifting schedule
@@ -52,6 +53,7 @@ output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes 
 interactive: bool = True  # False: no widgets (make figures and the tests run it so, see below)
 
 # %%
+from repro.explore import explorer
 from repro.explore.arbitration import (
     ARM_KNOBS,
     FATIGUE_KNOBS,
@@ -59,7 +61,6 @@ from repro.explore.arbitration import (
     explore_arm,
     explore_fatigue,
     explore_fsm,
-    explorer,
     explorer_overview,
 )
 from repro.notebook import check_parameters
@@ -75,18 +76,18 @@ save_figure(overview.figure, "arbitration_explore_fsm_and_fatigue", overview.dat
 
 # %%
 if p.interactive:
-    explorer(explore_fsm, FSM_KNOBS)
+    fsm_panel = explorer(explore_fsm, FSM_KNOBS)
 
 # %% [markdown]
 # ## 2. Fatigue: activation schedule, MVC, T_end, R, threshold → f(t) and time in high assistance
 
 # %%
 if p.interactive:
-    explorer(explore_fatigue, FATIGUE_KNOBS)
+    fatigue_panel = explorer(explore_fatigue, FATIGUE_KNOBS)
 
 # %% [markdown]
 # ## 3. Arm: four joint angles → force ellipsoid and m
 
 # %%
 if p.interactive:
-    explorer(explore_arm, ARM_KNOBS)
+    arm_panel = explorer(explore_arm, ARM_KNOBS)

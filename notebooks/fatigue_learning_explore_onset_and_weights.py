@@ -33,7 +33,8 @@
 #    equal) against the clean reference and the weighted / equal pen-path RMSE ratio (our Fig. 10 at
 #    one seed; < 1: the weights help).
 #
-# Run top to bottom in JupyterLab (`make lab`) to get the widgets. Under papermill (no front end)
+# Run top to bottom in JupyterLab (`make lab`) to get the widgets (`repro.explore.explorer` builds and
+# shows each panel: the same widget layer as paper 2's explorer). Under papermill (no front end)
 # the notebook draws the onset view at its parameters and saves that one figure.
 #
 # With `interactive=False` (what `make figures` and the tests pass, and what to pass to papermill:
@@ -53,9 +54,8 @@ scheme: str = "paper"  # "paper", "factor" or "equal"
 interactive: bool = True  # False: no widgets (make figures and the tests run it so, see below)
 
 # %%
-from ipywidgets import Dropdown, FloatSlider, IntSlider, fixed, interact, interact_manual
-
-from repro.explore.fatigue_learning import onset_view, show_onset, show_weighting
+from repro.explore import explorer
+from repro.explore.fatigue_learning import ONSET_KNOBS, WEIGHTING_KNOBS, onset_view, weighting_view
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 
@@ -94,14 +94,15 @@ files = save_figure(
 
 # %%
 if p.interactive:
-    onset_widget = interact(
-        show_onset,
-        seed=IntSlider(value=p.seed, min=0, max=50),
-        severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
-        channel=IntSlider(value=p.channel, min=0, max=7),
-        band=Dropdown(options=["low", "mid", "high"], value=p.band),
-        window_s=FloatSlider(value=p.window_s, min=0.5, max=5.0, step=0.5),
-        quick=fixed(p.quick),
+    onset_panel = explorer(
+        onset_view,
+        ONSET_KNOBS,
+        seed=p.seed,
+        severity=p.severity,
+        channel=p.channel,
+        band=p.band,
+        window_s=p.window_s,
+        quick=p.quick,
     )
 
 # %% [markdown]
@@ -109,11 +110,12 @@ if p.interactive:
 
 # %%
 if p.interactive:
-    weighting_widget = interact_manual(
-        show_weighting,
-        seed=IntSlider(value=p.seed, min=0, max=50),
-        severity=FloatSlider(value=p.severity, min=0.0, max=3.0, step=0.25),
-        n_components=IntSlider(value=p.n_components, min=1, max=max(64, p.n_components)),
-        scheme=Dropdown(options=["paper", "factor", "equal"], value=p.scheme),
-        fs=fixed(25.0),
+    weighting_panel = explorer(
+        weighting_view,
+        WEIGHTING_KNOBS,
+        manual=True,
+        seed=p.seed,
+        severity=p.severity,
+        n_components=p.n_components,
+        scheme=p.scheme,
     )

@@ -6,6 +6,7 @@ import pytest
 
 from repro.arbitration import simulate
 from repro.emg import activation, linear_envelope
+from repro.explore import explorer
 from repro.explore.arbitration import (
     ARM_KNOBS,
     FATIGUE_KNOBS,
@@ -14,7 +15,6 @@ from repro.explore.arbitration import (
     explore_arm,
     explore_fatigue,
     explore_fsm,
-    explorer,
     explorer_overview,
 )
 from repro.fatigue import FatigueModel

@@ -59,9 +59,17 @@ def test_onset_view_bad_knobs_name_the_argument():
         ex.onset_view(window_s=0.0, quick=True)
 
 
-def test_show_onset_prints_the_summary(capsys):
-    assert ex.show_onset(quick=True) is None
+def test_onset_panel_prints_the_summary_and_redraws(capsys):
+    from repro.explore import explorer
+
+    panel = explorer(ex.onset_view, ex.ONSET_KNOBS, quick=True)
     assert "onset_trial" in capsys.readouterr().out
+    assert set(panel.controls) == set(ex.ONSET_KNOBS) and panel.calls == 1
+    first, low = panel.png, panel.last.data["windows"]
+    panel.controls["band"].value = "mid"
+    assert panel.calls == 2 and panel.png != first
+    mid = ex.onset_view(band="mid", quick=True).data["windows"]
+    assert not mid.equals(low) and panel.last.data["windows"].equals(mid)
 
 
 @pytest.fixture(scope="module")

@@ -10,14 +10,15 @@ Three controls, each a function of its knobs that returns the numbers it drew an
 * :func:`explore_arm` -- four arm joint angles -> force ellipsoid and m (Eq. 5-9, Fig. 4).
 
 :data:`FSM_KNOBS`, :data:`FATIGUE_KNOBS` and :data:`ARM_KNOBS` give each knob's range, step and
-default; :func:`explorer` turns a callback and its knobs into an ipywidgets panel (sliders, then the
-figure), so the notebook's widget layer is one line per control.  :func:`explorer_overview` draws
-the three controls at their defaults into one figure (what papermill saves).
+default; :func:`repro.explore.explorer` (the widget layer both explorers share) turns a callback
+and its knobs into a panel (sliders, then the figure), one line per control in the notebook.
+:func:`explorer_overview` draws the three controls at their defaults into one figure (what
+papermill saves).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -26,6 +27,7 @@ import pandas as pd
 from repro._checks import as_int, as_positive_float, as_unit_interval, check_sampling_rate
 from repro.arbitration import STATES, Arbiter, interval
 from repro.emg import activation, linear_envelope
+from repro.explore._widgets import Slider, defaults
 from repro.fatigue import FatigueModel
 from repro.manipulability import DEFAULT_FLOOR, PoseChain, pose_chain
 from repro.synthetic.human import hold_profile, muscle_preset, synthesize_emg
@@ -43,50 +45,43 @@ __all__ = [
     "explore_arm",
     "Overview",
     "explorer_overview",
-    "controls",
-    "Explorer",
-    "explorer",
 ]
 
 #: Level of the high-assistance state ("maximum assistance", a = 0.9).
 HIGH_ASSISTANCE = STATES["maximum assistance"]
 
-#: Knob -> (min, max, step, default) for a slider, or a bool for a checkbox.
+#: Knob tables of :func:`repro.explore.explorer`: name -> :class:`~repro.explore.Slider` or a bool
+#: (a checkbox).
 FSM_KNOBS = {
-    "m1": (0.0, 1.0, 0.05, 0.8),
-    "m2": (0.0, 1.0, 0.05, 0.5),
-    "m3": (0.0, 1.0, 0.05, 0.2),
+    "m1": Slider(0.0, 1.0, 0.05, 0.8),
+    "m2": Slider(0.0, 1.0, 0.05, 0.5),
+    "m3": Slider(0.0, 1.0, 0.05, 0.2),
     "measure_m": True,
-    "f1": (0.0, 1.0, 0.05, 0.1),
-    "f2": (0.0, 1.0, 0.05, 0.5),
-    "f3": (0.0, 1.0, 0.05, 0.8),
+    "f1": Slider(0.0, 1.0, 0.05, 0.1),
+    "f2": Slider(0.0, 1.0, 0.05, 0.5),
+    "f3": Slider(0.0, 1.0, 0.05, 0.8),
     "measure_f": True,
-    "low": (0.05, 0.5, 0.05, 0.3),
-    "high": (0.5, 0.95, 0.05, 0.7),
-    "dwell_s": (0.0, 20.0, 0.5, 5.0),
-    "transition_s": (0.5, 20.0, 0.5, 5.0),
+    "low": Slider(0.05, 0.5, 0.05, 0.3),
+    "high": Slider(0.5, 0.95, 0.05, 0.7),
+    "dwell_s": Slider(0.0, 20.0, 0.5, 5.0),
+    "transition_s": Slider(0.5, 20.0, 0.5, 5.0),
 }
 FATIGUE_KNOBS = {
-    "lift_level": (0.05, 1.0, 0.05, 0.5),
-    "lift_s": (1.0, 30.0, 1.0, 10.0),
-    "rest_s": (1.0, 30.0, 1.0, 10.0),
-    "cycles": (1, 8, 1, 3),
-    "mvc": (0.05, 0.5, 0.01, 0.25),
-    "t_end_s": (10.0, 150.0, 5.0, 60.0),
-    "recovery": (0.0, 1.0, 0.05, 0.1),
-    "activation_threshold": (0.0, 0.3, 0.01, 0.05),
+    "lift_level": Slider(0.05, 1.0, 0.05, 0.5),
+    "lift_s": Slider(1.0, 30.0, 1.0, 10.0),
+    "rest_s": Slider(1.0, 30.0, 1.0, 10.0),
+    "cycles": Slider(1, 8, 1, 3),
+    "mvc": Slider(0.05, 0.5, 0.01, 0.25),
+    "t_end_s": Slider(10.0, 150.0, 5.0, 60.0),
+    "recovery": Slider(0.0, 1.0, 0.05, 0.1),
+    "activation_threshold": Slider(0.0, 0.3, 0.01, 0.05),
 }
 ARM_KNOBS = {
-    "flexion_deg": (-30.0, 180.0, 5.0, 90.0),
-    "abduction_deg": (-80.0, 80.0, 5.0, 0.0),
-    "rotation_deg": (-90.0, 180.0, 5.0, 90.0),
-    "elbow_deg": (0.0, 150.0, 5.0, 90.0),
+    "flexion_deg": Slider(-30.0, 180.0, 5.0, 90.0),
+    "abduction_deg": Slider(-80.0, 80.0, 5.0, 0.0),
+    "rotation_deg": Slider(-90.0, 180.0, 5.0, 90.0),
+    "elbow_deg": Slider(0.0, 150.0, 5.0, 90.0),
 }
-
-
-def _default(knobs: dict, name: str):
-    spec = knobs[name]
-    return spec if isinstance(spec, bool) else spec[3]
 
 
 def _three_levels(levels, duration_s: float, rate_hz: float, measured: bool, name: str) -> np.ndarray:
@@ -392,19 +387,19 @@ def explorer_overview(seed=0) -> Overview:
     ----------
     seed : seed of the synthetic EMG of :func:`explore_fatigue`.
     """
-    fsm = explore_fsm(**{k: _default(FSM_KNOBS, k) for k in FSM_KNOBS})
-    fatigue = explore_fatigue(**{k: _default(FATIGUE_KNOBS, k) for k in FATIGUE_KNOBS}, seed=seed)
-    arm = explore_arm(**{k: _default(ARM_KNOBS, k) for k in ARM_KNOBS})
+    fsm = explore_fsm(**defaults(FSM_KNOBS))
+    fatigue = explore_fatigue(**defaults(FATIGUE_KNOBS), seed=seed)
+    arm = explore_arm(**defaults(ARM_KNOBS))
     for r in (fsm, fatigue, arm):
         plt.close(r.figure)
     fig = plt.figure(figsize=(11, 10))
     grid = fig.add_gridspec(3, 2)
-    _draw_fsm(fig.add_subplot(grid[0, :]), fsm, _default(FSM_KNOBS, "low"), _default(FSM_KNOBS, "high"))
+    _draw_fsm(fig.add_subplot(grid[0, :]), fsm, FSM_KNOBS["low"].default, FSM_KNOBS["high"].default)
     _draw_fatigue(
         fig.add_subplot(grid[1, :]),
         fatigue,
-        _default(FATIGUE_KNOBS, "activation_threshold"),
-        _default(FATIGUE_KNOBS, "mvc"),
+        FATIGUE_KNOBS["activation_threshold"].default,
+        FATIGUE_KNOBS["mvc"].default,
     )
     _draw_arm(
         fig.add_subplot(grid[2, 0], projection="3d"), fig.add_subplot(grid[2, 1]), arm.chain, arm.interval
@@ -412,58 +407,3 @@ def explorer_overview(seed=0) -> Overview:
     fig.tight_layout()
     data = {"fsm": fsm.frame(), "fatigue": fatigue.frame(), "arm": arm.frame()}
     return Overview(fsm, fatigue, arm, fig, data)
-
-
-def controls(knobs: dict) -> dict:
-    """ipywidgets for knobs: a (min, max, step, default) tuple -> slider (int or float), a bool ->
-    checkbox.  Sliders update on release (each update reruns a simulation)."""
-    import ipywidgets as widgets  # noqa: PLC0415 (only the explorers need the widgets)
-
-    out = {}
-    for name, spec in knobs.items():
-        if isinstance(spec, bool):
-            out[name] = widgets.Checkbox(value=spec, description=name)
-            continue
-        lo, hi, step, value = spec
-        kind = widgets.IntSlider if all(isinstance(v, int) for v in spec) else widgets.FloatSlider
-        out[name] = kind(min=lo, max=hi, step=step, value=value, description=name, continuous_update=False)
-    return out
-
-
-@dataclass
-class Explorer:
-    """An ipywidgets panel (:func:`explorer`): ``widget`` (sliders above the figure), ``controls``
-    (name -> widget), ``last``, the result drawn last, and ``calls``, how often the callback ran
-    (only the last result is kept: each holds a figure)."""
-
-    widget: object = None
-    controls: dict = field(default_factory=dict)
-    last: object = None
-    calls: int = 0
-
-    def _repr_mimebundle_(self, **kwargs):
-        return self.widget._repr_mimebundle_(**kwargs)
-
-
-def explorer(callback, knobs: dict) -> Explorer:
-    """Sliders for ``knobs`` above the figure of ``callback(**values)``, redrawn on every change.
-
-    Parameters
-    ----------
-    callback : one of :func:`explore_fsm`, :func:`explore_fatigue`, :func:`explore_arm`.
-    knobs : its knob table (:data:`FSM_KNOBS`, ...).
-    """
-    import ipywidgets as widgets  # noqa: PLC0415
-
-    panel = Explorer(controls=controls(knobs))
-
-    def run(**values):
-        panel.last = callback(**values)
-        panel.calls += 1
-
-    output = widgets.interactive_output(run, panel.controls)
-    grid = widgets.GridBox(
-        list(panel.controls.values()), layout=widgets.Layout(grid_template_columns="repeat(3, 33%)")
-    )
-    panel.widget = widgets.VBox([grid, output])
-    return panel

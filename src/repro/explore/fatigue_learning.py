@@ -1,8 +1,9 @@
 """Callbacks of the paper 1 explorer (``notebooks/fatigue_learning_explore_onset_and_weights.py``).
 
 Each takes the knobs as keyword arguments and returns an :class:`ExplorerView`: a matplotlib Figure
-and the numbers it drew, so the widget layer is a few lines and tests drive every control without
-a front end.
+and the numbers it drew, so tests drive every control without a front end; :data:`ONSET_KNOBS` and
+:data:`WEIGHTING_KNOBS` are their knob tables for :func:`repro.explore.explorer`, the widget layer
+both explorers share.
 """
 
 from __future__ import annotations
@@ -16,13 +17,29 @@ import pandas as pd
 
 from repro._checks import as_int, as_positive_float
 from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_summary, onset_trials
+from repro.explore._widgets import Choice, Slider
 from repro.fatigue.onset import OnsetWarning
 from repro.plotting.fatigue_learning import onset_figure
 
-__all__ = ["ExplorerView", "SCHEMES", "onset_view", "weighting_view", "show_onset", "show_weighting"]
+__all__ = ["ExplorerView", "SCHEMES", "ONSET_KNOBS", "WEIGHTING_KNOBS", "onset_view", "weighting_view"]
 
 #: Weighting schemes of the learning view: the paper's preset, our fatigue factors, equal weights.
 SCHEMES = ("paper", "factor", "equal")
+
+#: Knob tables of :func:`repro.explore.explorer` (the defaults are the functions' own).
+ONSET_KNOBS = {
+    "seed": Slider(0, 50, 1, 0),
+    "severity": Slider(0.0, 3.0, 0.25, 1.0),
+    "channel": Slider(0, 7, 1, 1),
+    "band": Choice(("low", "mid", "high"), "low"),
+    "window_s": Slider(0.5, 5.0, 0.5, 2.0),
+}
+WEIGHTING_KNOBS = {
+    "seed": Slider(0, 50, 1, 0),
+    "severity": Slider(0.0, 3.0, 0.25, 1.0),
+    "n_components": Slider(1, 64, 1, 16),
+    "scheme": Choice(SCHEMES, "paper"),
+}
 
 
 @dataclass(frozen=True)
@@ -182,28 +199,3 @@ def _paths_figure(paths, comparison, scheme: str, n_components: int):
     ax.legend(loc="best")
     fig.tight_layout()
     return fig
-
-
-def _show(view: ExplorerView) -> None:
-    """Print the summary and display the figure in a notebook cell (widget output), then close it."""
-    print(
-        ", ".join(f"{k} = {v:.3g}" if isinstance(v, float) else f"{k} = {v}" for k, v in view.summary.items())
-    )
-    try:
-        from IPython import get_ipython  # noqa: PLC0415 (only inside a notebook)
-        from IPython.display import display  # noqa: PLC0415
-    except ImportError:
-        get_ipython = None
-    if get_ipython is not None and get_ipython() is not None:
-        display(view.figure)
-    plt.close(view.figure)
-
-
-def show_onset(**knobs) -> None:
-    """Widget callback: :func:`onset_view` with ``knobs``, its summary printed and figure shown."""
-    _show(onset_view(**knobs))
-
-
-def show_weighting(**knobs) -> None:
-    """Widget callback: :func:`weighting_view` with ``knobs``, its summary printed and figure shown."""
-    _show(weighting_view(**knobs))
