@@ -41,7 +41,7 @@ FIG_CSVS := $(ORDERED:%=$(FIGDIR)/%.csv)
 FIG_PDFS := $(ORDERED:%=$(FIGDIR)/%.pdf)
 MANIFEST := figures/MANIFEST.sha256
 
-.PHONY: setup data figures figure-files list verify manifest test lint bench sync lab book book-check docs-setup clean help sweeps
+.PHONY: setup data figures figure-files list verify manifest test lint bench sync lab test-browser book book-check docs-setup clean help sweeps
 
 help:
 	@echo "make figures             - set up, execute the notebooks whose inputs changed, write figures/ and its manifest"
@@ -58,6 +58,7 @@ help:
 	@echo "make sync                - re-pair notebooks/*.py with their .ipynb (jupytext)"
 	@echo "make list                - print the notebook stems"
 	@echo "make lab                 - install the pinned JupyterLab (once) and open it on notebooks/ with the repro kernel"
+	@echo "make test-browser        - run both explorer notebooks in that JupyterLab in headless Chromium, move their sliders"
 
 setup: $(STAMP)
 
@@ -183,6 +184,10 @@ $(LAB_STAMP): $(STAMP) environment.toml
 LAB_ARGS ?=
 lab: $(LAB_STAMP)
 	$(VENV)/bin/jupyter lab --notebook-dir=notebooks --config=tools/jupyter_server_config.py $(LAB_ARGS)
+
+# Both explorers in a real JupyterLab, through headless Chromium (skipped, with the reason, without it).
+test-browser: $(LAB_STAMP)
+	$(PY) -m pytest -m browser -rs tests/test_explore_jupyterlab.py
 
 sync: $(STAMP)
 	$(VENV)/bin/jupytext --sync notebooks/*.py
