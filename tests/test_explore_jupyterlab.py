@@ -133,7 +133,7 @@ def lab(tmp_path_factory):
         "--LabApp.expose_app_in_browser=True",
         *(["--allow-root"] if os.geteuid() == 0 else []),  # CI runs as root
     ]
-    log = open(root / "lab.log", "w")  # noqa: SIM115 (closed below, after the server)
+    log = open(root / "lab.log", "w")  # closed below, after the server
     server = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     base = f"http://127.0.0.1:{port}"
     try:

@@ -16,6 +16,7 @@ Usage::
 
 from __future__ import annotations
 
+import base64
 import json
 import os
 import shutil
@@ -71,7 +72,7 @@ class Browser:
         self._next_id = 0
 
     def __enter__(self) -> Browser:
-        import websocket  # noqa: PLC0415 (websocket-client)
+        import websocket  # websocket-client: installed with JupyterLab (the interactive group)
 
         chrome = browser_path()
         if chrome is None:
@@ -180,8 +181,6 @@ class Browser:
 
     def screenshot(self, path: str | os.PathLike) -> Path:
         """Save a PNG of the viewport."""
-        import base64  # noqa: PLC0415
-
         data = self.send("Page.captureScreenshot", format="png")["data"]
         Path(path).write_bytes(base64.b64decode(data))
         return Path(path)
