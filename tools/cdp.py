@@ -175,9 +175,7 @@ class Browser:
         """Press and release one key (:data:`KEYS`) in the focused element, as a keyboard would."""
         code = KEYS[key]
         for kind in ("keyDown", "keyUp"):
-            self.send(
-                "Input.dispatchKeyEvent", type=kind, key=key, code=key, windowsVirtualKeyCode=code
-            )
+            self.send("Input.dispatchKeyEvent", type=kind, key=key, code=key, windowsVirtualKeyCode=code)
 
     def screenshot(self, path: str | os.PathLike) -> Path:
         """Save a PNG of the viewport."""
