@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import posixpath
 import shutil
 import subprocess
 import sys
@@ -254,3 +255,87 @@ def test_book_page_header_carries_caption_claims_and_source(tmp_path):
     for needed in ("A caption.", "We differ.", "RMS force error (N)", "| 0.92 |", "(../notebooks/demo.py)"):
         assert needed in text, f"{needed!r} missing from the page header"
     assert build.claims_by_stem(tmp_path / "absent") == {}
+
+
+def test_book_pages_come_in_reading_order_derived_from_the_stems():
+    build = _docs_build()
+    stems = [
+        "arbitration_explore_fsm_and_fatigue",
+        "arbitration_app09_manipulability_calibration",
+        "arbitration_fig02_network",  # a stem that does not exist yet finds its place
+        "fatigue_learning_app04_real_recordings",
+        "arbitration_app01_manipulability_long",
+        "fatigue_learning_fig10_pen_path",
+        "fatigue_learning_explore_onset_and_weights",
+        "arbitration_fig11_high_manipulability",
+        "fatigue_learning_fig02_instantaneous_frequency",
+        "arbitration_fig01_task",
+        "fatigue_learning_app01_demonstrations",
+    ]
+    assert sorted(stems, key=build.page_key) == [
+        "fatigue_learning_fig02_instantaneous_frequency",
+        "fatigue_learning_fig10_pen_path",
+        "fatigue_learning_app01_demonstrations",
+        "fatigue_learning_app04_real_recordings",
+        "arbitration_fig01_task",
+        "arbitration_fig02_network",
+        "arbitration_fig11_high_manipulability",
+        "arbitration_app01_manipulability_long",
+        "arbitration_app09_manipulability_calibration",
+        "fatigue_learning_explore_onset_and_weights",
+        "arbitration_explore_fsm_and_fatigue",
+    ]
+    pages = [page for page, _, _ in build.sections(stems)]
+    assert pages == ["paper1", "paper2", "explorers"]
+    paper2 = dict(build.sections(stems)[1][2])
+    assert (
+        list(paper2) == ["Figures", "Appendix figures"]
+        and paper2["Figures"][1] == "arbitration_fig02_network"
+    )
+
+
+def _marks(order, gallery=None, top="300"):
+    """Fake per-page marks of a book whose pages link to each other in ``order``."""
+    pages = ["index.html", *[f"figures/{s}.html" for s in order]]
+    marks = {p: {"next": "", "first-image-top": top} for p in pages}
+    for here, there in zip(pages, pages[1:]):
+        marks[here]["next"] = posixpath.relpath(there, posixpath.dirname(here) or ".")
+    marks["index.html"]["gallery"] = str(len(order) if gallery is None else gallery)
+    for name, package in book_check.public_modules().items():
+        marks[f"api/{name}.html"] = {"api-entries": "0" if package else "3"}
+    return marks
+
+
+def test_book_check_sees_order_gallery_top_figure_and_api():
+    order = [
+        "fatigue_learning_fig01_subbands",
+        "fatigue_learning_app01_demonstrations",
+        "arbitration_fig01_task",
+    ]
+    assert book_check.check_book(_marks(order)) == []
+    swapped = book_check.check_book(_marks([order[1], order[0], order[2]]))
+    assert len(swapped) == 1 and "reading order" in swapped[0]
+    assert "gallery shows 2" in book_check.check_book(_marks(order, gallery=2))[0]
+    assert "not at the top" in book_check.check_book(_marks(order, top="2400"))[0]
+    marks = _marks(order)
+    del marks["api/repro.runner.html"]
+    marks["api/repro.align.html"]["api-entries"] = "0"
+    assert sorted(book_check.check_book(marks)) == [
+        "API reference: api/repro.align.html documents nothing",
+        "API reference: no page for repro.runner",
+    ]
+
+
+@pytest.mark.skipif(book_check.browser() is None, reason="needs Chromium (apt-get install -y chromium)")
+def test_book_check_sees_a_clipped_table(tmp_path):
+    shutil.copy(ROOT / "docs" / "_static" / "book_check.js", tmp_path)
+    row = "<tr>" + "<td>a_rather_long_unbreakable_cell_value_here</td>" * 12 + "</tr>"
+    page = (
+        '<html><head><script src="book_check.js"></script></head><body><article style="width: 600px">'
+        '<div style="overflow-x: {}"><table>{}</table></div></article></body></html>'
+    )
+    (tmp_path / "clipped.html").write_text(page.format("visible", row))
+    (tmp_path / "scrolls.html").write_text(page.format("auto", row))
+    chrome = book_check.browser()
+    assert "cut off" in book_check.check_page(chrome, tmp_path / "clipped.html")[0]
+    assert book_check.check_page(chrome, tmp_path / "scrolls.html") == []
