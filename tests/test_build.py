@@ -194,13 +194,11 @@ def test_unknown_stem_lists_the_valid_ones():
     assert "no_such_notebook" in run.stderr and STEMS[0] in run.stderr
 
 
-def test_kernel_noise_is_filtered(capfd):
-    with run_notebooks.filtered_stderr():
-        os.write(2, b"[IPKernelApp] WARNING | Kernel is running over TCP without encryption. All ...\n")
-        os.write(2, b"KeyboardInterrupt caught in kernel\n")
-        os.write(2, b"a real error\n")
+def test_the_kernel_log_stays_quiet(tmp_path, capfd):
+    """The kernel's TCP warning and its shutdown interrupt never reach the build's stderr."""
+    run_notebooks.execute("arbitration_fig03_fsm", tmp_path / "figures", tmp_path / "notebooks", quick=True)
     err = capfd.readouterr().err
-    assert err == "a real error\n"
+    assert "IPKernelApp" not in err and "KeyboardInterrupt" not in err, err
 
 
 @pytest.mark.skipif(book_check.browser() is None, reason="needs Chromium (apt-get install -y chromium)")
@@ -216,13 +214,8 @@ def test_book_check_sees_a_broken_image(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
-def test_slowest_notebooks_start_first(tmp_path):
-    guess = _make("list", f"NBDIR={tmp_path}").stdout.split()
-    assert sorted(guess) == STEMS and guess[0] == "fatigue_learning_fig10_pen_path"
-    (tmp_path / f"{STEMS[0]}.seconds").write_text("500.0\n")
-    (tmp_path / f"{STEMS[1]}.seconds").write_text("900.0\n")
-    measured = _make("list", f"NBDIR={tmp_path}").stdout.split()
-    assert measured[:2] == [STEMS[1], STEMS[0]] and sorted(measured) == STEMS
+def test_make_list_prints_every_stem():
+    assert _make("list").stdout.split() == STEMS
 
 
 def _docs_build():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import os
 import sys
 import textwrap
 import warnings
@@ -188,3 +189,30 @@ def test_sweep_on_a_local_dask_cluster_equals_serial():
         with distributed.Client(cluster):
             on_dask = runner.sweep(noisy_mean, GRID, backend="dask", progress=False)
     assert _means(on_dask) == _means(serial)
+
+
+def _slow_square(x):
+    """Sleeps so that two processes ask for the entry at the same time; counts its calls in a file."""
+    import time
+
+    with open(os.environ["REPRO_TEST_CALLS"], "a") as fh:
+        fh.write("call\n")
+    time.sleep(1.5)
+    return x * x
+
+
+def test_concurrent_callers_compute_an_entry_once(tmp_path, monkeypatch):
+    import multiprocessing
+
+    calls = tmp_path / "calls.txt"
+    monkeypatch.setenv("REPRO_TEST_CALLS", str(calls))
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(2) as pool:
+        results = pool.starmap(_cached_in_child, [(str(tmp_path / "cache"), 7)] * 2)
+    assert results == [49, 49]
+    assert calls.read_text().count("call") == 1  # the second caller waited and read the entry
+    assert (tmp_path / "cache" / "locks").is_dir()
+
+
+def _cached_in_child(location, x):
+    return runner.cached(_slow_square, x, location=location)

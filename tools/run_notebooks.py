@@ -12,12 +12,8 @@ from __future__ import annotations
 
 import argparse
 import logging
-import os
-import re
 import sys
-import threading
 import time
-from contextlib import contextmanager
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -25,12 +21,11 @@ NOTEBOOKS = ROOT / "notebooks"
 #: Longest a single cell may run (s); the longest today is the 20-seed sweep of paper 1's Fig. 10.
 CELL_TIMEOUT_S = 1800
 
-# Lines the kernel process writes to our stderr that carry no information for this use: the kernel
-# runs on localhost for one notebook and is shut down by us.
-NOISE = (
-    re.compile(r"TCP.*(encrypt|CurveZMQ)|(encrypt|CurveZMQ).*TCP", re.IGNORECASE),
-    re.compile(r"KeyboardInterrupt caught in kernel"),
-)
+# The kernel's own log carries nothing for a one-notebook run: a warning that it listens on TCP
+# without encryption (on localhost, for one notebook, shut down by us) and, at every shutdown, the
+# interrupt jupyter_client sends first ("KeyboardInterrupt caught in kernel").  Its logging level
+# silences both; a cell's error comes back as an output and fails the run either way.
+KERNEL_ARGS = ["--IPKernelApp.log_level=CRITICAL"]
 
 
 def notebook_stems() -> list[str]:
@@ -61,41 +56,6 @@ def parse_parameter(text: str) -> tuple[str, object]:
     return key, parsed
 
 
-def _pump(read_fd: int, write_fd: int) -> None:
-    """Copy lines from ``read_fd`` to ``write_fd`` as they come, dropping the NOISE lines."""
-    with os.fdopen(read_fd, "rb", buffering=0) as source:
-        pending = b""
-        while chunk := source.read(65536):
-            pending += chunk
-            *lines, pending = pending.split(b"\n")
-            for line in lines:
-                if not any(p.search(line.decode("utf-8", "replace")) for p in NOISE):
-                    os.write(write_fd, line + b"\n")
-        if pending:
-            os.write(write_fd, pending)
-
-
-@contextmanager
-def filtered_stderr():
-    """Route fd 2 (ours and the kernel subprocess's) through a filter: live, minus the NOISE lines."""
-    sys.stderr.flush()
-    saved = os.dup(2)
-    read_fd, write_fd = os.pipe()
-    pump = threading.Thread(target=_pump, args=(read_fd, saved), daemon=True)
-    pump.start()
-    os.dup2(write_fd, 2)
-    os.close(write_fd)
-    try:
-        yield
-    finally:
-        sys.stderr.flush()
-        os.dup2(saved, 2)  # closes our last copy of the pipe's write end: the pump sees EOF
-        # a process still holding the pipe (an orphaned kernel) must not hang us
-        pump.join(timeout=5)
-        if not pump.is_alive():
-            os.close(saved)
-
-
 def execute(
     stem: str,
     output_dir: Path,
@@ -121,22 +81,22 @@ def execute(
         # (jupyter/nbclient#312); the explorer then only saves its figure at the defaults.
         params["interactive"] = False
     params.update(extra or {})
-    with filtered_stderr():
-        pm.execute_notebook(
-            str(source),
-            str(target),
-            parameters=params,
-            kernel_name=kernel_name(),
-            # No cwd: notebooks resolve their folders from the package (repro.paths), so the
-            # build runs them from wherever make runs, as a user's papermill call would.
-            progress_bar=False,
-            # Written once at the end (also when a cell fails), not after every cell: each write
-            # validates and serialises the whole notebook, about 0.5 s of CPU per notebook.
-            request_save_on_cell_execute=False,
-            # A cell that never ends fails the run instead of blocking the build for ever.
-            execution_timeout=CELL_TIMEOUT_S,
-            log_output=log_output,
-        )
+    pm.execute_notebook(
+        str(source),
+        str(target),
+        parameters=params,
+        kernel_name=kernel_name(),
+        # No cwd: notebooks resolve their folders from the package (repro.paths), so the
+        # build runs them from wherever make runs, as a user's papermill call would.
+        progress_bar=False,
+        # Written once at the end (also when a cell fails), not after every cell: each write
+        # validates and serialises the whole notebook, about 0.5 s of CPU per notebook.
+        request_save_on_cell_execute=False,
+        # A cell that never ends fails the run instead of blocking the build for ever.
+        execution_timeout=CELL_TIMEOUT_S,
+        log_output=log_output,
+        extra_arguments=KERNEL_ARGS,
+    )
     return target
 
 
@@ -191,8 +151,6 @@ def main(argv=None) -> int:
                 log_output=args.log_output,
             )
             status = "ok"
-            # the Makefile starts the slowest notebooks first under -j (one file per stem: no races)
-            (args.build_dir / f"{stem}.seconds").write_text(f"{time.perf_counter() - t0:.1f}\n")
         except Exception as exc:  # report every notebook, then fail
             failed.append(stem)
             status = f"FAILED: {type(exc).__name__}: {str(exc).splitlines()[-1] if str(exc) else ''}"

@@ -12,6 +12,12 @@ other file does not.  Code reached only through ``importlib`` is not seen: pass 
 Every stored result has a SHA-256 of its pickle beside it; an entry whose file does not match (cut
 short, overwritten, or written by a process that died) is recomputed with a warning, never used.
 
+An entry is computed under an exclusive lock on a file beside the cache (``fcntl.flock``): two
+processes that ask for the same missing entry at once (``make -j2 figures`` running two notebooks
+that draw the same closed-loop run, or paper 1's session learning) compute it once; the second
+waits, then reads what the first stored.  The lock is released when its holder ends, however it
+ends, so a killed build leaves nothing to clean up.
+
 ``sweep(fn, grid)`` runs ``fn(**point)`` for every point of the grid through joblib: ``loky``
 processes on one machine, ``$REPRO_JOBS`` of them (all cores if unset); the results come back in
 grid order.  The backend is joblib's: ``sweep(..., backend="dask")`` with a
@@ -180,29 +186,56 @@ def _intact(entry: Path) -> bool:
     return digest.read_text().strip() == _file_sha256(output)
 
 
+@contextlib.contextmanager
+def _locked(mf, entry: Path):
+    """Hold an exclusive lock for one cache entry (blocks while another process holds it); the lock
+    files live in ``locks/`` of the cache folder, beside joblib's own tree."""
+    try:
+        import fcntl  # noqa: PLC0415 (POSIX only; elsewhere entries are computed unlocked)
+    except ImportError:
+        yield
+        return
+    locks = Path(mf.store_backend.location).parent / "locks"
+    locks.mkdir(parents=True, exist_ok=True)
+    with open(locks / f"{entry.name}.lock", "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def _read(mf, key: tuple, entry: Path) -> Any:
+    with _load_failures_as_warnings():
+        value = mf(*key)  # joblib recomputes and stores if the pickle fails to load
+    if not _intact(entry):
+        (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
+    return value
+
+
 def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), location=None, **kwargs) -> Any:
     """``fn(*args, **kwargs)``, computed once per (arguments, library source) and kept on disk.
 
     ``fn``: a module-level function (or a class, e.g. a dataclass constructor) whose result pickles;
     ``args``/``kwargs``: its configuration and seed (hashed by joblib, so arrays and dataclasses are
     fine); ``sources``: extra files whose content is part of the key; ``location``: the cache folder
-    (default :func:`cache_dir`).  A corrupt or partial entry is recomputed (with a warning).
+    (default :func:`cache_dir`).  A corrupt or partial entry is recomputed (with a warning); a
+    missing one is computed under a lock, so concurrent callers compute it once.
     """
     mf = memory(location).cache(_call)
     key = (_target(fn), source_hash(fn, sources), tuple(args), dict(kwargs))
     entry = _entry(mf, key)
-    if mf.check_call_in_cache(*key):
-        if _intact(entry):
-            with _load_failures_as_warnings():
-                value = mf(*key)  # joblib recomputes and stores if the pickle fails to load
-            if not _intact(entry):
-                (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
-            return value
-        warnings.warn(
-            f"cache entry {entry} is corrupt or incomplete; recomputing", RuntimeWarning, stacklevel=2
-        )
-    value, _ = mf.call(*key)
-    (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
+    if mf.check_call_in_cache(*key) and _intact(entry):
+        return _read(mf, key, entry)
+    with _locked(mf, entry):
+        if mf.check_call_in_cache(*key):
+            if _intact(entry):  # another process stored it while we waited
+                return _read(mf, key, entry)
+            warnings.warn(
+                f"cache entry {entry} is corrupt or incomplete; recomputing", RuntimeWarning, stacklevel=2
+            )
+        value, _ = mf.call(*key)
+        (entry / _DIGEST).write_text(_file_sha256(entry / "output.pkl"))
     return value
 
 
