@@ -190,7 +190,6 @@ class Case:
     kinds: dict
     check: Callable | None = None
     names: dict = dataclasses.field(default_factory=dict)  # argument -> words its errors may use
-    xfail: dict = dataclasses.field(default_factory=dict)  # argument -> reason (another helper's file)
 
     def __str__(self):
         return self.name
@@ -668,24 +667,7 @@ def _fsm_io_cases():
 CASES = _signal_cases() + _human_cases() + _learning_cases() + _fsm_io_cases()
 PAIRS = [(case, arg) for case in CASES for arg in case.kinds]
 
-_RAGGED = "np.ndim() on a ragged list raises numpy's message before the shared check names the argument"
-_NYQUIST = "the Nyquist error names fs only: pass above_name= to check_sampling_rate"
-
-#: Defects the contract finds in files other helpers are refactoring now: (case, argument) -> reason.
-KNOWN: dict = {
-    # (function, argument) -> why the contract does not hold yet; every case holds today.
-}
-
-
-def _param(case, arg):
-    marks = []
-    reason = KNOWN.get((case.name, arg))
-    if reason:
-        marks.append(pytest.mark.xfail(reason=reason, strict=False))
-    return pytest.param(case, arg, id=f"{case.name}-{arg}", marks=marks)
-
-
-@pytest.mark.parametrize(("case", "arg"), [_param(c, a) for c, a in PAIRS])
+@pytest.mark.parametrize(("case", "arg"), [pytest.param(c, a, id=f"{c.name}-{a}") for c, a in PAIRS])
 @given(data=st.data())
 def test_contract(case, arg, data):
     value = data.draw(bad(case.kinds[arg], case.kwargs.get(arg, 1.0)), label=arg)

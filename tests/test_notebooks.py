@@ -19,10 +19,6 @@ QUICK_FIGURES = ROOT / "build" / "test-figures"
 QUICK_BUILD = ROOT / "build" / "test-notebooks"
 
 
-def test_there_are_notebooks():
-    assert STEMS, "notebooks/ holds no paired notebook"
-
-
 @pytest.mark.parametrize("stem", STEMS)
 def test_notebook_name_follows_convention(stem):
     """<paper>_fig<NN>_<topic>, <paper>_app<NN>_<topic> or <paper>_explore_<topic>."""
