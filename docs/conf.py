@@ -35,7 +35,7 @@ html_theme_options = {
     "footer_end": [],
 }
 # pages outside a paper have no section to navigate: the whole width for their text and tables
-html_sidebars = {page: [] for page in ("index", "claims", "status", "building", "command_line")}
+html_sidebars = {page: [] for page in ("index", "claims", "status", "building", "command_line", "developing")}
 html_static_path = ["_static"]
 # A marker for tools/book_check.py: what the browser found once the page had loaded.
 html_js_files = ["book_check.js"]
