@@ -21,9 +21,13 @@ NBDIR  ?= $(BUILD)/notebooks
 # Notebook stems come from the jupytext sources (a leading underscore marks a private helper file);
 # what every figure depends on: the library and the shipped data (not `make data`'s cache).
 STEMS    := $(sort $(filter-out _%,$(basename $(notdir $(wildcard notebooks/*.py)))))
+# Under -j2 the three longest notebooks start first, so the build does not end on one of them alone
+# (any order gives the same figures).
+FIRST    := fatigue_learning_fig10_pen_path arbitration_app08_fatigue_adaptation arbitration_app02_fatigue_long
+ORDERED  := $(filter $(STEMS),$(FIRST)) $(filter-out $(FIRST),$(STEMS))
 LIB_SRC  := $(shell find src/repro -name '*.py' -not -path '*/__pycache__/*')
 DATA_SRC := $(shell find data -type f -not -path 'data/synthetic/*' 2>/dev/null)
-FIGURES  := $(foreach ext,png csv pdf,$(STEMS:%=$(FIGDIR)/%.$(ext)))
+FIGURES  := $(foreach ext,png csv pdf,$(ORDERED:%=$(FIGDIR)/%.$(ext)))
 MANIFEST := figures/MANIFEST.sha256
 
 .PHONY: help setup data list figures figure-files manifest verify book book-check test lint bench \

@@ -19,7 +19,7 @@ from repro._checks import as_int, as_positive_float, as_unit_interval
 __all__ = ["check_parameters", "RULES", "CHOICES"]
 
 #: Allowed values of the parameters that name a choice.  Written out rather than imported, so that
-#: importing this module stays cheap for every notebook; tests/test_notebook_parameters.py checks
+#: importing this module stays cheap for every notebook; tests/test_notebook.py checks
 #: them against the library's constants (SCHEMES, BAND_INDEX, PAPER_JOINT_NAMES).
 CHOICES = {
     "data_source": ("real", "synthetic"),

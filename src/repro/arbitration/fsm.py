@@ -23,7 +23,7 @@ from when the dwell is counted; we count it from the *start* of a transition (no
 so with the paper's 5 s dwell and 5 s transition a new transition can begin as soon as the
 previous one has completed.
 
-Where we differ from the paper (tested in tests/test_arbitration.py):
+Where we differ from the paper (tested in tests/test_arbitration_fsm.py):
 
 * Eq. (1) read literally feeds the output a(t) back into E(t) (Eq. 2); since a(t) starts at a_0,
   E stays near -(a_t - a_0)/0.04 and a never leaves a_0 (a 0.1 -> 0.9 step is still 0.1000000017

@@ -13,7 +13,7 @@ KUKA gives 23.9 kg in all) and the inertia of a solid cylinder, plus a reflected
 (armature, 0.1 / 0.05 / 0.02 kg m^2 for the base / middle / wrist joints) that URDF cannot express
 otherwise: without it joint 7 (link and tool about 1e-3 kg m^2) diverges under the 200 Hz
 zero-order-hold rotational damping.  The dynamics are therefore approximate; the kinematics are
-exact (tested via forward kinematics in tests/test_iiwa.py).
+exact (tested via forward kinematics in tests/test_sim_iiwa.py).
 
 A tool (cylinder + spherical tip, 0.3 kg, 0.10 m) is fixed to the flange; its tip is the tool centre
 point (TCP) that touches the surface.  The surface is a static box whose top is at
@@ -279,7 +279,7 @@ class IiwaScene(OwnsClient):
         self.tool_link = p.getNumJoints(self.robot, physicsClientId=c) - 1
         self.joints = list(range(self.n_joints))
         # calculateJacobian's local position is measured from the link frame here (pybullet 3.2.7;
-        # its documentation says the centre of mass; tests/test_iiwa.py checks against finite
+        # its documentation says the centre of mass; tests/test_sim_iiwa.py checks against finite
         # differences of the forward kinematics).
         self._tcp_local = [0.0, 0.0, description.tool_length]
         self._zeros = [0.0] * self.n_joints
