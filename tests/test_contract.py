@@ -667,6 +667,7 @@ def _fsm_io_cases():
 CASES = _signal_cases() + _human_cases() + _learning_cases() + _fsm_io_cases()
 PAIRS = [(case, arg) for case in CASES for arg in case.kinds]
 
+
 @pytest.mark.parametrize(("case", "arg"), [pytest.param(c, a, id=f"{c.name}-{a}") for c, a in PAIRS])
 @given(data=st.data())
 def test_contract(case, arg, data):
