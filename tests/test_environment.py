@@ -84,10 +84,13 @@ def test_bad_environment_file_is_rejected(tmp_path):
 
 def test_docs_group_is_pinned_and_not_set_up():
     spec = env.load()
-    assert {"sphinx", "myst-nb"} <= set(spec["packages"]["docs"])
+    assert {"sphinx", "myst-nb", "pydata-sphinx-theme", "numpydoc"} <= set(spec["packages"]["docs"])
     assert "docs" not in SETUP_GROUPS, "make setup must not install the docs group (make book does)"
     makefile = (ROOT / "Makefile").read_text()
-    assert "requirements runtime test bench >" in makefile and "requirements docs >" in makefile
+    assert "requirements runtime test bench >" in makefile
+    # an optional group is installed by its own stamp: `make book` the docs group, `make lab` JupyterLab
+    assert "requirements $* >" in makefile and "book: $(VENV)/.docs-stamp" in makefile
+    assert "lab: $(VENV)/.interactive-stamp" in makefile
 
 
 def test_test_group_pins_the_dask_cluster():
