@@ -7,7 +7,7 @@ streaming fatigue chain (Eqs. 10-12) and the FSM (Eqs. 1-2).  The robot's force 
 exactly its share, ``a * desired_force_n``, so the load cell reads the person's push plus that
 share.  In the full loop the impedance law holds the share to a few 1e-6 relative in steady
 states (the ``consistency`` rows of the figures) and the person tracks the total, so the FSM, the
-activation and the fatigue see nearly the same inputs; :func:`tests.test_ideal_loop` holds the
+activation and the fatigue see nearly the same inputs; tests/test_experiments_ideal_loop.py holds the
 loop starts and peaks of the two to stated tolerances on Fig. 11's run.
 
 Why it exists: one 360 s run costs about 1.5 s here against about 12 s with the physics, which
