@@ -216,3 +216,25 @@ def test_concurrent_callers_compute_an_entry_once(tmp_path, monkeypatch):
 
 def _cached_in_child(location, x):
     return runner.cached(_slow_square, x, location=location)
+
+
+def test_code_hash_ignores_comments_and_docstrings(tmp_path, monkeypatch):
+    import importlib
+    import sys
+
+    from repro.runner import code_hash
+
+    pkg = tmp_path / "repro_hash_probe"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    mod = pkg / "m.py"
+    mod.write_text('"""doc"""\n\ndef f(x):\n    """one"""\n    return x + 1  # comment\n')
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import repro_hash_probe.m as m
+
+    first = code_hash(m.f)
+    mod.write_text('"""other doc"""\n\ndef f(x):\n    """two"""\n    # why\n    return x + 1\n')
+    assert code_hash(importlib.reload(m).f) == first
+    mod.write_text('"""doc"""\n\ndef f(x):\n    return x + 2\n')
+    assert code_hash(importlib.reload(m).f) != first
+    sys.modules.pop("repro_hash_probe.m", None)

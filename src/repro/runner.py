@@ -51,6 +51,7 @@ __all__ = [
     "memory",
     "source_files",
     "source_hash",
+    "code_hash",
     "cached",
     "is_cached",
     "resolve_jobs",
@@ -137,6 +138,38 @@ def source_hash(fn: Callable, sources: Iterable[str | os.PathLike] = ()) -> str:
     for path in sorted({*source_files(fn), *(Path(s).resolve() for s in sources)}):
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def _without_docstrings(tree: ast.AST) -> ast.AST:
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if (
+            isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+            and body
+            and isinstance(body[0], ast.Expr)
+            and isinstance(getattr(body[0], "value", None), ast.Constant)
+            and isinstance(body[0].value.value, str)
+        ):
+            node.body = body[1:] or [ast.Pass()]
+    return tree
+
+
+def code_hash(fn: Callable, *, skip: Iterable[str] = ()) -> str:
+    """SHA-256 of the *code* of :func:`source_files` of ``fn``: each module's syntax tree without its
+    comments and docstrings, so that a stored result is stale only when what computes it changed.
+
+    ``skip`` : file names under ``src/repro/`` itself to leave out (e.g. ``"runner.py"``: modules that
+    schedule or cache calls and compute nothing).
+    """
+    skip = set(skip)
+    digest = hashlib.sha256()
+    for path in sorted(source_files(fn)):
+        if path.parent.name == "repro" and path.name in skip:
+            continue
+        tree = _without_docstrings(ast.parse(path.read_text(encoding="utf-8")))
+        digest.update(path.name.encode())
+        digest.update(ast.dump(tree, annotate_fields=False).encode())
     return digest.hexdigest()
 
 

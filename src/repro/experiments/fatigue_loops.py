@@ -255,10 +255,11 @@ def noise_free_grid(
 
 
 def code_hash() -> str:
-    """SHA-256 of the library code that runs a swept loop (:func:`run_ideal_loop` and its imports)."""
-    from repro.runner import source_hash  # noqa: PLC0415
+    """SHA-256 of the code that runs a swept loop (:func:`run_ideal_loop` and its imports, comments and
+    docstrings left out: :func:`repro.runner.code_hash`)."""
+    from repro.runner import code_hash as runner_code_hash  # noqa: PLC0415
 
-    return source_hash(run_ideal_loop)
+    return runner_code_hash(run_ideal_loop, skip=("runner.py", "paths.py"))
 
 
 _FILES = {"loops": "fig11_loops.csv", "noise_free": "fig11_noise_free.csv", "rest": "fig10_rest.csv"}

@@ -26,7 +26,6 @@ medians and the share of seeds below 1.
 
 from __future__ import annotations
 
-import hashlib
 import inspect
 import json
 from functools import lru_cache
@@ -38,7 +37,8 @@ import pandas as pd
 from repro._checks import as_int, as_positive_float
 from repro.experiments.selection import select_trials
 from repro.learning import aligned_rmse, learn_trajectory
-from repro.runner import source_files, sweep
+from repro.runner import code_hash as runner_code_hash
+from repro.runner import sweep
 from repro.sim.baxter import Baxter
 from repro.synthetic.demonstrations import Demonstrations, make_demonstrations
 from repro.synthetic.session import make_session
@@ -344,15 +344,9 @@ _NOT_COMPUTING = ("runner.py", "paths.py")
 
 
 def code_hash() -> str:
-    """SHA-256 of the library code that computes a grid point (:func:`weighting_point` and its imports,
-    without :data:`_NOT_COMPUTING`)."""
-    digest = hashlib.sha256()
-    for path in sorted(source_files(weighting_point)):
-        if path.parent.name == "repro" and path.name in _NOT_COMPUTING:
-            continue
-        digest.update(path.name.encode())
-        digest.update(path.read_bytes())
-    return digest.hexdigest()
+    """SHA-256 of the code that computes a grid point (:func:`weighting_point` and its imports, their
+    comments and docstrings and :data:`_NOT_COMPUTING` left out; :func:`repro.runner.code_hash`)."""
+    return runner_code_hash(weighting_point, skip=_NOT_COMPUTING)
 
 
 def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) -> Path:
