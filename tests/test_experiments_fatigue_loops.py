@@ -70,7 +70,9 @@ def test_sentences_state_the_grids_numbers(stored):
     regions, rest = fl.loop_regions(tables["loops"]), fl.rest_summary(tables["rest"])
     text = " ".join(fl.loop_sentences(regions, tables["noise_free"], rest))
     unchanging = regions[np.isclose(regions.effort_adaptation, 1.0)].share_matching.max()
-    assert f"at most {unchanging:.0%} of" in text
+    assert (
+        f"none of {int(regions.seeds.min())} seeds" if unchanging == 0 else f"at most {unchanging:.0%} of"
+    ) in text
     holds = regions[regions.share_matching >= fl.REGION_SHARE]
     assert f"in {len(holds)} of {len(regions)} cells" in text
     for r in rest.itertuples():

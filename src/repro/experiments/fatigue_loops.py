@@ -431,8 +431,9 @@ def loop_sentences(regions: pd.DataFrame, noise_free: pd.DataFrame, rest: pd.Dat
     return [
         "For a time-invariant person every loop from f = 0.3 on is the same loop (the structural result,"
         " tested without noise), so the paper's account of Fig. 11 (two loops reaching the maximum state,"
-        f" then intermediate ones) needs a change over time: the unchanging person matches it on at most"
-        f" {unchanging:.0%} of {seeds} seeds at each A_th swept.",
+        " then intermediate ones) needs a change over time: the unchanging person matches it on "
+        + (f"none of {seeds} seeds" if unchanging == 0 else f"at most {unchanging:.0%} of {seeds} seeds")
+        + " at each A_th swept.",
         f"With the effort scaled after each rest, the account holds on at least {REGION_SHARE:.0%} of {seeds}"
         f" seeds in {len(holds)} of {len(regions)} cells of A_th x effort factor"
         + (f" ({cells})" if len(holds) else "")
