@@ -167,12 +167,10 @@ def _panel_facts(data: pd.DataFrame, rate_hz: float) -> dict:
 
 
 def pre_experiment_claims(data: pd.DataFrame, *, rate_hz: float = 200.0, ramp_s: float = 50.0) -> list[Claim]:
-    """Fig. 6's statements on :func:`repro.arbitration.pre_experiment`'s runs (all ``consistency``).
-
-    Rows: the levels visited (Fig. 3's five), the dwell between transitions and the transition
-    time (5 s each, Sec. II-A), the ramp of the swept metric (0 -> 1 in ``ramp_s``, Sec. III-A),
-    the shortest maximum-assistance stretch while f falls (left column, Discussion D), the
-    single-metric levels of the last row (Discussion C) and (0,0)'s conservative behaviour.
+    """Fig. 6's statements on :func:`repro.arbitration.pre_experiment`'s runs (all ``consistency``):
+    the levels visited (Fig. 3's five), the dwell (:func:`dwell_probe`) and transition time (5 s,
+    Sec. II-A), the swept ramp (0 -> 1 in ``ramp_s``, Sec. III-A), the shortest stretch at 0.9 while
+    f falls (Discussion D), the last row's single-metric levels (Discussion C), (0,0)'s conservatism.
     """
     need = {"panel", "row", "column", "t", "f", "a", "level"}
     if not isinstance(data, pd.DataFrame) or not need <= set(data.columns):
