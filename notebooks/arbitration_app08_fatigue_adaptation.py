@@ -128,7 +128,7 @@ plot_rest_vs_rate(fig.add_subplot(grid[0, 2]), grids["rest"], rest)
 for k, (label, res) in enumerate(results.items()):
     ax = fig.add_subplot(grid[1, k])
     plot_metrics(ax, res)
-    ax.set_title(label, fontsize=8)
+    ax.set_title(label, fontsize=7)
     ax.set_xlabel("time (s)")
 loops = loops_frame(results)
 plot_loop_entries(fig.add_subplot(grid[2, :]), loops)

@@ -43,13 +43,9 @@ def claims_markdown(table) -> str:
 
 def write_readme_section(readme: Path, table) -> bool:
     """Replace the text between the claims markers of ``readme``; False if it has no markers."""
-    text = readme.read_text(encoding="utf-8")
-    if START not in text or END not in text:
-        return False
-    head, rest = text.split(START, 1)
-    _, tail = rest.split(END, 1)
-    readme.write_text(f"{head}{START}\n{claims_markdown(table)}\n{END}{tail}", encoding="utf-8")
-    return True
+    from repro.experiments.findings import replace_section
+
+    return replace_section(readme, START, END, claims_markdown(table))
 
 
 def main(argv=None) -> int:

@@ -17,7 +17,15 @@ from repro import paths
 from repro.experiments.fatigue_loops import load_loops, loop_regions, loop_sentences, rest_summary
 from repro.experiments.weighting_report import stored_grid, weighting_facts, weighting_sentences
 
-__all__ = ["START", "END", "claim_value", "kind_counts", "findings_markdown", "write_findings"]
+__all__ = [
+    "START",
+    "END",
+    "claim_value",
+    "kind_counts",
+    "findings_markdown",
+    "replace_section",
+    "write_findings",
+]
 
 START, END = "<!-- findings:start -->", "<!-- findings:end -->"
 
@@ -109,10 +117,17 @@ def write_findings(readme: Path | None = None, table: pd.DataFrame | None = None
     readme = paths.ROOT / "README.md" if readme is None else Path(readme)
     if table is None:
         table = pd.read_csv(paths.FIGURES / "claims.csv", keep_default_na=False)
-    text = readme.read_text(encoding="utf-8")
-    if START not in text or END not in text:
+    return replace_section(readme, START, END, findings_markdown(table))
+
+
+def replace_section(path: Path, start: str, end: str, body: str) -> bool:
+    """Replace the text of ``path`` between the markers ``start`` and ``end`` with ``body``; False
+    (nothing written) when the file lacks a marker."""
+    path = Path(path)
+    text = path.read_text(encoding="utf-8")
+    if start not in text or end not in text:
         return False
-    head, rest = text.split(START, 1)
-    _, tail = rest.split(END, 1)
-    readme.write_text(f"{head}{START}\n{findings_markdown(table)}\n{END}{tail}", encoding="utf-8")
+    head, rest = text.split(start, 1)
+    _, tail = rest.split(end, 1)
+    path.write_text(f"{head}{start}\n{body}\n{end}{tail}", encoding="utf-8")
     return True

@@ -102,8 +102,7 @@ def fsm_claims(rate_hz: float = 200.0) -> list[Claim]:
 
 
 def _transitions(a: np.ndarray, level: np.ndarray, rate_hz: float) -> pd.DataFrame:
-    """Each change of the target level: start (s), the next change's start (s) and how long a took
-    to reach the new level (s)."""
+    """Each change of the target level: its start (s) and how long a took to reach the new level (s)."""
     starts = np.flatnonzero(np.diff(level) != 0) + 1
     rows = []
     for k, i in enumerate(starts):
@@ -112,11 +111,10 @@ def _transitions(a: np.ndarray, level: np.ndarray, rate_hz: float) -> pd.DataFra
         rows.append(
             dict(
                 start_s=i / rate_hz,
-                next_s=(end / rate_hz) if k + 1 < len(starts) else np.nan,
                 reach_s=(reached[0] + 1) / rate_hz if reached.size else np.nan,
             )
         )
-    return pd.DataFrame(rows, columns=["start_s", "next_s", "reach_s"])
+    return pd.DataFrame(rows, columns=["start_s", "reach_s"])
 
 
 def dwell_probe(rate_hz: float = 200.0, duration_s: float = 60.0) -> float:

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from repro import paths
-from repro._checks import as_int, as_positive_float
+from repro._checks import as_int, as_positive_float, check_count
 from repro.emg import aie_aif
 
 __all__ = ["STORED", "time_feature_chain", "store_timing", "load_timing", "realtime_claim"]
@@ -33,8 +33,7 @@ def time_feature_chain(
     fs = as_positive_float(fs, "fs")
     channels, repeats = as_int(channels, "channels", minimum=1), as_int(repeats, "repeats", minimum=1)
     n = int(round(seconds * fs))
-    if n * channels > 10**8:
-        raise ValueError(f"seconds={seconds:g} at fs={fs:g} Hz x {channels} channels is too long to time")
+    check_count(n * channels, f"seconds={seconds:g} at fs={fs:g} Hz x channels={channels}")
     x = np.random.default_rng(0).standard_normal((n, channels)) * 25.0
     best = float("inf")
     for _ in range(repeats):

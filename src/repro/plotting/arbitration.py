@@ -307,16 +307,10 @@ def plot_loop_regions(ax, regions: pd.DataFrame, *, value: str = "share_matching
     )
     ax.set_xticks(range(grid.shape[1]), [f"{v:g}" for v in grid.columns])
     ax.set_yticks(range(grid.shape[0]), [f"{v:g}" for v in grid.index])
+    dense = grid.shape[1] > 6  # a fine grid: label only the cells that are not 0, or the labels overlap
     for (i, j), v in np.ndenumerate(grid.to_numpy(dtype=float)):
-        ax.text(
-            j,
-            i,
-            f"{v:.2f}" if np.isfinite(v) else "",
-            ha="center",
-            va="center",
-            fontsize=7,
-            color="k" if v > 0.5 else "w",
-        )
+        if np.isfinite(v) and not (dense and v == 0):
+            ax.text(j, i, f"{v:.2f}", ha="center", va="center", fontsize=7, color="k" if v > 0.5 else "w")
     ax.set(xlabel="activation threshold A_th", ylabel="effort factor per rest", title=title)
     ax.figure.colorbar(image, ax=ax, shrink=0.8)
 
