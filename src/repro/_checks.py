@@ -11,17 +11,7 @@ import numbers
 
 import numpy as np
 
-#: Largest magnitude accepted in an array of inputs.  No quantity of this library (mV, counts, N,
-#: m, rad, s, weights) comes near it, and beyond it squares overflow (energy operator, covariances,
-#: DTW costs): such values are a units or parsing mistake, refused here instead of becoming inf.
-MAX_MAGNITUDE = 1e150
-
-#: Highest sampling or loop rate accepted, Hz: far above any EMG amplifier, camera or control loop;
-#: beyond it sample counts of a few seconds no longer fit in memory.
-MAX_RATE_HZ = 1e6
-
-#: Lowest rate accepted, Hz (one sample in 11.6 days): below it durations n / fs overflow.
-MIN_RATE_HZ = 1e-6
+from repro.limits import MAX_MAGNITUDE, MAX_RATE_HZ, MAX_SAMPLES, MIN_RATE_HZ
 
 
 def _numeric_array(x, name: str) -> np.ndarray:
@@ -193,6 +183,8 @@ def check_vector(values, n: int, name: str) -> list:
 def _check_vector_slow(values, n: int, name: str) -> list:
     if isinstance(values, (str, bytes)) or values is None:
         raise TypeError(f"{name} must be a sequence of {n} numbers, got {type(values).__name__}")
+    if any(isinstance(v, (complex, np.complexfloating)) for v in np.ravel(np.asarray(values, dtype=object))):
+        raise TypeError(f"{name} must hold real numbers, got complex values")
     if isinstance(values, np.ndarray) and values.ndim != 1:
         raise ValueError(f"{name} must be a flat vector of {n} numbers, got shape {values.shape}")
     try:
@@ -268,12 +260,6 @@ def check_max_abs(arr: np.ndarray, name: str, limit: float) -> np.ndarray:
             "the filters' state would overflow"
         )
     return arr
-
-
-#: Most samples (or integration sub-steps) one call may generate: 2e6 float64 values are 16 MB per
-#: array and about a second of a Python-level loop (an FSM or DMP step).  Beyond it a duration or
-#: a rate is a units mistake (ms for s, kHz for Hz) that would exhaust memory or never finish.
-MAX_SAMPLES = 2_000_000
 
 
 def check_count(count, what: str, *, limit: float = MAX_SAMPLES) -> None:

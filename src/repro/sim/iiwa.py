@@ -42,7 +42,9 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 
+from repro import limits
 from repro._checks import as_int, as_positive_float, check_vector
+from repro._constraints import Boolean, Instance, Interval, Vector, validate_params, validated_fields
 from repro.arbitration.control import REFERENCE_HEIGHT, REFERENCE_XY
 from repro.sim import OwnsClient
 
@@ -55,17 +57,42 @@ __all__ = [
     "TCP_DOWN_QUATERNION",
 ]
 
+#: An inverse-kinematics iteration that moves no joint by more than this, rad, has converged (on a
+#: reachable target pybullet's answers then differ by ~1e-11 rad from one iteration to the next).
+IK_STEP_TOLERANCE_RAD = 1e-9
+
 #: Orientation (x, y, z, w) of the TCP with the tool pointing straight down (rotation pi about x).
 TCP_DOWN_QUATERNION = (1.0, 0.0, 0.0, 0.0)
 
 
+def _positive(n: int, high: float) -> Vector:
+    return Vector(n, 1e-6, high)
+
+
+@validated_fields(
+    {
+        "segments": _positive(8, 2.0),
+        "axes": Vector((7, 3), -1.0, 1.0),
+        "position_limits_deg": _positive(7, 360.0),
+        "velocity_limits_deg_s": _positive(7, 3600.0),
+        "torque_limits": _positive(7, 1e4),
+        "link_masses": _positive(7, 1e3),
+        "armature": Vector(7, 0.0, 100.0),
+        "link_radius": Interval(float, 0.0, 0.5, closed="right"),
+        "base_mass": Interval(float, 0.0, 1e3, closed="right"),
+        "tool_mass": Interval(float, 0.0, 1e2, closed="right"),
+        "tool_length": Interval(float, 0.0, 1.0, closed="right"),
+        "tool_tip_radius": Interval(float, 0.0, 0.2, closed="right"),
+    }
+)
 @dataclass(frozen=True)
 class Iiwa7Description:
     """Kinematic and inertial description of the iiwa 7 R800 (SI units; angles in rad).
 
     ``segments`` are the z offsets between consecutive joint origins at the zero pose, from the base
     to axis 1, ..., axis 6 to axis 7, axis 7 to the flange; their partial sums give KUKA's
-    0.340 / 0.400 / 0.400 / 0.126 m.
+    0.340 / 0.400 / 0.400 / 0.126 m.  Every field is checked on construction (lengths and masses
+    positive and finite, axes unit vectors), so a bad description never reaches the URDF or pybullet.
     """
 
     segments: tuple = (0.1575, 0.1825, 0.2045, 0.1955, 0.1845, 0.2155, 0.081, 0.045)
@@ -83,6 +110,13 @@ class Iiwa7Description:
     tool_mass: float = 0.3
     tool_length: float = 0.10  # flange to TCP
     tool_tip_radius: float = 0.02
+
+    def __post_init__(self):
+        norms = np.linalg.norm(np.asarray(self.axes, dtype=float), axis=1)
+        if not np.allclose(norms, 1.0, atol=1e-9):
+            raise ValueError(
+                f"Iiwa7Description: axes must be unit vectors, got norms {np.round(norms, 6).tolist()}"
+            )
 
     @property
     def shoulder_height(self) -> float:
@@ -242,6 +276,16 @@ class IiwaScene(OwnsClient):
     n_joints = 7
     tool_down_quaternion = TCP_DOWN_QUATERNION
 
+    @validate_params(
+        {
+            "physics_hz": Interval(float, 100.0, 100_000.0),
+            "surface_height": Interval(float, 0.0, 1.5),
+            "tcp_start": [Vector(3, -2.0, 2.0), None],
+            "description": Instance(Iiwa7Description, example=Iiwa7Description),
+            "solver_iterations": Interval(int, 1, 1000),
+            "link_collisions": Boolean(),
+        }
+    )
     def __init__(
         self,
         physics_hz: float = 1000.0,
@@ -257,6 +301,13 @@ class IiwaScene(OwnsClient):
         if not isinstance(description, Iiwa7Description):
             raise TypeError(f"description must be an Iiwa7Description, got {type(description).__name__}")
         self.description = description
+        d = description
+        self._bounds = {
+            "q": [math.radians(v) + limits.JOINT_POSITION_MARGIN_RAD for v in d.position_limits_deg],
+            "qd": [math.radians(v) * limits.JOINT_LIMIT_FACTOR for v in d.velocity_limits_deg_s],
+            "tau": [v * limits.JOINT_LIMIT_FACTOR for v in d.torque_limits],
+            "qdd": [limits.MAX_JOINT_ACCELERATION_RAD_S2] * self.n_joints,
+        }
         solver_iterations = as_int(solver_iterations, "solver_iterations", minimum=1)
         if tcp_start is None:
             tcp_start = (REFERENCE_XY[0], REFERENCE_XY[1], self.surface_height + 0.005)
@@ -328,9 +379,26 @@ class IiwaScene(OwnsClient):
         return self._steps / self.physics_hz
 
     # -- state -----------------------------------------------------------------------------------
+    def _joint_vector(self, values, name: str, kind: str) -> list:
+        """``values`` as 7 finite floats within the robot's declared limits of ``kind`` (q, qd,
+        tau) and the margin of :mod:`repro.limits`; the message names ``name`` and the joint."""
+        out = check_vector(values, self.n_joints, name)
+        for i, (v, bound) in enumerate(zip(out, self._bounds[kind])):
+            if not -bound <= v <= bound:
+                unit = {"q": "rad", "qd": "rad/s", "tau": "N m"}.get(kind, "rad/s^2")
+                raise ValueError(
+                    f"IiwaScene: {name}[{i}]={v:g} is not allowed; it must be within +/-{bound:g} {unit} "
+                    "(the joint's declared limit with the margin of repro.limits)"
+                )
+        return out
+
     def reset(self, q) -> None:
-        """Put the joints at ``q`` (7,) rad with zero velocity."""
-        for j, qj in zip(self.joints, check_vector(q, self.n_joints, "q")):
+        """Put the joints at ``q`` (7,) rad with zero velocity (within the position limits plus
+        :data:`repro.limits.JOINT_POSITION_MARGIN_RAD`)."""
+        self._set_joints(self._joint_vector(q, "q", "q"))
+
+    def _set_joints(self, q) -> None:
+        for j, qj in zip(self.joints, q):
             p.resetJointState(self.robot, j, qj, 0.0, physicsClientId=self.client)
 
     def joint_state(self) -> tuple[list, list]:
@@ -383,7 +451,7 @@ class IiwaScene(OwnsClient):
             self.robot,
             self.tool_link,
             self._tcp_local,
-            check_vector(q, self.n_joints, "q"),
+            self._joint_vector(q, "q", "q"),
             zeros,
             zeros,
             physicsClientId=self.client,
@@ -406,46 +474,61 @@ class IiwaScene(OwnsClient):
     def mass_matrix(self, q) -> np.ndarray:
         """(7, 7) joint-space inertia matrix, kg m^2."""
         return np.asarray(
-            p.calculateMassMatrix(
-                self.robot, check_vector(q, self.n_joints, "q"), physicsClientId=self.client
-            )
+            p.calculateMassMatrix(self.robot, self._joint_vector(q, "q", "q"), physicsClientId=self.client)
         )
 
     def inverse_dynamics(self, q, qd, qdd=None) -> list:
         """Joint torques (N m) for q, qd, qdd: with qdd = 0, gravity plus Coriolis/centrifugal."""
-        n = self.n_joints
-        qdd = self._zeros if qdd is None else check_vector(qdd, n, "qdd")
-        return p.calculateInverseDynamics(
-            self.robot, check_vector(q, n, "q"), check_vector(qd, n, "qd"), qdd, physicsClientId=self.client
-        )
+        qdd = self._zeros if qdd is None else self._joint_vector(qdd, "qdd", "qdd")
+        q, qd = self._joint_vector(q, "q", "q"), self._joint_vector(qd, "qd", "qd")
+        return p.calculateInverseDynamics(self.robot, q, qd, qdd, physicsClientId=self.client)
 
     def _bias_torques(self, q, qd) -> tuple:
         """:meth:`inverse_dynamics` at zero acceleration (gravity plus Coriolis, N m) for the engine's
         own joint state ``q``, ``qd`` (lists from :meth:`joint_state`, so not re-checked)."""
         return p.calculateInverseDynamics(self.robot, q, qd, self._zeros, physicsClientId=self.client)
 
+    @validate_params(
+        {
+            "tcp_position": Vector(3, -5.0, 5.0),
+            "orientation": Vector(4, -1.0, 1.0),
+            "iterations": Interval(int, 1, limits.MAX_IK_ITERATIONS),
+        }
+    )
     def inverse_kinematics(
         self, tcp_position, orientation=TCP_DOWN_QUATERNION, iterations: int = 20
     ) -> np.ndarray:
         """Joint angles (7,) placing the TCP at ``tcp_position`` with ``orientation`` (quaternion x, y, z, w).
 
-        Damped least squares of PyBullet, iterated from an elbow-up rest pose; the joints are left at
-        the solution's pose (call :meth:`reset` to restore another).
+        Damped least squares of PyBullet, iterated from an elbow-up rest pose at most ``iterations``
+        times (at most :data:`repro.limits.MAX_IK_ITERATIONS`), and stopped as soon as an iteration
+        moves no joint by more than :data:`IK_STEP_TOLERANCE_RAD` (converged); the joints are left at
+        the solution's pose (call :meth:`reset` to restore
+        another).  A target beyond the arm's reach is refused.
         """
-        target = check_vector(tcp_position, 3, "tcp_position")
-        orientation = check_vector(orientation, 4, "orientation")
+        target = list(tcp_position)
+        orientation = [float(v) for v in orientation]
         if abs(math.sqrt(sum(v * v for v in orientation)) - 1.0) > 1e-6:
-            raise ValueError(f"orientation must be a unit quaternion (x, y, z, w), got {orientation}")
-        iterations = as_int(iterations, "iterations", minimum=1)
-        lim = self.description.position_limits.tolist()
+            raise ValueError(
+                f"IiwaScene.inverse_kinematics: orientation={orientation} is not allowed; "
+                "it must be a unit quaternion (x, y, z, w)"
+            )
+        d = self.description
+        reach = d.upper_arm + d.forearm + d.wrist_to_flange + d.tool_length
+        if math.dist(target, (0.0, 0.0, d.shoulder_height)) > reach:
+            raise ValueError(
+                f"IiwaScene.inverse_kinematics: tcp_position={tuple(target)} is not allowed; it must lie "
+                f"within the arm's reach ({reach:.3f} m from the shoulder at z = {d.shoulder_height:.3f} m)"
+            )
+        lim = d.position_limits.tolist()
         rest = [-math.pi / 2, 0.6, 0.0, -1.2, 0.0, 1.3, 0.0]
-        self.reset(rest)
-        c = self.client
+        self._set_joints(rest)
+        # IK targets the link frame: aim the flange so that the TCP lands on the target.
+        rot = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        flange_target = (np.asarray(target, dtype=float) - rot @ self._tcp_in_frame).tolist()
         q = rest
         for _ in range(iterations):
-            # IK targets the link frame: aim the flange so that the TCP lands on the target.
-            rot = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
-            flange_target = (np.asarray(target) - rot @ self._tcp_in_frame).tolist()
+            previous = q
             q = p.calculateInverseKinematics(
                 self.robot,
                 self.tool_link,
@@ -457,9 +540,12 @@ class IiwaScene(OwnsClient):
                 restPoses=rest,
                 maxNumIterations=200,
                 residualThreshold=1e-10,
-                physicsClientId=c,
+                physicsClientId=self.client,
             )
-            self.reset(q[:7])
+            # pybullet's answer may leave the limits (unreachable targets): set it unchecked
+            self._set_joints(q[:7])
+            if max(abs(a - b) for a, b in zip(q[:7], previous[:7])) <= IK_STEP_TOLERANCE_RAD:
+                break
         return np.asarray(q[:7], dtype=float)
 
     # -- actuation and sensing ---------------------------------------------------------------------
@@ -469,7 +555,7 @@ class IiwaScene(OwnsClient):
             self.robot,
             self.joints,
             p.TORQUE_CONTROL,
-            forces=check_vector(tau, self.n_joints, "tau"),
+            forces=self._joint_vector(tau, "tau", "tau"),
             physicsClientId=self.client,
         )
 
@@ -488,10 +574,13 @@ class IiwaScene(OwnsClient):
         tool_force : (3,) force on the tool, N, world frame, applied before every step at the
             point ``at`` (3,) m, world frame (the person's push at the TCP); None or zero: no push.
         """
-        n = self.n_joints
-        forces = check_vector(tau, n, "tau")
-        if type(steps) is not int or steps < 1:
+        forces = self._joint_vector(tau, "tau", "tau")
+        if type(steps) is not int or not 1 <= steps <= limits.MAX_STEPS:
             steps = as_int(steps, "steps", minimum=1)
+            if steps > limits.MAX_STEPS:
+                raise ValueError(
+                    f"IiwaScene.advance: steps={steps} is beyond repro.limits.MAX_STEPS={limits.MAX_STEPS}"
+                )
         push = None
         if tool_force is not None:
             push = check_vector(tool_force, 3, "tool_force")
@@ -515,6 +604,15 @@ class IiwaScene(OwnsClient):
         pts = p.getContactPoints(self.robot, self.table, physicsClientId=self.client)
         return float(sum(pt[9] for pt in pts))
 
+    @validate_params(
+        {
+            "width": Interval(int, 1, limits.MAX_IMAGE_SIDE),
+            "height": Interval(int, 1, limits.MAX_IMAGE_SIDE),
+            "distance": Interval(float, 0.0, 100.0, closed="right"),
+            "yaw": Interval(float, -3600.0, 3600.0),
+            "pitch": Interval(float, -3600.0, 3600.0),
+        }
+    )
     def render(
         self,
         width: int = 480,
@@ -525,16 +623,9 @@ class IiwaScene(OwnsClient):
     ) -> np.ndarray:
         """(height, width, 3) uint8 RGB image of the scene (TinyRenderer, works headless).
 
-        ``width``, ``height`` in pixels (1 .. 4096); the camera looks at the table from ``distance``
-        m, ``yaw`` and ``pitch`` in degrees.
+        ``width``, ``height`` in pixels (1 .. :data:`repro.limits.MAX_IMAGE_SIDE`); the camera looks
+        at the table from ``distance`` m, ``yaw`` and ``pitch`` in degrees.
         """
-        width = as_int(width, "width", minimum=1)
-        height = as_int(height, "height", minimum=1)
-        for name, value in (("width", width), ("height", height)):
-            if value > 4096:
-                raise ValueError(f"{name} must be at most 4096 pixels, got {value}")
-        distance = as_positive_float(distance, "distance")
-        yaw, pitch = check_vector([yaw, pitch], 2, "yaw, pitch")
         c = self.client
         view = p.computeViewMatrixFromYawPitchRoll(
             [0.0, -0.3, 0.45], distance, yaw, pitch, 0, 2, physicsClientId=c

@@ -1,0 +1,172 @@
+"""The cases of the common parameter test, and the child process that runs them.
+
+Every public entry point (a function or class named in a module's ``__all__`` and defined in that
+module) is read for its declared constraints (:func:`repro._constraints.constraints_of`).  For
+each declared parameter, every invalid value its constraints generate (and that none of them
+accepts) becomes one case: the call with that value and valid values for the other required
+parameters, which must raise ``TypeError`` or ``ValueError`` naming the parameter.
+
+The cases run in one child process (``python tests/param_cases.py OUT``) with an address-space cap
+and a per-case alarm, so that a declaration that lets a huge size through is reported as a hang or
+a memory error of its case instead of taking the test run down.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import json
+import pkgutil
+import resource
+import signal
+import sys
+import warnings
+
+MEMORY_CAP_BYTES = 3 * 1024**3
+CASE_ALARM_S = 20
+
+
+def public_modules() -> list:
+    import repro
+
+    out = []
+    for info in pkgutil.walk_packages(repro.__path__, "repro."):
+        if any(part.startswith("_") for part in info.name.split(".")[1:]):
+            continue
+        module = importlib.import_module(info.name)
+        if hasattr(module, "__all__"):
+            out.append(module)
+    return out
+
+
+def entry_points() -> dict:
+    """``{"module:name": object}`` of every public function and class, each under its own module."""
+    out = {}
+    for module in public_modules():
+        for name in module.__all__:
+            obj = getattr(module, name, None)
+            if not (inspect.isfunction(obj) or inspect.isclass(obj)):
+                continue
+            if (
+                getattr(obj, "__module__", None) != module.__name__
+                or isinstance(obj, type)
+                and issubclass(obj, BaseException)
+            ):
+                continue
+            out[f"{module.__name__}:{name}"] = obj
+    return dict(sorted(out.items()))
+
+
+def _signature_target(obj):
+    return obj.__init__ if inspect.isclass(obj) and not _is_config(obj) else obj
+
+
+def _is_config(obj) -> bool:
+    import dataclasses
+
+    return inspect.isclass(obj) and dataclasses.is_dataclass(obj)
+
+
+def _required(obj, declared) -> dict:
+    """Valid values of the required parameters (LookupError when one has no example)."""
+    sig = inspect.signature(obj)
+    values = {}
+    for name, p in sig.parameters.items():
+        if p.default is not inspect.Parameter.empty or p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD):
+            continue
+        if name in ("self", "cls"):
+            continue
+        for c in declared[name]:
+            try:
+                values[name] = c.valid()
+                break
+            except LookupError:
+                continue
+        else:
+            raise LookupError(f"no example value for the required parameter {name}")
+    return values
+
+
+def cases() -> list:
+    """``[(case_id, entry_key, parameter, value_index)]`` in a fixed order."""
+    from repro._constraints import _accepts, constraints_of
+
+    out = []
+    for key, obj in entry_points().items():
+        declared = constraints_of(obj)
+        if not declared:
+            continue
+        for param, constraints in declared.items():
+            for i, value in enumerate(_invalid_values(constraints)):
+                if not any(_accepts(c, value, None) for c in constraints):
+                    out.append((f"{key}({param}#{i})", key, param, i))
+    return out
+
+
+def _invalid_values(constraints) -> list:
+    values = []
+    for c in constraints:
+        values.extend(c.invalid())
+    return values
+
+
+def run_case(key: str, param: str, index: int) -> dict:
+    obj = entry_points()[key]
+    declared = __import__("repro._constraints", fromlist=["constraints_of"]).constraints_of(obj)
+    value = _invalid_values(declared[param])[index]
+    try:
+        kwargs = _required(obj, declared)
+    except LookupError as exc:
+        return dict(outcome="no example", message=str(exc))
+    kwargs[param] = value
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            obj(**kwargs)
+    except (TypeError, ValueError) as exc:
+        text = str(exc)
+        named = f"{param}=" in text or f"{param} " in text
+        return dict(outcome="refused" if named else "unnamed", kind=type(exc).__name__, message=text[:300])
+    except MemoryError:
+        return dict(outcome="memory", message="MemoryError")
+    except BaseException as exc:
+        return dict(outcome="other", kind=type(exc).__name__, message=str(exc)[:300])
+    return dict(outcome="accepted", message=f"{param}={value!r:.60} was accepted")
+
+
+def _alarm(signum, frame):
+    raise TimeoutError(f"no answer within {CASE_ALARM_S} s")
+
+
+def main(out_path: str) -> None:
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP_BYTES, MEMORY_CAP_BYTES))
+    signal.signal(signal.SIGALRM, _alarm)
+    with open(out_path, "w", encoding="utf-8") as out:
+        for case_id, key, param, index in cases():
+            out.write(json.dumps(dict(id=case_id, outcome="running")) + "\n")
+            out.flush()
+            signal.alarm(CASE_ALARM_S)
+            try:
+                result = run_case(key, param, index)
+            except TimeoutError as exc:
+                result = dict(outcome="hang", message=str(exc))
+            finally:
+                signal.alarm(0)
+            out.write(json.dumps(dict(id=case_id, **result)) + "\n")
+            out.flush()
+
+
+def print_undeclared() -> None:
+    """Print the entry points without declared constraints (the census list's new contents)."""
+    from repro._constraints import constraints_of
+
+    for key, obj in entry_points().items():
+        if not constraints_of(obj):
+            print(key)
+
+
+if __name__ == "__main__":
+    if sys.argv[1] == "--undeclared":
+        print_undeclared()
+    else:
+        main(sys.argv[1])
