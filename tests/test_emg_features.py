@@ -361,7 +361,7 @@ def test_recording_rate_must_agree_and_arrays_need_fs():
 
 def test_absurd_rates_and_windows_are_clear_errors():
     x = np.ones((2000, 2))
-    with pytest.raises(ValueError, match=r"too high for the band edge|fs=1e\+308 is beyond"):
+    with pytest.raises(ValueError, match=r"too high for the band edge|fs=1e\+308 is (beyond|not allowed)"):
         subbands(x, 1e308)
     with pytest.raises(ValueError, match=r"shorter than one window|window_s=1e\+308 is beyond"):
         aie_aif(x, 200.0, window_s=1e308)

@@ -54,8 +54,10 @@ __all__ = [
     "Interval",
     "Options",
     "Pair",
+    "Recording",
     "Seed",
     "Vector",
+    "check_ordered",
     "check_value",
     "constraints_of",
     "validate_params",
@@ -246,6 +248,25 @@ class Instance(Constraint):
         raise LookupError(f"{self.describe()}: no example value")
 
 
+class Recording(Constraint):
+    """A recording: any object with an ``.emg`` (samples, channels) array and a rate ``.fs``, Hz
+    (e.g. :class:`repro.io.Recording`); its contents are checked by the function that reads them."""
+
+    def kind_ok(self, value) -> bool:
+        return hasattr(value, "emg") and hasattr(value, "fs")
+
+    accepts = kind_ok
+
+    def describe(self) -> str:
+        return "a recording (with .emg and .fs)"
+
+    def invalid(self) -> list:
+        return []
+
+    def valid(self):
+        raise LookupError("a recording has no example value")
+
+
 class Seed(Constraint):
     """A seed: an int in [0, 2**63) or a ``numpy.random.Generator`` (never the global state)."""
 
@@ -322,9 +343,10 @@ class Vector(Constraint):
     """A fixed-shape sequence of finite reals (a point, a joint vector, a table of axes), each
     within ``[low, high]``; text, booleans, complex numbers and other shapes are refused."""
 
-    def __init__(self, shape, low=None, high=None):
-        self.shape = (shape,) if isinstance(shape, int) else tuple(shape)
-        self.low, self.high = low, high
+    def __init__(self, shape, low=None, high=None, *, max_length: int = 64):
+        """``shape`` None: a flat sequence of 1 .. ``max_length`` values."""
+        self.shape = None if shape is None else (shape,) if isinstance(shape, int) else tuple(shape)
+        self.low, self.high, self.max_length = low, high, max_length
 
     def kind_ok(self, value) -> bool:
         if isinstance(value, (str, bytes, Mapping)) or value is None or _is_bool(value):
@@ -339,14 +361,19 @@ class Vector(Constraint):
         if not self.kind_ok(value):
             return False
         arr = np.asarray(value, dtype=float)
-        if arr.shape != self.shape or not np.isfinite(arr).all():
+        if self.shape is None:
+            if arr.ndim != 1 or not 1 <= arr.size <= self.max_length:
+                return False
+        elif arr.shape != self.shape:
+            return False
+        if not np.isfinite(arr).all():
             return False
         return bool(
             (self.low is None or arr.min() >= self.low) and (self.high is None or arr.max() <= self.high)
         )
 
     def describe(self) -> str:
-        shape = "x".join(map(str, self.shape))
+        shape = f"1 to {self.max_length}" if self.shape is None else "x".join(map(str, self.shape))
         lo = "-inf" if self.low is None else f"{self.low:g}"
         hi = "inf" if self.high is None else f"{self.high:g}"
         return f"{shape} finite real numbers in [{lo}, {hi}]"
@@ -355,7 +382,8 @@ class Vector(Constraint):
         good = np.asarray(self.valid(), dtype=float)
         nan = good.copy()
         nan.flat[0] = np.nan
-        out = ["abc", None, good.ravel()[:-1].tolist(), nan.tolist(), (good + 0j).tolist()]
+        short = [] if self.shape is None else good.ravel()[:-1].tolist()
+        out = ["abc", None, short, nan.tolist(), (good + 0j).tolist()]
         if self.high is not None:
             out.append((good * 0 + self.high * 2 + 1).tolist())
         return out
@@ -363,7 +391,7 @@ class Vector(Constraint):
     def valid(self):
         lo = 0.0 if self.low is None else self.low
         hi = lo + 1.0 if self.high is None else self.high
-        return np.full(self.shape, lo + (hi - lo) * 0.5).tolist()
+        return np.full(self.shape or (1,), lo + (hi - lo) * 0.5).tolist()
 
 
 class Array(Constraint):
@@ -482,6 +510,16 @@ def check_value(owner: str, name: str, value, declared, context: Mapping | None 
     if any(c.kind_ok(value) for c in constraints):
         raise ValueError(message)
     raise TypeError(message)
+
+
+def check_ordered(owner: str, low_name: str, low, high_name: str, high, *, strict: bool = True) -> None:
+    """The one rule for ordered pairs (band edges, thresholds, ranges): ``low < high`` (``<=``
+    unless ``strict``), both already checked numbers; the message names both parameters."""
+    if not (low < high if strict else low <= high):
+        raise ValueError(
+            f"{owner}: {low_name}={_shown(low)} is not allowed; it must be {'below' if strict else 'at most'} "
+            f"{high_name}={_shown(high)}"
+        )
 
 
 def _declared_names(sig: inspect.Signature) -> list:

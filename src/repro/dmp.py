@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from sklearn.exceptions import NotFittedError
 
+from repro import limits
 from repro._checks import (
     MAX_MAGNITUDE,
     as_bounded_float,
@@ -41,6 +42,7 @@ from repro._checks import (
     check_sampling_rate,
     sample_count,
 )
+from repro._constraints import Interval, Options, validate_params
 
 __all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
 
@@ -113,6 +115,15 @@ class DMP:
     forcing term raises scikit-learn's ``NotFittedError`` (a ``ValueError``).
     """
 
+    @validate_params(
+        {
+            "k": Interval(float, 0.0, 1e8, closed="right"),
+            "c": [Interval(float, 0.0, 1e8, closed="right"), None],
+            "alpha_s": Interval(float, 0.0, 1e4, closed="right"),
+            "n_basis": Interval(int, 1, limits.MAX_BASIS),
+            "scaling": Options(_SCALINGS),
+        }
+    )
     def __init__(
         self,
         k: float = 100.0,

@@ -111,3 +111,6 @@ MAX_JOINT_ACCELERATION_RAD_S2 = 1000.0
 
 #: Most outer iterations of an inverse-kinematics solve (each stops early at convergence).
 MAX_IK_ITERATIONS = 200
+
+#: Widest CSV file read (columns), checked on the header line before anything is parsed.
+MAX_CSV_COLUMNS = 250_000

@@ -29,6 +29,7 @@ import numpy as np
 import pandas as pd
 from scipy import signal
 
+from repro import limits
 from repro._checks import (
     as_float_array,
     as_float_sequence,
@@ -37,6 +38,7 @@ from repro._checks import (
     check_sampling_rate,
     signal_and_rate,
 )
+from repro._constraints import Array, Interval, Recording, Vector, validate_params
 
 __all__ = [
     "AmFm",
@@ -103,6 +105,14 @@ def _padlen(sos: np.ndarray) -> int:
     return 3 * (2 * len(sos) + 1 - min(int((sos[:, 2] == 0).sum()), int((sos[:, 5] == 0).sum())))
 
 
+@validate_params(
+    {
+        "x": [Array((1, 2)), Recording()],
+        "fs": [Interval(float, limits.MIN_RATE_HZ, limits.MAX_RATE_HZ), None],
+        "edges": Vector(None, 0.0, limits.MAX_RATE_HZ),
+        "order": Interval(int, 1, limits.MAX_FILTER_ORDER),
+    }
+)
 def subbands(x, fs=None, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
     """Split ``x`` into frequency subbands with zero-phase Butterworth filters (paper 1, Sec. 2).
 

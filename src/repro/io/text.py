@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, check_sampling_rate
 from repro.io.recording import Recording, SkippedFileWarning, existing_file
 
@@ -46,7 +47,7 @@ _N_CHANNELS = 8
 _INT = re.compile(r"[+-]?[0-9]+", re.ASCII)
 _MYO_LINE = re.compile(r"[+-]?[0-9]+(?:[ \t]*,[ \t]*[+-]?[0-9]+){8}", re.ASCII)
 #: Widest CSV/TSV accepted (columns): wider files are refused before they are split.
-MAX_CSV_COLUMNS = 250_000
+MAX_CSV_COLUMNS = limits.MAX_CSV_COLUMNS
 _TIME_NAMES = {"t", "time", "times", "timestamp", "time_s", "t_s", "x[s]", "time[s]", "time (s)", "seconds"}
 
 

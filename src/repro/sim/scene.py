@@ -24,13 +24,36 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from repro._checks import as_float_array, as_positive_float
+from repro._checks import as_float_array
+from repro._constraints import Interval, Vector, validated_fields
 
 __all__ = ["TaskScene", "SceneBodies", "load_scene", "poke_errors", "CIRCLES"]
 
 CIRCLES = ("A", "B", "C")
 
 
+def _length(low: float = 0.0) -> Interval:
+    return Interval(float, low, 5.0, closed="right")
+
+
+@validated_fields(
+    {
+        "floor_z": Interval(float, -5.0, 5.0),
+        "table_top_z": Interval(float, -5.0, 5.0),
+        "table_center_xy": Vector(2, -5.0, 5.0),
+        "table_size_xy": Vector(2, 1e-3, 10.0),
+        "table_thickness": _length(),
+        "obstacle_xy": Vector(2, -5.0, 5.0),
+        "obstacle_radii": Vector(None, 1e-4, 1.0),
+        "obstacle_heights": Vector(None, 1e-4, 1.0),
+        "rest_radius": _length(),
+        "circle_ring_radius": _length(),
+        "circle_angles": Vector(3, -10.0, 10.0),
+        "circle_radius": _length(),
+        "hover_height": _length(),
+        "lift_height": _length(),
+    }
+)
 @dataclass(frozen=True)
 class TaskScene:
     """Every dimension of the task scene, m and rad, in Baxter's base frame (the one place they live).
@@ -66,20 +89,11 @@ class TaskScene:
     lift_height: float = 0.05
 
     def __post_init__(self):
-        if len(self.obstacle_radii) != len(self.obstacle_heights) or not self.obstacle_radii:
-            raise ValueError("obstacle_radii and obstacle_heights must be non-empty and equally long")
-        for name in (
-            "table_thickness",
-            "rest_radius",
-            "circle_ring_radius",
-            "circle_radius",
-            "hover_height",
-            "lift_height",
-        ):
-            as_positive_float(getattr(self, name), name)
-        for r, h in zip(self.obstacle_radii, self.obstacle_heights):
-            as_positive_float(r, "obstacle_radii")
-            as_positive_float(h, "obstacle_heights")
+        if len(self.obstacle_radii) != len(self.obstacle_heights):
+            raise ValueError(
+                f"TaskScene: obstacle_radii ({len(self.obstacle_radii)} values) and obstacle_heights "
+                f"({len(self.obstacle_heights)}) must be equally long"
+            )
         if not self.floor_z < self.table_top_z - self.table_thickness:
             raise ValueError("floor_z must lie below the table")
         if self.circle_ring_radius - self.circle_radius <= max(self.obstacle_radii):

@@ -45,6 +45,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, check_sampling_rate
+from repro._constraints import Interval, Vector, check_ordered, validated_fields
 from repro.synthetic.session import TeachingSession, make_session
 
 __all__ = [
@@ -68,9 +69,31 @@ N_CHANNELS = 8
 MYO_RATE_HZ = 200.0
 
 
+@validated_fields(
+    {
+        "f_l": Interval(float, 0.0, 1e4, closed="right"),
+        "f_h": Interval(float, 0.0, 1e4, closed="right"),
+        "low_fraction": Interval(float, 0.0, 1.0, closed="left"),
+        "f_lo": Interval(float, 0.0, 1e4, closed="right"),
+        "eta": Interval(float, 0.0, 100.0),
+        "kappa": Interval(float, 0.0, 1.0, closed="left"),
+        "rho": Interval(float, 0.0, 100.0),
+        "gain_jitter": Interval(float, 0.0, 10.0),
+        "amplitude": Interval(float, 0.0, 1e6, closed="right"),
+        "envelope_base": Interval(float, 0.0, 1.0),
+        "bursts": Vector(None, 0.0, 1.0),
+        "channel_gains": Vector(N_CHANNELS, 0.0, 100.0),
+        "crosstalk": Interval(float, 0.0, 1.0),
+        "dc_offset": Interval(float, -1e4, 1e4),
+    }
+)
 @dataclass(frozen=True)
 class SemgParams:
-    """Parameters of the synthetic sEMG model (see the module docstring; frequencies in Hz)."""
+    """Parameters of the synthetic sEMG model (see the module docstring; frequencies in Hz).
+
+    Every field is checked on construction (finite, within its range, ``f_l < f_h``), so a bad
+    set of parameters never reaches the generator.
+    """
 
     f_l: float = 45.0
     f_h: float = 250.0
@@ -88,17 +111,7 @@ class SemgParams:
     dc_offset: float = -0.7  # counts, as in the real MYO recording
 
     def __post_init__(self):
-        if len(self.channel_gains) != N_CHANNELS:
-            raise ValueError(f"channel_gains must hold {N_CHANNELS} gains, got {len(self.channel_gains)}")
-        if not 0 <= self.kappa < 1:
-            raise ValueError(f"kappa must lie in [0, 1), got {self.kappa!r}")
-        if not 0 <= self.low_fraction < 1:
-            raise ValueError(f"low_fraction must lie in [0, 1), got {self.low_fraction!r}")
-        if self.eta < 0 or self.rho < 0:
-            raise ValueError(f"eta and rho must be >= 0, got {self.eta!r}, {self.rho!r}")
-        for name in ("f_l", "f_h", "f_lo", "amplitude"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+        check_ordered("SemgParams", "f_l", self.f_l, "f_h", self.f_h)
 
 
 def _components(f, p: SemgParams):

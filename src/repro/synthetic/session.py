@@ -21,7 +21,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float
+from repro._constraints import Interval, validate_params
 
 __all__ = ["TeachingSession", "make_session", "latent_fatigue"]
 
@@ -93,6 +95,17 @@ class TeachingSession:
         return t - 1
 
 
+@validate_params(
+    {
+        "seed": Interval(int, 0, 2**63 - 1),
+        "n_trials": Interval(int, 4, limits.MAX_TRIALS),
+        "onset_trial": [Interval(float, 0.0, limits.MAX_TRIALS), None],
+        "width": Interval(float, 0.0, limits.MAX_TRIALS, closed="right"),
+        "base_duration_s": Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"),
+        "slowing": Interval(float, 0.0, 100.0),
+        "jitter": Interval(float, 0.0, 10.0),
+    }
+)
 def make_session(
     seed: int = 0,
     n_trials: int = 30,
