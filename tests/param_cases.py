@@ -21,9 +21,31 @@ import resource
 import signal
 import sys
 import warnings
+from pathlib import Path
 
 MEMORY_CAP_BYTES = 3 * 1024**3
 CASE_ALARM_S = 20
+
+#: Classes the library returns (results built from already-checked inputs), not constructed by
+#: users: exempt from the census, listed one per line in this file.
+RESULT_TYPES_FILE = Path(__file__).with_name("data") / "result_types.txt"
+
+
+def _fit_example():
+    import numpy as np
+
+    x = np.linspace(0.0, 1.0, 60)
+    return (np.column_stack([x, np.sin(3.0 * x)]),)
+
+
+#: Estimators check their parameters in ``fit`` (scikit-learn's convention): their cases call
+#: ``fit`` on this data after constructing them.
+FIT_EXAMPLES = {"repro.mixture:WeightedGMM": _fit_example}
+
+
+def result_types() -> set:
+    lines = RESULT_TYPES_FILE.read_text(encoding="utf-8").splitlines()
+    return {line.split("#")[0].strip() for line in lines if line.split("#")[0].strip()}
 
 
 def public_modules() -> list:
@@ -122,7 +144,9 @@ def run_case(key: str, param: str, index: int) -> dict:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            obj(**kwargs)
+            made = obj(**kwargs)
+            if key in FIT_EXAMPLES:
+                made.fit(*FIT_EXAMPLES[key]())
     except (TypeError, ValueError) as exc:
         text = str(exc)
         named = f"{param}=" in text or f"{param} " in text
@@ -160,8 +184,9 @@ def print_undeclared() -> None:
     """Print the entry points without declared constraints (the census list's new contents)."""
     from repro._constraints import constraints_of
 
+    results = result_types()
     for key, obj in entry_points().items():
-        if not constraints_of(obj):
+        if not constraints_of(obj) and key not in results:
             print(key)
 
 

@@ -102,7 +102,7 @@ def test_bad_input_raises():
         dtw(np.zeros((5, 2)), np.zeros((5, 3)))
     with pytest.raises(ValueError, match="NaN"):
         dtw([0.0, np.nan, 1.0], [0.0, 1.0])
-    with pytest.raises(ValueError, match="at least 1"):
+    with pytest.raises(ValueError, match="at least 1|fewer than 1"):
         dtw([], [1.0])
     with pytest.raises(ValueError, match="window"):
         dtw([0.0, 1.0], [0.0, 1.0], window=0)

@@ -80,13 +80,13 @@ def test_envelope_recovers_true_activation():
 def test_bad_input():
     with pytest.raises(ValueError, match="fs"):
         linear_envelope(np.zeros(100), 30.0)  # Nyquist 15 Hz < 20 Hz high-pass
-    with pytest.raises(ValueError, match="x contains"):
+    with pytest.raises(ValueError, match="x contains|x=.*NaN or infinite"):
         linear_envelope(np.array([0.0, np.nan, 1.0]), FS)
     with pytest.raises(ValueError, match="mvc"):
         activation(np.ones(3), 0.0)
     with pytest.raises(ValueError, match="mvc"):
         activation(np.ones(3), -1.0)
-    with pytest.raises(TypeError, match="x must"):
+    with pytest.raises(TypeError, match="x must|x=.*it must"):
         linear_envelope("emg", FS)
     st = StreamingEnvelope(FS, n_channels=2)
     with pytest.raises(ValueError, match="NaN"):
@@ -114,9 +114,9 @@ def test_huge_chunk_is_rejected_before_it_touches_the_state():
     # the state is untouched: later chunks give the numbers of a fresh filter
     np.testing.assert_allclose(st.process(x), expected, rtol=0, atol=0)
     assert st.n_seen == 64
-    with pytest.raises(ValueError, match="x (holds|has values up to)"):
+    with pytest.raises(ValueError, match=r"x (holds|has values up to)|x=.*beyond 1e\+150"):
         linear_envelope(np.full(100, 1e308), FS)
-    with pytest.raises(ValueError, match="x (holds|has values up to)"):
+    with pytest.raises(ValueError, match=r"x (holds|has values up to)|x=.*beyond 1e\+150"):
         linear_envelope(np.r_[np.zeros(6000), -1e308], FS)  # the large-array path of the check
 
 
@@ -125,7 +125,7 @@ def test_remove_offset():
     np.testing.assert_allclose(remove_offset(x + [5.0, -2.0, 1e3]), remove_offset(x), atol=1e-12)
     np.testing.assert_allclose(remove_offset(x).mean(axis=0), 0.0, atol=1e-15)
     assert remove_offset(x[:, 0]).shape == (500,)
-    with pytest.raises(ValueError, match="x contains"):
+    with pytest.raises(ValueError, match="x contains|x=.*NaN or infinite"):
         remove_offset(np.array([0.0, np.nan]))
 
 

@@ -274,7 +274,7 @@ def test_overlapping_windows():
         (lambda x: median_frequency(x, FS, window_s=1.0, nperseg=500), "nperseg"),
         (lambda x: median_frequency(np.zeros(1000), FS), "no power"),
         (lambda x: aie_aif(np.zeros((10, 2, 2)), FS), "dimension"),
-        (lambda x: aie_aif(np.empty((0, 8)), FS), "at least 1 samples"),
+        (lambda x: aie_aif(np.empty((0, 8)), FS), "at least 1 samples|fewer than 1"),
     ],
 )
 def test_bad_input_raises_value_error(call, match):
@@ -363,7 +363,7 @@ def test_absurd_rates_and_windows_are_clear_errors():
     x = np.ones((2000, 2))
     with pytest.raises(ValueError, match=r"too high for the band edge|fs=1e\+308 is (beyond|not allowed)"):
         subbands(x, 1e308)
-    with pytest.raises(ValueError, match=r"shorter than one window|window_s=1e\+308 is beyond"):
+    with pytest.raises(ValueError, match=r"shorter than one window|window_s=1e\+308 is (beyond|not allowed)"):
         aie_aif(x, 200.0, window_s=1e308)
-    with pytest.raises(ValueError, match="method"):
+    with pytest.raises(TypeError, match="method"):
         aie_aif(x, 200.0, method=np.array(["desa1", "desa2"]))

@@ -88,7 +88,7 @@ def test_bad_input_raises():
     bad[5, 1] = np.nan
     with pytest.raises(ValueError, match="NaN"):
         learn_trajectory([bad, good[1]], [1, 1], FS)
-    with pytest.raises(ValueError, match=">= 0"):
+    with pytest.raises(ValueError, match=r">= 0|in \[0"):
         learn_trajectory(good, [1, -1], FS)
     with pytest.raises(ValueError, match="NaN"):
         learn_trajectory(good, [1, np.nan], FS)
@@ -98,7 +98,7 @@ def test_bad_input_raises():
         learn_trajectory(good, [1, 1, 1], FS)
     with pytest.raises(ValueError, match="fewer than"):
         learn_trajectory([g[:5] for g in good], [1, 1], FS, lowpass_hz=None)
-    with pytest.raises(ValueError, match="non-empty"):
+    with pytest.raises(ValueError, match=r"non-empty|weights=\[\] is not allowed"):
         learn_trajectory([], [], FS)
     with pytest.raises(ValueError, match="at least 3"):
         learn_trajectory([np.empty((0, 3))], [1], FS)

@@ -37,7 +37,9 @@ CASES = param_cases.cases()
 
 
 def test_every_public_entry_point_declares_its_parameters():
-    undeclared = {key for key, obj in ENTRIES.items() if not constraints_of(obj)}
+    results = param_cases.result_types()
+    assert results <= set(ENTRIES), f"result types that are gone: {sorted(results - set(ENTRIES))}"
+    undeclared = {key for key, obj in ENTRIES.items() if not constraints_of(obj) and key not in results}
     listed = _undeclared_list()
     new = sorted(undeclared - listed)
     assert not new, f"public entry points without declared constraints (declare them): {new}"

@@ -50,6 +50,7 @@ __all__ = [
     "Array",
     "Boolean",
     "Constraint",
+    "HasAttributes",
     "Instance",
     "Interval",
     "Options",
@@ -248,23 +249,33 @@ class Instance(Constraint):
         raise LookupError(f"{self.describe()}: no example value")
 
 
-class Recording(Constraint):
-    """A recording: any object with an ``.emg`` (samples, channels) array and a rate ``.fs``, Hz
-    (e.g. :class:`repro.io.Recording`); its contents are checked by the function that reads them."""
+class HasAttributes(Constraint):
+    """Any object with the attributes ``names`` (duck typing: a fitted mixture, a recording)."""
+
+    def __init__(self, *names: str, what: str = "an object", example: Callable | None = None):
+        self.names, self.what, self.example = names, what, example
 
     def kind_ok(self, value) -> bool:
-        return hasattr(value, "emg") and hasattr(value, "fs")
+        return all(hasattr(value, n) for n in self.names)
 
     accepts = kind_ok
 
     def describe(self) -> str:
-        return "a recording (with .emg and .fs)"
+        return f"{self.what} (with {', '.join('.' + n for n in self.names)})"
 
     def invalid(self) -> list:
-        return []
+        return ["not a value", 12345]
 
     def valid(self):
-        raise LookupError("a recording has no example value")
+        if self.example is None:
+            raise LookupError(f"{self.describe()}: no example value")
+        return self.example()
+
+
+def Recording() -> HasAttributes:
+    """A recording: any object with an ``.emg`` (samples, channels) array and a rate ``.fs``, Hz
+    (e.g. :class:`repro.io.Recording`); its contents are checked by the function that reads them."""
+    return HasAttributes("emg", "fs", what="a recording")
 
 
 class Seed(Constraint):
@@ -357,20 +368,27 @@ class Vector(Constraint):
             return False
         return arr.dtype.kind in "iuf"
 
-    def accepts(self, value) -> bool:
-        if not self.kind_ok(value):
-            return False
-        arr = np.asarray(value, dtype=float)
+    def problem(self, value) -> str | None:
+        """What is wrong with ``value`` (None when it is allowed)."""
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            return "not real numbers"
         if self.shape is None:
             if arr.ndim != 1 or not 1 <= arr.size <= self.max_length:
-                return False
+                return f"shape {arr.shape}"
         elif arr.shape != self.shape:
-            return False
+            return f"shape {arr.shape}"
         if not np.isfinite(arr).all():
-            return False
-        return bool(
-            (self.low is None or arr.min() >= self.low) and (self.high is None or arr.max() <= self.high)
-        )
+            return "NaN or infinite values"
+        if (self.low is not None and arr.min() < self.low) or (
+            self.high is not None and arr.max() > self.high
+        ):
+            return f"values from {arr.min():g} to {arr.max():g}"
+        return None
+
+    def accepts(self, value) -> bool:
+        return self.kind_ok(value) and self.problem(value) is None
 
     def describe(self) -> str:
         shape = f"1 to {self.max_length}" if self.shape is None else "x".join(map(str, self.shape))
@@ -420,7 +438,10 @@ class Array(Constraint):
     def kind_ok(self, value) -> bool:
         if isinstance(value, (str, bytes, Mapping)) or value is None or _is_bool(value):
             return False
-        arr = np.asarray(value) if not isinstance(value, np.ndarray) else value
+        try:
+            arr = np.asarray(value) if not isinstance(value, np.ndarray) else value
+        except (TypeError, ValueError):  # ragged nesting
+            return False
         return arr.dtype.kind in "iuf" or (arr.dtype.kind == "O" and _numeric_objects(arr))
 
     def problem(self, value) -> str | None:
@@ -504,7 +525,7 @@ def check_value(owner: str, name: str, value, declared, context: Mapping | None 
     allowed = " or ".join(c.describe() for c in constraints)
     detail = ""
     for c in constraints:
-        if isinstance(c, Array) and c.kind_ok(value):
+        if isinstance(c, (Array, Vector)) and c.kind_ok(value):
             detail = f" (got {c.problem(value)})"
     message = f"{owner}: {name}={_shown(value)} is not allowed; it must be {allowed}{detail}"
     if any(c.kind_ok(value) for c in constraints):
@@ -635,4 +656,22 @@ def constraints_of(obj) -> dict | None:
     declared = getattr(obj, "_parameter_constraints", None)
     if declared is None and inspect.isclass(obj):
         declared = getattr(obj.__init__, "_parameter_constraints", None)
-    return declared
+    return None if declared is None else {name: _as_list(c) for name, c in declared.items()}
+
+
+# -- declarations shared by many entry points -------------------------------------------------------
+
+#: A sampling or loop rate, Hz.
+RATE_HZ = Interval(float, limits.MIN_RATE_HZ, limits.MAX_RATE_HZ)
+#: A frequency (a band edge, a cut-off), Hz.
+FREQUENCY_HZ = Interval(float, 0.0, limits.MAX_RATE_HZ, closed="right")
+#: A duration or a window, s.
+DURATION_S = Interval(float, 0.0, limits.MAX_DURATION_S, closed="right")
+#: A signal: (samples,) or (samples, channels) finite values, or a recording with ``.emg``, ``.fs``.
+SIGNAL = [Array((1, 2)), Recording()]
+#: Band edges, Hz (increasing and below Nyquist: checked by the function, which knows fs).
+EDGES_HZ = Vector(None, 0.0, limits.MAX_RATE_HZ)
+#: Butterworth order.
+FILTER_ORDER = Interval(int, 1, limits.MAX_FILTER_ORDER)
+#: A seed of a numpy Generator.
+SEED = Interval(int, 0, 2**63 - 1)

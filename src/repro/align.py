@@ -22,7 +22,18 @@ import numpy as np
 from dtaidistance import dtw as _dtw
 from dtaidistance import dtw_ndim as _dtw_ndim
 
+from repro import limits
 from repro._checks import as_float_array, as_index_pairs, as_int
+from repro._constraints import Array, Instance, Interval, validate_params
+
+_WINDOW = [Interval(int, 0, limits.MAX_SAMPLES), None]
+
+
+def _demonstrations():
+    return [np.linspace(0.0, 1.0, 40)[:, None] * k for k in (1.0, 2.0, 3.0)]
+
+
+_DEMONSTRATIONS = Instance(list, tuple, example=_demonstrations)
 
 __all__ = ["DTWResult", "Alignment", "dtw", "warp_to_reference", "align_demonstrations"]
 
@@ -60,6 +71,7 @@ def _band_edges(n: int, m: int, window: int) -> tuple[int, int]:
     return max(0, n - m) + window - 1, max(0, m - n) + window - 1
 
 
+@validate_params({"a": Array((1, 2)), "b": Array((1, 2)), "window": _WINDOW})
 def dtw(a, b, window=None) -> DTWResult:
     """Exact (or band-constrained) multivariate DTW between two series, via dtaidistance's C code.
 
@@ -100,6 +112,13 @@ def dtw(a, b, window=None) -> DTWResult:
     return DTWResult(distance=float(dist), path=path, window=window, touches_band=touches)
 
 
+@validate_params(
+    {
+        "series": Array((1, 2)),
+        "path": Array(2, columns=2),
+        "n_reference": Interval(int, 1, limits.MAX_SAMPLES),
+    }
+)
 def warp_to_reference(series, path, n_reference: int) -> np.ndarray:
     """Resample ``series`` onto the reference time base along a DTW path.
 
@@ -153,6 +172,9 @@ class Alignment:
         return any(r.touches_band for r in self.results)
 
 
+@validate_params(
+    {"demonstrations": _DEMONSTRATIONS, "reference": Interval(int, 0, limits.MAX_TRIALS), "window": _WINDOW}
+)
 def align_demonstrations(demonstrations, reference: int = 0, window=None) -> Alignment:
     """DTW-align several multivariate demonstrations onto the time base of one of them.
 

@@ -42,13 +42,20 @@ from repro._checks import (
     check_sampling_rate,
     sample_count,
 )
-from repro._constraints import Interval, Options, validate_params
+from repro._constraints import Array, Interval, Options, validate_params
 
 __all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
 
 _SCALINGS = ("auto", "goal", "range")
 
 
+@validate_params(
+    {
+        "t": Array((0, 1)),
+        "tau": Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"),
+        "alpha_s": Interval(float, 0.0, 1e4, closed="right"),
+    }
+)
 def canonical_phase(t, tau: float, alpha_s: float) -> np.ndarray:
     """Phase ``s(t) = exp(-alpha_s t / tau)`` of the canonical system, Eq. (3) with ``s0 = 1``.
 

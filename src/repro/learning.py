@@ -28,11 +28,27 @@ import pandas as pd
 from scipy.signal import butter, sosfiltfilt
 from sklearn.base import clone
 
+from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float, check_sampling_rate
+from repro._constraints import (
+    FREQUENCY_HZ,
+    RATE_HZ,
+    Array,
+    Boolean,
+    Instance,
+    Interval,
+    Vector,
+    validate_params,
+)
 from repro.align import Alignment, DTWResult, align_demonstrations, dtw, warp_to_reference
 from repro.dmp import DMP
 from repro.fatigue.onset import PAPER_WEIGHTS
 from repro.mixture import WeightedGMM, gmr
+
+_WEIGHTS = Vector(None, 0.0, limits.MAX_MAGNITUDE, max_length=limits.MAX_TRIALS)
+_DEMONSTRATIONS = Instance(
+    list, tuple, example=lambda: [np.linspace(0.0, 1.0, 40)[:, None] * k for k in (1.0, 2.0, 3.0)]
+)
 
 __all__ = [
     "PAPER_WEIGHTS",
@@ -183,6 +199,23 @@ def _training_samples(n: int, w: np.ndarray, train_stride, n_components: int) ->
     return keep
 
 
+@validate_params(
+    {
+        "demonstrations": _DEMONSTRATIONS,
+        "weights": _WEIGHTS,
+        "fs": RATE_HZ,
+        "reference": [Interval(int, 0, limits.MAX_TRIALS), None],
+        "n_components": Interval(int, 1, limits.MAX_COMPONENTS),
+        "dmp": [Instance(DMP), None],
+        "train_stride": [Interval(int, 1, limits.MAX_SAMPLES), None],
+        "window": [Interval(int, 0, limits.MAX_SAMPLES), None],
+        "max_iter": Interval(int, 1, limits.MAX_ITERATIONS),
+        "tol": Interval(float, 0.0, 1.0),
+        "reg_covar": Interval(float, 0.0, 1e3),
+        "lowpass_hz": [FREQUENCY_HZ, None],
+        "align": Boolean(),
+    }
+)
 def learn_trajectory(
     demonstrations,
     weights,
@@ -261,6 +294,7 @@ def learn_trajectory(
     )
 
 
+@validate_params({"trajectory": Array((1, 2)), "reference": Array((1, 2))})
 def aligned_errors(trajectory, reference) -> np.ndarray:
     """Per-channel RMSE of ``trajectory`` to ``reference`` after one multivariate DTW onto the
     reference's time base (all channels share the warping, as in :func:`aligned_rmse`).
@@ -278,6 +312,7 @@ def aligned_errors(trajectory, reference) -> np.ndarray:
     return np.sqrt(np.mean((warped - r) ** 2, axis=0))
 
 
+@validate_params({"trajectory": Array((1, 2)), "reference": Array((1, 2))})
 def aligned_rmse(trajectory, reference) -> float:
     """RMSE of ``trajectory`` to ``reference`` after DTW-aligning it onto the reference's time base.
 
@@ -304,6 +339,15 @@ class WeightingComparison:
     ratio_pen: float
 
 
+@validate_params(
+    {
+        "demonstrations": _DEMONSTRATIONS,
+        "weights": _WEIGHTS,
+        "fs": RATE_HZ,
+        "clean_reference": Array(2),
+        "tip_path": [Instance(type(len), type(lambda: 0)), None],
+    }
+)
 def compare_weighting(
     demonstrations, weights, fs: float, clean_reference, *, tip_path=None, **learn_kwargs
 ) -> WeightingComparison:

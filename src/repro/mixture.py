@@ -28,7 +28,23 @@ from sklearn.base import BaseEstimator, DensityMixin
 from sklearn.cluster import KMeans
 from sklearn.utils.validation import check_is_fitted
 
+from repro import limits
 from repro._checks import as_float_array, as_index_vector, as_int, as_positive_float
+from repro._constraints import (
+    SEED,
+    Array,
+    HasAttributes,
+    Instance,
+    Interval,
+    Options,
+    check_value,
+    validate_params,
+)
+
+_MODEL = HasAttributes(
+    "weights_", "means_", "covariances_", what="a fitted mixture", example=lambda: _example_model()
+)
+_DIMS = [Interval(int, 0, limits.MAX_CHANNELS), Instance(list, tuple, np.ndarray, example=lambda: [0])]
 
 __all__ = ["WeightedGMM", "gmr", "literal_responsibilities"]
 
@@ -136,6 +152,17 @@ class WeightedGMM(DensityMixin, BaseEstimator):
     zero weights removed rows, see the tests).
     """
 
+    #: Declared constraints of the constructor's parameters, checked by :meth:`fit` (scikit-learn's
+    #: convention: the constructor stores them unchanged).
+    _parameter_constraints = {
+        "n_components": [Interval(int, 1, limits.MAX_COMPONENTS)],
+        "reg_covar": [Interval(float, 0.0, 1e3)],
+        "max_iter": [Interval(int, 1, limits.MAX_ITERATIONS)],
+        "tol": [Interval(float, 0.0, 1.0)],
+        "init": [Options(_INITS), Instance(dict)],
+        "random_state": [SEED, None],
+    }
+
     def __init__(
         self,
         n_components: int = 16,
@@ -155,6 +182,8 @@ class WeightedGMM(DensityMixin, BaseEstimator):
     # -- validation ----------------------------------------------------------------------------
     def _checked_params(self) -> dict:
         """The constructor parameters, validated (never written back: ``fit`` must not change them)."""
+        for name, value in self.get_params(deep=False).items():
+            check_value(type(self).__name__, name, value, self._parameter_constraints[name])
         params = dict(
             n_components=as_int(self.n_components, "n_components", minimum=1),
             reg_covar=as_positive_float(self.reg_covar, "reg_covar", allow_zero=True),
@@ -354,6 +383,15 @@ class WeightedGMM(DensityMixin, BaseEstimator):
         return np.argmax(self.predict_proba(X), axis=1)
 
 
+@validate_params(
+    {
+        "model": _MODEL,
+        "x": Array((1, 2)),
+        "in_dims": _DIMS,
+        "out_dims": _DIMS,
+        "covariance": Options(("total", "paper")),
+    }
+)
 def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     """Gaussian mixture regression: the conditional ``p(x_out | x_in)``, Eq. (11)-(13).
 
@@ -416,6 +454,7 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     return mean, cov
 
 
+@validate_params({"model": _MODEL, "X": Array(2), "sample_weight": Array(1)})
 def literal_responsibilities(model: WeightedGMM, X, sample_weight) -> np.ndarray:
     """(n, K) responsibilities of Eq. (9) read literally: ``MF_j alpha_k N_k(x_j)`` over
     ``sum_i MF_j alpha_i N_i(x_j)``.  The factor ``MF_j`` of sample ``j`` multiplies numerator and
@@ -436,3 +475,9 @@ def literal_responsibilities(model: WeightedGMM, X, sample_weight) -> np.ndarray
         raise ValueError("sample_weight must be > 0: with MF_j = 0, Eq. (9) read literally is 0 / 0")
     numerator = mf * gamma
     return numerator / numerator.sum(axis=1, keepdims=True)
+
+
+def _example_model() -> WeightedGMM:
+    """A small fitted mixture (the common parameter test's example of a model)."""
+    X = np.column_stack([np.linspace(0.0, 1.0, 60), np.sin(np.linspace(0.0, 3.0, 60))])
+    return WeightedGMM(n_components=2, max_iter=5).fit(X)

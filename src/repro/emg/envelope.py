@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
+from repro import limits
 from repro._checks import (
     as_bounded_float,
     as_float_array,
@@ -28,6 +29,7 @@ from repro._checks import (
     check_max_abs,
     check_sampling_rate,
 )
+from repro._constraints import FILTER_ORDER, FREQUENCY_HZ, RATE_HZ, Array, Interval, validate_params
 
 __all__ = [
     "EnvelopeFilters",
@@ -70,6 +72,9 @@ class EnvelopeFilters:
     order: int
 
 
+@validate_params(
+    {"fs": RATE_HZ, "highpass_hz": FREQUENCY_HZ, "lowpass_hz": FREQUENCY_HZ, "order": FILTER_ORDER}
+)
 def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeFilters:
     """Design the envelope chain's Butterworth filters (paper 2, Sec. II-D, App. C.2).
 
@@ -100,6 +105,15 @@ def _as_samples(x, name: str) -> tuple[np.ndarray, bool]:
     return arr, False
 
 
+@validate_params(
+    {
+        "x": Array((1, 2)),
+        "fs": RATE_HZ,
+        "highpass_hz": FREQUENCY_HZ,
+        "lowpass_hz": FREQUENCY_HZ,
+        "order": FILTER_ORDER,
+    }
+)
 def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndarray:
     """Causal linear envelope of raw EMG: high-pass, full-wave rectification, low-pass.
 
@@ -121,6 +135,12 @@ def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndar
     return env[:, 0] if was_1d else env
 
 
+@validate_params(
+    {
+        "envelope": [Array((0, 1, 2)), Interval(float, -1e150, 1e150)],
+        "mvc": [Interval(float, 0.0, 1e150, closed="right"), Array(1)],
+    }
+)
 def activation(envelope, mvc) -> np.ndarray:
     """Muscle activation A = EMG / MVC clipped to [0, 1] (paper 2, Eq. 11).
 
@@ -143,6 +163,7 @@ def activation(envelope, mvc) -> np.ndarray:
     return float(out) if out.ndim == 0 else out
 
 
+@validate_params({"x": Array((1, 2))})
 def remove_offset(x) -> np.ndarray:
     """Subtract each channel's mean: the DC offset of an electrode or amplifier.
 
@@ -248,6 +269,16 @@ class StreamingEnvelope:
     n_seen : number of samples processed since construction or :meth:`reset`.
     """
 
+    @validate_params(
+        {
+            "fs": RATE_HZ,
+            "n_channels": Interval(int, 1, limits.MAX_CHANNELS),
+            "highpass_hz": FREQUENCY_HZ,
+            "lowpass_hz": FREQUENCY_HZ,
+            "order": FILTER_ORDER,
+            "mvc": [Interval(float, 0.0, 1e150, closed="right"), Array(1), None],
+        }
+    )
     def __init__(self, fs, n_channels=1, highpass_hz=20.0, lowpass_hz=2.0, order=2, mvc=None):
         self.filters = envelope_filters(fs, highpass_hz, lowpass_hz, order)
         self.fs = self.filters.fs

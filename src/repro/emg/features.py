@@ -38,7 +38,16 @@ from repro._checks import (
     check_sampling_rate,
     signal_and_rate,
 )
-from repro._constraints import Array, Interval, Recording, Vector, validate_params
+from repro._constraints import (
+    DURATION_S,
+    EDGES_HZ,
+    FILTER_ORDER,
+    RATE_HZ,
+    SIGNAL,
+    Interval,
+    Options,
+    validate_params,
+)
 
 __all__ = [
     "AmFm",
@@ -54,6 +63,13 @@ __all__ = [
 ]
 
 _METHODS = ("desa1", "desa2", "hilbert")
+_SPECTRAL = {
+    "x": SIGNAL,
+    "fs": [RATE_HZ, None],
+    "window_s": DURATION_S,
+    "step_s": [DURATION_S, None],
+    "nperseg": [Interval(int, 2, limits.MAX_SAMPLES), None],
+}
 
 
 # --------------------------------------------------------------------------------------------
@@ -74,6 +90,7 @@ def _check_edges(edges, fs: float) -> tuple[float, ...]:
     return values
 
 
+@validate_params({"fs": RATE_HZ, "edges": EDGES_HZ})
 def band_limits(fs, edges=(10.0, 50.0)) -> list[tuple[float, float]]:
     """The (low, high) limits in Hz of each band of :func:`subbands`: [0, e1), [e1, e2), ..., [ek, fs/2].
 
@@ -107,10 +124,10 @@ def _padlen(sos: np.ndarray) -> int:
 
 @validate_params(
     {
-        "x": [Array((1, 2)), Recording()],
-        "fs": [Interval(float, limits.MIN_RATE_HZ, limits.MAX_RATE_HZ), None],
-        "edges": Vector(None, 0.0, limits.MAX_RATE_HZ),
-        "order": Interval(int, 1, limits.MAX_FILTER_ORDER),
+        "x": SIGNAL,
+        "fs": [RATE_HZ, None],
+        "edges": EDGES_HZ,
+        "order": FILTER_ORDER,
     }
 )
 def subbands(x, fs=None, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
@@ -177,6 +194,7 @@ class AmFm:
         return float(1.0 - np.count_nonzero(self.valid) / self.valid.size)
 
 
+@validate_params({"x": SIGNAL})
 def teager_kaiser(x) -> np.ndarray:
     """Teager-Kaiser energy Psi[x](n) = x(n)^2 - x(n-1) x(n+1) (Kaiser 1990; Maragos et al. 1993).
 
@@ -206,6 +224,7 @@ def _psi_interior(x: np.ndarray) -> np.ndarray:
     return x[1:-1] ** 2 - x[:-2] * x[2:]
 
 
+@validate_params({"x": SIGNAL, "fs": [RATE_HZ, None], "method": Options(("desa1", "desa2"))})
 def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
     """Instantaneous amplitude and frequency by the discrete energy separation algorithm.
 
@@ -271,6 +290,7 @@ def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
     return AmFm(amplitude=amp, frequency=freq, valid=valid, method=method, fs=fs)
 
 
+@validate_params({"x": SIGNAL, "fs": [RATE_HZ, None]})
 def hilbert_am_fm(x, fs=None) -> AmFm:
     """Instantaneous amplitude and frequency from the analytic signal (the alternative estimator).
 
@@ -328,6 +348,16 @@ def _window_length(window_s, fs: float, n: int, name: str = "window_s") -> int:
     return length
 
 
+@validate_params(
+    {
+        "x": SIGNAL,
+        "fs": [RATE_HZ, None],
+        "window_s": DURATION_S,
+        "method": Options(_METHODS),
+        "edges": EDGES_HZ,
+        "order": FILTER_ORDER,
+    }
+)
 def aie_aif(
     x, fs=None, window_s: float = 2.0, method: str = "desa1", edges=(10.0, 50.0), order: int = 4
 ) -> pd.DataFrame:
@@ -434,6 +464,7 @@ def _window_spectra(x, fs, window_s, step_s, nperseg):
     return one_d, f, pxx, total, t_start
 
 
+@validate_params(_SPECTRAL)
 def median_frequency(
     x, fs=None, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
 ) -> SpectralTrack:
@@ -464,6 +495,7 @@ def median_frequency(
     return SpectralTrack(t_start=t_start, frequency=med[:, 0] if one_d else med, statistic="median")
 
 
+@validate_params(_SPECTRAL)
 def mean_frequency(
     x, fs=None, window_s: float = 1.0, step_s: float | None = None, nperseg: int | None = None
 ) -> SpectralTrack:

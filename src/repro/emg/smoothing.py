@@ -11,11 +11,16 @@ import math
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_float, as_float_array, as_int
+from repro._constraints import Array, Interval, validate_params
+
+_WINDOW = Interval(int, 1, limits.MAX_SAMPLES)
 
 __all__ = ["moving_average", "MovingAverage"]
 
 
+@validate_params({"x": Array((1, 2)), "window": _WINDOW})
 def moving_average(x, window=300) -> np.ndarray:
     """Causal moving average over the last ``window`` samples along axis 0.
 
@@ -51,6 +56,7 @@ class MovingAverage:
     window : number of samples averaged (>= 1).
     """
 
+    @validate_params({"window": _WINDOW})
     def __init__(self, window=300):
         self.window = as_int(window, "window", minimum=1)
         self._buf = np.zeros(self.window)
