@@ -325,7 +325,7 @@ def test_directional_terms_and_pose_chain():
 
 
 def test_moving_average_rejects_overflow():
-    with pytest.raises(ValueError, match="too large|x has values up to"):
+    with pytest.raises(ValueError, match="too large|x has values up to|x=.*beyond 1e\\+150"):
         moving_average(np.full(4, 1e308), 2)
     st = MovingAverage(3)
     st.update(1e308)
@@ -336,10 +336,10 @@ def test_moving_average_rejects_overflow():
 
 def test_huge_or_infinite_positions_are_refused_naming_the_argument():
     sh = np.full(3, 1e308)
-    with pytest.raises(ValueError, match="shoulder_kinect (holds|has values up to)"):
+    with pytest.raises(ValueError, match=r"shoulder_kinect( holds| has values up to|=.*beyond 1e\+150)"):
         kinect_to_robot(np.zeros(3), sh)  # used to give inf
     with pytest.raises(ValueError, match="points holds"):
         kinect_to_robot([np.inf, 0.0, 0.0], np.zeros(3))  # NaN marks a dropout, inf is no position
-    with pytest.raises(ValueError, match="elbow (holds|has values up to)"):
+    with pytest.raises(ValueError, match=r"elbow( holds| has values up to|=.*beyond 1e\+150)"):
         manipulability_from_positions([0, 0, 0], [1e200, 0, -1e200], [1e200, 1e200, 0])  # was "J contains"
     assert np.isnan(kinect_to_robot([np.nan, 0.0, 0.0], np.zeros(3))).any()  # dropouts still pass

@@ -54,6 +54,7 @@ __all__ = [
     "Instance",
     "Interval",
     "Options",
+    "NotANumber",
     "Pair",
     "Recording",
     "Seed",
@@ -233,6 +234,8 @@ class Instance(Constraint):
     accepts = kind_ok
 
     def describe(self) -> str:
+        if self.types == (type(None),):
+            return "None"
         names = ["None" if t is type(None) else getattr(t, "__name__", str(t)) for t in self.types]
         return "an instance of " + " or ".join(names)
 
@@ -498,6 +501,25 @@ def _numeric_objects(arr: np.ndarray) -> bool:
     return all(isinstance(v, numbers.Real) and not _is_bool(v) for v in flat[:64])
 
 
+class NotANumber(Constraint):
+    """NaN itself, where a function documents it as a value ("not measured", "leave undefined")."""
+
+    def kind_ok(self, value) -> bool:
+        return isinstance(value, numbers.Real) and not _is_bool(value)
+
+    def accepts(self, value) -> bool:
+        return self.kind_ok(value) and math.isnan(float(value))
+
+    def describe(self) -> str:
+        return "NaN"
+
+    def invalid(self) -> list:
+        return ["nan"]
+
+    def valid(self):
+        return math.nan
+
+
 def _as_list(declared) -> list:
     if isinstance(declared, Constraint) or declared is None:
         declared = [declared]
@@ -675,3 +697,11 @@ EDGES_HZ = Vector(None, 0.0, limits.MAX_RATE_HZ)
 FILTER_ORDER = Interval(int, 1, limits.MAX_FILTER_ORDER)
 #: A seed of a numpy Generator.
 SEED = Interval(int, 0, 2**63 - 1)
+#: A file or folder path.
+PATH = Instance(str, os.PathLike)
+#: A selection of channels: names or 0-based indices (the reader checks them against the file).
+CHANNELS = [Instance(str, int, list, tuple, range, np.ndarray, example=lambda: [0]), None]
+#: A position (3,) or positions (frames, 3), m; NaN marks a dropout where a function says so.
+POSITIONS = Array((1, 2), allow_nan=True)
+#: A length of a limb or link, m.
+LENGTH_M = Interval(float, 0.0, 5.0, closed="right")

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from repro._constraints import CHANNELS, PATH, RATE_HZ, Boolean, validate_params
 from repro.io.recording import Recording, agree_rate, choose_channels
 
 __all__ = ["read_edf", "read_wav", "read_c3d", "EDF_MAGIC", "BDF_MAGIC"]
@@ -67,6 +68,7 @@ def _check_edf_layout(p: Path, bdf: bool) -> None:
         )
 
 
+@validate_params({"path": PATH, "fs": [RATE_HZ, None], "channels": CHANNELS, "bdf": [Boolean(), None]})
 def read_edf(path: Path, *, fs=None, channels=None, bdf: bool | None = None) -> Recording:
     """EDF, EDF+ (continuous) or BDF through ``edfio``: the chosen signals in physical units.
 
@@ -120,6 +122,7 @@ def read_edf(path: Path, *, fs=None, channels=None, bdf: bool | None = None) -> 
     )
 
 
+@validate_params({"path": PATH, "fs": [RATE_HZ, None], "channels": CHANNELS})
 def read_wav(path: Path, *, fs=None, channels=None) -> Recording:
     """WAV (PCM 8/16/24/32-bit integer or 32/64-bit float) through ``scipy.io.wavfile``.
 
@@ -162,6 +165,7 @@ def _c3d_values(param: dict, key: str) -> list:
     return [] if entry is None else list(np.ravel(entry["value"]))
 
 
+@validate_params({"path": PATH, "fs": [RATE_HZ, None], "channels": CHANNELS})
 def read_c3d(path: Path, *, fs=None, channels=None) -> Recording:
     """The analog channels of a C3D file (force plates, EMG) through ``ezc3d``, scaled to their units.
 

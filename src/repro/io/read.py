@@ -8,6 +8,7 @@ MYO text).  A recognised signature always wins over a misleading extension.
 
 from __future__ import annotations
 
+from repro._constraints import CHANNELS, PATH, RATE_HZ, Instance, Options, validate_params
 from repro.io.binary import BDF_MAGIC, EDF_MAGIC, read_c3d, read_edf, read_wav
 from repro.io.recording import Recording, choose_channels, existing_file
 from repro.io.text import csv_layout, read_emg_csv, read_myo
@@ -41,6 +42,7 @@ EXTENSIONS = {
 }
 
 
+@validate_params({"path": PATH})
 def detect_format(path) -> str:
     """The format of ``path`` (a key of :data:`FORMATS`), from its first bytes, else its extension.
 
@@ -76,6 +78,15 @@ def detect_format(path) -> str:
     )
 
 
+@validate_params(
+    {
+        "path": PATH,
+        "fs": [RATE_HZ, None],
+        "channels": CHANNELS,
+        "stream": [Instance(str, int), None],
+        "format": [Options(tuple(FORMATS)), None],
+    }
+)
 def read_recording(path, *, fs=None, channels=None, stream=None, format=None) -> Recording:
     """Read a recording of any supported format into a :class:`Recording` (physical units, one rate).
 

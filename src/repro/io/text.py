@@ -26,7 +26,11 @@ import pandas as pd
 
 from repro import limits
 from repro._checks import as_int, check_sampling_rate
+from repro._constraints import CHANNELS, PATH, RATE_HZ, Boolean, Instance, validate_params
 from repro.io.recording import Recording, SkippedFileWarning, existing_file
+
+_COLUMN = [Instance(str, int), None]
+_DELIMITER = [Instance(str), None]
 
 __all__ = ["MYO_GESTURES", "MAX_CSV_COLUMNS", "read_myo", "read_myo_session", "read_emg_csv", "csv_columns"]
 
@@ -85,6 +89,7 @@ def _myo_rows(p: Path) -> list[str]:
     return lines
 
 
+@validate_params({"path": PATH, "fs": RATE_HZ})
 def read_myo(path, fs: float = 200.0) -> Recording:
     """Read one myo-readings file: 8 int8 EMG channels and a gesture label (0-7) per line.
 
@@ -133,6 +138,7 @@ def _session_files(d: Path) -> list[Path]:
     return sorted(files, key=lambda f: int(f.stem))
 
 
+@validate_params({"directory": PATH, "fs": RATE_HZ, "strict": Boolean()})
 def read_myo_session(directory, fs: float = 200.0, *, strict: bool = False) -> dict[int, Recording]:
     """Read every ``<number>.txt`` of a myo-readings session folder: {file number: recording}.
 
@@ -334,6 +340,7 @@ def csv_layout(path, *, delimiter=None) -> tuple[list[str], list[int]]:
     return names, [i for i in range(len(names)) if i not in times]
 
 
+@validate_params({"path": PATH, "delimiter": _DELIMITER})
 def csv_columns(path, *, delimiter=None) -> tuple[str, ...]:
     """The channel columns of a CSV/TSV file, in order (every column but the time columns).
 
@@ -366,6 +373,16 @@ def _one_length(lengths: np.ndarray, idx: list[int], names: list[str], p: Path) 
     )
 
 
+@validate_params(
+    {
+        "path": PATH,
+        "fs": RATE_HZ,
+        "columns": CHANNELS,
+        "label_column": _COLUMN,
+        "time_column": _COLUMN,
+        "delimiter": _DELIMITER,
+    }
+)
 def read_emg_csv(path, fs, columns=None, *, label_column=None, time_column=None, delimiter=None) -> Recording:
     """Read a CSV/TSV export of any amplifier: one row per sample, one column per channel.
 

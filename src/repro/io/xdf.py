@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from repro._constraints import CHANNELS, PATH, RATE_HZ, Instance, validate_params
 from repro.io.recording import Recording, RecordingWarning, agree_rate, choose_channels
 
 __all__ = ["XDF_MAGIC", "read_xdf", "xdf_streams"]
@@ -85,6 +86,7 @@ def _stream_row(s: dict) -> dict:
     }
 
 
+@validate_params({"path": PATH})
 def xdf_streams(path) -> list[dict]:
     """One dict per stream of an XDF file: stream_id, name, type, channel_format, nominal_srate, samples."""
     p = Path(path)
@@ -180,6 +182,9 @@ def _warn_gaps(t: np.ndarray, fs: float, p: Path, name: str) -> None:
         )
 
 
+@validate_params(
+    {"path": PATH, "fs": [RATE_HZ, None], "channels": CHANNELS, "stream": [Instance(str, int), None]}
+)
 def read_xdf(path: Path, *, fs=None, channels=None, stream=None) -> Recording:
     """The samples of one stream of an XDF file, chosen by name, type or stream id.
 

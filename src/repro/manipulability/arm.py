@@ -21,6 +21,9 @@ from __future__ import annotations
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import LENGTH_M, POSITIONS, Array, Interval, NotANumber, validate_params
+
+_Q = Array((1, 2))
 
 __all__ = [
     "UPPER_ARM_M",
@@ -93,6 +96,7 @@ def _lengths(upper_arm_m, forearm_m) -> tuple[float, float]:
     return as_positive_float(upper_arm_m, "upper_arm_m"), as_positive_float(forearm_m, "forearm_m")
 
 
+@validate_params({"q": _Q, "upper_arm_m": LENGTH_M, "forearm_m": LENGTH_M})
 def arm_positions(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> tuple[np.ndarray, np.ndarray]:
     """Forward kinematics: elbow and wrist positions relative to the shoulder, m (robot frame).
 
@@ -114,6 +118,15 @@ def arm_positions(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> tuple[np.n
     return (elbow[0], wrist[0]) if single else (elbow, wrist)
 
 
+@validate_params(
+    {
+        "shoulder": POSITIONS,
+        "elbow": POSITIONS,
+        "wrist": POSITIONS,
+        "straight_tol": Interval(float, 0.0, 1.0),
+        "rotation_if_straight": [Interval(float, -10.0, 10.0), NotANumber()],
+    }
+)
 def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_straight=0.0) -> np.ndarray:
     """Joint angles from shoulder, elbow and wrist positions (arm triangle, Ding & Fang [21]).
 
@@ -162,6 +175,7 @@ def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_s
     return q[0] if single else q
 
 
+@validate_params({"q": _Q, "upper_arm_m": LENGTH_M, "forearm_m": LENGTH_M})
 def arm_jacobian(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> np.ndarray:
     """Analytic Jacobian of the wrist position with respect to the joint angles, m/rad.
 

@@ -16,7 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import Instance, validate_params
 from repro.emg.smoothing import moving_average
+from repro.manipulability._params import P as _P
 from repro.manipulability.arm import (
     FOREARM_M,
     STRAIGHT_TOL,
@@ -96,6 +98,19 @@ def _chain_raw(
     return q, m
 
 
+@validate_params(
+    {
+        "upper_arm_m": _P["upper_arm_m"],
+        "forearm_m": _P["forearm_m"],
+        "direction": _P["direction"],
+        "floor": _P["floor"],
+        "rotation_if_straight": _P["rotation_if_straight"],
+        "shoulder_kinect": _P["positions"],
+        "elbow_kinect": _P["positions"],
+        "wrist_kinect": _P["positions"],
+        "left_shoulder_kinect": _P["positions_or_none"],
+    }
+)
 def kinect_chain_raw(
     shoulder_kinect,
     elbow_kinect,
@@ -139,6 +154,19 @@ def kinect_chain_raw(
     return _chain_raw(s, e, w, yaw, upper_arm_m, forearm_m, direction, floor, rotation_if_straight)
 
 
+@validate_params(
+    {
+        "upper_arm_m": _P["upper_arm_m"],
+        "forearm_m": _P["forearm_m"],
+        "direction": _P["direction"],
+        "floor": _P["floor"],
+        "rotation_if_straight": _P["rotation_if_straight"],
+        "shoulder": _P["positions"],
+        "elbow": _P["positions"],
+        "wrist": _P["positions"],
+        "left_shoulder": _P["positions_or_none"],
+    }
+)
 def manipulability_from_positions(
     shoulder,
     elbow,
@@ -194,6 +222,21 @@ def _check_joint_shapes(arrs: dict) -> None:
             )
 
 
+@validate_params(
+    {
+        "upper_arm_m": _P["upper_arm_m"],
+        "forearm_m": _P["forearm_m"],
+        "direction": _P["direction"],
+        "floor": _P["floor"],
+        "window": _P["window"],
+        "center": _P["center"],
+        "slope": _P["slope"],
+        "shoulder_kinect": _P["positions"],
+        "elbow_kinect": _P["positions"],
+        "wrist_kinect": _P["positions"],
+        "left_shoulder_kinect": _P["positions_or_none"],
+    }
+)
 def skeleton_manipulability(
     shoulder_kinect,
     elbow_kinect,
@@ -316,6 +359,19 @@ class PoseChain:
         return pd.DataFrame(rows)
 
 
+@validate_params(
+    {
+        "direction": _P["direction"],
+        "floor": _P["floor"],
+        "center": _P["center"],
+        "slope": _P["slope"],
+        "q": _P["q"],
+        "name": Instance(str),
+        "rotation_if_straight": [*_P["rotation_if_straight"], None],
+        "upper_arm_m": _P["upper_arm_m"][0],
+        "forearm_m": _P["forearm_m"][0],
+    }
+)
 def pose_chain(
     q,
     *,

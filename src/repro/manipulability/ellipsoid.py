@@ -18,6 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import Interval, validate_params
+from repro.manipulability._params import P as _P
 
 __all__ = [
     "DEFAULT_FLOOR",
@@ -68,6 +70,7 @@ class ForceManipulability:
         return self.axes * np.sqrt(self.singular_values)[:, None, :]
 
 
+@validate_params({"J": _P["J"], "rcond": Interval(float, 0.0, 1.0)})
 def force_manipulability(J, rcond=1e-8) -> ForceManipulability:
     """Force manipulability matrix ``(J J^T)^-1`` and its SVD (paper 2, Eq. 5-8).
 
@@ -127,6 +130,7 @@ class DirectionalTerms:
     m: np.ndarray
 
 
+@validate_params({k: _P[k] for k in ("J", "direction", "floor")})
 def directional_terms(J, direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR) -> DirectionalTerms:
     """Force manipulability along a task direction, term by term (paper 2, Eq. 7-9).
 
@@ -160,6 +164,7 @@ def directional_terms(J, direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR) -> Dire
     return out
 
 
+@validate_params({k: _P[k] for k in ("J", "direction", "floor")})
 def directional_manipulability(J, direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR) -> np.ndarray:
     """Force manipulability along a task direction, ``m = sum_i |u_i . d| sqrt(sigma_i)`` (Eq. 9).
 

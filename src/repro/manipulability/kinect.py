@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from repro._constraints import validate_params
+from repro.manipulability._params import P as _P
 from repro.manipulability.arm import _frames3
 
 __all__ = ["kinect_to_robot_transform", "kinect_to_robot", "torso_yaw"]
@@ -12,6 +14,11 @@ _C = np.sqrt(2.0) / 2.0
 _R_KINECT = np.array([[_C, 0.0, -_C], [-_C, 0.0, -_C], [0.0, 1.0, 0.0]])
 
 
+@validate_params(
+    {
+        "shoulder_kinect": _P["positions"],
+    }
+)
 def kinect_to_robot_transform(shoulder_kinect) -> np.ndarray:
     """Homogeneous transform from the Kinect camera frame to the robot frame (App. B, Eq. 1).
 
@@ -41,6 +48,12 @@ def kinect_to_robot_transform(shoulder_kinect) -> np.ndarray:
     return t[0] if single else t
 
 
+@validate_params(
+    {
+        "points": _P["positions"],
+        "shoulder_kinect": _P["positions"],
+    }
+)
 def kinect_to_robot(points, shoulder_kinect) -> np.ndarray:
     """Points from the Kinect frame to the robot frame centred on the shoulder (App. B, Eq. 1).
 
@@ -59,6 +72,12 @@ def kinect_to_robot(points, shoulder_kinect) -> np.ndarray:
     return out[0] if single else out
 
 
+@validate_params(
+    {
+        "right_shoulder": _P["positions"],
+        "left_shoulder": _P["positions"],
+    }
+)
 def torso_yaw(right_shoulder, left_shoulder) -> np.ndarray:
     """Heading of the torso about the vertical (robot z), rad, from the two shoulders.
 

@@ -27,6 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import Array, Boolean, Instance, Interval, NotANumber, Vector, validate_params
+from repro.manipulability._params import P as _P
 from repro.manipulability.arm import FOREARM_M, LMP_Q, MMP_Q, UPPER_ARM_M, arm_jacobian
 from repro.manipulability.ellipsoid import DEFAULT_FLOOR, directional_manipulability
 
@@ -50,6 +52,13 @@ MODEL_CENTER = float(directional_manipulability(arm_jacobian(MMP_Q)))
 DEFAULT_SLOPE = 4.0
 
 
+@validate_params(
+    {
+        "slope": _P["slope"],
+        "m": [Array((0, 1, 2), allow_nan=True), Interval(float, -1e150, 1e150), NotANumber()],
+        "center": _P["center"][0],
+    }
+)
 def normalize_manipulability(m, center=PAPER_CENTER, slope=DEFAULT_SLOPE):
     """Sigmoid normalisation of raw m to [0, 1]: ``1 / (1 + exp(-slope (m - center)))`` (Sec. II-C).
 
@@ -95,6 +104,16 @@ def _raw_m(q, floor, upper_arm_m, forearm_m) -> float:
     return float(directional_manipulability(arm_jacobian(q, upper_arm_m, forearm_m), floor=floor))
 
 
+@validate_params(
+    {
+        "floor": _P["floor"],
+        "medium_q": Vector(4, -10.0, 10.0),
+        "low_q": Vector(4, -10.0, 10.0),
+        "low_value": Interval(float, 0.0, 1.0, closed="neither"),
+        "upper_arm_m": _P["upper_arm_m"][0],
+        "forearm_m": _P["forearm_m"][0],
+    }
+)
 def sigmoid_calibration(
     medium_q=MMP_Q,
     low_q=LMP_Q,
@@ -144,6 +163,15 @@ def _pose_angles(poses) -> dict:
     return out
 
 
+@validate_params(
+    {
+        "poses": Instance(Mapping, example=lambda: {"MMP": MMP_Q}),
+        "floors": Vector(None, 0.0, 1e6),
+        "slopes": [Vector(None, 0.0, 1e6), None],
+        "recalibrate": Boolean(),
+        "low_value": Interval(float, 0.0, 1.0, closed="neither"),
+    }
+)
 def calibration_sweep(poses, floors=(DEFAULT_FLOOR,), slopes=None, *, recalibrate=True, low_value=0.05):
     """Normalised m of each pose as the singular-value floor and the slope move.
 

@@ -7,7 +7,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import validate_params
 from repro.emg.smoothing import MovingAverage
+from repro.manipulability._params import P as _P
 from repro.manipulability.chain import kinect_chain_raw
 from repro.manipulability.ellipsoid import DEFAULT_FLOOR
 from repro.manipulability.normalization import DEFAULT_SLOPE, MODEL_CENTER, normalize_manipulability
@@ -45,6 +47,17 @@ class ManipulabilityEstimator:
     ``upper_arm_m``, ``forearm_m`` (m; None = measured).
     """
 
+    @validate_params(
+        {
+            "window": _P["window"],
+            "center": _P["center"],
+            "slope": _P["slope"],
+            "direction": _P["direction"],
+            "floor": _P["floor"],
+            "upper_arm_m": _P["upper_arm_m"],
+            "forearm_m": _P["forearm_m"],
+        }
+    )
     def __init__(
         self,
         *,
