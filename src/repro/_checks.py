@@ -52,6 +52,12 @@ def as_float_array(x, name: str, *, ndim=None, min_samples: int = 1, finite: boo
             raise ValueError(f"{name} must be a sequence, got a scalar")
     elif arr.shape[0] < min_samples:
         raise ValueError(f"{name} needs at least {min_samples} samples along axis 0, got {arr.shape[0]}")
+    if arr.size:
+        # two reductions without temporaries: NaN propagates through min/max, so one comparison
+        # clears finite, bounded arrays (nearly every call); the rest takes the exact path below
+        lo, hi = float(arr.min()), float(arr.max())
+        if -MAX_MAGNITUDE <= lo and hi <= MAX_MAGNITUDE:
+            return arr
     ok = np.isfinite(arr)
     if finite and not np.all(ok):
         bad = int(np.size(arr) - np.count_nonzero(ok))

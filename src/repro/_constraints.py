@@ -466,12 +466,19 @@ class Array(Constraint):
             return f"{shape[0]} rows, fewer than {self.min_samples}"
         if self.columns is not None and (arr.ndim != 2 or shape[1] != self.columns):
             return f"shape {shape}, not (n, {self.columns})"
+        if not arr.size:
+            return None
+        lo, hi = float(arr.min()), float(arr.max())
+        if -limits.MAX_MAGNITUDE <= lo and hi <= limits.MAX_MAGNITUDE:  # finite and bounded
+            return None
         if not self.allow_nan and not np.isfinite(arr).all():
             return "NaN or infinite values"
         finite = arr[np.isfinite(arr)] if self.allow_nan else arr
         if finite.size and float(np.abs(finite).max()) > limits.MAX_MAGNITUDE:
             return f"values beyond {limits.MAX_MAGNITUDE:g} in magnitude"
-        return None
+        if not self.allow_nan or np.isnan(arr).all() or np.isfinite(arr[~np.isnan(arr)]).all():
+            return None
+        return "infinite values"
 
     def accepts(self, value) -> bool:
         return self.kind_ok(value) and self.problem(value) is None
