@@ -338,7 +338,7 @@ def test_huge_or_infinite_positions_are_refused_naming_the_argument():
     sh = np.full(3, 1e308)
     with pytest.raises(ValueError, match=r"shoulder_kinect( holds| has values up to|=.*beyond 1e\+150)"):
         kinect_to_robot(np.zeros(3), sh)  # used to give inf
-    with pytest.raises(ValueError, match="points holds"):
+    with pytest.raises(ValueError, match=r"points( holds|=.*infinite)"):
         kinect_to_robot([np.inf, 0.0, 0.0], np.zeros(3))  # NaN marks a dropout, inf is no position
     with pytest.raises(ValueError, match=r"elbow( holds| has values up to|=.*beyond 1e\+150)"):
         manipulability_from_positions([0, 0, 0], [1e200, 0, -1e200], [1e200, 1e200, 0])  # was "J contains"
