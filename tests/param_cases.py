@@ -43,6 +43,30 @@ def _fit_example():
 FIT_EXAMPLES = {"repro.mixture:WeightedGMM": _fit_example}
 
 
+def has_parameters(obj) -> bool:
+    """Whether ``obj`` takes any parameter to declare (``self`` and ``*args``/``**kwargs`` aside)."""
+    try:
+        sig = inspect.signature(obj)
+    except (TypeError, ValueError):
+        return True
+    return any(
+        n not in ("self", "cls") and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+        for n, p in sig.parameters.items()
+    )
+
+
+def undeclared() -> list:
+    """Public entry points with parameters but no declaration (results and parameterless calls aside)."""
+    from repro._constraints import constraints_of
+
+    results = result_types()
+    return [
+        key
+        for key, obj in entry_points().items()
+        if key not in results and has_parameters(obj) and not constraints_of(obj)
+    ]
+
+
 def result_types() -> set:
     lines = RESULT_TYPES_FILE.read_text(encoding="utf-8").splitlines()
     return {line.split("#")[0].strip() for line in lines if line.split("#")[0].strip()}
@@ -182,12 +206,8 @@ def main(out_path: str) -> None:
 
 def print_undeclared() -> None:
     """Print the entry points without declared constraints (the census list's new contents)."""
-    from repro._constraints import constraints_of
-
-    results = result_types()
-    for key, obj in entry_points().items():
-        if not constraints_of(obj) and key not in results:
-            print(key)
+    for key in undeclared():
+        print(key)
 
 
 if __name__ == "__main__":

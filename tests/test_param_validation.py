@@ -39,7 +39,7 @@ CASES = param_cases.cases()
 def test_every_public_entry_point_declares_its_parameters():
     results = param_cases.result_types()
     assert results <= set(ENTRIES), f"result types that are gone: {sorted(results - set(ENTRIES))}"
-    undeclared = {key for key, obj in ENTRIES.items() if not constraints_of(obj) and key not in results}
+    undeclared = set(param_cases.undeclared())
     listed = _undeclared_list()
     new = sorted(undeclared - listed)
     assert not new, f"public entry points without declared constraints (declare them): {new}"

@@ -49,10 +49,12 @@ from repro import limits
 __all__ = [
     "Array",
     "Boolean",
+    "Collection",
     "Constraint",
     "HasAttributes",
     "Instance",
     "Interval",
+    "IsCallable",
     "Options",
     "NotANumber",
     "Pair",
@@ -525,6 +527,43 @@ class NotANumber(Constraint):
 
     def valid(self):
         return math.nan
+
+
+class IsCallable(Constraint):
+    """A callable (a function, a class, a bound method)."""
+
+    def kind_ok(self, value) -> bool:
+        return callable(value)
+
+    accepts = kind_ok
+
+    def describe(self) -> str:
+        return "a callable"
+
+    def invalid(self) -> list:
+        return ["not a function", 12345]
+
+    def valid(self):
+        return len
+
+
+class Collection(Constraint):
+    """A finite collection of items (list, tuple, set, range, array, generator), never text or a
+    mapping; the items are checked by the function that reads them."""
+
+    def kind_ok(self, value) -> bool:
+        return hasattr(value, "__iter__") and not isinstance(value, (str, bytes, Mapping))
+
+    accepts = kind_ok
+
+    def describe(self) -> str:
+        return "a collection (list, tuple, set, range, array)"
+
+    def invalid(self) -> list:
+        return ["abc", 12345, {"a": 1}]
+
+    def valid(self):
+        return []
 
 
 def _as_list(declared) -> list:

@@ -45,6 +45,10 @@ import joblib
 from tqdm import tqdm
 
 from repro import paths
+from repro._constraints import PATH, Boolean, Collection, Instance, Interval, IsCallable, validate_params
+
+_FN, _SOURCES, _LOCATION = IsCallable(), Collection(), [PATH, None]
+_JOBS = [Interval(int, 1, 4096), None]
 
 __all__ = [
     "cache_dir",
@@ -67,6 +71,7 @@ def cache_dir() -> Path:
     return Path(env).expanduser().resolve() if env else paths.CACHE
 
 
+@validate_params({"location": _LOCATION})
 def memory(location: str | os.PathLike | None = None) -> joblib.Memory:
     """A joblib ``Memory`` on ``location`` (default: :func:`cache_dir`)."""
     return joblib.Memory(location=str(location or cache_dir()), verbose=0)
@@ -110,6 +115,7 @@ def _parsed_imports(path: Path, module: str, mtime_ns: int, size: int) -> frozen
     return frozenset(names)
 
 
+@validate_params({"fn": _FN})
 def source_files(fn: Callable) -> list[Path]:
     """The source files of ``fn``'s module and of every module of its package that it imports (sorted)."""
     if not callable(fn):
@@ -132,6 +138,7 @@ def source_files(fn: Callable) -> list[Path]:
     return sorted(set(seen.values()))
 
 
+@validate_params({"fn": _FN, "sources": _SOURCES})
 def source_hash(fn: Callable, sources: Iterable[str | os.PathLike] = ()) -> str:
     """SHA-256 over the contents of :func:`source_files` of ``fn`` plus any extra ``sources``."""
     digest = hashlib.sha256()
@@ -155,6 +162,7 @@ def _without_docstrings(tree: ast.AST) -> ast.AST:
     return tree
 
 
+@validate_params({"fn": _FN, "skip": Collection()})
 def code_hash(fn: Callable, *, skip: Iterable[str] = ()) -> str:
     """SHA-256 of the *code* of :func:`source_files` of ``fn``: each module's syntax tree without its
     comments and docstrings, so that a stored result is stale only when what computes it changed.
@@ -246,6 +254,7 @@ def _read(mf, key: tuple, entry: Path) -> Any:
     return value
 
 
+@validate_params({"fn": _FN, "sources": _SOURCES, "location": _LOCATION})
 def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), location=None, **kwargs) -> Any:
     """``fn(*args, **kwargs)``, computed once per (arguments, library source) and kept on disk.
 
@@ -272,6 +281,7 @@ def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), locat
     return value
 
 
+@validate_params({"fn": _FN, "sources": _SOURCES, "location": _LOCATION})
 def is_cached(
     fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), location=None, **kwargs
 ) -> bool:
@@ -300,6 +310,7 @@ def _load_failures_as_warnings():
         logger.propagate = propagate
 
 
+@validate_params({"n": _JOBS})
 def resolve_jobs(n: int | None = None) -> int:
     """Number of worker processes: ``n`` if given, else ``$REPRO_JOBS``, else every core (joblib's -1)."""
     if n is None:
@@ -323,6 +334,17 @@ def _run_point(fn: Callable, point: Mapping, use_cache: bool, location: str | No
     return fn(**point)
 
 
+@validate_params(
+    {
+        "fn": _FN,
+        "grid": Collection(),
+        "jobs": _JOBS,
+        "backend": [Instance(str), None],
+        "cache": Boolean(),
+        "progress": Boolean(),
+        "desc": [Instance(str), None],
+    }
+)
 def sweep(
     fn: Callable,
     grid: Iterable[Mapping[str, Any]],

@@ -44,7 +44,7 @@ import pybullet as p
 
 from repro import limits
 from repro._checks import as_int, as_positive_float, check_vector
-from repro._constraints import Boolean, Instance, Interval, Vector, validate_params, validated_fields
+from repro._constraints import PATH, Boolean, Instance, Interval, Vector, validate_params, validated_fields
 from repro.arbitration.control import REFERENCE_HEIGHT, REFERENCE_XY
 from repro.sim import OwnsClient
 
@@ -199,6 +199,7 @@ def _link_xml(
     )
 
 
+@validate_params({"description": Instance(Iiwa7Description)})
 def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
     """URDF text of the iiwa 7 R800 with its tool (links ``iiwa_link_0`` .. ``iiwa_link_7``, ``tool``).
 
@@ -246,6 +247,7 @@ def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
     return "\n".join(parts)
 
 
+@validate_params({"directory": PATH, "description": Instance(Iiwa7Description)})
 def write_iiwa7_urdf(directory, description: Iiwa7Description = IIWA7) -> Path:
     """Write :func:`iiwa7_urdf` to ``<directory>/iiwa7_r800.urdf`` and return the path."""
     path = Path(directory) / "iiwa7_r800.urdf"

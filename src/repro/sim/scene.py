@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_float_array
-from repro._constraints import Interval, Vector, validated_fields
+from repro._constraints import Array, Boolean, Instance, Interval, Vector, validate_params, validated_fields
 
 __all__ = ["TaskScene", "SceneBodies", "load_scene", "poke_errors", "CIRCLES"]
 
@@ -160,6 +160,7 @@ class TaskScene:
         return pts[:, 2] - self.table_top_z
 
 
+@validate_params({"tip_path": Array(2, columns=3), "scene": [Instance(TaskScene), None]})
 def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
     """How well a pen-tip path pokes each circle: the closest approach to each centre, in order.
 
@@ -210,6 +211,9 @@ class SceneBodies:
     rest_mark: int
 
 
+@validate_params(
+    {"client": Interval(int, 0, 2**31 - 1), "scene": [Instance(TaskScene), None], "visual": Boolean()}
+)
 def load_scene(client: int, scene: TaskScene | None = None, *, visual: bool = True) -> SceneBodies:
     """Create the scene's bodies in PyBullet client ``client`` (static, mass 0).
 

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from repro._constraints import DURATION_S, PATH, RATE_HZ, SEED, validate_params
 from repro.arbitration import pre_experiment
 
 __all__ = ["pre_experiment_profiles", "write_cache"]
 
 
+@validate_params({"rate_hz": RATE_HZ, "ramp_s": DURATION_S})
 def pre_experiment_profiles(rate_hz: float = 200.0, ramp_s: float = 50.0):
     """The eight (m, f) profiles of Fig. 6 (Sec. III-A): a DataFrame (panel, row, column, t, m, f).
 
@@ -22,6 +24,7 @@ def pre_experiment_profiles(rate_hz: float = 200.0, ramp_s: float = 50.0):
     return data[["panel", "row", "column", "t", "m", "f"]]
 
 
+@validate_params({"data_dir": PATH, "seed": SEED})
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write ``<data_dir>/pre_experiment.csv``; returns the paths written.
 

@@ -44,8 +44,22 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, check_sampling_rate
-from repro._constraints import Interval, Vector, check_ordered, validated_fields
+from repro._constraints import (
+    EDGES_HZ,
+    PATH,
+    RATE_HZ,
+    SEED,
+    Array,
+    Boolean,
+    Instance,
+    Interval,
+    Vector,
+    check_ordered,
+    validate_params,
+    validated_fields,
+)
 from repro.synthetic.session import TeachingSession, make_session
 
 __all__ = [
@@ -114,6 +128,11 @@ class SemgParams:
         check_ordered("SemgParams", "f_l", self.f_l, "f_h", self.f_h)
 
 
+_FATIGUE = Interval(float, 0.0, 1.0)
+_PARAMS = [Instance(SemgParams), None]
+_SESSION = Instance(TeachingSession, example=make_session)
+
+
 def _components(f, p: SemgParams):
     f = np.asarray(f, dtype=float)
     muap = p.f_h**4 * f**2 / ((f**2 + p.f_l**2) * (f**2 + p.f_h**2) ** 2)
@@ -125,6 +144,14 @@ def _grid(fs: float, n: int = 4001) -> np.ndarray:
     return np.linspace(0.0, fs / 2.0, n)
 
 
+@validate_params(
+    {
+        "f": [Array((0, 1, 2)), Interval(float, 0.0, limits.MAX_RATE_HZ)],
+        "fatigue": _FATIGUE,
+        "fs": RATE_HZ,
+        "params": _PARAMS,
+    }
+)
 def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | None = None) -> np.ndarray:
     """Model PSD S_i(f) at frequencies ``f`` (Hz) for fatigue level ``fatigue`` in [0, 1].
 
@@ -155,6 +182,7 @@ def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | N
     return (1 - lam) * muap_f / np.trapezoid(muap_c, g) + lam * low_f / np.trapezoid(low_g, g)
 
 
+@validate_params({"session": _SESSION, "fs": RATE_HZ, "params": _PARAMS, "edges": EDGES_HZ})
 def spectral_truth(
     session: TeachingSession, fs: float = MYO_RATE_HZ, params: SemgParams | None = None, edges=(10.0, 50.0)
 ) -> pd.DataFrame:
@@ -204,6 +232,15 @@ def _envelope(n: int, p: SemgParams) -> np.ndarray:
     return p.envelope_base + (1.0 - p.envelope_base) * bursts
 
 
+@validate_params(
+    {
+        "session": _SESSION,
+        "trial": Interval(int, 1, limits.MAX_TRIALS),
+        "fs": RATE_HZ,
+        "quantize": Boolean(),
+        "params": _PARAMS,
+    }
+)
 def semg_trial(
     session: TeachingSession,
     trial: int,
@@ -280,6 +317,15 @@ class SemgSession:
         return self.session.trials
 
 
+@validate_params(
+    {
+        "session": [_SESSION, SEED],
+        "fs": RATE_HZ,
+        "quantize": Boolean(),
+        "params": _PARAMS,
+        "max_duration_s": [Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"), None],
+    }
+)
 def semg_session(
     session: TeachingSession | int,
     fs: float = MYO_RATE_HZ,
@@ -324,6 +370,7 @@ def semg_session(
     )
 
 
+@validate_params({"data_dir": PATH, "seed": SEED})
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write the seed's session as ``semg_session_seed<seed>.npy`` and its truth as ``..._truth.csv``.
 

@@ -23,11 +23,18 @@ import numpy as np
 
 from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float
-from repro._constraints import Interval, validate_params
+from repro._constraints import Array, Interval, validate_params
 
 __all__ = ["TeachingSession", "make_session", "latent_fatigue"]
 
 
+@validate_params(
+    {
+        "trials": [Array((0, 1, 2)), Interval(float, -1e150, 1e150)],
+        "onset": Interval(float, 0.0, limits.MAX_TRIALS),
+        "width": Interval(float, 0.0, limits.MAX_TRIALS, closed="right"),
+    }
+)
 def latent_fatigue(trials, onset: float, width: float) -> np.ndarray:
     """Logistic fatigue level in [0, 1] at 1-based ``trials``, inflecting at ``onset`` (trials).
 
