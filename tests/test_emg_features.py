@@ -354,9 +354,8 @@ def test_recording_rate_must_agree_and_arrays_need_fs():
         aie_aif(rec, 100.0)
     with pytest.raises(TypeError, match="fs .Hz. is required"):
         aie_aif(rec.emg)
-    bad = type(rec)(emg=rec.emg, labels=rec.labels, fs=float("nan"), path=rec.path)
-    with pytest.raises(ValueError, match="x.fs"):
-        subbands(bad)
+    with pytest.raises(ValueError, match="Recording: fs=nan"):  # refused when it is built
+        type(rec)(emg=rec.emg, labels=rec.labels, fs=float("nan"), path=rec.path)
 
 
 def test_absurd_rates_and_windows_are_clear_errors():

@@ -14,7 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_int, check_sampling_rate
+from repro._constraints import PATH, RATE_HZ, Array, Collection, Instance, validated_fields
 
 __all__ = [
     "Recording",
@@ -46,6 +48,19 @@ class RecordingWarning(UserWarning):
     """A file was read, but something about it deserves a look (a gap, a truncated end, a rate)."""
 
 
+@validated_fields(
+    {
+        "emg": Array(2, allow_nan=True, max_size=limits.MEMORY_BUDGET_BYTES // 8),
+        "labels": Array(1, min_samples=0, max_size=limits.MEMORY_BUDGET_BYTES // 8),
+        "fs": RATE_HZ,
+        "path": PATH,
+        "channels": Collection(),
+        "units": Collection(),
+        "start_time": [Instance(datetime.datetime), None],
+        "source_format": Instance(str),
+        "timestamps": [Array(1, allow_nan=True, max_size=limits.MEMORY_BUDGET_BYTES // 8), None],
+    }
+)
 @dataclass(frozen=True)
 class Recording:
     """One recording, (samples, channels) at one sampling rate, with its per-sample labels.
