@@ -428,7 +428,7 @@ class Array(Constraint):
         ndim=(1, 2),
         *,
         min_samples: int = 1,
-        max_size: int = limits.MAX_SAMPLES * 16,
+        max_size: int = limits.MAX_ARRAY_VALUES,
         allow_nan: bool = False,
         columns: int | None = None,
     ):
