@@ -344,7 +344,7 @@ def test_claim_over_seeds_parallel_and_cached_equals_serial(tmp_path, monkeypatc
 def test_learn_session_cache_returns_the_uncached_result(tmp_path, monkeypatch):
     """learn_session's disk cache (shared by Figs. 8 and 9) gives the numbers of an uncached run,
     and a second call reads the entry instead of learning again."""
-    import repro.experiments.fatigue_learning as fl
+    import repro.experiments.fatigue_learning.learning as fl
 
     monkeypatch.setenv("REPRO_CACHE", str(tmp_path))
     fresh = learn_session(1, fs=25.0, n_components=4, cache=False)

@@ -38,6 +38,12 @@ LAYERS = {
     "__main__": 8,
 }
 
+#: Inside paper 1's split packages a module imports only the modules listed before it (``_common``
+#: first); a new module of such a package is added here in its place.
+PACKAGES = {
+    "experiments.fatigue_learning": ["_common", "onset", "semg", "learning", "pen_path", "views"],
+}
+
 
 def _top(module: str) -> str | None:
     parts = module.split(".")
@@ -82,3 +88,22 @@ def test_imports_point_down(path):
             f"{path.relative_to(SRC)}:{line} (layer {LAYERS[own]}, {own}) imports repro.{target} "
             f"(layer {LAYERS[target]}): imports must point down the layers"
         )
+
+
+@pytest.mark.parametrize("package", sorted(PACKAGES))
+def test_package_modules_point_down(package):
+    order = PACKAGES[package]
+    folder = SRC.joinpath(*package.split("."))
+    found = sorted(p.stem for p in folder.glob("*.py") if p.stem != "__init__")
+    assert found == sorted(order), f"{package}: list its modules {found} in PACKAGES of tests/test_layers.py"
+    prefix = f"repro.{package}."
+    for name in order:
+        tree = ast.parse((folder / f"{name}.py").read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith(prefix):
+                target = node.module.removeprefix(prefix).split(".")[0]
+                assert order.index(target) < order.index(name), (
+                    f"{package}.{name}:{node.lineno} imports {target}, listed after it in PACKAGES"
+                )
+            elif isinstance(node, ast.ImportFrom) and node.module == f"repro.{package}":
+                raise AssertionError(f"{package}.{name}:{node.lineno} imports the package's __init__")

@@ -1,0 +1,456 @@
+"""Paper 1, Figs. 7-9: a synthetic session learned with its selected trials' weights (DTW,
+W-GMM/GMR, DMP), the DTW example, the W-GMM and joint figure rows, and their claims rows."""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_int, check_sampling_rate
+from repro.align import align_demonstrations, dtw, warp_to_reference
+from repro.experiments.fatigue_learning._common import _BUILT_IN, _GOAL_SEED, _claim
+from repro.experiments.selection import _flag, _session, select_trials
+from repro.fatigue.onset import TrialWeights
+from repro.learning import LearnedTrajectory, aligned_errors, aligned_rmse, learn_trajectory
+from repro.mixture import literal_responsibilities
+from repro.synthetic.demonstrations import Demonstrations, make_demonstrations
+from repro.synthetic.semg import BICEPS_CHANNEL
+from repro.synthetic.session import TeachingSession, make_session
+
+
+@dataclass(frozen=True)
+class SessionLearning:
+    """One synthetic session learned with its selected trials' weights and with equal weights.
+
+    Attributes
+    ----------
+    session, demonstrations : the teaching session and its :class:`Demonstrations`.
+    selection : :class:`repro.fatigue.onset.TrialWeights` of :func:`select_trials`.
+    trials : (6,) selected trial numbers (1-based).
+    weighted, equal : :class:`repro.learning.LearnedTrajectory` with the scheme's and equal weights
+        (same reference demonstration).
+    clean_on_learned : (n, 7) the clean reference joints (rad) DTW-warped onto the learned clock.
+    """
+
+    session: object
+    demonstrations: Demonstrations
+    selection: TrialWeights
+    trials: np.ndarray
+    weighted: LearnedTrajectory
+    equal: LearnedTrajectory
+    clean_on_learned: np.ndarray
+
+
+def learn_session(
+    seed: int = 0,
+    *,
+    fs: float = 50.0,
+    scheme: str = "paper",
+    n_components: int = 16,
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+    session: TeachingSession | None = None,
+    cache: bool = True,
+) -> SessionLearning:
+    """Paper 1's pipeline on synthetic session ``seed`` (Figs. 8, 9): select, DTW, W-GMM/GMR, DMP.
+
+    ``fs`` is the joint-recording rate (Hz), ``n_components`` the GMM's K (Eq. 6); ``scheme``,
+    ``channel``, ``band``, ``window_s`` as for :func:`select_trials`; ``session`` replaces
+    ``make_session(seed)`` (e.g. a session of another fatigue severity).  With ``cache`` (the
+    default) the result is computed once per arguments and library source and kept under
+    ``build/cache/`` (:func:`repro.runner.cached`), so Figs. 8 and 9 share one run.
+    """
+    kwargs = dict(
+        fs=fs, scheme=scheme, n_components=n_components, channel=channel, band=band, window_s=window_s
+    )
+    if not _flag(cache, "cache"):
+        return _learn_session(seed, session=session, **kwargs)
+    from repro.runner import cached  # noqa: PLC0415 (joblib only when a session is learned)
+
+    return cached(_learn_session, seed, session=session, **kwargs)
+
+
+def _learn_session(seed, *, fs, scheme, n_components, channel, band, window_s, session) -> SessionLearning:
+    session = _session(seed, session)
+    fs = check_sampling_rate(fs)
+    demos = make_demonstrations(session, fs=fs)
+    selection = select_trials(session, scheme=scheme, channel=channel, band=band, window_s=window_s)
+    trials = selection.trials.astype(int)
+    chosen = [demos.joints[t - 1] for t in trials]
+    weighted = learn_trajectory(chosen, selection.weights, fs, n_components=n_components)
+    equal = learn_trajectory(
+        chosen, np.ones(len(trials)), fs, reference=weighted.alignment.reference, n_components=n_components
+    )
+    path = dtw(weighted.joints, demos.reference_joints).path
+    clean = warp_to_reference(demos.reference_joints, path, len(weighted.t))
+    return SessionLearning(session, demos, selection, trials, weighted, equal, clean)
+
+
+@dataclass(frozen=True)
+class DTWExample:
+    """Three selected demonstrations before and after DTW (Fig. 7): ``trials`` (3,), ``raw`` (their
+    (n_i, 7) joints, rad), ``alignment`` (onto the first), ``data`` (the figure's rows) and ``table``
+    (trial, fatigue, samples, DTW distance in rad, whether a band constrained the path)."""
+
+    trials: np.ndarray
+    raw: list
+    alignment: object
+    data: pd.DataFrame
+    table: pd.DataFrame
+    phase_s: tuple = ()  # the generator's truth: each shown trial's reference time per sample, s
+
+
+def dtw_example(
+    seed: int = 0,
+    *,
+    fs: float = 50.0,
+    joint: str = "S0",
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+) -> DTWExample:
+    """Three of the six selected trials of session ``seed`` (at random from the seed, at least one on
+    each side of the onset), exact multivariate DTW onto the first (paper 1 Sec. 5.3, Fig. 7).
+
+    ``fs`` joint-recording rate, Hz; ``joint`` the paper's joint name drawn; the onset knobs as for
+    :func:`select_trials`.
+    """
+    session = make_session(as_int(seed, "seed", minimum=0))
+    demos = make_demonstrations(session, fs=check_sampling_rate(fs))
+    selection = select_trials(session, channel=channel, band=band, window_s=window_s)
+    if joint not in demos.paper_joint_names:
+        raise ValueError(f"joint must be one of {list(demos.paper_joint_names)}, got {joint!r}")
+    rng = np.random.default_rng(seed)
+    chosen = selection.trials.astype(int)
+    first = [rng.choice(chosen[:3]), rng.choice(chosen[3:])]
+    shown = np.sort([*first, rng.choice([t for t in chosen if t not in first])])
+    raw = [demos.joints[t - 1] for t in shown]
+    alignment = align_demonstrations(raw, reference=0)
+    j = demos.paper_joint_names.index(joint)
+    rows = []
+    for k, trial in enumerate(shown):
+        t_raw = demos.times[trial - 1]
+        rows.append(
+            pd.DataFrame({"panel": "a_raw", "trial": trial, "t_s": t_raw, f"{joint}_rad": raw[k][:, j]})
+        )
+        t_ref = np.arange(alignment.aligned.shape[1]) / fs
+        rows.append(
+            pd.DataFrame(
+                {"panel": "b_dtw", "trial": trial, "t_s": t_ref, f"{joint}_rad": alignment.aligned[k, :, j]}
+            )
+        )
+    table = pd.DataFrame(
+        {
+            "trial": shown,
+            "fatigue": session.fatigue[shown - 1],
+            "samples": [len(r) for r in raw],
+            "dtw_distance_rad": alignment.distances,
+            "touches_band": [r.touches_band for r in alignment.results],
+        }
+    )
+    phase = tuple(np.asarray(demos.phase_s[t - 1], dtype=float) for t in shown)
+    return DTWExample(shown, raw, alignment, pd.concat(rows, ignore_index=True), table, phase)
+
+
+def timing_errors(example: DTWExample) -> pd.DataFrame:
+    """How far the shown trials are from the reference trial (the first) in the generator's true
+    time (its reference clock ``phase_s``, s), per trial: on the raw clock (same sample index, over
+    the shorter trial), after linear time normalisation (both stretched to the reference's length)
+    and along the DTW path (mean |tau_ref(i) - tau_k(j)| over the path's pairs)."""
+    if not isinstance(example, DTWExample) or len(example.phase_s) != len(example.trials):
+        raise TypeError("example must be a DTWExample of dtw_example (with its phase_s truth)")
+    ref = example.phase_s[0]
+    rows = []
+    for k in range(1, len(example.trials)):
+        tau = example.phase_s[k]
+        n = min(len(ref), len(tau))
+        linear = np.interp(np.linspace(0, 1, len(ref)), np.linspace(0, 1, len(tau)), tau)
+        path = example.alignment.results[k].path
+        rows.append(
+            dict(
+                trial=int(example.trials[k]),
+                raw_s=float(np.mean(np.abs(ref[:n] - tau[:n]))),
+                linear_s=float(np.mean(np.abs(ref - linear))),
+                dtw_s=float(np.mean(np.abs(ref[path[:, 0]] - tau[path[:, 1]]))),
+            )
+        )
+    return pd.DataFrame(rows, columns=["trial", "raw_s", "linear_s", "dtw_s"])
+
+
+#: Fig. 7's goal, stated before the numbers: DTW removes at least half of the timing error.
+DTW_GOAL = 0.5
+
+
+def dtw_claims(example: DTWExample) -> list:
+    """Fig. 7: DTW aligns trials of different durations, measured against the generator's true
+    warp (:func:`timing_errors`): the worst DTW / raw-clock error ratio (``measured``) and DTW
+    against linear time normalisation (``finding``)."""
+    errors = timing_errors(example)
+    trials = ", ".join(str(int(t)) for t in example.trials)
+    return [
+        _claim(
+            "Fig. 7",
+            f"worst timing error after DTW / on the raw clock, trials {trials} onto the first",
+            "DTW is applied to align the data along the timeline (Sec. 5.3)",
+            float((errors.dtw_s / errors.raw_s).max()),
+            f"<= {DTW_GOAL:g}",
+            "measured",
+            "could fail: a joint-space DTW can match samples that are close in angle but not in time",
+            f"goal: DTW removes at least half of the timing error (ratio <= {DTW_GOAL:g})",
+        ),
+        _claim(
+            "Fig. 7",
+            f"worst timing error after DTW / after linear time normalisation, trials {trials}",
+            "",
+            float((errors.dtw_s / errors.linear_s).max()),
+            "< 1",
+            "finding",
+            "could fail: the trials' warps are smooth, so stretching them linearly may already align them",
+            "goal: DTW aligns better than stretching the trials to one length (ratio < 1)",
+        ),
+    ]
+
+
+def _joint_index(learning: SessionLearning, joint: str) -> int:
+    names = learning.demonstrations.paper_joint_names
+    if joint not in names:
+        raise ValueError(f"joint must be one of {list(names)}, got {joint!r}")
+    return names.index(joint)
+
+
+def wgmm_figure_data(learning: SessionLearning, joint: str = "S0") -> pd.DataFrame:
+    """Fig. 8's rows for one joint: (a) aligned training data (``x_t_s_or_phase`` = time, s;
+    ``y_rad_or_f`` = angle, rad), (b) the {s, f} samples (phase, forcing term f, dimensionless) and
+    the components (prior, mean, variances of phase and f, covariance), (c) the regenerated joint
+    with the scheme's and with equal weights, and the clean reference on the learned clock (rad)."""
+    j = _joint_index(learning, joint)
+    w, t, model = learning.weighted, learning.weighted.t, learning.weighted.models[j]
+    weights = learning.selection.weights
+    frames = []
+    for i, trial in enumerate(learning.trials):
+        for panel, x, y in (
+            ("a_training", t, w.aligned[i, :, j]),
+            ("b_samples", w.s, w.forcing_targets[i, :, j]),
+        ):
+            frames.append(
+                pd.DataFrame({"panel": panel, "trial": trial, "weight": weights[i], "x": x, "y": y})
+            )
+    frames.append(
+        pd.DataFrame(
+            {
+                "panel": "b_components",
+                "trial": 0,
+                "weight": model.weights_,
+                "x": model.means_[:, 0],
+                "y": model.means_[:, 1],
+                "var_s": model.covariances_[:, 0, 0],
+                "var_f": model.covariances_[:, 1, 1],
+                "cov_sf": model.covariances_[:, 0, 1],
+            }
+        )
+    )
+    for name, traj in (
+        ("c_weighted", w.joints[:, j]),
+        ("c_equal", learning.equal.joints[:, j]),
+        ("c_clean_reference_dtw", learning.clean_on_learned[:, j]),
+    ):
+        frames.append(pd.DataFrame({"panel": name, "trial": 0, "weight": np.nan, "x": t, "y": traj}))
+    data = pd.concat(frames, ignore_index=True)
+    return data.rename(
+        columns={
+            "x": "x_t_s_or_phase",
+            "y": "y_rad_or_f",
+            "var_s": "var_phase",
+            "var_f": "var_f",
+            "cov_sf": "cov_phase_f",
+        }
+    )
+
+
+def joint_errors(learning: SessionLearning) -> pd.DataFrame:
+    """RMSE of each learned joint to the clean reference after one seven-joint DTW onto the
+    reference's clock (rad), scheme's weights vs equal; the last row ``all (Euclidean)`` is the
+    norm over the joints (the claim's number); ``ratio`` = weighted / equal (Figs. 8, 9)."""
+    ref = learning.demonstrations.reference_joints
+    err_w = aligned_errors(learning.weighted.joints, ref)
+    err_e = aligned_errors(learning.equal.joints, ref)
+    table = pd.DataFrame(
+        {
+            "joint": [*learning.demonstrations.paper_joint_names, "all (Euclidean)"],
+            "weighted_rad": [*err_w, aligned_rmse(learning.weighted.joints, ref)],
+            "equal_rad": [*err_e, aligned_rmse(learning.equal.joints, ref)],
+        }
+    )
+    return table.assign(ratio=table.weighted_rad / table.equal_rad)
+
+
+def literal_eq9_change(learning: SessionLearning, joint: str = "S0") -> float:
+    """Largest change of any responsibility when Eq. (9) is read literally (MF_j multiplying its
+    numerator and denominator) on one joint's {s, f} training samples: ~1e-16, the weights cancel."""
+    j = _joint_index(learning, joint)
+    w = learning.weighted
+    X = np.column_stack([np.tile(w.s, len(learning.trials)), w.forcing_targets[:, :, j].reshape(-1)])
+    model = w.models[j]
+    sample_weight = np.repeat(learning.selection.weights, len(w.s))
+    literal = literal_responsibilities(model, X, sample_weight)
+    return float(np.max(np.abs(literal - model.predict_proba(X))))
+
+
+def joints_figure_data(learning: SessionLearning) -> pd.DataFrame:
+    """Fig. 9's rows: per joint and sample, time (s), the learned angle with the scheme's and with
+    equal weights and the clean reference on the learned clock (rad)."""
+    w = learning.weighted
+    return pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "joint": name,
+                    "t_s": w.t,
+                    "weighted_rad": w.joints[:, j],
+                    "equal_rad": learning.equal.joints[:, j],
+                    "clean_reference_rad": learning.clean_on_learned[:, j],
+                }
+            )
+            for j, name in enumerate(learning.demonstrations.paper_joint_names)
+        ],
+        ignore_index=True,
+    )
+
+
+def joint_claims(learning: SessionLearning) -> list:
+    """Fig. 9: per joint, the weighted model's RMSE to the clean reference over the equal model's
+    (``finding``: the paper shows the seven learned joints, it states no error)."""
+    table = joint_errors(learning)
+    rows = []
+    for r in table.itertuples():
+        if r.joint.startswith("all"):
+            continue
+        rows.append(
+            _claim(
+                "Fig. 9",
+                f"joint {r.joint}: RMSE to the clean reference, weighted / equal model, seed {learning.session.seed}",
+                "",
+                float(r.ratio),
+                "< 1",
+                "finding",
+                _BUILT_IN,
+                _GOAL_SEED,
+            )
+        )
+    return rows
+
+
+def _sklearn_gap(learning: SessionLearning, joint: str, max_iter: int) -> float:
+    """Largest relative parameter difference between our W-GMM with equal weights and sklearn's
+    GaussianMixture, both run ``max_iter`` EM steps from the fitted model of ``joint``."""
+    from sklearn.exceptions import ConvergenceWarning  # noqa: PLC0415
+    from sklearn.mixture import GaussianMixture  # noqa: PLC0415
+
+    from repro.mixture import WeightedGMM  # noqa: PLC0415
+
+    j = _joint_index(learning, joint)
+    w = learning.weighted
+    X = np.column_stack([np.tile(w.s, len(learning.trials)), w.forcing_targets[:, :, j].reshape(-1)])
+    start = w.models[j]
+    init = {"weights": start.weights_, "means": start.means_, "covariances": start.covariances_}
+    ours = WeightedGMM(len(start.weights_), init=init, max_iter=max_iter, tol=0.0).fit(
+        X, sample_weight=np.ones(len(X))
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        sk = GaussianMixture(
+            len(start.weights_),
+            covariance_type="full",
+            reg_covar=ours.reg_covar,
+            tol=0.0,
+            max_iter=max_iter,
+            weights_init=init["weights"],
+            means_init=init["means"],
+            precisions_init=np.linalg.inv(init["covariances"]),
+        ).fit(X)
+    pairs = ((ours.weights_, sk.weights_), (ours.means_, sk.means_), (ours.covariances_, sk.covariances_))
+    # relative to each parameter's scale: the forcing targets' covariances reach ~1e7
+    return float(max(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300) for a, b in pairs))
+
+
+def high_weight_ratio(learning: SessionLearning) -> float:
+    """RMSE (after DTW) of the weighted model's joints to the three highest-weight trials, over the
+    same RMSE of the equal-weight model (rad/rad): below 1 when those trials "count more" (Sec. 5.3)."""
+    order = np.argsort(-np.asarray(learning.selection.weights, dtype=float), kind="stable")[:3]
+    aligned = learning.weighted.aligned
+
+    def distance(model: LearnedTrajectory) -> float:
+        return float(np.mean([aligned_rmse(model.joints, aligned[i]) for i in order]))
+
+    return distance(learning.weighted) / distance(learning.equal)
+
+
+def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int = 20) -> list:
+    """Fig. 8: Eq. (9) read literally, W-GMM with equal weights against sklearn, and the paper's
+    statement that the trials with larger weights count more.
+
+    Parameters
+    ----------
+    learning : :func:`learn_session`.
+    joint : the joint checked (``"S0"`` ... ``"W3"``).
+    max_iter : EM steps of the sklearn comparison, both from the same start.
+
+    The first two rows are ``consistency`` (a property of the formula; two implementations of one
+    EM); the third is ``measured``: DTW, the DMP and a 16-component GMR stand between the weights and
+    the learned joints, so the weighted model need not end nearer the high-weight trials.
+    """
+    if not isinstance(learning, SessionLearning):
+        raise TypeError(f"learning must be SessionLearning (learn_session), got {type(learning).__name__}")
+    max_iter = as_int(max_iter, "max_iter", minimum=1)
+    weights = ", ".join(f"{w:.2g}" for w in learning.selection.weights)
+    return [
+        _claim(
+            "Fig. 8",
+            f"largest change of a responsibility when Eq. (9) is read literally (MF_j in its numerator "
+            f"and denominator), joint {joint}",
+            "Eq. (9)",
+            literal_eq9_change(learning, joint),
+            "<= 1e-12",
+            "consistency",
+            "holds by: algebra: MF_j multiplies the numerator and every term of the denominator",
+            "model: float rounding",
+        ),
+        _claim(
+            "Fig. 8",
+            f"largest parameter difference relative to its scale, our W-GMM with equal weights vs sklearn "
+            f"GaussianMixture, "
+            f"{max_iter} EM steps from one start, joint {joint}",
+            "W-GMM reduces to the GMM with equal weights",
+            _sklearn_gap(learning, joint, max_iter),
+            "<= 1e-9",
+            "consistency",
+            "holds by: two implementations of one EM (ours and scikit-learn's) from one start",
+            "model: float rounding over the EM steps",
+        ),
+        _claim(
+            "Fig. 8",
+            f"RMSE to the three highest-weight trials, weighted / equal model, all joints after DTW, "
+            f"weights {weights}, seed {learning.session.seed}",
+            "the training data with larger weights counts more in the training results",
+            high_weight_ratio(learning),
+            "< 1",
+            "consistency",
+            "holds by: any weighted fit is pulled toward its heavy data; it holds without fatigue too "
+            "(App. 2's literal rows at severity 0)",
+            "paper: 'the training data with larger weights counts more in the training results'",
+        ),
+        _claim(
+            "Fig. 8",
+            f"Gaussian components of the W-GMM of joint {joint}",
+            "sixteen Gaussian components (Fig. 8(b))",
+            float(len(learning.weighted.models[_joint_index(learning, joint)].weights_)),
+            "== 16",
+            "consistency",
+            "holds by: our K parameter, set to the paper's 16 (learn_session's n_components)",
+            "paper: 'encodes the joint distribution with sixteen Gaussian components'",
+        ),
+    ]

@@ -1,0 +1,573 @@
+"""Paper 1, Fig. 6 and App. 3: the per-trial sEMG, the windowed AIE, its cubic and the onset of
+fatigue, the six selected trials, the onset-error grid and reliable onsets, and their claims rows."""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_float_array, as_int, as_positive_float
+from repro.experiments.fatigue_learning._common import _claim, _session_folder
+from repro.experiments.selection import _choice, _flag, band_index
+from repro.fatigue.onset import (
+    OnsetResult,
+    OnsetWarning,
+    TrialWeights,
+    fatigue_onset,
+    feature_by_trial,
+    trial_weights,
+)
+from repro.io import read_myo_session
+from repro.synthetic.semg import SemgParams, semg_session
+from repro.synthetic.session import latent_fatigue
+
+
+@dataclass(frozen=True)
+class OnsetTrials:
+    """The trials of Fig. 6: one sEMG recording per trial and, for synthetic data, the truth.
+
+    Attributes
+    ----------
+    recordings : tuple of (samples, channels) arrays, one per trial, chronological.
+    fs : sampling rate, Hz.
+    trials : (n_trials,) 1-based trial numbers.
+    source : "real" or "synthetic".
+    truth : per-trial truth (:func:`repro.synthetic.semg.spectral_truth`), None for real data.
+    true_onset : the true onset of fatigue, trials (NaN for real data).
+    """
+
+    recordings: tuple
+    fs: float
+    trials: np.ndarray
+    source: str
+    truth: pd.DataFrame | None
+    true_onset: float
+
+
+def onset_trials(
+    data_source: str = "synthetic",
+    *,
+    session_dir=None,
+    seed: int = 0,
+    severity: float = 1.0,
+    quick: bool = False,
+) -> OnsetTrials:
+    """The per-trial sEMG that Fig. 6's cubic is fitted to (paper 1, Sec. 5.3).
+
+    Parameters
+    ----------
+    data_source : "synthetic" -- a 30-trial session of :func:`repro.synthetic.semg.semg_session`
+        (known onset); "real" -- every ``<n>.txt`` of the MYO folder ``session_dir`` as one trial,
+        in numeric order (None or "" = the shipped session, a gesture recording without fatigue).
+    session_dir : the folder for ``"real"``.
+    seed : seed of the synthetic session.
+    severity : scale of the synthetic fatigue effects (spectral compression, rms rise, low-band
+        share; 1 = the model's defaults, 0 = no fatigue in the sEMG).
+    quick : the first 10 s of each trial.
+    """
+    _choice(data_source, "data_source", ("real", "synthetic"))
+    keep_s = 10.0 if _flag(quick, "quick") else None
+    if data_source == "real":
+        session = read_myo_session(_session_folder(session_dir))
+        recs = [r.emg if keep_s is None else r.emg[: int(round(keep_s * r.fs))] for r in session.values()]
+        fs = next(iter(session.values())).fs
+        return OnsetTrials(tuple(recs), fs, np.arange(1, len(recs) + 1), "real", None, float("nan"))
+    severity = as_positive_float(severity, "severity", allow_zero=True)
+    base = SemgParams()
+    params = SemgParams(
+        kappa=min(base.kappa * severity, 0.9), rho=base.rho * severity, eta=base.eta * severity
+    )
+    data = semg_session(as_int(seed, "seed", minimum=0), max_duration_s=keep_s, params=params)
+    return OnsetTrials(
+        data.recordings, data.fs, data.trials, "synthetic", data.truth, float(data.onset_trial)
+    )
+
+
+@dataclass(frozen=True)
+class OnsetAnalysis:
+    """Fig. 6's chain: the windowed feature, the cubic and its onset, the selected trials.
+
+    Attributes
+    ----------
+    feature : :func:`repro.fatigue.feature_by_trial` (``trial``, ``t_start``, ``value``, ``invalid_fraction``).
+    onset : the :class:`repro.fatigue.OnsetResult` (with its trust flags).
+    weights : our fatigue factors of the six selected trials, None when the onset is unusable.
+    paper : the same trials with the paper's preset weights, None when the onset is unusable.
+    channel, band, window_s : the feature's channel (0-based), band index and window (s).
+    """
+
+    feature: pd.DataFrame
+    onset: OnsetResult
+    weights: TrialWeights | None
+    paper: TrialWeights | None
+    channel: int
+    band: int
+    window_s: float
+
+
+def onset_analysis(
+    trials: OnsetTrials, *, channel: int = 1, band="low", window_s: float = 2.0, method: str = "desa1"
+) -> OnsetAnalysis:
+    """Windowed AIE of one channel and band per trial, its cubic, the onset and the six weighted trials.
+
+    Paper 1, Sec. 5.3 (Fig. 6).  Trust warnings of the onset and weights are issued once, by
+    :func:`repro.fatigue.fatigue_onset` (the result carries the flags).
+
+    Parameters
+    ----------
+    trials : :func:`onset_trials`.
+    channel : 0-based channel (1: the MYO's second channel, the biceps in paper 1).
+    band : "low" (< 10 Hz, the paper's), "mid", "high", or its index.
+    window_s : feature window, s (paper: 2).
+    method : estimator of :func:`repro.emg.aie_aif`.
+    """
+    if not isinstance(trials, OnsetTrials):
+        raise TypeError(f"trials must be OnsetTrials (onset_trials), got {type(trials).__name__}")
+    b = band_index(band)
+    feature = feature_by_trial(
+        trials.recordings,
+        trials.fs,
+        channel=channel,
+        band=b,
+        window_s=window_s,
+        method=method,
+        trials=[int(t) for t in trials.trials],
+    )
+    onset = fatigue_onset(feature.trial, feature.value)
+    weights = paper = None
+    if onset.ok and _enough_trials(onset):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", OnsetWarning)
+            weights = trial_weights(onset)
+            paper = trial_weights(onset, preset="paper")
+        if weights.collapsed:
+            warnings.warn("trial weights collapse in one step", OnsetWarning, stacklevel=2)
+    return OnsetAnalysis(feature, onset, weights, paper, int(channel), b, float(window_s))
+
+
+def _enough_trials(onset: OnsetResult, n: int = 3) -> bool:
+    return bool((onset.trials < onset.onset).sum() >= n and (onset.trials > onset.onset).sum() >= n)
+
+
+def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.DataFrame]:
+    """Fig. 6's sidecar panels: ``windows``, ``fit`` (per trial) and ``selected`` (when usable).
+
+    Parameters
+    ----------
+    analysis : :func:`onset_analysis` of ``trials``.
+    trials : :func:`onset_trials`.
+
+    Units in the column names; the truth columns are NaN for real data.
+    """
+    onset = analysis.onset
+    n = onset.trials.size
+    truth = (
+        trials.truth.set_index("trial").fatigue.reindex(onset.trials).to_numpy()
+        if trials.truth is not None
+        else np.full(n, np.nan)
+    )
+    factors = analysis.weights.factors if analysis.weights is not None else np.full(n, np.nan)
+    out = {
+        "windows": analysis.feature[["trial", "t_start", "value", "invalid_fraction"]].rename(
+            columns={"t_start": "t_start_s", "value": "aie_counts"}
+        ),
+        "fit": pd.DataFrame(
+            {
+                "trial": onset.trials,
+                "fitted_counts": onset.fitted,
+                "factor": factors,
+                "truth_fatigue": truth,
+                "onset_trial": onset.onset,
+                "true_onset_trial": trials.true_onset,
+            }
+        ),
+    }
+    if analysis.weights is not None:
+        out["selected"] = (
+            analysis.weights.as_frame()
+            .assign(paper_weight=analysis.paper.weights)
+            .astype({"before_onset": int})
+        )
+    return out
+
+
+def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, object]:
+    """The headline numbers of Fig. 6: estimated and true onset, error, trust flags, fit quality.
+
+    ``analysis`` is :func:`onset_analysis` of ``trials`` (:func:`onset_trials`).
+
+    Keys: ``onset_trial``, ``true_onset_trial`` (NaN for real data), ``error_trials`` (NaN for real
+    data), ``trusted``, ``r_squared``, ``p_value``, ``reasons`` (joined by "; "),
+    ``weights_collapsed``, ``masked_share`` (mean masked share of the feature's windows).
+    """
+    onset = analysis.onset
+    return {
+        "onset_trial": onset.onset,
+        "true_onset_trial": trials.true_onset,
+        "error_trials": onset.onset - trials.true_onset,
+        "trusted": onset.trusted,
+        "r_squared": onset.r_squared,
+        "p_value": onset.p_value,
+        "reasons": "; ".join(onset.reasons),
+        "weights_collapsed": bool(analysis.weights is not None and analysis.weights.collapsed),
+        "masked_share": float(analysis.feature.invalid_fraction.mean()),
+    }
+
+
+def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
+    """Fig. 6's printed summary: the onset (against the truth when known), the cubic, the trust flags.
+
+    Parameters as in :func:`onset_summary`; returns the lines joined by newlines.
+    """
+    s = onset_summary(analysis, trials)
+    onset = analysis.onset
+    truth = (
+        f", true {s['true_onset_trial']:.2f} (error {s['error_trials']:+.2f} trials)"
+        if np.isfinite(s["true_onset_trial"])
+        else " (real data: no true onset)"
+    )
+    lines = [
+        f"onset of fatigue: estimated {s['onset_trial']:.2f}{truth}; cubic coefficients c0..c3 = "
+        f"{np.round(onset.coefficients, 5).tolist()}; mean masked share {s['masked_share']:.3f}",
+        f"trusted: {s['trusted']} (R^2 = {s['r_squared']:.3f}, F-test p = {s['p_value']:.2g}, "
+        f"rising = {onset.rising}, inside the trials = {onset.in_range})",
+        *[f"  not trusted: {r}" for r in onset.reasons],
+    ]
+    if analysis.weights is None:
+        lines.append("  no trials selected: the onset leaves fewer than 3 trials on a side")
+    elif s["weights_collapsed"]:
+        lines.append("  our fatigue factors collapse in one step: they do not grade the trials")
+    return "\n".join(lines)
+
+
+def feature_noise_ratio(analysis: OnsetAnalysis, trials: OnsetTrials) -> float:
+    """Spread of the windowed feature in units of its fatigue rise, measured on a synthetic session.
+
+    The windows' values are regressed on the trial's latent fatigue F (value = a + b F + e); the
+    ratio is sd(e) / b: the ``noise`` axis of :func:`onset_error_grid` on which this session sits.
+
+    Parameters
+    ----------
+    analysis : :func:`onset_analysis` of ``trials``.
+    trials : synthetic :func:`onset_trials` (with a truth).
+    """
+    if trials.truth is None:
+        raise ValueError("trials has no truth (real data): the noise ratio needs the latent fatigue")
+    fatigue = trials.truth.set_index("trial").fatigue
+    f = fatigue.reindex(analysis.feature.trial).to_numpy()
+    v = analysis.feature.value.to_numpy()
+    slope, intercept = np.polyfit(f, v, 1)
+    if not slope > 0:
+        raise ValueError("the feature does not rise with the latent fatigue: no rise to compare to")
+    return float(np.std(v - (intercept + slope * f), ddof=2) / slope)
+
+
+def onset_error_grid(
+    onsets,
+    widths,
+    noises,
+    *,
+    n_seeds: int = 20,
+    n_trials: int = 30,
+    windows_per_trial: int = 10,
+    seed: int = 0,
+) -> pd.DataFrame:
+    """Estimation error of the cubic-inflection onset against the truth over a grid (paper 1, Sec. 5.3).
+
+    Feature model (ours): trial i of ``n_trials`` has the session's logistic latent fatigue
+    F_i = 1 / (1 + exp(-(i - onset) / width)) (:func:`repro.synthetic.session.latent_fatigue`) and
+    ``windows_per_trial`` window values F_i + noise z, z ~ N(0, 1): ``noise`` is the spread of one
+    window in units of the whole fatigue rise of the feature.  Each run fits the cubic
+    (:func:`repro.fatigue.fatigue_onset`) and records its inflection and trust flags.
+
+    Parameters
+    ----------
+    onsets : true onsets, trials (within 1..n_trials).
+    widths : logistic widths, trials (> 0).
+    noises : window spread / fatigue rise (>= 0).
+    n_seeds : runs per cell.
+    n_trials, windows_per_trial : session size.
+    seed : base seed; run r of cell (a, b, c) draws from ``SeedSequence(seed, spawn_key=(a, b, c, r))``.
+
+    Returns
+    -------
+    DataFrame, one row per run: ``true_onset_trial``, ``width_trials``, ``noise``, ``run``,
+    ``onset_trial`` (NaN when no inflection exists), ``error_trials`` (estimate - truth), ``ok``,
+    ``trusted``.
+    """
+    names = ("onsets", "widths", "noises")
+    grid = [
+        np.atleast_1d(as_float_array(v, name, min_samples=0))
+        for name, v in zip(names, (onsets, widths, noises))
+    ]
+    for name, values in zip(names, grid):
+        if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)):
+            raise ValueError(f"{name} must be a non-empty 1-D sequence of finite numbers")
+    n_seeds = as_int(n_seeds, "n_seeds", minimum=1)
+    n_trials = as_int(n_trials, "n_trials", minimum=5)
+    windows = as_int(windows_per_trial, "windows_per_trial", minimum=1)
+    seed = as_int(seed, "seed", minimum=0)
+    if np.any(grid[0] < 1) or np.any(grid[0] > n_trials):
+        raise ValueError(f"onsets must lie within 1..{n_trials} trials")
+    if np.any(grid[1] <= 0) or np.any(grid[2] < 0):
+        raise ValueError("widths must be > 0 and noises >= 0")
+    trial = np.repeat(np.arange(1, n_trials + 1), windows)
+    rows = []
+    for a, onset in enumerate(grid[0]):
+        for b, width in enumerate(grid[1]):
+            fatigue = np.repeat(latent_fatigue(np.arange(1, n_trials + 1), onset, width), windows)
+            for c, noise in enumerate(grid[2]):
+                for r in range(n_seeds):
+                    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(a, b, c, r)))
+                    fit = fatigue_onset(trial, fatigue + noise * rng.standard_normal(trial.size), warn=False)
+                    rows.append((onset, width, noise, r, fit.onset, fit.onset - onset, fit.ok, fit.trusted))
+    cols = [
+        "true_onset_trial",
+        "width_trials",
+        "noise",
+        "run",
+        "onset_trial",
+        "error_trials",
+        "ok",
+        "trusted",
+    ]
+    return pd.DataFrame(rows, columns=cols)
+
+
+def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
+    """Per grid cell of :func:`onset_error_grid`: median |error|, share trusted, share usable.
+
+    Returns
+    -------
+    DataFrame ``true_onset_trial``, ``width_trials``, ``noise``, ``median_abs_error_trials`` (over
+    the runs with an inflection; NaN if none has one), ``median_abs_error_trusted_trials`` (over the
+    trusted runs only; NaN if none is trusted), ``share_trusted``, ``share_ok``, ``runs``.
+    """
+    keys = ["true_onset_trial", "width_trials", "noise"]
+    missing = sorted(set(keys + ["error_trials", "ok", "trusted"]) - set(runs.columns))
+    if missing:
+        raise ValueError(f"runs lacks column(s) {missing}: pass the result of onset_error_grid")
+    abs_error = runs.error_trials.abs()
+    grouped = runs.assign(abs_error=abs_error, trusted_error=abs_error.where(runs.trusted)).groupby(keys)
+    return pd.DataFrame(
+        {
+            "median_abs_error_trials": grouped.abs_error.median(),
+            "median_abs_error_trusted_trials": grouped.trusted_error.median(),
+            "share_trusted": grouped.trusted.mean(),
+            "share_ok": grouped.ok.mean(),
+            "runs": grouped.size(),
+        }
+    ).reset_index()
+
+
+def onset_grid_axes(quick: bool = False) -> dict[str, object]:
+    """The grid of App. 3 (onset limits): true onsets, widths, noise levels and runs per cell.
+
+    Full: onsets every 2 trials over the whole 30-trial session, widths 1-6 trials, noise 0.1-1
+    (window spread / fatigue rise), 20 runs a cell; quick: a 3 x 1 x 1 grid of 3 runs.
+    """
+    if _flag(quick, "quick"):
+        return dict(onsets=[5.0, 15.0, 25.0], widths=[2.0], noises=[0.5], n_seeds=3)
+    return dict(
+        onsets=np.arange(2.0, 30.0, 2.0).tolist(),
+        widths=[1.0, 2.0, 4.0, 6.0],
+        noises=[0.1, 0.5, 1.0],
+        n_seeds=20,
+    )
+
+
+def reliable_onsets(
+    summary: pd.DataFrame,
+    *,
+    width: float,
+    noise: float,
+    max_error_trials: float = 1.5,
+    min_share_trusted: float = 0.9,
+) -> np.ndarray:
+    """True onsets (trials) of one width and noise where the cubic's inflection is reliable.
+
+    Reliable: median |error| <= ``max_error_trials`` and at least ``min_share_trusted`` of the runs
+    trusted, in :func:`onset_error_summary` ``summary``.  Returns the sorted onsets that pass.
+    """
+    width = as_positive_float(width, "width")
+    noise = as_positive_float(noise, "noise", allow_zero=True)
+    cells = summary[np.isclose(summary.width_trials, width) & np.isclose(summary.noise, noise)]
+    if cells.empty:
+        raise ValueError(f"summary has no cell with width={width!r} and noise={noise!r}")
+    good = (cells.median_abs_error_trials <= max_error_trials) & (cells.share_trusted >= min_share_trusted)
+    return np.sort(cells.true_onset_trial[good].to_numpy())
+
+
+#: Onset error (trials) within which the estimate is read as the truth (Fig. 6, App. 3).
+ONSET_TOLERANCE_TRIALS = 1.5
+#: The share of the session from which the synthetic true onset is drawn (App. 3).
+DEFAULT_ONSET_RANGE = (0.4, 0.65)
+
+
+def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = False) -> list:
+    """Fig. 6: the onset against the truth (synthetic data) and the onset's trust flags.
+
+    On synthetic data every row is ``consistency``: the session's onset was placed mid-session by
+    design, so that the cubic's inflection can find it (App. 3 shows where it cannot).  On real
+    data there is no truth; the trust flags are then ``measured``.
+
+    Parameters
+    ----------
+    analysis : :func:`onset_analysis` of ``trials`` (:func:`onset_trials`).
+    quick : the trials were cut to their first 10 s (written into the rows).
+    """
+    if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
+        raise TypeError("analysis and trials must be OnsetAnalysis and OnsetTrials")
+    onset = analysis.onset
+    synthetic = trials.source == "synthetic"
+    kind = "consistency" if synthetic else "measured"
+    where = f"{trials.source} session of {len(trials.trials)} trials" + (
+        ", quick: first 10 s of each trial" if _flag(quick, "quick") else ""
+    )
+    rows = []
+    if synthetic:
+        error = (
+            abs(onset.onset - trials.true_onset) if np.isfinite(onset.onset) else float(len(trials.trials))
+        )
+        rows.append(
+            _claim(
+                "Fig. 6",
+                f"|estimated - true onset| (trials), flex point of the cubic, {where}",
+                "onset of fatigue = flex point of the cubic fitted to the AIE of 30 trials",
+                error,
+                f"<= {ONSET_TOLERANCE_TRIALS:g}",
+                kind,
+                "holds by: the generator draws the onset mid-session (repro.synthetic.session), where the "
+                "cubic's inflection finds it; App. 3 shows where it does not",
+                f"model: the onset is found within {ONSET_TOLERANCE_TRIALS:g} trials in App. 3's reliable range",
+            )
+        )
+    flags = (
+        (
+            "the onset can be trusted (1 = inside the trials, rising, trend above the spread)",
+            onset.trusted,
+            "== 1",
+        ),
+        ("the cubic rises through its flex point (1 = yes)", onset.rising, "== 1"),
+        (
+            "the six trial weights do not collapse in one step (1 = they do)",
+            analysis.weights is not None and analysis.weights.collapsed,
+            "== 0",
+        ),
+    )
+    because = (
+        "holds by: the synthetic session's onset lies in App. 3's reliable range"
+        if synthetic
+        else "could fail: the AIE of a real session need not follow a rising cubic"
+    )
+    paper = "onset of fatigue = flex point of the cubic fitted to the AIE of 30 trials (Sec. 5.3)"
+    source = "paper: 'We define an Onset of Fatigue (OF) index as the flex point of the cubic function'"
+    for text, value, tolerance in flags:
+        rows.append(
+            _claim("Fig. 6", f"{text}, {where}", paper, float(bool(value)), tolerance, kind, because, source)
+        )
+    return rows
+
+
+#: Paper 1's weights of the six selected trials (Sec. 5.3).
+PAPER_WEIGHTS = (0.9, 0.8, 0.7, 0.4, 0.3, 0.2)
+
+
+def selection_claims(analysis: OnsetAnalysis, trials: OnsetTrials) -> list:
+    """Sec. 5.3: three trials before and three after the onset (``consistency``: our selection
+    rule) and the computed fatigue factors against the paper's "calculated and normalized" weights
+    0.9 ... 0.2 (``measured``: our factors come from the cubic of our AIE).  Empty when the onset is
+    unusable."""
+    if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
+        raise TypeError("analysis and trials must be OnsetAnalysis and OnsetTrials")
+    sel = analysis.weights
+    if sel is None:
+        return []
+    before = int(np.sum(np.asarray(sel.trials, float) < sel.onset))
+    where = f"{trials.source} session of {len(trials.trials)} trials"
+    gap = float(np.max(np.abs(np.asarray(sel.weights, float) - np.asarray(PAPER_WEIGHTS))))
+    return [
+        _claim(
+            "Sec. 5.3",
+            f"selected trials before the onset (of six), {where}",
+            "three of them are from demonstrations before the OF, while the others are from trials after",
+            float(before),
+            "== 3",
+            "consistency",
+            "holds by: our selection rule (repro.fatigue.trial_weights) takes three on each side",
+            "paper: 'three of them are from demonstrations before the OF'",
+        ),
+        _claim(
+            "Sec. 5.3",
+            f"largest |our fatigue factor - the paper's weight| over the six trials, {where}",
+            "weights calculated and normalized to be 0.9, 0.8, 0.7, 0.4, 0.3 and 0.2",
+            gap,
+            "<= 0.05",
+            "measured",
+            "could fail: our factors come from the cubic fitted to our AIE, not from the paper's numbers",
+            "paper: 'are calculated and normalized to be 0.9, 0.8, 0.7, 0.4, 0.3, and 0.2' (to one decimal)",
+        ),
+    ]
+
+
+def onset_limits_claims(
+    summary: pd.DataFrame, *, width: float, noise: float, n_trials: int = 30, quick: bool = False
+) -> list:
+    """App. 3: the range of true onsets over which the cubic's inflection is reliable
+    (:func:`reliable_onsets`), against the range from which the synthetic onset is drawn.
+
+    ``measured``: the grid of :func:`onset_error_grid` could have shown a narrower range.  With no
+    reliable onset, the lowest is written as 1 and the highest as 0 (both rows fail).
+
+    Parameters
+    ----------
+    summary : :func:`onset_error_summary`.
+    width, noise : transition width (trials) and noise (spread / rise) of the session judged; the
+        grid's nearest width and noise are used (and written into the rows).
+    n_trials : trials of the session.
+    quick : the grid is the quick one (written into the rows).
+    """
+    n_trials = as_int(n_trials, "n_trials", minimum=2)
+    if not isinstance(summary, pd.DataFrame) or summary.empty:
+        raise ValueError("summary must be a non-empty onset_error_summary")
+    width = _nearest(summary.width_trials, as_positive_float(width, "width"))
+    noise = _nearest(summary.noise, as_positive_float(noise, "noise", allow_zero=True))
+    ok = reliable_onsets(summary, width=width, noise=noise, max_error_trials=ONSET_TOLERANCE_TRIALS)
+    lowest, highest = (ok.min() / n_trials, ok.max() / n_trials) if ok.size else (1.0, 0.0)
+    runs = int(summary.runs.max()) if "runs" in summary.columns and len(summary) else 0
+    onsets = summary.true_onset_trial.nunique()
+    grid = f"width {width:g} trials, noise {noise:g}, {onsets} true onsets x {runs} runs" + (
+        " (quick grid)" if _flag(quick, "quick") else ""
+    )
+    reliable = f"|error| <= {ONSET_TOLERANCE_TRIALS:g} trials (median) and >= 90 % trusted"
+    lo, hi = DEFAULT_ONSET_RANGE
+    return [
+        _claim(
+            "App. 3",
+            f"lowest reliable true onset (share of the session), {reliable}, {grid}",
+            "",
+            lowest,
+            f"<= {lo:g}",
+            "finding",
+            "could fail: the cubic's inflection drifts toward the middle for onsets near the session's ends",
+            f"goal: reliable over the generator's draw range [{lo:g}, {hi:g}]",
+        ),
+        _claim(
+            "App. 3",
+            f"highest reliable true onset (share of the session), {reliable}, {grid}",
+            "",
+            highest,
+            f">= {hi:g}",
+            "finding",
+            "could fail: the cubic's inflection drifts toward the middle for onsets near the session's ends",
+            f"goal: reliable over the generator's draw range [{lo:g}, {hi:g}]",
+        ),
+    ]
+
+
+def _nearest(levels: pd.Series, value: float) -> float:
+    levels = np.unique(levels.to_numpy(dtype=float))
+    return float(levels[np.argmin(np.abs(levels - value))])

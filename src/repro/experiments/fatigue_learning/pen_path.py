@@ -1,0 +1,454 @@
+"""Paper 1, Fig. 10 and its seed sweep: the learned pen path replayed on Baxter, pokes and obstacle
+clearance, the claim over seeds, the GMR floor, and their claims rows."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_int, as_positive_float
+from repro.experiments.fatigue_learning._common import _BUILT_IN, _GOAL_SEED, _claim
+from repro.experiments.selection import _flag, _session, select_trials
+from repro.learning import WeightingComparison, aligned_rmse, compare_weighting, learn_trajectory
+from repro.sim.baxter import Baxter
+from repro.sim.scene import CIRCLES, poke_errors
+from repro.synthetic.demonstrations import Demonstrations, make_demonstrations
+from repro.synthetic.semg import BICEPS_CHANNEL
+from repro.synthetic.session import TeachingSession
+
+#: Pen penetration (m) into the obstacle tolerated away from the rest place (contact noise).
+CONTACT_TOLERANCE_M = 0.001
+#: Radius (m) around the rest place (centre of O's top) inside which the pen touching O is the task.
+REST_ZONE_M = 0.02
+
+
+@dataclass(frozen=True)
+class SessionClaim:
+    """The learning pipeline and its claim on one synthetic teaching session (:func:`session_claim`).
+
+    Attributes
+    ----------
+    seed : session seed.    onset : onset of fatigue used to select the trials (trials).
+    trials : (6,) selected trial numbers (1-based).    weights : (6,) their weights.
+    demonstrations : the session's :class:`repro.synthetic.demonstrations.Demonstrations`.
+    comparison : :class:`WeightingComparison` (weighted vs equal weights, joint and pen errors).
+    tips : dict "weighted", "equal", "reference" -> (n, 3) pen-tip path (m) from Baxter's kinematics.
+    pokes : DataFrame ``model``, ``circle``, ``distance_m`` (closest approach of the pen tip to
+        the centre of A, B, C, from ``repro.sim.scene.poke_errors``), ...
+    clearance : DataFrame ``model``, ``arm_min_m`` (smallest signed distance of any link to the
+        obstacle), ``pen_min_m`` (of the pen, while the tip is more than :data:`REST_ZONE_M` from the
+        rest place), ``rest_penetration_m`` (deepest pen penetration into O's top at the rest place,
+        where the pen starts and ends by design: contact, not a collision) and ``hits_obstacle``
+        (``arm_min_m < 0`` or ``pen_min_m < -CONTACT_TOLERANCE_M``).
+    """
+
+    seed: int
+    onset: float
+    trials: np.ndarray
+    weights: np.ndarray
+    demonstrations: Demonstrations
+    comparison: WeightingComparison
+    tips: dict
+    pokes: pd.DataFrame
+    clearance: pd.DataFrame
+
+    def summary(self) -> dict:
+        """One row of numbers: errors, ratios, worst poke, obstacle clearance of the weighted model."""
+        e = self.comparison.errors.set_index("model")
+        p = self.pokes.groupby("model").distance_m.max()
+        cl = self.clearance.set_index("model")
+        return dict(
+            seed=self.seed,
+            onset=self.onset,
+            joint_rmse_weighted_rad=e.joint_rmse_rad["weighted"],
+            joint_rmse_equal_rad=e.joint_rmse_rad["equal"],
+            pen_rmse_weighted_m=e.pen_rmse_m["weighted"],
+            pen_rmse_equal_m=e.pen_rmse_m["equal"],
+            ratio_joint=self.comparison.ratio_joint,
+            ratio_pen=self.comparison.ratio_pen,
+            worst_poke_weighted_m=p.get("weighted", np.nan),
+            worst_poke_equal_m=p.get("equal", np.nan),
+            pen_clearance_weighted_m=cl.pen_min_m.get("weighted", np.nan),
+            rest_penetration_weighted_m=cl.rest_penetration_m.get("weighted", np.nan),
+            arm_clearance_weighted_m=cl.arm_min_m.get("weighted", np.nan),
+            hits_obstacle_weighted=bool(cl.hits_obstacle.get("weighted", False)),
+        )
+
+
+_CLEARANCE_COLUMNS = ["model", "arm_min_m", "pen_min_m", "rest_penetration_m", "hits_obstacle"]
+
+
+def _clearance(robot: Baxter, comparison: WeightingComparison, tips: dict, rest) -> pd.DataFrame:
+    """Obstacle clearance of both learned trajectories (see :class:`SessionClaim`)."""
+    rows = []
+    for name in ("weighted", "equal"):
+        cl = robot.obstacle_clearance(getattr(comparison, name).joints)
+        at_rest = np.linalg.norm(tips[name] - rest, axis=1) < REST_ZONE_M
+        pen_away = float(cl.pen_m[~at_rest].min()) if np.any(~at_rest) else np.inf
+        rest_pen = float(max(0.0, -cl.pen_m[at_rest].min())) if np.any(at_rest) else 0.0
+        rows.append(
+            dict(
+                model=name,
+                arm_min_m=float(cl.arm_m.min()),
+                pen_min_m=pen_away,
+                rest_penetration_m=rest_pen,
+                hits_obstacle=bool(cl.arm_m.min() < 0 or pen_away < -CONTACT_TOLERANCE_M),
+            )
+        )
+    return pd.DataFrame(rows, columns=_CLEARANCE_COLUMNS)
+
+
+def session_claim(
+    seed: int = 0,
+    *,
+    fs: float = 50.0,
+    scheme: str = "paper",
+    demonstrations=None,
+    check_obstacle: bool = True,
+    onset_from: str = "semg",
+    channel: int = BICEPS_CHANNEL,
+    band: str = "low",
+    window_s: float = 2.0,
+    session: TeachingSession | None = None,
+    selected_only: bool = False,
+    **learn_kwargs,
+) -> SessionClaim:
+    """Run the pipeline on synthetic session ``seed`` and measure the paper's claim (Sec. 5.3).
+
+    Trials are selected around the onset of fatigue by :func:`select_trials` (three before, three
+    after, spread evenly); by default the onset is estimated from the session's synthetic sEMG as
+    in paper 1 (AIE of band [0, 10) Hz on the biceps channel, 2 s windows, cubic inflection).
+
+    Parameters
+    ----------
+    seed : session seed (``repro.synthetic.session.make_session``).
+    fs : joint-recording rate of the demonstrations, Hz.
+    scheme, onset_from, channel, band, window_s : as for :func:`select_trials`.
+    demonstrations : an already generated ``Demonstrations`` of this session (skips generation).
+    check_obstacle : also query the obstacle clearance along both learned trajectories.
+    session : replaces ``make_session(seed)`` (e.g. a session of another fatigue severity).
+    selected_only : generate only the six selected trials (each the same as in the full session),
+        all the pipeline uses; ``demonstrations`` of the result then holds those six, in the order
+        of ``trials``.  Ignored when ``demonstrations`` is given.
+    learn_kwargs : passed to :func:`repro.learning.learn_trajectory` (e.g. ``n_components``).
+    """
+    session = _session(seed, session)
+    selection = select_trials(
+        session, onset_from=onset_from, scheme=scheme, channel=channel, band=band, window_s=window_s
+    )
+    trials = selection.trials.astype(int)
+    demos, chosen = _claim_demonstrations(session, trials, fs, demonstrations, bool(selected_only))
+    scene = demos.scene if check_obstacle else None
+    with Baxter(pen_offset=demos.pen_offset, scene=scene) as robot:
+        comparison = compare_weighting(
+            chosen,
+            selection.weights,
+            demos.fs,
+            demos.reference_joints,
+            tip_path=robot.tip_path,
+            **learn_kwargs,
+        )
+        tips = {
+            "weighted": robot.replay(comparison.weighted.joints),
+            "equal": robot.replay(comparison.equal.joints),
+            "reference": demos.reference_tip,
+        }
+        pokes = pd.concat(
+            [poke_errors(tips[m], demos.scene).assign(model=m) for m in tips], ignore_index=True
+        )
+        if check_obstacle:
+            clearance = _clearance(robot, comparison, tips, demos.scene.rest_position)
+        else:
+            clearance = pd.DataFrame([], columns=_CLEARANCE_COLUMNS)
+    return SessionClaim(
+        seed=session.seed,
+        onset=float(selection.onset),
+        trials=trials,
+        weights=np.asarray(selection.weights, dtype=float),
+        demonstrations=demos,
+        comparison=comparison,
+        tips=tips,
+        pokes=pokes[["model", *pokes.columns[:-1]]],
+        clearance=clearance,
+    )
+
+
+def _claim_demonstrations(session, trials, fs, demonstrations, selected_only) -> tuple:
+    """The demonstrations of :func:`session_claim` and the joints of its selected ``trials``."""
+    if demonstrations is None and selected_only:
+        demos = make_demonstrations(session, fs=fs, trials=trials)
+        return demos, list(demos.joints)
+    demos = make_demonstrations(session, fs=fs) if demonstrations is None else demonstrations
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demonstrations must be a Demonstrations, got {type(demos).__name__}")
+    return demos, [demos.joints[t - 1] for t in trials]
+
+
+def claim_summary(seed: int, **kwargs) -> dict:
+    """:meth:`SessionClaim.summary` of :func:`session_claim` for one seed (one sweep point).
+
+    Only the six selected trials are generated (``selected_only``, default here): the summary
+    is the same as from the full session.
+    """
+    kwargs.setdefault("selected_only", True)
+    return session_claim(seed, **kwargs).summary()
+
+
+def claim_over_seeds(seeds, *, jobs: int | None = None, cache: bool = True, **kwargs) -> pd.DataFrame:
+    """:func:`session_claim` on every seed; one :meth:`SessionClaim.summary` row per seed.
+
+    The seeds run in parallel through :func:`repro.runner.sweep` (``jobs`` workers, default
+    ``$REPRO_JOBS`` or all cores) and, with ``cache``, each seed's row is stored under
+    ``build/cache/`` keyed by its arguments and the library source it runs.  ``kwargs`` go to
+    :func:`session_claim`.
+    """
+    from repro.runner import sweep  # noqa: PLC0415 (joblib workers start only when a sweep runs)
+
+    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
+    if not seeds:
+        raise ValueError("seeds must not be empty")
+    rows = sweep(claim_summary, [{"seed": s, **kwargs} for s in seeds], jobs=jobs, cache=cache, desc="seeds")
+    return pd.DataFrame(rows)
+
+
+#: Columns of the sweep table of Fig. 10.
+SWEEP_COLUMNS = [
+    "seed",
+    "onset",
+    "joint_rmse_weighted_rad",
+    "joint_rmse_equal_rad",
+    "ratio_joint",
+    "pen_rmse_weighted_m",
+    "pen_rmse_equal_m",
+    "ratio_pen",
+    "worst_poke_weighted_m",
+]
+
+
+def sweep_summary(sweep: pd.DataFrame) -> pd.Series:
+    """The claim over seeds in a few numbers: how many seeds, how many with ratio < 1 (joint and pen),
+    the median ratios and the worst poke of the weighted model (m), from :func:`claim_over_seeds`."""
+    if not isinstance(sweep, pd.DataFrame) or len(sweep) == 0:
+        raise ValueError("sweep must be a non-empty DataFrame of claim_over_seeds")
+    missing = {"ratio_joint", "ratio_pen", "worst_poke_weighted_m"} - set(sweep.columns)
+    if missing:
+        raise ValueError(f"sweep lacks the columns {sorted(missing)}")
+    return pd.Series(
+        {
+            "seeds": len(sweep),
+            "joint ratio < 1": int((sweep.ratio_joint < 1).sum()),
+            "pen ratio < 1": int((sweep.ratio_pen < 1).sum()),
+            "median joint ratio": float(sweep.ratio_joint.median()),
+            "median pen ratio": float(sweep.ratio_pen.median()),
+            "worst poke, weighted (m)": float(sweep.worst_poke_weighted_m.max()),
+        }
+    )
+
+
+def gmr_floor(
+    claim: SessionClaim, *, n_components: int = 16, more_components: int | None = None
+) -> pd.DataFrame:
+    """Why the pen-path ratio is close to 1 (Fig. 10): the error (joint, rad; pen, m) of the
+    pipeline learned from six copies of the *clean* reference (the GMR-K floor), of the plain
+    weighted and equal averages of the aligned trials (no model), and optionally of the claim
+    repeated with ``more_components`` Gaussians (weighted and equal)."""
+    n_components = as_int(n_components, "n_components", minimum=1)
+    demos = claim.demonstrations
+    ref, ref_tip = demos.reference_joints, demos.reference_tip
+    floor = learn_trajectory([ref] * 6, np.ones(6), demos.fs, n_components=n_components)
+    rows = []
+    with Baxter(pen_offset=demos.pen_offset) as robot:
+        rows.append(
+            dict(
+                what=f"GMR-{n_components} floor (learned from 6 x clean reference)",
+                joint_rmse_rad=aligned_rmse(floor.joints, ref),
+                pen_rmse_m=aligned_rmse(robot.tip_path(floor.joints), ref_tip),
+            )
+        )
+        for name, learned in (("weighted", claim.comparison.weighted), ("equal", claim.comparison.equal)):
+            w = learned.weights / learned.weights.sum()
+            avg = np.einsum("i,inj->nj", w, learned.aligned)
+            rows.append(
+                dict(
+                    what=f"plain {name} average of the aligned trials (no model)",
+                    joint_rmse_rad=aligned_rmse(avg, ref),
+                    pen_rmse_m=aligned_rmse(robot.tip_path(avg), ref_tip),
+                )
+            )
+    if more_components is not None:
+        k = as_int(more_components, "more_components", minimum=1)
+        more = claim_summary(claim.seed, fs=demos.fs, n_components=k, check_obstacle=False)
+        for name in ("weighted", "equal"):
+            rows.append(
+                dict(
+                    what=f"{k} components: {name}",
+                    joint_rmse_rad=more[f"joint_rmse_{name}_rad"],
+                    pen_rmse_m=more[f"pen_rmse_{name}_m"],
+                )
+            )
+    return pd.DataFrame(rows)
+
+
+def pen_path_figure_data(claim: SessionClaim) -> pd.DataFrame:
+    """Fig. 10's rows: the pen tip of every model per sample (m) and the centres of A, B, C."""
+    scene = claim.demonstrations.scene
+    frames = [
+        pd.DataFrame(
+            {
+                "model": name,
+                "sample": np.arange(len(tip)),
+                "x_m": tip[:, 0],
+                "y_m": tip[:, 1],
+                "z_m": tip[:, 2],
+            }
+        )
+        for name, tip in claim.tips.items()
+    ]
+    centres = np.array([scene.circle_centers[c] for c in CIRCLES])
+    frames.append(
+        pd.DataFrame(
+            {
+                "model": [f"circle_{c}" for c in CIRCLES],
+                "sample": 0,
+                "x_m": centres[:, 0],
+                "y_m": centres[:, 1],
+                "z_m": centres[:, 2],
+            }
+        )
+    )
+    return pd.concat(frames, ignore_index=True)
+
+
+def pen_path_claims(
+    claim: SessionClaim,
+    sweep: pd.DataFrame | None = None,
+    *,
+    quick: bool = False,
+    sweep_fs: float | None = None,
+) -> list:
+    """Fig. 10: the weighting claim on one seed and over seeds, the pokes and the obstacle.
+
+    All ``measured``: the synthetic fatigue does not decide whether the weighted model ends nearer
+    the clean reference (App. 2 shows when it does).
+
+    Parameters
+    ----------
+    claim : :func:`session_claim` (its seed's ratios, pokes and clearance).
+    sweep : :func:`claim_over_seeds` rows (None: no over-seeds rows).
+    quick : the run is the quick one (written into the rows).
+    sweep_fs : the sweep's recording rate, Hz, when it differs from the seed's (written into the rows).
+    """
+    if not isinstance(claim, SessionClaim):
+        raise TypeError(f"claim must be SessionClaim (session_claim), got {type(claim).__name__}")
+    mode = ", quick run" if _flag(quick, "quick") else ""
+    s = claim.summary()
+    paper = "the regenerated trajectory is much closer to the desirable condition where little fatigue exists"
+    radius = claim.demonstrations.scene.circle_radius
+    rows = [
+        _claim(
+            "Fig. 10",
+            f"pen-path RMSE weighted / equal, seed {claim.seed}{mode}",
+            paper,
+            s["ratio_pen"],
+            f"<= {SEED_RATIO_GOAL:g}",
+            "finding",
+            _BUILT_IN,
+            _GOAL_DEFAULT_SEED,
+        ),
+        _claim(
+            "Fig. 10",
+            f"joint RMSE weighted / equal, seed {claim.seed}{mode}",
+            paper,
+            s["ratio_joint"],
+            f"<= {SEED_RATIO_GOAL:g}",
+            "finding",
+            _BUILT_IN,
+            _GOAL_DEFAULT_SEED,
+        ),
+        _claim(
+            "Fig. 10",
+            f"worst poke of the weighted model, distance to the circle's centre (m), seed {claim.seed}{mode}; "
+            f"inside the circle of radius {radius:g} m",
+            "Baxter successfully accomplishes the taught task",
+            s["worst_poke_weighted_m"],
+            f"< {radius:g}",
+            "not comparable",
+            _POKE_NEEDS,
+            f"goal: every poke inside our scene's circle of radius {radius:g} m",
+        ),
+    ]
+    if len(claim.clearance):
+        rows.append(
+            _claim(
+                "Fig. 10",
+                f"the weighted model hits the obstacle O (1 = yes), seed {claim.seed}{mode}",
+                "Baxter successfully accomplishes the taught task",
+                float(s["hits_obstacle_weighted"]),
+                "== 0",
+                "measured",
+                "could fail: the learned path can cut through the obstacle between the pokes",
+                "paper: 'the Baxter robot then successfully accomplishes the taught task'",
+            )
+        )
+    if sweep is not None:
+        at = "" if sweep_fs is None else f" at {as_positive_float(sweep_fs, 'sweep_fs'):g} Hz"
+        rows += _sweep_claims(sweep, paper, at + mode, radius)
+    return rows
+
+
+#: Fig. 10's goals: the share of seeds whose weighted model is nearer the clean reference, and the
+#: default seed's ratio weighted / equal.
+SEED_SHARE_GOAL = 0.9
+SEED_RATIO_GOAL = 0.8
+
+
+_GOAL_DEFAULT_SEED = f"goal: ratio <= {SEED_RATIO_GOAL:g} on the default seed"
+_GOAL_SHARE = f"goal: at least 18 of 20 seeds below 1 (share >= {SEED_SHARE_GOAL:g})"
+_POKE_NEEDS = "needs: the size of the paper's circles (not stated); ours are our scene's"
+
+
+def _sweep_claims(sweep: pd.DataFrame, paper: str, mode: str, radius: float) -> list:
+    summary = sweep_summary(sweep)
+    n = int(summary["seeds"])
+    seeds = f"over {n} seed{'s' if n != 1 else ''}{mode}"
+    rows = []
+    for what, column in (("pen-path", "ratio_pen"), ("joint", "ratio_joint")):
+        rows.append(
+            _claim(
+                "Fig. 10",
+                f"median {what} RMSE ratio weighted / equal, {seeds}",
+                paper,
+                float(sweep[column].median()),
+                "< 1",
+                "finding",
+                _BUILT_IN,
+                _GOAL_SEED,
+            )
+        )
+        rows.append(
+            _claim(
+                "Fig. 10",
+                f"share of seeds with {what} RMSE ratio weighted / equal < 1, {seeds}",
+                paper,
+                float((sweep[column] < 1).mean()),
+                f">= {SEED_SHARE_GOAL:g}",
+                "finding",
+                _BUILT_IN,
+                _GOAL_SHARE,
+            )
+        )
+    rows.append(
+        _claim(
+            "Fig. 10",
+            f"worst poke of the weighted model (m), {seeds}",
+            "Baxter successfully accomplishes the taught task",
+            float(summary["worst poke, weighted (m)"]),
+            f"< {radius:g}",
+            "not comparable",
+            _POKE_NEEDS,
+            f"goal: every poke inside our scene's circle of radius {radius:g} m",
+        )
+    )
+    return rows

@@ -1,0 +1,208 @@
+"""Paper 1, Figs. 3, 5 and App. 1: the synthetic demonstrations' per-trial summary and traces, the
+rendered views of Baxter and of the task scene, and their image statistics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_float_array, as_int
+from repro.sim.baxter import Baxter
+from repro.sim.scene import TaskScene, poke_errors
+from repro.synthetic.demonstrations import Demonstrations, path_deviation, reference_path, tremor_band_power
+
+
+@dataclass(frozen=True)
+class DemonstrationSummary:
+    """What the truth says fatigue does, per trial (App. 1): ``table`` (trial 0 = the clean
+    reference; duration s, true and measured 8-12 Hz tip tremor RMS m, true deviation RMS m, mean
+    distance to the reference path m, closest approach to A, B, C m), and the per-trial
+    ``tremor_rms_mm`` and ``mean_distance_mm`` the figure draws."""
+
+    table: pd.DataFrame
+    tremor_rms_mm: np.ndarray
+    mean_distance_mm: np.ndarray
+
+
+def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
+    """Per-trial tremor, deviation and pokes of synthetic demonstrations (App. 1), measured on the
+    pen tip at the full recording rate (:func:`tremor_band_power`, :func:`path_deviation`)."""
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
+    power = np.array([tremor_band_power(t, demos.fs).sum() for t in demos.tip])
+    deviation = np.array([path_deviation(t, demos.reference_tip).mean() for t in demos.tip])
+    pokes = [poke_errors(t, demos.scene) for t in demos.tip]
+    ref_pokes = poke_errors(demos.reference_tip, demos.scene)
+    trials = np.arange(1, demos.n_trials + 1)
+    table = pd.DataFrame(
+        {
+            "trial": np.r_[0, trials],
+            "duration_s": np.r_[demos.reference_times[-1], demos.durations_s],
+            "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m],
+            "tremor_rms_measured_m": np.sqrt(
+                np.r_[tremor_band_power(demos.reference_tip, demos.fs).sum(), power] / 3
+            ),
+            "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m],
+            "mean_path_distance_m": np.r_[0.0, deviation],
+            **{f"poke_{c}_m": [p.distance_m[k] for p in [ref_pokes, *pokes]] for k, c in enumerate("ABC")},
+        }
+    )
+    return DemonstrationSummary(table, np.sqrt(power / 3) * 1e3, deviation * 1e3)
+
+
+def demonstration_traces(demos: Demonstrations, step: int) -> pd.DataFrame:
+    """Every ``step``-th sample of every trial (trial 0 = the clean reference): trial, latent fatigue,
+    time (s), the seven joint angles (``S0_rad`` ... rad) and the pen tip (m)."""
+    if not isinstance(demos, Demonstrations):
+        raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
+    step = as_int(step, "step", minimum=1)
+    series = [*zip(demos.joints, demos.times, demos.tip, demos.fatigue)]
+    series.append((demos.reference_joints, demos.reference_times, demos.reference_tip, 0.0))
+    numbers = [*range(1, demos.n_trials + 1), 0]
+    return pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "trial": trial,
+                    "fatigue": f,
+                    "t_s": t[::step],
+                    **{f"{name}_rad": q[::step, k] for k, name in enumerate(demos.paper_joint_names)},
+                    "tip_x_m": tip[::step, 0],
+                    "tip_y_m": tip[::step, 1],
+                    "tip_z_m": tip[::step, 2],
+                }
+            )
+            for trial, (q, t, tip, f) in zip(numbers, series)
+        ],
+        ignore_index=True,
+    )
+
+
+def image_stats(render, *, foreground: bool = True) -> dict:
+    """Mean red, green, blue (0-255) of a :class:`repro.sim.baxter.Render`, its camera parameters
+    and, with ``foreground``, the fraction of pixels that differ from the top-left (background)
+    pixel (Figs. 3, 5)."""
+    image = getattr(render, "image", None)
+    if not isinstance(image, np.ndarray) or image.ndim != 3 or image.shape[2] < 3:
+        raise TypeError("render must be a Render with an (h, w, 3) image")
+    img = as_float_array(image, "render.image", ndim=3)
+    stats = dict(mean_red=img[..., 0].mean(), mean_green=img[..., 1].mean(), mean_blue=img[..., 2].mean())
+    if foreground:
+        stats["foreground_fraction"] = 1 - np.all(image == image[0, 0], axis=2).mean()
+    return {**stats, **render.camera}
+
+
+@dataclass(frozen=True)
+class RenderedViews:
+    """Two renders of Baxter and what they show (Figs. 3, 5).
+
+    Attributes
+    ----------
+    renders : view name -> :class:`repro.sim.baxter.Render`, in drawing order.
+    labels : point name -> (u, v) pixel position in the second view.
+    path_px : (n, 2) pixels of the reference pen path in the second view (Fig. 5), or ``None``.
+    rows : the figure's rows in long format: ``panel``, ``item``, ``quantity`` (with its unit),
+        ``value``.
+    """
+
+    renders: dict
+    labels: dict
+    path_px: np.ndarray | None
+    rows: pd.DataFrame
+
+
+_LONG = ["panel", "item", "quantity", "value"]
+
+
+def _camera_rows(renders: dict, foreground: bool) -> list:
+    return [
+        ("camera", view, key, float(val))
+        for view, r in renders.items()
+        for key, val in image_stats(r, foreground=foreground).items()
+    ]
+
+
+def _image_size(width, height) -> tuple[int, int]:
+    return as_int(width, "width", minimum=1), as_int(height, "height", minimum=1)
+
+
+def baxter_views(width: int = 720, height: int = 720) -> RenderedViews:
+    """Baxter in the IK rest pose with the pen, rendered whole and around the right arm (Fig. 3).
+
+    ``width``, ``height``: image size, px.  ``labels`` holds the seven joints (paper names) and the
+    pen tip; the rows give each view's camera and image statistics, and per joint its angle (rad),
+    link-frame position (m) and pixel position in the arm view.
+    """
+    width, height = _image_size(width, height)
+    with Baxter(visual=True) as robot:
+        robot.set_joints(robot.rest_pose)
+        # PyBullet's yaw: 0 looks from the robot's right side (-y), 90 from its front (+x).
+        full = robot.render(
+            width=width, height=height, target=(0.15, -0.05, -0.30), distance=2.9, yaw=70, pitch=-12
+        )
+        arm = robot.render(
+            width=width, height=height, target=(0.35, -0.40, 0.10), distance=1.5, yaw=20, pitch=-12
+        )
+        links, q, names = robot.link_positions(), robot.joints(), robot.paper_joint_names
+    px = arm.pixels(np.array([links[n] for n in (*names, "tip")]))
+    rows = _camera_rows({"robot": full, "arm": arm}, foreground=True)
+    for k, name in enumerate(names):
+        rows += [
+            ("joints", name, "angle_rad", float(q[k])),
+            ("joints", name, "u_px", float(px[k, 0])),
+            ("joints", name, "v_px", float(px[k, 1])),
+        ]
+        rows += [("joints", name, f"{axis}_m", float(links[name][i])) for i, axis in enumerate("xyz")]
+    rows += [("joints", "pen tip", f"{axis}_m", float(links["tip"][i])) for i, axis in enumerate("xyz")]
+    labels = {name: tuple(uv) for name, uv in zip((*names, "pen tip"), px)}
+    return RenderedViews({"robot": full, "arm": arm}, labels, None, pd.DataFrame(rows, columns=_LONG))
+
+
+def scene_views(width: int = 800, height: int = 600) -> RenderedViews:
+    """Baxter with the pen at rest on the obstacle O, the table and the circles, rendered wide and
+    close, with the clean reference pen path (Fig. 5).
+
+    ``width``, ``height``: image size, px.  ``labels`` holds O's top (the rest place), A, B, C; the
+    rows give each view's camera and image statistics, the scene's points (m, px), the cylinders of
+    O (m), the pen tip at rest with its IK error (m) and joint angles (rad), and the reference path
+    (s, m, px).
+    """
+    width, height = _image_size(width, height)
+    scene = TaskScene()
+    path = reference_path(scene, duration_s=20.0, fs=50.0)
+    with Baxter(visual=True, scene=scene) as robot:
+        rest = robot.inverse_kinematics(scene.rest_position)
+        robot.set_joints(rest.joints)
+        wide = robot.render(
+            width=width, height=height, target=(0.45, -0.30, -0.20), distance=2.3, yaw=110, pitch=-25
+        )
+        close = robot.render(
+            width=width, height=height, target=(0.66, -0.38, -0.12), distance=0.95, yaw=110, pitch=-38
+        )
+        tip, names = robot.tip_position(), robot.paper_joint_names
+    points = {"O": scene.rest_position, **scene.circle_centers}
+    px_path = close.pixels(path.tip)
+    px_points = close.pixels(np.array(list(points.values())))
+    rows = _camera_rows({"wide": wide, "close": close}, foreground=False)
+    for (name, xyz), (u, v) in zip(points.items(), px_points):
+        rows += [("scene", name, f"{axis}_m", float(xyz[i])) for i, axis in enumerate("xyz")]
+        rows += [("scene", name, "u_px", float(u)), ("scene", name, "v_px", float(v))]
+    for i, (radius, z0, z1) in enumerate(scene.cylinders()):
+        rows += [
+            ("scene", f"cylinder {i + 1}", "radius_m", radius),
+            ("scene", f"cylinder {i + 1}", "z_bottom_m", z0),
+            ("scene", f"cylinder {i + 1}", "z_top_m", z1),
+        ]
+    rows += [("pen", "tip", f"{axis}_m", float(tip[i])) for i, axis in enumerate("xyz")]
+    rows += [("pen", "tip", "ik_error_m", rest.error_m)]
+    rows += [("pen", name, "angle_rad", float(a)) for name, a in zip(names, rest.joints)]
+    track = pd.DataFrame(
+        {"t_s": path.times, **{f"{a}_m": path.tip[:, i] for i, a in enumerate("xyz")}, "u_px": px_path[:, 0]}
+    ).assign(v_px=px_path[:, 1])
+    long_path = track.melt(id_vars="t_s", var_name="quantity", value_name="value")
+    long_path = long_path.assign(panel="path", item="t=" + long_path.t_s.map("{:.2f}".format) + "s")
+    data = pd.concat([pd.DataFrame(rows, columns=_LONG), long_path[_LONG]], ignore_index=True)
+    labels = {name: tuple(uv) for name, uv in zip(points, px_points)}
+    return RenderedViews({"wide": wide, "close": close}, labels, px_path, data)
