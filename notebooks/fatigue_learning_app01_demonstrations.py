@@ -44,11 +44,10 @@ fs: float = 50.0  # joint-recording rate, Hz
 n_trials: int = 30  # trials of the session
 
 # %%
-import matplotlib.pyplot as plt
 
 from repro.experiments.fatigue_learning import demonstration_summary
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_demonstrations
 from repro.synthetic.demonstrations import make_demonstrations
 from repro.synthetic.session import make_session
@@ -61,9 +60,11 @@ step = int(round(p.fs / 10))  # draw at 10 Hz
 summary = demonstration_summary(demos)
 
 # %%
-fig = plt.figure(figsize=(12, 9))
+joints = list(demos.paper_joint_names)
+layout = [joints[:4], [*joints[4:], "top"], ["front", "front", "tremor", "distance"]]
+fig, axes = figure_grid(layout, figsize=(12, 9), height_ratios=[1, 1, 1.1], engine="constrained")
 # One table: every 10 Hz sample of every trial with its trial's summary repeated alongside.
-data = draw_demonstrations(fig, demos, summary, step)
+data = draw_demonstrations(axes, demos, summary, step)
 save_figure(fig, "fatigue_learning_app01_demonstrations", data, p.output_dir)
 
 # %% [markdown]

@@ -76,8 +76,8 @@ from repro.experiments.weighting_report import (
     weighting_sentences,
 )
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
-from repro.plotting.weighting import weighting_figure
+from repro.plotting import figure_grid, save_figure, use_style
+from repro.plotting.weighting import draw_weighting
 
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir)
 use_style()
@@ -108,7 +108,8 @@ if not p.quick:
         print("-", sentence)
 
 # %%
-fig = weighting_figure(summary, floor, title=f"Paper 1, weighting sensitivity ({note})", dilution=dilution)
+fig, axes = figure_grid((5, 4), figsize=(13, 15), engine="constrained")
+draw_weighting(axes, summary, floor, title=f"Paper 1, weighting sensitivity ({note})", dilution=dilution)
 save_figure(
     fig,
     "fatigue_learning_app02_weighting_sensitivity",

@@ -62,8 +62,8 @@ from repro.experiments.fatigue_learning import (
     reliable_onsets,
 )
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
-from repro.plotting.fatigue_learning import onset_limits_figure
+from repro.plotting import figure_grid, save_figure, use_style
+from repro.plotting.fatigue_learning import draw_onset_limits
 from repro.synthetic.session import make_session
 
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir)
@@ -82,11 +82,15 @@ claims = claims_frame(
 )
 
 # %%
-fig = onset_limits_figure(summary, noise_mark=noise_ratio)
+n_noises = summary.noise.nunique()
+fig, axes = figure_grid(
+    (3, n_noises), figsize=(3.6 * n_noises + 1, 9), sharex=True, sharey=True, engine="constrained"
+)
+cells = draw_onset_limits(axes, summary, noise_mark=noise_ratio)
 save_figure(
     fig,
     "fatigue_learning_app03_onset_limits",
-    {"cells": summary, "claims": claims},
+    {"cells": cells, "claims": claims},
     p.output_dir,
     allow_nan=["median_abs_error_trials", "median_abs_error_trusted_trials"],
 )

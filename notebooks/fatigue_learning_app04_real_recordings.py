@@ -57,8 +57,8 @@ output_dir: str = ""  # empty: build/figures (git-ignored), make figures passes 
 from repro.experiments.claims import claims_frame
 from repro.experiments.real_recordings import finding_sentence, real_recordings_claims, real_recordings_study
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
-from repro.plotting.real_recordings import real_recordings_figure
+from repro.plotting import figure_grid, save_figure, use_style
+from repro.plotting.real_recordings import draw_real_recordings
 
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir)
 use_style()
@@ -67,7 +67,9 @@ claims = claims_frame(real_recordings_claims(study.trends))
 print(finding_sentence(study.trends))
 
 # %%
-fig = real_recordings_figure(study)
+n_recordings = study.windows.recording.nunique()
+fig, axes = figure_grid((n_recordings, 2), figsize=(10, 2.6 * n_recordings + 0.6))
+draw_real_recordings(axes, study)  # draws the study's tables, saved below with the claims
 save_figure(
     fig,
     "fatigue_learning_app04_real_recordings",

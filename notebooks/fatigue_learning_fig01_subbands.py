@@ -63,8 +63,8 @@ from repro.experiments.fatigue_learning import (
     subband_claims,
 )
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
-from repro.plotting.fatigue_learning import subbands_figure
+from repro.plotting import figure_grid, save_figure, use_style
+from repro.plotting.fatigue_learning import draw_subbands
 
 p = check_parameters(
     seed=seed,
@@ -97,12 +97,13 @@ print(comparison.to_string(index=False))
 data = example_bands(signals)
 print("AIE of the drawn 2 s segment (counts), per band:")
 print(segment_aie(data).round(2).to_string())
-fig = subbands_figure(data)
+fig, axes = figure_grid((4, len(signals)), figsize=(4.5 * len(signals), 8), sharex=True)
+drawn = draw_subbands(axes, data)
 claims = claims_frame(subband_claims(comparison, signals[0].label))
 save_figure(
     fig,
     "fatigue_learning_fig01_subbands",
-    {"bands": data, "claims": claims},
+    {"bands": drawn, "claims": claims},
     p.output_dir,
     allow_nan=["envelope_counts", "aie_counts"],
 )

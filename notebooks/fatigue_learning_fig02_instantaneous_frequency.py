@@ -54,8 +54,8 @@ from repro.experiments.fatigue_learning import (
     frequency_claims,
 )
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
-from repro.plotting.fatigue_learning import frequency_figure
+from repro.plotting import figure_grid, save_figure, use_style
+from repro.plotting.fatigue_learning import draw_frequency
 
 p = check_parameters(
     seed=seed,
@@ -74,11 +74,12 @@ signals = example_signals(
 data = example_frequencies(signals)
 summary = aif_comparison(signals[0])
 claims = claims_frame(frequency_claims(summary, signals[0].label))
-fig = frequency_figure(data, signals[0].fs)
+fig, axes = figure_grid((3, len(signals)), figsize=(4.5 * len(signals), 7), sharex=True)
+drawn = draw_frequency(axes, data, signals[0].fs)
 save_figure(
     fig,
     "fatigue_learning_fig02_instantaneous_frequency",
-    {"frequencies": data, "claims": claims},
+    {"frequencies": drawn, "claims": claims},
     p.output_dir,
     allow_nan=["f_desa1_hz"],
 )

@@ -36,11 +36,10 @@ width: int = 720  # image size, px
 height: int = 720
 
 # %%
-import matplotlib.pyplot as plt
 
 from repro.experiments.fatigue_learning import baxter_views
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_baxter_views
 
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, width=width, height=height)
@@ -49,9 +48,8 @@ use_style()
 views = baxter_views(*((320, 320) if p.quick else (p.width, p.height)))
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(10, 5.2))
+fig, axes = figure_grid((1, 2), figsize=(10, 5.2))
 data = draw_baxter_views(axes, views)
-fig.tight_layout()
 save_figure(fig, "fatigue_learning_fig03_baxter", data, p.output_dir)
 
 # %% [markdown]

@@ -42,11 +42,10 @@ width: int = 800  # image size, px
 height: int = 600
 
 # %%
-import matplotlib.pyplot as plt
 
 from repro.experiments.fatigue_learning import scene_views
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_scene_views
 
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, width=width, height=height)
@@ -55,9 +54,8 @@ use_style()
 views = scene_views(*((360, 270) if p.quick else (p.width, p.height)))
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+fig, axes = figure_grid((1, 2), figsize=(11, 4.4))
 data = draw_scene_views(axes, views)
-fig.tight_layout()
 save_figure(fig, "fatigue_learning_fig05_scene", data, p.output_dir)
 
 # %% [markdown]

@@ -68,8 +68,8 @@ from repro.experiments.fatigue_learning import (
 )
 from repro.experiments.realtime import load_timing, realtime_claim
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
-from repro.plotting.fatigue_learning import onset_figure
+from repro.plotting import figure_grid, save_figure, use_style
+from repro.plotting.fatigue_learning import draw_onset
 
 p = check_parameters(
     seed=seed,
@@ -88,7 +88,8 @@ analysis = onset_analysis(trials, channel=p.channel, band=p.band, window_s=p.win
 print(onset_report(analysis, trials))
 
 # %%
-fig = onset_figure(analysis, trials)
+fig, axes = figure_grid((2, 1), figsize=(8, 7), sharex=True, height_ratios=[3, 2])
+draw_onset(axes, analysis, trials)  # draws the panels of onset_sidecar, saved below
 sidecar = onset_sidecar(analysis, trials)
 claims = claims_frame(
     onset_claims(analysis, trials, quick=p.quick)

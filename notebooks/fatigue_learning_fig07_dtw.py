@@ -41,12 +41,11 @@ band: str = "low"  # onset: subband of the AIE ("low": [0, 10) Hz, the paper's)
 window_s: float = 2.0  # onset: feature window, s
 
 # %%
-import matplotlib.pyplot as plt
 
 from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import dtw_claims, dtw_example, panels_with_claims, timing_errors
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_dtw_example
 
 p = check_parameters(
@@ -59,9 +58,8 @@ example = dtw_example(
 )
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+fig, axes = figure_grid((1, 2), figsize=(10, 3.6), sharey=True)
 data = draw_dtw_example(axes, example)
-fig.tight_layout()
 claims = claims_frame(dtw_claims(example))
 save_figure(fig, "fatigue_learning_fig07_dtw", panels_with_claims(data, claims), p.output_dir)
 

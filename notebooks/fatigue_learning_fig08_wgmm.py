@@ -52,7 +52,6 @@ band: str = "low"  # onset: subband of the AIE ("low": [0, 10) Hz, the paper's)
 window_s: float = 2.0  # onset: feature window, s
 
 # %%
-import matplotlib.pyplot as plt
 
 from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import (
@@ -63,7 +62,7 @@ from repro.experiments.fatigue_learning import (
     wgmm_claims,
 )
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_wgmm
 
 p = check_parameters(
@@ -90,10 +89,9 @@ learning = learn_session(
 )
 
 # %%
-fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+fig, axes = figure_grid((1, 3), figsize=(13, 3.8))
 data = draw_wgmm(axes, learning, p.joint, p.scheme)
 claims = claims_frame(wgmm_claims(learning, p.joint))
-fig.tight_layout()
 save_figure(
     fig,
     "fatigue_learning_fig08_wgmm",

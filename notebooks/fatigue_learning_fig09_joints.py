@@ -42,12 +42,11 @@ band: str = "low"  # onset: subband of the AIE ("low": [0, 10) Hz, the paper's)
 window_s: float = 2.0  # onset: feature window, s
 
 # %%
-import matplotlib.pyplot as plt
 
 from repro.experiments.claims import claims_frame
 from repro.experiments.fatigue_learning import joint_claims, joint_errors, learn_session, panels_with_claims
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_learned_joints
 
 p = check_parameters(
@@ -73,9 +72,8 @@ learning = learn_session(
 )
 
 # %%
-fig, axes = plt.subplots(4, 2, figsize=(10, 9), sharex=True)
+fig, axes = figure_grid((4, 2), figsize=(10, 9), sharex=True)
 data = draw_learned_joints(axes, learning, p.scheme)
-fig.tight_layout()
 claims = claims_frame(joint_claims(learning))
 save_figure(fig, "fatigue_learning_fig09_joints", panels_with_claims(data, claims), p.output_dir)
 

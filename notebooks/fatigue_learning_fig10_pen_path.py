@@ -60,7 +60,6 @@ band: str = "low"  # onset: subband of the AIE ("low": [0, 10) Hz, the paper's)
 window_s: float = 2.0  # onset: feature window, s
 
 # %%
-import matplotlib.pyplot as plt
 import pandas as pd
 
 from repro.experiments.claims import claims_frame
@@ -73,7 +72,7 @@ from repro.experiments.fatigue_learning import (
     sweep_summary,
 )
 from repro.notebook import check_parameters
-from repro.plotting import save_figure, use_style
+from repro.plotting import figure_grid, save_figure, use_style
 from repro.plotting.fatigue_learning import draw_pen_path
 
 p = check_parameters(
@@ -103,11 +102,8 @@ else:
 claims = claims_frame(pen_path_claims(claim, sweep, quick=p.quick, sweep_fs=None if p.quick else p.sweep_fs))
 
 # %%
-fig = plt.figure(figsize=(11, 4.8))
-ax3 = fig.add_subplot(1, 2, 1, projection="3d")
-ax2 = fig.add_subplot(1, 2, 2)
-data = draw_pen_path(ax3, ax2, claim, p.scheme)
-fig.tight_layout()
+fig, axes = figure_grid([["path", "top"]], figsize=(11, 4.8), projections={"path": "3d"})
+data = draw_pen_path(axes, claim, p.scheme)
 save_figure(fig, "fatigue_learning_fig10_pen_path", {"pen_path": data, "claims": claims}, p.output_dir)
 
 # %% [markdown]

@@ -87,9 +87,18 @@ def test_onset_on_the_shipped_session(capsys, tmp_path):
     for suffix in ("png", "pdf", "csv"):
         assert (tmp_path / f"onset.{suffix}").stat().st_size > 0
     table = pd.read_csv(tmp_path / "onset.csv")
-    trials = table[table.panel == "trials"]
-    assert trials.trial.tolist() == list(range(8)) and trials.selected.sum() == 6
-    np.testing.assert_allclose(trials.fitted, ref.fitted, rtol=1e-9)
+    assert list(dict.fromkeys(table.panel)) == ["windows", "fit", "selected"]  # onset_sidecar's panels
+    fit, selected = table[table.panel == "fit"], table[table.panel == "selected"]
+    assert fit.trial.tolist() == list(range(8)) and len(selected) == 6
+    np.testing.assert_allclose(fit.fitted_counts, ref.fitted, rtol=1e-9)
+    assert fit.onset_trial.nunique() == 1 and fit.onset_trial.iloc[0] == pytest.approx(ref.onset, rel=1e-9)
+    assert fit.truth_fatigue.isna().all() and fit.true_onset_trial.isna().all()  # real data: no truth
+    assert set(selected.before_onset) == {0, 1} and selected.weight.between(0, 1).all()
+    windows = table[table.panel == "windows"]
+    session = read_myo_session(MYO)
+    feature = feature_by_trial([r.emg for r in session.values()], 200.0, channel=1, trials=list(session))
+    np.testing.assert_allclose(windows.aie_counts, feature.value, rtol=1e-9)
+    np.testing.assert_allclose(windows.t_start_s, feature.t_start)
 
 
 def test_onset_on_a_folder_with_an_empty_file(capsys, tmp_path):
@@ -122,9 +131,10 @@ def test_onset_without_a_selection_still_writes_and_says_why(capsys, tmp_path):
     ref = _onset_of(d)
     assert code == 0 and f"ok={ref.ok}" in out
     assert "no trials selected: " in out and "selected trials (weight)" not in out
-    trials = pd.read_csv(tmp_path / "onset.csv").query("panel == 'trials'")
-    assert trials.trial.tolist() == [1, 2, 3, 4, 5] and not trials.selected.any()
-    assert trials.weight.isna().all()
+    table = pd.read_csv(tmp_path / "onset.csv")
+    assert "selected" not in set(table.panel)
+    fit = table.query("panel == 'fit'")
+    assert fit.trial.tolist() == [1, 2, 3, 4, 5] and fit.factor.isna().all()
 
 
 def test_fatigue_matches_the_model(capsys, tmp_path):

@@ -42,6 +42,7 @@ LAYERS = {
 #: first); a new module of such a package is added here in its place.
 PACKAGES = {
     "experiments.fatigue_learning": ["_common", "onset", "semg", "learning", "pen_path", "views"],
+    "plotting.fatigue_learning": ["_common", "semg", "onset", "learning", "pen_path", "views"],
 }
 
 

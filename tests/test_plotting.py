@@ -66,3 +66,21 @@ def test_panels_with_different_columns_are_not_nan(tmp_path):
     assert len(pd.read_csv(files.data)) == 3
     with pytest.raises(ValueError, match=r"panel 'b'.*\['y'\]"):
         save_figure(_fig(), "s", {"a": data["a"], "b": pd.DataFrame({"y": [np.nan]})}, tmp_path)
+
+
+def test_figure_grid_grid_and_mosaic():
+    from repro.plotting import figure_grid
+
+    fig, axes = figure_grid((2, 3), figsize=(6, 4), sharex=True, height_ratios=[2, 1])
+    assert axes.shape == (2, 3) and fig.get_size_inches().tolist() == [6, 4]
+    assert axes[0, 0].get_position().height > axes[1, 0].get_position().height  # the ratios reach the grid
+    fig, axes = figure_grid([["a", "a", "b"], ["c", ".", "b"]], projections={"b": "3d"})
+    assert [ax.name for ax in axes] == ["rectilinear", "3d", "rectilinear"]  # a, b, c: first appearance
+    assert axes[0].get_position().width > axes[2].get_position().width  # "a" spans two columns
+    with pytest.raises(ValueError, match="projections"):
+        figure_grid((1, 2), projections={"a": "3d"})
+    with pytest.raises(ValueError, match=r"\['z'\]"):
+        figure_grid([["a", "b"]], projections={"z": "3d"})
+    with pytest.raises(TypeError, match="layout"):
+        figure_grid("ab")
+    plt.close("all")

@@ -7,7 +7,9 @@
     repro live | replay | calibrate ...   (paper 2 online: repro.live.cli)
 
 Each subcommand is a thin layer over public library functions (``repro.io`` readers,
-``repro.emg.aie_aif``, ``repro.fatigue.fatigue_onset``/``trial_weights``/``FatigueModel``,
+``repro.emg.aie_aif``, the onset chain of paper 1's Fig. 6
+(``repro.experiments.fatigue_learning.onset_analysis``/``onset_sidecar``, drawn by
+``repro.plotting.fatigue_learning.draw_onset``), ``repro.fatigue.FatigueModel``,
 ``repro.emg.linear_envelope``/``activation``, ``repro.arbitration.Arbiter``).  Bad input exits with
 code 2 and one line on stderr (``repro <command>: error: ...``), never a traceback.  Channels are
 numbered from 1 on the command line (the MYO's "channel 2" is the biceps), from 0 in the library.
@@ -198,80 +200,54 @@ def trust_flags(onset) -> dict[str, bool]:
     return flags
 
 
-def _onset_tables(session: dict, args):
-    from repro.fatigue import fatigue_onset, feature_by_trial, trial_weights  # noqa: PLC0415
+def _onset_analysis(session: dict, args):
+    """The experiments' onset chain (:func:`repro.experiments.fatigue_learning.onset_analysis`) on a
+    session read from a folder: one trial per recording, channel 0 (the one ``--channel`` chose)."""
+    from repro.experiments.fatigue_learning import OnsetTrials, onset_analysis  # noqa: PLC0415
 
     numbers = sorted(session)
     rates = {session[n].fs for n in numbers}
     if len(rates) > 1:
         raise ValueError(f"the trials have different rates ({sorted(rates)} Hz); use --resample HZ")
-    parts = []
-    for n in _progress(numbers, desc="onset", unit="trial"):
-        parts.append(
-            feature_by_trial([session[n]], channel=0, band=BANDS[args.band], window_s=args.window, trials=[n])
-        )
-    feature = pd.concat(parts, ignore_index=True)
-    onset = fatigue_onset(feature.trial, feature.value)
-    try:
-        weights, why = trial_weights(onset), ""
-    except ValueError as exc:
-        weights, why = None, str(exc)
-    per_trial = pd.DataFrame({"trial": onset.trials, "fitted": onset.fitted})
-    per_trial.insert(1, "mean", feature.groupby("trial").value.mean().to_numpy())
-    per_trial["factor"] = np.nan if weights is None else weights.factors
-    per_trial["selected"] = False if weights is None else np.isin(onset.trials, weights.trials)
-    chosen = {} if weights is None else dict(zip(weights.trials.tolist(), weights.weights.tolist()))
-    per_trial["weight"] = [chosen.get(t, np.nan) for t in onset.trials.tolist()]
-    per_trial["onset"] = onset.onset
-    return feature, onset, weights, why, per_trial
+    recordings = tuple(session[n].emg for n in numbers)
+    trials = OnsetTrials(recordings, rates.pop(), np.array(numbers), "real", None, float("nan"))
+    analysis = onset_analysis(trials, channel=0, band=BANDS[args.band], window_s=args.window)
+    # the recordings hold --channel alone; the analysis names the file's channel (its figure's label)
+    return dataclasses.replace(analysis, channel=_channel_index(args.channel)), trials
 
 
-def _plot_onset(feature, onset, per_trial, title: str):
-    import matplotlib.pyplot as plt  # noqa: PLC0415
-
-    from repro.plotting import use_style  # noqa: PLC0415
-
-    use_style()
-    fig, ax = plt.subplots(figsize=(7, 4))
-    ax.scatter(feature.trial, feature.value, s=6, color="0.65", label="feature, one window")
-    ax.plot(per_trial.trial, per_trial["mean"], "o", color="tab:blue", ms=4, label="per-trial mean")
-    fine = np.linspace(onset.trials[0], onset.trials[-1], 300)
-    ax.plot(fine, onset.polynomial(fine), color="k", lw=1.6, label="cubic fit")
-    if np.isfinite(onset.onset):
-        ax.axvline(onset.onset, color="tab:red", lw=1.3, label=f"onset of fatigue = {onset.onset:.2f}")
-    sel = per_trial[per_trial.selected]
-    ax.plot(sel.trial, sel.fitted, "D", color="tab:orange", ms=7, label="selected trials")
-    for r in sel.itertuples():
-        ax.annotate(
-            f"{r.weight:.2f}", (r.trial, r.fitted), textcoords="offset points", xytext=(0, 8), ha="center"
-        )
-    ax.set_xlabel("trial")
-    ax.set_ylabel("AIE (recording units)")
-    ax.set_title(title)
-    ax.legend(loc="best", fontsize=7)
-    fig.tight_layout()
-    return fig
+def _no_selection_reason(onset) -> str:
+    if not onset.ok:
+        return "the onset is not usable (" + ("; ".join(onset.reasons) or "no inflection") + ")"
+    return "the onset leaves fewer than 3 trials on a side"
 
 
 def cmd_onset(args) -> int:
     """Per-trial feature, cubic, onset of fatigue, selected trials and weights (paper 1, Sec. 5.3)."""
-    from repro.plotting import save_figure  # noqa: PLC0415
+    from repro.experiments.fatigue_learning import onset_sidecar  # noqa: PLC0415
+    from repro.plotting import figure_grid, save_figure, use_style  # noqa: PLC0415
+    from repro.plotting.fatigue_learning import draw_onset  # noqa: PLC0415
 
     session = _read_session(Path(args.session_dir), args, _channel_index(args.channel))
-    feature, onset, weights, why, per_trial = _onset_tables(session, args)
+    analysis, trials = _onset_analysis(session, args)
+    onset, weights = analysis.onset, analysis.weights
     what = f"channel {args.channel}, band {args.band}, {args.window:g} s windows"
-    fig = _plot_onset(feature, onset, per_trial, f"{Path(args.session_dir).name}: {what}")
-    data = {"windows": feature, "trials": per_trial}
-    files = save_figure(fig, "onset", data, args.output, allow_nan=("factor", "weight", "onset"), show=False)
+    use_style()
+    fig, axes = figure_grid((2, 1), figsize=(8, 7), sharex=True, height_ratios=[3, 2])
+    draw_onset(axes, analysis, trials)
+    fig.suptitle(f"{Path(args.session_dir).name}: {what}")
+    nan = ("factor", "truth_fatigue", "true_onset_trial", "onset_trial")
+    files = save_figure(fig, "onset", onset_sidecar(analysis, trials), args.output, allow_nan=nan, show=False)
     t = onset.trials
     print(
-        f"session {args.session_dir}: {t.size} trials ({t[0]:g}..{t[-1]:g}), {len(feature)} windows; {what}"
+        f"session {args.session_dir}: {t.size} trials ({t[0]:g}..{t[-1]:g}), "
+        f"{len(analysis.feature)} windows; {what}"
     )
     print("cubic c0..c3 (trial units): " + ", ".join(f"{c:.6g}" for c in onset.coefficients))
     print(f"onset of fatigue: trial {onset.onset:.3f}")
     print("trust flags: " + ", ".join(f"{k}={v}" for k, v in trust_flags(onset).items()))
     if weights is None:
-        print(f"no trials selected: {why}")
+        print(f"no trials selected: {_no_selection_reason(onset)}")
     else:
         pairs = ", ".join(f"{tr:g} ({w:.3f})" for tr, w in zip(weights.trials, weights.weights))
         print(f"selected trials (weight): {pairs}")

@@ -19,7 +19,8 @@ from repro._checks import as_int, as_positive_float
 from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_summary, onset_trials
 from repro.explore._widgets import Choice, Slider
 from repro.fatigue.onset import OnsetWarning
-from repro.plotting.fatigue_learning import onset_figure
+from repro.plotting import figure_grid
+from repro.plotting.fatigue_learning import draw_onset
 
 __all__ = ["ExplorerView", "SCHEMES", "ONSET_KNOBS", "WEIGHTING_KNOBS", "onset_view", "weighting_view"]
 
@@ -83,9 +84,9 @@ def onset_view(
         # the flags are shown in the figure and the summary; a warning per slider move is noise
         warnings.simplefilter("ignore", OnsetWarning)
         analysis = onset_analysis(trials, channel=channel, band=band, window_s=window_s)
-    return ExplorerView(
-        onset_figure(analysis, trials), onset_sidecar(analysis, trials), onset_summary(analysis, trials)
-    )
+    fig, axes = figure_grid((2, 1), figsize=(8, 7), sharex=True, height_ratios=[3, 2])
+    draw_onset(axes, analysis, trials)
+    return ExplorerView(fig, onset_sidecar(analysis, trials), onset_summary(analysis, trials))
 
 
 def _demonstrations(seed: int, severity: float, fs: float):

@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-__all__ = ["FigureFiles", "STYLE", "use_style", "sidecar_frame", "save_figure", "show_png"]
+__all__ = ["FigureFiles", "STYLE", "use_style", "figure_grid", "sidecar_frame", "save_figure", "show_png"]
 
 STYLE = {
     "figure.dpi": 100,
@@ -44,6 +44,51 @@ class FigureFiles:
 def use_style() -> None:
     """Apply the project's plot style (small fonts, light grid) to matplotlib's rcParams."""
     plt.rcParams.update(STYLE)
+
+
+def figure_grid(layout=(1, 1), *, figsize=None, projections=None, engine: str = "tight", **kwargs):
+    """A new figure and its axes, for the ``draw_*(axes, data, ...) -> DataFrame`` plot helpers.
+
+    Parameters
+    ----------
+    layout : (rows, columns) of a plain grid, or a mosaic (a list of rows of labels, as in
+        matplotlib's ``Figure.subplot_mosaic``) for axes that span several cells.
+    figsize : (width, height) of the figure, inches.
+    projections : label -> projection (e.g. ``{"path": "3d"}``) of some axes of a mosaic.
+    engine : matplotlib's layout engine ("tight", "constrained" or "none"), run when the figure is
+        drawn or saved, so the helpers' titles and legends are laid out after they are drawn.
+    kwargs : passed to ``Figure.subplots`` (``sharex``, ``height_ratios``, ...) or to
+        ``Figure.subplot_mosaic``.
+
+    Returns
+    -------
+    (figure, axes): a (rows, columns) array of axes for a grid; for a mosaic, a list of its axes in
+    the order in which their labels first appear (row by row).
+
+    Examples
+    --------
+    >>> fig, axes = figure_grid((2, 3), figsize=(9, 5), sharex=True)
+    >>> axes.shape
+    (2, 3)
+    >>> fig, (ax3, ax2) = figure_grid([["path", "top"]], projections={"path": "3d"})
+    >>> ax3.name, ax2.name
+    ('3d', 'rectilinear')
+    >>> plt.close("all")
+    """
+    fig = plt.figure(figsize=figsize, layout=None if engine == "none" else engine)
+    if isinstance(layout, tuple) and len(layout) == 2 and all(isinstance(n, int) for n in layout):
+        if projections:
+            raise ValueError("projections name axes of a mosaic; a (rows, columns) grid has no labels")
+        return fig, fig.subplots(*layout, squeeze=False, **kwargs)
+    if isinstance(layout, str) or not all(isinstance(row, (list, tuple)) for row in layout):
+        raise TypeError(f"layout must be (rows, columns) or a list of rows of labels, got {layout!r}")
+    labels = list(dict.fromkeys(label for row in layout for label in row if label != "."))
+    unknown = sorted(set(projections or {}) - set(labels))
+    if unknown:
+        raise ValueError(f"projections names {unknown}, which are not labels of the layout {labels}")
+    per_axes = {label: {"projection": name} for label, name in (projections or {}).items()}
+    mosaic = fig.subplot_mosaic([list(row) for row in layout], per_subplot_kw=per_axes, **kwargs)
+    return fig, [mosaic[label] for label in labels]
 
 
 def sidecar_frame(data) -> pd.DataFrame:

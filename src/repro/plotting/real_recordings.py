@@ -2,20 +2,37 @@
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
 from repro.experiments.real_recordings import RealStudy
+from repro.plotting.core import sidecar_frame
 
-__all__ = ["real_recordings_figure"]
+__all__ = ["draw_real_recordings"]
 
 _RATES = {"native": "tab:blue", "200 Hz": "tab:orange"}
 
 
-def real_recordings_figure(study: RealStudy):
-    """One row per recording: the low band's AIF over the hold (native and 200 Hz, with the fitted
-    lines) and the median frequency of the whole signal (with its line)."""
+def draw_real_recordings(axes, study: RealStudy) -> pd.DataFrame:
+    """One row of two axes per recording: the low band's AIF over the hold (native and 200 Hz, with
+    the fitted lines) and the median frequency of the whole signal (with its line).
+
+    Parameters
+    ----------
+    axes : an n x 2 grid of axes, n the number of recordings of ``study``.
+    study : :func:`repro.experiments.real_recordings.real_recordings_study`.
+
+    Returns
+    -------
+    The study's tables the rows are drawn from, long (``panel``: ``windows``,
+    ``median_frequency``, ``trends``).
+    """
+    if not isinstance(study, RealStudy):
+        raise TypeError(f"study must be a RealStudy (real_recordings_study), got {type(study).__name__}")
     names = list(dict.fromkeys(study.windows.recording))
-    fig, axes = plt.subplots(len(names), 2, figsize=(10, 2.6 * len(names) + 0.6), squeeze=False)
+    if len(np.ravel(np.asarray(axes, dtype=object))) != 2 * len(names):
+        raise TypeError(f"axes must be a {len(names)} x 2 grid of matplotlib axes, got {axes!r}")
+    axes = np.reshape(np.asarray(axes, dtype=object), (len(names), 2))
     for row, name in zip(axes, names):
         w = study.windows[(study.windows.recording == name) & (study.windows.band == "low")]
         tr = study.trends[study.trends.recording == name]
@@ -51,5 +68,6 @@ def real_recordings_figure(study: RealStudy):
         row[1].legend(fontsize=7, loc="best")
     for ax in axes[-1]:
         ax.set_xlabel("time within the hold (s)")
-    fig.tight_layout()
-    return fig
+    return sidecar_frame(
+        {"windows": study.windows, "median_frequency": study.median_frequency, "trends": study.trends}
+    )

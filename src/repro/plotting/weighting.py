@@ -4,16 +4,17 @@ literal claim."""
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-__all__ = ["heat_map", "weighting_figure"]
+from repro.plotting.core import sidecar_frame
+
+__all__ = ["draw_weighting"]
 
 _SCHEMES = ("paper", "factor", "oracle")
 
 
-def heat_map(ax, table: pd.DataFrame, x: str, y: str, value: str, *, vmin: float, vmax: float, cmap: str):
+def _heat_map(ax, table: pd.DataFrame, x: str, y: str, value: str, *, vmin: float, vmax: float, cmap: str):
     """Draw ``table[value]`` on the grid ``y`` (rows) x ``x`` (columns) of ``ax``, each cell annotated;
     returns the image.  Missing cells stay blank."""
     grid = table.pivot_table(index=y, columns=x, values=value, aggfunc="first")
@@ -37,38 +38,29 @@ def _maps(axes, summary: pd.DataFrame, value: str, vmin, vmax, cmap) -> object:
         part = summary[summary.systematic == systematic]
         for c, scheme in enumerate(_SCHEMES):
             sel = part[(part.method == "pipeline") & (part.scheme == scheme)]
-            image = heat_map(
+            image = _heat_map(
                 axes[r, c], sel, "n_components", "severity", value, vmin=vmin, vmax=vmax, cmap=cmap
             )
             axes[r, c].set_title(f"pipeline, {scheme}, {'with' if systematic else 'no'} systematic")
             axes[r, c].set_xlabel("K")
         avg = part[part.method == "average"]
-        heat_map(axes[r, 3], avg, "scheme", "severity", value, vmin=vmin, vmax=vmax, cmap=cmap)
+        _heat_map(axes[r, 3], avg, "scheme", "severity", value, vmin=vmin, vmax=vmax, cmap=cmap)
         axes[r, 3].set_title(f"no model, {'with' if systematic else 'no'} systematic")
         axes[r, 0].set_ylabel("severity")
     return image
 
 
-def weighting_figure(
-    summary: pd.DataFrame, floor: pd.DataFrame, *, title: str, dilution: pd.DataFrame | None = None
-):
-    """The grid's figure: median pen ratio (rows 1-2), share of seeds below 1 (rows 3-4), the
-    learner's floor per K (median over seeds, each seed a dot), the literal claim and the joint
-    ratio per severity, and the quadrature dilution model's residuals (row 5); ``title`` names the
-    data's origin; ``dilution``: :func:`repro.experiments.weighting_report.dilution_table`."""
-    fig, axes = plt.subplots(5, 4, figsize=(13, 15), layout="constrained")
-    im = _maps(axes[:2], summary, "median_ratio_pen", 0.4, 1.6, "RdBu_r")
-    fig.colorbar(im, ax=axes[:2].ravel().tolist(), label="median pen-path ratio weighted/equal")
-    im = _maps(axes[2:4], summary, "share_pen_below_1", 0.0, 1.0, "viridis")
-    fig.colorbar(im, ax=axes[2:4].ravel().tolist(), label="share of seeds with ratio < 1")
-    ax = axes[4, 0]
+def _draw_last_row(row, summary: pd.DataFrame, floor: pd.DataFrame, dilution) -> None:
+    """Row 5: the learner's floor per K, the literal ratio and the joint ratio per severity, the
+    dilution model's residuals."""
+    ax = row[0]
     ax.semilogy(floor.n_components, 1e3 * floor.pen_rmse_m, ".", color="0.6", label="one seed")
     med = floor.groupby("n_components").pen_rmse_m.median()
     ax.semilogy(med.index, 1e3 * med.to_numpy(), "o-", label="median")
     ax.set(xlabel="K", ylabel="learner floor, pen RMSE (mm)", title="learner floor: the seed's clean trials")
     ax.set_xscale("log", base=2)
     ax.legend(fontsize=7)
-    ax = axes[4, 1]
+    ax = row[1]
     lit = summary[(summary.method == "pipeline") & (summary.scheme == "paper")]
     for (systematic, k), part in lit.groupby(["systematic", "n_components"]):
         ax.plot(
@@ -80,7 +72,7 @@ def weighting_figure(
     ax.axhline(1, color="k", lw=0.8)
     ax.set(xlabel="severity", ylabel="median literal ratio", title="closer to the high-weight trials (< 1)")
     ax.legend(fontsize=7)
-    ax = axes[4, 2]
+    ax = row[2]
     jt = summary[(summary.method == "pipeline") & (summary.scheme == "paper")]
     for (systematic, k), part in jt.groupby(["systematic", "n_components"]):
         ax.plot(
@@ -92,7 +84,7 @@ def weighting_figure(
     ax.axhline(1, color="k", lw=0.8)
     ax.set(xlabel="severity", ylabel="median joint ratio (S0-W2)", title="second metric, preset weights")
     ax.legend(fontsize=7)
-    ax = axes[4, 3]
+    ax = row[3]
     if dilution is not None and len(dilution):
         for k, part in dilution[~dilution.systematic].groupby("n_components"):
             ax.plot(part.predicted, part.observed, ".", ms=4, label=f"K={k}")
@@ -106,5 +98,39 @@ def weighting_figure(
         ax.legend(fontsize=7)
     else:
         ax.axis("off")
+
+
+def draw_weighting(
+    axes, summary: pd.DataFrame, floor: pd.DataFrame, *, title: str, dilution: pd.DataFrame | None = None
+) -> pd.DataFrame:
+    """The grid's figure on a 5 x 4 grid of axes: median pen ratio (rows 1-2), share of seeds below
+    1 (rows 3-4), the learner's floor per K (median over seeds, each seed a dot), the literal claim
+    and the joint ratio per severity, and the quadrature dilution model's residuals (row 5), with
+    colour bars and ``title`` (the data's origin) on the axes' figure.
+
+    Parameters
+    ----------
+    axes : a 5 x 4 grid of axes.
+    summary : :func:`repro.experiments.weighting.weighting_summary`.
+    floor : the learner's floor per seed and K (:func:`repro.experiments.weighting.learner_floor_grid`).
+    title : the figure's title.
+    dilution : :func:`repro.experiments.weighting_report.dilution_table` (None: row 5's last axes is off).
+
+    Returns
+    -------
+    The tables drawn, long (``panel``: ``summary``, ``floor`` and, when given, ``dilution``).
+    """
+    if len(np.ravel(np.asarray(axes, dtype=object))) != 20:
+        raise TypeError(f"axes must be a 5 x 4 grid of matplotlib axes, got {axes!r}")
+    if not isinstance(summary, pd.DataFrame) or not isinstance(floor, pd.DataFrame):
+        raise TypeError("summary and floor must be DataFrames (weighting_summary, learner_floor_grid)")
+    axes = np.reshape(np.asarray(axes, dtype=object), (5, 4))
+    fig = axes[0, 0].figure
+    im = _maps(axes[:2], summary, "median_ratio_pen", 0.4, 1.6, "RdBu_r")
+    fig.colorbar(im, ax=axes[:2].ravel().tolist(), label="median pen-path ratio weighted/equal")
+    im = _maps(axes[2:4], summary, "share_pen_below_1", 0.0, 1.0, "viridis")
+    fig.colorbar(im, ax=axes[2:4].ravel().tolist(), label="share of seeds with ratio < 1")
+    _draw_last_row(axes[4], summary, floor, dilution)
     fig.suptitle(title)
-    return fig
+    drawn = {"summary": summary, "floor": floor}
+    return sidecar_frame(drawn if dilution is None else {**drawn, "dilution": dilution})

@@ -1,0 +1,122 @@
+"""Paper 1, Figs. 7-9: three demonstrations before and after DTW, the W-GMM of one joint with its
+GMR and regenerated trajectory, every learned joint (:mod:`repro.experiments.fatigue_learning.learning`)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.patches import Ellipse
+
+from repro.experiments.fatigue_learning.learning import (
+    DTWExample,
+    SessionLearning,
+    joints_figure_data,
+    wgmm_figure_data,
+)
+from repro.plotting.fatigue_learning._common import _check_axes
+
+
+def draw_dtw_example(axes, example: DTWExample, joint: str = "S0") -> pd.DataFrame:
+    """Fig. 7 on two axes: (a) the raw joint of three trials on their own clocks, (b) after DTW onto
+    the first one's time base.  Returns the plotted rows (``example.data``)."""
+    axes = _check_axes(axes, 2)
+    if not isinstance(example, DTWExample):
+        raise TypeError(f"example must be a DTWExample, got {type(example).__name__}")
+    column = f"{joint}_rad"
+    if column not in example.data.columns:
+        raise ValueError(f"joint {joint!r} is not in the example (columns {list(example.data.columns)})")
+    fatigue = dict(zip(example.table.trial, example.table.fatigue))
+    for (panel, trial), part in example.data.groupby(["panel", "trial"]):
+        raw = panel == "a_raw"
+        label = (
+            f"trial {trial} (F = {fatigue[trial]:.2f}, {part.t_s.max():.1f} s)" if raw else f"trial {trial}"
+        )
+        axes[0 if raw else 1].plot(part.t_s, part[column], lw=1.2, label=label)
+    axes[0].set_title(f"(a) raw demonstrations, joint {joint}")
+    axes[1].set_title(f"(b) after DTW onto trial {example.trials[0]}'s time base")
+    for ax in axes:
+        ax.set_xlabel("time (s)")
+        ax.legend(loc="best")
+    axes[0].set_ylabel(f"{joint} (rad)")
+    return example.data
+
+
+def _draw_components(ax, model) -> None:
+    """2-sigma ellipses of a 2-D mixture's components, shaded by prior."""
+    for k in range(len(model.weights_)):
+        vals, vecs = np.linalg.eigh(model.covariances_[k])
+        angle = np.degrees(np.arctan2(vecs[1, -1], vecs[0, -1]))
+        ax.add_patch(
+            Ellipse(
+                model.means_[k],
+                4 * np.sqrt(vals[-1]),
+                4 * np.sqrt(vals[0]),
+                angle=angle,
+                facecolor="tab:red",
+                alpha=min(1.0, 0.15 + 2 * model.weights_[k]),
+                edgecolor="tab:red",
+            )
+        )
+
+
+def draw_wgmm(axes, learning: SessionLearning, joint: str = "S0", scheme: str = "paper") -> pd.DataFrame:
+    """Fig. 8 on three axes: (a) aligned training data of ``joint``, (b) the weighted Gaussian
+    components over the {s, f} samples with the GMR f(s), (c) the regenerated joint beside equal
+    weights and the clean reference.  ``scheme`` only labels the weighted curve.  Returns the rows
+    of :func:`repro.experiments.fatigue_learning.wgmm_figure_data`."""
+    axes = _check_axes(axes, 3)
+    data = wgmm_figure_data(learning, joint)  # checks learning and joint
+    j = learning.demonstrations.paper_joint_names.index(joint)
+    w, t, weights = learning.weighted, learning.weighted.t, learning.selection.weights
+    cmap = plt.get_cmap("viridis")
+    for i, trial in enumerate(learning.trials):
+        colour = cmap(1 - weights[i] / max(weights.max(), 1.0))
+        axes[0].plot(t, w.aligned[i, :, j], color=colour, lw=1, label=f"trial {trial}, w = {weights[i]:.1f}")
+        axes[1].plot(w.s, w.forcing_targets[i, :, j], ".", ms=1.2, color=colour, alpha=0.5)
+        axes[2].plot(t, w.aligned[i, :, j], ":", color=colour, lw=0.9)
+    _draw_components(axes[1], w.models[j])
+    axes[1].plot(w.s, w.forcing[:, j], color="k", lw=1.2, label="GMR f(s)")
+    clean = learning.clean_on_learned[:, j]
+    axes[2].plot(t, clean, color="0.5", lw=2.5, alpha=0.6, label="clean reference (DTW onto this clock)")
+    axes[2].plot(t, learning.equal.joints[:, j], color="tab:blue", lw=1.2, label="equal weights")
+    axes[2].plot(t, w.joints[:, j], color="tab:red", lw=1.6, label=f"weighted ({scheme})")
+    axes[0].set_title(f"(a) training data, joint {joint} (DTW-aligned)")
+    axes[1].set_title(f"(b) {len(w.models[j].weights_)} weighted Gaussian components")
+    axes[2].set_title("(c) regenerated trajectory, training samples dotted")
+    for ax, xlabel, ylabel in zip(
+        axes,
+        ("time (s)", "phase s (dimensionless)", "time (s)"),
+        (f"{joint} (rad)", "forcing term f (dimensionless)", f"{joint} (rad)"),
+    ):
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+    axes[0].legend(loc="best", fontsize=7)
+    axes[1].legend(loc="best")
+    # Below the axes: inside, the legend covered the curves.
+    axes[2].legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7, ncol=2, frameon=False)
+    return data
+
+
+def draw_learned_joints(axes, learning: SessionLearning, scheme: str = "paper") -> pd.DataFrame:
+    """Fig. 9 on a 4 x 2 grid of axes: every learned joint with the scheme's and equal weights, the
+    six aligned trials (thin) and the clean reference (the eighth axes is switched off).  Returns
+    the rows of :func:`repro.experiments.fatigue_learning.joints_figure_data`."""
+    grid = _check_axes(axes, 8)
+    data = joints_figure_data(learning)
+    w, t = learning.weighted, learning.weighted.t
+    for j, name in enumerate(learning.demonstrations.paper_joint_names):
+        ax = grid[j]
+        for i in range(len(learning.trials)):
+            ax.plot(t, w.aligned[i, :, j], color="0.75", lw=0.6)
+        ax.plot(t, learning.clean_on_learned[:, j], color="0.35", lw=2.2, alpha=0.6, label="clean reference")
+        ax.plot(t, learning.equal.joints[:, j], color="tab:blue", lw=1.0, label="equal weights")
+        ax.plot(t, w.joints[:, j], color="tab:red", lw=1.4, label=f"weighted ({scheme})")
+        ax.set_title(name)
+        ax.set_ylabel("rad")
+    grid[-1].axis("off")
+    grid[0].legend(loc="best", fontsize=7)
+    for ax in grid[-3:-1]:
+        ax.set_xlabel("time (s)")
+        ax.xaxis.set_tick_params(labelbottom=True)
+    return data
