@@ -79,17 +79,21 @@ def public_modules() -> list:
     for info in pkgutil.walk_packages(repro.__path__, "repro."):
         if any(part.startswith("_") for part in info.name.split(".")[1:]):
             continue
-        module = importlib.import_module(info.name)
-        if hasattr(module, "__all__"):
-            out.append(module)
+        out.append(importlib.import_module(info.name))
     return out
+
+
+def _public_names(module) -> list:
+    """``__all__``, or (a module without one) every name not starting with ``_``."""
+    names = getattr(module, "__all__", None)
+    return list(names) if names is not None else [n for n in vars(module) if not n.startswith("_")]
 
 
 def entry_points() -> dict:
     """``{"module:name": object}`` of every public function and class, each under its own module."""
     out = {}
     for module in public_modules():
-        for name in module.__all__:
+        for name in _public_names(module):
             obj = getattr(module, name, None)
             if not (inspect.isfunction(obj) or inspect.isclass(obj)):
                 continue

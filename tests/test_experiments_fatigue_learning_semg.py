@@ -159,7 +159,7 @@ def test_subband_claims_reject_nan():
         (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=0.0, segment_s=0.01), ValueError, "segment_s"),
         (
             lambda: fl.band_segment(np.ones(2000), 200.0, start_s=0.0, method=np.zeros(2)),
-            ValueError,
+            TypeError,
             "method",
         ),
         (lambda: fl.example_signals("real", session_dir=3), TypeError, "session_dir"),

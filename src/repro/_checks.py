@@ -11,6 +11,7 @@ import numbers
 
 import numpy as np
 
+from repro import limits
 from repro.limits import MAX_MAGNITUDE, MAX_RATE_HZ, MAX_SAMPLES, MIN_RATE_HZ
 
 
@@ -333,3 +334,40 @@ def as_index_vector(values, name: str) -> np.ndarray:
             f"{name} must be a non-empty sequence of integer indices, got {arr.dtype} of shape {arr.shape}"
         )
     return arr
+
+
+def check_allocation(shape, what: str, *, itemsize: int = 8, copies: int = 1) -> None:
+    """Refuse an allocation of ``copies`` arrays of ``shape`` beyond :data:`repro.limits.MEMORY_BUDGET_BYTES`.
+
+    Parameters
+    ----------
+    shape : int or tuple of int
+        Shape of the array the call is about to allocate (estimate it from the arguments first).
+    what : str
+        The argument(s) that set the shape, named in the message.
+    itemsize : int, default 8
+        Bytes per element (float64).
+    copies : int, default 1
+        How many arrays of that shape the call holds at once.
+
+    Raises
+    ------
+    ValueError
+        When the arrays would exceed the budget.
+
+    Examples
+    --------
+    >>> check_allocation((1000, 8), "x")
+    >>> check_allocation((10**9, 8), "x")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: x would need 59.6 GiB (shape (1000000000, 8) of 8-byte values), more than the 2 GiB budget ...
+    """
+    dims = (shape,) if isinstance(shape, (int, float)) else tuple(shape)
+    nbytes = float(itemsize) * float(copies) * math.prod(float(d) for d in dims)
+    if not nbytes <= limits.MEMORY_BUDGET_BYTES:
+        shown = tuple(int(d) if float(d).is_integer() else d for d in dims)
+        raise ValueError(
+            f"{what} would need {nbytes / 1024**3:.1f} GiB (shape {shown} of {itemsize}-byte values), "
+            f"more than the {limits.MEMORY_BUDGET_BYTES / 1024**3:g} GiB budget (repro.limits.MEMORY_BUDGET_BYTES)"
+        )
