@@ -1,0 +1,155 @@
+"""Calibration sessions of paper 2's synthetic person (App. C.3), with their truth.
+
+Three 3 s maximal contractions (:func:`mvc_session`) and 0.3 MVC holds that end at the person's
+endurance time (:func:`endurance_session`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal
+
+from repro._checks import as_int, as_positive_float, as_unit_interval, check_sampling_rate
+from repro.synthetic.human._common import _rng
+from repro.synthetic.human.emg import _BAND_HZ, hold_profile, synthesize_emg
+from repro.synthetic.human.muscles import muscle_preset
+
+__all__ = ["MvcSession", "mvc_session", "EnduranceSession", "endurance_session"]
+
+
+@dataclass(frozen=True)
+class MvcSession:
+    """Three maximal contractions and their truth.
+
+    ``trials`` / ``activation``: tuples of (samples,) arrays (mV / true activation);
+    ``mvc``: the true MVC (expected envelope at activation 1); ``fs``; ``muscle``.
+    """
+
+    fs: float
+    trials: tuple
+    activation: tuple
+    mvc: float
+    muscle: str
+
+
+def mvc_session(
+    muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0, seed=0, effort=(0.97, 1.0), mvc=None
+) -> MvcSession:
+    """MVC calibration: ``n_trials`` maximal contractions of ``trial_s`` seconds each (App. C.3).
+
+    Each trial ramps from rest to a peak effort drawn uniformly in ``effort`` (fractions of the
+    true maximum) within 0.4 s, holds it, and relaxes in the last 0.3 s.
+
+    Parameters
+    ----------
+    muscle : muscle preset name (:data:`MUSCLES`).
+    fs : sampling rate, Hz (Nyquist above 450 Hz).
+    n_trials : number of contractions; trial_s : duration of each, s (>= 1).
+    seed : random seed.
+    effort : (low, high) range of the peak effort, fractions of the true maximum.
+    mvc : the true MVC, mV (default the preset's).
+    """
+    fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
+    n_trials = as_int(n_trials, "n_trials", minimum=1)
+    trial_s = as_positive_float(trial_s, "trial_s")
+    if trial_s < 1.0:
+        raise ValueError(f"trial_s must be at least 1 s (ramp, hold, release), got {trial_s}")
+    preset = muscle_preset(muscle)
+    mvc = preset.mvc if mvc is None else as_positive_float(mvc, "mvc")
+    rng = _rng(seed, "mvc", preset.name)
+    lo, hi = (as_unit_interval(e, "effort") for e in effort)
+    trials, acts = [], []
+    for _ in range(n_trials):
+        peak = float(rng.uniform(lo, hi))
+        a = hold_profile([(0.05, 0.02), (trial_s - 0.35, peak), (0.3, 0.05)], fs, ramp_s=0.4)
+        rec = synthesize_emg(a, fs, preset.name, mvc=mvc, seed=int(rng.integers(2**31)))
+        trials.append(rec.emg)
+        acts.append(a)
+    return MvcSession(fs, tuple(trials), tuple(acts), float(mvc), preset.name)
+
+
+@dataclass(frozen=True)
+class EnduranceSession:
+    """Endurance holds at the target and their truth.
+
+    ``takes`` / ``activation``: tuples of (samples,) arrays; ``hold_s``: (takes,) true time the
+    activation stays within target +- band; ``t_end_s``: their mean (the person's endurance time);
+    ``target``, ``band``, ``mvc``, ``fs``, ``muscle``.
+    """
+
+    fs: float
+    takes: tuple
+    activation: tuple
+    hold_s: np.ndarray
+    t_end_s: float
+    target: float
+    band: float
+    mvc: float
+    muscle: str
+
+
+def endurance_session(
+    muscle="anterior_deltoid",
+    fs=1500.0,
+    *,
+    n_takes=3,
+    t_end_s=None,
+    target=0.3,
+    band=0.1,
+    spread=0.08,
+    seed=0,
+    mvc=None,
+) -> EnduranceSession:
+    """T_end calibration: holds at ``target`` MVC that end when the person gives up (App. C.3).
+
+    Each take: 2 s rest, a 1 s ramp to the target, a hold with a slow wander (SD 0.02 activation)
+    and, ``take_s = t_end_s * (1 + spread * z)`` after the ramp started, a collapse to rest within
+    1 s, then 3 s of rest (``z`` centred over the takes, so the ``take_s`` average to ``t_end_s``).
+    The truth ``hold_s`` is measured on the true activation (time within target +- band, as the
+    paper's rule does on the envelope); the session's ``t_end_s`` is their mean, within about a
+    second of the requested one.
+
+    Parameters
+    ----------
+    muscle : muscle preset name (:data:`MUSCLES`).
+    fs : sampling rate, Hz (Nyquist above 450 Hz).
+    n_takes : number of holds.
+    t_end_s : the person's endurance time, s (default the preset's).
+    target : held activation, fraction of MVC; band : half-width of the band, fraction of MVC.
+    spread : relative spread of the takes' durations.
+    seed : random seed.
+    mvc : the true MVC, mV (default the preset's).
+    """
+    fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
+    n_takes = as_int(n_takes, "n_takes", minimum=1)
+    preset = muscle_preset(muscle)
+    t_end = preset.t_end_s if t_end_s is None else as_positive_float(t_end_s, "t_end_s")
+    mvc = preset.mvc if mvc is None else as_positive_float(mvc, "mvc")
+    target = as_unit_interval(target, "target")
+    band = as_positive_float(band, "band")
+    spread = as_positive_float(spread, "spread", allow_zero=True)
+    rng = _rng(seed, "endurance", preset.name)
+    z = rng.standard_normal(n_takes)
+    z = z - z.mean() if n_takes > 1 else np.zeros(1)
+    takes, acts, holds = [], [], []
+    for i in range(n_takes):
+        dur = t_end * (1.0 + spread * z[i])
+        a = hold_profile([(2.0, 0.02), (dur, target), (3.0, 0.02)], fs, ramp_s=1.0)
+        n = a.size
+        wander_sos = signal.butter(2, 0.3, fs=fs, output="sos")
+        w = signal.sosfiltfilt(wander_sos, rng.standard_normal(n))
+        w *= 0.02 / max(w.std(), 1e-12)
+        hold = a > target - 0.5 * band
+        a = np.clip(np.where(hold, a + w * (a / target), a), 0.0, 1.0)
+        inside = (a >= target - band) & (a <= target + band)
+        start = int(np.argmax(inside))
+        after = np.flatnonzero(~inside[start:])
+        stop = start + int(after[0]) if after.size else n
+        holds.append((stop - start) / fs)
+        rec = synthesize_emg(a, fs, preset.name, mvc=mvc, seed=int(rng.integers(2**31)))
+        takes.append(rec.emg)
+        acts.append(a)
+    h = np.array(holds)
+    return EnduranceSession(fs, tuple(takes), tuple(acts), h, float(h.mean()), target, band, mvc, preset.name)
