@@ -56,9 +56,9 @@ warp), ``deviation`` and ``tremor`` (samples_i, 3) m (truth of the two offsets),
 ``reference_events`` (DataFrame: event, time_s -- the pokes and rest dwells); ``scene``,
 ``pen_offset``, ``seed``, ``params`` (the generator's settings and per-trial W3 turn RMS).
 
-To check a learned joint trajectory on the robot: ``repro.sim.baxter.check_task(joints)`` (replay,
-poke errors for A, B, C in order, obstacle and table clearance), or ``Baxter.replay`` and
-``repro.sim.scene.poke_errors`` separately.  Measurements used by the tests:
+To check a learned joint trajectory on the robot: ``Baxter.replay`` (the tip path),
+``repro.sim.scene.poke_errors`` (poke errors for A, B, C in order) and ``Baxter.obstacle_clearance``
+(obstacle and table clearance).  Measurements used by the tests:
 :func:`tremor_band_power` (8-12 Hz Welch power) and :func:`path_deviation` (distance to the
 reference path, time-free).
 """
