@@ -82,3 +82,34 @@ def test_imports_point_down(path):
             f"{path.relative_to(SRC)}:{line} (layer {LAYERS[own]}, {own}) imports repro.{target} "
             f"(layer {LAYERS[target]}): imports must point down the layers"
         )
+
+
+#: Inside a split package, the order of its modules (a module imports only lower or equal ones).
+SUBLAYERS = {
+    ("synthetic", "human"): {
+        "_common": 0,
+        "muscles": 1,
+        "emg": 2,
+        "skeleton": 2,
+        "calibration": 3,
+        "dataset": 3,
+    },
+    ("sim", "baxter"): {"_geometry": 0, "description": 0, "ik": 1, "collision": 1, "render": 1, "robot": 2},
+}
+
+
+@pytest.mark.parametrize("package", sorted(SUBLAYERS), ids=".".join)
+def test_split_packages_point_down(package):
+    order = SUBLAYERS[package]
+    folder = SRC.joinpath(*package)
+    found = {p.stem for p in folder.glob("*.py")} - {"__init__"}
+    assert found == set(order), f"{'.'.join(package)}: list its modules in SUBLAYERS"
+    prefix = "repro." + ".".join(package) + "."
+    for name, level in order.items():
+        tree = ast.parse((folder / f"{name}.py").read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith(prefix):
+                target = node.module.removeprefix(prefix).split(".")[0]
+                assert order[target] <= level and target != name, (
+                    f"{name}.py:{node.lineno} imports {target} (level {order[target]} > {level})"
+                )

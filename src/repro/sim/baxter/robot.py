@@ -150,7 +150,7 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         """Tip-link frames (URDF link frame) at ``q`` (n, 7) rad: origins (n, 3) m, rotations (n, 3, 3).
 
         Forward kinematics vectorised over the samples on the chain read from PyBullet; equals
-        :meth:`_tip_path_pybullet`'s frames to round-off (tests/test_sim_baxter.py).
+        :meth:`_tip_path_pybullet`'s frames to round-off (tests/test_sim_baxter_robot.py).
         """
         o0, r0 = self._chain_origin
         n = len(q)
