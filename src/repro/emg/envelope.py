@@ -60,6 +60,13 @@ class EnvelopeFilters:
     lowpass : (n_sections, 6) Butterworth low-pass applied to the rectified signal.
     highpass_hz, lowpass_hz : cut-off frequencies, Hz.
     order : filter order of each of the two filters.
+
+    Examples
+    --------
+    >>> from repro.emg import envelope_filters
+    >>> f = envelope_filters(1500.0)
+    >>> f.highpass.shape, f.lowpass.shape, f.highpass_hz, f.lowpass_hz, f.order
+    ((1, 6), (1, 6), 20.0, 2.0, 2)
     """
 
     fs: float
@@ -80,6 +87,17 @@ def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeF
     lowpass_hz : low-pass cut-off of the rectified signal, Hz (paper: 1 Hz in Sec. II-D, 2 Hz in
         App. C.2; default 2 Hz).
     order : Butterworth order of each filter (paper: 2).
+
+    Examples
+    --------
+    >>> from repro.emg import envelope_filters
+    >>> f = envelope_filters(1500.0, highpass_hz=20.0, lowpass_hz=1.0, order=2)
+    >>> f.fs, f.highpass.shape
+    (1500.0, (1, 6))
+    >>> envelope_filters(30.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: fs=30 Hz is too low: its Nyquist frequency 15 Hz must exceed highpass_hz=20 Hz
     """
     # positive and not so tiny that the filter design's normalised cut-off underflows to 0
     highpass_hz = as_bounded_float(as_positive_float(highpass_hz, "highpass_hz"), "highpass_hz", nonzero=True)
@@ -114,6 +132,18 @@ def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndar
     Returns
     -------
     Envelope with the shape of ``x``, same unit; filters start from rest (zero state).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import linear_envelope
+    >>> rng = np.random.default_rng(0)
+    >>> emg = 0.2 * rng.standard_normal(6000)  # 4 s of white "EMG" at 1500 Hz, mV
+    >>> env = linear_envelope(emg, 1500.0)
+    >>> env.shape
+    (6000,)
+    >>> print(f"{env[3000:].mean():.3f} mV, near E|x| = {0.2 * np.sqrt(2 / np.pi):.3f} mV of the noise")
+    0.157 mV, near E|x| = 0.160 mV of the noise
     """
     filt = envelope_filters(fs, highpass_hz, lowpass_hz, order)
     arr, was_1d = _as_samples(x, "x")
@@ -132,6 +162,15 @@ def activation(envelope, mvc) -> np.ndarray:
     Returns
     -------
     Activation in [0, 1], shaped like ``envelope`` (a float for a scalar envelope).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import activation
+    >>> activation(np.array([0.0, 0.05, 0.17, 0.3]), mvc=0.17).round(3)
+    array([0.   , 0.294, 1.   , 1.   ])
+    >>> activation(0.085, 0.17)
+    0.5
     """
     env = as_float_array(envelope, "envelope")
     mvc_arr = as_float_array(mvc, "mvc", ndim=(0, 1))
@@ -158,6 +197,14 @@ def remove_offset(x) -> np.ndarray:
     Returns
     -------
     ``x`` minus its mean along axis 0, same shape and unit.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import remove_offset
+    >>> remove_offset(np.array([[1.0, 10.0], [3.0, 14.0]]))
+    array([[-1., -2.],
+           [ 1.,  2.]])
     """
     arr, was_1d = _as_samples(x, "x")
     out = arr - arr.mean(axis=0)
@@ -246,6 +293,20 @@ class StreamingEnvelope:
     ----------
     last : (n_channels,) the most recent envelope value (zeros before the first sample).
     n_seen : number of samples processed since construction or :meth:`reset`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import StreamingEnvelope, linear_envelope
+    >>> emg = 0.1 * np.random.default_rng(0).standard_normal((1500, 2))
+    >>> stream = StreamingEnvelope(1500.0, n_channels=2, mvc=[0.1, 0.2])
+    >>> online = np.vstack([stream.process(emg[i : i + 8]) for i in range(0, 1500, 8)])
+    >>> bool(np.allclose(online, linear_envelope(emg, 1500.0)))
+    True
+    >>> stream.n_seen, stream.last.shape
+    (1500, (2,))
+    >>> stream.process_activation(emg[:8]).shape
+    (8, 2)
     """
 
     def __init__(self, fs, n_channels=1, highpass_hz=20.0, lowpass_hz=2.0, order=2, mvc=None):

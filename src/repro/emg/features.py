@@ -81,6 +81,12 @@ def band_limits(fs, edges=(10.0, 50.0)) -> list[tuple[float, float]]:
     ----------
     fs : sampling rate, Hz.
     edges : increasing band edges, Hz, below fs / 2.
+
+    Examples
+    --------
+    >>> from repro.emg import band_limits
+    >>> band_limits(200.0)
+    [(0.0, 10.0), (10.0, 50.0), (50.0, 100.0)]
     """
     fs = check_sampling_rate(fs)
     e = _check_edges(edges, fs)
@@ -122,6 +128,18 @@ def subbands(x, fs=None, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
     Returns
     -------
     (n_bands, *x.shape) array, band 0 the lowest: ``low, mid, high = subbands(x, fs)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import subbands
+    >>> t = np.arange(400) / 200.0
+    >>> x = np.sin(2 * np.pi * 5 * t) + np.sin(2 * np.pi * 30 * t) + np.sin(2 * np.pi * 70 * t)
+    >>> low, mid, high = subbands(x, fs=200.0)
+    >>> low.shape
+    (400,)
+    >>> print(np.round([b[100:300].std() * np.sqrt(2) for b in (low, mid, high)], 2))
+    [1. 1. 1.]
     """
     x, fs = signal_and_rate(x, fs)
     e = _check_edges(edges, fs)
@@ -153,6 +171,17 @@ class AmFm:
     valid : bool mask of the samples where the estimator is defined (see the module docstring).
     method : "desa1", "desa2" or "hilbert".
     fs : sampling rate, Hz.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import energy_separation
+    >>> x = 2.0 * np.cos(2 * np.pi * 30 * np.arange(200) / 200.0)
+    >>> am = energy_separation(x, fs=200.0)
+    >>> print(f"{np.nanmedian(am.amplitude):.3f} {np.nanmedian(am.frequency):.3f} Hz, {am.method}")
+    2.000 30.000 Hz, desa1
+    >>> print(f"invalid: {am.invalid_fraction:.3f}")
+    invalid: 0.020
     """
 
     amplitude: np.ndarray
@@ -180,6 +209,15 @@ def teager_kaiser(x) -> np.ndarray:
     Returns
     -------
     array shaped like ``x``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import teager_kaiser
+    >>> x = 2.0 * np.cos(0.3 * np.arange(50))
+    >>> psi = teager_kaiser(x)
+    >>> print(f"{psi[25]:.4f} = A^2 sin^2(Omega) = {4 * np.sin(0.3) ** 2:.4f}")
+    0.3493 = A^2 sin^2(Omega) = 0.3493
     """
     if hasattr(x, "emg") and hasattr(x, "fs"):
         x, _ = signal_and_rate(x, None)
@@ -228,6 +266,19 @@ def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
     Returns
     -------
     :class:`AmFm` with arrays shaped like ``x``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import energy_separation
+    >>> t = np.arange(400) / 200.0
+    >>> x = 0.5 * np.cos(2 * np.pi * 70 * t)
+    >>> am = energy_separation(x, fs=200.0, method="desa1")
+    >>> print(f"A = {np.nanmedian(am.amplitude):.3f}, f = {np.nanmedian(am.frequency):.2f} Hz")
+    A = 0.500, f = 70.00 Hz
+    >>> desa2 = energy_separation(x, fs=200.0, method="desa2")
+    >>> print(f"DESA-2 above fs/4: f = {np.nanmedian(desa2.frequency):.2f} Hz")
+    DESA-2 above fs/4: f = 30.00 Hz
     """
     x, fs = signal_and_rate(x, fs)
     if not isinstance(method, str) or method not in ("desa1", "desa2"):
@@ -273,6 +324,15 @@ def hilbert_am_fm(x, fs=None) -> AmFm:
     ----------
     x : (samples,) or (samples, channels), at least 3 samples, or a recording (``.emg``, ``.fs``).
     fs : sampling rate, Hz (taken from a recording when omitted).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import hilbert_am_fm
+    >>> t = np.arange(400) / 200.0
+    >>> am = hilbert_am_fm(1.5 * np.cos(2 * np.pi * 20 * t), fs=200.0)
+    >>> print(f"A = {np.median(am.amplitude):.3f}, f = {np.median(am.frequency):.2f} Hz, valid: {am.valid.all()}")
+    A = 1.500, f = 20.00 Hz, valid: True
     """
     x, fs = signal_and_rate(x, fs)
     x = as_float_array(x, "x", ndim=(1, 2), min_samples=3)
@@ -345,6 +405,23 @@ def aie_aif(
     DataFrame with one row per (window, band, channel): ``t_start`` (s, from the first sample),
     ``band`` (0, 1, 2 from low to high), ``channel`` (0-based column of ``x``), ``aie``, ``aif`` (Hz),
     ``invalid_fraction``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import aie_aif
+    >>> rng = np.random.default_rng(0)
+    >>> x = rng.normal(0.0, 10.0, (1200, 2))  # 6 s of 2-channel MYO-like counts at 200 Hz
+    >>> df = aie_aif(x, fs=200.0, window_s=2.0)
+    >>> df.shape
+    (18, 6)
+    >>> list(df.columns)
+    ['t_start', 'band', 'channel', 'aie', 'aif', 'invalid_fraction']
+    >>> print(df.groupby("band").aif.mean().round(1).to_string())
+    band
+    0     8.2
+    1    35.7
+    2    63.9
     """
     x, fs = signal_and_rate(x, fs)
     if not isinstance(method, str) or method not in _METHODS:
@@ -393,6 +470,15 @@ class SpectralTrack:
     t_start : (n_windows,) window start times, s.
     frequency : (n_windows,) for a 1-D signal or (n_windows, channels), Hz.
     statistic : "median" or "mean".
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import median_frequency
+    >>> x = np.random.default_rng(1).standard_normal((2000, 3))
+    >>> track = median_frequency(x, fs=1000.0, window_s=0.5)
+    >>> track.statistic, track.t_start.shape, track.frequency.shape
+    ('median', (4,), (4, 3))
     """
 
     t_start: np.ndarray
@@ -440,6 +526,16 @@ def median_frequency(
     window_s : window length, s.
     step_s : hop between window starts, s (default: ``window_s``, non-overlapping).
     nperseg : Welch segment length in samples (default: min(256, window)).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import median_frequency
+    >>> t = np.arange(2000) / 1000.0
+    >>> x = np.sin(2 * np.pi * 80 * t) + 0.01 * np.random.default_rng(2).standard_normal(t.size)
+    >>> track = median_frequency(x, fs=1000.0, window_s=0.5)
+    >>> print(track.t_start, np.round(track.frequency))
+    [0.  0.5 1.  1.5] [78. 78. 78. 78.]
     """
     one_d, f, pxx, total, t_start = _window_spectra(x, fs, window_s, step_s, nperseg)
     cum = np.cumsum(pxx, axis=-1)
@@ -461,6 +557,15 @@ def mean_frequency(
 
     One vectorised ``scipy.signal.welch`` call over all windows and channels; parameters as in
     :func:`median_frequency`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import mean_frequency
+    >>> t = np.arange(2000) / 1000.0
+    >>> x = np.sin(2 * np.pi * 50 * t) + np.sin(2 * np.pi * 150 * t)
+    >>> print(np.round(mean_frequency(x, fs=1000.0, window_s=1.0).frequency))
+    [100. 100.]
     """
     one_d, f, pxx, total, t_start = _window_spectra(x, fs, window_s, step_s, nperseg)
     mnf = (pxx * f).sum(axis=-1) / total

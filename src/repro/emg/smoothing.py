@@ -30,6 +30,13 @@ def moving_average(x, window=300) -> np.ndarray:
     Returns
     -------
     Array shaped like ``x``, same unit.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import moving_average
+    >>> moving_average(np.array([1.0, 2.0, 3.0, 4.0, 5.0]), window=2)
+    array([1. , 1.5, 2.5, 3.5, 4.5])
     """
     arr = as_float_array(x, "x", ndim=(1, 2))
     window = as_int(window, "window", minimum=1)
@@ -49,6 +56,13 @@ class MovingAverage:
     Parameters
     ----------
     window : number of samples averaged (>= 1).
+
+    Examples
+    --------
+    >>> from repro.emg import MovingAverage
+    >>> avg = MovingAverage(window=2)
+    >>> [round(float(avg.update(v)), 2) for v in (1.0, 2.0, 3.0, 4.0, 5.0)]
+    [1.0, 1.5, 2.5, 3.5, 4.5]
     """
 
     def __init__(self, window=300):
