@@ -38,6 +38,14 @@ class DTWResult:
     window : the Sakoe-Chiba half-width used, or ``None`` for exact (unconstrained) DTW.
     touches_band : True when the path has a cell on the edge of the band (only possible with a
         window that actually constrains the matrix); the distance may then exceed the exact one.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import dtw
+    >>> res = dtw([0.0, 1.0, 2.0, 3.0], [0.0, 0.0, 1.0, 2.0, 3.0])
+    >>> res.distance, res.path.tolist(), res.window, res.touches_band
+    (0.0, [[0, 0], [0, 1], [1, 2], [2, 3], [3, 4]], None, False)
     """
 
     distance: float
@@ -72,6 +80,22 @@ def dtw(a, b, window=None) -> DTWResult:
     Returns
     -------
     DTWResult with ``distance`` (same units as the series), ``path`` and ``touches_band``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import dtw
+    >>> t = np.linspace(0.0, 1.0, 50)
+    >>> a = np.column_stack([np.sin(2 * np.pi * t), np.cos(2 * np.pi * t)])  # two joints, rad
+    >>> b = np.column_stack([np.sin(2 * np.pi * t**1.5), np.cos(2 * np.pi * t**1.5)])  # the same, warped
+    >>> print(f"DTW {dtw(a, b).distance:.3f} rad, no warping {np.sqrt(((a - b) ** 2).sum()):.3f} rad")
+    DTW 0.311 rad, no warping 4.668 rad
+    >>> dtw(a, b, window=5).path.shape[1]
+    2
+    >>> dtw(a, b[:, :1])
+    Traceback (most recent call last):
+        ...
+    ValueError: a and b must have the same number of channels, got 2 and 1
     """
     a = _as_series(a, "a")
     b = _as_series(b, "b")
@@ -111,6 +135,15 @@ def warp_to_reference(series, path, n_reference: int) -> np.ndarray:
     series : (m,) or (m, d) array.
     path : (L, 2) int array from :func:`dtw` (reference first, series second).
     n_reference : number of reference samples.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import dtw, warp_to_reference
+    >>> ref = np.array([0.0, 1.0, 2.0, 3.0])
+    >>> slow = np.array([0.0, 0.0, 1.0, 1.0, 2.0, 3.0])
+    >>> warp_to_reference(slow, dtw(ref, slow).path, len(ref))
+    array([0., 1., 2., 3.])
     """
     x = _as_series(series, "series")
     p = as_index_pairs(path, "path")
@@ -138,6 +171,18 @@ class Alignment:
     aligned : (n_demos, n_reference, d) array, every demonstration resampled onto the reference.
     reference : index of the reference demonstration in the input list.
     results : one :class:`DTWResult` per demonstration (reference first in each pair).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import align_demonstrations
+    >>> t = np.linspace(0.0, 1.0, 40)
+    >>> demos = [np.column_stack([np.sin(np.pi * t**p), t**p]) for p in (1.0, 1.3, 0.8)]
+    >>> al = align_demonstrations(demos, reference=0)
+    >>> al.aligned.shape, al.reference, len(al.results)
+    ((3, 40, 2), 0, 3)
+    >>> np.round(al.distances, 3), al.any_touches_band
+    (array([0.   , 0.138, 0.148]), False)
     """
 
     aligned: np.ndarray
@@ -164,6 +209,18 @@ def align_demonstrations(demonstrations, reference: int = 0, window=None) -> Ali
     demonstrations : sequence of (n_i, d) arrays (samples x joints), lengths may differ.
     reference : index of the demonstration whose time base is used.
     window : Sakoe-Chiba half-width passed to :func:`dtw` (``None``: exact).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import align_demonstrations
+    >>> t = np.linspace(0.0, 1.0, 60)
+    >>> demos = [np.column_stack([np.sin(np.pi * t**p), np.cos(np.pi * t**p)]) for p in (1.0, 1.4, 0.7)]
+    >>> al = align_demonstrations(demos, window=20)
+    >>> al.aligned.shape
+    (3, 60, 2)
+    >>> print(f"largest aligned error {np.abs(al.aligned - al.aligned[0]).max():.2f} rad")
+    largest aligned error 0.07 rad
     """
     if isinstance(demonstrations, np.ndarray) and demonstrations.ndim == 3:
         demonstrations = list(demonstrations)

@@ -55,6 +55,13 @@ def canonical_phase(t, tau: float, alpha_s: float) -> np.ndarray:
     t : times, s (array-like, >= 0).
     tau : temporal scaling factor (movement duration), s.
     alpha_s : time constant of the canonical system (dimensionless).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import canonical_phase
+    >>> canonical_phase(np.array([0.0, 1.0, 2.0]), tau=2.0, alpha_s=1.0).round(4)
+    array([1.    , 0.6065, 0.3679])
     """
     t = as_float_array(t, "t")
     tau = as_positive_float(tau, "tau")
@@ -71,6 +78,15 @@ class ForcingTargets:
     t : (n,) time, s.     s : (n,) phase.     f : (n,) target values of f(s).
     theta0, goal : start and goal angle, rad.    amplitude : the scaling ``A`` used.
     tau : duration of the demonstration, s.    fs : sampling rate, Hz.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import DMP
+    >>> theta = 0.5 * (1 - np.cos(np.pi * np.linspace(0.0, 1.0, 101)))  # 0 -> 1 rad in 1 s
+    >>> ft = DMP().forcing_targets(theta, fs=100.0)
+    >>> ft.t.shape, ft.theta0, ft.goal, ft.tau, ft.fs
+    ((101,), 0.0, 1.0, 1.0, 100.0)
     """
 
     t: np.ndarray
@@ -85,7 +101,19 @@ class ForcingTargets:
 
 @dataclass(frozen=True)
 class Rollout:
-    """An integrated DMP trajectory: ``t`` (s), ``s`` (phase), ``theta`` (rad), ``omega`` (tau * rad/s)."""
+    """An integrated DMP trajectory: ``t`` (s), ``s`` (phase), ``theta`` (rad), ``omega`` (tau * rad/s).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import DMP
+    >>> theta = 0.5 * (1 - np.cos(np.pi * np.linspace(0.0, 1.0, 101)))
+    >>> r = DMP().fit(theta, fs=100.0).rollout()
+    >>> r.t.shape, r.theta.shape, r.omega.shape
+    ((101,), (101,), (101,))
+    >>> print(f"{r.s[0]:.3f} -> {r.s[-1]:.3f}")
+    1.000 -> 0.368
+    """
 
     t: np.ndarray
     s: np.ndarray
@@ -111,6 +139,26 @@ class DMP:
     actually used).  It follows the other conventions: :meth:`fit` returns ``self`` and sets
     attributes ending in ``_`` (``weights_``, ``targets_``); an unfitted DMP asked for its RBF
     forcing term raises scikit-learn's ``NotFittedError`` (a ``ValueError``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import DMP
+    >>> t = np.linspace(0.0, 2.0, 201)
+    >>> theta = 0.3 + 0.8 * np.sin(0.25 * np.pi * t) ** 2  # 0.3 -> 1.1 rad over 2 s at 100 Hz
+    >>> dmp = DMP(k=100.0, n_basis=30).fit(theta, fs=100.0)
+    >>> float(dmp.c), dmp.weights_.shape
+    (20.0, (30,))
+    >>> r = dmp.rollout()
+    >>> print(f"max error {np.abs(r.theta - theta).max():.4f} rad, end {r.theta[-1]:.3f} rad")
+    max error 0.0003 rad, end 1.100 rad
+    >>> new = dmp.rollout(goal=1.5, tau=1.0)  # the same movement to a new goal, twice as fast
+    >>> print(f"{new.t[-1]:.1f} s, end {new.theta[-1]:.2f} rad")
+    1.0 s, end 1.50 rad
+    >>> DMP().forcing(np.array([1.0]))
+    Traceback (most recent call last):
+        ...
+    sklearn.exceptions.NotFittedError: this DMP is not fitted; call fit() or pass a forcing callable to rollout()
     """
 
     def __init__(

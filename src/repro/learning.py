@@ -61,6 +61,18 @@ class LearnedTrajectory:
     models : one fitted :class:`WeightedGMM` per joint.
     theta0, goal, amplitude : (d,) DMP start, goal and forcing scale per joint.
     fs : sampling rate, Hz.    dmp : the :class:`DMP` (gains) used.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.learning import learn_trajectory
+    >>> t = np.linspace(0.0, 1.0, 101)
+    >>> demos = [np.column_stack([np.sin(np.pi * t) * a, t * a]) for a in (1.0, 0.9, 1.1)]
+    >>> lt = learn_trajectory(demos, [1.0, 0.5, 0.5], fs=100.0, n_components=4)
+    >>> lt.t.shape, lt.joints.shape, lt.aligned.shape, lt.forcing.shape, len(lt.models)
+    ((101,), (101, 2), (3, 101, 2), (101, 2), 2)
+    >>> lt.weights, lt.fs
+    (array([1. , 0.5, 0.5]), 100.0)
     """
 
     t: np.ndarray
@@ -220,6 +232,22 @@ def learn_trajectory(
         second derivatives, which tremor (8-12 Hz) would dominate; ``None`` disables it.
     align : DTW-align the demonstrations (the paper's step); ``False`` takes them as they are (equal
         lengths; DTW also absorbs amplitude offsets, which a test on offset copies must avoid).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.learning import learn_trajectory
+    >>> t = np.linspace(0.0, 1.0, 101)  # 1 s at 100 Hz, two joints (rad)
+    >>> clean = np.column_stack([0.5 * np.sin(np.pi * t), 0.3 * t])
+    >>> rng = np.random.default_rng(0)
+    >>> demos = [clean + rng.normal(0.0, 0.01, clean.shape) for _ in range(3)]
+    >>> lt = learn_trajectory(demos, weights=[1.0, 0.6, 0.3], fs=100.0, n_components=4)
+    >>> print(f"RMSE to the clean path {np.sqrt(np.mean((lt.joints - clean) ** 2)):.3f} rad")
+    RMSE to the clean path 0.007 rad
+    >>> learn_trajectory(demos, weights=[0.0, 0.0, 0.0], fs=100.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: weights must not be all zero
     """
     demos = _check_demos(demonstrations)
     w = _check_weights(weights, len(demos))
@@ -266,6 +294,16 @@ def aligned_errors(trajectory, reference) -> np.ndarray:
     reference's time base (all channels share the warping, as in :func:`aligned_rmse`).
 
     Both (n, d); returns (d,), with ``sqrt(sum(aligned_errors**2)) == aligned_rmse``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.learning import aligned_errors
+    >>> t = np.linspace(0.0, 1.0, 50)
+    >>> ref = np.column_stack([np.sin(np.pi * t), t])
+    >>> late = np.column_stack([np.sin(np.pi * t**1.3), t**1.3 + 0.1])  # warped, second joint offset
+    >>> np.round(aligned_errors(late, ref), 2)
+    array([0.04, 0.07])
     """
     x = as_float_array(trajectory, "trajectory", ndim=(1, 2), min_samples=2)
     r = as_float_array(reference, "reference", ndim=(1, 2), min_samples=2)
@@ -283,6 +321,15 @@ def aligned_rmse(trajectory, reference) -> float:
 
     Both (n, d) (or (n,)); the error is ``sqrt(mean_i ||x_aligned(i) - r(i)||^2)`` over the
     reference's samples, i.e. the Euclidean error per sample (over all d channels), root-mean-squared.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.learning import aligned_rmse
+    >>> t = np.linspace(0.0, 1.0, 50)
+    >>> ref = np.sin(np.pi * t)
+    >>> round(aligned_rmse(np.sin(np.pi * t**1.3), ref), 3), round(aligned_rmse(ref + 0.1, ref), 3)
+    (0.013, 0.028)
     """
     return float(np.sqrt(np.sum(aligned_errors(trajectory, reference) ** 2)))
 
@@ -295,6 +342,20 @@ class WeightingComparison:
     one row per model (``model``: "weighted"/"equal") and columns ``joint_rmse_rad`` and (when a
     forward-kinematics function was given) ``pen_rmse_m``; ``ratio_joint`` and ``ratio_pen`` are
     weighted / equal (``< 1``: the weights help; ``ratio_pen`` is NaN without kinematics).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.learning import compare_weighting
+    >>> t = np.linspace(0.0, 1.0, 101)
+    >>> clean = np.column_stack([0.5 * np.sin(np.pi * t), 0.3 * t])
+    >>> rng = np.random.default_rng(1)
+    >>> demos = [clean + rng.normal(0.0, s, clean.shape) for s in (0.005, 0.005, 0.05)]
+    >>> cmp = compare_weighting(demos, [1.0, 1.0, 0.1], 100.0, clean, n_components=4)
+    >>> list(cmp.errors.columns), cmp.errors.model.tolist()
+    (['model', 'joint_rmse_rad'], ['weighted', 'equal'])
+    >>> bool(np.isnan(cmp.ratio_pen))
+    True
     """
 
     weighted: LearnedTrajectory
@@ -317,6 +378,22 @@ def compare_weighting(
         ``repro.sim.baxter.Baxter.tip_path``; adds the pen-path RMSE.
     learn_kwargs : passed to :func:`learn_trajectory` (both runs use the same reference
         demonstration: the one with the largest fatigue weight).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.learning import compare_weighting
+    >>> t = np.linspace(0.0, 1.0, 101)
+    >>> clean = np.column_stack([0.5 * np.sin(np.pi * t), 0.3 * t])
+    >>> rng = np.random.default_rng(1)
+    >>> demos = [clean + rng.normal(0.0, 0.005, clean.shape) for _ in range(2)] + [clean + [0.1, 0.0]]
+    >>> cmp = compare_weighting(demos, [1.0, 1.0, 0.1], 100.0, clean, n_components=4, align=False)
+    >>> print(cmp.errors.round(3).to_string(index=False))
+       model  joint_rmse_rad
+    weighted           0.009
+       equal           0.021
+    >>> print(f"weighted / equal = {cmp.ratio_joint:.2f}")
+    weighted / equal = 0.45
     """
     demos = _check_demos(demonstrations)
     w = _check_weights(weights, len(demos))

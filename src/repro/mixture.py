@@ -134,6 +134,24 @@ class WeightedGMM(DensityMixin, BaseEstimator):
     weighted row whole) and EM stops at ``tol``, so fits from the two starts differ by more than
     the check's 1e-7.  From a common start the EM itself is exact (weights equal repeated rows and
     zero weights removed rows, see the tests).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.mixture import WeightedGMM
+    >>> rng = np.random.default_rng(0)
+    >>> X = np.vstack([rng.normal(0.0, 0.5, (200, 2)), rng.normal(3.0, 0.5, (200, 2))])
+    >>> w = np.r_[np.full(200, 1.0), np.full(200, 0.25)]  # the second cluster counts a quarter
+    >>> gmm = WeightedGMM(n_components=2, random_state=0).fit(X, sample_weight=w)
+    >>> print(np.round(np.sort(gmm.weights_), 2), gmm.converged_)
+    [0.2 0.8] True
+    >>> print(np.round(gmm.means_[np.argsort(gmm.means_[:, 0])], 1) + 0.0)  # + 0.0: no -0.
+    [[0. 0.]
+     [3. 3.]]
+    >>> gmm.predict(np.array([[0.0, 0.0], [3.0, 3.0]])).tolist() == np.argsort(gmm.means_[:, 0]).tolist()
+    True
+    >>> print(f"{gmm.score(X, sample_weight=w):.3f}")
+    -1.941
     """
 
     def __init__(
@@ -371,6 +389,20 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     -------
     (mean, covariance): (n, len(out_dims)) and (n, len(out_dims), len(out_dims)) arrays; ``mean``
     is Eq. (13).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.mixture import WeightedGMM, gmr
+    >>> rng = np.random.default_rng(0)
+    >>> s = rng.uniform(0.0, 1.0, 500)
+    >>> X = np.column_stack([s, np.sin(2 * np.pi * s) + rng.normal(0.0, 0.05, s.size)])
+    >>> gmm = WeightedGMM(n_components=8, random_state=0).fit(X)
+    >>> mean, cov = gmr(gmm, np.array([0.25, 0.5, 0.75]), in_dims=[0], out_dims=[1])
+    >>> mean.shape, cov.shape
+    ((3, 1), (3, 1, 1))
+    >>> print(np.round(mean[:, 0], 1) + 0.0)
+    [ 1.  0. -1.]
     """
     for attr in ("weights_", "means_", "covariances_"):
         if not hasattr(model, attr):
@@ -427,6 +459,17 @@ def literal_responsibilities(model: WeightedGMM, X, sample_weight) -> np.ndarray
     model : a fitted :class:`WeightedGMM`.
     X : (n, D) samples.
     sample_weight : (n,) fatigue factors MF_j (> 0: with MF_j = 0 Eq. 9 is 0 / 0).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.mixture import WeightedGMM, literal_responsibilities
+    >>> rng = np.random.default_rng(0)
+    >>> X = rng.normal(0.0, 1.0, (100, 2))
+    >>> gmm = WeightedGMM(n_components=2, random_state=0).fit(X)
+    >>> mf = rng.uniform(0.1, 1.0, 100)
+    >>> bool(np.allclose(literal_responsibilities(gmm, X, mf), gmm.predict_proba(X)))
+    True
     """
     if not isinstance(model, WeightedGMM):
         raise TypeError(f"model must be a fitted WeightedGMM, got {type(model).__name__}")

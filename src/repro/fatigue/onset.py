@@ -39,7 +39,22 @@ _DEGENERATE_RTOL = 1e-8
 
 
 class OnsetWarning(UserWarning):
-    """The onset of fatigue, or the weights derived from it, cannot be trusted (see the flags)."""
+    """The onset of fatigue, or the weights derived from it, cannot be trusted (see the flags).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import OnsetWarning, fatigue_onset
+    >>> trial = np.arange(1, 31)
+    >>> flat = np.random.default_rng(0).normal(1.0, 0.1, trial.size)  # no trend over the session
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     result = fatigue_onset(trial, flat)
+    ...
+    >>> [w.category.__name__ for w in caught], result.trusted
+    (['OnsetWarning'], False)
+    """
 
 
 #: Significance level of the trend test of :func:`fatigue_onset` (cubic against a constant).
@@ -65,6 +80,18 @@ class OnsetResult:
         where no residual degree of freedom is left); small = a trend stands out of the spread.
     significant : ``p_value < TREND_ALPHA``.
     increasing : the feature is expected to rise with fatigue (else to fall through the onset).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset
+    >>> trial = np.arange(1, 31)
+    >>> value = 0.002 * (trial - 12.0) ** 3 + 0.1 * trial  # inflection at trial 12, rising through it
+    >>> r = fatigue_onset(trial, value)
+    >>> print(f"onset {r.onset:.2f}, R^2 {r.r_squared:.3f}, trusted {r.trusted}, reasons {r.reasons}")
+    onset 12.00, R^2 1.000, trusted True, reasons ()
+    >>> print(np.round(r.polynomial(np.array([1.0, 12.0, 30.0])), 3))
+    [-2.562  1.2   14.664]
     """
 
     coefficients: np.ndarray
@@ -162,6 +189,21 @@ def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -
     Raises
     ------
     ValueError : lengths differ, NaN/inf, fewer than 4 distinct trials (a cubic needs 4).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset
+    >>> rng = np.random.default_rng(0)
+    >>> trial = np.repeat(np.arange(1, 31), 5)  # five 2 s windows per trial
+    >>> value = 0.002 * (trial - 18.0) ** 3 + 0.1 * trial + rng.normal(0.0, 0.2, trial.size)
+    >>> r = fatigue_onset(trial, value)
+    >>> print(f"onset {r.onset:.1f} (true 18), in range {r.in_range}, significant {r.significant}")
+    onset 18.0 (true 18), in range True, significant True
+    >>> fatigue_onset([1, 2, 3], [0.1, 0.2, 0.3])
+    Traceback (most recent call last):
+        ...
+    ValueError: trial must hold at least 4 distinct trials for a cubic fit, got 3
     """
     t = as_float_array(trial, "trial", ndim=1, min_samples=1)
     v = as_float_array(value, "value", ndim=1, min_samples=1)
@@ -234,6 +276,21 @@ class TrialWeights:
     onset : onset of fatigue used for the selection, trials.
     preset : "paper", "custom" or None (computed weights).
     collapsed : the factors of the selected trials fall in one step (see :data:`COLLAPSE_SHARE`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset, trial_weights
+    >>> trial = np.arange(1, 31)
+    >>> w = trial_weights(fatigue_onset(trial, 0.002 * (trial - 15.0) ** 3 + 0.1 * trial))
+    >>> print(w.as_frame().round(3).to_string(index=False))
+     trial  weight  factor  before_onset
+         1   1.000   1.000          True
+         7   0.699   0.699          True
+        14   0.597   0.597          True
+        15   0.590   0.590         False
+        23   0.482   0.482         False
+        30   0.100   0.100         False
     """
 
     trials: np.ndarray
@@ -357,6 +414,20 @@ def trial_weights(
         ``onset.increasing``, as given to :func:`fatigue_onset`.
     monotone : make the (oriented) fitted feature non-decreasing over trials before mapping.
     warn : issue the warnings above.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset, trial_weights
+    >>> trial = np.arange(1, 31)
+    >>> onset = fatigue_onset(trial, 0.002 * (trial - 15.0) ** 3 + 0.1 * trial)
+    >>> w = trial_weights(onset, n_before=3, n_after=3, floor=0.1)
+    >>> w.trials, np.round(w.weights, 3)
+    (array([ 1,  7, 14, 15, 23, 30]), array([1.   , 0.699, 0.597, 0.59 , 0.482, 0.1  ]))
+    >>> print(f"{w.factors.max():.1f} {w.factors.min():.1f}")
+    1.0 0.1
+    >>> trial_weights(onset, preset="paper").weights
+    array([0.9, 0.8, 0.7, 0.4, 0.3, 0.2])
     """
     _check_onset_usable(onset)
     n_before = as_int(n_before, "n_before", minimum=1)
@@ -423,6 +494,18 @@ def feature_by_trial(
     -------
     DataFrame ``trial``, ``t_start`` (s within the trial), ``value``, ``invalid_fraction``; windows
     without a valid sample are dropped.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import feature_by_trial
+    >>> rng = np.random.default_rng(0)
+    >>> recordings = [rng.normal(0.0, 5.0 + k, (800, 8)) for k in range(4)]  # four 4 s trials, 200 Hz
+    >>> df = feature_by_trial(recordings, fs=200.0, channel=1, band=0, window_s=2.0)
+    >>> df.shape
+    (8, 4)
+    >>> list(df.columns)
+    ['trial', 't_start', 'value', 'invalid_fraction']
     """
     from repro.emg.features import aie_aif  # noqa: PLC0415 (keeps repro.fatigue light to import)
 
