@@ -73,6 +73,27 @@ def read_edf(path: Path, *, fs=None, channels=None, bdf: bool | None = None) -> 
     ``channels`` are signal labels or 0-based indices (annotation signals excluded); they must share
     one sampling rate (EDF files often mix rates: choose the signals of one).  The start date and
     time of the header become ``start_time`` (None for an anonymised date).
+
+    Examples
+    --------
+    >>> import datetime
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import edfio
+    >>> import numpy as np
+    >>> from repro.io import read_recording
+    >>> d = tempfile.TemporaryDirectory()
+    >>> path = Path(d.name) / "emg.edf"
+    >>> x = np.random.default_rng(0).normal(0.0, 100.0, 2000).clip(-900, 900)
+    >>> sig = edfio.EdfSignal(x, 1000, label="EMG1", physical_dimension="uV", physical_range=(-1000, 1000))
+    >>> edf = edfio.Edf([sig])
+    >>> edf.write(path)
+    >>> rec = read_recording(path)
+    >>> rec.source_format, rec.fs, rec.channels, rec.units
+    ('edf', 1000.0, ('EMG1',), ('uV',))
+    >>> print(f"largest error {np.abs(rec.emg[:, 0] - x).max():.3f} uV (16-bit step {2000 / 65535:.3f})")
+    largest error 0.015 uV (16-bit step 0.031)
+    >>> d.cleanup()
     """
     import edfio  # noqa: PLC0415 (only files of this format need it)
 
@@ -126,6 +147,21 @@ def read_wav(path: Path, *, fs=None, channels=None) -> Recording:
     Integer samples are kept as the integers the file holds (unit "counts"; 8-bit WAV is unsigned
     and is centred on 0 by subtracting 128; 24-bit samples come left-aligned in int32, as scipy
     reads them); float samples keep their value (unit "full scale").  Channels are named "1".."n".
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import numpy as np
+    >>> from scipy.io import wavfile
+    >>> from repro.io import read_recording
+    >>> d = tempfile.TemporaryDirectory()
+    >>> path = Path(d.name) / "emg.wav"
+    >>> wavfile.write(path, 10000, (np.arange(300).reshape(150, 2) - 150).astype(np.int16))
+    >>> rec = read_recording(path)
+    >>> rec.fs, rec.emg.shape, rec.units, rec.emg[0].tolist()
+    (10000.0, (150, 2), ('counts', 'counts'), [-150.0, -149.0])
+    >>> d.cleanup()
     """
     from scipy.io import wavfile  # noqa: PLC0415
 
@@ -169,6 +205,29 @@ def read_c3d(path: Path, *, fs=None, channels=None) -> Recording:
     ANALOG:OFFSET and GEN_SCALE has changed between its versions, so the pinned version matters: the
     round-trip test covers unit scale only).  Names and units come from ANALOG:LABELS and
     ANALOG:UNITS, the rate from ANALOG:RATE.  The marker points are not read.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import ezc3d
+    >>> import numpy as np
+    >>> from repro.io import read_recording
+    >>> c = ezc3d.c3d()
+    >>> c["parameters"]["POINT"]["RATE"]["value"] = [100]
+    >>> c["parameters"]["POINT"]["LABELS"]["value"] = ["marker"]
+    >>> c["data"]["points"] = np.ones((4, 1, 10))
+    >>> c["parameters"]["ANALOG"]["RATE"]["value"] = [2000]
+    >>> c["parameters"]["ANALOG"]["LABELS"]["value"] = ["EMG1"]
+    >>> c["parameters"]["ANALOG"]["UNITS"]["value"] = ["V"]
+    >>> c["data"]["analogs"] = np.linspace(-1.0, 1.0, 200)[None, None, :]  # 20 analog samples a frame
+    >>> d = tempfile.TemporaryDirectory()
+    >>> path = Path(d.name) / "trial.c3d"
+    >>> c.write(str(path))
+    >>> rec = read_recording(path)
+    >>> rec.source_format, rec.fs, rec.channels, rec.units, rec.emg.shape
+    ('c3d', 2000.0, ('EMG1',), ('V',), (200, 1))
+    >>> d.cleanup()
     """
     import ezc3d  # noqa: PLC0415
 

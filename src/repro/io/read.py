@@ -48,9 +48,19 @@ def detect_format(path) -> str:
 
     Examples
     --------
+    >>> import tempfile
+    >>> from pathlib import Path
     >>> from repro.io import detect_format
-    >>> detect_format("data/real/S10_EMG_bicep_sustainedMax.wav")  # doctest: +SKIP
-    'wav'
+    >>> from repro.paths import DATA, MYO_SESSION
+    >>> detect_format(DATA / "real" / "S10_EMG_bicep_sustainedMax.wav"), detect_format(MYO_SESSION / "0.txt")
+    ('wav', 'myo')
+    >>> d = tempfile.TemporaryDirectory()
+    >>> _ = (Path(d.name) / "x.bin").write_bytes(bytes([0, 1, 2]))
+    >>> detect_format(Path(d.name) / "x.bin")
+    Traceback (most recent call last):
+        ...
+    ValueError: .../x.bin: format not recognised from its content or its extension '...
+    >>> d.cleanup()
     """
     p = existing_file(path)
     with open(p, "rb") as fh:
@@ -112,12 +122,29 @@ def read_recording(path, *, fs=None, channels=None, stream=None, format=None) ->
 
     Examples
     --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import numpy as np
     >>> from repro.io import read_recording
-    >>> rec = read_recording("data/real/S10_EMG_bicep_sustainedMax.wav")  # doctest: +SKIP
-    >>> rec.fs, rec.emg.shape, rec.source_format  # doctest: +SKIP
-    (44100.0, (1132444, 1), 'wav')
-    >>> rec.resample(200).fs  # doctest: +SKIP
+    >>> from repro.paths import DATA
+    >>> rec = read_recording(DATA / "real" / "S10_EMG_bicep_sustainedMax.wav")
+    >>> rec.fs, rec.emg.shape, rec.source_format, rec.units
+    (44100.0, (1132444, 1), 'wav', ('counts',))
+    >>> rec.resample(200).fs
     200.0
+    >>> d = tempfile.TemporaryDirectory()
+    >>> path = Path(d.name) / "trial.csv"
+    >>> x = np.random.default_rng(0).normal(0.0, 50.0, (400, 2))
+    >>> table = np.column_stack([np.arange(400) / 1000.0, x])
+    >>> np.savetxt(path, table, delimiter=",", header="time_s,EMG1,EMG2", comments="")
+    >>> csv = read_recording(path, fs=1000.0, channels=["EMG2"])
+    >>> csv.channels, csv.emg.shape, bool(np.allclose(csv.emg[:, 0], x[:, 1]))
+    (('EMG2',), (400, 1), True)
+    >>> read_recording(path, fs=500.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: fs=500 Hz does not match the time column 'time_s' of .../trial.csv (...
+    >>> d.cleanup()
     """
     p = existing_file(path)
     fmt = detect_format(p) if format is None else format

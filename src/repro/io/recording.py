@@ -31,11 +31,42 @@ MAX_RESAMPLE_FACTOR = 100_000
 
 
 class SkippedFileWarning(UserWarning):
-    """A file of a session folder was skipped because it is empty or cannot be read."""
+    """A file of a session folder was skipped because it is empty or cannot be read.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import warnings
+    >>> from pathlib import Path
+    >>> from repro.io import SkippedFileWarning, read_myo_session
+    >>> from repro.paths import MYO_SESSION
+    >>> d = tempfile.TemporaryDirectory()
+    >>> _ = (Path(d.name) / "0.txt").write_text((MYO_SESSION / "0.txt").read_text())
+    >>> _ = (Path(d.name) / "1.txt").write_text("")
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     session = read_myo_session(d.name)
+    ...
+    >>> sorted(session), [w.category is SkippedFileWarning for w in caught]
+    ([0], [True])
+    >>> d.cleanup()
+    """
 
 
 class ChannelError(ValueError):
-    """A channel asked for that the file does not have; ``n_channels`` says how many it has."""
+    """A channel asked for that the file does not have; ``n_channels`` says how many it has.
+
+    Examples
+    --------
+    >>> from repro.io import ChannelError, read_recording
+    >>> from repro.paths import DATA
+    >>> try:
+    ...     read_recording(DATA / "real" / "S10_EMG_bicep_sustainedMax.wav", channels=[3])
+    ... except ChannelError as err:
+    ...     print(err.n_channels, isinstance(err, ValueError))
+    ...
+    1 True
+    """
 
     def __init__(self, message: str, n_channels: int):
         super().__init__(message)
@@ -43,7 +74,26 @@ class ChannelError(ValueError):
 
 
 class RecordingWarning(UserWarning):
-    """A file was read, but something about it deserves a look (a gap, a truncated end, a rate)."""
+    """A file was read, but something about it deserves a look (a gap, a truncated end, a rate).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import warnings
+    >>> from pathlib import Path
+    >>> from repro.io import RecordingWarning, read_recording
+    >>> from repro.paths import ROOT
+    >>> d = tempfile.TemporaryDirectory()
+    >>> cut = Path(d.name) / "cut.xdf"  # an XDF file whose recorder stopped mid-chunk
+    >>> _ = cut.write_bytes((ROOT / "tests" / "data" / "xdf" / "minimal.xdf").read_bytes()[:-30])
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     rec = read_recording(cut, stream="SendDataC")
+    ...
+    >>> [w.category.__name__ for w in caught], rec.emg.shape
+    (['RecordingWarning'], (9, 3))
+    >>> d.cleanup()
+    """
 
 
 @dataclass(frozen=True)
@@ -66,6 +116,20 @@ class Recording:
     source_format : "myo", "csv", "edf", "bdf", "xdf", "c3d" or "wav" ("" when built by hand).
     timestamps : (samples,) time of each sample on the file's own clock, s, when the file carries
         timestamps (XDF: after clock synchronisation and jitter removal), else None.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> import numpy as np
+    >>> from repro.io import Recording
+    >>> emg = np.arange(12.0).reshape(6, 2)
+    >>> rec = Recording(emg, np.array([0, 1, 1, 0, 1, 1]), 100.0, Path("hand.csv"), channels=("a", "b"))
+    >>> rec.duration_s, rec.n_channels, rec.segments(1)
+    (0.06, 2, [slice(1, 3, None), slice(4, 6, None)])
+    >>> rec.select(["b"]).emg[:, 0].tolist()
+    [1.0, 3.0, 5.0, 7.0, 9.0, 11.0]
+    >>> rec.resample(200).emg.shape
+    (12, 2)
     """
 
     emg: np.ndarray

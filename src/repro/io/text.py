@@ -98,6 +98,14 @@ def read_myo(path, fs: float = 200.0) -> Recording:
     ValueError : an empty file, or a malformed line (wrong number of fields, a field that is not a
         plain integer, an EMG value outside [-128, 127], a label outside 0-7), naming the file and
         the 1-based line number.
+
+    Examples
+    --------
+    >>> from repro.io import read_myo
+    >>> from repro.paths import MYO_SESSION
+    >>> rec = read_myo(MYO_SESSION / "0.txt")
+    >>> rec.fs, rec.n_channels, rec.emg.dtype, rec.units[0]
+    (200.0, 8, dtype('int8'), 'counts')
     """
     fs = check_sampling_rate(fs)
     p = existing_file(path)
@@ -149,6 +157,21 @@ def read_myo_session(directory, fs: float = 200.0, *, strict: bool = False) -> d
     FileNotFoundError : the folder does not exist.
     ValueError : no ``<number>.txt`` file, or none of them could be read (or, with ``strict``,
         any of them).
+
+    Examples
+    --------
+    >>> import shutil
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from repro.io import read_myo_session
+    >>> from repro.paths import MYO_SESSION
+    >>> d = tempfile.TemporaryDirectory()  # two gestures of the shipped session (it has eight)
+    >>> for name in ("0.txt", "3.txt", "README.md"):  # the README is not a <number>.txt: not read
+    ...     _ = shutil.copy(MYO_SESSION / name, d.name)
+    >>> session = read_myo_session(d.name)
+    >>> sorted(session), session[3].fs, session[3].n_channels
+    ([0, 3], 200.0, 8)
+    >>> d.cleanup()
     """
     fs = check_sampling_rate(fs)
     if not isinstance(strict, (bool, np.bool_)):
@@ -334,10 +357,22 @@ def csv_layout(path, *, delimiter=None) -> tuple[list[str], list[int]]:
 
 
 def csv_columns(path, *, delimiter=None) -> tuple[str, ...]:
-    """The channel columns of a CSV/TSV file, in order (every column but the time columns).
+    r"""The channel columns of a CSV/TSV file, in order (every column but the time columns).
 
     The channel numbering of :func:`repro.io.read_recording` (``channels=[0]`` is the first of
     them); reads the first non-blank line only.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from repro.io import csv_columns
+    >>> d = tempfile.TemporaryDirectory()
+    >>> path = Path(d.name) / "export.csv"
+    >>> _ = path.write_text("time,EMG 1,EMG 2\n0.0,1,2\n0.001,3,4\n")
+    >>> csv_columns(path)
+    ('EMG 1', 'EMG 2')
+    >>> d.cleanup()
     """
     names, idx = csv_layout(path, delimiter=delimiter)
     return tuple(names[i] for i in idx)
@@ -366,7 +401,7 @@ def _one_length(lengths: np.ndarray, idx: list[int], names: list[str], p: Path) 
 
 
 def read_emg_csv(path, fs, columns=None, *, label_column=None, time_column=None, delimiter=None) -> Recording:
-    """Read a CSV/TSV export of any amplifier: one row per sample, one column per channel.
+    r"""Read a CSV/TSV export of any amplifier: one row per sample, one column per channel.
 
     The sampling rate is stated, never guessed.  A header row is recognised by a non-numeric field;
     a column named like time ("t", "time", "time_s", "Time (s)", "X[s]", ...) is not a channel.
@@ -403,8 +438,21 @@ def read_emg_csv(path, fs, columns=None, *, label_column=None, time_column=None,
 
     Examples
     --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import numpy as np
     >>> from repro.io import read_emg_csv
-    >>> rec = read_emg_csv("trigno.csv", 2000, columns=["EMG 1"])  # doctest: +SKIP
+    >>> d = tempfile.TemporaryDirectory()
+    >>> path = Path(d.name) / "trigno.csv"
+    >>> _ = path.write_text("X[s],EMG 1,label\n0.0000,0.5,0\n0.0005,-0.25,0\n0.0010,0.125,1\n")
+    >>> rec = read_emg_csv(path, 2000, columns=["EMG 1"], label_column="label")
+    >>> rec.emg[:, 0].tolist(), rec.labels.tolist(), rec.channels
+    ([0.5, -0.25, 0.125], [0, 0, 1], ('EMG 1',))
+    >>> read_emg_csv(path, 1000)
+    Traceback (most recent call last):
+        ...
+    ValueError: fs=1000 Hz does not match the time column 'X[s]' of .../trigno.csv (...
+    >>> d.cleanup()
     """
     fs = check_sampling_rate(fs)
     p = existing_file(path)

@@ -86,7 +86,16 @@ def _stream_row(s: dict) -> dict:
 
 
 def xdf_streams(path) -> list[dict]:
-    """One dict per stream of an XDF file: stream_id, name, type, channel_format, nominal_srate, samples."""
+    """One dict per stream of an XDF file: stream_id, name, type, channel_format, nominal_srate, samples.
+
+    Examples
+    --------
+    >>> from repro.io import xdf_streams
+    >>> from repro.paths import ROOT
+    >>> path = ROOT / "tests" / "data" / "xdf" / "minimal.xdf"  # xdf-modules' example file (MIT)
+    >>> [(s["name"], s["type"], s["nominal_srate"], s["samples"]) for s in xdf_streams(path)]
+    [('SendDataC', 'EEG', 10.0, 9), ('SendDataString', 'StringMarker', 10.0, 9)]
+    """
     p = Path(path)
     _walk(p)
     streams, _ = _load(p, synchronize_clocks=False, dejitter_timestamps=False, handle_clock_resets=False)
@@ -190,6 +199,15 @@ def read_xdf(path: Path, *, fs=None, channels=None, stream=None) -> Recording:
     ``fs`` given within 1 % of the timestamps' rate is taken instead).  Gaps in the timestamps
     are reported by a warning; empty and marker streams are never chosen by default, and refused
     when named.  ``start_time`` is the file header's date, when LabRecorder wrote one.
+
+    Examples
+    --------
+    >>> from repro.io import read_recording
+    >>> from repro.paths import ROOT
+    >>> path = ROOT / "tests" / "data" / "xdf" / "minimal.xdf"  # xdf-modules' example file (MIT)
+    >>> rec = read_recording(path, stream="SendDataC")
+    >>> rec.source_format, rec.fs, rec.emg.shape, rec.timestamps.shape
+    ('xdf', 10.0, (9, 3), (9,))
     """
     p = Path(path)
     truncated_at = _walk(p)
