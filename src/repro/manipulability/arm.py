@@ -104,6 +104,17 @@ def arm_positions(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> tuple[np.n
     Returns
     -------
     (elbow, wrist), each (3,) or (frames, 3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_positions
+    >>> elbow, wrist = arm_positions(np.zeros(4))  # arm hanging straight down
+    >>> elbow.round(3) + 0.0, wrist.round(3) + 0.0  # + 0.0: no -0.
+    (array([ 0. ,  0. , -0.3]), array([ 0.  ,  0.  , -0.55]))
+    >>> elbow, wrist = arm_positions(np.array(MMP_Q))  # medium pose: flexed shoulder, 90 deg elbow
+    >>> np.round(wrist, 3) + 0.0
+    array([0.3 , 0.25, 0.  ])
     """
     lu, lf = _lengths(upper_arm_m, forearm_m)
     qq, single = _joints(q)
@@ -131,6 +142,15 @@ def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_s
     Returns
     -------
     (4,) or (frames, 4) angles (flexion, abduction, rotation, elbow), rad; elbow in [0, pi].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_joint_angles, arm_positions
+    >>> elbow, wrist = arm_positions(np.array(MMP_Q))
+    >>> q = arm_joint_angles(np.zeros(3), elbow, wrist)
+    >>> np.degrees(q).round(1) + 0.0
+    array([90.,  0., 90., 90.])
     """
     s, single = _frames3(shoulder, "shoulder")
     e, _ = _frames3(elbow, "elbow")
@@ -176,6 +196,19 @@ def arm_jacobian(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> np.ndarray:
     Returns
     -------
     (3, 4) or (frames, 3, 4).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_jacobian, arm_positions
+    >>> q = np.array(MMP_Q)
+    >>> J = arm_jacobian(q)
+    >>> J.shape
+    (3, 4)
+    >>> dq = 1e-6 * np.eye(4)[2]  # the elbow column against a finite difference
+    >>> fd = (arm_positions(q + dq)[1] - arm_positions(q - dq)[1]) / 2e-6
+    >>> bool(np.allclose(J[:, 2], fd, atol=1e-8))
+    True
     """
     lu, lf = _lengths(upper_arm_m, forearm_m)
     qq, single = _joints(q)

@@ -125,6 +125,19 @@ def kinect_chain_raw(
     -------
     (q, m_raw): (frames, 4) joint angles (rad, the rotation held while the elbow is straight) and
     (frames,) raw m (rad/m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import kinect_chain_raw
+    >>> from repro.synthetic.human import skeleton_stream
+    >>> sk = skeleton_stream([("MMP", 2.0)], seed=0, noise_m=0.0, dropout_rate=0.0, tremor_rad=0.0)
+    >>> j = sk.joints
+    >>> q, m_raw = kinect_chain_raw(j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"])
+    >>> q.shape, m_raw.shape
+    ((60, 4), (60,))
+    >>> bool(np.allclose(q, sk.q_true, atol=1e-6))
+    True
     """
     sk, _ = _frames3(shoulder_kinect, "shoulder_kinect")
     s = kinect_to_robot(sk, sk)
@@ -166,6 +179,14 @@ def manipulability_from_positions(
     Returns
     -------
     float or (frames,) raw m, rad/m.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_positions, manipulability_from_positions
+    >>> elbow, wrist = arm_positions(np.array([MMP_Q, MMP_Q]))
+    >>> np.round(manipulability_from_positions(np.zeros((2, 3)), elbow, wrist), 4)
+    array([2.5607, 2.5607])
     """
     s, single = _frames3(shoulder, "shoulder")
     e, _ = _frames3(elbow, "elbow")
@@ -230,6 +251,18 @@ def skeleton_manipulability(
     pandas DataFrame, one row per frame: ``m_raw`` (rad/m), ``m_norm`` (sigmoid), ``m`` (moving
     average of ``m_norm``, the value the arbitration uses), ``held`` (dropout, value held) and the
     joint angles ``q1``-``q4`` (rad, held likewise).  No NaN.
+
+    Examples
+    --------
+    >>> from repro.manipulability import skeleton_manipulability
+    >>> from repro.synthetic.human import skeleton_stream
+    >>> sk = skeleton_stream([("HMP", 10.0), ("LMP", 10.0)], seed=0)  # 30 Hz, noise and dropouts
+    >>> j = sk.joints
+    >>> df = skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"])
+    >>> list(df.columns)
+    ['frame', 'm_raw', 'm_norm', 'm', 'held', 'q1', 'q2', 'q3', 'q4']
+    >>> print(f"{df.m_norm.iloc[200]:.2f} in HMP, {df.m_norm.iloc[-1]:.2f} in LMP; {df.held.sum()} frames held")
+    1.00 in HMP, 0.04 in LMP; 26 frames held
     """
     import pandas as pd  # noqa: PLC0415
 
@@ -287,6 +320,14 @@ class PoseChain:
     terms : the floored SVD and the terms of Eq. (9) (:class:`DirectionalTerms`).
     m_raw : raw m, rad/m (Eq. 9).
     m_norm : the sigmoid of ``m_raw`` (our calibration by default).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, pose_chain
+    >>> c = pose_chain(np.array(MMP_Q), name="MMP")
+    >>> c.name, c.elbow.shape, c.jacobian.shape, round(c.m_raw, 4), round(c.m_norm, 3)
+    ('MMP', (3,), (3, 4), 2.5607, 0.5)
     """
 
     name: str
@@ -341,6 +382,16 @@ def pose_chain(
     direction, floor : Eq. (9) (:func:`directional_terms`).
     center, slope : sigmoid (:func:`normalize_manipulability`); ``center=None`` is
         :data:`MODEL_CENTER`, our calibration.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import LMP_Q, MMP_Q, pose_chain
+    >>> chains = [pose_chain(np.array(q), name=n) for n, q in [("MMP", MMP_Q), ("LMP", LMP_Q)]]
+    >>> [(c.name, round(c.m_norm, 3)) for c in chains]
+    [('MMP', 0.5), ('LMP', 0.049)]
+    >>> bool(np.allclose(pose_chain(np.array(MMP_Q)).q, MMP_Q))
+    True
     """
     if not isinstance(name, str):
         raise TypeError(f"name must be a string, got {type(name).__name__}")

@@ -56,6 +56,16 @@ class ForceManipulability:
     matrix : (frames, 3, 3) ``(J J^T)^-1``, N^2 per (N m)^2 (1/m^2 per rad^2 of the joint space).
     singular_values : (frames, 3) ``sigma_1 >= sigma_2 >= sigma_3`` (Eq. 6).
     axes : (frames, 3, 3) ``U``; column i is the unit axis ``u_i`` (Eq. 7).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_jacobian, force_manipulability
+    >>> fm = force_manipulability(arm_jacobian(np.array(MMP_Q)))
+    >>> fm.matrix.shape, fm.singular_values.shape, fm.axes.shape
+    ((1, 3, 3), (1, 3), (1, 3, 3))
+    >>> bool(np.all(np.diff(fm.singular_values) <= 0))
+    True
     """
 
     matrix: np.ndarray
@@ -77,6 +87,19 @@ def force_manipulability(J, rcond=1e-8) -> ForceManipulability:
     rcond : frames with ``s_min / s_max < rcond`` (singular values of J) are singular: ``J J^T``
         cannot be inverted, and a ``ValueError`` names them (use
         :func:`directional_manipulability`, which survives singularities).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import force_manipulability
+    >>> J = np.diag([2.0, 1.0, 0.5])  # a toy Jacobian, m/rad
+    >>> fm = force_manipulability(J)
+    >>> fm.singular_values  # (J J^T)^-1 = diag(1/4, 1, 4)
+    array([[4.  , 1.  , 0.25]])
+    >>> np.round(fm.matrix, 3)
+    array([[[0.25, 0.  , 0.  ],
+            [0.  , 1.  , 0.  ],
+            [0.  , 0.  , 4.  ]]])
     """
     jj, _ = _jacobians(J)
     rcond = as_positive_float(rcond, "rcond")
@@ -118,6 +141,14 @@ class DirectionalTerms:
     m : (frames,) the sum of the terms, raw m of Eq. (9), rad/m.
 
     One frame in gives the same fields without the leading frames axis.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import directional_terms
+    >>> dt = directional_terms(np.diag([2.0, 1.0, 0.5]), direction=(0.0, 0.0, 1.0))
+    >>> np.round(dt.terms, 3), round(float(dt.m), 3)
+    (array([0., 0., 2.]), 2.0)
     """
 
     axes: np.ndarray
@@ -139,6 +170,16 @@ def directional_terms(J, direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR) -> Dire
     J : (3, n) or (frames, 3, n) wrist Jacobians, m/rad.
     direction : task direction (3,), normalised here (paper: z, the pressing direction).
     floor : lower bound on the singular values of J, m/rad (> 0); each term is at most 1 / floor.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import directional_terms
+    >>> dt = directional_terms(np.diag([2.0, 1.0, 0.05]), direction=(0.0, 0.0, 1.0), floor=0.1)
+    >>> dt.singular_values, dt.sqrt_sigma  # J's singular values s; sqrt(sigma) = 1 / max(s, floor)
+    (array([2.  , 1.  , 0.05]), array([ 0.5,  1. , 10. ]))
+    >>> float(dt.m)
+    10.0
     """
     jj, single = _jacobians(J)
     d = as_float_array(direction, "direction", ndim=1)
@@ -174,6 +215,14 @@ def directional_manipulability(J, direction=(0.0, 0.0, 1.0), floor=DEFAULT_FLOOR
     Returns
     -------
     float or (frames,) raw m, rad/m (Newton of wrist force per N m of joint torque).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import LMP_Q, MMP_Q, arm_jacobian, directional_manipulability
+    >>> J = np.stack([arm_jacobian(np.array(MMP_Q)), arm_jacobian(np.array(LMP_Q))])  # two poses
+    >>> np.round(directional_manipulability(J, direction=(0.0, 0.0, 1.0)), 3)
+    array([2.561, 1.818])
     """
     m = directional_terms(J, direction, floor).m
     return float(m) if np.ndim(m) == 0 else m

@@ -29,6 +29,16 @@ def kinect_to_robot_transform(shoulder_kinect) -> np.ndarray:
     Returns
     -------
     (4, 4) or (frames, 4, 4).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import kinect_to_robot_transform
+    >>> T = kinect_to_robot_transform((0.15, 0.45, 1.7))
+    >>> T.shape
+    (4, 4)
+    >>> np.round(T @ [0.15, 0.45, 1.7, 1.0], 12) + 0.0  # the shoulder is the robot-frame origin
+    array([0., 0., 0., 1.])
     """
     sh, single = _frames3(shoulder_kinect, "shoulder_kinect")
     s, h, dis = sh[:, 0], sh[:, 1], sh[:, 2]
@@ -49,6 +59,16 @@ def kinect_to_robot(points, shoulder_kinect) -> np.ndarray:
     points : (3,) or (frames, 3) positions in the Kinect frame, m (NaN allowed: dropouts stay NaN).
     shoulder_kinect : (3,) or (frames, 3) the right shoulder in the Kinect frame, m (finite: it
         defines the frame, a NaN would turn every point of its frames into NaN).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import kinect_to_robot
+    >>> shoulder = np.array([0.15, 0.45, 1.7])
+    >>> below = shoulder - [0.0, 0.3, 0.0]  # 30 cm below the shoulder in the camera's frame
+    >>> np.round(kinect_to_robot(np.vstack([shoulder, below]), shoulder), 6) + 0.0
+    array([[ 0. ,  0. ,  0. ],
+           [ 0. ,  0. , -0.3]])
     """
     p, single = _frames3(points, "points", finite=False)
     sh, _ = _frames3(shoulder_kinect, "shoulder_kinect")
@@ -72,6 +92,15 @@ def torso_yaw(right_shoulder, left_shoulder) -> np.ndarray:
     Returns
     -------
     float or (frames,) yaw, rad.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import torso_yaw
+    >>> right = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
+    >>> left = np.array([[0.0, 0.36, 0.0], [-0.36, 0.0, 0.0]])  # facing +x, then turned left by 90 deg
+    >>> np.degrees(torso_yaw(right, left)).round(1) + 0.0
+    array([ 0., 90.])
     """
     r, single = _frames3(right_shoulder, "right_shoulder")
     l, _ = _frames3(left_shoulder, "left_shoulder")

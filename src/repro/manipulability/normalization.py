@@ -62,6 +62,13 @@ def normalize_manipulability(m, center=PAPER_CENTER, slope=DEFAULT_SLOPE):
     Returns
     -------
     float or array shaped like ``m``, in [0, 1].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import PAPER_CENTER, normalize_manipulability
+    >>> normalize_manipulability(np.array([0.0, PAPER_CENTER, 2.0])).round(3)
+    array([0.016, 0.5  , 0.98 ])
     """
     arr = as_float_array(m, "m", min_samples=1 if np.ndim(m) else 0)
     center = float(as_float_array(center, "center", ndim=0))
@@ -81,6 +88,13 @@ class SigmoidCalibration:
     m_medium, m_low : raw m of the two calibration poses, rad/m.
     low_value : normalised value given to the low pose.
     floor : singular-value floor used for the raw m, m/rad.
+
+    Examples
+    --------
+    >>> from repro.manipulability import sigmoid_calibration
+    >>> cal = sigmoid_calibration()
+    >>> print(f"center {cal.center:.4f} rad/m (m of the medium pose), slope {cal.slope:.3f}, floor {cal.floor}")
+    center 2.5607 rad/m (m of the medium pose), slope 3.965, floor 0.1
     """
 
     center: float
@@ -116,6 +130,15 @@ def sigmoid_calibration(
     low_value : normalised value of the low pose, in (0, 0.5).
     floor : singular-value floor of Eq. (9), m/rad.
     upper_arm_m, forearm_m : segment lengths, m.
+
+    Examples
+    --------
+    >>> from repro.manipulability import normalize_manipulability, sigmoid_calibration
+    >>> cal = sigmoid_calibration(low_value=0.05, floor=0.1)
+    >>> round(float(normalize_manipulability(cal.m_medium, cal.center, cal.slope)), 3)
+    0.5
+    >>> round(float(normalize_manipulability(cal.m_low, cal.center, cal.slope)), 3)
+    0.05
     """
     low_value = as_positive_float(low_value, "low_value")
     if not low_value < 0.5:
@@ -165,6 +188,17 @@ def calibration_sweep(poses, floors=(DEFAULT_FLOOR,), slopes=None, *, recalibrat
     -------
     pandas DataFrame, one row per floor x slope x pose: ``floor``, ``slope``, ``center``,
     ``pose``, ``m_raw`` (rad/m), ``m_norm``.
+
+    Examples
+    --------
+    >>> from repro.manipulability import LMP_Q, MMP_Q, calibration_sweep
+    >>> df = calibration_sweep({"MMP": MMP_Q, "LMP": LMP_Q}, floors=(0.05, 0.3), recalibrate=False)
+    >>> print(df[["floor", "pose", "m_norm"]].round(3).to_string(index=False))
+     floor pose  m_norm
+      0.05  MMP   0.500
+      0.05  LMP   0.049
+      0.30  MMP   0.500
+      0.30  LMP   0.049
     """
     import pandas as pd  # noqa: PLC0415
 

@@ -22,6 +22,14 @@ class ManipulabilitySample:
     ``m`` (moving average of the normalised value, what the arbitration uses), ``m_norm``,
     ``m_raw`` (rad/m) and ``held`` (this frame was a dropout; values held).  Before the first valid
     frame all values are ``None`` (not measured).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import ManipulabilityEstimator
+    >>> est = ManipulabilityEstimator(window=3)
+    >>> est.update([np.nan] * 3, [np.nan] * 3, [np.nan] * 3)  # a dropout before any valid frame
+    ManipulabilitySample(m=None, m_norm=None, m_raw=None, held=True)
     """
 
     m: float | None
@@ -43,6 +51,21 @@ class ManipulabilityEstimator:
     Parameters are those of :func:`skeleton_manipulability`: ``window`` (frames), ``center``,
     ``slope`` (sigmoid; ``center=None`` is :data:`MODEL_CENTER`), ``direction``, ``floor`` (m/rad),
     ``upper_arm_m``, ``forearm_m`` (m; None = measured).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import ManipulabilityEstimator, skeleton_manipulability
+    >>> from repro.synthetic.human import skeleton_stream
+    >>> sk = skeleton_stream([("MMP", 3.0), ("LMP", 3.0)], seed=1)
+    >>> j = sk.joints
+    >>> est = ManipulabilityEstimator(window=30)
+    >>> frames = zip(j["shoulder_right"], j["elbow_right"], j["wrist_right"])
+    >>> online = [est.update(s, e, w) for s, e, w in frames]
+    >>> batch = skeleton_manipulability(j["shoulder_right"], j["elbow_right"], j["wrist_right"], window=30)
+    >>> valid = [k for k, s in enumerate(online) if s.m is not None]
+    >>> bool(np.allclose([online[k].m for k in valid], batch.m.to_numpy()[valid]))
+    True
     """
 
     def __init__(
