@@ -103,7 +103,15 @@ class ReferencePath:
     """The clean pen-tip reference: ``times`` (samples,) s, ``tip`` (samples, 3) m, ``contact``
     (samples,) in [0, 1] (1 where the pen touches the table or the rest place), ``rest`` (samples,)
     in [0, 1] (1 at the rest place), ``gap`` (samples,) height above the surface below, m, and ``events``
-    (DataFrame: ``event``, ``time_s``: start/end of the rest dwells and the middle of each poke)."""
+    (DataFrame: ``event``, ``time_s``: start/end of the rest dwells and the middle of each poke).
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import reference_path
+    >>> ref = reference_path(duration_s=20.0, fs=50.0)
+    >>> ref.tip.shape, ref.events.event.tolist()[:4]
+    ((1001, 3), ['rest_start', 'leave_rest', 'poke_A', 'poke_B'])
+    """
 
     times: np.ndarray
     tip: np.ndarray
@@ -115,7 +123,16 @@ class ReferencePath:
 
 @dataclass(frozen=True)
 class Demonstrations:
-    """A synthetic teaching session's demonstrations with their ground truth (see module doc)."""
+    """A synthetic teaching session's demonstrations with their ground truth (see module doc).
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import make_demonstrations
+    >>> from repro.synthetic.session import make_session
+    >>> demos = make_demonstrations(make_session(0), fs=25.0, trials=[1, 30])
+    >>> demos.n_trials, demos.paper_joint_names, demos.joints[0].shape[1], demos.tip[0].shape[1]
+    (2, ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3'), 7, 3)
+    """
 
     fs: float
     joint_names: tuple[str, ...]
@@ -198,6 +215,18 @@ def reference_path(
 
     Moves take time in proportion to their length; each is a minimum-jerk traversal of a spline
     through its via points (see module doc).  ``duration_s`` (s) includes the dwells.
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import reference_path
+    >>> ref = reference_path(duration_s=10.0, fs=20.0)
+    >>> ref.times.shape, ref.tip.shape, int(ref.contact.sum()) > 0
+    ((201,), (201, 3), True)
+    >>> print(ref.events.round(2).head(3).to_string(index=False))
+         event  time_s
+    rest_start    0.00
+    leave_rest    0.50
+        poke_A    2.66
     """
     scene = TaskScene() if scene is None else scene
     duration_s = as_positive_float(duration_s, "duration_s")
@@ -319,6 +348,13 @@ def reference_joint_path(
     """The clean reference solved by IK: (ReferencePath, joints (samples, 7) rad, tip error (m)).
 
     Cached per (scene, pen_offset, duration_s, fs) within the process.
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import reference_joint_path
+    >>> ref, joints, err = reference_joint_path(duration_s=4.0, fs=10.0)
+    >>> joints.shape, bool(err.max() < 1e-3)
+    ((41, 7), True)
     """
     from repro.sim.baxter import DEFAULT_PEN_OFFSET  # noqa: PLC0415
 
@@ -489,6 +525,16 @@ def make_demonstrations(
     Returns
     -------
     :class:`Demonstrations` (see the module doc for every field).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.demonstrations import make_demonstrations, path_deviation
+    >>> from repro.synthetic.session import make_session
+    >>> demos = make_demonstrations(make_session(0), fs=25.0, trials=[1, 30])
+    >>> dev = [np.median(path_deviation(tip, demos.reference_tip)) * 1000 for tip in demos.tip]
+    >>> print(f"median deviation from the clean path: {dev[0]:.1f} mm (rested), {dev[1]:.1f} mm (fatigued)")
+    median deviation from the clean path: 1.8 mm (rested), 9.6 mm (fatigued)
     """
     from repro.sim.baxter import DEFAULT_PEN_OFFSET  # noqa: PLC0415
 
@@ -573,6 +619,15 @@ def tremor_band_power(x, fs: float, band=TREMOR_BAND_HZ) -> np.ndarray:
     """Mean power (units^2) of ``x`` (samples, channels) in ``band`` (Hz), per channel (Welch).
 
     Used to check that fatigue raises tremor: apply it to joint angles or to the tip path.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.demonstrations import tremor_band_power
+    >>> t = np.arange(1000) / 100.0
+    >>> x = np.column_stack([np.sin(2 * np.pi * 10 * t), np.sin(2 * np.pi * 3 * t)])  # 10 Hz and 3 Hz
+    >>> np.round(tremor_band_power(x, fs=100.0), 3) + 0.0
+    array([0.5, 0. ])
     """
     from scipy.signal import welch  # noqa: PLC0415
 
@@ -586,7 +641,16 @@ def tremor_band_power(x, fs: float, band=TREMOR_BAND_HZ) -> np.ndarray:
 
 def path_deviation(tip_path, reference_tip) -> np.ndarray:
     """Distance (m) from each point of ``tip_path`` (samples, 3) to the nearest point of the
-    ``reference_tip`` polyline samples (reference, 3): a time-free measure of path deviation."""
+    ``reference_tip`` polyline samples (reference, 3): a time-free measure of path deviation.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.demonstrations import path_deviation
+    >>> ref = np.column_stack([np.linspace(0.0, 1.0, 101), np.zeros(101), np.zeros(101)])
+    >>> np.round(path_deviation(np.array([[0.5, 0.01, 0.0], [0.2, 0.0, 0.003]]), ref), 4)
+    array([0.01 , 0.003])
+    """
     a = as_float_array(tip_path, "tip_path", ndim=2)
     b = as_float_array(reference_tip, "reference_tip", ndim=2)
     if a.shape[1] != 3 or b.shape[1] != 3:

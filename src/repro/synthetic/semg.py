@@ -70,7 +70,15 @@ MYO_RATE_HZ = 200.0
 
 @dataclass(frozen=True)
 class SemgParams:
-    """Parameters of the synthetic sEMG model (see the module docstring; frequencies in Hz)."""
+    """Parameters of the synthetic sEMG model (see the module docstring; frequencies in Hz).
+
+    Examples
+    --------
+    >>> from repro.synthetic.semg import SemgParams, model_psd
+    >>> p = SemgParams(amplitude=30.0)
+    >>> p.f_l, p.f_h, p.amplitude
+    (45.0, 250.0, 30.0)
+    """
 
     f_l: float = 45.0
     f_h: float = 250.0
@@ -124,6 +132,19 @@ def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | N
     fatigue : latent fatigue F in [0, 1].
     fs : sampling rate, Hz (the normalisation band is [0, fs/2]).
     params : model parameters (default :class:`SemgParams`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.semg import model_psd
+    >>> f = np.linspace(0.0, 100.0, 2001)
+    >>> rested, tired = model_psd(f, 0.0), model_psd(f, 1.0)
+    >>> def median(psd):
+    ...     c = np.cumsum(psd)
+    ...     return f[np.searchsorted(c, c[-1] / 2)]
+    ...
+    >>> print(f"median frequency {median(rested):.1f} Hz rested, {median(tired):.1f} Hz fatigued")
+    median frequency 65.4 Hz rested, 57.3 Hz fatigued
     """
     p = params or SemgParams()
     fs = check_sampling_rate(fs)
@@ -152,6 +173,18 @@ def spectral_truth(
     power in band b of :func:`repro.emg.subbands` with ``edges``) and ``band_rms_<b>`` (expected
     rms of band b of the biceps channel at full activation, counts, before the trial's gain jitter,
     i.e. with G = 1 + rho F).
+
+    Examples
+    --------
+    >>> from repro.synthetic.semg import spectral_truth
+    >>> from repro.synthetic.session import make_session
+    >>> truth = spectral_truth(make_session(0))
+    >>> truth.shape[0]
+    30
+    >>> print(truth[["trial", "fatigue"]].iloc[[0, -1]].round(3).to_string(index=False))
+     trial  fatigue
+         1    0.001
+        30    0.999
     """
     p = params or SemgParams()
     fs = check_sampling_rate(fs)
@@ -208,6 +241,18 @@ def semg_trial(
     fs : sampling rate, Hz (MYO: 200).
     quantize : round and clip to int8 like the MYO (returns int8); else float64 counts.
     params : model parameters (default :class:`SemgParams`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.semg import semg_trial
+    >>> from repro.synthetic.session import make_session
+    >>> s = make_session(0)
+    >>> x = semg_trial(s, 1)
+    >>> x.shape == (int(round(s.durations_s[0] * 200)), 8), x.dtype, int(np.abs(x).max()) <= 128
+    (True, dtype('int8'), True)
+    >>> bool(np.array_equal(x, semg_trial(s, 1)))
+    True
     """
     if not isinstance(session, TeachingSession):
         raise TypeError(f"session must be a TeachingSession (make_session), got {type(session).__name__}")
@@ -251,6 +296,15 @@ class SemgSession:
     session : the :class:`TeachingSession`.
     params : the model parameters.
     biceps_channel : 0-based column of the biceps (:data:`BICEPS_CHANNEL`).
+
+    Examples
+    --------
+    >>> from repro.synthetic.semg import semg_session
+    >>> ses = semg_session(0, max_duration_s=2.0)
+    >>> len(ses.recordings), ses.fs, ses.biceps_channel, ses.recordings[0].shape[1]
+    (30, 200.0, 1, 8)
+    >>> ses.truth.columns[:4].tolist()
+    ['trial', 'fatigue', 'duration_s', 'compression']
     """
 
     recordings: tuple
@@ -287,6 +341,16 @@ def semg_session(
     params : model parameters (default :class:`SemgParams`).
     max_duration_s : keep only the first ``max_duration_s`` s of each trial (quick notebook runs);
         the truth is unchanged.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import aie_aif
+    >>> from repro.synthetic.semg import semg_session
+    >>> ses = semg_session(0, max_duration_s=4.0)  # each trial cut to 4 s for the example
+    >>> low = [aie_aif(x[:, [1]], 200.0).query("band == 0").aie.mean() for x in ses.recordings]
+    >>> print(f"AIE of the < 10 Hz band, biceps: trial 1 {low[0]:.2f}, trial 30 {low[-1]:.2f}")
+    AIE of the < 10 Hz band, biceps: trial 1 2.76, trial 30 4.64
     """
     if not isinstance(session, TeachingSession):
         session = make_session(as_int(session, "session", minimum=0))
@@ -317,6 +381,15 @@ def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     The .npy holds an int8 array (samples, 9): the 8 quantised channels at 200 Hz and the 1-based
     trial number, trials concatenated in order (about 1.2 MB for 30 trials).  ``.npy`` has no
     timestamp, so the files are byte-identical for a seed.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.synthetic.semg import write_cache
+    >>> d = tempfile.TemporaryDirectory()
+    >>> [p.name for p in write_cache(d.name, seed=0)]
+    ['semg_session_seed0.npy', 'semg_session_seed0_truth.csv']
+    >>> d.cleanup()
     """
     seed = as_int(seed, "seed", minimum=0)
     data = semg_session(seed)

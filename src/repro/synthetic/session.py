@@ -36,6 +36,13 @@ def latent_fatigue(trials, onset: float, width: float) -> np.ndarray:
     trials : trial numbers (any shape).
     onset : the inflection, trials.
     width : logistic width, trials (> 0).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.session import latent_fatigue
+    >>> latent_fatigue(np.array([1, 10, 15, 20, 30]), onset=15.0, width=2.0).round(3)
+    array([0.001, 0.076, 0.5  , 0.924, 0.999])
     """
     trials = as_float_array(trials, "trials", min_samples=0)
     onset = as_positive_float(onset, "onset", allow_zero=True)
@@ -55,6 +62,17 @@ class TeachingSession:
     fatigue : (n_trials,) latent fatigue level in [0, 1] (truth).
     onset_trial : the true onset of fatigue (inflection of the latent curve), in trials.
     durations_s : (n_trials,) demonstration durations, s.
+
+    Examples
+    --------
+    >>> from repro.synthetic.session import make_session
+    >>> s = make_session(seed=0)
+    >>> s.n_trials, s.trials[:3], round(s.onset_trial, 2), s.durations_s.shape
+    (30, array([1, 2, 3]), 15.9, (30,))
+    >>> s.trial_index(5)
+    4
+    >>> s.rng("semg", 5).standard_normal() == s.rng("semg", 5).standard_normal()  # one stream per signal and trial
+    True
     """
 
     seed: int
@@ -117,6 +135,18 @@ def make_session(
     base_duration_s : duration of an unfatigued demonstration, s.
     slowing : relative slowdown at full fatigue.
     jitter : log-normal spread of durations without fatigue (doubles at full fatigue).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.session import make_session
+    >>> s = make_session(seed=3, n_trials=30, onset_trial=15.0, width=2.0)
+    >>> print(f"fatigue {s.fatigue[0]:.3f} -> {s.fatigue[14]:.3f} -> {s.fatigue[-1]:.3f}")
+    fatigue 0.001 -> 0.500 -> 0.999
+    >>> print(f"durations {s.durations_s[0]:.1f} s -> {s.durations_s[-1]:.1f} s")
+    durations 18.6 s -> 31.6 s
+    >>> bool(np.array_equal(make_session(3).durations_s, make_session(3).durations_s))
+    True
     """
     seed = as_int(seed, "seed", minimum=0)
     n_trials = as_int(n_trials, "n_trials", minimum=4)

@@ -25,6 +25,13 @@ class MvcSession:
 
     ``trials`` / ``activation``: tuples of (samples,) arrays (mV / true activation);
     ``mvc``: the true MVC (expected envelope at activation 1); ``fs``; ``muscle``.
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import mvc_session
+    >>> ses = mvc_session("triceps", n_trials=2, trial_s=1.0, seed=0)
+    >>> len(ses.trials), ses.trials[0].shape, ses.mvc, ses.muscle
+    (2, (1500,), 0.17, 'triceps')
     """
 
     fs: float
@@ -50,6 +57,16 @@ def mvc_session(
     seed : random seed.
     effort : (low, high) range of the peak effort, fractions of the true maximum.
     mvc : the true MVC, mV (default the preset's).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import linear_envelope
+    >>> from repro.synthetic.human import mvc_session
+    >>> ses = mvc_session("triceps", seed=0)
+    >>> peaks = [linear_envelope(x, ses.fs)[int(ses.fs) :].max() for x in ses.trials]
+    >>> print(f"true MVC {ses.mvc} mV; envelope peaks " + ", ".join(f"{p:.3f}" for p in peaks))
+    true MVC 0.17 mV; envelope peaks 0.183, 0.184, 0.185
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     n_trials = as_int(n_trials, "n_trials", minimum=1)
@@ -77,6 +94,13 @@ class EnduranceSession:
     ``takes`` / ``activation``: tuples of (samples,) arrays; ``hold_s``: (takes,) true time the
     activation stays within target +- band; ``t_end_s``: their mean (the person's endurance time);
     ``target``, ``band``, ``mvc``, ``fs``, ``muscle``.
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import endurance_session
+    >>> ses = endurance_session("latissimus_dorsi", n_takes=2, t_end_s=5.0, seed=0)
+    >>> len(ses.takes), ses.hold_s.round(2), round(ses.t_end_s, 2), ses.target, ses.band
+    (2, array([4.91, 4.73]), 4.82, 0.3, 0.1)
     """
 
     fs: float
@@ -121,6 +145,13 @@ def endurance_session(
     spread : relative spread of the takes' durations.
     seed : random seed.
     mvc : the true MVC, mV (default the preset's).
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import endurance_session
+    >>> ses = endurance_session("triceps", n_takes=3, t_end_s=20.0, seed=0)
+    >>> print(f"requested 20 s, held {ses.t_end_s:.1f} s on average over {len(ses.takes)} takes")
+    requested 20 s, held 19.8 s on average over 3 takes
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     n_takes = as_int(n_takes, "n_takes", minimum=1)

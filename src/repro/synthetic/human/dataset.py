@@ -22,6 +22,15 @@ def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     Returns
     -------
     The paths written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.synthetic.human import write_cache
+    >>> d = tempfile.TemporaryDirectory()
+    >>> [p.name for p in write_cache(d.name, seed=0)]
+    ['human_skeleton.csv', 'human_emg_triceps.csv']
+    >>> d.cleanup()
     """
     import pandas as pd  # noqa: PLC0415
 

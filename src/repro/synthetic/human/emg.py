@@ -49,6 +49,13 @@ class EmgRecording:
     activation : same shape, the true activation in [0, 1] that modulates it.
     mvc : scalar or (channels,) the muscles' MVC, mV (expected envelope at activation 1).
     muscles : tuple of muscle names, one per channel.
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import hold_profile, synthesize_emg
+    >>> rec = synthesize_emg(hold_profile([(1.0, 0.0), (1.0, 0.5)]), muscle="triceps", seed=0)
+    >>> rec.fs, rec.emg.shape, rec.mvc, rec.muscles, round(float(rec.t[-1]), 4)
+    (1500.0, (3000,), 0.17, ('triceps',), 1.9993)
     """
 
     fs: float
@@ -79,6 +86,21 @@ def synthesize_emg(
     mvc : override the preset MVC, mV (scalar or one per channel).
     seed : random seed.
     noise_mv : standard deviation of additive white sensor noise, mV.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import linear_envelope
+    >>> from repro.synthetic.human import hold_profile, synthesize_emg
+    >>> a = hold_profile([(1.0, 0.0), (5.0, 0.6)], fs=1500.0)
+    >>> rec = synthesize_emg(a, 1500.0, "latissimus_dorsi", seed=7)
+    >>> env = linear_envelope(rec.emg, 1500.0)
+    >>> print(f"steady envelope {env[4 * 1500:].mean():.4f} mV, A * MVC = {0.6 * 0.09:.4f} mV")
+    steady envelope 0.0550 mV, A * MVC = 0.0540 mV
+    >>> synthesize_emg(a, 500.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: fs=500 Hz is too low: its Nyquist frequency 250 Hz must exceed 450 Hz
     """
     fs = check_sampling_rate(fs, "fs", above_hz=_BAND_HZ[1])
     a = as_float_array(activation, "activation", ndim=(1, 2))
@@ -119,6 +141,14 @@ def hold_profile(segments, fs=1500.0, ramp_s=0.3) -> np.ndarray:
         first level; each change ramps over ``ramp_s`` at the start of the new segment.
     fs : sampling rate, Hz.
     ramp_s : ramp duration, s (0: steps).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.human import hold_profile
+    >>> a = hold_profile([(0.5, 0.0), (0.5, 1.0)], fs=10.0, ramp_s=0.2)
+    >>> a
+    array([0. , 0. , 0. , 0. , 0. , 0. , 0.5, 1. , 1. , 1. ])
     """
     fs = check_sampling_rate(fs, "fs")
     ramp_s = as_positive_float(ramp_s, "ramp_s", allow_zero=True)

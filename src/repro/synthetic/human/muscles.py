@@ -24,6 +24,13 @@ class MusclePreset:
     mvc : maximum voluntary contraction, linear-envelope mV.
     t_end_s : endurance time at 0.3 MVC, s.
     source : where the numbers come from (paper section, or "ours").
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import MUSCLES
+    >>> p = MUSCLES["triceps"]
+    >>> p.name, p.mvc, p.t_end_s, round(p.capacity, 4)
+    ('triceps', 0.17, 94.6, 5.7196)
     """
 
     name: str
@@ -54,7 +61,18 @@ RECOVERY_RATES = (0.1, 0.5)
 
 
 def muscle_preset(name: str) -> MusclePreset:
-    """The preset of a named muscle (spaces, hyphens and case ignored); ValueError lists the known ones."""
+    """The preset of a named muscle (spaces, hyphens and case ignored); ValueError lists the known ones.
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import muscle_preset
+    >>> muscle_preset("Latissimus Dorsi").mvc
+    0.09
+    >>> muscle_preset("biceps")
+    Traceback (most recent call last):
+        ...
+    ValueError: unknown muscle 'biceps'; known muscles: anterior_deltoid, latissimus_dorsi, triceps
+    """
     key = _key(name)
     if key not in MUSCLES:
         raise ValueError(f"unknown muscle {name!r}; known muscles: {', '.join(sorted(MUSCLES))}")

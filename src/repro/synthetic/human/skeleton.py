@@ -39,7 +39,16 @@ _D = np.pi / 180.0
 @dataclass(frozen=True)
 class Pose:
     """One arm pose: torso-frame joint angles ``q`` (rad, see :mod:`repro.manipulability`) and
-    the torso's heading ``yaw`` in the robot frame (rad, 0 = facing the robot's +x)."""
+    the torso's heading ``yaw`` in the robot frame (rad, 0 = facing the robot's +x).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.human import POSES
+    >>> p = POSES["MMP"]
+    >>> p.name, np.degrees(p.q).round(), p.yaw
+    ('MMP', array([90.,  0., 90., 90.]), 0.0)
+    """
 
     name: str
     q: tuple
@@ -94,7 +103,14 @@ POSES = {
 
 
 def pose(name: str) -> Pose:
-    """The named pose of :data:`POSES`; ValueError lists the known ones."""
+    """The named pose of :data:`POSES`; ValueError lists the known ones.
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import pose
+    >>> pose("d-mmp sideways").name
+    'D_MMP_SIDEWAYS'
+    """
     key = name.strip().upper().replace(" ", "_").replace("-", "_") if isinstance(name, str) else name
     if key not in POSES:
         raise ValueError(f"unknown pose {name!r}; known poses: {', '.join(POSES)}")
@@ -158,6 +174,17 @@ class SkeletonStream:
     dropout : (frames,) bool, frames lost by the "sensor".
     shoulder_kinect : (3,) the right shoulder's nominal Kinect-frame position (Eq. 1's s, h, dis).
     upper_arm_m, forearm_m : the person's segment lengths, m.
+
+    Examples
+    --------
+    >>> from repro.synthetic.human import skeleton_stream
+    >>> sk = skeleton_stream([("HMP", 2.0), ("MMP", 2.0)], seed=0)
+    >>> sk.n_frames, sk.fs, sorted(sk.frame(0))[:3]
+    (120, 30.0, ['ankle_left', 'ankle_right', 'elbow_left'])
+    >>> print(sk.pose_snapshot(["HMP", "MMP"]).query("joint == 'wrist_right'").round(2).to_string(index=False))
+    pose  frame  t_s       joint  x_m   y_m  z_m
+     HMP     59 1.97 wrist_right 0.15 -0.10 1.71
+     MMP    119 3.97 wrist_right 0.19  0.44 1.32
     """
 
     fs: float
@@ -313,6 +340,19 @@ def skeleton_stream(
     upper_arm_m, forearm_m : segment lengths, m.
     shoulder_kinect : nominal right-shoulder position in the Kinect frame, m.
     tremor_rad : standard deviation of a slow (0.5 Hz low-passed) wander of each joint angle, rad.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.human import skeleton_stream
+    >>> sk = skeleton_stream([("HMP", 5.0), ("LMP", 5.0)], seed=0, noise_m=0.003, dropout_rate=0.01)
+    >>> sk.joints["wrist_right"].shape, sk.q_true.shape
+    ((300, 3), (300, 4))
+    >>> print(f"{sk.dropout.mean():.3f} of the frames dropped; the truth is complete: {np.isfinite(sk.q_true).all()}")
+    0.063 of the frames dropped; the truth is complete: True
+    >>> arm = np.linalg.norm(sk.joints["elbow_right"] - sk.joints["shoulder_right"], axis=1)
+    >>> print(f"upper arm {np.nanmedian(arm):.3f} m (true {sk.upper_arm_m} m)")
+    upper arm 0.300 m (true 0.3 m)
     """
     fs = check_sampling_rate(fs, "fs")
     items = _schedule(schedule)
