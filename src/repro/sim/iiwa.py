@@ -66,6 +66,14 @@ class Iiwa7Description:
     ``segments`` are the z offsets between consecutive joint origins at the zero pose, from the base
     to axis 1, ..., axis 6 to axis 7, axis 7 to the flange; their partial sums give KUKA's
     0.340 / 0.400 / 0.400 / 0.126 m.
+
+    Examples
+    --------
+    >>> from repro.sim.iiwa import IIWA7
+    >>> [round(x, 3) for x in (IIWA7.shoulder_height, IIWA7.upper_arm, IIWA7.forearm, IIWA7.wrist_to_flange)]
+    [0.34, 0.4, 0.4, 0.126]
+    >>> IIWA7.position_limits.shape
+    (7,)
     """
 
     segments: tuple = (0.1575, 0.1825, 0.2045, 0.1955, 0.1845, 0.2155, 0.081, 0.045)
@@ -170,6 +178,13 @@ def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
 
     Joint i's origin sits ``segments[i]`` above joint i-1's (the base for i = 0); the tool link's
     frame is the flange, and its TCP is ``tool_length`` further along the flange z axis.
+
+    Examples
+    --------
+    >>> from repro.sim.iiwa import iiwa7_urdf
+    >>> text = iiwa7_urdf()
+    >>> text.count("<joint "), "iiwa_link_7" in text and "tool" in text
+    (8, True)
     """
     d = description
     seg = d.segments
@@ -213,7 +228,17 @@ def iiwa7_urdf(description: Iiwa7Description = IIWA7) -> str:
 
 
 def write_iiwa7_urdf(directory, description: Iiwa7Description = IIWA7) -> Path:
-    """Write :func:`iiwa7_urdf` to ``<directory>/iiwa7_r800.urdf`` and return the path."""
+    """Write :func:`iiwa7_urdf` to ``<directory>/iiwa7_r800.urdf`` and return the path.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.sim.iiwa import write_iiwa7_urdf
+    >>> d = tempfile.TemporaryDirectory()
+    >>> write_iiwa7_urdf(d.name).name
+    'iiwa7_r800.urdf'
+    >>> d.cleanup()
+    """
     path = Path(directory) / "iiwa7_r800.urdf"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(iiwa7_urdf(description))
@@ -237,6 +262,21 @@ class IiwaScene(OwnsClient):
     Attributes ``robot``, ``table``, ``client`` are PyBullet ids; ``tool_link`` the tool's link index;
     ``time`` the simulated time, s; ``tool_down_quaternion`` the orientation that points the tool
     straight down (the controller's orientation reference).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.iiwa import IiwaScene
+    >>> with IiwaScene() as scene:
+    ...     tcp, quat = scene.tcp_pose()
+    ...     q, qd = scene.joint_state()
+    ...     hold = scene.inverse_dynamics(q, [0.0] * 7)  # gravity compensation
+    ...     push = np.array(hold) + scene.jacobian(q)[:3].T @ [0.0, 0.0, -20.0]  # and 20 N down
+    ...     scene.advance(push, steps=300)
+    ...     force = scene.contact_force()
+    ...
+    >>> print(f"TCP {tcp[2] - 0.059:.3f} m above the table; after 0.3 s pressing: {force:.0f} N")
+    TCP 0.005 m above the table; after 0.3 s pressing: 20 N
     """
 
     n_joints = 7

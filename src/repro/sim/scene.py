@@ -48,6 +48,18 @@ class TaskScene:
     circle_radius : radius of the circles drawn on the table.
     hover_height : pen-tip height above the table while it travels between circles.
     lift_height : pen-tip height above the top of O when leaving or reaching the rest place.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.scene import TaskScene
+    >>> scene = TaskScene()
+    >>> sorted(scene.circle_centers), round(scene.obstacle_top_z - scene.table_top_z, 3)
+    (['A', 'B', 'C'], 0.15)
+    >>> np.round(scene.obstacle_signed_distance(scene.rest_position + [[0, 0, 0.03], [0, 0, -0.01]]), 6)
+    array([ 0.03, -0.01])
+    >>> float(scene.height_above_table(np.array([[0.5, -0.3, 0.0]]))[0])
+    0.18
     """
 
     floor_z: float = -0.924
@@ -162,6 +174,19 @@ def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
     DataFrame with one row per circle: ``circle``, ``distance_m`` (3-D distance of the closest
     sample to the circle's centre on the table), ``horizontal_m``, ``height_m`` (tip above the
     table at that sample) and ``sample`` (its index).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.scene import TaskScene, poke_errors
+    >>> scene = TaskScene()
+    >>> c = scene.circle_centers
+    >>> path = np.array([scene.rest_position, c["A"] + [0.003, 0.0, 0.0], c["B"], c["C"], scene.rest_position])
+    >>> print(poke_errors(path, scene).round(4).to_string(index=False))
+    circle  distance_m  horizontal_m  height_m  sample
+         A       0.003         0.003       0.0       1
+         B       0.000         0.000       0.0       2
+         C       0.000         0.000       0.0       3
     """
     scene = TaskScene() if scene is None else scene
     tip = as_float_array(tip_path, "tip_path", ndim=2, min_samples=3)
@@ -187,7 +212,18 @@ def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
 
 @dataclass(frozen=True)
 class SceneBodies:
-    """PyBullet body ids of a loaded scene (all in one client)."""
+    """PyBullet body ids of a loaded scene (all in one client).
+
+    Examples
+    --------
+    >>> import pybullet
+    >>> from repro.sim.scene import TaskScene, load_scene
+    >>> client = pybullet.connect(pybullet.DIRECT)
+    >>> bodies = load_scene(client, TaskScene(), visual=False)
+    >>> len(bodies.obstacle), len(bodies.circles), bodies.client == client
+    (3, 0, True)
+    >>> pybullet.disconnect(client)
+    """
 
     client: int
     table: int
@@ -202,6 +238,16 @@ def load_scene(client: int, scene: TaskScene | None = None, *, visual: bool = Tr
     The table top and the obstacle's cylinders have collision shapes; the circles, the rest mark,
     the table legs and the floor are drawn only (created only with ``visual=True``; ids -1 / empty
     otherwise).
+
+    Examples
+    --------
+    >>> import pybullet
+    >>> from repro.sim.scene import TaskScene, load_scene
+    >>> client = pybullet.connect(pybullet.DIRECT)
+    >>> bodies = load_scene(client, TaskScene())
+    >>> len(bodies.obstacle), len(bodies.circles), bodies.table >= 0, bodies.rest_mark >= 0
+    (3, 3, True, True)
+    >>> pybullet.disconnect(client)
     """
     import pybullet as p  # noqa: PLC0415
 

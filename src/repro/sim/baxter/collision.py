@@ -22,6 +22,20 @@ class Clearance:
     penetration).  ``pen_m``: exact signed distance of the pen (a segment from the gripper end
     point to the tip, sampled every 5 mm) to the obstacle.  ``tip_height_m``: the tip above the
     table surface.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.baxter import Baxter
+    >>> from repro.sim.scene import TaskScene
+    >>> scene = TaskScene()
+    >>> with Baxter(scene=scene) as robot:
+    ...     rest = robot.inverse_kinematics(scene.rest_position).joints
+    ...     above = robot.inverse_kinematics(scene.rest_position + [0.0, 0.0, 0.1]).joints
+    ...     cl = robot.obstacle_clearance(np.vstack([rest, above]))
+    ...
+    >>> np.round(cl.pen_m, 4) + 0.0, round(cl.min_m, 4) + 0.0
+    (array([0. , 0.1]), 0.0)
     """
 
     arm_m: np.ndarray

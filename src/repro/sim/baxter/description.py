@@ -30,7 +30,15 @@ _URDF_IN_PACKAGE = "cmeel.prefix/share/example-robot-data/robots/baxter_descript
 
 
 def baxter_urdf_path() -> Path:
-    """Path of ``baxter.urdf`` inside the installed ``example-robot-data`` distribution."""
+    """Path of ``baxter.urdf`` inside the installed ``example-robot-data`` distribution.
+
+    Examples
+    --------
+    >>> from repro.sim.baxter import baxter_urdf_path
+    >>> path = baxter_urdf_path()
+    >>> path.name, path.parent.parent.name
+    ('baxter.urdf', 'baxter_description')
+    """
     try:
         dist = distribution("example-robot-data")
     except PackageNotFoundError:

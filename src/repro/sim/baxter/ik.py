@@ -22,7 +22,18 @@ __all__ = ["IKSolution", "IKPath"]
 @dataclass(frozen=True)
 class IKSolution:
     """One inverse-kinematics solution: ``joints`` (7,) rad, the remaining tip error (m), the pen
-    axis error (rad), the Newton iterations used and whether both errors met the tolerances."""
+    axis error (rad), the Newton iterations used and whether both errors met the tolerances.
+
+    Examples
+    --------
+    >>> from repro.sim.baxter import Baxter
+    >>> from repro.sim.scene import TaskScene
+    >>> with Baxter() as robot:
+    ...     sol = robot.inverse_kinematics(TaskScene().circle_centers["A"])
+    ...
+    >>> sol.converged, sol.joints.shape, sol.error_m < 1e-4, sol.axis_error_rad < 1e-3
+    (True, (7,), True, True)
+    """
 
     joints: np.ndarray
     error_m: float
@@ -34,7 +45,21 @@ class IKSolution:
 @dataclass(frozen=True)
 class IKPath:
     """IK along a path: ``joints`` (samples, 7) rad, ``error_m`` and ``axis_error_rad`` (samples,),
-    ``iterations`` (samples,) and ``converged`` (all samples met the tolerances)."""
+    ``iterations`` (samples,) and ``converged`` (all samples met the tolerances).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.baxter import Baxter
+    >>> from repro.sim.scene import TaskScene
+    >>> a, b = TaskScene().circle_centers["A"], TaskScene().circle_centers["B"]
+    >>> targets = a + np.linspace(0.0, 1.0, 20)[:, None] * (b - a) + [0.0, 0.0, 0.05]  # 5 cm above the table
+    >>> with Baxter() as robot:
+    ...     path = robot.inverse_kinematics_path(targets)
+    ...
+    >>> path.converged, path.joints.shape, bool(path.error_m.max() < 1e-4)
+    (True, (20, 7), True)
+    """
 
     joints: np.ndarray
     error_m: np.ndarray

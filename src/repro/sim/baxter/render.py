@@ -16,7 +16,21 @@ __all__ = ["Render"]
 @dataclass(frozen=True)
 class Render:
     """A rendered image: ``image`` (height, width, 3) uint8 RGB, ``camera`` (its parameters, a
-    dict of numbers), ``view`` and ``projection`` (4, 4) OpenGL matrices (column vectors)."""
+    dict of numbers), ``view`` and ``projection`` (4, 4) OpenGL matrices (column vectors).
+
+    Examples
+    --------
+    >>> from repro.sim.baxter import Baxter
+    >>> from repro.sim.scene import TaskScene
+    >>> with Baxter(scene=TaskScene()) as robot:  # visual=True draws the meshes (~2 s to load)
+    ...     img = robot.render(width=64, height=48)
+    ...     tip_px = img.pixels(robot.tip_position())
+    ...
+    >>> img.image.shape, img.image.dtype, img.camera["yaw_deg"]
+    ((48, 64, 3), dtype('uint8'), 50.0)
+    >>> bool(0 <= tip_px[0, 0] < 64 and 0 <= tip_px[0, 1] < 48)
+    True
+    """
 
     image: np.ndarray
     camera: dict

@@ -36,6 +36,26 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
     scene : a :class:`~repro.sim.scene.TaskScene` to load into the same client (needed for the
         obstacle query and for scene renders), or ``None``.
     rest_pose : (7,) right-arm rest pose for the IK's null space, rad.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.baxter import Baxter
+    >>> from repro.sim.scene import TaskScene
+    >>> scene = TaskScene()
+    >>> with Baxter(scene=scene) as robot:
+    ...     q = robot.inverse_kinematics(scene.circle_centers["B"]).joints  # the pen tip on circle B
+    ...     tip = robot.tip_position(q)
+    ...     path = robot.tip_path(np.vstack([robot.rest_pose, q]))  # vectorised forward kinematics
+    ...     j_lin, j_ang = robot.jacobian(q)
+    ...     m = robot.mass_matrix(q)
+    ...
+    >>> np.round(tip - scene.circle_centers["B"], 6) + 0.0
+    array([0., 0., 0.])
+    >>> path.shape, j_lin.shape, bool(np.allclose(m, m.T))
+    ((2, 3), (3, 7), True)
+    >>> robot.paper_joint_names
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
     """
 
     def __init__(
