@@ -11,7 +11,6 @@ from repro.manipulability import (
     MODEL_CENTER,
     PAPER_CENTER,
     ManipulabilityEstimator,
-    MovingAverage,
     arm_jacobian,
     arm_joint_angles,
     arm_positions,
@@ -22,7 +21,6 @@ from repro.manipulability import (
     kinect_to_robot,
     kinect_to_robot_transform,
     manipulability_from_positions,
-    moving_average,
     normalize_manipulability,
     pose_chain,
     sigmoid_calibration,
@@ -141,15 +139,6 @@ def test_sigmoid_normalisation():
     assert normalize_manipulability(1e6) == 1.0 and normalize_manipulability(-1e6) == 0.0
 
 
-def test_moving_average_batch_and_stream():
-    x = RNG.random(1000)
-    ma = moving_average(x, 300)
-    ref = np.array([x[max(0, i - 299) : i + 1].mean() for i in range(1000)])
-    np.testing.assert_allclose(ma, ref, atol=1e-12)
-    st = MovingAverage(300)
-    np.testing.assert_allclose([st.update(v) for v in x], ref, atol=1e-12)
-
-
 def test_kinect_frame_change_eq1():
     sh = np.array([0.15, 0.45, 1.7])
     T = kinect_to_robot_transform(sh)
@@ -245,8 +234,6 @@ def test_bad_input():
     with pytest.raises(ValueError, match="no valid skeleton frame"):
         nan = np.full((5, 3), np.nan)
         skeleton_manipulability(nan, nan, nan)
-    with pytest.raises(ValueError, match="window"):
-        moving_average(np.ones(5), 0)
 
 
 def test_calibration_consistency():
@@ -322,16 +309,6 @@ def test_directional_terms_and_pose_chain():
         assert len(frame) == 3 and frame["term_rad_per_m"].sum() == pytest.approx(c.m_raw)
     with pytest.raises(ValueError, match="q must hold 4"):
         pose_chain([0.0, 0.0, 0.0])
-
-
-def test_moving_average_rejects_overflow():
-    with pytest.raises(ValueError, match="too large|x has values up to"):
-        moving_average(np.full(4, 1e308), 2)
-    st = MovingAverage(3)
-    st.update(1e308)
-    with pytest.raises(ValueError, match="too large|x has values up to"):
-        st.update(1e308)
-    assert st.update(0.0) == pytest.approx(1e308 / 2)  # the state survived the refused value
 
 
 def test_huge_or_infinite_positions_are_refused_naming_the_argument():

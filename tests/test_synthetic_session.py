@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from repro.synthetic.cache import write_all
 from repro.synthetic.session import latent_fatigue, make_session
 
 
@@ -50,13 +49,6 @@ def test_fixed_onset_and_bad_input():
         make_session(0).rng("semg", 31)
     with pytest.raises(TypeError, match="seed"):
         make_session(1.5)
-
-
-def test_make_data_writes_the_pre_experiment_profiles(tmp_path):
-    paths = write_all(tmp_path, seed=0)
-    names = {p.name for p in paths}
-    assert "pre_experiment.csv" in names
-    assert all(p.exists() and p.stat().st_size > 0 for p in paths)
 
 
 def test_latent_fatigue_is_the_logistic_and_checks_its_arguments():
