@@ -73,9 +73,12 @@ def dtw(a, b, window=None) -> DTWResult:
 
     Parameters
     ----------
-    a : (n,) or (n, d) array, samples x channels (e.g. joint angles, rad).
-    b : (m,) or (m, d) array with the same number of channels.
-    window : ``None`` for exact DTW, or an int >= 1: Sakoe-Chiba half-width in samples.
+    a : array_like, shape (n,) or (n, d)
+        Samples x channels (e.g. joint angles, rad).
+    b : array_like, shape (m,) or (m, d)
+        The same number of channels as ``a``.
+    window : int or None, default None
+        None for exact DTW, or a Sakoe-Chiba half-width in samples (>= 1).
 
     Returns
     -------
@@ -206,9 +209,12 @@ def align_demonstrations(demonstrations, reference: int = 0, window=None) -> Ali
 
     Parameters
     ----------
-    demonstrations : sequence of (n_i, d) arrays (samples x joints), lengths may differ.
-    reference : index of the demonstration whose time base is used.
-    window : Sakoe-Chiba half-width passed to :func:`dtw` (``None``: exact).
+    demonstrations : sequence of array_like, each shape (n_i, d)
+        Samples x joints; lengths may differ.
+    reference : int, default 0
+        Index of the demonstration whose time base is used.
+    window : int or None, default None
+        Sakoe-Chiba half-width passed to :func:`dtw` (None: exact).
 
     Examples
     --------

@@ -75,9 +75,22 @@ class ForcingTargets:
 
     Attributes
     ----------
-    t : (n,) time, s.     s : (n,) phase.     f : (n,) target values of f(s).
-    theta0, goal : start and goal angle, rad.    amplitude : the scaling ``A`` used.
-    tau : duration of the demonstration, s.    fs : sampling rate, Hz.
+    t : ndarray, shape (n,)
+        Time, s.
+    s : ndarray, shape (n,)
+        Phase.
+    f : ndarray, shape (n,)
+        Target values of f(s).
+    theta0 : float
+        Start angle, rad.
+    goal : float
+        Goal angle, rad.
+    amplitude : float
+        The scaling ``A`` used.
+    tau : float
+        Duration of the demonstration, s.
+    fs : float
+        Sampling rate, Hz.
 
     Examples
     --------
@@ -126,11 +139,16 @@ class DMP:
 
     Parameters
     ----------
-    k : spring constant (> 0, in units of the normalised time ``t / tau``).
-    c : damping; ``None`` gives critical damping ``2 sqrt(k)``.
-    alpha_s : canonical-system time constant, Eq. (3); ``s`` falls to ``exp(-alpha_s)`` at ``t = tau``.
-    n_basis : number of normalised RBFs for :meth:`fit` (Eq. 4-5).
-    scaling : "auto", "goal" or "range": how ``A`` is chosen (see the module docstring).
+    k : float, default 100.0
+        Spring constant (> 0, in units of the normalised time ``t / tau``).
+    c : float or None, default None
+        Damping; None gives critical damping ``2 sqrt(k)``.
+    alpha_s : float, default 1.0
+        Canonical-system time constant, Eq. (3); ``s`` falls to ``exp(-alpha_s)`` at ``t = tau``.
+    n_basis : int, default 30
+        Number of normalised RBFs for :meth:`fit` (Eq. 4-5).
+    scaling : {"auto", "goal", "range"}, default "auto"
+        How ``A`` is chosen (see the module docstring).
 
     Not a scikit-learn estimator, by design: :meth:`fit` learns from one time series and its
     sampling rate, not from a (samples, features) data matrix, and a DMP is mostly used unfitted, as

@@ -51,16 +51,32 @@ class LearnedTrajectory:
 
     Attributes
     ----------
-    t : (n,) time of the reproduction, s (the reference demonstration's duration).
-    joints : (n, d) learned joint angles (DMP rollout driven by the GMR forcing term), rad.
-    alignment : the DTW alignment of the demonstrations onto the reference time base.
-    weights : (n_demos,) the weights used.
-    s : (n,) canonical phase on the reference time base.
-    forcing_targets : (n_demos, n, d) ``f`` targets of every aligned demonstration and joint.
-    forcing : (n, d) GMR estimate of ``f(s)`` (Eq. 13) used in the rollout.
-    models : one fitted :class:`WeightedGMM` per joint.
-    theta0, goal, amplitude : (d,) DMP start, goal and forcing scale per joint.
-    fs : sampling rate, Hz.    dmp : the :class:`DMP` (gains) used.
+    t : ndarray, shape (n,)
+        Time of the reproduction, s (the reference demonstration's duration).
+    joints : ndarray, shape (n, d)
+        Learned joint angles (DMP rollout driven by the GMR forcing term), rad.
+    alignment : Alignment
+        The DTW alignment of the demonstrations onto the reference time base.
+    weights : ndarray, shape (n_demos,)
+        The weights used.
+    s : ndarray, shape (n,)
+        Canonical phase on the reference time base.
+    forcing_targets : ndarray, shape (n_demos, n, d)
+        ``f`` targets of every aligned demonstration and joint.
+    forcing : ndarray, shape (n, d)
+        GMR estimate of ``f(s)`` (Eq. 13) used in the rollout.
+    models : tuple of WeightedGMM
+        One fitted mixture per joint.
+    theta0 : ndarray, shape (d,)
+        DMP start per joint, rad.
+    goal : ndarray, shape (d,)
+        DMP goal per joint, rad.
+    amplitude : ndarray, shape (d,)
+        Forcing scale per joint.
+    fs : float
+        Sampling rate, Hz.
+    dmp : DMP
+        The gains used.
 
     Examples
     --------

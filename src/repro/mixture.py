@@ -108,21 +108,41 @@ class WeightedGMM(DensityMixin, BaseEstimator):
 
     Parameters
     ----------
-    n_components : number of Gaussian components K (paper 1: 16).
-    reg_covar : added to the diagonal of every covariance in the M-step (keeps a collapsing
-        component positive definite), in the squared units of ``X``.
-    max_iter : maximum number of EM iterations.
-    tol : convergence threshold on the change of the weighted mean log-likelihood.
-    init : "kmeans" (weighted k-means labels, as scikit-learn's default), "quantile" (K slices of
-        equal total weight along the first feature -- for ``{s, f}`` data, time slices),
-        "random" (random responsibilities), or a dict with "weights", "means", "covariances"
-        giving the initial parameters.
-    random_state : seed of the ``numpy.random.Generator`` used by "kmeans" and "random".
+    n_components : int, default 16
+        Number of Gaussian components K (paper 1: 16).
+    reg_covar : float, default 1e-6
+        Added to the diagonal of every covariance in the M-step (keeps a collapsing component
+        positive definite), in the squared units of ``X``.
+    max_iter : int, default 200
+        Maximum number of EM iterations.
+    tol : float, default 1e-4
+        Convergence threshold on the change of the weighted mean log-likelihood.
+    init : {"kmeans", "quantile", "random"} or dict, default "kmeans"
+        "kmeans" (weighted k-means labels, as scikit-learn's default), "quantile" (K slices of equal
+        total weight along the first feature -- for ``{s, f}`` data, time slices), "random" (random
+        responsibilities), or a dict with "weights", "means", "covariances" giving the initial
+        parameters.
+    random_state : int, default 0
+        Seed of the ``numpy.random.Generator`` used by "kmeans" and "random".
 
     Attributes
     ----------
-    weights_ : (K,) priors alpha_k.    means_ : (K, D).    covariances_ : (K, D, D).
-    precisions_cholesky_ : (K, D, D).    converged_, n_iter_, lower_bound_, n_features_in_.
+    weights_ : ndarray, shape (K,)
+        Priors alpha_k.
+    means_ : ndarray, shape (K, D)
+        Component means.
+    covariances_ : ndarray, shape (K, D, D)
+        Component covariances.
+    precisions_cholesky_ : ndarray, shape (K, D, D)
+        Cholesky factors of the precisions.
+    converged_ : bool
+        Whether EM met ``tol`` within ``max_iter``.
+    n_iter_ : int
+        EM iterations run.
+    lower_bound_ : float
+        Weighted mean log-likelihood of the training data at the end.
+    n_features_in_ : int
+        Number of features D seen in :meth:`fit`.
 
     The fit depends only on the *relative* sample weights: ``sample_weight * c`` gives the same
     model for every ``c > 0`` (the guard that keeps an empty component finite is relative to the
@@ -377,11 +397,17 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
 
     Parameters
     ----------
-    model : fitted mixture with ``weights_`` (K,), ``means_`` (K, D), ``covariances_`` (K, D, D)
-        (a :class:`WeightedGMM` or scikit-learn's ``GaussianMixture`` with full covariances).
-    x : (n,) or (n, len(in_dims)) query values of the input dimensions.
-    in_dims, out_dims : disjoint sequences of feature indices.
-    covariance : "total" (default): the exact covariance of the conditional mixture,
+    model : WeightedGMM or sklearn.mixture.GaussianMixture
+        Fitted mixture with ``weights_`` (K,), ``means_`` (K, D), ``covariances_`` (K, D, D) (full
+        covariances).
+    x : array_like, shape (n,) or (n, len(in_dims))
+        Query values of the input dimensions.
+    in_dims : sequence of int
+        Feature indices of the inputs.
+    out_dims : sequence of int
+        Feature indices of the outputs (disjoint from ``in_dims``).
+    covariance : {"total", "paper"}, default "total"
+        "total": the exact covariance of the conditional mixture,
         ``sum_k beta_k (sigma_k + eta_k eta_k^T) - mean mean^T``; "paper": the approximation
         ``sum_k beta_k^2 sigma_k`` stated after Eq. (12).
 

@@ -125,9 +125,16 @@ def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndar
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) raw EMG, any unit (the paper: mV).
-    fs : sampling rate, Hz (paper: 1500 Hz).
-    highpass_hz, lowpass_hz, order : see :func:`envelope_filters` (defaults 20 Hz, 2 Hz, 2).
+    x : array_like
+        (samples,) or (samples, channels) raw EMG, any unit (the paper: mV).
+    fs : float
+        Sampling rate, Hz (paper: 1500 Hz).
+    highpass_hz : float, default 20.0
+        High-pass cut-off, Hz (see :func:`envelope_filters`).
+    lowpass_hz : float, default 2.0
+        Low-pass cut-off of the rectified signal, Hz.
+    order : int, default 2
+        Butterworth order of each filter.
 
     Returns
     -------

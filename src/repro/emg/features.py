@@ -119,11 +119,15 @@ def subbands(x, fs=None, edges=(10.0, 50.0), order: int = 4) -> np.ndarray:
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) signal, or a recording (``.emg``, ``.fs``).
-    fs : sampling rate, Hz; its Nyquist frequency must exceed the last edge (taken from a
-        recording when omitted).
-    edges : increasing band edges, Hz.
-    order : Butterworth order of each filter (a band-pass has twice as many poles).
+    x : array_like or Recording
+        (samples,) or (samples, channels) signal, or a recording (``.emg``, ``.fs``).
+    fs : float, optional
+        Sampling rate, Hz; its Nyquist frequency must exceed the last edge (taken from a recording
+        when omitted).
+    edges : sequence of float, default (10.0, 50.0)
+        Increasing band edges, Hz.
+    order : int, default 4
+        Butterworth order of each filter (a band-pass has twice as many poles).
 
     Returns
     -------
@@ -258,10 +262,13 @@ def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) narrow-band signal (e.g. one output of :func:`subbands`),
+    x : array_like or Recording
+        (samples,) or (samples, channels) narrow-band signal (e.g. one output of :func:`subbands`),
         at least 5 samples; or a recording (``.emg``, ``.fs``).
-    fs : sampling rate, Hz (taken from a recording when omitted).
-    method : "desa1" or "desa2".
+    fs : float, optional
+        Sampling rate, Hz (taken from a recording when omitted).
+    method : {"desa1", "desa2"}, default "desa1"
+        The energy separation algorithm.
 
     Returns
     -------
@@ -393,12 +400,19 @@ def aie_aif(
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) sEMG, or a recording (``.emg``, ``.fs``, e.g.
+    x : array_like or Recording
+        (samples,) or (samples, channels) sEMG, or a recording (``.emg``, ``.fs``, e.g.
         ``repro.io.MyoRecording``).
-    fs : sampling rate, Hz (MYO: 200); taken from a recording when omitted.
-    window_s : window length, s.
-    method : "desa1" (default), "desa2" or "hilbert".
-    edges, order : as in :func:`subbands`.
+    fs : float, optional
+        Sampling rate, Hz (MYO: 200); taken from a recording when omitted.
+    window_s : float, default 2.0
+        Window length, s (the paper: 2 s).
+    method : {"desa1", "desa2", "hilbert"}, default "desa1"
+        Estimator of the instantaneous amplitude and frequency.
+    edges : sequence of float, default (10.0, 50.0)
+        Band edges, Hz, as in :func:`subbands`.
+    order : int, default 4
+        Butterworth order of each band filter, as in :func:`subbands`.
 
     Returns
     -------

@@ -180,11 +180,15 @@ def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -
 
     Parameters
     ----------
-    trial : (n,) trial number of each sample (1-based; repeats allowed, e.g. one per 2 s window).
-    value : (n,) the feature (e.g. AIE of the [0, 10] Hz band), same length.
-    increasing : the feature rises with fatigue (AIE of the low band does); False for one that
-        falls (e.g. median frequency).
-    warn : issue an :class:`OnsetWarning` when the onset is not trusted.
+    trial : array_like, shape (n,)
+        Trial number of each sample (1-based; repeats allowed, e.g. one per 2 s window).
+    value : array_like, shape (n,)
+        The feature (e.g. AIE of the [0, 10] Hz band), same length.
+    increasing : bool, default True
+        The feature rises with fatigue (AIE of the low band does); False for one that falls (e.g.
+        median frequency).
+    warn : bool, default True
+        Issue an :class:`OnsetWarning` when the onset is not trusted.
 
     Raises
     ------
@@ -406,14 +410,24 @@ def trial_weights(
 
     Parameters
     ----------
-    onset : result of :func:`fatigue_onset`; must be ``ok`` (inside the trials, not degenerate).
-    n_before, n_after : trials to select on each side of the onset (>= 1).
-    preset : None, "paper" or a sequence of weights.
-    floor : factor of the most fatigued trial, in (0, 1].
-    increasing : the feature rises with fatigue (AIE of the low band does); None (default) takes
+    onset : OnsetResult
+        Result of :func:`fatigue_onset`; must be ``ok`` (inside the trials, not degenerate).
+    n_before : int, default 3
+        Trials to select before the onset (>= 1).
+    n_after : int, default 3
+        Trials to select after the onset (>= 1).
+    preset : None, "paper" or sequence of float, default None
+        None computes the weights; "paper" takes :data:`PAPER_WEIGHTS`; a sequence of
+        ``n_before + n_after`` numbers in (0, 1] is used as given.
+    floor : float, default 0.1
+        Factor of the most fatigued trial, in (0, 1].
+    increasing : bool or None, default None
+        The feature rises with fatigue (AIE of the low band does); None takes
         ``onset.increasing``, as given to :func:`fatigue_onset`.
-    monotone : make the (oriented) fitted feature non-decreasing over trials before mapping.
-    warn : issue the warnings above.
+    monotone : bool, default True
+        Make the (oriented) fitted feature non-decreasing over trials before mapping.
+    warn : bool, default True
+        Issue the warnings above.
 
     Examples
     --------
@@ -480,15 +494,23 @@ def feature_by_trial(
 
     Parameters
     ----------
-    recordings : sequence of (samples, channels) sEMG arrays, or of recordings (objects with
-        ``.emg`` and ``.fs``, e.g. ``repro.io.MyoRecording``), one per trial.
-    fs : sampling rate, Hz (taken from the recordings when omitted).
-    channel : 0-based column (paper 1: the MYO's second channel, the biceps -> 1).
-    band : subband index (0: [0, 10) Hz).
-    window_s : window length, s (paper 1: 2 s).
-    feature : "aie" or "aif".
-    method : estimator of :func:`repro.emg.aie_aif`.
-    trials : trial numbers of ``recordings`` (default 1, 2, ...).
+    recordings : sequence of array_like or Recording
+        (samples, channels) sEMG arrays, or recordings (objects with ``.emg`` and ``.fs``, e.g.
+        ``repro.io.MyoRecording``), one per trial.
+    fs : float, optional
+        Sampling rate, Hz (taken from the recordings when omitted).
+    channel : int, default 1
+        0-based column (paper 1: the MYO's second channel, the biceps).
+    band : int, default 0
+        Subband index (0: [0, 10) Hz).
+    window_s : float, default 2.0
+        Window length, s (paper 1: 2 s).
+    feature : {"aie", "aif"}, default "aie"
+        The feature.
+    method : {"desa1", "desa2", "hilbert"}, default "desa1"
+        Estimator of :func:`repro.emg.aie_aif`.
+    trials : sequence of int, optional
+        Trial numbers of ``recordings`` (default 1, 2, ...).
 
     Returns
     -------

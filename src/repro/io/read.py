@@ -102,17 +102,22 @@ def read_recording(path, *, fs=None, channels=None, stream=None, format=None) ->
 
     Parameters
     ----------
-    path : the file.
-    fs : sampling rate, Hz.  Required for CSV/TSV (never guessed); for MYO text the default is
-        200; for the other formats the file states it and an ``fs`` given must agree (XDF: with
-        its nominal rate or, within 1 %, with the rate of its timestamps).
-    channels : the channels to read, in order: names (str) or 0-based indices (int) among the
-        file's channels (for a CSV, among its columns that are not time columns: the numbering
-        :func:`repro.io.csv_columns` gives).  Only these are parsed and checked (a CSV's other
-        columns may be shorter or empty).  Default: every channel.
-    stream : XDF only: the stream's name, type or stream id (default: its only stream of
-        regular-rate samples).
-    format : one of :data:`FORMATS` to override the detection (:func:`detect_format`).
+    path : str or pathlib.Path
+        The file.
+    fs : float, optional
+        Sampling rate, Hz.  Required for CSV/TSV (never guessed); for MYO text the default is 200;
+        for the other formats the file states it and an ``fs`` given must agree (XDF: with its
+        nominal rate or, within 1 %, with the rate of its timestamps).
+    channels : sequence of str or int, optional
+        The channels to read, in order: names or 0-based indices among the file's channels (for a
+        CSV, among its columns that are not time columns: the numbering :func:`repro.io.csv_columns`
+        gives).  Only these are parsed and checked (a CSV's other columns may be shorter or empty).
+        Default: every channel.
+    stream : str or int, optional
+        XDF only: the stream's name, type or stream id (default: its only stream of regular-rate
+        samples).
+    format : str, optional
+        One of :data:`FORMATS` to override the detection (:func:`detect_format`).
 
     Raises
     ------

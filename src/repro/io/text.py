@@ -89,8 +89,10 @@ def read_myo(path, fs: float = 200.0) -> Recording:
 
     Parameters
     ----------
-    path : the ``.txt`` file (ASCII or UTF-8, a byte-order mark is accepted).
-    fs : nominal sampling rate to attach, Hz (the MYO streams sEMG at 200 Hz).
+    path : str or pathlib.Path
+        The ``.txt`` file (ASCII or UTF-8, a byte-order mark is accepted).
+    fs : float, default 200.0
+        Nominal sampling rate to attach, Hz (the MYO streams sEMG at 200 Hz).
 
     Raises
     ------
@@ -414,16 +416,21 @@ def read_emg_csv(path, fs, columns=None, *, label_column=None, time_column=None,
 
     Parameters
     ----------
-    path : the file; UTF-8 (a byte-order mark is accepted); delimiter ``','``, ``';'`` or tab
-        (``.tsv`` or a tab in the first line), or ``delimiter``.  At most :data:`MAX_CSV_COLUMNS`
-        columns.
-    fs : sampling rate of the rows, Hz (required).
-    columns : the channel columns, in order: header names or 0-based column indices (default: every
-        column but the time and label columns).
-    label_column : name or index of an integer label column (default: none, labels are 0).
-    time_column : name or index of the time column in s for every channel (default: each channel's
-        own, found by its name, if any).
-    delimiter : one character, overriding the detection.
+    path : str or pathlib.Path
+        The file; UTF-8 (a byte-order mark is accepted); delimiter ``','``, ``';'`` or tab (``.tsv``
+        or a tab in the first line), or ``delimiter``.  At most :data:`MAX_CSV_COLUMNS` columns.
+    fs : float
+        Sampling rate of the rows, Hz (required).
+    columns : sequence of str or int, optional
+        The channel columns, in order: header names or 0-based column indices (default: every column
+        but the time and label columns).
+    label_column : str or int, optional
+        Name or index of an integer label column (default: none, labels are 0).
+    time_column : str or int, optional
+        Name or index of the time column in s for every channel (default: each channel's own, found
+        by its name, if any).
+    delimiter : str, optional
+        One character, overriding the detection.
 
     Returns
     -------
