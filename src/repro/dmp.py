@@ -114,7 +114,18 @@ class ForcingTargets:
 
 @dataclass(frozen=True)
 class Rollout:
-    """An integrated DMP trajectory: ``t`` (s), ``s`` (phase), ``theta`` (rad), ``omega`` (tau * rad/s).
+    """An integrated DMP trajectory (:meth:`DMP.rollout`).
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Time, s.
+    s : ndarray, shape (n,)
+        Phase of the canonical system.
+    theta : ndarray, shape (n,)
+        Joint angle, rad.
+    omega : ndarray, shape (n,)
+        Scaled velocity ``tau * dtheta/dt``, rad.
 
     Examples
     --------

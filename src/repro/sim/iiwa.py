@@ -250,14 +250,20 @@ class IiwaScene(OwnsClient):
 
     Parameters
     ----------
-    physics_hz : physics rate, Hz (>= 1000 recommended; PyBullet's fixed time step is 1/physics_hz).
-    surface_height : z of the table's top surface, m (default: Eq. 4's reference height, 0.059).
-    tcp_start : (3,) initial TCP position, m; the arm is placed there by inverse kinematics with the
-        tool pointing down.  Default: 5 mm above the surface at the x, y of Eq. (4).
-    description : the robot (default :data:`IIWA7`).
-    solver_iterations : PyBullet's constraint-solver iterations.
-    link_collisions : whether links other than the tool collide with the table (default False:
-        they cannot reach it while pressing; the tool always collides).
+    physics_hz : float, default 1000.0
+        Physics rate, Hz (>= 1000 recommended; PyBullet's fixed time step is 1/physics_hz).
+    surface_height : float, default 0.059
+        z of the table's top surface, m (Eq. 4's reference height).
+    tcp_start : array_like, shape (3,), optional
+        Initial TCP position, m; the arm is placed there by inverse kinematics with the tool pointing
+        down.  Default: 5 mm above the surface at the x, y of Eq. (4).
+    description : Iiwa7Description, default IIWA7
+        The robot.
+    solver_iterations : int, default 50
+        PyBullet's constraint-solver iterations.
+    link_collisions : bool, default False
+        Whether links other than the tool collide with the table (they cannot reach it while
+        pressing; the tool always collides).
 
     Attributes ``robot``, ``table``, ``client`` are PyBullet ids; ``tool_link`` the tool's link index;
     ``time`` the simulated time, s; ``tool_down_quaternion`` the orientation that points the tool

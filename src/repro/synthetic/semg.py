@@ -335,12 +335,17 @@ def semg_session(
 
     Parameters
     ----------
-    session : a :class:`TeachingSession`, or a seed (int >= 0) for :func:`make_session`.
-    fs : sampling rate, Hz (MYO: 200).
-    quantize : round and clip to int8 like the MYO.
-    params : model parameters (default :class:`SemgParams`).
-    max_duration_s : keep only the first ``max_duration_s`` s of each trial (quick notebook runs);
-        the truth is unchanged.
+    session : TeachingSession or int
+        A :class:`TeachingSession`, or a seed (int >= 0) for :func:`make_session`.
+    fs : float, default 200.0
+        Sampling rate, Hz (MYO: 200).
+    quantize : bool, default True
+        Round and clip to int8 like the MYO.
+    params : SemgParams or None, default None
+        Model parameters (None: :class:`SemgParams`).
+    max_duration_s : float or None, default None
+        Keep only the first ``max_duration_s`` s of each trial (quick notebook runs); the truth is
+        unchanged.
 
     Examples
     --------

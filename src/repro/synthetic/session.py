@@ -124,17 +124,24 @@ def make_session(
 
     Parameters
     ----------
-    seed : session seed.
-    n_trials : number of demonstrations (paper 1: 30); at least 4 (a cubic needs 4 points).
-    onset_trial : true onset of fatigue in trials; ``None`` draws it uniformly in
-        [0.4, 0.65] x n_trials (12..19.5 of 30) from the seed: the cubic of paper 1 recovers an
-        inflection well only away from the ends (measured on ``repro.synthetic.semg`` sessions:
-        within 1.2 trials on 20 of 20 seeds; over the whole session, true onset x width x noise,
-        in ``notebooks/fatigue_learning_app03_onset_limits``).
-    width : logistic width of the fatigue rise, trials (F is 0.12 at onset - 2 width, 0.88 at onset + 2 width).
-    base_duration_s : duration of an unfatigued demonstration, s.
-    slowing : relative slowdown at full fatigue.
-    jitter : log-normal spread of durations without fatigue (doubles at full fatigue).
+    seed : int, default 0
+        Session seed.
+    n_trials : int, default 30
+        Number of demonstrations (paper 1: 30); at least 4 (a cubic needs 4 points).
+    onset_trial : float or None, default None
+        True onset of fatigue in trials; None draws it uniformly in [0.4, 0.65] x n_trials (12..19.5
+        of 30) from the seed: the cubic of paper 1 recovers an inflection well only away from the ends
+        (measured on ``repro.synthetic.semg`` sessions: within 1.2 trials on 20 of 20 seeds; over the
+        whole session, true onset x width x noise, in ``notebooks/fatigue_learning_app03_onset_limits``).
+    width : float, default 2.0
+        Logistic width of the fatigue rise, trials (F is 0.12 at onset - 2 width, 0.88 at onset + 2
+        width).
+    base_duration_s : float, default 20.0
+        Duration of an unfatigued demonstration, s.
+    slowing : float, default 0.3
+        Relative slowdown at full fatigue.
+    jitter : float, default 0.06
+        Log-normal spread of durations without fatigue (doubles at full fatigue).
 
     Examples
     --------

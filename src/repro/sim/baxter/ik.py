@@ -21,8 +21,20 @@ __all__ = ["IKSolution", "IKPath"]
 
 @dataclass(frozen=True)
 class IKSolution:
-    """One inverse-kinematics solution: ``joints`` (7,) rad, the remaining tip error (m), the pen
-    axis error (rad), the Newton iterations used and whether both errors met the tolerances.
+    """One inverse-kinematics solution (:meth:`Baxter.inverse_kinematics`).
+
+    Attributes
+    ----------
+    joints : ndarray, shape (7,)
+        Right-arm joint angles, rad.
+    error_m : float
+        The remaining tip error, m.
+    axis_error_rad : float
+        The remaining pen-axis error, rad.
+    iterations : int
+        Newton iterations used.
+    converged : bool
+        Whether both errors met the tolerances.
 
     Examples
     --------
@@ -44,8 +56,20 @@ class IKSolution:
 
 @dataclass(frozen=True)
 class IKPath:
-    """IK along a path: ``joints`` (samples, 7) rad, ``error_m`` and ``axis_error_rad`` (samples,),
-    ``iterations`` (samples,) and ``converged`` (all samples met the tolerances).
+    """IK along a path (:meth:`Baxter.inverse_kinematics_path`).
+
+    Attributes
+    ----------
+    joints : ndarray, shape (samples, 7)
+        Right-arm joint angles, rad.
+    error_m : ndarray, shape (samples,)
+        Tip error of each sample, m.
+    axis_error_rad : ndarray, shape (samples,)
+        Pen-axis error of each sample, rad.
+    iterations : ndarray of int, shape (samples,)
+        Newton iterations of each sample.
+    converged : bool
+        Whether every sample met the tolerances.
 
     Examples
     --------

@@ -15,8 +15,18 @@ __all__ = ["Render"]
 
 @dataclass(frozen=True)
 class Render:
-    """A rendered image: ``image`` (height, width, 3) uint8 RGB, ``camera`` (its parameters, a
-    dict of numbers), ``view`` and ``projection`` (4, 4) OpenGL matrices (column vectors).
+    """A rendered image (:meth:`Baxter.render`).
+
+    Attributes
+    ----------
+    image : ndarray of uint8, shape (height, width, 3)
+        RGB pixels.
+    camera : dict of str to float
+        The camera's parameters.
+    view : ndarray, shape (4, 4)
+        OpenGL view matrix (column vectors).
+    projection : ndarray, shape (4, 4)
+        OpenGL projection matrix (column vectors).
 
     Examples
     --------

@@ -31,11 +31,15 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
 
     Parameters
     ----------
-    pen_offset : (3,) pen tip in the ``right_gripper`` link frame, m.
-    visual : load the visual meshes (needed only for renders; ~2 s instead of <0.1 s).
-    scene : a :class:`~repro.sim.scene.TaskScene` to load into the same client (needed for the
-        obstacle query and for scene renders), or ``None``.
-    rest_pose : (7,) right-arm rest pose for the IK's null space, rad.
+    pen_offset : array_like, shape (3,), default (0.0, 0.0, 0.05)
+        Pen tip in the ``right_gripper`` link frame, m.
+    visual : bool, default False
+        Load the visual meshes (needed only for renders; ~2 s instead of <0.1 s).
+    scene : TaskScene or None, default None
+        A :class:`~repro.sim.scene.TaskScene` to load into the same client (needed for the obstacle
+        query and for scene renders).
+    rest_pose : array_like, shape (7,), default DEFAULT_REST_POSE
+        Right-arm rest pose for the IK's null space, rad.
 
     Examples
     --------

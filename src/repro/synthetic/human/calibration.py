@@ -23,8 +23,18 @@ __all__ = ["MvcSession", "mvc_session", "EnduranceSession", "endurance_session"]
 class MvcSession:
     """Three maximal contractions and their truth.
 
-    ``trials`` / ``activation``: tuples of (samples,) arrays (mV / true activation);
-    ``mvc``: the true MVC (expected envelope at activation 1); ``fs``; ``muscle``.
+    Attributes
+    ----------
+    fs : float
+        Sampling rate, Hz.
+    trials : tuple of ndarray, each shape (samples,)
+        Raw EMG of each contraction, mV.
+    activation : tuple of ndarray, each shape (samples,)
+        True activation of each contraction, in [0, 1].
+    mvc : float
+        The true MVC (expected envelope at activation 1), mV.
+    muscle : str
+        The muscle preset's name.
 
     Examples
     --------
@@ -51,12 +61,20 @@ def mvc_session(
 
     Parameters
     ----------
-    muscle : muscle preset name (:data:`MUSCLES`).
-    fs : sampling rate, Hz (Nyquist above 450 Hz).
-    n_trials : number of contractions; trial_s : duration of each, s (>= 1).
-    seed : random seed.
-    effort : (low, high) range of the peak effort, fractions of the true maximum.
-    mvc : the true MVC, mV (default the preset's).
+    muscle : str, default "anterior_deltoid"
+        Muscle preset name (:data:`MUSCLES`).
+    fs : float, default 1500.0
+        Sampling rate, Hz (Nyquist above 450 Hz).
+    n_trials : int, default 3
+        Number of contractions.
+    trial_s : float, default 3.0
+        Duration of each contraction, s (>= 1).
+    seed : int, default 0
+        Random seed.
+    effort : (float, float), default (0.97, 1.0)
+        Range of the peak effort, fractions of the true maximum.
+    mvc : float, optional
+        The true MVC, mV (default the preset's).
 
     Examples
     --------
@@ -91,9 +109,26 @@ def mvc_session(
 class EnduranceSession:
     """Endurance holds at the target and their truth.
 
-    ``takes`` / ``activation``: tuples of (samples,) arrays; ``hold_s``: (takes,) true time the
-    activation stays within target +- band; ``t_end_s``: their mean (the person's endurance time);
-    ``target``, ``band``, ``mvc``, ``fs``, ``muscle``.
+    Attributes
+    ----------
+    fs : float
+        Sampling rate, Hz.
+    takes : tuple of ndarray, each shape (samples,)
+        Raw EMG of each hold, mV.
+    activation : tuple of ndarray, each shape (samples,)
+        True activation of each hold, in [0, 1].
+    hold_s : ndarray, shape (takes,)
+        True time the activation stays within target +- band, s.
+    t_end_s : float
+        Their mean (the person's endurance time), s.
+    target : float
+        Held activation, fraction of MVC.
+    band : float
+        Half-width of the band, fraction of MVC.
+    mvc : float
+        The true MVC, mV.
+    muscle : str
+        The muscle preset's name.
 
     Examples
     --------
@@ -137,14 +172,24 @@ def endurance_session(
 
     Parameters
     ----------
-    muscle : muscle preset name (:data:`MUSCLES`).
-    fs : sampling rate, Hz (Nyquist above 450 Hz).
-    n_takes : number of holds.
-    t_end_s : the person's endurance time, s (default the preset's).
-    target : held activation, fraction of MVC; band : half-width of the band, fraction of MVC.
-    spread : relative spread of the takes' durations.
-    seed : random seed.
-    mvc : the true MVC, mV (default the preset's).
+    muscle : str, default "anterior_deltoid"
+        Muscle preset name (:data:`MUSCLES`).
+    fs : float, default 1500.0
+        Sampling rate, Hz (Nyquist above 450 Hz).
+    n_takes : int, default 3
+        Number of holds.
+    t_end_s : float, optional
+        The person's endurance time, s (default the preset's).
+    target : float, default 0.3
+        Held activation, fraction of MVC.
+    band : float, default 0.1
+        Half-width of the band, fraction of MVC.
+    spread : float, default 0.08
+        Relative spread of the takes' durations.
+    seed : int, default 0
+        Random seed.
+    mvc : float, optional
+        The true MVC, mV (default the preset's).
 
     Examples
     --------

@@ -80,12 +80,18 @@ def synthesize_emg(
 
     Parameters
     ----------
-    activation : (samples,) or (samples, channels) true activation in [0, 1], sampled at ``fs``.
-    fs : sampling rate, Hz (paper: 1500 Hz); its Nyquist frequency must exceed 450 Hz.
-    muscle : a muscle name of :data:`MUSCLES`, or a sequence of names (one per channel).
-    mvc : override the preset MVC, mV (scalar or one per channel).
-    seed : random seed.
-    noise_mv : standard deviation of additive white sensor noise, mV.
+    activation : array_like, shape (samples,) or (samples, channels)
+        True activation in [0, 1], sampled at ``fs``.
+    fs : float, default 1500.0
+        Sampling rate, Hz (paper: 1500 Hz); its Nyquist frequency must exceed 450 Hz.
+    muscle : str or sequence of str, default "triceps"
+        A muscle name of :data:`MUSCLES`, or one name per channel.
+    mvc : float or array_like, optional
+        Override the preset MVC, mV (scalar or one per channel).
+    seed : int, default 0
+        Random seed.
+    noise_mv : float, default 0.0
+        Standard deviation of additive white sensor noise, mV.
 
     Examples
     --------
@@ -137,10 +143,13 @@ def hold_profile(segments, fs=1500.0, ramp_s=0.3) -> np.ndarray:
 
     Parameters
     ----------
-    segments : sequence of ``(duration_s, level)``; level in [0, 1].  The profile starts at the
-        first level; each change ramps over ``ramp_s`` at the start of the new segment.
-    fs : sampling rate, Hz.
-    ramp_s : ramp duration, s (0: steps).
+    segments : sequence of (float, float)
+        ``(duration_s, level)`` pairs; level in [0, 1].  The profile starts at the first level; each
+        change ramps over ``ramp_s`` at the start of the new segment.
+    fs : float, default 1500.0
+        Sampling rate, Hz.
+    ramp_s : float, default 0.3
+        Ramp duration, s (0: steps).
 
     Examples
     --------

@@ -165,15 +165,26 @@ class SkeletonStream:
 
     Attributes
     ----------
-    fs : frame rate, Hz.
-    t : (frames,) time, s.
-    joints : mapping joint name -> (frames, 3) Kinect-frame positions, m (NaN rows = dropouts).
-    q_true : (frames, 4) true torso-frame joint angles, rad.
-    yaw_true : (frames,) true torso heading in the robot frame, rad.
-    pose : (frames,) name of the scheduled pose at each frame (``"->"`` marks a transition).
-    dropout : (frames,) bool, frames lost by the "sensor".
-    shoulder_kinect : (3,) the right shoulder's nominal Kinect-frame position (Eq. 1's s, h, dis).
-    upper_arm_m, forearm_m : the person's segment lengths, m.
+    fs : float
+        Frame rate, Hz.
+    t : ndarray, shape (frames,)
+        Time, s.
+    joints : dict of str to ndarray, each shape (frames, 3)
+        Kinect-frame positions of each joint, m (NaN rows = dropouts).
+    q_true : ndarray, shape (frames, 4)
+        True torso-frame joint angles, rad.
+    yaw_true : ndarray, shape (frames,)
+        True torso heading in the robot frame, rad.
+    pose : ndarray of str, shape (frames,)
+        Name of the scheduled pose at each frame (``"->"`` marks a transition).
+    dropout : ndarray of bool, shape (frames,)
+        Frames lost by the "sensor".
+    shoulder_kinect : ndarray, shape (3,)
+        The right shoulder's nominal Kinect-frame position (Eq. 1's s, h, dis), m.
+    upper_arm_m : float
+        The person's upper-arm length, m.
+    forearm_m : float
+        The person's forearm length, m.
 
     Examples
     --------
@@ -328,18 +339,30 @@ def skeleton_stream(
 
     Parameters
     ----------
-    schedule : sequence of ``(pose name, duration_s)``; poses from :data:`POSES`.  Each change of
-        pose is a smooth (cosine) interpolation of the joint angles and heading over ``transition_s``
-        at the start of the new pose.
-    fs : frame rate, Hz (Kinect V2: 30 Hz).
-    seed : random seed (noise, tremor, dropouts).
-    noise_m : standard deviation of the Gaussian noise on every coordinate, m.
-    dropout_rate : probability that a dropout burst starts at a frame.
-    dropout_mean_frames : mean burst length, frames (geometric); every joint is NaN during a burst.
-    transition_s : duration of the pose transitions, s.
-    upper_arm_m, forearm_m : segment lengths, m.
-    shoulder_kinect : nominal right-shoulder position in the Kinect frame, m.
-    tremor_rad : standard deviation of a slow (0.5 Hz low-passed) wander of each joint angle, rad.
+    schedule : sequence of (str, float)
+        ``(pose name, duration_s)`` pairs; poses from :data:`POSES`.  Each change of pose is a smooth
+        (cosine) interpolation of the joint angles and heading over ``transition_s`` at the start of
+        the new pose.
+    fs : float, default 30.0
+        Frame rate, Hz (Kinect V2: 30 Hz).
+    seed : int, default 0
+        Random seed (noise, tremor, dropouts).
+    noise_m : float, default 0.003
+        Standard deviation of the Gaussian noise on every coordinate, m.
+    dropout_rate : float, default 0.01
+        Probability that a dropout burst starts at a frame.
+    dropout_mean_frames : float, default 3.0
+        Mean burst length, frames (geometric); every joint is NaN during a burst.
+    transition_s : float, default 1.5
+        Duration of the pose transitions, s.
+    upper_arm_m : float, default 0.3
+        Upper-arm length, m.
+    forearm_m : float, default 0.25
+        Forearm length, m.
+    shoulder_kinect : array_like, shape (3,), default (0.15, 0.45, 1.7)
+        Nominal right-shoulder position in the Kinect frame, m.
+    tremor_rad : float, default 0.005
+        Standard deviation of a slow (0.5 Hz low-passed) wander of each joint angle, rad.
 
     Examples
     --------
