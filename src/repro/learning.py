@@ -363,14 +363,12 @@ class WeightingComparison:
     --------
     >>> import numpy as np
     >>> from repro.learning import compare_weighting
-    >>> t = np.linspace(0.0, 1.0, 101)
-    >>> clean = np.column_stack([0.5 * np.sin(np.pi * t), 0.3 * t])
-    >>> rng = np.random.default_rng(1)
-    >>> demos = [clean + rng.normal(0.0, s, clean.shape) for s in (0.005, 0.005, 0.05)]
-    >>> cmp = compare_weighting(demos, [1.0, 1.0, 0.1], 100.0, clean, n_components=4)
-    >>> list(cmp.errors.columns), cmp.errors.model.tolist()
-    (['model', 'joint_rmse_rad'], ['weighted', 'equal'])
-    >>> bool(np.isnan(cmp.ratio_pen))
+    >>> t = np.linspace(0.0, 1.0, 81)[:, None]  # one joint at 80 Hz; the third demonstration is off
+    >>> demos = [np.sin(np.pi * t), np.sin(np.pi * t), np.sin(np.pi * t) + 0.2]
+    >>> cmp = compare_weighting(demos, [1.0, 1.0, 0.2], 80.0, np.sin(np.pi * t), n_components=3, align=False)
+    >>> list(cmp.errors.columns), cmp.errors.model.tolist(), round(cmp.ratio_joint, 2)
+    (['model', 'joint_rmse_rad'], ['weighted', 'equal'], 0.61)
+    >>> bool(np.isnan(cmp.ratio_pen))  # no tip_path given
     True
     """
 
