@@ -94,6 +94,7 @@ SUBLAYERS = {
         "calibration": 3,
         "dataset": 3,
     },
+    ("synthetic", "demonstrations"): {"measures": 0, "reference": 0, "trials": 1},
     ("sim", "baxter"): {"_geometry": 0, "description": 0, "ik": 1, "collision": 1, "render": 1, "robot": 2},
 }
 

@@ -1,4 +1,4 @@
-"""Synthetic demonstrations (repro.synthetic.demonstrations) against their ground truth.
+"""Synthetic demonstrations (repro.synthetic.demonstrations.trials) against their ground truth.
 
 The clean reference replayed on Baxter pokes each circle within 1 cm and never
 penetrates the obstacle; IK error < 1 mm along the whole path; same seed -> identical, other
@@ -17,7 +17,6 @@ from repro.sim.scene import TaskScene, poke_errors
 from repro.synthetic.demonstrations import (
     make_demonstrations,
     path_deviation,
-    reference_path,
     tremor_band_power,
 )
 from repro.synthetic.session import make_session
@@ -76,26 +75,6 @@ def test_reference_ik_error_below_1_mm_along_the_whole_path(demos, robot):
     assert np.abs(np.diff(demos.reference_joints, axis=0)).max() < 0.05
     # Same tip at start and end -> same joints (the redundancy is resolved the same way).
     np.testing.assert_allclose(demos.reference_joints[0], demos.reference_joints[-1], atol=1e-4)
-
-
-def test_reference_path_is_smooth_and_starts_and_ends_at_rest():
-    ref = reference_path(TaskScene(), 20.0, FS)
-    scene = TaskScene()
-    np.testing.assert_allclose(ref.tip[0], scene.rest_position, atol=1e-12)
-    np.testing.assert_allclose(ref.tip[-1], scene.rest_position, atol=1e-12)
-    vel = np.diff(ref.tip, axis=0) * FS
-    acc = np.diff(vel, axis=0) * FS
-    assert np.linalg.norm(vel, axis=1).max() < 0.3  # m/s: a calm hand
-    assert np.linalg.norm(acc, axis=1).max() < 1.0  # m/s^2: no jumps in velocity
-    assert list(ref.events.event) == [
-        "rest_start",
-        "leave_rest",
-        "poke_A",
-        "poke_B",
-        "poke_C",
-        "reach_rest",
-        "rest_end",
-    ]
 
 
 def test_trials_follow_the_session(demos):
@@ -195,20 +174,6 @@ def test_tremor_is_in_the_physiological_band(demos):
     assert in_band > 0.9
 
 
-def test_tremor_band_power_of_a_sine():
-    t = np.arange(2000) / FS
-    x = 0.002 * np.sin(2 * np.pi * 10 * t)
-    assert tremor_band_power(x, FS)[0] == pytest.approx(0.002**2 / 2, rel=0.05)
-    assert tremor_band_power(0.002 * np.sin(2 * np.pi * 3 * t), FS)[0] < 1e-3 * 0.002**2
-
-
-def test_path_deviation_matches_brute_force():
-    rng = np.random.default_rng(0)
-    a, b = rng.normal(size=(40, 3)), rng.normal(size=(70, 3))
-    brute = np.linalg.norm(a[:, None] - b[None], axis=2).min(axis=1)
-    np.testing.assert_allclose(path_deviation(a, b), brute, atol=1e-12)
-
-
 def test_bad_input_is_rejected():
     session = make_session(0, n_trials=4)
     with pytest.raises(TypeError, match="session"):
@@ -217,8 +182,6 @@ def test_bad_input_is_rejected():
         make_demonstrations(session, fs=20.0)  # Nyquist below the tremor band
     with pytest.raises(ValueError, match="tremor_m"):
         make_demonstrations(session, tremor_m=(-1e-4, 1e-3))
-    with pytest.raises(ValueError, match="duration_s"):
-        reference_path(TaskScene(), duration_s=2.0)
 
 
 # --------------------------------------------------------------- systematic error, trial subsets
