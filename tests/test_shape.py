@@ -1,4 +1,5 @@
-"""Shape of the code: no function in the library over 80 lines; notebooks define nothing."""
+"""Shape of the code: no function in the library over 80 lines of code (its docstring not counted);
+notebooks define nothing."""
 
 from __future__ import annotations
 
@@ -12,11 +13,24 @@ SRC = ROOT / "src" / "repro"
 MAX_LINES = 80
 
 
+def _code_lines(node) -> int:
+    """Lines of a function without its docstring: numpydoc sections and Examples are not code."""
+    n = node.end_lineno - node.lineno + 1
+    first = node.body[0]
+    if (
+        isinstance(first, ast.Expr)
+        and isinstance(first.value, ast.Constant)
+        and isinstance(first.value.value, str)
+    ):
+        n -= first.end_lineno - first.lineno + 1
+    return n
+
+
 def _functions():
     for path in sorted(SRC.rglob("*.py")):
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                yield f"{path.relative_to(SRC)}:{node.name}", node.end_lineno - node.lineno + 1
+                yield f"{path.relative_to(SRC)}:{node.name}", _code_lines(node)
 
 
 def test_no_function_over_80_lines():
