@@ -45,6 +45,9 @@ LAYERS = {
 PACKAGES = {
     "experiments.fatigue_learning": ["_common", "onset", "semg", "learning", "pen_path", "views"],
     "plotting.fatigue_learning": ["_common", "semg", "onset", "learning", "pen_path", "views"],
+    "synthetic.human": ["_common", "muscles", "emg", "skeleton", "calibration", "dataset"],
+    "synthetic.demonstrations": ["measures", "reference", "trials"],
+    "sim.baxter": ["_geometry", "description", "ik", "collision", "render", "robot"],
 }
 
 
