@@ -44,8 +44,8 @@ def _covered(module: str) -> bool:
 def _entry_points() -> dict[str, object]:
     found = {}
     for info in pkgutil.walk_packages(repro.__path__, "repro."):
-        if info.name.endswith(".__main__"):
-            continue
+        if info.name.endswith(".__main__") or any(p.startswith("_") for p in info.name.split(".")[1:]):
+            continue  # private modules (repro._checks, repro._constraints) are not entry points
         module = importlib.import_module(info.name)
         for name in getattr(module, "__all__", ()):
             obj = getattr(module, name)

@@ -395,31 +395,37 @@ class IiwaScene(OwnsClient):
             # collision pairs makes each physics step about a quarter cheaper.
             for j in range(-1, self.tool_link):
                 p.setCollisionFilterGroupMask(self.robot, j, 0, 0, physicsClientId=c)
-        # The table: a static box from the floor (or 5 cm deep) to surface_height, centred under
-        # the reference point; the floor is drawn for the render only (nothing else can touch it).
-        half = [0.3, 0.3, max(0.5 * self.surface_height, 0.025)]
-        floor = p.createVisualShape(
-            p.GEOM_BOX, halfExtents=[1.2, 1.2, 0.002], rgbaColor=[0.85, 0.85, 0.82, 1], physicsClientId=c
-        )
-        p.createMultiBody(0.0, -1, floor, [0.0, -0.3, -0.002], physicsClientId=c)
-        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
-        vis = p.createVisualShape(
-            p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.25, 1], physicsClientId=c
-        )
-        self.table = p.createMultiBody(
-            0.0,
-            col,
-            vis,
-            [REFERENCE_XY[0], REFERENCE_XY[1], self.surface_height - half[2]],
-            physicsClientId=c,
-        )
-        p.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=c)
+        self._add_table()
         # Disable the default velocity motors once; torques are then sent every physics step.
         p.setJointMotorControlArray(
             self.robot, self.joints, p.VELOCITY_CONTROL, forces=[0.0] * self.n_joints, physicsClientId=c
         )
         self.q_home = self.inverse_kinematics(tcp_start)
         self.reset(self.q_home)
+
+    def _add_table(self) -> None:
+        # The table: a static box from the floor (or 5 cm deep) to surface_height, centred under
+        # the reference point; the floor is drawn for the render only (nothing else can touch it).
+        half = [0.3, 0.3, max(0.5 * self.surface_height, 0.025)]
+        floor = p.createVisualShape(
+            p.GEOM_BOX,
+            halfExtents=[1.2, 1.2, 0.002],
+            rgbaColor=[0.85, 0.85, 0.82, 1],
+            physicsClientId=self.client,
+        )
+        p.createMultiBody(0.0, -1, floor, [0.0, -0.3, -0.002], physicsClientId=self.client)
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
+        vis = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.25, 1], physicsClientId=self.client
+        )
+        self.table = p.createMultiBody(
+            0.0,
+            col,
+            vis,
+            [REFERENCE_XY[0], REFERENCE_XY[1], self.surface_height - half[2]],
+            physicsClientId=self.client,
+        )
+        p.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=self.client)
 
     @property
     def time(self) -> float:
