@@ -81,7 +81,7 @@ results = {
             quick_duration_s=p.quick_duration_s,
             quick_lift=(1.0, 7.0),
             duration_s=p.duration_s,
-            recovery=r,
+            recovery_rate=r,
             **knobs,
         ),
         seed=p.seed,

@@ -89,7 +89,7 @@ results = {
             quick=p.quick,
             quick_duration_s=p.quick_duration_s,
             duration_s=p.duration_s,
-            recovery=r,
+            recovery_rate=r,
             **knobs,
         ),
         seed=p.seed,

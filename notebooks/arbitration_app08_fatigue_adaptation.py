@@ -55,7 +55,7 @@ quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 360.0
 quick_duration_s: float = 70.0  # quick: the first loop of the unchanging person
-recovery: float = 0.5  # R of Eq. (10) (the paper's choice in Fig. 11)
+recovery_rate: float = 0.5  # R of Eq. (10) (the paper's choice in Fig. 11)
 effort_adaptation: float = 0.6  # (a): factor on the effort per newton after each rest episode
 threshold_weight: float = 0.5  # (b): where A_th lies between the activations at 70 % and 90 %
 
@@ -89,7 +89,7 @@ p = check_parameters(
     output_dir=output_dir,
     duration_s=duration_s,
     quick_duration_s=quick_duration_s,
-    recovery=recovery,
+    recovery_rate=recovery_rate,
     effort_adaptation=effort_adaptation,
     threshold_weight=threshold_weight,
 )
@@ -108,7 +108,7 @@ configs = adaptation_configs(
     quick_duration_s=p.quick_duration_s,
     effort_adaptation=p.effort_adaptation,
     threshold_weight=p.threshold_weight,
-    recovery=p.recovery,
+    recovery_rate=p.recovery_rate,
 )
 results = {label: figure_run(config, seed=p.seed) for label, config in configs.items()}
 for sentence in loop_sentences(regions, grids["noise_free"], rest):

@@ -30,7 +30,7 @@
 # 2. **Fatigue** (`explore_fatigue`): a lifting schedule (`lift_level`, `lift_s`, `rest_s`,
 #    `cycles`), the MVC the chain divides the envelope by (`mvc`, mV; the synthetic person's true
 #    MVC is the anterior-deltoid preset, 0.25 mV), `t_end_s` (C_F of Eq. 12), the recovery rate
-#    `recovery` (R) and `activation_threshold` (A_th of Eq. 10) → synthetic EMG → envelope →
+#    `recovery_rate` (R) and `activation_threshold` (A_th of Eq. 10) → synthetic EMG → envelope →
 #    activation → f(t), the FSM's a(t) on f alone, and the time in the high-assistance state.
 # 3. **Arm** (`explore_arm`): the four joint angles of our arm model → force ellipsoid, the terms
 #    of Eq. (9) and m (raw and normalised with our calibrated sigmoid, see App. 9).

@@ -44,7 +44,7 @@ quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 300.0
 quick_duration_s: float = 20.0  # quick: one 10 s lift early on
-recovery: float = 0.1  # R of Eq. (10)
+recovery_rate: float = 0.1  # R of Eq. (10)
 activation_threshold: float = 0.05  # A_th of Eq. (10)
 mvc: float = 0.25  # MVC of Eq. (11), mV (the anterior deltoid preset)
 t_end_s: float = 60.0  # T_end of Eq. (12), s (the anterior deltoid preset)
@@ -76,7 +76,7 @@ p = check_parameters(
     output_dir=output_dir,
     duration_s=duration_s,
     quick_duration_s=quick_duration_s,
-    recovery=recovery,
+    recovery_rate=recovery_rate,
     activation_threshold=activation_threshold,
     mvc=mvc,
     t_end_s=t_end_s,
@@ -93,7 +93,7 @@ config = figure_config(
     quick_duration_s=p.quick_duration_s,
     quick_lift=(2.0, 10.0),
     duration_s=p.duration_s,
-    recovery=p.recovery,
+    recovery_rate=p.recovery_rate,
     activation_threshold=p.activation_threshold,
     mvc=p.mvc,
     t_end_s=p.t_end_s,
@@ -104,7 +104,7 @@ print(run_summary(result))
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
 plot_metrics(axes[0], result)
-axes[0].set_title(f"(0,0) fatigue f and arbitration a (anterior deltoid, R = {p.recovery:g})")
+axes[0].set_title(f"(0,0) fatigue f and arbitration a (anterior deltoid, R = {p.recovery_rate:g})")
 plot_forces(axes[1], result, desired=False)
 axes[1].set_title("(1,0) calculated robot force (dashed) and measured exerted force")
 plot_emg(axes[2], result)

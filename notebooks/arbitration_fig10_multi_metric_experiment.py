@@ -46,7 +46,7 @@ quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 240.0
 quick_duration_s: float = 20.0  # quick: the same loop, shorter
-recovery: float = 0.1  # R of Eq. (10)
+recovery_rate: float = 0.1  # R of Eq. (10)
 activation_threshold: float = 0.05  # A_th of Eq. (10)
 mvc: float = 0.09  # MVC of Eq. (11), mV (Sec. III-D)
 t_end_s: float = 40.0  # T_end of Eq. (12), s (Sec. III-D)
@@ -77,7 +77,7 @@ p = check_parameters(
     output_dir=output_dir,
     duration_s=duration_s,
     quick_duration_s=quick_duration_s,
-    recovery=recovery,
+    recovery_rate=recovery_rate,
     activation_threshold=activation_threshold,
     mvc=mvc,
     t_end_s=t_end_s,
@@ -93,7 +93,7 @@ config = figure_config(
     quick=p.quick,
     quick_duration_s=p.quick_duration_s,
     duration_s=p.duration_s,
-    recovery=p.recovery,
+    recovery_rate=p.recovery_rate,
     activation_threshold=p.activation_threshold,
     mvc=p.mvc,
     t_end_s=p.t_end_s,
@@ -108,7 +108,7 @@ fig, axes = plt.subplots(
 plot_poses(axes[0], result)
 axes[0].set_title(f"(0,0) pose schedule. {POSE_CAPTION}", fontsize=9)
 plot_metrics(axes[1], result)
-axes[1].set_title(f"(1,0) fatigue f, manipulability m, arbitration a (R = {p.recovery:g})")
+axes[1].set_title(f"(1,0) fatigue f, manipulability m, arbitration a (R = {p.recovery_rate:g})")
 plot_forces(axes[2], result)
 axes[2].set_title("(2,0) calculated robot force, measured combined force (load cell), the person's push")
 plot_emg(axes[3], result)

@@ -41,7 +41,7 @@ quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 180.0
 quick_duration_s: float = 20.0
-recovery: float = 0.5  # R of Eq. (10) (the paper's choice here)
+recovery_rate: float = 0.5  # R of Eq. (10) (the paper's choice here)
 activation_threshold: float = 0.05  # A_th of Eq. (10)
 mvc: float = 0.17  # MVC of Eq. (11), mV (Sec. III-E)
 t_end_s: float = 94.6  # T_end of Eq. (12), s (Sec. III-E)
@@ -73,7 +73,7 @@ p = check_parameters(
     output_dir=output_dir,
     duration_s=duration_s,
     quick_duration_s=quick_duration_s,
-    recovery=recovery,
+    recovery_rate=recovery_rate,
     activation_threshold=activation_threshold,
     mvc=mvc,
     t_end_s=t_end_s,
@@ -89,7 +89,7 @@ config = figure_config(
     quick=p.quick,
     quick_duration_s=p.quick_duration_s,
     duration_s=p.duration_s,
-    recovery=p.recovery,
+    recovery_rate=p.recovery_rate,
     activation_threshold=p.activation_threshold,
     mvc=p.mvc,
     t_end_s=p.t_end_s,
@@ -100,7 +100,7 @@ print(run_summary(result))
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
 plot_metrics(axes[0], result)
-axes[0].set_title(f"(0,0) fatigue f, manipulability m, arbitration a (triceps, R = {p.recovery:g})")
+axes[0].set_title(f"(0,0) fatigue f, manipulability m, arbitration a (triceps, R = {p.recovery_rate:g})")
 plot_forces(axes[1], result)
 axes[1].set_title("(1,0) calculated robot force and measured combined force")
 plot_emg(axes[2], result)

@@ -136,7 +136,7 @@ def test_fatigue_matches_the_model(capsys, tmp_path):
     pd.DataFrame({"time": t, "triceps": emg}).to_csv(p, index=False)
     out_csv = tmp_path / "fatigue.csv"
     code, _, err = run(
-        capsys, "fatigue", p, "--fs", fs, "--mvc", 0.25, "--t-end", 40, "--recovery", 0.5, "-o", out_csv
+        capsys, "fatigue", p, "--fs", fs, "--mvc", 0.25, "--t-end", 40, "--recovery-rate", 0.5, "-o", out_csv
     )
     assert code == 0, err
     got = pd.read_csv(out_csv)
@@ -212,7 +212,7 @@ BAD = [
     ("fatigue", "{tmp}/x.csv", "--fs", "100", "--mvc", "1", "--t-end", "0"),
     ("fatigue", "{tmp}/x.csv", "--fs", "100", "--mvc", "1", "--t-end", "40", "--column", "zz"),
     ("fatigue", "{tmp}/x.csv", "--fs", "30", "--mvc", "1", "--t-end", "40"),  # Nyquist below 20 Hz
-    ("fatigue", "{tmp}/x.csv", "--fs", "100", "--mvc", "1", "--t-end", "40", "--threshold", "2"),
+    ("fatigue", "{tmp}/x.csv", "--fs", "100", "--mvc", "1", "--t-end", "40", "--activation-threshold", "2"),
     ("arbitrate", "{tmp}/metrics.csv"),
     ("arbitrate", "{tmp}/metrics_text.csv"),
     ("arbitrate", "{tmp}/nometrics.csv"),

@@ -445,8 +445,8 @@ def _human_cases():
         Case(
             "FatigueModel",
             fatigue.FatigueModel,
-            {"capacity": 2.4, "recovery_rate": 0.1, "threshold": 0.05},
-            {"capacity": S, "recovery_rate": S, "threshold": S},
+            {"capacity": 2.4, "recovery_rate": 0.1, "activation_threshold": 0.05},
+            {"capacity": S, "recovery_rate": S, "activation_threshold": S},
         ),
         Case(
             "FatigueModel.simulate",

@@ -56,8 +56,8 @@ def _result(name="multi_metric", seconds=240.0, poses=None, pushes=True):
 
 def test_figure_config_full_and_quick():
     assert figure_config("multi_metric") == experiment("multi_metric")
-    full = figure_config("fatigue", recovery=0.5, activation_threshold=0.1, mvc=0.3, t_end_s=50.0)
-    assert (full.recovery_rate, full.fatigue_threshold, full.mvc, full.t_end_s) == (0.5, 0.1, 0.3, 50.0)
+    full = figure_config("fatigue", recovery_rate=0.5, activation_threshold=0.1, mvc=0.3, t_end_s=50.0)
+    assert (full.recovery_rate, full.activation_threshold, full.mvc, full.t_end_s) == (0.5, 0.1, 0.3, 50.0)
     quick = figure_config("fatigue", quick=True, quick_duration_s=10.0, quick_lift=(1.0, 7.0))
     assert quick.duration_s == 10.0 and quick.lifts == ((1.0, 7.0),) and quick.lift_period_s == 0.0
     man = figure_config("manipulability", quick=True, quick_duration_s=24.0)
@@ -70,7 +70,7 @@ def test_figure_config_full_and_quick():
     with pytest.raises(ValueError, match="repetitions"):
         figure_config("fatigue", repetitions=0)
     with pytest.raises(ValueError, match="recovery_rate"):
-        figure_config("fatigue", recovery=-1.0)
+        figure_config("fatigue", recovery_rate=-1.0)
     with pytest.raises(ValueError, match="unknown experiment"):
         figure_config("yoga")
 

@@ -66,7 +66,7 @@ def test_emg_chain_is_the_library_chain(level_run):
     np.testing.assert_allclose(done["emg"], cfg.mvc * done["activation_true"] * ref[: len(done)], rtol=1e-12)
     env = np.clip(linear_envelope(done["emg"].to_numpy(), cfg.emg_hz) / cfg.mvc, 0, 1)
     np.testing.assert_allclose(done["activation"], env, atol=1e-9)
-    model = FatigueModel.from_endurance(cfg.t_end_s, cfg.recovery_rate, cfg.fatigue_threshold)
+    model = FatigueModel.from_endurance(cfg.t_end_s, cfg.recovery_rate, cfg.activation_threshold)
     np.testing.assert_allclose(
         done["fatigue"], model.simulate(done["activation"].to_numpy(), cfg.emg_hz), atol=1e-12
     )

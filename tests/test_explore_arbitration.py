@@ -60,7 +60,9 @@ def test_fsm_control_is_the_library_fsm(knobs):
 
 
 def test_fatigue_control_is_the_library_chain():
-    r = explore_fatigue(lift_level=0.4, lift_s=5.0, rest_s=6.0, cycles=2, mvc=0.2, t_end_s=40.0, recovery=0.5)
+    r = explore_fatigue(
+        lift_level=0.4, lift_s=5.0, rest_s=6.0, cycles=2, mvc=0.2, t_end_s=40.0, recovery_rate=0.5
+    )
     a_true = hold_profile([(6.0, 0.03), (5.0, 0.4)] * 2 + [(6.0, 0.03)], 1500.0)
     emg = synthesize_emg(a_true, 1500.0, "anterior_deltoid", seed=0).emg
     act = activation(linear_envelope(emg, 1500.0), 0.2)
@@ -80,7 +82,7 @@ def test_fatigue_control_responds_to_its_knobs():
     # a longer endurance time (larger C_F) fatigues more slowly
     assert explore_fatigue(t_end_s=150.0).f.max() < base.f.max()
     # faster recovery: lower fatigue after the rests
-    assert explore_fatigue(recovery=1.0).f[-1] < base.f[-1]
+    assert explore_fatigue(recovery_rate=1.0).f[-1] < base.f[-1]
     # a threshold above the lifts: Eq. (10) never fatigues, the FSM never assists fully
     none = explore_fatigue(activation_threshold=0.3, lift_level=0.2)
     assert none.f.max() == 0.0 and none.time_high_s == 0.0

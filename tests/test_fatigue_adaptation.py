@@ -169,8 +169,8 @@ def test_adaptation_configs_hold_the_three_person_models():
     base, adapting, threshold = configs.values()
     assert [c.duration_s for c in configs.values()] == [30.0] * 3
     assert base.person.effort_adaptation == 1.0 and adapting.person.effort_adaptation == 0.6
-    assert adapting.fatigue_threshold == base.fatigue_threshold == 0.05
-    assert threshold.fatigue_threshold == pytest.approx(calibrated_threshold(base))
+    assert adapting.activation_threshold == base.activation_threshold == 0.05
+    assert threshold.activation_threshold == pytest.approx(calibrated_threshold(base))
     assert dataclasses.replace(adapting.person, effort_adaptation=1.0) == base.person
     labels = list(adaptation_configs(duration_s=99.0))
     assert labels[0].startswith("unchanging person") and labels[1].startswith("(a) effort x0.6")

@@ -80,7 +80,7 @@ def test_streaming_equals_batch_and_multichannel():
 
 
 def test_threshold_switches_modes():
-    model = FatigueModel(2.0, 0.5, threshold=0.1)
+    model = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     model.reset(0.5)
     assert model.update(0.0999, rate_hz=1.0) < 0.5  # recovery below the threshold
     model.reset(0.5)
@@ -115,8 +115,8 @@ def test_bad_input():
         fatigue_capacity(0.0)
     with pytest.raises(ValueError, match="capacity"):
         FatigueModel(-1.0, 0.1)
-    with pytest.raises(ValueError, match="threshold"):
-        FatigueModel(1.0, 0.1, threshold=1.5)
+    with pytest.raises(ValueError, match="activation_threshold"):
+        FatigueModel(1.0, 0.1, activation_threshold=1.5)
     model = FatigueModel(1.0, 0.1)
     with pytest.raises(ValueError, match="activation"):
         model.update(1.2, rate_hz=100.0)
@@ -141,14 +141,14 @@ def test_bad_input():
 
 
 def test_update_rate_is_one_period_and_matches_step_factors():
-    model = FatigueModel(2.0, 0.5, threshold=0.1)
+    model = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     v = model.update(0.4, rate_hz=4.0)  # one period of 0.25 s at A = 0.4
     assert v == pytest.approx(1.0 - np.exp(-0.4 * 0.25 / 2.0), rel=1e-14)
     factor, fatiguing = model.step_factors(np.array([0.4, 0.05]), rate_hz=4.0)
     np.testing.assert_allclose(factor, np.exp(-np.array([0.4, 0.5]) * 0.25 / 2.0), rtol=1e-14)
     assert fatiguing.tolist() == [True, False]
     # per-channel updates agree with the scalar path
-    multi = FatigueModel(2.0, 0.5, threshold=0.1)
+    multi = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     multi.reset(np.zeros(2))
     out = multi.update(np.array([0.4, 0.05]), rate_hz=4.0)
     assert out[0] == pytest.approx(v, rel=1e-14) and out[1] == 0.0

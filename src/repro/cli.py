@@ -2,7 +2,7 @@
 
     repro features FILE... [--fs HZ] [--channel N] [--band low|mid|high] [--window 2] [--resample HZ]
     repro onset SESSION_DIR [--channel 2] [--band low] [--window 2] [-o OUT_DIR]
-    repro fatigue EMG.csv --fs HZ --mvc MV --t-end S [--recovery R] [-o out.csv]
+    repro fatigue EMG.csv --fs HZ --mvc MV --t-end S [--recovery-rate R] [--activation-threshold A] [-o out.csv]
     repro arbitrate METRICS.csv [--rate 200] [-o out.csv]
     repro live | replay | calibrate ...   (paper 2 online: repro.live.cli)
 
@@ -304,7 +304,9 @@ def cmd_fatigue(args) -> int:
     rec = _read(Path(args.emg), args.fs, args.format, args.column, args.stream, args.resample)
     x = rec.emg.astype(float)
     mvc = _mvc(args.mvc, x.shape[1])
-    model = FatigueModel.from_endurance(args.t_end, recovery_rate=args.recovery, threshold=args.threshold)
+    model = FatigueModel.from_endurance(
+        args.t_end, recovery_rate=args.recovery_rate, activation_threshold=args.activation_threshold
+    )
     env = linear_envelope(x, rec.fs)
     act = activation(env, mvc if mvc.size > 1 else float(mvc[0]))
     model.reset(np.zeros(x.shape[1]))
@@ -333,11 +335,11 @@ def cmd_fatigue(args) -> int:
         ignore_index=True,
     )
     for c, name in enumerate(names):
-        busy = np.count_nonzero(act[:, c] >= model.threshold) / rec.fs
+        busy = np.count_nonzero(act[:, c] >= model.activation_threshold) / rec.fs
         _note(
             args,
             f"channel {name}: {t[-1]:.1f} s, C_F = {model.capacity:.3g} s, fatigue at the end "
-            f"{v[-1, c]:.4f}, max {v[:, c].max():.4f}, {busy:.1f} s at or above A_th = {model.threshold:g}",
+            f"{v[-1, c]:.4f}, max {v[:, c].max():.4f}, {busy:.1f} s at or above A_th = {model.activation_threshold:g}",
         )
     _write_table(out, args.output, args, "fatigue per sample")
     return 0
@@ -505,8 +507,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--t-end", dest="t_end", type=_positive, required=True, help="endurance time at 0.3 MVC, s (Eq. 12)"
     )
-    p.add_argument("--recovery", type=_nonnegative, default=0.1, help="recovery rate R (paper 2: 0.1 or 0.5)")
-    p.add_argument("--threshold", type=float, default=0.05, help="activation threshold A_th in [0, 1]")
+    p.add_argument(
+        "--recovery-rate", type=_nonnegative, default=0.1, help="recovery rate R (paper 2: 0.1 or 0.5)"
+    )
+    p.add_argument(
+        "--activation-threshold", type=float, default=0.05, help="activation threshold A_th in [0, 1]"
+    )
     p.add_argument("-o", "--output", default=None, help="output CSV (default: standard output)")
     p.set_defaults(run=cmd_fatigue)
     p = sub.add_parser("arbitrate", help="metrics m, f -> arbitration a(t) through the FSM (paper 2)")

@@ -131,7 +131,7 @@ RULES = {
     "high": _unit,
     "dwell_s": _nonnegative,
     "transition_s": _positive,
-    "recovery": _nonnegative,
+    "recovery_rate": _nonnegative,
     "activation_threshold": _unit,
     "mvc": _positive,
     "t_end_s": _positive,

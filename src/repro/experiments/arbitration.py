@@ -92,7 +92,7 @@ def figure_config(
     quick_duration_s: float = 20.0,
     repetitions: int = 1,
     quick_lift: tuple = (2.0, 10.0),
-    recovery: float | None = None,
+    recovery_rate: float | None = None,
     activation_threshold: float | None = None,
     mvc: float | None = None,
     t_end_s: float | None = None,
@@ -107,16 +107,13 @@ def figure_config(
         manipulability schedule is compressed so every pose appears once; the fatigue experiment
         gets one lift ``quick_lift`` = (start s, duration s) early on; the others are cut short.
     repetitions : how many times the experiment's duration (and pose schedule) is run in a row.
-    recovery, activation_threshold, mvc, t_end_s : R and A_th of Eq. (10), the MVC (mV, Eq. 11)
+    recovery_rate, activation_threshold, mvc, t_end_s : R and A_th of Eq. (10), the MVC (mV, Eq. 11)
         and T_end (s, Eq. 12); None keeps the experiment's value.
     changes : other :class:`ExperimentConfig` fields (e.g. ``duration_s``).
     """
-    knobs = {
-        "recovery_rate": recovery,
-        "fatigue_threshold": activation_threshold,
-        "mvc": mvc,
-        "t_end_s": t_end_s,
-    }
+    knobs = dict(
+        recovery_rate=recovery_rate, activation_threshold=activation_threshold, mvc=mvc, t_end_s=t_end_s
+    )
     config = experiment(name, **changes, **{k: v for k, v in knobs.items() if v is not None})
     reps = int(repetitions)
     if reps != repetitions or reps < 1:
@@ -418,7 +415,7 @@ def run_label(result: ClosedLoopResult) -> str:
     person = "" if c.person.effort_adaptation == 1.0 else f", effort x{c.person.effort_adaptation:g} per rest"
     return (
         f"[{c.name.replace('_', '-')} run, {c.duration_s:g} s, R = {c.recovery_rate:g}, "
-        f"A_th = {c.fatigue_threshold:.3g}{person}, seed {result.seed}]"
+        f"A_th = {c.activation_threshold:.3g}{person}, seed {result.seed}]"
     )
 
 
@@ -778,7 +775,7 @@ def adaptation_configs(
     quick_duration_s: float = 80.0,
     effort_adaptation: float = 0.6,
     threshold_weight: float = 0.5,
-    recovery: float | None = None,
+    recovery_rate: float | None = None,
 ) -> dict:
     """App. Fig. 8: Fig. 11's closed loop (high manipulability pose) for three person models.
 
@@ -787,7 +784,7 @@ def adaptation_configs(
     episode (:class:`repro.experiments.closed_loop.PersonConfig`); hypothesis (b), A_th of Eq. (10)
     from :func:`repro.experiments.closed_loop.calibrated_threshold` at ``threshold_weight`` between
     the person's activations at 70 % and 90 % of the force.  ``duration_s`` (s) or, with ``quick``,
-    ``quick_duration_s``; ``recovery`` is R (None: the experiment's 0.5).
+    ``quick_duration_s``; ``recovery_rate`` is R (None: the experiment's 0.5).
     """
     from repro.experiments.closed_loop import calibrated_threshold  # noqa: PLC0415
 
@@ -796,15 +793,15 @@ def adaptation_configs(
         quick=quick,
         quick_duration_s=quick_duration_s,
         duration_s=duration_s,
-        recovery=recovery,
+        recovery_rate=recovery_rate,
     )
     adapting = base.replace(person=dataclasses.replace(base.person, effort_adaptation=effort_adaptation))
     threshold = calibrated_threshold(base, weight=threshold_weight)
     return {
-        f"unchanging person, A_th = {base.fatigue_threshold:g}": base,
-        f"(a) effort x{effort_adaptation:g} after each rest, A_th = {base.fatigue_threshold:g}": adapting,
+        f"unchanging person, A_th = {base.activation_threshold:g}": base,
+        f"(a) effort x{effort_adaptation:g} after each rest, A_th = {base.activation_threshold:g}": adapting,
         f"(b) A_th = {threshold:.3f}, between the activations at 70 % and 90 % of the force": base.replace(
-            fatigue_threshold=threshold
+            activation_threshold=threshold
         ),
     }
 

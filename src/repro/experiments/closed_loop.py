@@ -151,7 +151,7 @@ class ExperimentConfig:
         divide the physics rate, and the EMG rate must be a multiple of the skeleton rate (EMG is
         processed in blocks of emg_hz / skeleton_hz samples per frame, 50 in the paper).
     gains, person : :class:`repro.arbitration.control.ImpedanceGains`, :class:`PersonConfig`.
-    fatigue_threshold : A_th of Eq. (10).
+    activation_threshold : A_th of Eq. (10).
     """
 
     name: str
@@ -173,7 +173,7 @@ class ExperimentConfig:
     emg_hz: float = 1500.0
     gains: ImpedanceGains = field(default_factory=ImpedanceGains)
     person: PersonConfig = field(default_factory=PersonConfig)
-    fatigue_threshold: float = 0.05
+    activation_threshold: float = 0.05
 
     def __post_init__(self):
         as_positive_float(self.duration_s, "duration_s")
@@ -228,8 +228,8 @@ class ExperimentConfig:
             as_positive_float(item[0], "lift start", allow_zero=True)
             as_positive_float(item[1], "lift duration")
         as_positive_float(self.lift_period_s, "lift_period_s", allow_zero=True)
-        if not 0.0 <= float(self.fatigue_threshold) <= 1.0:
-            raise ValueError(f"fatigue_threshold must lie in [0, 1], got {self.fatigue_threshold!r}")
+        if not 0.0 <= float(self.activation_threshold) <= 1.0:
+            raise ValueError(f"activation_threshold must lie in [0, 1], got {self.activation_threshold!r}")
 
     def replace(self, **changes) -> ExperimentConfig:
         """A copy with some fields changed (validated again)."""
@@ -685,7 +685,7 @@ class _ClosedLoop:
         self.emg_log = np.full((n_emg, 4), np.nan)  # raw, activation, fatigue, true activation
         if c.muscle is not None:
             self.chain = EmgFatigueChain(
-                c.emg_hz, plan.mvc, plan.t_end_s, c.recovery_rate, c.fatigue_threshold
+                c.emg_hz, plan.mvc, plan.t_end_s, c.recovery_rate, c.activation_threshold
             )
         self.recorder = ControlRecorder()
         self.act_true = np.zeros(plan.n_ticks)

@@ -87,7 +87,7 @@ def _config(activation_threshold: float, effort_adaptation: float, duration_s: f
         "high_manipulability",
         duration_s=as_positive_float(duration_s, "duration_s"),
         activation_threshold=activation_threshold,
-        recovery=recovery_rate,
+        recovery_rate=recovery_rate,
     )
     return base.replace(person=dataclasses.replace(base.person, effort_adaptation=effort_adaptation))
 
@@ -113,7 +113,7 @@ def noise_free_loops(
     True
     """
     c = _config(activation_threshold, effort_adaptation, duration_s, recovery_rate)
-    model = FatigueModel.from_endurance(c.t_end_s, c.recovery_rate, c.fatigue_threshold)
+    model = FatigueModel.from_endurance(c.t_end_s, c.recovery_rate, c.activation_threshold)
     arbiter = Arbiter(rate_hz=c.control_hz)
     # the person's activation at each share, per unit effort (rest part separated)
     rest = c.person.rest_activation
@@ -190,7 +190,7 @@ def rest_point(seed: int, recovery_rate: float) -> dict:
     """Fig. 10's schedule (ideal force split) at R = ``recovery_rate``: seconds a stays at 0.9
     after the first change from the sideways pose to the high pose that finds it there
     (``rest_s``, NaN when no change finds it at 0.9) and f at that change (``f_at_change``)."""
-    c = figure_config("multi_metric", recovery=as_positive_float(recovery_rate, "recovery_rate"))
+    c = figure_config("multi_metric", recovery_rate=as_positive_float(recovery_rate, "recovery_rate"))
     r = run_ideal_loop(c, as_int(seed, "seed", minimum=0))
     ctrl = r.control
     targets = _targets(r)

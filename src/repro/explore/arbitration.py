@@ -73,7 +73,7 @@ FATIGUE_KNOBS = {
     "cycles": Slider(1, 8, 1, 3),
     "mvc": Slider(0.05, 0.5, 0.01, 0.25),
     "t_end_s": Slider(10.0, 150.0, 5.0, 60.0),
-    "recovery": Slider(0.0, 1.0, 0.05, 0.1),
+    "recovery_rate": Slider(0.0, 1.0, 0.05, 0.1),
     "activation_threshold": Slider(0.0, 0.3, 0.01, 0.05),
 }
 ARM_KNOBS = {
@@ -245,7 +245,7 @@ def explore_fatigue(
     cycles=3,
     mvc=0.25,
     t_end_s=60.0,
-    recovery=0.1,
+    recovery_rate=0.1,
     activation_threshold=0.05,
     *,
     muscle="anterior_deltoid",
@@ -268,7 +268,7 @@ def explore_fatigue(
     cycles : number of lifts.
     mvc : the MVC the chain divides the envelope by, mV (the person's true MVC is the preset's).
     t_end_s : endurance time giving C_F (Eq. 12), s.
-    recovery : recovery rate R (paper: 0.1 or 0.5).
+    recovery_rate : recovery rate R (paper: 0.1 or 0.5).
     activation_threshold : A_th of Eq. (10), in [0, 1].
     muscle : muscle preset of :data:`repro.synthetic.human.MUSCLES`.
     m : constant manipulability in [0, 1] fed to the FSM, or None (not measured).
@@ -282,7 +282,7 @@ def explore_fatigue(
     measured = activation(linear_envelope(emg, fs), as_positive_float(mvc, "mvc"))
     model = FatigueModel.from_endurance(
         t_end_s,
-        as_positive_float(recovery, "recovery", allow_zero=True),
+        as_positive_float(recovery_rate, "recovery_rate", allow_zero=True),
         as_unit_interval(activation_threshold, "activation_threshold"),
     )
     v = model.simulate(measured, fs)
@@ -299,7 +299,7 @@ def explore_fatigue(
     r = FatigueExploration(
         t, a_true[idx], measured[idx], f, a, level, rate_hz, time_high, model.capacity, fig
     )
-    _draw_fatigue(ax, r, model.threshold, float(mvc))
+    _draw_fatigue(ax, r, model.activation_threshold, float(mvc))
     fig.tight_layout()
     return r
 

@@ -42,7 +42,7 @@ class EmgFatigueChain:
     mvc : maximum voluntary contraction, linear-envelope mV (Eq. 11).
     t_end_s : endurance time at 0.3 MVC, s (Eq. 12).
     recovery_rate : R of Eq. (10), >= 0.
-    threshold : activation threshold A_th of Eq. (10), in [0, 1].
+    activation_threshold : activation threshold A_th of Eq. (10), in [0, 1].
 
     ``fatigue`` is the latest V (0 before the first block); ``n_seen`` the samples processed.
     """
@@ -53,11 +53,11 @@ class EmgFatigueChain:
         mvc: float,
         t_end_s: float,
         recovery_rate: float = 0.1,
-        threshold: float = DEFAULT_THRESHOLD,
+        activation_threshold: float = DEFAULT_THRESHOLD,
     ):
         self.fs = check_sampling_rate(fs, "fs")
         self.envelope = StreamingEnvelope(self.fs, mvc=mvc)
-        self.model = FatigueModel.from_endurance(t_end_s, recovery_rate, threshold)
+        self.model = FatigueModel.from_endurance(t_end_s, recovery_rate, activation_threshold)
         self._dt = 1.0 / self.fs
 
     @property

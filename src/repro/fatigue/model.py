@@ -81,7 +81,7 @@ class FatigueModel:
     ----------
     capacity : fatigue-related capacity C_F, s (Eq. 12, see :func:`fatigue_capacity`).
     recovery_rate : recovery rate R (paper: 0.1 or 0.5), >= 0, dimensionless like A.
-    threshold : activation threshold A_th in [0, 1] (default :data:`DEFAULT_THRESHOLD`).
+    activation_threshold : activation threshold A_th in [0, 1] (default :data:`DEFAULT_THRESHOLD`).
 
     Attributes
     ----------
@@ -91,27 +91,27 @@ class FatigueModel:
 
     capacity: float
     recovery_rate: float = 0.1
-    threshold: float = DEFAULT_THRESHOLD
+    activation_threshold: float = DEFAULT_THRESHOLD
     state: object = field(default=0.0, repr=False)
 
     def __post_init__(self):
         self.capacity = as_positive_float(self.capacity, "capacity")
         self.recovery_rate = as_positive_float(self.recovery_rate, "recovery_rate", allow_zero=True)
-        self.threshold = as_unit_interval(self.threshold, "threshold")
+        self.activation_threshold = as_unit_interval(self.activation_threshold, "activation_threshold")
         self.reset(self.state)
 
     @classmethod
-    def from_endurance(cls, t_end_s, recovery_rate=0.1, threshold=DEFAULT_THRESHOLD, g_ref=0.3):
+    def from_endurance(cls, t_end_s, recovery_rate=0.1, activation_threshold=DEFAULT_THRESHOLD, g_ref=0.3):
         """Model with ``C_F`` from an endurance time (Eq. 12).
 
         Parameters
         ----------
         t_end_s : endurance time at ``g_ref`` MVC, s.
         recovery_rate : R (paper: 0.1 or 0.5).
-        threshold : A_th in [0, 1].
+        activation_threshold : A_th in [0, 1].
         g_ref : reference effort, fraction of MVC (paper: 0.3).
         """
-        return cls(fatigue_capacity(t_end_s, g_ref), recovery_rate, threshold)
+        return cls(fatigue_capacity(t_end_s, g_ref), recovery_rate, activation_threshold)
 
     def reset(self, v0=0.0) -> None:
         """Set the streaming state to ``v0`` (a value or one per channel, in [0, 1])."""
@@ -134,7 +134,7 @@ class FatigueModel:
         return self._factors(_activation_array(activation), 1.0 / rate_hz)
 
     def _factors(self, activation, dt: float):
-        fatiguing = activation >= self.threshold
+        fatiguing = activation >= self.activation_threshold
         rate = np.where(fatiguing, activation, self.recovery_rate)
         return np.exp(-rate * (dt / self.capacity)), fatiguing
 
@@ -164,7 +164,7 @@ class FatigueModel:
             # Scalar fast path (about 1 us; the 200 Hz loop calls this often), same checks.
             if not 0.0 <= activation <= 1.0:
                 raise ValueError(f"activation must lie in [0, 1] (Eq. 11 clips it), got {activation!r}")
-            if activation >= self.threshold:
+            if activation >= self.activation_threshold:
                 v = 1.0 - (1.0 - v) * math.exp(-activation * dt / self.capacity)
             else:
                 v = v * math.exp(-self.recovery_rate * dt / self.capacity)
@@ -186,7 +186,7 @@ class FatigueModel:
                 raise ValueError("activation must lie in [0, 1] (Eq. 11 clips it) and be finite")
             vs = [float(v)] * len(al) if np.ndim(v) == 0 else v.tolist()
             k = dt / self.capacity
-            th, rk = self.threshold, math.exp(-self.recovery_rate * k)
+            th, rk = self.activation_threshold, math.exp(-self.recovery_rate * k)
             out = [1.0 - (1.0 - vi) * math.exp(-ai * k) if ai >= th else vi * rk for ai, vi in zip(al, vs)]
             self.state = np.array(out)
             return np.array(out)
@@ -199,7 +199,7 @@ class FatigueModel:
             a = _activation_array(activation)
         if a.ndim == 0 and np.ndim(v) == 0:
             return self._step(float(a), dt)
-        fatiguing = a >= self.threshold
+        fatiguing = a >= self.activation_threshold
         factor = np.exp(np.where(fatiguing, a, self.recovery_rate) * (-dt / self.capacity))
         v = np.where(fatiguing, 1.0 - (1.0 - v) * factor, v * factor)
         self.state = v
@@ -222,7 +222,7 @@ class FatigueModel:
         """:meth:`update_chunk` for one channel with a float state, on an activation already known
         to be a (samples,) float array in [0, 1] sampled every ``dt`` s (the EMG chain's per-block
         path: its rate is fixed and its activation is clipped).  The same numbers, step for step."""
-        fatiguing = a >= self.threshold
+        fatiguing = a >= self.activation_threshold
         factor = np.exp(-np.where(fatiguing, a, self.recovery_rate) * (dt / self.capacity))
         v = self.state
         out = []
