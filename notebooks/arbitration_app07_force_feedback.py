@@ -72,13 +72,13 @@ c = result.control
 fig, (ax, ax2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, gridspec_kw={"height_ratios": [1.4, 1]})
 ax.set_facecolor("0.12")
 ax.axhline(result.config.desired_force_n, color="red", lw=1.5, label="desired force (50 N)")
-ax.plot(c["t"], c["measured_force"], color="gold", lw=1.0, label="collaborative measured force")
+ax.plot(c["t_s"], c["measured_force_N"], color="gold", lw=1.0, label="collaborative measured force")
 ax.set_ylabel("force (N)")
 ax.set_ylim(0, 90)
 ax.legend(loc="upper right")
 ax.set_title("force feedback shown to the person")
-ax2.plot(c["t"], c["human_force"], color="tab:blue", lw=1, label="person's push")
-ax2.plot(c["t"], c["robot_force"], color="tab:orange", lw=1.2, label="robot force (calculated)")
+ax2.plot(c["t_s"], c["human_force_N"], color="tab:blue", lw=1, label="person's push")
+ax2.plot(c["t_s"], c["robot_force_N"], color="tab:orange", lw=1.2, label="robot force (calculated)")
 ax2.set_ylabel("force (N)")
 ax2.set_xlabel("time (s)")
 ax2.legend(loc="upper right", ncol=2)
@@ -90,4 +90,4 @@ save_figure(fig, "arbitration_app07_force_feedback", control_frame(result)[colum
 # Tracking of the displayed force in the steady states of the FSM (RMS error against 50 N):
 
 # %%
-steady_states(result)[["start", "end", "level", "combined_mean", "combined_rms_error"]]
+steady_states(result)[["start_s", "end_s", "level", "combined_mean_N", "combined_rms_error_N"]]

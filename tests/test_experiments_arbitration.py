@@ -37,16 +37,16 @@ def _result(name="multi_metric", seconds=240.0, poses=None, pushes=True):
     a = np.clip(t / seconds, 0, 0.9)
     control = pd.DataFrame(
         {
-            "t": t,
+            "t_s": t,
             "pose": pose,
             "a": a,
             "level": 0.9,
             "m": 0.5,
             "f": np.linspace(0, 1, n),
-            "desired_force": 50.0,
-            "robot_force": 50.0 * a,
-            "measured_force": 50.0 * a + 0.1,
-            "human_force": 50.0 * (1 - a) if pushes else 0.0,
+            "desired_force_N": 50.0,
+            "robot_force_N": 50.0 * a,
+            "measured_force_N": 50.0 * a + 0.1,
+            "human_force_N": 50.0 * (1 - a) if pushes else 0.0,
             "activation_true": 0.1,
         }
     )
@@ -127,7 +127,7 @@ def test_force_panel_shows_both_forces_above_the_legend():
     assert calc.get_linestyle() == "--"
     fig.canvas.draw()
     legend_bottom = ax.transData.inverted().transform(ax.get_legend().get_window_extent().p0)[1]
-    assert legend_bottom > r.control["measured_force"].max()
+    assert legend_bottom > r.control["measured_force_N"].max()
     plt.close(fig)
 
 

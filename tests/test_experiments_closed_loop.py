@@ -43,14 +43,14 @@ def test_one_steady_state_per_arbitration_level(level_run):
     ss = steady_states(level_run, settle_s=1.5, min_duration_s=1.0)
     assert sorted(ss["level"].round(2).unique()) == sorted(LEVEL_METRICS)
     for _, row in ss.iterrows():
-        assert row["combined_rms_error"] <= 5.0, row.to_dict()
-        assert abs(row["combined_mean"] - 50.0) <= 2.0, row.to_dict()
-        assert row["robot_force"] == pytest.approx(50.0 * row["level"], rel=0.05)
-        assert row["robot_measured"] == pytest.approx(row["robot_force"], rel=0.05), row.to_dict()
+        assert row["combined_rms_error_N"] <= 5.0, row.to_dict()
+        assert abs(row["combined_mean_N"] - 50.0) <= 2.0, row.to_dict()
+        assert row["robot_force_N"] == pytest.approx(50.0 * row["level"], rel=0.05)
+        assert row["robot_measured_N"] == pytest.approx(row["robot_force_N"], rel=0.05), row.to_dict()
     # the person takes the rest of the task force
     c = level_run.control
     for level, seg in c[np.isclose(c["a"], c["level"]) & (c["level"] > 0)].groupby("level"):
-        assert seg["human_force"].tail(200).mean() == pytest.approx(50.0 * (1 - level), abs=2.5)
+        assert seg["human_force_N"].tail(200).mean() == pytest.approx(50.0 * (1 - level), abs=2.5)
 
 
 def test_emg_chain_is_the_library_chain(level_run):
@@ -63,8 +63,10 @@ def test_emg_chain_is_the_library_chain(level_run):
     done = e
     assert not e.isna().any().any()
     ref = human.synthesize_emg(np.ones(len(e) + 50), cfg.emg_hz, cfg.muscle, mvc=1.0, seed=r.seeds["emg"]).emg
-    np.testing.assert_allclose(done["emg"], cfg.mvc * done["activation_true"] * ref[: len(done)], rtol=1e-12)
-    env = np.clip(linear_envelope(done["emg"].to_numpy(), cfg.emg_hz) / cfg.mvc, 0, 1)
+    np.testing.assert_allclose(
+        done["emg_mV"], cfg.mvc * done["activation_true"] * ref[: len(done)], rtol=1e-12
+    )
+    env = np.clip(linear_envelope(done["emg_mV"].to_numpy(), cfg.emg_hz) / cfg.mvc, 0, 1)
     np.testing.assert_allclose(done["activation"], env, atol=1e-9)
     model = FatigueModel.from_endurance(cfg.t_end_s, cfg.recovery_rate, cfg.activation_threshold)
     np.testing.assert_allclose(
@@ -81,8 +83,8 @@ def test_runs_are_deterministic_from_the_seed():
     pd.testing.assert_frame_equal(a.control, b.control)
     pd.testing.assert_frame_equal(a.emg, b.emg)
     pd.testing.assert_frame_equal(a.frames, b.frames)
-    assert not np.allclose(a.emg["emg"].dropna(), c.emg["emg"].dropna())
-    assert not a.control["human_force"].equals(c.control["human_force"])
+    assert not np.allclose(a.emg["emg_mV"].dropna(), c.emg["emg_mV"].dropna())
+    assert not a.control["human_force_N"].equals(c.control["human_force_N"])
 
 
 def test_person_reacts_after_the_delay_and_closes_the_gap():
@@ -167,16 +169,16 @@ def _fake_result(f, level, a=None, m=None):
     n = len(f)
     control = pd.DataFrame(
         {
-            "t": np.arange(n) / 200.0,
+            "t_s": np.arange(n) / 200.0,
             "pose": "D_HMP",
             "a": level if a is None else a,
             "level": level,
             "m": np.full(n, np.nan) if m is None else m,
             "f": f,
-            "desired_force": 50.0,
-            "robot_force": 50.0 * np.asarray(level),
-            "measured_force": 50.0,
-            "human_force": 50.0 * (1 - np.asarray(level)),
+            "desired_force_N": 50.0,
+            "robot_force_N": 50.0 * np.asarray(level),
+            "measured_force_N": 50.0,
+            "human_force_N": 50.0 * (1 - np.asarray(level)),
             "activation_true": 0.1,
         }
     )
@@ -202,7 +204,7 @@ def test_fatigue_episodes_and_claims_detect_hysteresis():
     ep = fatigue_episodes(_fake_result(f, held))
     assert len(ep) == 2
     assert ep["peak_f"].iloc[0] == pytest.approx(0.8)
-    assert ep["held_max"].iloc[0] and np.isnan(ep["recovered_at"].iloc[1])
+    assert ep["held_max"].iloc[0] and np.isnan(ep["recovered_at_s"].iloc[1])
     broken = held.copy()
     broken[700:750] = 0.6  # the FSM leaves 0.9 before f < 0.3: no hysteresis
     ep2 = fatigue_episodes(_fake_result(f, broken))
@@ -265,24 +267,24 @@ def test_control_recorder_names_every_column():
         )
     df = rec.frame(np.array(["HMP"] * 3, dtype=object))
     assert len(rec) == 3
-    assert list(df.columns[:5]) == ["t", "pose", "a", "level", "state"]
-    assert list(df.columns[-7:]) == [f"tau_{j}" for j in range(1, 8)]
+    assert list(df.columns[:5]) == ["t_s", "pose", "a", "level", "state"]
+    assert list(df.columns[-7:]) == [f"tau_{j}_Nm" for j in range(1, 8)]
     for k, name in enumerate(ControlSample._fields):
         np.testing.assert_array_equal(df[name], [k, 100 + k, 200 + k])
-    np.testing.assert_array_equal(df["tau_7"], [6.0, 7.0, 8.0])
+    np.testing.assert_array_equal(df["tau_7_Nm"], [6.0, 7.0, 8.0])
 
 
 def test_run_columns_and_timing_parts():
     r = run_experiment("multi_metric", seed=0, duration_s=0.5)
     assert list(r.control.columns) == [
-        "t", "pose", "a", "level", "state", "m", "f", "desired_force", "robot_force",
-        "robot_force_nominal", "measured_force", "human_force", "activation_true", "tcp_z",
-        *[f"tau_{j}" for j in range(1, 8)],
+        "t_s", "pose", "a", "level", "state", "m", "f", "desired_force_N", "robot_force_N",
+        "robot_force_nominal_N", "measured_force_N", "human_force_N", "activation_true", "tcp_z_m",
+        *[f"tau_{j}_Nm" for j in range(1, 8)],
     ]  # fmt: skip
     parts = {"precompute", "physics", "control", "person", "arbitration", "emg_chain", "logging", "total"}
     assert set(r.timing) == parts
     assert sum(r.timing[k] for k in parts - {"total"}) <= r.timing["total"] * 1.01
-    np.testing.assert_allclose(r.control["robot_force_nominal"], 50.0 * r.control["a"], rtol=1e-12)
+    np.testing.assert_allclose(r.control["robot_force_nominal_N"], 50.0 * r.control["a"], rtol=1e-12)
 
 
 _KERNEL_RUN = """

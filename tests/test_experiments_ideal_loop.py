@@ -31,7 +31,7 @@ def test_same_fsm_path_as_the_physics_loop(both):
 def test_same_rest_into_the_high_pose(both):
     rests = [
         _rest_into_next_pose(
-            _targets(r), r.control["level"].to_numpy(), r.control["t"].to_numpy(), "D_MMP_SIDEWAYS", "D_HMP"
+            _targets(r), r.control["level"].to_numpy(), r.control["t_s"].to_numpy(), "D_MMP_SIDEWAYS", "D_HMP"
         )
         for r in both
     ]
@@ -48,7 +48,7 @@ def test_fatigue_follows_the_full_loop(both):
 def test_robot_share_is_exact_and_deterministic(both):
     ideal, _ = both
     c = ideal.control
-    assert np.allclose(c["robot_force"], c["a"] * 50.0)
+    assert np.allclose(c["robot_force_N"], c["a"] * 50.0)
     again = run_ideal_loop(figure_config("multi_metric", duration_s=90.0), seed=0)
     assert again.control["f"].equals(c["f"])
 

@@ -42,16 +42,16 @@ def _result(level, rate_hz=200.0, name="high_manipulability", **fields):
     n = len(level)
     control = pd.DataFrame(
         {
-            "t": np.arange(n) / rate_hz,
+            "t_s": np.arange(n) / rate_hz,
             "pose": "D_HMP",
             "a": level,
             "level": level,
             "m": np.full(n, np.nan),
             "f": np.full(n, np.nan),
-            "desired_force": 50.0,
-            "robot_force": 50.0 * level,
-            "measured_force": 50.0,
-            "human_force": 50.0 * (1 - level),
+            "desired_force_N": 50.0,
+            "robot_force_N": 50.0 * level,
+            "measured_force_N": 50.0,
+            "human_force_N": 50.0 * (1 - level),
             "activation_true": 0.1,
         }
     )
@@ -106,12 +106,12 @@ def test_adaptation_lowers_the_activation_after_a_rest_in_closed_loop():
     r = run_experiment(config, duration_s=18.0, metrics=lambda t: (1.0, 0.8 if t < 1.0 else 0.0))
     c = r.control
     rest = config.person.rest_activation
-    per_newton = (c["activation_true"] - rest) / c["human_force"]
+    per_newton = (c["activation_true"] - rest) / c["human_force_N"]
     left = np.flatnonzero((c["level"].shift() == 0.9) & (c["level"] < 0.9))
     assert left.size == 1
     i = int(left[0])
-    before = per_newton.iloc[:i][c["human_force"].iloc[:i] > 1.0]
-    after = per_newton.iloc[i + 1 :][c["human_force"].iloc[i + 1 :] > 1.0]
+    before = per_newton.iloc[:i][c["human_force_N"].iloc[:i] > 1.0]
+    after = per_newton.iloc[i + 1 :][c["human_force_N"].iloc[i + 1 :] > 1.0]
     assert np.allclose(after / before.mean(), 0.5, rtol=1e-6)
 
 

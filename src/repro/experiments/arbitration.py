@@ -61,22 +61,22 @@ FIGURES = {
 #: The FSM's minimum-assistance level (m high, f low): a fatigue loop starts when a leaves it.
 MIN_ASSISTANCE = 0.1
 
-#: Sidecar column names (with units) of the control log's columns.
-CONTROL_SIDECAR = {
-    "t": "t_s",
-    "pose": "pose",
-    "a": "a",
-    "level": "level",
-    "m": "m",
-    "f": "f",
-    "desired_force": "desired_force_N",
-    "robot_force": "robot_force_N",
-    "measured_force": "measured_force_N",
-    "human_force": "human_force_N",
-    "activation_true": "activation_true",
-}
-#: Sidecar column names (with units) of the EMG log's columns.
-EMG_SIDECAR = {"t": "t_s", "emg": "emg_mV", "activation": "activation", "fatigue": "fatigue"}
+#: The control log's columns in the figures' sidecars (:func:`control_frame`), in order.
+CONTROL_COLUMNS = (
+    "t_s",
+    "pose",
+    "a",
+    "level",
+    "m",
+    "f",
+    "desired_force_N",
+    "robot_force_N",
+    "measured_force_N",
+    "human_force_N",
+    "activation_true",
+)
+#: The EMG log's columns in the figures' sidecars (:func:`emg_frame`), in order.
+EMG_COLUMNS = ("t_s", "emg_mV", "activation", "fatigue")
 
 
 def _check(result) -> ClosedLoopResult:
@@ -257,7 +257,7 @@ def control_frame(result: ClosedLoopResult, every_s: float = 0.05) -> pd.DataFra
     r = _check(result)
     step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.control_hz)))
     c = r.control.iloc[::step]
-    return c[list(CONTROL_SIDECAR)].rename(columns=CONTROL_SIDECAR).reset_index(drop=True)
+    return c[list(CONTROL_COLUMNS)].reset_index(drop=True)
 
 
 def emg_frame(result: ClosedLoopResult, every_s: float = 0.01) -> pd.DataFrame:
@@ -266,7 +266,7 @@ def emg_frame(result: ClosedLoopResult, every_s: float = 0.01) -> pd.DataFrame:
     if r.emg.empty:
         raise ValueError("this run has no EMG (no muscle configured)")
     step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.emg_hz)))
-    return r.emg.iloc[::step][list(EMG_SIDECAR)].rename(columns=EMG_SIDECAR).reset_index(drop=True)
+    return r.emg.iloc[::step][list(EMG_COLUMNS)].reset_index(drop=True)
 
 
 def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0.3) -> pd.DataFrame:
@@ -277,7 +277,7 @@ def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0
     """
     c = _check(result).control
     f = c["f"].to_numpy()
-    t = c["t"].to_numpy()
+    t = c["t_s"].to_numpy()
     level = c["level"].to_numpy()
     rows = []
     i, n = 0, len(f)
@@ -291,15 +291,15 @@ def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0
             held = bool(first.size) and bool(np.all(seg[first[0] :] == 0.9))
             rows.append(
                 {
-                    "start": float(t[i]),
+                    "start_s": float(t[i]),
                     "peak_f": float(np.nanmax(f[i:j])) if j > i else float(f[i]),
-                    "recovered_at": float(t[j]) if j < n else np.nan,
+                    "recovered_at_s": float(t[j]) if j < n else np.nan,
                     "held_max": held,
                 }
             )
             i = j
         i += 1
-    return pd.DataFrame(rows, columns=["start", "peak_f", "recovered_at", "held_max"])
+    return pd.DataFrame(rows, columns=["start_s", "peak_f", "recovered_at_s", "held_max"])
 
 
 def high_state_entries(
@@ -317,7 +317,7 @@ def high_state_entries(
     """
     c = _check(result).control
     return loops_from_levels(
-        c["t"].to_numpy(dtype=float), c["level"].to_numpy(dtype=float), base=base, high=high
+        c["t_s"].to_numpy(dtype=float), c["level"].to_numpy(dtype=float), base=base, high=high
     )
 
 
@@ -448,7 +448,7 @@ def _common_claims(r: ClosedLoopResult, fig: str) -> list:
     label = run_label(r)
     ss = steady_states(r)
     if r.config.human_pushes and not ss.empty:
-        worst = float(ss["combined_rms_error"].max())
+        worst = float(ss["combined_rms_error_N"].max())
         out.append(
             _claim(
                 fig,
@@ -554,7 +554,7 @@ def _lift_claims(r: ClosedLoopResult, fig: str) -> list:
     from repro.experiments.closed_loop import lift_schedule  # noqa: PLC0415
 
     c = r.control
-    t, f = c["t"].to_numpy(), c["f"].to_numpy()
+    t, f = c["t_s"].to_numpy(), c["f"].to_numpy()
     peaks: dict = {}
     for i, j in _stretches(lift_schedule(r.config, t)):
         seconds = round((j - i) / r.config.control_hz, 1)
@@ -643,7 +643,7 @@ def _posture_claims(r: ClosedLoopResult, fig: str) -> list:
 
 def _sideways_claims(r: ClosedLoopResult, fig: str, label: str) -> list:
     targets, c = _targets(r), r.control
-    f, level, t = c["f"].to_numpy(), c["level"].to_numpy(), c["t"].to_numpy()
+    f, level, t = c["f"].to_numpy(), c["level"].to_numpy(), c["t_s"].to_numpy()
     sideways = targets == "D_MMP_SIDEWAYS"
     if not sideways.any():
         return []

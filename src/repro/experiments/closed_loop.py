@@ -447,15 +447,16 @@ class ClosedLoopResult:
     Attributes
     ----------
     config : the :class:`ExperimentConfig` that ran; ``seed`` its seed.
-    control : one row per control period (200 Hz): ``t`` (s), ``pose``, ``a``, ``level``,
-        ``state``, ``m``, ``f`` (NaN where not measured), ``desired_force``, ``robot_force``
-        (calculated: the z force of the impedance law, N), ``robot_force_nominal`` (50 a),
-        ``measured_force`` (load cell: contact normal forces, N), ``human_force`` (N),
-        ``activation_true``, ``tcp_z`` (m), ``tau_1`` .. ``tau_7`` (commanded torques, N m).
-    frames : one row per skeleton frame (30 Hz): ``t``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
+    control : one row per control period (200 Hz), each column named with its unit: ``t_s``,
+        ``pose``, ``a``, ``level``, ``state``, ``m``, ``f`` (NaN where not measured),
+        ``desired_force_N``, ``robot_force_N`` (calculated: the z force of the impedance law),
+        ``robot_force_nominal_N`` (50 a), ``measured_force_N`` (load cell: contact normal
+        forces), ``human_force_N``, ``activation_true``, ``tcp_z_m``, ``tau_1_Nm`` ..
+        ``tau_7_Nm`` (commanded torques).
+    frames : one row per skeleton frame (30 Hz): ``t_s``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
         ``m_norm`` (sigmoid), ``m`` (300-frame moving average, what the FSM reads), ``m_true``
         (normalised m of the noise-free arm, used by the person's activation model), ``f``.
-    emg : one row per EMG sample (1500 Hz): ``t``, ``emg`` (mV), ``activation`` (normalised
+    emg : one row per EMG sample (1500 Hz): ``t_s``, ``emg_mV``, ``activation`` (normalised
         envelope, Eq. 11), ``fatigue`` (V of Eq. 10), ``activation_true``; empty without a muscle.
     seeds : the integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
     timing : wall-clock seconds per part (``precompute``: skeleton stream, its manipulability
@@ -510,18 +511,18 @@ class ClosedLoopResult:
 class ControlSample(NamedTuple):
     """One control period's numbers (SI units; m and f NaN when not measured)."""
 
-    t: float
+    t_s: float
     a: float
     level: float
     m: float
     f: float
-    desired_force: float
-    robot_force: float
-    robot_force_nominal: float
-    measured_force: float
-    human_force: float
+    desired_force_N: float
+    robot_force_N: float
+    robot_force_nominal_N: float
+    measured_force_N: float
+    human_force_N: float
     activation_true: float
-    tcp_z: float
+    tcp_z_m: float
 
 
 class ControlRecorder:
@@ -548,11 +549,12 @@ class ControlRecorder:
         values = np.array(self._samples, dtype=float).reshape(n, len(ControlSample._fields))
         taus = np.array(self._taus, dtype=float).reshape(n, 7)
         col = {name: values[:, i] for i, name in enumerate(ControlSample._fields)}
-        head = {"t": col.pop("t"), "pose": pose, "a": col.pop("a"), "level": col.pop("level")}
+        head = {"t_s": col.pop("t_s"), "pose": pose, "a": col.pop("a"), "level": col.pop("level")}
         head["state"] = np.array(self._states, dtype=object)
-        order = ("m", "f", "desired_force", "robot_force", "robot_force_nominal", "measured_force")
+        order = ("m", "f", "desired_force_N", "robot_force_N", "robot_force_nominal_N", "measured_force_N")
         body = {name: col.pop(name) for name in order}
-        return pd.DataFrame({**head, **body, **col, **{f"tau_{j + 1}": taus[:, j] for j in range(7)}})
+        taus = {f"tau_{j + 1}_Nm": taus[:, j] for j in range(7)}
+        return pd.DataFrame({**head, **body, **col, **taus})
 
 
 @dataclass
@@ -656,7 +658,7 @@ def _skeleton_frames(c: ExperimentConfig, n_frames: int, seed: int) -> pd.DataFr
     )[:n_frames]
     return pd.DataFrame(
         {
-            "t": np.arange(n_frames) / c.skeleton_hz,
+            "t_s": np.arange(n_frames) / c.skeleton_hz,
             "pose": np.asarray(sk.pose, dtype=object)[:n_frames],
             "m_raw": chain["m_raw"].to_numpy()[:n_frames],
             "m_norm": chain["m_norm"].to_numpy()[:n_frames],
@@ -808,8 +810,8 @@ class _ClosedLoop:
         e = self.emg_log
         emg = pd.DataFrame(
             {
-                "t": np.arange(len(e)) / c.emg_hz,
-                "emg": e[:, 0],
+                "t_s": np.arange(len(e)) / c.emg_hz,
+                "emg_mV": e[:, 0],
                 "activation": e[:, 1],
                 "fatigue": e[:, 2],
                 "activation_true": e[:, 3],
@@ -875,10 +877,10 @@ def steady_states(
 ) -> pd.DataFrame:
     """Steady states of a run: stretches where a(t) sits on its FSM level, after ``settle_s``.
 
-    One row per stretch: ``start``, ``end`` (s), ``level``, ``n`` (control periods), the combined
-    force's mean and RMS error against the desired force (``combined_mean``, ``combined_rms_error``,
-    N), the calculated robot force's mean (``robot_force``), the measured robot share (load cell
-    minus the person's push, ``robot_measured``) and its relative error against the calculated
+    One row per stretch: ``start_s``, ``end_s``, ``level``, ``n`` (control periods), the combined
+    force's mean and RMS error against the desired force (``combined_mean_N``,
+    ``combined_rms_error_N``), the calculated robot force's mean (``robot_force_N``), the measured
+    robot share (load cell minus the person's push, ``robot_measured_N``) and its relative error against the calculated
     force (``robot_rel_error``, NaN where the robot force is ~0).
     """
     df = result.control
@@ -895,19 +897,19 @@ def steady_states(
             first = start + int(round(settle_s / dt))
             if i - first >= int(round(min_duration_s / dt)):
                 seg = df.iloc[first:i]
-                err = seg["measured_force"] - seg["desired_force"]
-                robot_meas = seg["measured_force"] - seg["human_force"]
-                rf = float(seg["robot_force"].mean())
+                err = seg["measured_force_N"] - seg["desired_force_N"]
+                robot_meas = seg["measured_force_N"] - seg["human_force_N"]
+                rf = float(seg["robot_force_N"].mean())
                 rows.append(
                     {
-                        "start": float(seg["t"].iloc[0]),
-                        "end": float(seg["t"].iloc[-1]),
+                        "start_s": float(seg["t_s"].iloc[0]),
+                        "end_s": float(seg["t_s"].iloc[-1]),
                         "level": float(level[start]),
                         "n": int(len(seg)),
-                        "combined_mean": float(seg["measured_force"].mean()),
-                        "combined_rms_error": float(np.sqrt(np.mean(err**2))),
-                        "robot_force": rf,
-                        "robot_measured": float(robot_meas.mean()),
+                        "combined_mean_N": float(seg["measured_force_N"].mean()),
+                        "combined_rms_error_N": float(np.sqrt(np.mean(err**2))),
+                        "robot_force_N": rf,
+                        "robot_measured_N": float(robot_meas.mean()),
                         "robot_rel_error": (float(abs(robot_meas.mean() - rf) / rf) if rf > 0.5 else np.nan),
                     }
                 )
@@ -915,14 +917,14 @@ def steady_states(
     return pd.DataFrame(
         rows,
         columns=[
-            "start",
-            "end",
+            "start_s",
+            "end_s",
             "level",
             "n",
-            "combined_mean",
-            "combined_rms_error",
-            "robot_force",
-            "robot_measured",
+            "combined_mean_N",
+            "combined_rms_error_N",
+            "robot_force_N",
+            "robot_measured_N",
             "robot_rel_error",
         ],
     )

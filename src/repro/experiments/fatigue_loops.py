@@ -194,7 +194,7 @@ def rest_point(seed: int, recovery_rate: float) -> dict:
     r = run_ideal_loop(c, as_int(seed, "seed", minimum=0))
     ctrl = r.control
     targets = _targets(r)
-    level, t, f = ctrl["level"].to_numpy(), ctrl["t"].to_numpy(), ctrl["f"].to_numpy()
+    level, t, f = ctrl["level"].to_numpy(), ctrl["t_s"].to_numpy(), ctrl["f"].to_numpy()
     held = _rest_into_next_pose(targets, level, t, "D_MMP_SIDEWAYS", "D_HMP")
     change = np.flatnonzero((targets[1:] == "D_HMP") & (targets[:-1] == "D_MMP_SIDEWAYS")) + 1
     f_change = float(f[change[0]]) if change.size else np.nan

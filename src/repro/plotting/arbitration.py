@@ -82,10 +82,10 @@ def plot_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> No
     if thresholds:
         ax.axhspan(0.3, 0.7, color="0.93", lw=0)
     if c["m"].notna().any():
-        ax.plot(c["t"], c["m"], color=COLOURS["m"], lw=1, label="m")
+        ax.plot(c["t_s"], c["m"], color=COLOURS["m"], lw=1, label="m")
     if c["f"].notna().any():
-        ax.plot(c["t"], c["f"], color=COLOURS["f"], lw=1, label="f")
-    ax.plot(c["t"], c["a"], color=COLOURS["a"], lw=1.5, label="a")
+        ax.plot(c["t_s"], c["f"], color=COLOURS["f"], lw=1, label="f")
+    ax.plot(c["t_s"], c["a"], color=COLOURS["a"], lw=1.5, label="a")
     ax.set_ylim(-0.05, 1.05)
     ax.set_ylabel("value")
     ax.legend(loc="upper right", ncol=3)
@@ -108,20 +108,20 @@ def plot_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bo
     if desired:
         ax.axhline(r.config.desired_force_n, color=COLOURS["desired"], lw=1.2, label="desired")
     ax.plot(
-        c["t"],
-        c["measured_force"],
+        c["t_s"],
+        c["measured_force_N"],
         color=COLOURS["measured"],
         lw=2.2,
         alpha=0.45,
         label="measured (load cell)",
     )
-    ax.plot(c["t"], c["robot_force"], color=COLOURS["robot"], lw=1.1, ls="--", label="robot (calculated)")
-    shown = [c["measured_force"].max(), c["robot_force"].max()]
+    ax.plot(c["t_s"], c["robot_force_N"], color=COLOURS["robot"], lw=1.1, ls="--", label="robot (calculated)")
+    shown = [c["measured_force_N"].max(), c["robot_force_N"].max()]
     if desired:
         shown.append(r.config.desired_force_n)
     if human and r.config.human_pushes:
-        ax.plot(c["t"], c["human_force"], color=COLOURS["human"], lw=0.8, alpha=0.8, label="person")
-        shown.append(c["human_force"].max())
+        ax.plot(c["t_s"], c["human_force_N"], color=COLOURS["human"], lw=0.8, alpha=0.8, label="person")
+        shown.append(c["human_force_N"].max())
     ax.set_ylabel("force (N)")
     _headroom(ax, float(np.nanmax(shown)))
     ax.legend(loc="upper left", ncol=4)
@@ -139,11 +139,16 @@ def plot_forces_compare(ax, results: dict, *, desired: float | None = None) -> N
         top = float(desired)
     for label, res in results.items():
         c = _check(res).control
-        (line,) = ax.plot(c["t"], c["robot_force"], lw=1.2, label=f"robot (calculated), {label}")
+        (line,) = ax.plot(c["t_s"], c["robot_force_N"], lw=1.2, label=f"robot (calculated), {label}")
         ax.plot(
-            c["t"], c["measured_force"], lw=0.8, ls="--", color=line.get_color(), label=f"measured, {label}"
+            c["t_s"],
+            c["measured_force_N"],
+            lw=0.8,
+            ls="--",
+            color=line.get_color(),
+            label=f"measured, {label}",
         )
-        top = max(top, float(c["robot_force"].max()), float(c["measured_force"].max()))
+        top = max(top, float(c["robot_force_N"].max()), float(c["measured_force_N"].max()))
     ax.set_ylabel("force (N)")
     _headroom(ax, top)
     ax.legend(loc="upper left", ncol=3)
@@ -169,7 +174,7 @@ def plot_poses(ax, result: ClosedLoopResult) -> None:
     labelled with :data:`POSE_LABELS` (the caption line :data:`POSE_CAPTION` spells them out)."""
     c = _check(result).control
     pose = c["pose"].astype(str).to_numpy()
-    t = c["t"].to_numpy()
+    t = c["t_s"].to_numpy()
     starts = np.flatnonzero(np.r_[True, pose[1:] != pose[:-1]])
     ends = np.r_[starts[1:], len(pose)]
     names = sorted({p for p in pose if "->" not in p})
