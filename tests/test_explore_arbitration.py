@@ -4,14 +4,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from repro.arbitration import simulate
+from repro.arbitration import HIGH_ASSISTANCE, simulate
 from repro.emg import activation, linear_envelope
 from repro.explore import explorer
 from repro.explore.arbitration import (
     ARM_KNOBS,
     FATIGUE_KNOBS,
     FSM_KNOBS,
-    HIGH_ASSISTANCE,
     explore_arm,
     explore_fatigue,
     explore_fsm,

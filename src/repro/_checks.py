@@ -228,6 +228,8 @@ def signal_and_rate(x, fs, name: str = "x"):
 
 def as_finite_float(value, name: str) -> float:
     """Return ``value`` as a finite float (any sign)."""
+    if type(value) is float and value - value == 0.0:  # a finite float (the closed loop's per-period path)
+        return value
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
     v = float(value)

@@ -27,13 +27,18 @@ are logged by the caller (PyBullet reports zero applied torque under torque cont
 from __future__ import annotations
 
 import math
-import numbers
 import operator
 from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import as_float_array, as_positive_float, as_unit_interval, check_nonnegative_fields
+from repro._checks import (
+    as_finite_float,
+    as_float_array,
+    as_positive_float,
+    as_unit_interval,
+    check_nonnegative_fields,
+)
 
 __all__ = [
     "ImpedanceGains",
@@ -70,7 +75,7 @@ def reference_pose(
     height : reference height at a = 0, m; ``depth`` how far it sinks at a = 1, m (Eq. 4).
     """
     a = as_unit_interval(a, "a")
-    height = _finite(height, "height")
+    height = as_finite_float(height, "height")
     depth = as_positive_float(depth, "depth")
     return np.array([REFERENCE_XY[0], REFERENCE_XY[1], height - depth * a])
 
@@ -228,7 +233,7 @@ class CartesianImpedanceController:
             raise TypeError(f"gains must be an ImpedanceGains, got {type(gains).__name__}")
         self.scene = scene
         self.gains = gains
-        self.height = _finite(scene.surface_height if height is None else height, "height")
+        self.height = as_finite_float(scene.surface_height if height is None else height, "height")
         self.depth = as_positive_float(depth, "depth")
         self.q_ref = _quaternion(scene.tool_down_quaternion, "scene.tool_down_quaternion")
         self.q_null = np.asarray(scene.q_home, dtype=float)
@@ -357,12 +362,3 @@ def _null_vector(rows) -> list | None:
         x[c] = -a[i][free] / a[i][c]
     norm = math.sqrt(sum(v * v for v in x))
     return [v / norm for v in x]
-
-
-def _finite(value, name: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return v

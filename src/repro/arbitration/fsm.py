@@ -62,6 +62,8 @@ __all__ = [
     "transition_table",
     "INTERVALS",
     "STATES",
+    "HIGH_ASSISTANCE",
+    "MIN_ASSISTANCE",
     "pre_experiment",
     "state_conditions",
 ]
@@ -79,6 +81,10 @@ STATES = {
     "human-dominated": 0.3,
     "minimum assistance": 0.1,
 }
+#: The maximum-assistance level (Sec. II-A): the robot takes 90 % of the force.
+HIGH_ASSISTANCE = STATES["maximum assistance"]
+#: The minimum-assistance level (m high, f low): a fatigue loop starts when a leaves it.
+MIN_ASSISTANCE = STATES["minimum assistance"]
 
 
 def _level_table() -> np.ndarray:

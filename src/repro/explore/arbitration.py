@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, as_positive_float, as_unit_interval, check_sampling_rate
-from repro.arbitration import STATES, Arbiter, interval
+from repro.arbitration import HIGH_ASSISTANCE, STATES, Arbiter, interval
 from repro.emg import activation, linear_envelope
 from repro.explore._widgets import Slider, defaults
 from repro.fatigue import FatigueModel
@@ -36,7 +36,6 @@ __all__ = [
     "FSM_KNOBS",
     "FATIGUE_KNOBS",
     "ARM_KNOBS",
-    "HIGH_ASSISTANCE",
     "FsmExploration",
     "explore_fsm",
     "FatigueExploration",
@@ -46,9 +45,6 @@ __all__ = [
     "Overview",
     "explorer_overview",
 ]
-
-#: Level of the high-assistance state ("maximum assistance", a = 0.9).
-HIGH_ASSISTANCE = STATES["maximum assistance"]
 
 #: Knob tables of :func:`repro.explore.explorer`: name -> :class:`~repro.explore.Slider` or a bool
 #: (a checkbox).

@@ -1,0 +1,65 @@
+"""Figure rows and measured claims of paper 2's experiments (Sec. III, Figs. 1, 6, 8-11, App. Figs. 1-3, 7).
+
+Shared by the notebooks, one private module each, re-exported here: the runs (``_runs``: the
+configuration each figure runs, full and quick, and the cached run), the downsampled data sidecars
+with units in their column names (``_sidecars``), episodes and loops of the FSM's level
+(``_loops``) and the claims we measure (``_claims``) on a
+:class:`repro.experiments.closed_loop.ClosedLoopResult`.  The plots themselves are in
+:mod:`repro.plotting.arbitration`.
+"""
+
+from __future__ import annotations
+
+from repro.experiments.arbitration._claims import (
+    claims,
+    loop_claims,
+    loop_verdicts,
+    recovery_transitions_claim,
+    run_label,
+)
+from repro.experiments.arbitration._loops import (
+    fatigue_episodes,
+    high_state_entries,
+    loops_frame,
+    loops_from_levels,
+    transition_count,
+)
+from repro.experiments.arbitration._runs import (
+    FIGURES,
+    adaptation_configs,
+    figure_config,
+    figure_run,
+    run_summary,
+)
+from repro.experiments.arbitration._sidecars import (
+    CONTROL_COLUMNS,
+    EMG_COLUMNS,
+    control_frame,
+    emg_frame,
+    levels_visited,
+    pre_experiment_frame,
+)
+
+__all__ = [
+    "FIGURES",
+    "CONTROL_COLUMNS",
+    "EMG_COLUMNS",
+    "figure_config",
+    "figure_run",
+    "run_summary",
+    "adaptation_configs",
+    "levels_visited",
+    "pre_experiment_frame",
+    "control_frame",
+    "emg_frame",
+    "fatigue_episodes",
+    "high_state_entries",
+    "loops_from_levels",
+    "loops_frame",
+    "transition_count",
+    "claims",
+    "loop_claims",
+    "loop_verdicts",
+    "run_label",
+    "recovery_transitions_claim",
+]

@@ -1,0 +1,150 @@
+"""Episodes and loops of a run's FSM level: the high-fatigue episodes, the fatigue loops and their
+entries into the high state (Fig. 11, App. Fig. 8), the transitions, and the pose each period
+is in.
+
+Part of :mod:`repro.experiments.arbitration` (import from there).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from repro.arbitration import HIGH_ASSISTANCE, MIN_ASSISTANCE
+from repro.experiments.arbitration._sidecars import _check
+from repro.experiments.closed_loop import (
+    ClosedLoopResult,
+)
+
+__all__ = [
+    "fatigue_episodes",
+    "high_state_entries",
+    "loops_from_levels",
+    "loops_frame",
+    "transition_count",
+]
+
+
+def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0.3) -> pd.DataFrame:
+    """Each time f enters the high interval: start, peak f, and when it next falls below ``low``.
+
+    ``held_max`` is True when a stayed at the maximum-assistance level 0.9 from the first 0.9 after
+    the start until f fell below ``low`` (fatigue hysteresis, Discussion D).
+    """
+    c = _check(result).control
+    f = c["f"].to_numpy()
+    t = c["t_s"].to_numpy()
+    level = c["level"].to_numpy()
+    rows = []
+    i, n = 0, len(f)
+    while i < n:
+        if np.isfinite(f[i]) and f[i] >= high:
+            j = i
+            while j < n and not (np.isfinite(f[j]) and f[j] < low):
+                j += 1
+            seg = level[i:j]
+            first = np.flatnonzero(seg == 0.9)
+            held = bool(first.size) and bool(np.all(seg[first[0] :] == 0.9))
+            rows.append(
+                {
+                    "start_s": float(t[i]),
+                    "peak_f": float(np.nanmax(f[i:j])) if j > i else float(f[i]),
+                    "recovered_at_s": float(t[j]) if j < n else np.nan,
+                    "held_max": held,
+                }
+            )
+            i = j
+        i += 1
+    return pd.DataFrame(rows, columns=["start_s", "peak_f", "recovered_at_s", "held_max"])
+
+
+def high_state_entries(
+    result: ClosedLoopResult, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
+) -> pd.DataFrame:
+    """The fatigue loops of a run and how often the FSM entered the high state in each (Fig. 11).
+
+    A loop is a stretch of control periods in which the FSM's level is above the minimum-assistance
+    level ``base`` (0.1: m high and f low): f has left the low interval, the robot assists, and the
+    loop ends when f is low again and the level is back at ``base``.  One row per loop: ``loop``
+    (1, 2, ...), ``start_s``, ``end_s`` (s; NaN when the run ends inside the loop), ``complete``,
+    ``peak_level``, ``high_entries`` (times the level rose to ``high``, 0.9) and ``judged``: the
+    loop is complete or reached the high state (a loop cut short by the end of the run before
+    reaching it says nothing about whether it would have).
+    """
+    c = _check(result).control
+    return loops_from_levels(
+        c["t_s"].to_numpy(dtype=float), c["level"].to_numpy(dtype=float), base=base, high=high
+    )
+
+
+def loops_from_levels(
+    t, level, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
+) -> pd.DataFrame:
+    """:func:`high_state_entries` on a time axis ``t`` (s) and the FSM's ``level`` per period."""
+    base = float(base)
+    high = float(high)
+    if not 0.0 <= base < high <= 1.0:
+        raise ValueError(f"need 0 <= base < high <= 1, got base={base!r}, high={high!r}")
+    t = np.asarray(t, dtype=float)
+    level = np.asarray(level, dtype=float)
+    if t.shape != level.shape or t.ndim != 1:
+        raise ValueError(f"t and level must be 1-D of one length, got shapes {t.shape} and {level.shape}")
+    above = level > base + 1e-9
+    edges = np.diff(np.r_[0, above.astype(np.int8), 0])
+    rows = []
+    for k, (i, j) in enumerate(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)), start=1):
+        seg = level[i:j]
+        at_high = seg >= high - 1e-9
+        entries = int(at_high[0]) + int(np.count_nonzero(at_high[1:] & ~at_high[:-1]))
+        complete = bool(j < len(level))
+        rows.append(
+            {
+                "loop": k,
+                "start_s": float(t[i]),
+                "end_s": float(t[j]) if complete else np.nan,
+                "complete": complete,
+                "peak_level": float(seg.max()),
+                "high_entries": entries,
+                "judged": complete or entries > 0,
+            }
+        )
+    columns = ["loop", "start_s", "end_s", "complete", "peak_level", "high_entries", "judged"]
+    return pd.DataFrame(rows, columns=columns)
+
+
+def loops_frame(results: dict) -> pd.DataFrame:
+    """:func:`high_state_entries` of each run of ``{label: ClosedLoopResult}``, with a ``variant`` column."""
+    if not isinstance(results, dict) or not results:
+        raise TypeError("results must be a non-empty dict label -> ClosedLoopResult")
+    frames = [high_state_entries(r).assign(variant=str(label)) for label, r in results.items()]
+    out = pd.concat(frames, ignore_index=True)
+    return out[["variant", *[c for c in out.columns if c != "variant"]]]
+
+
+def transition_count(result: ClosedLoopResult) -> int:
+    """How many times the FSM's target level changed during a run."""
+    level = _check(result).control["level"].to_numpy(dtype=float)
+    return int(np.count_nonzero(np.diff(level) != 0))
+
+
+def _targets(result: ClosedLoopResult) -> np.ndarray:
+    """The pose each control period is in or moving to (labels ``"A->B"`` count as B)."""
+    return np.array([str(p).split("->")[-1] for p in result.control["pose"]], dtype=object)
+
+
+def _stretches(mask: np.ndarray) -> list:
+    """(start, stop) index pairs of the runs of True in ``mask``."""
+    edges = np.diff(np.r_[0, np.asarray(mask, dtype=np.int8), 0])
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)))
+
+
+def _rest_into_next_pose(targets, level, t, before: str, after: str) -> float | None:
+    """Seconds the level stays at 0.9 after the first change ``before`` -> ``after`` that finds it
+    at 0.9; None when no such change happens."""
+    change = np.flatnonzero((targets[1:] == after) & (targets[:-1] == before)) + 1
+    for i in change:
+        if np.isclose(level[i], HIGH_ASSISTANCE):
+            left = np.flatnonzero(~np.isclose(level[i:], HIGH_ASSISTANCE))
+            if left.size:
+                return float(t[i + left[0]] - t[i])
+    return None

@@ -1,0 +1,93 @@
+"""The figures' data sidecars of paper 2's closed-loop runs: the control and EMG logs sampled
+for the figures (columns named with their units, as the library's logs are) and Fig. 6's rows.
+
+Part of :mod:`repro.experiments.arbitration` (import from there).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from repro._checks import as_positive_float
+from repro.experiments.closed_loop import (
+    ClosedLoopResult,
+)
+
+__all__ = [
+    "CONTROL_COLUMNS",
+    "EMG_COLUMNS",
+    "levels_visited",
+    "pre_experiment_frame",
+    "control_frame",
+    "emg_frame",
+]
+
+#: The control log's columns in the figures' sidecars (:func:`control_frame`), in order.
+CONTROL_COLUMNS = (
+    "t_s",
+    "pose",
+    "a",
+    "level",
+    "m",
+    "f",
+    "desired_force_N",
+    "robot_force_N",
+    "measured_force_N",
+    "human_force_N",
+    "activation_true",
+)
+#: The EMG log's columns in the figures' sidecars (:func:`emg_frame`), in order.
+EMG_COLUMNS = ("t_s", "emg_mV", "activation", "fatigue")
+
+
+def _check(result) -> ClosedLoopResult:
+    if not isinstance(result, ClosedLoopResult):
+        raise TypeError(f"result must be a ClosedLoopResult, got {type(result).__name__}")
+    return result
+
+
+def levels_visited(levels) -> list:
+    """The FSM levels in the order they were visited (consecutive repeats merged), rounded to 0.01.
+
+    ``levels`` : a ClosedLoopResult (its control log's ``level``) or a 1-D sequence of levels.
+    """
+    values = _check(levels).control["level"] if isinstance(levels, ClosedLoopResult) else levels
+    arr = np.asarray(values, dtype=float)
+    if arr.ndim != 1 or not np.all(np.isfinite(arr)):
+        raise ValueError(f"levels must be a 1-D sequence of finite values, got shape {arr.shape}")
+    arr = np.round(arr, 2)
+    keep = np.r_[True, arr[1:] != arr[:-1]] if arr.size else np.zeros(0, dtype=bool)
+    return arr[keep].tolist()
+
+
+def pre_experiment_frame(data: pd.DataFrame, every: int = 10) -> pd.DataFrame:
+    """Every ``every``-th sample of each panel of :func:`repro.arbitration.pre_experiment` (Fig. 6's
+    plotted rows and sidecar; 20 Hz at the paper's 200 Hz keeps the 5 s transitions smooth), with
+    the time column named with its unit (``t_s``)."""
+    if not isinstance(data, pd.DataFrame) or not {"panel", "t", "m", "f", "a"} <= set(data.columns):
+        raise TypeError("data must be the DataFrame of repro.arbitration.pre_experiment")
+    every = int(every)
+    if every < 1:
+        raise ValueError(f"every must be >= 1, got {every}")
+    shown = data[data.groupby("panel").cumcount() % every == 0]
+    return shown.rename(columns={"t": "t_s"})
+
+
+def control_frame(result: ClosedLoopResult, every_s: float = 0.05) -> pd.DataFrame:
+    """The control log sampled every ``every_s`` s (the figures' sidecar), columns with units:
+    t_s, pose, a, level, m, f (NaN where not measured), desired, robot (calculated), measured
+    (load cell) and human force (N), the person's true activation."""
+    r = _check(result)
+    step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.control_hz)))
+    c = r.control.iloc[::step]
+    return c[list(CONTROL_COLUMNS)].reset_index(drop=True)
+
+
+def emg_frame(result: ClosedLoopResult, every_s: float = 0.01) -> pd.DataFrame:
+    """The EMG log sampled every ``every_s`` s: t_s, raw EMG (emg_mV), normalised envelope, fatigue."""
+    r = _check(result)
+    if r.emg.empty:
+        raise ValueError("this run has no EMG (no muscle configured)")
+    step = max(1, int(round(as_positive_float(every_s, "every_s") * r.config.emg_hz)))
+    return r.emg.iloc[::step][list(EMG_COLUMNS)].reset_index(drop=True)

@@ -1,0 +1,281 @@
+"""Paper 2's experiments of Sec. III as configurations: the simulated person's and the
+experiment's parameters, the named experiments, the load-lifting schedule and the run's clocks.
+
+Part of :mod:`repro.experiments.closed_loop` (import from there).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from repro._checks import as_positive_float, check_nonnegative_fields
+from repro.arbitration.control import ImpedanceGains
+
+__all__ = [
+    "OPEN_LOOP_HORIZON_S",
+    "SHARED_FROM_S",
+    "PersonConfig",
+    "ExperimentConfig",
+    "EXPERIMENTS",
+    "experiment",
+    "lift_schedule",
+]
+
+#: Runs of at least :data:`SHARED_FROM_S` s draw their open-loop streams (skeleton, EMG carrier)
+#: on a horizon of at least :data:`OPEN_LOOP_HORIZON_S` s and cut them to the run.  The loop is
+#: causal, so such a run's first T seconds are then the T-second run number for number (a 180 s
+#: run is the first 180 s of a 360 s one): runs of one experiment that differ only in duration can
+#: share one simulation (:meth:`ClosedLoopResult.first`).  Shorter runs (quick runs, tests) draw
+#: only what they use.
+OPEN_LOOP_HORIZON_S = 600.0
+SHARED_FROM_S = 30.0
+
+
+@dataclass(frozen=True)
+class PersonConfig:
+    """The simulated person (see the module docstring).  SI units.
+
+    reaction_delay_s : visual-motor delay before the person reacts to the force display, s.
+    time_constant_s : first-order time constant of their force adjustment, s.
+    force_noise_n : rms of their motor noise, N; ``noise_time_constant_s`` its correlation time, s.
+    max_force_n : force their arm produces at full activation in a pose of normalised
+        manipulability 1, N; ``capacity_floor`` the fraction left at manipulability 0.
+    rest_activation : activation of the muscle while holding a pose without effort (fraction of MVC).
+    lift_activation : activation while lifting the load (fatigue experiment), fraction of MVC.
+    effort_adaptation : factor in (0, 1] on the person's activation per newton after each
+        high-assistance episode (the robot's level leaving 0.9): a person who learns to press with
+        less effort after each rest.  1 (the default) is the unchanging person of the figures; the
+        Fig. 11 hypothesis (a) uses 0.6.  Ours: the paper does not model the person.
+    """
+
+    reaction_delay_s: float = 0.25
+    time_constant_s: float = 0.4
+    force_noise_n: float = 0.8
+    noise_time_constant_s: float = 0.5
+    max_force_n: float = 400.0
+    capacity_floor: float = 0.3
+    rest_activation: float = 0.01
+    lift_activation: float = 0.45
+    effort_adaptation: float = 1.0
+
+    def __post_init__(self):
+        check_nonnegative_fields(self, [f.name for f in dataclasses.fields(self)])
+        if not 0.0 < self.effort_adaptation <= 1.0:
+            raise ValueError(f"effort_adaptation must lie in (0, 1], got {self.effort_adaptation!r}")
+        for name in ("time_constant_s", "noise_time_constant_s", "max_force_n"):
+            if getattr(self, name) <= 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+        for name in ("capacity_floor", "rest_activation", "lift_activation"):
+            if getattr(self, name) > 1:
+                raise ValueError(f"{name} must lie in [0, 1], got {getattr(self, name)!r}")
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    """One experiment of Sec. III.
+
+    Parameters
+    ----------
+    name : label.
+    duration_s : simulated time, s.
+    poses : ((pose name, seconds), ...) cycled until ``duration_s``; pose names are those of
+        ``repro.synthetic.human.POSES`` (Sec. III-B: ``"HMP"``, ``"MMP"``, ``"LMP"``; Sec. III-D:
+        ``"D_LMP"``, ``"D_MMP"``, ``"D_MMP_SIDEWAYS"``, ``"D_HMP"``).
+    muscle : muscle whose EMG drives the fatigue model (``repro.synthetic.human`` names), or None.
+    mvc, t_end_s : the fatigue model's calibration (MVC of Eq. 11 in mV, T_end of Eq. 12 in s);
+        None takes the muscle's preset.
+    recovery_rate : R of Eq. (10).
+    use_manipulability, use_fatigue : which metrics the FSM receives (the other is "not measured").
+    human_pushes : whether the person presses on the tool (multi-metric experiments) or not.
+    lifts : ((start s, duration s), ...) load-lifting bouts (fatigue experiment), cycled with
+        period ``lift_period_s`` (0: not cycled).
+    desired_force_n : the task force, N (paper: 50).
+    physics_hz, control_hz, skeleton_hz, emg_hz : rates, Hz.  control and skeleton rates must
+        divide the physics rate, and the EMG rate must be a multiple of the skeleton rate (EMG is
+        processed in blocks of emg_hz / skeleton_hz samples per frame, 50 in the paper).
+    gains, person : :class:`repro.arbitration.control.ImpedanceGains`, :class:`PersonConfig`.
+    activation_threshold : A_th of Eq. (10).
+    """
+
+    name: str
+    duration_s: float
+    poses: tuple = (("HMP", 1e9),)
+    muscle: str | None = None
+    mvc: float | None = None
+    t_end_s: float | None = None
+    recovery_rate: float = 0.1
+    use_manipulability: bool = True
+    use_fatigue: bool = True
+    human_pushes: bool = True
+    lifts: tuple = ()
+    lift_period_s: float = 0.0
+    desired_force_n: float = 50.0
+    physics_hz: float = 1200.0
+    control_hz: float = 200.0
+    skeleton_hz: float = 30.0
+    emg_hz: float = 1500.0
+    gains: ImpedanceGains = field(default_factory=ImpedanceGains)
+    person: PersonConfig = field(default_factory=PersonConfig)
+    activation_threshold: float = 0.05
+
+    def __post_init__(self):
+        as_positive_float(self.duration_s, "duration_s")
+        as_positive_float(self.desired_force_n, "desired_force_n")
+        as_positive_float(self.recovery_rate, "recovery_rate", allow_zero=True)
+        rates = {
+            n: as_positive_float(getattr(self, n), n)
+            for n in ("physics_hz", "control_hz", "skeleton_hz", "emg_hz")
+        }
+        if rates["physics_hz"] < 1000:
+            raise ValueError(f"physics_hz must be >= 1000 Hz for stable contact, got {rates['physics_hz']:g}")
+        for n in ("control_hz", "skeleton_hz"):
+            ratio = rates["physics_hz"] / rates[n]
+            if abs(ratio - round(ratio)) > 1e-9:
+                raise ValueError(
+                    f"{n}={rates[n]:g} Hz does not divide physics_hz={rates['physics_hz']:g} Hz "
+                    f"(ratio {ratio:.4g}); pick rates with an integer ratio"
+                )
+        ratio = rates["emg_hz"] / rates["skeleton_hz"]
+        if abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(
+                f"emg_hz={rates['emg_hz']:g} Hz must be a multiple of skeleton_hz="
+                f"{rates['skeleton_hz']:g} Hz (EMG is processed in blocks per frame)"
+            )
+        if not isinstance(self.gains, ImpedanceGains):
+            raise TypeError(f"gains must be an ImpedanceGains, got {type(self.gains).__name__}")
+        if not isinstance(self.person, PersonConfig):
+            raise TypeError(f"person must be a PersonConfig, got {type(self.person).__name__}")
+        if not self.poses:
+            raise ValueError("poses must hold at least one (pose, seconds) pair")
+        from repro.synthetic import human  # noqa: PLC0415
+
+        for item in self.poses:
+            if isinstance(item, str) or len(item) != 2:
+                raise ValueError(f"poses must be (pose, seconds) pairs, got {item!r}")
+            pose, seconds = item
+            if pose not in human.POSES:
+                raise ValueError(f"unknown pose {pose!r}; known poses: {', '.join(human.POSES)}")
+            as_positive_float(seconds, f"duration of pose {pose!r}")
+        if self.use_fatigue and self.muscle is None:
+            raise ValueError("use_fatigue=True needs a muscle")
+        if self.muscle is not None and self.muscle not in human.MUSCLES:
+            raise ValueError(
+                f"unknown muscle {self.muscle!r}; known muscles: {', '.join(sorted(human.MUSCLES))}"
+            )
+        for name in ("mvc", "t_end_s"):
+            if getattr(self, name) is not None:
+                as_positive_float(getattr(self, name), name)
+        for item in self.lifts:
+            if len(item) != 2:
+                raise ValueError(f"lifts must be (start s, duration s) pairs, got {item!r}")
+            as_positive_float(item[0], "lift start", allow_zero=True)
+            as_positive_float(item[1], "lift duration")
+        as_positive_float(self.lift_period_s, "lift_period_s", allow_zero=True)
+        if not 0.0 <= float(self.activation_threshold) <= 1.0:
+            raise ValueError(f"activation_threshold must lie in [0, 1], got {self.activation_threshold!r}")
+
+    def replace(self, **changes) -> ExperimentConfig:
+        """A copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control period."""
+        return int(round(self.physics_hz / self.control_hz))
+
+
+#: Sec. III-B: HMP, MMP, LMP, MMP, HMP, LMP, HMP over 2 min; manipulability only; the subject
+#: stands in front of the Kinect and does not press on the robot.
+_MANIP_POSES = tuple((pose, 120.0 / 7) for pose in ("HMP", "MMP", "LMP", "MMP", "HMP", "LMP", "HMP"))
+#: Sec. III-C: anterior deltoid, lifting a load intermittently for 5 s and 10 s (every 80 s);
+#: fatigue only.  The paper gives no schedule; this one is ours.
+_LIFTS = ((10.0, 5.0), (40.0, 10.0))
+
+EXPERIMENTS = {
+    "manipulability": ExperimentConfig(
+        name="manipulability",
+        duration_s=120.0,
+        poses=_MANIP_POSES,
+        muscle=None,
+        use_manipulability=True,
+        use_fatigue=False,
+        human_pushes=False,
+    ),
+    "fatigue": ExperimentConfig(
+        name="fatigue",
+        duration_s=300.0,
+        poses=(("HMP", 1e9),),
+        muscle="anterior_deltoid",
+        recovery_rate=0.1,
+        use_manipulability=False,
+        use_fatigue=True,
+        human_pushes=False,
+        lifts=_LIFTS,
+        lift_period_s=80.0,
+    ),
+    "multi_metric": ExperimentConfig(
+        name="multi_metric",
+        duration_s=240.0,
+        poses=(("D_LMP", 20.0), ("D_MMP", 20.0), ("D_MMP_SIDEWAYS", 20.0), ("D_HMP", 20.0)),
+        muscle="latissimus_dorsi",
+        mvc=0.09,
+        t_end_s=40.0,
+        recovery_rate=0.1,
+    ),
+    "high_manipulability": ExperimentConfig(
+        name="high_manipulability",
+        duration_s=180.0,
+        poses=(("D_HMP", 1e9),),
+        muscle="triceps",
+        mvc=0.17,
+        t_end_s=94.6,
+        recovery_rate=0.5,
+    ),
+}
+
+
+def experiment(name: str, **changes) -> ExperimentConfig:
+    """The named experiment of :data:`EXPERIMENTS` (Sec. III), optionally with fields changed.
+
+    ``name`` : ``"manipulability"`` (Sec. III-B), ``"fatigue"`` (III-C), ``"multi_metric"`` (III-D)
+    or ``"high_manipulability"`` (III-E); ``changes`` : :class:`ExperimentConfig` fields.
+    """
+    if name not in EXPERIMENTS:
+        raise ValueError(f"unknown experiment {name!r}; known: {sorted(EXPERIMENTS)}")
+    return EXPERIMENTS[name].replace(**changes) if changes else EXPERIMENTS[name]
+
+
+def _cycled_schedule(poses, total_s: float) -> list:
+    """The (pose, seconds) list cycled and cut to ``total_s``."""
+    out, t = [], 0.0
+    while t < total_s - 1e-9:
+        for name, dur in poses:
+            d = min(float(dur), total_s - t)
+            if d <= 1e-9:
+                break
+            out.append((name, d))
+            t += d
+    return out
+
+
+def lift_schedule(config: ExperimentConfig, t) -> np.ndarray:
+    """True where the person lifts the load at time ``t`` (s, scalar or array) under the
+    configuration's ``lifts`` and ``lift_period_s`` (fatigue experiment, Sec. III-C)."""
+    tt = np.asarray(t, dtype=float)
+    if config.lift_period_s > 0:
+        tt = np.mod(tt, config.lift_period_s)
+    out = np.zeros(tt.shape, dtype=bool)
+    for start, dur in config.lifts:
+        out |= (tt >= start) & (tt < start + dur)
+    return out
+
+
+def _clocks(c: ExperimentConfig) -> tuple[int, int, int, int]:
+    """(control periods, skeleton frames, physics steps per frame, EMG samples per frame) of a run."""
+    frame_every = int(round(c.physics_hz / c.skeleton_hz))
+    emg_block = int(round(c.emg_hz / c.skeleton_hz))
+    n_ticks = int(round(c.duration_s * c.control_hz))
+    return n_ticks, n_ticks * c.substeps // frame_every, frame_every, emg_block
