@@ -43,11 +43,10 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import claims, control_frame, figure_config, figure_run, run_summary
-from repro.experiments.claims import claims_frame
+from repro.experiments.arbitration import figure_run
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_forces, plot_metrics
+from repro.plotting.arbitration import draw_forces, draw_metrics
 
 p = check_parameters(
     seed=seed,
@@ -61,23 +60,19 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "manipulability", quick=p.quick, quick_duration_s=p.quick_duration_s, repetitions=p.repetitions
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
-print(run_summary(result))
+run = figure_run("manipulability", p)
+print(run.summary)
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(12, 5.5), sharex=True)
-plot_metrics(axes[0], result)
+draw_metrics(axes[0], run.result)
 axes[0].set_title("(0,0) manipulability m, fatigue f (not measured), arbitration a")
-plot_forces(axes[1], result, desired=False)
+draw_forces(axes[1], run.result, desired=False)
 axes[1].set_title("(1,0) calculated robot force and measured force")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result, "App. Fig. 1"))
-data = {"control": control_frame(result), "claims": table}
+table = run.claims_frame("App. Fig. 1")
+data = {"control": run.control_frame(), "claims": table}
 save_figure(fig, "arbitration_app01_manipulability_long", data, p.output_dir, allow_nan=["m", "f"])
 
 # %%

@@ -55,14 +55,13 @@ from repro.experiments.arbitration import (
     control_frame,
     emg_frame,
     fatigue_episodes,
-    figure_config,
     figure_run,
     recovery_transitions_claim,
 )
 from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_emg, plot_forces_compare, plot_metrics
+from repro.plotting.arbitration import draw_emg, draw_forces_compare, draw_metrics
 
 p = check_parameters(
     seed=seed,
@@ -80,33 +79,19 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-knobs = dict(activation_threshold=p.activation_threshold, mvc=p.mvc, t_end_s=p.t_end_s)
 results = {
-    f"R = {r:g}": figure_run(
-        figure_config(
-            "high_manipulability",
-            quick=p.quick,
-            quick_duration_s=p.quick_duration_s,
-            duration_s=p.duration_s,
-            recovery_rate=r,
-            **knobs,
-        ),
-        seed=p.seed,
-        fsm=fsm,
-    )
-    for r in p.recovery_rates
+    f"R = {r:g}": figure_run("high_manipulability", p, recovery_rate=r).result for r in p.recovery_rates
 }
 
 # %%
 fig, axes = plt.subplots(len(results) + 2, 1, figsize=(12, 9), sharex=True)
 for ax, (label, res) in zip(axes, results.items()):
-    plot_metrics(ax, res)
+    draw_metrics(ax, res)
     ax.set_title(f"fatigue f, manipulability m, arbitration a, {label}")
 first = next(iter(results))
-plot_forces_compare(axes[len(results)], results, desired=results[first].config.desired_force_n)
+draw_forces_compare(axes[len(results)], results, desired=results[first].config.desired_force_n)
 axes[len(results)].set_title("calculated robot force and measured combined force")
-plot_emg(axes[-1], results[first])
+draw_emg(axes[-1], results[first])
 axes[-1].set_title(f"triceps: raw EMG, normalised linear envelope, fatigue f ({first})")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()

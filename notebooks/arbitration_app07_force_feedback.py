@@ -44,7 +44,7 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import control_frame, figure_config, figure_run
+from repro.experiments.arbitration import figure_run
 from repro.experiments.closed_loop import steady_states
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
@@ -61,17 +61,13 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "multi_metric", quick=p.quick, quick_duration_s=p.quick_duration_s, duration_s=p.duration_s
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
-c = result.control
+run = figure_run("multi_metric", p)
+c = run.result.control
 
 # %%
 fig, (ax, ax2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, gridspec_kw={"height_ratios": [1.4, 1]})
 ax.set_facecolor("0.12")
-ax.axhline(result.config.desired_force_n, color="red", lw=1.5, label="desired force (50 N)")
+ax.axhline(run.config.desired_force_n, color="red", lw=1.5, label="desired force (50 N)")
 ax.plot(c["t_s"], c["measured_force_N"], color="gold", lw=1.0, label="collaborative measured force")
 ax.set_ylabel("force (N)")
 ax.set_ylim(0, 90)
@@ -84,10 +80,10 @@ ax2.set_xlabel("time (s)")
 ax2.legend(loc="upper right", ncol=2)
 fig.tight_layout()
 columns = ["t_s", "desired_force_N", "measured_force_N", "human_force_N", "robot_force_N", "a"]
-save_figure(fig, "arbitration_app07_force_feedback", control_frame(result)[columns], p.output_dir)
+save_figure(fig, "arbitration_app07_force_feedback", run.control_frame()[columns], p.output_dir)
 
 # %% [markdown]
 # Tracking of the displayed force in the steady states of the FSM (RMS error against 50 N):
 
 # %%
-steady_states(result)[["start_s", "end_s", "level", "combined_mean_N", "combined_rms_error_N"]]
+steady_states(run.result)[["start_s", "end_s", "level", "combined_mean_N", "combined_rms_error_N"]]

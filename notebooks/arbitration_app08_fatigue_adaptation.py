@@ -81,7 +81,7 @@ from repro.experiments.fatigue_loops import (
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_loop_entries, plot_loop_regions, plot_metrics, plot_rest_vs_rate
+from repro.plotting.arbitration import draw_loop_entries, draw_loop_regions, draw_metrics, draw_rest_vs_rate
 
 p = check_parameters(
     seed=seed,
@@ -110,28 +110,28 @@ configs = adaptation_configs(
     threshold_weight=p.threshold_weight,
     recovery_rate=p.recovery_rate,
 )
-results = {label: figure_run(config, seed=p.seed) for label, config in configs.items()}
+results = {label: figure_run(config, p).result for label, config in configs.items()}
 for sentence in loop_sentences(regions, grids["noise_free"], rest):
     print("-", sentence)
 
 # %%
 fig = plt.figure(figsize=(12, 11))
 grid = fig.add_gridspec(3, 3)
-plot_loop_regions(fig.add_subplot(grid[0, 0]), regions, title="share of 20 seeds matching (EMG noise)")
-plot_loop_regions(
+draw_loop_regions(fig.add_subplot(grid[0, 0]), regions, title="share of 20 seeds matching (EMG noise)")
+draw_loop_regions(
     fig.add_subplot(grid[0, 1]),
     grids["noise_free"],
     value="matches_paper",
     title="matches without noise (1 = yes)",
 )
-plot_rest_vs_rate(fig.add_subplot(grid[0, 2]), grids["rest"], rest)
+draw_rest_vs_rate(fig.add_subplot(grid[0, 2]), grids["rest"], rest)
 for k, (label, res) in enumerate(results.items()):
     ax = fig.add_subplot(grid[1, k])
-    plot_metrics(ax, res)
+    draw_metrics(ax, res)
     ax.set_title(label, fontsize=7)
     ax.set_xlabel("time (s)")
 loops = loops_frame(results)
-plot_loop_entries(fig.add_subplot(grid[2, :]), loops)
+draw_loop_entries(fig.add_subplot(grid[2, :]), loops)
 fig.tight_layout()
 table = claims_frame(
     [

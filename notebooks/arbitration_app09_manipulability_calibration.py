@@ -34,7 +34,6 @@
 # given.  All poses are those of `repro.synthetic.human.POSES` (our reading of Sec. III-B/D).
 
 # %% tags=["parameters"]
-seed: int = 0  # the poses are deterministic; kept for a uniform interface
 quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 low_value: float = 0.05  # the low pose's normalised value in the calibration
@@ -50,7 +49,7 @@ from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.synthetic.human import POSES
 
-p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, low_value=low_value)
+p = check_parameters(quick=quick, output_dir=output_dir, low_value=low_value)
 use_style()
 floors = np.linspace(0.05, 0.2, 4 if p.quick else 16)
 slopes = np.linspace(0.5, 10.0, 6 if p.quick else 39)

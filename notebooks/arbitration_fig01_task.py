@@ -47,7 +47,7 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import control_frame, figure_config, figure_run
+from repro.experiments.arbitration import figure_run
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.sim.iiwa import IiwaScene
@@ -64,21 +64,17 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "multi_metric", quick=p.quick, quick_duration_s=p.quick_duration_s, duration_s=p.duration_s
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
+run = figure_run("multi_metric", p)
 with IiwaScene() as scene:
     image = scene.render(240, 180) if p.quick else scene.render(480, 360)
 
 # %%
-c = result.control
+c = run.result.control
 fig, (ax_img, ax) = plt.subplots(1, 2, figsize=(11, 3.8), gridspec_kw={"width_ratios": [1, 1.6]})
 ax_img.imshow(image)
 ax_img.set_axis_off()
 ax_img.set_title("simulated scene: iiwa 7 R800, tool, table")
-ax.axhline(result.config.desired_force_n, color="tab:pink", lw=1.5, label="desired force")
+ax.axhline(run.config.desired_force_n, color="tab:pink", lw=1.5, label="desired force")
 ax.plot(c["t_s"], c["robot_force_N"], color="tab:orange", lw=1.3, label="robot end-point force")
 ax.plot(c["t_s"], c["measured_force_N"], color="tab:red", lw=1.0, label="combined force (measured)")
 ax.set_xlabel("time (s)")
@@ -89,5 +85,5 @@ ax.set_title("desired, robot and combined force")
 fig.tight_layout()
 columns = ["t_s", "desired_force_N", "robot_force_N", "measured_force_N", "human_force_N", "a"]
 # This run is Fig. 10's: its claims are Fig. 10's rows (listed there as "Fig. 1, Fig. 10").
-data = {"control": control_frame(result)[columns]}
+data = {"control": run.control_frame()[columns]}
 save_figure(fig, "arbitration_fig01_task", data, p.output_dir)

@@ -21,7 +21,7 @@
 # *Combining Manipulability and Fatigue for Multi-Metric Authority Arbitration* (Sec. II-A).
 # The diagram is **drawn from the code**: every box and every condition comes from
 # `repro.arbitration.state_conditions()`, which reduces the `Arbiter`'s own transition table, so
-# the figure cannot drift from what the FSM does (`repro.plotting.arbitration.plot_fsm`). As in
+# the figure cannot drift from what the FSM does (`repro.plotting.arbitration.draw_fsm`). As in
 # the paper, arrows leave the initial state (a = 0, no metric) towards each state; conditions on
 # m are red, on f green, on both black.
 #
@@ -32,7 +32,6 @@
 # starts the state is held for the dwell time (5 s), counted from the start of the transition.
 
 # %% tags=["parameters"]
-seed: int = 0  # the diagram is deterministic; kept for a uniform interface
 quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 
@@ -44,16 +43,16 @@ from repro.experiments.claims import claims_frame
 from repro.experiments.fsm_claims import fsm_claims
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_fsm
+from repro.plotting.arbitration import draw_fsm
 
-p = check_parameters(seed=seed, quick=quick, output_dir=output_dir)
+p = check_parameters(quick=quick, output_dir=output_dir)
 use_style()
 conditions = state_conditions()
 conditions
 
 # %%
 fig, ax = plt.subplots(figsize=(11, 4.6))
-plot_fsm(ax, conditions)
+draw_fsm(ax, conditions)
 claims = claims_frame(fsm_claims())
 save_figure(fig, "arbitration_fig03_fsm", {"figure": conditions, "claims": claims}, p.output_dir)
 

@@ -43,7 +43,6 @@
 # triangle is degenerate); the chain holds the last observed value (here: the true one).
 
 # %% tags=["parameters"]
-seed: int = 0  # the poses are deterministic; kept for a uniform interface
 quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 poses: list = ["HMP", "MMP", "LMP"]  # names of repro.synthetic.human.POSES
@@ -58,7 +57,7 @@ from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
 from repro.synthetic.human import POSES
 
-p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, poses=poses)
+p = check_parameters(quick=quick, output_dir=output_dir, poses=poses)
 use_style()
 chain = {name: pose_chain(POSES[name].q, name=name) for name in p.poses}
 data = pd.concat([c.frame() for c in chain.values()], ignore_index=True)

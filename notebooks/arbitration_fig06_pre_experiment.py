@@ -32,7 +32,6 @@
 # caption (panel (0,3)) means *not measured*: the FSM runs single-metric arbitration on f alone.
 
 # %% tags=["parameters"]
-seed: int = 0  # the FSM is deterministic; kept for a uniform interface
 quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 rate_hz: float = 200.0  # the FSM's update rate
@@ -51,10 +50,9 @@ from repro.experiments.claims import claims_frame, panels_with_claims
 from repro.experiments.fsm_claims import pre_experiment_claims
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_pre_experiment
+from repro.plotting.arbitration import draw_pre_experiment
 
 p = check_parameters(
-    seed=seed,
     quick=quick,
     output_dir=output_dir,
     rate_hz=rate_hz,
@@ -73,7 +71,7 @@ shown = pre_experiment_frame(data, every=10)  # 20 Hz at 200 Hz: the 5 s transit
 
 # %%
 fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True, sharey=True)
-plot_pre_experiment(axes, shown)
+draw_pre_experiment(axes, shown)
 fig.tight_layout()
 claims = claims_frame(pre_experiment_claims(data, rate_hz=p.rate_hz, ramp_s=sweep_s))
 save_figure(

@@ -52,17 +52,12 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 import matplotlib.pyplot as plt
 
 from repro.experiments.arbitration import (
-    claims,
-    control_frame,
-    figure_config,
     figure_run,
     levels_visited,
-    run_summary,
 )
-from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import POSE_NAMES, plot_forces, plot_metrics, plot_poses
+from repro.plotting.arbitration import POSE_NAMES, draw_forces, draw_metrics, draw_poses
 
 p = check_parameters(
     seed=seed,
@@ -76,25 +71,21 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "manipulability", quick=p.quick, quick_duration_s=p.quick_duration_s, duration_s=p.duration_s
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
-print(run_summary(result))
+run = figure_run("manipulability", p)
+print(run.summary)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7), sharex=True, gridspec_kw={"height_ratios": [0.5, 1.3, 1.3]})
-plot_poses(axes[0], result)
+draw_poses(axes[0], run.result)
 axes[0].set_title(f"(0,0) HMP, MMP, LMP, MMP, HMP, LMP, HMP ({POSE_NAMES})")
-plot_metrics(axes[1], result)
+draw_metrics(axes[1], run.result)
 axes[1].set_title("(1,0) manipulability m, fatigue f (not measured), arbitration a")
-plot_forces(axes[2], result, desired=False)
+draw_forces(axes[2], run.result, desired=False)
 axes[2].set_title("(2,0) calculated robot force and measured force")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result))
-data = {"control": control_frame(result), "claims": table}
+table = run.claims_frame()
+data = {"control": run.control_frame(), "claims": table}
 save_figure(fig, "arbitration_fig08_manipulability_experiment", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
@@ -103,5 +94,5 @@ save_figure(fig, "arbitration_fig08_manipulability_experiment", data, p.output_d
 # delays every change of state by several seconds after the pose changes, as in the paper.
 
 # %%
-print("levels visited:", levels_visited(result))
+print("levels visited:", levels_visited(run.result))
 table

@@ -56,19 +56,10 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 # %%
 import matplotlib.pyplot as plt
 
-from repro.experiments.arbitration import (
-    claims,
-    control_frame,
-    emg_frame,
-    fatigue_episodes,
-    figure_config,
-    figure_run,
-    run_summary,
-)
-from repro.experiments.claims import claims_frame
+from repro.experiments.arbitration import fatigue_episodes, figure_run
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_emg, plot_forces, plot_metrics
+from repro.plotting.arbitration import draw_emg, draw_forces, draw_metrics
 
 p = check_parameters(
     seed=seed,
@@ -86,33 +77,21 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "fatigue",
-    quick=p.quick,
-    quick_duration_s=p.quick_duration_s,
-    quick_lift=(2.0, 10.0),
-    duration_s=p.duration_s,
-    recovery_rate=p.recovery_rate,
-    activation_threshold=p.activation_threshold,
-    mvc=p.mvc,
-    t_end_s=p.t_end_s,
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
-print(run_summary(result))
+run = figure_run("fatigue", p, quick_lift=(2.0, 10.0))
+print(run.summary)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
-plot_metrics(axes[0], result)
+draw_metrics(axes[0], run.result)
 axes[0].set_title(f"(0,0) fatigue f and arbitration a (anterior deltoid, R = {p.recovery_rate:g})")
-plot_forces(axes[1], result, desired=False)
+draw_forces(axes[1], run.result, desired=False)
 axes[1].set_title("(1,0) calculated robot force (dashed) and measured exerted force")
-plot_emg(axes[2], result)
+draw_emg(axes[2], run.result)
 axes[2].set_title("(2,0) raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result, "Fig. 9, App. Fig. 2 (R = 0.1)"))
-data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
+table = run.claims_frame("Fig. 9, App. Fig. 2 (R = 0.1)")
+data = {"control": run.control_frame(), "emg": run.emg_frame(), "claims": table}
 save_figure(fig, "arbitration_fig09_fatigue_experiment", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
@@ -121,5 +100,5 @@ save_figure(fig, "arbitration_fig09_fatigue_experiment", data, p.output_dir, all
 # reach the middle interval (0.5).
 
 # %%
-print(fatigue_episodes(result).to_string())
+print(fatigue_episodes(run.result).to_string())
 table

@@ -59,17 +59,11 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 import matplotlib.pyplot as plt
 
 from repro.experiments.arbitration import (
-    claims,
-    control_frame,
-    emg_frame,
-    figure_config,
     figure_run,
-    run_summary,
 )
-from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import POSE_CAPTION, plot_emg, plot_forces, plot_metrics, plot_poses
+from repro.plotting.arbitration import POSE_CAPTION, draw_emg, draw_forces, draw_metrics, draw_poses
 
 p = check_parameters(
     seed=seed,
@@ -87,36 +81,25 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "multi_metric",
-    quick=p.quick,
-    quick_duration_s=p.quick_duration_s,
-    duration_s=p.duration_s,
-    recovery_rate=p.recovery_rate,
-    activation_threshold=p.activation_threshold,
-    mvc=p.mvc,
-    t_end_s=p.t_end_s,
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
-print(run_summary(result))
+run = figure_run("multi_metric", p)
+print(run.summary)
 
 # %%
 fig, axes = plt.subplots(
     4, 1, figsize=(10, 9.4), sharex=True, gridspec_kw={"height_ratios": [0.6, 1.3, 1.3, 1.3]}
 )
-plot_poses(axes[0], result)
+draw_poses(axes[0], run.result)
 axes[0].set_title(f"(0,0) pose schedule. {POSE_CAPTION}", fontsize=9)
-plot_metrics(axes[1], result)
+draw_metrics(axes[1], run.result)
 axes[1].set_title(f"(1,0) fatigue f, manipulability m, arbitration a (R = {p.recovery_rate:g})")
-plot_forces(axes[2], result)
+draw_forces(axes[2], run.result)
 axes[2].set_title("(2,0) calculated robot force, measured combined force (load cell), the person's push")
-plot_emg(axes[3], result)
+draw_emg(axes[3], run.result)
 axes[3].set_title("(3,0) latissimus dorsi: raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result, "Fig. 1, Fig. 10"))
-data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
+table = run.claims_frame("Fig. 1, Fig. 10")
+data = {"control": run.control_frame(), "emg": run.emg_frame(), "claims": table}
 save_figure(fig, "arbitration_fig10_multi_metric_experiment", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]

@@ -54,18 +54,12 @@ transition_s: float = 5.0  # duration of the sigmoid transition (Eq. 1-2)
 import matplotlib.pyplot as plt
 
 from repro.experiments.arbitration import (
-    claims,
-    control_frame,
-    emg_frame,
     fatigue_episodes,
-    figure_config,
     figure_run,
-    run_summary,
 )
-from repro.experiments.claims import claims_frame
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_emg, plot_forces, plot_metrics
+from repro.plotting.arbitration import draw_emg, draw_forces, draw_metrics
 
 p = check_parameters(
     seed=seed,
@@ -83,32 +77,21 @@ p = check_parameters(
     transition_s=transition_s,
 )
 use_style()
-fsm = dict(low=p.low, high=p.high, dwell_s=p.dwell_s, transition_s=p.transition_s)
-config = figure_config(
-    "high_manipulability",
-    quick=p.quick,
-    quick_duration_s=p.quick_duration_s,
-    duration_s=p.duration_s,
-    recovery_rate=p.recovery_rate,
-    activation_threshold=p.activation_threshold,
-    mvc=p.mvc,
-    t_end_s=p.t_end_s,
-)
-result = figure_run(config, seed=p.seed, fsm=fsm)
-print(run_summary(result))
+run = figure_run("high_manipulability", p)
+print(run.summary)
 
 # %%
 fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
-plot_metrics(axes[0], result)
+draw_metrics(axes[0], run.result)
 axes[0].set_title(f"(0,0) fatigue f, manipulability m, arbitration a (triceps, R = {p.recovery_rate:g})")
-plot_forces(axes[1], result)
+draw_forces(axes[1], run.result)
 axes[1].set_title("(1,0) calculated robot force and measured combined force")
-plot_emg(axes[2], result)
+draw_emg(axes[2], run.result)
 axes[2].set_title("(2,0) raw EMG, normalised linear envelope, fatigue f")
 axes[-1].set_xlabel("time (s)")
 fig.tight_layout()
-table = claims_frame(claims(result))
-data = {"control": control_frame(result), "emg": emg_frame(result), "claims": table}
+table = run.claims_frame()
+data = {"control": run.control_frame(), "emg": run.emg_frame(), "claims": table}
 save_figure(fig, "arbitration_fig11_high_manipulability", data, p.output_dir, allow_nan=["m", "f"])
 
 # %% [markdown]
@@ -123,6 +106,6 @@ save_figure(fig, "arbitration_fig11_high_manipulability", data, p.output_dir, al
 # the EMG noise, the activation thresholds and effort changes for which the account holds.
 
 # %%
-episodes = fatigue_episodes(result)
+episodes = fatigue_episodes(run.result)
 print(episodes.to_string())
 table

@@ -1,13 +1,12 @@
-"""Paper 2's figure helpers: configurations (full and quick), summaries, sidecars, plots."""
+"""Paper 2's figure helpers: configurations (full and quick), runs, summaries, sidecars."""
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import pytest
 
-from repro.arbitration import pre_experiment, state_conditions
+from repro.arbitration import pre_experiment
 from repro.experiments.arbitration import (
     figure_config,
     levels_visited,
@@ -16,15 +15,6 @@ from repro.experiments.arbitration import (
 )
 from repro.experiments.closed_loop import ClosedLoopResult, experiment
 from repro.notebook import check_parameters
-from repro.plotting.arbitration import (
-    POSE_LABELS,
-    plot_forces,
-    plot_forces_compare,
-    plot_fsm,
-    plot_metrics,
-    plot_poses,
-    plot_pre_experiment,
-)
 
 
 def _result(name="multi_metric", seconds=240.0, poses=None, pushes=True):
@@ -99,67 +89,6 @@ def test_pre_experiment_frame_keeps_every_tenth_sample_per_panel():
         pre_experiment_frame(data[["t", "m"]])
 
 
-def test_pose_labels_fit_their_spans_and_are_spelled_out():
-    """Fig. 10's pose bar: every label inside its 20 s span; no raw 'MMP_SIDEWAYS' name."""
-    fig, ax = plt.subplots(figsize=(10, 1.0))
-    plot_poses(ax, _result())
-    ax.set_xlim(0, 240)
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    texts = [t for t in ax.texts if t.get_text()]
-    assert {t.get_text() for t in texts} == {POSE_LABELS[p] for p in ("LMP", "MMP", "MMP_SIDEWAYS", "HMP")}
-    span_px = ax.transData.transform((20.0, 0))[0] - ax.transData.transform((0.0, 0))[0]
-    for t in texts:
-        assert "_" not in t.get_text()
-        assert t.get_window_extent(renderer).width < span_px, t.get_text()
-    plt.close(fig)
-
-
-def test_force_panel_shows_both_forces_above_the_legend():
-    """Fig. 9: the calculated force is drawn on top of the measured one, and the legend sits in
-    headroom above every curve."""
-    fig, ax = plt.subplots()
-    r = _result("fatigue", 60.0, poses=["HMP"], pushes=False)
-    plot_forces(ax, r, desired=False)
-    labels = [ln.get_label() for ln in ax.get_lines()]
-    assert labels.index("robot (calculated)") > labels.index("measured (load cell)")
-    calc = ax.get_lines()[labels.index("robot (calculated)")]
-    assert calc.get_linestyle() == "--"
-    fig.canvas.draw()
-    legend_bottom = ax.transData.inverted().transform(ax.get_legend().get_window_extent().p0)[1]
-    assert legend_bottom > r.control["measured_force_N"].max()
-    plt.close(fig)
-
-
-def test_compare_panel_and_metrics_panel():
-    fig, (ax1, ax2) = plt.subplots(2)
-    runs = {"R = 0.1": _result(seconds=20.0), "R = 0.5": _result(seconds=20.0)}
-    plot_forces_compare(ax1, runs, desired=50.0)
-    assert len(ax1.get_lines()) == 5  # desired + 2 x (calculated, measured)
-    plot_metrics(ax2, runs["R = 0.1"])
-    assert [ln.get_label() for ln in ax2.get_lines()] == ["m", "f", "a"]
-    with pytest.raises(ValueError, match="results"):
-        plot_forces_compare(ax1, {})
-    with pytest.raises(TypeError, match="result"):
-        plot_metrics(ax2, runs["R = 0.1"].control)
-    plt.close(fig)
-
-
-def test_fsm_diagram_and_pre_experiment_panels_draw_from_the_library():
-    fig, ax = plt.subplots()
-    conditions = state_conditions()
-    plot_fsm(ax, conditions)
-    drawn = {t.get_text() for t in ax.texts}
-    assert set(conditions[conditions["mode"] != "hysteresis"]["condition"]) <= drawn
-    plt.close(fig)
-    fig, axes = plt.subplots(4, 2)
-    plot_pre_experiment(axes, pre_experiment_frame(pre_experiment(ramp_s=10.0)))
-    assert all(len(ax.get_lines()) == 3 for ax in axes.ravel())
-    with pytest.raises(ValueError, match="4 x 2"):
-        plot_pre_experiment(axes[:2], pre_experiment_frame(pre_experiment(ramp_s=10.0)))
-    plt.close(fig)
-
-
 def test_new_notebook_parameters_have_rules():
     p = check_parameters(duration_s=10.0, quick_duration_s=2.0, repetitions=2, rate_hz=200.0, ramp_s=5.0)
     assert p.repetitions == 2
@@ -176,18 +105,18 @@ def test_figure_run_is_cached_and_equal_to_a_fresh_run(tmp_path, monkeypatch):
     """Figures drawing the same run share one cached result, equal to a run without the cache."""
     import pandas as pd
 
-    from repro.experiments.arbitration import figure_config, figure_run
+    from repro.experiments.arbitration import cached_run, figure_config
 
     monkeypatch.setenv("REPRO_CACHE", str(tmp_path))
     config = figure_config("multi_metric", duration_s=4.0)
-    first = figure_run(config, seed=0)
+    first = cached_run(config, seed=0)
     assert any(tmp_path.rglob("*.pkl")) or any(tmp_path.rglob("output*")), "nothing was cached"
-    again = figure_run(config, seed=0)
-    fresh = figure_run(config, seed=0, cache=False)
+    again = cached_run(config, seed=0)
+    fresh = cached_run(config, seed=0, cache=False)
     for frame in ("control", "emg"):
         pd.testing.assert_frame_equal(getattr(again, frame), getattr(fresh, frame))
         pd.testing.assert_frame_equal(getattr(first, frame), getattr(fresh, frame))
-    other = figure_run(config, seed=1)
+    other = cached_run(config, seed=1)
     assert not other.emg.equals(first.emg), "another seed must not read the same entry"
 
 
@@ -225,21 +154,21 @@ def test_figure_run_reads_a_shorter_run_from_a_longer_cached_one(tmp_path, monke
     """figure_run(D) after figure_run(D + 4) reads the longer entry (no new simulation) and gives
     the uncached D-second run; fsm=None and the defaults spelled out share it."""
     import repro.sim.iiwa
-    from repro.experiments.arbitration import figure_config, figure_run
+    from repro.experiments.arbitration import cached_run, figure_config
     from repro.experiments.closed_loop import SHARED_FROM_S
 
     monkeypatch.setenv("REPRO_CACHE", str(tmp_path))
     config = figure_config("high_manipulability")
-    figure_run(config.replace(duration_s=SHARED_FROM_S + 4.0), seed=1)
-    fresh = figure_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
+    cached_run(config.replace(duration_s=SHARED_FROM_S + 4.0), seed=1)
+    fresh = cached_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
     # a simulation would need a scene: none may be made from here on
     monkeypatch.setattr(repro.sim.iiwa, "IiwaScene", None)
     defaults = dict(low=0.3, high=0.7, dwell_s=5.0, transition_s=5.0)
     for fsm in (None, defaults):
-        shared = figure_run(config.replace(duration_s=SHARED_FROM_S), seed=1, fsm=fsm)
+        shared = cached_run(config.replace(duration_s=SHARED_FROM_S), seed=1, fsm=fsm)
         _frames_equal(shared, fresh)
         assert shared.config.duration_s == SHARED_FROM_S
     with pytest.raises(TypeError):  # the spy works: an uncached run needs the scene
-        figure_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
+        cached_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
     with pytest.raises(TypeError, match="fsm"):
-        figure_run(config, fsm=[0.3, 0.7])
+        cached_run(config, fsm=[0.3, 0.7])

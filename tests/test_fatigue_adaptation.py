@@ -28,7 +28,7 @@ from repro.experiments.closed_loop import (
     run_experiment,
     share_activation,
 )
-from repro.plotting.arbitration import plot_loop_entries
+from repro.plotting.arbitration import draw_loop_entries
 from repro.synthetic import human
 
 
@@ -245,13 +245,13 @@ def test_loops_frame_and_plot():
     frame = loops_frame(results)
     assert frame.columns[0] == "variant" and frame.groupby("variant").size().to_dict() == {"x": 5, "y": 1}
     fig, ax = plt.subplots()
-    plot_loop_entries(ax, frame)
+    draw_loop_entries(ax, frame)
     heights = [bar.get_height() for bar in ax.patches]
     assert heights == frame["high_entries"].tolist()
     assert sum(bool(bar.get_hatch()) for bar in ax.patches) == int((~frame["complete"]).sum())
     plt.close(fig)
     with pytest.raises(TypeError, match="loops"):
-        plot_loop_entries(ax, frame.drop(columns="variant"))
+        draw_loop_entries(ax, frame.drop(columns="variant"))
     with pytest.raises(TypeError, match="results"):
         loops_frame({})
 

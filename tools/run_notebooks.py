@@ -76,6 +76,8 @@ def execute(
     build_dir.mkdir(parents=True, exist_ok=True)
     target = build_dir / f"{stem}.ipynb"
     params = {"seed": seed, "quick": quick, "output_dir": str(Path(output_dir).resolve())}
+    if "seed" not in pm.inspect_notebook(str(source)):
+        del params["seed"]  # a deterministic notebook declares no seed
     if "_explore_" in stem:
         # No widgets under papermill: nbclient can block for ever on a cell that creates them
         # (jupyter/nbclient#312); the explorer then only saves its figure at the defaults.

@@ -125,7 +125,8 @@ def _time_in_states(level: np.ndarray, rate_hz: float) -> dict:
     return {float(v): float(np.count_nonzero(level == v) / rate_hz) for v in sorted(set(STATES.values()))}
 
 
-def _draw_fsm(ax, r: FsmExploration, low: float, high: float) -> None:
+def _draw_fsm(ax, r: FsmExploration, low: float, high: float) -> pd.DataFrame:
+    """The FSM panel (the plotting convention: draw, return the sidecar rows drawn, :meth:`FsmExploration.frame`)."""
     ax.axhspan(low, high, color="0.93", lw=0, zorder=0)
     ax.plot(r.t_s, r.m, color="tab:blue", lw=1, label="m")
     ax.plot(r.t_s, r.f, color="tab:green", lw=1, label="f")
@@ -137,6 +138,7 @@ def _draw_fsm(ax, r: FsmExploration, low: float, high: float) -> None:
     high_s = r.time_in_state_s[HIGH_ASSISTANCE]
     ax.set_title(f"FSM: thresholds {low:g}/{high:g} (shaded middle), {high_s:.1f} s at a = 0.9")
     ax.legend(loc="upper right", ncol=4, fontsize=7)
+    return r.frame()
 
 
 def explore_fsm(
@@ -221,7 +223,8 @@ def _fatigue_signals(lift_level, lift_s, rest_s, cycles, muscle, fs, seed):
     return a_true, synthesize_emg(a_true, fs, muscle, seed=seed).emg
 
 
-def _draw_fatigue(ax, r: FatigueExploration, threshold: float, mvc: float) -> None:
+def _draw_fatigue(ax, r: FatigueExploration, threshold: float, mvc: float) -> pd.DataFrame:
+    """The fatigue panel; returns the sidecar rows drawn (:meth:`FatigueExploration.frame`)."""
     ax.plot(r.t_s, r.activation_true, color="0.6", lw=1, label="true activation")
     ax.plot(r.t_s, r.activation, color="gold", lw=1, label=f"activation (envelope / {mvc:g} mV)")
     ax.axhline(threshold, color="tab:red", lw=0.8, ls="--", label=f"A_th {threshold:g}")
@@ -232,6 +235,7 @@ def _draw_fatigue(ax, r: FatigueExploration, threshold: float, mvc: float) -> No
     ax.set_ylabel("value")
     ax.set_title(f"fatigue (C_F = {r.capacity_s:.2f} s): {r.time_high_s:.1f} s in the high-assistance state")
     ax.legend(loc="upper right", ncol=3, fontsize=7)
+    return r.frame()
 
 
 def explore_fatigue(
@@ -314,7 +318,8 @@ class ArmExploration:
         return self.chain.frame()
 
 
-def _draw_arm(ax3d, ax_bar, c: PoseChain, interval: str) -> None:
+def _draw_arm(ax3d, ax_bar, c: PoseChain, interval: str) -> pd.DataFrame:
+    """The arm panels (ellipsoid, terms of Eq. 9); returns the sidecar rows drawn (:meth:`PoseChain.frame`)."""
     sphere_u, sphere_v = np.meshgrid(np.linspace(0, 2 * np.pi, 24), np.linspace(0, np.pi, 12))
     unit = np.stack(
         [np.cos(sphere_u) * np.sin(sphere_v), np.sin(sphere_u) * np.sin(sphere_v), np.cos(sphere_v)]
@@ -340,6 +345,7 @@ def _draw_arm(ax3d, ax_bar, c: PoseChain, interval: str) -> None:
     ax_bar.bar([f"|u{i + 1},z| / s{i + 1}" for i in range(3)], c.terms.terms, color="tab:red")
     ax_bar.set_ylabel("term of Eq. (9) (rad/m)")
     ax_bar.set_title(f"m = {c.m_raw:.2f} rad/m, normalised {c.m_norm:.2f} ({interval})")
+    return c.frame()
 
 
 def explore_arm(
@@ -390,16 +396,19 @@ def explorer_overview(seed=0) -> Overview:
         plt.close(r.figure)
     fig = plt.figure(figsize=(11, 10))
     grid = fig.add_gridspec(3, 2)
-    _draw_fsm(fig.add_subplot(grid[0, :]), fsm, FSM_KNOBS["low"].default, FSM_KNOBS["high"].default)
-    _draw_fatigue(
-        fig.add_subplot(grid[1, :]),
-        fatigue,
-        FATIGUE_KNOBS["activation_threshold"].default,
-        FATIGUE_KNOBS["mvc"].default,
-    )
-    _draw_arm(
-        fig.add_subplot(grid[2, 0], projection="3d"), fig.add_subplot(grid[2, 1]), arm.chain, arm.interval
-    )
+    data = {
+        "fsm": _draw_fsm(
+            fig.add_subplot(grid[0, :]), fsm, FSM_KNOBS["low"].default, FSM_KNOBS["high"].default
+        ),
+        "fatigue": _draw_fatigue(
+            fig.add_subplot(grid[1, :]),
+            fatigue,
+            FATIGUE_KNOBS["activation_threshold"].default,
+            FATIGUE_KNOBS["mvc"].default,
+        ),
+        "arm": _draw_arm(
+            fig.add_subplot(grid[2, 0], projection="3d"), fig.add_subplot(grid[2, 1]), arm.chain, arm.interval
+        ),
+    }
     fig.tight_layout()
-    data = {"fsm": fsm.frame(), "fatigue": fatigue.frame(), "arm": arm.frame()}
     return Overview(fsm, fatigue, arm, fig, data)

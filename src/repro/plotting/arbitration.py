@@ -1,4 +1,6 @@
-"""Plot helpers of paper 2's figures; each draws on axes it is given and returns nothing.
+"""Plot helpers of paper 2's figures, in the convention both papers share:
+``draw_<thing>(ax_or_axes, data..., **style) -> pandas.DataFrame`` draws on the axes it is given
+and returns the sidecar rows of what it drew (columns named with their units).
 
 The rows the paper plots (Figs. 8-11, App. Figs. 1-3): pose schedule, m / f / a against time,
 calculated robot force against measured force, raw EMG with envelope and fatigue; the FSM
@@ -13,7 +15,7 @@ import pandas as pd
 from matplotlib.patches import FancyBboxPatch
 
 from repro.arbitration import STATES
-from repro.experiments.arbitration import emg_frame
+from repro.experiments.arbitration import control_frame, emg_frame
 from repro.experiments.closed_loop import ClosedLoopResult
 
 __all__ = [
@@ -22,14 +24,16 @@ __all__ = [
     "POSE_NAMES",
     "POSE_CAPTION",
     "PRE_EXPERIMENT_TITLES",
-    "plot_metrics",
-    "plot_forces",
-    "plot_forces_compare",
-    "plot_emg",
-    "plot_poses",
-    "plot_fsm",
-    "plot_pre_experiment",
-    "plot_loop_entries",
+    "draw_metrics",
+    "draw_forces",
+    "draw_forces_compare",
+    "draw_emg",
+    "draw_poses",
+    "draw_fsm",
+    "draw_pre_experiment",
+    "draw_loop_entries",
+    "draw_loop_regions",
+    "draw_rest_vs_rate",
 ]
 
 COLOURS = {
@@ -73,10 +77,12 @@ def _check(result) -> ClosedLoopResult:
     return result
 
 
-def plot_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> None:
+def draw_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> pd.DataFrame:
     """Row 1 of Figs. 8-11: manipulability m, fatigue f and arbitration a against time (s).
 
-    ``thresholds`` shades the middle interval [0.3, 0.7).
+    ``thresholds`` shades the middle interval [0.3, 0.7).  Returns the curves drawn as the
+    sidecar samples them (:func:`repro.experiments.arbitration.control_frame`): ``t_s``, ``m``,
+    ``f`` (NaN where not measured), ``a``.
     """
     c = _check(result).control
     if thresholds:
@@ -89,6 +95,7 @@ def plot_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> No
     ax.set_ylim(-0.05, 1.05)
     ax.set_ylabel("value")
     ax.legend(loc="upper right", ncol=3)
+    return control_frame(result)[["t_s", "m", "f", "a"]]
 
 
 def _headroom(ax, top: float) -> None:
@@ -96,12 +103,13 @@ def _headroom(ax, top: float) -> None:
     ax.set_ylim(min(0.0, ax.get_ylim()[0]), 1.35 * max(top, 1.0))
 
 
-def plot_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bool = True) -> None:
+def draw_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bool = True) -> pd.DataFrame:
     """Row 2 of Figs. 8-11: calculated robot force and measured (load cell) force against time, N.
 
     The measured force is drawn as a wide pale band under the calculated force (dashed), so both
     stay visible where they coincide; the legend sits in the headroom above the curves.
-    ``human`` adds the person's push (when they push), ``desired`` the task force.
+    ``human`` adds the person's push (when they push), ``desired`` the task force.  Returns the
+    forces drawn (N) as the sidecar samples them: ``t_s`` and the drawn ``*_force_N`` columns.
     """
     r = _check(result)
     c = r.control
@@ -119,18 +127,22 @@ def plot_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bo
     shown = [c["measured_force_N"].max(), c["robot_force_N"].max()]
     if desired:
         shown.append(r.config.desired_force_n)
+    columns = ["t_s", *(["desired_force_N"] if desired else []), "measured_force_N", "robot_force_N"]
     if human and r.config.human_pushes:
         ax.plot(c["t_s"], c["human_force_N"], color=COLOURS["human"], lw=0.8, alpha=0.8, label="person")
         shown.append(c["human_force_N"].max())
+        columns.append("human_force_N")
     ax.set_ylabel("force (N)")
     _headroom(ax, float(np.nanmax(shown)))
     ax.legend(loc="upper left", ncol=4)
+    return control_frame(r)[columns]
 
 
-def plot_forces_compare(ax, results: dict, *, desired: float | None = None) -> None:
+def draw_forces_compare(ax, results: dict, *, desired: float | None = None) -> pd.DataFrame:
     """The force panel of App. Figs. 2-3: calculated robot force (solid) and measured force
     (dashed) for several runs, N; ``results`` maps a label (e.g. ``"R = 0.1"``) to a result;
-    ``desired`` draws the task force, N."""
+    ``desired`` draws the task force, N.  Returns the forces drawn as the sidecar samples them,
+    one block of rows per run (``run``: its label)."""
     if not results:
         raise ValueError("results must hold at least one run")
     top = 0.0
@@ -152,11 +164,16 @@ def plot_forces_compare(ax, results: dict, *, desired: float | None = None) -> N
     ax.set_ylabel("force (N)")
     _headroom(ax, top)
     ax.legend(loc="upper left", ncol=3)
+    drawn = [
+        control_frame(res)[["t_s", "robot_force_N", "measured_force_N"]].assign(run=str(label))
+        for label, res in results.items()
+    ]
+    return pd.concat(drawn, ignore_index=True)[["run", "t_s", "robot_force_N", "measured_force_N"]]
 
 
-def plot_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> None:
+def draw_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> pd.DataFrame:
     """Row 3 of Figs. 9-11: raw EMG (mV, left axis), normalised envelope and fatigue (right axis),
-    sampled every ``every_s`` s."""
+    sampled every ``every_s`` s.  Returns the samples drawn (:func:`emg_frame` at ``every_s``)."""
     e = emg_frame(result, every_s)
     ax.plot(e["t_s"], e["emg_mV"], color="0.6", lw=0.3, label="raw EMG")
     ax.set_ylabel("EMG (mV)")
@@ -167,11 +184,13 @@ def plot_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> None:
     ax2.set_ylabel("envelope / MVC, f")
     lines = ax.get_lines()[:1] + ax2.get_lines()
     ax.legend(lines, [ln.get_label() for ln in lines], loc="upper right", ncol=3)
+    return e
 
 
-def plot_poses(ax, result: ClosedLoopResult) -> None:
+def draw_poses(ax, result: ClosedLoopResult) -> pd.DataFrame:
     """Shade the pose schedule (row 0 of Figs. 8 and 10 shows photographs of the poses), each span
-    labelled with :data:`POSE_LABELS` (the caption line :data:`POSE_CAPTION` spells them out)."""
+    labelled with :data:`POSE_LABELS` (the caption line :data:`POSE_CAPTION` spells them out).
+    Returns one row per shaded span: ``pose``, ``start_s``, ``end_s``."""
     c = _check(result).control
     pose = c["pose"].astype(str).to_numpy()
     t = c["t_s"].to_numpy()
@@ -179,16 +198,19 @@ def plot_poses(ax, result: ClosedLoopResult) -> None:
     ends = np.r_[starts[1:], len(pose)]
     names = sorted({p for p in pose if "->" not in p})
     cmap = {n: f"C{i % 10}" for i, n in enumerate(names)}
+    spans = []
     for s0, e0 in zip(starts, ends):
         name = pose[s0]
         if "->" in name:
             continue
         t0, t1 = t[s0], t[min(e0, len(t) - 1)]
         ax.axvspan(t0, t1, color=cmap[name], alpha=0.25, lw=0)
+        spans.append({"pose": name, "start_s": float(t0), "end_s": float(t1)})
         short = name.replace("D_", "")
         ax.text(0.5 * (t0 + t1), 0.5, POSE_LABELS.get(short, short), ha="center", va="center", fontsize=6.5)
     ax.set_yticks([])
     ax.set_ylabel("pose")
+    return pd.DataFrame(spans, columns=["pose", "start_s", "end_s"])
 
 
 def _box(ax, x: float, y: float, text: str, colour: str = "white") -> None:
@@ -200,9 +222,10 @@ def _box(ax, x: float, y: float, text: str, colour: str = "white") -> None:
     ax.text(x, y, text, ha="center", va="center", fontsize=9)
 
 
-def plot_fsm(ax, conditions: pd.DataFrame) -> None:
+def draw_fsm(ax, conditions: pd.DataFrame) -> pd.DataFrame:
     """Fig. 3: the FSM's states and the conditions leading to each, from
-    :func:`repro.arbitration.state_conditions` (conditions on m red, on f green, on both black)."""
+    :func:`repro.arbitration.state_conditions` (conditions on m red, on f green, on both black).
+    Returns the conditions drawn (``conditions`` itself)."""
     colours = {"m": "tab:red", "f": "tab:green", "mf": "black", "": "black"}
     levels = sorted((lv for lv in STATES.values() if lv > 0), reverse=True)
     xs = {lv: 0.1 + 0.8 * i / (len(levels) - 1) for i, lv in enumerate(levels)}
@@ -246,12 +269,13 @@ def plot_fsm(ax, conditions: pd.DataFrame) -> None:
     ax.text(0.99, 0.99, intervals, ha="right", va="top", fontsize=8, bbox=dict(fc="white", ec="0.6"))
     modes = "multi-metric: 0.9, 0.6, 0.3, 0.1\nsingle-metric: 0.9, 0.5, 0.1"
     ax.text(0.01, 0.99, modes, ha="left", va="top", fontsize=8)
+    return conditions
 
 
-def plot_pre_experiment(axes, shown: pd.DataFrame) -> None:
+def draw_pre_experiment(axes, shown: pd.DataFrame) -> pd.DataFrame:
     """Fig. 6: one panel per (column, row) of the pre-experiment (``axes`` a 4 x 2 array), m, f and a
     against time (s), the middle interval shaded; ``shown`` from
-    :func:`repro.experiments.arbitration.pre_experiment_frame`."""
+    :func:`repro.experiments.arbitration.pre_experiment_frame`.  Returns the rows drawn (``shown``)."""
     axes = np.asarray(axes)
     if axes.shape != (4, 2):
         raise ValueError(f"axes must be a 4 x 2 array of axes, got shape {axes.shape}")
@@ -268,13 +292,15 @@ def plot_pre_experiment(axes, shown: pd.DataFrame) -> None:
     for ax in axes[:, 0]:
         ax.set_ylabel("value")
     axes[0, 0].legend(loc="upper right", ncol=3)
+    return shown
 
 
-def plot_loop_entries(ax, loops: pd.DataFrame) -> None:
+def draw_loop_entries(ax, loops: pd.DataFrame) -> pd.DataFrame:
     """App. Fig. 8: entries into the high state per fatigue loop, one group of bars per variant.
 
     ``loops`` : :func:`repro.experiments.arbitration.loops_frame`.  A loop that peaked at the
     intermediate state shows as an empty bar at 0; loops cut by the end of the run are hatched.
+    Returns the bars drawn: ``variant``, ``loop``, ``high_entries``, ``complete``.
     """
     if not isinstance(loops, pd.DataFrame) or not {"variant", "loop", "high_entries", "complete"} <= set(
         loops
@@ -297,12 +323,16 @@ def plot_loop_entries(ax, loops: pd.DataFrame) -> None:
     top = int(loops["high_entries"].max()) if len(loops) else 1
     ax.set_ylim(0, max(1, top) + 0.6)
     ax.legend(loc="upper right", fontsize=8)
+    return loops[["variant", "loop", "high_entries", "complete"]].reset_index(drop=True)
 
 
-def plot_loop_regions(ax, regions: pd.DataFrame, *, value: str = "share_matching", title: str = "") -> None:
+def draw_loop_regions(
+    ax, regions: pd.DataFrame, *, value: str = "share_matching", title: str = ""
+) -> pd.DataFrame:
     """App. Fig. 8: a heat map over A_th (x) x effort factor (y) of ``value`` (default the share of
     seeds matching the paper's account of Fig. 11, :func:`repro.experiments.fatigue_loops.loop_regions`;
-    for the noise-free grid, ``matches_paper`` as 0/1), each cell labelled."""
+    for the noise-free grid, ``matches_paper`` as 0/1), each cell labelled.  Returns the cells drawn:
+    ``activation_threshold``, ``effort_adaptation`` and ``value``."""
     need = {"activation_threshold", "effort_adaptation", value}
     if not isinstance(regions, pd.DataFrame) or not need <= set(regions.columns):
         raise TypeError(f"regions must be a DataFrame with the columns {sorted(need)}")
@@ -318,11 +348,16 @@ def plot_loop_regions(ax, regions: pd.DataFrame, *, value: str = "share_matching
             ax.text(j, i, f"{v:.2f}", ha="center", va="center", fontsize=7, color="k" if v > 0.5 else "w")
     ax.set(xlabel="activation threshold A_th", ylabel="effort factor per rest", title=title)
     ax.figure.colorbar(image, ax=ax, shrink=0.8)
+    cells = grid.reset_index().melt(
+        id_vars="effort_adaptation", var_name="activation_threshold", value_name=value
+    )
+    return cells.dropna()[["activation_threshold", "effort_adaptation", value]].reset_index(drop=True)
 
 
-def plot_rest_vs_rate(ax, grid: pd.DataFrame, summary: pd.DataFrame, *, paper_s: float = 5.0) -> None:
+def draw_rest_vs_rate(ax, grid: pd.DataFrame, summary: pd.DataFrame, *, paper_s: float = 5.0) -> pd.DataFrame:
     """App. Fig. 8: the rest carried into the high pose (Fig. 10's schedule) against R, one dot per
-    seed and the median, with the paper's 5 s +/- 50 % shaded."""
+    seed and the median, with the paper's 5 s +/- 50 % shaded.  Returns the medians drawn:
+    ``recovery_rate``, ``median_rest_s``."""
     if not {"recovery_rate", "rest_s"} <= set(grid.columns) or "median_rest_s" not in summary.columns:
         raise TypeError("grid and summary must be rest_grid and rest_summary tables")
     ax.axhspan(paper_s / 2, 1.5 * paper_s, color="tab:green", alpha=0.15, label="paper: 5 s +/- 50 %")
@@ -334,3 +369,4 @@ def plot_rest_vs_rate(ax, grid: pd.DataFrame, summary: pd.DataFrame, *, paper_s:
         title="rest carried into the high pose (Fig. 10's schedule)",
     )
     ax.legend(fontsize=7)
+    return summary[["recovery_rate", "median_rest_s"]].reset_index(drop=True)

@@ -1,7 +1,8 @@
 """Figure rows and measured claims of paper 2's experiments (Sec. III, Figs. 1, 6, 8-11, App. Figs. 1-3, 7).
 
-Shared by the notebooks, one private module each, re-exported here: the runs (``_runs``: the
-configuration each figure runs, full and quick, and the cached run), the downsampled data sidecars
+Shared by the notebooks, one private module each, re-exported here: a figure's set-up as one call
+(``_figure``: :func:`figure_run`), the runs (``_runs``: the configuration each figure runs, full
+and quick, and the cached run), the downsampled data sidecars
 with units in their column names (``_sidecars``), episodes and loops of the FSM's level
 (``_loops``) and the claims we measure (``_claims``) on a
 :class:`repro.experiments.closed_loop.ClosedLoopResult`.  The plots themselves are in
@@ -17,6 +18,7 @@ from repro.experiments.arbitration._claims import (
     recovery_transitions_claim,
     run_label,
 )
+from repro.experiments.arbitration._figure import FigureRun, figure_run
 from repro.experiments.arbitration._loops import (
     fatigue_episodes,
     high_state_entries,
@@ -27,8 +29,8 @@ from repro.experiments.arbitration._loops import (
 from repro.experiments.arbitration._runs import (
     FIGURES,
     adaptation_configs,
+    cached_run,
     figure_config,
-    figure_run,
     run_summary,
 )
 from repro.experiments.arbitration._sidecars import (
@@ -46,6 +48,8 @@ __all__ = [
     "EMG_COLUMNS",
     "figure_config",
     "figure_run",
+    "FigureRun",
+    "cached_run",
     "run_summary",
     "adaptation_configs",
     "levels_visited",

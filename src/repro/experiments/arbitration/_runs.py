@@ -1,5 +1,5 @@
 """The runs paper 2's figures draw: each figure's configuration (full and quick), the cached
-closed-loop run, App. Fig. 8's person models, and a one-line summary of a run.
+closed-loop run (:func:`cached_run`), App. Fig. 8's person models, and a one-line summary of a run.
 
 Part of :mod:`repro.experiments.arbitration` (import from there).
 """
@@ -24,7 +24,7 @@ from repro.experiments.closed_loop import (
 __all__ = [
     "FIGURES",
     "figure_config",
-    "figure_run",
+    "cached_run",
     "run_summary",
     "adaptation_configs",
 ]
@@ -85,7 +85,7 @@ def figure_config(
     return config.replace(duration_s=quick_duration_s)
 
 
-def figure_run(
+def cached_run(
     config: ExperimentConfig, seed: int = 0, fsm: dict | None = None, *, cache: bool = True
 ) -> ClosedLoopResult:
     """Run a figure's configuration in closed loop; ``fsm`` holds the FSM's ``low``, ``high``,
