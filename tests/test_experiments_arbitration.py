@@ -8,6 +8,7 @@ import pytest
 
 from repro.arbitration import pre_experiment
 from repro.experiments.arbitration import (
+    control_frame,
     figure_config,
     levels_visited,
     pre_experiment_frame,
@@ -172,3 +173,26 @@ def test_figure_run_reads_a_shorter_run_from_a_longer_cached_one(tmp_path, monke
         cached_run(config.replace(duration_s=SHARED_FROM_S), seed=1, cache=False)
     with pytest.raises(TypeError, match="fsm"):
         cached_run(config, fsm=[0.3, 0.7])
+
+
+def test_figure_run_is_the_notebooks_set_up_in_one_call():
+    """figure_run(name, parameters) runs figure_config of the run parameters with the FSM setting
+    of the FSM parameters (other parameters, e.g. output_dir, are not read); changes override."""
+    from repro.experiments.arbitration import cached_run, figure_run
+
+    p = check_parameters(seed=2, quick=True, output_dir="", quick_duration_s=1.0, low=0.25, high=0.7)
+    run = figure_run("fatigue", p, quick_lift=(0.2, 0.5), cache=False)
+    config = figure_config("fatigue", quick=True, quick_duration_s=1.0, quick_lift=(0.2, 0.5))
+    assert run.config == config and run.result.seed == 2
+    assert run.fsm == {"low": 0.25, "high": 0.7, "dwell_s": 5.0, "transition_s": 5.0}
+    fresh = cached_run(config, 2, {"low": 0.25, "high": 0.7}, cache=False)
+    pd.testing.assert_frame_equal(run.result.control, fresh.control)
+    pd.testing.assert_frame_equal(run.control_frame(), control_frame(fresh))
+    assert run.summary.startswith("simulated 1 s in")
+    assert figure_run(config, {"seed": 2}, recovery_rate=0.5, cache=False).config.recovery_rate == 0.5
+    with pytest.raises(TypeError, match="parameters"):
+        figure_run("fatigue", [("seed", 1)])
+    with pytest.raises(TypeError, match="experiment"):
+        figure_run(3, p)
+    with pytest.raises(ValueError, match="unknown experiment"):
+        figure_run("lifting", p)
