@@ -16,6 +16,8 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "repro"
 #: Layer of each top-level module or package of ``repro`` (lower layers never import higher ones).
 LAYERS = {
     "_checks": 0,
+    "_constraints": 0,
+    "limits": 0,
     "paths": 0,
     "runner": 0,
     "io": 1,
@@ -36,6 +38,16 @@ LAYERS = {
     "live": 8,
     "cli": 8,
     "__main__": 8,
+}
+
+#: Inside paper 1's split packages a module imports only the modules listed before it (``_common``
+#: first); a new module of such a package is added here in its place.
+PACKAGES = {
+    "experiments.fatigue_learning": ["_common", "onset", "semg", "learning", "pen_path", "views"],
+    "plotting.fatigue_learning": ["_common", "semg", "onset", "learning", "pen_path", "views"],
+    "synthetic.human": ["_common", "muscles", "emg", "skeleton", "calibration", "dataset"],
+    "synthetic.demonstrations": ["measures", "reference", "trials"],
+    "sim.baxter": ["_geometry", "description", "ik", "collision", "render", "robot"],
 }
 
 
@@ -82,3 +94,22 @@ def test_imports_point_down(path):
             f"{path.relative_to(SRC)}:{line} (layer {LAYERS[own]}, {own}) imports repro.{target} "
             f"(layer {LAYERS[target]}): imports must point down the layers"
         )
+
+
+@pytest.mark.parametrize("package", sorted(PACKAGES))
+def test_package_modules_point_down(package):
+    order = PACKAGES[package]
+    folder = SRC.joinpath(*package.split("."))
+    found = sorted(p.stem for p in folder.glob("*.py") if p.stem != "__init__")
+    assert found == sorted(order), f"{package}: list its modules {found} in PACKAGES of tests/test_layers.py"
+    prefix = f"repro.{package}."
+    for name in order:
+        tree = ast.parse((folder / f"{name}.py").read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith(prefix):
+                target = node.module.removeprefix(prefix).split(".")[0]
+                assert order.index(target) < order.index(name), (
+                    f"{package}.{name}:{node.lineno} imports {target}, listed after it in PACKAGES"
+                )
+            elif isinstance(node, ast.ImportFrom) and node.module == f"repro.{package}":
+                raise AssertionError(f"{package}.{name}:{node.lineno} imports the package's __init__")

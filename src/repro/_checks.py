@@ -11,17 +11,8 @@ import numbers
 
 import numpy as np
 
-#: Largest magnitude accepted in an array of inputs.  No quantity of this library (mV, counts, N,
-#: m, rad, s, weights) comes near it, and beyond it squares overflow (energy operator, covariances,
-#: DTW costs): such values are a units or parsing mistake, refused here instead of becoming inf.
-MAX_MAGNITUDE = 1e150
-
-#: Highest sampling or loop rate accepted, Hz: far above any EMG amplifier, camera or control loop;
-#: beyond it sample counts of a few seconds no longer fit in memory.
-MAX_RATE_HZ = 1e6
-
-#: Lowest rate accepted, Hz (one sample in 11.6 days): below it durations n / fs overflow.
-MIN_RATE_HZ = 1e-6
+from repro import limits
+from repro.limits import MAX_MAGNITUDE, MAX_RATE_HZ, MAX_SAMPLES, MIN_RATE_HZ
 
 
 def _numeric_array(x, name: str) -> np.ndarray:
@@ -62,6 +53,12 @@ def as_float_array(x, name: str, *, ndim=None, min_samples: int = 1, finite: boo
             raise ValueError(f"{name} must be a sequence, got a scalar")
     elif arr.shape[0] < min_samples:
         raise ValueError(f"{name} needs at least {min_samples} samples along axis 0, got {arr.shape[0]}")
+    if arr.size:
+        # two reductions without temporaries: NaN propagates through min/max, so one comparison
+        # clears finite, bounded arrays (nearly every call); the rest takes the exact path below
+        lo, hi = float(arr.min()), float(arr.max())
+        if -MAX_MAGNITUDE <= lo and hi <= MAX_MAGNITUDE:
+            return arr
     ok = np.isfinite(arr)
     if finite and not np.all(ok):
         bad = int(np.size(arr) - np.count_nonzero(ok))
@@ -193,6 +190,8 @@ def check_vector(values, n: int, name: str) -> list:
 def _check_vector_slow(values, n: int, name: str) -> list:
     if isinstance(values, (str, bytes)) or values is None:
         raise TypeError(f"{name} must be a sequence of {n} numbers, got {type(values).__name__}")
+    if any(isinstance(v, (complex, np.complexfloating)) for v in np.ravel(np.asarray(values, dtype=object))):
+        raise TypeError(f"{name} must hold real numbers, got complex values")
     if isinstance(values, np.ndarray) and values.ndim != 1:
         raise ValueError(f"{name} must be a flat vector of {n} numbers, got shape {values.shape}")
     try:
@@ -272,12 +271,6 @@ def check_max_abs(arr: np.ndarray, name: str, limit: float) -> np.ndarray:
     return arr
 
 
-#: Most samples (or integration sub-steps) one call may generate: 2e6 float64 values are 16 MB per
-#: array and about a second of a Python-level loop (an FSM or DMP step).  Beyond it a duration or
-#: a rate is a units mistake (ms for s, kHz for Hz) that would exhaust memory or never finish.
-MAX_SAMPLES = 2_000_000
-
-
 def check_count(count, what: str, *, limit: float = MAX_SAMPLES) -> None:
     """Refuse a number of samples ``count`` (int or float, possibly inf/NaN) above ``limit``.
 
@@ -343,3 +336,40 @@ def as_index_vector(values, name: str) -> np.ndarray:
             f"{name} must be a non-empty sequence of integer indices, got {arr.dtype} of shape {arr.shape}"
         )
     return arr
+
+
+def check_allocation(shape, what: str, *, itemsize: int = 8, copies: int = 1) -> None:
+    """Refuse an allocation of ``copies`` arrays of ``shape`` beyond :data:`repro.limits.MEMORY_BUDGET_BYTES`.
+
+    Parameters
+    ----------
+    shape : int or tuple of int
+        Shape of the array the call is about to allocate (estimate it from the arguments first).
+    what : str
+        The argument(s) that set the shape, named in the message.
+    itemsize : int, default 8
+        Bytes per element (float64).
+    copies : int, default 1
+        How many arrays of that shape the call holds at once.
+
+    Raises
+    ------
+    ValueError
+        When the arrays would exceed the budget.
+
+    Examples
+    --------
+    >>> check_allocation((1000, 8), "x")
+    >>> check_allocation((10**9, 8), "x")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: x would need 59.6 GiB (shape (1000000000, 8) of 8-byte values), more than the 2 GiB budget ...
+    """
+    dims = (shape,) if isinstance(shape, (int, float)) else tuple(shape)
+    nbytes = float(itemsize) * float(copies) * math.prod(float(d) for d in dims)
+    if not nbytes <= limits.MEMORY_BUDGET_BYTES:
+        shown = tuple(int(d) if float(d).is_integer() else d for d in dims)
+        raise ValueError(
+            f"{what} would need {nbytes / 1024**3:.1f} GiB (shape {shown} of {itemsize}-byte values), "
+            f"more than the {limits.MEMORY_BUDGET_BYTES / 1024**3:g} GiB budget (repro.limits.MEMORY_BUDGET_BYTES)"
+        )

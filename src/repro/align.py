@@ -22,7 +22,18 @@ import numpy as np
 from dtaidistance import dtw as _dtw
 from dtaidistance import dtw_ndim as _dtw_ndim
 
+from repro import limits
 from repro._checks import as_float_array, as_index_pairs, as_int
+from repro._constraints import Array, Instance, Interval, validate_params
+
+_WINDOW = [Interval(int, 0, limits.MAX_SAMPLES), None]
+
+
+def _demonstrations():
+    return [np.linspace(0.0, 1.0, 40)[:, None] * k for k in (1.0, 2.0, 3.0)]
+
+
+_DEMONSTRATIONS = Instance(list, tuple, example=_demonstrations)
 
 __all__ = ["DTWResult", "Alignment", "dtw", "warp_to_reference", "align_demonstrations"]
 
@@ -38,6 +49,14 @@ class DTWResult:
     window : the Sakoe-Chiba half-width used, or ``None`` for exact (unconstrained) DTW.
     touches_band : True when the path has a cell on the edge of the band (only possible with a
         window that actually constrains the matrix); the distance may then exceed the exact one.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import dtw
+    >>> res = dtw([0.0, 1.0, 2.0, 3.0], [0.0, 0.0, 1.0, 2.0, 3.0])
+    >>> res.distance, res.path.tolist(), res.window, res.touches_band
+    (0.0, [[0, 0], [0, 1], [1, 2], [2, 3], [3, 4]], None, False)
     """
 
     distance: float
@@ -60,18 +79,38 @@ def _band_edges(n: int, m: int, window: int) -> tuple[int, int]:
     return max(0, n - m) + window - 1, max(0, m - n) + window - 1
 
 
+@validate_params({"a": Array((1, 2)), "b": Array((1, 2)), "window": _WINDOW})
 def dtw(a, b, window=None) -> DTWResult:
     """Exact (or band-constrained) multivariate DTW between two series, via dtaidistance's C code.
 
     Parameters
     ----------
-    a : (n,) or (n, d) array, samples x channels (e.g. joint angles, rad).
-    b : (m,) or (m, d) array with the same number of channels.
-    window : ``None`` for exact DTW, or an int >= 1: Sakoe-Chiba half-width in samples.
+    a : array_like, shape (n,) or (n, d)
+        Samples x channels (e.g. joint angles, rad).
+    b : array_like, shape (m,) or (m, d)
+        The same number of channels as ``a``.
+    window : int or None, default None
+        None for exact DTW, or a Sakoe-Chiba half-width in samples (>= 1).
 
     Returns
     -------
     DTWResult with ``distance`` (same units as the series), ``path`` and ``touches_band``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import dtw
+    >>> t = np.linspace(0.0, 1.0, 50)
+    >>> a = np.column_stack([np.sin(2 * np.pi * t), np.cos(2 * np.pi * t)])  # two joints, rad
+    >>> b = np.column_stack([np.sin(2 * np.pi * t**1.5), np.cos(2 * np.pi * t**1.5)])  # the same, warped
+    >>> print(f"DTW {dtw(a, b).distance:.3f} rad, no warping {np.sqrt(((a - b) ** 2).sum()):.3f} rad")
+    DTW 0.311 rad, no warping 4.668 rad
+    >>> dtw(a, b, window=5).path.shape[1]
+    2
+    >>> dtw(a, b[:, :1])
+    Traceback (most recent call last):
+        ...
+    ValueError: a and b must have the same number of channels, got 2 and 1
     """
     a = _as_series(a, "a")
     b = _as_series(b, "b")
@@ -100,6 +139,13 @@ def dtw(a, b, window=None) -> DTWResult:
     return DTWResult(distance=float(dist), path=path, window=window, touches_band=touches)
 
 
+@validate_params(
+    {
+        "series": Array((1, 2)),
+        "path": Array(2, columns=2),
+        "n_reference": Interval(int, 1, limits.MAX_SAMPLES),
+    }
+)
 def warp_to_reference(series, path, n_reference: int) -> np.ndarray:
     """Resample ``series`` onto the reference time base along a DTW path.
 
@@ -111,6 +157,15 @@ def warp_to_reference(series, path, n_reference: int) -> np.ndarray:
     series : (m,) or (m, d) array.
     path : (L, 2) int array from :func:`dtw` (reference first, series second).
     n_reference : number of reference samples.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import dtw, warp_to_reference
+    >>> ref = np.array([0.0, 1.0, 2.0, 3.0])
+    >>> slow = np.array([0.0, 0.0, 1.0, 1.0, 2.0, 3.0])
+    >>> warp_to_reference(slow, dtw(ref, slow).path, len(ref))
+    array([0., 1., 2., 3.])
     """
     x = _as_series(series, "series")
     p = as_index_pairs(path, "path")
@@ -138,6 +193,18 @@ class Alignment:
     aligned : (n_demos, n_reference, d) array, every demonstration resampled onto the reference.
     reference : index of the reference demonstration in the input list.
     results : one :class:`DTWResult` per demonstration (reference first in each pair).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import align_demonstrations
+    >>> t = np.linspace(0.0, 1.0, 40)
+    >>> demos = [np.column_stack([np.sin(np.pi * t**p), t**p]) for p in (1.0, 1.3, 0.8)]
+    >>> al = align_demonstrations(demos, reference=0)
+    >>> al.aligned.shape, al.reference, len(al.results)
+    ((3, 40, 2), 0, 3)
+    >>> np.round(al.distances, 3), al.any_touches_band
+    (array([0.   , 0.138, 0.148]), False)
     """
 
     aligned: np.ndarray
@@ -153,6 +220,9 @@ class Alignment:
         return any(r.touches_band for r in self.results)
 
 
+@validate_params(
+    {"demonstrations": _DEMONSTRATIONS, "reference": Interval(int, 0, limits.MAX_TRIALS), "window": _WINDOW}
+)
 def align_demonstrations(demonstrations, reference: int = 0, window=None) -> Alignment:
     """DTW-align several multivariate demonstrations onto the time base of one of them.
 
@@ -161,9 +231,24 @@ def align_demonstrations(demonstrations, reference: int = 0, window=None) -> Ali
 
     Parameters
     ----------
-    demonstrations : sequence of (n_i, d) arrays (samples x joints), lengths may differ.
-    reference : index of the demonstration whose time base is used.
-    window : Sakoe-Chiba half-width passed to :func:`dtw` (``None``: exact).
+    demonstrations : sequence of array_like, each shape (n_i, d)
+        Samples x joints; lengths may differ.
+    reference : int, default 0
+        Index of the demonstration whose time base is used.
+    window : int or None, default None
+        Sakoe-Chiba half-width passed to :func:`dtw` (None: exact).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.align import align_demonstrations
+    >>> t = np.linspace(0.0, 1.0, 60)
+    >>> demos = [np.column_stack([np.sin(np.pi * t**p), np.cos(np.pi * t**p)]) for p in (1.0, 1.4, 0.7)]
+    >>> al = align_demonstrations(demos, window=20)
+    >>> al.aligned.shape
+    (3, 60, 2)
+    >>> print(f"largest aligned error {np.abs(al.aligned - al.aligned[0]).max():.2f} rad")
+    largest aligned error 0.07 rad
     """
     if isinstance(demonstrations, np.ndarray) and demonstrations.ndim == 3:
         demonstrations = list(demonstrations)

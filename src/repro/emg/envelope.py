@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
+from repro import limits
 from repro._checks import (
     as_bounded_float,
     as_float_array,
@@ -28,6 +29,7 @@ from repro._checks import (
     check_max_abs,
     check_sampling_rate,
 )
+from repro._constraints import FILTER_ORDER, FREQUENCY_HZ, RATE_HZ, Array, Interval, validate_params
 
 __all__ = [
     "EnvelopeFilters",
@@ -60,6 +62,13 @@ class EnvelopeFilters:
     lowpass : (n_sections, 6) Butterworth low-pass applied to the rectified signal.
     highpass_hz, lowpass_hz : cut-off frequencies, Hz.
     order : filter order of each of the two filters.
+
+    Examples
+    --------
+    >>> from repro.emg import envelope_filters
+    >>> f = envelope_filters(1500.0)
+    >>> f.highpass.shape, f.lowpass.shape, f.highpass_hz, f.lowpass_hz, f.order
+    ((1, 6), (1, 6), 20.0, 2.0, 2)
     """
 
     fs: float
@@ -70,6 +79,9 @@ class EnvelopeFilters:
     order: int
 
 
+@validate_params(
+    {"fs": RATE_HZ, "highpass_hz": FREQUENCY_HZ, "lowpass_hz": FREQUENCY_HZ, "order": FILTER_ORDER}
+)
 def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeFilters:
     """Design the envelope chain's Butterworth filters (paper 2, Sec. II-D, App. C.2).
 
@@ -80,6 +92,17 @@ def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeF
     lowpass_hz : low-pass cut-off of the rectified signal, Hz (paper: 1 Hz in Sec. II-D, 2 Hz in
         App. C.2; default 2 Hz).
     order : Butterworth order of each filter (paper: 2).
+
+    Examples
+    --------
+    >>> from repro.emg import envelope_filters
+    >>> f = envelope_filters(1500.0, highpass_hz=20.0, lowpass_hz=1.0, order=2)
+    >>> f.fs, f.highpass.shape
+    (1500.0, (1, 6))
+    >>> envelope_filters(30.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: fs=30 Hz is too low: its Nyquist frequency 15 Hz must exceed highpass_hz=20 Hz
     """
     # positive and not so tiny that the filter design's normalised cut-off underflows to 0
     highpass_hz = as_bounded_float(as_positive_float(highpass_hz, "highpass_hz"), "highpass_hz", nonzero=True)
@@ -100,6 +123,15 @@ def _as_samples(x, name: str) -> tuple[np.ndarray, bool]:
     return arr, False
 
 
+@validate_params(
+    {
+        "x": Array((1, 2)),
+        "fs": RATE_HZ,
+        "highpass_hz": FREQUENCY_HZ,
+        "lowpass_hz": FREQUENCY_HZ,
+        "order": FILTER_ORDER,
+    }
+)
 def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndarray:
     """Causal linear envelope of raw EMG: high-pass, full-wave rectification, low-pass.
 
@@ -107,13 +139,32 @@ def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndar
 
     Parameters
     ----------
-    x : (samples,) or (samples, channels) raw EMG, any unit (the paper: mV).
-    fs : sampling rate, Hz (paper: 1500 Hz).
-    highpass_hz, lowpass_hz, order : see :func:`envelope_filters` (defaults 20 Hz, 2 Hz, 2).
+    x : array_like
+        (samples,) or (samples, channels) raw EMG, any unit (the paper: mV).
+    fs : float
+        Sampling rate, Hz (paper: 1500 Hz).
+    highpass_hz : float, default 20.0
+        High-pass cut-off, Hz (see :func:`envelope_filters`).
+    lowpass_hz : float, default 2.0
+        Low-pass cut-off of the rectified signal, Hz.
+    order : int, default 2
+        Butterworth order of each filter.
 
     Returns
     -------
     Envelope with the shape of ``x``, same unit; filters start from rest (zero state).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import linear_envelope
+    >>> rng = np.random.default_rng(0)
+    >>> emg = 0.2 * rng.standard_normal(6000)  # 4 s of white "EMG" at 1500 Hz, mV
+    >>> env = linear_envelope(emg, 1500.0)
+    >>> env.shape
+    (6000,)
+    >>> print(f"{env[3000:].mean():.3f} mV, near E|x| = {0.2 * np.sqrt(2 / np.pi):.3f} mV of the noise")
+    0.157 mV, near E|x| = 0.160 mV of the noise
     """
     filt = envelope_filters(fs, highpass_hz, lowpass_hz, order)
     arr, was_1d = _as_samples(x, "x")
@@ -121,6 +172,12 @@ def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndar
     return env[:, 0] if was_1d else env
 
 
+@validate_params(
+    {
+        "envelope": [Array((0, 1, 2)), Interval(float, -1e150, 1e150)],
+        "mvc": [Interval(float, 0.0, 1e150, closed="right"), Array(1)],
+    }
+)
 def activation(envelope, mvc) -> np.ndarray:
     """Muscle activation A = EMG / MVC clipped to [0, 1] (paper 2, Eq. 11).
 
@@ -132,6 +189,15 @@ def activation(envelope, mvc) -> np.ndarray:
     Returns
     -------
     Activation in [0, 1], shaped like ``envelope`` (a float for a scalar envelope).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import activation
+    >>> activation(np.array([0.0, 0.05, 0.17, 0.3]), mvc=0.17).round(3)
+    array([0.   , 0.294, 1.   , 1.   ])
+    >>> activation(0.085, 0.17)
+    0.5
     """
     env = as_float_array(envelope, "envelope")
     mvc_arr = as_float_array(mvc, "mvc", ndim=(0, 1))
@@ -143,6 +209,7 @@ def activation(envelope, mvc) -> np.ndarray:
     return float(out) if out.ndim == 0 else out
 
 
+@validate_params({"x": Array((1, 2))})
 def remove_offset(x) -> np.ndarray:
     """Subtract each channel's mean: the DC offset of an electrode or amplifier.
 
@@ -158,6 +225,14 @@ def remove_offset(x) -> np.ndarray:
     Returns
     -------
     ``x`` minus its mean along axis 0, same shape and unit.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import remove_offset
+    >>> remove_offset(np.array([[1.0, 10.0], [3.0, 14.0]]))
+    array([[-1., -2.],
+           [ 1.,  2.]])
     """
     arr, was_1d = _as_samples(x, "x")
     out = arr - arr.mean(axis=0)
@@ -246,8 +321,32 @@ class StreamingEnvelope:
     ----------
     last : (n_channels,) the most recent envelope value (zeros before the first sample).
     n_seen : number of samples processed since construction or :meth:`reset`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import StreamingEnvelope, linear_envelope
+    >>> emg = 0.1 * np.random.default_rng(0).standard_normal((1500, 2))
+    >>> stream = StreamingEnvelope(1500.0, n_channels=2, mvc=[0.1, 0.2])
+    >>> online = np.vstack([stream.process(emg[i : i + 8]) for i in range(0, 1500, 8)])
+    >>> bool(np.allclose(online, linear_envelope(emg, 1500.0)))
+    True
+    >>> stream.n_seen, stream.last.shape
+    (1500, (2,))
+    >>> stream.process_activation(emg[:8]).shape
+    (8, 2)
     """
 
+    @validate_params(
+        {
+            "fs": RATE_HZ,
+            "n_channels": Interval(int, 1, limits.MAX_CHANNELS),
+            "highpass_hz": FREQUENCY_HZ,
+            "lowpass_hz": FREQUENCY_HZ,
+            "order": FILTER_ORDER,
+            "mvc": [Interval(float, 0.0, 1e150, closed="right"), Array(1), None],
+        }
+    )
     def __init__(self, fs, n_channels=1, highpass_hz=20.0, lowpass_hz=2.0, order=2, mvc=None):
         self.filters = envelope_filters(fs, highpass_hz, lowpass_hz, order)
         self.fs = self.filters.fs

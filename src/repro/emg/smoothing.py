@@ -11,11 +11,16 @@ import math
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_float, as_float_array, as_int
+from repro._constraints import Array, Interval, validate_params
+
+_WINDOW = Interval(int, 1, limits.MAX_SAMPLES)
 
 __all__ = ["moving_average", "MovingAverage"]
 
 
+@validate_params({"x": Array((1, 2)), "window": _WINDOW})
 def moving_average(x, window=300) -> np.ndarray:
     """Causal moving average over the last ``window`` samples along axis 0.
 
@@ -30,6 +35,13 @@ def moving_average(x, window=300) -> np.ndarray:
     Returns
     -------
     Array shaped like ``x``, same unit.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import moving_average
+    >>> moving_average(np.array([1.0, 2.0, 3.0, 4.0, 5.0]), window=2)
+    array([1. , 1.5, 2.5, 3.5, 4.5])
     """
     arr = as_float_array(x, "x", ndim=(1, 2))
     window = as_int(window, "window", minimum=1)
@@ -49,8 +61,16 @@ class MovingAverage:
     Parameters
     ----------
     window : number of samples averaged (>= 1).
+
+    Examples
+    --------
+    >>> from repro.emg import MovingAverage
+    >>> avg = MovingAverage(window=2)
+    >>> [round(float(avg.update(v)), 2) for v in (1.0, 2.0, 3.0, 4.0, 5.0)]
+    [1.0, 1.5, 2.5, 3.5, 4.5]
     """
 
+    @validate_params({"window": _WINDOW})
     def __init__(self, window=300):
         self.window = as_int(window, "window", minimum=1)
         self._buf = np.zeros(self.window)

@@ -39,7 +39,22 @@ _DEGENERATE_RTOL = 1e-8
 
 
 class OnsetWarning(UserWarning):
-    """The onset of fatigue, or the weights derived from it, cannot be trusted (see the flags)."""
+    """The onset of fatigue, or the weights derived from it, cannot be trusted (see the flags).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import OnsetWarning, fatigue_onset
+    >>> trial = np.arange(1, 31)
+    >>> flat = np.random.default_rng(0).normal(1.0, 0.1, trial.size)  # no trend over the session
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     result = fatigue_onset(trial, flat)
+    ...
+    >>> [w.category.__name__ for w in caught], result.trusted
+    (['OnsetWarning'], False)
+    """
 
 
 #: Significance level of the trend test of :func:`fatigue_onset` (cubic against a constant).
@@ -65,6 +80,18 @@ class OnsetResult:
         where no residual degree of freedom is left); small = a trend stands out of the spread.
     significant : ``p_value < TREND_ALPHA``.
     increasing : the feature is expected to rise with fatigue (else to fall through the onset).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset
+    >>> trial = np.arange(1, 31)
+    >>> value = 0.002 * (trial - 12.0) ** 3 + 0.1 * trial  # inflection at trial 12, rising through it
+    >>> r = fatigue_onset(trial, value)
+    >>> print(f"onset {r.onset:.2f}, R^2 {r.r_squared:.3f}, trusted {r.trusted}, reasons {r.reasons}")
+    onset 12.00, R^2 1.000, trusted True, reasons ()
+    >>> print(np.round(r.polynomial(np.array([1.0, 12.0, 30.0])), 3))
+    [-2.562  1.2   14.664]
     """
 
     coefficients: np.ndarray
@@ -153,15 +180,34 @@ def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -
 
     Parameters
     ----------
-    trial : (n,) trial number of each sample (1-based; repeats allowed, e.g. one per 2 s window).
-    value : (n,) the feature (e.g. AIE of the [0, 10] Hz band), same length.
-    increasing : the feature rises with fatigue (AIE of the low band does); False for one that
-        falls (e.g. median frequency).
-    warn : issue an :class:`OnsetWarning` when the onset is not trusted.
+    trial : array_like, shape (n,)
+        Trial number of each sample (1-based; repeats allowed, e.g. one per 2 s window).
+    value : array_like, shape (n,)
+        The feature (e.g. AIE of the [0, 10] Hz band), same length.
+    increasing : bool, default True
+        The feature rises with fatigue (AIE of the low band does); False for one that falls (e.g.
+        median frequency).
+    warn : bool, default True
+        Issue an :class:`OnsetWarning` when the onset is not trusted.
 
     Raises
     ------
     ValueError : lengths differ, NaN/inf, fewer than 4 distinct trials (a cubic needs 4).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset
+    >>> rng = np.random.default_rng(0)
+    >>> trial = np.repeat(np.arange(1, 31), 5)  # five 2 s windows per trial
+    >>> value = 0.002 * (trial - 18.0) ** 3 + 0.1 * trial + rng.normal(0.0, 0.2, trial.size)
+    >>> r = fatigue_onset(trial, value)
+    >>> print(f"onset {r.onset:.1f} (true 18), in range {r.in_range}, significant {r.significant}")
+    onset 18.0 (true 18), in range True, significant True
+    >>> fatigue_onset([1, 2, 3], [0.1, 0.2, 0.3])
+    Traceback (most recent call last):
+        ...
+    ValueError: trial must hold at least 4 distinct trials for a cubic fit, got 3
     """
     t = as_float_array(trial, "trial", ndim=1, min_samples=1)
     v = as_float_array(value, "value", ndim=1, min_samples=1)
@@ -234,6 +280,21 @@ class TrialWeights:
     onset : onset of fatigue used for the selection, trials.
     preset : "paper", "custom" or None (computed weights).
     collapsed : the factors of the selected trials fall in one step (see :data:`COLLAPSE_SHARE`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset, trial_weights
+    >>> trial = np.arange(1, 31)
+    >>> w = trial_weights(fatigue_onset(trial, 0.002 * (trial - 15.0) ** 3 + 0.1 * trial))
+    >>> print(w.as_frame().round(3).to_string(index=False))
+     trial  weight  factor  before_onset
+         1   1.000   1.000          True
+         7   0.699   0.699          True
+        14   0.597   0.597          True
+        15   0.590   0.590         False
+        23   0.482   0.482         False
+        30   0.100   0.100         False
     """
 
     trials: np.ndarray
@@ -349,14 +410,38 @@ def trial_weights(
 
     Parameters
     ----------
-    onset : result of :func:`fatigue_onset`; must be ``ok`` (inside the trials, not degenerate).
-    n_before, n_after : trials to select on each side of the onset (>= 1).
-    preset : None, "paper" or a sequence of weights.
-    floor : factor of the most fatigued trial, in (0, 1].
-    increasing : the feature rises with fatigue (AIE of the low band does); None (default) takes
+    onset : OnsetResult
+        Result of :func:`fatigue_onset`; must be ``ok`` (inside the trials, not degenerate).
+    n_before : int, default 3
+        Trials to select before the onset (>= 1).
+    n_after : int, default 3
+        Trials to select after the onset (>= 1).
+    preset : None, "paper" or sequence of float, default None
+        None computes the weights; "paper" takes :data:`PAPER_WEIGHTS`; a sequence of
+        ``n_before + n_after`` numbers in (0, 1] is used as given.
+    floor : float, default 0.1
+        Factor of the most fatigued trial, in (0, 1].
+    increasing : bool or None, default None
+        The feature rises with fatigue (AIE of the low band does); None takes
         ``onset.increasing``, as given to :func:`fatigue_onset`.
-    monotone : make the (oriented) fitted feature non-decreasing over trials before mapping.
-    warn : issue the warnings above.
+    monotone : bool, default True
+        Make the (oriented) fitted feature non-decreasing over trials before mapping.
+    warn : bool, default True
+        Issue the warnings above.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import fatigue_onset, trial_weights
+    >>> trial = np.arange(1, 31)
+    >>> onset = fatigue_onset(trial, 0.002 * (trial - 15.0) ** 3 + 0.1 * trial)
+    >>> w = trial_weights(onset, n_before=3, n_after=3, floor=0.1)
+    >>> w.trials, np.round(w.weights, 3)
+    (array([ 1,  7, 14, 15, 23, 30]), array([1.   , 0.699, 0.597, 0.59 , 0.482, 0.1  ]))
+    >>> print(f"{w.factors.max():.1f} {w.factors.min():.1f}")
+    1.0 0.1
+    >>> trial_weights(onset, preset="paper").weights
+    array([0.9, 0.8, 0.7, 0.4, 0.3, 0.2])
     """
     _check_onset_usable(onset)
     n_before = as_int(n_before, "n_before", minimum=1)
@@ -409,20 +494,40 @@ def feature_by_trial(
 
     Parameters
     ----------
-    recordings : sequence of (samples, channels) sEMG arrays, or of recordings (objects with
-        ``.emg`` and ``.fs``, e.g. ``repro.io.MyoRecording``), one per trial.
-    fs : sampling rate, Hz (taken from the recordings when omitted).
-    channel : 0-based column (paper 1: the MYO's second channel, the biceps -> 1).
-    band : subband index (0: [0, 10) Hz).
-    window_s : window length, s (paper 1: 2 s).
-    feature : "aie" or "aif".
-    method : estimator of :func:`repro.emg.aie_aif`.
-    trials : trial numbers of ``recordings`` (default 1, 2, ...).
+    recordings : sequence of array_like or Recording
+        (samples, channels) sEMG arrays, or recordings (objects with ``.emg`` and ``.fs``, e.g.
+        ``repro.io.MyoRecording``), one per trial.
+    fs : float, optional
+        Sampling rate, Hz (taken from the recordings when omitted).
+    channel : int, default 1
+        0-based column (paper 1: the MYO's second channel, the biceps).
+    band : int, default 0
+        Subband index (0: [0, 10) Hz).
+    window_s : float, default 2.0
+        Window length, s (paper 1: 2 s).
+    feature : {"aie", "aif"}, default "aie"
+        The feature.
+    method : {"desa1", "desa2", "hilbert"}, default "desa1"
+        Estimator of :func:`repro.emg.aie_aif`.
+    trials : sequence of int, optional
+        Trial numbers of ``recordings`` (default 1, 2, ...).
 
     Returns
     -------
     DataFrame ``trial``, ``t_start`` (s within the trial), ``value``, ``invalid_fraction``; windows
     without a valid sample are dropped.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.onset import feature_by_trial
+    >>> rng = np.random.default_rng(0)
+    >>> recordings = [rng.normal(0.0, 5.0 + k, (800, 8)) for k in range(4)]  # four 4 s trials, 200 Hz
+    >>> df = feature_by_trial(recordings, fs=200.0, channel=1, band=0, window_s=2.0)
+    >>> df.shape
+    (8, 4)
+    >>> list(df.columns)
+    ['trial', 't_start', 'value', 'invalid_fraction']
     """
     from repro.emg.features import aie_aif  # noqa: PLC0415 (keeps repro.fatigue light to import)
 

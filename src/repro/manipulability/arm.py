@@ -21,6 +21,9 @@ from __future__ import annotations
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import LENGTH_M, POSITIONS, Array, Interval, NotANumber, validate_params
+
+_Q = Array((1, 2))
 
 __all__ = [
     "UPPER_ARM_M",
@@ -93,6 +96,7 @@ def _lengths(upper_arm_m, forearm_m) -> tuple[float, float]:
     return as_positive_float(upper_arm_m, "upper_arm_m"), as_positive_float(forearm_m, "forearm_m")
 
 
+@validate_params({"q": _Q, "upper_arm_m": LENGTH_M, "forearm_m": LENGTH_M})
 def arm_positions(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> tuple[np.ndarray, np.ndarray]:
     """Forward kinematics: elbow and wrist positions relative to the shoulder, m (robot frame).
 
@@ -104,6 +108,17 @@ def arm_positions(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> tuple[np.n
     Returns
     -------
     (elbow, wrist), each (3,) or (frames, 3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_positions
+    >>> elbow, wrist = arm_positions(np.zeros(4))  # arm hanging straight down
+    >>> elbow.round(3) + 0.0, wrist.round(3) + 0.0  # + 0.0: no -0.
+    (array([ 0. ,  0. , -0.3]), array([ 0.  ,  0.  , -0.55]))
+    >>> elbow, wrist = arm_positions(np.array(MMP_Q))  # medium pose: flexed shoulder, 90 deg elbow
+    >>> np.round(wrist, 3) + 0.0
+    array([0.3 , 0.25, 0.  ])
     """
     lu, lf = _lengths(upper_arm_m, forearm_m)
     qq, single = _joints(q)
@@ -114,6 +129,15 @@ def arm_positions(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> tuple[np.n
     return (elbow[0], wrist[0]) if single else (elbow, wrist)
 
 
+@validate_params(
+    {
+        "shoulder": POSITIONS,
+        "elbow": POSITIONS,
+        "wrist": POSITIONS,
+        "straight_tol": Interval(float, 0.0, 1.0),
+        "rotation_if_straight": [Interval(float, -10.0, 10.0), NotANumber()],
+    }
+)
 def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_straight=0.0) -> np.ndarray:
     """Joint angles from shoulder, elbow and wrist positions (arm triangle, Ding & Fang [21]).
 
@@ -131,6 +155,15 @@ def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_s
     Returns
     -------
     (4,) or (frames, 4) angles (flexion, abduction, rotation, elbow), rad; elbow in [0, pi].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_joint_angles, arm_positions
+    >>> elbow, wrist = arm_positions(np.array(MMP_Q))
+    >>> q = arm_joint_angles(np.zeros(3), elbow, wrist)
+    >>> np.degrees(q).round(1) + 0.0
+    array([90.,  0., 90., 90.])
     """
     s, single = _frames3(shoulder, "shoulder")
     e, _ = _frames3(elbow, "elbow")
@@ -162,6 +195,7 @@ def arm_joint_angles(shoulder, elbow, wrist, *, straight_tol=1e-4, rotation_if_s
     return q[0] if single else q
 
 
+@validate_params({"q": _Q, "upper_arm_m": LENGTH_M, "forearm_m": LENGTH_M})
 def arm_jacobian(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> np.ndarray:
     """Analytic Jacobian of the wrist position with respect to the joint angles, m/rad.
 
@@ -176,6 +210,19 @@ def arm_jacobian(q, upper_arm_m=UPPER_ARM_M, forearm_m=FOREARM_M) -> np.ndarray:
     Returns
     -------
     (3, 4) or (frames, 3, 4).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import MMP_Q, arm_jacobian, arm_positions
+    >>> q = np.array(MMP_Q)
+    >>> J = arm_jacobian(q)
+    >>> J.shape
+    (3, 4)
+    >>> dq = 1e-6 * np.eye(4)[2]  # the elbow column against a finite difference
+    >>> fd = (arm_positions(q + dq)[1] - arm_positions(q - dq)[1]) / 2e-6
+    >>> bool(np.allclose(J[:, 2], fd, atol=1e-8))
+    True
     """
     lu, lf = _lengths(upper_arm_m, forearm_m)
     qq, single = _joints(q)

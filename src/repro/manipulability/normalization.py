@@ -27,6 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
+from repro._constraints import Array, Boolean, Instance, Interval, NotANumber, Vector, validate_params
+from repro.manipulability._params import P as _P
 from repro.manipulability.arm import FOREARM_M, LMP_Q, MMP_Q, UPPER_ARM_M, arm_jacobian
 from repro.manipulability.ellipsoid import DEFAULT_FLOOR, directional_manipulability
 
@@ -50,6 +52,13 @@ MODEL_CENTER = float(directional_manipulability(arm_jacobian(MMP_Q)))
 DEFAULT_SLOPE = 4.0
 
 
+@validate_params(
+    {
+        "slope": _P["slope"],
+        "m": [Array((0, 1, 2), allow_nan=True), Interval(float, -1e150, 1e150), NotANumber()],
+        "center": _P["center"][0],
+    }
+)
 def normalize_manipulability(m, center=PAPER_CENTER, slope=DEFAULT_SLOPE):
     """Sigmoid normalisation of raw m to [0, 1]: ``1 / (1 + exp(-slope (m - center)))`` (Sec. II-C).
 
@@ -62,6 +71,13 @@ def normalize_manipulability(m, center=PAPER_CENTER, slope=DEFAULT_SLOPE):
     Returns
     -------
     float or array shaped like ``m``, in [0, 1].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.manipulability import PAPER_CENTER, normalize_manipulability
+    >>> normalize_manipulability(np.array([0.0, PAPER_CENTER, 2.0])).round(3)
+    array([0.016, 0.5  , 0.98 ])
     """
     arr = as_float_array(m, "m", min_samples=1 if np.ndim(m) else 0)
     center = float(as_float_array(center, "center", ndim=0))
@@ -81,6 +97,13 @@ class SigmoidCalibration:
     m_medium, m_low : raw m of the two calibration poses, rad/m.
     low_value : normalised value given to the low pose.
     floor : singular-value floor used for the raw m, m/rad.
+
+    Examples
+    --------
+    >>> from repro.manipulability import sigmoid_calibration
+    >>> cal = sigmoid_calibration()
+    >>> print(f"center {cal.center:.4f} rad/m (m of the medium pose), slope {cal.slope:.3f}, floor {cal.floor}")
+    center 2.5607 rad/m (m of the medium pose), slope 3.965, floor 0.1
     """
 
     center: float
@@ -95,6 +118,16 @@ def _raw_m(q, floor, upper_arm_m, forearm_m) -> float:
     return float(directional_manipulability(arm_jacobian(q, upper_arm_m, forearm_m), floor=floor))
 
 
+@validate_params(
+    {
+        "floor": _P["floor"],
+        "medium_q": Vector(4, -10.0, 10.0),
+        "low_q": Vector(4, -10.0, 10.0),
+        "low_value": Interval(float, 0.0, 1.0, closed="neither"),
+        "upper_arm_m": _P["upper_arm_m"][0],
+        "forearm_m": _P["forearm_m"][0],
+    }
+)
 def sigmoid_calibration(
     medium_q=MMP_Q,
     low_q=LMP_Q,
@@ -116,6 +149,15 @@ def sigmoid_calibration(
     low_value : normalised value of the low pose, in (0, 0.5).
     floor : singular-value floor of Eq. (9), m/rad.
     upper_arm_m, forearm_m : segment lengths, m.
+
+    Examples
+    --------
+    >>> from repro.manipulability import normalize_manipulability, sigmoid_calibration
+    >>> cal = sigmoid_calibration(low_value=0.05, floor=0.1)
+    >>> round(float(normalize_manipulability(cal.m_medium, cal.center, cal.slope)), 3)
+    0.5
+    >>> round(float(normalize_manipulability(cal.m_low, cal.center, cal.slope)), 3)
+    0.05
     """
     low_value = as_positive_float(low_value, "low_value")
     if not low_value < 0.5:
@@ -144,6 +186,15 @@ def _pose_angles(poses) -> dict:
     return out
 
 
+@validate_params(
+    {
+        "poses": Instance(Mapping, example=lambda: {"MMP": MMP_Q}),
+        "floors": Vector(None, 0.0, 1e6),
+        "slopes": [Vector(None, 0.0, 1e6), None],
+        "recalibrate": Boolean(),
+        "low_value": Interval(float, 0.0, 1.0, closed="neither"),
+    }
+)
 def calibration_sweep(poses, floors=(DEFAULT_FLOOR,), slopes=None, *, recalibrate=True, low_value=0.05):
     """Normalised m of each pose as the singular-value floor and the slope move.
 
@@ -165,6 +216,17 @@ def calibration_sweep(poses, floors=(DEFAULT_FLOOR,), slopes=None, *, recalibrat
     -------
     pandas DataFrame, one row per floor x slope x pose: ``floor``, ``slope``, ``center``,
     ``pose``, ``m_raw`` (rad/m), ``m_norm``.
+
+    Examples
+    --------
+    >>> from repro.manipulability import LMP_Q, MMP_Q, calibration_sweep
+    >>> df = calibration_sweep({"MMP": MMP_Q, "LMP": LMP_Q}, floors=(0.05, 0.3), recalibrate=False)
+    >>> print(df[["floor", "pose", "m_norm"]].round(3).to_string(index=False))
+     floor pose  m_norm
+      0.05  MMP   0.500
+      0.05  LMP   0.049
+      0.30  MMP   0.500
+      0.30  LMP   0.049
     """
     import pandas as pd  # noqa: PLC0415
 

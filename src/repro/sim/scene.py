@@ -24,13 +24,36 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from repro._checks import as_float_array, as_positive_float
+from repro._checks import as_float_array
+from repro._constraints import Array, Boolean, Instance, Interval, Vector, validate_params, validated_fields
 
 __all__ = ["TaskScene", "SceneBodies", "load_scene", "poke_errors", "CIRCLES"]
 
 CIRCLES = ("A", "B", "C")
 
 
+def _length(low: float = 0.0) -> Interval:
+    return Interval(float, low, 5.0, closed="right")
+
+
+@validated_fields(
+    {
+        "floor_z": Interval(float, -5.0, 5.0),
+        "table_top_z": Interval(float, -5.0, 5.0),
+        "table_center_xy": Vector(2, -5.0, 5.0),
+        "table_size_xy": Vector(2, 1e-3, 10.0),
+        "table_thickness": _length(),
+        "obstacle_xy": Vector(2, -5.0, 5.0),
+        "obstacle_radii": Vector(None, 1e-4, 1.0),
+        "obstacle_heights": Vector(None, 1e-4, 1.0),
+        "rest_radius": _length(),
+        "circle_ring_radius": _length(),
+        "circle_angles": Vector(3, -10.0, 10.0),
+        "circle_radius": _length(),
+        "hover_height": _length(),
+        "lift_height": _length(),
+    }
+)
 @dataclass(frozen=True)
 class TaskScene:
     """Every dimension of the task scene, m and rad, in Baxter's base frame (the one place they live).
@@ -48,6 +71,18 @@ class TaskScene:
     circle_radius : radius of the circles drawn on the table.
     hover_height : pen-tip height above the table while it travels between circles.
     lift_height : pen-tip height above the top of O when leaving or reaching the rest place.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.scene import TaskScene
+    >>> scene = TaskScene()
+    >>> sorted(scene.circle_centers), round(scene.obstacle_top_z - scene.table_top_z, 3)
+    (['A', 'B', 'C'], 0.15)
+    >>> np.round(scene.obstacle_signed_distance(scene.rest_position + [[0, 0, 0.03], [0, 0, -0.01]]), 6)
+    array([ 0.03, -0.01])
+    >>> float(scene.height_above_table(np.array([[0.5, -0.3, 0.0]]))[0])
+    0.18
     """
 
     floor_z: float = -0.924
@@ -66,20 +101,11 @@ class TaskScene:
     lift_height: float = 0.05
 
     def __post_init__(self):
-        if len(self.obstacle_radii) != len(self.obstacle_heights) or not self.obstacle_radii:
-            raise ValueError("obstacle_radii and obstacle_heights must be non-empty and equally long")
-        for name in (
-            "table_thickness",
-            "rest_radius",
-            "circle_ring_radius",
-            "circle_radius",
-            "hover_height",
-            "lift_height",
-        ):
-            as_positive_float(getattr(self, name), name)
-        for r, h in zip(self.obstacle_radii, self.obstacle_heights):
-            as_positive_float(r, "obstacle_radii")
-            as_positive_float(h, "obstacle_heights")
+        if len(self.obstacle_radii) != len(self.obstacle_heights):
+            raise ValueError(
+                f"TaskScene: obstacle_radii ({len(self.obstacle_radii)} values) and obstacle_heights "
+                f"({len(self.obstacle_heights)}) must be equally long"
+            )
         if not self.floor_z < self.table_top_z - self.table_thickness:
             raise ValueError("floor_z must lie below the table")
         if self.circle_ring_radius - self.circle_radius <= max(self.obstacle_radii):
@@ -146,6 +172,7 @@ class TaskScene:
         return pts[:, 2] - self.table_top_z
 
 
+@validate_params({"tip_path": Array(2, columns=3), "scene": [Instance(TaskScene), None]})
 def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
     """How well a pen-tip path pokes each circle: the closest approach to each centre, in order.
 
@@ -162,6 +189,19 @@ def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
     DataFrame with one row per circle: ``circle``, ``distance_m`` (3-D distance of the closest
     sample to the circle's centre on the table), ``horizontal_m``, ``height_m`` (tip above the
     table at that sample) and ``sample`` (its index).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.sim.scene import TaskScene, poke_errors
+    >>> scene = TaskScene()
+    >>> c = scene.circle_centers
+    >>> path = np.array([scene.rest_position, c["A"] + [0.003, 0.0, 0.0], c["B"], c["C"], scene.rest_position])
+    >>> print(poke_errors(path, scene).round(4).to_string(index=False))
+    circle  distance_m  horizontal_m  height_m  sample
+         A       0.003         0.003       0.0       1
+         B       0.000         0.000       0.0       2
+         C       0.000         0.000       0.0       3
     """
     scene = TaskScene() if scene is None else scene
     tip = as_float_array(tip_path, "tip_path", ndim=2, min_samples=3)
@@ -187,7 +227,18 @@ def poke_errors(tip_path, scene: TaskScene | None = None) -> pd.DataFrame:
 
 @dataclass(frozen=True)
 class SceneBodies:
-    """PyBullet body ids of a loaded scene (all in one client)."""
+    """PyBullet body ids of a loaded scene (all in one client).
+
+    Examples
+    --------
+    >>> import pybullet
+    >>> from repro.sim.scene import TaskScene, load_scene
+    >>> client = pybullet.connect(pybullet.DIRECT)
+    >>> bodies = load_scene(client, TaskScene(), visual=False)
+    >>> len(bodies.obstacle), len(bodies.circles), bodies.client == client
+    (3, 0, True)
+    >>> pybullet.disconnect(client)
+    """
 
     client: int
     table: int
@@ -196,12 +247,25 @@ class SceneBodies:
     rest_mark: int
 
 
+@validate_params(
+    {"client": Interval(int, 0, 2**31 - 1), "scene": [Instance(TaskScene), None], "visual": Boolean()}
+)
 def load_scene(client: int, scene: TaskScene | None = None, *, visual: bool = True) -> SceneBodies:
     """Create the scene's bodies in PyBullet client ``client`` (static, mass 0).
 
     The table top and the obstacle's cylinders have collision shapes; the circles, the rest mark,
     the table legs and the floor are drawn only (created only with ``visual=True``; ids -1 / empty
     otherwise).
+
+    Examples
+    --------
+    >>> import pybullet
+    >>> from repro.sim.scene import TaskScene, load_scene
+    >>> client = pybullet.connect(pybullet.DIRECT)
+    >>> bodies = load_scene(client, TaskScene())
+    >>> len(bodies.obstacle), len(bodies.circles), bodies.table >= 0, bodies.rest_mark >= 0
+    (3, 3, True, True)
+    >>> pybullet.disconnect(client)
     """
     import pybullet as p  # noqa: PLC0415
 

@@ -44,7 +44,22 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, check_sampling_rate
+from repro._constraints import (
+    EDGES_HZ,
+    PATH,
+    RATE_HZ,
+    SEED,
+    Array,
+    Boolean,
+    Instance,
+    Interval,
+    Vector,
+    check_ordered,
+    validate_params,
+    validated_fields,
+)
 from repro.synthetic.session import TeachingSession, make_session
 
 __all__ = [
@@ -68,9 +83,38 @@ N_CHANNELS = 8
 MYO_RATE_HZ = 200.0
 
 
+@validated_fields(
+    {
+        "f_l": Interval(float, 0.0, 1e4, closed="right"),
+        "f_h": Interval(float, 0.0, 1e4, closed="right"),
+        "low_fraction": Interval(float, 0.0, 1.0, closed="left"),
+        "f_lo": Interval(float, 0.0, 1e4, closed="right"),
+        "eta": Interval(float, 0.0, 100.0),
+        "kappa": Interval(float, 0.0, 1.0, closed="left"),
+        "rho": Interval(float, 0.0, 100.0),
+        "gain_jitter": Interval(float, 0.0, 10.0),
+        "amplitude": Interval(float, 0.0, 1e6, closed="right"),
+        "envelope_base": Interval(float, 0.0, 1.0),
+        "bursts": Vector(None, 0.0, 1.0),
+        "channel_gains": Vector(N_CHANNELS, 0.0, 100.0),
+        "crosstalk": Interval(float, 0.0, 1.0),
+        "dc_offset": Interval(float, -1e4, 1e4),
+    }
+)
 @dataclass(frozen=True)
 class SemgParams:
-    """Parameters of the synthetic sEMG model (see the module docstring; frequencies in Hz)."""
+    """Parameters of the synthetic sEMG model (see the module docstring; frequencies in Hz).
+
+    Every field is checked on construction (finite, within its range, ``f_l < f_h``), so a bad
+    set of parameters never reaches the generator.
+
+    Examples
+    --------
+    >>> from repro.synthetic.semg import SemgParams, model_psd
+    >>> p = SemgParams(amplitude=30.0)
+    >>> p.f_l, p.f_h, p.amplitude
+    (45.0, 250.0, 30.0)
+    """
 
     f_l: float = 45.0
     f_h: float = 250.0
@@ -88,17 +132,12 @@ class SemgParams:
     dc_offset: float = -0.7  # counts, as in the real MYO recording
 
     def __post_init__(self):
-        if len(self.channel_gains) != N_CHANNELS:
-            raise ValueError(f"channel_gains must hold {N_CHANNELS} gains, got {len(self.channel_gains)}")
-        if not 0 <= self.kappa < 1:
-            raise ValueError(f"kappa must lie in [0, 1), got {self.kappa!r}")
-        if not 0 <= self.low_fraction < 1:
-            raise ValueError(f"low_fraction must lie in [0, 1), got {self.low_fraction!r}")
-        if self.eta < 0 or self.rho < 0:
-            raise ValueError(f"eta and rho must be >= 0, got {self.eta!r}, {self.rho!r}")
-        for name in ("f_l", "f_h", "f_lo", "amplitude"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+        check_ordered("SemgParams", "f_l", self.f_l, "f_h", self.f_h)
+
+
+_FATIGUE = Interval(float, 0.0, 1.0)
+_PARAMS = [Instance(SemgParams), None]
+_SESSION = Instance(TeachingSession, example=make_session)
 
 
 def _components(f, p: SemgParams):
@@ -112,6 +151,14 @@ def _grid(fs: float, n: int = 4001) -> np.ndarray:
     return np.linspace(0.0, fs / 2.0, n)
 
 
+@validate_params(
+    {
+        "f": [Array((0, 1, 2)), Interval(float, 0.0, limits.MAX_RATE_HZ)],
+        "fatigue": _FATIGUE,
+        "fs": RATE_HZ,
+        "params": _PARAMS,
+    }
+)
 def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | None = None) -> np.ndarray:
     """Model PSD S_i(f) at frequencies ``f`` (Hz) for fatigue level ``fatigue`` in [0, 1].
 
@@ -124,6 +171,19 @@ def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | N
     fatigue : latent fatigue F in [0, 1].
     fs : sampling rate, Hz (the normalisation band is [0, fs/2]).
     params : model parameters (default :class:`SemgParams`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.semg import model_psd
+    >>> f = np.linspace(0.0, 100.0, 2001)
+    >>> rested, tired = model_psd(f, 0.0), model_psd(f, 1.0)
+    >>> def median(psd):
+    ...     c = np.cumsum(psd)
+    ...     return f[np.searchsorted(c, c[-1] / 2)]
+    ...
+    >>> print(f"median frequency {median(rested):.1f} Hz rested, {median(tired):.1f} Hz fatigued")
+    median frequency 65.4 Hz rested, 57.3 Hz fatigued
     """
     p = params or SemgParams()
     fs = check_sampling_rate(fs)
@@ -142,6 +202,7 @@ def model_psd(f, fatigue: float, fs: float = MYO_RATE_HZ, params: SemgParams | N
     return (1 - lam) * muap_f / np.trapezoid(muap_c, g) + lam * low_f / np.trapezoid(low_g, g)
 
 
+@validate_params({"session": _SESSION, "fs": RATE_HZ, "params": _PARAMS, "edges": EDGES_HZ})
 def spectral_truth(
     session: TeachingSession, fs: float = MYO_RATE_HZ, params: SemgParams | None = None, edges=(10.0, 50.0)
 ) -> pd.DataFrame:
@@ -152,6 +213,18 @@ def spectral_truth(
     power in band b of :func:`repro.emg.subbands` with ``edges``) and ``band_rms_<b>`` (expected
     rms of band b of the biceps channel at full activation, counts, before the trial's gain jitter,
     i.e. with G = 1 + rho F).
+
+    Examples
+    --------
+    >>> from repro.synthetic.semg import spectral_truth
+    >>> from repro.synthetic.session import make_session
+    >>> truth = spectral_truth(make_session(0))
+    >>> truth.shape[0]
+    30
+    >>> print(truth[["trial", "fatigue"]].iloc[[0, -1]].round(3).to_string(index=False))
+     trial  fatigue
+         1    0.001
+        30    0.999
     """
     p = params or SemgParams()
     fs = check_sampling_rate(fs)
@@ -191,6 +264,15 @@ def _envelope(n: int, p: SemgParams) -> np.ndarray:
     return p.envelope_base + (1.0 - p.envelope_base) * bursts
 
 
+@validate_params(
+    {
+        "session": _SESSION,
+        "trial": Interval(int, 1, limits.MAX_TRIALS),
+        "fs": RATE_HZ,
+        "quantize": Boolean(),
+        "params": _PARAMS,
+    }
+)
 def semg_trial(
     session: TeachingSession,
     trial: int,
@@ -208,6 +290,18 @@ def semg_trial(
     fs : sampling rate, Hz (MYO: 200).
     quantize : round and clip to int8 like the MYO (returns int8); else float64 counts.
     params : model parameters (default :class:`SemgParams`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.synthetic.semg import semg_trial
+    >>> from repro.synthetic.session import make_session
+    >>> s = make_session(0)
+    >>> x = semg_trial(s, 1)
+    >>> x.shape == (int(round(s.durations_s[0] * 200)), 8), x.dtype, int(np.abs(x).max()) <= 128
+    (True, dtype('int8'), True)
+    >>> bool(np.array_equal(x, semg_trial(s, 1)))
+    True
     """
     if not isinstance(session, TeachingSession):
         raise TypeError(f"session must be a TeachingSession (make_session), got {type(session).__name__}")
@@ -251,6 +345,15 @@ class SemgSession:
     session : the :class:`TeachingSession`.
     params : the model parameters.
     biceps_channel : 0-based column of the biceps (:data:`BICEPS_CHANNEL`).
+
+    Examples
+    --------
+    >>> from repro.synthetic.semg import semg_session
+    >>> ses = semg_session(0, max_duration_s=2.0)
+    >>> len(ses.recordings), ses.fs, ses.biceps_channel, ses.recordings[0].shape[1]
+    (30, 200.0, 1, 8)
+    >>> ses.truth.columns[:4].tolist()
+    ['trial', 'fatigue', 'duration_s', 'compression']
     """
 
     recordings: tuple
@@ -267,6 +370,15 @@ class SemgSession:
         return self.session.trials
 
 
+@validate_params(
+    {
+        "session": [_SESSION, SEED],
+        "fs": RATE_HZ,
+        "quantize": Boolean(),
+        "params": _PARAMS,
+        "max_duration_s": [Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"), None],
+    }
+)
 def semg_session(
     session: TeachingSession | int,
     fs: float = MYO_RATE_HZ,
@@ -281,12 +393,27 @@ def semg_session(
 
     Parameters
     ----------
-    session : a :class:`TeachingSession`, or a seed (int >= 0) for :func:`make_session`.
-    fs : sampling rate, Hz (MYO: 200).
-    quantize : round and clip to int8 like the MYO.
-    params : model parameters (default :class:`SemgParams`).
-    max_duration_s : keep only the first ``max_duration_s`` s of each trial (quick notebook runs);
-        the truth is unchanged.
+    session : TeachingSession or int
+        A :class:`TeachingSession`, or a seed (int >= 0) for :func:`make_session`.
+    fs : float, default 200.0
+        Sampling rate, Hz (MYO: 200).
+    quantize : bool, default True
+        Round and clip to int8 like the MYO.
+    params : SemgParams or None, default None
+        Model parameters (None: :class:`SemgParams`).
+    max_duration_s : float or None, default None
+        Keep only the first ``max_duration_s`` s of each trial (quick notebook runs); the truth is
+        unchanged.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.emg import aie_aif
+    >>> from repro.synthetic.semg import semg_session
+    >>> ses = semg_session(0, max_duration_s=4.0)  # each trial cut to 4 s for the example
+    >>> low = [aie_aif(x[:, [1]], 200.0).query("band == 0").aie.mean() for x in ses.recordings]
+    >>> print(f"AIE of the < 10 Hz band, biceps: trial 1 {low[0]:.2f}, trial 30 {low[-1]:.2f}")
+    AIE of the < 10 Hz band, biceps: trial 1 2.76, trial 30 4.64
     """
     if not isinstance(session, TeachingSession):
         session = make_session(as_int(session, "session", minimum=0))
@@ -311,12 +438,22 @@ def semg_session(
     )
 
 
+@validate_params({"data_dir": PATH, "seed": SEED})
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write the seed's session as ``semg_session_seed<seed>.npy`` and its truth as ``..._truth.csv``.
 
     The .npy holds an int8 array (samples, 9): the 8 quantised channels at 200 Hz and the 1-based
     trial number, trials concatenated in order (about 1.2 MB for 30 trials).  ``.npy`` has no
     timestamp, so the files are byte-identical for a seed.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.synthetic.semg import write_cache
+    >>> d = tempfile.TemporaryDirectory()
+    >>> [p.name for p in write_cache(d.name, seed=0)]
+    ['semg_session_seed0.npy', 'semg_session_seed0_truth.csv']
+    >>> d.cleanup()
     """
     seed = as_int(seed, "seed", minimum=0)
     data = semg_session(seed)
