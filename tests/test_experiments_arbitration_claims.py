@@ -1,4 +1,4 @@
-"""Fatigue loops and claims of paper 2's runs (repro.experiments.arbitration._loops, ._claims, and
+"""Fatigue loops and claims of paper 2's runs (repro.experiments.arbitration.loops, ._claims, and
 App. Fig. 8's person models): the loops of Fig. 11, the paper's observation on them, Figs. 8-10's claims."""
 
 from __future__ import annotations

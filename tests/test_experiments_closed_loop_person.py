@@ -1,4 +1,4 @@
-"""The simulated person of paper 2's closed loop (repro.experiments.closed_loop._person): the Fig. 11
+"""The simulated person of paper 2's closed loop (repro.experiments.closed_loop.person): the Fig. 11
 hypotheses (a), an adapting person, and (b), an activation threshold calibrated on the person."""
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from repro.experiments.arbitration import figure_config
-from repro.experiments.arbitration._loops import _rest_into_next_pose, _targets
+from repro.experiments.arbitration.loops import _rest_into_next_pose, _targets
 from repro.experiments.closed_loop import run_experiment
 from repro.experiments.ideal_loop import run_ideal_loop
 

@@ -34,7 +34,7 @@ from repro import paths
 from repro._checks import as_int, as_positive_float
 from repro.arbitration import HIGH_ASSISTANCE, Arbiter
 from repro.experiments.arbitration import figure_config, high_state_entries, loops_from_levels
-from repro.experiments.arbitration._loops import _rest_into_next_pose, _targets
+from repro.experiments.arbitration.loops import _rest_into_next_pose, _targets
 from repro.experiments.closed_loop import share_activation
 from repro.experiments.ideal_loop import run_ideal_loop
 from repro.fatigue.model import FatigueModel

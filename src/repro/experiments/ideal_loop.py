@@ -21,7 +21,7 @@ import numpy as np
 
 from repro._checks import as_int, as_positive_float
 from repro.experiments.closed_loop import ClosedLoopResult, ControlSample, ExperimentConfig, experiment
-from repro.experiments.closed_loop._loop import _ClosedLoop, _plan
+from repro.experiments.closed_loop.loop import _ClosedLoop, _plan
 
 __all__ = ["run_ideal_loop"]
 

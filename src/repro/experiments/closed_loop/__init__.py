@@ -41,7 +41,7 @@ Experiments (Sec. III) are named :class:`ExperimentConfig` s in :data:`EXPERIMEN
 
 from __future__ import annotations
 
-from repro.experiments.closed_loop._config import (
+from repro.experiments.closed_loop.config import (
     EXPERIMENTS,
     OPEN_LOOP_HORIZON_S,
     SHARED_FROM_S,
@@ -51,14 +51,14 @@ from repro.experiments.closed_loop._config import (
     experiment,
     lift_schedule,
 )
-from repro.experiments.closed_loop._loop import run_experiment
-from repro.experiments.closed_loop._person import (
+from repro.experiments.closed_loop.loop import run_experiment
+from repro.experiments.closed_loop.person import (
     SimulatedPerson,
     _engagement,  # noqa: F401 (repro.live's synthetic source engages the muscle the same way)
     calibrated_threshold,
     share_activation,
 )
-from repro.experiments.closed_loop._result import (
+from repro.experiments.closed_loop.result import (
     ClosedLoopResult,
     ControlRecorder,
     ControlSample,

@@ -1,7 +1,7 @@
 """What a closed-loop run returns: the result's DataFrames, the control log's recorder and the
 steady states read from it.
 
-Part of :mod:`repro.experiments.closed_loop` (import from there).
+Part of :mod:`repro.experiments.closed_loop` (its names are re-exported there).
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_positive_float
-from repro.experiments.closed_loop._config import SHARED_FROM_S, ExperimentConfig, _clocks
+from repro.experiments.closed_loop.config import SHARED_FROM_S, ExperimentConfig, _clocks
 
 __all__ = ["ClosedLoopResult", "ControlSample", "ControlRecorder", "steady_states"]
 

@@ -1,7 +1,7 @@
 """Paper 2's experiments of Sec. III as configurations: the simulated person's and the
 experiment's parameters, the named experiments, the load-lifting schedule and the run's clocks.
 
-Part of :mod:`repro.experiments.closed_loop` (import from there).
+Part of :mod:`repro.experiments.closed_loop` (its names are re-exported there).
 """
 
 from __future__ import annotations

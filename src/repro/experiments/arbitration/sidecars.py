@@ -1,7 +1,7 @@
 """The figures' data sidecars of paper 2's closed-loop runs: the control and EMG logs sampled
 for the figures (columns named with their units, as the library's logs are) and Fig. 6's rows.
 
-Part of :mod:`repro.experiments.arbitration` (import from there).
+Part of :mod:`repro.experiments.arbitration` (its names are re-exported there).
 """
 
 from __future__ import annotations

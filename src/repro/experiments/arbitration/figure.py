@@ -2,7 +2,7 @@
 the figure's configuration, FSM setting and (cached) run, and :class:`FigureRun` holds them with
 the helpers the notebooks use for the text and the sidecar.
 
-Part of :mod:`repro.experiments.arbitration` (import from there).
+Part of :mod:`repro.experiments.arbitration` (its names are re-exported there).
 """
 
 from __future__ import annotations
@@ -14,9 +14,9 @@ from types import SimpleNamespace
 import pandas as pd
 
 from repro._checks import as_int
-from repro.experiments.arbitration._claims import claims
-from repro.experiments.arbitration._runs import _fsm_settings, cached_run, figure_config, run_summary
-from repro.experiments.arbitration._sidecars import control_frame, emg_frame
+from repro.experiments.arbitration.claim_rows import claims
+from repro.experiments.arbitration.runs import _fsm_settings, cached_run, figure_config, run_summary
+from repro.experiments.arbitration.sidecars import control_frame, emg_frame
 from repro.experiments.claims import claims_frame
 from repro.experiments.closed_loop import ClosedLoopResult, ExperimentConfig
 

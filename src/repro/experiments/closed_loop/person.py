@@ -13,7 +13,7 @@ import numpy as np
 
 from repro._checks import as_finite_float, as_positive_float
 from repro.arbitration import HIGH_ASSISTANCE
-from repro.experiments.closed_loop._config import ExperimentConfig, PersonConfig
+from repro.experiments.closed_loop.config import ExperimentConfig, PersonConfig
 
 __all__ = ["SimulatedPerson", "share_activation", "calibrated_threshold"]
 

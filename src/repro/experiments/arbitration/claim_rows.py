@@ -1,7 +1,7 @@
 """The claims of paper 2 we measure on a closed-loop run (Figs. 8-11, Sec. III), as
 :class:`repro.experiments.claims.Claim` rows.
 
-Part of :mod:`repro.experiments.arbitration` (import from there).
+Part of :mod:`repro.experiments.arbitration` (its names are re-exported there).
 """
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.experiments.arbitration._loops import (
+from repro.experiments.arbitration.loops import (
     _rest_into_next_pose,
     _stretches,
     _targets,
@@ -17,8 +17,8 @@ from repro.experiments.arbitration._loops import (
     high_state_entries,
     transition_count,
 )
-from repro.experiments.arbitration._runs import FIGURES
-from repro.experiments.arbitration._sidecars import _check
+from repro.experiments.arbitration.runs import FIGURES
+from repro.experiments.arbitration.sidecars import _check
 from repro.experiments.claims import Claim
 from repro.experiments.closed_loop import (
     ClosedLoopResult,

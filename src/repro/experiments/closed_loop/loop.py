@@ -1,7 +1,7 @@
 """The closed loop itself: the open-loop streams computed up front (:func:`_plan`), one run's
 per-period steps (:class:`_ClosedLoop`) and :func:`run_experiment`.
 
-Part of :mod:`repro.experiments.closed_loop` (import from there).
+Part of :mod:`repro.experiments.closed_loop` (its names are re-exported there).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import pandas as pd
 
 from repro._checks import as_int, as_positive_float
 from repro.arbitration import Arbiter
-from repro.experiments.closed_loop._config import (
+from repro.experiments.closed_loop.config import (
     OPEN_LOOP_HORIZON_S,
     SHARED_FROM_S,
     ExperimentConfig,
@@ -23,8 +23,8 @@ from repro.experiments.closed_loop._config import (
     experiment,
     lift_schedule,
 )
-from repro.experiments.closed_loop._person import SimulatedPerson, _engagement, _normalised_m
-from repro.experiments.closed_loop._result import ClosedLoopResult, ControlRecorder, ControlSample
+from repro.experiments.closed_loop.person import SimulatedPerson, _engagement, _normalised_m
+from repro.experiments.closed_loop.result import ClosedLoopResult, ControlRecorder, ControlSample
 
 __all__ = ["run_experiment"]
 

@@ -1,7 +1,7 @@
 """The runs paper 2's figures draw: each figure's configuration (full and quick), the cached
 closed-loop run (:func:`cached_run`), App. Fig. 8's person models, and a one-line summary of a run.
 
-Part of :mod:`repro.experiments.arbitration` (import from there).
+Part of :mod:`repro.experiments.arbitration` (its names are re-exported there).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import os
 
 from repro._checks import as_positive_float
 from repro.arbitration import Arbiter
-from repro.experiments.arbitration._sidecars import _check
+from repro.experiments.arbitration.sidecars import _check
 from repro.experiments.closed_loop import (
     SHARED_FROM_S,
     ClosedLoopResult,

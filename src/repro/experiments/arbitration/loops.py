@@ -2,7 +2,7 @@
 entries into the high state (Fig. 11, App. Fig. 8), the transitions, and the pose each period
 is in.
 
-Part of :mod:`repro.experiments.arbitration` (import from there).
+Part of :mod:`repro.experiments.arbitration` (its names are re-exported there).
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from repro.arbitration import HIGH_ASSISTANCE, MIN_ASSISTANCE
-from repro.experiments.arbitration._sidecars import _check
+from repro.experiments.arbitration.sidecars import _check
 from repro.experiments.closed_loop import (
     ClosedLoopResult,
 )
