@@ -55,7 +55,7 @@ quick: bool = False
 output_dir: str = ""  # empty: build/figures (git-ignored); make figures passes figures/
 duration_s: float = 360.0
 quick_duration_s: float = 70.0  # quick: the first loop of the unchanging person
-recovery: float = 0.5  # R of Eq. (10) (the paper's choice in Fig. 11)
+recovery_rate: float = 0.5  # R of Eq. (10) (the paper's choice in Fig. 11)
 effort_adaptation: float = 0.6  # (a): factor on the effort per newton after each rest episode
 threshold_weight: float = 0.5  # (b): where A_th lies between the activations at 70 % and 90 %
 
@@ -81,7 +81,7 @@ from repro.experiments.fatigue_loops import (
 )
 from repro.notebook import check_parameters
 from repro.plotting import save_figure, use_style
-from repro.plotting.arbitration import plot_loop_entries, plot_loop_regions, plot_metrics, plot_rest_vs_rate
+from repro.plotting.arbitration import draw_loop_entries, draw_loop_regions, draw_metrics, draw_rest_vs_rate
 
 p = check_parameters(
     seed=seed,
@@ -89,7 +89,7 @@ p = check_parameters(
     output_dir=output_dir,
     duration_s=duration_s,
     quick_duration_s=quick_duration_s,
-    recovery=recovery,
+    recovery_rate=recovery_rate,
     effort_adaptation=effort_adaptation,
     threshold_weight=threshold_weight,
 )
@@ -108,30 +108,30 @@ configs = adaptation_configs(
     quick_duration_s=p.quick_duration_s,
     effort_adaptation=p.effort_adaptation,
     threshold_weight=p.threshold_weight,
-    recovery=p.recovery,
+    recovery_rate=p.recovery_rate,
 )
-results = {label: figure_run(config, seed=p.seed) for label, config in configs.items()}
+results = {label: figure_run(config, p).result for label, config in configs.items()}
 for sentence in loop_sentences(regions, grids["noise_free"], rest):
     print("-", sentence)
 
 # %%
 fig = plt.figure(figsize=(12, 11))
 grid = fig.add_gridspec(3, 3)
-plot_loop_regions(fig.add_subplot(grid[0, 0]), regions, title="share of 20 seeds matching (EMG noise)")
-plot_loop_regions(
+draw_loop_regions(fig.add_subplot(grid[0, 0]), regions, title="share of 20 seeds matching (EMG noise)")
+draw_loop_regions(
     fig.add_subplot(grid[0, 1]),
     grids["noise_free"],
     value="matches_paper",
     title="matches without noise (1 = yes)",
 )
-plot_rest_vs_rate(fig.add_subplot(grid[0, 2]), grids["rest"], rest)
+draw_rest_vs_rate(fig.add_subplot(grid[0, 2]), grids["rest"], rest)
 for k, (label, res) in enumerate(results.items()):
     ax = fig.add_subplot(grid[1, k])
-    plot_metrics(ax, res)
+    draw_metrics(ax, res)
     ax.set_title(label, fontsize=7)
     ax.set_xlabel("time (s)")
 loops = loops_frame(results)
-plot_loop_entries(fig.add_subplot(grid[2, :]), loops)
+draw_loop_entries(fig.add_subplot(grid[2, :]), loops)
 fig.tight_layout()
 table = claims_frame(
     [

@@ -80,7 +80,7 @@ def test_streaming_equals_batch_and_multichannel():
 
 
 def test_threshold_switches_modes():
-    model = FatigueModel(2.0, 0.5, threshold=0.1)
+    model = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     model.reset(0.5)
     assert model.update(0.0999, rate_hz=1.0) < 0.5  # recovery below the threshold
     model.reset(0.5)
@@ -115,8 +115,8 @@ def test_bad_input():
         fatigue_capacity(0.0)
     with pytest.raises(ValueError, match="capacity"):
         FatigueModel(-1.0, 0.1)
-    with pytest.raises(ValueError, match="threshold"):
-        FatigueModel(1.0, 0.1, threshold=1.5)
+    with pytest.raises(ValueError, match="activation_threshold"):
+        FatigueModel(1.0, 0.1, activation_threshold=1.5)
     model = FatigueModel(1.0, 0.1)
     with pytest.raises(ValueError, match="activation"):
         model.update(1.2, rate_hz=100.0)
@@ -141,14 +141,14 @@ def test_bad_input():
 
 
 def test_update_rate_is_one_period_and_matches_step_factors():
-    model = FatigueModel(2.0, 0.5, threshold=0.1)
+    model = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     v = model.update(0.4, rate_hz=4.0)  # one period of 0.25 s at A = 0.4
     assert v == pytest.approx(1.0 - np.exp(-0.4 * 0.25 / 2.0), rel=1e-14)
     factor, fatiguing = model.step_factors(np.array([0.4, 0.05]), rate_hz=4.0)
     np.testing.assert_allclose(factor, np.exp(-np.array([0.4, 0.5]) * 0.25 / 2.0), rtol=1e-14)
     assert fatiguing.tolist() == [True, False]
     # per-channel updates agree with the scalar path
-    multi = FatigueModel(2.0, 0.5, threshold=0.1)
+    multi = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     multi.reset(np.zeros(2))
     out = multi.update(np.array([0.4, 0.05]), rate_hz=4.0)
     assert out[0] == pytest.approx(v, rel=1e-14) and out[1] == 0.0
@@ -187,3 +187,29 @@ def test_per_block_path_is_update_chunk_number_for_number():
         assert np.array_equal(got, expected)
         assert type(fast.state) is float and fast.state == public.state
     assert 0.0 < fast.state < 1.0
+
+
+# Eq. (10) has no equilibrium below 1 while the activation stays above the threshold: this is why
+# an unchanging simulated person reaches the high-fatigue state in every loop of the Fig. 11
+# experiment (whatever constant A > A_th the person holds, V rises monotonically towards 1; it only
+# recovers when A drops below A_th).
+
+
+@pytest.mark.parametrize("activation", [0.051, 0.1, 0.3, 0.6, 1.0])
+@pytest.mark.parametrize("recovery_rate", [0.1, 0.5])
+def test_v_rises_monotonically_to_one_above_threshold(activation, recovery_rate):
+    fs = 50.0
+    model = FatigueModel(fatigue_capacity(60.0), recovery_rate, activation_threshold=0.05)
+    # Long enough for V to pass 0.999 at the weakest activation: t = -C_F ln(1e-3) / A.
+    duration_s = -model.capacity * np.log(1e-3) / activation
+    v = model.simulate(np.full(int(duration_s * fs) + 2, activation), fs, v0=0.2)
+    assert np.all(np.diff(v) > 0), "V must rise at every step while A > A_th"
+    assert v[-1] > 0.999
+    assert v[-1] < 1.0
+
+
+@pytest.mark.parametrize("activation", [0.0, 0.02, 0.049])
+def test_v_decays_below_threshold(activation):
+    model = FatigueModel(fatigue_capacity(60.0), 0.5, activation_threshold=0.05)
+    v = model.simulate(np.full(2000, activation), 50.0, v0=0.8)
+    assert np.all(np.diff(v) < 0) and v[-1] < 0.8
