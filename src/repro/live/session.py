@@ -104,7 +104,7 @@ def _experiment_of(cfg: LiveConfig) -> dict:
         out.update(
             mvc=c.mvc or preset.mvc, t_end_s=c.t_end_s or preset.t_end_s, recovery_rate=c.recovery_rate
         )
-        out["threshold"] = c.fatigue_threshold
+        out["threshold"] = c.activation_threshold
     if cfg.calibration:
         out.update({k: float(cfg.calibration[k]) for k in ("mvc", "t_end_s") if k in cfg.calibration})
     return out
