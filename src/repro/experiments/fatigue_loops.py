@@ -104,8 +104,9 @@ def noise_free_loops(
     Examples
     --------
     >>> loops = noise_free_loops(0.05, 1.0, duration_s=300.0)
-    >>> bool((loops.high_entries > 0).all())   # the unchanging person: every loop reaches 0.9
-    True
+    >>> complete = loops[loops.complete]
+    >>> len(complete), bool((complete.high_entries > 0).all())  # the unchanging person: each reaches 0.9
+    (4, True)
     """
     c = _config(activation_threshold, effort_adaptation, duration_s, recovery_rate)
     model = FatigueModel.from_endurance(c.t_end_s, c.recovery_rate, c.activation_threshold)

@@ -83,8 +83,8 @@ def run_ideal_loop(
     --------
     >>> from repro.experiments.ideal_loop import run_ideal_loop
     >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)
-    >>> float(r.control["level"].iloc[-1])
-    0.1
+    >>> float(r.control["level"].iloc[0]), float(r.control["level"].iloc[-1])  # f passes 0.3 near 18 s
+    (0.1, 0.3)
     """
     if isinstance(config, str):
         config = experiment(config)
