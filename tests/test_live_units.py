@@ -95,7 +95,7 @@ def test_views_draw_the_data_they_get():
     data["force"] = (t, 50 + np.sin(t))
     data["state"] = (t, np.full(t.size, 2.0))
     for name in VIEWS:
-        fig = render_view(name, data, {"threshold": 0.05})
+        fig = render_view(name, data, {"activation_threshold": 0.05})
         lines = [ln for ln in fig.axes[0].get_lines() if len(ln.get_xdata()) == t.size]
         assert lines, name
     assert "in the band for 20.0 s" in render_view("tend", data).axes[0].get_title()
@@ -108,3 +108,71 @@ def test_cli_errors_are_one_line(tmp_path, capsys):
     assert "repro replay: error:" in capsys.readouterr().err
     assert main(["live", "--fault", "soon:kill:robot"]) == 2
     assert "T must be seconds" in capsys.readouterr().err
+
+
+def _hand_recording(tmp_path):
+    """A LiveRecording made by hand: 2 s of EMG at 1500 Hz, 60 skeleton frames (one lost), events."""
+    import pandas as pd
+
+    from repro.live.record import LiveRecording
+
+    rng = np.random.default_rng(3)
+    t0 = 1234.5
+    n = np.arange(3000)
+    emg = pd.DataFrame({"timestamp": t0 + n / 1500.0, "emg": rng.normal(0, 0.05, n.size)})
+    frames = rng.normal(0, 0.3, (60, 12))
+    frames[17] = np.nan  # a lost frame
+    sk = pd.DataFrame(frames, columns=list(STREAMS["skeleton"].channels))
+    sk.insert(0, "timestamp", t0 + np.arange(60) / 30.0)
+    events = pd.DataFrame({"timestamp": [t0 + 0.5, t0 + 1.5], "event": ["fatigue lost, x", "fatigue back"]})
+    streams = {"emg": emg, "skeleton": sk, "events": events}
+    return LiveRecording(tmp_path, {"format": FORMAT, "config": {}}, streams, {})
+
+
+def test_xdf_of_a_recording_reads_back_through_pyxdf(tmp_path):
+    import pyxdf
+
+    from repro.io import read_recording, xdf_streams
+    from repro.live.source import replay_streams
+    from repro.live.xdf import write_xdf
+
+    rec = _hand_recording(tmp_path)
+    path = write_xdf(rec, tmp_path / "s.xdf")
+    rows = {r["name"]: r for r in xdf_streams(path)}
+    assert rows["repro-emg"]["samples"] == 3000 and rows["repro-skeleton"]["nominal_srate"] == 30.0
+    emg = read_recording(path, stream="repro-emg")
+    assert emg.fs == 1500.0 and emg.channels == ("emg",) and emg.units == ("mV",)
+    np.testing.assert_array_equal(emg.emg[:, 0], rec.streams["emg"]["emg"].to_numpy())
+    np.testing.assert_allclose(emg.timestamps, rec.streams["emg"]["timestamp"], rtol=0, atol=1e-9)
+    raw, _ = pyxdf.load_xdf(str(path), synchronize_clocks=False, dejitter_timestamps=False)
+    by_name = {s["info"]["name"][0]: s for s in raw}
+    assert [v[0] for v in by_name["repro-events"]["time_series"]] == ["fatigue lost, x", "fatigue back"]
+    sk = by_name["repro-skeleton"]["time_series"]
+    assert np.isnan(sk[17]).all() and np.array_equal(sk[18], rec.streams["skeleton"].iloc[18, 1:].to_numpy())
+    data = replay_streams(path)  # what `repro live --source s.xdf` publishes
+    assert sorted(data) == ["emg", "skeleton"]
+    np.testing.assert_array_equal(data["emg"][1][:, 0], rec.streams["emg"]["emg"].to_numpy())
+    short = write_xdf(rec, tmp_path / "short.xdf", keys=["emg"], duration_s=1.0)
+    assert read_recording(short).emg.shape == (1501, 1)
+    with pytest.raises(ValueError, match="no stream"):
+        write_xdf(rec, tmp_path / "x.xdf", keys=["robot"])
+
+
+def test_replay_streams_of_a_csv_resample_and_pick_a_channel(tmp_path):
+    from repro.io import read_recording
+    from repro.live.source import replay_keys, replay_streams
+
+    rng = np.random.default_rng(4)
+    x = rng.normal(0, 0.05, (2000, 2))
+    path = tmp_path / "trigno.csv"
+    path.write_text("EMG 1,EMG 2\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in x))
+    with pytest.raises(ValueError, match=r"2 EMG channels \(EMG 1, EMG 2\).*channel="):
+        replay_streams(path, fs=1000.0)
+    data = replay_streams(path, channel="EMG 2", fs=1000.0)
+    t, v = data["emg"]
+    expected = read_recording(path, fs=1000.0, channels=["EMG 2"]).resample(1500.0).emg[:, 0]
+    assert v.shape == (3000, 1) and np.array_equal(v[:, 0], expected)
+    np.testing.assert_allclose(np.diff(t), 1 / 1500.0)
+    assert replay_keys(path) == ("emg",)
+    with pytest.raises(ValueError, match="fs"):
+        replay_streams(path, channel=0)  # a CSV's rate is never guessed

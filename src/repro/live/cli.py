@@ -1,7 +1,8 @@
 """The live commands of ``repro``: ``live``, ``replay``, ``calibrate`` (added to :mod:`repro.cli`).
 
-repro live [--source synthetic|DIR] [--duration S] [--record DIR] [--calibration JSON]
-           [--views [--port N]] [--fault T:ACTION:MODULE] [--netns]
+repro live [--source synthetic|lsl|DIR|FILE] [--channel C] [--fs HZ] [--duration S] [--record DIR]
+           [--calibration JSON]
+           [--views [--port N]] [--fault T:ACTION:MODULE] [--realtime [PRIO]] [--netns]
 repro replay DIR [-o OUT.csv]
 repro calibrate mvc|tend [--source synthetic] [--muscle NAME] [-o calibration.json]
 """
@@ -38,9 +39,15 @@ def add_commands(sub, positive) -> None:
     p.add_argument(
         "--source",
         default="synthetic",
-        help="synthetic (the simulated person), a recorded DIR, or lsl (your own outlets)",
+        help="synthetic (the simulated person), lsl (your own outlets), a recorded DIR, or a file to "
+        "replay at its pace: LabRecorder XDF, MYO text, CSV (with --fs), EDF, ...",
     )
-    p.add_argument("--duration", type=positive, default=60.0, help="seconds of source time (default 60)")
+    p.add_argument("--channel", default=None, help="a replayed file's EMG channel (name or 0-based index)")
+    p.add_argument("--fs", type=positive, default=None, help="a replayed CSV's sampling rate, Hz")
+    p.add_argument(
+        "--duration", type=positive, default=None,
+        help="seconds of source time (default 60; a replay: the recording's length)",
+    )  # fmt: skip
     p.add_argument("--record", default=None, metavar="DIR", help="keep the recording in DIR")
     p.add_argument("--experiment", choices=sorted(EXPERIMENTS), default="multi_metric", help="the person's")
     p.add_argument("--seed", type=int, default=0, help="the simulated person's seed")
@@ -49,6 +56,10 @@ def add_commands(sub, positive) -> None:
     p.add_argument("--port", type=int, default=0, help="the views' port (default: any free one)")
     p.add_argument("--fault", action="append", default=[], metavar="T:ACTION:MODULE", help="kill/stop/cont")
     p.add_argument("--netns", action="store_true", help="in a network namespace of its own (unshare -n)")
+    p.add_argument(
+        "--realtime", type=int, nargs="?", const=50, default=None, metavar="PRIO",
+        help="SCHED_FIFO priority (default 50) for the source and modules; needs root/CAP_SYS_NICE",
+    )  # fmt: skip
     p.set_defaults(run=cmd_live)
     p = sub.add_parser("replay", help="the offline chain on a session recorded by repro live --record")
     p.add_argument("dir", metavar="DIR", help="the recording's folder")
@@ -90,6 +101,16 @@ def summary_lines(metrics: dict, replay_summary: dict | None = None) -> list:
     return out
 
 
+def _replay_length(source: str, channel, fs) -> float | None:
+    """A replayed recording's length plus 1 s (the pipeline drains), s; None for a live source."""
+    from repro.live.source import replay_streams  # noqa: PLC0415
+
+    if source in ("synthetic", "lsl"):
+        return None
+    data = replay_streams(source, channel=channel, fs=fs)
+    return max(t[-1] for t, _ in data.values()) - min(t[0] for t, _ in data.values()) + 1.0
+
+
 def cmd_live(args) -> int:
     import subprocess  # noqa: PLC0415
 
@@ -103,14 +124,17 @@ def cmd_live(args) -> int:
     faults = tuple(_fault(f) for f in args.fault)
     calibration = json.loads(Path(args.calibration).read_text()) if args.calibration else None
     source = args.source if args.source in ("synthetic", "lsl") else str(Path(args.source))
+    channel = int(args.channel) if args.channel is not None and args.channel.isdigit() else args.channel
+    duration = args.duration or _replay_length(source, channel, args.fs) or 60.0
     cfg = LiveConfig(
-        source=source, duration_s=args.duration, record_dir=args.record, experiment=args.experiment,
+        source=source, duration_s=duration, record_dir=args.record, experiment=args.experiment,
         seed=args.seed, calibration=calibration, views=args.views, views_port=args.port, faults=faults,
+        realtime=args.realtime, channel=channel, fs=args.fs,
     )  # fmt: skip
     result = run_session(cfg)
     rec = result.recording
     counts = ", ".join(f"{k} {len(d)}" for k, d in rec.streams.items())
-    print(f"repro live: {args.duration:g} s; samples recorded: {counts}", file=sys.stderr)
+    print(f"repro live: {duration:g} s; samples recorded: {counts}", file=sys.stderr)
     restarts = {k: v for k, v in result.restarts.items() if v}
     if restarts:
         print(f"repro live: modules restarted: {restarts}", file=sys.stderr)

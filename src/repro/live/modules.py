@@ -20,6 +20,7 @@ import collections
 import math
 import sys
 import threading
+import time
 
 import numpy as np
 
@@ -50,7 +51,7 @@ def pull_all(inlet, timeout_s: float = 0.0):
 class FatigueModule:
     """EMG -> fatigue, in blocks of ``emg_hz / skeleton_hz`` samples (50 at the paper's rates).
 
-    Configuration: ``mvc`` (mV), ``t_end_s``, ``recovery_rate``, ``threshold`` (Eq. 10-12),
+    Configuration: ``mvc`` (mV), ``t_end_s``, ``recovery_rate``, ``activation_threshold`` (Eq. 10-12),
     ``session`` (source-id prefix), ``timeout_s`` (resolving).
     """
 
@@ -66,7 +67,7 @@ class FatigueModule:
             float(config["mvc"]),
             float(config["t_end_s"]),
             float(config.get("recovery_rate", 0.1)),
-            float(config.get("threshold", 0.05)),
+            float(config.get("activation_threshold", 0.05)),
         )
         self.buffer: list = []
         self.stamps: list = []
@@ -157,8 +158,9 @@ class _Metric:
         self.arrival_ms: list = []  # per sample: its arrival here minus its timestamp, ms
         self._queue: collections.deque = collections.deque()
 
-    def listen(self, inlet, stop) -> None:
-        """Start the reader thread on ``inlet`` (until ``stop`` is set)."""
+    def listen(self, inlet, stop, arrived) -> None:
+        """Start the reader thread on ``inlet`` (until ``stop`` is set); it sets the event
+        ``arrived`` on every sample."""
         import pylsl  # noqa: PLC0415
 
         def read():
@@ -166,6 +168,7 @@ class _Metric:
                 sample, ts = inlet.pull_sample(timeout=0.05)
                 if sample is not None:
                     self._queue.append((sample[0], ts, pylsl.local_clock()))
+                    arrived.set()
 
         threading.Thread(target=read, daemon=True, name=f"read-{self.label}").start()
 
@@ -190,6 +193,11 @@ class _Metric:
 class ArbitrationModule:
     """The FSM at 200 Hz on the latest m and f (paper 2, Sec. II-A).
 
+    Period k is due at ``t0 + k / 200``; it runs then, or earlier, as soon as a metric sample
+    arrives once period k - 1 was due (:meth:`repro.live.streams.Ticker.wait` with ``early``):
+    a new m or f reaches a(t) at once instead of waiting up to 5 ms for the next period, while the
+    FSM still takes exactly 200 steps per second, each at most one period ahead of the clock.
+
     Configuration: ``use_manipulability``, ``use_fatigue`` (which metrics the FSM reads),
     ``arbiter`` (keyword arguments of :class:`repro.arbitration.Arbiter`), ``stale_s`` (a metric
     not heard of for this long is not measured; default 0.5 s = 15 frames), ``session``,
@@ -207,8 +215,10 @@ class ArbitrationModule:
         self.metrics = {"m": _Metric("manipulability", stale), "f": _Metric("fatigue", stale)}
         self.use = {"m": config.get("use_manipulability", True), "f": config.get("use_fatigue", True)}
         self.ticker = Ticker(200.0)
+        self.arrived = threading.Event()
         self.inlets: dict = {}
         self.n_ticks = 0
+        self.n_early = 0
         self.events = 0
 
     def open(self) -> None:
@@ -227,10 +237,12 @@ class ArbitrationModule:
         import pylsl  # noqa: PLC0415
 
         for key, inlet in self.inlets.items():
-            self.metrics[key].listen(inlet, stop)
+            self.metrics[key].listen(inlet, stop, self.arrived)
         self.ticker.start()
         state = None
         while not stop.is_set():
+            self.n_early += time.perf_counter() < self.ticker.t0 + self.ticker.tick * self.ticker.period
+            self.arrived.clear()
             now = pylsl.local_clock()
             values = self._sense(now)
             a = self.arbiter.step(values["m"], values["f"])
@@ -243,7 +255,7 @@ class ArbitrationModule:
                 state = self.arbiter.state
                 self._event(f"state {state} (a -> {self.arbiter.level:.1f})", quiet=True)
             self.n_ticks += 1
-            self.ticker.wait()
+            self.ticker.wait(early=self.arrived)
 
     def _sense(self, now: float) -> dict:
         values = {"m": None, "f": None}
@@ -266,6 +278,7 @@ class ArbitrationModule:
     def stats(self) -> dict:
         t = self.ticker
         out = {"ticks": self.n_ticks, "overruns": t.overruns, "skipped": t.skipped, "events": self.events}
+        out["early_periods"] = self.n_early
         for key, metric in self.metrics.items():
             if metric.arrival_ms:
                 q = np.percentile(metric.arrival_ms, [50, 99, 100])

@@ -65,11 +65,10 @@ def _fatigue(rec, fat: dict) -> pd.DataFrame:
         return pd.DataFrame(columns=["timestamp", "f", "activation"])
     x, ts, n = emg["emg"].to_numpy(float), emg["timestamp"].to_numpy(float), 50
     starts = _starts(ts, rec.streams.get("fatigue"), n)
+    threshold = fat.get("activation_threshold", fat.get("threshold", 0.05))  # "threshold": older recordings
     rows = []
     for lo, hi in zip(starts, [*starts[1:], len(x)]):
-        chain = EmgFatigueChain(
-            1500.0, fat["mvc"], fat["t_end_s"], fat.get("recovery_rate", 0.1), fat.get("threshold", 0.05)
-        )
+        chain = EmgFatigueChain(1500.0, fat["mvc"], fat["t_end_s"], fat.get("recovery_rate", 0.1), threshold)
         for b in range((hi - lo) // n):
             out = chain.process(x[lo + b * n : lo + (b + 1) * n])
             rows.append((ts[lo + (b + 1) * n - 1], float(out.fatigue[-1]), float(out.activation[-1])))

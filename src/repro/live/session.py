@@ -40,8 +40,9 @@ __all__ = ["LiveConfig", "LiveResult", "run_session", "netns_command", "socket_t
 class LiveConfig:
     """What a live session runs.
 
-    source : ``"synthetic"`` (the simulated person), the folder of a recorded session (replayed
-        at its pace), or ``"lsl"``: no source process, the modules read ``repro-emg`` /
+    source : ``"synthetic"`` (the simulated person), the folder of a recorded session or a
+        recording file (LabRecorder XDF, MYO text, CSV, ...: :func:`repro.live.source.replay_streams`),
+        replayed at its pace, or ``"lsl"``: no source process, the modules read ``repro-emg`` /
         ``repro-skeleton`` outlets of the user's own (real sensors), with this session's
         ``LSLAPICFG`` (written to its folder; the session waits ``timeout_s`` for them).
     duration_s : source time to run, s.
@@ -57,6 +58,11 @@ class LiveConfig:
         to a module's pid ``t_s`` s after the start (demonstrations and tests of the fault handling).
     arbiter : keyword arguments of :class:`repro.arbitration.Arbiter`.
     timeout_s : how long a module waits for the streams it reads.
+    channel, fs : a replayed file's EMG channel (name or index; needed when it has several) and
+        a CSV's sampling rate.
+    realtime : None, or a ``SCHED_FIFO`` priority (1-99) for the source and the four modules
+        (not the recorder or the views): their latency then no longer depends on the machine's
+        other load (:func:`repro.live.streams.realtime`; needs root or ``CAP_SYS_NICE``).
     """
 
     source: str = "synthetic"
@@ -72,6 +78,13 @@ class LiveConfig:
     faults: tuple = ()
     arbiter: dict = field(default_factory=dict)
     timeout_s: float = 30.0
+    realtime: int | None = None
+    channel: str | int | None = None
+    fs: float | None = None
+
+
+#: the processes on the path from a sensor sample to the robot (``LiveConfig.realtime``).
+REALTIME_MODULES = ("source", "fatigue", "manipulability", "arbitration", "robot")
 
 
 @dataclass
@@ -92,8 +105,10 @@ class LiveResult:
     interfaces: list
 
 
-def _experiment_of(cfg: LiveConfig) -> dict:
-    """The fatigue calibration and metric flags of the session's experiment (or recording)."""
+def _experiment_of(cfg: LiveConfig, provided: tuple) -> dict:
+    """The fatigue calibration and metric flags of the session: the experiment's, or a recorded
+    session's own when it is replayed; ``calibration`` overrides MVC / T_end; a metric whose raw
+    stream the source does not provide (``provided``) is not used."""
     from repro.experiments.closed_loop import experiment  # noqa: PLC0415
     from repro.synthetic.human import muscle_preset  # noqa: PLC0415
 
@@ -104,44 +119,69 @@ def _experiment_of(cfg: LiveConfig) -> dict:
         out.update(
             mvc=c.mvc or preset.mvc, t_end_s=c.t_end_s or preset.t_end_s, recovery_rate=c.recovery_rate
         )
-        out["threshold"] = c.fatigue_threshold
+        out["activation_threshold"] = c.fatigue_threshold
+    header = Path(cfg.source) / "session.json"
+    if cfg.source not in ("synthetic", "lsl") and header.is_file():
+        recorded = json.loads(header.read_text()).get("config", {}).get("fatigue", {})
+        if "threshold" in recorded:  # recordings made before the rename
+            recorded["activation_threshold"] = recorded.pop("threshold")
+        out.update(recorded)
     if cfg.calibration:
         out.update({k: float(cfg.calibration[k]) for k in ("mvc", "t_end_s") if k in cfg.calibration})
+    out["use_manipulability"] = bool(out["use_manipulability"]) and "skeleton" in provided
+    out["use_fatigue"] = bool(out["use_fatigue"]) and "emg" in provided
     return out
+
+
+def _source_plan(cfg: LiveConfig) -> tuple:
+    """(the source's plan entry or None, the raw streams it provides)."""
+    if cfg.source == "synthetic":
+        from repro.experiments.closed_loop import experiment  # noqa: PLC0415
+
+        conf = {"experiment": cfg.experiment, "seed": cfg.seed, "duration_s": cfg.duration_s}
+        has_emg = experiment(cfg.experiment).muscle is not None
+        return ("source", conf), ("emg", "skeleton", "push") if has_emg else ("skeleton", "push")
+    if cfg.source == "lsl":  # the user's own repro-emg / repro-skeleton outlets
+        return None, ("emg", "skeleton")
+    from repro.live.source import replay_keys  # noqa: PLC0415
+
+    conf = {"path": str(Path(cfg.source).resolve()), "duration_s": cfg.duration_s}
+    conf.update({k: v for k, v in (("channel", cfg.channel), ("fs", cfg.fs)) if v is not None})
+    return ("replay", conf), replay_keys(cfg.source)
 
 
 def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
     """instance name -> (worker module, its configuration) for a session."""
-    exp = _experiment_of(cfg)
+    source, provided = _source_plan(cfg)
+    exp = _experiment_of(cfg, provided)
     common = {"session": session, "timeout_s": cfg.timeout_s, "stats_dir": str(work / "stats")}
-    plan = {}
-    if cfg.source == "synthetic":
-        plan["source"] = (
-            "source",
-            {"experiment": cfg.experiment, "seed": cfg.seed, "duration_s": cfg.duration_s},
-        )
-    elif cfg.source != "lsl":  # "lsl": the user's own repro-emg / repro-skeleton outlets
-        plan["source"] = ("replay", {"path": str(Path(cfg.source).resolve())})
-    pushes = cfg.source != "lsl"
-    keys = ["skeleton", *(["push"] if pushes else []), "manipulability", "arbitration", "robot", "events"]
-    if exp["use_fatigue"] or exp["muscle"] is not None:
-        plan["fatigue"] = ("fatigue", {k: exp[k] for k in ("mvc", "t_end_s", "recovery_rate", "threshold")})
-        keys[:0] = ["emg"]
-        keys.insert(3, "fatigue")
-    plan["manipulability"] = ("manipulability", {})
+    plan = {} if source is None else {"source": source}
+    keys = [k for k in ("emg", "skeleton", "push") if k in provided]
+    if "emg" in provided and (exp["use_fatigue"] or exp["muscle"] is not None):
+        fat = ("mvc", "t_end_s", "recovery_rate", "activation_threshold")
+        plan["fatigue"] = ("fatigue", {k: exp[k] for k in fat})
+        keys.append("fatigue")
+    if "skeleton" in provided:
+        plan["manipulability"] = ("manipulability", {})
+        keys.append("manipulability")
     arb = {
         "use_manipulability": exp["use_manipulability"],
         "use_fatigue": exp["use_fatigue"],
         "stale_s": cfg.stale_s,
     }
     plan["arbitration"] = ("arbitration", {**arb, "arbiter": dict(cfg.arbiter)})
-    plan["robot"] = ("robot", {"push": pushes})
+    plan["robot"] = ("robot", {"push": "push" in provided})
+    keys += ["arbitration", "robot", "events"]
     session_config = {**dataclasses.asdict(cfg), "fatigue": exp, "session": session}
     plan["recorder"] = ("recorder", {"dir": str(work), "keys": keys, "session_config": session_config})
     if cfg.views:
         shown = [k for k in ("emg", "fatigue", "manipulability", "arbitration", "robot") if k in keys]
         plan["views"] = ("views", {"port": cfg.views_port, "fatigue": exp, "streams": shown})
-    return {name: (mod, {**common, **conf, "instance": name}) for name, (mod, conf) in plan.items()}
+    rt = {name: {"realtime": cfg.realtime} for name in REALTIME_MODULES if cfg.realtime is not None}
+    return {
+        name: (mod, {**common, **conf, **rt.get(name, {}), "instance": name})
+        for name, (mod, conf) in plan.items()
+    }
 
 
 class _Child:

@@ -5,13 +5,18 @@
 model) stepped at 200 Hz against the wall clock.  Each period it reads the latest combined force
 from ``repro-robot`` (the person sees the force display, App. D), decides its push, publishes it on
 ``repro-push`` (the robot module applies it to the tool: in the simulation the push has to travel
-as a stream) and turns its true activation into raw EMG.  A sample is published once its time has
-passed: the EMG samples of period k-1 (driven by that period's activation, as offline) at period k,
-each stamped with its own time ``t0 + n / 1500``; skeleton frame j at the first period at or after
-``j / 30`` s, stamped ``t0 + j / 30``.
+as a stream) and turns its true activation into raw EMG.  A sample is published when its time has
+come, as a sensor delivers it: EMG sample n (driven by its control period's activation, as
+offline) stamped ``t0 + n / 1500``, skeleton frame j stamped ``t0 + j / 30``.  The process wakes at
+each control period, at each skeleton frame and at the last sample of each 50-sample EMG block
+(the one that completes a fatigue update), and then sends everything due: EMG leaves in the chunks
+of a few samples that have come since the last wake, and no sample that closes a block or frame
+waits for a later wake.
 
-:class:`ReplaySource` re-publishes the source streams of a recording (:mod:`repro.live.record`)
-with their recorded spacing, stamped from the start of the replay.
+:class:`ReplaySource` re-publishes the source streams of a recording with their recorded
+spacing, stamped from the start of the replay: a session recorded by ``--record``
+(:mod:`repro.live.record`), a LabRecorder XDF file, or any EMG file :func:`repro.io.read_recording`
+reads (MYO text, CSV, EDF, ...): :func:`replay_streams`.
 
 :class:`CalibrationPerson` (``repro calibrate``) performs the exercises of App. C.3 when the
 calibration module prompts on ``repro-prompt``: three maximal pushes, then holds at 0.3 MVC.
@@ -20,13 +25,22 @@ calibration module prompts on ``repro-prompt``: three maximal pushes, then holds
 from __future__ import annotations
 
 import math
+import time
+from pathlib import Path
 
 import numpy as np
 
 from repro.live.modules import pull_all
-from repro.live.streams import Ticker, connect, make_outlet
+from repro.live.streams import STREAMS, Ticker, connect, make_outlet
 
-__all__ = ["SyntheticSource", "ReplaySource", "CalibrationPerson", "person_streams"]
+__all__ = [
+    "SyntheticSource",
+    "ReplaySource",
+    "CalibrationPerson",
+    "person_streams",
+    "replay_streams",
+    "replay_keys",
+]
 
 _CTRL_HZ, _EMG_HZ, _SKEL_HZ = 200.0, 1500.0, 30.0
 
@@ -105,7 +119,7 @@ class SyntheticSource:
             c.person, c.desired_force_n, _CTRL_HZ, self.plan["rng"], pushes=c.human_pushes
         )
         self.act = np.zeros(self.n_ticks + 1)
-        self.ticker = Ticker(600.0, max_behind=30)
+        self.late = 0
         self.sent = {"emg": 0, "skeleton": 0, "push": 0}
         self.control_tick, self.next_emg, self.next_frame, self.gap = -1, 0, 0, 0
         self.inlets: dict = {}
@@ -128,17 +142,31 @@ class SyntheticSource:
     def run(self, stop) -> None:
         import pylsl  # noqa: PLC0415
 
-        self.ticker.start()
         self.t0 = pylsl.local_clock()
-        w = 0  # wake-ups at 600 Hz, the least common multiple of 200 Hz and 30 Hz
-        while not stop.is_set() and w <= 3 * self.n_ticks:
-            k = w // 3
+        while not stop.is_set():
+            now = pylsl.local_clock() - self.t0
+            k = min(int(now * _CTRL_HZ + 1e-9), self.n_ticks)
             if k > self.control_tick:
                 self._listen()
                 self._control(k)
-            self._publish(w)
-            w = self.ticker.wait()
+            self._publish(now)
+            if k >= self.n_ticks:
+                break
+            due = self._next_due()
+            wait = due - (pylsl.local_clock() - self.t0)
+            if wait > 0:
+                time.sleep(wait)
+            elif wait < -1e-3:
+                self.late += 1
         stop.wait()
+
+    def _next_due(self) -> float:
+        """Source time of the next wake: control period, skeleton frame or an EMG block's end."""
+        due = [(self.control_tick + 1) / _CTRL_HZ, self.next_frame / _SKEL_HZ]
+        if "emg" in self.outlets:
+            block = _EMG_HZ / _SKEL_HZ
+            due.append((math.floor(self.next_emg / block) * block + block - 1) / _EMG_HZ)
+        return min(due)
 
     def _listen(self) -> None:
         for key, inlet in self.inlets.items():
@@ -161,12 +189,12 @@ class SyntheticSource:
         self.sent["push"] += 1
         self.control_tick = k
 
-    def _publish(self, w: int) -> None:
-        """Every EMG sample and skeleton frame whose time has come at wake-up ``w`` (t0 + w / 600 s);
+    def _publish(self, now: float) -> None:
+        """Every EMG sample and skeleton frame whose time has come at source time ``now`` (s);
         after a stall (more than 10 ms behind) what the stall missed is skipped, not sent in a burst."""
         plan, t0 = self.plan, self.t0
         if "emg" in self.outlets:
-            hi = min(int(w * _EMG_HZ / 600.0 + 1e-9) + 1, len(plan["carrier"]))
+            hi = min(int(now * _EMG_HZ + 1e-9) + 1, len(plan["carrier"]))
             lo = max(self.next_emg, hi - 15)
             self.gap += lo - self.next_emg
             if hi > lo:
@@ -178,7 +206,7 @@ class SyntheticSource:
                 self.outlets["emg"].push_chunk(raw[:, None].tolist(), (t0 + n / _EMG_HZ).tolist())
                 self.sent["emg"] += hi - lo
                 self.next_emg = hi
-        j_now = min(int(w * _SKEL_HZ / 600.0 + 1e-9), len(plan["frames"]) - 1)
+        j_now = min(int(now * _SKEL_HZ + 1e-9), len(plan["frames"]) - 1)
         j = max(self.next_frame, j_now - 1)
         while j <= j_now:
             self.outlets["skeleton"].push_sample(plan["frames"][j].tolist(), t0 + j / _SKEL_HZ)
@@ -187,37 +215,154 @@ class SyntheticSource:
         self.next_frame = j
 
     def stats(self) -> dict:
-        t = self.ticker
-        return {
-            "sent": dict(self.sent),
-            "overruns": t.overruns,
-            "skipped": t.skipped,
-            "gap_samples": self.gap,
+        return {"sent": dict(self.sent), "late_wakes": self.late, "gap_samples": self.gap}
+
+
+_UNIT_TO_MV = {
+    "v": 1e3,
+    "volts": 1e3,
+    "mv": 1.0,
+    "millivolts": 1.0,
+    "uv": 1e-3,
+    "µv": 1e-3,
+    "microvolts": 1e-3,
+}
+
+
+def _emg_mv(rec, channel, where: str):
+    """(timestamps or None, one EMG channel in mV at 1500 Hz) of a :class:`repro.io.Recording`."""
+    if rec.emg.shape[1] > 1:
+        if channel is None:
+            raise ValueError(
+                f"{where}: {rec.emg.shape[1]} EMG channels ({', '.join(rec.channels)}); choose the muscle's "
+                "with channel= (--channel NAME or 0-based index)"
+            )
+        rec = rec.select([channel])
+    elif channel is not None:
+        rec = rec.select([channel])
+    unit = (rec.units[0] if rec.units else "").strip().lower()
+    scale = _UNIT_TO_MV.get(unit, 1.0)  # "", counts: as the file has it (the calibration's unit)
+    stamps = rec.timestamps
+    if rec.fs != _EMG_HZ:
+        t_first = None if stamps is None else float(stamps[0])
+        rec = rec.resample(_EMG_HZ)
+        stamps = None if t_first is None else t_first + np.arange(rec.emg.shape[0]) / _EMG_HZ
+    return stamps, scale * rec.emg[:, :1].astype(float)
+
+
+def _regular(stamps, n: int, fs: float) -> np.ndarray:
+    return np.arange(n) / fs if stamps is None else np.asarray(stamps, dtype=float)
+
+
+def _xdf(path, channel) -> dict:
+    """The EMG and skeleton streams of a LabRecorder XDF file (``repro-emg`` / ``repro-skeleton``
+    by name, else the one stream of type EMG / MoCap with 12 channels), read by :mod:`repro.io`."""
+    from repro.io import read_recording, xdf_streams  # noqa: PLC0415
+
+    rows = xdf_streams(path)
+    out = {}
+    for key, kind, n_ch in (("emg", "emg", None), ("skeleton", "mocap", 12), ("push", "force", 1)):
+        name = STREAMS[key].name
+        hits = [r for r in rows if r["name"] == name and r["samples"]]
+        if not hits and key != "push":
+            hits = [
+                r
+                for r in rows
+                if r["type"].lower() == kind and r["samples"] and n_ch in (None, r.get("channels", n_ch))
+            ]
+        if len(hits) > 1:
+            raise ValueError(f"{path}: {len(hits)} streams could be {name}; name one of them {name!r}")
+        if not hits:
+            continue
+        rec = read_recording(path, stream=hits[0]["stream_id"])
+        if key == "emg":
+            stamps, x = _emg_mv(rec, channel, f"{path}: stream {hits[0]['name']!r}")
+        else:
+            if rec.fs != STREAMS[key].rate_hz or rec.emg.shape[1] != STREAMS[key].n_channels:
+                raise ValueError(
+                    f"{path}: stream {hits[0]['name']!r} has {rec.emg.shape[1]} channels at {rec.fs:g} Hz; "
+                    f"{name} needs {STREAMS[key].n_channels} at {STREAMS[key].rate_hz:g} Hz"
+                )
+            stamps, x = rec.timestamps, rec.emg
+        out[key] = (_regular(stamps, len(x), STREAMS[key].rate_hz), np.asarray(x, dtype=float))
+    return out
+
+
+def replay_streams(path, *, channel=None, fs=None) -> dict:
+    """The source streams a replay publishes: key (``emg``, ``skeleton``, ``push``) -> (timestamps s,
+    (samples, channels) values), read from
+
+    * a folder written by ``--record`` (its raw streams, as recorded);
+    * a LabRecorder XDF file (through :func:`repro.io.read_recording`, i.e. ``pyxdf``): EMG and
+      skeleton streams, see :func:`_xdf`;
+    * any other recording :func:`repro.io.read_recording` reads (MYO text, CSV with ``fs``, EDF,
+      WAV, C3D): EMG only, one channel (``channel``).
+
+    EMG is brought to 1500 Hz (:meth:`repro.io.Recording.resample`) and to mV (from V or uV when
+    the file names its unit; otherwise as the file has it, which must then be the unit of the
+    calibration's MVC); a file without timestamps is stamped at its rate from 0.
+    """
+    from repro.io import detect_format, read_recording  # noqa: PLC0415
+    from repro.live.record import read_session  # noqa: PLC0415
+
+    p = Path(path)
+    if p.is_dir():
+        rec = read_session(p)
+        data = {
+            k: (d["timestamp"].to_numpy(float), d.drop(columns="timestamp").to_numpy(float))
+            for k, d in rec.streams.items()
+            if k in ("emg", "skeleton", "push") and len(d)
         }
+    elif detect_format(p) == "xdf":
+        data = _xdf(p, channel)
+    else:
+        rec = read_recording(p, fs=fs)
+        stamps, x = _emg_mv(rec, channel, str(p))
+        data = {"emg": (_regular(stamps, len(x), _EMG_HZ), x)}
+    if "emg" not in data and "skeleton" not in data:
+        raise ValueError(f"{p}: the recording holds neither EMG nor a skeleton stream to replay")
+    return data
+
+
+def replay_keys(path) -> tuple:
+    """The stream keys :func:`replay_streams` finds in ``path``, without reading the samples
+    (a folder's header, an XDF file's stream list; other files: EMG)."""
+    from repro.io import detect_format, xdf_streams  # noqa: PLC0415
+
+    p = Path(path)
+    if p.is_dir():
+        from repro.live.record import read_session  # noqa: PLC0415
+
+        rec = read_session(p)
+        return tuple(k for k in ("emg", "skeleton", "push") if k in rec.streams and len(rec.streams[k]))
+    if detect_format(p) == "xdf":
+        rows = [r for r in xdf_streams(p) if r["samples"]]
+        found = []
+        for key, kind in (("emg", "emg"), ("skeleton", "mocap"), ("push", None)):
+            if any(r["name"] == STREAMS[key].name or (kind and r["type"].lower() == kind) for r in rows):
+                found.append(key)
+        return tuple(found)
+    return ("emg",)
 
 
 class ReplaySource:
-    """A recording's source streams (``emg``, ``skeleton``, ``push``: those it holds) at its pace.
+    """A recording's source streams (those of :func:`replay_streams`) at their recorded pace,
+    stamped from the start of the replay, for ``duration_s`` s at most.
 
-    Configuration: ``path`` (a folder written by ``--record``), ``session``.
+    Configuration: ``path`` (a ``--record`` folder, an XDF, MYO, CSV, ... file), ``channel`` and
+    ``fs`` (files: the EMG channel, a CSV's rate), ``duration_s``, ``session``.
     """
 
     name = "source"
 
     def __init__(self, config: dict):
-        from repro.live.record import read_session  # noqa: PLC0415
-
         self.config = config
-        rec = read_session(config["path"])
-        self.data = {k: rec.streams[k] for k in ("emg", "skeleton", "push") if k in rec.streams}
-        if "emg" not in self.data and "skeleton" not in self.data:
-            raise ValueError(f"{config['path']}: the recording holds neither repro-emg nor repro-skeleton")
-        self.start = min(float(d["timestamp"].iloc[0]) for d in self.data.values() if len(d))
+        self.data = replay_streams(config["path"], channel=config.get("channel"), fs=config.get("fs"))
+        self.start = min(float(t[0]) for t, _ in self.data.values())
         self.ticker = Ticker(_CTRL_HZ)
         self.sent = dict.fromkeys(self.data, 0)
-        self.duration_s = (
-            max(float(d["timestamp"].iloc[-1]) for d in self.data.values() if len(d)) - self.start
-        )
+        length = max(float(t[-1]) for t, _ in self.data.values()) - self.start
+        self.duration_s = min(length, float(config.get("duration_s", math.inf)))
 
     def open(self) -> None:
         sid = self.config["session"]
@@ -231,19 +376,16 @@ class ReplaySource:
 
         self.ticker.start()
         t0 = pylsl.local_clock()
-        arrays = {
-            k: (d["timestamp"].to_numpy() - self.start, d.drop(columns="timestamp").to_numpy())
-            for k, d in self.data.items()
-        }
+        arrays = {k: (t - self.start, x) for k, (t, x) in self.data.items()}
         while not stop.is_set():
-            elapsed = pylsl.local_clock() - t0
+            elapsed = min(pylsl.local_clock() - t0, self.duration_s)
             for key, (t, x) in arrays.items():
                 lo = self.sent[key]
                 hi = int(np.searchsorted(t, elapsed, side="right"))
                 if hi > lo:
                     self.outlets[key].push_chunk(x[lo:hi].tolist(), (t0 + t[lo:hi]).tolist())
                     self.sent[key] = hi
-            if elapsed > self.duration_s:
+            if elapsed >= self.duration_s:
                 break
             self.ticker.wait()
         stop.wait()

@@ -33,6 +33,7 @@ __all__ = [
     "check_stream",
     "connect",
     "Ticker",
+    "realtime",
 ]
 
 
@@ -286,8 +287,14 @@ class Ticker:
         self.tick = 0
         return self.t0
 
-    def wait(self) -> int:
-        """Sleep until the next period; returns its index."""
+    def wait(self, early=None) -> int:
+        """Sleep until the next period; returns its index.
+
+        ``early`` (a :class:`threading.Event`): the next period may start before its time, as
+        soon as ``early`` is set, but not before the current period's own scheduled time (its
+        window opens when the current one was due), so a period never runs more than one period
+        ahead of the clock and the rate stays exact.
+        """
         now = time.perf_counter()
         nxt = self.t0 + (self.tick + 1) * self.period
         if now > nxt:
@@ -296,7 +303,49 @@ class Ticker:
             if behind > self.max_behind:
                 self.skipped += behind
                 self.tick += behind
-        else:
+        elif early is None:
             time.sleep(nxt - now)
+        else:
+            opens = nxt - self.period
+            if now < opens:
+                time.sleep(opens - now)
+            early.wait(max(0.0, nxt - time.perf_counter()))
         self.tick += 1
         return self.tick
+
+
+def realtime(priority: int | None) -> str:
+    """Prepare this process for its real-time loop; returns what was done (one line).
+
+    The heap built so far leaves the garbage collector's scans (:func:`gc.freeze`), the kernel's
+    timer slack drops from 50 us to 1 us (``prctl(PR_SET_TIMERSLACK)``, Linux), and with
+    ``priority`` (1-99) every thread of the process (liblsl's included) gets the ``SCHED_FIFO``
+    real-time policy at that priority, which needs root or ``CAP_SYS_NICE`` (refused: said, and
+    the process runs on at normal priority).  A FIFO thread that sleeps most of the time, as the
+    modules do, preempts the machine's other work when it wakes, so its latency stops depending
+    on the load; the kernel caps real-time threads at 95 % of each core
+    (``kernel.sched_rt_runtime_us``).
+    """
+    import ctypes  # noqa: PLC0415
+    import gc  # noqa: PLC0415
+
+    gc.collect()
+    gc.freeze()
+    done = ["gc frozen"]
+    try:
+        if ctypes.CDLL(None).prctl(29, 1000, 0, 0, 0) == 0:  # PR_SET_TIMERSLACK, 1000 ns
+            done.append("timer slack 1 us")
+    except (OSError, AttributeError):
+        pass
+    if priority is None:
+        return ", ".join(done)
+    if not 1 <= int(priority) <= 99:
+        raise ValueError(f"realtime priority must be 1-99, got {priority!r}")
+    try:
+        param = os.sched_param(int(priority))
+        for tid in os.listdir("/proc/self/task"):
+            os.sched_setscheduler(int(tid), os.SCHED_FIFO, param)
+        done.append(f"SCHED_FIFO priority {int(priority)}")
+    except (OSError, AttributeError) as exc:
+        done.append(f"SCHED_FIFO refused ({exc.strerror if isinstance(exc, OSError) else exc})")
+    return ", ".join(done)

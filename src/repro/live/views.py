@@ -64,7 +64,7 @@ def _fatigue(ax, data: dict, params: dict) -> str:
     t, act = _series(data, "activation")
     tf, f = _series(data, "f")
     ax.plot(t, act, color="gold", label="normalised activation")
-    ax.axhline(params.get("threshold", 0.05), color="tab:red", label="activation threshold")
+    ax.axhline(params.get("activation_threshold", 0.05), color="tab:red", label="activation threshold")
     ax.plot(tf, f, color="tab:green", label="fatigue f")
     ax.set_ylim(-0.02, 1.02)
     return f"online fatigue feedback: f = {f[-1]:.3f}" if f.size else "online fatigue feedback"
@@ -120,7 +120,7 @@ def _png(fig) -> bytes:
 
 class ViewsModule:
     """The views process (configuration: ``port``, ``streams`` (the keys to read), ``fatigue``
-    (``mvc``, ``threshold``), ``window_s`` (default 30), ``session``, ``timeout_s``)."""
+    (``mvc``, ``activation_threshold``), ``window_s`` (default 30), ``session``, ``timeout_s``)."""
 
     name = "views"
     _FIELDS = {
@@ -134,7 +134,7 @@ class ViewsModule:
 
         self.config = config
         fat = config.get("fatigue", {})
-        self.params = {"threshold": fat.get("threshold", 0.05), "desired_force_n": 50.0}
+        self.params = {"activation_threshold": fat.get("activation_threshold", 0.05), "desired_force_n": 50.0}
         self.envelope = StreamingEnvelope(1500.0, mvc=fat.get("mvc") or 1.0)
         n = int(float(config.get("window_s", 30.0)) * 200)
         self.buffers = {

@@ -17,6 +17,8 @@ import threading
 import time
 from pathlib import Path
 
+from repro.live.streams import realtime
+
 __all__ = ["MODULES", "build", "main"]
 
 #: module name -> "module path:class".
@@ -57,6 +59,7 @@ def _run(name: str, config: dict) -> int:
     module = build(name, config)
     module.open()
     module.connect()
+    how = realtime(config.get("realtime"))
     print("READY", flush=True)
     if sys.stdin.readline().strip() != "go":
         return 0
@@ -67,6 +70,7 @@ def _run(name: str, config: dict) -> int:
     finally:
         wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
         stats = {"module": name, "wall_s": wall, "cpu_s": cpu, "cpu_share": cpu / max(wall, 1e-9)}
+        stats["realtime"] = how
         stats.update(module.stats())
         out = Path(config.get("stats_dir", ".")) / f"{config.get('instance', name)}.json"
         out.parent.mkdir(parents=True, exist_ok=True)
