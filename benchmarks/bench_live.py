@@ -37,7 +37,6 @@ from repro.live.session import LiveConfig, run_session
 rt = None if sys.argv[3] == "none" else int(sys.argv[3])
 r = run_session(LiveConfig(duration_s=float(sys.argv[1]), record_dir=sys.argv[2], realtime=rt))
 m = session_metrics(r.recording)
-m["realtime"] = {k: s.get("realtime") for k, s in r.recording.stats.items()}
 print(json.dumps(m))
 """
 

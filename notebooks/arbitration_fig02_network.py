@@ -31,8 +31,11 @@
 # namespace when the OS allows it).  The robot is the PyBullet iiwa in real time, and the
 # simulated person's push travels as a stream (`repro-push`; a real person pushes on the tool).
 # The metrics are two streams (one per module) rather than one.  The EMG still reaches the
-# arbitration "one every 50 samples" (App. C).  The latencies are this machine's, under whatever
-# else it runs: they change from run to run, so the sidecar's `timing` panel is left out of
+# arbitration "one every 50 samples" (App. C).  The source and the four modules run at real-time
+# priority (`--realtime 50`, `SCHED_FIFO`, where the OS allows it; refused: normal priority, and
+# the latencies then depend on the machine's other load), and the arbitration runs a control
+# period early when a metric sample arrives within its window (`docs/live.md`).  The latencies
+# are this machine's: they change from run to run, so the sidecar's `timing` panel is left out of
 # `make verify`'s numeric check (tools/manifest.py); the `streams` panel is checked.
 
 # %% tags=["parameters"]
@@ -54,7 +57,8 @@ from repro.plotting import save_figure, use_style
 p = check_parameters(seed=seed, quick=quick, output_dir=output_dir, duration_s=duration_s)
 use_style()
 work = tempfile.TemporaryDirectory(prefix="repro-fig02-")
-recording = read_session(run_confined(6.0 if p.quick else p.duration_s, f"{work.name}/rec", seed=p.seed))
+run = run_confined(6.0 if p.quick else p.duration_s, f"{work.name}/rec", seed=p.seed, realtime=50)
+recording = read_session(run)
 tables = network_tables(recording)
 tables["streams"]
 

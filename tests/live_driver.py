@@ -1,7 +1,10 @@
-"""Run inside a network namespace by tests/test_live.py: a refused stream, then a short live session.
+"""Run inside a network namespace by tests/test_live.py: a refused stream, a short live session,
+then its first seconds replayed from files.
 
 Usage: python tests/live_driver.py OUT_DIR DURATION_S.  Writes OUT_DIR/driver.json (what happened),
-OUT_DIR/rec (the recording), OUT_DIR/views/*.png (the views fetched over HTTP while it ran).
+OUT_DIR/rec (the recording), OUT_DIR/views/*.png (the views fetched over HTTP while it ran),
+OUT_DIR/files/session.xdf and emg.csv (the recording's first REPLAY_S s as LabRecorder XDF and as
+an EMG CSV) and OUT_DIR/rec_xdf, OUT_DIR/rec_csv (the sessions that replayed them, side by side).
 """
 
 from __future__ import annotations
@@ -80,10 +83,48 @@ def live_session(out: Path, duration: float) -> dict:
     return {"code": code, "stderr": lines, "seconds": time.monotonic() - t0}
 
 
+REPLAY_S = 6.0
+
+
+def replays(out: Path) -> dict:
+    """The recording's first REPLAY_S s written as XDF and CSV, each replayed by `repro live`."""
+    from repro.live.record import read_session
+    from repro.live.xdf import write_xdf
+
+    rec = read_session(out / "rec")
+    files = out / "files"
+    xdf = write_xdf(rec, files / "session.xdf", keys=["emg", "skeleton", "push"], duration_s=REPLAY_S)
+    emg = rec.streams["emg"]
+    emg = emg[emg["timestamp"] <= emg["timestamp"].iloc[0] + REPLAY_S]
+    t = (emg["timestamp"] - emg["timestamp"].iloc[0]).tolist()
+    (files / "emg.csv").write_text(
+        "time_s,emg\n" + "".join(f"{a!r},{v!r}\n" for a, v in zip(t, emg["emg"].tolist()))
+    )
+    runs = {}
+    for name, extra in (("xdf", [str(xdf)]), ("csv", [str(files / "emg.csv"), "--fs", "1500"])):
+        cmd = [
+            sys.executable,
+            "-m",
+            "repro",
+            "live",
+            "--source",
+            *extra,
+            "--record",
+            str(out / f"rec_{name}"),
+        ]
+        runs[name] = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True)
+    report = {}
+    for name, proc in runs.items():
+        _, err = proc.communicate(timeout=240)
+        report[name] = {"code": proc.returncode, "stderr": err.splitlines()}
+    return report
+
+
 def main() -> int:
     out, duration = Path(sys.argv[1]), float(sys.argv[2])
     out.mkdir(parents=True, exist_ok=True)
     report = {"refused": refused_stream(out), "live": live_session(out, duration)}
+    report["replays"] = replays(out)
     (out / "driver.json").write_text(json.dumps(report, indent=1))
     return 0
 

@@ -3,8 +3,9 @@ network namespace of its own; its streams, faults, replay and confinement checke
 
 The session runs once for the module (tests/live_driver.py inside ``unshare -n``): about 16 s of
 source time, the manipulability module killed at 3 s (and restarted by the supervisor), the source
-stalled (SIGSTOP) for 1.5 s near the end.  Skipped, with the reason, where network namespaces are
-refused.
+stalled (SIGSTOP) for 1.5 s near the end; then its first 6 s, written as a LabRecorder XDF file and
+as an EMG CSV, replayed through the modules by two more sessions.  Skipped, with the reason, where
+network namespaces are refused.
 """
 
 from __future__ import annotations
@@ -148,3 +149,34 @@ def test_views_page_in_headless_chromium(live):
 
     img = np.asarray(Image.open(shot).convert("RGB"), dtype=float)
     assert img.std() > 10  # the four views, not a blank page
+
+
+def _by_block(frame):
+    """A fatigue stream indexed by its block count n (the block's place in the EMG stream)."""
+    return frame.set_index(frame["n"].astype(int))[["f", "activation"]]
+
+
+@pytest.mark.parametrize("kind", ["xdf", "csv"])
+def test_replayed_files_give_the_live_fatigue_and_their_own_replay(live, kind):
+    """The recording's first 6 s as LabRecorder XDF (EMG, skeleton, push) and as an EMG CSV,
+    replayed at their pace through the modules: the fatigue module gives, block for block, the f
+    the original session gave, and `repro replay` of the replaying session reproduces its a(t)."""
+    run = live["report"]["replays"][kind]
+    assert run["code"] == 0, "\n".join(run["stderr"])
+    rec = read_session(live["out"] / f"rec_{kind}")
+    original = live["rec"]
+    n_emg = len(rec.streams["emg"])
+    assert abs(n_emg - (1500 * 6 + 1)) <= 1  # every sample of the file's 6 s, none dropped
+    np.testing.assert_array_equal(rec.streams["emg"]["emg"], original.streams["emg"]["emg"].iloc[:n_emg])
+    ours, theirs = _by_block(rec.streams["fatigue"]), _by_block(original.streams["fatigue"])
+    assert len(ours) == n_emg // 50
+    np.testing.assert_array_equal(ours, theirs.loc[ours.index])
+    s = replay(rec).summary
+    assert s["max_abs_a_replay"] == 0.0 and s["max_abs_f"] == 0.0 and s["f_matched"] == len(ours)
+    arb = rec.streams["arbitration"]
+    if kind == "csv":  # EMG only: the FSM runs on fatigue alone, m never measured
+        assert "manipulability" not in rec.streams and (arb["m_measured"] == 0).all()
+    else:
+        assert s["max_abs_m"] == 0.0 and abs(len(rec.streams["skeleton"]) - (6 * 30 + 1)) <= 1
+        assert (arb["m_measured"] == 1).sum() > 200
+    assert (arb["f_measured"] == 1).sum() > 200

@@ -4,8 +4,9 @@
   the block's last EMG sample, minus that sample's timestamp (the EMG sample that closes the block:
   the block's earlier samples wait up to 33 ms more by design, "one every 50 samples", App. C).
   Skeleton: the first arbitration sample whose ``skeleton_t`` is the frame's timestamp, minus it.
-  It includes the source publishing the sample (at its time, to 1.7 ms), LSL transport, the
-  module's processing, LSL again and the wait for the next 200 Hz control period (0-5 ms).
+  It includes the source publishing the sample (at its time), LSL transport, the module's
+  processing, LSL again and the wait for the control period that takes it (the arbitration runs
+  a period early when a metric arrives inside the period's window, else at its time).
 * ``arrival``: the same up to the arbitration module's receipt of the metric sample (before the
   control-period wait), as the module measured it.
 * Dropped samples: per source stream, samples the source sent minus those the recorder received,
@@ -50,7 +51,10 @@ def session_metrics(recording) -> dict:
     Returns a dict with ``latency_emg_ms`` / ``latency_skeleton_ms`` (n, p50, p99, max),
     ``arrival_emg_ms`` / ``arrival_skeleton_ms`` (the arbitration module's own measurement),
     ``dropped`` (stream -> count), ``cpu_share`` (module -> fraction of one core),
-    ``robot_overruns``, ``robot_periods``, ``arbitration_overruns``, ``source_gap_samples``.
+    ``robot_overruns``, ``robot_periods``, ``arbitration_overruns``, ``source_gap_samples``,
+    ``arbitration_early_periods`` (periods run early because a metric arrived),
+    ``source_late_wakes`` (the synthetic source woke over 1 ms late) and ``realtime`` (module ->
+    what :func:`repro.live.streams.realtime` did in it).
     """
     lat = latency_table(recording)
     stats = recording.stats
@@ -70,4 +74,7 @@ def session_metrics(recording) -> dict:
     out["robot_periods"] = int(stats.get("robot", {}).get("ticks", 0))
     out["arbitration_overruns"] = int(arb.get("overruns", -1))
     out["source_gap_samples"] = int(stats.get("source", {}).get("gap_samples", 0))
+    out["arbitration_early_periods"] = int(arb.get("early_periods", 0))
+    out["source_late_wakes"] = int(stats.get("source", {}).get("late_wakes", 0))
+    out["realtime"] = {name: s.get("realtime", "") for name, s in stats.items()}
     return out

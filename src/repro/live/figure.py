@@ -49,13 +49,16 @@ _COLOURS = {
 }
 
 
-def run_confined(duration_s: float, record_dir, seed: int = 0) -> Path:
+def run_confined(duration_s: float, record_dir, seed: int = 0, realtime: int | None = None) -> Path:
     """Run ``repro live --source synthetic`` for ``duration_s`` into ``record_dir``, in a network
-    namespace of its own when ``unshare -n`` is allowed (else machine-scoped on the host)."""
+    namespace of its own when ``unshare -n`` is allowed (else machine-scoped on the host), with
+    the modules at ``SCHED_FIFO`` priority ``realtime`` when given (and allowed)."""
     from repro.live.session import netns_command  # noqa: PLC0415
 
     cmd = [sys.executable, "-m", "repro", "live", "--duration", f"{duration_s:g}", "--seed", str(seed)]
     cmd += ["--record", str(record_dir)]
+    if realtime is not None:
+        cmd += ["--realtime", str(int(realtime))]
     if subprocess.run(netns_command(["true"]), capture_output=True).returncode == 0:
         cmd = netns_command(cmd)
     run = subprocess.run(cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL)

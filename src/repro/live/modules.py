@@ -197,6 +197,8 @@ class ArbitrationModule:
     arrives once period k - 1 was due (:meth:`repro.live.streams.Ticker.wait` with ``early``):
     a new m or f reaches a(t) at once instead of waiting up to 5 ms for the next period, while the
     FSM still takes exactly 200 steps per second, each at most one period ahead of the clock.
+    (A skeleton frame that arrives in a window whose period an EMG block already started early
+    waits for the window's end: the two metrics of one instant arrive 1-2 ms apart.)
 
     Configuration: ``use_manipulability``, ``use_fatigue`` (which metrics the FSM reads),
     ``arbiter`` (keyword arguments of :class:`repro.arbitration.Arbiter`), ``stale_s`` (a metric

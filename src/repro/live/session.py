@@ -60,9 +60,10 @@ class LiveConfig:
     timeout_s : how long a module waits for the streams it reads.
     channel, fs : a replayed file's EMG channel (name or index; needed when it has several) and
         a CSV's sampling rate.
-    realtime : None, or a ``SCHED_FIFO`` priority (1-99) for the source and the four modules
-        (not the recorder or the views): their latency then no longer depends on the machine's
-        other load (:func:`repro.live.streams.realtime`; needs root or ``CAP_SYS_NICE``).
+    realtime : None, or a ``SCHED_FIFO`` priority (1-99) for the source and the fatigue,
+        manipulability and arbitration modules, one less for the robot (not the recorder or the
+        views): their latency then no longer depends on the machine's other load
+        (:func:`repro.live.streams.realtime`; needs root or ``CAP_SYS_NICE``).
     """
 
     source: str = "synthetic"
@@ -177,7 +178,13 @@ def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
     if cfg.views:
         shown = [k for k in ("emg", "fatigue", "manipulability", "arbitration", "robot") if k in keys]
         plan["views"] = ("views", {"port": cfg.views_port, "fatigue": exp, "streams": shown})
-    rt = {name: {"realtime": cfg.realtime} for name in REALTIME_MODULES if cfg.realtime is not None}
+    # the robot one step below: its physics is the longest burst, and a metric on its way to the
+    # FSM should not wait behind it on a busy core (FIFO threads of one priority never preempt)
+    rt = {
+        name: {"realtime": max(1, cfg.realtime - (name == "robot"))}
+        for name in REALTIME_MODULES
+        if cfg.realtime is not None
+    }
     return {
         name: (mod, {**common, **conf, **rt.get(name, {}), "instance": name})
         for name, (mod, conf) in plan.items()

@@ -314,7 +314,7 @@ class Ticker:
         return self.tick
 
 
-def realtime(priority: int | None) -> str:
+def realtime(priority: int | None, *, heap: bool = True) -> str:
     """Prepare this process for its real-time loop; returns what was done (one line).
 
     The heap built so far leaves the garbage collector's scans (:func:`gc.freeze`), the kernel's
@@ -324,19 +324,22 @@ def realtime(priority: int | None) -> str:
     the process runs on at normal priority).  A FIFO thread that sleeps most of the time, as the
     modules do, preempts the machine's other work when it wakes, so its latency stops depending
     on the load; the kernel caps real-time threads at 95 % of each core
-    (``kernel.sched_rt_runtime_us``).
+    (``kernel.sched_rt_runtime_us``).  ``heap=False``: the scheduling policy only (the threads
+    started since a first call, e.g. liblsl's for connections made after it).
     """
     import ctypes  # noqa: PLC0415
     import gc  # noqa: PLC0415
 
-    gc.collect()
-    gc.freeze()
-    done = ["gc frozen"]
-    try:
-        if ctypes.CDLL(None).prctl(29, 1000, 0, 0, 0) == 0:  # PR_SET_TIMERSLACK, 1000 ns
-            done.append("timer slack 1 us")
-    except (OSError, AttributeError):
-        pass
+    done = []
+    if heap:
+        gc.collect()
+        gc.freeze()
+        done.append("gc frozen")
+        try:
+            if ctypes.CDLL(None).prctl(29, 1000, 0, 0, 0) == 0:  # PR_SET_TIMERSLACK, 1000 ns
+                done.append("timer slack 1 us")
+        except (OSError, AttributeError):
+            pass
     if priority is None:
         return ", ".join(done)
     if not 1 <= int(priority) <= 99:

@@ -4,7 +4,9 @@ The protocol with the supervisor (:mod:`repro.live.session`), on the worker's st
 the worker builds its module, opens its outlets, connects its inlets and prints ``READY`` on
 stdout; it starts its loop when it reads ``go`` on stdin and ends it on SIGTERM or SIGINT (or when
 stdin closes before ``go``).  At the end it writes what it measured (the module's ``stats()`` plus
-its CPU time and wall time while running) to ``<stats_dir>/<MODULE>.json``.  Bad input or a refused
+its CPU time and wall time while running, and what :func:`repro.live.streams.realtime` did on
+``go``: ``gc.freeze``, 1 us timer slack, ``SCHED_FIFO`` for every thread when the configuration has
+``realtime``) to ``<stats_dir>/<MODULE>.json``.  Bad input or a refused
 stream ends it with exit code 2 and one line on stderr naming the problem.
 """
 
@@ -59,10 +61,12 @@ def _run(name: str, config: dict) -> int:
     module = build(name, config)
     module.open()
     module.connect()
-    how = realtime(config.get("realtime"))
+    how = realtime(None)  # the heap frozen now: a full collection takes tens of ms
     print("READY", flush=True)
     if sys.stdin.readline().strip() != "go":
         return 0
+    if config.get("realtime") is not None:  # now: liblsl's threads for every connection exist
+        how = ", ".join([how, realtime(config["realtime"], heap=False)])
     running[0] = True
     wall0, cpu0 = time.perf_counter(), time.process_time()
     try:
