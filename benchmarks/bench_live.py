@@ -6,8 +6,10 @@ bench`, ``--duration`` when run as a script), in a network namespace of its own 
 -n`` is allowed (else on the host, machine-scoped), with the source and the four modules at
 ``SCHED_FIFO`` priority 50 where the kernel allows it (``REPRO_LIVE_BENCH_RT=none`` / ``--realtime
 none``: normal priority).  Rows: latency from an EMG sample's / a skeleton frame's timestamp to
-the arbitration value that includes it (p50, p99, max; goal p99 < 5 ms, one 200 Hz period),
-samples dropped (goal 0), CPU share of each module, control periods overrun.
+the arbitration value that includes it (p50, p99, max; goal p99 < 5 ms, one 200 Hz period; also
+per minute of the session), samples dropped (goal 0) and the EMG samples the source skipped after
+a stall (it never sends a stall's backlog in a burst), CPU share of each module, control periods
+overrun.
 
 ``python benchmarks/bench_live.py [--duration S] [--realtime PRIO|none] [--output JSON]`` runs one
 session and prints (or stores, with the machine, date and load) what it measured;
@@ -32,11 +34,17 @@ from _timing import row
 
 SCRIPT = """
 import json, sys
-from repro.live.analysis import session_metrics
+from repro.live.analysis import latency_table, session_metrics
 from repro.live.session import LiveConfig, run_session
 rt = None if sys.argv[3] == "none" else int(sys.argv[3])
 r = run_session(LiveConfig(duration_s=float(sys.argv[1]), record_dir=sys.argv[2], realtime=rt))
 m = session_metrics(r.recording)
+lat = latency_table(r.recording)
+lat["minute"] = ((lat["stamp"] - lat["stamp"].min()) // 60).astype(int)
+q = lat.groupby(["minute", "stream"])["latency_ms"].quantile([0.5, 0.99]).unstack()
+m["latency_by_minute_ms"] = [
+    {"minute": int(k[0]), "stream": k[1], "p50": float(v[0.5]), "p99": float(v[0.99])} for k, v in q.iterrows()
+]
 print(json.dumps(m))
 """
 
@@ -90,9 +98,8 @@ def rows_of(m: dict) -> list[dict]:
             )
         )
     dropped = sum(m["dropped"].values())
-    rows.append(
-        row("live: samples dropped", float("nan"), goal="0", met=dropped == 0, note=json.dumps(m["dropped"]))
-    )
+    note = f"{json.dumps(m['dropped'])}; skipped by the source after stalls: {m['source_gap_samples']} EMG"
+    rows.append(row("live: samples dropped", float("nan"), goal="0", met=dropped == 0, note=note))
     cpu = ", ".join(f"{k} {100 * v:.1f} %" for k, v in sorted(m["cpu_share"].items()))
     rows.append(row("live: CPU share per module", float("nan"), note=cpu))
     share = m["robot_overruns"] / max(m["robot_periods"], 1)

@@ -4,7 +4,8 @@ then its first seconds replayed from files.
 Usage: python tests/live_driver.py OUT_DIR DURATION_S.  Writes OUT_DIR/driver.json (what happened),
 OUT_DIR/rec (the recording), OUT_DIR/views/*.png (the views fetched over HTTP while it ran),
 OUT_DIR/files/session.xdf and emg.csv (the recording's first REPLAY_S s as LabRecorder XDF and as
-an EMG CSV) and OUT_DIR/rec_xdf, OUT_DIR/rec_csv (the sessions that replayed them, side by side).
+an EMG CSV) and OUT_DIR/rec_xdf, OUT_DIR/rec_csv (the sessions that replayed them, one after the
+other).
 """
 
 from __future__ import annotations
@@ -100,23 +101,12 @@ def replays(out: Path) -> dict:
     (files / "emg.csv").write_text(
         "time_s,emg\n" + "".join(f"{a!r},{v!r}\n" for a, v in zip(t, emg["emg"].tolist()))
     )
-    runs = {}
-    for name, extra in (("xdf", [str(xdf)]), ("csv", [str(files / "emg.csv"), "--fs", "1500"])):
-        cmd = [
-            sys.executable,
-            "-m",
-            "repro",
-            "live",
-            "--source",
-            *extra,
-            "--record",
-            str(out / f"rec_{name}"),
-        ]
-        runs[name] = subprocess.Popen(cmd, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True)
     report = {}
-    for name, proc in runs.items():
-        _, err = proc.communicate(timeout=240)
-        report[name] = {"code": proc.returncode, "stderr": err.splitlines()}
+    for name, extra in (("xdf", [str(xdf)]), ("csv", [str(files / "emg.csv"), "--fs", "1500"])):
+        cmd = [sys.executable, "-m", "repro", "live", "--source", *extra]
+        cmd += ["--record", str(out / f"rec_{name}")]
+        run = subprocess.run(cmd, capture_output=True, stdin=subprocess.DEVNULL, text=True, timeout=240)
+        report[name] = {"code": run.returncode, "stderr": run.stderr.splitlines()}
     return report
 
 

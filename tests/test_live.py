@@ -166,7 +166,8 @@ def test_replayed_files_give_the_live_fatigue_and_their_own_replay(live, kind):
     rec = read_session(live["out"] / f"rec_{kind}")
     original = live["rec"]
     n_emg = len(rec.streams["emg"])
-    assert abs(n_emg - (1500 * 6 + 1)) <= 1  # every sample of the file's 6 s, none dropped
+    emg_t = original.streams["emg"]["timestamp"]
+    assert n_emg == (emg_t <= emg_t.iloc[0] + 6.0).sum()  # every sample of the file, none dropped
     np.testing.assert_array_equal(rec.streams["emg"]["emg"], original.streams["emg"]["emg"].iloc[:n_emg])
     ours, theirs = _by_block(rec.streams["fatigue"]), _by_block(original.streams["fatigue"])
     assert len(ours) == n_emg // 50
@@ -177,6 +178,7 @@ def test_replayed_files_give_the_live_fatigue_and_their_own_replay(live, kind):
     if kind == "csv":  # EMG only: the FSM runs on fatigue alone, m never measured
         assert "manipulability" not in rec.streams and (arb["m_measured"] == 0).all()
     else:
-        assert s["max_abs_m"] == 0.0 and abs(len(rec.streams["skeleton"]) - (6 * 30 + 1)) <= 1
+        sk_t = original.streams["skeleton"]["timestamp"]
+        assert s["max_abs_m"] == 0.0 and len(rec.streams["skeleton"]) == (sk_t <= emg_t.iloc[0] + 6.0).sum()
         assert (arb["m_measured"] == 1).sum() > 200
     assert (arb["f_measured"] == 1).sum() > 200

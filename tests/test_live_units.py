@@ -63,6 +63,19 @@ def test_ticker_counts_an_overrun_and_skips_a_stall():
     assert t.skipped >= 30 and t.tick - before > 30
 
 
+def test_ticker_early_period_never_starts_before_its_window():
+    import threading
+
+    t = Ticker(50.0)  # 20 ms periods
+    early = threading.Event()
+    early.set()  # a sample is waiting already: each period starts as soon as its window opens
+    t0 = t.start()
+    for k in range(1, 6):
+        t.wait(early=early)
+        assert time.perf_counter() >= t0 + (k - 1) * t.period  # at most one period ahead
+        assert t.tick == k
+
+
 def _recording(tmp_path, emg_text: str):
     header = {
         "format": FORMAT,

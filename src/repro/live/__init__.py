@@ -24,10 +24,11 @@ The metrics travel on two streams (``repro-fatigue``, ``repro-manipulability``) 
 ``repro-metrics``: they come from two processes (Fig. 2's green and blue modules), and an LSL
 stream has one producer.
 
-Modules: :mod:`repro.live.source` (the simulated person, a recording replayed), :mod:`repro.live.modules`
-(fatigue, manipulability, arbitration), :mod:`repro.live.robot` (the iiwa in real time),
-:mod:`repro.live.record` (recording format), :mod:`repro.live.replay` (the offline chain on a
-recording), :mod:`repro.live.session` (the supervisor), :mod:`repro.live.views` (live views),
+Modules: :mod:`repro.live.source` (the simulated person, a recording or file replayed),
+:mod:`repro.live.modules` (fatigue, manipulability, arbitration), :mod:`repro.live.robot` (the
+iiwa in real time), :mod:`repro.live.record` (recording format), :mod:`repro.live.xdf` (a
+recording as XDF), :mod:`repro.live.replay` (the offline chain on a recording),
+:mod:`repro.live.session` (the supervisor), :mod:`repro.live.views` (live views),
 :mod:`repro.live.calibrate` (App. C.3's exercises), :mod:`repro.live.analysis` (latency, drops, CPU).
 """
 

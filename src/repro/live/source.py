@@ -43,6 +43,7 @@ __all__ = [
 ]
 
 _CTRL_HZ, _EMG_HZ, _SKEL_HZ = 200.0, 1500.0, 30.0
+_STALL_S = 0.05  # a source this far behind its clock has stalled: it skips, rather than bursts
 
 
 def person_streams(config, seed: int, duration_s: float) -> dict:
@@ -161,11 +162,14 @@ class SyntheticSource:
         stop.wait()
 
     def _next_due(self) -> float:
-        """Source time of the next wake: control period, skeleton frame or an EMG block's end."""
+        """Source time of the next wake: control period, skeleton frame or the EMG sample that
+        completes the fatigue module's next 50-sample block."""
         due = [(self.control_tick + 1) / _CTRL_HZ, self.next_frame / _SKEL_HZ]
         if "emg" in self.outlets:
-            block = _EMG_HZ / _SKEL_HZ
-            due.append((math.floor(self.next_emg / block) * block + block - 1) / _EMG_HZ)
+            # the fatigue module's blocks are of the samples it received: after a stall's skip
+            # they no longer end at multiples of 50 of the sample index, but of the samples sent
+            block = int(round(_EMG_HZ / _SKEL_HZ))
+            due.append((self.next_emg + block - 1 - self.sent["emg"] % block) / _EMG_HZ)
         return min(due)
 
     def _listen(self) -> None:
@@ -191,11 +195,12 @@ class SyntheticSource:
 
     def _publish(self, now: float) -> None:
         """Every EMG sample and skeleton frame whose time has come at source time ``now`` (s);
-        after a stall (more than 10 ms behind) what the stall missed is skipped, not sent in a burst."""
+        after a stall (more than ``_STALL_S`` behind) what the stall missed is skipped, not sent in
+        a burst; a shorter delay (a busy machine) sends its backlog late."""
         plan, t0 = self.plan, self.t0
         if "emg" in self.outlets:
             hi = min(int(now * _EMG_HZ + 1e-9) + 1, len(plan["carrier"]))
-            lo = max(self.next_emg, hi - 15)
+            lo = max(self.next_emg, hi - int(_STALL_S * _EMG_HZ))
             self.gap += lo - self.next_emg
             if hi > lo:
                 n = np.arange(lo, hi)
@@ -207,7 +212,7 @@ class SyntheticSource:
                 self.sent["emg"] += hi - lo
                 self.next_emg = hi
         j_now = min(int(now * _SKEL_HZ + 1e-9), len(plan["frames"]) - 1)
-        j = max(self.next_frame, j_now - 1)
+        j = max(self.next_frame, j_now - int(_STALL_S * _SKEL_HZ) - 1)
         while j <= j_now:
             self.outlets["skeleton"].push_sample(plan["frames"][j].tolist(), t0 + j / _SKEL_HZ)
             self.sent["skeleton"] += 1
