@@ -195,12 +195,16 @@ class SyntheticSource:
 
     def _publish(self, now: float) -> None:
         """Every EMG sample and skeleton frame whose time has come at source time ``now`` (s);
-        after a stall (more than ``_STALL_S`` behind) what the stall missed is skipped, not sent in
-        a burst; a shorter delay (a busy machine) sends its backlog late."""
+        after a stall (more than ``_STALL_S`` behind) what the stall missed is skipped, in whole
+        50-sample EMG blocks, not sent in a burst; a shorter delay (a busy machine) sends its
+        backlog late."""
         plan, t0 = self.plan, self.t0
         if "emg" in self.outlets:
             hi = min(int(now * _EMG_HZ + 1e-9) + 1, len(plan["carrier"]))
-            lo = max(self.next_emg, hi - int(_STALL_S * _EMG_HZ))
+            lo = self.next_emg
+            if hi - lo > _STALL_S * _EMG_HZ:  # skip whole 50-sample blocks: the blocks stay
+                block = int(round(_EMG_HZ / _SKEL_HZ))  # matched to the frames (App. C)
+                lo += block * math.ceil((hi - lo - _STALL_S * _EMG_HZ) / block)
             self.gap += lo - self.next_emg
             if hi > lo:
                 n = np.arange(lo, hi)
