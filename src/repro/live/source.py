@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from repro._constraints import PATH, RATE_HZ, Instance, validate_params
 from repro.live.modules import pull_all
 from repro.live.streams import STREAMS, Ticker, connect, make_outlet
 
@@ -297,6 +298,7 @@ def _xdf(path, channel) -> dict:
     return out
 
 
+@validate_params({"path": PATH, "channel": [Instance(int, str), None], "fs": [RATE_HZ, None]})
 def replay_streams(path, *, channel=None, fs=None) -> dict:
     """The source streams a replay publishes: key (``emg``, ``skeleton``, ``push``) -> (timestamps s,
     (samples, channels) values), read from
@@ -333,6 +335,7 @@ def replay_streams(path, *, channel=None, fs=None) -> dict:
     return data
 
 
+@validate_params({"path": PATH})
 def replay_keys(path) -> tuple:
     """The stream keys :func:`replay_streams` finds in ``path``, without reading the samples
     (a folder's header, an XDF file's stream list; other files: EMG)."""

@@ -22,6 +22,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from repro._constraints import Boolean, Interval, validate_params
+
 __all__ = [
     "StreamSpec",
     "STREAMS",
@@ -314,6 +316,7 @@ class Ticker:
         return self.tick
 
 
+@validate_params({"priority": [Interval(int, 1, 99), None], "heap": Boolean()})
 def realtime(priority: int | None, *, heap: bool = True) -> str:
     """Prepare this process for its real-time loop; returns what was done (one line).
 

@@ -23,6 +23,8 @@ from xml.sax.saxutils import escape
 
 import numpy as np
 
+from repro import limits
+from repro._constraints import PATH, Collection, HasAttributes, Interval, validate_params
 from repro.live.streams import STREAMS
 
 __all__ = ["write_xdf", "BOUNDARY"]
@@ -95,6 +97,14 @@ def _footer_xml(stamps: np.ndarray) -> bytes:
     return xml.encode()
 
 
+@validate_params(
+    {
+        "recording": [PATH, HasAttributes("streams", what="a LiveRecording")],
+        "path": PATH,
+        "keys": [Collection(), None],
+        "duration_s": [Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"), None],
+    }
+)
 def write_xdf(recording, path, *, keys=None, duration_s: float | None = None) -> Path:
     """Write the streams ``keys`` (default: all it holds) of a recorded session as an XDF file.
 
