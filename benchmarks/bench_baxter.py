@@ -21,8 +21,8 @@ import pybullet as p
 from _timing import best_time, row
 
 from repro.sim.baxter import Baxter
-from repro.synthetic import demonstrations as demo_module
 from repro.synthetic.demonstrations import make_demonstrations, reference_joint_path
+from repro.synthetic.demonstrations import reference as demo_reference
 from repro.synthetic.session import make_session
 
 
@@ -104,7 +104,7 @@ def run() -> list[dict]:
         rows += _tip_path_rows(robot, joints)
 
         session = make_session(0)
-        demo_module._joint_reference.cache_clear()
+        demo_reference._joint_reference.cache_clear()
         t0 = time.perf_counter()
         demos = make_demonstrations(session)
         ours = time.perf_counter() - t0
