@@ -8,7 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_positive_float
-from repro.sim.baxter.description import _joints_2d
+from repro._constraints import Array, Interval, validate_params
+from repro.sim.baxter.description import MAX_PATH_SAMPLES, _as_method_of_baxter
 
 __all__ = ["Clearance"]
 
@@ -51,15 +52,24 @@ class Clearance:
 class _Collision:
     """Obstacle clearance of :class:`~repro.sim.baxter.Baxter` (a mixin: needs its scene and client)."""
 
+    @validate_params(
+        {
+            "joints": Array((1, 2), max_size=7 * MAX_PATH_SAMPLES),
+            "max_distance": Interval(float, 0.0, 10.0, closed="right"),
+        }
+    )
+    @_as_method_of_baxter
     def obstacle_clearance(self, joints, *, max_distance: float = 0.2) -> Clearance:
         """Distances of the arm and the pen to the scene's obstacle along ``joints`` (samples, 7).
 
-        Requires the robot to have been built with a ``scene``.  ``max_distance`` (m) caps the
-        arm query (PyBullet reports no pair farther than it).
+        Requires the robot to have been built with a ``scene``.  ``max_distance`` (m, at most 10)
+        caps the arm query (PyBullet reports no pair farther than it).  At most
+        :data:`~repro.sim.baxter.MAX_PATH_SAMPLES` samples, each within the joints' limits plus
+        :data:`repro.limits.JOINT_POSITION_MARGIN_RAD`.
         """
         if self.scene_bodies is None:
             raise ValueError("obstacle_clearance needs a Baxter built with scene=TaskScene(...)")
-        q = _joints_2d(joints)
+        q = self._check_path(joints, "joints", "Baxter.obstacle_clearance", per_sample=True)
         cap = as_positive_float(max_distance, "max_distance")
         p, c = self._p, self.client
         n_pen = max(2, int(np.ceil(np.linalg.norm(self.pen_offset) / 0.005)) + 1)

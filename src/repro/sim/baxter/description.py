@@ -7,7 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_float_array
+from repro._constraints import Vector
 
 __all__ = [
     "baxter_urdf_path",
@@ -26,6 +28,13 @@ DEFAULT_PEN_OFFSET = (0.0, 0.0, 0.05)
 DEFAULT_REST_POSE = (0.30, -0.60, 0.60, 1.60, -0.40, 0.85, 0.0)
 PEN_DOWN = (0.0, 0.0, -1.0)
 _SETTLED_RAD = 1e-6  # null-space step below which the redundancy resolution has converged
+#: Most samples of a joint or tip path handed to PyBullet one sample at a time (IK along a path,
+#: collision queries, replay with the drawn pen): about a minute of per-sample PyBullet calls; the
+#: task's paths have about 1000 samples, a 30-trial session about 35 000.
+MAX_PATH_SAMPLES = 100_000
+#: Seven right-arm joint positions, rad, as declared (each method then checks them against the
+#: robot's own limits, read from the URDF, plus repro.limits.JOINT_POSITION_MARGIN_RAD).
+JOINT_POSITIONS = Vector(7, -2 * np.pi, 2 * np.pi)
 _URDF_IN_PACKAGE = "cmeel.prefix/share/example-robot-data/robots/baxter_description/urdf/baxter.urdf"
 
 
@@ -49,6 +58,31 @@ def baxter_urdf_path() -> Path:
     if not path.is_file():
         raise FileNotFoundError(f"baxter.urdf not found in example-robot-data at {path}")
     return path
+
+
+def _as_method_of_baxter(fn):
+    """Name a mixin's method after the class users call it on, so that its declared constraints'
+    messages read ``Baxter.<method>: ...`` (the mixins are private)."""
+    fn.__qualname__ = f"Baxter.{fn.__name__}"
+    return fn
+
+
+def _check_within_limits(q: np.ndarray, lower, upper, name: str, owner: str) -> np.ndarray:
+    """``q`` (7,) or (samples, 7) rad, refused unless every joint lies within its position limits
+    widened by :data:`repro.limits.JOINT_POSITION_MARGIN_RAD`; the message names the entry."""
+    margin = limits.JOINT_POSITION_MARGIN_RAD
+    lo, hi = lower - margin, upper + margin
+    bad = (q < lo) | (q > hi)
+    if bad.any():
+        idx = np.argwhere(bad)[0]
+        j = int(idx[-1])
+        where = f"{name}[{', '.join(str(int(i)) for i in idx)}]"
+        raise ValueError(
+            f"{owner}: {where}={float(q[tuple(idx)]):g} is not allowed; it must be within "
+            f"[{lo[j]:.4g}, {hi[j]:.4g}] rad ({RIGHT_ARM_JOINTS[j]}'s position limits with the margin "
+            "repro.limits.JOINT_POSITION_MARGIN_RAD)"
+        )
+    return q
 
 
 def _joints_2d(joints, name: str = "joints") -> np.ndarray:

@@ -12,9 +12,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import as_float_array, as_int, as_positive_float
+from repro import limits
+from repro._checks import as_float_array, as_positive_float
+from repro._constraints import Array, Boolean, Interval, Vector, validate_params
 from repro.sim.baxter._geometry import _cross3, _quat_from_matrix
-from repro.sim.baxter.description import _SETTLED_RAD, PEN_DOWN
+from repro.sim.baxter.description import (
+    _SETTLED_RAD,
+    JOINT_POSITIONS,
+    MAX_PATH_SAMPLES,
+    PEN_DOWN,
+    _as_method_of_baxter,
+)
 
 __all__ = ["IKSolution", "IKPath"]
 
@@ -92,9 +100,25 @@ class IKPath:
     converged: bool
 
 
+#: The settings shared by :meth:`Baxter.inverse_kinematics` and :meth:`Baxter.inverse_kinematics_path`.
+_SETTINGS = {
+    "axis": Vector(3, -1e3, 1e3),
+    "seed": [JOINT_POSITIONS, None],
+    "tolerance_m": Interval(float, 0.0, 1.0, closed="right"),
+    "axis_tolerance_rad": Interval(float, 0.0, np.pi, closed="right"),
+    "max_iterations": Interval(int, 1, limits.MAX_IK_ITERATIONS),
+    "null_gain": Interval(float, 0.0, 1.0),
+    "settle": Boolean(),
+}
+#: A tip target, m (the arm's reach, about 1.5 m from the shoulder, is checked by the solver).
+_TARGET = Vector(3, -10.0, 10.0)
+
+
 class _InverseKinematics:
     """Inverse kinematics of :class:`~repro.sim.baxter.Baxter` (a mixin: needs its chain and client)."""
 
+    @validate_params({"target": _TARGET, **_SETTINGS, "rest_pose": [JOINT_POSITIONS, None]})
+    @_as_method_of_baxter
     def inverse_kinematics(
         self,
         target,
@@ -118,42 +142,73 @@ class _InverseKinematics:
             limits, rest pose), then from the rest pose and a fixed set of restarts until one
             converges -- give a seed (the previous sample) along a path for continuity.
         tolerance_m, axis_tolerance_rad : convergence thresholds of the Newton refinement.
-        max_iterations : Newton iterations at most.
+        max_iterations : Newton iterations at most per start (1 .. :data:`repro.limits.MAX_IK_ITERATIONS`);
+            the refinement stops as soon as the tolerances are met (and, with ``settle``, the
+            null-space pull has converged).
         null_gain : fraction of the way towards the rest pose taken in the null space per step.
         settle : keep iterating until the null-space pull has converged (step < 1e-6 rad), so
             the redundancy is resolved the same way whatever the seed (the solution closest to the
             rest pose locally): a path's start and end configurations then agree when its tip
             start and end do.
         rest_pose : (7,) null-space target for this call, rad (default: the robot's rest pose).
+
+        Joint vectors (``seed``, ``rest_pose``) must lie within the joints' limits plus
+        :data:`repro.limits.JOINT_POSITION_MARGIN_RAD`; a target beyond the arm's reach (the sum
+        of its link lengths and the pen's from the shoulder joint S0) is refused.
         """
+        owner = "Baxter.inverse_kinematics"
         target = self._check_vec3(target, "target")
-        rest = None if rest_pose is None else self._check_q(rest_pose, "rest_pose")
+        self._check_reach(target[None, :], "target", owner)
+        rest = None if rest_pose is None else self._check_q(rest_pose, "rest_pose", owner)
+        seed = None if seed is None else self._check_q(seed, "seed", owner)
+        axis, tol, atol, null_gain = self._ik_settings(
+            axis, tolerance_m, axis_tolerance_rad, null_gain, owner
+        )
+        return self._solve(target, axis, seed, tol, atol, max_iterations, null_gain, settle, rest)
+
+    def _ik_settings(self, axis, tolerance_m, axis_tolerance_rad, null_gain, owner: str):
+        """The unit pen axis and the tolerances as floats (already declared-valid)."""
         axis = self._check_vec3(axis, "axis")
         if np.linalg.norm(axis) == 0:
-            raise ValueError("axis must be non-zero")
+            raise ValueError(f"{owner}: axis={tuple(axis.tolist())} is not allowed; it must be non-zero")
         axis = axis / np.linalg.norm(axis)
         tol = as_positive_float(tolerance_m, "tolerance_m")
         atol = as_positive_float(axis_tolerance_rad, "axis_tolerance_rad")
-        max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
-        if seed is not None:
-            return self._refine(
-                self._check_q(seed, "seed"),
-                target,
-                axis,
-                tol,
-                atol,
-                max_iterations,
-                float(null_gain),
-                bool(settle),
-                rest,
+        return axis, tol, atol, float(null_gain)
+
+    def _check_reach(self, targets: np.ndarray, name: str, owner: str) -> None:
+        """Refuse tip targets (n, 3) m farther from the shoulder joint S0 than the arm can reach."""
+        if not hasattr(self, "_reach"):
+            # the pivot-to-pivot offsets after S0 plus the pen bound the tip's distance from S0's
+            # pivot (triangle inequality), so no reachable target is refused
+            o, r = self._chain_origin
+            s0 = next(i for i, entry in enumerate(self._chain) if entry[2] == 0)
+            for d, a, _, _ in self._chain[: s0 + 1]:
+                o, r = o + r @ d, r @ a
+            after = self._chain[s0 + 1 :]
+            self._shoulder = o
+            self._reach = float(sum(np.linalg.norm(d) for d, *_ in after) + np.linalg.norm(self.pen_offset))
+        dist = np.linalg.norm(targets - self._shoulder, axis=1)
+        far = np.flatnonzero(~(dist <= self._reach + 1e-9))
+        if far.size:
+            i = int(far[0])
+            where = name if name == "target" else f"{name}[{i}]"
+            raise ValueError(
+                f"{owner}: {where}={tuple(round(float(v), 6) for v in targets[i])} is not allowed; it must "
+                f"lie within the arm's reach ({self._reach:.3f} m from the shoulder joint S0 at "
+                f"{tuple(round(float(v), 3) for v in self._shoulder)}; it is {dist[i]:.3f} m away)"
             )
+
+    def _solve(self, target, axis, seed, tol, atol, max_iterations, null_gain, settle, rest) -> IKSolution:
+        """:meth:`inverse_kinematics` on checked arguments."""
+        settle = bool(settle)
+        if seed is not None:
+            return self._refine(seed, target, axis, tol, atol, max_iterations, null_gain, settle, rest)
         # No seed: PyBullet's null-space IK first, then the rest pose, then a fixed set of
         # restarts (deterministic) in case the Newton steps get stuck on a joint limit.
         best = None
         for q0 in self._starts(target, axis):
-            sol = self._refine(
-                q0, target, axis, tol, atol, max_iterations, float(null_gain), bool(settle), rest
-            )
+            sol = self._refine(q0, target, axis, tol, atol, max_iterations, null_gain, settle, rest)
             if sol.converged:
                 return sol
             if best is None or sol.error_m < best.error_m:
@@ -192,7 +247,18 @@ class _InverseKinematics:
             upper.append(hi)
             ranges.append(hi - lo)
             rest.append(p.getJointState(self.body, j, physicsClientId=c)[0])
-        sol = p.calculateInverseKinematics(
+        try:
+            sol = self._pybullet_ik_call(link_target, quat, lower, upper, ranges, rest)
+        except p.error as exc:
+            raise ValueError(
+                f"Baxter.inverse_kinematics: PyBullet's IK refused target={tuple(target.tolist())}: {exc}"
+            ) from None
+        q = np.array([sol[k] for k in self._arm_dof])
+        return np.clip(q, self.lower, self.upper)
+
+    def _pybullet_ik_call(self, link_target, quat, lower, upper, ranges, rest):
+        p, c = self._p, self.client
+        return p.calculateInverseKinematics(
             self.body,
             self._tip_link,
             link_target.tolist(),
@@ -205,8 +271,6 @@ class _InverseKinematics:
             residualThreshold=1e-5,
             physicsClientId=c,
         )
-        q = np.array([sol[k] for k in self._arm_dof])
-        return np.clip(q, self.lower, self.upper)
 
     def _refine(
         self, q, target, axis, tol, atol, max_iterations, null_gain, settle: bool = False, rest=None
@@ -255,6 +319,14 @@ class _InverseKinematics:
             converged=bool(err < tol and aerr < atol),
         )
 
+    @validate_params(
+        {
+            "targets": Array(2, columns=3, max_size=3 * MAX_PATH_SAMPLES),
+            **_SETTINGS,
+            "rest_poses": [Array(2, columns=7, max_size=7 * MAX_PATH_SAMPLES), None],
+        }
+    )
+    @_as_method_of_baxter
     def inverse_kinematics_path(
         self,
         targets,
@@ -274,29 +346,28 @@ class _InverseKinematics:
         IK; continuity of the warm start keeps the joint path smooth where the tip path is.
         ``rest_poses`` (samples, 7) rad, optional: a null-space target per sample (e.g. a wrist
         twist that leaves the tip where it is); default: the robot's rest pose throughout.
+        At most :data:`~repro.sim.baxter.MAX_PATH_SAMPLES` samples; the other arguments as for
+        :meth:`inverse_kinematics`, each target within the arm's reach.
         """
+        owner = "Baxter.inverse_kinematics_path"
         pts = as_float_array(targets, "targets", ndim=2)
-        if pts.shape[1] != 3:
-            raise ValueError(f"targets must have shape (samples, 3), got {pts.shape}")
+        self._check_reach(pts, "targets", owner)
         if rest_poses is not None:
             rest_poses = as_float_array(rest_poses, "rest_poses", ndim=2)
             if rest_poses.shape != (len(pts), 7):
-                raise ValueError(f"rest_poses must have shape ({len(pts)}, 7), got {rest_poses.shape}")
+                raise ValueError(
+                    f"{owner}: rest_poses must have shape ({len(pts)}, 7), got {rest_poses.shape}"
+                )
+            self._check_path(rest_poses, "rest_poses", owner)
+        q = None if seed is None else self._check_q(seed, "seed", owner)
+        axis, tol, atol, null_gain = self._ik_settings(
+            axis, tolerance_m, axis_tolerance_rad, null_gain, owner
+        )
         out = np.empty((len(pts), 7))
         errs, aerrs, its = np.empty(len(pts)), np.empty(len(pts)), np.empty(len(pts), dtype=int)
-        q = seed
         for i, x in enumerate(pts):
-            sol = self.inverse_kinematics(
-                x,
-                axis=axis,
-                seed=q,
-                tolerance_m=tolerance_m,
-                axis_tolerance_rad=axis_tolerance_rad,
-                max_iterations=max_iterations,
-                null_gain=null_gain,
-                settle=settle,
-                rest_pose=None if rest_poses is None else rest_poses[i],
-            )
+            rest = None if rest_poses is None else rest_poses[i]
+            sol = self._solve(x, axis, q, tol, atol, max_iterations, null_gain, settle, rest)
             q = sol.joints
             out[i], errs[i], aerrs[i], its[i] = q, sol.error_m, sol.axis_error_rad, sol.iterations
         ok = bool(np.all(errs < tolerance_m) and np.all(aerrs < axis_tolerance_rad))

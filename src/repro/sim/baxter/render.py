@@ -7,8 +7,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float
+from repro._constraints import Array, Interval, Vector, validate_params
 from repro.sim.baxter._geometry import _quat_from_matrix
+from repro.sim.baxter.description import _as_method_of_baxter
 
 __all__ = ["Render"]
 
@@ -47,6 +50,7 @@ class Render:
     view: np.ndarray
     projection: np.ndarray
 
+    @validate_params({"points": Array((1, 2))})
     def pixels(self, points) -> np.ndarray:
         """(n, 2) image coordinates (column, row; px) of world ``points`` (n, 3) m."""
         pts = np.atleast_2d(as_float_array(points, "points", ndim=(1, 2)))
@@ -79,6 +83,19 @@ class _Rendering:
         x /= np.linalg.norm(x)
         return _quat_from_matrix(np.column_stack([x, np.cross(z, x), z])).tolist()
 
+    @validate_params(
+        {
+            "width": Interval(int, 16, limits.MAX_IMAGE_SIDE),
+            "height": Interval(int, 16, limits.MAX_IMAGE_SIDE),
+            "target": Vector(3, -100.0, 100.0),
+            "distance": Interval(float, 0.0, 100.0, closed="right"),
+            "yaw": Interval(float, -3600.0, 3600.0),
+            "pitch": Interval(float, -3600.0, 3600.0),
+            "fov": Interval(float, 0.0, 180.0, closed="neither"),
+            "light_direction": Vector(3, -1e6, 1e6),
+        }
+    )
+    @_as_method_of_baxter
     def render(
         self,
         *,
@@ -94,9 +111,16 @@ class _Rendering:
         """Render the robot (and scene) headless with TinyRenderer (``getCameraImage``).
 
         The camera looks at ``target`` (m) from ``distance`` (m) at ``yaw``/``pitch`` (degrees,
-        PyBullet's convention) with a vertical field of view ``fov`` (degrees).  Needs
+        PyBullet's convention) with a vertical field of view ``fov`` (degrees, below 180), lit
+        from ``light_direction`` (a non-zero 3-vector).  ``width`` and ``height`` in pixels, 16 ..
+        :data:`repro.limits.MAX_IMAGE_SIDE` (the cap of every robot's renders).  Needs
         ``visual=True`` for the meshes.
         """
+        light = [float(v) for v in light_direction]
+        if not any(light):
+            raise ValueError(
+                f"Baxter.render: light_direction={tuple(light)} is not allowed; it must be a non-zero 3-vector"
+            )
         p, c = self._p, self.client
         width = as_int(width, "width", minimum=16)
         height = as_int(height, "height", minimum=16)
@@ -107,16 +131,19 @@ class _Rendering:
             target.tolist(), distance, float(yaw), float(pitch), 0.0, 2, physicsClientId=c
         )
         proj = p.computeProjectionMatrixFOV(fov, width / height, 0.05, 10.0, physicsClientId=c)
-        _, _, rgba, _, _ = p.getCameraImage(
-            width,
-            height,
-            view,
-            proj,
-            lightDirection=list(light_direction),
-            shadow=1,
-            renderer=p.ER_TINY_RENDERER,
-            physicsClientId=c,
-        )
+        try:
+            _, _, rgba, _, _ = p.getCameraImage(
+                width,
+                height,
+                view,
+                proj,
+                lightDirection=light,
+                shadow=1,
+                renderer=p.ER_TINY_RENDERER,
+                physicsClientId=c,
+            )
+        except p.error as exc:
+            raise ValueError(f"Baxter.render: PyBullet could not render {width}x{height} px: {exc}") from None
         img = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[..., :3]
         camera = dict(
             target_x=float(target[0]),

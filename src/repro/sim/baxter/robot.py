@@ -6,16 +6,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import as_float_array
+from repro import limits
+from repro._checks import as_float_array, check_allocation
+from repro._constraints import Array, Boolean, Instance, Vector, validate_params
 from repro.sim import OwnsClient, quiet_native_output
 from repro.sim.baxter._geometry import _axis_rotations, _matrix
 from repro.sim.baxter.collision import _Collision
 from repro.sim.baxter.description import (
     DEFAULT_PEN_OFFSET,
     DEFAULT_REST_POSE,
+    JOINT_POSITIONS,
+    MAX_PATH_SAMPLES,
     PAPER_JOINT_NAMES,
     RIGHT_ARM_JOINTS,
     TIP_LINK,
+    _check_within_limits,
     _joints_2d,
     baxter_urdf_path,
 )
@@ -24,6 +29,13 @@ from repro.sim.baxter.render import _Rendering
 from repro.sim.scene import SceneBodies, TaskScene, load_scene
 
 __all__ = ["Baxter"]
+
+JOINTS = JOINT_POSITIONS
+#: Seven joint velocities, rad/s (checked against the URDF's limits times JOINT_LIMIT_FACTOR).
+_VELOCITIES = Vector(7, -100.0, 100.0)
+_ACCELERATIONS = Vector(7, -limits.MAX_JOINT_ACCELERATION_RAD_S2, limits.MAX_JOINT_ACCELERATION_RAD_S2)
+#: A joint trajectory (samples, 7) rad, or one configuration (7,).
+JOINT_PATH = Array((1, 2), max_size=7 * limits.MAX_SAMPLES)
 
 
 class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
@@ -40,6 +52,10 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         query and for scene renders).
     rest_pose : array_like, shape (7,), default DEFAULT_REST_POSE
         Right-arm rest pose for the IK's null space, rad.
+
+    Joint positions given to any method must be finite, real and within the joints' position
+    limits plus :data:`repro.limits.JOINT_POSITION_MARGIN_RAD`; the message of a refusal names the
+    argument, the joint and its limits.
 
     Examples
     --------
@@ -62,6 +78,14 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
     ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
     """
 
+    @validate_params(
+        {
+            "pen_offset": Vector(3, -0.5, 0.5),
+            "visual": Boolean(),
+            "scene": [Instance(TaskScene), None],
+            "rest_pose": JOINTS,
+        }
+    )
     def __init__(
         self,
         *,
@@ -77,8 +101,6 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         if offset.shape != (3,):
             raise ValueError(f"pen_offset must have shape (3,), got {offset.shape}")
         self.pen_offset = offset
-        if scene is not None and not isinstance(scene, TaskScene):
-            raise TypeError(f"scene must be a TaskScene or None, got {type(scene).__name__}")
         self.scene = scene
         self.visual = bool(visual)
         urdf = baxter_urdf_path()
@@ -89,12 +111,17 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
             if not visual:
                 flags |= p.URDF_IGNORE_VISUAL_SHAPES
             with quiet_native_output():
-                self.body = p.loadURDF(str(urdf), useFixedBase=True, flags=flags, physicsClientId=self.client)
+                try:
+                    self.body = p.loadURDF(
+                        str(urdf), useFixedBase=True, flags=flags, physicsClientId=self.client
+                    )
+                except p.error as exc:
+                    raise RuntimeError(f"Baxter: PyBullet could not load {urdf}: {exc}") from None
             # Gravity only matters for inverse_dynamics (kinematic replay ignores it).
             p.setGravity(0, 0, -9.81, physicsClientId=self.client)
             self._index_joints()
             self._dof_snapshot = None
-            self.rest_pose = self._check_q(rest_pose, "rest_pose")
+            self.rest_pose = self._check_q(rest_pose, "rest_pose", "Baxter")
             self.scene_bodies: SceneBodies | None = (
                 load_scene(self.client, scene, visual=visual) if scene is not None else None
             )
@@ -134,6 +161,10 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         lim = [p.getJointInfo(self.body, j, physicsClientId=c)[8:10] for j in self._arm_idx]
         self.lower = np.array([a for a, _ in lim])
         self.upper = np.array([b for _, b in lim])
+        # Velocities within JOINT_LIMIT_FACTOR times the URDF's limits (rad/s), as IiwaScene does.
+        self._max_velocity = limits.JOINT_LIMIT_FACTOR * np.array(
+            [p.getJointInfo(self.body, j, physicsClientId=c)[11] for j in self._arm_idx]
+        )
         # The tip link's centre of mass frame (PyBullet's Jacobian point is given in it).
         st = p.getLinkState(self.body, self._tip_link, physicsClientId=c)
         self._inertial_pos = np.array(st[2])
@@ -187,11 +218,35 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
                 r = r @ _axis_rotations(axis, q[:, k])
         return o, r
 
-    def _check_q(self, q, name: str) -> np.ndarray:
+    def _check_q(self, q, name: str, owner: str = "Baxter") -> np.ndarray:
+        """``q`` (7,) rad as an array, within the position limits plus the margin."""
         q = as_float_array(q, name, ndim=1)
         if q.shape != (7,):
-            raise ValueError(f"{name} must have shape (7,), got {q.shape}")
-        return q
+            raise ValueError(f"{owner}: {name} must have shape (7,), got {q.shape}")
+        return _check_within_limits(q, self.lower, self.upper, name, owner)
+
+    def _check_path(self, joints, name: str, owner: str, *, per_sample: bool = False) -> np.ndarray:
+        """``joints`` (samples, 7) rad within the limits plus the margin; ``per_sample``: handed
+        to PyBullet sample by sample (at most :data:`MAX_PATH_SAMPLES`)."""
+        q = _joints_2d(joints, name)
+        cap = MAX_PATH_SAMPLES if per_sample else limits.MAX_SAMPLES
+        if len(q) > cap:
+            raise ValueError(
+                f"{owner}: {name} has {len(q)} samples, more than {cap} "
+                f"({'repro.sim.baxter.MAX_PATH_SAMPLES' if per_sample else 'repro.limits.MAX_SAMPLES'})"
+            )
+        return _check_within_limits(q, self.lower, self.upper, name, owner)
+
+    def _check_rates(self, values, name: str, bound, unit: str, owner: str) -> np.ndarray:
+        v = as_float_array(values, name, ndim=1)
+        bad = np.flatnonzero(~(np.abs(v) <= bound))
+        if bad.size:
+            i = int(bad[0])
+            raise ValueError(
+                f"{owner}: {name}[{i}]={v[i]:g} is not allowed; it must be within +/-{bound[i]:g} {unit} "
+                "(the joint's declared limit with the margin of repro.limits)"
+            )
+        return v
 
     def _all_dofs(self, q_arm) -> list[float]:
         # Only the right arm ever moves after __init__, so the other DoFs come from a snapshot
@@ -205,9 +260,10 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         return full
 
     # ----------------------------------------------------------------------------- state and FK
+    @validate_params({"q": JOINTS})
     def set_joints(self, q) -> None:
         """Set the seven right-arm joint angles (rad) kinematically (no dynamics)."""
-        q = self._check_q(q, "q")
+        q = self._check_q(q, "q", "Baxter.set_joints")
         self._set(q)
 
     def _set(self, q) -> None:
@@ -240,27 +296,35 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         axis = rot @ (self.pen_offset / n) if n > 0 else rot[:, 2]
         return tip, axis
 
+    @validate_params({"q": [JOINTS, None]})
     def tip_position(self, q=None) -> np.ndarray:
         """(3,) pen-tip position (m, base frame) at joints ``q`` (rad; default: current)."""
         if q is not None:
-            self.set_joints(q)
+            self._set(self._check_q(q, "q", "Baxter.tip_position"))
         return self._tip_and_axis()[0]
 
+    @validate_params({"q": [JOINTS, None]})
     def pen_axis(self, q=None) -> np.ndarray:
         """(3,) unit vector from the gripper end point towards the pen tip, at ``q`` (rad)."""
         if q is not None:
-            self.set_joints(q)
+            self._set(self._check_q(q, "q", "Baxter.pen_axis"))
         return self._tip_and_axis()[1]
 
+    @validate_params({"joints": JOINT_PATH})
     def tip_path(self, joints) -> np.ndarray:
         """(samples, 3) pen-tip positions (m) for a joint trajectory ``joints`` (samples, 7) rad.
 
         Forward kinematics vectorised over the samples; a robot with visual meshes instead sets
         each sample in PyBullet, so its drawn pen follows (then the arm is left at the last one).
         """
-        q = _joints_2d(joints)
+        return self._tip_path(joints, "Baxter.tip_path")
+
+    def _tip_path(self, joints, owner: str) -> np.ndarray:
         if self._pen_body >= 0:  # renders: keep the pen body in step, sample by sample
-            return self._tip_path_pybullet(q)
+            return self._tip_path_pybullet(self._check_path(joints, "joints", owner, per_sample=True))
+        q = self._check_path(joints, "joints", owner)
+        # the chain's frames: a few (samples, 3, 3) temporaries at once
+        check_allocation((len(q), 3, 3), f"{owner}: joints with {len(q)} samples", copies=6)
         o, r = self._fk_frames(q)
         return o + r @ self.pen_offset
 
@@ -280,22 +344,24 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
             out[i] = np.array(st[0]) + rot @ (self.pen_offset - np.array(st[2]))
         return out
 
+    @validate_params({"joints": JOINT_PATH})
     def replay(self, joints) -> np.ndarray:
         """Kinematic replay of ``joints`` (samples, 7) rad: the pen tip at each sample.
 
         Returns the (samples, 3) tip path, m (:meth:`tip_path`).  Kinematic replay is exact; it is
         what a well-tuned joint position controller converges to, without its tracking lag.
         """
-        return self.tip_path(joints)
+        return self._tip_path(joints, "Baxter.replay")
 
     # ----------------------------------------------------------------------------- dynamics wrappers
+    @validate_params({"q": JOINTS, "local_position": [Vector(3, -1.0, 1.0), None]})
     def jacobian(self, q, local_position=None) -> tuple[np.ndarray, np.ndarray]:
         """Linear and angular Jacobians (3, 7) of a point on the tip link at right-arm joints ``q``.
 
         ``local_position``: the point in the ``right_gripper`` link frame, m (default: the pen tip).
         Passes plain lists to ``calculateJacobian`` (numpy arrays crash PyBullet 3.2.7).
         """
-        q = self._check_q(q, "q")
+        q = self._check_q(q, "q", "Baxter.jacobian")
         self._set(q)
         return self._jacobian(
             q,
@@ -326,22 +392,36 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         lin, ang = np.asarray(lin), np.asarray(ang)
         return lin[:, self._arm_dof], ang[:, self._arm_dof]
 
+    @validate_params({"q": JOINTS})
     def mass_matrix(self, q) -> np.ndarray:
         """(7, 7) joint-space inertia of the right arm at ``q`` (rad), kg m^2 (lists to PyBullet)."""
-        q = self._check_q(q, "q")
-        m = self._p.calculateMassMatrix(self.body, self._all_dofs(q), physicsClientId=self.client)
+        q = self._check_q(q, "q", "Baxter.mass_matrix")
+        try:
+            m = self._p.calculateMassMatrix(self.body, self._all_dofs(q), physicsClientId=self.client)
+        except self._p.error as exc:
+            raise ValueError(f"Baxter.mass_matrix: PyBullet refused q={q.tolist()}: {exc}") from None
         return np.asarray(m)[np.ix_(self._arm_dof, self._arm_dof)]
 
+    @validate_params({"q": JOINTS, "qd": _VELOCITIES, "qdd": _ACCELERATIONS})
     def inverse_dynamics(self, q, qd, qdd) -> np.ndarray:
         """(7,) right-arm joint torques (N m) for positions, velocities and accelerations (rad, /s,
-        /s^2), the other joints held still (lists to ``calculateInverseDynamics``)."""
-        q = self._check_q(q, "q")
-        qd = self._check_q(qd, "qd")
-        qdd = self._check_q(qdd, "qdd")
+        /s^2), the other joints held still (lists to ``calculateInverseDynamics``).
+
+        Velocities within :data:`repro.limits.JOINT_LIMIT_FACTOR` times the URDF's limits,
+        accelerations within :data:`repro.limits.MAX_JOINT_ACCELERATION_RAD_S2`."""
+        owner = "Baxter.inverse_dynamics"
+        q = self._check_q(q, "q", owner)
+        qd = self._check_rates(qd, "qd", self._max_velocity, "rad/s", owner)
+        qdd = self._check_rates(
+            qdd, "qdd", np.full(7, limits.MAX_JOINT_ACCELERATION_RAD_S2), "rad/s^2", owner
+        )
         pos = self._all_dofs(q)
         vel = [0.0] * len(pos)
         acc = [0.0] * len(pos)
         for k, a, b in zip(self._arm_dof, qd, qdd):
             vel[k], acc[k] = float(a), float(b)
-        tau = self._p.calculateInverseDynamics(self.body, pos, vel, acc, physicsClientId=self.client)
+        try:
+            tau = self._p.calculateInverseDynamics(self.body, pos, vel, acc, physicsClientId=self.client)
+        except self._p.error as exc:
+            raise ValueError(f"{owner}: PyBullet refused q, qd, qdd: {exc}") from None
         return np.asarray(tau)[self._arm_dof]
