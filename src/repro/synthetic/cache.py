@@ -12,8 +12,10 @@ import pkgutil
 from pathlib import Path
 
 import repro.synthetic as synthetic
+from repro._constraints import PATH, SEED, Collection, validate_params
 
 
+@validate_params({"data_dir": PATH, "seed": SEED})
 def write_all(data_dir: Path, seed: int = 0) -> list[Path]:
     """Call every submodule's ``write_cache`` and return the written paths."""
     out = Path(data_dir) / "synthetic"
@@ -29,6 +31,7 @@ def write_all(data_dir: Path, seed: int = 0) -> list[Path]:
     return written
 
 
+@validate_params({"argv": [Collection(), None]})
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("data_dir", type=Path)

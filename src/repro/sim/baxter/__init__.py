@@ -42,6 +42,7 @@ from repro.sim.baxter.collision import Clearance
 from repro.sim.baxter.description import (
     DEFAULT_PEN_OFFSET,
     DEFAULT_REST_POSE,
+    MAX_PATH_SAMPLES,
     PAPER_JOINT_NAMES,
     PEN_DOWN,
     RIGHT_ARM_JOINTS,
@@ -63,4 +64,5 @@ __all__ = [
     "DEFAULT_PEN_OFFSET",
     "DEFAULT_REST_POSE",
     "PEN_DOWN",
+    "MAX_PATH_SAMPLES",
 ]

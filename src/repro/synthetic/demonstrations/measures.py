@@ -5,14 +5,18 @@ from __future__ import annotations
 import numpy as np
 
 from repro._checks import as_float_array, check_sampling_rate
+from repro._constraints import RATE_HZ, Array, Pair, validate_params
 
 __all__ = ["TREMOR_BAND_HZ", "tremor_band_power", "path_deviation"]
 
 TREMOR_BAND_HZ = (8.0, 12.0)
 
 
+@validate_params({"x": Array((1, 2), min_samples=16), "fs": RATE_HZ, "band": Pair(0.0, "fs", scale=0.5)})
 def tremor_band_power(x, fs: float, band=TREMOR_BAND_HZ) -> np.ndarray:
     """Mean power (units^2) of ``x`` (samples, channels) in ``band`` (Hz), per channel (Welch).
+
+    ``band`` is an ordered pair (low, high), 0 <= low < high < fs / 2.
 
     Used to check that fatigue raises tremor: apply it to joint angles or to the tip path.
 
@@ -35,6 +39,7 @@ def tremor_band_power(x, fs: float, band=TREMOR_BAND_HZ) -> np.ndarray:
     return np.trapezoid(pxx[sel], f[sel], axis=0)
 
 
+@validate_params({"tip_path": Array(2, columns=3), "reference_tip": Array(2, columns=3)})
 def path_deviation(tip_path, reference_tip) -> np.ndarray:
     """Distance (m) from each point of ``tip_path`` (samples, 3) to the nearest point of the
     ``reference_tip`` polyline samples (reference, 3): a time-free measure of path deviation.

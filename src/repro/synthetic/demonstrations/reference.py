@@ -10,7 +10,9 @@ import numpy as np
 import pandas as pd
 from scipy.interpolate import CubicSpline
 
-from repro._checks import as_float_array, as_positive_float, check_sampling_rate
+from repro import limits
+from repro._checks import as_float_array, as_positive_float, check_sampling_rate, sample_count
+from repro._constraints import RATE_HZ, Instance, Interval, Vector, validate_params
 from repro.sim.scene import CIRCLES, TaskScene
 
 __all__ = ["ReferencePath", "reference_path", "reference_joint_path"]
@@ -88,13 +90,19 @@ def _curve(vias: list[np.ndarray], n: int) -> tuple[np.ndarray, np.ndarray]:
     return dense, arc
 
 
+_SCENE = [Instance(TaskScene), None]
+_DURATION = Interval(float, 0.0, limits.MAX_DURATION_S, closed="right")
+
+
+@validate_params({"scene": _SCENE, "duration_s": _DURATION, "fs": RATE_HZ})
 def reference_path(
     scene: TaskScene | None = None, duration_s: float = 20.0, fs: float = 50.0
 ) -> ReferencePath:
     """The clean pen-tip path rest -> A -> O -> B -> O -> C -> O, sampled at ``fs`` (Hz).
 
     Moves take time in proportion to their length; each is a minimum-jerk traversal of a spline
-    through its via points (see module doc).  ``duration_s`` (s) includes the dwells.
+    through its via points (see module doc).  ``duration_s`` (s) includes the dwells; the path has
+    at most :data:`repro.limits.MAX_SAMPLES` samples.
 
     Examples
     --------
@@ -132,7 +140,7 @@ def reference_path(
     events.append(("reach_rest", t0))
     segments.append((t0, _DWELL_REST_S, None, curves[-1][0][-1]))
     events.append(("rest_end", duration_s))
-    n = int(round(duration_s * fs)) + 1
+    n = sample_count(duration_s, fs, "reference_path: duration_s", limit=limits.MAX_SAMPLES - 1) + 1
     times = np.arange(n) / fs
     tip = np.empty((n, 3))
     for start, length, k, point in segments:
@@ -163,6 +171,13 @@ def _contact_weights(scene: TaskScene, tip: np.ndarray, scale: float = 0.015):
     contact = np.exp(-((gap / scale) ** 2))
     rest = np.exp(-((np.linalg.norm(tip - scene.rest_position, axis=1) / scale) ** 2))
     return contact, rest, gap
+
+
+def _check_ik_samples(owner: str, duration_s: float, fs: float, name: str = "duration_s") -> None:
+    """Refuse a reference whose IK (one solve per sample) would exceed MAX_PATH_SAMPLES samples."""
+    from repro.sim.baxter import MAX_PATH_SAMPLES  # noqa: PLC0415
+
+    sample_count(duration_s, fs, f"{owner}: {name}", limit=MAX_PATH_SAMPLES - 1)
 
 
 @dataclass(frozen=True)
@@ -222,12 +237,16 @@ def _solve_joint_reference(
         )
 
 
+@validate_params(
+    {"scene": _SCENE, "pen_offset": [Vector(3, -0.5, 0.5), None], "duration_s": _DURATION, "fs": RATE_HZ}
+)
 def reference_joint_path(
     scene: TaskScene | None = None, *, pen_offset=None, duration_s: float = 20.0, fs: float = 50.0
 ):
     """The clean reference solved by IK: (ReferencePath, joints (samples, 7) rad, tip error (m)).
 
-    Cached per (scene, pen_offset, duration_s, fs) within the process.
+    Cached per (scene, pen_offset, duration_s, fs) within the process.  Solved sample by sample,
+    so at most :data:`repro.sim.baxter.MAX_PATH_SAMPLES` samples (``duration_s * fs + 1``).
 
     Examples
     --------
@@ -241,7 +260,7 @@ def reference_joint_path(
     scene = TaskScene() if scene is None else scene
     offset = DEFAULT_PEN_OFFSET if pen_offset is None else pen_offset
     offset = tuple(float(v) for v in as_float_array(offset, "pen_offset", ndim=1))
-    ref = _joint_reference(
-        scene, offset, as_positive_float(duration_s, "duration_s"), check_sampling_rate(fs, "fs")
-    )
+    duration_s, fs = as_positive_float(duration_s, "duration_s"), check_sampling_rate(fs, "fs")
+    _check_ik_samples("reference_joint_path", duration_s, fs)
+    ref = _joint_reference(scene, offset, duration_s, fs)
     return ref.path, ref.joints.copy(), ref.error_m.copy()

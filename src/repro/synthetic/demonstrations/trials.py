@@ -11,11 +11,13 @@ from scipy.interpolate import CubicSpline
 from scipy.ndimage import gaussian_filter1d
 from scipy.signal import butter, sosfiltfilt
 
+from repro import limits
 from repro._checks import as_float_array, as_positive_float, check_sampling_rate
+from repro._constraints import RATE_HZ, Collection, Instance, Interval, Vector, validate_params
 from repro.sim.scene import TaskScene
 from repro.synthetic.demonstrations.measures import TREMOR_BAND_HZ
-from repro.synthetic.demonstrations.reference import _joint_reference
-from repro.synthetic.session import TeachingSession
+from repro.synthetic.demonstrations.reference import _check_ik_samples, _joint_reference
+from repro.synthetic.session import TeachingSession, make_session
 
 __all__ = ["Demonstrations", "make_demonstrations", "SAG_M", "UNDERSHOOT_M"]
 
@@ -186,6 +188,21 @@ def _session_trials(session, fs, offset, scene, ref, amounts, chosen) -> list:
     return trials
 
 
+@validate_params(
+    {
+        "session": Instance(TeachingSession, example=lambda: make_session(0, n_trials=4)),
+        "fs": RATE_HZ,
+        "scene": [Instance(TaskScene), None],
+        "pen_offset": [Vector(3, -0.5, 0.5), None],
+        "tremor_m": Vector(2, 0.0, 0.1),
+        "deviation_m": Vector(2, 0.0, 0.1),
+        "warp": Vector(2, 0.0, 10.0),
+        "twist_rad": Vector(2, 0.0, np.pi),
+        "deviation_smoothing_s": Interval(float, 0.0, 60.0, closed="right"),
+        "systematic": Interval(float, 0.0, 100.0),
+        "trials": [Collection(), Interval(int, 1, limits.MAX_TRIALS), None],
+    }
+)
 def make_demonstrations(
     session: TeachingSession,
     fs: float = 50.0,
@@ -244,6 +261,7 @@ def make_demonstrations(
     smoothing = as_positive_float(deviation_smoothing_s, "deviation_smoothing_s")
     systematic = as_positive_float(systematic, "systematic", allow_zero=True)
     base_s = float(session.params.get("base_duration_s", 20.0))
+    _check_ik_samples("make_demonstrations", base_s, fs, "the session's base_duration_s")
     chosen = _checked_trials(trials, session.n_trials)
     ref = _joint_reference(scene, offset, base_s, fs)
     path = ref.path

@@ -6,7 +6,14 @@ import zlib
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_int
+from repro._constraints import Interval
+
+#: An MVC, mV (the presets have 0.09-0.25 mV; far beyond, the EMG overflows what the envelope takes).
+MVC_MV = Interval(float, 0.0, 1000.0, closed="right")
+#: A count of contractions or takes of one session.
+TRIALS = Interval(int, 1, limits.MAX_TRIALS)
 
 
 def _rng(seed, *stream) -> np.random.Generator:

@@ -11,8 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
-from repro._checks import as_int, as_positive_float, as_unit_interval, check_sampling_rate
-from repro.synthetic.human._common import _rng
+from repro import limits
+from repro._checks import as_int, as_positive_float, as_unit_interval, check_allocation, check_sampling_rate
+from repro._constraints import RATE_HZ, SEED, Instance, Interval, Pair, validate_params
+from repro.synthetic.human._common import MVC_MV, TRIALS, _rng
 from repro.synthetic.human.emg import _BAND_HZ, hold_profile, synthesize_emg
 from repro.synthetic.human.muscles import muscle_preset
 
@@ -51,6 +53,17 @@ class MvcSession:
     muscle: str
 
 
+@validate_params(
+    {
+        "muscle": Instance(str),
+        "fs": RATE_HZ,
+        "n_trials": TRIALS,
+        "trial_s": Interval(float, 1.0, limits.MAX_DURATION_S),
+        "seed": SEED,
+        "effort": Pair(0.0, 1.0, strict=False),
+        "mvc": [MVC_MV, None],
+    }
+)
 def mvc_session(
     muscle="anterior_deltoid", fs=1500.0, *, n_trials=3, trial_s=3.0, seed=0, effort=(0.97, 1.0), mvc=None
 ) -> MvcSession:
@@ -66,9 +79,10 @@ def mvc_session(
     fs : float, default 1500.0
         Sampling rate, Hz (Nyquist above 450 Hz).
     n_trials : int, default 3
-        Number of contractions.
+        Number of contractions (1 .. :data:`repro.limits.MAX_TRIALS`).
     trial_s : float, default 3.0
-        Duration of each contraction, s (>= 1).
+        Duration of each contraction, s (1 .. :data:`repro.limits.MAX_DURATION_S`); all the
+        trials' samples together must fit the memory budget of :mod:`repro.limits`.
     seed : int, default 0
         Random seed.
     effort : (float, float), default (0.97, 1.0)
@@ -91,6 +105,12 @@ def mvc_session(
     trial_s = as_positive_float(trial_s, "trial_s")
     if trial_s < 1.0:
         raise ValueError(f"trial_s must be at least 1 s (ramp, hold, release), got {trial_s}")
+    # each trial's EMG and activation, and the generator's few temporaries of one trial
+    check_allocation(
+        (n_trials + 4, round(trial_s * fs)),
+        f"mvc_session: n_trials={n_trials}, trial_s={trial_s:g} s at fs={fs:g} Hz",
+        copies=2,
+    )
     preset = muscle_preset(muscle)
     mvc = preset.mvc if mvc is None else as_positive_float(mvc, "mvc")
     rng = _rng(seed, "mvc", preset.name)
@@ -149,6 +169,19 @@ class EnduranceSession:
     muscle: str
 
 
+@validate_params(
+    {
+        "muscle": Instance(str),
+        "fs": RATE_HZ,
+        "n_takes": TRIALS,
+        "t_end_s": [Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"), None],
+        "target": Interval(float, 0.0, 1.0, closed="right"),
+        "band": Interval(float, 0.0, 1.0, closed="right"),
+        "spread": Interval(float, 0.0, 1.0, closed="left"),
+        "seed": SEED,
+        "mvc": [MVC_MV, None],
+    }
+)
 def endurance_session(
     muscle="anterior_deltoid",
     fs=1500.0,
@@ -177,9 +210,10 @@ def endurance_session(
     fs : float, default 1500.0
         Sampling rate, Hz (Nyquist above 450 Hz).
     n_takes : int, default 3
-        Number of holds.
+        Number of holds (1 .. :data:`repro.limits.MAX_TRIALS`).
     t_end_s : float, optional
-        The person's endurance time, s (default the preset's).
+        The person's endurance time, s (default the preset's; at most
+        :data:`repro.limits.MAX_DURATION_S`).
     target : float, default 0.3
         Held activation, fraction of MVC.
     band : float, default 0.1
@@ -209,6 +243,17 @@ def endurance_session(
     rng = _rng(seed, "endurance", preset.name)
     z = rng.standard_normal(n_takes)
     z = z - z.mean() if n_takes > 1 else np.zeros(1)
+    longest = t_end * (1.0 + spread * float(z.max()))
+    if not t_end * (1.0 + spread * float(z.min())) > 0:
+        raise ValueError(
+            f"endurance_session: spread={spread:g} is not allowed with n_takes={n_takes}: a take's "
+            "duration t_end_s * (1 + spread * z) would not be positive (use a smaller spread)"
+        )
+    check_allocation(
+        (n_takes + 4, round((longest + 5.0) * fs)),
+        f"endurance_session: n_takes={n_takes}, t_end_s={t_end:g} s at fs={fs:g} Hz",
+        copies=2,
+    )
     takes, acts, holds = [], [], []
     for i in range(n_takes):
         dur = t_end * (1.0 + spread * z[i])

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from repro._constraints import PATH, SEED, validate_params
 from repro.synthetic.human.emg import hold_profile, synthesize_emg
 from repro.synthetic.human.skeleton import skeleton_stream
 
 __all__ = ["write_cache"]
 
 
+@validate_params({"data_dir": PATH, "seed": SEED})
 def write_cache(data_dir: Path, seed: int = 0) -> list[Path]:
     """Write a small human dataset: a 2-min manipulability-experiment skeleton (Sec. III-B
     schedule, 3600 frames) and 30 s of 1500 Hz triceps EMG with its true activation, as CSV.

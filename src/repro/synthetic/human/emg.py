@@ -12,15 +12,28 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
+from repro import limits
 from repro._checks import (
     as_float_array,
     as_positive_float,
     as_unit_interval,
+    check_allocation,
     check_max_abs,
     check_sampling_rate,
+    sample_count,
+)
+from repro._constraints import (
+    RATE_HZ,
+    SEED,
+    Array,
+    Collection,
+    Instance,
+    Interval,
+    check_value,
+    validate_params,
 )
 from repro.emg.envelope import MAX_ABS_SAMPLE
-from repro.synthetic.human._common import _rng
+from repro.synthetic.human._common import MVC_MV, _rng
 from repro.synthetic.human.muscles import muscle_preset
 
 __all__ = ["EmgRecording", "synthesize_emg", "hold_profile"]
@@ -70,6 +83,16 @@ class EmgRecording:
         return np.arange(self.emg.shape[0]) / self.fs
 
 
+@validate_params(
+    {
+        "activation": Array((1, 2)),
+        "fs": RATE_HZ,
+        "muscle": [Instance(str), Collection()],
+        "mvc": [MVC_MV, Array(1), None],
+        "seed": SEED,
+        "noise_mv": Interval(float, 0.0, 1000.0),
+    }
+)
 def synthesize_emg(
     activation, fs=1500.0, muscle="triceps", *, mvc=None, seed=0, noise_mv=0.0
 ) -> EmgRecording:
@@ -113,6 +136,8 @@ def synthesize_emg(
     if np.any(a < 0) or np.any(a > 1):
         raise ValueError("activation must lie in [0, 1]")
     a2 = a[:, None] if a.ndim == 1 else a
+    # the noise, its filtered copy and the EMG (and its sensor noise) at once
+    check_allocation(a2.shape, f"synthesize_emg: activation of shape {a.shape}", copies=4)
     k = a2.shape[1]
     names = (muscle,) if isinstance(muscle, str) else tuple(muscle)
     if len(names) != k:
@@ -138,14 +163,27 @@ def synthesize_emg(
     return EmgRecording(fs, emg, a.copy(), mvc, tuple(p.name for p in presets))
 
 
+_SEGMENT_DURATION = Interval(float, 0.0, limits.MAX_DURATION_S, closed="right")
+_LEVEL = Interval(float, 0.0, 1.0)
+
+
+@validate_params(
+    {
+        "segments": Collection(),
+        "fs": RATE_HZ,
+        "ramp_s": Interval(float, 0.0, limits.MAX_DURATION_S),
+    }
+)
 def hold_profile(segments, fs=1500.0, ramp_s=0.3) -> np.ndarray:
     """Piecewise-constant activation with cosine ramps between levels.
 
     Parameters
     ----------
     segments : sequence of (float, float)
-        ``(duration_s, level)`` pairs; level in [0, 1].  The profile starts at the first level; each
-        change ramps over ``ramp_s`` at the start of the new segment.
+        ``(duration_s, level)`` pairs; level in [0, 1], each duration at most
+        :data:`repro.limits.MAX_DURATION_S` and the profile at most :data:`repro.limits.MAX_SAMPLES`
+        samples.  The profile starts at the first level; each change ramps over ``ramp_s`` at the
+        start of the new segment.
     fs : float, default 1500.0
         Sampling rate, Hz.
     ramp_s : float, default 0.3
@@ -167,11 +205,15 @@ def hold_profile(segments, fs=1500.0, ramp_s=0.3) -> np.ndarray:
             d, lv = item
         except (TypeError, ValueError):
             raise TypeError(f"segments[{i}] must be a (duration_s, level) pair, got {item!r}") from None
+        check_value("hold_profile", f"segments[{i}] duration", d, _SEGMENT_DURATION)
+        check_value("hold_profile", f"segments[{i}] level", lv, _LEVEL)
         durs.append(as_positive_float(d, f"segments[{i}] duration"))
         levels.append(as_unit_interval(lv, f"segments[{i}] level"))
     if not durs:
-        raise ValueError("segments must not be empty")
-    n = int(round(sum(durs) * fs))
+        raise ValueError(
+            "hold_profile: segments=[] is not allowed; it must hold at least one (duration_s, level) pair"
+        )
+    n = sample_count(sum(durs), fs, "hold_profile: segments' total duration")
     t = np.arange(n) / fs
     bounds = np.cumsum([0.0] + durs)
     seg = np.clip(np.searchsorted(bounds, t, side="right") - 1, 0, len(durs) - 1)

@@ -9,11 +9,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from repro.synthetic.human._common import _key
+from repro import limits
+from repro._constraints import Instance, Interval, validate_params, validated_fields
+from repro.synthetic.human._common import MVC_MV, _key
 
 __all__ = ["MusclePreset", "MUSCLES", "RECOVERY_RATES", "muscle_preset"]
 
 
+@validated_fields(
+    {
+        "name": Instance(str),
+        "mvc": MVC_MV,
+        "t_end_s": Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"),
+        "source": Instance(str),
+    }
+)
 @dataclass(frozen=True)
 class MusclePreset:
     """A muscle's calibration values.
@@ -60,6 +70,7 @@ MUSCLES = {
 RECOVERY_RATES = (0.1, 0.5)
 
 
+@validate_params({"name": Instance(str)})
 def muscle_preset(name: str) -> MusclePreset:
     """The preset of a named muscle (spaces, hyphens and case ignored); ValueError lists the known ones.
 

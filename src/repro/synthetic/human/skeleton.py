@@ -12,12 +12,27 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
+from repro import limits
 from repro._checks import (
     as_float_array,
     as_positive_float,
     as_unit_interval,
+    check_allocation,
     check_max_abs,
     check_sampling_rate,
+    sample_count,
+)
+from repro._constraints import (
+    LENGTH_M,
+    RATE_HZ,
+    SEED,
+    Collection,
+    Instance,
+    Interval,
+    Vector,
+    check_value,
+    validate_params,
+    validated_fields,
 )
 from repro.manipulability import (
     FOREARM_M,
@@ -36,6 +51,14 @@ __all__ = ["Pose", "POSES", "pose", "SkeletonStream", "skeleton_stream", "KINECT
 _D = np.pi / 180.0
 
 
+@validated_fields(
+    {
+        "name": Instance(str),
+        "q": Vector(4, -2 * np.pi, 2 * np.pi),
+        "yaw": Interval(float, -2 * np.pi, 2 * np.pi),
+        "description": Instance(str),
+    }
+)
 @dataclass(frozen=True)
 class Pose:
     """One arm pose: torso-frame joint angles ``q`` (rad, see :mod:`repro.manipulability`) and
@@ -102,6 +125,7 @@ POSES = {
 }
 
 
+@validate_params({"name": Instance(str)})
 def pose(name: str) -> Pose:
     """The named pose of :data:`POSES`; ValueError lists the known ones.
 
@@ -209,8 +233,13 @@ class SkeletonStream:
     upper_arm_m: float
     forearm_m: float
 
+    @validate_params({"k": Interval(int, 0, None)})
     def frame(self, k: int) -> dict:
-        """The joints of frame ``k`` as a mapping name -> (3,)."""
+        """The joints of frame ``k`` (0 .. n_frames - 1; no wrap-around) as a mapping name -> (3,)."""
+        if k >= self.n_frames:
+            raise ValueError(
+                f"SkeletonStream.frame: k={k} is not allowed; it must be below n_frames={self.n_frames}"
+            )
         return {name: pos[k] for name, pos in self.joints.items()}
 
     @property
@@ -218,6 +247,7 @@ class SkeletonStream:
         """Number of frames."""
         return int(self.t.size)
 
+    @validate_params({"poses": Collection()})
     def pose_snapshot(self, poses):
         """One frame per pose, the last of its hold (transition done), every joint.
 
@@ -252,10 +282,14 @@ def _schedule(schedule):
             name, dur = item
         except (TypeError, ValueError):
             raise TypeError(f"schedule[{i}] must be a (pose name, duration_s) pair, got {item!r}") from None
+        check_value("skeleton_stream", f"schedule[{i}] duration", dur, _DURATION)
         items.append((pose(name), as_positive_float(dur, f"schedule[{i}] duration")))
     if not items:
         raise ValueError("schedule must hold at least one (pose, duration) pair")
     return items
+
+
+_DURATION = Interval(float, 0.0, limits.MAX_DURATION_S, closed="right")
 
 
 def _pose_trajectory(items, fs: float, transition_s: float):
@@ -321,6 +355,21 @@ def _dropouts(rng, n: int, rate: float, mean_frames: float) -> np.ndarray:
     return dropout
 
 
+@validate_params(
+    {
+        "schedule": Collection(),
+        "fs": RATE_HZ,
+        "seed": SEED,
+        "noise_m": Interval(float, 0.0, 1.0),
+        "dropout_rate": Interval(float, 0.0, 1.0),
+        "dropout_mean_frames": Interval(float, 0.0, limits.MAX_SAMPLES, closed="right"),
+        "transition_s": Interval(float, 0.0, limits.MAX_DURATION_S),
+        "upper_arm_m": LENGTH_M,
+        "forearm_m": LENGTH_M,
+        "shoulder_kinect": Vector(3, -MAX_POSITION_M, MAX_POSITION_M),
+        "tremor_rad": Interval(float, 0.0, np.pi),
+    }
+)
 def skeleton_stream(
     schedule,
     fs=30.0,
@@ -391,6 +440,9 @@ def skeleton_stream(
     )
     if sk.shape != (3,):
         raise ValueError(f"shoulder_kinect must be a (3,) position, got shape {sk.shape}")
+    n = sample_count(sum(d for _, d in items), fs, "skeleton_stream: the schedule's total duration")
+    # every joint's positions and their noise, a few (frames, 3) arrays each
+    check_allocation((len(_BODY) + 3, max(n, 1), 3), f"skeleton_stream: {n} frames", copies=3)
     rng = _rng(seed, "skeleton")
     t, q, yaw, labels = _pose_trajectory(items, fs, transition_s)
     # The draws keep one order (tremor, position noise, dropouts) so a seed gives one stream.
