@@ -176,18 +176,19 @@ class _InverseKinematics:
         atol = as_positive_float(axis_tolerance_rad, "axis_tolerance_rad")
         return axis, tol, atol, float(null_gain)
 
+    def _reach_bound(self) -> tuple[np.ndarray, float]:
+        """The shoulder joint S0's pivot (3,) m and a bound on the tip's distance from it, m: the
+        pivot-to-pivot offsets after S0 plus the pen (triangle inequality), so no reachable target
+        is ever refused by :meth:`_check_reach`."""
+        o, r = self._chain_origin
+        s0 = next(i for i, entry in enumerate(self._chain) if entry[2] == 0)
+        for d, a, _, _ in self._chain[: s0 + 1]:
+            o, r = o + r @ d, r @ a
+        after = self._chain[s0 + 1 :]
+        return o, float(sum(np.linalg.norm(d) for d, *_ in after) + np.linalg.norm(self.pen_offset))
+
     def _check_reach(self, targets: np.ndarray, name: str, owner: str) -> None:
         """Refuse tip targets (n, 3) m farther from the shoulder joint S0 than the arm can reach."""
-        if not hasattr(self, "_reach"):
-            # the pivot-to-pivot offsets after S0 plus the pen bound the tip's distance from S0's
-            # pivot (triangle inequality), so no reachable target is refused
-            o, r = self._chain_origin
-            s0 = next(i for i, entry in enumerate(self._chain) if entry[2] == 0)
-            for d, a, _, _ in self._chain[: s0 + 1]:
-                o, r = o + r @ d, r @ a
-            after = self._chain[s0 + 1 :]
-            self._shoulder = o
-            self._reach = float(sum(np.linalg.norm(d) for d, *_ in after) + np.linalg.norm(self.pen_offset))
         dist = np.linalg.norm(targets - self._shoulder, axis=1)
         far = np.flatnonzero(~(dist <= self._reach + 1e-9))
         if far.size:

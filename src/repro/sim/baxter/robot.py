@@ -170,6 +170,7 @@ class Baxter(_InverseKinematics, _Collision, _Rendering, OwnsClient):
         self._inertial_pos = np.array(st[2])
         self._inertial_rot = np.array(p.getMatrixFromQuaternion(st[3])).reshape(3, 3)
         self._chain = self._read_chain()
+        self._shoulder, self._reach = self._reach_bound()
 
     def _read_chain(self) -> list[tuple[np.ndarray, np.ndarray, int, np.ndarray | None]]:
         # The kinematic chain base -> tip link as PyBullet models it, one (offset d, rotation A,
