@@ -140,6 +140,8 @@ def synthesize_emg(
     check_allocation(a2.shape, f"synthesize_emg: activation of shape {a.shape}", copies=4)
     k = a2.shape[1]
     names = (muscle,) if isinstance(muscle, str) else tuple(muscle)
+    for i, name in enumerate(names):
+        check_value("synthesize_emg", f"muscle[{i}]", name, Instance(str))
     if len(names) != k:
         raise ValueError(f"{len(names)} muscle name(s) for {k} activation channel(s)")
     presets = [muscle_preset(nm) for nm in names]
