@@ -79,3 +79,8 @@ MAX_IK_ITERATIONS = 200
 
 #: Widest CSV file read (columns), checked on the header line before anything is parsed.
 MAX_CSV_COLUMNS = 250_000
+
+#: Most samples of a joint or tip path handed to PyBullet one sample at a time (IK along a path,
+#: collision queries, replay with the drawn pen): about a minute of per-sample PyBullet calls; the
+#: task's paths have about 1000 samples, a 30-trial session about 35 000.
+MAX_PATH_SAMPLES = 100_000

@@ -28,10 +28,7 @@ DEFAULT_PEN_OFFSET = (0.0, 0.0, 0.05)
 DEFAULT_REST_POSE = (0.30, -0.60, 0.60, 1.60, -0.40, 0.85, 0.0)
 PEN_DOWN = (0.0, 0.0, -1.0)
 _SETTLED_RAD = 1e-6  # null-space step below which the redundancy resolution has converged
-#: Most samples of a joint or tip path handed to PyBullet one sample at a time (IK along a path,
-#: collision queries, replay with the drawn pen): about a minute of per-sample PyBullet calls; the
-#: task's paths have about 1000 samples, a 30-trial session about 35 000.
-MAX_PATH_SAMPLES = 100_000
+MAX_PATH_SAMPLES = limits.MAX_PATH_SAMPLES
 #: Seven right-arm joint positions, rad, as declared (each method then checks them against the
 #: robot's own limits, read from the URDF, plus repro.limits.JOINT_POSITION_MARGIN_RAD).
 JOINT_POSITIONS = Vector(7, -2 * np.pi, 2 * np.pi)
