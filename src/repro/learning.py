@@ -37,6 +37,7 @@ from repro._constraints import (
     Boolean,
     Instance,
     Interval,
+    IsCallable,
     Vector,
     validate_params,
 )
@@ -345,7 +346,7 @@ class WeightingComparison:
         "weights": _WEIGHTS,
         "fs": RATE_HZ,
         "clean_reference": Array(2),
-        "tip_path": [Instance(type(len), type(lambda: 0)), None],
+        "tip_path": [IsCallable(), None],
     }
 )
 def compare_weighting(
