@@ -239,3 +239,38 @@ def test_onset_claims_fail_when_truth_is_far(quick_onset):
 def test_bad_input_names_the_argument(call, error, match):
     with pytest.raises(error, match=match):
         call()
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, match",
+    [
+        (dict(n_seeds=10**9), ValueError, r"onset_error_grid: n_seeds=1000000000 is not allowed"),
+        (dict(n_seeds=10_000), ValueError, r"n_seeds=10000 is not allowed for 42 cells"),
+        (dict(n_trials=10**9), ValueError, "n_trials=1000000000 is not allowed"),
+        (dict(windows_per_trial=10**4), ValueError, "windows_per_trial=10000 is not allowed"),
+        (dict(n_seeds=3.0), TypeError, "n_seeds=3.0 is not allowed"),
+        (dict(seed=-1), ValueError, "seed=-1 is not allowed"),
+    ],
+)
+def test_onset_error_grid_refuses_huge_work_at_once(kwargs, error, match):
+    # the grid used to run every one of 10**9 runs per cell (issue 22); now refused before any fit
+    axes = dict(onsets=np.arange(2.0, 30.0, 2.0), widths=[1.0, 2.0, 4.0], noises=[0.5])
+    with pytest.raises(error, match=match):
+        fl.onset_error_grid(**axes, **kwargs)
+
+
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (lambda: fl.onset_trials(quick="no"), TypeError, "onset_trials: quick='no' is not allowed"),
+        (lambda: fl.onset_trials(quick=1), TypeError, "quick=1 is not allowed"),
+        (lambda: fl.onset_grid_axes(quick="yes"), TypeError, "quick='yes'"),
+        (lambda: fl.onset_trials(severity=1e9), ValueError, "severity=1000000000.0 is not allowed"),
+        (lambda: fl.onset_analysis(fl.onset_trials(quick=True), band=3), ValueError, "band=3"),
+        (lambda: fl.onset_analysis("trials"), TypeError, "onset_analysis: trials='trials'"),
+        (lambda: fl.onset_summary(None, None), TypeError, "analysis=None"),
+    ],
+)
+def test_flags_and_knobs_are_checked_by_their_declaration(call, error, match):
+    with pytest.raises(error, match=match):
+        call()

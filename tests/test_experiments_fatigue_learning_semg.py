@@ -153,7 +153,7 @@ def test_subband_claims_reject_nan():
         (
             lambda: fl.band_segment(np.ones(2000), 200.0, start_s=1e308),
             ValueError,
-            r"outside the signal|start_s=1e\+308 is beyond",
+            r"band_segment: start_s=1e\+308 is not allowed",
         ),
         (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=np.nan), ValueError, "start_s"),
         (lambda: fl.band_segment(np.ones(2000), 200.0, start_s=0.0, segment_s=0.01), ValueError, "segment_s"),

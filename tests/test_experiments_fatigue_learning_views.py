@@ -7,9 +7,11 @@ import numpy as np
 import pytest
 
 from repro.experiments.fatigue_learning.views import (
+    baxter_views,
     demonstration_summary,
     demonstration_traces,
     image_stats,
+    scene_views,
 )
 from repro.synthetic.session import make_session
 
@@ -49,7 +51,6 @@ def test_image_stats():
 
 
 def test_rendered_views_of_baxter_and_the_scene():
-    from repro.experiments.fatigue_learning.views import baxter_views, scene_views
 
     views = baxter_views(64, 48)
     assert list(views.renders) == ["robot", "arm"]
@@ -70,3 +71,14 @@ def test_rendered_views_of_baxter_and_the_scene():
     assert "foreground_fraction" not in set(scene.rows.quantity)
     with pytest.raises(ValueError, match="width"):
         baxter_views(0, 10)
+
+
+@pytest.mark.parametrize("views", [baxter_views, scene_views])
+@pytest.mark.parametrize("size", [dict(width=20000, height=20000), dict(width=64, height=10**6)])
+def test_huge_renders_are_refused_before_pybullet_starts(views, size):
+    # one cap for both robots' renders (issue 22): Baxter's render used to end in SIGSEGV
+    name = next(k for k, v in size.items() if v > 4096)
+    with pytest.raises(ValueError, match=rf"{views.__name__}: {name}=\d+ is not allowed; .*\[1, 4096\]"):
+        views(**size)
+    with pytest.raises(TypeError, match="width"):
+        views(width=64.0)

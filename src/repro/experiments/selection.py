@@ -11,7 +11,9 @@ from dataclasses import replace
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_int
+from repro._constraints import DURATION_S, Instance, Interval, Options, validate_params
 from repro.fatigue.onset import TrialWeights, fatigue_onset, feature_by_trial, trial_weights
 from repro.synthetic.semg import BICEPS_CHANNEL, semg_session
 from repro.synthetic.session import TeachingSession, make_session
@@ -20,6 +22,20 @@ __all__ = ["BAND_INDEX", "SCHEMES", "band_index", "select_trials"]
 
 #: Band names of the notebooks' ``band`` parameter -> index of :func:`repro.emg.subbands`.
 BAND_INDEX = {"low": 0, "mid": 1, "high": 2}
+
+#: A 0-based sEMG channel (the MYO has 8; the bound is the library's channel limit).
+CHANNEL = Interval(int, 0, limits.MAX_CHANNELS - 1)
+#: A subband of :func:`repro.emg.subbands`: its name or its index.
+BAND = [Options(tuple(BAND_INDEX)), Interval(int, 0, len(BAND_INDEX) - 1)]
+#: A feature window, s.
+WINDOW_S = DURATION_S
+#: Largest scale of the synthetic fatigue effects (1 = the generator's defaults): beyond it the
+#: scaled tremor and drift amplitudes leave any physical range.
+MAX_SEVERITY = 100.0
+#: A scale of the synthetic fatigue effects (0: none, 1: the generator's defaults).
+SEVERITY = Interval(float, 0.0, MAX_SEVERITY)
+#: Parallel workers of a sweep (as :func:`repro.runner.sweep`; None: ``$REPRO_JOBS`` or all cores).
+JOBS = [Interval(int, 1, 4096), None]
 
 
 def _flag(value, name: str) -> bool:
@@ -34,6 +50,7 @@ def _choice(value, name: str, allowed) -> str:
     return value
 
 
+@validate_params({"band": BAND})
 def band_index(band) -> int:
     """Index of a band of :func:`repro.emg.subbands` given by name ("low", "mid", "high") or index (0, 1, 2)."""
     if isinstance(band, str):
@@ -55,6 +72,20 @@ def _session(seed, session) -> TeachingSession:
     return session
 
 
+def _example_session():
+    return make_session(0)
+
+
+@validate_params(
+    {
+        "session": Instance(TeachingSession, example=_example_session),
+        "onset_from": Options(("semg", "truth")),
+        "scheme": Options(SCHEMES),
+        "channel": CHANNEL,
+        "band": BAND,
+        "window_s": WINDOW_S,
+    }
+)
 def select_trials(
     session,
     *,

@@ -3,19 +3,23 @@ W-GMM/GMR, DMP), the DTW example, the W-GMM and joint figure rows, and their cla
 
 from __future__ import annotations
 
+import functools
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, check_sampling_rate
+from repro._constraints import RATE_HZ, SEED, Boolean, Instance, Interval, Options, validate_params
 from repro.align import align_demonstrations, dtw, warp_to_reference
 from repro.experiments.fatigue_learning._common import _BUILT_IN, _GOAL_SEED, _claim
-from repro.experiments.selection import _flag, _session, select_trials
+from repro.experiments.selection import BAND, CHANNEL, SCHEMES, WINDOW_S, _flag, _session, select_trials
 from repro.fatigue.onset import TrialWeights
 from repro.learning import LearnedTrajectory, aligned_errors, aligned_rmse, learn_trajectory
 from repro.mixture import literal_responsibilities
+from repro.sim.baxter import PAPER_JOINT_NAMES
 from repro.synthetic.demonstrations import Demonstrations, make_demonstrations
 from repro.synthetic.semg import BICEPS_CHANNEL
 from repro.synthetic.session import TeachingSession, make_session
@@ -44,6 +48,24 @@ class SessionLearning:
     clean_on_learned: np.ndarray
 
 
+#: One of the paper's joint names (S0 ... W3).
+JOINT = Options(PAPER_JOINT_NAMES)
+_COMPONENTS = Interval(int, 1, limits.MAX_COMPONENTS)
+
+
+@validate_params(
+    {
+        "seed": SEED,
+        "fs": RATE_HZ,
+        "scheme": Options(SCHEMES),
+        "n_components": _COMPONENTS,
+        "channel": CHANNEL,
+        "band": BAND,
+        "window_s": WINDOW_S,
+        "session": [Instance(TeachingSession), None],
+        "cache": Boolean(),
+    }
+)
 def learn_session(
     seed: int = 0,
     *,
@@ -104,6 +126,9 @@ class DTWExample:
     phase_s: tuple = ()  # the generator's truth: each shown trial's reference time per sample, s
 
 
+@validate_params(
+    {"seed": SEED, "fs": RATE_HZ, "joint": JOINT, "channel": CHANNEL, "band": BAND, "window_s": WINDOW_S}
+)
 def dtw_example(
     seed: int = 0,
     *,
@@ -156,6 +181,24 @@ def dtw_example(
     return DTWExample(shown, raw, alignment, pd.concat(rows, ignore_index=True), table, phase)
 
 
+@functools.cache
+def _example_dtw() -> DTWExample:
+    """:func:`dtw_example` at 25 Hz (about 2 s, once per process) for the parameter test."""
+    return dtw_example(fs=25.0)
+
+
+@functools.cache
+def _example_learning() -> SessionLearning:
+    """:func:`learn_session` of seed 0 (about 2 s, once per process) for the parameter test."""
+    return learn_session(cache=False)
+
+
+#: The learned session of Figs. 8-9 and the DTW example of Fig. 7, as parameters.
+LEARNING = Instance(SessionLearning, example=_example_learning)
+EXAMPLE = Instance(DTWExample, example=_example_dtw)
+
+
+@validate_params({"example": EXAMPLE})
 def timing_errors(example: DTWExample) -> pd.DataFrame:
     """How far the shown trials are from the reference trial (the first) in the generator's true
     time (its reference clock ``phase_s``, s), per trial: on the raw clock (same sample index, over
@@ -185,6 +228,7 @@ def timing_errors(example: DTWExample) -> pd.DataFrame:
 DTW_GOAL = 0.5
 
 
+@validate_params({"example": EXAMPLE})
 def dtw_claims(example: DTWExample) -> list:
     """Fig. 7: DTW aligns trials of different durations, measured against the generator's true
     warp (:func:`timing_errors`): the worst DTW / raw-clock error ratio (``measured``) and DTW
@@ -222,6 +266,7 @@ def _joint_index(learning: SessionLearning, joint: str) -> int:
     return names.index(joint)
 
 
+@validate_params({"learning": LEARNING, "joint": JOINT})
 def wgmm_figure_data(learning: SessionLearning, joint: str = "S0") -> pd.DataFrame:
     """Fig. 8's rows for one joint: (a) aligned training data (``x_t_s_or_phase`` = time, s;
     ``y_rad_or_f`` = angle, rad), (b) the {s, f} samples (phase, forcing term f, dimensionless) and
@@ -271,6 +316,7 @@ def wgmm_figure_data(learning: SessionLearning, joint: str = "S0") -> pd.DataFra
     )
 
 
+@validate_params({"learning": LEARNING})
 def joint_errors(learning: SessionLearning) -> pd.DataFrame:
     """RMSE of each learned joint to the clean reference after one seven-joint DTW onto the
     reference's clock (rad), scheme's weights vs equal; the last row ``all (Euclidean)`` is the
@@ -288,6 +334,7 @@ def joint_errors(learning: SessionLearning) -> pd.DataFrame:
     return table.assign(ratio=table.weighted_rad / table.equal_rad)
 
 
+@validate_params({"learning": LEARNING, "joint": JOINT})
 def literal_eq9_change(learning: SessionLearning, joint: str = "S0") -> float:
     """Largest change of any responsibility when Eq. (9) is read literally (MF_j multiplying its
     numerator and denominator) on one joint's {s, f} training samples: ~1e-16, the weights cancel."""
@@ -300,6 +347,7 @@ def literal_eq9_change(learning: SessionLearning, joint: str = "S0") -> float:
     return float(np.max(np.abs(literal - model.predict_proba(X))))
 
 
+@validate_params({"learning": LEARNING})
 def joints_figure_data(learning: SessionLearning) -> pd.DataFrame:
     """Fig. 9's rows: per joint and sample, time (s), the learned angle with the scheme's and with
     equal weights and the clean reference on the learned clock (rad)."""
@@ -321,6 +369,7 @@ def joints_figure_data(learning: SessionLearning) -> pd.DataFrame:
     )
 
 
+@validate_params({"learning": LEARNING})
 def joint_claims(learning: SessionLearning) -> list:
     """Fig. 9: per joint, the weighted model's RMSE to the clean reference over the equal model's
     (``finding``: the paper shows the seven learned joints, it states no error)."""
@@ -377,6 +426,7 @@ def _sklearn_gap(learning: SessionLearning, joint: str, max_iter: int) -> float:
     return float(max(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300) for a, b in pairs))
 
 
+@validate_params({"learning": LEARNING})
 def high_weight_ratio(learning: SessionLearning) -> float:
     """RMSE (after DTW) of the weighted model's joints to the three highest-weight trials, over the
     same RMSE of the equal-weight model (rad/rad): below 1 when those trials "count more" (Sec. 5.3)."""
@@ -389,6 +439,7 @@ def high_weight_ratio(learning: SessionLearning) -> float:
     return distance(learning.weighted) / distance(learning.equal)
 
 
+@validate_params({"learning": LEARNING, "joint": JOINT, "max_iter": Interval(int, 1, limits.MAX_ITERATIONS)})
 def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int = 20) -> list:
     """Fig. 8: Eq. (9) read literally, W-GMM with equal weights against sklearn, and the paper's
     statement that the trials with larger weights count more.

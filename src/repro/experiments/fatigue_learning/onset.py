@@ -3,15 +3,27 @@ fatigue, the six selected trials, the onset-error grid and reliable onsets, and 
 
 from __future__ import annotations
 
+import functools
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float
+from repro._constraints import (
+    PATH,
+    SEED,
+    Boolean,
+    Instance,
+    Interval,
+    Options,
+    Vector,
+    validate_params,
+)
 from repro.experiments.fatigue_learning._common import _claim, _session_folder
-from repro.experiments.selection import _choice, _flag, band_index
+from repro.experiments.selection import BAND, CHANNEL, SEVERITY, WINDOW_S, _choice, _flag, band_index
 from repro.fatigue.onset import (
     OnsetResult,
     OnsetWarning,
@@ -47,6 +59,15 @@ class OnsetTrials:
     true_onset: float
 
 
+@validate_params(
+    {
+        "data_source": Options(("real", "synthetic")),
+        "session_dir": [PATH, None],
+        "seed": SEED,
+        "severity": SEVERITY,
+        "quick": Boolean(),
+    }
+)
 def onset_trials(
     data_source: str = "synthetic",
     *,
@@ -108,6 +129,33 @@ class OnsetAnalysis:
     window_s: float
 
 
+@functools.cache
+def _example_trials() -> OnsetTrials:
+    """A cheap valid :class:`OnsetTrials` (quick synthetic session) for the parameter test."""
+    return onset_trials(quick=True)
+
+
+@functools.cache
+def _example_analysis() -> OnsetAnalysis:
+    """:func:`onset_analysis` of :func:`_example_trials` (for the parameter test)."""
+    return onset_analysis(_example_trials())
+
+
+#: The trials and analysis parameters of Fig. 6's calls.
+TRIALS = Instance(OnsetTrials, example=_example_trials)
+ANALYSIS = Instance(OnsetAnalysis, example=_example_analysis)
+_PAIR = {"analysis": ANALYSIS, "trials": TRIALS}
+
+
+@validate_params(
+    {
+        "trials": TRIALS,
+        "channel": CHANNEL,
+        "band": BAND,
+        "window_s": WINDOW_S,
+        "method": Options(("desa1", "desa2", "hilbert")),
+    }
+)
 def onset_analysis(
     trials: OnsetTrials, *, channel: int = 1, band="low", window_s: float = 2.0, method: str = "desa1"
 ) -> OnsetAnalysis:
@@ -152,6 +200,7 @@ def _enough_trials(onset: OnsetResult, n: int = 3) -> bool:
     return bool((onset.trials < onset.onset).sum() >= n and (onset.trials > onset.onset).sum() >= n)
 
 
+@validate_params(_PAIR)
 def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.DataFrame]:
     """Fig. 6's sidecar panels: ``windows``, ``fit`` (per trial) and ``selected`` (when usable).
 
@@ -194,6 +243,7 @@ def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.
     return out
 
 
+@validate_params(_PAIR)
 def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, object]:
     """The headline numbers of Fig. 6: estimated and true onset, error, trust flags, fit quality.
 
@@ -217,6 +267,7 @@ def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, obj
     }
 
 
+@validate_params(_PAIR)
 def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
     """Fig. 6's printed summary: the onset (against the truth when known), the cubic, the trust flags.
 
@@ -243,6 +294,7 @@ def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
     return "\n".join(lines)
 
 
+@validate_params(_PAIR)
 def feature_noise_ratio(analysis: OnsetAnalysis, trials: OnsetTrials) -> float:
     """Spread of the windowed feature in units of its fatigue rise, measured on a synthetic session.
 
@@ -265,6 +317,36 @@ def feature_noise_ratio(analysis: OnsetAnalysis, trials: OnsetTrials) -> float:
     return float(np.std(v - (intercept + slope * f), ddof=2) / slope)
 
 
+#: Most cells of the onset-error grid (onsets x widths x noises): App. 3's has 168.
+MAX_GRID_CELLS = 10_000
+#: Most runs of one grid (cells x n_seeds): App. 3's full grid has 3,360 (about 10 s); 100,000
+#: take about two minutes.
+MAX_GRID_RUNS = 100_000
+#: Most windows of one run's session (n_trials x windows_per_trial; the paper's: 300).
+MAX_GRID_WINDOWS = 100_000
+_GRID_AXIS = Vector(None, 0.0, 1e6, max_length=MAX_GRID_CELLS)
+
+
+def _example_runs() -> pd.DataFrame:
+    """A two-cell :func:`onset_error_grid` (for the parameter test)."""
+    return onset_error_grid([10.0, 15.0], [2.0], [0.5], n_seeds=2)
+
+
+def _example_summary() -> pd.DataFrame:
+    return onset_error_summary(_example_runs())
+
+
+@validate_params(
+    {
+        "onsets": [_GRID_AXIS, Interval(float, 0.0, 1e6)],
+        "widths": [_GRID_AXIS, Interval(float, 0.0, 1e6)],
+        "noises": [_GRID_AXIS, Interval(float, 0.0, 1e6)],
+        "n_seeds": Interval(int, 1, limits.MAX_SEEDS),
+        "n_trials": Interval(int, 5, limits.MAX_TRIALS),
+        "windows_per_trial": Interval(int, 1, limits.MAX_TRIALS),
+        "seed": SEED,
+    }
+)
 def onset_error_grid(
     onsets,
     widths,
@@ -310,6 +392,17 @@ def onset_error_grid(
     n_trials = as_int(n_trials, "n_trials", minimum=5)
     windows = as_int(windows_per_trial, "windows_per_trial", minimum=1)
     seed = as_int(seed, "seed", minimum=0)
+    cells = grid[0].size * grid[1].size * grid[2].size
+    if cells * n_seeds > MAX_GRID_RUNS:
+        raise ValueError(
+            f"onset_error_grid: n_seeds={n_seeds} is not allowed for {cells} cells; it must keep "
+            f"cells x n_seeds <= {MAX_GRID_RUNS}"
+        )
+    if n_trials * windows > MAX_GRID_WINDOWS:
+        raise ValueError(
+            f"onset_error_grid: windows_per_trial={windows} is not allowed with n_trials={n_trials}; "
+            f"it must keep n_trials x windows_per_trial <= {MAX_GRID_WINDOWS}"
+        )
     if np.any(grid[0] < 1) or np.any(grid[0] > n_trials):
         raise ValueError(f"onsets must lie within 1..{n_trials} trials")
     if np.any(grid[1] <= 0) or np.any(grid[2] < 0):
@@ -337,6 +430,7 @@ def onset_error_grid(
     return pd.DataFrame(rows, columns=cols)
 
 
+@validate_params({"runs": Instance(pd.DataFrame, example=_example_runs)})
 def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
     """Per grid cell of :func:`onset_error_grid`: median |error|, share trusted, share usable.
 
@@ -363,6 +457,7 @@ def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
     ).reset_index()
 
 
+@validate_params({"quick": Boolean()})
 def onset_grid_axes(quick: bool = False) -> dict[str, object]:
     """The grid of App. 3 (onset limits): true onsets, widths, noise levels and runs per cell.
 
@@ -379,6 +474,18 @@ def onset_grid_axes(quick: bool = False) -> dict[str, object]:
     )
 
 
+_SUMMARY = Instance(pd.DataFrame, example=_example_summary)
+
+
+@validate_params(
+    {
+        "summary": _SUMMARY,
+        "width": Interval(float, 0.0, 1e6, closed="right"),
+        "noise": Interval(float, 0.0, 1e6),
+        "max_error_trials": Interval(float, 0.0, None),
+        "min_share_trusted": Interval(float, 0.0, 1.0),
+    }
+)
 def reliable_onsets(
     summary: pd.DataFrame,
     *,
@@ -407,6 +514,7 @@ ONSET_TOLERANCE_TRIALS = 1.5
 DEFAULT_ONSET_RANGE = (0.4, 0.65)
 
 
+@validate_params({**_PAIR, "quick": Boolean()})
 def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = False) -> list:
     """Fig. 6: the onset against the truth (synthetic data) and the onset's trust flags.
 
@@ -476,6 +584,7 @@ def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = 
 PAPER_WEIGHTS = (0.9, 0.8, 0.7, 0.4, 0.3, 0.2)
 
 
+@validate_params(_PAIR)
 def selection_claims(analysis: OnsetAnalysis, trials: OnsetTrials) -> list:
     """Sec. 5.3: three trials before and three after the onset (``consistency``: our selection
     rule) and the computed fatigue factors against the paper's "calculated and normalized" weights
@@ -513,6 +622,15 @@ def selection_claims(analysis: OnsetAnalysis, trials: OnsetTrials) -> list:
     ]
 
 
+@validate_params(
+    {
+        "summary": _SUMMARY,
+        "width": Interval(float, 0.0, 1e6, closed="right"),
+        "noise": Interval(float, 0.0, 1e6),
+        "n_trials": Interval(int, 2, limits.MAX_TRIALS),
+        "quick": Boolean(),
+    }
+)
 def onset_limits_claims(
     summary: pd.DataFrame, *, width: float, noise: float, n_trials: int = 30, quick: bool = False
 ) -> list:

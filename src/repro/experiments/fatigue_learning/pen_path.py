@@ -3,14 +3,35 @@ clearance, the claim over seeds, the GMR floor, and their claims rows."""
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, as_positive_float
+from repro._constraints import (
+    RATE_HZ,
+    SEED,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    validate_params,
+)
 from repro.experiments.fatigue_learning._common import _BUILT_IN, _GOAL_SEED, _claim
-from repro.experiments.selection import _flag, _session, select_trials
+from repro.experiments.selection import (
+    BAND,
+    CHANNEL,
+    JOBS,
+    SCHEMES,
+    WINDOW_S,
+    _flag,
+    _session,
+    select_trials,
+)
 from repro.learning import WeightingComparison, aligned_rmse, compare_weighting, learn_trajectory
 from repro.sim.baxter import Baxter
 from repro.sim.scene import CIRCLES, poke_errors
@@ -100,6 +121,21 @@ def _clearance(robot: Baxter, comparison: WeightingComparison, tips: dict, rest)
     return pd.DataFrame(rows, columns=_CLEARANCE_COLUMNS)
 
 
+@validate_params(
+    {
+        "seed": SEED,
+        "fs": RATE_HZ,
+        "scheme": Options(SCHEMES),
+        "demonstrations": [Instance(Demonstrations), None],
+        "check_obstacle": Boolean(),
+        "onset_from": Options(("semg", "truth")),
+        "channel": CHANNEL,
+        "band": BAND,
+        "window_s": WINDOW_S,
+        "session": [Instance(TeachingSession), None],
+        "selected_only": Boolean(),
+    }
+)
 def session_claim(
     seed: int = 0,
     *,
@@ -186,6 +222,7 @@ def _claim_demonstrations(session, trials, fs, demonstrations, selected_only) ->
     return demos, [demos.joints[t - 1] for t in trials]
 
 
+@validate_params({"seed": SEED})
 def claim_summary(seed: int, **kwargs) -> dict:
     """:meth:`SessionClaim.summary` of :func:`session_claim` for one seed (one sweep point).
 
@@ -196,6 +233,7 @@ def claim_summary(seed: int, **kwargs) -> dict:
     return session_claim(seed, **kwargs).summary()
 
 
+@validate_params({"seeds": Collection(), "jobs": JOBS, "cache": Boolean()})
 def claim_over_seeds(seeds, *, jobs: int | None = None, cache: bool = True, **kwargs) -> pd.DataFrame:
     """:func:`session_claim` on every seed; one :meth:`SessionClaim.summary` row per seed.
 
@@ -206,9 +244,13 @@ def claim_over_seeds(seeds, *, jobs: int | None = None, cache: bool = True, **kw
     """
     from repro.runner import sweep  # noqa: PLC0415 (joblib workers start only when a sweep runs)
 
+    seeds = list(seeds)
+    if not 1 <= len(seeds) <= limits.MAX_SEEDS:
+        raise ValueError(
+            f"claim_over_seeds: seeds with {len(seeds)} seeds is not allowed; it must hold 1 to "
+            f"{limits.MAX_SEEDS} seeds (repro.limits.MAX_SEEDS)"
+        )
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
-    if not seeds:
-        raise ValueError("seeds must not be empty")
     rows = sweep(claim_summary, [{"seed": s, **kwargs} for s in seeds], jobs=jobs, cache=cache, desc="seeds")
     return pd.DataFrame(rows)
 
@@ -227,6 +269,14 @@ SWEEP_COLUMNS = [
 ]
 
 
+def _example_sweep() -> pd.DataFrame:
+    """Two made-up sweep rows (the columns :func:`sweep_summary` reads) for the parameter test."""
+    return pd.DataFrame(
+        {"ratio_joint": [0.9, 1.1], "ratio_pen": [0.95, 1.05], "worst_poke_weighted_m": [0.004, 0.006]}
+    )
+
+
+@validate_params({"sweep": Instance(pd.DataFrame, example=_example_sweep)})
 def sweep_summary(sweep: pd.DataFrame) -> pd.Series:
     """The claim over seeds in a few numbers: how many seeds, how many with ratio < 1 (joint and pen),
     the median ratios and the worst poke of the weighted model (m), from :func:`claim_over_seeds`."""
@@ -247,6 +297,19 @@ def sweep_summary(sweep: pd.DataFrame) -> pd.Series:
     )
 
 
+@functools.cache
+def _example_claim() -> SessionClaim:
+    """:func:`session_claim` of seed 0, its six trials only, no obstacle query (about 2 s, once
+    per process) for the parameter test."""
+    return session_claim(selected_only=True, check_obstacle=False)
+
+
+#: The claim of Fig. 10 as a parameter.
+CLAIM = Instance(SessionClaim, example=_example_claim)
+_COMPONENTS = Interval(int, 1, limits.MAX_COMPONENTS)
+
+
+@validate_params({"claim": CLAIM, "n_components": _COMPONENTS, "more_components": [_COMPONENTS, None]})
 def gmr_floor(
     claim: SessionClaim, *, n_components: int = 16, more_components: int | None = None
 ) -> pd.DataFrame:
@@ -291,6 +354,7 @@ def gmr_floor(
     return pd.DataFrame(rows)
 
 
+@validate_params({"claim": CLAIM})
 def pen_path_figure_data(claim: SessionClaim) -> pd.DataFrame:
     """Fig. 10's rows: the pen tip of every model per sample (m) and the centres of A, B, C."""
     scene = claim.demonstrations.scene
@@ -321,6 +385,9 @@ def pen_path_figure_data(claim: SessionClaim) -> pd.DataFrame:
     return pd.concat(frames, ignore_index=True)
 
 
+@validate_params(
+    {"claim": CLAIM, "sweep": [Instance(pd.DataFrame), None], "quick": Boolean(), "sweep_fs": [RATE_HZ, None]}
+)
 def pen_path_claims(
     claim: SessionClaim,
     sweep: pd.DataFrame | None = None,

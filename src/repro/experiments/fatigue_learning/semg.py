@@ -3,16 +3,31 @@ frequencies, the whole-contraction AIE/AIF per band against the paper's, and the
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float, signal_and_rate
+from repro._constraints import (
+    DURATION_S,
+    PATH,
+    RATE_HZ,
+    SEED,
+    SIGNAL,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    validate_params,
+)
 from repro.emg.features import aie_aif, band_limits, energy_separation, hilbert_am_fm, subbands
 from repro.experiments.fatigue_learning._common import _BAND_NAMES, _claim, _session_folder, _table_column
-from repro.experiments.fatigue_learning.onset import OnsetTrials
-from repro.experiments.selection import BAND_INDEX, _choice, _flag
+from repro.experiments.fatigue_learning.onset import TRIALS, OnsetTrials
+from repro.experiments.selection import BAND_INDEX, CHANNEL, WINDOW_S, _choice, _flag
 from repro.fatigue.onset import feature_by_trial
 from repro.io import read_myo_session
 from repro.synthetic.semg import BICEPS_CHANNEL, MYO_RATE_HZ, semg_trial
@@ -90,6 +105,16 @@ def _synthetic_example(seed: int, segment_s: float, quick: bool) -> ExampleSigna
     )
 
 
+@validate_params(
+    {
+        "data_source": Options(("real", "synthetic")),
+        "session_dir": [PATH, None],
+        "seed": SEED,
+        "channel": CHANNEL,
+        "segment_s": DURATION_S,
+        "quick": Boolean(),
+    }
+)
 def example_signals(
     data_source: str = "real",
     *,
@@ -138,6 +163,19 @@ def _segment_cut(n: int, fs: float, start_s, segment_s) -> slice:
     return slice(i0, i0 + length)
 
 
+_START_S = Interval(float, 0.0, limits.MAX_DURATION_S)
+
+
+@validate_params(
+    {
+        "x": SIGNAL,
+        "fs": [RATE_HZ, None],
+        "start_s": _START_S,
+        "segment_s": DURATION_S,
+        "label": Instance(str),
+        "method": Options(("desa1", "desa2")),
+    }
+)
 def band_segment(
     x, fs=None, *, start_s: float, segment_s: float = 2.0, label: str = "", method: str = "desa1"
 ) -> pd.DataFrame:
@@ -179,6 +217,9 @@ def _band_rows(label, band, t, x, env, aie) -> pd.DataFrame:
     )
 
 
+@validate_params(
+    {"x": SIGNAL, "fs": [RATE_HZ, None], "start_s": _START_S, "segment_s": DURATION_S, "label": Instance(str)}
+)
 def frequency_segment(x, fs=None, *, start_s: float, segment_s: float = 2.0, label: str = "") -> pd.DataFrame:
     """Instantaneous (DESA-1, Hilbert) and dominant frequency of each subband in one window (Fig. 2).
 
@@ -215,6 +256,16 @@ def frequency_segment(x, fs=None, *, start_s: float, segment_s: float = 2.0, lab
     return pd.concat(rows, ignore_index=True)
 
 
+@functools.cache
+def _example_signal() -> ExampleSignal:
+    """A cheap valid :class:`ExampleSignal` (8 s of synthetic trial 1) for the parameter test."""
+    return _synthetic_example(0, 2.0, True)
+
+
+_SIGNALS = Collection()
+
+
+@validate_params({"signals": _SIGNALS, "segment_s": DURATION_S, "method": Options(("desa1", "desa2"))})
 def example_bands(signals, *, segment_s: float = 2.0, method: str = "desa1") -> pd.DataFrame:
     """:func:`band_segment` of every :class:`ExampleSignal` (paper 1, Fig. 1's sidecar), in order.
 
@@ -233,6 +284,7 @@ def example_bands(signals, *, segment_s: float = 2.0, method: str = "desa1") -> 
     )
 
 
+@validate_params({"signals": _SIGNALS, "segment_s": DURATION_S})
 def example_frequencies(signals, *, segment_s: float = 2.0) -> pd.DataFrame:
     """:func:`frequency_segment` of every :class:`ExampleSignal` (paper 1, Fig. 2's sidecar), in order.
 
@@ -250,6 +302,14 @@ def example_frequencies(signals, *, segment_s: float = 2.0) -> pd.DataFrame:
     )
 
 
+@validate_params(
+    {
+        "contractions": Collection(),
+        "fs": [RATE_HZ, None],
+        "channel": [CHANNEL, None],
+        "method": Options(("desa1", "desa2", "hilbert")),
+    }
+)
 def band_summary(contractions, fs=None, *, channel: int | None = None, method: str = "desa1") -> pd.DataFrame:
     """AIE, AIF and masked share per band, averaged over the 2 s windows of whole contractions.
 
@@ -282,6 +342,10 @@ def band_summary(contractions, fs=None, *, channel: int | None = None, method: s
     return table.groupby("band")[["aie", "aif", "invalid_fraction"]].mean()
 
 
+_SIGNAL = Instance(ExampleSignal, example=_example_signal)
+
+
+@validate_params({"signal": _SIGNAL})
 def aie_comparison(signal: ExampleSignal) -> pd.DataFrame:
     """Fig. 1's table: whole-contraction AIE/AIF per band beside the paper's (DESA-1; Hilbert AIF).
 
@@ -307,6 +371,7 @@ def aie_comparison(signal: ExampleSignal) -> pd.DataFrame:
     )
 
 
+@validate_params({"signal": _SIGNAL})
 def aif_comparison(signal: ExampleSignal) -> pd.DataFrame:
     """Fig. 2's table: whole-contraction AIF per band (DESA-1, Hilbert) beside the paper's, Hz.
 
@@ -327,6 +392,7 @@ def aif_comparison(signal: ExampleSignal) -> pd.DataFrame:
     )
 
 
+@validate_params({"bands": Instance(pd.DataFrame, example=lambda: example_bands([_example_signal()]))})
 def segment_aie(bands: pd.DataFrame) -> pd.DataFrame:
     """The segment's AIE (counts) per source and band (what Fig. 1's legends show).
 
@@ -348,6 +414,12 @@ AIE_FACTOR = 2.0
 AIF_RELATIVE = 0.2
 
 
+@validate_params(
+    {
+        "comparison": Instance(pd.DataFrame, example=lambda: aie_comparison(_example_signal())),
+        "label": Instance(str),
+    }
+)
 def subband_claims(comparison: pd.DataFrame, label: str = "ours") -> list:
     """Fig. 1's AIE per band, the paper's against ours (``not comparable``: the paper's biceps
     recording is not public; ours is the MYO forearm data or the synthetic model).
@@ -378,6 +450,12 @@ def subband_claims(comparison: pd.DataFrame, label: str = "ours") -> list:
     return rows
 
 
+@validate_params(
+    {
+        "summary": Instance(pd.DataFrame, example=lambda: aif_comparison(_example_signal())),
+        "label": Instance(str),
+    }
+)
 def frequency_claims(summary: pd.DataFrame, label: str = "ours") -> list:
     """Fig. 2's dominant frequency (AIF) per band, the paper's against ours (``not comparable``).
 
@@ -408,6 +486,14 @@ def frequency_claims(summary: pd.DataFrame, label: str = "ours") -> list:
     return rows
 
 
+@validate_params(
+    {
+        "trials": TRIALS,
+        "channel": CHANNEL,
+        "window_s": WINDOW_S,
+        "n_edge": Interval(int, 1, limits.MAX_TRIALS),
+    }
+)
 def band_rise(
     trials: OnsetTrials, *, channel: int = 1, window_s: float = 2.0, n_edge: int = 5
 ) -> pd.DataFrame:
@@ -433,6 +519,7 @@ def band_rise(
     return pd.DataFrame(rows)
 
 
+@validate_params({"trials": TRIALS, "channel": CHANNEL, "window_s": WINDOW_S})
 def band_claims(trials: OnsetTrials, *, channel: int = 1, window_s: float = 2.0) -> list:
     """Sec. 2, "lower frequency sEMG signals have been found more prominent in identifying muscle
     fatigue": the low band's AIE rise over the larger of the other two bands' (``consistency`` on

@@ -3,15 +3,26 @@ rendered views of Baxter and of the task scene, and their image statistics."""
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_float_array, as_int
+from repro._constraints import Boolean, HasAttributes, Instance, Interval, validate_params
 from repro.sim.baxter import Baxter
 from repro.sim.scene import TaskScene, poke_errors
-from repro.synthetic.demonstrations import Demonstrations, path_deviation, reference_path, tremor_band_power
+from repro.synthetic.demonstrations import (
+    Demonstrations,
+    make_demonstrations,
+    path_deviation,
+    reference_path,
+    tremor_band_power,
+)
+from repro.synthetic.session import make_session
 
 
 @dataclass(frozen=True)
@@ -26,6 +37,17 @@ class DemonstrationSummary:
     mean_distance_mm: np.ndarray
 
 
+@functools.cache
+def _example_demonstrations() -> Demonstrations:
+    """Session 0's demonstrations at 25 Hz (for the parameter test)."""
+    return make_demonstrations(make_session(0), fs=25.0)
+
+
+#: Synthetic demonstrations as a parameter.
+DEMONSTRATIONS = Instance(Demonstrations, example=_example_demonstrations)
+
+
+@validate_params({"demos": DEMONSTRATIONS})
 def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
     """Per-trial tremor, deviation and pokes of synthetic demonstrations (App. 1), measured on the
     pen tip at the full recording rate (:func:`tremor_band_power`, :func:`path_deviation`)."""
@@ -52,6 +74,7 @@ def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
     return DemonstrationSummary(table, np.sqrt(power / 3) * 1e3, deviation * 1e3)
 
 
+@validate_params({"demos": DEMONSTRATIONS, "step": Interval(int, 1, limits.MAX_SAMPLES)})
 def demonstration_traces(demos: Demonstrations, step: int) -> pd.DataFrame:
     """Every ``step``-th sample of every trial (trial 0 = the clean reference): trial, latent fatigue,
     time (s), the seven joint angles (``S0_rad`` ... rad) and the pen tip (m)."""
@@ -80,6 +103,17 @@ def demonstration_traces(demos: Demonstrations, step: int) -> pd.DataFrame:
     )
 
 
+def _example_render():
+    """A 4 x 4 black image with no camera parameters (a duck-typed Render) for the parameter test."""
+    return SimpleNamespace(image=np.zeros((4, 4, 3), dtype=np.uint8), camera={})
+
+
+@validate_params(
+    {
+        "render": HasAttributes("image", "camera", what="a Render", example=_example_render),
+        "foreground": Boolean(),
+    }
+)
 def image_stats(render, *, foreground: bool = True) -> dict:
     """Mean red, green, blue (0-255) of a :class:`repro.sim.baxter.Render`, its camera parameters
     and, with ``foreground``, the fraction of pixels that differ from the top-left (background)
@@ -128,6 +162,11 @@ def _image_size(width, height) -> tuple[int, int]:
     return as_int(width, "width", minimum=1), as_int(height, "height", minimum=1)
 
 
+#: An image side, px (one cap for every robot's render: repro.limits.MAX_IMAGE_SIDE).
+IMAGE_SIDE = Interval(int, 1, limits.MAX_IMAGE_SIDE)
+
+
+@validate_params({"width": IMAGE_SIDE, "height": IMAGE_SIDE})
 def baxter_views(width: int = 720, height: int = 720) -> RenderedViews:
     """Baxter in the IK rest pose with the pen, rendered whole and around the right arm (Fig. 3).
 
@@ -160,6 +199,7 @@ def baxter_views(width: int = 720, height: int = 720) -> RenderedViews:
     return RenderedViews({"robot": full, "arm": arm}, labels, None, pd.DataFrame(rows, columns=_LONG))
 
 
+@validate_params({"width": IMAGE_SIDE, "height": IMAGE_SIDE})
 def scene_views(width: int = 800, height: int = 600) -> RenderedViews:
     """Baxter with the pen at rest on the obstacle O, the table and the circles, rendered wide and
     close, with the clean reference pen path (Fig. 5).
