@@ -50,7 +50,8 @@ class SessionLearning:
 
 #: One of the paper's joint names (S0 ... W3).
 JOINT = Options(PAPER_JOINT_NAMES)
-_COMPONENTS = Interval(int, 1, limits.MAX_COMPONENTS)
+#: A number of Gaussian components (the GMM's K, Eq. 6).
+COMPONENTS = Interval(int, 1, limits.MAX_COMPONENTS)
 
 
 @validate_params(
@@ -58,7 +59,7 @@ _COMPONENTS = Interval(int, 1, limits.MAX_COMPONENTS)
         "seed": SEED,
         "fs": RATE_HZ,
         "scheme": Options(SCHEMES),
-        "n_components": _COMPONENTS,
+        "n_components": COMPONENTS,
         "channel": CHANNEL,
         "band": BAND,
         "window_s": WINDOW_S,

@@ -11,17 +11,9 @@ import pandas as pd
 
 from repro import limits
 from repro._checks import as_int, as_positive_float
-from repro._constraints import (
-    RATE_HZ,
-    SEED,
-    Boolean,
-    Collection,
-    Instance,
-    Interval,
-    Options,
-    validate_params,
-)
+from repro._constraints import RATE_HZ, SEED, Boolean, Collection, Instance, Options, validate_params
 from repro.experiments.fatigue_learning._common import _BUILT_IN, _GOAL_SEED, _claim
+from repro.experiments.fatigue_learning.learning import COMPONENTS
 from repro.experiments.selection import (
     BAND,
     CHANNEL,
@@ -306,10 +298,9 @@ def _example_claim() -> SessionClaim:
 
 #: The claim of Fig. 10 as a parameter.
 CLAIM = Instance(SessionClaim, example=_example_claim)
-_COMPONENTS = Interval(int, 1, limits.MAX_COMPONENTS)
 
 
-@validate_params({"claim": CLAIM, "n_components": _COMPONENTS, "more_components": [_COMPONENTS, None]})
+@validate_params({"claim": CLAIM, "n_components": COMPONENTS, "more_components": [COMPONENTS, None]})
 def gmr_floor(
     claim: SessionClaim, *, n_components: int = 16, more_components: int | None = None
 ) -> pd.DataFrame:
