@@ -30,10 +30,15 @@ def test_bad_tolerance_is_refused(tolerance):
         satisfies(1.0, tolerance)
 
 
-@pytest.mark.parametrize("value", [float("nan"), float("inf"), "1", True])
-def test_claim_without_a_number_cannot_hold(value):
-    with pytest.raises(ValueError, match="ours"):
+@pytest.mark.parametrize(
+    "value, error",
+    [(float("nan"), ValueError), (float("inf"), ValueError), ("1", TypeError), (True, TypeError)],
+)
+def test_claim_without_a_number_cannot_hold(value, error):
+    with pytest.raises(error, match=r"satisfies: value=.* is not allowed; it must be a finite real number"):
         satisfies(value, "<= 5")
+    with pytest.raises(error, match=r"Claim: ours=.* is not allowed"):
+        _claim(ours=value)
 
 
 def _claim(**changes):

@@ -33,6 +33,16 @@ from pathlib import Path
 
 import pandas as pd
 
+from repro._constraints import (
+    PATH,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    validate_params,
+    validated_fields,
+)
+
 __all__ = [
     "KINDS",
     "BECAUSE",
@@ -75,6 +85,10 @@ _BOUND = re.compile(rf"^\s*(<=|<|>=|>|==)\s*({_NUMBER})\s*$")
 _RANGE = re.compile(rf"^\s*in\s*\[\s*({_NUMBER})\s*,\s*({_NUMBER})\s*\]\s*$")
 
 
+_TEXT = Instance(str)
+
+
+@validate_params({"value": Interval(float), "tolerance": _TEXT})
 def satisfies(value: float, tolerance: str) -> bool:
     """True when ``value`` meets ``tolerance`` (``"<= 5"``, ``"in [0.4, 0.6]"``, ...).
 
@@ -100,6 +114,19 @@ def satisfies(value: float, tolerance: str) -> bool:
     )
 
 
+@validated_fields(
+    {
+        "paper": Options(PAPERS),
+        "figure": _TEXT,
+        "claim": _TEXT,
+        "paper_value": _TEXT,
+        "ours": Interval(float),
+        "tolerance": _TEXT,
+        "kind": Options(KINDS),
+        "because": _TEXT,
+        "tolerance_from": _TEXT,
+    }
+)
 @dataclass(frozen=True)
 class Claim:
     """One statement (of a paper, or of our own study) and our number for it.
@@ -173,6 +200,7 @@ class Claim:
         return "holds" if satisfies(self.ours, self.tolerance) else "fails"
 
 
+@validate_params({"claims": Collection()})
 def claims_frame(claims: Iterable[Claim]) -> pd.DataFrame:
     """The claims as a DataFrame with :data:`COLUMNS` (the ``claims`` panel of a sidecar)."""
     rows = []
@@ -185,6 +213,7 @@ def claims_frame(claims: Iterable[Claim]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
+@validate_params({"sidecar_dir": PATH})
 def collect_claims(sidecar_dir) -> pd.DataFrame:
     """All ``claims`` panels of the sidecars ``<sidecar_dir>/*.csv``, with a leading ``stem`` column.
 
@@ -231,6 +260,30 @@ def collect_claims(sidecar_dir) -> pd.DataFrame:
     return table
 
 
+def _example_claims() -> pd.DataFrame:
+    return claims_frame(
+        [
+            Claim(
+                "fatigue_learning",
+                "Fig. 1",
+                "an example",
+                "1",
+                1.0,
+                "== 1",
+                "consistency",
+                "holds by: x",
+                "model: x",
+            )
+        ]
+    )
+
+
+@validate_params(
+    {
+        "data": Instance(pd.DataFrame, example=lambda: pd.DataFrame({"panel": ["a", "b"], "x": [1.0, 2.0]})),
+        "claims": Instance(pd.DataFrame, example=_example_claims),
+    }
+)
 def panels_with_claims(data: pd.DataFrame, claims: pd.DataFrame) -> dict:
     """A figure's sidecar rows as a mapping panel -> DataFrame with ``claims`` added: a frame that
     already has a ``panel`` column is split by it (its columns and their order kept)."""

@@ -14,6 +14,7 @@ from pathlib import Path
 import pandas as pd
 
 from repro import paths
+from repro._constraints import PATH, Instance, validate_params
 from repro.experiments.fatigue_loops import load_loops, loop_regions, loop_sentences, rest_summary
 from repro.experiments.weighting_report import stored_grid, weighting_facts, weighting_sentences
 
@@ -30,6 +31,16 @@ __all__ = [
 START, END = "<!-- findings:start -->", "<!-- findings:end -->"
 
 
+def _example_table() -> pd.DataFrame:
+    """The committed claims table (for the parameter test)."""
+    return pd.read_csv(paths.FIGURES / "claims.csv", keep_default_na=False)
+
+
+_TABLE = Instance(pd.DataFrame, example=_example_table)
+_TEXT = Instance(str)
+
+
+@validate_params({"table": _TABLE, "stem": _TEXT, "start": _TEXT})
 def claim_value(table: pd.DataFrame, stem: str, start: str) -> pd.Series:
     """The one row of the claims ``table`` from notebook ``stem`` whose claim starts with ``start``."""
     if not isinstance(table, pd.DataFrame) or not {"stem", "claim"} <= set(table.columns):
@@ -40,6 +51,7 @@ def claim_value(table: pd.DataFrame, stem: str, start: str) -> pd.Series:
     return sel.iloc[0]
 
 
+@validate_params({"table": _TABLE})
 def kind_counts(table: pd.DataFrame) -> str:
     """ "measured 12 (4 hold, 8 fail); ..." for every kind of the table."""
     parts = []
@@ -75,6 +87,9 @@ def _arbitration(table: pd.DataFrame, loops: list[str]) -> list[str]:
     ]
 
 
+@validate_params(
+    {"table": _TABLE, "weighting": [Instance(tuple, list), None], "loops": [Instance(dict), None]}
+)
 def findings_markdown(table: pd.DataFrame, weighting=None, loops=None) -> str:
     """The section's markdown from the claims ``table`` and the stored grids.
 
@@ -89,8 +104,12 @@ def findings_markdown(table: pd.DataFrame, weighting=None, loops=None) -> str:
     """
     if weighting is None:
         rows, floor, _, _ = stored_grid()
-    else:
+    elif len(weighting) == 2:
         rows, floor = weighting
+    else:
+        raise ValueError(
+            f"findings_markdown: weighting of {len(weighting)} items is not allowed; it must be (rows, floor)"
+        )
     grids = load_loops()[0] if loops is None else loops
     facts = weighting_facts(rows, floor)
     loop_text = loop_sentences(loop_regions(grids["loops"]), grids["noise_free"], rest_summary(grids["rest"]))
@@ -111,6 +130,7 @@ def findings_markdown(table: pd.DataFrame, weighting=None, loops=None) -> str:
     return "\n".join(lines)
 
 
+@validate_params({"readme": [PATH, None], "table": [Instance(pd.DataFrame), None]})
 def write_findings(readme: Path | None = None, table: pd.DataFrame | None = None) -> bool:
     """Replace the README's text between :data:`START` and :data:`END` with :func:`findings_markdown`
     of ``table`` (default ``figures/claims.csv``); False when the README has no markers."""
@@ -120,6 +140,7 @@ def write_findings(readme: Path | None = None, table: pd.DataFrame | None = None
     return replace_section(readme, START, END, findings_markdown(table))
 
 
+@validate_params({"path": PATH, "start": _TEXT, "end": _TEXT, "body": _TEXT})
 def replace_section(path: Path, start: str, end: str, body: str) -> bool:
     """Replace the text of ``path`` between the markers ``start`` and ``end`` with ``body``; False
     (nothing written) when the file lacks a marker."""

@@ -13,13 +13,17 @@ whole signal (Welch, 2 s windows) is fitted the same way as the classic fatigue 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from scipy import stats
 
+from repro import limits
 from repro._checks import as_positive_float
+from repro._constraints import DURATION_S, PATH, RATE_HZ, Array, Boolean, Instance, Interval, validate_params
 from repro.emg.features import aie_aif, median_frequency
 from repro.experiments.claims import Claim
 from repro.io import Recording, read_recording
@@ -68,10 +72,13 @@ class Trend:
         return self.high < 0
 
 
+@validate_params({"t": Array(1, allow_nan=True), "y": Array(1, allow_nan=True)})
 def trend(t, y) -> Trend:
     """OLS slope of ``y`` on ``t`` with its 95 % interval (Student t, n - 2 degrees of freedom)."""
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
+    if t.shape != y.shape:
+        raise ValueError(f"trend: y of shape {y.shape} is not allowed; it must have the shape of t {t.shape}")
     keep = np.isfinite(t) & np.isfinite(y)
     if keep.sum() < 3:
         raise ValueError(f"a trend needs at least 3 finite points, got {int(keep.sum())}")
@@ -86,6 +93,20 @@ def trend(t, y) -> Trend:
     )
 
 
+def _example_recording() -> Recording:
+    """8 s of seeded noise at 200 Hz with a 6 s hold in the middle (for the parameter test)."""
+    rng = np.random.default_rng(0)
+    scale = np.r_[np.full(200, 0.05), np.ones(1200), np.full(200, 0.05)]
+    return Recording(
+        rng.standard_normal((1600, 1)) * scale[:, None], np.zeros(1600, dtype=int), 200.0, Path("hold")
+    )
+
+
+_RECORDING = Instance(Recording, example=_example_recording)
+_CHANNEL = Interval(int, 0, limits.MAX_CHANNELS - 1)
+
+
+@validate_params({"rec": _RECORDING, "channel": _CHANNEL})
 def find_hold(rec: Recording, channel: int = 0) -> slice:
     """The sustained contraction: the span where the envelope exceeds :data:`HOLD_THRESHOLD` of its peak.
 
@@ -93,6 +114,11 @@ def find_hold(rec: Recording, channel: int = 0) -> slice:
     percentile (robust to a spike).  The hold runs from the first to the last block above the
     threshold, less 0.5 s at each end.
     """
+    if channel >= rec.emg.shape[1]:
+        raise ValueError(
+            f"find_hold: channel={channel} is not allowed; it must be below the recording's "
+            f"{rec.emg.shape[1]} channel(s)"
+        )
     x = np.asarray(rec.emg[:, channel], dtype=float)
     n = max(1, int(round(_ENVELOPE_S * rec.fs)))
     blocks = x[: x.size // n * n].reshape(-1, n)
@@ -107,6 +133,14 @@ def find_hold(rec: Recording, channel: int = 0) -> slice:
     return slice(int(start), int(stop))
 
 
+@validate_params(
+    {
+        "rec": _RECORDING,
+        "hold": Instance(slice, example=lambda: slice(0, 1600)),
+        "fs": [RATE_HZ, None],
+        "window_s": DURATION_S,
+    }
+)
 def hold_features(rec: Recording, hold: slice, *, fs=None, window_s: float = 2.0) -> pd.DataFrame:
     """Paper 1's AIE/AIF per 2 s window and band over ``hold`` (``fs``: resample to it first).
 
@@ -185,6 +219,7 @@ def _row(name, subject, muscle, task, rec, hold, b, fit: Trend, band: str, rate:
     }
 
 
+@validate_params({"quick": Boolean(), "window_s": DURATION_S, "folder": [PATH, None]})
 def real_recordings_study(*, quick: bool = False, window_s: float = 2.0, folder=None) -> RealStudy:
     """Every recording of :data:`REAL_RECORDINGS`, read, cut to its hold and analysed.
 
@@ -200,7 +235,7 @@ def real_recordings_study(*, quick: bool = False, window_s: float = 2.0, folder=
     >>> study = real_recordings_study(quick=True)  # doctest: +SKIP
     >>> finding_sentence(study.trends)  # doctest: +SKIP
     """
-    folder = DATA / "real" if folder is None else folder
+    folder = DATA / "real" if folder is None else Path(folder)
     names = list(REAL_RECORDINGS)[:1] if quick else list(REAL_RECORDINGS)
     parts = [_one(name, (None, 200.0), window_s, folder) for name in names]
     return RealStudy(
@@ -226,6 +261,16 @@ def _slopes(rows: pd.DataFrame) -> str:
     )
 
 
+@functools.cache
+def _example_trends() -> pd.DataFrame:
+    """The quick study's trends (one recording, about 1 s) for the parameter test."""
+    return real_recordings_study(quick=True).trends
+
+
+_TRENDS = Instance(pd.DataFrame, example=_example_trends)
+
+
+@validate_params({"trends": _TRENDS})
 def finding_sentence(trends: pd.DataFrame) -> str:
     """The finding in words, with its numbers (a test holds the sentence to them)."""
     low, mdf = _low(trends, "native"), _low(trends, "native", "median frequency")
@@ -236,6 +281,7 @@ def finding_sentence(trends: pd.DataFrame) -> str:
     )
 
 
+@validate_params({"trends": _TRENDS})
 def real_recordings_claims(trends: pd.DataFrame) -> list[Claim]:
     """Rows per recording: the upper end of the slope's interval (< 0: it falls).
 

@@ -13,8 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
-from repro import paths
+from repro import limits, paths
 from repro._checks import as_int, as_positive_float, check_count
+from repro._constraints import DURATION_S, PATH, RATE_HZ, Instance, Interval, validate_params
 from repro.emg import aie_aif
 
 __all__ = ["STORED", "time_feature_chain", "store_timing", "load_timing", "realtime_claim"]
@@ -23,6 +24,14 @@ __all__ = ["STORED", "time_feature_chain", "store_timing", "load_timing", "realt
 STORED = paths.DATA / "bench" / "realtime.json"
 
 
+@validate_params(
+    {
+        "seconds": DURATION_S,
+        "fs": RATE_HZ,
+        "channels": Interval(int, 1, limits.MAX_CHANNELS),
+        "repeats": Interval(int, 1, limits.MAX_TRIALS),
+    }
+)
 def time_feature_chain(
     *, seconds: float = 60.0, fs: float = 200.0, channels: int = 8, repeats: int = 5
 ) -> dict:
@@ -43,6 +52,16 @@ def time_feature_chain(
     return dict(signal_s=seconds, compute_s=best, real_time_factor=seconds / best, fs=fs, channels=channels)
 
 
+def _example_timing() -> dict:
+    return dict(
+        signal_s=60.0, compute_s=0.5, real_time_factor=120.0, fs=200.0, channels=8, processor="x86_64"
+    )
+
+
+_TIMING = Instance(dict, example=_example_timing)
+
+
+@validate_params({"result": _TIMING, "path": PATH})
 def store_timing(result: dict, path=STORED) -> Path:
     """Write ``result`` with the machine's description to ``path`` (JSON)."""
     path = Path(path)
@@ -52,6 +71,7 @@ def store_timing(result: dict, path=STORED) -> Path:
     return path
 
 
+@validate_params({"path": PATH})
 def load_timing(path=STORED) -> dict:
     """The stored measurement (raises ``ValueError`` when ``tools/realtime.py`` has not written it)."""
     path = Path(path)
@@ -60,6 +80,7 @@ def load_timing(path=STORED) -> dict:
     return json.loads(path.read_text())
 
 
+@validate_params({"timing": _TIMING})
 def realtime_claim(timing: dict):
     """The ``measured`` row: the stored real-time factor of the sEMG chain against 1."""
     from repro.experiments.claims import Claim  # noqa: PLC0415 (same layer)

@@ -44,6 +44,16 @@ def _flag(value, name: str) -> bool:
     return bool(value)
 
 
+def _count(owner: str, name: str, values, most: int) -> list:
+    """``values`` as a list of 1 to ``most`` items (a sweep's seeds, severities, K values)."""
+    values = list(values)
+    if not 1 <= len(values) <= most:
+        raise ValueError(
+            f"{owner}: {name} with {len(values)} items is not allowed; it must hold 1 to {most} items"
+        )
+    return values
+
+
 def _choice(value, name: str, allowed) -> str:
     if not isinstance(value, str) or value not in allowed:
         raise ValueError(f"{name} must be one of {list(allowed)}, got {value!r}")

@@ -34,8 +34,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, as_positive_float
-from repro.experiments.selection import select_trials
+from repro._constraints import PATH, RATE_HZ, SEED, Boolean, Collection, Instance, Interval, validate_params
+from repro.experiments.selection import JOBS, SEVERITY, _count, select_trials
 from repro.learning import aligned_rmse, learn_trajectory
 from repro.runner import code_hash as runner_code_hash
 from repro.runner import sweep
@@ -79,6 +81,14 @@ ROW_COLUMNS = [
 _AMPLITUDES = ("tremor_m", "deviation_m", "warp", "twist_rad")
 
 
+#: The K values of a grid point: a collection of counts (or one count).
+_KS = [Collection(), Interval(int, 1, limits.MAX_COMPONENTS)]
+_TRIALS = [Collection(), Interval(int, 1, limits.MAX_TRIALS)]
+
+
+@validate_params(
+    {"seed": SEED, "severity": SEVERITY, "systematic": Boolean(), "fs": RATE_HZ, "trials": [*_TRIALS, None]}
+)
 def demonstrations_at(
     seed: int, severity: float, systematic: bool = False, fs: float = 50.0, trials=None
 ) -> Demonstrations:
@@ -115,6 +125,13 @@ def _selection(seed: int) -> tuple:
     return paper.trials.astype(int), np.asarray(paper.weights, float), np.asarray(factor.weights, float)
 
 
+@lru_cache(maxsize=1)
+def _example_demonstrations() -> Demonstrations:
+    """Session 0's six selected trials at 25 Hz (for the parameter test)."""
+    return demonstrations_at(0, 1.0, fs=25.0, trials=_selection(0)[0])
+
+
+@validate_params({"demos": Instance(Demonstrations, example=_example_demonstrations), "trials": _TRIALS})
 def oracle_weights(demos: Demonstrations, trials) -> np.ndarray:
     """Inverse-variance weights (6,) of the 1-based ``trials`` from the truth: 1 / mean squared
     (path deviation + systematic error) of each trial's pen path (m^-2)."""
@@ -150,6 +167,9 @@ def _close(rows: list, weights: dict) -> None:
         r["closeness_m"] = float(w @ r.pop("closeness"))
 
 
+@validate_params(
+    {"seed": SEED, "severity": SEVERITY, "systematic": Boolean(), "n_components": _KS, "fs": RATE_HZ}
+)
 def weighting_point(
     seed: int, severity: float, systematic: bool = False, *, n_components=KS, fs: float = 50.0
 ) -> pd.DataFrame:
@@ -163,9 +183,8 @@ def weighting_point(
 
     Returns one row per (method, K, scheme) with :data:`ROW_COLUMNS` (K = 0 for the average).
     """
-    ks = [as_int(k, "n_components", minimum=1) for k in np.atleast_1d(n_components)]
-    if not ks:
-        raise ValueError("n_components must not be empty")
+    ks = _count("weighting_point", "n_components", np.atleast_1d(n_components), limits.MAX_COMPONENTS)
+    ks = [as_int(k, "n_components", minimum=1) for k in ks]
     trials, paper, factor = _selection(as_int(seed, "seed", minimum=0))
     demos = demonstrations_at(seed, severity, systematic, fs, trials=trials)
     weights = {"paper": paper, "factor": factor, "equal": np.ones(len(trials))}
@@ -200,6 +219,18 @@ def weighting_point(
     return frame[ROW_COLUMNS]
 
 
+_SWEEP = {"jobs": JOBS, "cache": Boolean(), "progress": Boolean()}
+
+
+@validate_params(
+    {
+        "seeds": Collection(),
+        "severities": Collection(),
+        "systematic": Collection(),
+        "n_components": Collection(),
+        **_SWEEP,
+    }
+)
 def weighting_grid(
     seeds, severities, systematic=(False, True), *, n_components=KS, jobs=None, cache=True, progress=True
 ) -> pd.DataFrame:
@@ -210,13 +241,14 @@ def weighting_grid(
     extended by a K reuses the cached points of the others; the no-model average rows (K = 0), the
     same at every K, are kept once (from the first K).
     """
-    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
-    sevs = [as_positive_float(s, "severities", allow_zero=True) for s in severities]
-    if not seeds or not sevs:
-        raise ValueError("seeds and severities must not be empty")
-    ks = [as_int(k, "n_components", minimum=1) for k in n_components]
-    if not ks:
-        raise ValueError("n_components must not be empty")
+    seeds = [
+        as_int(s, "seeds", minimum=0) for s in _count("weighting_grid", "seeds", seeds, limits.MAX_SEEDS)
+    ]
+    sevs = _count("weighting_grid", "severities", severities, limits.MAX_SEEDS)
+    sevs = [as_positive_float(s, "severities", allow_zero=True) for s in sevs]
+    ks = _count("weighting_grid", "n_components", n_components, limits.MAX_COMPONENTS)
+    ks = [as_int(k, "n_components", minimum=1) for k in ks]
+    systematic = _count("weighting_grid", "systematic", systematic, 2)
     points = [
         dict(seed=s, severity=v, systematic=bool(y), n_components=(k,))
         for k in ks
@@ -235,6 +267,7 @@ def weighting_grid(
     ).reset_index(drop=True)
 
 
+@validate_params({"seed": SEED, "fs": RATE_HZ})
 def clean_demonstrations(seed: int, fs: float = 50.0) -> tuple[Demonstrations, np.ndarray]:
     """The six selected trials of session ``seed`` with every spatial error removed (no tremor,
     path deviation or wrist twist; the timing warp kept at its fatigue-free level) and their
@@ -246,6 +279,7 @@ def clean_demonstrations(seed: int, fs: float = 50.0) -> tuple[Demonstrations, n
     return make_demonstrations(make_session(seed), fs=fs, trials=trials, **amps), trials
 
 
+@validate_params({"seed": SEED, "n_components": Collection(), "fs": RATE_HZ})
 def learner_floor(seed: int, n_components=KS, fs: float = 50.0) -> pd.DataFrame:
     """The learner's own error on session ``seed``: the pipeline (DTW, W-GMM/GMR, DMP) learned with
     equal weights from :func:`clean_demonstrations`, per K; columns ``seed``, ``n_components``,
@@ -268,17 +302,19 @@ def learner_floor(seed: int, n_components=KS, fs: float = 50.0) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+@validate_params({"seeds": Collection(), "n_components": Collection(), **_SWEEP})
 def learner_floor_grid(seeds, n_components=KS, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
     """:func:`learner_floor` for every seed, in parallel (one sweep point per seed and K)."""
+    seeds = _count("learner_floor_grid", "seeds", seeds, limits.MAX_SEEDS)
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
-    ks = [as_int(k, "n_components", minimum=1) for k in n_components]
-    if not seeds or not ks:
-        raise ValueError("seeds and n_components must not be empty")
+    ks = _count("learner_floor_grid", "n_components", n_components, limits.MAX_COMPONENTS)
+    ks = [as_int(k, "n_components", minimum=1) for k in ks]
     points = [dict(seed=s, n_components=(k,)) for k in ks for s in seeds]
     frames = sweep(learner_floor, points, jobs=jobs, cache=cache, progress=progress, desc="learner floor")
     return pd.concat(frames, ignore_index=True).sort_values(["seed", "n_components"]).reset_index(drop=True)
 
 
+@validate_params({"n_components": Collection(), "fs": RATE_HZ})
 def gmr_floor_by_k(n_components=KS, fs: float = 50.0) -> pd.DataFrame:
     """The GMR floor per K: the pipeline learned from six copies of the clean reference; columns
     ``n_components``, ``pen_rmse_m``, ``joint_rmse_rad`` (S0..W2), as in :func:`weighting_point`."""
@@ -303,6 +339,18 @@ _KEY = ["severity", "systematic", "seed", "method", "n_components"]
 _GROUP = ["systematic", "severity", "method", "n_components", "scheme"]
 
 
+def _example_rows() -> pd.DataFrame:
+    """Three seeds of the stored grid's paper setting (for the parameter test)."""
+    from repro import paths  # noqa: PLC0415 (only the parameter test reads the stored grid here)
+
+    rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")
+    return rows[rows.seed.isin([0, 1, 2]) & (rows.severity == 1.0) & ~rows.systematic]
+
+
+_ROWS = Instance(pd.DataFrame, example=_example_rows)
+
+
+@validate_params({"rows": _ROWS})
 def ratio_table(rows: pd.DataFrame) -> pd.DataFrame:
     """``rows`` of :func:`weighting_point` with per-seed ratios against ``equal`` (same severity,
     systematic, seed, method, K): ``ratio_pen``, ``ratio_joint`` and ``ratio_literal``
@@ -325,6 +373,7 @@ def ratio_table(rows: pd.DataFrame) -> pd.DataFrame:
     )
 
 
+@validate_params({"rows": _ROWS})
 def weighting_summary(rows: pd.DataFrame) -> pd.DataFrame:
     """Per (systematic, severity, method, K, scheme): seeds, median ratios weighted/equal (pen,
     joint, literal) and the share of seeds with ratio < 1 (``share_pen_below_1`` ...)."""
@@ -349,6 +398,14 @@ def code_hash() -> str:
     return runner_code_hash(weighting_point, skip=_NOT_COMPUTING)
 
 
+@validate_params(
+    {
+        "rows": _ROWS,
+        "floor": Instance(pd.DataFrame, example=lambda: pd.DataFrame(columns=["seed", "n_components"])),
+        "params": Instance(dict, example=dict),
+        "folder": PATH,
+    }
+)
 def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) -> Path:
     """Write ``weighting.csv`` (the per-seed rows), ``weighting_floor.csv`` and ``weighting.json``
     (``params``, the code hash, row count) into ``folder``; returns the JSON's path."""
@@ -361,6 +418,7 @@ def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) 
     return folder / "weighting.json"
 
 
+@validate_params({"folder": PATH})
 def load_dataset(folder) -> tuple[pd.DataFrame, pd.DataFrame, dict, bool]:
     """The stored grid of ``folder``: (rows, floor, metadata, stale); ``stale`` is True when the
     code hash stored with it differs from :func:`code_hash` of the current library."""

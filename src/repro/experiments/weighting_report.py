@@ -8,13 +8,16 @@ so editing this module does not invalidate the dataset.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pandas as pd
 
 from repro import paths
 from repro._checks import as_int
+from repro._constraints import PATH, SEED, Boolean, Instance, Options, validate_params
 from repro.experiments.claims import Claim
-from repro.experiments.weighting import load_dataset, ratio_table, weighting_summary
+from repro.experiments.weighting import SCHEMES, load_dataset, ratio_table, weighting_summary
 
 __all__ = [
     "DATASET",
@@ -36,17 +39,32 @@ DATASET = paths.DATA / "sweeps"
 PAPER_SETTING = dict(n_components=16, scheme="paper", severity=1.0)
 
 
+@validate_params({"seed": SEED})
 def quick_grid(seed: int = 0) -> dict:
     """The tiny live grid of quick mode: seed ``seed``, severities 0 and 1, K = 16 (three points)."""
     seed = as_int(seed, "seed", minimum=0)
     return dict(seeds=[seed], severities=[0.0, 1.0], n_components=[16])
 
 
+@validate_params({"folder": [PATH, None]})
 def stored_grid(folder=None):
     """(rows, floor, metadata, stale) of the stored grid (default :data:`DATASET`)."""
     return load_dataset(DATASET if folder is None else folder)
 
 
+@functools.cache
+def _example_grid() -> tuple:
+    """The stored grid (rows, floor, meta, stale) and its summary, for the parameter test."""
+    rows, floor, meta, stale = stored_grid()
+    return rows, floor, meta, stale, weighting_summary(rows)
+
+
+_SUMMARY = Instance(pd.DataFrame, example=lambda: _example_grid()[4])
+_ROWS = Instance(pd.DataFrame, example=lambda: _example_grid()[0])
+_FLOOR = Instance(pd.DataFrame, example=lambda: _example_grid()[1])
+
+
+@validate_params({"meta": Instance(dict, example=lambda: _example_grid()[2]), "stale": Boolean()})
 def staleness_note(meta: dict, stale: bool) -> str:
     """One line saying where the grid comes from and whether it is stale against the current code."""
     if not isinstance(meta, dict):
@@ -57,6 +75,7 @@ def staleness_note(meta: dict, stale: bool) -> str:
     return f"stored grid, current code {code}"
 
 
+@validate_params({"summary": _SUMMARY, "systematic": Boolean(), "method": Options(("pipeline", "average"))})
 def setting_row(summary: pd.DataFrame, *, systematic: bool, method: str = "pipeline", **setting) -> pd.Series:
     """The row of ``summary`` (:func:`repro.experiments.weighting.weighting_summary`) at ``setting``
     (default :data:`PAPER_SETTING`; ``n_components`` 0 for the no-model average)."""
@@ -75,6 +94,7 @@ def setting_row(summary: pd.DataFrame, *, systematic: bool, method: str = "pipel
     return summary[sel].iloc[0]
 
 
+@validate_params({"summary": _SUMMARY, "rows": [_ROWS, None], "floor": [_FLOOR, None]})
 def weighting_claims(
     summary: pd.DataFrame, rows: pd.DataFrame | None = None, floor: pd.DataFrame | None = None
 ):
@@ -195,6 +215,7 @@ def _floor_at(floor: pd.DataFrame) -> pd.Series:
     return floor.set_index(["seed", "n_components"]).pen_rmse_m
 
 
+@validate_params({"rows": _ROWS, "floor": _FLOOR, "scheme": Options(SCHEMES)})
 def dilution_table(rows: pd.DataFrame, floor: pd.DataFrame, scheme: str = "paper") -> pd.DataFrame:
     """Per seed, severity > 0, systematic and K: the observed pipeline pen ratio weighted/equal
     (``observed``) against the quadrature dilution of the no-model effect by the learner's floor,
@@ -225,6 +246,13 @@ def dilution_table(rows: pd.DataFrame, floor: pd.DataFrame, scheme: str = "paper
     return out.assign(residual=out.observed - out.predicted).reset_index(drop=True)
 
 
+@validate_params(
+    {
+        "table": Instance(
+            pd.DataFrame, example=lambda: dilution_table(*_example_grid()[:2]).query("not systematic")
+        )
+    }
+)
 def dilution_fit(table: pd.DataFrame) -> pd.DataFrame:
     """Per K: the quadrature model as written (``rms_residual``) and with the learner's floor
     scaled by a factor ``alpha`` fitted by least squares (``alpha``, ``rms_residual_fitted``), and
@@ -256,6 +284,7 @@ def _median(summary, **where) -> float:
     return float(setting_row(summary, **where).median_ratio_pen)
 
 
+@validate_params({"rows": _ROWS, "floor": _FLOOR})
 def weighting_facts(rows: pd.DataFrame, floor: pd.DataFrame) -> dict:
     """The numbers the conclusion states, each read from the grid (a test checks the sentences
     against them): medians at the paper's setting, at K = 8, of the no-model average, at severity
@@ -324,6 +353,7 @@ def _floor_sentence(facts: dict) -> str:
     )
 
 
+@validate_params({"facts": Instance(dict, example=lambda: weighting_facts(*_example_grid()[:2]))})
 def weighting_sentences(facts: dict) -> list[str]:
     """The conclusion of the grid as sentences (the README's and App. 2's), every number from
     ``facts`` (:func:`weighting_facts`); a qualitative word (worse, costs, holds) is written only

@@ -20,6 +20,7 @@ from repro.experiments.selection import (
     JOBS,
     SCHEMES,
     WINDOW_S,
+    _count,
     _flag,
     _session,
     select_trials,
@@ -236,13 +237,9 @@ def claim_over_seeds(seeds, *, jobs: int | None = None, cache: bool = True, **kw
     """
     from repro.runner import sweep  # noqa: PLC0415 (joblib workers start only when a sweep runs)
 
-    seeds = list(seeds)
-    if not 1 <= len(seeds) <= limits.MAX_SEEDS:
-        raise ValueError(
-            f"claim_over_seeds: seeds with {len(seeds)} seeds is not allowed; it must hold 1 to "
-            f"{limits.MAX_SEEDS} seeds (repro.limits.MAX_SEEDS)"
-        )
-    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
+    seeds = [
+        as_int(s, "seeds", minimum=0) for s in _count("claim_over_seeds", "seeds", seeds, limits.MAX_SEEDS)
+    ]
     rows = sweep(claim_summary, [{"seed": s, **kwargs} for s in seeds], jobs=jobs, cache=cache, desc="seeds")
     return pd.DataFrame(rows)
 
