@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro.plotting import save_figure, sidecar_frame
+from repro.plotting import figure_grid, save_figure, sidecar_frame
 
 
 def _fig():
@@ -84,3 +84,29 @@ def test_figure_grid_grid_and_mosaic():
     with pytest.raises(TypeError, match="layout"):
         figure_grid("ab")
     plt.close("all")
+
+
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (lambda: figure_grid((10**6, 1)), ValueError, r"figure_grid: layout=\(1000000, 1\) is not allowed"),
+        (lambda: figure_grid([["a"] * 100]), ValueError, "layout of 1 rows is not allowed"),
+        (lambda: figure_grid((1, 1), figsize=(1e6, 1.0)), ValueError, "figure_grid: figsize="),
+        (lambda: figure_grid((1, 1), engine="fast"), ValueError, "engine='fast'"),
+        (lambda: sidecar_frame([1, 2]), TypeError, "sidecar_frame: data=\\[1, 2\\] is not allowed"),
+    ],
+)
+def test_figure_helpers_refuse_huge_or_wrong_arguments_at_once(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+    plt.close("all")
+
+
+def test_save_figure_flags_are_bool(tmp_path):
+    fig, _ = figure_grid((1, 1))
+    data = pd.DataFrame({"x": [1.0]})
+    with pytest.raises(TypeError, match="save_figure: show='yes' is not allowed"):
+        save_figure(fig, "t", data, tmp_path, show="yes")
+    with pytest.raises(TypeError, match="save_figure: allow_nan='x' is not allowed"):
+        save_figure(fig, "t", data, tmp_path, allow_nan="x")
+    plt.close(fig)

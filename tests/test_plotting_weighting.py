@@ -44,6 +44,8 @@ def test_draw_weighting_without_dilution_and_bad_input(grid):
     assert list(dict.fromkeys(data.panel)) == ["summary", "floor"] and not axes[4, 3].axison
     with pytest.raises(TypeError, match="5 x 4"):
         draw_weighting(axes[:4], summary, floor, title="t")
-    with pytest.raises(TypeError, match="DataFrames"):
+    with pytest.raises(
+        TypeError, match="draw_weighting: floor=.floor. is not allowed; it must be an instance of DataFrame"
+    ):
         draw_weighting(axes, summary, "floor", title="t")
     plt.close(fig)

@@ -15,6 +15,10 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from repro._constraints import PATH, Boolean, Collection, Instance, Options, Vector, validate_params
 
 __all__ = ["FigureFiles", "STYLE", "use_style", "figure_grid", "sidecar_frame", "save_figure", "show_png"]
 
@@ -46,6 +50,20 @@ def use_style() -> None:
     plt.rcParams.update(STYLE)
 
 
+#: Most rows or columns of axes in one figure, and the largest figure side, inches (about 30,000
+#: pixels at the sidecar's 150 dpi: beyond it the PNG alone needs gigabytes).
+MAX_AXES_SIDE = 64
+MAX_FIGURE_INCHES = 200.0
+
+
+@validate_params(
+    {
+        "layout": Instance(tuple, list),
+        "figsize": [Vector(2, 0.1, MAX_FIGURE_INCHES), None],
+        "projections": [Instance(Mapping), None],
+        "engine": Options(("tight", "constrained", "none")),
+    }
+)
 def figure_grid(layout=(1, 1), *, figsize=None, projections=None, engine: str = "tight", **kwargs):
     """A new figure and its axes, for the ``draw_*(axes, data, ...) -> DataFrame`` plot helpers.
 
@@ -77,11 +95,21 @@ def figure_grid(layout=(1, 1), *, figsize=None, projections=None, engine: str = 
     """
     fig = plt.figure(figsize=figsize, layout=None if engine == "none" else engine)
     if isinstance(layout, tuple) and len(layout) == 2 and all(isinstance(n, int) for n in layout):
+        if not all(1 <= n <= MAX_AXES_SIDE for n in layout):
+            raise ValueError(
+                f"figure_grid: layout={layout!r} is not allowed; it must be (rows, columns), each in "
+                f"[1, {MAX_AXES_SIDE}]"
+            )
         if projections:
             raise ValueError("projections name axes of a mosaic; a (rows, columns) grid has no labels")
         return fig, fig.subplots(*layout, squeeze=False, **kwargs)
     if isinstance(layout, str) or not all(isinstance(row, (list, tuple)) for row in layout):
         raise TypeError(f"layout must be (rows, columns) or a list of rows of labels, got {layout!r}")
+    if len(layout) > MAX_AXES_SIDE or any(len(row) > MAX_AXES_SIDE for row in layout):
+        raise ValueError(
+            f"figure_grid: layout of {len(layout)} rows is not allowed; it must have at most "
+            f"{MAX_AXES_SIDE} rows and columns"
+        )
     labels = list(dict.fromkeys(label for row in layout for label in row if label != "."))
     unknown = sorted(set(projections or {}) - set(labels))
     if unknown:
@@ -91,6 +119,26 @@ def figure_grid(layout=(1, 1), *, figsize=None, projections=None, engine: str = 
     return fig, [mosaic[label] for label in labels]
 
 
+def _new_axes(n: int):
+    """``n`` axes of a new (unregistered) figure: one Axes for 1, else a list."""
+    axes = list(Figure().subplots(1, n, squeeze=False).ravel())
+    return axes[0] if n == 1 else axes
+
+
+def _axes_param(n: int = 1) -> Instance:
+    """The ``axes`` parameter of a ``draw_*`` helper: one Axes, or a sequence or grid of them (the
+    helper checks their number); the example holds ``n``."""
+    return Instance(Axes, np.ndarray, list, tuple, example=lambda: _new_axes(n))
+
+
+def _example_data() -> pd.DataFrame:
+    return pd.DataFrame({"t_s": [0.0, 1.0], "value": [1.0, 2.0]})
+
+
+_DATA = Instance(pd.DataFrame, Mapping, example=_example_data)
+
+
+@validate_params({"data": _DATA})
 def sidecar_frame(data) -> pd.DataFrame:
     """Turn a DataFrame, or a mapping panel -> DataFrame, into one long DataFrame.
 
@@ -120,6 +168,7 @@ def _in_kernel() -> bool:
     return shell is not None and getattr(shell, "kernel", None) is not None
 
 
+@validate_params({"path": PATH})
 def show_png(path) -> bool:
     """Display the PNG file ``path`` as an ``image/png`` cell output when running in a kernel.
 
@@ -133,6 +182,17 @@ def show_png(path) -> bool:
     return True
 
 
+@validate_params(
+    {
+        "fig": Instance(Figure, example=Figure),
+        "stem": Instance(str),
+        "data": _DATA,
+        "output_dir": PATH,
+        "allow_nan": Collection(),
+        "close": Boolean(),
+        "show": [Boolean(), None],
+    }
+)
 def save_figure(
     fig,
     stem: str,

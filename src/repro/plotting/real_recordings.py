@@ -5,14 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.experiments.real_recordings import RealStudy
-from repro.plotting.core import sidecar_frame
+from repro._constraints import Instance, validate_params
+from repro.experiments.real_recordings import RealStudy, real_recordings_study
+from repro.plotting.core import _axes_param, sidecar_frame
 
 __all__ = ["draw_real_recordings"]
 
 _RATES = {"native": "tab:blue", "200 Hz": "tab:orange"}
 
 
+@validate_params(
+    {"axes": _axes_param(2), "study": Instance(RealStudy, example=lambda: real_recordings_study(quick=True))}
+)
 def draw_real_recordings(axes, study: RealStudy) -> pd.DataFrame:
     """One row of two axes per recording: the low band's AIF over the hold (native and 200 Hz, with
     the fitted lines) and the median frequency of the whole signal (with its line).

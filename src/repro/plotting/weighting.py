@@ -7,7 +7,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.plotting.core import sidecar_frame
+from repro._constraints import Instance, validate_params
+from repro.experiments.weighting_report import _example_grid
+from repro.plotting.core import _axes_param, sidecar_frame
 
 __all__ = ["draw_weighting"]
 
@@ -100,6 +102,15 @@ def _draw_last_row(row, summary: pd.DataFrame, floor: pd.DataFrame, dilution) ->
         ax.axis("off")
 
 
+@validate_params(
+    {
+        "axes": _axes_param(20),
+        "summary": Instance(pd.DataFrame, example=lambda: _example_grid()[4]),
+        "floor": Instance(pd.DataFrame, example=lambda: _example_grid()[1]),
+        "title": Instance(str),
+        "dilution": [Instance(pd.DataFrame), None],
+    }
+)
 def draw_weighting(
     axes, summary: pd.DataFrame, floor: pd.DataFrame, *, title: str, dilution: pd.DataFrame | None = None
 ) -> pd.DataFrame:

@@ -8,15 +8,24 @@ import numpy as np
 import pandas as pd
 from matplotlib.patches import Ellipse
 
+from repro._constraints import Instance, validate_params
 from repro.experiments.fatigue_learning.learning import (
+    EXAMPLE,
+    JOINT,
+    LEARNING,
     DTWExample,
     SessionLearning,
     joints_figure_data,
     wgmm_figure_data,
 )
+from repro.plotting.core import _axes_param
 from repro.plotting.fatigue_learning._common import _check_axes
 
+#: The weighting scheme's name (it only labels the weighted curve).
+_LABEL = Instance(str)
 
+
+@validate_params({"axes": _axes_param(2), "example": EXAMPLE, "joint": JOINT})
 def draw_dtw_example(axes, example: DTWExample, joint: str = "S0") -> pd.DataFrame:
     """Fig. 7 on two axes: (a) the raw joint of three trials on their own clocks, (b) after DTW onto
     the first one's time base.  Returns the plotted rows (``example.data``)."""
@@ -60,6 +69,7 @@ def _draw_components(ax, model) -> None:
         )
 
 
+@validate_params({"axes": _axes_param(3), "learning": LEARNING, "joint": JOINT, "scheme": _LABEL})
 def draw_wgmm(axes, learning: SessionLearning, joint: str = "S0", scheme: str = "paper") -> pd.DataFrame:
     """Fig. 8 on three axes: (a) aligned training data of ``joint``, (b) the weighted Gaussian
     components over the {s, f} samples with the GMR f(s), (c) the regenerated joint beside equal
@@ -98,6 +108,7 @@ def draw_wgmm(axes, learning: SessionLearning, joint: str = "S0", scheme: str = 
     return data
 
 
+@validate_params({"axes": _axes_param(8), "learning": LEARNING, "scheme": _LABEL})
 def draw_learned_joints(axes, learning: SessionLearning, scheme: str = "paper") -> pd.DataFrame:
     """Fig. 9 on a 4 x 2 grid of axes: every learned joint with the scheme's and equal weights, the
     six aligned trials (thin) and the clean reference (the eighth axes is switched off).  Returns

@@ -6,8 +6,16 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.experiments.fatigue_learning.onset import OnsetAnalysis, OnsetTrials, onset_sidecar
-from repro.plotting.core import sidecar_frame
+from repro._constraints import Instance, Interval, validate_params
+from repro.experiments.fatigue_learning.onset import (
+    ANALYSIS,
+    TRIALS,
+    OnsetAnalysis,
+    OnsetTrials,
+    _example_summary,
+    onset_sidecar,
+)
+from repro.plotting.core import _axes_param, sidecar_frame
 from repro.plotting.fatigue_learning._common import _check_axes
 
 
@@ -85,6 +93,7 @@ def _draw_weights(bx, analysis: OnsetAnalysis, trials: OnsetTrials) -> None:
         bx.legend(loc="lower left")
 
 
+@validate_params({"axes": _axes_param(2), "analysis": ANALYSIS, "trials": TRIALS})
 def draw_onset(axes, analysis: OnsetAnalysis, trials: OnsetTrials) -> pd.DataFrame:
     """Paper 1, Fig. 6: windowed AIE over trials, its cubic, the onset, the selected trials and weights.
 
@@ -123,6 +132,13 @@ _LIMIT_SPECS = (
 )
 
 
+@validate_params(
+    {
+        "axes": _axes_param(3),
+        "summary": Instance(pd.DataFrame, example=_example_summary),
+        "noise_mark": [Interval(float, 0.0, None), None],
+    }
+)
 def draw_onset_limits(axes, summary: pd.DataFrame, *, noise_mark: float | None = None) -> pd.DataFrame:
     """Where the cubic-inflection onset fails (App. 3): heat maps of median |error| and share trusted.
 

@@ -7,8 +7,11 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
-from repro.experiments.fatigue_learning.pen_path import SessionClaim, pen_path_figure_data
+from repro._constraints import Instance, validate_params
+from repro.experiments.fatigue_learning.pen_path import CLAIM, SessionClaim, pen_path_figure_data
 from repro.plotting.fatigue_learning._common import _check_axes
 from repro.sim.scene import CIRCLES
 
@@ -34,6 +37,19 @@ def _draw_obstacle_and_circles(ax3, ax2, scene) -> None:
     ax2.text(ox, oy, "O", ha="center", va="center")
 
 
+def _example_axes() -> list:
+    """A 3-D and a plain axes of a new figure (for the parameter test)."""
+    fig = Figure()
+    return [fig.add_subplot(1, 2, 1, projection="3d"), fig.add_subplot(1, 2, 2)]
+
+
+@validate_params(
+    {
+        "axes": Instance(Axes, list, tuple, np.ndarray, example=_example_axes),
+        "claim": CLAIM,
+        "scheme": Instance(str),
+    }
+)
 def draw_pen_path(axes, claim: SessionClaim, scheme: str = "paper") -> pd.DataFrame:
     """Fig. 10 on two axes: (a) on the first, 3-D axes (``projection="3d"``) the pen tip of the
     learned task with the obstacle O and the circles, (b) on the second its top view beside equal

@@ -6,7 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from repro._constraints import RATE_HZ, Instance, validate_params
 from repro.emg.features import band_limits
+from repro.experiments.fatigue_learning.semg import _example_signal, example_bands, example_frequencies
+from repro.plotting.core import _axes_param
 from repro.plotting.fatigue_learning._common import _check_axes
 
 _BAND_TITLES = {-1: "raw sEMG (mean removed)", 0: "band 0-10 Hz", 1: "band 10-50 Hz", 2: "band 50-100 Hz"}
@@ -21,6 +24,12 @@ def _sources(table, columns: set, name: str) -> list:
     return list(dict.fromkeys(table.source))
 
 
+@validate_params(
+    {
+        "axes": _axes_param(4),
+        "bands": Instance(pd.DataFrame, example=lambda: example_bands([_example_signal()])),
+    }
+)
 def draw_subbands(axes, bands: pd.DataFrame) -> pd.DataFrame:
     """Paper 1, Fig. 1: raw segment, subbands, DESA-1 envelope and the segment's AIE, one column of
     axes per source.
@@ -57,6 +66,13 @@ def draw_subbands(axes, bands: pd.DataFrame) -> pd.DataFrame:
     return bands
 
 
+@validate_params(
+    {
+        "axes": _axes_param(3),
+        "freqs": Instance(pd.DataFrame, example=lambda: example_frequencies([_example_signal()])),
+        "fs": RATE_HZ,
+    }
+)
 def draw_frequency(axes, freqs: pd.DataFrame, fs: float = 200.0) -> pd.DataFrame:
     """Paper 1, Fig. 2: instantaneous frequency (DESA-1, Hilbert) and the segment's AIF per subband.
 

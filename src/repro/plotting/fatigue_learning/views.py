@@ -3,12 +3,26 @@ synthetic demonstrations per trial (:mod:`repro.experiments.fatigue_learning.vie
 
 from __future__ import annotations
 
+import functools
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib import cm, colors
 
-from repro.experiments.fatigue_learning.views import DemonstrationSummary, RenderedViews, demonstration_traces
+from repro import limits
+from repro._constraints import Instance, Interval, validate_params
+from repro.experiments.fatigue_learning.views import (
+    DEMONSTRATIONS,
+    DemonstrationSummary,
+    RenderedViews,
+    _example_demonstrations,
+    baxter_views,
+    demonstration_summary,
+    demonstration_traces,
+    scene_views,
+)
+from repro.plotting.core import _axes_param
 from repro.plotting.fatigue_learning._common import _check_axes
 
 
@@ -42,6 +56,16 @@ def _draw_pen_views(ax_top, ax_side, demos, step: int, colour) -> None:
     ax_side.set_title("pen paths from the front (table and O)")
 
 
+@validate_params(
+    {
+        "axes": _axes_param(11),
+        "demos": DEMONSTRATIONS,
+        "summary": Instance(
+            DemonstrationSummary, example=lambda: demonstration_summary(_example_demonstrations())
+        ),
+        "step": Interval(int, 1, limits.MAX_SAMPLES),
+    }
+)
 def draw_demonstrations(axes, demos, summary: DemonstrationSummary, step: int) -> pd.DataFrame:
     """App. 1 on eleven axes: the seven joint angles of every trial (colour = latent fatigue) and the
     clean reference, the pen paths from above and from the front, the measured 8-12 Hz tremor and
@@ -89,6 +113,16 @@ def _draw_renders(axes, views: RenderedViews, titles) -> list:
     return axes
 
 
+@functools.cache
+def _example_views(which: str) -> RenderedViews:
+    """32 x 32 px renders of :func:`baxter_views` or :func:`scene_views` (about 2 s, once per
+    process) for the parameter test."""
+    return (baxter_views if which == "baxter" else scene_views)(32, 32)
+
+
+@validate_params(
+    {"axes": _axes_param(2), "views": Instance(RenderedViews, example=lambda: _example_views("baxter"))}
+)
 def draw_baxter_views(axes, views: RenderedViews) -> pd.DataFrame:
     """Fig. 3 on two axes: the whole robot and the right arm with its seven joints and the pen tip
     labelled.  Returns the rows (``views.rows``)."""
@@ -104,6 +138,9 @@ def draw_baxter_views(axes, views: RenderedViews) -> pd.DataFrame:
     return views.rows
 
 
+@validate_params(
+    {"axes": _axes_param(2), "views": Instance(RenderedViews, example=lambda: _example_views("scene"))}
+)
 def draw_scene_views(axes, views: RenderedViews) -> pd.DataFrame:
     """Fig. 5 on two axes: Baxter, the table and O; the close-up with the reference pen path and
     the points O, A, B, C labelled.  Returns the rows (``views.rows``)."""
