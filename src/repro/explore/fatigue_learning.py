@@ -16,7 +16,10 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, as_positive_float
+from repro._constraints import RATE_HZ, SEED, Boolean, Options, validate_params
 from repro.experiments.fatigue_learning import onset_analysis, onset_sidecar, onset_summary, onset_trials
+from repro.experiments.fatigue_learning.learning import COMPONENTS
+from repro.experiments.selection import BAND, CHANNEL, SEVERITY, WINDOW_S
 from repro.explore._widgets import Choice, Slider
 from repro.fatigue.onset import OnsetWarning
 from repro.plotting import figure_grid
@@ -59,6 +62,16 @@ class ExplorerView:
     summary: dict = field(default_factory=dict)
 
 
+@validate_params(
+    {
+        "seed": SEED,
+        "severity": SEVERITY,
+        "channel": CHANNEL,
+        "band": BAND,
+        "window_s": WINDOW_S,
+        "quick": Boolean(),
+    }
+)
 def onset_view(
     *,
     seed: int = 0,
@@ -119,6 +132,15 @@ def _selection(seed: int, scheme: str):
     return chosen, np.asarray(weights, dtype=float)
 
 
+@validate_params(
+    {
+        "seed": SEED,
+        "severity": SEVERITY,
+        "n_components": COMPONENTS,
+        "scheme": Options(SCHEMES),
+        "fs": RATE_HZ,
+    }
+)
 def weighting_view(
     *,
     seed: int = 0,
