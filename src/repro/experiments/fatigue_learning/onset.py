@@ -327,6 +327,20 @@ MAX_GRID_WINDOWS = 100_000
 _GRID_AXIS = Vector(None, 0.0, 1e6, max_length=MAX_GRID_CELLS)
 
 
+def _check_grid_work(cells: int, n_seeds: int, n_trials: int, windows: int) -> None:
+    """Refuse a grid whose runs or windows exceed :data:`MAX_GRID_RUNS`, :data:`MAX_GRID_WINDOWS`."""
+    if cells * n_seeds > MAX_GRID_RUNS:
+        raise ValueError(
+            f"onset_error_grid: n_seeds={n_seeds} is not allowed for {cells} cells; it must keep "
+            f"cells x n_seeds <= {MAX_GRID_RUNS}"
+        )
+    if n_trials * windows > MAX_GRID_WINDOWS:
+        raise ValueError(
+            f"onset_error_grid: windows_per_trial={windows} is not allowed with n_trials={n_trials}; "
+            f"it must keep n_trials x windows_per_trial <= {MAX_GRID_WINDOWS}"
+        )
+
+
 def _example_runs() -> pd.DataFrame:
     """A two-cell :func:`onset_error_grid` (for the parameter test)."""
     return onset_error_grid([10.0, 15.0], [2.0], [0.5], n_seeds=2)
@@ -392,17 +406,7 @@ def onset_error_grid(
     n_trials = as_int(n_trials, "n_trials", minimum=5)
     windows = as_int(windows_per_trial, "windows_per_trial", minimum=1)
     seed = as_int(seed, "seed", minimum=0)
-    cells = grid[0].size * grid[1].size * grid[2].size
-    if cells * n_seeds > MAX_GRID_RUNS:
-        raise ValueError(
-            f"onset_error_grid: n_seeds={n_seeds} is not allowed for {cells} cells; it must keep "
-            f"cells x n_seeds <= {MAX_GRID_RUNS}"
-        )
-    if n_trials * windows > MAX_GRID_WINDOWS:
-        raise ValueError(
-            f"onset_error_grid: windows_per_trial={windows} is not allowed with n_trials={n_trials}; "
-            f"it must keep n_trials x windows_per_trial <= {MAX_GRID_WINDOWS}"
-        )
+    _check_grid_work(grid[0].size * grid[1].size * grid[2].size, n_seeds, n_trials, windows)
     if np.any(grid[0] < 1) or np.any(grid[0] > n_trials):
         raise ValueError(f"onsets must lie within 1..{n_trials} trials")
     if np.any(grid[1] <= 0) or np.any(grid[2] < 0):
