@@ -64,6 +64,13 @@ def canonical_phase(t, tau: float, alpha_s: float) -> np.ndarray:
     t : times, s (array-like, >= 0).
     tau : temporal scaling factor (movement duration), s.
     alpha_s : time constant of the canonical system (dimensionless).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import canonical_phase
+    >>> canonical_phase(np.array([0.0, 1.0, 2.0]), tau=2.0, alpha_s=1.0).round(4)
+    array([1.    , 0.6065, 0.3679])
     """
     t = as_float_array(t, "t")
     tau = as_positive_float(tau, "tau")
@@ -77,9 +84,31 @@ class ForcingTargets:
 
     Attributes
     ----------
-    t : (n,) time, s.     s : (n,) phase.     f : (n,) target values of f(s).
-    theta0, goal : start and goal angle, rad.    amplitude : the scaling ``A`` used.
-    tau : duration of the demonstration, s.    fs : sampling rate, Hz.
+    t : ndarray, shape (n,)
+        Time, s.
+    s : ndarray, shape (n,)
+        Phase.
+    f : ndarray, shape (n,)
+        Target values of f(s).
+    theta0 : float
+        Start angle, rad.
+    goal : float
+        Goal angle, rad.
+    amplitude : float
+        The scaling ``A`` used.
+    tau : float
+        Duration of the demonstration, s.
+    fs : float
+        Sampling rate, Hz.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import DMP
+    >>> theta = 0.5 * (1 - np.cos(np.pi * np.linspace(0.0, 1.0, 101)))  # 0 -> 1 rad in 1 s
+    >>> ft = DMP().forcing_targets(theta, fs=100.0)
+    >>> ft.t.shape, ft.theta0, ft.goal, ft.tau, ft.fs
+    ((101,), 0.0, 1.0, 1.0, 100.0)
     """
 
     t: np.ndarray
@@ -94,7 +123,30 @@ class ForcingTargets:
 
 @dataclass(frozen=True)
 class Rollout:
-    """An integrated DMP trajectory: ``t`` (s), ``s`` (phase), ``theta`` (rad), ``omega`` (tau * rad/s)."""
+    """An integrated DMP trajectory (:meth:`DMP.rollout`).
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Time, s.
+    s : ndarray, shape (n,)
+        Phase of the canonical system.
+    theta : ndarray, shape (n,)
+        Joint angle, rad.
+    omega : ndarray, shape (n,)
+        Scaled velocity ``tau * dtheta/dt``, rad.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import DMP
+    >>> theta = 0.5 * (1 - np.cos(np.pi * np.linspace(0.0, 1.0, 101)))
+    >>> r = DMP().fit(theta, fs=100.0).rollout()
+    >>> r.t.shape, r.theta.shape, r.omega.shape
+    ((101,), (101,), (101,))
+    >>> print(f"{r.s[0]:.3f} -> {r.s[-1]:.3f}")
+    1.000 -> 0.368
+    """
 
     t: np.ndarray
     s: np.ndarray
@@ -107,11 +159,16 @@ class DMP:
 
     Parameters
     ----------
-    k : spring constant (> 0, in units of the normalised time ``t / tau``).
-    c : damping; ``None`` gives critical damping ``2 sqrt(k)``.
-    alpha_s : canonical-system time constant, Eq. (3); ``s`` falls to ``exp(-alpha_s)`` at ``t = tau``.
-    n_basis : number of normalised RBFs for :meth:`fit` (Eq. 4-5).
-    scaling : "auto", "goal" or "range": how ``A`` is chosen (see the module docstring).
+    k : float, default 100.0
+        Spring constant (> 0, in units of the normalised time ``t / tau``).
+    c : float or None, default None
+        Damping; None gives critical damping ``2 sqrt(k)``.
+    alpha_s : float, default 1.0
+        Canonical-system time constant, Eq. (3); ``s`` falls to ``exp(-alpha_s)`` at ``t = tau``.
+    n_basis : int, default 30
+        Number of normalised RBFs for :meth:`fit` (Eq. 4-5).
+    scaling : {"auto", "goal", "range"}, default "auto"
+        How ``A`` is chosen (see the module docstring).
 
     Not a scikit-learn estimator, by design: :meth:`fit` learns from one time series and its
     sampling rate, not from a (samples, features) data matrix, and a DMP is mostly used unfitted, as
@@ -120,6 +177,26 @@ class DMP:
     actually used).  It follows the other conventions: :meth:`fit` returns ``self`` and sets
     attributes ending in ``_`` (``weights_``, ``targets_``); an unfitted DMP asked for its RBF
     forcing term raises scikit-learn's ``NotFittedError`` (a ``ValueError``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.dmp import DMP
+    >>> t = np.linspace(0.0, 2.0, 201)
+    >>> theta = 0.3 + 0.8 * np.sin(0.25 * np.pi * t) ** 2  # 0.3 -> 1.1 rad over 2 s at 100 Hz
+    >>> dmp = DMP(k=100.0, n_basis=30).fit(theta, fs=100.0)
+    >>> float(dmp.c), dmp.weights_.shape
+    (20.0, (30,))
+    >>> r = dmp.rollout()
+    >>> print(f"max error {np.abs(r.theta - theta).max():.4f} rad, end {r.theta[-1]:.3f} rad")
+    max error 0.0003 rad, end 1.100 rad
+    >>> new = dmp.rollout(goal=1.5, tau=1.0)  # the same movement to a new goal, twice as fast
+    >>> print(f"{new.t[-1]:.1f} s, end {new.theta[-1]:.2f} rad")
+    1.0 s, end 1.50 rad
+    >>> DMP().forcing(np.array([1.0]))
+    Traceback (most recent call last):
+        ...
+    sklearn.exceptions.NotFittedError: this DMP is not fitted; call fit() or pass a forcing callable to rollout()
     """
 
     @validate_params(

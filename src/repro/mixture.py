@@ -124,21 +124,41 @@ class WeightedGMM(DensityMixin, BaseEstimator):
 
     Parameters
     ----------
-    n_components : number of Gaussian components K (paper 1: 16).
-    reg_covar : added to the diagonal of every covariance in the M-step (keeps a collapsing
-        component positive definite), in the squared units of ``X``.
-    max_iter : maximum number of EM iterations.
-    tol : convergence threshold on the change of the weighted mean log-likelihood.
-    init : "kmeans" (weighted k-means labels, as scikit-learn's default), "quantile" (K slices of
-        equal total weight along the first feature -- for ``{s, f}`` data, time slices),
-        "random" (random responsibilities), or a dict with "weights", "means", "covariances"
-        giving the initial parameters.
-    random_state : seed of the ``numpy.random.Generator`` used by "kmeans" and "random".
+    n_components : int, default 16
+        Number of Gaussian components K (paper 1: 16).
+    reg_covar : float, default 1e-6
+        Added to the diagonal of every covariance in the M-step (keeps a collapsing component
+        positive definite), in the squared units of ``X``.
+    max_iter : int, default 200
+        Maximum number of EM iterations.
+    tol : float, default 1e-4
+        Convergence threshold on the change of the weighted mean log-likelihood.
+    init : {"kmeans", "quantile", "random"} or dict, default "kmeans"
+        "kmeans" (weighted k-means labels, as scikit-learn's default), "quantile" (K slices of equal
+        total weight along the first feature -- for ``{s, f}`` data, time slices), "random" (random
+        responsibilities), or a dict with "weights", "means", "covariances" giving the initial
+        parameters.
+    random_state : int, default 0
+        Seed of the ``numpy.random.Generator`` used by "kmeans" and "random".
 
     Attributes
     ----------
-    weights_ : (K,) priors alpha_k.    means_ : (K, D).    covariances_ : (K, D, D).
-    precisions_cholesky_ : (K, D, D).    converged_, n_iter_, lower_bound_, n_features_in_.
+    weights_ : ndarray, shape (K,)
+        Priors alpha_k.
+    means_ : ndarray, shape (K, D)
+        Component means.
+    covariances_ : ndarray, shape (K, D, D)
+        Component covariances.
+    precisions_cholesky_ : ndarray, shape (K, D, D)
+        Cholesky factors of the precisions.
+    converged_ : bool
+        Whether EM met ``tol`` within ``max_iter``.
+    n_iter_ : int
+        EM iterations run.
+    lower_bound_ : float
+        Weighted mean log-likelihood of the training data at the end.
+    n_features_in_ : int
+        Number of features D seen in :meth:`fit`.
 
     The fit depends only on the *relative* sample weights: ``sample_weight * c`` gives the same
     model for every ``c > 0`` (the guard that keeps an empty component finite is relative to the
@@ -150,6 +170,24 @@ class WeightedGMM(DensityMixin, BaseEstimator):
     weighted row whole) and EM stops at ``tol``, so fits from the two starts differ by more than
     the check's 1e-7.  From a common start the EM itself is exact (weights equal repeated rows and
     zero weights removed rows, see the tests).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.mixture import WeightedGMM
+    >>> rng = np.random.default_rng(0)
+    >>> X = np.vstack([rng.normal(0.0, 0.5, (200, 2)), rng.normal(3.0, 0.5, (200, 2))])
+    >>> w = np.r_[np.full(200, 1.0), np.full(200, 0.25)]  # the second cluster counts a quarter
+    >>> gmm = WeightedGMM(n_components=2, random_state=0).fit(X, sample_weight=w)
+    >>> print(np.round(np.sort(gmm.weights_), 2), gmm.converged_)
+    [0.2 0.8] True
+    >>> print(np.round(gmm.means_[np.argsort(gmm.means_[:, 0])], 1) + 0.0)  # + 0.0: no -0.
+    [[0. 0.]
+     [3. 3.]]
+    >>> gmm.predict(np.array([[0.0, 0.0], [3.0, 3.0]])).tolist() == np.argsort(gmm.means_[:, 0]).tolist()
+    True
+    >>> print(f"{gmm.score(X, sample_weight=w):.3f}")
+    -1.941
     """
 
     #: Declared constraints of the constructor's parameters, checked by :meth:`fit` (scikit-learn's
@@ -397,11 +435,17 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
 
     Parameters
     ----------
-    model : fitted mixture with ``weights_`` (K,), ``means_`` (K, D), ``covariances_`` (K, D, D)
-        (a :class:`WeightedGMM` or scikit-learn's ``GaussianMixture`` with full covariances).
-    x : (n,) or (n, len(in_dims)) query values of the input dimensions.
-    in_dims, out_dims : disjoint sequences of feature indices.
-    covariance : "total" (default): the exact covariance of the conditional mixture,
+    model : WeightedGMM or sklearn.mixture.GaussianMixture
+        Fitted mixture with ``weights_`` (K,), ``means_`` (K, D), ``covariances_`` (K, D, D) (full
+        covariances).
+    x : array_like, shape (n,) or (n, len(in_dims))
+        Query values of the input dimensions.
+    in_dims : sequence of int
+        Feature indices of the inputs.
+    out_dims : sequence of int
+        Feature indices of the outputs (disjoint from ``in_dims``).
+    covariance : {"total", "paper"}, default "total"
+        "total": the exact covariance of the conditional mixture,
         ``sum_k beta_k (sigma_k + eta_k eta_k^T) - mean mean^T``; "paper": the approximation
         ``sum_k beta_k^2 sigma_k`` stated after Eq. (12).
 
@@ -409,6 +453,20 @@ def gmr(model, x, in_dims, out_dims, *, covariance: str = "total"):
     -------
     (mean, covariance): (n, len(out_dims)) and (n, len(out_dims), len(out_dims)) arrays; ``mean``
     is Eq. (13).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.mixture import WeightedGMM, gmr
+    >>> rng = np.random.default_rng(0)
+    >>> s = rng.uniform(0.0, 1.0, 500)
+    >>> X = np.column_stack([s, np.sin(2 * np.pi * s) + rng.normal(0.0, 0.05, s.size)])
+    >>> gmm = WeightedGMM(n_components=8, random_state=0).fit(X)
+    >>> mean, cov = gmr(gmm, np.array([0.25, 0.5, 0.75]), in_dims=[0], out_dims=[1])
+    >>> mean.shape, cov.shape
+    ((3, 1), (3, 1, 1))
+    >>> print(np.round(mean[:, 0], 1) + 0.0)
+    [ 1.  0. -1.]
     """
     for attr in ("weights_", "means_", "covariances_"):
         if not hasattr(model, attr):
@@ -466,6 +524,17 @@ def literal_responsibilities(model: WeightedGMM, X, sample_weight) -> np.ndarray
     model : a fitted :class:`WeightedGMM`.
     X : (n, D) samples.
     sample_weight : (n,) fatigue factors MF_j (> 0: with MF_j = 0 Eq. 9 is 0 / 0).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.mixture import WeightedGMM, literal_responsibilities
+    >>> rng = np.random.default_rng(0)
+    >>> X = rng.normal(0.0, 1.0, (100, 2))
+    >>> gmm = WeightedGMM(n_components=2, random_state=0).fit(X)
+    >>> mf = rng.uniform(0.1, 1.0, 100)
+    >>> bool(np.allclose(literal_responsibilities(gmm, X, mf), gmm.predict_proba(X)))
+    True
     """
     if not isinstance(model, WeightedGMM):
         raise TypeError(f"model must be a fitted WeightedGMM, got {type(model).__name__}")

@@ -20,14 +20,8 @@ from __future__ import annotations
 import numpy as np
 
 from repro._checks import as_int, as_positive_float
-from repro.experiments.closed_loop import (
-    ClosedLoopResult,
-    ControlSample,
-    ExperimentConfig,
-    _ClosedLoop,
-    _plan,
-    experiment,
-)
+from repro.experiments.closed_loop import ClosedLoopResult, ControlSample, ExperimentConfig, experiment
+from repro.experiments.closed_loop.loop import _ClosedLoop, _plan
 
 __all__ = ["run_ideal_loop"]
 
@@ -89,8 +83,8 @@ def run_ideal_loop(
     --------
     >>> from repro.experiments.ideal_loop import run_ideal_loop
     >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)
-    >>> float(r.control["level"].iloc[-1])
-    0.1
+    >>> float(r.control["level"].iloc[0]), float(r.control["level"].iloc[-1])  # f passes 0.3 near 18 s
+    (0.1, 0.3)
     """
     if isinstance(config, str):
         config = experiment(config)
