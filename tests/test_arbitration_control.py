@@ -67,6 +67,12 @@ def test_impedance_force_torque_part_and_bad_input():
         impedance_force(np.zeros(3), np.zeros(3), np.zeros(3), {"k_z": 1.0})
 
 
+def _scene():
+    from repro.sim.iiwa import IiwaScene
+
+    return IiwaScene()
+
+
 def test_gains_reject_negative_and_non_numbers():
     with pytest.raises(ValueError, match="d_rot"):
         ImpedanceGains(d_rot=-1.0)
@@ -75,7 +81,9 @@ def test_gains_reject_negative_and_non_numbers():
     with pytest.raises(TypeError, match="k_xy"):
         ImpedanceGains(k_xy="stiff")
     with pytest.raises(TypeError, match="gains"):
-        CartesianImpedanceController(object(), gains={"k_z": 250})
+        CartesianImpedanceController(_scene(), gains={"k_z": 250})
+    with pytest.raises(TypeError, match="scene=<object"):
+        CartesianImpedanceController(object())
 
 
 def test_static_impedance_force_equals_k_z_times_penetration_at_every_level():

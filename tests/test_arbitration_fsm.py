@@ -8,7 +8,15 @@ import math
 import numpy as np
 import pytest
 
-from repro.arbitration import Arbiter, interval, pre_experiment, simulate, target_level, transition_table
+from repro.arbitration import (
+    Arbiter,
+    interval,
+    pre_experiment,
+    simulate,
+    state_conditions,
+    target_level,
+    transition_table,
+)
 
 RATE = 200.0
 N_RAMP = 1000  # 5 s at 200 Hz
@@ -200,25 +208,25 @@ def test_level_is_read_only():
     "m,f,name", [(1.2, 0.5, "m"), (-0.1, 0.5, "m"), (0.5, 1.01, "f"), (0.5, float("inf"), "f")]
 )
 def test_step_rejects_out_of_range(m, f, name):
-    with pytest.raises(ValueError, match=rf"^{name} "):
+    with pytest.raises(ValueError, match=rf"^Arbiter.step: {name}="):
         Arbiter().step(m, f)
 
 
 def test_step_rejects_non_numbers():
-    with pytest.raises(TypeError, match="^m "):
+    with pytest.raises(TypeError, match="^Arbiter.step: m='high'"):
         Arbiter().step("high", 0.5)
-    with pytest.raises(TypeError, match="^f "):
+    with pytest.raises(TypeError, match="^Arbiter.step: f=True"):
         Arbiter().step(0.5, True)
 
 
 def test_simulate_rejects_bad_arrays():
-    with pytest.raises(ValueError, match="^m must be a 1-D"):
+    with pytest.raises(ValueError, match=r"^simulate: m=.*\(got shape \(10, 2\)"):
         simulate(np.zeros((10, 2)), np.zeros(10))
     with pytest.raises(ValueError, match="^f must have the same length"):
         simulate(np.zeros(10), np.zeros(9))
-    with pytest.raises(ValueError, match=r"^f must lie in \[0, 1\]"):
+    with pytest.raises(ValueError, match=r"f must lie in \[0, 1\]"):
         simulate(np.zeros(10), np.full(10, 2.0))
-    with pytest.raises(ValueError, match="^m contains infinite"):
+    with pytest.raises(ValueError, match=r"^simulate: m=.*\(got infinite values\)"):
         simulate(np.full(10, np.inf), np.zeros(10))
 
 
@@ -267,6 +275,14 @@ def test_thresholds_are_checked_by_name():
         Arbiter(low="0.3")
     with pytest.raises(ValueError, match="high"):
         Arbiter(high=float("nan"))
+
+
+def test_reversed_thresholds_are_refused_by_one_rule():
+    """Arbiter and state_conditions share check_ordered: the same message names low and high."""
+    for call in (Arbiter, state_conditions, interval):
+        kwargs = dict(low=0.8, high=0.2) if call is not interval else dict(value=0.5, low=0.8, high=0.2)
+        with pytest.raises(ValueError, match=r"low=0.8 is not allowed; it must be below high=0.2"):
+            call(**kwargs)
 
 
 def test_dwell_is_counted_from_the_start_of_a_transition():

@@ -26,6 +26,8 @@ are logged by the caller (PyBullet reports zero applied torque under torque cont
 
 from __future__ import annotations
 
+import functools
+import importlib
 import math
 import operator
 from dataclasses import dataclass
@@ -37,7 +39,14 @@ from repro._checks import (
     as_float_array,
     as_positive_float,
     as_unit_interval,
-    check_nonnegative_fields,
+)
+from repro._constraints import (
+    HasAttributes,
+    Instance,
+    Interval,
+    Vector,
+    validate_params,
+    validated_fields,
 )
 
 __all__ = [
@@ -59,11 +68,33 @@ REFERENCE_HEIGHT = 0.0590
 REFERENCE_DEPTH = 0.2
 
 
+#: A positive force, N, or length, m (beyond 1e6 N or 5 m nothing in the task is physical).
+_FORCE_N = Interval(float, 0.0, 1e6, closed="right")
+_DEPTH_M = Interval(float, 0.0, 5.0, closed="right")
+_HEIGHT_M = Interval(float, -5.0, 5.0)
+_GAIN = Interval(float, 0.0, 1e6)
+
+
+@functools.lru_cache(maxsize=1)
+def _example_scene():
+    # only the common parameter test's example of a valid scene (a real iiwa world); imported by
+    # name so that this layer does not depend on the robots above it
+    return importlib.import_module("repro.sim.iiwa").IiwaScene()
+
+
+@validate_params({"full_force": _FORCE_N, "depth": _DEPTH_M})
 def stiffness_for_force(full_force: float = 50.0, depth: float = REFERENCE_DEPTH) -> float:
-    """z stiffness (N/m) such that a reference ``depth`` m into the surface pushes with ``full_force`` N."""
+    """z stiffness (N/m) such that a reference ``depth`` m into the surface pushes with ``full_force`` N.
+
+    Examples
+    --------
+    >>> stiffness_for_force(50.0, 0.2)
+    250.0
+    """
     return as_positive_float(full_force, "full_force") / as_positive_float(depth, "depth")
 
 
+@validate_params({"a": Interval(float, 0.0, 1.0), "height": _HEIGHT_M, "depth": _DEPTH_M})
 def reference_pose(
     a: float, *, height: float = REFERENCE_HEIGHT, depth: float = REFERENCE_DEPTH
 ) -> np.ndarray:
@@ -73,6 +104,11 @@ def reference_pose(
     ----------
     a : arbitration value in [0, 1] (the robot's share of the task force).
     height : reference height at a = 0, m; ``depth`` how far it sinks at a = 1, m (Eq. 4).
+
+    Examples
+    --------
+    >>> reference_pose(0.5, height=0.1, depth=0.2)[2].round(6)
+    np.float64(0.0)
     """
     a = as_unit_interval(a, "a")
     height = as_finite_float(height, "height")
@@ -80,6 +116,18 @@ def reference_pose(
     return np.array([REFERENCE_XY[0], REFERENCE_XY[1], height - depth * a])
 
 
+@validated_fields(
+    {
+        "k_xy": _GAIN,
+        "k_z": Interval(float, 0.0, 1e6, closed="right"),
+        "d_xy": _GAIN,
+        "d_z": _GAIN,
+        "k_rot": _GAIN,
+        "d_rot": _GAIN,
+        "k_null": _GAIN,
+        "d_null": _GAIN,
+    }
+)
 @dataclass(frozen=True)
 class ImpedanceGains:
     """Gains of Eq. (3) (stable form).  Translational N/m and N s/m; rotational N m/rad, N m s/rad.
@@ -97,15 +145,6 @@ class ImpedanceGains:
     d_rot: float = 1.5
     k_null: float = 5.0
     d_null: float = 0.5
-
-    def __post_init__(self):
-        check_nonnegative_fields(
-            self,
-            ("k_xy", "k_z", "d_xy", "d_z", "k_rot", "d_rot", "k_null", "d_null"),
-            why=" (a negative gain destabilises the robot)",
-        )
-        if self.k_z == 0:
-            raise ValueError("k_z must be > 0: the z stiffness is what turns a(t) into a force")
 
     @property
     def stiffness(self) -> np.ndarray:
@@ -161,6 +200,17 @@ def _quaternion(q, name: str) -> tuple:
     return tuple(arr.tolist())
 
 
+@validate_params(
+    {
+        "x": Vector(3),
+        "v": Vector(3),
+        "x_ref": Vector(3),
+        "gains": Instance(ImpedanceGains, example=ImpedanceGains),
+        "q": [Vector(4), None],
+        "w": [Vector(3), None],
+        "q_ref": [Vector(4), None],
+    }
+)
 def impedance_force(x, v, x_ref, gains: ImpedanceGains, *, q=None, w=None, q_ref=None) -> np.ndarray:
     """End-point wrench of Eq. (3): ``F = K (x_ref - x) - D v``, (6,) [N, N m].
 
@@ -219,6 +269,23 @@ class CartesianImpedanceController:
     reference is the scene's tool-down quaternion.
     """
 
+    @validate_params(
+        {
+            "scene": HasAttributes(
+                "joint_state",
+                "jacobian",
+                "tcp_pose",
+                "inverse_dynamics",
+                "q_home",
+                "surface_height",
+                what="a robot scene",
+                example=_example_scene,
+            ),
+            "gains": [Instance(ImpedanceGains), None],
+            "height": [_HEIGHT_M, None],
+            "depth": _DEPTH_M,
+        }
+    )
     def __init__(
         self,
         scene,

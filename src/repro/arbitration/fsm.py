@@ -41,17 +41,27 @@ Where we differ from the paper (tested in tests/test_arbitration_fsm.py):
 from __future__ import annotations
 
 import math
+import numbers
 
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import (
     as_float_array,
-    as_positive_float,
-    as_unit_interval,
     check_count,
-    check_sampling_rate,
     sample_count,
+)
+from repro._constraints import (
+    DURATION_S,
+    RATE_HZ,
+    Array,
+    Boolean,
+    Collection,
+    Interval,
+    NotANumber,
+    check_ordered,
+    validate_params,
 )
 
 __all__ = [
@@ -120,46 +130,66 @@ def _code(value: float, low: float, high: float) -> int:
     return MID if value < high else HIGH
 
 
-def _check_metric(value, name: str) -> float | None:
-    """None/NaN -> None (not measured); otherwise a float in [0, 1]."""
+#: An interval threshold of both metrics: strictly inside (0, 1); ``low < high`` is checked by
+#: :func:`repro._constraints.check_ordered` wherever a pair of them is given.
+THRESHOLD = Interval(float, 0.0, 1.0, closed="neither")
+#: A metric sample: a number in [0, 1], or None/NaN when not measured.
+METRIC = [Interval(float, 0.0, 1.0), NotANumber(), None]
+
+
+def _check_metric(value, name: str, owner: str) -> float | None:
+    """None/NaN -> None (not measured); otherwise a float in [0, 1] (text and bools refused)."""
     if value is None:
         return None
-    if isinstance(value, bool):
-        raise TypeError(f"{name} must be a number in [0, 1] or None, got a bool")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a number in [0, 1] or None, got {type(value).__name__}") from None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(
+            f"{owner}: {name}={value!r:.60} is not allowed; it must be a number in [0, 1], "
+            "or None/NaN when not measured"
+        )
+    v = float(value)
     if math.isnan(v):
         return None
     if not 0.0 <= v <= 1.0:
-        raise ValueError(f"{name} must lie in [0, 1] (or be None when not measured), got {value!r}")
+        raise ValueError(
+            f"{owner}: {name}={value!r} is not allowed; it must be a number in [0, 1], "
+            "or None/NaN when not measured"
+        )
     return v
 
 
-def _thresholds(low, high) -> tuple[float, float]:
-    """The interval thresholds, checked: 0 < low < high < 1."""
-    low = as_unit_interval(low, "low")
-    high = as_unit_interval(high, "high")
-    if not 0.0 < low < high < 1.0:
-        raise ValueError(f"thresholds must satisfy 0 < low < high < 1, got low={low}, high={high}")
-    return low, high
+def _thresholds(owner: str, low, high) -> tuple[float, float]:
+    """The interval thresholds (each already declared in (0, 1)), ordered: low < high."""
+    check_ordered(owner, "low", low, "high", high)
+    return float(low), float(high)
 
 
+@validate_params({"value": METRIC, "low": THRESHOLD, "high": THRESHOLD})
 def interval(value, low: float = 0.3, high: float = 0.7) -> str:
-    """Name of the interval holding a metric value: 'low', 'middle', 'high', or 'none' if not measured."""
-    low, high = _thresholds(low, high)
-    v = _check_metric(value, "value")
+    """Name of the interval holding a metric value: 'low', 'middle', 'high', or 'none' if not measured.
+
+    Examples
+    --------
+    >>> interval(0.5), interval(0.8), interval(None)
+    ('middle', 'high', 'none')
+    """
+    low, high = _thresholds("interval", low, high)
+    v = _check_metric(value, "value", "interval")
     return "none" if v is None else INTERVALS[_code(v, low, high)]
 
 
+@validate_params({"m": METRIC, "f": METRIC, "latched": Boolean(), "low": THRESHOLD, "high": THRESHOLD})
 def target_level(m, f, *, latched: bool = False, low: float = 0.3, high: float = 0.7) -> float:
     """The FSM level for metrics ``m``, ``f`` (None = not measured), without timing.
 
     ``latched`` is the fatigue-hysteresis latch (f reached high and has not yet fallen below low).
+
+    Examples
+    --------
+    >>> target_level(0.9, 0.1), target_level(0.9, None), target_level(0.5, 0.5, latched=True)
+    (0.1, 0.1, 0.9)
     """
-    low, high = _thresholds(low, high)
-    mv, fv = _check_metric(m, "m"), _check_metric(f, "f")
+    low, high = _thresholds("target_level", low, high)
+    mv, fv = _check_metric(m, "m", "target_level"), _check_metric(f, "f", "target_level")
     if latched and fv is not None:
         return 0.9
     mi = NONE if mv is None else _code(mv, low, high)
@@ -208,8 +238,24 @@ class Arbiter:
 
     ``step(m, f)`` takes one sample of each metric (in [0, 1], or ``None``/NaN when not measured)
     and returns a(t).  ``level`` is the target level of the current state, ``state`` its name.
+
+    Examples
+    --------
+    >>> arb = Arbiter()
+    >>> arb.step(0.9, 0.1), arb.state
+    (0.0, 'minimum assistance')
     """
 
+    @validate_params(
+        {
+            "rate_hz": RATE_HZ,
+            "low": THRESHOLD,
+            "high": THRESHOLD,
+            "dwell_s": Interval(float, 0.0, limits.MAX_DURATION_S),
+            "transition_s": DURATION_S,
+            "steepness": Interval(float, 0.0, None, closed="neither"),
+        }
+    )
     def __init__(
         self,
         rate_hz: float = 200.0,
@@ -219,11 +265,11 @@ class Arbiter:
         transition_s: float = 5.0,
         steepness: float = 0.02,
     ):
-        self.rate_hz = as_positive_float(rate_hz, "rate_hz")
-        self.low, self.high = _thresholds(low, high)
-        self.dwell_s = as_positive_float(dwell_s, "dwell_s", allow_zero=True)
-        self.transition_s = as_positive_float(transition_s, "transition_s")
-        self.steepness = as_positive_float(steepness, "steepness")
+        self.rate_hz = float(rate_hz)
+        self.low, self.high = _thresholds("Arbiter", low, high)
+        self.dwell_s = float(dwell_s)
+        self.transition_s = float(transition_s)
+        self.steepness = float(steepness)
         self._dwell_steps = int(round(self.dwell_s * self.rate_hz))
         self._ramp_steps = max(1, int(round(self.transition_s * self.rate_hz)))
         self.reset()
@@ -266,9 +312,19 @@ class Arbiter:
 
     def step(self, m, f) -> float:
         """Advance one control period with metrics ``m``, ``f`` (None/NaN: not measured); return a."""
-        mv, fv = _check_metric(m, "m"), _check_metric(f, "f")
-        mi = NONE if mv is None else _code(mv, self.low, self.high)
-        fi = NONE if fv is None else _code(fv, self.low, self.high)
+        # the hot path: a plain float in [0, 1] costs two comparisons; anything else (NaN, None,
+        # numpy scalars, text, bools) takes the named check
+        low, high = self.low, self.high
+        if type(m) is float and 0.0 <= m <= 1.0:
+            mi = LOW if m < low else MID if m < high else HIGH
+        else:
+            mv = _check_metric(m, "m", "Arbiter.step")
+            mi = NONE if mv is None else _code(mv, low, high)
+        if type(f) is float and 0.0 <= f <= 1.0:
+            fi = LOW if f < low else MID if f < high else HIGH
+        else:
+            fv = _check_metric(f, "f", "Arbiter.step")
+            fi = NONE if fv is None else _code(fv, low, high)
         return self._advance(mi, fi)
 
     def _advance(self, mi: int, fi: int) -> float:
@@ -307,6 +363,10 @@ class Arbiter:
         self._sig_span = 1.0 - 2.0 * lo if lo < 0.5 else 1.0
 
 
+#: Metric samples stepped one by one through the FSM (NaN: not measured).
+METRIC_SAMPLES = Array(1, allow_nan=True, max_size=limits.MAX_SAMPLES)
+
+
 def _metric_codes(x, name: str, n: int | None, low: float, high: float) -> np.ndarray:
     arr = as_float_array(x, name, finite=False)  # NaN: not measured
     if arr.ndim != 1:
@@ -326,6 +386,7 @@ def _metric_codes(x, name: str, n: int | None, low: float, high: float) -> np.nd
     return codes
 
 
+@validate_params({"m": METRIC_SAMPLES, "f": METRIC_SAMPLES, "rate_hz": RATE_HZ})
 def simulate(m, f, rate_hz: float = 200.0, **arbiter_kwargs) -> np.ndarray:
     """Run a fresh :class:`Arbiter` over metric arrays and return a(t).
 
@@ -338,6 +399,12 @@ def simulate(m, f, rate_hz: float = 200.0, **arbiter_kwargs) -> np.ndarray:
     Returns
     -------
     (samples,) arbitration value a after each step.
+
+    Examples
+    --------
+    >>> a = simulate([0.9] * 2000, [0.1] * 2000)
+    >>> round(float(a[-1]), 3)
+    0.1
     """
     a, _ = _run(Arbiter(rate_hz=rate_hz, **arbiter_kwargs), m, f)
     return a
@@ -356,6 +423,14 @@ def _run(arb: Arbiter, m, f) -> tuple[np.ndarray, np.ndarray]:
     return a, level
 
 
+@validate_params(
+    {
+        "rate_hz": RATE_HZ,
+        "ramp_s": DURATION_S,
+        "hold_s": Interval(float, 0.0, limits.MAX_DURATION_S),
+        "held_values": Collection(),
+    }
+)
 def pre_experiment(
     rate_hz: float = 200.0,
     ramp_s: float = 50.0,
@@ -371,10 +446,17 @@ def pre_experiment(
 
     Returns a long DataFrame: ``row``, ``column``, ``panel`` ('(row,col)'), ``t`` (s), ``m``, ``f``
     (NaN where not measured), ``a`` and ``level`` (the target level of the current state).
+
+    Examples
+    --------
+    >>> data = pre_experiment(ramp_s=5.0, hold_s=1.0)
+    >>> sorted(data.panel.unique())[:2]
+    ['(0,0)', '(0,1)']
     """
-    rate_hz = check_sampling_rate(rate_hz, "rate_hz")
-    ramp_s = as_positive_float(ramp_s, "ramp_s")
-    hold_s = as_positive_float(hold_s, "hold_s", allow_zero=True)
+    rate_hz, ramp_s, hold_s = float(rate_hz), float(ramp_s), float(hold_s)
+    held_values = list(held_values)
+    for value in held_values:
+        _check_metric(value, "held_values", "pre_experiment")
     # the runs step the FSM sample by sample: bound all of them together, not one run
     n_runs = 2 * len(held_values)
     check_count(
@@ -410,6 +492,7 @@ def pre_experiment(
     return pd.concat(frames, ignore_index=True)
 
 
+@validate_params({"low": THRESHOLD, "high": THRESHOLD})
 def state_conditions(low: float = 0.3, high: float = 0.7) -> pd.DataFrame:
     """The conditions leading to each state, reduced from :func:`transition_table` (for Fig. 3).
 
@@ -417,7 +500,13 @@ def state_conditions(low: float = 0.3, high: float = 0.7) -> pd.DataFrame:
     low and f anything).  Returns columns ``level``, ``state``, ``mode`` ('multi', 'single',
     'hysteresis', 'none'), ``metrics`` ('m', 'f' or 'mf': which metrics the condition reads) and
     ``condition`` (text).
+
+    Examples
+    --------
+    >>> state_conditions().condition.iloc[0]
+    'm low [0, 0.3), any f'
     """
+    _thresholds("state_conditions", low, high)
     names = {"low": f"[0, {low:g})", "middle": f"[{low:g}, {high:g})", "high": f"[{high:g}, 1]"}
     table = transition_table()
     rows = []
