@@ -142,7 +142,7 @@ def test_trial_weights_needs_an_onset_result():
     [
         ([1, 2, 3], [1.0, 2.0, 3.0], "at least 4 distinct trials"),
         ([1, 1, 2, 2, 3, 3], np.arange(6.0), "at least 4 distinct trials"),
-        ([], [], "at least 1 samples"),
+        ([], [], r"trial=\[\] is not allowed.*fewer than 1"),
         (np.arange(1, 11), np.arange(9.0), "same length"),
         (np.arange(1, 11), np.r_[np.arange(9.0), np.nan], "NaN"),
         (np.r_[np.arange(1, 10), np.inf], np.arange(10.0), "NaN or infinite"),

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import MAX_MAGNITUDE, as_float_array, check_sampling_rate
+from repro._constraints import DURATION_S, RATE_HZ, Interval, validate_params
 from repro.emg.envelope import MAX_ABS_SAMPLE, StreamingEnvelope
 from repro.fatigue.model import DEFAULT_THRESHOLD, FatigueModel
 
@@ -45,8 +46,25 @@ class EmgFatigueChain:
     activation_threshold : activation threshold A_th of Eq. (10), in [0, 1].
 
     ``fatigue`` is the latest V (0 before the first block); ``n_seen`` the samples processed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> chain = EmgFatigueChain(fs=1500.0, mvc=0.5, t_end_s=60.0)
+    >>> block = chain.process(np.zeros(1500))
+    >>> block.activation.shape, chain.n_seen
+    ((1500,), 1500)
     """
 
+    @validate_params(
+        {
+            "fs": RATE_HZ,
+            "mvc": Interval(float, 0.0, MAX_MAGNITUDE, closed="neither"),
+            "t_end_s": DURATION_S,
+            "recovery_rate": Interval(float, 0.0, 100.0),
+            "activation_threshold": Interval(float, 0.0, 1.0),
+        }
+    )
     def __init__(
         self,
         fs: float,

@@ -27,7 +27,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_float_array, as_positive_float, as_unit_interval, check_sampling_rate
+from repro._constraints import (
+    DURATION_S,
+    RATE_HZ,
+    Array,
+    Boolean,
+    Collection,
+    Interval,
+    check_ordered,
+    validate_params,
+    validated_fields,
+)
 
 __all__ = [
     "DEFAULT_THRESHOLD",
@@ -43,6 +55,21 @@ __all__ = [
 DEFAULT_THRESHOLD = 0.05
 
 
+#: A fraction of MVC (an activation, a threshold).
+_FRACTION = Interval(float, 0.0, 1.0)
+#: A recovery rate R of Eq. (10) (the paper uses 0.1 and 0.5; beyond 100 recovery is instant).
+_RECOVERY = Interval(float, 0.0, 100.0)
+#: A positive scale (an MVC in the envelope's unit, a capacity in s).
+_POSITIVE = Interval(float, 0.0, limits.MAX_MAGNITUDE, closed="neither")
+
+
+@validate_params(
+    {
+        "t_end_s": DURATION_S,
+        "g_ref": Interval(float, 0.0, 1.0, closed="right"),
+        "v_max": Interval(float, 0.0, 1.0, closed="neither"),
+    }
+)
 def fatigue_capacity(t_end_s, g_ref=0.3, v_max=0.993) -> float:
     """Fatigue-related capacity ``C_F = -G_ref T_end / log(1 - v_max)`` in s (paper 2, Eq. 12).
 
@@ -51,6 +78,11 @@ def fatigue_capacity(t_end_s, g_ref=0.3, v_max=0.993) -> float:
     t_end_s : endurance time at the reference effort, s (paper: 40 s latissimus dorsi, 94.6 s triceps).
     g_ref : reference effort as a fraction of MVC (paper: 0.3).
     v_max : fatigue index reached after ``t_end_s`` at ``g_ref`` (paper: 0.993), in (0, 1).
+
+    Examples
+    --------
+    >>> round(fatigue_capacity(40.0), 3)
+    2.418
     """
     t_end_s = as_positive_float(t_end_s, "t_end_s")
     g_ref = as_positive_float(g_ref, "g_ref")
@@ -73,6 +105,14 @@ def _activation_array(a, name="activation") -> np.ndarray:
     return arr
 
 
+@validated_fields(
+    {
+        "capacity": _POSITIVE,
+        "recovery_rate": _RECOVERY,
+        "activation_threshold": _FRACTION,
+        "state": [_FRACTION, Array(1, max_size=limits.MAX_CHANNELS)],
+    }
+)
 @dataclass
 class FatigueModel:
     """The fatigue/recovery model of Eq. (10), batch and streaming.
@@ -87,6 +127,12 @@ class FatigueModel:
     ----------
     state : current fatigue index V of the streaming model, a float or (channels,) array
         (set by :meth:`reset`, advanced by :meth:`update` and :meth:`update_chunk`).
+
+    Examples
+    --------
+    >>> model = FatigueModel(capacity=2.0)
+    >>> round(model.update(0.5, rate_hz=200.0), 6)
+    0.00125
     """
 
     capacity: float
@@ -174,6 +220,11 @@ class FatigueModel:
 
     def _update_array(self, activation, dt: float):
         v = self.state
+        if isinstance(activation, (str, bytes, bool, np.bool_)) or activation is None:
+            raise TypeError(
+                f"FatigueModel.update: activation={activation!r:.60} is not allowed; it must be a "
+                "number or an array of numbers in [0, 1]"
+            )
         if (
             isinstance(activation, np.ndarray)
             and activation.ndim == 1
@@ -309,6 +360,7 @@ def _trials(recordings, name: str) -> list[np.ndarray]:
     return trials
 
 
+@validate_params({"recordings": [Collection(), Array((1, 2))], "fs": RATE_HZ, "remove_offset": Boolean()})
 def calibrate_mvc(recordings, fs, *, remove_offset=True, **envelope_kwargs) -> MvcCalibration:
     """MVC from maximal-contraction trials (paper 2, App. C.3): envelope, per-trial max, mean.
 
@@ -370,6 +422,15 @@ class EnduranceCalibration:
         return fatigue_capacity(self.t_end_s)
 
 
+@validate_params(
+    {
+        "envelope": [Array(1), Collection()],
+        "fs": RATE_HZ,
+        "mvc": _POSITIVE,
+        "target": Interval(float, 0.0, 1.0, closed="neither"),
+        "band": Interval(float, 0.0, 1.0, closed="neither"),
+    }
+)
 def calibrate_endurance(envelope, fs, mvc, target=0.3, band=0.1) -> EnduranceCalibration:
     """Endurance time T_end: how long the envelope stays within (target +- band) MVC (App. C.3).
 
@@ -389,6 +450,9 @@ def calibrate_endurance(envelope, fs, mvc, target=0.3, band=0.1) -> EnduranceCal
     mvc = as_positive_float(mvc, "mvc")
     target = as_unit_interval(target, "target")
     band = as_positive_float(band, "band")
+    # the band (target -+ band) must stay within [0, 1] MVC: one rule for ordered ranges
+    check_ordered("calibrate_endurance", "band", band, "target", target, strict=False)
+    check_ordered("calibrate_endurance", "target + band", target + band, "1", 1.0, strict=False)
     takes = _trials(envelope, "envelope")
     low, high = (target - band) * mvc, (target + band) * mvc
     durations, starts, stops, censored = [], [], [], []

@@ -16,7 +16,20 @@ import numpy as np
 import pandas as pd
 from numpy.polynomial import Polynomial
 
+from repro import limits
 from repro._checks import as_float_array, as_int, as_positive_float, signal_and_rate
+from repro._constraints import (
+    DURATION_S,
+    RATE_HZ,
+    Array,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    Vector,
+    validate_params,
+)
 
 __all__ = [
     "PAPER_WEIGHTS",
@@ -166,6 +179,7 @@ def _trend_test(poly: Polynomial, t: np.ndarray, v: np.ndarray, trials: np.ndarr
     return r2, float(stats.f.sf(f_stat, 3, dof))
 
 
+@validate_params({"trial": Array(1), "value": Array(1), "increasing": Boolean(), "warn": Boolean()})
 def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -> OnsetResult:
     """Fit a cubic to a fatigue feature over trials and return its inflection (paper 1, Sec. 5.3).
 
@@ -377,6 +391,24 @@ def _collapsed(weights: np.ndarray) -> bool:
     return bool(fall > 0 and steps.size and steps.max() >= COLLAPSE_SHARE * fall)
 
 
+def _example_onset() -> OnsetResult:
+    # only the common parameter test's example: a real fit of a rising feature over 12 trials
+    trial = np.arange(1, 13, dtype=float)
+    return fatigue_onset(trial, np.tanh(trial - 6.5), warn=False)
+
+
+@validate_params(
+    {
+        "onset": Instance(OnsetResult, example=_example_onset),
+        "n_before": Interval(int, 1, limits.MAX_TRIALS),
+        "n_after": Interval(int, 1, limits.MAX_TRIALS),
+        "preset": [Options(("paper",)), Vector(None, max_length=limits.MAX_TRIALS), None],
+        "floor": Interval(float, 0.0, 1.0, closed="right"),
+        "increasing": [Boolean(), None],
+        "monotone": Boolean(),
+        "warn": Boolean(),
+    }
+)
 def trial_weights(
     onset: OnsetResult,
     *,
@@ -479,6 +511,18 @@ def trial_weights(
     )
 
 
+@validate_params(
+    {
+        "recordings": Collection(),
+        "fs": [RATE_HZ, None],
+        "channel": Interval(int, 0, limits.MAX_CHANNELS - 1),
+        "band": Interval(int, 0, 64),
+        "window_s": DURATION_S,
+        "feature": Options(("aie", "aif")),
+        "method": Options(("desa1", "desa2", "hilbert")),
+        "trials": [Collection(), None],
+    }
+)
 def feature_by_trial(
     recordings: Sequence,
     fs=None,
