@@ -151,7 +151,7 @@ def test_negative_gains_and_bad_types_are_rejected():
         PersonConfig(time_constant_s=-0.4)
     with pytest.raises(TypeError, match="gains"):
         experiment("multi_metric", gains={"k_z": 250.0})
-    with pytest.raises(ValueError, match="unknown experiment"):
+    with pytest.raises(ValueError, match="name=.polishing. is not allowed"):
         experiment("polishing")
     with pytest.raises(TypeError, match="config"):
         run_experiment(42)

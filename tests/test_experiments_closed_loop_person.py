@@ -118,5 +118,5 @@ def test_threshold_and_share_reject_bad_input():
         calibrated_threshold(config, weight=1.0)
     with pytest.raises(ValueError, match="person_shares"):
         calibrated_threshold(config, (0.9, 0.7))
-    with pytest.raises(ValueError, match="person_shares"):
+    with pytest.raises(TypeError, match="person_shares"):
         calibrated_threshold(config, (0.7,))

@@ -11,7 +11,20 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from repro._checks import as_positive_float, check_nonnegative_fields
+from repro import limits
+from repro._checks import as_positive_float, check_allocation, check_nonnegative_fields
+from repro._constraints import (
+    DURATION_S,
+    RATE_HZ,
+    Array,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    validate_params,
+    validated_fields,
+)
 from repro.arbitration.control import ImpedanceGains
 
 __all__ = [
@@ -34,6 +47,23 @@ OPEN_LOOP_HORIZON_S = 600.0
 SHARED_FROM_S = 30.0
 
 
+_NONNEG_S = Interval(float, 0.0, limits.MAX_DURATION_S)
+_FRACTION = Interval(float, 0.0, 1.0)
+
+
+@validated_fields(
+    {
+        "reaction_delay_s": _NONNEG_S,
+        "time_constant_s": DURATION_S,
+        "force_noise_n": Interval(float, 0.0, 1e4),
+        "noise_time_constant_s": DURATION_S,
+        "max_force_n": Interval(float, 0.0, 1e5, closed="right"),
+        "capacity_floor": _FRACTION,
+        "rest_activation": _FRACTION,
+        "lift_activation": _FRACTION,
+        "effort_adaptation": Interval(float, 0.0, 1.0, closed="right"),
+    }
+)
 @dataclass(frozen=True)
 class PersonConfig:
     """The simulated person (see the module docstring).  SI units.
@@ -73,6 +103,30 @@ class PersonConfig:
                 raise ValueError(f"{name} must lie in [0, 1], got {getattr(self, name)!r}")
 
 
+@validated_fields(
+    {
+        "name": Instance(str),
+        "duration_s": DURATION_S,
+        "poses": Collection(),
+        "muscle": [Instance(str), None],
+        "mvc": [Interval(float, 0.0, limits.MAX_MAGNITUDE, closed="neither"), None],
+        "t_end_s": [DURATION_S, None],
+        "recovery_rate": Interval(float, 0.0, 100.0),
+        "use_manipulability": Boolean(),
+        "use_fatigue": Boolean(),
+        "human_pushes": Boolean(),
+        "lifts": Collection(),
+        "lift_period_s": _NONNEG_S,
+        "desired_force_n": Interval(float, 0.0, 1e4, closed="right"),
+        "physics_hz": RATE_HZ,
+        "control_hz": RATE_HZ,
+        "skeleton_hz": RATE_HZ,
+        "emg_hz": RATE_HZ,
+        "gains": Instance(ImpedanceGains),
+        "person": Instance(PersonConfig),
+        "activation_threshold": _FRACTION,
+    }
+)
 @dataclass(frozen=True)
 class ExperimentConfig:
     """One experiment of Sec. III.
@@ -174,8 +228,11 @@ class ExperimentConfig:
             as_positive_float(item[0], "lift start", allow_zero=True)
             as_positive_float(item[1], "lift duration")
         as_positive_float(self.lift_period_s, "lift_period_s", allow_zero=True)
-        if not 0.0 <= float(self.activation_threshold) <= 1.0:
-            raise ValueError(f"activation_threshold must lie in [0, 1], got {self.activation_threshold!r}")
+        # the run holds the EMG of every muscle and the logs at the physics rate
+        check_allocation(
+            (int(self.duration_s * max(self.emg_hz, self.physics_hz)), 8),
+            f"duration_s={self.duration_s:g}, emg_hz={self.emg_hz:g}, physics_hz={self.physics_hz:g}",
+        )
 
     def replace(self, **changes) -> ExperimentConfig:
         """A copy with some fields changed (validated again)."""
@@ -237,11 +294,17 @@ EXPERIMENTS = {
 }
 
 
+@validate_params({"name": Options(tuple(EXPERIMENTS))})
 def experiment(name: str, **changes) -> ExperimentConfig:
     """The named experiment of :data:`EXPERIMENTS` (Sec. III), optionally with fields changed.
 
     ``name`` : ``"manipulability"`` (Sec. III-B), ``"fatigue"`` (III-C), ``"multi_metric"`` (III-D)
     or ``"high_manipulability"`` (III-E); ``changes`` : :class:`ExperimentConfig` fields.
+
+    Examples
+    --------
+    >>> experiment("fatigue", duration_s=60.0).duration_s
+    60.0
     """
     if name not in EXPERIMENTS:
         raise ValueError(f"unknown experiment {name!r}; known: {sorted(EXPERIMENTS)}")
@@ -261,9 +324,21 @@ def _cycled_schedule(poses, total_s: float) -> list:
     return out
 
 
+@validate_params(
+    {
+        "config": Instance(ExperimentConfig, example=lambda: EXPERIMENTS["fatigue"]),
+        "t": [Interval(float), Array(1)],
+    }
+)
 def lift_schedule(config: ExperimentConfig, t) -> np.ndarray:
     """True where the person lifts the load at time ``t`` (s, scalar or array) under the
-    configuration's ``lifts`` and ``lift_period_s`` (fatigue experiment, Sec. III-C)."""
+    configuration's ``lifts`` and ``lift_period_s`` (fatigue experiment, Sec. III-C).
+
+    Examples
+    --------
+    >>> lift_schedule(EXPERIMENTS["fatigue"], [5.0, 12.0]).tolist()
+    [False, True]
+    """
     tt = np.asarray(t, dtype=float)
     if config.lift_period_s > 0:
         tt = np.mod(tt, config.lift_period_s)

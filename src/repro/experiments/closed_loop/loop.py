@@ -13,8 +13,10 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_int, as_positive_float
+from repro._constraints import DURATION_S, SEED, Instance, IsCallable, Options, validate_params
 from repro.arbitration import Arbiter
 from repro.experiments.closed_loop.config import (
+    EXPERIMENTS,
     OPEN_LOOP_HORIZON_S,
     SHARED_FROM_S,
     ExperimentConfig,
@@ -280,6 +282,19 @@ class _ClosedLoop:
         )
 
 
+@validate_params(
+    {
+        "config": [
+            Instance(ExperimentConfig, example=lambda: EXPERIMENTS["fatigue"]),
+            Options(tuple(EXPERIMENTS)),
+        ],
+        "seed": SEED,
+        "duration_s": [DURATION_S, None],
+        "metrics": [IsCallable(), None],
+        "arbiter_kwargs": [Instance(dict), None],
+        "scene_kwargs": [Instance(dict), None],
+    }
+)
 def run_experiment(
     config: ExperimentConfig | str,
     seed: int = 0,

@@ -12,8 +12,9 @@ from collections import deque
 import numpy as np
 
 from repro._checks import as_finite_float, as_positive_float
+from repro._constraints import RATE_HZ, Boolean, Instance, Interval, Pair, validate_params
 from repro.arbitration import HIGH_ASSISTANCE
-from repro.experiments.closed_loop.config import ExperimentConfig, PersonConfig
+from repro.experiments.closed_loop.config import EXPERIMENTS, ExperimentConfig, PersonConfig
 
 __all__ = ["SimulatedPerson", "share_activation", "calibrated_threshold"]
 
@@ -39,6 +40,15 @@ class SimulatedPerson:
     pushes : whether the person presses on the tool.
     """
 
+    @validate_params(
+        {
+            "config": Instance(PersonConfig, example=PersonConfig),
+            "desired_force_n": Interval(float, 0.0, 1e4, closed="right"),
+            "rate_hz": RATE_HZ,
+            "rng": Instance(np.random.Generator, example=lambda: np.random.default_rng(0)),
+            "pushes": Boolean(),
+        }
+    )
     def __init__(
         self,
         config: PersonConfig,
@@ -133,6 +143,12 @@ def _pose_manipulability(pose_name: str) -> float:
     return float(_normalised_m(np.asarray(human.pose(pose_name).q, dtype=float)[None, :])[0])
 
 
+_CONFIG = Instance(ExperimentConfig, example=lambda: EXPERIMENTS["multi_metric"])
+_POSE = [Instance(str), None]  # a pose name, checked against the known poses by the call
+_SHARE = Interval(float, 0.0, 1.0)
+
+
+@validate_params({"config": _CONFIG, "person_share": _SHARE, "pose": _POSE})
 def share_activation(config: ExperimentConfig, person_share: float, pose: str | None = None) -> float:
     """The simulated person's steady activation (fraction of MVC) when they push ``person_share``
     (in [0, 1]) of the desired force in ``pose`` (None: the experiment's first pose).
@@ -156,6 +172,14 @@ def share_activation(config: ExperimentConfig, person_share: float, pose: str | 
     return person.activation(share * config.desired_force_n, m_pose, _engagement(config.muscle, pose))
 
 
+@validate_params(
+    {
+        "config": _CONFIG,
+        "person_shares": Pair(0.0, 1.0),
+        "weight": Interval(float, 0.0, 1.0, closed="neither"),
+        "pose": _POSE,
+    }
+)
 def calibrated_threshold(
     config: ExperimentConfig, person_shares=(0.7, 0.9), weight: float = 0.5, pose: str | None = None
 ) -> float:

@@ -6,6 +6,7 @@ Part of :mod:`repro.experiments.closed_loop` (its names are re-exported there).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -13,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from repro._checks import as_positive_float
+from repro._constraints import DURATION_S, Instance, Interval, validate_params
 from repro.experiments.closed_loop.config import SHARED_FROM_S, ExperimentConfig, _clocks
 
 __all__ = ["ClosedLoopResult", "ControlSample", "ControlRecorder", "steady_states"]
@@ -135,6 +137,19 @@ class ControlRecorder:
         return pd.DataFrame({**head, **body, **col, **taus})
 
 
+@functools.lru_cache(maxsize=1)
+def example_result() -> ClosedLoopResult:
+    """A real half-second multi-metric run: the common parameter test's example of a result."""
+    from repro.experiments.closed_loop.loop import run_experiment  # noqa: PLC0415 (loop imports us)
+
+    return run_experiment("multi_metric", duration_s=0.5)
+
+
+#: A result of :func:`repro.experiments.closed_loop.run_experiment` (or of the ideal loop).
+RESULT = Instance(ClosedLoopResult, example=example_result)
+
+
+@validate_params({"result": RESULT, "settle_s": Interval(float, 0.0, 3600.0), "min_duration_s": DURATION_S})
 def steady_states(
     result: ClosedLoopResult, *, settle_s: float = 2.0, min_duration_s: float = 2.0
 ) -> pd.DataFrame:
