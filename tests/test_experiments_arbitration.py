@@ -62,7 +62,7 @@ def test_figure_config_full_and_quick():
         figure_config("fatigue", repetitions=0)
     with pytest.raises(ValueError, match="recovery_rate"):
         figure_config("fatigue", recovery_rate=-1.0)
-    with pytest.raises(ValueError, match="unknown experiment"):
+    with pytest.raises(ValueError, match="name=.yoga. is not allowed"):
         figure_config("yoga")
 
 
@@ -194,5 +194,5 @@ def test_figure_run_is_the_notebooks_set_up_in_one_call():
         figure_run("fatigue", [("seed", 1)])
     with pytest.raises(TypeError, match="experiment"):
         figure_run(3, p)
-    with pytest.raises(ValueError, match="unknown experiment"):
+    with pytest.raises(ValueError, match="experiment=.lifting. is not allowed"):
         figure_run("lifting", p)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from repro._constraints import Instance, validate_params
 from repro.experiments.arbitration.loops import (
     _rest_into_next_pose,
     _stretches,
@@ -24,6 +25,7 @@ from repro.experiments.closed_loop import (
     ClosedLoopResult,
     steady_states,
 )
+from repro.experiments.closed_loop.result import RESULT
 
 __all__ = [
     "claims",
@@ -34,6 +36,7 @@ __all__ = [
 ]
 
 
+@validate_params({"result": RESULT})
 def run_label(result: ClosedLoopResult) -> str:
     """The run a claim is measured on, as written into its text: experiment, duration, R, A_th, seed
     (two notebooks drawing the same run write the same label, so :func:`collect_claims` sees the
@@ -354,6 +357,7 @@ _EXPERIMENT_CLAIMS = {
 }
 
 
+@validate_params({"result": RESULT, "figure": [Instance(str), None]})
 def claims(result: ClosedLoopResult, figure: str | None = None) -> list:
     """Paper 2's quantitative statements checked on one run, as
     :class:`repro.experiments.claims.Claim` rows (``claims_frame`` makes the sidecar panel).
@@ -372,6 +376,7 @@ def claims(result: ClosedLoopResult, figure: str | None = None) -> list:
     return _common_claims(r, fig) + (extra(r, fig) if extra else [])
 
 
+@validate_params({"result": RESULT, "variant": Instance(str), "figure": [Instance(str), None]})
 def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None = None) -> list:
     """Fig. 11's observation on one run, as :class:`repro.experiments.claims.Claim` rows (``finding``:
     they describe our person model at one setting; the paper's A_th is not stated).
@@ -423,6 +428,7 @@ def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None 
     ]
 
 
+@validate_params({"results": Instance(dict, example=dict)})
 def loop_verdicts(results: dict) -> pd.DataFrame:
     """Per run of ``{label: ClosedLoopResult}``, the three numbers of :func:`loop_claims` and
     whether the run matches the paper's account of Fig. 11 (all three rows hold).
@@ -447,6 +453,7 @@ def loop_verdicts(results: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+@validate_params({"results": Instance(dict, example=dict), "figure": Instance(str)})
 def recovery_transitions_claim(results: dict, figure: str = "Sec. III-E") -> Claim:
     """Sec. III-E, "we selected R = 0.5 since it allowed us to see more transitions": the FSM's
     transitions in the run at R = 0.5 over those at R = 0.1 (``consistency``: Eq. (10)'s recovery

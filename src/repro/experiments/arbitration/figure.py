@@ -14,11 +14,13 @@ from types import SimpleNamespace
 import pandas as pd
 
 from repro._checks import as_int
+from repro._constraints import Boolean, Instance, Options, validate_params
 from repro.experiments.arbitration.claim_rows import claims
 from repro.experiments.arbitration.runs import _fsm_settings, cached_run, figure_config, run_summary
 from repro.experiments.arbitration.sidecars import control_frame, emg_frame
 from repro.experiments.claims import claims_frame
 from repro.experiments.closed_loop import ClosedLoopResult, ExperimentConfig
+from repro.experiments.closed_loop.config import EXPERIMENTS
 
 __all__ = ["FigureRun", "figure_run", "RUN_PARAMETERS", "FSM_PARAMETERS"]
 
@@ -86,6 +88,13 @@ def _parameters(parameters) -> dict:
     )
 
 
+@validate_params(
+    {
+        "experiment": [Options(tuple(EXPERIMENTS)), Instance(ExperimentConfig)],
+        "parameters": [Instance(SimpleNamespace, Mapping), None],
+        "cache": Boolean(),
+    }
+)
 def figure_run(experiment, parameters=None, *, cache: bool = True, **changes) -> FigureRun:
     """A closed-loop figure's set-up in one call: configuration, FSM setting and the cached run.
 

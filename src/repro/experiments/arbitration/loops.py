@@ -10,11 +10,19 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from repro import limits
+from repro._constraints import Array, Instance, Interval, check_ordered, validate_params
 from repro.arbitration import HIGH_ASSISTANCE, MIN_ASSISTANCE
+from repro.arbitration.fsm import THRESHOLD
 from repro.experiments.arbitration.sidecars import _check
 from repro.experiments.closed_loop import (
     ClosedLoopResult,
 )
+from repro.experiments.closed_loop.result import RESULT
+
+#: An arbitration level (a in [0, 1]) and a time or level series of one run.
+_LEVEL = Interval(float, 0.0, 1.0)
+_SAMPLES = Array(1, max_size=limits.MAX_SAMPLES)
 
 __all__ = [
     "fatigue_episodes",
@@ -25,12 +33,14 @@ __all__ = [
 ]
 
 
+@validate_params({"result": RESULT, "high": THRESHOLD, "low": THRESHOLD})
 def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0.3) -> pd.DataFrame:
     """Each time f enters the high interval: start, peak f, and when it next falls below ``low``.
 
     ``held_max`` is True when a stayed at the maximum-assistance level 0.9 from the first 0.9 after
     the start until f fell below ``low`` (fatigue hysteresis, Discussion D).
     """
+    check_ordered("fatigue_episodes", "low", low, "high", high)
     c = _check(result).control
     f = c["f"].to_numpy()
     t = c["t_s"].to_numpy()
@@ -58,6 +68,7 @@ def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0
     return pd.DataFrame(rows, columns=["start_s", "peak_f", "recovered_at_s", "held_max"])
 
 
+@validate_params({"result": RESULT, "base": _LEVEL, "high": _LEVEL})
 def high_state_entries(
     result: ClosedLoopResult, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
 ) -> pd.DataFrame:
@@ -71,20 +82,20 @@ def high_state_entries(
     loop is complete or reached the high state (a loop cut short by the end of the run before
     reaching it says nothing about whether it would have).
     """
+    check_ordered("high_state_entries", "base", base, "high", high)
     c = _check(result).control
     return loops_from_levels(
         c["t_s"].to_numpy(dtype=float), c["level"].to_numpy(dtype=float), base=base, high=high
     )
 
 
+@validate_params({"t": _SAMPLES, "level": _SAMPLES, "base": _LEVEL, "high": _LEVEL})
 def loops_from_levels(
     t, level, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
 ) -> pd.DataFrame:
     """:func:`high_state_entries` on a time axis ``t`` (s) and the FSM's ``level`` per period."""
-    base = float(base)
-    high = float(high)
-    if not 0.0 <= base < high <= 1.0:
-        raise ValueError(f"need 0 <= base < high <= 1, got base={base!r}, high={high!r}")
+    check_ordered("loops_from_levels", "base", base, "high", high)
+    base, high = float(base), float(high)
     t = np.asarray(t, dtype=float)
     level = np.asarray(level, dtype=float)
     if t.shape != level.shape or t.ndim != 1:
@@ -112,6 +123,7 @@ def loops_from_levels(
     return pd.DataFrame(rows, columns=columns)
 
 
+@validate_params({"results": Instance(dict, example=dict)})
 def loops_frame(results: dict) -> pd.DataFrame:
     """:func:`high_state_entries` of each run of ``{label: ClosedLoopResult}``, with a ``variant`` column."""
     if not isinstance(results, dict) or not results:
@@ -121,6 +133,7 @@ def loops_frame(results: dict) -> pd.DataFrame:
     return out[["variant", *[c for c in out.columns if c != "variant"]]]
 
 
+@validate_params({"result": RESULT})
 def transition_count(result: ClosedLoopResult) -> int:
     """How many times the FSM's target level changed during a run."""
     level = _check(result).control["level"].to_numpy(dtype=float)

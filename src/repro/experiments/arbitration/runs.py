@@ -10,7 +10,18 @@ import dataclasses
 import json
 import os
 
+from repro import limits
 from repro._checks import as_positive_float
+from repro._constraints import (
+    DURATION_S,
+    SEED,
+    Boolean,
+    Instance,
+    Interval,
+    Options,
+    Vector,
+    validate_params,
+)
 from repro.arbitration import Arbiter
 from repro.experiments.arbitration.sidecars import _check
 from repro.experiments.closed_loop import (
@@ -20,6 +31,11 @@ from repro.experiments.closed_loop import (
     experiment,
     run_experiment,
 )
+from repro.experiments.closed_loop.config import EXPERIMENTS
+from repro.experiments.closed_loop.result import RESULT
+
+_FRACTION = Interval(float, 0.0, 1.0)
+_RECOVERY = Interval(float, 0.0, 100.0)
 
 __all__ = [
     "FIGURES",
@@ -38,6 +54,19 @@ FIGURES = {
 }
 
 
+@validate_params(
+    {
+        "name": Options(tuple(EXPERIMENTS)),
+        "quick": Boolean(),
+        "quick_duration_s": DURATION_S,
+        "repetitions": Interval(int, 1, limits.MAX_TRIALS),
+        "quick_lift": Vector(2, 0.0, limits.MAX_DURATION_S),  # (start s, duration s)
+        "recovery_rate": [_RECOVERY, None],
+        "activation_threshold": [_FRACTION, None],
+        "mvc": [Interval(float, 0.0, limits.MAX_MAGNITUDE, closed="neither"), None],
+        "t_end_s": [DURATION_S, None],
+    }
+)
 def figure_config(
     name: str,
     *,
@@ -85,6 +114,14 @@ def figure_config(
     return config.replace(duration_s=quick_duration_s)
 
 
+@validate_params(
+    {
+        "config": Instance(ExperimentConfig, example=lambda: EXPERIMENTS["fatigue"]),
+        "seed": SEED,
+        "fsm": [Instance(dict), None],
+        "cache": Boolean(),
+    }
+)
 def cached_run(
     config: ExperimentConfig, seed: int = 0, fsm: dict | None = None, *, cache: bool = True
 ) -> ClosedLoopResult:
@@ -167,6 +204,7 @@ class _RunFamily:
         os.replace(tmp, self.path)  # atomic: a reader sees the old or the new index, never half
 
 
+@validate_params({"result": RESULT})
 def run_summary(result: ClosedLoopResult) -> str:
     """One line: simulated seconds, wall seconds and the real-time factor of a run."""
     r = _check(result)
@@ -176,6 +214,16 @@ def run_summary(result: ClosedLoopResult) -> str:
     )
 
 
+@validate_params(
+    {
+        "quick": Boolean(),
+        "duration_s": DURATION_S,
+        "quick_duration_s": DURATION_S,
+        "effort_adaptation": Interval(float, 0.0, 1.0, closed="right"),
+        "threshold_weight": Interval(float, 0.0, 1.0, closed="neither"),
+        "recovery_rate": [_RECOVERY, None],
+    }
+)
 def adaptation_configs(
     *,
     quick: bool = False,

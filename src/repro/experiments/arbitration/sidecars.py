@@ -9,10 +9,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_positive_float
+from repro._constraints import DURATION_S, Array, Instance, Interval, validate_params
 from repro.experiments.closed_loop import (
     ClosedLoopResult,
 )
+from repro.experiments.closed_loop.result import RESULT
 
 __all__ = [
     "CONTROL_COLUMNS",
@@ -47,12 +50,13 @@ def _check(result) -> ClosedLoopResult:
     return result
 
 
+@validate_params({"levels": [RESULT, Array(1, min_samples=0, max_size=limits.MAX_SAMPLES)]})
 def levels_visited(levels) -> list:
     """The FSM levels in the order they were visited (consecutive repeats merged), rounded to 0.01.
 
     ``levels`` : a ClosedLoopResult (its control log's ``level``) or a 1-D sequence of levels.
     """
-    values = _check(levels).control["level"] if isinstance(levels, ClosedLoopResult) else levels
+    values = levels.control["level"] if isinstance(levels, ClosedLoopResult) else levels
     arr = np.asarray(values, dtype=float)
     if arr.ndim != 1 or not np.all(np.isfinite(arr)):
         raise ValueError(f"levels must be a 1-D sequence of finite values, got shape {arr.shape}")
@@ -61,6 +65,18 @@ def levels_visited(levels) -> list:
     return arr[keep].tolist()
 
 
+def _example_pre_experiment() -> pd.DataFrame:
+    from repro.arbitration import pre_experiment  # noqa: PLC0415
+
+    return pre_experiment(ramp_s=2.0, hold_s=1.0)
+
+
+@validate_params(
+    {
+        "data": Instance(pd.DataFrame, example=_example_pre_experiment),
+        "every": Interval(int, 1, limits.MAX_SAMPLES),
+    }
+)
 def pre_experiment_frame(data: pd.DataFrame, every: int = 10) -> pd.DataFrame:
     """Every ``every``-th sample of each panel of :func:`repro.arbitration.pre_experiment` (Fig. 6's
     plotted rows and sidecar; 20 Hz at the paper's 200 Hz keeps the 5 s transitions smooth), with
@@ -74,6 +90,7 @@ def pre_experiment_frame(data: pd.DataFrame, every: int = 10) -> pd.DataFrame:
     return shown.rename(columns={"t": "t_s"})
 
 
+@validate_params({"result": RESULT, "every_s": DURATION_S})
 def control_frame(result: ClosedLoopResult, every_s: float = 0.05) -> pd.DataFrame:
     """The control log sampled every ``every_s`` s (the figures' sidecar), columns with units:
     t_s, pose, a, level, m, f (NaN where not measured), desired, robot (calculated), measured
@@ -84,6 +101,7 @@ def control_frame(result: ClosedLoopResult, every_s: float = 0.05) -> pd.DataFra
     return c[list(CONTROL_COLUMNS)].reset_index(drop=True)
 
 
+@validate_params({"result": RESULT, "every_s": DURATION_S})
 def emg_frame(result: ClosedLoopResult, every_s: float = 0.01) -> pd.DataFrame:
     """The EMG log sampled every ``every_s`` s: t_s, raw EMG (emg_mV), normalised envelope, fatigue."""
     r = _check(result)
