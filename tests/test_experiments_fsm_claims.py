@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from repro.arbitration import pre_experiment
@@ -54,5 +55,7 @@ def test_fsm_and_pre_experiment_rows():
 
 
 def test_pre_experiment_claims_need_the_frame():
-    with pytest.raises(ValueError, match="pre_experiment"):
+    with pytest.raises(TypeError, match="pre_experiment_claims: data="):
         pre_experiment_claims(np.zeros(3))
+    with pytest.raises(ValueError, match="pre_experiment frame"):
+        pre_experiment_claims(pd.DataFrame({"t": [0.0]}))

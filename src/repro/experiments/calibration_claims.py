@@ -10,6 +10,9 @@ experiments (:data:`repro.experiments.closed_loop.EXPERIMENTS`): ``consistency``
 
 from __future__ import annotations
 
+import numpy as np
+
+from repro._constraints import Instance, Interval, validate_params
 from repro.experiments.claims import Claim
 from repro.experiments.closed_loop import EXPERIMENTS
 from repro.fatigue.model import EnduranceCalibration, MvcCalibration
@@ -33,6 +36,30 @@ def _relative(estimate: float, truth: float, name: str) -> float:
     return abs(float(estimate) - float(truth)) / float(truth)
 
 
+def _example_mvc() -> MvcCalibration:
+    # only the common parameter test's example: a real calibration of three noise takes
+    from repro.fatigue import calibrate_mvc  # noqa: PLC0415
+
+    rng = np.random.default_rng(0)
+    return calibrate_mvc([rng.normal(0.0, 0.1, 1500) for _ in range(3)], 1500.0)
+
+
+def _example_endurance() -> EnduranceCalibration:
+    from repro.fatigue import calibrate_endurance  # noqa: PLC0415
+
+    return calibrate_endurance(np.r_[np.zeros(50), np.full(400, 0.3), np.zeros(50)], 100.0, 1.0)
+
+
+_POSITIVE = Interval(float, 0.0, 1e150, closed="neither")
+
+
+@validate_params(
+    {
+        "cal": Instance(MvcCalibration, example=_example_mvc),
+        "true_mvc": _POSITIVE,
+        "muscle": Instance(str),
+    }
+)
 def mvc_claims(cal: MvcCalibration, true_mvc: float, muscle: str) -> list[Claim]:
     """App. Fig. 4: the MVC protocol against the synthetic truth, and Sec. III-D/E's MVC values.
 
@@ -71,6 +98,13 @@ def mvc_claims(cal: MvcCalibration, true_mvc: float, muscle: str) -> list[Claim]
     ]
 
 
+@validate_params(
+    {
+        "cal": Instance(EnduranceCalibration, example=_example_endurance),
+        "true_t_end_s": _POSITIVE,
+        "muscle": Instance(str),
+    }
+)
 def endurance_claims(cal: EnduranceCalibration, true_t_end_s: float, muscle: str) -> list[Claim]:
     """App. Fig. 5: the T_end protocol against the synthetic truth, and Sec. III-D/E's T_end values."""
     if not isinstance(cal, EnduranceCalibration):

@@ -30,8 +30,19 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from repro import paths
+from repro import limits, paths
 from repro._checks import as_int, as_positive_float
+from repro._constraints import (
+    DURATION_S,
+    SEED,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    check_value,
+    validate_params,
+)
 from repro.arbitration import HIGH_ASSISTANCE, Arbiter
 from repro.experiments.arbitration import figure_config, high_state_entries, loops_from_levels
 from repro.experiments.arbitration.loops import _rest_into_next_pose, _targets
@@ -59,6 +70,32 @@ LOOP_DURATION_S = 240.0
 PAPER_LOOPS_S = 180.0
 
 
+_THRESHOLD = Interval(float, 0.0, 1.0)
+_EFFORT = Interval(float, 0.0, 1.0, closed="right")
+_RECOVERY = Interval(float, 0.0, 100.0)
+_JOBS = [Interval(int, 1, 256), Options((-1,)), None]  # -1: all cores
+_GRID_FLAGS = {"jobs": _JOBS, "cache": Boolean(), "progress": Boolean()}
+
+
+def _example_loops() -> pd.DataFrame:
+    # only the common parameter test's example: the loops of a level series with one loop
+    t = np.arange(0.0, 60.0, 0.5)
+    return loops_from_levels(t, np.where((t > 10) & (t < 30), HIGH_ASSISTANCE, 0.1))
+
+
+def _grid_items(owner: str, name: str, values, declared) -> list:
+    """The values of one grid axis, each checked, at most :data:`repro.limits.MAX_SEEDS` of them."""
+    items = list(values)
+    if len(items) > limits.MAX_SEEDS:
+        raise ValueError(
+            f"{owner}: {name} holds {len(items)} values, more than {limits.MAX_SEEDS} (repro.limits)"
+        )
+    for value in items:
+        check_value(owner, name, value, declared)
+    return items
+
+
+@validate_params({"loops": Instance(pd.DataFrame, example=_example_loops), "within_s": DURATION_S})
 def loop_outcome(loops: pd.DataFrame, *, within_s: float = PAPER_LOOPS_S) -> dict:
     """The numbers of Discussion A from a loops table (:func:`repro.experiments.arbitration.high_state_entries`):
     ``high_in_first_two``, ``high_after_second``, ``judged_after_second``, ``matches_paper`` (two
@@ -87,6 +124,14 @@ def _config(activation_threshold: float, effort_adaptation: float, duration_s: f
     return base.replace(person=dataclasses.replace(base.person, effort_adaptation=effort_adaptation))
 
 
+@validate_params(
+    {
+        "activation_threshold": _THRESHOLD,
+        "effort_adaptation": _EFFORT,
+        "duration_s": DURATION_S,
+        "recovery_rate": [_RECOVERY, None],
+    }
+)
 def noise_free_loops(
     activation_threshold: float = 0.05,
     effort_adaptation: float = 1.0,
@@ -134,6 +179,14 @@ def noise_free_loops(
     )
 
 
+@validate_params(
+    {
+        "seed": SEED,
+        "activation_threshold": _THRESHOLD,
+        "effort_adaptation": _EFFORT,
+        "duration_s": DURATION_S,
+    }
+)
 def loop_point(
     seed: int, activation_threshold: float, effort_adaptation: float, *, duration_s: float = LOOP_DURATION_S
 ) -> dict:
@@ -151,8 +204,12 @@ def loop_point(
     )
 
 
+@validate_params({"seeds": Collection(), "thresholds": Collection(), "factors": Collection(), **_GRID_FLAGS})
 def loop_grid(seeds, thresholds, factors, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
     """:func:`loop_point` on every seed x threshold x factor, in parallel (:func:`repro.runner.sweep`)."""
+    seeds = _grid_items("loop_grid", "seeds", seeds, SEED)
+    thresholds = _grid_items("loop_grid", "thresholds", thresholds, _THRESHOLD)
+    factors = _grid_items("loop_grid", "factors", factors, _EFFORT)
     points = [
         dict(seed=as_int(s, "seeds", minimum=0), activation_threshold=float(a), effort_adaptation=float(k))
         for a in thresholds
@@ -166,6 +223,7 @@ def loop_grid(seeds, thresholds, factors, *, jobs=None, cache=True, progress=Tru
     )
 
 
+@validate_params({"grid": Instance(pd.DataFrame, example=pd.DataFrame)})
 def loop_regions(grid: pd.DataFrame) -> pd.DataFrame:
     """Per (activation_threshold, effort_adaptation): seeds, the share of seeds matching the
     paper's account (``share_matching``) and the median loops started in 3 minutes."""
@@ -182,6 +240,7 @@ def loop_regions(grid: pd.DataFrame) -> pd.DataFrame:
     ).reset_index()
 
 
+@validate_params({"seed": SEED, "recovery_rate": _RECOVERY})
 def rest_point(seed: int, recovery_rate: float) -> dict:
     """Fig. 10's schedule (ideal force split) at R = ``recovery_rate``: seconds a stays at 0.9
     after the first change from the sideways pose to the high pose that finds it there
@@ -202,8 +261,11 @@ def rest_point(seed: int, recovery_rate: float) -> dict:
     )
 
 
+@validate_params({"seeds": Collection(), "rates": Collection(), **_GRID_FLAGS})
 def rest_grid(seeds, rates, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
     """:func:`rest_point` on every seed x R, in parallel."""
+    seeds = _grid_items("rest_grid", "seeds", seeds, SEED)
+    rates = _grid_items("rest_grid", "rates", rates, _RECOVERY)
     points = [dict(seed=as_int(s, "seeds", minimum=0), recovery_rate=float(r)) for r in rates for s in seeds]
     if not points:
         raise ValueError("seeds and rates must not be empty")
@@ -212,6 +274,13 @@ def rest_grid(seeds, rates, *, jobs=None, cache=True, progress=True) -> pd.DataF
     )
 
 
+@validate_params(
+    {
+        "grid": Instance(pd.DataFrame, example=pd.DataFrame),
+        "paper_s": DURATION_S,
+        "band": Interval(float, 0.0, 1.0, closed="neither"),
+    }
+)
 def rest_summary(grid: pd.DataFrame, *, paper_s: float = 5.0, band: float = 0.5) -> pd.DataFrame:
     """Per R: seeds, the median rest (s, over the seeds where a was at 0.9 at the change), the
     share of seeds with a rest within ``paper_s`` x (1 +/- ``band``) and the median f at the change."""

@@ -15,7 +15,9 @@ import math
 import numpy as np
 import pandas as pd
 
+from repro import limits
 from repro._checks import as_int, as_positive_float, as_unit_interval, check_count
+from repro._constraints import DURATION_S, RATE_HZ, Instance, Interval, validate_params
 from repro.arbitration.fsm import interval
 from repro.experiments.claims import Claim
 
@@ -25,6 +27,13 @@ __all__ = ["LEVELS", "literal_transition", "dwell_probe", "fsm_claims", "pre_exp
 LEVELS = (0.1, 0.3, 0.5, 0.6, 0.9)
 
 
+@validate_params(
+    {
+        "a0": Interval(float, 0.0, 1.0),
+        "at": Interval(float, 0.0, 1.0),
+        "n_steps": Interval(int, 1, limits.MAX_SAMPLES),
+    }
+)
 def literal_transition(a0: float = 0.1, at: float = 0.9, n_steps: int = 2000) -> np.ndarray:
     """Eq. (1)-(2) iterated as written: ``a(t + dt)`` from ``a(t)`` with
     ``E(t) = -((a0 + at) / 2 - (a(t) + (at - a0) / 1000)) / 0.02``, from ``a(0) = a0``.
@@ -69,6 +78,7 @@ def _claim(fig, claim, paper_value, ours, tolerance, kind, because, source) -> C
     return Claim("arbitration", fig, claim, paper_value, float(ours), tolerance, kind, because, source)
 
 
+@validate_params({"rate_hz": RATE_HZ})
 def fsm_claims(rate_hz: float = 200.0) -> list[Claim]:
     """Fig. 3 and Eq. (1)-(2): the literal transition (``measured``), the intervals (``consistency``)."""
     rate_hz = as_positive_float(rate_hz, "rate_hz")
@@ -117,6 +127,7 @@ def _transitions(a: np.ndarray, level: np.ndarray, rate_hz: float) -> pd.DataFra
     return pd.DataFrame(rows, columns=["start_s", "reach_s"])
 
 
+@validate_params({"rate_hz": RATE_HZ, "duration_s": DURATION_S})
 def dwell_probe(rate_hz: float = 200.0, duration_s: float = 60.0) -> float:
     """The shortest time (s) between the starts of two FSM transitions when f switches between
     0.2 and 0.5 every second (m not measured): the dwell the FSM enforces against fast input."""
@@ -164,6 +175,19 @@ def _panel_facts(data: pd.DataFrame, rate_hz: float) -> dict:
     )
 
 
+def _example_pre_experiment() -> pd.DataFrame:
+    from repro.arbitration import pre_experiment  # noqa: PLC0415
+
+    return pre_experiment(ramp_s=2.0, hold_s=1.0)
+
+
+@validate_params(
+    {
+        "data": Instance(pd.DataFrame, example=_example_pre_experiment),
+        "rate_hz": RATE_HZ,
+        "ramp_s": DURATION_S,
+    }
+)
 def pre_experiment_claims(data: pd.DataFrame, *, rate_hz: float = 200.0, ramp_s: float = 50.0) -> list[Claim]:
     """Fig. 6's statements on :func:`repro.arbitration.pre_experiment`'s runs (all ``consistency``):
     the levels visited (Fig. 3's five), the dwell (:func:`dwell_probe`) and transition time (5 s,

@@ -20,7 +20,9 @@ from __future__ import annotations
 import numpy as np
 
 from repro._checks import as_int, as_positive_float
+from repro._constraints import DURATION_S, SEED, Instance, Options, validate_params
 from repro.experiments.closed_loop import ClosedLoopResult, ControlSample, ExperimentConfig, experiment
+from repro.experiments.closed_loop.config import EXPERIMENTS
 from repro.experiments.closed_loop.loop import _ClosedLoop, _plan
 
 __all__ = ["run_ideal_loop"]
@@ -59,6 +61,16 @@ class _IdealLoop(_ClosedLoop):
             self.emg_block(self.plan.n_frames - 1)
 
 
+@validate_params(
+    {
+        "config": [
+            Instance(ExperimentConfig, example=lambda: EXPERIMENTS["fatigue"]),
+            Options(tuple(EXPERIMENTS)),
+        ],
+        "seed": SEED,
+        "duration_s": [DURATION_S, None],
+    }
+)
 def run_ideal_loop(
     config: ExperimentConfig | str, seed: int = 0, *, duration_s: float | None = None
 ) -> ClosedLoopResult:
