@@ -14,9 +14,30 @@ import numpy as np
 import pandas as pd
 from matplotlib.patches import FancyBboxPatch
 
+from repro._constraints import (
+    DURATION_S,
+    Boolean,
+    Collection,
+    HasAttributes,
+    Instance,
+    Interval,
+    validate_params,
+)
 from repro.arbitration import STATES
 from repro.experiments.arbitration import control_frame, emg_frame
 from repro.experiments.closed_loop import ClosedLoopResult
+from repro.experiments.closed_loop.result import RESULT
+
+
+def _example_axes():
+    from matplotlib.figure import Figure  # noqa: PLC0415 (no pyplot: nothing to close)
+
+    return Figure().add_subplot()
+
+
+#: A matplotlib Axes to draw on.
+AXES = HasAttributes("plot", "axhline", "set", what="a matplotlib Axes", example=_example_axes)
+_FRAME = Instance(pd.DataFrame, example=pd.DataFrame)
 
 __all__ = [
     "COLOURS",
@@ -77,6 +98,7 @@ def _check(result) -> ClosedLoopResult:
     return result
 
 
+@validate_params({"ax": AXES, "result": RESULT, "thresholds": Boolean()})
 def draw_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> pd.DataFrame:
     """Row 1 of Figs. 8-11: manipulability m, fatigue f and arbitration a against time (s).
 
@@ -103,6 +125,7 @@ def _headroom(ax, top: float) -> None:
     ax.set_ylim(min(0.0, ax.get_ylim()[0]), 1.35 * max(top, 1.0))
 
 
+@validate_params({"ax": AXES, "result": RESULT, "human": Boolean(), "desired": Boolean()})
 def draw_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bool = True) -> pd.DataFrame:
     """Row 2 of Figs. 8-11: calculated robot force and measured (load cell) force against time, N.
 
@@ -138,6 +161,13 @@ def draw_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bo
     return control_frame(r)[columns]
 
 
+@validate_params(
+    {
+        "ax": AXES,
+        "results": Instance(dict, example=lambda: {"run": RESULT.valid()}),
+        "desired": [Interval(float, 0.0, 1e4), None],
+    }
+)
 def draw_forces_compare(ax, results: dict, *, desired: float | None = None) -> pd.DataFrame:
     """The force panel of App. Figs. 2-3: calculated robot force (solid) and measured force
     (dashed) for several runs, N; ``results`` maps a label (e.g. ``"R = 0.1"``) to a result;
@@ -171,6 +201,7 @@ def draw_forces_compare(ax, results: dict, *, desired: float | None = None) -> p
     return pd.concat(drawn, ignore_index=True)[["run", "t_s", "robot_force_N", "measured_force_N"]]
 
 
+@validate_params({"ax": AXES, "result": RESULT, "every_s": DURATION_S})
 def draw_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> pd.DataFrame:
     """Row 3 of Figs. 9-11: raw EMG (mV, left axis), normalised envelope and fatigue (right axis),
     sampled every ``every_s`` s.  Returns the samples drawn (:func:`emg_frame` at ``every_s``)."""
@@ -187,6 +218,7 @@ def draw_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> pd.DataFra
     return e
 
 
+@validate_params({"ax": AXES, "result": RESULT})
 def draw_poses(ax, result: ClosedLoopResult) -> pd.DataFrame:
     """Shade the pose schedule (row 0 of Figs. 8 and 10 shows photographs of the poses), each span
     labelled with :data:`POSE_LABELS` (the caption line :data:`POSE_CAPTION` spells them out).
@@ -222,6 +254,7 @@ def _box(ax, x: float, y: float, text: str, colour: str = "white") -> None:
     ax.text(x, y, text, ha="center", va="center", fontsize=9)
 
 
+@validate_params({"ax": AXES, "conditions": _FRAME})
 def draw_fsm(ax, conditions: pd.DataFrame) -> pd.DataFrame:
     """Fig. 3: the FSM's states and the conditions leading to each, from
     :func:`repro.arbitration.state_conditions` (conditions on m red, on f green, on both black).
@@ -272,6 +305,7 @@ def draw_fsm(ax, conditions: pd.DataFrame) -> pd.DataFrame:
     return conditions
 
 
+@validate_params({"axes": Collection(), "shown": _FRAME})
 def draw_pre_experiment(axes, shown: pd.DataFrame) -> pd.DataFrame:
     """Fig. 6: one panel per (column, row) of the pre-experiment (``axes`` a 4 x 2 array), m, f and a
     against time (s), the middle interval shaded; ``shown`` from
@@ -295,6 +329,7 @@ def draw_pre_experiment(axes, shown: pd.DataFrame) -> pd.DataFrame:
     return shown
 
 
+@validate_params({"ax": AXES, "loops": _FRAME})
 def draw_loop_entries(ax, loops: pd.DataFrame) -> pd.DataFrame:
     """App. Fig. 8: entries into the high state per fatigue loop, one group of bars per variant.
 
@@ -326,6 +361,7 @@ def draw_loop_entries(ax, loops: pd.DataFrame) -> pd.DataFrame:
     return loops[["variant", "loop", "high_entries", "complete"]].reset_index(drop=True)
 
 
+@validate_params({"ax": AXES, "regions": _FRAME, "value": Instance(str), "title": Instance(str)})
 def draw_loop_regions(
     ax, regions: pd.DataFrame, *, value: str = "share_matching", title: str = ""
 ) -> pd.DataFrame:
@@ -354,6 +390,7 @@ def draw_loop_regions(
     return cells.dropna()[["activation_threshold", "effort_adaptation", value]].reset_index(drop=True)
 
 
+@validate_params({"ax": AXES, "grid": _FRAME, "summary": _FRAME, "paper_s": DURATION_S})
 def draw_rest_vs_rate(ax, grid: pd.DataFrame, summary: pd.DataFrame, *, paper_s: float = 5.0) -> pd.DataFrame:
     """App. Fig. 8: the rest carried into the high pose (Fig. 10's schedule) against R, one dot per
     seed and the median, with the paper's 5 s +/- 50 % shaded.  Returns the medians drawn:
