@@ -24,8 +24,27 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from repro._checks import as_int, as_positive_float, as_unit_interval, check_sampling_rate
+from repro import limits
+from repro._checks import (
+    as_int,
+    as_positive_float,
+    as_unit_interval,
+    check_allocation,
+    check_count,
+    check_sampling_rate,
+)
+from repro._constraints import (
+    DURATION_S,
+    RATE_HZ,
+    SEED,
+    Boolean,
+    Instance,
+    Interval,
+    check_ordered,
+    validate_params,
+)
 from repro.arbitration import HIGH_ASSISTANCE, STATES, Arbiter, interval
+from repro.arbitration.fsm import THRESHOLD
 from repro.emg import activation, linear_envelope
 from repro.explore._widgets import Slider, defaults
 from repro.fatigue import FatigueModel
@@ -141,6 +160,24 @@ def _draw_fsm(ax, r: FsmExploration, low: float, high: float) -> pd.DataFrame:
     return r.frame()
 
 
+_LEVEL = Interval(float, 0.0, 1.0)
+_NONNEG_S = Interval(float, 0.0, limits.MAX_DURATION_S)
+_ANGLE_DEG = Interval(float, -360.0, 360.0)
+
+
+@validate_params(
+    {
+        **{name: _LEVEL for name in ("m1", "m2", "m3", "f1", "f2", "f3")},
+        "measure_m": Boolean(),
+        "measure_f": Boolean(),
+        "low": THRESHOLD,
+        "high": THRESHOLD,
+        "dwell_s": _NONNEG_S,
+        "transition_s": DURATION_S,
+        "duration_s": DURATION_S,
+        "rate_hz": RATE_HZ,
+    }
+)
 def explore_fsm(
     m1=0.8,
     m2=0.5,
@@ -173,9 +210,9 @@ def explore_fsm(
     """
     duration_s = as_positive_float(duration_s, "duration_s")
     rate_hz = as_positive_float(rate_hz, "rate_hz")
-    for flag, name in ((measure_m, "measure_m"), (measure_f, "measure_f")):
-        if not isinstance(flag, bool):
-            raise TypeError(f"{name} must be True or False, got {flag!r}")
+    check_ordered("explore_fsm", "low", low, "high", high)
+    # the FSM steps sample by sample
+    check_count(duration_s * rate_hz, f"duration_s={duration_s:g} s at rate_hz={rate_hz:g} Hz")
     m = _three_levels((m1, m2, m3), duration_s, rate_hz, measure_m, "m")
     f = _three_levels((f1, f2, f3), duration_s, rate_hz, measure_f, "f")
     timing = dict(low=low, high=high, dwell_s=dwell_s, transition_s=transition_s)
@@ -238,6 +275,23 @@ def _draw_fatigue(ax, r: FatigueExploration, threshold: float, mvc: float) -> pd
     return r.frame()
 
 
+@validate_params(
+    {
+        "lift_level": _LEVEL,
+        "lift_s": DURATION_S,
+        "rest_s": _NONNEG_S,
+        "cycles": Interval(int, 1, limits.MAX_TRIALS),
+        "mvc": Interval(float, 0.0, limits.MAX_MAGNITUDE, closed="neither"),
+        "t_end_s": DURATION_S,
+        "recovery_rate": Interval(float, 0.0, 100.0),
+        "activation_threshold": _LEVEL,
+        "muscle": Instance(str),
+        "m": [_LEVEL, None],
+        "fs": RATE_HZ,
+        "rate_hz": RATE_HZ,
+        "seed": SEED,
+    }
+)
 def explore_fatigue(
     lift_level=0.5,
     lift_s=10.0,
@@ -278,6 +332,12 @@ def explore_fatigue(
     """
     fs = check_sampling_rate(fs, "fs", above_hz=450.0)
     rate_hz = as_positive_float(rate_hz, "rate_hz")
+    # the EMG of the whole schedule, its envelope, activation and fatigue are held at once
+    check_allocation(
+        (int(cycles * (lift_s + rest_s) * fs) + int(rest_s * fs) + 1,),
+        f"cycles={cycles}, lift_s={lift_s:g}, rest_s={rest_s:g}, fs={fs:g}",
+        copies=6,
+    )
     a_true, emg = _fatigue_signals(lift_level, lift_s, rest_s, cycles, muscle_preset(muscle).name, fs, seed)
     measured = activation(linear_envelope(emg, fs), as_positive_float(mvc, "mvc"))
     model = FatigueModel.from_endurance(
@@ -348,6 +408,15 @@ def _draw_arm(ax3d, ax_bar, c: PoseChain, interval: str) -> pd.DataFrame:
     return c.frame()
 
 
+@validate_params(
+    {
+        "flexion_deg": _ANGLE_DEG,
+        "abduction_deg": _ANGLE_DEG,
+        "rotation_deg": _ANGLE_DEG,
+        "elbow_deg": _ANGLE_DEG,
+        "floor": Interval(float, 0.0, 1e6),
+    }
+)
 def explore_arm(
     flexion_deg=90.0, abduction_deg=0.0, rotation_deg=90.0, elbow_deg=90.0, *, floor=DEFAULT_FLOOR
 ):
@@ -382,6 +451,7 @@ class Overview:
     data: dict
 
 
+@validate_params({"seed": SEED})
 def explorer_overview(seed=0) -> Overview:
     """Run the three controls with their default knobs and draw them into one figure.
 
