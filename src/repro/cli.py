@@ -27,6 +27,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from repro._constraints import Collection, validate_params
+
 __all__ = ["main", "build_parser", "BANDS"]
 
 #: Band names of the command line -> subband index of :func:`repro.emg.subbands` (default edges).
@@ -513,8 +515,16 @@ def _command_of(argv) -> str:
     return next((a for a in argv if a in names), "")
 
 
+@validate_params({"argv": [Collection(), None]})
 def main(argv=None) -> int:
-    """Run ``repro`` with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
+    """Run ``repro`` with ``argv`` (default: ``sys.argv[1:]``); returns the exit code.
+
+    Examples
+    --------
+    >>> main(["--help"])  # doctest: +ELLIPSIS
+    usage: repro ...
+    0
+    """
     argv = sys.argv[1:] if argv is None else list(argv)
     prog = " ".join(filter(None, ("repro", _command_of(argv))))
     with warnings.catch_warnings(record=True) as caught:
