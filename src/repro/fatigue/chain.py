@@ -101,6 +101,11 @@ class EmgFatigueChain:
             # case): one check, then the stages' private paths, with the same numbers.
             activation = self.envelope._activation_1d(raw)
         else:
+            if isinstance(raw, (str, bytes, bool, np.bool_)) or raw is None:
+                raise TypeError(
+                    f"EmgFatigueChain.process: raw={raw!r:.60} is not allowed; it must be a "
+                    "(samples,) array of real numbers, mV"
+                )
             activation = self.envelope.process_activation(as_float_array(raw, "raw", ndim=1))
         model = self.model
         if type(model.state) is float:
