@@ -270,8 +270,9 @@ def fatigue_onset(trial, value, *, increasing: bool = True, warn: bool = True) -
         increasing=bool(increasing),
     )
     if warn and not result.trusted:
+        # stacklevel 3: past validate_params' wrapper, at the caller of fatigue_onset
         warnings.warn(
-            "onset of fatigue not trusted: " + "; ".join(result.reasons), OnsetWarning, stacklevel=2
+            "onset of fatigue not trusted: " + "; ".join(result.reasons), OnsetWarning, stacklevel=3
         )
     return result
 
@@ -499,7 +500,7 @@ def trial_weights(
         *(["the computed weights collapse in one step"] if collapsed and name is None else []),
     ]
     if warn and problems:
-        warnings.warn("trial weights not trusted: " + "; ".join(problems), OnsetWarning, stacklevel=2)
+        warnings.warn("trial weights not trusted: " + "; ".join(problems), OnsetWarning, stacklevel=3)
     return TrialWeights(
         trials=chosen,
         weights=weights,
