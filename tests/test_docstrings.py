@@ -21,17 +21,22 @@ import repro
 
 #: Modules and packages whose Examples are not written yet; shrink it as they are.
 NOT_YET = (
-    "repro.arbitration",
     "repro.cli",
-    "repro.experiments",
+    "repro.experiments.arbitration",
+    "repro.experiments.calibration_claims",
+    "repro.experiments.claims",
+    "repro.experiments.fatigue_learning",
+    "repro.experiments.fatigue_loops",
+    "repro.experiments.findings",
+    "repro.experiments.fsm_claims",
+    "repro.experiments.real_recordings",
+    "repro.experiments.realtime",
+    "repro.experiments.selection",
+    "repro.experiments.weighting",
+    "repro.experiments.weighting_report",
     "repro.explore",
-    "repro.fatigue.chain",
-    "repro.fatigue.model",
     "repro.live",
-    "repro.notebook",
-    "repro.paths",
     "repro.plotting",
-    "repro.runner",
 )
 
 _EXAMPLES = re.compile(r"^\s*Examples\n\s*-{8,}\n(?:.*\n)*?\s*>>> ", re.MULTILINE)

@@ -165,12 +165,30 @@ def check_parameters(**values) -> SimpleNamespace:
 
     Parameters
     ----------
-    **values : the notebook's parameters, ``name=value``; each name must have a rule in
-        :data:`RULES`.  ``output_dir`` ``""`` means ``build/figures`` (git-ignored; ``make figures``
-        passes ``figures/``); ``session_dir`` ``""`` means the shipped MYO session.  Relative paths
-        are taken from the repository root.
+    **values
+        The notebook's parameters, ``name=value``; each name must have a rule in :data:`RULES`.
+        ``output_dir`` ``""`` means ``build/figures`` (git-ignored; ``make figures`` passes
+        ``figures/``); ``session_dir`` ``""`` means the shipped MYO session.  Relative paths are
+        taken from the repository root.
+
+    Returns
+    -------
+    types.SimpleNamespace
+        The checked values, as attributes.
 
     Raises ``TypeError``/``ValueError`` naming the parameter; ``low`` must be below ``high``.
+
+    Examples
+    --------
+    >>> from repro import paths
+    >>> from repro.notebook import check_parameters
+    >>> p = check_parameters(seed=0, quick=True, output_dir="", scheme="paper")
+    >>> p.seed, p.quick, p.scheme, p.output_dir == paths.BUILD_FIGURES
+    (0, True, 'paper', True)
+    >>> check_parameters(quick="yes")
+    Traceback (most recent call last):
+        ...
+    TypeError: parameter quick must be True or False, got 'yes' (str)
     """
     unknown = sorted(set(values) - set(RULES))
     if unknown:

@@ -29,6 +29,13 @@ def repo_root() -> Path:
 
     Raises ``FileNotFoundError`` when neither holds a ``pyproject.toml`` (an installed copy of the
     package without its repository and no ``REPRO_ROOT``).
+
+    Examples
+    --------
+    >>> from repro import paths
+    >>> root = paths.repo_root()
+    >>> (root / "pyproject.toml").is_file(), paths.CACHE.relative_to(root).as_posix()
+    (True, 'build/cache')
     """
     candidates = []
     if os.environ.get("REPRO_ROOT"):

@@ -66,14 +66,33 @@ _DIGEST = "repro.sha256"
 
 
 def cache_dir() -> Path:
-    """The cache folder: ``$REPRO_CACHE`` if set, else ``build/cache`` of the repository."""
+    """The cache folder: ``$REPRO_CACHE`` if set, else ``build/cache`` of the repository.
+
+    Examples
+    --------
+    >>> import os
+    >>> from repro import paths
+    >>> from repro.runner import cache_dir
+    >>> cache_dir() == (Path(os.environ["REPRO_CACHE"]).resolve() if "REPRO_CACHE" in os.environ else paths.CACHE)
+    True
+    """
     env = os.environ.get("REPRO_CACHE")
     return Path(env).expanduser().resolve() if env else paths.CACHE
 
 
 @validate_params({"location": _LOCATION})
 def memory(location: str | os.PathLike | None = None) -> joblib.Memory:
-    """A joblib ``Memory`` on ``location`` (default: :func:`cache_dir`)."""
+    """A joblib ``Memory`` on ``location`` (default: :func:`cache_dir`).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.runner import memory
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     mem = memory(tmp)
+    ...     print(type(mem).__name__, mem.location == tmp)
+    Memory True
+    """
     return joblib.Memory(location=str(location or cache_dir()), verbose=0)
 
 
@@ -117,7 +136,17 @@ def _parsed_imports(path: Path, module: str, mtime_ns: int, size: int) -> frozen
 
 @validate_params({"fn": _FN})
 def source_files(fn: Callable) -> list[Path]:
-    """The source files of ``fn``'s module and of every module of its package that it imports (sorted)."""
+    """The source files of ``fn``'s module and of every module of its package that it imports (sorted).
+
+    Examples
+    --------
+    >>> from repro import paths
+    >>> from repro.fatigue import fatigue_capacity
+    >>> from repro.runner import source_files
+    >>> names = [f.relative_to(paths.ROOT / "src").as_posix() for f in source_files(fatigue_capacity)]
+    >>> "repro/fatigue/model.py" in names, "repro/_checks.py" in names, "repro/runner.py" in names
+    (True, True, False)
+    """
     if not callable(fn):
         raise TypeError(f"fn must be callable, got {type(fn).__name__}")
     module = getattr(fn, "__module__", None)
@@ -140,7 +169,16 @@ def source_files(fn: Callable) -> list[Path]:
 
 @validate_params({"fn": _FN, "sources": _SOURCES})
 def source_hash(fn: Callable, sources: Iterable[str | os.PathLike] = ()) -> str:
-    """SHA-256 over the contents of :func:`source_files` of ``fn`` plus any extra ``sources``."""
+    """SHA-256 over the contents of :func:`source_files` of ``fn`` plus any extra ``sources``.
+
+    Examples
+    --------
+    >>> from repro.fatigue import fatigue_capacity
+    >>> from repro.runner import source_hash
+    >>> digest = source_hash(fatigue_capacity)
+    >>> len(digest), digest == source_hash(fatigue_capacity)
+    (64, True)
+    """
     digest = hashlib.sha256()
     for path in sorted({*source_files(fn), *(Path(s).resolve() for s in sources)}):
         digest.update(path.name.encode())
@@ -169,6 +207,16 @@ def code_hash(fn: Callable, *, skip: Iterable[str] = ()) -> str:
 
     ``skip`` : file names under ``src/repro/`` itself to leave out (e.g. ``"runner.py"``: modules that
     schedule or cache calls and compute nothing).
+
+    Examples
+    --------
+    Docstrings and comments are not part of it, so this one differs from :func:`source_hash`:
+
+    >>> from repro.fatigue import fatigue_capacity
+    >>> from repro.runner import code_hash, source_hash
+    >>> digest = code_hash(fatigue_capacity)
+    >>> len(digest), digest == source_hash(fatigue_capacity)
+    (64, False)
     """
     skip = set(skip)
     digest = hashlib.sha256()
@@ -263,6 +311,20 @@ def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), locat
     fine); ``sources``: extra files whose content is part of the key; ``location``: the cache folder
     (default :func:`cache_dir`).  A corrupt or partial entry is recomputed (with a warning); a
     missing one is computed under a lock, so concurrent callers compute it once.
+
+    Examples
+    --------
+    The second call reads what the first stored (keyword arguments are part of the key too):
+
+    >>> from tempfile import TemporaryDirectory
+    >>> from repro import fatigue
+    >>> from repro import runner
+    >>> with TemporaryDirectory() as folder:
+    ...     first = runner.cached(fatigue.fatigue_capacity, 94.6, location=folder, g_ref=0.3)
+    ...     stored = runner.is_cached(fatigue.fatigue_capacity, 94.6, location=folder, g_ref=0.3)
+    ...     second = runner.cached(fatigue.fatigue_capacity, 94.6, location=folder, g_ref=0.3)
+    >>> round(first, 4), stored, second == first
+    (5.7196, True, True)
     """
     mf = memory(location).cache(_call)
     key = (_target(fn), source_hash(fn, sources), tuple(args), dict(kwargs))
@@ -285,7 +347,20 @@ def cached(fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), locat
 def is_cached(
     fn: Callable, *args, sources: Iterable[str | os.PathLike] = (), location=None, **kwargs
 ) -> bool:
-    """Whether :func:`cached` with these arguments would read an intact stored entry (compute nothing)."""
+    """Whether :func:`cached` with these arguments would read an intact stored entry (compute nothing).
+
+    Examples
+    --------
+    Only the arguments already computed are there:
+
+    >>> import tempfile
+    >>> from repro.fatigue import fatigue_capacity
+    >>> from repro.runner import cached, is_cached
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     _ = cached(fatigue_capacity, 40.0, location=tmp)
+    ...     print([is_cached(fatigue_capacity, t, location=tmp) for t in (40.0, 41.0)])
+    [True, False]
+    """
     mf = memory(location).cache(_call)
     key = (_target(fn), source_hash(fn, sources), tuple(args), dict(kwargs))
     return bool(mf.check_call_in_cache(*key)) and _intact(_entry(mf, key))
@@ -312,7 +387,17 @@ def _load_failures_as_warnings():
 
 @validate_params({"n": _JOBS})
 def resolve_jobs(n: int | None = None) -> int:
-    """Number of worker processes: ``n`` if given, else ``$REPRO_JOBS``, else every core (joblib's -1)."""
+    """Number of worker processes: ``n`` if given, else ``$REPRO_JOBS``, else every core (joblib's -1).
+
+    Examples
+    --------
+    >>> import os
+    >>> from unittest import mock
+    >>> from repro.runner import resolve_jobs
+    >>> with mock.patch.dict(os.environ, {"REPRO_JOBS": "3"}):
+    ...     print(resolve_jobs(2), resolve_jobs())
+    2 3
+    """
     if n is None:
         env = os.environ.get("REPRO_JOBS", "").strip()
         if not env:
@@ -363,6 +448,14 @@ def sweep(
     ``joblib.parallel_config`` says otherwise; ``"dask"`` needs a connected
     ``dask.distributed.Client``); ``cache``: run each point through :func:`cached`;
     ``progress``: a tqdm bar on stderr.
+
+    Examples
+    --------
+    >>> from repro.fatigue import fatigue_capacity
+    >>> from repro.runner import sweep
+    >>> grid = [{"t_end_s": t} for t in (40.0, 60.0, 94.6)]
+    >>> [round(c, 3) for c in sweep(fatigue_capacity, grid, jobs=1, progress=False)]
+    [2.418, 3.628, 5.72]
     """
     if not callable(fn):
         raise TypeError(f"fn must be callable, got {type(fn).__name__}")

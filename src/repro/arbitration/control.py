@@ -60,7 +60,21 @@ REFERENCE_DEPTH = 0.2
 
 
 def stiffness_for_force(full_force: float = 50.0, depth: float = REFERENCE_DEPTH) -> float:
-    """z stiffness (N/m) such that a reference ``depth`` m into the surface pushes with ``full_force`` N."""
+    """z stiffness (N/m) such that a reference ``depth`` m into the surface pushes with ``full_force`` N.
+
+    Parameters
+    ----------
+    full_force : float, default 50.0
+        Force at a = 1, N (the paper's task force).
+    depth : float, default :data:`REFERENCE_DEPTH` (0.2)
+        How far the reference sinks at a = 1, m (Eq. 4).
+
+    Examples
+    --------
+    >>> from repro.arbitration.control import stiffness_for_force
+    >>> stiffness_for_force(), stiffness_for_force(20.0, depth=0.1)
+    (250.0, 200.0)
+    """
     return as_positive_float(full_force, "full_force") / as_positive_float(depth, "depth")
 
 
@@ -71,8 +85,18 @@ def reference_pose(
 
     Parameters
     ----------
-    a : arbitration value in [0, 1] (the robot's share of the task force).
-    height : reference height at a = 0, m; ``depth`` how far it sinks at a = 1, m (Eq. 4).
+    a : float
+        Arbitration value in [0, 1] (the robot's share of the task force).
+    height : float, default :data:`REFERENCE_HEIGHT` (0.059)
+        Reference height at a = 0, m (Eq. 4).
+    depth : float, default :data:`REFERENCE_DEPTH` (0.2)
+        How far the reference sinks at a = 1, m (Eq. 4).
+
+    Examples
+    --------
+    >>> from repro.arbitration.control import reference_pose
+    >>> reference_pose(0.0).round(4), reference_pose(0.5).round(4)
+    (array([ 0.    , -0.5657,  0.059 ]), array([ 0.    , -0.5657, -0.041 ]))
     """
     a = as_unit_interval(a, "a")
     height = as_finite_float(height, "height")
@@ -87,6 +111,13 @@ class ImpedanceGains:
     ``k_z`` defaults to :func:`stiffness_for_force` (250 N/m: a = 1 gives 50 N).  ``d_z`` = 30 N s/m
     is about critical for the ~1-3 kg the TCP weighs along z in our pose.  ``k_null``/``d_null`` act
     in the Jacobian's null space on the joints (N m/rad, N m s/rad).
+
+    Examples
+    --------
+    >>> from repro.arbitration.control import ImpedanceGains
+    >>> gains = ImpedanceGains(k_z=500.0)
+    >>> gains.stiffness.tolist(), gains.damping.tolist()
+    ([800.0, 800.0, 500.0, 20.0, 20.0, 20.0], [40.0, 40.0, 30.0, 1.5, 1.5, 1.5])
     """
 
     k_xy: float = 800.0
@@ -170,11 +201,33 @@ def impedance_force(x, v, x_ref, gains: ImpedanceGains, *, q=None, w=None, q_ref
 
     Parameters
     ----------
-    x, v : (3,) TCP position (m) and linear velocity (m/s), world frame.
-    x_ref : (3,) reference position (Eq. 4), m.
-    gains : :class:`ImpedanceGains`.
-    q, w, q_ref : orientation quaternion (x, y, z, w), (3,) angular velocity (rad/s), reference
+    x : array_like, shape (3,)
+        TCP position, m, world frame.
+    v : array_like, shape (3,)
+        TCP linear velocity, m/s, world frame.
+    x_ref : array_like, shape (3,)
+        Reference position (Eq. 4), m.
+    gains : ImpedanceGains
+        The gains K and D.
+    q, w, q_ref : array_like, optional
+        Orientation quaternion (x, y, z, w), (3,) angular velocity (rad/s) and reference
         quaternion; omit all three for a force-only result (torque part zero).
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        Force (N) and torque (N m).
+
+    Examples
+    --------
+    The TCP on the table at rest, the reference of a = 0.5 (0.1 m below it): 25 N downwards.
+
+    >>> from repro.arbitration.control import ImpedanceGains, impedance_force, reference_pose
+    >>> x = reference_pose(0.0)
+    >>> impedance_force(x, [0.0, 0.0, 0.0], reference_pose(0.5), ImpedanceGains()).round(3)
+    array([  0.,   0., -25.,   0.,   0.,   0.])
+    >>> round(float(impedance_force(x, [0.0, 0.0, -0.1], reference_pose(0.5), ImpedanceGains())[2]), 3)
+    -22.0
     """
     if not isinstance(gains, ImpedanceGains):
         raise TypeError(f"gains must be an ImpedanceGains, got {type(gains).__name__}")
@@ -217,6 +270,21 @@ class CartesianImpedanceController:
     singular Jacobian).  Torques are clipped to the robot's
     limits; the null-space spring pulls towards the scene's start pose ``q_home``; the orientation
     reference is the scene's tool-down quaternion.
+
+    Examples
+    --------
+    Hold the reference of a = 0.4 for 0.5 s (100 control periods at 200 Hz):
+
+    >>> from repro.arbitration.control import CartesianImpedanceController
+    >>> from repro.sim.iiwa import IiwaScene
+    >>> with IiwaScene() as scene:
+    ...     controller = CartesianImpedanceController(scene)
+    ...     for _ in range(100):
+    ...         scene.advance(controller.command(0.4), steps=6)  # 1200 Hz physics
+    ...     force = scene.contact_force()
+    ...
+    >>> controller.robot_force(0.4), round(force)
+    (20.0, 20)
     """
 
     def __init__(

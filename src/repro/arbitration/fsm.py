@@ -147,7 +147,27 @@ def _thresholds(low, high) -> tuple[float, float]:
 
 
 def interval(value, low: float = 0.3, high: float = 0.7) -> str:
-    """Name of the interval holding a metric value: 'low', 'middle', 'high', or 'none' if not measured."""
+    """Name of the interval holding a metric value: 'low', 'middle', 'high', or 'none' if not measured.
+
+    Parameters
+    ----------
+    value : float or None
+        Metric value in [0, 1]; None or NaN when not measured.
+    low : float, default 0.3
+        Lower interval threshold.
+    high : float, default 0.7
+        Upper interval threshold (0 < low < high < 1).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from repro.arbitration import interval
+    >>> [interval(v) for v in (0.1, 0.3, 0.7, None)]
+    ['low', 'middle', 'high', 'none']
+    """
     low, high = _thresholds(low, high)
     v = _check_metric(value, "value")
     return "none" if v is None else INTERVALS[_code(v, low, high)]
@@ -156,7 +176,31 @@ def interval(value, low: float = 0.3, high: float = 0.7) -> str:
 def target_level(m, f, *, latched: bool = False, low: float = 0.3, high: float = 0.7) -> float:
     """The FSM level for metrics ``m``, ``f`` (None = not measured), without timing.
 
-    ``latched`` is the fatigue-hysteresis latch (f reached high and has not yet fallen below low).
+    Parameters
+    ----------
+    m : float or None
+        Manipulability in [0, 1]; None or NaN when not measured.
+    f : float or None
+        Fatigue in [0, 1]; None or NaN when not measured.
+    latched : bool, default False
+        The fatigue-hysteresis latch (f reached high and has not yet fallen below low).
+    low : float, default 0.3
+        Lower interval threshold.
+    high : float, default 0.7
+        Upper interval threshold.
+
+    Returns
+    -------
+    float
+        The arbitration level a of the state.
+
+    Examples
+    --------
+    >>> from repro.arbitration import target_level
+    >>> target_level(0.9, 0.1), target_level(0.5, 0.5), target_level(0.1, 0.1)
+    (0.1, 0.6, 0.9)
+    >>> target_level(None, 0.5), target_level(0.9, 0.5, latched=True)  # single metric; hysteresis
+    (0.5, 0.9)
     """
     low, high = _thresholds(low, high)
     mv, fv = _check_metric(m, "m"), _check_metric(f, "f")
@@ -171,6 +215,22 @@ def transition_table() -> pd.DataFrame:
     """The FSM's table: one row per (m interval, f interval, latch), with the level and state name.
 
     Fig. 3 is drawn from this table, so the diagram cannot drift from the code.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``m``, ``f`` (interval names), ``hysteresis`` (bool), ``mode`` ('multi',
+        'single', 'none'), ``level`` and ``state``.
+
+    Examples
+    --------
+    >>> from repro.arbitration import transition_table
+    >>> table = transition_table()
+    >>> len(table), table.columns.tolist()
+    (24, ['m', 'f', 'hysteresis', 'mode', 'level', 'state'])
+    >>> print(table.query("m == 'high' and f == 'low'")[["level", "state"]].to_string(index=False))
+    level              state
+      0.1 minimum assistance
     """
     rows = []
     for mi in range(4):
@@ -199,15 +259,37 @@ class Arbiter:
 
     Parameters
     ----------
-    rate_hz : control rate, Hz (paper: 200).
-    low, high : interval thresholds for both metrics (paper: 0.3, 0.7); 0 < low < high < 1.
-    dwell_s : minimum time in a state, s (paper: 5), counted from the start of the transition
-        into it (our reading; the paper does not say).
-    transition_s : duration of the sigmoid transition, s (paper: 5; Eq. 1-2).
-    steepness : the sigmoid's denominator of Eq. (2), in units of a (paper: 0.02).
+    rate_hz : float, default 200.0
+        Control rate, Hz (paper: 200).
+    low : float, default 0.3
+        Lower interval threshold for both metrics (paper: 0.3); 0 < low < high.
+    high : float, default 0.7
+        Upper interval threshold for both metrics (paper: 0.7); high < 1.
+    dwell_s : float, default 5.0
+        Minimum time in a state, s (paper: 5), counted from the start of the transition into it
+        (our reading; the paper does not say).
+    transition_s : float, default 5.0
+        Duration of the sigmoid transition, s (paper: 5; Eq. 1-2).
+    steepness : float, default 0.02
+        The sigmoid's denominator of Eq. (2), in units of a (paper: 0.02).
 
     ``step(m, f)`` takes one sample of each metric (in [0, 1], or ``None``/NaN when not measured)
     and returns a(t).  ``level`` is the target level of the current state, ``state`` its name.
+
+    Examples
+    --------
+    A good pose and a rested muscle: the FSM leaves the initial state (a = 0) for minimum
+    assistance and reaches it after the 5 s transition; fatigue in the high interval then starts
+    the move to maximum assistance:
+
+    >>> from repro.arbitration import Arbiter
+    >>> arb = Arbiter(rate_hz=200.0)
+    >>> a = [arb.step(0.9, 0.1) for _ in range(1000)]  # 5 s
+    >>> arb.state, round(a[499], 3), a[-1]
+    ('minimum assistance', 0.05, 0.1)
+    >>> a = [arb.step(0.9, 0.8) for _ in range(1000)]
+    >>> arb.state, arb.latched, round(a[-1], 3)
+    ('maximum assistance', True, 0.9)
     """
 
     def __init__(
@@ -331,13 +413,32 @@ def simulate(m, f, rate_hz: float = 200.0, **arbiter_kwargs) -> np.ndarray:
 
     Parameters
     ----------
-    m, f : (samples,) manipulability and fatigue in [0, 1] at ``rate_hz``; NaN = not measured.
-    rate_hz : sample (control) rate, Hz.
-    arbiter_kwargs : the other :class:`Arbiter` parameters.
+    m : array_like, shape (samples,)
+        Manipulability in [0, 1] at ``rate_hz``; NaN where not measured.
+    f : array_like, shape (samples,)
+        Fatigue in [0, 1] at ``rate_hz``; NaN where not measured.
+    rate_hz : float, default 200.0
+        Sample (control) rate, Hz.
+    **arbiter_kwargs
+        The other :class:`Arbiter` parameters.
 
     Returns
     -------
-    (samples,) arbitration value a after each step.
+    ndarray, shape (samples,)
+        Arbitration value a after each step.
+
+    Examples
+    --------
+    Fatigue only (m not measured), rising from 0 to 1 over 20 s at 200 Hz: minimum assistance
+    after the first 5 s transition, the intermediate level once f passes 0.3 (at 6 s), maximum
+    assistance 5 s after f passes 0.7 (at 14 s):
+
+    >>> import numpy as np
+    >>> from repro.arbitration import simulate
+    >>> f = np.linspace(0.0, 1.0, 4000)
+    >>> a = simulate(np.full(4000, np.nan), f)
+    >>> a[[999, 2399, 3999]].round(3)  # at 5 s, 12 s, 20 s
+    array([0.1, 0.5, 0.9])
     """
     a, _ = _run(Arbiter(rate_hz=rate_hz, **arbiter_kwargs), m, f)
     return a
@@ -369,8 +470,37 @@ def pre_experiment(
     uniformly 0 -> 1 over ``ramp_s`` and falls back over ``ramp_s``; right column (column 1) the mirror.
     ``hold_s`` of constant 0 precede the ramp and of constant 0 follow it.
 
-    Returns a long DataFrame: ``row``, ``column``, ``panel`` ('(row,col)'), ``t`` (s), ``m``, ``f``
-    (NaN where not measured), ``a`` and ``level`` (the target level of the current state).
+    Parameters
+    ----------
+    rate_hz : float, default 200.0
+        Control rate, Hz.
+    ramp_s : float, default 50.0
+        Duration of each ramp (up, then down), s.
+    hold_s : float, default 15.0
+        Duration of the constant 0 before and after the ramps, s.
+    held_values : sequence of float or None, default (0.15, 0.5, 0.85, None)
+        The values the held metric takes, one per row (None: not measured).
+    **arbiter_kwargs
+        The other :class:`Arbiter` parameters.
+
+    Returns
+    -------
+    DataFrame
+        Long format: ``row``, ``column``, ``panel`` ('(row,col)'), ``t`` (s), ``m``, ``f``
+        (NaN where not measured), ``a`` and ``level`` (the target level of the current state).
+
+    Examples
+    --------
+    A short version (10 s ramps, 10 s holds).  Each run ends at the level of its last metrics:
+    in column 0, f back at 0 with m held at 0.15, 0.5, 0.85 or not measured (0.9, 0.3, 0.1, 0.1);
+    in column 1, m back at 0, which is maximum assistance whatever f is:
+
+    >>> from repro.arbitration import pre_experiment
+    >>> runs = pre_experiment(ramp_s=10.0, hold_s=10.0)
+    >>> runs.panel.nunique(), len(runs)
+    (8, 64000)
+    >>> runs.groupby("panel").a.last().round(2).to_dict()
+    {'(0,0)': 0.9, '(0,1)': 0.3, '(0,2)': 0.1, '(0,3)': 0.1, '(1,0)': 0.9, '(1,1)': 0.9, '(1,2)': 0.9, '(1,3)': 0.9}
     """
     rate_hz = check_sampling_rate(rate_hz, "rate_hz")
     ramp_s = as_positive_float(ramp_s, "ramp_s")
@@ -417,6 +547,22 @@ def state_conditions(low: float = 0.3, high: float = 0.7) -> pd.DataFrame:
     low and f anything).  Returns columns ``level``, ``state``, ``mode`` ('multi', 'single',
     'hysteresis', 'none'), ``metrics`` ('m', 'f' or 'mf': which metrics the condition reads) and
     ``condition`` (text).
+
+    Parameters
+    ----------
+    low : float, default 0.3
+        Lower interval threshold, for the text.
+    high : float, default 0.7
+        Upper interval threshold, for the text.
+
+    Examples
+    --------
+    >>> from repro.arbitration import state_conditions
+    >>> rows = state_conditions()
+    >>> rows.columns.tolist()
+    ['level', 'state', 'mode', 'metrics', 'condition']
+    >>> rows[rows.state == "minimum assistance"].condition.tolist()
+    ['m high and f low', 'only m: m high [0.7, 1]', 'only f: f low [0, 0.3)']
     """
     names = {"low": f"[0, {low:g})", "middle": f"[{low:g}, {high:g})", "high": f"[{high:g}, 1]"}
     table = transition_table()

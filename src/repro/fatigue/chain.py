@@ -26,8 +26,24 @@ _MAX_SAMPLE = min(MAX_MAGNITUDE, MAX_ABS_SAMPLE)
 
 @dataclass(frozen=True)
 class ChainBlock:
-    """The chain's output for one block: ``activation`` (samples,) (Eq. 11, fraction of MVC) and
-    ``fatigue`` (samples,) (V of Eq. 10 after each sample)."""
+    """The chain's output for one block (:meth:`EmgFatigueChain.process`).
+
+    Attributes
+    ----------
+    activation : ndarray, shape (samples,)
+        Activation of Eq. (11), fraction of MVC in [0, 1].
+    fatigue : ndarray, shape (samples,)
+        V of Eq. (10) after each sample.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue.chain import EmgFatigueChain
+    >>> chain = EmgFatigueChain(fs=1500.0, mvc=0.17, t_end_s=94.6)
+    >>> block = chain.process(np.random.default_rng(0).normal(0.0, 0.05, 50))
+    >>> block.activation.shape, block.fatigue.shape
+    ((50,), (50,))
+    """
 
     activation: np.ndarray
     fatigue: np.ndarray
@@ -38,13 +54,37 @@ class EmgFatigueChain:
 
     Parameters
     ----------
-    fs : EMG sampling rate, Hz (paper: 1500).
-    mvc : maximum voluntary contraction, linear-envelope mV (Eq. 11).
-    t_end_s : endurance time at 0.3 MVC, s (Eq. 12).
-    recovery_rate : R of Eq. (10), >= 0.
-    activation_threshold : activation threshold A_th of Eq. (10), in [0, 1].
+    fs : float
+        EMG sampling rate, Hz (paper: 1500).
+    mvc : float
+        Maximum voluntary contraction, linear-envelope mV (Eq. 11).
+    t_end_s : float
+        Endurance time at 0.3 MVC, s (Eq. 12).
+    recovery_rate : float, default 0.1
+        R of Eq. (10), >= 0.
+    activation_threshold : float, default :data:`repro.fatigue.model.DEFAULT_THRESHOLD` (0.05)
+        Activation threshold A_th of Eq. (10), in [0, 1].
 
     ``fatigue`` is the latest V (0 before the first block); ``n_seen`` the samples processed.
+
+    Examples
+    --------
+    Ten seconds of synthetic triceps EMG at 0.5 MVC, fed in 50-sample blocks (the paper's 30 Hz):
+
+    >>> import numpy as np
+    >>> from repro.fatigue.chain import EmgFatigueChain
+    >>> from repro.synthetic.human import synthesize_emg
+    >>> emg = synthesize_emg(np.full(15000, 0.5), 1500.0, "triceps", seed=0).emg
+    >>> chain = EmgFatigueChain(fs=1500.0, mvc=0.17, t_end_s=94.6, recovery_rate=0.1)
+    >>> blocks = [chain.process(emg[i : i + 50]) for i in range(0, emg.size, 50)]
+    >>> activation = np.concatenate([b.activation for b in blocks])
+    >>> chain.n_seen, round(float(activation[1500:].mean()), 3), round(chain.fatigue, 3)
+    (15000, 0.496, 0.575)
+
+    Eq. (10) on the true activation gives nearly the same fatigue:
+
+    >>> round(float(chain.model.simulate(np.full(15000, 0.5), fs=1500.0)[-1]), 3)
+    0.583
     """
 
     def __init__(

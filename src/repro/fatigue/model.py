@@ -48,9 +48,23 @@ def fatigue_capacity(t_end_s, g_ref=0.3, v_max=0.993) -> float:
 
     Parameters
     ----------
-    t_end_s : endurance time at the reference effort, s (paper: 40 s latissimus dorsi, 94.6 s triceps).
-    g_ref : reference effort as a fraction of MVC (paper: 0.3).
-    v_max : fatigue index reached after ``t_end_s`` at ``g_ref`` (paper: 0.993), in (0, 1).
+    t_end_s : float
+        Endurance time at the reference effort, s (paper: 40 s latissimus dorsi, 94.6 s triceps).
+    g_ref : float, default 0.3
+        Reference effort as a fraction of MVC (paper: 0.3), in (0, 1].
+    v_max : float, default 0.993
+        Fatigue index reached after ``t_end_s`` at ``g_ref`` (paper: 0.993), in (0, 1).
+
+    Returns
+    -------
+    float
+        C_F, s.
+
+    Examples
+    --------
+    >>> from repro.fatigue import fatigue_capacity
+    >>> round(fatigue_capacity(94.6), 4), round(fatigue_capacity(40.0), 4)  # triceps, latissimus
+    (5.7196, 2.4185)
     """
     t_end_s = as_positive_float(t_end_s, "t_end_s")
     g_ref = as_positive_float(g_ref, "g_ref")
@@ -79,14 +93,43 @@ class FatigueModel:
 
     Parameters
     ----------
-    capacity : fatigue-related capacity C_F, s (Eq. 12, see :func:`fatigue_capacity`).
-    recovery_rate : recovery rate R (paper: 0.1 or 0.5), >= 0, dimensionless like A.
-    activation_threshold : activation threshold A_th in [0, 1] (default :data:`DEFAULT_THRESHOLD`).
+    capacity : float
+        Fatigue-related capacity C_F, s (Eq. 12, see :func:`fatigue_capacity`).
+    recovery_rate : float, default 0.1
+        Recovery rate R (paper: 0.1 or 0.5), >= 0, dimensionless like A.
+    activation_threshold : float, default :data:`DEFAULT_THRESHOLD` (0.05)
+        Activation threshold A_th in [0, 1].
 
     Attributes
     ----------
-    state : current fatigue index V of the streaming model, a float or (channels,) array
-        (set by :meth:`reset`, advanced by :meth:`update` and :meth:`update_chunk`).
+    state : float or ndarray, shape (channels,)
+        Current fatigue index V of the streaming model (set by :meth:`reset`, advanced by
+        :meth:`update` and :meth:`update_chunk`).
+
+    Examples
+    --------
+    Holding the reference effort (0.3 MVC) for the endurance time brings V to 0.993 (Eq. 12),
+    and rest brings it back down at the rate R:
+
+    >>> import numpy as np
+    >>> from repro.fatigue import FatigueModel
+    >>> model = FatigueModel.from_endurance(40.0, recovery_rate=0.5)
+    >>> round(model.capacity, 4)
+    2.4185
+    >>> v = model.simulate(np.full(4000, 0.3), fs=100.0)  # 40 s at 0.3 MVC
+    >>> round(float(v[-1]), 3)
+    0.993
+    >>> rest = model.simulate(np.zeros(1000), fs=100.0, v0=v[-1])  # then 10 s of rest
+    >>> round(float(rest[-1]), 3)
+    0.126
+
+    The streaming form gives the same numbers, one control period at a time:
+
+    >>> model.reset()
+    >>> for _ in range(200):  # 1 s at 200 Hz
+    ...     value = model.update(0.3, rate_hz=200.0)
+    >>> round(value, 4), round(float(model.simulate(np.full(100, 0.3), fs=100.0)[-1]), 4)
+    (0.1167, 0.1167)
     """
 
     capacity: float
@@ -106,10 +149,20 @@ class FatigueModel:
 
         Parameters
         ----------
-        t_end_s : endurance time at ``g_ref`` MVC, s.
-        recovery_rate : R (paper: 0.1 or 0.5).
-        activation_threshold : A_th in [0, 1].
-        g_ref : reference effort, fraction of MVC (paper: 0.3).
+        t_end_s : float
+            Endurance time at ``g_ref`` MVC, s.
+        recovery_rate : float, default 0.1
+            R (paper: 0.1 or 0.5).
+        activation_threshold : float, default :data:`DEFAULT_THRESHOLD` (0.05)
+            A_th in [0, 1].
+        g_ref : float, default 0.3
+            Reference effort, fraction of MVC (paper: 0.3).
+
+        Examples
+        --------
+        >>> from repro.fatigue import FatigueModel
+        >>> round(FatigueModel.from_endurance(94.6).capacity, 4)
+        5.7196
         """
         return cls(fatigue_capacity(t_end_s, g_ref), recovery_rate, activation_threshold)
 
@@ -283,10 +336,23 @@ class MvcCalibration:
 
     Attributes
     ----------
-    mvc : the MVC, mean of the per-trial envelope maxima (unit of the recordings, e.g. mV).
-    peaks : (trials,) envelope maximum of each trial.
-    peak_times_s : (trials,) time of each maximum from the trial's start, s.
-    envelopes : tuple of the trials' envelopes (each (samples,)).
+    mvc : float
+        The MVC, mean of the per-trial envelope maxima (unit of the recordings, e.g. mV).
+    peaks : ndarray, shape (trials,)
+        Envelope maximum of each trial.
+    peak_times_s : ndarray, shape (trials,)
+        Time of each maximum from the trial's start, s.
+    envelopes : tuple of ndarray, each shape (samples,)
+        The trials' envelopes.
+
+    Examples
+    --------
+    >>> from repro.fatigue import calibrate_mvc
+    >>> from repro.synthetic.human import mvc_session
+    >>> ses = mvc_session("latissimus_dorsi", n_trials=2, trial_s=1.0, seed=0)
+    >>> cal = calibrate_mvc(ses.trials, ses.fs)
+    >>> round(cal.mvc, 3), len(cal.envelopes), cal.envelopes[0].shape
+    (0.089, 2, (1500,))
     """
 
     mvc: float
@@ -314,17 +380,32 @@ def calibrate_mvc(recordings, fs, *, remove_offset=True, **envelope_kwargs) -> M
 
     Parameters
     ----------
-    recordings : sequence of 1-D raw EMG trials (paper: three 3 s maximal contractions), or a
-        (trials, samples) array, any unit (paper: mV).
-    fs : sampling rate, Hz.
-    remove_offset : subtract each trial's mean first (:func:`repro.emg.remove_offset`): a DC offset
-        would otherwise enter the causal high-pass as a step whose transient reads as contraction
+    recordings : sequence of ndarray, each shape (samples,), or ndarray, shape (trials, samples)
+        Raw EMG trials (paper: three 3 s maximal contractions), any unit (paper: mV).
+    fs : float
+        Sampling rate, Hz.
+    remove_offset : bool, default True
+        Subtract each trial's mean first (:func:`repro.emg.remove_offset`): a DC offset would
+        otherwise enter the causal high-pass as a step whose transient reads as contraction
         (a +5 offset on 0.09 mV trials gave 0.214 instead of 0.096).
-    envelope_kwargs : passed to :func:`repro.emg.linear_envelope` (``highpass_hz``, ``lowpass_hz``, ``order``).
+    **envelope_kwargs
+        Passed to :func:`repro.emg.linear_envelope` (``highpass_hz``, ``lowpass_hz``, ``order``).
 
     Returns
     -------
-    :class:`MvcCalibration`; ``mvc`` in the recordings' unit.
+    MvcCalibration
+        ``mvc`` in the recordings' unit.
+
+    Examples
+    --------
+    Three synthetic maximal contractions of a triceps whose true MVC is 0.17 mV:
+
+    >>> from repro.fatigue import calibrate_mvc
+    >>> from repro.synthetic.human import mvc_session
+    >>> ses = mvc_session("triceps", seed=0)
+    >>> cal = calibrate_mvc(ses.trials, ses.fs)
+    >>> round(cal.mvc, 3), cal.peaks.round(3), cal.peak_times_s.round(1)
+    (0.184, array([0.183, 0.184, 0.185]), array([2.3, 2.3, 1.3]))
     """
     from repro.emg.envelope import linear_envelope  # lazy: keeps repro.fatigue importable alone  # noqa: PLC0415
     from repro.emg.envelope import remove_offset as _remove_offset  # noqa: PLC0415
@@ -349,11 +430,33 @@ class EnduranceCalibration:
 
     Attributes
     ----------
-    t_end_s : endurance time, mean of the takes' durations, s.
-    durations_s : (takes,) time each take's envelope stayed in the band, s.
-    start_s, stop_s : (takes,) entry into the band and first exit after it, s from the take's start.
-    censored : (takes,) bool, True where the envelope never left the band (duration to the end).
-    low, high : the band limits in the envelope's unit ((target -+ band) * mvc).
+    t_end_s : float
+        Endurance time, mean of the takes' durations, s.
+    durations_s : ndarray, shape (takes,)
+        Time each take's envelope stayed in the band, s.
+    start_s : ndarray, shape (takes,)
+        Entry into the band, s from the take's start.
+    stop_s : ndarray, shape (takes,)
+        First exit from the band after the entry, s from the take's start.
+    censored : ndarray of bool, shape (takes,)
+        True where the envelope never left the band (duration to the end).
+    low : float
+        Lower band limit in the envelope's unit, ``(target - band) * mvc``.
+    high : float
+        Upper band limit in the envelope's unit, ``(target + band) * mvc``.
+
+    Examples
+    --------
+    A noise-free envelope that holds 0.3 MVC from 1 s to 11 s:
+
+    >>> import numpy as np
+    >>> from repro.fatigue import calibrate_endurance
+    >>> env = np.r_[np.zeros(100), np.full(1000, 0.3), np.zeros(100)]  # 12 s at 100 Hz, MVC 1
+    >>> cal = calibrate_endurance(env, fs=100.0, mvc=1.0)
+    >>> cal.t_end_s, cal.start_s, cal.stop_s, round(cal.low, 3), round(cal.high, 3)
+    (10.0, array([1.]), array([11.]), 0.2, 0.4)
+    >>> round(cal.capacity, 4)  # C_F of Eq. (12) for T_end = 10 s
+    0.6046
     """
 
     t_end_s: float
@@ -379,11 +482,34 @@ def calibrate_endurance(envelope, fs, mvc, target=0.3, band=0.1) -> EnduranceCal
 
     Parameters
     ----------
-    envelope : one take's linear envelope (samples,) or a sequence of takes (paper: three).
-    fs : sampling rate, Hz.
-    mvc : the muscle's MVC (> 0), unit of the envelope.
-    target : target activation (paper: 0.3 of MVC).
-    band : half-width of the band in activation units (paper: +-0.1).
+    envelope : ndarray, shape (samples,), or sequence of them
+        One take's linear envelope or a sequence of takes (paper: three).
+    fs : float
+        Sampling rate, Hz.
+    mvc : float
+        The muscle's MVC (> 0), unit of the envelope.
+    target : float, default 0.3
+        Target activation (paper: 0.3 of MVC).
+    band : float, default 0.1
+        Half-width of the band in activation units (paper: +-0.1).
+
+    Returns
+    -------
+    EnduranceCalibration
+
+    Examples
+    --------
+    Synthetic 0.3 MVC holds of a person whose endurance time is 20 s (truth: 19.8 s held on
+    average), measured on their envelopes:
+
+    >>> from repro.emg import linear_envelope
+    >>> from repro.fatigue import calibrate_endurance
+    >>> from repro.synthetic.human import endurance_session
+    >>> ses = endurance_session("triceps", t_end_s=20.0, seed=0)
+    >>> envelopes = [linear_envelope(x, ses.fs) for x in ses.takes]
+    >>> cal = calibrate_endurance(envelopes, ses.fs, mvc=ses.mvc)
+    >>> round(ses.t_end_s, 1), round(cal.t_end_s, 1), cal.censored.tolist()
+    (19.8, 19.8, [False, False, False])
     """
     fs = check_sampling_rate(fs, "fs")
     mvc = as_positive_float(mvc, "mvc")

@@ -38,17 +38,37 @@ SHARED_FROM_S = 30.0
 class PersonConfig:
     """The simulated person (see the module docstring).  SI units.
 
-    reaction_delay_s : visual-motor delay before the person reacts to the force display, s.
-    time_constant_s : first-order time constant of their force adjustment, s.
-    force_noise_n : rms of their motor noise, N; ``noise_time_constant_s`` its correlation time, s.
-    max_force_n : force their arm produces at full activation in a pose of normalised
-        manipulability 1, N; ``capacity_floor`` the fraction left at manipulability 0.
-    rest_activation : activation of the muscle while holding a pose without effort (fraction of MVC).
-    lift_activation : activation while lifting the load (fatigue experiment), fraction of MVC.
-    effort_adaptation : factor in (0, 1] on the person's activation per newton after each
-        high-assistance episode (the robot's level leaving 0.9): a person who learns to press with
-        less effort after each rest.  1 (the default) is the unchanging person of the figures; the
-        Fig. 11 hypothesis (a) uses 0.6.  Ours: the paper does not model the person.
+    Parameters
+    ----------
+    reaction_delay_s : float, default 0.25
+        Visual-motor delay before the person reacts to the force display, s.
+    time_constant_s : float, default 0.4
+        First-order time constant of their force adjustment, s.
+    force_noise_n : float, default 0.8
+        Rms of their motor noise, N.
+    noise_time_constant_s : float, default 0.5
+        Correlation time of the motor noise, s.
+    max_force_n : float, default 400.0
+        Force their arm produces at full activation in a pose of normalised manipulability 1, N.
+    capacity_floor : float, default 0.3
+        The fraction of ``max_force_n`` left at manipulability 0.
+    rest_activation : float, default 0.01
+        Activation of the muscle while holding a pose without effort (fraction of MVC).
+    lift_activation : float, default 0.45
+        Activation while lifting the load (fatigue experiment), fraction of MVC.
+    effort_adaptation : float, default 1.0
+        Factor in (0, 1] on the person's activation per newton after each high-assistance
+        episode (the robot's level leaving 0.9): a person who learns to press with less effort
+        after each rest.  1 is the unchanging person of the figures; the Fig. 11 hypothesis (a)
+        uses 0.6.  Ours: the paper does not model the person.
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import PersonConfig, experiment
+    >>> person = PersonConfig(effort_adaptation=0.6)  # Fig. 11, hypothesis (a)
+    >>> config = experiment("high_manipulability", person=person)
+    >>> config.person.effort_adaptation, config.person.reaction_delay_s
+    (0.6, 0.25)
     """
 
     reaction_delay_s: float = 0.25
@@ -79,25 +99,56 @@ class ExperimentConfig:
 
     Parameters
     ----------
-    name : label.
-    duration_s : simulated time, s.
-    poses : ((pose name, seconds), ...) cycled until ``duration_s``; pose names are those of
+    name : str
+        Label.
+    duration_s : float
+        Simulated time, s.
+    poses : tuple of (str, float), default (("HMP", 1e9),)
+        ((pose name, seconds), ...) cycled until ``duration_s``; pose names are those of
         ``repro.synthetic.human.POSES`` (Sec. III-B: ``"HMP"``, ``"MMP"``, ``"LMP"``; Sec. III-D:
         ``"D_LMP"``, ``"D_MMP"``, ``"D_MMP_SIDEWAYS"``, ``"D_HMP"``).
-    muscle : muscle whose EMG drives the fatigue model (``repro.synthetic.human`` names), or None.
-    mvc, t_end_s : the fatigue model's calibration (MVC of Eq. 11 in mV, T_end of Eq. 12 in s);
-        None takes the muscle's preset.
-    recovery_rate : R of Eq. (10).
-    use_manipulability, use_fatigue : which metrics the FSM receives (the other is "not measured").
-    human_pushes : whether the person presses on the tool (multi-metric experiments) or not.
-    lifts : ((start s, duration s), ...) load-lifting bouts (fatigue experiment), cycled with
-        period ``lift_period_s`` (0: not cycled).
-    desired_force_n : the task force, N (paper: 50).
-    physics_hz, control_hz, skeleton_hz, emg_hz : rates, Hz.  control and skeleton rates must
-        divide the physics rate, and the EMG rate must be a multiple of the skeleton rate (EMG is
-        processed in blocks of emg_hz / skeleton_hz samples per frame, 50 in the paper).
-    gains, person : :class:`repro.arbitration.control.ImpedanceGains`, :class:`PersonConfig`.
-    activation_threshold : A_th of Eq. (10).
+    muscle : str, optional
+        Muscle whose EMG drives the fatigue model (``repro.synthetic.human`` names), or None.
+    mvc : float, optional
+        The fatigue model's MVC of Eq. (11), mV; None takes the muscle's preset.
+    t_end_s : float, optional
+        The fatigue model's T_end of Eq. (12), s; None takes the muscle's preset.
+    recovery_rate : float, default 0.1
+        R of Eq. (10).
+    use_manipulability : bool, default True
+        Whether the FSM receives m (otherwise "not measured").
+    use_fatigue : bool, default True
+        Whether the FSM receives f (otherwise "not measured").
+    human_pushes : bool, default True
+        Whether the person presses on the tool (multi-metric experiments) or not.
+    lifts : tuple of (float, float), default ()
+        ((start s, duration s), ...) load-lifting bouts (fatigue experiment).
+    lift_period_s : float, default 0.0
+        Period with which ``lifts`` are cycled, s (0: not cycled).
+    desired_force_n : float, default 50.0
+        The task force, N (paper: 50).
+    physics_hz : float, default 1200.0
+        Physics rate, Hz; the control and skeleton rates must divide it.
+    control_hz : float, default 200.0
+        Control (FSM and impedance law) rate, Hz.
+    skeleton_hz : float, default 30.0
+        Skeleton (Kinect) frame rate, Hz.
+    emg_hz : float, default 1500.0
+        EMG rate, Hz, a multiple of the skeleton rate (EMG is processed in blocks of
+        emg_hz / skeleton_hz samples per frame, 50 in the paper).
+    gains : ImpedanceGains, default ImpedanceGains()
+        The impedance law's gains (:class:`repro.arbitration.control.ImpedanceGains`).
+    person : PersonConfig, default PersonConfig()
+        The simulated person.
+    activation_threshold : float, default 0.05
+        A_th of Eq. (10).
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import ExperimentConfig
+    >>> config = ExperimentConfig("press", duration_s=10.0, poses=(("D_HMP", 1e9),), muscle="triceps")
+    >>> config.substeps, config.replace(duration_s=60.0).duration_s
+    (6, 60.0)
     """
 
     name: str
@@ -240,8 +291,26 @@ EXPERIMENTS = {
 def experiment(name: str, **changes) -> ExperimentConfig:
     """The named experiment of :data:`EXPERIMENTS` (Sec. III), optionally with fields changed.
 
-    ``name`` : ``"manipulability"`` (Sec. III-B), ``"fatigue"`` (III-C), ``"multi_metric"`` (III-D)
-    or ``"high_manipulability"`` (III-E); ``changes`` : :class:`ExperimentConfig` fields.
+    Parameters
+    ----------
+    name : str
+        ``"manipulability"`` (Sec. III-B), ``"fatigue"`` (III-C), ``"multi_metric"`` (III-D) or
+        ``"high_manipulability"`` (III-E).
+    **changes
+        :class:`ExperimentConfig` fields to change.
+
+    Returns
+    -------
+    ExperimentConfig
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import experiment
+    >>> c = experiment("multi_metric")
+    >>> c.duration_s, c.muscle, c.mvc, c.t_end_s, [pose for pose, _ in c.poses]
+    (240.0, 'latissimus_dorsi', 0.09, 40.0, ['D_LMP', 'D_MMP', 'D_MMP_SIDEWAYS', 'D_HMP'])
+    >>> experiment("multi_metric", recovery_rate=0.5).recovery_rate
+    0.5
     """
     if name not in EXPERIMENTS:
         raise ValueError(f"unknown experiment {name!r}; known: {sorted(EXPERIMENTS)}")
@@ -263,7 +332,16 @@ def _cycled_schedule(poses, total_s: float) -> list:
 
 def lift_schedule(config: ExperimentConfig, t) -> np.ndarray:
     """True where the person lifts the load at time ``t`` (s, scalar or array) under the
-    configuration's ``lifts`` and ``lift_period_s`` (fatigue experiment, Sec. III-C)."""
+    configuration's ``lifts`` and ``lift_period_s`` (fatigue experiment, Sec. III-C).
+
+    Examples
+    --------
+    The fatigue experiment lifts for 5 s at 10 s and for 10 s at 40 s, every 80 s:
+
+    >>> from repro.experiments.closed_loop import experiment, lift_schedule
+    >>> lift_schedule(experiment("fatigue"), [5.0, 12.0, 45.0, 92.0, 125.0]).tolist()
+    [False, True, True, True, True]
+    """
     tt = np.asarray(t, dtype=float)
     if config.lift_period_s > 0:
         tt = np.mod(tt, config.lift_period_s)

@@ -297,15 +297,40 @@ def run_experiment(
 
     Parameters
     ----------
-    config : an :class:`ExperimentConfig` or the name of one in :data:`EXPERIMENTS`.
-    seed : seeds every random draw (person's motor noise, skeleton noise, EMG).
-    duration_s : override the configuration's duration, s (quick runs).
-    metrics : optional callable ``t -> (m, f)`` (None = not measured) that replaces the sensed
-        metrics fed to the FSM at each control period (tests and what-if runs: the person, EMG and
-        skeleton still run and are logged).
-    arbiter_kwargs : extra arguments for :class:`repro.arbitration.Arbiter` (``low``, ``high``,
-        ``dwell_s``, ``transition_s``).
-    scene_kwargs : extra arguments for :class:`repro.sim.iiwa.IiwaScene`.
+    config : ExperimentConfig or str
+        The experiment, or the name of one in :data:`EXPERIMENTS`.
+    seed : int, default 0
+        Seeds every random draw (person's motor noise, skeleton noise, EMG).
+    duration_s : float, optional
+        Overrides the configuration's duration, s (quick runs).
+    metrics : callable, optional
+        ``t -> (m, f)`` (None = not measured) that replaces the sensed metrics fed to the FSM at
+        each control period (tests and what-if runs: the person, EMG and skeleton still run and
+        are logged).
+    arbiter_kwargs : dict, optional
+        Extra arguments for :class:`repro.arbitration.Arbiter` (``low``, ``high``, ``dwell_s``,
+        ``transition_s``).
+    scene_kwargs : dict, optional
+        Extra arguments for :class:`repro.sim.iiwa.IiwaScene`.
+
+    Returns
+    -------
+    ClosedLoopResult
+
+    Examples
+    --------
+    Two seconds of the Sec. III-E experiment (triceps, high manipulability): 400 control periods,
+    60 skeleton frames, 3000 EMG samples.  The FSM has started its 5 s transition from the
+    initial state (a = 0) to minimum assistance (0.1), and the person carries the rest of the
+    50 N task force:
+
+    >>> from repro.experiments.closed_loop import run_experiment
+    >>> r = run_experiment("high_manipulability", seed=0, duration_s=2.0)
+    >>> len(r.control), len(r.frames), len(r.emg)
+    (400, 60, 3000)
+    >>> last = r.control.iloc[-1]
+    >>> last.state, round(float(last.a), 3), round(float(last.human_force_N)), round(float(last.measured_force_N))
+    ('minimum assistance', 0.036, 49, 50)
     """
     from repro.sim.iiwa import IiwaScene  # noqa: PLC0415
 

@@ -32,11 +32,30 @@ class SimulatedPerson:
 
     Parameters
     ----------
-    config : :class:`PersonConfig`.
-    desired_force_n : the force shown as the target, N.
-    rate_hz : control rate, Hz.
-    rng : numpy Generator for the motor noise.
-    pushes : whether the person presses on the tool.
+    config : PersonConfig
+        The person's parameters.
+    desired_force_n : float
+        The force shown as the target, N.
+    rate_hz : float
+        Control rate, Hz.
+    rng : numpy.random.Generator
+        Draws the motor noise.
+    pushes : bool, default True
+        Whether the person presses on the tool.
+
+    Examples
+    --------
+    Alone against a 50 N target (the robot adds nothing), the person closes the gap within
+    about two seconds and then holds it up to their motor noise (0.8 N rms):
+
+    >>> import numpy as np
+    >>> from repro.experiments.closed_loop import PersonConfig, SimulatedPerson
+    >>> person = SimulatedPerson(PersonConfig(), 50.0, 200.0, np.random.default_rng(0))
+    >>> force = 0.0
+    >>> for _ in range(600):  # 3 s at 200 Hz
+    ...     force = person.step(force)
+    >>> round(force), round(person.activation(force, m_pose=1.0), 3)
+    (49, 0.134)
     """
 
     def __init__(
@@ -140,6 +159,29 @@ def share_activation(config: ExperimentConfig, person_share: float, pose: str | 
     The noise-free value of :meth:`SimulatedPerson.activation` for the force ``person_share *
     desired_force_n`` at the start of a run (effort 1), the pose's engagement of the experiment's
     muscle included: the A(t) of Eq. (11) that Eq. (10) compares with A_th.
+
+    Parameters
+    ----------
+    config : ExperimentConfig
+        Gives the person, the desired force, the muscle and the first pose.
+    person_share : float
+        The person's fraction of the desired force, in [0, 1].
+    pose : str, optional
+        A pose of ``repro.synthetic.human.POSES``; by default the experiment's first one.
+
+    Returns
+    -------
+    float
+        Activation, fraction of MVC.
+
+    Examples
+    --------
+    The person's share of 90 % (the robot at minimum assistance) and of 70 %:
+
+    >>> from repro.experiments.closed_loop import experiment, share_activation
+    >>> c = experiment("high_manipulability")
+    >>> round(share_activation(c, 0.9), 3), round(share_activation(c, 0.7), 3)
+    (0.123, 0.098)
     """
     if not isinstance(config, ExperimentConfig):
         raise TypeError(f"config must be an ExperimentConfig, got {type(config).__name__}")
@@ -167,10 +209,26 @@ def calibrated_threshold(
 
     Parameters
     ----------
-    config : the experiment (its person, desired force, muscle and first pose).
-    person_shares : (s_lo, s_hi), the person's fractions of the desired force, 0 <= s_lo < s_hi <= 1.
-    weight : where between the two activations, in (0, 1).
-    pose : pose name (None: the experiment's first pose).
+    config : ExperimentConfig
+        The experiment (its person, desired force, muscle and first pose).
+    person_shares : (float, float), default (0.7, 0.9)
+        (s_lo, s_hi), the person's fractions of the desired force, 0 <= s_lo < s_hi <= 1.
+    weight : float, default 0.5
+        Where between the two activations, in (0, 1).
+    pose : str, optional
+        Pose name (None: the experiment's first pose).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import calibrated_threshold, experiment, share_activation
+    >>> c = experiment("high_manipulability")
+    >>> th = calibrated_threshold(c)
+    >>> share_activation(c, 0.7) < th < share_activation(c, 0.9), round(th, 3)
+    (True, 0.11)
     """
     if isinstance(person_shares, str) or np.ndim(person_shares) != 1 or len(person_shares) != 2:
         raise ValueError(f"person_shares must be a pair (s_lo, s_hi), got {person_shares!r}")

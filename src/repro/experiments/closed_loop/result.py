@@ -41,6 +41,15 @@ class ClosedLoopResult:
         chain and the EMG carrier; then per step of the loop ``emg_chain`` (sensing: envelope,
         fatigue, reading m), ``arbitration``, ``person``, ``control``, ``physics``, ``logging``;
         ``total``).
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import run_experiment
+    >>> r = run_experiment("manipulability", seed=0, duration_s=1.0)
+    >>> r.config.name, r.seed, r.control.shape, r.emg.empty  # no muscle: no EMG
+    ('manipulability', 0, (200, 21), True)
+    >>> r.control[["t_s", "a", "m", "f"]].iloc[-1].round(3).to_dict()  # f not measured
+    {'t_s': 0.995, 'a': 0.013, 'm': 1.0, 'f': nan}
     """
 
     config: ExperimentConfig
@@ -87,7 +96,15 @@ class ClosedLoopResult:
 
 
 class ControlSample(NamedTuple):
-    """One control period's numbers (SI units; m and f NaN when not measured)."""
+    """One control period's numbers (SI units; m and f NaN when not measured).
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import ControlSample
+    >>> s = ControlSample(0.005, 0.1, 0.1, 0.8, float("nan"), 50.0, 5.0, 5.0, 49.2, 44.1, 0.12, 0.058)
+    >>> s.a, s.measured_force_N, len(ControlSample._fields)
+    (0.1, 49.2, 12)
+    """
 
     t_s: float
     a: float
@@ -105,7 +122,19 @@ class ControlSample(NamedTuple):
 
 class ControlRecorder:
     """The control log: one :class:`ControlSample`, FSM state name and torques (7,) per period,
-    appended in time order; :meth:`frame` turns it into the result's DataFrame."""
+    appended in time order; :meth:`frame` turns it into the result's DataFrame.
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import ControlRecorder, ControlSample
+    >>> log = ControlRecorder()
+    >>> for k in range(3):
+    ...     sample = ControlSample((k + 1) / 200, 0.0, 0.1, 0.8, 0.0, 50.0, 0.0, 0.0, 50.0, 50.0, 0.1, 0.06)
+    ...     log.record(sample, "initial", [0.0] * 7)
+    >>> frame = log.frame(pose="D_HMP")
+    >>> len(log), frame.columns[:5].tolist(), frame.columns[-1]
+    (3, ['t_s', 'pose', 'a', 'level', 'state'], 'tau_7_Nm')
+    """
 
     def __init__(self):
         self._samples: list = []
@@ -145,6 +174,32 @@ def steady_states(
     ``combined_rms_error_N``), the calculated robot force's mean (``robot_force_N``), the measured
     robot share (load cell minus the person's push, ``robot_measured_N``) and its relative error against the calculated
     force (``robot_rel_error``, NaN where the robot force is ~0).
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        The run.
+    settle_s : float, default 2.0
+        Time left out at the start of each stretch, s.
+    min_duration_s : float, default 2.0
+        Shortest stretch kept (after ``settle_s``), s.
+
+    Returns
+    -------
+    DataFrame
+
+    Examples
+    --------
+    On a 12 s run with the ideal force split (:func:`repro.experiments.ideal_loop.run_ideal_loop`,
+    fast): one steady state at minimum assistance, from the end of the 5 s transition plus the
+    2 s settling time:
+
+    >>> from repro.experiments.closed_loop import steady_states
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=12.0)
+    >>> cols = ["start_s", "end_s", "level", "combined_mean_N", "robot_force_N"]
+    >>> steady_states(r)[cols].round(1).to_dict("records")
+    [{'start_s': 7.0, 'end_s': 12.0, 'level': 0.1, 'combined_mean_N': 49.7, 'robot_force_N': 5.0}]
     """
     df = result.control
     on_level = np.isclose(df["a"].to_numpy(), df["level"].to_numpy(), atol=1e-9)
