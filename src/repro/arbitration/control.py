@@ -257,12 +257,16 @@ class CartesianImpedanceController:
 
     Parameters
     ----------
-    scene : the robot world, e.g. :class:`repro.sim.iiwa.IiwaScene`; the controller reads its
+    scene : IiwaScene or similar
+        The robot world, e.g. :class:`repro.sim.iiwa.IiwaScene`; the controller reads its
         ``joint_state()``, ``jacobian(q)``, ``tcp_pose()``, ``inverse_dynamics(q, qd)``, ``q_home``,
         ``surface_height``, ``tool_down_quaternion`` and ``description.torque_limits``.
-    gains : :class:`ImpedanceGains`.
-    height : reference height at a = 0 (Eq. 4), m; default the scene's surface height.
-    depth : reference depth at a = 1, m (Eq. 4: 0.2).
+    gains : ImpedanceGains, optional
+        The gains of Eq. (3); default ``ImpedanceGains()``.
+    height : float, optional
+        Reference height at a = 0 (Eq. 4), m; default the scene's surface height.
+    depth : float, default :data:`REFERENCE_DEPTH` (0.2)
+        Reference depth at a = 1, m (Eq. 4).
 
     After each :meth:`command`, ``last`` holds the numbers of that control period for logging:
     ``x``, ``x_ref`` (3-tuples, m), ``wrench`` (6 floats), ``tau`` (the returned (7,) array),

@@ -180,8 +180,17 @@ class FatigueModel:
 
         Parameters
         ----------
-        activation : A in [0, 1], scalar or array.
-        rate_hz : steps per second, Hz (> 0); each step lasts ``1 / rate_hz``.
+        activation : float or array_like
+            A in [0, 1].
+        rate_hz : float
+            Steps per second, Hz (> 0); each step lasts ``1 / rate_hz``.
+
+        Returns
+        -------
+        a : ndarray
+            The per-step factor, shaped like ``activation``.
+        fatiguing : ndarray of bool
+            Where A >= A_th.
         """
         rate_hz = check_sampling_rate(rate_hz, "rate_hz")
         return self._factors(_activation_array(activation), 1.0 / rate_hz)
@@ -199,13 +208,16 @@ class FatigueModel:
 
         Parameters
         ----------
-        activation : A in [0, 1], a float or one value per channel (channels,).
-        rate_hz : the loop's update rate, Hz (> 0), e.g. 200 for the paper's control loop; a loop
-            whose periods vary passes the rate of each period (samples per second / samples).
+        activation : float or ndarray, shape (channels,)
+            A in [0, 1], one value or one per channel.
+        rate_hz : float
+            The loop's update rate, Hz (> 0), e.g. 200 for the paper's control loop; a loop whose
+            periods vary passes the rate of each period (samples per second / samples).
 
         Returns
         -------
-        V after the step, a float or (channels,).
+        float or ndarray, shape (channels,)
+            V after the step.
         """
         if not (isinstance(rate_hz, float) and 0.0 < rate_hz < math.inf):
             rate_hz = check_sampling_rate(rate_hz, "rate_hz")
@@ -261,7 +273,17 @@ class FatigueModel:
     def update_chunk(self, activation, fs):
         """Advance the streaming state over a chunk sampled at ``fs``; returns V after each sample.
 
-        ``activation`` : (samples,) or (samples, channels); each sample is held for 1/fs.
+        Parameters
+        ----------
+        activation : array_like, shape (samples,) or (samples, channels)
+            A in [0, 1]; each sample is held for ``1 / fs``.
+        fs : float
+            Sampling rate, Hz.
+
+        Returns
+        -------
+        ndarray
+            V after each sample, shaped like ``activation``.
         """
         fs = check_sampling_rate(fs, "fs")
         a = _activation_array(activation)
@@ -291,15 +313,18 @@ class FatigueModel:
 
         Parameters
         ----------
-        activation : (samples,) or (samples, channels) activation in [0, 1], sampled at ``fs``
-            and held constant over each sample period.
-        fs : sampling rate, Hz.
-        v0 : fatigue before the first sample, in [0, 1] (a value or one per channel).
+        activation : array_like, shape (samples,) or (samples, channels)
+            Activation in [0, 1], sampled at ``fs`` and held constant over each sample period.
+        fs : float
+            Sampling rate, Hz.
+        v0 : float or array_like, shape (channels,), default 0.0
+            Fatigue before the first sample, in [0, 1] (a value or one per channel).
 
         Returns
         -------
-        V with the shape of ``activation``: ``V[k]`` is the fatigue at the end of sample ``k``,
-        i.e. at time ``(k + 1) / fs``.
+        ndarray
+            V with the shape of ``activation``: ``V[k]`` is the fatigue at the end of sample
+            ``k``, i.e. at time ``(k + 1) / fs``.
         """
         fs = check_sampling_rate(fs, "fs")
         a = _activation_array(activation)

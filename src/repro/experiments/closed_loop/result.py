@@ -24,23 +24,30 @@ class ClosedLoopResult:
 
     Attributes
     ----------
-    config : the :class:`ExperimentConfig` that ran; ``seed`` its seed.
-    control : one row per control period (200 Hz), each column named with its unit: ``t_s``,
-        ``pose``, ``a``, ``level``, ``state``, ``m``, ``f`` (NaN where not measured),
-        ``desired_force_N``, ``robot_force_N`` (calculated: the z force of the impedance law),
+    config : ExperimentConfig
+        The configuration that ran.
+    seed : int
+        Its seed.
+    control : DataFrame
+        One row per control period (200 Hz), each column named with its unit: ``t_s``, ``pose``,
+        ``a``, ``level``, ``state``, ``m``, ``f`` (NaN where not measured), ``desired_force_N``,
+        ``robot_force_N`` (calculated: the z force of the impedance law),
         ``robot_force_nominal_N`` (50 a), ``measured_force_N`` (load cell: contact normal
         forces), ``human_force_N``, ``activation_true``, ``tcp_z_m``, ``tau_1_Nm`` ..
         ``tau_7_Nm`` (commanded torques).
-    frames : one row per skeleton frame (30 Hz): ``t_s``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
+    frames : DataFrame
+        One row per skeleton frame (30 Hz): ``t_s``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
         ``m_norm`` (sigmoid), ``m`` (300-frame moving average, what the FSM reads), ``m_true``
         (normalised m of the noise-free arm, used by the person's activation model), ``f``.
-    emg : one row per EMG sample (1500 Hz): ``t_s``, ``emg_mV``, ``activation`` (normalised
+    emg : DataFrame
+        One row per EMG sample (1500 Hz): ``t_s``, ``emg_mV``, ``activation`` (normalised
         envelope, Eq. 11), ``fatigue`` (V of Eq. 10), ``activation_true``; empty without a muscle.
-    seeds : the integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
-    timing : wall-clock seconds per part (``precompute``: skeleton stream, its manipulability
-        chain and the EMG carrier; then per step of the loop ``emg_chain`` (sensing: envelope,
-        fatigue, reading m), ``arbitration``, ``person``, ``control``, ``physics``, ``logging``;
-        ``total``).
+    timing : dict
+        Wall-clock seconds per part (``precompute``: skeleton stream, its manipulability chain
+        and the EMG carrier; then per step of the loop ``emg_chain`` (sensing: envelope, fatigue,
+        reading m), ``arbitration``, ``person``, ``control``, ``physics``, ``logging``; ``total``).
+    seeds : dict
+        The integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
 
     Examples
     --------
