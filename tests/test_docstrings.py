@@ -24,10 +24,8 @@ NOT_YET = (
     "repro.cli",
     "repro.experiments.arbitration",
     "repro.experiments.calibration_claims",
-    "repro.experiments.claims",
     "repro.experiments.fatigue_learning",
     "repro.experiments.fatigue_loops",
-    "repro.experiments.findings",
     "repro.experiments.fsm_claims",
     "repro.experiments.real_recordings",
     "repro.experiments.realtime",
@@ -36,7 +34,10 @@ NOT_YET = (
     "repro.experiments.weighting_report",
     "repro.explore",
     "repro.live",
-    "repro.plotting",
+    "repro.plotting.arbitration",
+    "repro.plotting.fatigue_learning",
+    "repro.plotting.real_recordings",
+    "repro.plotting.weighting",
 )
 
 _EXAMPLES = re.compile(r"^\s*Examples\n\s*-{8,}\n(?:.*\n)*?\s*>>> ", re.MULTILINE)

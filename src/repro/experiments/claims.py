@@ -80,6 +80,24 @@ def satisfies(value: float, tolerance: str) -> bool:
 
     Raises ``ValueError`` for a tolerance that is not one of the forms above, and for a value that
     is not a finite number (a claim with no number cannot hold).
+
+    Parameters
+    ----------
+    value : float
+        The number to test (finite).
+    tolerance : str
+        ``"<= x"``, ``"< x"``, ``">= x"``, ``"> x"``, ``"== x"`` or ``"in [a, b]"``.
+
+    Returns
+    -------
+    bool
+        Whether the claim holds.
+
+    Examples
+    --------
+    >>> from repro.experiments.claims import satisfies
+    >>> satisfies(0.93, "in [0.9, 1]"), satisfies(12.0, "<= 10"), satisfies(5, "== 5")
+    (True, False, True)
     """
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise ValueError(f"ours must be a finite number, got {value!r}")
@@ -174,7 +192,31 @@ class Claim:
 
 
 def claims_frame(claims: Iterable[Claim]) -> pd.DataFrame:
-    """The claims as a DataFrame with :data:`COLUMNS` (the ``claims`` panel of a sidecar)."""
+    """The claims as a DataFrame with :data:`COLUMNS` (the ``claims`` panel of a sidecar).
+
+    Parameters
+    ----------
+    claims : iterable of Claim
+        At least one.
+
+    Returns
+    -------
+    DataFrame
+
+    Examples
+    --------
+    >>> from repro.experiments.claims import Claim, claims_frame
+    >>> rows = [
+    ...     Claim("arbitration", "Fig. 3", "FSM levels", "5 levels", 5.0, "== 5", "consistency",
+    ...           "holds by: the FSM's table", "model: Fig. 3"),
+    ...     Claim("arbitration", "Fig. 6", "rise time, s", "5 s", 5.4, "<= 5.2", "measured",
+    ...           "could fail: the sigmoid is slower", "paper: Sec. II-A"),
+    ... ]
+    >>> print(claims_frame(rows)[["figure", "ours", "tolerance", "status"]].to_string(index=False))
+    figure  ours tolerance status
+    Fig. 3   5.0      == 5  holds
+    Fig. 6   5.4    <= 5.2  fails
+    """
     rows = []
     for claim in claims:
         if not isinstance(claim, Claim):
@@ -189,6 +231,34 @@ def collect_claims(sidecar_dir) -> pd.DataFrame:
     """All ``claims`` panels of the sidecars ``<sidecar_dir>/*.csv``, with a leading ``stem`` column.
 
     Each row is re-checked: its ``status`` must equal what its ``tolerance`` gives for ``ours``.
+
+    Parameters
+    ----------
+    sidecar_dir : str or Path
+        The folder of the figures' sidecars (e.g. ``figures/``).
+
+    Returns
+    -------
+    DataFrame
+        ``stem`` then :data:`COLUMNS`; sidecars without a ``claims`` panel are left out.
+
+    Examples
+    --------
+    A sidecar written as a notebook writes it (its plotted numbers and its ``claims`` panel):
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import pandas as pd
+    >>> from repro.experiments.claims import Claim, claims_frame, collect_claims
+    >>> from repro.plotting.core import sidecar_frame
+    >>> claim = Claim("arbitration", "Fig. 3", "FSM levels", "5 levels", 5.0, "== 5", "consistency",
+    ...               "holds by: the FSM's table", "model: Fig. 3")
+    >>> panels = {"levels": pd.DataFrame({"level": [0.1, 0.3]}), "claims": claims_frame([claim])}
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     sidecar_frame(panels).to_csv(Path(folder) / "arbitration_fig03_fsm.csv", index=False)
+    ...     table = collect_claims(folder)
+    >>> table[["stem", "claim", "status"]].to_dict("records")
+    [{'stem': 'arbitration_fig03_fsm', 'claim': 'FSM levels', 'status': 'holds'}]
     """
     folder = Path(sidecar_dir)
     if not folder.is_dir():
@@ -233,7 +303,19 @@ def collect_claims(sidecar_dir) -> pd.DataFrame:
 
 def panels_with_claims(data: pd.DataFrame, claims: pd.DataFrame) -> dict:
     """A figure's sidecar rows as a mapping panel -> DataFrame with ``claims`` added: a frame that
-    already has a ``panel`` column is split by it (its columns and their order kept)."""
+    already has a ``panel`` column is split by it (its columns and their order kept).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro.experiments.claims import panels_with_claims
+    >>> data = pd.DataFrame({"panel": ["a", "a", "b"], "t_s": [0.0, 1.0, 0.0]})
+    >>> claims = pd.DataFrame({"claim": ["x"]})
+    >>> {name: len(frame) for name, frame in panels_with_claims(data, claims).items()}
+    {'a': 2, 'b': 1, 'claims': 1}
+    >>> list(panels_with_claims(data.drop(columns="panel"), claims))
+    ['figure', 'claims']
+    """
     if not isinstance(data, pd.DataFrame) or not isinstance(claims, pd.DataFrame):
         raise TypeError("data and claims must be DataFrames")
     if "panel" not in data.columns:

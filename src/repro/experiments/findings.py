@@ -31,7 +31,32 @@ START, END = "<!-- findings:start -->", "<!-- findings:end -->"
 
 
 def claim_value(table: pd.DataFrame, stem: str, start: str) -> pd.Series:
-    """The one row of the claims ``table`` from notebook ``stem`` whose claim starts with ``start``."""
+    """The one row of the claims ``table`` from notebook ``stem`` whose claim starts with ``start``.
+
+    Parameters
+    ----------
+    table : DataFrame
+        The claims table (:func:`repro.experiments.claims.collect_claims`).
+    stem : str
+        The notebook's stem.
+    start : str
+        The start of the claim's text; exactly one row may match.
+
+    Returns
+    -------
+    Series
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> table = pd.DataFrame({"stem": ["arbitration_fig03_fsm", "arbitration_fig06_pre_experiment"],
+    ...                       "claim": ["FSM levels", "rise time, s"], "ours": [5.0, 5.4],
+    ...                       "kind": ["consistency", "measured"], "status": ["holds", "fails"]})
+    >>> from repro.experiments.findings import claim_value
+    >>> row = claim_value(table, "arbitration_fig06_pre_experiment", "rise time")
+    >>> float(row.ours), row.status
+    (5.4, 'fails')
+    """
     if not isinstance(table, pd.DataFrame) or not {"stem", "claim"} <= set(table.columns):
         raise ValueError("table must be the claims table (collect_claims)")
     sel = table[(table.stem == stem) & table.claim.str.startswith(start)]
@@ -41,7 +66,16 @@ def claim_value(table: pd.DataFrame, stem: str, start: str) -> pd.Series:
 
 
 def kind_counts(table: pd.DataFrame) -> str:
-    """ "measured 12 (4 hold, 8 fail); ..." for every kind of the table."""
+    """ "measured 12 (4 hold, 8 fail); ..." for every kind of the table.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro.experiments.findings import kind_counts
+    >>> table = pd.DataFrame({"kind": ["measured", "measured", "finding"], "status": ["holds", "fails", "holds"]})
+    >>> kind_counts(table)
+    'measured 2 (1 hold, 1 fail); finding 1 (1 hold, 0 fail)'
+    """
     parts = []
     for kind, g in table.groupby("kind", sort=False):
         holds = int((g.status == "holds").sum())
@@ -86,6 +120,24 @@ def findings_markdown(table: pd.DataFrame, weighting=None, loops=None) -> str:
         (rows, floor) of the weighting grid; default the stored one.
     loops : dict, optional
         The loop grids of :func:`repro.experiments.fatigue_loops.load_loops`; default the stored ones.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    From the committed claims table and the stored grids:
+
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> from repro.experiments.findings import findings_markdown
+    >>> table = pd.read_csv(paths.FIGURES / "claims.csv", keep_default_na=False)
+    >>> text = findings_markdown(table)
+    >>> text.startswith("Every number below is read from `figures/claims.csv`")
+    True
+    >>> f"The claims table holds {len(table)} rows" in text, "**Paper 2, Eq. (1)-(2)**" in text
+    (True, True)
     """
     if weighting is None:
         rows, floor, _, _ = stored_grid()
@@ -112,8 +164,32 @@ def findings_markdown(table: pd.DataFrame, weighting=None, loops=None) -> str:
 
 
 def write_findings(readme: Path | None = None, table: pd.DataFrame | None = None) -> bool:
-    """Replace the README's text between :data:`START` and :data:`END` with :func:`findings_markdown`
-    of ``table`` (default ``figures/claims.csv``); False when the README has no markers."""
+    r"""Replace the README's text between :data:`START` and :data:`END` with :func:`findings_markdown`
+    of ``table`` (default ``figures/claims.csv``); False when the README has no markers.
+
+    Parameters
+    ----------
+    readme : Path, optional
+        The file to update (default the repository's README.md).
+    table : DataFrame, optional
+        The claims table (default ``figures/claims.csv``).
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from repro.experiments.findings import END, START, write_findings
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     readme = Path(folder) / "README.md"
+    ...     _ = readme.write_text(f"# Title\n{START}\n(previous findings)\n{END}\n")
+    ...     text = readme.read_text() if write_findings(readme) else ""
+    >>> "(previous findings)" in text, text.startswith(f"# Title\n{START}\nEvery number below")
+    (False, True)
+    """
     readme = paths.ROOT / "README.md" if readme is None else Path(readme)
     if table is None:
         table = pd.read_csv(paths.FIGURES / "claims.csv", keep_default_na=False)
@@ -121,8 +197,27 @@ def write_findings(readme: Path | None = None, table: pd.DataFrame | None = None
 
 
 def replace_section(path: Path, start: str, end: str, body: str) -> bool:
-    """Replace the text of ``path`` between the markers ``start`` and ``end`` with ``body``; False
-    (nothing written) when the file lacks a marker."""
+    r"""Replace the text of ``path`` between the markers ``start`` and ``end`` with ``body``; False
+    (nothing written) when the file lacks a marker.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from repro.experiments.findings import replace_section
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = Path(folder) / "notes.md"
+    ...     _ = path.write_text("intro\n<!-- a -->\nold\n<!-- b -->\nend\n")
+    ...     print(replace_section(path, "<!-- a -->", "<!-- b -->", "new"), replace_section(path, "[", "]", "x"))
+    ...     print(path.read_text())
+    True False
+    intro
+    <!-- a -->
+    new
+    <!-- b -->
+    end
+    <BLANKLINE>
+    """
     path = Path(path)
     text = path.read_text(encoding="utf-8")
     if start not in text or end not in text:

@@ -34,7 +34,25 @@ STYLE = {
 
 @dataclass(frozen=True)
 class FigureFiles:
-    """Paths written by :func:`save_figure`."""
+    """Paths written by :func:`save_figure`.
+
+    Attributes
+    ----------
+    png : Path
+        The figure as PNG.
+    pdf : Path
+        The figure as PDF.
+    data : Path
+        The CSV data sidecar.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> from repro.plotting.core import FigureFiles
+    >>> files = FigureFiles(Path("out/a.png"), Path("out/a.pdf"), Path("out/a.csv"))
+    >>> files.data.name
+    'a.csv'
+    """
 
     png: Path
     pdf: Path
@@ -42,7 +60,17 @@ class FigureFiles:
 
 
 def use_style() -> None:
-    """Apply the project's plot style (small fonts, light grid) to matplotlib's rcParams."""
+    """Apply the project's plot style (small fonts, light grid) to matplotlib's rcParams.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from repro.plotting.core import STYLE, use_style
+    >>> with plt.rc_context():
+    ...     use_style()
+    ...     print(plt.rcParams["font.size"] == STYLE["font.size"], plt.rcParams["axes.grid"])
+    True True
+    """
     plt.rcParams.update(STYLE)
 
 
@@ -95,6 +123,18 @@ def sidecar_frame(data) -> pd.DataFrame:
     """Turn a DataFrame, or a mapping panel -> DataFrame, into one long DataFrame.
 
     With a mapping, the rows of each frame get a leading ``panel`` column holding its key.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro.plotting.core import sidecar_frame
+    >>> long = sidecar_frame({"force": pd.DataFrame({"t_s": [0.0, 0.5], "force_N": [0.0, 49.6]}),
+    ...                       "level": pd.DataFrame({"t_s": [0.0], "a": [0.1]})})
+    >>> print(long.to_string(index=False))
+    panel  t_s  force_N   a
+    force  0.0      0.0 NaN
+    force  0.5     49.6 NaN
+    level  0.0      NaN 0.1
     """
     if isinstance(data, pd.DataFrame):
         return data.reset_index(drop=True)
@@ -124,6 +164,12 @@ def show_png(path) -> bool:
     """Display the PNG file ``path`` as an ``image/png`` cell output when running in a kernel.
 
     Returns True when it was displayed; outside a kernel (scripts, tests) it does nothing.
+
+    Examples
+    --------
+    >>> from repro.plotting.core import show_png
+    >>> show_png("figures/any.png")  # not in a Jupyter kernel: nothing shown, nothing read
+    False
     """
     if not _in_kernel():
         return False
@@ -147,18 +193,42 @@ def save_figure(
 
     Parameters
     ----------
-    fig : matplotlib Figure.
-    stem : file stem, the notebook's name (e.g. ``"arbitration_fig06_pre_experiment"``).
-    data : DataFrame or mapping panel -> DataFrame with the plotted numbers (see :func:`sidecar_frame`).
-    output_dir : folder, created if missing (notebooks pass the validated ``output_dir``
-        parameter, see :func:`repro.notebook.check_parameters`).
-    allow_nan : columns in which NaN is meaningful (e.g. a metric that is "not measured"); NaN in any
+    fig : matplotlib.figure.Figure
+        The figure.
+    stem : str
+        File stem, the notebook's name (e.g. ``"arbitration_fig06_pre_experiment"``).
+    data : DataFrame or mapping of str to DataFrame
+        The plotted numbers, one frame or one per panel (see :func:`sidecar_frame`).
+    output_dir : str or Path
+        Folder, created if missing (notebooks pass the validated ``output_dir`` parameter, see
+        :func:`repro.notebook.check_parameters`).
+    allow_nan : iterable of str, default ()
+        Columns in which NaN is meaningful (e.g. a metric that is "not measured"); NaN in any
         other numeric column raises ``ValueError``, so a broken computation never reaches a figure.
         Infinite values raise in every column.  With a mapping, each panel is checked on its own
         columns (columns of other panels are blank in the long CSV, not NaN).
-    close : close the figure after writing (the default; a notebook then shows the saved PNG).
-    show : display the saved PNG in the notebook cell; ``None`` (default) shows it whenever the
-        call runs inside a Jupyter kernel.
+    close : bool, default True
+        Close the figure after writing (a notebook then shows the saved PNG).
+    show : bool, optional
+        Display the saved PNG in the notebook cell; None (the default) shows it whenever the call
+        runs inside a Jupyter kernel.
+
+    Returns
+    -------
+    FigureFiles
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import pandas as pd
+    >>> from repro.plotting.core import figure_grid, save_figure
+    >>> fig, axes = figure_grid((1, 1), figsize=(3, 2))
+    >>> data = pd.DataFrame({"t_s": [0.0, 1.0, 2.0], "f": [0.0, 0.2, float("nan")]})
+    >>> _ = axes[0, 0].plot(data.t_s, data.f)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     files = save_figure(fig, "example", data, folder, allow_nan=["f"])
+    ...     print([p.name for p in (files.png, files.pdf, files.data)], files.data.read_text().splitlines())
+    ['example.png', 'example.pdf', 'example.csv'] ['t_s,f', '0,0', '1,0.2', '2,']
     """
     if not isinstance(stem, str) or not stem or "/" in stem:
         raise ValueError(f"stem must be a non-empty file stem without '/', got {stem!r}")
