@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import MAX_MAGNITUDE, as_float_array, check_sampling_rate
+from repro._constraints import DURATION_S, RATE_HZ, Interval, validate_params
 from repro.emg.envelope import MAX_ABS_SAMPLE, StreamingEnvelope
 from repro.fatigue.model import DEFAULT_THRESHOLD, FatigueModel
 
@@ -87,6 +88,15 @@ class EmgFatigueChain:
     0.583
     """
 
+    @validate_params(
+        {
+            "fs": RATE_HZ,
+            "mvc": Interval(float, 0.0, MAX_MAGNITUDE, closed="neither"),
+            "t_end_s": DURATION_S,
+            "recovery_rate": Interval(float, 0.0, 100.0),
+            "activation_threshold": Interval(float, 0.0, 1.0),
+        }
+    )
     def __init__(
         self,
         fs: float,
