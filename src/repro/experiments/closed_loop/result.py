@@ -26,23 +26,39 @@ class ClosedLoopResult:
 
     Attributes
     ----------
-    config : the :class:`ExperimentConfig` that ran; ``seed`` its seed.
-    control : one row per control period (200 Hz), each column named with its unit: ``t_s``,
-        ``pose``, ``a``, ``level``, ``state``, ``m``, ``f`` (NaN where not measured),
-        ``desired_force_N``, ``robot_force_N`` (calculated: the z force of the impedance law),
+    config : ExperimentConfig
+        The configuration that ran.
+    seed : int
+        Its seed.
+    control : DataFrame
+        One row per control period (200 Hz), each column named with its unit: ``t_s``, ``pose``,
+        ``a``, ``level``, ``state``, ``m``, ``f`` (NaN where not measured), ``desired_force_N``,
+        ``robot_force_N`` (calculated: the z force of the impedance law),
         ``robot_force_nominal_N`` (50 a), ``measured_force_N`` (load cell: contact normal
         forces), ``human_force_N``, ``activation_true``, ``tcp_z_m``, ``tau_1_Nm`` ..
         ``tau_7_Nm`` (commanded torques).
-    frames : one row per skeleton frame (30 Hz): ``t_s``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
+    frames : DataFrame
+        One row per skeleton frame (30 Hz): ``t_s``, ``pose``, ``m_raw`` (Eq. 9, rad/m),
         ``m_norm`` (sigmoid), ``m`` (300-frame moving average, what the FSM reads), ``m_true``
         (normalised m of the noise-free arm, used by the person's activation model), ``f``.
-    emg : one row per EMG sample (1500 Hz): ``t_s``, ``emg_mV``, ``activation`` (normalised
+    emg : DataFrame
+        One row per EMG sample (1500 Hz): ``t_s``, ``emg_mV``, ``activation`` (normalised
         envelope, Eq. 11), ``fatigue`` (V of Eq. 10), ``activation_true``; empty without a muscle.
-    seeds : the integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
-    timing : wall-clock seconds per part (``precompute``: skeleton stream, its manipulability
-        chain and the EMG carrier; then per step of the loop ``emg_chain`` (sensing: envelope,
-        fatigue, reading m), ``arbitration``, ``person``, ``control``, ``physics``, ``logging``;
-        ``total``).
+    timing : dict
+        Wall-clock seconds per part (``precompute``: skeleton stream, its manipulability chain
+        and the EMG carrier; then per step of the loop ``emg_chain`` (sensing: envelope, fatigue,
+        reading m), ``arbitration``, ``person``, ``control``, ``physics``, ``logging``; ``total``).
+    seeds : dict
+        The integer seeds derived from ``seed`` for ``repro.synthetic.human`` (``skeleton``, ``emg``).
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import run_experiment
+    >>> r = run_experiment("manipulability", seed=0, duration_s=1.0)
+    >>> r.config.name, r.seed, r.control.shape, r.emg.empty  # no muscle: no EMG
+    ('manipulability', 0, (200, 21), True)
+    >>> r.control[["t_s", "a", "m", "f"]].iloc[-1].round(3).to_dict()  # f not measured
+    {'t_s': 0.995, 'a': 0.013, 'm': 1.0, 'f': nan}
     """
 
     config: ExperimentConfig
@@ -89,7 +105,15 @@ class ClosedLoopResult:
 
 
 class ControlSample(NamedTuple):
-    """One control period's numbers (SI units; m and f NaN when not measured)."""
+    """One control period's numbers (SI units; m and f NaN when not measured).
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import ControlSample
+    >>> s = ControlSample(0.005, 0.1, 0.1, 0.8, float("nan"), 50.0, 5.0, 5.0, 49.2, 44.1, 0.12, 0.058)
+    >>> s.a, s.measured_force_N, len(ControlSample._fields)
+    (0.1, 49.2, 12)
+    """
 
     t_s: float
     a: float
@@ -107,7 +131,19 @@ class ControlSample(NamedTuple):
 
 class ControlRecorder:
     """The control log: one :class:`ControlSample`, FSM state name and torques (7,) per period,
-    appended in time order; :meth:`frame` turns it into the result's DataFrame."""
+    appended in time order; :meth:`frame` turns it into the result's DataFrame.
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import ControlRecorder, ControlSample
+    >>> log = ControlRecorder()
+    >>> for k in range(3):
+    ...     sample = ControlSample((k + 1) / 200, 0.0, 0.1, 0.8, 0.0, 50.0, 0.0, 0.0, 50.0, 50.0, 0.1, 0.06)
+    ...     log.record(sample, "initial", [0.0] * 7)
+    >>> frame = log.frame(pose="D_HMP")
+    >>> len(log), frame.columns[:5].tolist(), frame.columns[-1]
+    (3, ['t_s', 'pose', 'a', 'level', 'state'], 'tau_7_Nm')
+    """
 
     def __init__(self):
         self._samples: list = []
@@ -160,6 +196,32 @@ def steady_states(
     ``combined_rms_error_N``), the calculated robot force's mean (``robot_force_N``), the measured
     robot share (load cell minus the person's push, ``robot_measured_N``) and its relative error against the calculated
     force (``robot_rel_error``, NaN where the robot force is ~0).
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        The run.
+    settle_s : float, default 2.0
+        Time left out at the start of each stretch, s.
+    min_duration_s : float, default 2.0
+        Shortest stretch kept (after ``settle_s``), s.
+
+    Returns
+    -------
+    DataFrame
+
+    Examples
+    --------
+    On a 12 s run with the ideal force split (:func:`repro.experiments.ideal_loop.run_ideal_loop`,
+    fast): one steady state at minimum assistance, from the end of the 5 s transition plus the
+    2 s settling time:
+
+    >>> from repro.experiments.closed_loop import steady_states
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=12.0)
+    >>> cols = ["start_s", "end_s", "level", "combined_mean_N", "robot_force_N"]
+    >>> steady_states(r)[cols].round(1).to_dict("records")
+    [{'start_s': 7.0, 'end_s': 12.0, 'level': 0.1, 'combined_mean_N': 49.7, 'robot_force_N': 5.0}]
     """
     df = result.control
     on_level = np.isclose(df["a"].to_numpy(), df["level"].to_numpy(), atol=1e-9)
