@@ -45,10 +45,19 @@ import joblib
 from tqdm import tqdm
 
 from repro import paths
-from repro._constraints import PATH, Boolean, Collection, Instance, Interval, IsCallable, validate_params
+from repro._constraints import (
+    PATH,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    IsCallable,
+    Options,
+    validate_params,
+)
 
 _FN, _SOURCES, _LOCATION = IsCallable(), Collection(), [PATH, None]
-_JOBS = [Interval(int, 1, 4096), None]
+_JOBS = [Interval(int, 1, 4096), Options((-1,)), None]  # -1: every core (joblib)
 
 __all__ = [
     "cache_dir",
