@@ -72,6 +72,12 @@ def staleness_note(meta: dict, stale: bool) -> str:
     code = str(meta.get("code_sha256", "?"))[:12]
     if stale:
         return f"STALE: stored grid made by code {code}, the library has changed since (run make sweeps)"
+    check = meta.get("reverified")
+    if isinstance(check, dict):
+        return (
+            f"stored grid, current code {code} (re-verified on {check.get('date', '?')}: every point of "
+            f"seeds {check.get('seeds')} recomputed, {check.get('rows_compared')} rows identical)"
+        )
     return f"stored grid, current code {code}"
 
 
