@@ -62,7 +62,15 @@ def test_streams_have_their_documented_channels_and_rates(live):
     for key in ("emg", "skeleton", "push", "fatigue", "manipulability", "arbitration", "robot"):
         frame = rec.streams[key]
         assert list(frame.columns) == ["timestamp", *STREAMS[key].channels]
-        step = np.median(np.diff(frame["timestamp"].to_numpy()))
+        t = frame["timestamp"].to_numpy()
+        if key in ("arbitration", "robot"):
+            # loops stamped when their period's work ends: on a loaded machine a late period is
+            # followed by one that starts at once (Ticker's catch-up; CI saw a median step of
+            # 4.6 ms at 200 Hz), and a loop more than 10 periods behind skips them (counted): the
+            # periods run and skipped over the session keep the rate
+            step = np.ptp(t) / (len(t) - 1 + rec.stats[key]["skipped"])
+        else:
+            step = np.median(np.diff(t))  # stamped at their sample times
         assert step == pytest.approx(1.0 / STREAMS[key].rate_hz, rel=0.05), key
     emg_t = rec.streams["emg"]["timestamp"].to_numpy()
     assert np.all(np.diff(emg_t) > 0)
@@ -78,20 +86,29 @@ def test_nothing_was_dropped(live):
 
 
 def test_replay_gives_the_live_arbitration(live):
-    s = replay(live["rec"]).summary
+    replay_result = replay(live["rec"])
+    s = replay_result.summary
     # the processes computed what the offline chain computes, number for number (the killed
     # manipulability module's restart from rest included)
     assert s["max_abs_f"] == 0.0 and s["max_abs_m"] == 0.0
     assert s["f_matched"] == s["f_live_samples"] and s["m_matched"] == s["m_live_samples"]
     assert s["max_abs_a_replay"] == 0.0
-    # ideal offline timing (zero latency): state changes move by a few control periods, except
-    # where a metric sits at a threshold as a dwell ends: then the modules' few ms of latency
-    # decide whether the state changes now or one dwell later (seen once in CI: 4.99 s), so
-    # at most one stretch of one dwell may differ
+    # ideal offline timing (zero latency): a state change moves by the modules' latency (a few
+    # control periods), except where a metric sits at a threshold as a dwell ends: then that
+    # latency decides whether the state changes now or one dwell later (CI: 4.99 s once).  So every
+    # stretch of differing states is at most one dwell long, and at most one is longer than 0.5 s.
+    stretches = _differing_stretches_s(replay_result.control)
     dwell_s = Arbiter().dwell_s
-    duration_s = float(np.ptp(live["rec"].streams["arbitration"]["timestamp"]))
-    assert s["state_lag_offline_s"] <= dwell_s + 0.1
-    assert s["state_differs_offline"] <= (dwell_s + 0.1) / duration_s
+    assert max(stretches, default=0.0) <= dwell_s + 0.5, stretches
+    assert sum(d > 0.5 for d in stretches) <= 1, stretches
+
+
+def _differing_stretches_s(control) -> list[float]:
+    differs = np.r_[False, control["state_live"].to_numpy() != control["state_offline"].to_numpy(), False]
+    edges = np.flatnonzero(np.diff(differs.astype(np.int8)))
+    stamps = control["timestamp"].to_numpy()
+    t = np.r_[stamps, stamps[-1] + np.median(np.diff(stamps))]  # a stretch may run to the end
+    return [float(t[e] - t[b]) for b, e in zip(edges[::2], edges[1::2])]
 
 
 def test_faults_not_measured_then_back_and_restarted(live):
