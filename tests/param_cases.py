@@ -13,6 +13,7 @@ a memory error of its case instead of taking the test run down.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import inspect
 import json
@@ -91,6 +92,11 @@ def _public_names(module) -> list:
 
 def entry_points() -> dict:
     """``{"module:name": object}`` of every public function and class, each under its own module."""
+    return dict(_entry_points())
+
+
+@functools.cache
+def _entry_points() -> dict:
     out = {}
     for module in public_modules():
         for name in _public_names(module):
@@ -160,12 +166,20 @@ def _invalid_values(constraints) -> list:
     return values
 
 
+@functools.cache
+def _required_of(key: str) -> dict:
+    """The valid required values of one entry point, built once for all of its cases: every case
+    must be refused before the call uses them, so sharing them changes no outcome."""
+    obj = entry_points()[key]
+    return _required(obj, __import__("repro._constraints", fromlist=["constraints_of"]).constraints_of(obj))
+
+
 def run_case(key: str, param: str, index: int) -> dict:
     obj = entry_points()[key]
     declared = __import__("repro._constraints", fromlist=["constraints_of"]).constraints_of(obj)
     value = _invalid_values(declared[param])[index]
     try:
-        kwargs = _required(obj, declared)
+        kwargs = dict(_required_of(key))
     except LookupError as exc:
         return dict(outcome="no example", message=str(exc))
     kwargs[param] = value

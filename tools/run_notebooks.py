@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import sys
 import time
 from pathlib import Path
@@ -83,22 +84,32 @@ def execute(
         # (jupyter/nbclient#312); the explorer then only saves its figure at the defaults.
         params["interactive"] = False
     params.update(extra or {})
-    pm.execute_notebook(
-        str(source),
-        str(target),
-        parameters=params,
-        kernel_name=kernel_name(),
-        # No cwd: notebooks resolve their folders from the package (repro.paths), so the
-        # build runs them from wherever make runs, as a user's papermill call would.
-        progress_bar=False,
-        # Written once at the end (also when a cell fails), not after every cell: each write
-        # validates and serialises the whole notebook, about 0.5 s of CPU per notebook.
-        request_save_on_cell_execute=False,
-        # A cell that never ends fails the run instead of blocking the build for ever.
-        execution_timeout=CELL_TIMEOUT_S,
-        log_output=log_output,
-        extra_arguments=KERNEL_ARGS,
-    )
+    # quick grids have a few points: a worker pool's start (each worker imports the library)
+    # costs more than it saves (App. 2's quick grid: 31.7 s with 2 workers, 12.5 s in one); the
+    # kernel takes the variable at its start, the caller's environment is left as it was
+    serial = quick and "REPRO_JOBS" not in os.environ
+    if serial:
+        os.environ["REPRO_JOBS"] = "1"
+    try:
+        pm.execute_notebook(
+            str(source),
+            str(target),
+            parameters=params,
+            kernel_name=kernel_name(),
+            # No cwd: notebooks resolve their folders from the package (repro.paths), so the
+            # build runs them from wherever make runs, as a user's papermill call would.
+            progress_bar=False,
+            # Written once at the end (also when a cell fails), not after every cell: each write
+            # validates and serialises the whole notebook, about 0.5 s of CPU per notebook.
+            request_save_on_cell_execute=False,
+            # A cell that never ends fails the run instead of blocking the build for ever.
+            execution_timeout=CELL_TIMEOUT_S,
+            log_output=log_output,
+            extra_arguments=KERNEL_ARGS,
+        )
+    finally:
+        if serial:
+            del os.environ["REPRO_JOBS"]
     return target
 
 
