@@ -23,9 +23,13 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
     rate_hz = FS / chunk  # one update per chunk
     mvc = np.full(CH, 0.2)
 
+    # built once, outside the timing, as the peer's filters are: a run of a few chunks would
+    # otherwise time the filter design (two Butterworth designs, about 1 ms) and not the stream
+    env = StreamingEnvelope(FS, CH, mvc=mvc)
+    model = FatigueModel(fatigue_capacity(40.0), 0.1)
+
     def ours():
-        env = StreamingEnvelope(FS, CH, mvc=mvc)
-        model = FatigueModel(fatigue_capacity(40.0), 0.1)
+        env.reset()
         model.reset(np.zeros(CH))
         for c in chunks:
             model.update(env.process_activation(c)[-1], rate_hz=rate_hz)
@@ -33,7 +37,7 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
     hp = signal.butter(2, 20.0, "highpass", fs=FS, output="sos")
     lp = signal.butter(2, 2.0, "lowpass", fs=FS, output="sos")
 
-    def peer():  # the plain scipy chain with filter state, per chunk
+    def peer():  # the plain scipy chain with filter state, per chunk, with the same output
         zh = np.zeros((1, 2, CH))
         zl = np.zeros((1, 2, CH))
         v = np.zeros(CH)
@@ -41,7 +45,7 @@ def _streaming_rtf(chunk: int, seconds: float = 6.0) -> tuple[float, float]:
         for c in chunks:
             y, zh = signal.sosfilt(hp, c, axis=0, zi=zh)
             e, zl = signal.sosfilt(lp, np.abs(y), axis=0, zi=zl)
-            a = np.clip(e[-1] / mvc, 0, 1)
+            a = np.clip(e / mvc, 0, 1)[-1]  # every sample's activation, as ours returns
             f = a >= 0.05
             k = np.exp(-np.where(f, a, 0.1) / (rate_hz * cap))
             v = np.where(f, 1 - (1 - v) * k, v * k)
@@ -57,6 +61,7 @@ def run() -> list[dict]:
         (1500, "1 s chunks (sosfilt path)"),
     ):
         ours, peer = _streaming_rtf(chunk)
+        rate_hz = FS / chunk
         rows.append(
             row(
                 f"streaming envelope+activation+fatigue, 8 ch @1500 Hz, chunks of {chunk}",
@@ -65,7 +70,10 @@ def run() -> list[dict]:
                 peer_s=peer,
                 goal=">= 1000x real time",
                 met=(1.0 / ours) >= 1000,
-                note=f"{label}; real-time factor {1.0 / ours:.0f}x (time is per simulated second)",
+                note=(
+                    f"{label}; real-time factor {1.0 / ours:.0f}x (time is per simulated second); "
+                    f"{ours / rate_hz * 1e6:.1f} us per chunk, {1e6 / (1000 * rate_hz):.1f} us at 1000x"
+                ),
             )
         )
     x = np.random.default_rng(1).standard_normal((int(600 * FS), CH))
@@ -86,7 +94,7 @@ def run() -> list[dict]:
             peer_s=peer,
             goal="~ plain scipy (311 ms elsewhere)",
             met=ours <= 1.2 * peer,
-            note="same filters; ours adds input checks",
+            note="same filters; ours checks the input once (two reductions) and rectifies in place",
         )
     )
 

@@ -44,7 +44,7 @@ __all__ = [
 #: Largest |sample| the envelope chain accepts, in the input's unit.  The filters' gains are of
 #: order one, so below this the states, outputs and their squares stay far from overflow (1e308 is
 #: finite but its filtered transient is not); no amplifier's output comes near it in any unit.
-MAX_ABS_SAMPLE = 1e150
+MAX_ABS_SAMPLE = limits.MAX_MAGNITUDE
 
 #: Chunks up to this many samples use precomputed block matrices (fast, per-call cost of a few
 #: small matrix products); longer chunks go through ``sosfilt`` with the same state.
@@ -115,9 +115,14 @@ def envelope_filters(fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> EnvelopeF
     return EnvelopeFilters(fs, hp, lp, highpass_hz, lowpass_hz, order)
 
 
-def _as_samples(x, name: str) -> tuple[np.ndarray, bool]:
-    """(samples,) or (samples, channels) float array, finite; returns (2-D array, was_1d)."""
-    arr = check_max_abs(as_float_array(x, name, ndim=(1, 2), min_samples=1), name, MAX_ABS_SAMPLE)
+def _as_samples(x) -> tuple[np.ndarray, bool]:
+    """``x`` as a (samples, channels) float array; returns (2-D array, was_1d).
+
+    Only for arrays the declaration ``Array((1, 2))`` has checked (finite, every ``|value|`` at
+    most :data:`repro.limits.MAX_MAGNITUDE`, which is :data:`MAX_ABS_SAMPLE`): no second pass over
+    the samples, no copy of a float64 array.
+    """
+    arr = np.asarray(x, dtype=float)
     if arr.ndim == 1:
         return arr[:, None], True
     return arr, False
@@ -167,8 +172,9 @@ def linear_envelope(x, fs, highpass_hz=20.0, lowpass_hz=2.0, order=2) -> np.ndar
     0.157 mV, near E|x| = 0.160 mV of the noise
     """
     filt = envelope_filters(fs, highpass_hz, lowpass_hz, order)
-    arr, was_1d = _as_samples(x, "x")
-    env = signal.sosfilt(filt.lowpass, np.abs(signal.sosfilt(filt.highpass, arr, axis=0)), axis=0)
+    arr, was_1d = _as_samples(x)
+    high = signal.sosfilt(filt.highpass, arr, axis=0)
+    env = signal.sosfilt(filt.lowpass, np.abs(high, out=high), axis=0)  # rectified in place
     return env[:, 0] if was_1d else env
 
 
@@ -199,8 +205,8 @@ def activation(envelope, mvc) -> np.ndarray:
     >>> activation(0.085, 0.17)
     0.5
     """
-    env = as_float_array(envelope, "envelope")
-    mvc_arr = as_float_array(mvc, "mvc", ndim=(0, 1))
+    env = np.asarray(envelope, dtype=float)  # both checked by the declaration
+    mvc_arr = np.asarray(mvc, dtype=float)
     if np.any(mvc_arr <= 0):
         raise ValueError(f"mvc must be > 0, got {mvc!r}")
     if mvc_arr.ndim == 1 and (env.ndim == 0 or env.shape[-1] != mvc_arr.shape[0]):
@@ -234,7 +240,7 @@ def remove_offset(x) -> np.ndarray:
     array([[-1., -2.],
            [ 1.,  2.]])
     """
-    arr, was_1d = _as_samples(x, "x")
+    arr, was_1d = _as_samples(x)
     out = arr - arr.mean(axis=0)
     return out[:, 0] if was_1d else out
 
@@ -376,7 +382,8 @@ class StreamingEnvelope:
         """Both filters on one validated (samples, channels) chunk, advancing their states."""
         n = x.shape[0]
         if n > _BLOCK_MAX:
-            return self._lp(np.abs(self._hp(x)))
+            high = self._hp(x)
+            return self._lp(np.abs(high, out=high))  # rectified in place: a fresh array
         hp, lp = self._hp, self._lp
         mh = hp._blocks.get(n)
         if mh is None:
@@ -465,12 +472,15 @@ class StreamingEnvelope:
         if self.mvc is None:
             raise ValueError("this StreamingEnvelope has no mvc: pass mvc= to the constructor")
         x, kind = self._chunk(chunk)
-        y = self._run(x)
-        self.last = y[-1].copy()
+        a = self._run(x)  # a fresh array (not the filters' state): scaled and clipped in place
+        self.last = a[-1].copy()
         self.n_seen += x.shape[0]
-        a = y * self._inv_mvc
-        np.minimum(a, 1.0, out=a)
-        np.maximum(a, 0.0, out=a)
+        np.multiply(a, self._inv_mvc, out=a)
+        if a.shape[0] > _BLOCK_MAX:
+            np.clip(a, 0.0, 1.0, out=a)  # one pass over a long chunk
+        else:  # two ufunc calls cost less than np.clip's dispatch on a few samples
+            np.minimum(a, 1.0, out=a)
+            np.maximum(a, 0.0, out=a)
         return self._shape(a, kind)
 
     def _activation_1d(self, x: np.ndarray) -> np.ndarray:
