@@ -166,10 +166,48 @@ def test_sidecar_check_catches_bad_numbers():
     assert sidecar_problems(bad.iloc[:0], ()) == ["no rows"]
 
 
+#: Notebooks executed at once: each kernel runs its quick grid in one process (REPRO_JOBS=1),
+#: so two kernels keep this machine's two cores busy while one starts or draws.
+QUICK_WORKERS = 2
+
+
+@pytest.fixture(scope="module")
+def quick_runs(request):
+    """Execute the selected notebooks in quick mode, two at a time; stem -> error text or None.
+
+    papermill is thread-safe when no ``cwd`` is given (nteract/papermill#578, #473): each thread
+    runs its notebook in a kernel of its own.
+    """
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+
+    selected = [
+        item.callspec.params["stem"]
+        for item in request.session.items
+        if getattr(item, "originalname", "") == "test_notebook_executes_quick"
+    ]
+
+    def run(stem):
+        try:
+            run_notebooks.execute(stem, QUICK_FIGURES, QUICK_BUILD, quick=True)
+        except Exception as exc:  # reported by the stem's own test
+            return f"{type(exc).__name__}: {exc}"
+        return None
+
+    before = os.environ.get("REPRO_JOBS")
+    os.environ["REPRO_JOBS"] = before or "1"  # set once here, not by each thread
+    try:
+        with ThreadPoolExecutor(QUICK_WORKERS) as pool:
+            return dict(zip(selected, pool.map(run, selected)))
+    finally:
+        if before is None:
+            del os.environ["REPRO_JOBS"]
+
+
 @pytest.mark.notebook
 @pytest.mark.parametrize("stem", STEMS)
-def test_notebook_executes_quick(stem):
-    run_notebooks.execute(stem, QUICK_FIGURES, QUICK_BUILD, quick=True)
+def test_notebook_executes_quick(stem, quick_runs):
+    assert quick_runs[stem] is None, f"{stem} failed in quick mode:\n{quick_runs[stem]}"
     for ext in ("png", "pdf", "csv"):
         path = QUICK_FIGURES / f"{stem}.{ext}"
         assert path.exists() and path.stat().st_size > 0, f"{stem} did not write {path.name}"
