@@ -44,6 +44,33 @@ def _fit_example():
 FIT_EXAMPLES = {"repro.mixture:WeightedGMM": _fit_example}
 
 
+def _fit_dmp(dmp) -> None:
+    import numpy as np
+
+    dmp.fit(np.sin(np.linspace(0.0, 1.0, 101)), 100.0)  # one joint, rad, at 100 Hz
+
+
+#: Classes whose methods need a prepared instance (a fitted primitive).
+PREPARE = {"repro.dmp:DMP": _fit_dmp}
+
+
+def _envelope():
+    from repro.emg import StreamingEnvelope
+
+    return StreamingEnvelope(1500.0, mvc=0.2)
+
+
+def _chain():
+    from repro.fatigue.chain import EmgFatigueChain
+
+    return EmgFatigueChain(1500.0, 0.17, 94.6)
+
+
+#: Classes whose methods are called on an instance built at the paper's rates (the generated
+#: lowest valid rate, 1e-6 Hz, has no Nyquist room for the EMG filters).
+INSTANCES = {"repro.emg.envelope:StreamingEnvelope": _envelope, "repro.fatigue.chain:EmgFatigueChain": _chain}
+
+
 def has_parameters(obj) -> bool:
     """Whether ``obj`` takes any parameter to declare (``self`` and ``*args``/``**kwargs`` aside)."""
     try:
@@ -61,11 +88,12 @@ def undeclared() -> list:
     from repro._constraints import constraints_of
 
     results = result_types()
-    return [
+    entries = {**entry_points(), **method_entries()}
+    return sorted(
         key
-        for key, obj in entry_points().items()
+        for key, obj in entries.items()
         if key not in results and has_parameters(obj) and not constraints_of(obj)
-    ]
+    )
 
 
 def result_types() -> set:
@@ -113,6 +141,27 @@ def _entry_points() -> dict:
     return dict(sorted(out.items()))
 
 
+def method_entries() -> dict:
+    """``{"module:Class.method": function}`` of the public methods of every public class that
+    users build (result types aside): their parameters are declared too, with
+    :func:`repro._constraints.validate_params` or, on hot paths, ``declare_params``."""
+    results = result_types()
+    out = {}
+    for key, cls in entry_points().items():
+        if not inspect.isclass(cls) or key in results:
+            continue
+        for name, fn in vars(cls).items():
+            if not name.startswith("_") and inspect.isfunction(fn) and has_parameters(fn):
+                out[f"{key}.{name}"] = fn
+    return out
+
+
+def _owner_key(key: str) -> str | None:
+    """The class entry of a method entry (None for a function or class)."""
+    module, _, name = key.partition(":")
+    return f"{module}:{name.split('.')[0]}" if "." in name else None
+
+
 def _signature_target(obj):
     return obj.__init__ if inspect.isclass(obj) and not _is_config(obj) else obj
 
@@ -148,7 +197,7 @@ def cases() -> list:
     from repro._constraints import _accepts, constraints_of
 
     out = []
-    for key, obj in entry_points().items():
+    for key, obj in {**entry_points(), **method_entries()}.items():
         declared = constraints_of(obj)
         if not declared:
             continue
@@ -166,29 +215,64 @@ def _invalid_values(constraints) -> list:
     return values
 
 
+def _entry(key: str):
+    return entry_points()[key] if _owner_key(key) is None else method_entries()[key]
+
+
 @functools.cache
 def _required_of(key: str) -> dict:
     """The valid required values of one entry point, built once for all of its cases: every case
     must be refused before the call uses them, so sharing them changes no outcome."""
-    obj = entry_points()[key]
-    return _required(obj, __import__("repro._constraints", fromlist=["constraints_of"]).constraints_of(obj))
+    from repro._constraints import constraints_of
+
+    obj = _entry(key)
+    return _required(obj, constraints_of(obj))
+
+
+def _instance(class_key: str):
+    """A fresh instance of a class entry for one case on a method: built from its examples (or by
+    :data:`INSTANCES`), fitted for estimators and the classes :data:`PREPARE` names (a refused
+    ``fit`` leaves an estimator unfitted, so instances are not shared)."""
+    if class_key in INSTANCES:
+        return INSTANCES[class_key]()
+    made = entry_points()[class_key](**_required_of(class_key))
+    if class_key in FIT_EXAMPLES:
+        made.fit(*FIT_EXAMPLES[class_key]())
+    if class_key in PREPARE:
+        PREPARE[class_key](made)
+    return made
+
+
+def _call(key: str, kwargs: dict):
+    owner = _owner_key(key)
+    if owner is None:
+        made = _entry(key)(**kwargs)
+        if key in FIT_EXAMPLES:
+            made.fit(*FIT_EXAMPLES[key]())
+        return made
+    method = key.rsplit(".", 1)[1]
+    made = _instance(owner)
+    try:
+        return getattr(made, method)(**kwargs)
+    finally:
+        if callable(getattr(made, "close", None)):
+            made.close()  # a simulator's physics client
 
 
 def run_case(key: str, param: str, index: int) -> dict:
-    obj = entry_points()[key]
-    declared = __import__("repro._constraints", fromlist=["constraints_of"]).constraints_of(obj)
+    from repro._constraints import constraints_of
+
+    declared = constraints_of(_entry(key))
     value = _invalid_values(declared[param])[index]
     try:
         kwargs = dict(_required_of(key))
-    except LookupError as exc:
-        return dict(outcome="no example", message=str(exc))
+    except Exception as exc:  # no example, or an example that does not build
+        return dict(outcome="no example", message=f"{type(exc).__name__}: {exc}"[:300])
     kwargs[param] = value
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            made = obj(**kwargs)
-            if key in FIT_EXAMPLES:
-                made.fit(*FIT_EXAMPLES[key]())
+            _call(key, kwargs)
     except (TypeError, ValueError) as exc:
         text = str(exc)
         named = f"{param}=" in text or f"{param} " in text

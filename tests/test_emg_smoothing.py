@@ -18,13 +18,15 @@ def test_moving_average_batch_and_stream():
 
 
 def test_moving_average_rejects_overflow():
-    with pytest.raises(ValueError, match="too large|x has values up to|x=.*beyond 1e\\+150"):
+    with pytest.raises(
+        ValueError, match="too large|x has values up to|x=.*beyond 1e\\+150|x=1e\\+308 is not allowed"
+    ):
         moving_average(np.full(4, 1e308), 2)
     st = MovingAverage(3)
-    st.update(1e308)
-    with pytest.raises(ValueError, match="too large|x has values up to"):
+    st.update(1e150)  # the declared bound, repro.limits.MAX_MAGNITUDE: sums of a window stay finite
+    with pytest.raises(ValueError, match="MovingAverage.update: x=1e\\+308 is not allowed"):
         st.update(1e308)
-    assert st.update(0.0) == pytest.approx(1e308 / 2)  # the state survived the refused value
+    assert st.update(0.0) == pytest.approx(1e150 / 2)  # the state survived the refused value
 
 
 def test_bad_window_is_refused():

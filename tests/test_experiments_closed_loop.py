@@ -256,7 +256,7 @@ def test_person_rejects_a_nan_reading_instead_of_pushing_zero_for_ever():
 
 
 def test_control_recorder_names_every_column():
-    from repro.experiments.closed_loop import ControlRecorder, ControlSample
+    from repro.experiments.closed_loop.result import ControlRecorder, ControlSample
 
     rec = ControlRecorder()
     for i in range(3):

@@ -78,12 +78,12 @@ def test_bad_blocks_raise_the_same_errors_on_the_fast_path():
     chain = EmgFatigueChain(1500.0, 0.17, 94.6)
     good = _emg(0.1)
     for bad, err, match in (
-        (np.r_[good, np.nan], ValueError, "raw contains 1 NaN"),
-        (np.r_[good, -np.inf], ValueError, "raw contains 1 NaN"),
-        (np.r_[good, 1e200], ValueError, "raw has values up to"),
-        (np.zeros(0), ValueError, "raw needs at least 1"),
-        (np.zeros((10, 1)), ValueError, "raw must have 1 dimension"),
-        (np.array(["a", "b"]), TypeError, "raw must hold numbers"),
+        (np.r_[good, np.nan], ValueError, "raw=.*NaN or infinite values"),
+        (np.r_[good, -np.inf], ValueError, "raw=.*NaN or infinite values"),
+        (np.r_[good, 1e200], ValueError, "raw=.*values beyond 1e\\+150"),
+        (np.zeros(0), ValueError, "raw=.*0 rows, fewer than 1"),
+        (np.zeros((10, 1)), ValueError, "raw=.*2 dimension"),
+        (np.array(["a", "b"]), TypeError, "raw=.*is not allowed"),
     ):
         with pytest.raises(err, match=match):
             chain.process(bad)

@@ -48,10 +48,18 @@ def test_every_public_entry_point_declares_its_parameters():
 
 
 def test_every_declared_parameter_generates_invalid_values():
-    declared = {key: constraints_of(obj) for key, obj in ENTRIES.items() if constraints_of(obj)}
+    entries = {**ENTRIES, **param_cases.method_entries()}
+    declared = {key: constraints_of(obj) for key, obj in entries.items() if constraints_of(obj)}
     assert declared, "no entry point declares its parameters"
     with_cases = {(c[1], c[2]) for c in CASES}
-    empty = sorted(f"{key}({p})" for key, d in declared.items() for p in d if (key, p) not in with_cases)
+    from repro._constraints import Ignored
+
+    empty = sorted(
+        f"{key}({p})"
+        for key, d in declared.items()
+        for p, cs in d.items()
+        if (key, p) not in with_cases and not all(isinstance(c, Ignored) for c in cs)
+    )
     assert not empty, f"declarations that accept every generated value (nothing to test): {empty}"
 
 

@@ -47,6 +47,9 @@ import numpy as np
 from repro import limits
 
 __all__ = [
+    "check_declared",
+    "declare_params",
+    "Ignored",
     "Array",
     "Boolean",
     "Collection",
@@ -431,7 +434,9 @@ class Array(Constraint):
         max_size: int = limits.MAX_ARRAY_VALUES,
         allow_nan: bool = False,
         columns: int | None = None,
+        shape: tuple | None = None,
     ):
+        self.shape = None if shape is None else tuple(shape)  # an exact shape, e.g. (3,) a point
         self.ndim = (ndim,) if isinstance(ndim, int) else tuple(ndim)
         self.min_samples, self.max_size, self.allow_nan, self.columns = (
             min_samples,
@@ -468,6 +473,8 @@ class Array(Constraint):
             return f"{shape[0]} rows, fewer than {self.min_samples}"
         if self.columns is not None and (arr.ndim != 2 or shape[1] != self.columns):
             return f"shape {shape}, not (n, {self.columns})"
+        if self.shape is not None and shape != self.shape:
+            return f"shape {shape}, not {self.shape}"
         if not arr.size:
             return None
         lo, hi = float(arr.min()), float(arr.max())
@@ -488,17 +495,20 @@ class Array(Constraint):
     def describe(self) -> str:
         dims = " or ".join(f"{d}-D" for d in self.ndim)
         cols = f" with {self.columns} columns" if self.columns is not None else ""
+        cols += f" of shape {self.shape}" if self.shape is not None else ""
         nan = "NaN allowed" if self.allow_nan else "finite"
         return f"a {dims} array of real numbers{cols} ({nan}, >= {self.min_samples} rows, <= {self.max_size:g} values)"
 
     def invalid(self) -> list:
-        shape = (max(self.min_samples, 4),) + (() if 1 in self.ndim else (self.columns or 2,))
+        shape = self.shape or (max(self.min_samples, 4),) + (() if 1 in self.ndim else (self.columns or 2,))
         nan = np.full(shape, np.nan)
         huge = np.broadcast_to(np.float64(0.0), (self.max_size + 1,) + shape[1:])
         out = ["abc", np.zeros((2, 2, 2, 2)), huge, np.full(shape, 1e200)]
         return out + ([] if self.allow_nan else [nan])
 
     def valid(self):
+        if self.shape is not None:
+            return np.linspace(-1.0, 1.0, int(np.prod(self.shape))).reshape(self.shape)
         rows = max(self.min_samples, 64)
         if 2 in self.ndim:
             return np.linspace(-1.0, 1.0, rows * (self.columns or 2)).reshape(rows, self.columns or 2)
@@ -673,6 +683,56 @@ def validate_params(constraints: Mapping[str, object]) -> Callable:
     return decorate
 
 
+class Ignored(Constraint):
+    """A parameter the call ignores, kept for an API's sake (scikit-learn's ``y=None`` of an
+    unsupervised ``fit``, a velocity a position-only quantity does not use): anything is allowed
+    and there is nothing to refuse."""
+
+    def kind_ok(self, value) -> bool:
+        return True
+
+    def accepts(self, value) -> bool:
+        return True
+
+    def describe(self) -> str:
+        return "anything (ignored)"
+
+    def invalid(self) -> list:
+        return []
+
+    def valid(self):
+        return None
+
+
+def check_declared(fn: Callable, **values) -> None:
+    """Check ``values`` against the declaration of ``fn`` (a :func:`declare_params` method): the
+    slow path of a hot method's inline check, with the messages of :func:`validate_params`."""
+    declared = fn._parameter_constraints
+    owner = fn.__qualname__
+    for name, value in values.items():
+        check_value(owner, name, value, declared[name], values)
+
+
+def declare_params(constraints: Mapping[str, object]) -> Callable:
+    """Declare the parameters of a hot-path method without wrapping it (no cost per call).
+
+    For the calls a loop makes every period or sample (``Arbiter.step``, the streaming
+    ``update``/``process`` methods, the physics steps): they check their arguments inline, with a
+    fast path for the values a loop passes, and this declaration states what those checks must
+    refuse.  The common parameter test (``tests/test_param_validation.py``) generates the invalid
+    values from it and holds the inline checks to it, as it does for :func:`validate_params`.
+    The declaration is parsed and its defaults checked at import, as there.
+    """
+    parsed = {name: _as_list(c) for name, c in constraints.items()}
+
+    def decorate(fn: Callable) -> Callable:
+        _check_declaration(fn.__qualname__, inspect.signature(fn), parsed)
+        fn._parameter_constraints = parsed
+        return fn
+
+    return decorate
+
+
 def validated_fields(constraints: Mapping[str, object]) -> Callable:
     """Class decorator for a dataclass config: every field checked on construction.
 
@@ -749,5 +809,7 @@ PATH = Instance(str, os.PathLike)
 CHANNELS = [Instance(str, int, list, tuple, range, np.ndarray, example=lambda: [0]), None]
 #: A position (3,) or positions (frames, 3), m; NaN marks a dropout where a function says so.
 POSITIONS = Array((1, 2), allow_nan=True)
+#: One position (3,), m; NaN marks a dropout where a function says so.
+POSITION = Array(1, allow_nan=True, shape=(3,))
 #: A length of a limb or link, m.
 LENGTH_M = Interval(float, 0.0, 5.0, closed="right")

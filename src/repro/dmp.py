@@ -42,7 +42,10 @@ from repro._checks import (
     check_sampling_rate,
     sample_count,
 )
-from repro._constraints import Array, Interval, Options, validate_params
+from repro._constraints import DURATION_S, RATE_HZ, Array, Interval, IsCallable, Options, validate_params
+
+#: A finite real within the library's magnitude bound (angles, goals, amplitudes).
+_REAL = Interval(float, -limits.MAX_MAGNITUDE, limits.MAX_MAGNITUDE)
 
 __all__ = ["DMP", "ForcingTargets", "Rollout", "canonical_phase"]
 
@@ -225,6 +228,7 @@ class DMP:
         self.scaling = scaling
 
     # -- scaling -------------------------------------------------------------------------------
+    @validate_params({"theta": Array(1, min_samples=2), "theta0": [_REAL, None], "goal": [_REAL, None]})
     def amplitude_for(self, theta, theta0: float | None = None, goal: float | None = None) -> float:
         """The forcing-term scale ``A`` for a demonstration ``theta`` (see the module docstring)."""
         theta = as_float_array(theta, "theta", ndim=1, min_samples=2)
@@ -246,6 +250,15 @@ class DMP:
         return span
 
     # -- learning ------------------------------------------------------------------------------
+    @validate_params(
+        {
+            "theta": Array(1, min_samples=2),
+            "fs": RATE_HZ,
+            "theta0": [_REAL, None],
+            "goal": [_REAL, None],
+            "amplitude": [_REAL, None],
+        }
+    )
     def forcing_targets(
         self,
         theta,
@@ -308,6 +321,7 @@ class DMP:
             )
         return psi / total
 
+    @validate_params({"theta": Array(1, min_samples=2), "fs": RATE_HZ})
     def fit(self, theta, fs: float, **kwargs) -> DMP:
         """Learn the RBF weights ``gamma`` of Eq. (4)-(5) by least squares on the forcing targets.
 
@@ -320,6 +334,7 @@ class DMP:
         self.targets_ = targets
         return self
 
+    @validate_params({"s": [Array((0, 1)), _REAL]})
     def forcing(self, s) -> np.ndarray:
         """``f(s)`` of Eq. (4) with the fitted weights."""
         if not hasattr(self, "weights_"):
@@ -342,6 +357,18 @@ class DMP:
         )
         return n, max(1, int(sub_steps))
 
+    @validate_params(
+        {
+            "forcing": [IsCallable(), Array(1), None],
+            "theta0": [_REAL, None],
+            "goal": [_REAL, None],
+            "tau": [DURATION_S, None],
+            "fs": [RATE_HZ, None],
+            "amplitude": [_REAL, None],
+            "n_steps": [Interval(int, 1, limits.MAX_STEPS), None],
+            "max_step": Interval(float, 0.0, 1.0, closed="right"),
+        }
+    )
     def rollout(
         self,
         forcing=None,

@@ -34,10 +34,12 @@ from repro._constraints import (
     SEED,
     Array,
     HasAttributes,
+    Ignored,
     Instance,
     Interval,
     Options,
     check_value,
+    declare_params,
     validate_params,
 )
 
@@ -251,6 +253,11 @@ class WeightedGMM(DensityMixin, BaseEstimator):
     def _check_X(self, X, *, reset: bool) -> np.ndarray:
         if sparse.issparse(X):
             raise TypeError("X must be a dense array; WeightedGMM does not accept sparse data")
+        if isinstance(X, np.ndarray) and X.size > limits.MAX_ARRAY_VALUES:  # before any copy
+            raise ValueError(
+                f"WeightedGMM: X has {X.size} values, more than repro.limits.MAX_ARRAY_VALUES="
+                f"{limits.MAX_ARRAY_VALUES}"
+            )
         if not isinstance(X, (str, bytes)) and X is not None:
             try:
                 X = np.asarray(X)  # once: array-likes without numpy's array functions are accepted
@@ -354,6 +361,7 @@ class WeightedGMM(DensityMixin, BaseEstimator):
         self.precisions_cholesky_ = _precision_cholesky(covariances)
 
     # -- public API ----------------------------------------------------------------------------
+    @declare_params({"X": Array(2), "y": Ignored(), "sample_weight": [Array(1), None]})
     def fit(self, X, y=None, sample_weight=None) -> WeightedGMM:
         """Fit the mixture by weighted-likelihood EM, Eq. (6)-(10) (weights in the M-step).
 
@@ -401,21 +409,25 @@ class WeightedGMM(DensityMixin, BaseEstimator):
         X = self._check_X(X, reset=False)
         return _log_gaussian(X, self.means_, self.precisions_cholesky_) + np.log(self.weights_)
 
+    @declare_params({"X": Array(2)})
     def score_samples(self, X) -> np.ndarray:
         """(n,) log density ``log p(x)`` of each row of ``X`` (n, D) under the mixture, Eq. (6)."""
         return logsumexp(self._log_prob(X), axis=1)
 
+    @declare_params({"X": Array(2), "y": Ignored(), "sample_weight": [Array(1), None]})
     def score(self, X, y=None, sample_weight=None) -> float:
         """Weighted mean log-likelihood of ``X`` (n, D); ``y`` is ignored; ``sample_weight`` (n,)."""
         log_p = self.score_samples(X)
         w = _power_of_two_scaled(self._check_weights(sample_weight, log_p.shape[0]))
         return float(np.dot(w, log_p) / w.sum())
 
+    @declare_params({"X": Array(2)})
     def predict_proba(self, X) -> np.ndarray:
         """(n, K) responsibilities of the components for each row of ``X`` (n, D), Eq. (9)."""
         log_prob = self._log_prob(X)
         return np.exp(log_prob - logsumexp(log_prob, axis=1, keepdims=True))
 
+    @declare_params({"X": Array(2)})
     def predict(self, X) -> np.ndarray:
         """(n,) index of the most responsible component for each row of ``X`` (n, D)."""
         return np.argmax(self.predict_proba(X), axis=1)

@@ -45,6 +45,7 @@ from repro._constraints import (
     Instance,
     Interval,
     Vector,
+    declare_params,
     validate_params,
     validated_fields,
 )
@@ -381,11 +382,13 @@ class CartesianImpedanceController:
         self._bias = bias if bias is not None else scene.inverse_dynamics
         self.last: dict = {}
 
+    @declare_params({"a": Interval(float, 0.0, 1.0)})
     def robot_force(self, a: float) -> float:
         """Downward force (N) the robot exerts on the surface at arbitration ``a`` in [0, 1] if the
         TCP rests on the surface at the reference height: ``k_z * depth * a`` (50 a N by default)."""
         return self.gains.k_z * self.depth * as_unit_interval(a, "a")
 
+    @declare_params({"a": Interval(float, 0.0, 1.0)})
     def command(self, a: float) -> np.ndarray:
         """Joint torques (7,) N m for arbitration value ``a`` in [0, 1] (Eq. 3-4).
 

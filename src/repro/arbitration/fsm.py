@@ -61,6 +61,7 @@ from repro._constraints import (
     Interval,
     NotANumber,
     check_ordered,
+    declare_params,
     validate_params,
 )
 
@@ -375,6 +376,7 @@ class Arbiter:
     def in_transition(self) -> bool:
         return self._k < self._ramp_steps
 
+    @declare_params({"m": METRIC, "f": METRIC})
     def step(self, m, f) -> float:
         """Advance one control period with metrics ``m``, ``f`` (None/NaN: not measured); return a."""
         # the hot path: a plain float in [0, 1] costs two comparisons; anything else (NaN, None,

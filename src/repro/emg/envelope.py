@@ -29,7 +29,16 @@ from repro._checks import (
     check_max_abs,
     check_sampling_rate,
 )
-from repro._constraints import FILTER_ORDER, FREQUENCY_HZ, RATE_HZ, Array, Interval, validate_params
+from repro._constraints import (
+    FILTER_ORDER,
+    FREQUENCY_HZ,
+    RATE_HZ,
+    Array,
+    Interval,
+    check_declared,
+    declare_params,
+    validate_params,
+)
 
 __all__ = [
     "EnvelopeFilters",
@@ -411,9 +420,14 @@ class StreamingEnvelope:
     def _chunk(self, chunk) -> tuple[np.ndarray, str]:
         # NaN/inf and huge values are refused below with the message that explains the state; a
         # float64 array (every call of a streaming loop) needs no conversion
-        if isinstance(chunk, np.ndarray) and chunk.dtype == np.float64:
+        if (
+            isinstance(chunk, np.ndarray)
+            and chunk.dtype == np.float64
+            and chunk.size <= limits.MAX_ARRAY_VALUES
+        ):
             x = chunk
-        else:
+        else:  # text, booleans, sizes beyond the bound: refused by the declaration, unread
+            check_declared(StreamingEnvelope.process, chunk=chunk)
             x = as_float_array(chunk, "chunk", min_samples=0, finite=False)
         if x.ndim == 0:
             if self.n_channels != 1:
@@ -452,6 +466,7 @@ class StreamingEnvelope:
             return y[0]
         return y
 
+    @declare_params({"chunk": [Array((0, 1, 2)), Interval(float, -MAX_ABS_SAMPLE, MAX_ABS_SAMPLE)]})
     def process(self, chunk):
         """Filter the next samples; returns their envelope, shaped like ``chunk``.
 
@@ -464,6 +479,7 @@ class StreamingEnvelope:
         self.n_seen += x.shape[0]
         return self._shape(y, kind)
 
+    @declare_params({"chunk": [Array((0, 1, 2)), Interval(float, -MAX_ABS_SAMPLE, MAX_ABS_SAMPLE)]})
     def process_activation(self, chunk):
         """Like :meth:`process` but returns the activation (Eq. 11) using the ``mvc`` given.
 

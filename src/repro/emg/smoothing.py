@@ -12,8 +12,8 @@ import math
 import numpy as np
 
 from repro import limits
-from repro._checks import as_float, as_float_array, as_int
-from repro._constraints import Array, Interval, validate_params
+from repro._checks import as_float_array, as_int
+from repro._constraints import Array, Interval, check_declared, declare_params, validate_params
 
 _WINDOW = Interval(int, 1, limits.MAX_SAMPLES)
 
@@ -77,9 +77,12 @@ class MovingAverage:
         self._n = 0
         self._sum = 0.0
 
+    @declare_params({"x": Interval(float, -limits.MAX_MAGNITUDE, limits.MAX_MAGNITUDE)})
     def update(self, x: float) -> float:
         """Add one value ``x`` (finite, any unit); returns the mean of the last ``window`` values."""
-        x = as_float(x, "x")
+        if type(x) is not float or not -limits.MAX_MAGNITUDE <= x <= limits.MAX_MAGNITUDE:
+            check_declared(MovingAverage.update, x=x)
+            x = float(x)
         i = self._n % self.window
         total = self._sum - self._buf[i] if self._n >= self.window else self._sum
         total += x

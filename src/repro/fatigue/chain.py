@@ -14,8 +14,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from repro import limits
 from repro._checks import MAX_MAGNITUDE, as_float_array, check_sampling_rate
-from repro._constraints import DURATION_S, RATE_HZ, Interval, validate_params
+from repro._constraints import (
+    DURATION_S,
+    RATE_HZ,
+    Array,
+    Interval,
+    check_declared,
+    declare_params,
+    validate_params,
+)
 from repro.emg.envelope import MAX_ABS_SAMPLE, StreamingEnvelope
 from repro.fatigue.model import DEFAULT_THRESHOLD, FatigueModel
 
@@ -120,24 +129,21 @@ class EmgFatigueChain:
         """Number of EMG samples processed since construction or :meth:`reset`."""
         return self.envelope.n_seen
 
+    @declare_params({"raw": Array(1)})
     def process(self, raw) -> ChainBlock:
         """Run the next block of raw EMG, (samples,) mV, through the chain (Eq. 11, then Eq. 10)."""
         if (
             type(raw) is np.ndarray
             and raw.dtype == np.float64
             and raw.ndim == 1
-            and raw.size
+            and 0 < raw.size <= limits.MAX_ARRAY_VALUES
             and float(np.abs(raw).max()) <= _MAX_SAMPLE  # NaN fails this too
         ):
             # A float block that passes both the input check and the envelope's (the 200 Hz loop's
             # case): one check, then the stages' private paths, with the same numbers.
             activation = self.envelope._activation_1d(raw)
         else:
-            if isinstance(raw, (str, bytes, bool, np.bool_)) or raw is None:
-                raise TypeError(
-                    f"EmgFatigueChain.process: raw={raw!r:.60} is not allowed; it must be a "
-                    "(samples,) array of real numbers, mV"
-                )
+            check_declared(EmgFatigueChain.process, raw=raw)
             activation = self.envelope.process_activation(as_float_array(raw, "raw", ndim=1))
         model = self.model
         if type(model.state) is float:

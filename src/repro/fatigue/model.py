@@ -36,7 +36,9 @@ from repro._constraints import (
     Boolean,
     Collection,
     Interval,
+    Vector,
     check_ordered,
+    declare_params,
     validate_params,
     validated_fields,
 )
@@ -201,6 +203,9 @@ class FatigueModel:
         """
         return cls(fatigue_capacity(t_end_s, g_ref), recovery_rate, activation_threshold)
 
+    @validate_params(
+        {"v0": [Interval(float, 0.0, 1.0), Vector(None, 0.0, 1.0, max_length=limits.MAX_CHANNELS)]}
+    )
     def reset(self, v0=0.0) -> None:
         """Set the streaming state to ``v0`` (a value or one per channel, in [0, 1])."""
         v = as_float_array(v0, "v0", ndim=(0, 1))
@@ -208,6 +213,12 @@ class FatigueModel:
             raise ValueError(f"v0 must lie in [0, 1], got {v0!r}")
         self.state = float(v) if v.ndim == 0 else v.copy()
 
+    @validate_params(
+        {
+            "activation": [Interval(float, 0.0, 1.0), Vector(None, 0.0, 1.0, max_length=limits.MAX_CHANNELS)],
+            "rate_hz": RATE_HZ,
+        }
+    )
     def step_factors(self, activation, *, rate_hz):
         """Per-step factors ``(a, fatiguing)`` of Eq. (10)'s exact step at ``rate_hz`` (Hz).
 
@@ -235,6 +246,12 @@ class FatigueModel:
         rate = np.where(fatiguing, activation, self.recovery_rate)
         return np.exp(-rate * (dt / self.capacity)), fatiguing
 
+    @declare_params(
+        {
+            "activation": [Interval(float, 0.0, 1.0), Vector(None, 0.0, 1.0, max_length=limits.MAX_CHANNELS)],
+            "rate_hz": RATE_HZ,
+        }
+    )
     def update(self, activation, *, rate_hz):
         """Advance the streaming state by one loop period ``1 / rate_hz`` with ``activation`` held.
 
@@ -254,7 +271,7 @@ class FatigueModel:
         float or ndarray, shape (channels,)
             V after the step.
         """
-        if not (isinstance(rate_hz, float) and 0.0 < rate_hz < math.inf):
+        if not (isinstance(rate_hz, float) and limits.MIN_RATE_HZ <= rate_hz <= limits.MAX_RATE_HZ):
             rate_hz = check_sampling_rate(rate_hz, "rate_hz")
         return self._step(activation, 1.0 / rate_hz)
 
@@ -310,6 +327,7 @@ class FatigueModel:
         self.state = v
         return v.copy()
 
+    @validate_params({"activation": Array((1, 2)), "fs": RATE_HZ})
     def update_chunk(self, activation, fs):
         """Advance the streaming state over a chunk sampled at ``fs``; returns V after each sample.
 
@@ -348,6 +366,13 @@ class FatigueModel:
         self.state = v
         return np.array(out)
 
+    @validate_params(
+        {
+            "activation": Array((1, 2)),
+            "fs": RATE_HZ,
+            "v0": [Interval(float, 0.0, 1.0), Vector(None, 0.0, 1.0, max_length=limits.MAX_CHANNELS)],
+        }
+    )
     def simulate(self, activation, fs, v0=0.0) -> np.ndarray:
         """Batch solution of Eq. (10) for an activation signal (does not touch :attr:`state`).
 

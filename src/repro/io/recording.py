@@ -16,7 +16,17 @@ import numpy as np
 
 from repro import limits
 from repro._checks import as_int, check_sampling_rate
-from repro._constraints import PATH, RATE_HZ, Array, Collection, Instance, validated_fields
+from repro._constraints import (
+    CHANNELS,
+    PATH,
+    RATE_HZ,
+    Array,
+    Collection,
+    Instance,
+    Interval,
+    validate_params,
+    validated_fields,
+)
 
 __all__ = [
     "Recording",
@@ -170,6 +180,7 @@ class Recording:
     def n_channels(self) -> int:
         return self.emg.shape[1]
 
+    @validate_params({"label": Interval(int, -(2**31), 2**31 - 1)})
     def segments(self, label: int) -> list[slice]:
         """Contiguous runs of samples carrying ``label``, as slices, in order."""
         label = as_int(label, "label")
@@ -177,6 +188,7 @@ class Recording:
         edges = np.flatnonzero(np.diff(hit.astype(np.int8)))
         return [slice(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2])]
 
+    @validate_params({"channels": CHANNELS})
     def select(self, channels) -> Recording:
         """A recording of the chosen ``channels`` only (names or 0-based indices, in that order)."""
         names = list(self.channels) or [str(c + 1) for c in range(self.n_channels)]
@@ -184,6 +196,7 @@ class Recording:
         units = tuple(self.units[i] for i in idx) if self.units else ()
         return replace(self, emg=self.emg[:, idx], channels=tuple(names[i] for i in idx), units=units)
 
+    @validate_params({"fs": RATE_HZ})
     def resample(self, fs) -> Recording:
         """The recording at the rate ``fs`` (Hz), by polyphase filtering (``scipy.signal.resample_poly``).
 

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
-from repro._constraints import validate_params
+from repro._constraints import POSITION, declare_params, validate_params
 from repro.emg.smoothing import MovingAverage
 from repro.manipulability._params import P as _P
 from repro.manipulability.chain import kinect_chain_raw
@@ -103,6 +103,14 @@ class ManipulabilityEstimator:
         self._q3 = 0.0  # last observed humeral rotation (held while the elbow is straight)
         self.last = ManipulabilitySample(None, None, None, True)
 
+    @declare_params(
+        {
+            "shoulder_kinect": POSITION,
+            "elbow_kinect": POSITION,
+            "wrist_kinect": POSITION,
+            "left_shoulder_kinect": [POSITION, None],
+        }
+    )
     def update(
         self, shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect=None
     ) -> ManipulabilitySample:
@@ -117,8 +125,11 @@ class ManipulabilityEstimator:
         names = ("shoulder_kinect", "elbow_kinect", "wrist_kinect", "left_shoulder_kinect")
         joints = (shoulder_kinect, elbow_kinect, wrist_kinect, left_shoulder_kinect)
         pts = [as_float_array(p, n, finite=False) for n, p in zip(names, joints) if p is not None]
-        if any(p.shape != (3,) for p in pts):
-            raise ValueError(f"each joint must be a (3,) position, got {[p.shape for p in pts]}")
+        for name, pt in zip(names, pts):
+            if pt.shape != (3,):
+                raise ValueError(
+                    f"ManipulabilityEstimator.update: {name} must be a (3,) position, got shape {pt.shape}"
+                )
         stack = np.stack(pts)
         if np.isinf(stack).any():
             raise ValueError("a joint position is infinite (a dropout is NaN)")

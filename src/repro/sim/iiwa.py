@@ -44,7 +44,17 @@ import pybullet as p
 
 from repro import limits
 from repro._checks import as_int, as_positive_float, check_vector
-from repro._constraints import PATH, Boolean, Instance, Interval, Vector, validate_params, validated_fields
+from repro._constraints import (
+    PATH,
+    Boolean,
+    Ignored,
+    Instance,
+    Interval,
+    Vector,
+    declare_params,
+    validate_params,
+    validated_fields,
+)
 from repro.arbitration.control import REFERENCE_HEIGHT, REFERENCE_XY
 from repro.sim import OwnsClient
 
@@ -446,6 +456,7 @@ class IiwaScene(OwnsClient):
                 )
         return out
 
+    @declare_params({"q": Vector(7)})
     def reset(self, q) -> None:
         """Put the joints at ``q`` (7,) rad with zero velocity (within the position limits plus
         :data:`repro.limits.JOINT_POSITION_MARGIN_RAD`)."""
@@ -497,6 +508,7 @@ class IiwaScene(OwnsClient):
         return np.asarray(out)
 
     # -- dynamics wrappers (lists only: pybullet 3.2.7 segfaults on numpy arrays here) --------------
+    @declare_params({"q": Vector(7), "qd": Ignored()})
     def jacobian(self, q, qd=None) -> np.ndarray:
         """(6, 7) geometric Jacobian of the TCP: rows vx, vy, vz, wx, wy, wz (``qd`` is ignored:
         the Jacobian depends on the positions only)."""
@@ -525,12 +537,14 @@ class IiwaScene(OwnsClient):
         )
         return lin + ang
 
+    @declare_params({"q": Vector(7)})
     def mass_matrix(self, q) -> np.ndarray:
         """(7, 7) joint-space inertia matrix, kg m^2."""
         return np.asarray(
             p.calculateMassMatrix(self.robot, self._joint_vector(q, "q", "q"), physicsClientId=self.client)
         )
 
+    @declare_params({"q": Vector(7), "qd": Vector(7), "qdd": [Vector(7), None]})
     def inverse_dynamics(self, q, qd, qdd=None) -> list:
         """Joint torques (N m) for q, qd, qdd: with qdd = 0, gravity plus Coriolis/centrifugal."""
         qdd = self._zeros if qdd is None else self._joint_vector(qdd, "qdd", "qdd")
@@ -603,6 +617,7 @@ class IiwaScene(OwnsClient):
         return np.asarray(q[:7], dtype=float)
 
     # -- actuation and sensing ---------------------------------------------------------------------
+    @declare_params({"tau": Vector(7)})
     def apply_torques(self, tau) -> None:
         """Send joint torques (7,) N m for the next physics step (TORQUE_CONTROL)."""
         p.setJointMotorControlArray(
@@ -618,6 +633,14 @@ class IiwaScene(OwnsClient):
         p.stepSimulation(physicsClientId=self.client)
         self._steps += 1
 
+    @declare_params(
+        {
+            "tau": Vector(7),
+            "steps": Interval(int, 1, limits.MAX_STEPS),
+            "tool_force": [Vector(3), None],
+            "at": [Vector(3), None],
+        }
+    )
     def advance(self, tau, steps: int, *, tool_force=None, at=None) -> None:
         """Hold joint torques ``tau`` (7,) N m, and a push on the tool, for ``steps`` physics steps.
 
@@ -636,11 +659,11 @@ class IiwaScene(OwnsClient):
                     f"IiwaScene.advance: steps={steps} is beyond repro.limits.MAX_STEPS={limits.MAX_STEPS}"
                 )
         push = None
+        point = None if at is None else check_vector(at, 3, "at")
         if tool_force is not None:
             push = check_vector(tool_force, 3, "tool_force")
-            if at is None:
+            if point is None:
                 raise ValueError("at (the point where tool_force acts, m) is needed with tool_force")
-            point = check_vector(at, 3, "at")
             if push == [0.0, 0.0, 0.0]:
                 push = None
         robot, joints, tool, c = self.robot, self.joints, self.tool_link, self.client

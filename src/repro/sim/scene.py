@@ -144,6 +144,7 @@ class TaskScene:
             z += h
         return out
 
+    @validate_params({"points": Array((1, 2))})
     def obstacle_signed_distance(self, points) -> np.ndarray:
         """Exact signed distance (m) from ``points`` (n, 3) to the obstacle; negative inside.
 
@@ -166,6 +167,7 @@ class TaskScene:
             best = np.minimum(best, outside + inside)
         return best
 
+    @validate_params({"points": Array((1, 2))})
     def height_above_table(self, points) -> np.ndarray:
         """Height (m) of ``points`` (n, 3) above the table surface (negative: below it)."""
         pts = np.atleast_2d(as_float_array(points, "points", ndim=(1, 2)))

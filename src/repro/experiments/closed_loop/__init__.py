@@ -60,7 +60,6 @@ from repro.experiments.closed_loop.person import (
 )
 from repro.experiments.closed_loop.result import (
     ClosedLoopResult,
-    ControlRecorder,
     ControlSample,
     steady_states,
 )
@@ -73,7 +72,6 @@ __all__ = [
     "ClosedLoopResult",
     "SimulatedPerson",
     "ControlSample",
-    "ControlRecorder",
     "run_experiment",
     "steady_states",
     "lift_schedule",

@@ -11,8 +11,18 @@ from collections import deque
 
 import numpy as np
 
+from repro import limits
 from repro._checks import as_finite_float, as_positive_float
-from repro._constraints import RATE_HZ, Boolean, Instance, Interval, Pair, validate_params
+from repro._constraints import (
+    RATE_HZ,
+    Boolean,
+    Instance,
+    Interval,
+    Pair,
+    check_declared,
+    declare_params,
+    validate_params,
+)
 from repro.arbitration import HIGH_ASSISTANCE
 from repro.experiments.closed_loop.config import EXPERIMENTS, ExperimentConfig, PersonConfig
 
@@ -98,20 +108,28 @@ class SimulatedPerson:
         self.rest_episodes = 0
         self._resting = False
 
+    @declare_params({"level": Interval(float, 0.0, 1.0)})
     def observe_assistance(self, level: float) -> None:
         """See the robot's FSM level (its share of the force, in [0, 1]) for this period; when a
         high-assistance episode (level 0.9) ends, scale the effort per newton by
         ``config.effort_adaptation``."""
+        if type(level) is not float or not 0.0 <= level <= 1.0:  # the loop passes floats in range
+            check_declared(SimulatedPerson.observe_assistance, level=level)
+            level = float(level)
         resting = level >= HIGH_ASSISTANCE - 1e-9
         if self._resting and not resting:
             self.rest_episodes += 1
             self.effort *= self.config.effort_adaptation
         self._resting = resting
 
+    @declare_params({"measured_force": Interval(float, -limits.MAX_MAGNITUDE, limits.MAX_MAGNITUDE)})
     def step(self, measured_force: float) -> float:
         """One control period: see the (delayed) combined force ``measured_force`` (N, finite),
         adjust; returns the push, N (>= 0)."""
-        seen = as_finite_float(measured_force, "measured_force")
+        seen = measured_force
+        if type(seen) is not float or not -limits.MAX_MAGNITUDE <= seen <= limits.MAX_MAGNITUDE:
+            check_declared(SimulatedPerson.step, measured_force=measured_force)
+            seen = float(measured_force)
         if not self.pushes:
             return 0.0
         self._seen.append((seen, self.force))
@@ -122,6 +140,14 @@ class SimulatedPerson:
         self.force = max(0.0, self.intended + self.noise)
         return self.force
 
+    @declare_params(
+        {
+            "force": Interval(float, 0.0, limits.MAX_MAGNITUDE),
+            "m_pose": Interval(float, 0.0, 1.0),
+            "engagement": Interval(float, 0.0, limits.MAX_MAGNITUDE),
+            "lifting": Boolean(),
+        }
+    )
     def activation(
         self, force: float, m_pose: float, engagement: float = 1.0, lifting: bool = False
     ) -> float:
@@ -129,13 +155,19 @@ class SimulatedPerson:
         normalised manipulability ``m_pose`` in [0, 1]: lower manipulability -> more activation for
         the same force; ``engagement`` (>= 0) scales the muscle's share, ``lifting`` adds the load;
         the push's part is scaled by the person's current ``effort`` (see :meth:`observe_assistance`)."""
-        force = as_finite_float(force, "force")
-        m_pose = as_finite_float(m_pose, "m_pose")
-        engagement = as_finite_float(engagement, "engagement")
-        if force < 0 or engagement < 0 or not 0.0 <= m_pose <= 1.0:
-            raise ValueError(
-                f"need force >= 0, engagement >= 0 and m_pose in [0, 1], got {force}, {engagement}, {m_pose}"
+        if not (
+            type(force) is float
+            and type(m_pose) is float
+            and type(engagement) is float
+            and type(lifting) is bool
+            and 0.0 <= force <= limits.MAX_MAGNITUDE
+            and 0.0 <= m_pose <= 1.0
+            and 0.0 <= engagement <= limits.MAX_MAGNITUDE
+        ):  # the loop's floats in range take no further check
+            check_declared(
+                SimulatedPerson.activation, force=force, m_pose=m_pose, engagement=engagement, lifting=lifting
             )
+            force, m_pose, engagement = float(force), float(m_pose), float(engagement)
         c = self.config
         a = c.rest_activation
         if lifting:

@@ -17,7 +17,7 @@ from repro._checks import as_positive_float
 from repro._constraints import DURATION_S, Instance, Interval, validate_params
 from repro.experiments.closed_loop.config import SHARED_FROM_S, ExperimentConfig, _clocks
 
-__all__ = ["ClosedLoopResult", "ControlSample", "ControlRecorder", "steady_states"]
+__all__ = ["ClosedLoopResult", "ControlSample", "steady_states"]  # ControlRecorder: the loop's own log
 
 
 @dataclass(frozen=True)
@@ -135,7 +135,7 @@ class ControlRecorder:
 
     Examples
     --------
-    >>> from repro.experiments.closed_loop import ControlRecorder, ControlSample
+    >>> from repro.experiments.closed_loop.result import ControlRecorder, ControlSample
     >>> log = ControlRecorder()
     >>> for k in range(3):
     ...     sample = ControlSample((k + 1) / 200, 0.0, 0.1, 0.8, 0.0, 50.0, 0.0, 0.0, 50.0, 50.0, 0.1, 0.06)
