@@ -31,7 +31,7 @@ Where we differ from the paper (tested in tests/test_arbitration_fsm.py):
   (a_t - a_0) / n per step, n = transition_s * rate_hz (= 1000 at the paper's 200 Hz and 5 s), and
   outputs a_0 + (a_t - a_0) * sigma((r - (a_0 + a_t)/2) / 0.02) for rising steps.
 * We write the same sigmoid in the progress p = (r - a_0)/(a_t - a_0) in [0, 1] so that falling
-  steps mirror rising ones: sigma(|a_t - a_0| (p - 1/2) / 0.02).  The paper's sigmoid does not
+  steps mirror rising ones: ``sigma(abs(a_t - a_0) (p - 1/2) / 0.02)``.  The paper's sigmoid does not
   reach 0 and 1 at the ends of the ramp (for a 0 -> 0.1 step it starts at 7.6 % of the step),
   so we rescale it affinely to run exactly from 0 to 1 over the ramp; the output is continuous
   and every transition ends exactly at a_t after ``transition_s``.  For the paper's 0.1 -> 0.9

@@ -41,7 +41,7 @@ __all__ = [
     "remove_offset",
 ]
 
-#: Largest |sample| the envelope chain accepts, in the input's unit.  The filters' gains are of
+#: Largest ``abs(sample)`` the envelope chain accepts, in the input's unit.  The filters' gains are of
 #: order one, so below this the states, outputs and their squares stay far from overflow (1e308 is
 #: finite but its filtered transient is not); no amplifier's output comes near it in any unit.
 MAX_ABS_SAMPLE = 1e150

@@ -270,16 +270,16 @@ def _psi_interior(x: np.ndarray) -> np.ndarray:
 def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
     """Instantaneous amplitude and frequency by the discrete energy separation algorithm.
 
-    Paper 1, Eq. (1): x(n) = A(n) cos(Theta(n)); the estimators are those of Maragos, Kaiser &
+    Paper 1, Eq. (1): ``x(n) = A(n) cos(Theta(n))``; the estimators are those of Maragos, Kaiser &
     Quatieri (1993).  DESA-1, with the backward difference y(n) = x(n) - x(n-1):
 
         G(n) = 1 - (Psi[y](n) + Psi[y](n+1)) / (4 Psi[x](n)),
-        Omega(n) = arccos G(n),   |A(n)| = sqrt(Psi[x](n) / (1 - G(n)^2));
+        Omega(n) = arccos G(n),   abs(A(n)) = sqrt(Psi[x](n) / (1 - G(n)^2));
 
     exact for a pure tone at any Omega in (0, pi), i.e. up to fs/2.
     DESA-2, with the symmetric difference z(n) = x(n+1) - x(n-1):
 
-        Omega(n) = arccos(1 - Psi[z](n) / (2 Psi[x](n))) / 2,   |A(n)| = 2 Psi[x](n) / sqrt(Psi[z](n));
+        Omega(n) = arccos(1 - Psi[z](n) / (2 Psi[x](n))) / 2,   abs(A(n)) = 2 Psi[x](n) / sqrt(Psi[z](n));
 
     exact only below fs/4: at 200 Hz a 70 Hz tone reads 30 Hz, so DESA-2 cannot measure the
     > 50 Hz band of the MYO.
@@ -352,8 +352,8 @@ def energy_separation(x, fs=None, method: str = "desa1") -> AmFm:
 def hilbert_am_fm(x, fs=None) -> AmFm:
     """Instantaneous amplitude and frequency from the analytic signal (the alternative estimator).
 
-    A(n) = |x(n) + j H{x}(n)| and f(n) = (fs / 2 pi) dphi/dn, with the unwrapped phase phi of the
-    analytic signal (``scipy.signal.hilbert``) differentiated by central differences
+    ``A(n) = abs(x(n) + j H{x}(n))`` and ``f(n) = (fs / 2 pi) dphi/dn``, with the unwrapped phase
+    phi of the analytic signal (``scipy.signal.hilbert``) differentiated by central differences
     (``numpy.gradient``).  Every sample is valid; f(n) can be negative where the phase runs backwards
     (broadband noise), which is a property of the estimator, not an error.
 

@@ -41,7 +41,7 @@ __all__ = [
 #: humeral rotation (unobservable from three positions): several times the elbow-angle noise
 #: that a few mm of Kinect position noise cause on a straight arm.
 STRAIGHT_TOL = 0.15
-#: Largest |coordinate| (m) accepted for a body position: far beyond any camera's range, and small
+#: Largest ``abs(coordinate)`` (m) accepted for a body position: far beyond any camera's range, and small
 #: enough that squares and frame changes of positions never overflow.
 MAX_POSITION_M = 1e6
 #: Default segment lengths, m (adult, shoulder-elbow and elbow-wrist).

@@ -204,7 +204,7 @@ def timing_errors(example: DTWExample) -> pd.DataFrame:
     """How far the shown trials are from the reference trial (the first) in the generator's true
     time (its reference clock ``phase_s``, s), per trial: on the raw clock (same sample index, over
     the shorter trial), after linear time normalisation (both stretched to the reference's length)
-    and along the DTW path (mean |tau_ref(i) - tau_k(j)| over the path's pairs)."""
+    and along the DTW path (mean ``abs(tau_ref(i) - tau_k(j))`` over the path's pairs)."""
     if not isinstance(example, DTWExample) or len(example.phase_s) != len(example.trials):
         raise TypeError("example must be a DTWExample of dtw_example (with its phase_s truth)")
     ref = example.phase_s[0]

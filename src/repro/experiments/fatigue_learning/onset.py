@@ -436,7 +436,7 @@ def onset_error_grid(
 
 @validate_params({"runs": Instance(pd.DataFrame, example=_example_runs)})
 def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
-    """Per grid cell of :func:`onset_error_grid`: median |error|, share trusted, share usable.
+    """Per grid cell of :func:`onset_error_grid`: median ``abs(error)``, share trusted, share usable.
 
     Returns
     -------
@@ -500,7 +500,7 @@ def reliable_onsets(
 ) -> np.ndarray:
     """True onsets (trials) of one width and noise where the cubic's inflection is reliable.
 
-    Reliable: median |error| <= ``max_error_trials`` and at least ``min_share_trusted`` of the runs
+    Reliable: median ``abs(error)`` <= ``max_error_trials`` and at least ``min_share_trusted`` of the runs
     trusted, in :func:`onset_error_summary` ``summary``.  Returns the sorted onsets that pass.
     """
     width = as_positive_float(width, "width")

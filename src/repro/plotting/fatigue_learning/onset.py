@@ -140,9 +140,9 @@ _LIMIT_SPECS = (
     }
 )
 def draw_onset_limits(axes, summary: pd.DataFrame, *, noise_mark: float | None = None) -> pd.DataFrame:
-    """Where the cubic-inflection onset fails (App. 3): heat maps of median |error| and share trusted.
+    """Where the cubic-inflection onset fails (App. 3): heat maps of median ``abs(error)`` and share trusted.
 
-    Rows: median |error| of all runs (trials), share of runs flagged trusted, median |error| of the
+    Rows: median ``abs(error)`` of all runs (trials), share of runs flagged trusted, median ``abs(error)`` of the
     trusted runs only (blank where none is); columns: one per noise level; axes: true onset (x) by
     transition width (y).  Each row gets a colour bar on the axes' figure.
 

@@ -19,7 +19,7 @@ Model (the paper gives none; ours, documented here once)
 
   - *timing*: sample ``k`` at ``t = k / fs`` shows the reference at phase
     ``phi(u) = u + sum_{m=1..3} a_m sin(pi m u) / (pi m)``, ``u = t / T_i``, with
-    ``a_m ~ N(0, warp_sd(F_i))``, ``warp_sd = warp[0] + warp[1] * F_i`` (sum of |a_m| capped at
+    ``a_m ~ N(0, warp_sd(F_i))``, ``warp_sd = warp[0] + warp[1] * F_i`` (sum of ``abs(a_m)`` capped at
     0.6 so time never runs backwards): slower (``T_i``) and more unevenly paced when tired;
   - *path deviation*: a smooth (0.35 s Gaussian-filtered) random offset of RMS
     ``d_i = deviation[0] + deviation[1] * F_i`` (m): horizontally, vanishing at the rest place
