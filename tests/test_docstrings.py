@@ -21,15 +21,10 @@ import repro
 
 #: Modules and packages whose Examples are not written yet; shrink it as they are.
 NOT_YET = (
-    "repro.cli",
     "repro.experiments.arbitration",
-    "repro.experiments.calibration_claims",
     "repro.experiments.fatigue_learning",
     "repro.experiments.fatigue_loops",
-    "repro.experiments.fsm_claims",
     "repro.experiments.real_recordings",
-    "repro.experiments.realtime",
-    "repro.experiments.selection",
     "repro.experiments.weighting",
     "repro.experiments.weighting_report",
     "repro.explore",

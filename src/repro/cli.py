@@ -438,7 +438,19 @@ def _add_common(p, *, fs_required=False, fs_help="sampling rate, Hz"):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``repro`` argument parser (every subcommand has ``--help``)."""
+    """The ``repro`` argument parser (every subcommand has ``--help``).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        Subcommands as the module docstring lists them; ``main`` dispatches on ``command``.
+
+    Examples
+    --------
+    >>> args = build_parser().parse_args(["features", "rec.csv", "--fs", "200"])
+    >>> args.command, args.files, args.fs
+    ('features', ['rec.csv'], 200.0)
+    """
     parser = _Parser(
         prog="repro",
         description='The reproduction\'s pipelines on your own recordings (README: "Your own recordings").',

@@ -106,7 +106,32 @@ def mvc_claims(cal: MvcCalibration, true_mvc: float, muscle: str) -> list[Claim]
     }
 )
 def endurance_claims(cal: EnduranceCalibration, true_t_end_s: float, muscle: str) -> list[Claim]:
-    """App. Fig. 5: the T_end protocol against the synthetic truth, and Sec. III-D/E's T_end values."""
+    """App. Fig. 5: the T_end protocol against the synthetic truth, and Sec. III-D/E's T_end values.
+
+    Parameters
+    ----------
+    cal : EnduranceCalibration
+        The protocol's estimate (:func:`repro.fatigue.calibrate_endurance`).
+    true_t_end_s : float
+        The synthetic person's endurance time, s (> 0).
+    muscle : str
+        Muscle named in the claim text (e.g. ``"triceps"``).
+
+    Returns
+    -------
+    list of Claim
+        Two rows: the relative error of ``cal.t_end_s`` (``finding``, within
+        ``CALIBRATION_GOAL``) and the sum of the two experiments' T_end (``consistency``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.fatigue import calibrate_endurance
+    >>> hold = np.r_[np.zeros(50), np.full(400, 0.3), np.zeros(50)]   # 4 s at 0.3 MVC, 100 Hz
+    >>> rows = endurance_claims(calibrate_endurance(hold, 100.0, 1.0), 4.0, "triceps")
+    >>> [(r.kind, r.status) for r in rows]
+    [('finding', 'holds'), ('consistency', 'holds')]
+    """
     if not isinstance(cal, EnduranceCalibration):
         raise TypeError(
             f"cal must be an EnduranceCalibration (calibrate_endurance), got {type(cal).__name__}"
@@ -136,8 +161,22 @@ def endurance_claims(cal: EnduranceCalibration, true_t_end_s: float, muscle: str
 
 
 def sigmoid_centre_claim() -> Claim:
-    """Sec. II-C's sigmoid, 0.5 at m = 1.0283 (``not comparable``: the paper's arm model and raw m
-    scale are not published; ours is calibrated on our arm model's medium pose)."""
+    """Sec. II-C's sigmoid, 0.5 at m = 1.0283, against ours.
+
+    The row is ``not comparable``: the paper's arm model and raw m scale are not published; our
+    centre is calibrated on our arm model's medium pose.
+
+    Returns
+    -------
+    Claim
+        Our raw m (rad/m) at which the sigmoid is 0.5, tested against the paper's +/- 10 %.
+
+    Examples
+    --------
+    >>> c = sigmoid_centre_claim()
+    >>> c.kind, c.figure
+    ('not comparable', 'Sec. II-C')
+    """
     from repro.manipulability.normalization import MODEL_CENTER, PAPER_CENTER  # noqa: PLC0415
 
     return _claim(

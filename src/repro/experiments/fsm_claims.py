@@ -80,7 +80,24 @@ def _claim(fig, claim, paper_value, ours, tolerance, kind, because, source) -> C
 
 @validate_params({"rate_hz": RATE_HZ})
 def fsm_claims(rate_hz: float = 200.0) -> list[Claim]:
-    """Fig. 3 and Eq. (1)-(2): the literal transition (``measured``), the intervals (``consistency``)."""
+    """Fig. 3 and Eq. (1)-(2): the literal transition (``measured``), the intervals (``consistency``).
+
+    Parameters
+    ----------
+    rate_hz : float, default 200.0
+        Arbitration rate, Hz; the literal transition runs ``5 s * rate_hz`` steps.
+
+    Returns
+    -------
+    list of Claim
+        The literal Eq. (1)-(2) step from 0.1 to 0.9 (``measured``: it never leaves 0.1, so the row
+        fails) and the level intervals' edges (``consistency``).
+
+    Examples
+    --------
+    >>> [(c.kind, c.status) for c in fsm_claims()]
+    [('measured', 'fails'), ('consistency', 'holds')]
+    """
     rate_hz = as_positive_float(rate_hz, "rate_hz")
     steps = int(round(5.0 * rate_hz))
     a = literal_transition(0.1, 0.9, steps)
@@ -129,8 +146,28 @@ def _transitions(a: np.ndarray, level: np.ndarray, rate_hz: float) -> pd.DataFra
 
 @validate_params({"rate_hz": RATE_HZ, "duration_s": DURATION_S})
 def dwell_probe(rate_hz: float = 200.0, duration_s: float = 60.0) -> float:
-    """The shortest time (s) between the starts of two FSM transitions when f switches between
-    0.2 and 0.5 every second (m not measured): the dwell the FSM enforces against fast input."""
+    """The shortest time between the starts of two FSM transitions under fast-switching fatigue.
+
+    The fatigue f switches between 0.2 and 0.5 every second (m not measured); the result is the
+    dwell the FSM enforces against fast input.
+
+    Parameters
+    ----------
+    rate_hz : float, default 200.0
+        Arbitration rate, Hz.
+    duration_s : float, default 60.0
+        Length of the probe, s.
+
+    Returns
+    -------
+    float
+        Shortest interval between transition starts, s (``inf`` if fewer than two transitions).
+
+    Examples
+    --------
+    >>> dwell_probe()   # the 5 s transition of Sec. II-A
+    5.0
+    """
     from repro.arbitration import Arbiter  # noqa: PLC0415
 
     rate_hz = as_positive_float(rate_hz, "rate_hz")
@@ -189,10 +226,34 @@ def _example_pre_experiment() -> pd.DataFrame:
     }
 )
 def pre_experiment_claims(data: pd.DataFrame, *, rate_hz: float = 200.0, ramp_s: float = 50.0) -> list[Claim]:
-    """Fig. 6's statements on :func:`repro.arbitration.pre_experiment`'s runs (all ``consistency``):
-    the levels visited (Fig. 3's five), the dwell (:func:`dwell_probe`) and transition time (5 s,
-    Sec. II-A), the swept ramp (0 -> 1 in ``ramp_s``, Sec. III-A), the shortest stretch at 0.9 while
-    f falls (Discussion D), the last row's single-metric levels (Discussion C), (0,0)'s conservatism.
+    """Fig. 6's statements on :func:`repro.arbitration.pre_experiment`'s runs (all ``consistency``).
+
+    The levels visited (Fig. 3's five), the dwell (:func:`dwell_probe`) and transition time (5 s,
+    Sec. II-A), the swept ramp (0 -> 1 in ``ramp_s``, Sec. III-A), the shortest stretch at 0.9
+    while f falls (Discussion D), the last row's single-metric levels (Discussion C), panel
+    (0,0)'s conservatism.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        A :func:`repro.arbitration.pre_experiment` frame (columns ``panel``, ``row``, ``column``,
+        ``t``, ``f``, ``a``, ``level``).
+    rate_hz : float, default 200.0
+        The rate ``data`` was sampled at, Hz.
+    ramp_s : float, default 50.0
+        Duration of the swept ramp in ``data``, s.
+
+    Returns
+    -------
+    list of Claim
+        Seven ``consistency`` rows.
+
+    Examples
+    --------
+    >>> from repro.arbitration import pre_experiment
+    >>> rows = pre_experiment_claims(pre_experiment())
+    >>> len(rows), {r.status for r in rows}
+    (7, {'holds'})
     """
     need = {"panel", "row", "column", "t", "f", "a", "level"}
     if not isinstance(data, pd.DataFrame) or not need <= set(data.columns):

@@ -35,9 +35,33 @@ STORED = paths.DATA / "bench" / "realtime.json"
 def time_feature_chain(
     *, seconds: float = 60.0, fs: float = 200.0, channels: int = 8, repeats: int = 5
 ) -> dict:
-    """Time :func:`repro.emg.aie_aif` on ``seconds`` of ``channels``-channel sEMG at ``fs`` Hz
-    (seeded noise shaped like sEMG), best of ``repeats``; returns the signal and compute seconds
-    and their ratio (``real_time_factor``: signal seconds per compute second)."""
+    """Time :func:`repro.emg.aie_aif` on seeded sEMG-like noise, best of ``repeats``.
+
+    Parameters
+    ----------
+    seconds : float, default 60.0
+        Signal length, s.
+    fs : float, default 200.0
+        Sampling rate, Hz (the MYO's).
+    channels : int, default 8
+        Number of channels.
+    repeats : int, default 5
+        Timed repetitions; the fastest counts.
+
+    Returns
+    -------
+    dict
+        ``signal_s``, ``compute_s`` (s), ``real_time_factor`` (signal s per compute s), ``fs``,
+        ``channels``.
+
+    Examples
+    --------
+    >>> r = time_feature_chain(seconds=4.0, repeats=1)
+    >>> sorted(r)
+    ['channels', 'compute_s', 'fs', 'real_time_factor', 'signal_s']
+    >>> bool(r["real_time_factor"] > 1)
+    True
+    """
     seconds = as_positive_float(seconds, "seconds")
     fs = as_positive_float(fs, "fs")
     channels, repeats = as_int(channels, "channels", minimum=1), as_int(repeats, "repeats", minimum=1)
@@ -63,7 +87,28 @@ _TIMING = Instance(dict, example=_example_timing)
 
 @validate_params({"result": _TIMING, "path": PATH})
 def store_timing(result: dict, path=STORED) -> Path:
-    """Write ``result`` with the machine's description to ``path`` (JSON)."""
+    """Write a :func:`time_feature_chain` result with the machine's description to ``path`` (JSON).
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`time_feature_chain` result.
+    path : str or pathlib.Path, default :data:`STORED`
+        The JSON file to write (its folder is created).
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "realtime.json"
+    >>> r = time_feature_chain(seconds=2.0, repeats=1)
+    >>> sorted(load_timing(store_timing(r, out)))
+    ['channels', 'compute_s', 'fs', 'machine', 'processor', 'real_time_factor', 'signal_s']
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = dict(result, machine=platform.platform(), processor=platform.processor() or platform.machine())
@@ -73,7 +118,28 @@ def store_timing(result: dict, path=STORED) -> Path:
 
 @validate_params({"path": PATH})
 def load_timing(path=STORED) -> dict:
-    """The stored measurement (raises ``ValueError`` when ``tools/realtime.py`` has not written it)."""
+    """The stored measurement of ``tools/realtime.py``.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, default :data:`STORED`
+        The JSON file :func:`store_timing` wrote.
+
+    Returns
+    -------
+    dict
+        As :func:`store_timing` wrote it.
+
+    Raises
+    ------
+    ValueError
+        When ``path`` does not exist (``tools/realtime.py`` has not run).
+
+    Examples
+    --------
+    >>> sorted(load_timing())[:3]
+    ['channels', 'compute_s', 'fs']
+    """
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path} is missing: run python tools/realtime.py")
@@ -82,7 +148,24 @@ def load_timing(path=STORED) -> dict:
 
 @validate_params({"timing": _TIMING})
 def realtime_claim(timing: dict):
-    """The ``measured`` row: the stored real-time factor of the sEMG chain against 1."""
+    """The ``measured`` row: the stored real-time factor of the sEMG chain against 1.
+
+    Parameters
+    ----------
+    timing : dict
+        A stored measurement (:func:`load_timing`).
+
+    Returns
+    -------
+    Claim
+        Paper 1, Sec. 1; tolerance ``> 1``.
+
+    Examples
+    --------
+    >>> c = realtime_claim(load_timing())
+    >>> c.kind, c.tolerance, c.status
+    ('measured', '> 1', 'holds')
+    """
     from repro.experiments.claims import Claim  # noqa: PLC0415 (same layer)
 
     return Claim(

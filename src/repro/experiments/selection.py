@@ -62,7 +62,23 @@ def _choice(value, name: str, allowed) -> str:
 
 @validate_params({"band": BAND})
 def band_index(band) -> int:
-    """Index of a band of :func:`repro.emg.subbands` given by name ("low", "mid", "high") or index (0, 1, 2)."""
+    """Index of a band of :func:`repro.emg.subbands` given by name or index.
+
+    Parameters
+    ----------
+    band : str or int
+        ``"low"``, ``"mid"``, ``"high"`` or 0, 1, 2.
+
+    Returns
+    -------
+    int
+        0, 1 or 2.
+
+    Examples
+    --------
+    >>> band_index("mid"), band_index(2)
+    (1, 2)
+    """
     if isinstance(band, str):
         return BAND_INDEX[_choice(band, "band", tuple(BAND_INDEX))]
     return as_int(band, "band", minimum=0)
@@ -109,20 +125,34 @@ def select_trials(
 
     Parameters
     ----------
-    session : a :class:`repro.synthetic.session.TeachingSession`.
-    onset_from : "semg" -- the paper's chain on the session's synthetic sEMG
-        (:func:`repro.synthetic.semg.semg_session`): AIE of ``band`` on ``channel`` in ``window_s``
-        windows (Eq. 1), a cubic over the trials, its inflection; "truth" -- the cubic fitted to the
-        session's latent fatigue (what the sEMG estimates).
-    scheme : "paper" (0.9, 0.8, 0.7, 0.4, 0.3, 0.2), "factor" (the fatigue factors mapped from the
-        fitted cubic, :func:`repro.fatigue.trial_weights`) or "equal" (all 1).
-    channel : 0-based sEMG column (default the biceps, 1).
-    band : "low" ([0, 10) Hz, the paper's), "mid" or "high" subband (or its index, :func:`band_index`).
-    window_s : feature window, s (paper 1: 2 s).
+    session : TeachingSession
+        A :func:`repro.synthetic.session.make_session` session.
+    onset_from : {"semg", "truth"}, default "semg"
+        ``"semg"``: the paper's chain on the session's synthetic sEMG
+        (:func:`repro.synthetic.semg.semg_session`): AIE of ``band`` on ``channel`` in
+        ``window_s`` windows (Eq. 1), a cubic over the trials, its inflection; ``"truth"``: the
+        cubic fitted to the session's latent fatigue (what the sEMG estimates).
+    scheme : {"paper", "factor", "equal"}, default "paper"
+        ``"paper"``: 0.9, 0.8, 0.7, 0.4, 0.3, 0.2; ``"factor"``: the fatigue factors mapped from
+        the fitted cubic (:func:`repro.fatigue.trial_weights`); ``"equal"``: all 1.
+    channel : int, default 1
+        0-based sEMG column (the biceps).
+    band : str or int, default "low"
+        ``"low"`` ([0, 10) Hz, the paper's), ``"mid"`` or ``"high"`` (or its index, :func:`band_index`).
+    window_s : float, default 2.0
+        Feature window, s (paper 1: 2 s).
 
     Returns
     -------
-    :class:`repro.fatigue.onset.TrialWeights` (``.trials``, ``.weights``, ``.onset``).
+    TrialWeights
+        ``.trials`` (1-based), ``.weights``, ``.onset`` (:class:`repro.fatigue.onset.TrialWeights`).
+
+    Examples
+    --------
+    >>> from repro.synthetic.session import make_session
+    >>> sel = select_trials(make_session(0), onset_from="truth")
+    >>> sel.trials.tolist(), sel.weights.tolist()
+    ([1, 8, 15, 16, 23, 30], [0.9, 0.8, 0.7, 0.4, 0.3, 0.2])
     """
     scheme = _choice(scheme, "scheme", SCHEMES)
     band = band_index(band)
