@@ -23,9 +23,7 @@ import repro
 NOT_YET = (
     "repro.experiments.arbitration",
     "repro.experiments.fatigue_learning",
-    "repro.experiments.fatigue_loops",
     "repro.experiments.real_recordings",
-    "repro.experiments.weighting",
     "repro.experiments.weighting_report",
     "repro.explore",
     "repro.live",

@@ -97,10 +97,31 @@ def _grid_items(owner: str, name: str, values, declared) -> list:
 
 @validate_params({"loops": Instance(pd.DataFrame, example=_example_loops), "within_s": DURATION_S})
 def loop_outcome(loops: pd.DataFrame, *, within_s: float = PAPER_LOOPS_S) -> dict:
-    """The numbers of Discussion A from a loops table (:func:`repro.experiments.arbitration.high_state_entries`):
-    ``high_in_first_two``, ``high_after_second``, ``judged_after_second``, ``matches_paper`` (two
-    high loops first, none after, at least one judged after) and ``loops_within`` (loops started
-    within ``within_s`` s, Fig. 11's 3 minutes)."""
+    """The numbers of Discussion A from a loops table.
+
+    Parameters
+    ----------
+    loops : pandas.DataFrame
+        A :func:`repro.experiments.arbitration.high_state_entries` table (columns ``judged``,
+        ``high_entries``, ``start_s``).
+    within_s : float, default 180.0
+        Count the loops started before this time, s (Fig. 11's 3 minutes).
+
+    Returns
+    -------
+    dict
+        ``high_in_first_two`` and ``high_after_second`` (judged loops reaching the high state),
+        ``judged_after_second``, ``matches_paper`` (two high loops first, none after, at least one
+        judged after) and ``loops_within``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.experiments.arbitration import loops_from_levels
+    >>> t = np.arange(0.0, 60.0, 0.5)
+    >>> loop_outcome(loops_from_levels(t, np.where((t > 10) & (t < 30), 0.9, 0.1)))["loops_within"]
+    1
+    """
     if not isinstance(loops, pd.DataFrame) or not {"judged", "high_entries", "start_s"} <= set(loops.columns):
         raise TypeError("loops must be a high_state_entries table")
     reached = loops.loc[loops["judged"], "high_entries"].to_numpy() > 0
@@ -190,9 +211,35 @@ def noise_free_loops(
 def loop_point(
     seed: int, activation_threshold: float, effort_adaptation: float, *, duration_s: float = LOOP_DURATION_S
 ) -> dict:
-    """One run of Fig. 11's experiment (ideal force split, EMG noise and recovery kept) at A_th =
-    ``activation_threshold`` and the effort factor ``effort_adaptation``: the numbers of
-    :func:`loop_outcome` with the setting and the seed."""
+    """One run of Fig. 11's experiment (ideal force split, EMG noise and recovery kept).
+
+    Parameters
+    ----------
+    seed : int
+        Seeds the run (:func:`repro.experiments.ideal_loop.run_ideal_loop`).
+    activation_threshold : float
+        A_th of the fatigue model, in [0, 1].
+    effort_adaptation : float
+        The person's effort factor, in (0, 1].
+    duration_s : float, default 240.0
+        Length of the run, s (:data:`LOOP_DURATION_S`).
+
+    Returns
+    -------
+    dict
+        ``seed``, ``activation_threshold``, ``effort_adaptation`` and the numbers of
+        :func:`loop_outcome`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> p = loop_point(0, 0.05, 0.7)  # doctest: +SKIP
+    >>> grid = pd.read_csv(paths.DATA / "sweeps" / "fig11_loops.csv")   # make sweeps stored it
+    >>> row = grid.query("seed == 0 and activation_threshold == 0.05 and effort_adaptation == 0.7")
+    >>> int(row.high_in_first_two.iloc[0]), int(row.loops_within.iloc[0])
+    (2, 2)
+    """
     c = _config(activation_threshold, effort_adaptation, duration_s)
     r = run_ideal_loop(c, as_int(seed, "seed", minimum=0))
     out = loop_outcome(high_state_entries(r))
@@ -206,7 +253,34 @@ def loop_point(
 
 @validate_params({"seeds": Collection(), "thresholds": Collection(), "factors": Collection(), **_GRID_FLAGS})
 def loop_grid(seeds, thresholds, factors, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
-    """:func:`loop_point` on every seed x threshold x factor, in parallel (:func:`repro.runner.sweep`)."""
+    """:func:`loop_point` on every seed x threshold x factor, in parallel (:func:`repro.runner.sweep`).
+
+    Parameters
+    ----------
+    seeds, thresholds, factors : iterable
+        The grid's axes (seeds >= 0; A_th in [0, 1]; effort factors in (0, 1]), each at most
+        :data:`repro.limits.MAX_SEEDS` values.
+    jobs : int, optional
+        Parallel workers (-1: every core; None: ``$REPRO_JOBS`` or all cores).
+    cache : bool, default True
+        Reuse and store points in the run cache.
+    progress : bool, default True
+        Show a progress bar.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One :func:`loop_point` row per grid point (as the stored ``data/sweeps/fig11_loops.csv``).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> grid = loop_grid([0], [0.05], [0.7], jobs=1, cache=False)  # doctest: +SKIP
+    >>> stored = pd.read_csv(paths.DATA / "sweeps" / "fig11_loops.csv")   # 20 seeds x 4 x 5
+    >>> len(stored), list(stored.columns[:3])
+    (400, ['seed', 'activation_threshold', 'effort_adaptation'])
+    """
     seeds = _grid_items("loop_grid", "seeds", seeds, SEED)
     thresholds = _grid_items("loop_grid", "thresholds", thresholds, _THRESHOLD)
     factors = _grid_items("loop_grid", "factors", factors, _EFFORT)
@@ -225,8 +299,27 @@ def loop_grid(seeds, thresholds, factors, *, jobs=None, cache=True, progress=Tru
 
 @validate_params({"grid": Instance(pd.DataFrame, example=pd.DataFrame)})
 def loop_regions(grid: pd.DataFrame) -> pd.DataFrame:
-    """Per (activation_threshold, effort_adaptation): seeds, the share of seeds matching the
-    paper's account (``share_matching``) and the median loops started in 3 minutes."""
+    """Per (activation_threshold, effort_adaptation): how often the paper's account holds.
+
+    Parameters
+    ----------
+    grid : pandas.DataFrame
+        A :func:`loop_grid` table.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per setting: ``seeds``, ``share_matching`` (share of seeds whose loops match the
+        paper's account) and ``median_loops_in_3_min``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> regions = loop_regions(pd.read_csv(paths.DATA / "sweeps" / "fig11_loops.csv"))
+    >>> len(regions), list(regions.columns[2:])
+    (20, ['seeds', 'share_matching', 'median_loops_in_3_min'])
+    """
     need = {"activation_threshold", "effort_adaptation", "matches_paper", "loops_within"}
     if not isinstance(grid, pd.DataFrame) or not need <= set(grid.columns):
         raise ValueError(f"grid must be a loop_grid table with the columns {sorted(need)}")
@@ -242,9 +335,31 @@ def loop_regions(grid: pd.DataFrame) -> pd.DataFrame:
 
 @validate_params({"seed": SEED, "recovery_rate": _RECOVERY})
 def rest_point(seed: int, recovery_rate: float) -> dict:
-    """Fig. 10's schedule (ideal force split) at R = ``recovery_rate``: seconds a stays at 0.9
-    after the first change from the sideways pose to the high pose that finds it there
-    (``rest_s``, NaN when no change finds it at 0.9) and f at that change (``f_at_change``)."""
+    """Fig. 10's schedule (ideal force split) at one recovery rate R: the rest carried into the high pose.
+
+    Parameters
+    ----------
+    seed : int
+        Seeds the run.
+    recovery_rate : float
+        R of the fatigue model, 1/s (in [0, 100]).
+
+    Returns
+    -------
+    dict
+        ``seed``, ``recovery_rate``, ``rest_s`` (seconds a stays at 0.9 after the first change from
+        the sideways pose to the high pose that finds it there; NaN when none does) and
+        ``f_at_change`` (f at that change).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> p = rest_point(0, 0.3)  # doctest: +SKIP
+    >>> grid = pd.read_csv(paths.DATA / "sweeps" / "fig10_rest.csv")   # make sweeps stored it
+    >>> float(grid.query("seed == 0 and recovery_rate == 0.3").rest_s.iloc[0])
+    2.335
+    """
     c = figure_config("multi_metric", recovery_rate=as_positive_float(recovery_rate, "recovery_rate"))
     r = run_ideal_loop(c, as_int(seed, "seed", minimum=0))
     ctrl = r.control
@@ -263,7 +378,32 @@ def rest_point(seed: int, recovery_rate: float) -> dict:
 
 @validate_params({"seeds": Collection(), "rates": Collection(), **_GRID_FLAGS})
 def rest_grid(seeds, rates, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
-    """:func:`rest_point` on every seed x R, in parallel."""
+    """:func:`rest_point` on every seed x R, in parallel (:func:`repro.runner.sweep`).
+
+    Parameters
+    ----------
+    seeds, rates : iterable
+        Seeds (>= 0) and recovery rates R (1/s), each at most :data:`repro.limits.MAX_SEEDS`.
+    jobs : int, optional
+        Parallel workers (-1: every core; None: ``$REPRO_JOBS`` or all cores).
+    cache : bool, default True
+        Reuse and store points in the run cache.
+    progress : bool, default True
+        Show a progress bar.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One :func:`rest_point` row per point (as the stored ``data/sweeps/fig10_rest.csv``).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> grid = rest_grid([0, 1], [0.2, 0.3], jobs=1, cache=False)  # doctest: +SKIP
+    >>> list(pd.read_csv(paths.DATA / "sweeps" / "fig10_rest.csv").columns)
+    ['seed', 'recovery_rate', 'rest_s', 'f_at_change']
+    """
     seeds = _grid_items("rest_grid", "seeds", seeds, SEED)
     rates = _grid_items("rest_grid", "rates", rates, _RECOVERY)
     points = [dict(seed=as_int(s, "seeds", minimum=0), recovery_rate=float(r)) for r in rates for s in seeds]
@@ -282,8 +422,32 @@ def rest_grid(seeds, rates, *, jobs=None, cache=True, progress=True) -> pd.DataF
     }
 )
 def rest_summary(grid: pd.DataFrame, *, paper_s: float = 5.0, band: float = 0.5) -> pd.DataFrame:
-    """Per R: seeds, the median rest (s, over the seeds where a was at 0.9 at the change), the
-    share of seeds with a rest within ``paper_s`` x (1 +/- ``band``) and the median f at the change."""
+    """Per recovery rate R: the median rest carried into the high pose and how often it is near the paper's.
+
+    Parameters
+    ----------
+    grid : pandas.DataFrame
+        A :func:`rest_grid` table.
+    paper_s : float, default 5.0
+        The paper's rest, s.
+    band : float, default 0.5
+        Relative band around ``paper_s`` that counts as near (in (0, 1)).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per R: ``seeds``, ``median_rest_s`` (over the seeds where a was at 0.9 at the
+        change), ``share_near_paper`` (rest within ``paper_s * (1 +/- band)``) and
+        ``median_f_at_change``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> s = rest_summary(pd.read_csv(paths.DATA / "sweeps" / "fig10_rest.csv"))
+    >>> s[["recovery_rate", "share_near_paper"]].iloc[1].tolist()   # R = 0.2: every seed near 5 s
+    [0.2, 1.0]
+    """
     need = {"recovery_rate", "rest_s", "f_at_change"}
     if not isinstance(grid, pd.DataFrame) or not need <= set(grid.columns):
         raise ValueError(f"grid must be a rest_grid table with the columns {sorted(need)}")

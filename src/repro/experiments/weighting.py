@@ -92,9 +92,37 @@ _TRIALS = [Collection(), Interval(int, 1, limits.MAX_TRIALS)]
 def demonstrations_at(
     seed: int, severity: float, systematic: bool = False, fs: float = 50.0, trials=None
 ) -> Demonstrations:
-    """Session ``seed``'s demonstrations with the fatigue-driven increases scaled by ``severity``
-    (dimensionless, >= 0) and, if ``systematic``, the systematic error at the same severity; fs in
-    Hz; ``trials``: only these 1-based trials (as in ``make_demonstrations``)."""
+    """Session ``seed``'s demonstrations at one fatigue severity.
+
+    Parameters
+    ----------
+    seed : int
+        Session seed (:func:`repro.synthetic.session.make_session`).
+    severity : float
+        Scale of the fatigue-driven increases of tremor, path deviation, timing warp and wrist
+        twist (dimensionless, >= 0; 0 none, 1 the generator's defaults).
+    systematic : bool, default False
+        Add the systematic error of :func:`repro.synthetic.demonstrations.make_demonstrations` at
+        the same severity.
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
+    trials : iterable of int, optional
+        Only these 1-based trials (as in ``make_demonstrations``); default all 30.
+
+    Returns
+    -------
+    Demonstrations
+        Joint trajectories (samples, 7) per trial with their truth.
+
+    Examples
+    --------
+    >>> demos = demonstrations_at(0, 1.0, fs=25.0, trials=[1, 30])  # doctest: +SKIP
+    >>> demos.n_trials, demos.joints[0].shape  # doctest: +SKIP
+    (2, (523, 7))
+    >>> from repro.experiments.weighting import KS
+    >>> KS   # the GMM sizes every grid point fits
+    (8, 16, 32, 64)
+    """
     severity = as_positive_float(severity, "severity", allow_zero=True)
     if not isinstance(systematic, (bool, np.bool_)):
         raise TypeError(f"systematic must be a bool, got {type(systematic).__name__}")
@@ -133,8 +161,31 @@ def _example_demonstrations() -> Demonstrations:
 
 @validate_params({"demos": Instance(Demonstrations, example=_example_demonstrations), "trials": _TRIALS})
 def oracle_weights(demos: Demonstrations, trials) -> np.ndarray:
-    """Inverse-variance weights (6,) of the 1-based ``trials`` from the truth: 1 / mean squared
-    (path deviation + systematic error) of each trial's pen path (m^-2)."""
+    """Inverse-variance weights of the selected trials from the truth (the ``oracle`` scheme).
+
+    Parameters
+    ----------
+    demos : Demonstrations
+        As :func:`demonstrations_at` returns.
+    trials : iterable of int
+        1-based trial numbers, among those ``demos`` holds.
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(trials),) ``1 / mean squared (path deviation + systematic error)`` of each trial's
+        pen path, m^-2.
+
+    Examples
+    --------
+    >>> demos = demonstrations_at(0, 1.0, fs=25.0, trials=[1, 30])  # doctest: +SKIP
+    >>> w = oracle_weights(demos, [1, 30])  # doctest: +SKIP
+    >>> bool(w[0] > w[1])  # doctest: +SKIP
+    True
+    >>> from repro.experiments.weighting import SCHEMES
+    >>> SCHEMES
+    ('paper', 'factor', 'equal', 'oracle')
+    """
     if not isinstance(demos, Demonstrations):
         raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
     out = []
@@ -177,11 +228,31 @@ def weighting_point(
 
     Parameters
     ----------
-    seed : session seed.    severity : fatigue severity (>= 0; 1 = the generator's defaults).
-    systematic : add the systematic error at ``severity``.
-    n_components : the K values (Gaussians per joint, Eq. 6).    fs : joint-recording rate, Hz.
+    seed : int
+        Session seed.
+    severity : float
+        Fatigue severity (>= 0; 1 = the generator's defaults).
+    systematic : bool, default False
+        Add the systematic error at ``severity``.
+    n_components : int or iterable of int, default :data:`KS`
+        The K values (Gaussians per joint, Eq. 6).
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
 
-    Returns one row per (method, K, scheme) with :data:`ROW_COLUMNS` (K = 0 for the average).
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (method, K, scheme) with :data:`ROW_COLUMNS` (K = 0 for the average); errors
+        in m (pen) and rad (joints).
+
+    Examples
+    --------
+    >>> rows = weighting_point(0, 1.0, n_components=(8,), fs=25.0)  # doctest: +SKIP
+    >>> rows.shape  # doctest: +SKIP
+    (8, 10)
+    >>> from repro.experiments.weighting import ROW_COLUMNS
+    >>> ROW_COLUMNS[-4:]
+    ['pen_rmse_m', 'joint_rmse_rad', 'closeness_m', 'closeness_equal_m']
     """
     ks = _count("weighting_point", "n_components", np.atleast_1d(n_components), limits.MAX_COMPONENTS)
     ks = [as_int(k, "n_components", minimum=1) for k in ks]
@@ -234,12 +305,42 @@ _SWEEP = {"jobs": JOBS, "cache": Boolean(), "progress": Boolean()}
 def weighting_grid(
     seeds, severities, systematic=(False, True), *, n_components=KS, jobs=None, cache=True, progress=True
 ) -> pd.DataFrame:
-    """:func:`weighting_point` on every seed x severity x systematic x K (systematic at severity 0
-    is the same as without, so it is skipped), in parallel through :func:`repro.runner.sweep`.
+    """:func:`weighting_point` on every seed x severity x systematic x K, in parallel.
 
-    One sweep point per K, so that the costly K = 64 fits spread over the workers and a grid
-    extended by a K reuses the cached points of the others; the no-model average rows (K = 0), the
-    same at every K, are kept once (from the first K).
+    Systematic at severity 0 is the same as without, so it is skipped.  One sweep point
+    (:func:`repro.runner.sweep`) per K, so that the costly K = 64 fits spread over the workers and
+    a grid extended by a K reuses the cached points of the others; the no-model average rows
+    (K = 0), the same at every K, are kept once (from the first K).
+
+    Parameters
+    ----------
+    seeds, severities : iterable
+        Session seeds (>= 0) and fatigue severities (>= 0), each at most
+        :data:`repro.limits.MAX_SEEDS` values.
+    systematic : iterable of bool, default (False, True)
+        With and/or without the systematic error.
+    n_components : iterable of int, default :data:`KS`
+        The K values.
+    jobs : int, optional
+        Parallel workers (None: ``$REPRO_JOBS`` or all cores).
+    cache : bool, default True
+        Reuse and store points in the run cache.
+    progress : bool, default True
+        Show a progress bar.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows of every point (:data:`ROW_COLUMNS`), sorted by setting, seed, method and K.
+
+    Examples
+    --------
+    >>> grid = weighting_grid([0], [1.0], (False,), n_components=(8,), jobs=1, cache=False)  # doctest: +SKIP
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> rows.shape, sorted(rows.severity.unique().tolist())[:2]
+    ((2304, 10), [0.0, 0.5])
     """
     seeds = [
         as_int(s, "seeds", minimum=0) for s in _count("weighting_grid", "seeds", seeds, limits.MAX_SEEDS)
@@ -269,9 +370,35 @@ def weighting_grid(
 
 @validate_params({"seed": SEED, "fs": RATE_HZ})
 def clean_demonstrations(seed: int, fs: float = 50.0) -> tuple[Demonstrations, np.ndarray]:
-    """The six selected trials of session ``seed`` with every spatial error removed (no tremor,
-    path deviation or wrist twist; the timing warp kept at its fatigue-free level) and their
-    1-based trial numbers: what the learner gets when the demonstrations differ only in timing."""
+    """The six selected trials of session ``seed`` with every spatial error removed.
+
+    No tremor, path deviation or wrist twist; the timing warp kept at its fatigue-free level: what
+    the learner gets when the demonstrations differ only in timing.
+
+    Parameters
+    ----------
+    seed : int
+        Session seed.
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
+
+    Returns
+    -------
+    demos : Demonstrations
+        The six trials.
+    trials : numpy.ndarray
+        Their 1-based trial numbers.
+
+    Examples
+    --------
+    >>> demos, trials = clean_demonstrations(0, fs=25.0)  # doctest: +SKIP
+    >>> trials.tolist()  # doctest: +SKIP
+    [1, 8, 15, 16, 23, 30]
+    >>> from repro.experiments.selection import select_trials
+    >>> from repro.synthetic.session import make_session
+    >>> select_trials(make_session(0), onset_from="truth").trials.tolist()   # same six from the truth
+    [1, 8, 15, 16, 23, 30]
+    """
     trials, _, _ = _selection(as_int(seed, "seed", minimum=0))
     defaults = inspect.signature(make_demonstrations).parameters
     amps = {k: (0.0, 0.0) for k in _AMPLITUDES if k != "warp"}
@@ -281,9 +408,33 @@ def clean_demonstrations(seed: int, fs: float = 50.0) -> tuple[Demonstrations, n
 
 @validate_params({"seed": SEED, "n_components": Collection(), "fs": RATE_HZ})
 def learner_floor(seed: int, n_components=KS, fs: float = 50.0) -> pd.DataFrame:
-    """The learner's own error on session ``seed``: the pipeline (DTW, W-GMM/GMR, DMP) learned with
-    equal weights from :func:`clean_demonstrations`, per K; columns ``seed``, ``n_components``,
-    ``pen_rmse_m``, ``joint_rmse_rad`` (S0..W2), measured as in :func:`weighting_point`."""
+    """The learner's own error on session ``seed``, per K.
+
+    The pipeline (DTW, W-GMM/GMR, DMP) learned with equal weights from
+    :func:`clean_demonstrations`, measured as in :func:`weighting_point`.
+
+    Parameters
+    ----------
+    seed : int
+        Session seed.
+    n_components : iterable of int, default :data:`KS`
+        The K values.
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``seed``, ``n_components``, ``pen_rmse_m`` (m), ``joint_rmse_rad`` (S0..W2, rad).
+
+    Examples
+    --------
+    >>> floor = learner_floor(0, n_components=(8,), fs=25.0)  # doctest: +SKIP
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> list(pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv").columns)
+    ['seed', 'n_components', 'pen_rmse_m', 'joint_rmse_rad']
+    """
     demos, trials = clean_demonstrations(seed, fs)
     chosen = [demos.joints[_position(demos, int(t))] for t in trials]
     rows = []
@@ -304,7 +455,34 @@ def learner_floor(seed: int, n_components=KS, fs: float = 50.0) -> pd.DataFrame:
 
 @validate_params({"seeds": Collection(), "n_components": Collection(), **_SWEEP})
 def learner_floor_grid(seeds, n_components=KS, *, jobs=None, cache=True, progress=True) -> pd.DataFrame:
-    """:func:`learner_floor` for every seed, in parallel (one sweep point per seed and K)."""
+    """:func:`learner_floor` for every seed, in parallel (one sweep point per seed and K).
+
+    Parameters
+    ----------
+    seeds : iterable of int
+        Session seeds (at most :data:`repro.limits.MAX_SEEDS`).
+    n_components : iterable of int, default :data:`KS`
+        The K values.
+    jobs : int, optional
+        Parallel workers (None: ``$REPRO_JOBS`` or all cores).
+    cache : bool, default True
+        Reuse and store points in the run cache.
+    progress : bool, default True
+        Show a progress bar.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The :func:`learner_floor` rows, sorted by seed and K (as ``data/sweeps/weighting_floor.csv``).
+
+    Examples
+    --------
+    >>> floor = learner_floor_grid([0, 1], (8,), jobs=1, cache=False)  # doctest: +SKIP
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv").shape   # 16 seeds x 4 K
+    (64, 4)
+    """
     seeds = _count("learner_floor_grid", "seeds", seeds, limits.MAX_SEEDS)
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
     ks = _count("learner_floor_grid", "n_components", n_components, limits.MAX_COMPONENTS)
@@ -316,8 +494,30 @@ def learner_floor_grid(seeds, n_components=KS, *, jobs=None, cache=True, progres
 
 @validate_params({"n_components": Collection(), "fs": RATE_HZ})
 def gmr_floor_by_k(n_components=KS, fs: float = 50.0) -> pd.DataFrame:
-    """The GMR floor per K: the pipeline learned from six copies of the clean reference; columns
-    ``n_components``, ``pen_rmse_m``, ``joint_rmse_rad`` (S0..W2), as in :func:`weighting_point`."""
+    """The GMR floor per K: the pipeline learned from six copies of the clean reference.
+
+    Parameters
+    ----------
+    n_components : iterable of int, default :data:`KS`
+        The K values.
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``n_components``, ``pen_rmse_m`` (m), ``joint_rmse_rad`` (S0..W2, rad), measured
+        as in :func:`weighting_point`.
+
+    Examples
+    --------
+    >>> floor = gmr_floor_by_k((8,), fs=25.0)  # doctest: +SKIP
+    >>> round(float(floor.pen_rmse_m.iloc[0]), 3)  # doctest: +SKIP
+    0.02
+    >>> from repro.experiments.weighting import KS
+    >>> len(KS)
+    4
+    """
     demos = demonstrations_at(0, 0.0, False, fs)
     ref = demos.reference_joints
     rows = []
@@ -352,9 +552,29 @@ _ROWS = Instance(pd.DataFrame, example=_example_rows)
 
 @validate_params({"rows": _ROWS})
 def ratio_table(rows: pd.DataFrame) -> pd.DataFrame:
-    """``rows`` of :func:`weighting_point` with per-seed ratios against ``equal`` (same severity,
-    systematic, seed, method, K): ``ratio_pen``, ``ratio_joint`` and ``ratio_literal``
-    (``closeness_m / closeness_equal_m``)."""
+    """``rows`` with per-seed ratios against ``equal`` weights.
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        :func:`weighting_point` or :func:`weighting_grid` rows (:data:`ROW_COLUMNS`), with one
+        ``equal`` row per (severity, systematic, seed, method, K).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``rows`` joined with the equal-weight errors, plus ``ratio_pen``, ``ratio_joint`` and
+        ``ratio_literal`` (``closeness_m / closeness_equal_m``); < 1: the scheme does better.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> table = ratio_table(rows[rows.seed.isin([0, 1, 2]) & (rows.severity == 1.0) & ~rows.systematic])
+    >>> table.shape, bool((table[table.scheme == "equal"].ratio_pen == 1).all())
+    ((60, 15), True)
+    """
     if not isinstance(rows, pd.DataFrame) or len(rows) == 0:
         raise ValueError("rows must be a non-empty DataFrame of weighting_point rows")
     missing = set(ROW_COLUMNS) - set(rows.columns)
@@ -375,8 +595,28 @@ def ratio_table(rows: pd.DataFrame) -> pd.DataFrame:
 
 @validate_params({"rows": _ROWS})
 def weighting_summary(rows: pd.DataFrame) -> pd.DataFrame:
-    """Per (systematic, severity, method, K, scheme): seeds, median ratios weighted/equal (pen,
-    joint, literal) and the share of seeds with ratio < 1 (``share_pen_below_1`` ...)."""
+    """Per (systematic, severity, method, K, scheme): medians of the ratios weighted/equal over seeds.
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        :func:`weighting_grid` rows (as :func:`ratio_table` takes).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``seeds``, ``median_ratio_pen``, ``share_pen_below_1`` and the same for ``joint``
+        and ``literal``, per setting and scheme (``equal`` left out).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> s = weighting_summary(rows[rows.seed.isin([0, 1, 2]) & (rows.severity == 1.0) & ~rows.systematic])
+    >>> list(s.columns[5:8])
+    ['seeds', 'median_ratio_pen', 'share_pen_below_1']
+    """
     table = ratio_table(rows)
     table = table[table.scheme != "equal"]
     grouped = table.groupby(_GROUP)
@@ -393,8 +633,24 @@ _NOT_COMPUTING = ("runner.py", "paths.py")
 
 
 def code_hash() -> str:
-    """SHA-256 of the code that computes a grid point (:func:`weighting_point` and its imports, their
-    comments and docstrings and :data:`_NOT_COMPUTING` left out; :func:`repro.runner.code_hash`)."""
+    """SHA-256 of the code that computes a grid point.
+
+    :func:`weighting_point` and its imports, their comments and docstrings and
+    :data:`_NOT_COMPUTING` left out (:func:`repro.runner.code_hash`).
+
+    Returns
+    -------
+    str
+        64 hexadecimal digits; stored with the grid, which is stale when they differ.
+
+    Examples
+    --------
+    >>> h = code_hash()  # doctest: +SKIP
+    >>> import json
+    >>> from repro import paths
+    >>> len(json.loads((paths.DATA / "sweeps" / "weighting.json").read_text())["code_sha256"])
+    64
+    """
     return runner_code_hash(weighting_point, skip=_NOT_COMPUTING)
 
 
@@ -407,8 +663,34 @@ def code_hash() -> str:
     }
 )
 def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) -> Path:
-    """Write ``weighting.csv`` (the per-seed rows), ``weighting_floor.csv`` and ``weighting.json``
-    (``params``, the code hash, row count) into ``folder``; returns the JSON's path."""
+    """Write a grid and its learner floor into ``folder``.
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        :func:`weighting_grid` rows, written to ``weighting.csv``.
+    floor : pandas.DataFrame
+        :func:`learner_floor_grid` rows, written to ``weighting_floor.csv``.
+    params : dict
+        The grid's settings, stored in ``weighting.json`` with :func:`code_hash` and the row count.
+    folder : str or pathlib.Path
+        Target folder (created).
+
+    Returns
+    -------
+    pathlib.Path
+        The JSON's path.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro import paths
+    >>> rows, floor, meta, stale = load_dataset(paths.DATA / "sweeps")   # doctest: +SKIP
+    >>> save_dataset(rows, floor, meta["params"], tempfile.mkdtemp()).name  # doctest: +SKIP
+    'weighting.json'
+    >>> sorted(p.name for p in (paths.DATA / "sweeps").glob("weighting*"))
+    ['weighting.csv', 'weighting.json', 'weighting_floor.csv']
+    """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     rows[ROW_COLUMNS].to_csv(folder / "weighting.csv", index=False, float_format="%.6g")
@@ -420,8 +702,29 @@ def save_dataset(rows: pd.DataFrame, floor: pd.DataFrame, params: dict, folder) 
 
 @validate_params({"folder": PATH})
 def load_dataset(folder) -> tuple[pd.DataFrame, pd.DataFrame, dict, bool]:
-    """The stored grid of ``folder``: (rows, floor, metadata, stale); ``stale`` is True when the
-    code hash stored with it differs from :func:`code_hash` of the current library."""
+    """The stored grid of ``folder``.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        A folder :func:`save_dataset` wrote.
+
+    Returns
+    -------
+    rows, floor : pandas.DataFrame
+        The grid's rows and its learner floor.
+    meta : dict
+        ``params``, ``code_sha256``, ``rows``.
+    stale : bool
+        True when the stored code hash differs from :func:`code_hash` of the current library.
+
+    Examples
+    --------
+    >>> from repro import paths
+    >>> rows, floor, meta, stale = load_dataset(paths.DATA / "sweeps")
+    >>> len(rows) == meta["rows"], stale
+    (True, False)
+    """
     folder = Path(folder)
     meta_path = folder / "weighting.json"
     if not meta_path.is_file():
