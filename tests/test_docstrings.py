@@ -24,7 +24,6 @@ NOT_YET = (
     "repro.experiments.arbitration",
     "repro.experiments.fatigue_learning",
     "repro.experiments.real_recordings",
-    "repro.experiments.weighting_report",
     "repro.explore",
     "repro.live",
     "repro.plotting.arbitration",

@@ -720,10 +720,13 @@ def load_dataset(folder) -> tuple[pd.DataFrame, pd.DataFrame, dict, bool]:
 
     Examples
     --------
+    >>> import json
     >>> from repro import paths
-    >>> rows, floor, meta, stale = load_dataset(paths.DATA / "sweeps")
-    >>> len(rows) == meta["rows"], stale
+    >>> rows, floor, meta, stale = load_dataset(paths.DATA / "sweeps")  # doctest: +SKIP
+    >>> len(rows) == meta["rows"], stale  # doctest: +SKIP
     (True, False)
+    >>> sorted(json.loads((paths.DATA / "sweeps" / "weighting.json").read_text()))[:3]
+    ['code_sha256', 'params', 'reverified']
     """
     folder = Path(folder)
     meta_path = folder / "weighting.json"

@@ -41,14 +41,50 @@ PAPER_SETTING = dict(n_components=16, scheme="paper", severity=1.0)
 
 @validate_params({"seed": SEED})
 def quick_grid(seed: int = 0) -> dict:
-    """The tiny live grid of quick mode: seed ``seed``, severities 0 and 1, K = 16 (three points)."""
+    """The tiny live grid of quick mode: seed ``seed``, severities 0 and 1, K = 16 (three points).
+
+    Parameters
+    ----------
+    seed : int, default 0
+        The one session seed.
+
+    Returns
+    -------
+    dict
+        Keyword arguments of :func:`repro.experiments.weighting.weighting_grid`: ``seeds``,
+        ``severities``, ``n_components``.
+
+    Examples
+    --------
+    >>> quick_grid(3)
+    {'seeds': [3], 'severities': [0.0, 1.0], 'n_components': [16]}
+    """
     seed = as_int(seed, "seed", minimum=0)
     return dict(seeds=[seed], severities=[0.0, 1.0], n_components=[16])
 
 
 @validate_params({"folder": [PATH, None]})
 def stored_grid(folder=None):
-    """(rows, floor, metadata, stale) of the stored grid (default :data:`DATASET`)."""
+    """The stored grid of ``make sweeps``.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path, optional
+        Where it is stored (default :data:`DATASET`).
+
+    Returns
+    -------
+    tuple
+        (rows, floor, metadata, stale), as :func:`repro.experiments.weighting.load_dataset`.
+
+    Examples
+    --------
+    >>> rows, floor, meta, stale = stored_grid()  # doctest: +SKIP
+    >>> rows.shape, floor.shape, stale  # doctest: +SKIP
+    ((2304, 10), (64, 4), False)
+    >>> DATASET.name, sorted(p.name for p in DATASET.glob("weighting*.csv"))
+    ('sweeps', ['weighting.csv', 'weighting_floor.csv'])
+    """
     return load_dataset(DATASET if folder is None else folder)
 
 
@@ -66,7 +102,27 @@ _FLOOR = Instance(pd.DataFrame, example=lambda: _example_grid()[1])
 
 @validate_params({"meta": Instance(dict, example=lambda: _example_grid()[2]), "stale": Boolean()})
 def staleness_note(meta: dict, stale: bool) -> str:
-    """One line saying where the grid comes from and whether it is stale against the current code."""
+    """One line saying where the grid comes from and whether it is stale against the current code.
+
+    Parameters
+    ----------
+    meta : dict
+        The grid's metadata (``code_sha256``, optionally ``reverified``).
+    stale : bool
+        Whether the stored code hash differs from the library's.
+
+    Returns
+    -------
+    str
+        The note the notebooks print under the figure.
+
+    Examples
+    --------
+    >>> staleness_note({"code_sha256": "6add89cd347518936d"}, False)
+    'stored grid, current code 6add89cd3475'
+    >>> staleness_note({"code_sha256": "6add89cd347518936d"}, True)[:6]
+    'STALE:'
+    """
     if not isinstance(meta, dict):
         raise TypeError(f"meta must be a dict, got {type(meta).__name__}")
     code = str(meta.get("code_sha256", "?"))[:12]
@@ -83,8 +139,36 @@ def staleness_note(meta: dict, stale: bool) -> str:
 
 @validate_params({"summary": _SUMMARY, "systematic": Boolean(), "method": Options(("pipeline", "average"))})
 def setting_row(summary: pd.DataFrame, *, systematic: bool, method: str = "pipeline", **setting) -> pd.Series:
-    """The row of ``summary`` (:func:`repro.experiments.weighting.weighting_summary`) at ``setting``
-    (default :data:`PAPER_SETTING`; ``n_components`` 0 for the no-model average)."""
+    """The row of a weighting summary at one setting.
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        A :func:`repro.experiments.weighting.weighting_summary` table.
+    systematic : bool
+        With or without the systematic error.
+    method : {"pipeline", "average"}, default "pipeline"
+        The learned pipeline or the no-model average (``n_components`` is then 0).
+    **setting
+        Overrides of :data:`PAPER_SETTING` (``n_components``, ``scheme``, ``severity``).
+
+    Returns
+    -------
+    pandas.Series
+        The one matching row (``ValueError`` when not exactly one matches).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> from repro.experiments.weighting import weighting_summary
+    >>> summary = weighting_summary(rows)
+    >>> row = setting_row(summary, systematic=False)   # K = 16, preset weights, severity 1
+    >>> int(row.seeds), round(float(row.median_ratio_pen), 2)
+    (20, 0.9)
+    """
     if not isinstance(summary, pd.DataFrame):
         raise TypeError(f"summary must be a DataFrame, got {type(summary).__name__}")
     want = {**PAPER_SETTING, **setting, "systematic": bool(systematic), "method": method}
@@ -104,8 +188,7 @@ def setting_row(summary: pd.DataFrame, *, systematic: bool, method: str = "pipel
 def weighting_claims(
     summary: pd.DataFrame, rows: pd.DataFrame | None = None, floor: pd.DataFrame | None = None
 ):
-    """Paper 1's weighting statements on the grid (Sec. 5.3), each with the kind its definition
-    supports (:mod:`repro.experiments.claims`).
+    """Paper 1's weighting statements on the grid (Sec. 5.3), each with the kind its definition supports.
 
     At the paper's setting (K = 16, preset weights, severity 1), without and with the systematic
     error: the pipeline's median pen ratio weighted/equal (``finding``: the generator builds the
@@ -113,6 +196,33 @@ def weighting_claims(
     holds without fatigue too).  With ``rows`` and ``floor`` (the full grid): the no-model average
     at severity 1 (``consistency``), the cost at severity 0 and the quadrature dilution model's
     residual (``finding``).
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        A :func:`repro.experiments.weighting.weighting_summary` table.
+    rows : pandas.DataFrame, optional
+        The grid's rows (:func:`repro.experiments.weighting.weighting_grid`).
+    floor : pandas.DataFrame, optional
+        The learner floor (:func:`repro.experiments.weighting.learner_floor_grid`).
+
+    Returns
+    -------
+    list of Claim
+        Four rows from ``summary``; seven with ``rows`` and ``floor``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> from repro.experiments.weighting import weighting_summary
+    >>> summary = weighting_summary(rows)
+    >>> [c.kind for c in weighting_claims(summary)]
+    ['finding', 'consistency', 'finding', 'consistency']
+    >>> len(weighting_claims(summary, rows, floor))
+    7
     """
     claims = []
     zero = summary[(summary.severity == 0) & (summary.method == "pipeline") & (summary.scheme == "paper")]
@@ -223,16 +333,42 @@ def _floor_at(floor: pd.DataFrame) -> pd.Series:
 
 @validate_params({"rows": _ROWS, "floor": _FLOOR, "scheme": Options(SCHEMES)})
 def dilution_table(rows: pd.DataFrame, floor: pd.DataFrame, scheme: str = "paper") -> pd.DataFrame:
-    """Per seed, severity > 0, systematic and K: the observed pipeline pen ratio weighted/equal
-    (``observed``) against the quadrature dilution of the no-model effect by the learner's floor,
+    """The observed pipeline ratio against the quadrature dilution of the no-model effect.
 
-    ``predicted = sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2)``,
+    Per seed, severity > 0, systematic and K: the observed pipeline pen ratio weighted/equal
+    (``observed``) against
+
+        ``predicted = sqrt(L^2 + r^2 E^2) / sqrt(L^2 + E^2)``,
 
     with ``L`` the seed's learner floor at K (:func:`repro.experiments.weighting.learner_floor`),
     ``E`` the equal-weight no-model pen error and ``r`` the no-model ratio of ``scheme`` (errors
-    that add in quadrature: the learner's own and the one the weights can reduce).  Columns
-    ``systematic``, ``severity``, ``seed``, ``n_components``, ``L_m``, ``E_m``, ``r``, ``observed``,
-    ``predicted``, ``residual`` (observed - predicted)."""
+    that add in quadrature: the learner's own and the one the weights can reduce).
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        The grid's rows.
+    floor : pandas.DataFrame
+        The learner floor per (seed, n_components), with ``pen_rmse_m``.
+    scheme : {"paper", "factor", "equal", "oracle"}, default "paper"
+        The weighting scheme compared with equal weights.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``systematic``, ``severity``, ``seed``, ``n_components``, ``L_m``, ``E_m`` (m),
+        ``r``, ``observed``, ``predicted``, ``residual`` (observed - predicted).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> table = dilution_table(rows, floor)
+    >>> list(table.columns[4:])
+    ['L_m', 'E_m', 'r', 'observed', 'predicted', 'residual']
+    """
     table = ratio_table(rows)
     table = table[(table.scheme == scheme) & (table.severity > 0)]
     avg = table[table.method == "average"].set_index(["systematic", "severity", "seed"])
@@ -260,9 +396,30 @@ def dilution_table(rows: pd.DataFrame, floor: pd.DataFrame, scheme: str = "paper
     }
 )
 def dilution_fit(table: pd.DataFrame) -> pd.DataFrame:
-    """Per K: the quadrature model as written (``rms_residual``) and with the learner's floor
-    scaled by a factor ``alpha`` fitted by least squares (``alpha``, ``rms_residual_fitted``), and
-    the median observed and predicted ratio at each severity (no systematic error)."""
+    """Per K: how well the quadrature dilution model fits, as written and with a fitted floor scale.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        A :func:`dilution_table` (usually its rows without the systematic error).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per ``n_components``: ``seeds``, ``rms_residual`` (the model as written), ``alpha`` (the
+        least-squares factor on the learner's floor) and ``rms_residual_fitted``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> table = dilution_table(rows, floor)
+    >>> fit = dilution_fit(table[~table.systematic])
+    >>> fit.n_components.tolist(), list(fit.columns[2:])
+    ([8, 16, 32, 64], ['rms_residual', 'alpha', 'rms_residual_fitted'])
+    """
     from scipy.optimize import minimize_scalar  # noqa: PLC0415 (only the fit needs it)
 
     rows = []
@@ -292,9 +449,35 @@ def _median(summary, **where) -> float:
 
 @validate_params({"rows": _ROWS, "floor": _FLOOR})
 def weighting_facts(rows: pd.DataFrame, floor: pd.DataFrame) -> dict:
-    """The numbers the conclusion states, each read from the grid (a test checks the sentences
-    against them): medians at the paper's setting, at K = 8, of the no-model average, at severity
-    0, of the literal claim, the learner's floor and the dilution model."""
+    """The numbers the conclusion states, each read from the grid.
+
+    Medians at the paper's setting, at K = 8, of the no-model average, at severity 0, of the literal
+    claim, the learner's floor and the dilution model (a test checks :func:`weighting_sentences`
+    against them).
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        The grid's rows.
+    floor : pandas.DataFrame
+        The learner floor.
+
+    Returns
+    -------
+    dict
+        Keys ``seeds``, ``severities``, ``ks``, ``paper``, ``k8``, ``average``, ``sev0_*``,
+        ``literal_0``, ``literal_1``, ``floor_m``, ``dilution``, ``dilution_by_severity`` ...
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> facts = weighting_facts(rows, floor)
+    >>> facts["seeds"], facts["ks"], [round(v, 2) for v in facts["paper"]]
+    (20, [8, 16, 32, 64], [0.95, 0.9, 0.88])
+    """
     summary = weighting_summary(rows)
     table = dilution_table(rows, floor)
     fit = dilution_fit(table[~table.systematic])
@@ -361,9 +544,31 @@ def _floor_sentence(facts: dict) -> str:
 
 @validate_params({"facts": Instance(dict, example=lambda: weighting_facts(*_example_grid()[:2]))})
 def weighting_sentences(facts: dict) -> list[str]:
-    """The conclusion of the grid as sentences (the README's and App. 2's), every number from
-    ``facts`` (:func:`weighting_facts`); a qualitative word (worse, costs, holds) is written only
-    where the number it rests on says so."""
+    """The conclusion of the grid as sentences (the README's and App. 2's).
+
+    Every number comes from ``facts``; a qualitative word (worse, costs, holds) is written only
+    where the number it rests on says so.
+
+    Parameters
+    ----------
+    facts : dict
+        As :func:`weighting_facts` returns.
+
+    Returns
+    -------
+    list of str
+        The sentences, in reading order.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from repro import paths
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid (make sweeps)
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> sentences = weighting_sentences(weighting_facts(rows, floor))
+    >>> sentences[0][:60]
+    "At the paper's setting (K = 16, preset weights) the median p"
+    """
     sev = _list(facts["severities"], "{:g}")
     fit = facts["dilution"].set_index("n_components")
     fit16 = fit.loc[16]
