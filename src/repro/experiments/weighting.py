@@ -726,7 +726,7 @@ def load_dataset(folder) -> tuple[pd.DataFrame, pd.DataFrame, dict, bool]:
     >>> len(rows) == meta["rows"], stale  # doctest: +SKIP
     (True, False)
     >>> sorted(json.loads((paths.DATA / "sweeps" / "weighting.json").read_text()))[:3]
-    ['code_sha256', 'params', 'reverified']
+    ['code_hash_note', 'code_sha256', 'params']
     """
     folder = Path(folder)
     meta_path = folder / "weighting.json"
