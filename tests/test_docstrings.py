@@ -23,7 +23,6 @@ import repro
 NOT_YET = (
     "repro.experiments.arbitration",
     "repro.experiments.fatigue_learning",
-    "repro.experiments.real_recordings",
     "repro.explore",
     "repro.live",
     "repro.plotting.arbitration",

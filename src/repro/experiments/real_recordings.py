@@ -58,7 +58,25 @@ BANDS = ("low", "mid", "high")
 
 @dataclass(frozen=True)
 class Trend:
-    """A straight-line fit y = intercept + slope * t with the slope's 95 % confidence interval."""
+    """A straight-line fit ``y = intercept + slope * t`` with the slope's 95 % confidence interval.
+
+    Parameters
+    ----------
+    slope : float
+        Slope, unit of y per unit of t (Hz/s for an AIF over time in s).
+    low, high : float
+        The slope's 95 % confidence interval.
+    intercept : float
+        Value at t = 0, unit of y.
+    n : int
+        Finite points fitted.
+
+    Examples
+    --------
+    >>> fit = trend([0, 1, 2, 3, 4], [1.0, 0.9, 0.8, 0.75, 0.6])
+    >>> round(fit.slope, 3), fit.n, fit.falls
+    (-0.095, 5, True)
+    """
 
     slope: float
     low: float
@@ -74,7 +92,24 @@ class Trend:
 
 @validate_params({"t": Array(1, allow_nan=True), "y": Array(1, allow_nan=True)})
 def trend(t, y) -> Trend:
-    """OLS slope of ``y`` on ``t`` with its 95 % interval (Student t, n - 2 degrees of freedom)."""
+    """OLS slope of ``y`` on ``t`` with its 95 % interval (Student t, n - 2 degrees of freedom).
+
+    Parameters
+    ----------
+    t, y : array_like
+        1-D, the same shape; points where either is NaN are left out (at least 3 must remain).
+
+    Returns
+    -------
+    Trend
+        Slope, interval, intercept and the number of points.
+
+    Examples
+    --------
+    >>> fit = trend([0.0, 1.0, 2.0, 3.0], [2.0, 2.5, 3.0, 3.5])
+    >>> fit.slope, fit.intercept, fit.falls
+    (0.5, 2.0, False)
+    """
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     if t.shape != y.shape:
@@ -113,6 +148,28 @@ def find_hold(rec: Recording, channel: int = 0) -> slice:
     The envelope is the RMS of 0.25 s blocks (mean removed per block); its "peak" is its 95th
     percentile (robust to a spike).  The hold runs from the first to the last block above the
     threshold, less 0.5 s at each end.
+
+    Parameters
+    ----------
+    rec : Recording
+        A recording (:func:`repro.io.read_recording`).
+    channel : int, default 0
+        0-based channel to look at.
+
+    Returns
+    -------
+    slice
+        Sample indices of the hold (``ValueError`` if shorter than 4 s).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pathlib import Path
+    >>> from repro.io import Recording
+    >>> scale = np.r_[np.full(200, 0.05), np.ones(1200), np.full(200, 0.05)]   # 6 s hold at 200 Hz
+    >>> x = np.random.default_rng(0).standard_normal((1600, 1)) * scale[:, None]
+    >>> find_hold(Recording(x, np.zeros(1600, dtype=int), 200.0, Path("hold")))
+    slice(300, 1300, None)
     """
     if channel >= rec.emg.shape[1]:
         raise ValueError(
@@ -142,10 +199,33 @@ def find_hold(rec: Recording, channel: int = 0) -> slice:
     }
 )
 def hold_features(rec: Recording, hold: slice, *, fs=None, window_s: float = 2.0) -> pd.DataFrame:
-    """Paper 1's AIE/AIF per 2 s window and band over ``hold`` (``fs``: resample to it first).
+    """Paper 1's AIE/AIF per window and band over ``hold``.
 
-    Columns ``band`` (low/mid/high), ``band_low_hz``, ``band_high_hz``, ``t_mid_s`` (window centre
-    within the hold), ``aie``, ``aif_hz``, ``invalid_fraction``, ``fs_hz``.
+    Parameters
+    ----------
+    rec : Recording
+        The recording; its first channel is analysed.
+    hold : slice
+        Samples of the hold (:func:`find_hold`).
+    fs : float, optional
+        Resample the hold to this rate first, Hz (None: the native rate).
+    window_s : float, default 2.0
+        Feature window, s.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``band`` (low/mid/high), ``band_low_hz``, ``band_high_hz``, ``t_mid_s`` (window
+        centre within the hold, s), ``aie``, ``aif_hz``, ``invalid_fraction``, ``fs_hz``.
+
+    Examples
+    --------
+    >>> from repro.io import read_recording
+    >>> from repro.paths import DATA
+    >>> rec = read_recording(DATA / "real" / "S10_EMG_bicep_sustainedMax.wav")   # 44.1 kHz WAV
+    >>> table = hold_features(rec, find_hold(rec), fs=200.0)
+    >>> table.shape, table.band.iloc[:3].tolist()
+    ((27, 8), ['low', 'mid', 'high'])
     """
     window_s = as_positive_float(window_s, "window_s")
     part = rec.select([0])
@@ -170,7 +250,29 @@ def hold_features(rec: Recording, hold: slice, *, fs=None, window_s: float = 2.0
 
 @dataclass(frozen=True)
 class RealStudy:
-    """What :func:`real_recordings_study` found: the windows, the median frequencies and the trends."""
+    """What :func:`real_recordings_study` found: the windows, the median frequencies and the trends.
+
+    Parameters
+    ----------
+    windows : pandas.DataFrame
+        :func:`hold_features` of each recording at its native rate and at 200 Hz (with
+        ``recording`` and ``rate`` columns).
+    median_frequency : pandas.DataFrame
+        ``recording``, ``t_mid_s`` (s), ``mdf_hz``: the median frequency per window of the hold.
+    trends : pandas.DataFrame
+        One row per recording, rate and band (and the median frequency): ``slope_hz_per_s``,
+        ``ci_low_hz_per_s``, ``ci_high_hz_per_s``, ``windows``, ``falls`` ...
+
+    Examples
+    --------
+    >>> study = real_recordings_study(quick=True)  # doctest: +SKIP
+    >>> study.trends.band.unique().tolist()  # doctest: +SKIP
+    ['low', 'mid', 'high', 'median frequency']
+    >>> import pandas as pd
+    >>> empty = RealStudy(pd.DataFrame(), pd.DataFrame(), pd.DataFrame())
+    >>> sorted(vars(empty))
+    ['median_frequency', 'trends', 'windows']
+    """
 
     windows: pd.DataFrame
     median_frequency: pd.DataFrame
@@ -272,7 +374,30 @@ _TRENDS = Instance(pd.DataFrame, example=_example_trends)
 
 @validate_params({"trends": _TRENDS})
 def finding_sentence(trends: pd.DataFrame) -> str:
-    """The finding in words, with its numbers (a test holds the sentence to them)."""
+    """The finding in words, with its numbers (a test holds the sentence to them).
+
+    Parameters
+    ----------
+    trends : pandas.DataFrame
+        :attr:`RealStudy.trends`.
+
+    Returns
+    -------
+    str
+        Whether the low band's AIF and the median frequency fall, with the slopes and intervals
+        (Hz/s, native rate).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> study = real_recordings_study(quick=True)  # doctest: +SKIP
+    >>> trends = pd.DataFrame({   # two rows shaped like study.trends (its numbers, rounded)
+    ...     "recording": ["S10_EMG_bicep_sustainedMax.wav"] * 2, "subject": "S10", "muscle": "biceps",
+    ...     "rate": "native", "band": ["low", "median frequency"], "slope_hz_per_s": [-0.008, -0.944],
+    ...     "ci_low_hz_per_s": [-0.125, -1.735], "ci_high_hz_per_s": [0.108, -0.153], "falls": [False, True]})
+    >>> finding_sentence(trends)[:58]
+    "The low band's AIF falls in none of the 1 sustained contra"
+    """
     low, mdf = _low(trends, "native"), _low(trends, "native", "median frequency")
     return (
         f"The low band's AIF {_verdict(low)} of the {len(low)} sustained contraction(s) "
@@ -283,10 +408,31 @@ def finding_sentence(trends: pd.DataFrame) -> str:
 
 @validate_params({"trends": _TRENDS})
 def real_recordings_claims(trends: pd.DataFrame) -> list[Claim]:
-    """Rows per recording: the upper end of the slope's interval (< 0: it falls).
+    """Rows per recording: the upper end of the slope's 95 % interval (< 0: it falls).
 
     The median frequency (``measured``: paper 1's Sec. 1 cites its fall as the fatigue index) and
     the low band's AIF (``finding``: the paper states no trend of it), both at the native rate.
+
+    Parameters
+    ----------
+    trends : pandas.DataFrame
+        :attr:`RealStudy.trends`.
+
+    Returns
+    -------
+    list of Claim
+        One ``measured`` row per recording, then one ``finding`` row per recording.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> study = real_recordings_study(quick=True)  # doctest: +SKIP
+    >>> trends = pd.DataFrame({   # two rows shaped like study.trends (its numbers, rounded)
+    ...     "recording": ["S10_EMG_bicep_sustainedMax.wav"] * 2, "subject": "S10", "muscle": "biceps",
+    ...     "rate": "native", "band": ["low", "median frequency"], "slope_hz_per_s": [-0.008, -0.944],
+    ...     "ci_low_hz_per_s": [-0.125, -1.735], "ci_high_hz_per_s": [0.108, -0.153], "falls": [False, True]})
+    >>> [(c.kind, c.status) for c in real_recordings_claims(trends)]
+    [('measured', 'holds'), ('finding', 'fails')]
     """
     out = []
     for r in _low(trends, "native", "median frequency").itertuples():
