@@ -38,9 +38,28 @@ __all__ = [
 
 @validate_params({"result": RESULT})
 def run_label(result: ClosedLoopResult) -> str:
-    """The run a claim is measured on, as written into its text: experiment, duration, R, A_th, seed
-    (two notebooks drawing the same run write the same label, so :func:`collect_claims` sees the
-    row twice and refuses it)."""
+    """The run a claim is measured on, as written into its text: experiment, duration, R, A_th, seed.
+
+    Two notebooks drawing the same run write the same label, so
+    :func:`repro.experiments.claims.collect_claims` sees the row twice and refuses it.
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> run_label(r)
+    '[high-manipulability run, 20 s, R = 0.5, A_th = 0.05, seed 0]'
+    """
     c = _check(result).config
     person = "" if c.person.effort_adaptation == 1.0 else f", effort x{c.person.effort_adaptation:g} per rest"
     return (
@@ -359,16 +378,35 @@ _EXPERIMENT_CLAIMS = {
 
 @validate_params({"result": RESULT, "figure": [Instance(str), None]})
 def claims(result: ClosedLoopResult, figure: str | None = None) -> list:
-    """Paper 2's quantitative statements checked on one run, as
-    :class:`repro.experiments.claims.Claim` rows (``claims_frame`` makes the sidecar panel).
+    """Paper 2's quantitative statements checked on one run, as :class:`repro.experiments.claims.Claim` rows.
 
     Every run: the combined force against the goal (``consistency``: it restates the simulated
     person's tracking), the measured robot share against the calculated force (``measured``: the
     physics engine's contact forces against the impedance law), fatigue hysteresis and
     conservative behaviour (``consistency``: the FSM's own logic).  Then the experiment's own
     statements (by ``config.name``): Fig. 8 pose levels, Fig. 9 lift peaks, Fig. 10 pose m and the
-    rest carried into the high pose, Fig. 11 fatigue at high m and its loops
-    (:func:`loop_claims`).  ``figure`` labels the rows (default: the experiment's figure).
+    rest carried into the high pose, Fig. 11 fatigue at high m and its loops (:func:`loop_claims`).
+    ``claims_frame`` makes the sidecar panel.
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+    figure : str, optional
+        Labels the rows (default: the experiment's figure, :data:`FIGURES`).
+
+    Returns
+    -------
+    list of Claim
+
+    Examples
+    --------
+    >>> from repro.experiments.arbitration import cached_run, figure_config
+    >>> r = cached_run(figure_config("multi_metric", quick=True, quick_duration_s=1.0), cache=False)
+    >>> rows = claims(r)
+    >>> rows[0].figure, sorted({c.kind for c in rows})
+    ('Fig. 10', ['consistency'])
     """
     r = _check(result)
     fig = _figure(r, figure)
@@ -378,15 +416,36 @@ def claims(result: ClosedLoopResult, figure: str | None = None) -> list:
 
 @validate_params({"result": RESULT, "variant": Instance(str), "figure": [Instance(str), None]})
 def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None = None) -> list:
-    """Fig. 11's observation on one run, as :class:`repro.experiments.claims.Claim` rows (``finding``:
-    they describe our person model at one setting; the paper's A_th is not stated).
+    """Fig. 11's observation on one run, as :class:`repro.experiments.claims.Claim` rows.
 
-    Discussion A: "the fatigue level only reaches the maximum state in two loops.  Afterward, it
-    only gets to the intermediate state in every loop."  Rows, over the judged loops of
-    :func:`high_state_entries`: loops reaching the high state among the first two (``== 2``), loops
-    after the second reaching it (``== 0``), and how many loops after the second were judged
-    (``>= 1``: without one the second row says nothing).  ``variant`` labels the claims (e.g.
-    the person model); ``figure`` defaults to the experiment's figure.
+    ``finding`` rows: they describe our person model at one setting; the paper's A_th is not
+    stated.  Discussion A: "the fatigue level only reaches the maximum state in two loops.
+    Afterward, it only gets to the intermediate state in every loop."  Rows, over the judged loops
+    of :func:`high_state_entries`: loops reaching the high state among the first two (``== 2``),
+    loops after the second reaching it (``== 0``), and how many loops after the second were judged
+    (``>= 1``: without one the second row says nothing).
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+    variant : str, default ""
+        Labels the claims (e.g. the person model).
+    figure : str, optional
+        Default: the experiment's figure.
+
+    Returns
+    -------
+    list of Claim
+        Three ``finding`` rows.
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> [(c.tolerance, c.status) for c in loop_claims(r)]   # 20 s: no loop judged yet
+    [('== 2', 'fails'), ('== 0', 'holds'), ('>= 1', 'fails')]
     """
     r = _check(result)
     if not isinstance(variant, str):
@@ -430,11 +489,26 @@ def loop_claims(result: ClosedLoopResult, variant: str = "", figure: str | None 
 
 @validate_params({"results": Instance(dict, example=dict)})
 def loop_verdicts(results: dict) -> pd.DataFrame:
-    """Per run of ``{label: ClosedLoopResult}``, the three numbers of :func:`loop_claims` and
-    whether the run matches the paper's account of Fig. 11 (all three rows hold).
+    """Per run, the three numbers of :func:`loop_claims` and whether the run matches Fig. 11's account.
 
-    Columns: ``variant``, ``high_in_first_two``, ``high_after_second``, ``judged_after_second``,
-    ``matches_paper``.
+    Parameters
+    ----------
+    results : dict
+        ``{label: ClosedLoopResult}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``variant``, ``high_in_first_two``, ``high_after_second``,
+        ``judged_after_second``, ``matches_paper`` (all three rows of :func:`loop_claims` hold).
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> v = loop_verdicts({"unchanging": r})
+    >>> v.variant.iloc[0], int(v.judged_after_second.iloc[0]), bool(v.matches_paper.iloc[0])
+    ('unchanging', 0, False)
     """
     if not isinstance(results, dict) or not results:
         raise TypeError("results must be a non-empty dict label -> ClosedLoopResult")
@@ -455,12 +529,31 @@ def loop_verdicts(results: dict) -> pd.DataFrame:
 
 @validate_params({"results": Instance(dict, example=dict), "figure": Instance(str)})
 def recovery_transitions_claim(results: dict, figure: str = "Sec. III-E") -> Claim:
-    """Sec. III-E, "we selected R = 0.5 since it allowed us to see more transitions": the FSM's
-    transitions in the run at R = 0.5 over those at R = 0.1 (``consistency``: Eq. (10)'s recovery
-    takes C_F / R, so a faster R shortens every rest and a run of one length holds more loops; it
-    could only fail if the person never fatigued, which our person's parameters exclude).
+    """Sec. III-E, "we selected R = 0.5 since it allowed us to see more transitions".
 
-    ``results`` : ``{R: ClosedLoopResult}`` holding R = 0.1 and R = 0.5, runs of one duration.
+    The FSM's transitions in the run at R = 0.5 over those at R = 0.1 (``consistency``: Eq.
+    (10)'s recovery takes C_F / R, so a faster R shortens every rest and a run of one length holds
+    more loops; it could only fail if the person never fatigued, which our person's parameters
+    exclude).
+
+    Parameters
+    ----------
+    results : dict
+        ``{R: ClosedLoopResult}`` holding R = 0.1 and R = 0.5, runs of one duration.
+    figure : str, default "Sec. III-E"
+        Labels the row.
+
+    Returns
+    -------
+    Claim
+
+    Examples
+    --------
+    >>> from repro.experiments.arbitration import figure_config
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> runs = {R: run_ideal_loop(figure_config("fatigue", quick=True, recovery_rate=R)) for R in (0.1, 0.5)}
+    >>> recovery_transitions_claim(runs).status
+    'holds'
     """
     if not isinstance(results, dict) or not {0.1, 0.5} <= {float(k) for k in results}:
         raise ValueError("results must map R = 0.1 and R = 0.5 to their runs")

@@ -51,6 +51,12 @@ class FigureRun:
         The FSM's ``low``, ``high``, ``dwell_s`` and ``transition_s``, defaults filled in.
     result : ClosedLoopResult
         The run (:func:`cached_run`).
+
+    Examples
+    --------
+    >>> run = figure_run("multi_metric", {"quick": True, "quick_duration_s": 1.0}, cache=False)
+    >>> run.emg_frame().shape, run.claims_frame().columns[0]
+    ((100, 4), 'paper')
     """
 
     config: ExperimentConfig

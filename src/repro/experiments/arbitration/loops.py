@@ -37,8 +37,29 @@ __all__ = [
 def fatigue_episodes(result: ClosedLoopResult, high: float = 0.7, low: float = 0.3) -> pd.DataFrame:
     """Each time f enters the high interval: start, peak f, and when it next falls below ``low``.
 
-    ``held_max`` is True when a stayed at the maximum-assistance level 0.9 from the first 0.9 after
-    the start until f fell below ``low`` (fatigue hysteresis, Discussion D).
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+    high : float, default 0.7
+        f at or above which an episode starts (the FSM's high-fatigue interval).
+    low : float, default 0.3
+        f below which the episode has recovered (``low < high``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per episode: ``start_s``, ``peak_f``, ``recovered_at_s`` (s; NaN if the run ends
+        first) and ``held_max`` (True when a stayed at 0.9 from its first 0.9 after the start until
+        f fell below ``low``: fatigue hysteresis, Discussion D).
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> list(fatigue_episodes(r).columns)   # f stays below 0.7 in 20 s: no episode
+    ['start_s', 'peak_f', 'recovered_at_s', 'held_max']
     """
     check_ordered("fatigue_episodes", "low", low, "high", high)
     c = _check(result).control
@@ -74,13 +95,34 @@ def high_state_entries(
 ) -> pd.DataFrame:
     """The fatigue loops of a run and how often the FSM entered the high state in each (Fig. 11).
 
-    A loop is a stretch of control periods in which the FSM's level is above the minimum-assistance
-    level ``base`` (0.1: m high and f low): f has left the low interval, the robot assists, and the
-    loop ends when f is low again and the level is back at ``base``.  One row per loop: ``loop``
-    (1, 2, ...), ``start_s``, ``end_s`` (s; NaN when the run ends inside the loop), ``complete``,
-    ``peak_level``, ``high_entries`` (times the level rose to ``high``, 0.9) and ``judged``: the
-    loop is complete or reached the high state (a loop cut short by the end of the run before
-    reaching it says nothing about whether it would have).
+    A loop is a stretch of control periods in which the FSM's level is above the
+    minimum-assistance level ``base`` (0.1: m high and f low): f has left the low interval, the
+    robot assists, and the loop ends when f is low again and the level is back at ``base``.
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+    base : float, default 0.1
+        The minimum-assistance level.
+    high : float, default 0.9
+        The high (maximum-assistance) level.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per loop: ``loop`` (1, 2, ...), ``start_s``, ``end_s`` (s; NaN when the run ends
+        inside the loop), ``complete``, ``peak_level``, ``high_entries`` (times the level rose to
+        ``high``) and ``judged``: the loop is complete or reached the high state (a loop cut short
+        by the end of the run before reaching it says nothing about whether it would have).
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> high_state_entries(r)[["loop", "start_s", "complete", "peak_level"]].to_dict("records")
+    [{'loop': 1, 'start_s': 17.1, 'complete': False, 'peak_level': 0.3}]
     """
     check_ordered("high_state_entries", "base", base, "high", high)
     c = _check(result).control
@@ -93,7 +135,32 @@ def high_state_entries(
 def loops_from_levels(
     t, level, *, base: float = MIN_ASSISTANCE, high: float = HIGH_ASSISTANCE
 ) -> pd.DataFrame:
-    """:func:`high_state_entries` on a time axis ``t`` (s) and the FSM's ``level`` per period."""
+    """:func:`high_state_entries` on a time axis and the FSM's level per period.
+
+    Parameters
+    ----------
+    t : array_like
+        (n,) time of each control period, s.
+    level : array_like
+        (n,) the FSM's level in each period.
+    base : float, default 0.1
+        The minimum-assistance level.
+    high : float, default 0.9
+        The high level.
+
+    Returns
+    -------
+    pandas.DataFrame
+        As :func:`high_state_entries`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 60.0, 0.5)
+    >>> level = np.where((t > 10) & (t < 30), 0.9, 0.1)
+    >>> loops_from_levels(t, level)[["start_s", "end_s", "high_entries", "judged"]].to_dict("records")
+    [{'start_s': 10.5, 'end_s': 30.0, 'high_entries': 1, 'judged': True}]
+    """
     check_ordered("loops_from_levels", "base", base, "high", high)
     base, high = float(base), float(high)
     t = np.asarray(t, dtype=float)
@@ -125,7 +192,25 @@ def loops_from_levels(
 
 @validate_params({"results": Instance(dict, example=dict)})
 def loops_frame(results: dict) -> pd.DataFrame:
-    """:func:`high_state_entries` of each run of ``{label: ClosedLoopResult}``, with a ``variant`` column."""
+    """:func:`high_state_entries` of several runs, with a ``variant`` column.
+
+    Parameters
+    ----------
+    results : dict
+        ``{label: ClosedLoopResult}``, not empty.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``variant`` (the label) then :func:`high_state_entries`' columns, one row per loop.
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> loops_frame({"unchanging": r})[["variant", "loop", "peak_level"]].to_dict("records")
+    [{'variant': 'unchanging', 'loop': 1, 'peak_level': 0.3}]
+    """
     if not isinstance(results, dict) or not results:
         raise TypeError("results must be a non-empty dict label -> ClosedLoopResult")
     frames = [high_state_entries(r).assign(variant=str(label)) for label, r in results.items()]
@@ -135,7 +220,26 @@ def loops_frame(results: dict) -> pd.DataFrame:
 
 @validate_params({"result": RESULT})
 def transition_count(result: ClosedLoopResult) -> int:
-    """How many times the FSM's target level changed during a run."""
+    """How many times the FSM's target level changed during a run.
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+
+    Returns
+    -------
+    int
+        Changes of the control log's ``level``.
+
+    Examples
+    --------
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # ideal force split, 0.2 s
+    >>> transition_count(r)   # 0.1 -> 0.3 as f passes 0.3
+    1
+    """
     level = _check(result).control["level"].to_numpy(dtype=float)
     return int(np.count_nonzero(np.diff(level) != 0))
 

@@ -84,14 +84,41 @@ def figure_config(
 
     Parameters
     ----------
-    name : a key of :data:`repro.experiments.closed_loop.EXPERIMENTS`.
-    quick : a short run of ``quick_duration_s`` s that still shows the figure's features: the
+    name : str
+        A key of :data:`repro.experiments.closed_loop.EXPERIMENTS` (``"manipulability"``,
+        ``"fatigue"``, ``"multi_metric"``, ``"high_manipulability"``).
+    quick : bool, default False
+        A short run of ``quick_duration_s`` that still shows the figure's features: the
         manipulability schedule is compressed so every pose appears once; the fatigue experiment
-        gets one lift ``quick_lift`` = (start s, duration s) early on; the others are cut short.
-    repetitions : how many times the experiment's duration (and pose schedule) is run in a row.
-    recovery_rate, activation_threshold, mvc, t_end_s : R and A_th of Eq. (10), the MVC (mV, Eq. 11)
-        and T_end (s, Eq. 12); None keeps the experiment's value.
-    changes : other :class:`ExperimentConfig` fields (e.g. ``duration_s``).
+        gets one lift ``quick_lift`` early on; the others are cut short.
+    quick_duration_s : float, default 20.0
+        Duration of the quick run, s.
+    repetitions : int, default 1
+        How many times the experiment's duration (and pose schedule) is run in a row.
+    quick_lift : tuple of float, default (2.0, 10.0)
+        (start s, duration s) of the quick fatigue experiment's one lift.
+    recovery_rate : float, optional
+        R of Eq. (10), 1/s; None keeps the experiment's value.
+    activation_threshold : float, optional
+        A_th of Eq. (10), in [0, 1]; None keeps the experiment's value.
+    mvc : float, optional
+        The MVC of Eq. (11), mV; None keeps the experiment's value.
+    t_end_s : float, optional
+        T_end of Eq. (12), s; None keeps the experiment's value.
+    **changes
+        Other :class:`~repro.experiments.closed_loop.ExperimentConfig` fields (e.g. ``duration_s``).
+
+    Returns
+    -------
+    ExperimentConfig
+
+    Examples
+    --------
+    >>> c = figure_config("fatigue", quick=True)
+    >>> c.duration_s, c.lifts, c.recovery_rate
+    (20.0, ((2.0, 10.0),), 0.1)
+    >>> figure_config("multi_metric", recovery_rate=0.5, duration_s=60.0).recovery_rate
+    0.5
     """
     knobs = dict(
         recovery_rate=recovery_rate, activation_threshold=activation_threshold, mvc=mvc, t_end_s=t_end_s
@@ -125,18 +152,39 @@ def figure_config(
 def cached_run(
     config: ExperimentConfig, seed: int = 0, fsm: dict | None = None, *, cache: bool = True
 ) -> ClosedLoopResult:
-    """Run a figure's configuration in closed loop; ``fsm`` holds the FSM's ``low``, ``high``,
-    ``dwell_s`` and ``transition_s`` (:class:`repro.arbitration.Arbiter`; None: the paper's).
+    """Run a figure's configuration in closed loop, once per configuration, seed and FSM setting.
 
-    With ``cache`` (the default) the run is computed once per configuration, seed and FSM setting
-    and stored under ``build/cache/`` (:func:`repro.runner.cached`, keyed also by the source of
-    the library code it runs), so figures drawing the same run (Fig. 10 and App. Fig. 7; Fig. 9
-    and App. Fig. 2's R = 0.1) share it.  A run of at least
-    :data:`~repro.experiments.closed_loop.SHARED_FROM_S` s is also read from a stored *longer* run
-    of the same experiment, seed and FSM setting, as its first ``duration_s`` s (the same numbers:
-    :meth:`ClosedLoopResult.first`): Fig. 11 (180 s) and App. Fig. 3's R = 0.5 (300 s) are the
-    start of App. Fig. 8's 360 s run.  The stored ``timing`` is the one of the run that made it
-    (scaled to the part read).
+    With ``cache`` (the default) the run is stored under ``build/cache/``
+    (:func:`repro.runner.cached`, keyed also by the source of the library code it runs), so
+    figures drawing the same run (Fig. 10 and App. Fig. 7; Fig. 9 and App. Fig. 2's R = 0.1) share
+    it.  A run of at least :data:`~repro.experiments.closed_loop.SHARED_FROM_S` s is also read from
+    a stored *longer* run of the same experiment, seed and FSM setting, as its first
+    ``duration_s`` s (the same numbers: :meth:`ClosedLoopResult.first`): Fig. 11 (180 s) and App.
+    Fig. 3's R = 0.5 (300 s) are the start of App. Fig. 8's 360 s run.  The stored ``timing`` is
+    the one of the run that made it (scaled to the part read).
+
+    Parameters
+    ----------
+    config : ExperimentConfig
+        What to run (:func:`figure_config`).
+    seed : int, default 0
+        Seeds every random draw of the run.
+    fsm : dict, optional
+        The FSM's ``low``, ``high``, ``dwell_s`` and ``transition_s``
+        (:class:`repro.arbitration.Arbiter`); None: the paper's.
+    cache : bool, default True
+        Read and store the run in the cache; False always computes it.
+
+    Returns
+    -------
+    ClosedLoopResult
+
+    Examples
+    --------
+    >>> config = figure_config("multi_metric", quick=True, quick_duration_s=1.0)
+    >>> r = cached_run(config, seed=0, fsm={"dwell_s": 5.0}, cache=False)
+    >>> r.config.duration_s, len(r.control)
+    (1.0, 200)
     """
     if not isinstance(config, ExperimentConfig):
         raise TypeError(f"config must be an ExperimentConfig, got {type(config).__name__}")
@@ -206,7 +254,24 @@ class _RunFamily:
 
 @validate_params({"result": RESULT})
 def run_summary(result: ClosedLoopResult) -> str:
-    """One line: simulated seconds, wall seconds and the real-time factor of a run."""
+    """One line: simulated seconds, wall seconds and the real-time factor of a run.
+
+    Parameters
+    ----------
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.closed_loop.run_experiment`,
+        :func:`repro.experiments.ideal_loop.run_ideal_loop` or :func:`cached_run`).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> r = cached_run(figure_config("multi_metric", quick=True, quick_duration_s=1.0), cache=False)
+    >>> run_summary(r)   # doctest: +ELLIPSIS
+    'simulated 1 s in ... s (real-time factor ...)'
+    """
     r = _check(result)
     return (
         f"simulated {r.config.duration_s:g} s in {r.timing['total']:.1f} s "
@@ -235,12 +300,35 @@ def adaptation_configs(
 ) -> dict:
     """App. Fig. 8: Fig. 11's closed loop (high manipulability pose) for three person models.
 
-    Returns ``{label: ExperimentConfig}``: the unchanging person of the figures; hypothesis (a), a
-    person whose effort per newton is scaled by ``effort_adaptation`` after each high-assistance
-    episode (:class:`repro.experiments.closed_loop.PersonConfig`); hypothesis (b), A_th of Eq. (10)
-    from :func:`repro.experiments.closed_loop.calibrated_threshold` at ``threshold_weight`` between
-    the person's activations at 70 % and 90 % of the force.  ``duration_s`` (s) or, with ``quick``,
-    ``quick_duration_s``; ``recovery_rate`` is R (None: the experiment's 0.5).
+    Parameters
+    ----------
+    quick : bool, default False
+        Use ``quick_duration_s`` instead of ``duration_s``.
+    duration_s : float, default 360.0
+        Duration of the full runs, s.
+    quick_duration_s : float, default 80.0
+        Duration of the quick runs, s.
+    effort_adaptation : float, default 0.6
+        Hypothesis (a): the factor on the person's effort per newton after each high-assistance
+        episode (:class:`repro.experiments.closed_loop.PersonConfig`), in (0, 1].
+    threshold_weight : float, default 0.5
+        Hypothesis (b): A_th of Eq. (10) from
+        :func:`repro.experiments.closed_loop.calibrated_threshold` at this weight between the
+        person's activations at 70 % and 90 % of the force, in (0, 1).
+    recovery_rate : float, optional
+        R, 1/s (None: the experiment's 0.5).
+
+    Returns
+    -------
+    dict
+        ``{label: ExperimentConfig}``: the unchanging person of the figures, hypothesis (a),
+        hypothesis (b).
+
+    Examples
+    --------
+    >>> configs = adaptation_configs(quick=True)
+    >>> [(c.duration_s, round(c.activation_threshold, 2)) for c in configs.values()]
+    [(80.0, 0.05), (80.0, 0.05), (80.0, 0.11)]
     """
     from repro.experiments.closed_loop import calibrated_threshold  # noqa: PLC0415
 
