@@ -47,13 +47,26 @@ class ExampleSignal:
 
     Attributes
     ----------
-    label : column title ("real MYO (fist)", "synthetic (trial 1)").
-    x : (samples,) the channel, counts.
-    fs : sampling rate, Hz.
-    start_s : start of the shown segment within ``x``, s.
-    contractions : tuple of (samples, channels) arrays, all channels, over which the band
-        summaries (AIE/AIF per 2 s window) are averaged.
-    channel : 0-based channel of ``x`` within ``contractions``.
+    label : str
+        Column title (``"real MYO (fist)"``, ``"synthetic (trial 1)"``).
+    x : numpy.ndarray
+        (samples,) the channel, counts.
+    fs : float
+        Sampling rate, Hz.
+    start_s : float
+        Start of the shown segment within ``x``, s.
+    contractions : tuple of numpy.ndarray
+        (samples, channels) arrays, all channels, over which the band summaries (AIE/AIF per 2 s
+        window) are averaged.
+    channel : int
+        0-based channel of ``x`` within ``contractions``.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> sig.label, sig.fs, sig.start_s, sig.x.shape, sig.contractions[0].shape
+    ('synthetic (trial 1)', 200.0, 3.0, (1600,), (1600, 8))
     """
 
     label: str
@@ -128,13 +141,31 @@ def example_signals(
 
     Parameters
     ----------
-    data_source : "real" -- the fist contractions (``7.txt``) of the MYO session in ``session_dir``,
-        beside the synthetic model for comparison; "synthetic" -- the model only.
-    session_dir : a myo-readings session folder (None or "" = the shipped one, ``repro.paths.MYO_SESSION``).
-    seed : seed of the synthetic session (its trial 1, biceps channel).
-    channel : 0-based channel of the real recording (1: the MYO's second channel).
-    segment_s : length of the shown segment, s.
-    quick : the first contraction only, and 8 s of the synthetic trial.
+    data_source : {"real", "synthetic"}, default "real"
+        ``"real"``: the fist contractions (``7.txt``) of the MYO session in ``session_dir``, beside
+        the synthetic model for comparison; ``"synthetic"``: the model only.
+    session_dir : str or pathlib.Path, optional
+        A myo-readings session folder (None or ``""``: the shipped one, ``repro.paths.MYO_SESSION``).
+    seed : int, default 0
+        Seed of the synthetic session (its trial 1, biceps channel).
+    channel : int, default 1
+        0-based channel of the real recording (the MYO's second channel).
+    segment_s : float, default 2.0
+        Length of the shown segment, s.
+    quick : bool, default False
+        The first contraction only, and 8 s of the synthetic trial.
+
+    Returns
+    -------
+    list of ExampleSignal
+        The real column first (for ``"real"``), then the synthetic one.
+
+    Examples
+    --------
+    >>> [s.label for s in example_signals("real", quick=True)]  # doctest: +SKIP
+    ['real MYO (fist)', 'synthetic (trial 1)']
+    >>> [s.label for s in example_signals("synthetic", quick=True)]
+    ['synthetic (trial 1)']
     """
     _choice(data_source, "data_source", ("real", "synthetic"))
     channel = as_int(channel, "channel", minimum=0)
@@ -187,16 +218,33 @@ def band_segment(
 
     Parameters
     ----------
-    x : (samples,) one channel, counts.
-    fs : sampling rate, Hz.
-    start_s, segment_s : start and length of the window, s.
-    label : the ``source`` column's value.
-    method : "desa1" or "desa2" (:func:`repro.emg.energy_separation`).
+    x : array_like
+        (samples,) one channel, counts.
+    fs : float
+        Sampling rate, Hz (required for an array).
+    start_s : float
+        Start of the window, s.
+    segment_s : float, default 2.0
+        Length of the window, s.
+    label : str, default ""
+        The ``source`` column's value.
+    method : {"desa1", "desa2"}, default "desa1"
+        Energy separation variant (:func:`repro.emg.energy_separation`).
 
     Returns
     -------
-    DataFrame ``source``, ``band`` (-1 = the raw signal, 0, 1, 2), ``t_s``, ``x_counts``,
-    ``envelope_counts`` (NaN where masked, and for the raw signal), ``aie_counts`` (NaN for the raw).
+    pandas.DataFrame
+        ``source``, ``band`` (-1 = the raw signal, 0, 1, 2), ``t_s``, ``x_counts``,
+        ``envelope_counts`` (NaN where masked, and for the raw signal), ``aie_counts`` (NaN for the
+        raw signal).
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> seg = band_segment(sig.x, sig.fs, start_s=sig.start_s)
+    >>> seg.shape, sorted(seg.band.unique().tolist())   # 400 samples x (raw + 3 bands)
+    ((1600, 6), [-1, 0, 1, 2])
     """
     x, fs = signal_and_rate(x, fs)
     x = as_float_array(x, "x", ndim=1, min_samples=5)
@@ -223,13 +271,34 @@ def _band_rows(label, band, t, x, env, aie) -> pd.DataFrame:
 def frequency_segment(x, fs=None, *, start_s: float, segment_s: float = 2.0, label: str = "") -> pd.DataFrame:
     """Instantaneous (DESA-1, Hilbert) and dominant frequency of each subband in one window (Fig. 2).
 
-    Parameters as in :func:`band_segment`.  The AIF here is the mean DESA-1 frequency of this
-    segment's valid samples.
+    The AIF here is the mean DESA-1 frequency of this segment's valid samples.
+
+    Parameters
+    ----------
+    x : array_like
+        (samples,) one channel, counts.
+    fs : float
+        Sampling rate, Hz.
+    start_s : float
+        Start of the window, s.
+    segment_s : float, default 2.0
+        Length of the window, s.
+    label : str, default ""
+        The ``source`` column's value.
 
     Returns
     -------
-    DataFrame ``source``, ``band`` (0, 1, 2), ``t_s``, ``f_desa1_hz`` (NaN where masked),
-    ``f_hilbert_hz``, ``aif_hz``, ``invalid_fraction`` (of the segment's DESA-1 samples).
+    pandas.DataFrame
+        ``source``, ``band`` (0, 1, 2), ``t_s``, ``f_desa1_hz`` (NaN where masked),
+        ``f_hilbert_hz``, ``aif_hz``, ``invalid_fraction`` (of the segment's DESA-1 samples).
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> freq = frequency_segment(sig.x, sig.fs, start_s=sig.start_s)
+    >>> freq.shape, list(freq.columns[3:6])
+    ((1200, 7), ['f_desa1_hz', 'f_hilbert_hz', 'aif_hz'])
     """
     x, fs = signal_and_rate(x, fs)
     x = as_float_array(x, "x", ndim=1, min_samples=5)
@@ -271,9 +340,23 @@ def example_bands(signals, *, segment_s: float = 2.0, method: str = "desa1") -> 
 
     Parameters
     ----------
-    signals : :func:`example_signals`.
-    segment_s : length of each shown segment, s.
-    method : "desa1" or "desa2".
+    signals : list of ExampleSignal
+        As :func:`example_signals` returns.
+    segment_s : float, default 2.0
+        Length of each shown segment, s.
+    method : {"desa1", "desa2"}, default "desa1"
+        Energy separation variant.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The :func:`band_segment` rows of each signal, ``source`` its label.
+
+    Examples
+    --------
+    >>> signals = example_signals("synthetic", quick=True)
+    >>> example_bands(signals).source.unique().tolist()
+    ['synthetic (trial 1)']
     """
     return pd.concat(
         [
@@ -290,8 +373,20 @@ def example_frequencies(signals, *, segment_s: float = 2.0) -> pd.DataFrame:
 
     Parameters
     ----------
-    signals : :func:`example_signals`.
-    segment_s : length of each shown segment, s.
+    signals : list of ExampleSignal
+        As :func:`example_signals` returns.
+    segment_s : float, default 2.0
+        Length of each shown segment, s.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The :func:`frequency_segment` rows of each signal, ``source`` its label.
+
+    Examples
+    --------
+    >>> example_frequencies(example_signals("synthetic", quick=True)).shape
+    (1200, 7)
     """
     return pd.concat(
         [
@@ -318,14 +413,27 @@ def band_summary(contractions, fs=None, *, channel: int | None = None, method: s
 
     Parameters
     ----------
-    contractions : sequence of (samples, channels) arrays (or recordings), at least 2 s each.
-    fs : sampling rate, Hz (taken from recordings when omitted).
-    channel : one 0-based channel, or None for the mean over all channels.
-    method : "desa1", "desa2" or "hilbert".
+    contractions : sequence of array_like or Recording
+        (samples, channels) arrays (or recordings), at least 2 s each.
+    fs : float, optional
+        Sampling rate, Hz (taken from recordings when omitted).
+    channel : int, optional
+        One 0-based channel; None: the mean over all channels.
+    method : {"desa1", "desa2", "hilbert"}, default "desa1"
+        Frequency estimator.
 
     Returns
     -------
-    DataFrame indexed by ``band`` with ``aie``, ``aif`` (Hz) and ``invalid_fraction``.
+    pandas.DataFrame
+        Indexed by ``band`` (0, 1, 2) with ``aie`` (counts), ``aif`` (Hz) and ``invalid_fraction``.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> summary = band_summary(sig.contractions, sig.fs, channel=sig.channel)
+    >>> list(summary.columns), bool(summary.aif.is_monotonic_increasing)
+    (['aie', 'aif', 'invalid_fraction'], True)
     """
     if isinstance(contractions, (str, bytes, np.ndarray)) or not hasattr(contractions, "__len__"):
         raise TypeError(f"contractions must be a sequence of recordings, got {type(contractions).__name__}")
@@ -349,10 +457,28 @@ _SIGNAL = Instance(ExampleSignal, example=_example_signal)
 def aie_comparison(signal: ExampleSignal) -> pd.DataFrame:
     """Fig. 1's table: whole-contraction AIE/AIF per band beside the paper's (DESA-1; Hilbert AIF).
 
-    Paper 1, Sec. 2.  ``signal`` is an :class:`ExampleSignal`; its ``contractions`` are averaged
-    (every 2 s window of every contraction) on its ``channel`` and over all channels.
-    Columns: ``band (Hz)``, ``paper AIE``, ``ours AIE ch2`` (the signal's channel), ``ours AIE all ch``,
-    ``paper AIF (Hz)``, ``ours AIF ch2 (Hz)``, ``ours AIF Hilbert ch2 (Hz)``, ``invalid share ch2``.
+    Paper 1, Sec. 2.  The signal's ``contractions`` are averaged (every 2 s window of every
+    contraction) on its ``channel`` and over all channels.
+
+    Parameters
+    ----------
+    signal : ExampleSignal
+        One column of :func:`example_signals`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``band (Hz)``, ``paper AIE``, ``ours AIE ch2`` (the signal's channel), ``ours AIE
+        all ch``, ``paper AIF (Hz)``, ``ours AIF ch2 (Hz)``, ``ours AIF Hilbert ch2 (Hz)``,
+        ``invalid share ch2``; one row per band.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> table = aie_comparison(sig)
+    >>> table["band (Hz)"].tolist(), table["paper AIE"].tolist()
+    (['0-10', '10-50', '50-100'], [39.55, 22.29, 16.81])
     """
     ch = band_summary(signal.contractions, signal.fs, channel=signal.channel)
     allch = band_summary(signal.contractions, signal.fs)
@@ -375,9 +501,23 @@ def aie_comparison(signal: ExampleSignal) -> pd.DataFrame:
 def aif_comparison(signal: ExampleSignal) -> pd.DataFrame:
     """Fig. 2's table: whole-contraction AIF per band (DESA-1, Hilbert) beside the paper's, Hz.
 
-    Paper 1, Sec. 2.  ``signal`` is an :class:`ExampleSignal` (its ``contractions`` on its ``channel``).
-    Columns: ``band (Hz)``, ``paper AIF (Hz)``, ``ours DESA-1 (Hz)``, ``ours Hilbert (Hz)``,
-    ``DESA-1 masked share``.
+    Parameters
+    ----------
+    signal : ExampleSignal
+        One column of :func:`example_signals` (its ``contractions`` on its ``channel``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``band (Hz)``, ``paper AIF (Hz)``, ``ours DESA-1 (Hz)``, ``ours Hilbert (Hz)``,
+        ``DESA-1 masked share``; one row per band.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> aif_comparison(sig)["paper AIF (Hz)"].tolist()
+    [4.57, 31.36, 62.95]
     """
     desa = band_summary(signal.contractions, signal.fs, channel=signal.channel)
     hil = band_summary(signal.contractions, signal.fs, channel=signal.channel, method="hilbert")
@@ -398,11 +538,19 @@ def segment_aie(bands: pd.DataFrame) -> pd.DataFrame:
 
     Parameters
     ----------
-    bands : :func:`example_bands`.
+    bands : pandas.DataFrame
+        As :func:`example_bands` returns.
 
     Returns
     -------
-    DataFrame indexed by ``source``, one column per band (0, 1, 2).
+    pandas.DataFrame
+        Indexed by ``source``, one column per band (0, 1, 2).
+
+    Examples
+    --------
+    >>> table = segment_aie(example_bands(example_signals("synthetic", quick=True)))
+    >>> table.index.tolist(), table.columns.tolist()
+    (['synthetic (trial 1)'], [0, 1, 2])
     """
     sel = bands[bands.band >= 0]
     return sel.groupby(["source", "band"], sort=False).aie_counts.first().unstack("band")
@@ -421,15 +569,30 @@ AIF_RELATIVE = 0.2
     }
 )
 def subband_claims(comparison: pd.DataFrame, label: str = "ours") -> list:
-    """Fig. 1's AIE per band, the paper's against ours (``not comparable``: the paper's biceps
-    recording is not public; ours is the MYO forearm data or the synthetic model).
+    """Fig. 1's AIE per band, the paper's against ours.
+
+    ``not comparable``: the paper's biceps recording is not public; ours is the MYO forearm data or
+    the synthetic model.  Each row tests whether ours is of the paper's size: within a factor
+    :data:`AIE_FACTOR`.
 
     Parameters
     ----------
-    comparison : :func:`aie_comparison` (its ``ours AIE ch2`` column, counts, DESA-1).
-    label : the recording, written into each row's claim.
+    comparison : pandas.DataFrame
+        :func:`aie_comparison` (its ``ours AIE ch2`` column, counts, DESA-1).
+    label : str, default "ours"
+        The recording, written into each row's claim.
 
-    Each row tests whether ours is of the paper's size: within a factor :data:`AIE_FACTOR`.
+    Returns
+    -------
+    list of Claim
+        One row per band.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> [c.kind for c in subband_claims(aie_comparison(sig), "synthetic")]
+    ['not comparable', 'not comparable', 'not comparable']
     """
     ours = _table_column(comparison, "ours AIE ch2", "comparison")
     rows = []
@@ -459,12 +622,27 @@ def subband_claims(comparison: pd.DataFrame, label: str = "ours") -> list:
 def frequency_claims(summary: pd.DataFrame, label: str = "ours") -> list:
     """Fig. 2's dominant frequency (AIF) per band, the paper's against ours (``not comparable``).
 
+    Each row tests ours within :data:`AIF_RELATIVE` (relative) of the paper's value.
+
     Parameters
     ----------
-    summary : :func:`aif_comparison` (its ``ours DESA-1 (Hz)`` column).
-    label : the recording, written into each row's claim.
+    summary : pandas.DataFrame
+        :func:`aif_comparison` (its ``ours DESA-1 (Hz)`` column).
+    label : str, default "ours"
+        The recording, written into each row's claim.
 
-    Each row tests ours within :data:`AIF_RELATIVE` (relative) of the paper's value.
+    Returns
+    -------
+    list of Claim
+        One row per band.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import example_signals
+    >>> sig = example_signals("synthetic", quick=True)[0]   # 8 s of synthetic trial 1, 200 Hz
+    >>> rows = frequency_claims(aif_comparison(sig), "synthetic")
+    >>> len(rows), rows[0].figure
+    (3, 'Fig. 2')
     """
     ours = _table_column(summary, "ours DESA-1 (Hz)", "summary")
     rows = []
@@ -497,8 +675,35 @@ def frequency_claims(summary: pd.DataFrame, label: str = "ours") -> list:
 def band_rise(
     trials: OnsetTrials, *, channel: int = 1, window_s: float = 2.0, n_edge: int = 5
 ) -> pd.DataFrame:
-    """Per subband: the mean windowed AIE of the last ``n_edge`` trials over that of the first
-    ``n_edge`` (``rise``): how much each band's amplitude grows over the session (Sec. 2)."""
+    """Per subband: how much its amplitude grows over the session (Sec. 2).
+
+    Parameters
+    ----------
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
+    channel : int, default 1
+        0-based channel.
+    window_s : float, default 2.0
+        Feature window, s.
+    n_edge : int, default 5
+        Trials averaged at each end of the session.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``band`` (low, mid, high) and ``rise``: the mean windowed AIE of the last ``n_edge`` trials
+        over that of the first ``n_edge``.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import onset_trials
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s
+    >>> rise = band_rise(trials)  # doctest: +SKIP
+    >>> rise.round(2).to_dict("list")  # doctest: +SKIP
+    {'band': ['low', 'mid', 'high'], 'rise': [2.24, 1.49, 1.22]}
+    >>> len(trials.recordings), trials.recordings[0].shape
+    (30, (2000, 8))
+    """
     if not isinstance(trials, OnsetTrials):
         raise TypeError(f"trials must be OnsetTrials (onset_trials), got {type(trials).__name__}")
     n_edge = as_int(n_edge, "n_edge", minimum=1)
@@ -521,10 +726,35 @@ def band_rise(
 
 @validate_params({"trials": TRIALS, "channel": CHANNEL, "window_s": WINDOW_S})
 def band_claims(trials: OnsetTrials, *, channel: int = 1, window_s: float = 2.0) -> list:
-    """Sec. 2, "lower frequency sEMG signals have been found more prominent in identifying muscle
-    fatigue": the low band's AIE rise over the larger of the other two bands' (``consistency`` on
-    synthetic data, whose generator puts most of the fatigue there; ``not comparable`` on the real
-    MYO session, which holds gestures, not a fatiguing task)."""
+    """Sec. 2, "lower frequency sEMG signals have been found more prominent in identifying muscle fatigue".
+
+    The low band's AIE rise over the larger of the other two bands' (:func:`band_rise`):
+    ``consistency`` on synthetic data, whose generator puts most of the fatigue there; ``not
+    comparable`` on the real MYO session, which holds gestures, not a fatiguing task.
+
+    Parameters
+    ----------
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
+    channel : int, default 1
+        0-based channel.
+    window_s : float, default 2.0
+        Feature window, s.
+
+    Returns
+    -------
+    list of Claim
+        One row.
+
+    Examples
+    --------
+    >>> from repro.experiments.fatigue_learning import onset_trials
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s
+    >>> [(c.kind, c.status) for c in band_claims(trials)]  # doctest: +SKIP
+    [('consistency', 'holds')]
+    >>> trials.source, round(trials.true_onset, 1)   # trials
+    ('synthetic', 15.9)
+    """
     rise = band_rise(trials, channel=channel, window_s=window_s).set_index("band").rise
     synthetic = trials.source == "synthetic"
     return [
