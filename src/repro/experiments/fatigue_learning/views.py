@@ -27,10 +27,30 @@ from repro.synthetic.session import make_session
 
 @dataclass(frozen=True)
 class DemonstrationSummary:
-    """What the truth says fatigue does, per trial (App. 1): ``table`` (trial 0 = the clean
-    reference; duration s, true and measured 8-12 Hz tip tremor RMS m, true deviation RMS m, mean
-    distance to the reference path m, closest approach to A, B, C m), and the per-trial
-    ``tremor_rms_mm`` and ``mean_distance_mm`` the figure draws."""
+    """What the truth says fatigue does, per trial (App. 1).
+
+    Attributes
+    ----------
+    table : pandas.DataFrame
+        One row per trial (trial 0 = the clean reference): ``duration_s``, true and measured
+        8-12 Hz tip tremor RMS (``tremor_rms_true_m``, ``tremor_rms_measured_m``), true deviation
+        RMS (``deviation_rms_true_m``), mean distance to the reference path
+        (``mean_path_distance_m``), closest approach to A, B, C (``poke_A_m`` ...), all m.
+    tremor_rms_mm : numpy.ndarray
+        (trials,) measured tremor RMS per trial, mm (what the figure draws).
+    mean_distance_mm : numpy.ndarray
+        (trials,) mean distance to the reference path per trial, mm.
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import make_demonstrations
+    >>> from repro.synthetic.session import make_session
+    >>> s = demonstration_summary(make_demonstrations(make_session(0), fs=25.0))  # doctest: +SKIP
+    >>> len(s.table), s.tremor_rms_mm.shape  # doctest: +SKIP
+    (31, (30,))
+    >>> len(make_session(0).trials)   # the session's trials, each a row after the reference
+    30
+    """
 
     table: pd.DataFrame
     tremor_rms_mm: np.ndarray
@@ -49,8 +69,30 @@ DEMONSTRATIONS = Instance(Demonstrations, example=_example_demonstrations)
 
 @validate_params({"demos": DEMONSTRATIONS})
 def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
-    """Per-trial tremor, deviation and pokes of synthetic demonstrations (App. 1), measured on the
-    pen tip at the full recording rate (:func:`tremor_band_power`, :func:`path_deviation`)."""
+    """Per-trial tremor, deviation and pokes of synthetic demonstrations (App. 1).
+
+    Measured on the pen tip at the full recording rate (:func:`repro.learning.tremor_band_power`,
+    :func:`repro.learning.path_deviation`).
+
+    Parameters
+    ----------
+    demos : Demonstrations
+        All trials of a session (:func:`repro.synthetic.demonstrations.make_demonstrations`).
+
+    Returns
+    -------
+    DemonstrationSummary
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import make_demonstrations
+    >>> from repro.synthetic.session import make_session
+    >>> demos = make_demonstrations(make_session(0), fs=25.0)  # doctest: +SKIP
+    >>> demonstration_summary(demos).table.columns[:3].tolist()  # doctest: +SKIP
+    ['trial', 'duration_s', 'tremor_rms_true_m']
+    >>> make_demonstrations(make_session(0), fs=25.0, trials=[1]).n_trials
+    1
+    """
     if not isinstance(demos, Demonstrations):
         raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
     power = np.array([tremor_band_power(t, demos.fs).sum() for t in demos.tip])
@@ -76,8 +118,31 @@ def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
 
 @validate_params({"demos": DEMONSTRATIONS, "step": Interval(int, 1, limits.MAX_SAMPLES)})
 def demonstration_traces(demos: Demonstrations, step: int) -> pd.DataFrame:
-    """Every ``step``-th sample of every trial (trial 0 = the clean reference): trial, latent fatigue,
-    time (s), the seven joint angles (``S0_rad`` ... rad) and the pen tip (m)."""
+    """Every ``step``-th sample of every trial, joints and pen tip (App. 1's sidecar).
+
+    Parameters
+    ----------
+    demos : Demonstrations
+        Synthetic demonstrations.
+    step : int
+        Keep every ``step``-th sample.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``trial`` (0 = the clean reference), ``fatigue`` (latent), ``t_s``, the seven joint
+        angles ``S0_rad`` ... ``W3_rad`` (rad) and the pen tip ``tip_x_m``, ``tip_y_m``,
+        ``tip_z_m`` (m).
+
+    Examples
+    --------
+    >>> from repro.synthetic.demonstrations import make_demonstrations
+    >>> from repro.synthetic.session import make_session
+    >>> demos = make_demonstrations(make_session(0), fs=25.0, trials=[1, 2])
+    >>> traces = demonstration_traces(demos, 10)
+    >>> sorted(traces.trial.unique().tolist()), traces.columns[-3:].tolist()
+    ([0, 1, 2], ['tip_x_m', 'tip_y_m', 'tip_z_m'])
+    """
     if not isinstance(demos, Demonstrations):
         raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
     step = as_int(step, "step", minimum=1)
@@ -115,9 +180,32 @@ def _example_render():
     }
 )
 def image_stats(render, *, foreground: bool = True) -> dict:
-    """Mean red, green, blue (0-255) of a :class:`repro.sim.baxter.Render`, its camera parameters
-    and, with ``foreground``, the fraction of pixels that differ from the top-left (background)
-    pixel (Figs. 3, 5)."""
+    """Image statistics and camera parameters of a render (Figs. 3, 5).
+
+    Parameters
+    ----------
+    render : Render
+        A :class:`repro.sim.baxter.Render` (anything with ``image``, (h, w, 3) uint8, and a
+        ``camera`` dict).
+    foreground : bool, default True
+        Also give the fraction of pixels that differ from the top-left (background) pixel.
+
+    Returns
+    -------
+    dict
+        ``mean_red``, ``mean_green``, ``mean_blue`` (0-255), ``foreground_fraction`` and the
+        camera's parameters (``target_x`` m, ``distance_m``, ``yaw_deg``, ...).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from types import SimpleNamespace
+    >>> image = np.zeros((4, 4, 3), dtype=np.uint8)
+    >>> image[1:3, 1:3] = 255   # a white square on black
+    >>> stats = image_stats(SimpleNamespace(image=image, camera={"distance_m": 2.9}))
+    >>> {k: float(v) for k, v in stats.items()}
+    {'mean_red': 63.75, 'mean_green': 63.75, 'mean_blue': 63.75, 'foreground_fraction': 0.25, 'distance_m': 2.9}
+    """
     image = getattr(render, "image", None)
     if not isinstance(image, np.ndarray) or image.ndim != 3 or image.shape[2] < 3:
         raise TypeError("render must be a Render with an (h, w, 3) image")
@@ -134,11 +222,24 @@ class RenderedViews:
 
     Attributes
     ----------
-    renders : view name -> :class:`repro.sim.baxter.Render`, in drawing order.
-    labels : point name -> (u, v) pixel position in the second view.
-    path_px : (n, 2) pixels of the reference pen path in the second view (Fig. 5), or ``None``.
-    rows : the figure's rows in long format: ``panel``, ``item``, ``quantity`` (with its unit),
+    renders : dict
+        View name -> :class:`repro.sim.baxter.Render`, in drawing order.
+    labels : dict
+        Point name -> (u, v) pixel position in the second view.
+    path_px : numpy.ndarray or None
+        (n, 2) pixels of the reference pen path in the second view (Fig. 5), or None (Fig. 3).
+    rows : pandas.DataFrame
+        The figure's rows in long format: ``panel``, ``item``, ``quantity`` (with its unit),
         ``value``.
+
+    Examples
+    --------
+    >>> views = baxter_views(64, 64)  # doctest: +SKIP
+    >>> list(views.renders), views.rows.columns.tolist()  # doctest: +SKIP
+    (['robot', 'arm'], ['panel', 'item', 'quantity', 'value'])
+    >>> empty = RenderedViews({}, {}, None, None)
+    >>> empty.path_px is None
+    True
     """
 
     renders: dict
@@ -170,9 +271,26 @@ IMAGE_SIDE = Interval(int, 1, limits.MAX_IMAGE_SIDE)
 def baxter_views(width: int = 720, height: int = 720) -> RenderedViews:
     """Baxter in the IK rest pose with the pen, rendered whole and around the right arm (Fig. 3).
 
-    ``width``, ``height``: image size, px.  ``labels`` holds the seven joints (paper names) and the
-    pen tip; the rows give each view's camera and image statistics, and per joint its angle (rad),
-    link-frame position (m) and pixel position in the arm view.
+    Parameters
+    ----------
+    width, height : int, default 720
+        Image size, px.
+
+    Returns
+    -------
+    RenderedViews
+        Views ``robot`` and ``arm``; ``labels`` holds the seven joints (paper names) and the pen
+        tip; the rows give each view's camera and image statistics, and per joint its angle (rad),
+        link-frame position (m) and pixel position in the arm view.
+
+    Examples
+    --------
+    >>> views = baxter_views(64, 64)  # doctest: +SKIP
+    >>> list(views.renders), list(views.labels)[-2:]  # doctest: +SKIP
+    (['robot', 'arm'], ['W3', 'pen tip'])
+    >>> from repro.experiments.fatigue_learning.views import IMAGE_SIDE
+    >>> IMAGE_SIDE.high   # the largest side accepted, px
+    4096
     """
     width, height = _image_size(width, height)
     with Baxter(visual=True) as robot:
@@ -201,13 +319,33 @@ def baxter_views(width: int = 720, height: int = 720) -> RenderedViews:
 
 @validate_params({"width": IMAGE_SIDE, "height": IMAGE_SIDE})
 def scene_views(width: int = 800, height: int = 600) -> RenderedViews:
-    """Baxter with the pen at rest on the obstacle O, the table and the circles, rendered wide and
-    close, with the clean reference pen path (Fig. 5).
+    """Baxter with the pen at rest on the obstacle O, the table and the circles (Fig. 5).
 
-    ``width``, ``height``: image size, px.  ``labels`` holds O's top (the rest place), A, B, C; the
-    rows give each view's camera and image statistics, the scene's points (m, px), the cylinders of
-    O (m), the pen tip at rest with its IK error (m) and joint angles (rad), and the reference path
-    (s, m, px).
+    Rendered wide and close, with the clean reference pen path.
+
+    Parameters
+    ----------
+    width : int, default 800
+        Image width, px.
+    height : int, default 600
+        Image height, px.
+
+    Returns
+    -------
+    RenderedViews
+        Views ``wide`` and ``close``; ``labels`` holds O's top (the rest place), A, B, C; the rows
+        give each view's camera and image statistics, the scene's points (m, px), the cylinders of
+        O (m), the pen tip at rest with its IK error (m) and joint angles (rad), and the reference
+        path (s, m, px); ``path_px`` the path's pixels in the close view.
+
+    Examples
+    --------
+    >>> views = scene_views(64, 48)  # doctest: +SKIP
+    >>> list(views.renders), list(views.labels), views.path_px.shape  # doctest: +SKIP
+    (['wide', 'close'], ['O', 'A', 'B', 'C'], (1001, 2))
+    >>> from repro.experiments.fatigue_learning.views import IMAGE_SIDE
+    >>> IMAGE_SIDE.low
+    1
     """
     width, height = _image_size(width, height)
     scene = TaskScene()
