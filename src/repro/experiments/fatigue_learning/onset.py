@@ -43,12 +43,24 @@ class OnsetTrials:
 
     Attributes
     ----------
-    recordings : tuple of (samples, channels) arrays, one per trial, chronological.
-    fs : sampling rate, Hz.
-    trials : (n_trials,) 1-based trial numbers.
-    source : "real" or "synthetic".
-    truth : per-trial truth (:func:`repro.synthetic.semg.spectral_truth`), None for real data.
-    true_onset : the true onset of fatigue, trials (NaN for real data).
+    recordings : tuple of numpy.ndarray
+        (samples, channels) arrays, one per trial, chronological, counts.
+    fs : float
+        Sampling rate, Hz.
+    trials : numpy.ndarray
+        (n_trials,) 1-based trial numbers.
+    source : str
+        ``"real"`` or ``"synthetic"``.
+    truth : pandas.DataFrame or None
+        Per-trial truth (:func:`repro.synthetic.semg.spectral_truth`), None for real data.
+    true_onset : float
+        The true onset of fatigue, trials (NaN for real data).
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> trials.source, trials.fs, len(trials.recordings), trials.recordings[0].shape
+    ('synthetic', 200.0, 30, (2000, 8))
     """
 
     recordings: tuple
@@ -80,14 +92,29 @@ def onset_trials(
 
     Parameters
     ----------
-    data_source : "synthetic" -- a 30-trial session of :func:`repro.synthetic.semg.semg_session`
-        (known onset); "real" -- every ``<n>.txt`` of the MYO folder ``session_dir`` as one trial,
-        in numeric order (None or "" = the shipped session, a gesture recording without fatigue).
-    session_dir : the folder for ``"real"``.
-    seed : seed of the synthetic session.
-    severity : scale of the synthetic fatigue effects (spectral compression, rms rise, low-band
-        share; 1 = the model's defaults, 0 = no fatigue in the sEMG).
-    quick : the first 10 s of each trial.
+    data_source : {"synthetic", "real"}, default "synthetic"
+        ``"synthetic"``: a 30-trial session of :func:`repro.synthetic.semg.semg_session` (known
+        onset); ``"real"``: every ``<n>.txt`` of the MYO folder ``session_dir`` as one trial, in
+        numeric order (a gesture recording without fatigue).
+    session_dir : str or pathlib.Path, optional
+        The folder for ``"real"`` (None or ``""``: the shipped session).
+    seed : int, default 0
+        Seed of the synthetic session.
+    severity : float, default 1.0
+        Scale of the synthetic fatigue effects (spectral compression, rms rise, low-band share;
+        1 = the model's defaults, 0 = no fatigue in the sEMG).
+    quick : bool, default False
+        Keep the first 10 s of each trial.
+
+    Returns
+    -------
+    OnsetTrials
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> trials.trials[:3].tolist(), round(trials.true_onset, 2)
+    ([1, 2, 3], 15.9)
     """
     _choice(data_source, "data_source", ("real", "synthetic"))
     keep_s = 10.0 if _flag(quick, "quick") else None
@@ -113,11 +140,28 @@ class OnsetAnalysis:
 
     Attributes
     ----------
-    feature : :func:`repro.fatigue.feature_by_trial` (``trial``, ``t_start``, ``value``, ``invalid_fraction``).
-    onset : the :class:`repro.fatigue.OnsetResult` (with its trust flags).
-    weights : our fatigue factors of the six selected trials, None when the onset is unusable.
-    paper : the same trials with the paper's preset weights, None when the onset is unusable.
-    channel, band, window_s : the feature's channel (0-based), band index and window (s).
+    feature : pandas.DataFrame
+        :func:`repro.fatigue.feature_by_trial` (``trial``, ``t_start``, ``value``,
+        ``invalid_fraction``).
+    onset : OnsetResult
+        The cubic and its inflection (:class:`repro.fatigue.OnsetResult`, with its trust flags).
+    weights : TrialWeights or None
+        Our fatigue factors of the six selected trials; None when the onset is unusable.
+    paper : TrialWeights or None
+        The same trials with the paper's preset weights; None when the onset is unusable.
+    channel : int
+        The feature's 0-based channel.
+    band : int
+        The feature's band index (0 = low).
+    window_s : float
+        The feature's window, s.
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> analysis.channel, analysis.band, analysis.window_s, analysis.paper.weights.tolist()
+    (1, 0, 2.0, [0.9, 0.8, 0.7, 0.4, 0.3, 0.2])
     """
 
     feature: pd.DataFrame
@@ -166,11 +210,27 @@ def onset_analysis(
 
     Parameters
     ----------
-    trials : :func:`onset_trials`.
-    channel : 0-based channel (1: the MYO's second channel, the biceps in paper 1).
-    band : "low" (< 10 Hz, the paper's), "mid", "high", or its index.
-    window_s : feature window, s (paper: 2).
-    method : estimator of :func:`repro.emg.aie_aif`.
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
+    channel : int, default 1
+        0-based channel (the MYO's second channel, the biceps in paper 1).
+    band : str or int, default "low"
+        ``"low"`` (< 10 Hz, the paper's), ``"mid"``, ``"high"``, or its index.
+    window_s : float, default 2.0
+        Feature window, s (paper: 2).
+    method : str, default "desa1"
+        Estimator of :func:`repro.emg.aie_aif`.
+
+    Returns
+    -------
+    OnsetAnalysis
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> round(analysis.onset.onset, 2), analysis.weights.trials.tolist()   # truth: 15.90
+    (15.48, [1, 8, 15, 16, 23, 30])
     """
     if not isinstance(trials, OnsetTrials):
         raise TypeError(f"trials must be OnsetTrials (onset_trials), got {type(trials).__name__}")
@@ -204,12 +264,29 @@ def _enough_trials(onset: OnsetResult, n: int = 3) -> bool:
 def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.DataFrame]:
     """Fig. 6's sidecar panels: ``windows``, ``fit`` (per trial) and ``selected`` (when usable).
 
+    Units are in the column names; the truth columns are NaN for real data.
+
     Parameters
     ----------
-    analysis : :func:`onset_analysis` of ``trials``.
-    trials : :func:`onset_trials`.
+    analysis : OnsetAnalysis
+        :func:`onset_analysis` of ``trials``.
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
 
-    Units in the column names; the truth columns are NaN for real data.
+    Returns
+    -------
+    dict of str to pandas.DataFrame
+        ``windows`` (``trial``, ``t_start_s``, ``aie_counts``, ``invalid_fraction``), ``fit``
+        (per trial: ``fitted_counts``, ``factor``, ``truth_fatigue``, ``onset_trial``,
+        ``true_onset_trial``) and ``selected`` (``trial``, ``weight``, ``factor``,
+        ``before_onset``, ``paper_weight``).
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> {name: frame.shape for name, frame in onset_sidecar(analysis, trials).items()}
+    {'windows': (150, 4), 'fit': (30, 6), 'selected': (6, 5)}
     """
     onset = analysis.onset
     n = onset.trials.size
@@ -247,11 +324,27 @@ def onset_sidecar(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, pd.
 def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, object]:
     """The headline numbers of Fig. 6: estimated and true onset, error, trust flags, fit quality.
 
-    ``analysis`` is :func:`onset_analysis` of ``trials`` (:func:`onset_trials`).
+    Parameters
+    ----------
+    analysis : OnsetAnalysis
+        :func:`onset_analysis` of ``trials``.
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
 
-    Keys: ``onset_trial``, ``true_onset_trial`` (NaN for real data), ``error_trials`` (NaN for real
-    data), ``trusted``, ``r_squared``, ``p_value``, ``reasons`` (joined by "; "),
-    ``weights_collapsed``, ``masked_share`` (mean masked share of the feature's windows).
+    Returns
+    -------
+    dict
+        ``onset_trial``, ``true_onset_trial`` and ``error_trials`` (NaN for real data),
+        ``trusted``, ``r_squared``, ``p_value``, ``reasons`` (joined by "; "),
+        ``weights_collapsed``, ``masked_share`` (mean masked share of the feature's windows).
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> s = onset_summary(analysis, trials)
+    >>> round(s["error_trials"], 2), s["trusted"], s["reasons"]
+    (-0.41, True, '')
     """
     onset = analysis.onset
     return {
@@ -271,7 +364,24 @@ def onset_summary(analysis: OnsetAnalysis, trials: OnsetTrials) -> dict[str, obj
 def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
     """Fig. 6's printed summary: the onset (against the truth when known), the cubic, the trust flags.
 
-    Parameters as in :func:`onset_summary`; returns the lines joined by newlines.
+    Parameters
+    ----------
+    analysis : OnsetAnalysis
+        :func:`onset_analysis` of ``trials``.
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
+
+    Returns
+    -------
+    str
+        The lines joined by newlines.
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> print(onset_report(analysis, trials).splitlines()[0][:66])
+    onset of fatigue: estimated 15.48, true 15.90 (error -0.41 trials)
     """
     s = onset_summary(analysis, trials)
     onset = analysis.onset
@@ -298,13 +408,28 @@ def onset_report(analysis: OnsetAnalysis, trials: OnsetTrials) -> str:
 def feature_noise_ratio(analysis: OnsetAnalysis, trials: OnsetTrials) -> float:
     """Spread of the windowed feature in units of its fatigue rise, measured on a synthetic session.
 
-    The windows' values are regressed on the trial's latent fatigue F (value = a + b F + e); the
-    ratio is sd(e) / b: the ``noise`` axis of :func:`onset_error_grid` on which this session sits.
+    The windows' values are regressed on the trial's latent fatigue F (``value = a + b F + e``);
+    the ratio is ``sd(e) / b``: the ``noise`` axis of :func:`onset_error_grid` on which this
+    session sits.
 
     Parameters
     ----------
-    analysis : :func:`onset_analysis` of ``trials``.
-    trials : synthetic :func:`onset_trials` (with a truth).
+    analysis : OnsetAnalysis
+        :func:`onset_analysis` of ``trials``.
+    trials : OnsetTrials
+        Synthetic :func:`onset_trials` (with a truth).
+
+    Returns
+    -------
+    float
+        Dimensionless.
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> round(feature_noise_ratio(analysis, trials), 2)
+    0.5
     """
     if trials.truth is None:
         raise ValueError("trials has no truth (real data): the noise ratio needs the latent fatigue")
@@ -374,25 +499,40 @@ def onset_error_grid(
     """Estimation error of the cubic-inflection onset against the truth over a grid (paper 1, Sec. 5.3).
 
     Feature model (ours): trial i of ``n_trials`` has the session's logistic latent fatigue
-    F_i = 1 / (1 + exp(-(i - onset) / width)) (:func:`repro.synthetic.session.latent_fatigue`) and
-    ``windows_per_trial`` window values F_i + noise z, z ~ N(0, 1): ``noise`` is the spread of one
-    window in units of the whole fatigue rise of the feature.  Each run fits the cubic
-    (:func:`repro.fatigue.fatigue_onset`) and records its inflection and trust flags.
+    ``F_i = 1 / (1 + exp(-(i - onset) / width))`` (:func:`repro.synthetic.session.latent_fatigue`)
+    and ``windows_per_trial`` window values ``F_i + noise z``, ``z ~ N(0, 1)``: ``noise`` is the
+    spread of one window in units of the whole fatigue rise of the feature.  Each run fits the
+    cubic (:func:`repro.fatigue.fatigue_onset`) and records its inflection and trust flags.
 
     Parameters
     ----------
-    onsets : true onsets, trials (within 1..n_trials).
-    widths : logistic widths, trials (> 0).
-    noises : window spread / fatigue rise (>= 0).
-    n_seeds : runs per cell.
-    n_trials, windows_per_trial : session size.
-    seed : base seed; run r of cell (a, b, c) draws from ``SeedSequence(seed, spawn_key=(a, b, c, r))``.
+    onsets : iterable of float
+        True onsets, trials (within 1..n_trials).
+    widths : iterable of float
+        Logistic widths, trials (> 0).
+    noises : iterable of float
+        Window spread / fatigue rise (>= 0).
+    n_seeds : int, default 20
+        Runs per cell.
+    n_trials : int, default 30
+        Trials per session.
+    windows_per_trial : int, default 10
+        Feature windows per trial.
+    seed : int, default 0
+        Base seed; run r of cell (a, b, c) draws from ``SeedSequence(seed, spawn_key=(a, b, c, r))``.
 
     Returns
     -------
-    DataFrame, one row per run: ``true_onset_trial``, ``width_trials``, ``noise``, ``run``,
-    ``onset_trial`` (NaN when no inflection exists), ``error_trials`` (estimate - truth), ``ok``,
-    ``trusted``.
+    pandas.DataFrame
+        One row per run: ``true_onset_trial``, ``width_trials``, ``noise``, ``run``,
+        ``onset_trial`` (NaN when no inflection exists), ``error_trials`` (estimate - truth),
+        ``ok``, ``trusted``.
+
+    Examples
+    --------
+    >>> runs = onset_error_grid([15.0], [2.0], [0.5], n_seeds=3)
+    >>> len(runs), bool(runs.trusted.all()), bool((runs.error_trials.abs() < 1.5).all())
+    (3, True, True)
     """
     names = ("onsets", "widths", "noises")
     grid = [
@@ -438,11 +578,25 @@ def onset_error_grid(
 def onset_error_summary(runs: pd.DataFrame) -> pd.DataFrame:
     """Per grid cell of :func:`onset_error_grid`: median ``abs(error)``, share trusted, share usable.
 
+    Parameters
+    ----------
+    runs : pandas.DataFrame
+        As :func:`onset_error_grid` returns.
+
     Returns
     -------
-    DataFrame ``true_onset_trial``, ``width_trials``, ``noise``, ``median_abs_error_trials`` (over
-    the runs with an inflection; NaN if none has one), ``median_abs_error_trusted_trials`` (over the
-    trusted runs only; NaN if none is trusted), ``share_trusted``, ``share_ok``, ``runs``.
+    pandas.DataFrame
+        ``true_onset_trial``, ``width_trials``, ``noise``, ``median_abs_error_trials`` (over the
+        runs with an inflection; NaN if none has one), ``median_abs_error_trusted_trials`` (over
+        the trusted runs only; NaN if none is trusted), ``share_trusted``, ``share_ok``, ``runs``.
+
+    Examples
+    --------
+    >>> axes = onset_grid_axes(quick=True)   # 3 onsets x 1 width x 1 noise, 3 runs a cell
+    >>> runs = onset_error_grid(axes["onsets"], axes["widths"], axes["noises"], n_seeds=axes["n_seeds"])
+    >>> summary = onset_error_summary(runs)
+    >>> summary[["true_onset_trial", "share_trusted"]].values.tolist()   # only mid-session is found
+    [[5.0, 0.0], [15.0, 1.0], [25.0, 0.0]]
     """
     keys = ["true_onset_trial", "width_trials", "noise"]
     missing = sorted(set(keys + ["error_trials", "ok", "trusted"]) - set(runs.columns))
@@ -467,6 +621,21 @@ def onset_grid_axes(quick: bool = False) -> dict[str, object]:
 
     Full: onsets every 2 trials over the whole 30-trial session, widths 1-6 trials, noise 0.1-1
     (window spread / fatigue rise), 20 runs a cell; quick: a 3 x 1 x 1 grid of 3 runs.
+
+    Parameters
+    ----------
+    quick : bool, default False
+        The quick grid.
+
+    Returns
+    -------
+    dict
+        ``onsets``, ``widths``, ``noises`` (lists) and ``n_seeds`` (int), for :func:`onset_error_grid`.
+
+    Examples
+    --------
+    >>> onset_grid_axes(quick=True)
+    {'onsets': [5.0, 15.0, 25.0], 'widths': [2.0], 'noises': [0.5], 'n_seeds': 3}
     """
     if _flag(quick, "quick"):
         return dict(onsets=[5.0, 15.0, 25.0], widths=[2.0], noises=[0.5], n_seeds=3)
@@ -500,8 +669,34 @@ def reliable_onsets(
 ) -> np.ndarray:
     """True onsets (trials) of one width and noise where the cubic's inflection is reliable.
 
-    Reliable: median ``abs(error)`` <= ``max_error_trials`` and at least ``min_share_trusted`` of the runs
-    trusted, in :func:`onset_error_summary` ``summary``.  Returns the sorted onsets that pass.
+    Reliable: median ``abs(error)`` <= ``max_error_trials`` and at least ``min_share_trusted`` of
+    the runs trusted.
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        As :func:`onset_error_summary` returns.
+    width : float
+        Transition width, trials (a value of the grid).
+    noise : float
+        Noise, spread / rise (a value of the grid).
+    max_error_trials : float, default 1.5
+        Largest median absolute error, trials.
+    min_share_trusted : float, default 0.9
+        Smallest share of trusted runs.
+
+    Returns
+    -------
+    numpy.ndarray
+        The sorted onsets that pass, trials.
+
+    Examples
+    --------
+    >>> axes = onset_grid_axes(quick=True)   # 3 onsets x 1 width x 1 noise, 3 runs a cell
+    >>> runs = onset_error_grid(axes["onsets"], axes["widths"], axes["noises"], n_seeds=axes["n_seeds"])
+    >>> summary = onset_error_summary(runs)
+    >>> reliable_onsets(summary, width=2.0, noise=0.5).tolist()
+    [15.0]
     """
     width = as_positive_float(width, "width")
     noise = as_positive_float(noise, "noise", allow_zero=True)
@@ -528,8 +723,23 @@ def onset_claims(analysis: OnsetAnalysis, trials: OnsetTrials, *, quick: bool = 
 
     Parameters
     ----------
-    analysis : :func:`onset_analysis` of ``trials`` (:func:`onset_trials`).
-    quick : the trials were cut to their first 10 s (written into the rows).
+    analysis : OnsetAnalysis
+        :func:`onset_analysis` of ``trials``.
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
+    quick : bool, default False
+        The trials were cut to their first 10 s (written into the rows).
+
+    Returns
+    -------
+    list of Claim
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> [(c.kind, c.status) for c in onset_claims(analysis, trials, quick=True)][:2]
+    [('consistency', 'holds'), ('consistency', 'holds')]
     """
     if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
         raise TypeError("analysis and trials must be OnsetAnalysis and OnsetTrials")
@@ -590,10 +800,30 @@ PAPER_WEIGHTS = (0.9, 0.8, 0.7, 0.4, 0.3, 0.2)
 
 @validate_params(_PAIR)
 def selection_claims(analysis: OnsetAnalysis, trials: OnsetTrials) -> list:
-    """Sec. 5.3: three trials before and three after the onset (``consistency``: our selection
-    rule) and the computed fatigue factors against the paper's "calculated and normalized" weights
-    0.9 ... 0.2 (``measured``: our factors come from the cubic of our AIE).  Empty when the onset is
-    unusable."""
+    """Sec. 5.3: the six selected trials and their weights.
+
+    Three trials before and three after the onset (``consistency``: our selection rule) and the
+    computed fatigue factors against the paper's "calculated and normalized" weights 0.9 ... 0.2
+    (``measured``: our factors come from the cubic of our AIE).  Empty when the onset is unusable.
+
+    Parameters
+    ----------
+    analysis : OnsetAnalysis
+        :func:`onset_analysis` of ``trials``.
+    trials : OnsetTrials
+        As :func:`onset_trials` returns.
+
+    Returns
+    -------
+    list of Claim
+
+    Examples
+    --------
+    >>> trials = onset_trials(quick=True)   # 30 synthetic trials, their first 10 s each
+    >>> analysis = onset_analysis(trials)
+    >>> [(c.kind, c.status) for c in selection_claims(analysis, trials)]
+    [('consistency', 'holds'), ('measured', 'fails')]
+    """
     if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
         raise TypeError("analysis and trials must be OnsetAnalysis and OnsetTrials")
     sel = analysis.weights
@@ -638,19 +868,37 @@ def selection_claims(analysis: OnsetAnalysis, trials: OnsetTrials) -> list:
 def onset_limits_claims(
     summary: pd.DataFrame, *, width: float, noise: float, n_trials: int = 30, quick: bool = False
 ) -> list:
-    """App. 3: the range of true onsets over which the cubic's inflection is reliable
-    (:func:`reliable_onsets`), against the range from which the synthetic onset is drawn.
+    """App. 3: the range of true onsets over which the cubic's inflection is reliable.
 
-    ``measured``: the grid of :func:`onset_error_grid` could have shown a narrower range.  With no
-    reliable onset, the lowest is written as 1 and the highest as 0 (both rows fail).
+    The range (:func:`reliable_onsets`) is set against the range from which the synthetic onset is
+    drawn.  ``measured``: the grid of :func:`onset_error_grid` could have shown a narrower range.
+    With no reliable onset, the lowest is written as 1 and the highest as 0 (both rows fail).
 
     Parameters
     ----------
-    summary : :func:`onset_error_summary`.
-    width, noise : transition width (trials) and noise (spread / rise) of the session judged; the
-        grid's nearest width and noise are used (and written into the rows).
-    n_trials : trials of the session.
-    quick : the grid is the quick one (written into the rows).
+    summary : pandas.DataFrame
+        As :func:`onset_error_summary` returns.
+    width : float
+        Transition width of the session judged, trials (the grid's nearest is used).
+    noise : float
+        Noise of the session judged, spread / rise (the grid's nearest is used).
+    n_trials : int, default 30
+        Trials of the session.
+    quick : bool, default False
+        The grid is the quick one (written into the rows).
+
+    Returns
+    -------
+    list of Claim
+        Two rows: the lowest and the highest reliable onset.
+
+    Examples
+    --------
+    >>> axes = onset_grid_axes(quick=True)   # 3 onsets x 1 width x 1 noise, 3 runs a cell
+    >>> runs = onset_error_grid(axes["onsets"], axes["widths"], axes["noises"], n_seeds=axes["n_seeds"])
+    >>> summary = onset_error_summary(runs)
+    >>> len(onset_limits_claims(summary, width=2.0, noise=0.5, quick=True))
+    2
     """
     n_trials = as_int(n_trials, "n_trials", minimum=2)
     if not isinstance(summary, pd.DataFrame) or summary.empty:
