@@ -31,12 +31,28 @@ class SessionLearning:
 
     Attributes
     ----------
-    session, demonstrations : the teaching session and its :class:`Demonstrations`.
-    selection : :class:`repro.fatigue.onset.TrialWeights` of :func:`select_trials`.
-    trials : (6,) selected trial numbers (1-based).
-    weighted, equal : :class:`repro.learning.LearnedTrajectory` with the scheme's and equal weights
-        (same reference demonstration).
-    clean_on_learned : (n, 7) the clean reference joints (rad) DTW-warped onto the learned clock.
+    session : TeachingSession
+        The teaching session.
+    demonstrations : Demonstrations
+        Its demonstrations.
+    selection : TrialWeights
+        :func:`repro.experiments.selection.select_trials` of the session.
+    trials : numpy.ndarray
+        (6,) selected trial numbers (1-based).
+    weighted, equal : LearnedTrajectory
+        :class:`repro.learning.LearnedTrajectory` with the scheme's and with equal weights (same
+        reference demonstration).
+    clean_on_learned : numpy.ndarray
+        (n, 7) the clean reference joints (rad) DTW-warped onto the learned clock.
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> learning.trials.tolist(), learning.weighted.joints.shape[1]  # doctest: +SKIP
+    ([1, 8, 15, 16, 23, 30], 7)
+    >>> import dataclasses
+    >>> [f.name for f in dataclasses.fields(SessionLearning)][-3:]
+    ['weighted', 'equal', 'clean_on_learned']
     """
 
     session: object
@@ -81,11 +97,41 @@ def learn_session(
 ) -> SessionLearning:
     """Paper 1's pipeline on synthetic session ``seed`` (Figs. 8, 9): select, DTW, W-GMM/GMR, DMP.
 
-    ``fs`` is the joint-recording rate (Hz), ``n_components`` the GMM's K (Eq. 6); ``scheme``,
-    ``channel``, ``band``, ``window_s`` as for :func:`select_trials`; ``session`` replaces
-    ``make_session(seed)`` (e.g. a session of another fatigue severity).  With ``cache`` (the
-    default) the result is computed once per arguments and library source and kept under
-    ``build/cache/`` (:func:`repro.runner.cached`), so Figs. 8 and 9 share one run.
+    Parameters
+    ----------
+    seed : int, default 0
+        Session seed (:func:`repro.synthetic.session.make_session`).
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
+    scheme : {"paper", "factor", "equal"}, default "paper"
+        Weights of the six trials (:func:`repro.experiments.selection.select_trials`).
+    n_components : int, default 16
+        The GMM's K (Eq. 6).
+    channel : int, default 1
+        0-based sEMG channel of the onset (the biceps).
+    band : str or int, default "low"
+        Subband of the onset's AIE.
+    window_s : float, default 2.0
+        Feature window of the onset, s.
+    session : TeachingSession, optional
+        Replaces ``make_session(seed)`` (e.g. a session of another fatigue severity).
+    cache : bool, default True
+        Compute once per arguments and library source and keep the result under ``build/cache/``
+        (:func:`repro.runner.cached`), so Figs. 8 and 9 share one run.
+
+    Returns
+    -------
+    SessionLearning
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> learning.trials.tolist()  # doctest: +SKIP
+    [1, 8, 15, 16, 23, 30]
+    >>> from repro.experiments.selection import select_trials
+    >>> from repro.synthetic.session import make_session
+    >>> select_trials(make_session(0), onset_from="truth").trials.tolist()   # the six it learns from
+    [1, 8, 15, 16, 23, 30]
     """
     kwargs = dict(
         fs=fs, scheme=scheme, n_components=n_components, channel=channel, band=band, window_s=window_s
@@ -115,9 +161,33 @@ def _learn_session(seed, *, fs, scheme, n_components, channel, band, window_s, s
 
 @dataclass(frozen=True)
 class DTWExample:
-    """Three selected demonstrations before and after DTW (Fig. 7): ``trials`` (3,), ``raw`` (their
-    (n_i, 7) joints, rad), ``alignment`` (onto the first), ``data`` (the figure's rows) and ``table``
-    (trial, fatigue, samples, DTW distance in rad, whether a band constrained the path)."""
+    """Three selected demonstrations before and after DTW (Fig. 7).
+
+    Attributes
+    ----------
+    trials : numpy.ndarray
+        (3,) trial numbers, the reference first.
+    raw : list of numpy.ndarray
+        Their (n_i, 7) joints, rad.
+    alignment : object
+        The multivariate DTW onto the first (:func:`repro.align.dtw`).
+    data : pandas.DataFrame
+        The figure's rows.
+    table : pandas.DataFrame
+        ``trial``, ``fatigue``, ``samples``, ``dtw_distance_rad``, ``touches_band`` (whether a
+        band constrained the path).
+    phase_s : tuple of numpy.ndarray
+        The generator's truth: each shown trial's reference time per sample, s.
+
+    Examples
+    --------
+    >>> example = dtw_example(0, fs=25.0)  # doctest: +SKIP
+    >>> example.trials.tolist(), example.table.columns.tolist()[:3]  # doctest: +SKIP
+    ([15, 16, 23], ['trial', 'fatigue', 'samples'])
+    >>> import dataclasses
+    >>> [f.name for f in dataclasses.fields(DTWExample)]
+    ['trials', 'raw', 'alignment', 'data', 'table', 'phase_s']
+    """
 
     trials: np.ndarray
     raw: list
@@ -139,11 +209,38 @@ def dtw_example(
     band: str = "low",
     window_s: float = 2.0,
 ) -> DTWExample:
-    """Three of the six selected trials of session ``seed`` (at random from the seed, at least one on
-    each side of the onset), exact multivariate DTW onto the first (paper 1 Sec. 5.3, Fig. 7).
+    """Three of the six selected trials, exact multivariate DTW onto the first (paper 1 Sec. 5.3, Fig. 7).
 
-    ``fs`` joint-recording rate, Hz; ``joint`` the paper's joint name drawn; the onset knobs as for
-    :func:`select_trials`.
+    The three are drawn at random from the seed, at least one on each side of the onset.
+
+    Parameters
+    ----------
+    seed : int, default 0
+        Session seed.
+    fs : float, default 50.0
+        Joint-recording rate, Hz.
+    joint : str, default "S0"
+        The paper's name of the joint drawn (``"S0"`` ... ``"W3"``).
+    channel : int, default 1
+        0-based sEMG channel of the onset.
+    band : str or int, default "low"
+        Subband of the onset's AIE.
+    window_s : float, default 2.0
+        Feature window of the onset, s.
+
+    Returns
+    -------
+    DTWExample
+
+    Examples
+    --------
+    >>> example = dtw_example(0, fs=25.0)  # doctest: +SKIP
+    >>> example.trials.tolist()  # doctest: +SKIP
+    [15, 16, 23]
+    >>> from repro.experiments.selection import select_trials
+    >>> from repro.synthetic.session import make_session
+    >>> select_trials(make_session(0), onset_from="truth").trials.tolist()   # the six it learns from
+    [1, 8, 15, 16, 23, 30]
     """
     session = make_session(as_int(seed, "seed", minimum=0))
     demos = make_demonstrations(session, fs=check_sampling_rate(fs))
@@ -201,10 +298,32 @@ EXAMPLE = Instance(DTWExample, example=_example_dtw)
 
 @validate_params({"example": EXAMPLE})
 def timing_errors(example: DTWExample) -> pd.DataFrame:
-    """How far the shown trials are from the reference trial (the first) in the generator's true
-    time (its reference clock ``phase_s``, s), per trial: on the raw clock (same sample index, over
-    the shorter trial), after linear time normalisation (both stretched to the reference's length)
-    and along the DTW path (mean ``abs(tau_ref(i) - tau_k(j))`` over the path's pairs)."""
+    """How far the shown trials are from the reference trial in the generator's true time.
+
+    True time is the generator's reference clock ``phase_s`` (s).  Per trial: on the raw clock
+    (same sample index, over the shorter trial), after linear time normalisation (both stretched
+    to the reference's length) and along the DTW path (mean ``abs(tau_ref(i) - tau_k(j))`` over
+    the path's pairs).
+
+    Parameters
+    ----------
+    example : DTWExample
+        As :func:`dtw_example` returns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``trial``, ``raw_s``, ``linear_s``, ``dtw_s`` (s), one row per trial after the first.
+
+    Examples
+    --------
+    >>> example = dtw_example(0, fs=25.0)  # doctest: +SKIP
+    >>> timing_errors(example).round(2).to_dict("list")  # doctest: +SKIP
+    {'trial': [16, 23], 'raw_s': [0.97, 5.28], 'linear_s': [1.41, 0.6], 'dtw_s': [0.14, 0.26]}
+    >>> from repro.experiments.fatigue_learning import DTW_GOAL
+    >>> DTW_GOAL   # Fig. 7's goal: DTW removes at least half of the raw timing error
+    0.5
+    """
     if not isinstance(example, DTWExample) or len(example.phase_s) != len(example.trials):
         raise TypeError("example must be a DTWExample of dtw_example (with its phase_s truth)")
     ref = example.phase_s[0]
@@ -231,9 +350,30 @@ DTW_GOAL = 0.5
 
 @validate_params({"example": EXAMPLE})
 def dtw_claims(example: DTWExample) -> list:
-    """Fig. 7: DTW aligns trials of different durations, measured against the generator's true
-    warp (:func:`timing_errors`): the worst DTW / raw-clock error ratio (``measured``) and DTW
-    against linear time normalisation (``finding``)."""
+    """Fig. 7: DTW aligns trials of different durations, measured against the generator's true warp.
+
+    From :func:`timing_errors`: the worst DTW / raw-clock error ratio (``measured``, against
+    :data:`DTW_GOAL`) and DTW against linear time normalisation (``finding``).
+
+    Parameters
+    ----------
+    example : DTWExample
+        As :func:`dtw_example` returns.
+
+    Returns
+    -------
+    list of Claim
+        Two rows.
+
+    Examples
+    --------
+    >>> example = dtw_example(0, fs=25.0)  # doctest: +SKIP
+    >>> [(c.kind, c.status) for c in dtw_claims(example)]  # doctest: +SKIP
+    [('measured', 'holds'), ('finding', 'holds')]
+    >>> from repro.experiments.fatigue_learning import DTW_GOAL
+    >>> f"<= {DTW_GOAL:g}"   # the first row's tolerance
+    '<= 0.5'
+    """
     errors = timing_errors(example)
     trials = ", ".join(str(int(t)) for t in example.trials)
     return [
@@ -269,10 +409,34 @@ def _joint_index(learning: SessionLearning, joint: str) -> int:
 
 @validate_params({"learning": LEARNING, "joint": JOINT})
 def wgmm_figure_data(learning: SessionLearning, joint: str = "S0") -> pd.DataFrame:
-    """Fig. 8's rows for one joint: (a) aligned training data (``x_t_s_or_phase`` = time, s;
-    ``y_rad_or_f`` = angle, rad), (b) the {s, f} samples (phase, forcing term f, dimensionless) and
-    the components (prior, mean, variances of phase and f, covariance), (c) the regenerated joint
-    with the scheme's and with equal weights, and the clean reference on the learned clock (rad)."""
+    """Fig. 8's rows for one joint.
+
+    (a) aligned training data (``x_t_s_or_phase`` = time, s; ``y_rad_or_f`` = angle, rad), (b) the
+    {s, f} samples (phase, forcing term f, dimensionless) and the components (prior, mean,
+    variances of phase and f, covariance), (c) the regenerated joint with the scheme's and with
+    equal weights, and the clean reference on the learned clock (rad).
+
+    Parameters
+    ----------
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+    joint : str, default "S0"
+        The paper's joint name.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Long format: ``panel`` (which of (a), (b), (c)), ``trial``, ``weight``, ``x``, ``y`` ...
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> wgmm_figure_data(learning, "S1").shape[1]  # doctest: +SKIP
+    8
+    >>> from repro.sim.baxter import PAPER_JOINT_NAMES
+    >>> PAPER_JOINT_NAMES   # the joints, as the paper names them
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
+    """
     j = _joint_index(learning, joint)
     w, t, model = learning.weighted, learning.weighted.t, learning.weighted.models[j]
     weights = learning.selection.weights
@@ -319,9 +483,30 @@ def wgmm_figure_data(learning: SessionLearning, joint: str = "S0") -> pd.DataFra
 
 @validate_params({"learning": LEARNING})
 def joint_errors(learning: SessionLearning) -> pd.DataFrame:
-    """RMSE of each learned joint to the clean reference after one seven-joint DTW onto the
-    reference's clock (rad), scheme's weights vs equal; the last row ``all (Euclidean)`` is the
-    norm over the joints (the claim's number); ``ratio`` = weighted / equal (Figs. 8, 9)."""
+    """RMSE of each learned joint to the clean reference, scheme's weights against equal (Figs. 8, 9).
+
+    After one seven-joint DTW onto the reference's clock.
+
+    Parameters
+    ----------
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``joint``, ``weighted_rad``, ``equal_rad``, ``ratio`` (weighted / equal); the last row
+        ``all (Euclidean)`` is the norm over the joints (the claim's number).
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> joint_errors(learning).joint.tolist()[-2:]  # doctest: +SKIP
+    ['W3', 'all (Euclidean)']
+    >>> from repro.sim.baxter import PAPER_JOINT_NAMES
+    >>> PAPER_JOINT_NAMES   # the joints, as the paper names them
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
+    """
     ref = learning.demonstrations.reference_joints
     err_w = aligned_errors(learning.weighted.joints, ref)
     err_e = aligned_errors(learning.equal.joints, ref)
@@ -337,8 +522,32 @@ def joint_errors(learning: SessionLearning) -> pd.DataFrame:
 
 @validate_params({"learning": LEARNING, "joint": JOINT})
 def literal_eq9_change(learning: SessionLearning, joint: str = "S0") -> float:
-    """Largest change of any responsibility when Eq. (9) is read literally (MF_j multiplying its
-    numerator and denominator) on one joint's {s, f} training samples: ~1e-16, the weights cancel."""
+    """Largest change of any responsibility when Eq. (9) is read literally.
+
+    Literally: MF_j multiplies its numerator and its denominator, on one joint's {s, f} training
+    samples; the weights cancel, so the change is about 1e-16.
+
+    Parameters
+    ----------
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+    joint : str, default "S0"
+        The paper's joint name.
+
+    Returns
+    -------
+    float
+        Dimensionless (a difference of probabilities).
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> literal_eq9_change(learning) < 1e-12  # doctest: +SKIP
+    True
+    >>> from repro.sim.baxter import PAPER_JOINT_NAMES
+    >>> PAPER_JOINT_NAMES   # the joints, as the paper names them
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
+    """
     j = _joint_index(learning, joint)
     w = learning.weighted
     X = np.column_stack([np.tile(w.s, len(learning.trials)), w.forcing_targets[:, :, j].reshape(-1)])
@@ -350,8 +559,28 @@ def literal_eq9_change(learning: SessionLearning, joint: str = "S0") -> float:
 
 @validate_params({"learning": LEARNING})
 def joints_figure_data(learning: SessionLearning) -> pd.DataFrame:
-    """Fig. 9's rows: per joint and sample, time (s), the learned angle with the scheme's and with
-    equal weights and the clean reference on the learned clock (rad)."""
+    """Fig. 9's rows: per joint and sample, the learned angles and the clean reference.
+
+    Parameters
+    ----------
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``joint``, ``t_s`` (s), ``weighted_rad`` and ``equal_rad`` (the learned angle with the
+        scheme's and with equal weights) and ``clean_reference_rad`` (on the learned clock).
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> joints_figure_data(learning).shape[1]  # doctest: +SKIP
+    5
+    >>> from repro.sim.baxter import PAPER_JOINT_NAMES
+    >>> PAPER_JOINT_NAMES   # the joints, as the paper names them
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
+    """
     w = learning.weighted
     return pd.concat(
         [
@@ -372,8 +601,29 @@ def joints_figure_data(learning: SessionLearning) -> pd.DataFrame:
 
 @validate_params({"learning": LEARNING})
 def joint_claims(learning: SessionLearning) -> list:
-    """Fig. 9: per joint, the weighted model's RMSE to the clean reference over the equal model's
-    (``finding``: the paper shows the seven learned joints, it states no error)."""
+    """Fig. 9: per joint, the weighted model's RMSE to the clean reference over the equal model's.
+
+    ``finding``: the paper shows the seven learned joints, it states no error.
+
+    Parameters
+    ----------
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+
+    Returns
+    -------
+    list of Claim
+        One row per joint.
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> len(joint_claims(learning))  # doctest: +SKIP
+    7
+    >>> from repro.sim.baxter import PAPER_JOINT_NAMES
+    >>> PAPER_JOINT_NAMES   # the joints, as the paper names them
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
+    """
     table = joint_errors(learning)
     rows = []
     for r in table.itertuples():
@@ -429,8 +679,31 @@ def _sklearn_gap(learning: SessionLearning, joint: str, max_iter: int) -> float:
 
 @validate_params({"learning": LEARNING})
 def high_weight_ratio(learning: SessionLearning) -> float:
-    """RMSE (after DTW) of the weighted model's joints to the three highest-weight trials, over the
-    same RMSE of the equal-weight model (rad/rad): below 1 when those trials "count more" (Sec. 5.3)."""
+    """How much nearer the weighted model is to the three highest-weight trials than the equal one.
+
+    RMSE (after DTW) of the weighted model's joints to the three highest-weight trials, over the
+    same RMSE of the equal-weight model: below 1 when those trials "count more" (Sec. 5.3).
+
+    Parameters
+    ----------
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+
+    Returns
+    -------
+    float
+        rad / rad.
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> round(high_weight_ratio(learning), 2)  # doctest: +SKIP
+    0.97
+    >>> from repro.experiments.selection import select_trials
+    >>> from repro.synthetic.session import make_session
+    >>> select_trials(make_session(0), onset_from="truth").trials.tolist()   # the six it learns from
+    [1, 8, 15, 16, 23, 30]
+    """
     order = np.argsort(-np.asarray(learning.selection.weights, dtype=float), kind="stable")[:3]
     aligned = learning.weighted.aligned
 
@@ -442,18 +715,33 @@ def high_weight_ratio(learning: SessionLearning) -> float:
 
 @validate_params({"learning": LEARNING, "joint": JOINT, "max_iter": Interval(int, 1, limits.MAX_ITERATIONS)})
 def wgmm_claims(learning: SessionLearning, joint: str = "S0", *, max_iter: int = 20) -> list:
-    """Fig. 8: Eq. (9) read literally, W-GMM with equal weights against sklearn, and the paper's
-    statement that the trials with larger weights count more.
+    """Fig. 8: Eq. (9) read literally, W-GMM with equal weights against sklearn, larger weights count more.
+
+    The first two rows are ``consistency`` (a property of the formula; two implementations of one
+    EM); the third is ``measured``: DTW, the DMP and a 16-component GMR stand between the weights
+    and the learned joints, so the weighted model need not end nearer the high-weight trials.
 
     Parameters
     ----------
-    learning : :func:`learn_session`.
-    joint : the joint checked (``"S0"`` ... ``"W3"``).
-    max_iter : EM steps of the sklearn comparison, both from the same start.
+    learning : SessionLearning
+        As :func:`learn_session` returns.
+    joint : str, default "S0"
+        The joint checked (``"S0"`` ... ``"W3"``).
+    max_iter : int, default 20
+        EM steps of the sklearn comparison, both from the same start.
 
-    The first two rows are ``consistency`` (a property of the formula; two implementations of one
-    EM); the third is ``measured``: DTW, the DMP and a 16-component GMR stand between the weights and
-    the learned joints, so the weighted model need not end nearer the high-weight trials.
+    Returns
+    -------
+    list of Claim
+
+    Examples
+    --------
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> [c.kind for c in wgmm_claims(learning, max_iter=5)][:2]  # doctest: +SKIP
+    ['consistency', 'consistency']
+    >>> from repro.sim.baxter import PAPER_JOINT_NAMES
+    >>> PAPER_JOINT_NAMES   # the joints, as the paper names them
+    ('S0', 'S1', 'E0', 'E1', 'W1', 'W2', 'W3')
     """
     if not isinstance(learning, SessionLearning):
         raise TypeError(f"learning must be SessionLearning (learn_session), got {type(learning).__name__}")
