@@ -21,7 +21,6 @@ import repro
 
 #: Modules and packages whose Examples are not written yet; shrink it as they are.
 NOT_YET = (
-    "repro.experiments.fatigue_learning",
     "repro.explore",
     "repro.live",
     "repro.plotting.arbitration",

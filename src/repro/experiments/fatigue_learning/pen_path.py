@@ -44,18 +44,39 @@ class SessionClaim:
 
     Attributes
     ----------
-    seed : session seed.    onset : onset of fatigue used to select the trials (trials).
-    trials : (6,) selected trial numbers (1-based).    weights : (6,) their weights.
-    demonstrations : the session's :class:`repro.synthetic.demonstrations.Demonstrations`.
-    comparison : :class:`WeightingComparison` (weighted vs equal weights, joint and pen errors).
-    tips : dict "weighted", "equal", "reference" -> (n, 3) pen-tip path (m) from Baxter's kinematics.
-    pokes : DataFrame ``model``, ``circle``, ``distance_m`` (closest approach of the pen tip to
-        the centre of A, B, C, from ``repro.sim.scene.poke_errors``), ...
-    clearance : DataFrame ``model``, ``arm_min_m`` (smallest signed distance of any link to the
-        obstacle), ``pen_min_m`` (of the pen, while the tip is more than :data:`REST_ZONE_M` from the
-        rest place), ``rest_penetration_m`` (deepest pen penetration into O's top at the rest place,
+    seed : int
+        Session seed.
+    onset : float
+        Onset of fatigue used to select the trials, trials.
+    trials : numpy.ndarray
+        (6,) selected trial numbers (1-based).
+    weights : numpy.ndarray
+        (6,) their weights.
+    demonstrations : Demonstrations
+        The session's :class:`repro.synthetic.demonstrations.Demonstrations`.
+    comparison : WeightingComparison
+        Weighted against equal weights, joint and pen errors.
+    tips : dict
+        ``"weighted"``, ``"equal"``, ``"reference"`` -> (n, 3) pen-tip path (m) from Baxter's
+        kinematics.
+    pokes : pandas.DataFrame
+        ``model``, ``circle``, ``distance_m`` (closest approach of the pen tip to the centre of A,
+        B, C, from ``repro.sim.scene.poke_errors``), ...
+    clearance : pandas.DataFrame
+        ``model``, ``arm_min_m`` (smallest signed distance of any link to the obstacle),
+        ``pen_min_m`` (of the pen, while the tip is more than :data:`REST_ZONE_M` from the rest
+        place), ``rest_penetration_m`` (deepest pen penetration into O's top at the rest place,
         where the pen starts and ends by design: contact, not a collision) and ``hits_obstacle``
         (``arm_min_m < 0`` or ``pen_min_m < -CONTACT_TOLERANCE_M``).
+
+    Examples
+    --------
+    >>> claim = session_claim(0, fs=25.0, check_obstacle=False, selected_only=True)  # doctest: +SKIP
+    >>> claim.trials.tolist(), sorted(claim.tips)  # doctest: +SKIP
+    ([1, 8, 15, 16, 23, 30], ['equal', 'reference', 'weighted'])
+    >>> import dataclasses
+    >>> [f.name for f in dataclasses.fields(SessionClaim)][:4]
+    ['seed', 'onset', 'trials', 'weights']
     """
 
     seed: int
@@ -146,22 +167,53 @@ def session_claim(
 ) -> SessionClaim:
     """Run the pipeline on synthetic session ``seed`` and measure the paper's claim (Sec. 5.3).
 
-    Trials are selected around the onset of fatigue by :func:`select_trials` (three before, three
-    after, spread evenly); by default the onset is estimated from the session's synthetic sEMG as
-    in paper 1 (AIE of band [0, 10) Hz on the biceps channel, 2 s windows, cubic inflection).
+    Trials are selected around the onset of fatigue by
+    :func:`repro.experiments.selection.select_trials` (three before, three after, spread evenly);
+    by default the onset is estimated from the session's synthetic sEMG as in paper 1 (AIE of
+    band [0, 10) Hz on the biceps channel, 2 s windows, cubic inflection).
 
     Parameters
     ----------
-    seed : session seed (``repro.synthetic.session.make_session``).
-    fs : joint-recording rate of the demonstrations, Hz.
-    scheme, onset_from, channel, band, window_s : as for :func:`select_trials`.
-    demonstrations : an already generated ``Demonstrations`` of this session (skips generation).
-    check_obstacle : also query the obstacle clearance along both learned trajectories.
-    session : replaces ``make_session(seed)`` (e.g. a session of another fatigue severity).
-    selected_only : generate only the six selected trials (each the same as in the full session),
-        all the pipeline uses; ``demonstrations`` of the result then holds those six, in the order
-        of ``trials``.  Ignored when ``demonstrations`` is given.
-    learn_kwargs : passed to :func:`repro.learning.learn_trajectory` (e.g. ``n_components``).
+    seed : int, default 0
+        Session seed (:func:`repro.synthetic.session.make_session`).
+    fs : float, default 50.0
+        Joint-recording rate of the demonstrations, Hz.
+    scheme : {"paper", "factor", "equal"}, default "paper"
+        Weights of the six trials (as for ``select_trials``).
+    demonstrations : Demonstrations, optional
+        Already generated demonstrations of this session (skips generation).
+    check_obstacle : bool, default True
+        Also query the obstacle clearance along both learned trajectories.
+    onset_from : {"semg", "truth"}, default "semg"
+        Where the onset comes from (as for ``select_trials``).
+    channel : int, default 1
+        0-based sEMG channel of the onset.
+    band : str or int, default "low"
+        Subband of the onset's AIE.
+    window_s : float, default 2.0
+        Feature window of the onset, s.
+    session : TeachingSession, optional
+        Replaces ``make_session(seed)`` (e.g. a session of another fatigue severity).
+    selected_only : bool, default False
+        Generate only the six selected trials (each the same as in the full session), all the
+        pipeline uses; ``demonstrations`` of the result then holds those six, in the order of
+        ``trials``.  Ignored when ``demonstrations`` is given.
+    **learn_kwargs
+        Passed to :func:`repro.learning.learn_trajectory` (e.g. ``n_components``).
+
+    Returns
+    -------
+    SessionClaim
+
+    Examples
+    --------
+    >>> claim = session_claim(0, fs=25.0, check_obstacle=False, selected_only=True)  # doctest: +SKIP
+    >>> float(claim.comparison.ratio_pen) > 0  # doctest: +SKIP
+    True
+    >>> from repro.experiments.selection import select_trials
+    >>> from repro.synthetic.session import make_session
+    >>> select_trials(make_session(0), onset_from="truth").trials.tolist()   # the six it learns from
+    [1, 8, 15, 16, 23, 30]
     """
     session = _session(seed, session)
     selection = select_trials(
@@ -219,8 +271,29 @@ def _claim_demonstrations(session, trials, fs, demonstrations, selected_only) ->
 def claim_summary(seed: int, **kwargs) -> dict:
     """:meth:`SessionClaim.summary` of :func:`session_claim` for one seed (one sweep point).
 
-    Only the six selected trials are generated (``selected_only``, default here): the summary
+    Only the six selected trials are generated (``selected_only``, the default here): the summary
     is the same as from the full session.
+
+    Parameters
+    ----------
+    seed : int
+        Session seed.
+    **kwargs
+        Passed to :func:`session_claim`.
+
+    Returns
+    -------
+    dict
+        The :data:`SWEEP_COLUMNS` values of the seed.
+
+    Examples
+    --------
+    >>> row = claim_summary(3, fs=25.0, check_obstacle=False)  # doctest: +SKIP
+    >>> row["seed"]  # doctest: +SKIP
+    3
+    >>> from repro.experiments.fatigue_learning import SWEEP_COLUMNS
+    >>> SWEEP_COLUMNS[-3:]   # what each seed's summary row holds, among others
+    ['pen_rmse_equal_m', 'ratio_pen', 'worst_poke_weighted_m']
     """
     kwargs.setdefault("selected_only", True)
     return session_claim(seed, **kwargs).summary()
@@ -230,10 +303,33 @@ def claim_summary(seed: int, **kwargs) -> dict:
 def claim_over_seeds(seeds, *, jobs: int | None = None, cache: bool = True, **kwargs) -> pd.DataFrame:
     """:func:`session_claim` on every seed; one :meth:`SessionClaim.summary` row per seed.
 
-    The seeds run in parallel through :func:`repro.runner.sweep` (``jobs`` workers, default
-    ``$REPRO_JOBS`` or all cores) and, with ``cache``, each seed's row is stored under
-    ``build/cache/`` keyed by its arguments and the library source it runs.  ``kwargs`` go to
-    :func:`session_claim`.
+    The seeds run in parallel through :func:`repro.runner.sweep` and, with ``cache``, each seed's
+    row is stored under ``build/cache/`` keyed by its arguments and the library source it runs.
+
+    Parameters
+    ----------
+    seeds : iterable of int
+        Session seeds.
+    jobs : int, optional
+        Parallel workers (None: ``$REPRO_JOBS`` or all cores).
+    cache : bool, default True
+        Reuse and store the rows in the run cache.
+    **kwargs
+        Passed to :func:`session_claim`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        :data:`SWEEP_COLUMNS`, one row per seed.
+
+    Examples
+    --------
+    >>> sweep = claim_over_seeds([0, 1], jobs=1, cache=False, fs=25.0)  # doctest: +SKIP
+    >>> len(sweep)  # doctest: +SKIP
+    2
+    >>> from repro.experiments.fatigue_learning import SWEEP_COLUMNS
+    >>> SWEEP_COLUMNS[-3:]   # what each seed's summary row holds, among others
+    ['pen_rmse_equal_m', 'ratio_pen', 'worst_poke_weighted_m']
     """
     from repro.runner import sweep  # noqa: PLC0415 (joblib workers start only when a sweep runs)
 
@@ -267,8 +363,29 @@ def _example_sweep() -> pd.DataFrame:
 
 @validate_params({"sweep": Instance(pd.DataFrame, example=_example_sweep)})
 def sweep_summary(sweep: pd.DataFrame) -> pd.Series:
-    """The claim over seeds in a few numbers: how many seeds, how many with ratio < 1 (joint and pen),
-    the median ratios and the worst poke of the weighted model (m), from :func:`claim_over_seeds`."""
+    """The claim over seeds in a few numbers.
+
+    Parameters
+    ----------
+    sweep : pandas.DataFrame
+        :func:`claim_over_seeds` rows (at least ``ratio_joint``, ``ratio_pen``,
+        ``worst_poke_weighted_m``).
+
+    Returns
+    -------
+    pandas.Series
+        ``seeds``, ``joint ratio < 1``, ``pen ratio < 1`` (counts of seeds), ``median joint
+        ratio``, ``median pen ratio`` and ``worst poke, weighted (m)``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> sweep = pd.DataFrame({"ratio_joint": [0.9, 1.1, 0.95], "ratio_pen": [0.97, 1.02, 0.99],
+    ...                       "worst_poke_weighted_m": [0.004, 0.006, 0.005]})
+    >>> s = sweep_summary(sweep)
+    >>> int(s["seeds"]), int(s["pen ratio < 1"]), float(s["median pen ratio"]), float(s.iloc[-1])
+    (3, 2, 0.99, 0.006)
+    """
     if not isinstance(sweep, pd.DataFrame) or len(sweep) == 0:
         raise ValueError("sweep must be a non-empty DataFrame of claim_over_seeds")
     missing = {"ratio_joint", "ratio_pen", "worst_poke_weighted_m"} - set(sweep.columns)
@@ -301,10 +418,36 @@ CLAIM = Instance(SessionClaim, example=_example_claim)
 def gmr_floor(
     claim: SessionClaim, *, n_components: int = 16, more_components: int | None = None
 ) -> pd.DataFrame:
-    """Why the pen-path ratio is close to 1 (Fig. 10): the error (joint, rad; pen, m) of the
-    pipeline learned from six copies of the *clean* reference (the GMR-K floor), of the plain
-    weighted and equal averages of the aligned trials (no model), and optionally of the claim
-    repeated with ``more_components`` Gaussians (weighted and equal)."""
+    """Why the pen-path ratio is close to 1 (Fig. 10): the errors that bound it.
+
+    The error (joint, rad; pen, m) of the pipeline learned from six copies of the *clean*
+    reference (the GMR-K floor), of the plain weighted and equal averages of the aligned trials
+    (no model), and optionally of the claim repeated with ``more_components`` Gaussians (weighted
+    and equal).
+
+    Parameters
+    ----------
+    claim : SessionClaim
+        As :func:`session_claim` returns.
+    n_components : int, default 16
+        The GMM's K of the floor.
+    more_components : int, optional
+        Also repeat the claim with this K.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per model with its joint (rad) and pen (m) errors.
+
+    Examples
+    --------
+    >>> claim = session_claim(0, fs=25.0, check_obstacle=False, selected_only=True)  # doctest: +SKIP
+    >>> gmr_floor(claim).shape[0] >= 3  # doctest: +SKIP
+    True
+    >>> from repro.experiments.weighting import KS
+    >>> KS   # App. 2 measures the floor per K on the grid
+    (8, 16, 32, 64)
+    """
     n_components = as_int(n_components, "n_components", minimum=1)
     demos = claim.demonstrations
     ref, ref_tip = demos.reference_joints, demos.reference_tip
@@ -344,7 +487,27 @@ def gmr_floor(
 
 @validate_params({"claim": CLAIM})
 def pen_path_figure_data(claim: SessionClaim) -> pd.DataFrame:
-    """Fig. 10's rows: the pen tip of every model per sample (m) and the centres of A, B, C."""
+    """Fig. 10's rows: the pen tip of every model per sample (m) and the centres of A, B, C.
+
+    Parameters
+    ----------
+    claim : SessionClaim
+        As :func:`session_claim` returns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Long format, one row per model and sample (and one per circle centre).
+
+    Examples
+    --------
+    >>> claim = session_claim(0, fs=25.0, check_obstacle=False, selected_only=True)  # doctest: +SKIP
+    >>> len(pen_path_figure_data(claim)) > 0  # doctest: +SKIP
+    True
+    >>> from repro.experiments.fatigue_learning import REST_ZONE_M, CONTACT_TOLERANCE_M
+    >>> REST_ZONE_M, CONTACT_TOLERANCE_M   # m: where touching O is the task; contact noise
+    (0.02, 0.001)
+    """
     scene = claim.demonstrations.scene
     frames = [
         pd.DataFrame(
@@ -390,10 +553,27 @@ def pen_path_claims(
 
     Parameters
     ----------
-    claim : :func:`session_claim` (its seed's ratios, pokes and clearance).
-    sweep : :func:`claim_over_seeds` rows (None: no over-seeds rows).
-    quick : the run is the quick one (written into the rows).
-    sweep_fs : the sweep's recording rate, Hz, when it differs from the seed's (written into the rows).
+    claim : SessionClaim
+        As :func:`session_claim` returns.
+    sweep : pandas.DataFrame, optional
+        :func:`claim_over_seeds` rows (None: no over-seeds rows).
+    quick : bool, default False
+        The run is the quick one (written into the rows).
+    sweep_fs : float, optional
+        The sweep's recording rate, Hz, when it differs from the seed's (written into the rows).
+
+    Returns
+    -------
+    list of Claim
+
+    Examples
+    --------
+    >>> claim = session_claim(0, fs=25.0, check_obstacle=False, selected_only=True)  # doctest: +SKIP
+    >>> {c.kind for c in pen_path_claims(claim, quick=True)}  # doctest: +SKIP
+    {'measured'}
+    >>> from repro.experiments.fatigue_learning import SEED_SHARE_GOAL, SEED_RATIO_GOAL
+    >>> SEED_SHARE_GOAL, SEED_RATIO_GOAL   # the goals the over-seeds and default-seed rows test
+    (0.9, 0.8)
     """
     if not isinstance(claim, SessionClaim):
         raise TypeError(f"claim must be SessionClaim (session_claim), got {type(claim).__name__}")
