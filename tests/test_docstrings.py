@@ -21,7 +21,6 @@ import repro
 
 #: Modules and packages whose Examples are not written yet; shrink it as they are.
 NOT_YET = (
-    "repro.explore",
     "repro.live",
     "repro.plotting.arbitration",
     "repro.plotting.fatigue_learning",

@@ -23,8 +23,25 @@ __all__ = ["Slider", "Choice", "default", "defaults", "controls", "Explorer", "e
 
 
 class Slider(NamedTuple):
-    """A slider from ``lo`` to ``hi`` in steps of ``step``, at ``default``; an int slider when all
-    four are ints."""
+    """A slider from ``lo`` to ``hi`` in steps of ``step``, at ``default``.
+
+    An int slider when all four are ints.
+
+    Parameters
+    ----------
+    lo, hi : float or int
+        The slider's range.
+    step : float or int
+        Its step.
+    default : float or int
+        Its starting value.
+
+    Examples
+    --------
+    >>> knob = Slider(0.0, 1.0, 0.05, 0.3)
+    >>> knob.default, default(Slider(1, 5, 1, 3))
+    (0.3, 3)
+    """
 
     lo: float
     hi: float
@@ -33,14 +50,44 @@ class Slider(NamedTuple):
 
 
 class Choice(NamedTuple):
-    """A dropdown of ``options`` at ``default``."""
+    """A dropdown of ``options`` at ``default``.
+
+    Parameters
+    ----------
+    options : tuple
+        The values offered.
+    default : object
+        The starting value, one of ``options``.
+
+    Examples
+    --------
+    >>> band = Choice(("low", "mid", "high"), "low")
+    >>> defaults({"band": band, "measure_m": True})
+    {'band': 'low', 'measure_m': True}
+    """
 
     options: tuple
     default: Any
 
 
 def default(knob) -> Any:
-    """The starting value of one knob (a :class:`Slider`, :class:`Choice` or bool)."""
+    """The starting value of one knob.
+
+    Parameters
+    ----------
+    knob : Slider, Choice or bool
+        A knob of a knob table.
+
+    Returns
+    -------
+    object
+        ``knob.default``, or the bool itself (``TypeError`` for anything else).
+
+    Examples
+    --------
+    >>> default(Slider(0.0, 1.0, 0.1, 0.5)), default(Choice(("a", "b"), "b")), default(False)
+    (0.5, 'b', False)
+    """
     if isinstance(knob, bool):
         return knob
     if isinstance(knob, (Slider, Choice)):
@@ -49,7 +96,23 @@ def default(knob) -> Any:
 
 
 def defaults(knobs: Mapping) -> dict:
-    """``{name: starting value}`` of a knob table."""
+    """``{name: starting value}`` of a knob table.
+
+    Parameters
+    ----------
+    knobs : mapping
+        ``name -> Slider | Choice | bool``.
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> from repro.explore.arbitration import ARM_KNOBS
+    >>> defaults(ARM_KNOBS)   # the medium pose
+    {'flexion_deg': 90.0, 'abduction_deg': 0.0, 'rotation_deg': 90.0, 'elbow_deg': 90.0}
+    """
     return {name: default(knob) for name, knob in knobs.items()}
 
 
@@ -58,8 +121,29 @@ def _is_int_slider(knob: Slider) -> bool:
 
 
 def controls(knobs: Mapping, **values) -> dict:
-    """ipywidgets for a knob table, at ``values`` where given (a slider's range grows to hold its
-    value), else at the knobs' defaults.  Sliders update on release: each update reruns a callback."""
+    """ipywidgets for a knob table.
+
+    Each control starts at ``values`` where given (a slider's range grows to hold its value), else
+    at the knob's default.  Sliders update on release: each update reruns a callback.
+
+    Parameters
+    ----------
+    knobs : mapping
+        ``name -> Slider | Choice | bool``.
+    **values
+        Starting values by name.
+
+    Returns
+    -------
+    dict
+        ``name -> ipywidgets`` widget (FloatSlider, IntSlider, Dropdown or Checkbox).
+
+    Examples
+    --------
+    >>> widgets = controls({"gain": Slider(0.0, 2.0, 0.5, 1.0), "on": True}, gain=3.0)
+    >>> [type(w).__name__ for w in widgets.values()], widgets["gain"].max
+    (['FloatSlider', 'Checkbox'], 3.0)
+    """
     import ipywidgets as widgets  # noqa: PLC0415 (only the explorers need the widgets)
 
     unknown = sorted(set(values) - set(knobs))
@@ -107,9 +191,29 @@ def _kernel():
 
 @dataclass
 class Explorer:
-    """A panel of :func:`explorer`: ``widget`` (the controls, then the figure), ``controls`` (name ->
-    widget), ``last`` (the callback's last result), ``png`` (the PNG bytes of its figure), ``calls``
-    (how often the callback ran) and ``displayed`` (whether the panel has been shown)."""
+    """A panel of :func:`explorer`.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The controls, then the figure.
+    controls : dict
+        Name -> widget.
+    last : object
+        The callback's last result.
+    png : bytes
+        The PNG bytes of its figure.
+    calls : int
+        How often the callback ran.
+    displayed : bool
+        Whether the panel has been shown.
+
+    Examples
+    --------
+    >>> empty = Explorer()
+    >>> empty.calls, empty.png, empty.displayed
+    (0, b'', False)
+    """
 
     widget: Any = None
     controls: dict = field(default_factory=dict)
@@ -163,6 +267,23 @@ def explorer(
     -------
     Explorer
         The panel, drawn once at the starting values.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from types import SimpleNamespace
+    >>> def draw(gain=1.0):
+    ...     fig, ax = plt.subplots(figsize=(2, 1.5))
+    ...     ax.plot([0, 1], [0, gain])
+    ...     return SimpleNamespace(figure=fig, summary={"gain": gain})
+    >>> panel = explorer(draw, {"gain": Slider(0.0, 2.0, 0.5, 1.0)}, show=False)
+    gain = 1
+    >>> panel.calls, panel.last.summary, panel.png[:4]
+    (1, {'gain': 1.0}, b'\x89PNG')
+    >>> panel.controls["gain"].value = 2.0   # what moving the slider does
+    gain = 2
+    >>> panel.calls
+    2
     """
     import ipywidgets as widgets  # noqa: PLC0415
 

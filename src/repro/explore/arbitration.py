@@ -119,9 +119,30 @@ def _run_fsm(m: np.ndarray, f: np.ndarray, rate_hz: float, **arbiter_kwargs):
 
 @dataclass(frozen=True)
 class FsmExploration:
-    """What :func:`explore_fsm` drew: ``t_s`` (s), ``m``, ``f`` (NaN = not measured), ``a`` and the
-    current state's ``level``, each (samples,) at ``rate_hz``; ``time_in_state_s`` maps each level
-    to the time spent there (s); ``figure``."""
+    """What :func:`explore_fsm` drew.
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        (samples,) time, s, at ``rate_hz``.
+    m, f : numpy.ndarray
+        (samples,) the metrics fed to the FSM (NaN = not measured).
+    a : numpy.ndarray
+        (samples,) the arbitration level a(t).
+    level : numpy.ndarray
+        (samples,) the current state's level.
+    rate_hz : float
+        The FSM's update rate, Hz.
+    time_in_state_s : dict
+        Level -> time spent there, s.
+    figure : matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> r = explore_fsm(duration_s=30.0)
+    >>> r.t_s.shape, r.rate_hz, round(sum(r.time_in_state_s.values()), 3)
+    ((6000,), 200.0, 30.0)
+    """
 
     t_s: np.ndarray
     m: np.ndarray
@@ -199,14 +220,34 @@ def explore_fsm(
 
     Parameters
     ----------
-    m1, m2, m3, f1, f2, f3 : the metrics' levels in [0, 1] over three equal thirds of the run,
-        joined by 2 s cosine ramps.
-    measure_m, measure_f : False makes that metric "not measured" (single-metric arbitration).
-    low, high : interval thresholds, 0 < low < high < 1 (paper: 0.3, 0.7).
-    dwell_s : minimum time in a state after a transition starts, s (paper: 5).
-    transition_s : duration of a transition, s (paper: 5).
-    duration_s : length of the run, s.
-    rate_hz : the FSM's update rate, Hz (paper: 200).
+    m1, m2, m3 : float, default 0.8, 0.5, 0.2
+        Manipulability over three equal thirds of the run, in [0, 1], joined by 2 s cosine ramps.
+    measure_m : bool, default True
+        False makes m "not measured" (single-metric arbitration).
+    f1, f2, f3 : float, default 0.1, 0.5, 0.8
+        Fatigue over the three thirds, in [0, 1].
+    measure_f : bool, default True
+        False makes f "not measured".
+    low, high : float, default 0.3, 0.7
+        Interval thresholds, ``0 < low < high < 1`` (the paper's).
+    dwell_s : float, default 5.0
+        Minimum time in a state after a transition starts, s (paper: 5).
+    transition_s : float, default 5.0
+        Duration of a transition, s (paper: 5).
+    duration_s : float, default 90.0
+        Length of the run, s.
+    rate_hz : float, default 200.0
+        The FSM's update rate, Hz (paper: 200).
+
+    Returns
+    -------
+    FsmExploration
+
+    Examples
+    --------
+    >>> r = explore_fsm(duration_s=30.0)
+    >>> sorted(level for level, s in r.time_in_state_s.items() if s > 0)   # levels visited
+    [0.1, 0.3, 0.6, 0.9]
     """
     duration_s = as_positive_float(duration_s, "duration_s")
     rate_hz = as_positive_float(rate_hz, "rate_hz")
@@ -227,10 +268,34 @@ def explore_fsm(
 
 @dataclass(frozen=True)
 class FatigueExploration:
-    """What :func:`explore_fatigue` drew, each (ticks,) at ``rate_hz``: ``t_s`` (s), the person's
-    true ``activation_true``, the ``activation`` the chain measures (envelope / ``mvc``), the
-    fatigue ``f`` (Eq. 10), ``a`` and the FSM state's ``level``; ``time_high_s``, the time in the
-    high-assistance state (s); ``capacity_s``, C_F (Eq. 12); ``figure``."""
+    """What :func:`explore_fatigue` drew, each array (ticks,) at ``rate_hz``.
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        Time, s.
+    activation_true : numpy.ndarray
+        The person's true activation.
+    activation : numpy.ndarray
+        The activation the chain measures (envelope / ``mvc``).
+    f : numpy.ndarray
+        The fatigue (Eq. 10).
+    a, level : numpy.ndarray
+        The arbitration level and the FSM state's level.
+    rate_hz : float
+        Control rate, Hz.
+    time_high_s : float
+        Time in the high-assistance state, s.
+    capacity_s : float
+        C_F (Eq. 12), s.
+    figure : matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> r = explore_fatigue(cycles=1, lift_s=5.0, rest_s=5.0)   # rest, lift, rest: 15 s
+    >>> r.t_s.shape, round(r.capacity_s, 2)
+    ((3000,), 3.63)
+    """
 
     t_s: np.ndarray
     activation_true: np.ndarray
@@ -317,18 +382,40 @@ def explore_fatigue(
 
     Parameters
     ----------
-    lift_level : activation of each lift in [0, 1] (rests at 0.03).
-    lift_s, rest_s : durations of a lift and a rest, s.
-    cycles : number of lifts.
-    mvc : the MVC the chain divides the envelope by, mV (the person's true MVC is the preset's).
-    t_end_s : endurance time giving C_F (Eq. 12), s.
-    recovery_rate : recovery rate R (paper: 0.1 or 0.5).
-    activation_threshold : A_th of Eq. (10), in [0, 1].
-    muscle : muscle preset of :data:`repro.synthetic.human.MUSCLES`.
-    m : constant manipulability in [0, 1] fed to the FSM, or None (not measured).
-    fs : EMG sampling rate, Hz (Nyquist above 450 Hz).
-    rate_hz : the FSM's update rate, Hz.
-    seed : seed of the EMG noise.
+    lift_level : float, default 0.5
+        Activation of each lift, in [0, 1] (rests at 0.03).
+    lift_s, rest_s : float, default 10.0
+        Durations of a lift and of a rest, s.
+    cycles : int, default 3
+        Number of lifts.
+    mvc : float, default 0.25
+        The MVC the chain divides the envelope by, mV.
+    t_end_s : float, default 60.0
+        Endurance time giving C_F (Eq. 12), s.
+    recovery_rate : float, default 0.1
+        Recovery rate R, 1/s (paper: 0.1 or 0.5).
+    activation_threshold : float, default 0.05
+        A_th of Eq. (10), in [0, 1].
+    muscle : str, default "anterior_deltoid"
+        Muscle preset of :data:`repro.synthetic.human.MUSCLES`.
+    m : float, optional
+        Constant manipulability in [0, 1] fed to the FSM; None: not measured.
+    fs : float, default 1500.0
+        EMG sampling rate, Hz (Nyquist above 450 Hz).
+    rate_hz : float, default 200.0
+        The FSM's update rate, Hz.
+    seed : int, default 0
+        Seed of the EMG noise.
+
+    Returns
+    -------
+    FatigueExploration
+
+    Examples
+    --------
+    >>> r = explore_fatigue(lift_level=0.8, cycles=1, lift_s=5.0, rest_s=5.0)
+    >>> bool(r.f.max() > 0), bool(r.f[-1] < r.f.max())   # f rises in the lift, recovers after
+    (True, True)
     """
     fs = check_sampling_rate(fs, "fs", above_hz=450.0)
     rate_hz = as_positive_float(rate_hz, "rate_hz")
@@ -366,8 +453,23 @@ def explore_fatigue(
 
 @dataclass(frozen=True)
 class ArmExploration:
-    """What :func:`explore_arm` drew: the pose's whole chain (:class:`PoseChain`: positions, angles,
-    floored SVD, terms of Eq. 9, raw and normalised m), its FSM ``interval``, and ``figure``."""
+    """What :func:`explore_arm` drew.
+
+    Attributes
+    ----------
+    chain : PoseChain
+        The pose's whole chain: positions, angles, floored SVD, terms of Eq. 9, raw and normalised
+        m (:class:`repro.manipulability.PoseChain`).
+    interval : str
+        The FSM interval of the normalised m (``"low"``, ``"middle"``, ``"high"``).
+    figure : matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> r = explore_arm()   # the medium pose
+    >>> r.interval, sorted(vars(r.chain))[:3]
+    ('middle', ['elbow', 'jacobian', 'm_norm'])
+    """
 
     chain: PoseChain
     interval: str
@@ -424,9 +526,20 @@ def explore_arm(
 
     Parameters
     ----------
-    flexion_deg, abduction_deg, rotation_deg, elbow_deg : joint angles of our arm model, degrees
-        (:mod:`repro.manipulability.arm`; 90/0/90/90 is the medium pose).
-    floor : singular-value floor of Eq. (9), m/rad.
+    flexion_deg, abduction_deg, rotation_deg, elbow_deg : float, default 90, 0, 90, 90
+        Joint angles of our arm model, degrees (:mod:`repro.manipulability.arm`; 90/0/90/90 is the
+        medium pose).
+    floor : float, default 0.1
+        Singular-value floor of Eq. (9), m/rad.
+
+    Returns
+    -------
+    ArmExploration
+
+    Examples
+    --------
+    >>> explore_arm(elbow_deg=45.0).interval, explore_arm().interval
+    ('low', 'middle')
     """
     q = np.deg2rad([float(v) for v in (flexion_deg, abduction_deg, rotation_deg, elbow_deg)])
     c = pose_chain(q, floor=floor)
@@ -441,8 +554,28 @@ def explore_arm(
 
 @dataclass(frozen=True)
 class Overview:
-    """The three controls at their defaults (:func:`explorer_overview`): their results, one
-    ``figure`` with a row each, and ``data``, the sidecar panels ``fsm``, ``fatigue``, ``arm``."""
+    """The three controls at their defaults (:func:`explorer_overview`).
+
+    Attributes
+    ----------
+    fsm : FsmExploration
+    fatigue : FatigueExploration
+    arm : ArmExploration
+        The three results.
+    figure : matplotlib.figure.Figure
+        One figure with a row each.
+    data : dict
+        The sidecar panels ``fsm``, ``fatigue``, ``arm`` (DataFrames).
+
+    Examples
+    --------
+    >>> overview = explorer_overview()  # doctest: +SKIP
+    >>> sorted(overview.data)  # doctest: +SKIP
+    ['arm', 'fatigue', 'fsm']
+    >>> import dataclasses
+    >>> [f.name for f in dataclasses.fields(Overview)]
+    ['fsm', 'fatigue', 'arm', 'figure', 'data']
+    """
 
     fsm: FsmExploration
     fatigue: FatigueExploration
@@ -457,7 +590,20 @@ def explorer_overview(seed=0) -> Overview:
 
     Parameters
     ----------
-    seed : seed of the synthetic EMG of :func:`explore_fatigue`.
+    seed : int, default 0
+        Seed of the synthetic EMG of :func:`explore_fatigue`.
+
+    Returns
+    -------
+    Overview
+
+    Examples
+    --------
+    >>> overview = explorer_overview(seed=0)  # doctest: +SKIP
+    >>> len(overview.figure.axes) >= 3  # doctest: +SKIP
+    True
+    >>> defaults(FSM_KNOBS)["dwell_s"], defaults(FATIGUE_KNOBS)["cycles"]   # the knobs it runs at
+    (5.0, 3)
     """
     fsm = explore_fsm(**defaults(FSM_KNOBS))
     fatigue = explore_fatigue(**defaults(FATIGUE_KNOBS), seed=seed)

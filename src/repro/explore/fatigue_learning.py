@@ -52,9 +52,18 @@ class ExplorerView:
 
     Attributes
     ----------
-    figure : the matplotlib Figure.
-    data : the plotted numbers, panel name -> DataFrame (a sidecar for ``save_figure``).
-    summary : the headline numbers printed beside the figure (name -> float/bool/str).
+    figure : matplotlib.figure.Figure
+        The figure.
+    data : dict
+        The plotted numbers, panel name -> DataFrame (a sidecar for ``save_figure``).
+    summary : dict
+        The headline numbers printed beside the figure (name -> float, bool or str).
+
+    Examples
+    --------
+    >>> view = onset_view(quick=True)
+    >>> {name: frame.shape for name, frame in view.data.items()}
+    {'windows': (150, 4), 'fit': (30, 6), 'selected': (6, 5)}
     """
 
     figure: object
@@ -85,12 +94,30 @@ def onset_view(
 
     Parameters
     ----------
-    seed : synthetic session seed.
-    severity : scale of the sEMG fatigue effects (0: none; 1: the generator's defaults).
-    channel : 0-based MYO channel (1: the biceps).
-    band : "low" (< 10 Hz), "mid" (10-50 Hz) or "high" (> 50 Hz).
-    window_s : feature window, s.
-    quick : the first 10 s of each trial.
+    seed : int, default 0
+        Synthetic session seed.
+    severity : float, default 1.0
+        Scale of the sEMG fatigue effects (0: none; 1: the generator's defaults).
+    channel : int, default 1
+        0-based MYO channel (the biceps).
+    band : {"low", "mid", "high"}, default "low"
+        < 10 Hz, 10-50 Hz or > 50 Hz.
+    window_s : float, default 2.0
+        Feature window, s.
+    quick : bool, default False
+        The first 10 s of each trial.
+
+    Returns
+    -------
+    ExplorerView
+        ``data``: the sidecar panels of :func:`repro.experiments.fatigue_learning.onset_sidecar`;
+        ``summary``: :func:`repro.experiments.fatigue_learning.onset_summary`.
+
+    Examples
+    --------
+    >>> view = onset_view(quick=True)
+    >>> round(view.summary["onset_trial"], 2), view.summary["trusted"]
+    (15.48, True)
     """
     trials = onset_trials("synthetic", seed=seed, severity=severity, quick=quick)
     with warnings.catch_warnings():
@@ -152,17 +179,37 @@ def weighting_view(
     """K, weighting scheme, severity -> learned vs reference pen path and the weighted/equal error ratio.
 
     Paper 1, Sec. 5.3 and Fig. 10: the six trials around the sEMG onset of session ``seed`` are
-    learned (DTW, W-GMM/GMR with ``n_components`` per joint, DMP) with the scheme's weights and with
-    equal weights; both pen paths (Baxter's forward kinematics) are compared to the clean reference.
+    learned (DTW, W-GMM/GMR with ``n_components`` per joint, DMP) with the scheme's weights and
+    with equal weights; both pen paths (Baxter's forward kinematics) are compared to the clean
+    reference.
 
     Parameters
     ----------
-    seed : session seed.
-    severity : scale of the demonstrations' fatigue effects (tremor, path deviation, time warp,
-        W3 turn; 1 = the generator's defaults).
-    n_components : Gaussian components per joint (K; paper: 16).
-    scheme : "paper" (0.9 ... 0.2), "factor" (our fatigue factors) or "equal".
-    fs : sampling rate of the demonstrations' joint recordings, Hz (> 24 Hz: the tremor).
+    seed : int, default 0
+        Session seed.
+    severity : float, default 1.0
+        Scale of the demonstrations' fatigue effects (tremor, path deviation, time warp, W3 turn;
+        1 = the generator's defaults).
+    n_components : int, default 16
+        Gaussian components per joint (K; paper: 16).
+    scheme : {"paper", "factor", "equal"}, default "paper"
+        ``"paper"`` (0.9 ... 0.2), ``"factor"`` (our fatigue factors) or ``"equal"``.
+    fs : float, default 25.0
+        Sampling rate of the demonstrations' joint recordings, Hz (> 24 Hz: the tremor).
+
+    Returns
+    -------
+    ExplorerView
+        ``data["paths"]``: ``model``, ``x_m``, ``y_m``, ``z_m`` per sample.
+
+    Examples
+    --------
+    >>> view = weighting_view(n_components=8)  # doctest: +SKIP
+    >>> view.data["paths"].model.unique().tolist()[0]  # doctest: +SKIP
+    'reference'
+    >>> from repro.explore.fatigue_learning import WEIGHTING_KNOBS
+    >>> sorted(WEIGHTING_KNOBS)
+    ['n_components', 'scheme', 'seed', 'severity']
     """
     from repro.learning import compare_weighting  # noqa: PLC0415
     from repro.sim.baxter import Baxter  # noqa: PLC0415
