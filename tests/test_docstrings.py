@@ -22,7 +22,6 @@ import repro
 #: Modules and packages whose Examples are not written yet; shrink it as they are.
 NOT_YET = (
     "repro.live",
-    "repro.plotting.arbitration",
     "repro.plotting.fatigue_learning",
     "repro.plotting.real_recordings",
     "repro.plotting.weighting",

@@ -102,9 +102,32 @@ def _check(result) -> ClosedLoopResult:
 def draw_metrics(ax, result: ClosedLoopResult, *, thresholds: bool = True) -> pd.DataFrame:
     """Row 1 of Figs. 8-11: manipulability m, fatigue f and arbitration a against time (s).
 
-    ``thresholds`` shades the middle interval [0.3, 0.7).  Returns the curves drawn as the
-    sidecar samples them (:func:`repro.experiments.arbitration.control_frame`): ``t_s``, ``m``,
-    ``f`` (NaN where not measured), ``a``.
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.arbitration.cached_run` or
+        :func:`repro.experiments.ideal_loop.run_ideal_loop`).
+    thresholds : bool, default True
+        Shade the middle interval [0.3, 0.7).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The curves drawn as the sidecar samples them
+        (:func:`repro.experiments.arbitration.control_frame`): ``t_s``, ``m``, ``f`` (NaN where not
+        measured), ``a``.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # a 0.2 s run
+    >>> rows = draw_metrics(ax, r)
+    >>> list(rows.columns), len(ax.get_lines())
+    (['t_s', 'm', 'f', 'a'], 3)
     """
     c = _check(result).control
     if thresholds:
@@ -131,8 +154,33 @@ def draw_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bo
 
     The measured force is drawn as a wide pale band under the calculated force (dashed), so both
     stay visible where they coincide; the legend sits in the headroom above the curves.
-    ``human`` adds the person's push (when they push), ``desired`` the task force.  Returns the
-    forces drawn (N) as the sidecar samples them: ``t_s`` and the drawn ``*_force_N`` columns.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.arbitration.cached_run` or
+        :func:`repro.experiments.ideal_loop.run_ideal_loop`).
+    human : bool, default True
+        Add the person's push (when they push).
+    desired : bool, default True
+        Add the task force.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The forces drawn (N) as the sidecar samples them: ``t_s`` and the drawn ``*_force_N``
+        columns.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # a 0.2 s run
+    >>> list(draw_forces(ax, r).columns)
+    ['t_s', 'desired_force_N', 'measured_force_N', 'robot_force_N', 'human_force_N']
     """
     r = _check(result)
     c = r.control
@@ -169,10 +217,33 @@ def draw_forces(ax, result: ClosedLoopResult, *, human: bool = True, desired: bo
     }
 )
 def draw_forces_compare(ax, results: dict, *, desired: float | None = None) -> pd.DataFrame:
-    """The force panel of App. Figs. 2-3: calculated robot force (solid) and measured force
-    (dashed) for several runs, N; ``results`` maps a label (e.g. ``"R = 0.1"``) to a result;
-    ``desired`` draws the task force, N.  Returns the forces drawn as the sidecar samples them,
-    one block of rows per run (``run``: its label)."""
+    """The force panel of App. Figs. 2-3: calculated (solid) and measured (dashed) force of several runs.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    results : dict
+        Label (e.g. ``"R = 0.1"``) -> ClosedLoopResult; at least one.
+    desired : float, optional
+        Draw the task force, N.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``run`` (the label), ``t_s``, ``robot_force_N``, ``measured_force_N``, one block of rows
+        per run, as the sidecar samples them.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # a 0.2 s run
+    >>> rows = draw_forces_compare(ax, {"R = 0.5": r}, desired=50.0)
+    >>> list(rows.columns), rows.run.unique().tolist()
+    (['run', 't_s', 'robot_force_N', 'measured_force_N'], ['R = 0.5'])
+    """
     if not results:
         raise ValueError("results must hold at least one run")
     top = 0.0
@@ -203,8 +274,33 @@ def draw_forces_compare(ax, results: dict, *, desired: float | None = None) -> p
 
 @validate_params({"ax": AXES, "result": RESULT, "every_s": DURATION_S})
 def draw_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> pd.DataFrame:
-    """Row 3 of Figs. 9-11: raw EMG (mV, left axis), normalised envelope and fatigue (right axis),
-    sampled every ``every_s`` s.  Returns the samples drawn (:func:`emg_frame` at ``every_s``)."""
+    """Row 3 of Figs. 9-11: raw EMG (mV, left axis), normalised envelope and fatigue (right axis).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.arbitration.cached_run` or
+        :func:`repro.experiments.ideal_loop.run_ideal_loop`).
+    every_s : float, default 0.002
+        Sampling interval of what is drawn, s.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The samples drawn (:func:`repro.experiments.arbitration.emg_frame` at ``every_s``):
+        ``t_s``, ``emg_mV``, ``activation``, ``fatigue``.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # a 0.2 s run
+    >>> draw_emg(ax, r, every_s=0.01).shape
+    (2000, 4)
+    """
     e = emg_frame(result, every_s)
     ax.plot(e["t_s"], e["emg_mV"], color="0.6", lw=0.3, label="raw EMG")
     ax.set_ylabel("EMG (mV)")
@@ -220,9 +316,33 @@ def draw_emg(ax, result: ClosedLoopResult, every_s: float = 0.002) -> pd.DataFra
 
 @validate_params({"ax": AXES, "result": RESULT})
 def draw_poses(ax, result: ClosedLoopResult) -> pd.DataFrame:
-    """Shade the pose schedule (row 0 of Figs. 8 and 10 shows photographs of the poses), each span
-    labelled with :data:`POSE_LABELS` (the caption line :data:`POSE_CAPTION` spells them out).
-    Returns one row per shaded span: ``pose``, ``start_s``, ``end_s``."""
+    """Shade the pose schedule, each span labelled with :data:`POSE_LABELS`.
+
+    Row 0 of Figs. 8 and 10 shows photographs of the poses; the caption line
+    :data:`POSE_CAPTION` spells the labels out.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    result : ClosedLoopResult
+        A closed-loop run (:func:`repro.experiments.arbitration.cached_run` or
+        :func:`repro.experiments.ideal_loop.run_ideal_loop`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per shaded span: ``pose``, ``start_s``, ``end_s``.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> from repro.experiments.ideal_loop import run_ideal_loop
+    >>> r = run_ideal_loop("high_manipulability", seed=0, duration_s=20.0)   # a 0.2 s run
+    >>> draw_poses(ax, r).to_dict("records")   # one pose all along
+    [{'pose': 'D_HMP', 'start_s': 0.0, 'end_s': 19.995}]
+    """
     c = _check(result).control
     pose = c["pose"].astype(str).to_numpy()
     t = c["t_s"].to_numpy()
@@ -256,9 +376,31 @@ def _box(ax, x: float, y: float, text: str, colour: str = "white") -> None:
 
 @validate_params({"ax": AXES, "conditions": _FRAME})
 def draw_fsm(ax, conditions: pd.DataFrame) -> pd.DataFrame:
-    """Fig. 3: the FSM's states and the conditions leading to each, from
-    :func:`repro.arbitration.state_conditions` (conditions on m red, on f green, on both black).
-    Returns the conditions drawn (``conditions`` itself)."""
+    """Fig. 3: the FSM's states and the conditions leading to each.
+
+    Conditions on m are drawn red, on f green, on both black.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    conditions : pandas.DataFrame
+        :func:`repro.arbitration.state_conditions`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The conditions drawn (``conditions`` itself).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> from repro.arbitration import state_conditions
+    >>> drawn = draw_fsm(ax, state_conditions())
+    >>> sorted(drawn.level.unique().tolist())
+    [0.0, 0.1, 0.3, 0.5, 0.6, 0.9]
+    """
     colours = {"m": "tab:red", "f": "tab:green", "mf": "black", "": "black"}
     levels = sorted((lv for lv in STATES.values() if lv > 0), reverse=True)
     xs = {lv: 0.1 + 0.8 * i / (len(levels) - 1) for i, lv in enumerate(levels)}
@@ -307,9 +449,32 @@ def draw_fsm(ax, conditions: pd.DataFrame) -> pd.DataFrame:
 
 @validate_params({"axes": Collection(), "shown": _FRAME})
 def draw_pre_experiment(axes, shown: pd.DataFrame) -> pd.DataFrame:
-    """Fig. 6: one panel per (column, row) of the pre-experiment (``axes`` a 4 x 2 array), m, f and a
-    against time (s), the middle interval shaded; ``shown`` from
-    :func:`repro.experiments.arbitration.pre_experiment_frame`.  Returns the rows drawn (``shown``)."""
+    """Fig. 6: one panel per (column, row) of the pre-experiment, m, f and a against time (s).
+
+    The middle interval is shaded.
+
+    Parameters
+    ----------
+    axes : array_like of matplotlib.axes.Axes
+        A 4 x 2 array.
+    shown : pandas.DataFrame
+        :func:`repro.experiments.arbitration.pre_experiment_frame`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows drawn (``shown``).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.arbitration import pre_experiment
+    >>> from repro.experiments.arbitration import pre_experiment_frame
+    >>> axes = Figure().subplots(4, 2)
+    >>> shown = pre_experiment_frame(pre_experiment(ramp_s=2.0, hold_s=1.0))
+    >>> list(draw_pre_experiment(axes, shown).columns)
+    ['row', 'column', 'panel', 't_s', 'm', 'f', 'a', 'level']
+    """
     axes = np.asarray(axes)
     if axes.shape != (4, 2):
         raise ValueError(f"axes must be a 4 x 2 array of axes, got shape {axes.shape}")
@@ -333,9 +498,30 @@ def draw_pre_experiment(axes, shown: pd.DataFrame) -> pd.DataFrame:
 def draw_loop_entries(ax, loops: pd.DataFrame) -> pd.DataFrame:
     """App. Fig. 8: entries into the high state per fatigue loop, one group of bars per variant.
 
-    ``loops`` : :func:`repro.experiments.arbitration.loops_frame`.  A loop that peaked at the
-    intermediate state shows as an empty bar at 0; loops cut by the end of the run are hatched.
-    Returns the bars drawn: ``variant``, ``loop``, ``high_entries``, ``complete``.
+    A loop that peaked at the intermediate state shows as an empty bar at 0; loops cut by the end
+    of the run are hatched.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    loops : pandas.DataFrame
+        :func:`repro.experiments.arbitration.loops_frame`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The bars drawn: ``variant``, ``loop``, ``high_entries``, ``complete``.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> import pandas as pd
+    >>> loops = pd.DataFrame({"variant": ["a", "a", "b"], "loop": [1, 2, 1],
+    ...                       "high_entries": [1, 0, 2], "complete": [True, False, True]})
+    >>> draw_loop_entries(ax, loops).shape
+    (3, 4)
     """
     if not isinstance(loops, pd.DataFrame) or not {"variant", "loop", "high_entries", "complete"} <= set(
         loops
@@ -365,10 +551,38 @@ def draw_loop_entries(ax, loops: pd.DataFrame) -> pd.DataFrame:
 def draw_loop_regions(
     ax, regions: pd.DataFrame, *, value: str = "share_matching", title: str = ""
 ) -> pd.DataFrame:
-    """App. Fig. 8: a heat map over A_th (x) x effort factor (y) of ``value`` (default the share of
-    seeds matching the paper's account of Fig. 11, :func:`repro.experiments.fatigue_loops.loop_regions`;
-    for the noise-free grid, ``matches_paper`` as 0/1), each cell labelled.  Returns the cells drawn:
-    ``activation_threshold``, ``effort_adaptation`` and ``value``."""
+    """App. Fig. 8: a heat map over A_th (x) x effort factor (y) of ``value``, each cell labelled.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    regions : pandas.DataFrame
+        :func:`repro.experiments.fatigue_loops.loop_regions` (or the noise-free grid), with
+        ``activation_threshold``, ``effort_adaptation`` and ``value``.
+    value : str, default "share_matching"
+        The column shown, in [0, 1] (the share of seeds matching the paper's account of Fig. 11;
+        ``matches_paper`` as 0/1 for the noise-free grid).
+    title : str, default ""
+        The axes' title.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The cells drawn: ``activation_threshold``, ``effort_adaptation`` and ``value``.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> import pandas as pd
+    >>> regions = pd.DataFrame({"activation_threshold": [0.03, 0.05, 0.03, 0.05],
+    ...                         "effort_adaptation": [0.6, 0.6, 1.0, 1.0],
+    ...                         "share_matching": [0.2, 0.7, 0.0, 0.1]})
+    >>> cells = draw_loop_regions(ax, regions)
+    >>> list(cells.columns), len(cells)
+    (['activation_threshold', 'effort_adaptation', 'share_matching'], 4)
+    """
     need = {"activation_threshold", "effort_adaptation", value}
     if not isinstance(regions, pd.DataFrame) or not need <= set(regions.columns):
         raise TypeError(f"regions must be a DataFrame with the columns {sorted(need)}")
@@ -392,9 +606,37 @@ def draw_loop_regions(
 
 @validate_params({"ax": AXES, "grid": _FRAME, "summary": _FRAME, "paper_s": DURATION_S})
 def draw_rest_vs_rate(ax, grid: pd.DataFrame, summary: pd.DataFrame, *, paper_s: float = 5.0) -> pd.DataFrame:
-    """App. Fig. 8: the rest carried into the high pose (Fig. 10's schedule) against R, one dot per
-    seed and the median, with the paper's 5 s +/- 50 % shaded.  Returns the medians drawn:
-    ``recovery_rate``, ``median_rest_s``."""
+    """App. Fig. 8: the rest carried into the high pose (Fig. 10's schedule) against R.
+
+    One dot per seed and the median, with the paper's 5 s +/- 50 % shaded.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    grid : pandas.DataFrame
+        :func:`repro.experiments.fatigue_loops.rest_grid` (``recovery_rate``, ``rest_s``).
+    summary : pandas.DataFrame
+        :func:`repro.experiments.fatigue_loops.rest_summary` (``median_rest_s``).
+    paper_s : float, default 5.0
+        The paper's rest, s.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The medians drawn: ``recovery_rate``, ``median_rest_s``.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()   # no pyplot: nothing to close
+    >>> import pandas as pd
+    >>> from repro.experiments.fatigue_loops import rest_summary
+    >>> grid = pd.DataFrame({"seed": [0, 1, 0, 1], "recovery_rate": [0.2, 0.2, 0.3, 0.3],
+    ...                      "rest_s": [5.1, 5.3, 2.0, 2.4], "f_at_change": [0.46, 0.47, 0.38, 0.39]})
+    >>> draw_rest_vs_rate(ax, grid, rest_summary(grid)).to_dict("list")
+    {'recovery_rate': [0.2, 0.3], 'median_rest_s': [5.2, 2.2]}
+    """
     if not {"recovery_rate", "rest_s"} <= set(grid.columns) or "median_rest_s" not in summary.columns:
         raise TypeError("grid and summary must be rest_grid and rest_summary tables")
     ax.axhspan(paper_s / 2, 1.5 * paper_s, color="tab:green", alpha=0.15, label="paper: 5 s +/- 50 %")
