@@ -23,8 +23,6 @@ import repro
 NOT_YET = (
     "repro.live",
     "repro.plotting.fatigue_learning",
-    "repro.plotting.real_recordings",
-    "repro.plotting.weighting",
 )
 
 _EXAMPLES = re.compile(r"^\s*Examples\n\s*-{8,}\n(?:.*\n)*?\s*>>> ", re.MULTILINE)

@@ -18,18 +18,41 @@ _RATES = {"native": "tab:blue", "200 Hz": "tab:orange"}
     {"axes": _axes_param(2), "study": Instance(RealStudy, example=lambda: real_recordings_study(quick=True))}
 )
 def draw_real_recordings(axes, study: RealStudy) -> pd.DataFrame:
-    """One row of two axes per recording: the low band's AIF over the hold (native and 200 Hz, with
-    the fitted lines) and the median frequency of the whole signal (with its line).
+    """One row of two axes per recording: the low band's AIF and the median frequency over the hold.
+
+    The left axes shows the low band's AIF over the hold (native and 200 Hz, with the fitted
+    lines), the right one the median frequency of the whole signal (with its line).
 
     Parameters
     ----------
-    axes : an n x 2 grid of axes, n the number of recordings of ``study``.
-    study : :func:`repro.experiments.real_recordings.real_recordings_study`.
+    axes : array_like of matplotlib.axes.Axes
+        An n x 2 grid, n the number of recordings of ``study``.
+    study : RealStudy
+        :func:`repro.experiments.real_recordings.real_recordings_study`.
 
     Returns
     -------
-    The study's tables the rows are drawn from, long (``panel``: ``windows``,
-    ``median_frequency``, ``trends``).
+    pandas.DataFrame
+        The study's tables the rows are drawn from, long (``panel``: ``windows``,
+        ``median_frequency``, ``trends``).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.real_recordings import RealStudy
+    >>> t = [1.0, 3.0, 5.0]   # three 2 s windows of one made-up recording
+    >>> windows = pd.DataFrame({"recording": "rec.wav", "band": "low", "t_mid_s": t + t,
+    ...                         "aif_hz": [8.0, 7.8, 7.5, 8.1, 7.9, 7.6], "fs_hz": [1000.0] * 3 + [200.0] * 3,
+    ...                         "rate": ["native"] * 3 + ["200 Hz"] * 3})
+    >>> mdf = pd.DataFrame({"recording": "rec.wav", "t_mid_s": t, "mdf_hz": [90.0, 85.0, 80.0]})
+    >>> trends = pd.DataFrame({"recording": "rec.wav", "rate": ["native", "200 Hz", "native"],
+    ...                        "band": ["low", "low", "median frequency"],
+    ...                        "slope_hz_per_s": [-0.125, -0.125, -2.5],
+    ...                        "ci_low_hz_per_s": [-0.3, -0.3, -3.0], "ci_high_hz_per_s": [0.05, 0.05, -2.0]})
+    >>> drawn = draw_real_recordings(Figure().subplots(1, 2), RealStudy(windows, mdf, trends))
+    >>> drawn.panel.unique().tolist()
+    ['windows', 'median_frequency', 'trends']
     """
     if not isinstance(study, RealStudy):
         raise TypeError(f"study must be a RealStudy (real_recordings_study), got {type(study).__name__}")

@@ -114,22 +114,44 @@ def _draw_last_row(row, summary: pd.DataFrame, floor: pd.DataFrame, dilution) ->
 def draw_weighting(
     axes, summary: pd.DataFrame, floor: pd.DataFrame, *, title: str, dilution: pd.DataFrame | None = None
 ) -> pd.DataFrame:
-    """The grid's figure on a 5 x 4 grid of axes: median pen ratio (rows 1-2), share of seeds below
-    1 (rows 3-4), the learner's floor per K (median over seeds, each seed a dot), the literal claim
-    and the joint ratio per severity, and the quadrature dilution model's residuals (row 5), with
-    colour bars and ``title`` (the data's origin) on the axes' figure.
+    """The grid's figure on a 5 x 4 grid of axes.
+
+    Median pen ratio (rows 1-2), share of seeds below 1 (rows 3-4), the learner's floor per K
+    (median over seeds, each seed a dot), the literal claim and the joint ratio per severity, and
+    the quadrature dilution model's residuals (row 5), with colour bars and ``title`` (the data's
+    origin) on the axes' figure.
 
     Parameters
     ----------
-    axes : a 5 x 4 grid of axes.
-    summary : :func:`repro.experiments.weighting.weighting_summary`.
-    floor : the learner's floor per seed and K (:func:`repro.experiments.weighting.learner_floor_grid`).
-    title : the figure's title.
-    dilution : :func:`repro.experiments.weighting_report.dilution_table` (None: row 5's last axes is off).
+    axes : array_like of matplotlib.axes.Axes
+        A 5 x 4 grid.
+    summary : pandas.DataFrame
+        :func:`repro.experiments.weighting.weighting_summary`.
+    floor : pandas.DataFrame
+        The learner's floor per seed and K (:func:`repro.experiments.weighting.learner_floor_grid`).
+    title : str
+        The figure's title.
+    dilution : pandas.DataFrame, optional
+        :func:`repro.experiments.weighting_report.dilution_table` (None: row 5's last axes is off).
 
     Returns
     -------
-    The tables drawn, long (``panel``: ``summary``, ``floor`` and, when given, ``dilution``).
+    pandas.DataFrame
+        The tables drawn, long (``panel``: ``summary``, ``floor`` and, when given, ``dilution``).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from matplotlib.figure import Figure
+    >>> from repro import paths
+    >>> from repro.experiments.weighting import weighting_summary
+    >>> rows = pd.read_csv(paths.DATA / "sweeps" / "weighting.csv")   # the stored grid
+    >>> floor = pd.read_csv(paths.DATA / "sweeps" / "weighting_floor.csv")
+    >>> axes = Figure(figsize=(16, 18)).subplots(5, 4)
+    >>> summary = weighting_summary(rows[rows.seed < 3])   # rows 1-4 draw one cell per setting
+    >>> drawn = draw_weighting(axes, summary, floor[floor.seed < 3], title="three seeds of the stored grid")
+    >>> drawn.panel.unique().tolist(), summary.shape
+    (['summary', 'floor'], (96, 12))
     """
     if len(np.ravel(np.asarray(axes, dtype=object))) != 20:
         raise TypeError(f"axes must be a 5 x 4 grid of matplotlib axes, got {axes!r}")
