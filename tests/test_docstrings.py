@@ -20,10 +20,7 @@ import pytest
 import repro
 
 #: Modules and packages whose Examples are not written yet; shrink it as they are.
-NOT_YET = (
-    "repro.live",
-    "repro.plotting.fatigue_learning",
-)
+NOT_YET = ("repro.live",)
 
 _EXAMPLES = re.compile(r"^\s*Examples\n\s*-{8,}\n(?:.*\n)*?\s*>>> ", re.MULTILINE)
 

@@ -27,8 +27,34 @@ _LABEL = Instance(str)
 
 @validate_params({"axes": _axes_param(2), "example": EXAMPLE, "joint": JOINT})
 def draw_dtw_example(axes, example: DTWExample, joint: str = "S0") -> pd.DataFrame:
-    """Fig. 7 on two axes: (a) the raw joint of three trials on their own clocks, (b) after DTW onto
-    the first one's time base.  Returns the plotted rows (``example.data``)."""
+    """Fig. 7 on two axes: (a) the raw joint of three trials on their own clocks, (b) after DTW.
+
+    (b) shows them on the first one's time base.
+
+    Parameters
+    ----------
+    axes : array_like of matplotlib.axes.Axes
+        Two axes.
+    example : DTWExample
+        :func:`repro.experiments.fatigue_learning.dtw_example`.
+    joint : str, default "S0"
+        The paper's joint name drawn.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The plotted rows (``example.data``).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import dtw_example
+    >>> example = dtw_example(0, fs=25.0)  # doctest: +SKIP
+    >>> draw_dtw_example(Figure().subplots(1, 2), example).shape[1]  # doctest: +SKIP
+    4
+    >>> Figure().subplots(1, 2).shape   # the two axes it takes
+    (2,)
+    """
     axes = _check_axes(axes, 2)
     if not isinstance(example, DTWExample):
         raise TypeError(f"example must be a DTWExample, got {type(example).__name__}")
@@ -71,10 +97,38 @@ def _draw_components(ax, model) -> None:
 
 @validate_params({"axes": _axes_param(3), "learning": LEARNING, "joint": JOINT, "scheme": _LABEL})
 def draw_wgmm(axes, learning: SessionLearning, joint: str = "S0", scheme: str = "paper") -> pd.DataFrame:
-    """Fig. 8 on three axes: (a) aligned training data of ``joint``, (b) the weighted Gaussian
-    components over the {s, f} samples with the GMR f(s), (c) the regenerated joint beside equal
-    weights and the clean reference.  ``scheme`` only labels the weighted curve.  Returns the rows
-    of :func:`repro.experiments.fatigue_learning.wgmm_figure_data`."""
+    """Fig. 8 on three axes: training data, the weighted Gaussians, the regenerated joint.
+
+    (a) aligned training data of ``joint``, (b) the weighted Gaussian components over the {s, f}
+    samples with the GMR f(s), (c) the regenerated joint beside equal weights and the clean
+    reference.
+
+    Parameters
+    ----------
+    axes : array_like of matplotlib.axes.Axes
+        Three axes.
+    learning : SessionLearning
+        :func:`repro.experiments.fatigue_learning.learn_session`.
+    joint : str, default "S0"
+        The paper's joint name.
+    scheme : str, default "paper"
+        Only labels the weighted curve.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows of :func:`repro.experiments.fatigue_learning.wgmm_figure_data`.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import learn_session
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> draw_wgmm(Figure().subplots(1, 3), learning, "S1").panel.nunique() > 1  # doctest: +SKIP
+    True
+    >>> Figure().subplots(1, 3).shape
+    (3,)
+    """
     axes = _check_axes(axes, 3)
     data = wgmm_figure_data(learning, joint)  # checks learning and joint
     j = learning.demonstrations.paper_joint_names.index(joint)
@@ -110,9 +164,34 @@ def draw_wgmm(axes, learning: SessionLearning, joint: str = "S0", scheme: str = 
 
 @validate_params({"axes": _axes_param(8), "learning": LEARNING, "scheme": _LABEL})
 def draw_learned_joints(axes, learning: SessionLearning, scheme: str = "paper") -> pd.DataFrame:
-    """Fig. 9 on a 4 x 2 grid of axes: every learned joint with the scheme's and equal weights, the
-    six aligned trials (thin) and the clean reference (the eighth axes is switched off).  Returns
-    the rows of :func:`repro.experiments.fatigue_learning.joints_figure_data`."""
+    """Fig. 9 on a 4 x 2 grid of axes: every learned joint with the scheme's and equal weights.
+
+    Also the six aligned trials (thin) and the clean reference; the eighth axes is switched off.
+
+    Parameters
+    ----------
+    axes : array_like of matplotlib.axes.Axes
+        A 4 x 2 grid.
+    learning : SessionLearning
+        :func:`repro.experiments.fatigue_learning.learn_session`.
+    scheme : str, default "paper"
+        Only labels the weighted curve.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows of :func:`repro.experiments.fatigue_learning.joints_figure_data`.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import learn_session
+    >>> learning = learn_session(0, fs=25.0, cache=False)  # doctest: +SKIP
+    >>> draw_learned_joints(Figure().subplots(4, 2), learning).joint.nunique()  # doctest: +SKIP
+    7
+    >>> Figure().subplots(4, 2).shape
+    (4, 2)
+    """
     grid = _check_axes(axes, 8)
     data = joints_figure_data(learning)
     w, t = learning.weighted, learning.weighted.t

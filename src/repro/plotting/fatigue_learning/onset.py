@@ -99,16 +99,29 @@ def draw_onset(axes, analysis: OnsetAnalysis, trials: OnsetTrials) -> pd.DataFra
 
     Parameters
     ----------
-    axes : two axes (the feature with its cubic above, the weights per trial below).
-    analysis : :func:`repro.experiments.fatigue_learning.onset_analysis`.
-    trials : the :func:`repro.experiments.fatigue_learning.onset_trials` it was computed from
-        (the truth is drawn when it has one).
+    axes : array_like of matplotlib.axes.Axes
+        Two axes (the feature with its cubic above, the weights per trial below).
+    analysis : OnsetAnalysis
+        :func:`repro.experiments.fatigue_learning.onset_analysis`.
+    trials : OnsetTrials
+        The :func:`repro.experiments.fatigue_learning.onset_trials` it was computed from (the
+        truth is drawn when it has one).
 
     Returns
     -------
-    The drawn numbers, long: the panels of
-    :func:`repro.experiments.fatigue_learning.onset_sidecar` (``windows``, ``fit`` and, when
-    usable, ``selected``) under a leading ``panel`` column.
+    pandas.DataFrame
+        The drawn numbers, long: the panels of
+        :func:`repro.experiments.fatigue_learning.onset_sidecar` (``windows``, ``fit`` and, when
+        usable, ``selected``) under a leading ``panel`` column.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import onset_analysis, onset_trials
+    >>> trials = onset_trials(quick=True)
+    >>> drawn = draw_onset(Figure().subplots(2, 1), onset_analysis(trials), trials)
+    >>> drawn.panel.unique().tolist()
+    ['windows', 'fit', 'selected']
     """
     if not isinstance(analysis, OnsetAnalysis) or not isinstance(trials, OnsetTrials):
         raise TypeError("analysis and trials must be OnsetAnalysis (onset_analysis) and OnsetTrials")
@@ -142,19 +155,31 @@ _LIMIT_SPECS = (
 def draw_onset_limits(axes, summary: pd.DataFrame, *, noise_mark: float | None = None) -> pd.DataFrame:
     """Where the cubic-inflection onset fails (App. 3): heat maps of median ``abs(error)`` and share trusted.
 
-    Rows: median ``abs(error)`` of all runs (trials), share of runs flagged trusted, median ``abs(error)`` of the
-    trusted runs only (blank where none is); columns: one per noise level; axes: true onset (x) by
-    transition width (y).  Each row gets a colour bar on the axes' figure.
+    Rows: median ``abs(error)`` of all runs (trials), share of runs flagged trusted, median
+    ``abs(error)`` of the trusted runs only (blank where none is); columns: one per noise level;
+    axes: true onset (x) by transition width (y).  Each row gets a colour bar on the axes' figure.
 
     Parameters
     ----------
-    axes : a 3 x n grid of axes, n the number of noise levels of ``summary``.
-    summary : :func:`repro.experiments.fatigue_learning.onset_error_summary`.
-    noise_mark : the noise ratio of the default synthetic session, named in the figure's title if given.
+    axes : array_like of matplotlib.axes.Axes
+        A 3 x n grid, n the number of noise levels of ``summary``.
+    summary : pandas.DataFrame
+        :func:`repro.experiments.fatigue_learning.onset_error_summary`.
+    noise_mark : float, optional
+        The noise ratio of the default synthetic session, named in the figure's title if given.
 
     Returns
     -------
-    ``summary``: one drawn cell per row.
+    pandas.DataFrame
+        ``summary``: one drawn cell per row.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import onset_error_grid, onset_error_summary
+    >>> summary = onset_error_summary(onset_error_grid([5.0, 15.0, 25.0], [2.0], [0.5], n_seeds=3))
+    >>> len(draw_onset_limits(Figure().subplots(3, 1), summary, noise_mark=0.5))
+    3
     """
     columns = {"noise", "width_trials", "true_onset_trial", *(spec[0] for spec in _LIMIT_SPECS)}
     if not isinstance(summary, pd.DataFrame) or summary.empty:

@@ -51,10 +51,38 @@ def _example_axes() -> list:
     }
 )
 def draw_pen_path(axes, claim: SessionClaim, scheme: str = "paper") -> pd.DataFrame:
-    """Fig. 10 on two axes: (a) on the first, 3-D axes (``projection="3d"``) the pen tip of the
-    learned task with the obstacle O and the circles, (b) on the second its top view beside equal
-    weights and the clean reference.  ``scheme`` only labels the weighted curve.  Returns the rows
-    of :func:`repro.experiments.fatigue_learning.pen_path_figure_data`."""
+    """Fig. 10 on two axes: the learned pen tip in 3-D with O and the circles, and its top view.
+
+    (a) on the first, 3-D axes (``projection="3d"``) the pen tip of the learned task with the
+    obstacle O and the circles, (b) on the second its top view beside equal weights and the clean
+    reference.
+
+    Parameters
+    ----------
+    axes : sequence of matplotlib.axes.Axes
+        Two axes, the first 3-D.
+    claim : SessionClaim
+        :func:`repro.experiments.fatigue_learning.session_claim`.
+    scheme : str, default "paper"
+        Only labels the weighted curve.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows of :func:`repro.experiments.fatigue_learning.pen_path_figure_data`.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import session_claim
+    >>> fig = Figure()
+    >>> axes = [fig.add_subplot(1, 2, 1, projection="3d"), fig.add_subplot(1, 2, 2)]
+    >>> claim = session_claim(0, fs=25.0, check_obstacle=False, selected_only=True)  # doctest: +SKIP
+    >>> len(draw_pen_path(axes, claim)) > 0  # doctest: +SKIP
+    True
+    >>> axes[0].name
+    '3d'
+    """
     if not isinstance(claim, SessionClaim):
         raise TypeError(f"claim must be a SessionClaim, got {type(claim).__name__}")
     ax3, ax2 = _check_axes(axes, 2)

@@ -31,17 +31,29 @@ def _sources(table, columns: set, name: str) -> list:
     }
 )
 def draw_subbands(axes, bands: pd.DataFrame) -> pd.DataFrame:
-    """Paper 1, Fig. 1: raw segment, subbands, DESA-1 envelope and the segment's AIE, one column of
-    axes per source.
+    """Paper 1, Fig. 1: raw segment, subbands, DESA-1 envelope and the segment's AIE.
+
+    One column of axes per source.
 
     Parameters
     ----------
-    axes : a 4 x n grid of axes (rows: raw, bands 0-2; one column per source of ``bands``).
-    bands : :func:`repro.experiments.fatigue_learning.example_bands` (one or more sources).
+    axes : array_like of matplotlib.axes.Axes
+        A 4 x n grid (rows: raw, bands 0-2; one column per source of ``bands``).
+    bands : pandas.DataFrame
+        :func:`repro.experiments.fatigue_learning.example_bands` (one or more sources).
 
     Returns
     -------
-    ``bands``: every row is drawn.
+    pandas.DataFrame
+        ``bands``: every row is drawn.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import example_bands, example_signals
+    >>> bands = example_bands(example_signals("synthetic", quick=True))   # 2 s of synthetic sEMG
+    >>> list(draw_subbands(Figure().subplots(4, 1), bands).columns)
+    ['source', 'band', 't_s', 'x_counts', 'envelope_counts', 'aie_counts']
     """
     sources = _sources(bands, {"source", "band", "t_s", "x_counts", "envelope_counts", "aie_counts"}, "bands")
     grid = np.reshape(np.array(_check_axes(axes, 4 * len(sources)), dtype=object), (4, len(sources)))
@@ -78,13 +90,25 @@ def draw_frequency(axes, freqs: pd.DataFrame, fs: float = 200.0) -> pd.DataFrame
 
     Parameters
     ----------
-    axes : a 3 x n grid of axes (rows: bands 0-2; one column per source of ``freqs``).
-    freqs : :func:`repro.experiments.fatigue_learning.example_frequencies`.
-    fs : sampling rate, Hz (the shaded band limits and the y range).
+    axes : array_like of matplotlib.axes.Axes
+        A 3 x n grid (rows: bands 0-2; one column per source of ``freqs``).
+    freqs : pandas.DataFrame
+        :func:`repro.experiments.fatigue_learning.example_frequencies`.
+    fs : float, default 200.0
+        Sampling rate, Hz (the shaded band limits and the y range).
 
     Returns
     -------
-    ``freqs``: every row is drawn.
+    pandas.DataFrame
+        ``freqs``: every row is drawn.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import example_frequencies, example_signals
+    >>> freqs = example_frequencies(example_signals("synthetic", quick=True))
+    >>> list(draw_frequency(Figure().subplots(3, 1), freqs).columns[3:6])
+    ['f_desa1_hz', 'f_hilbert_hz', 'aif_hz']
     """
     columns = {"source", "band", "t_s", "f_desa1_hz", "f_hilbert_hz", "aif_hz", "invalid_fraction"}
     sources = _sources(freqs, columns, "freqs")

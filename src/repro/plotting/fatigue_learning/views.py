@@ -67,11 +67,45 @@ def _draw_pen_views(ax_top, ax_side, demos, step: int, colour) -> None:
     }
 )
 def draw_demonstrations(axes, demos, summary: DemonstrationSummary, step: int) -> pd.DataFrame:
-    """App. 1 on eleven axes: the seven joint angles of every trial (colour = latent fatigue) and the
-    clean reference, the pen paths from above and from the front, the measured 8-12 Hz tremor and
-    the mean path distance per trial, drawn every ``step``-th sample; a colour bar of the latent
-    fatigue beside them.  Returns every drawn sample with its trial's summary
-    (:func:`repro.experiments.fatigue_learning.demonstration_traces` merged with ``summary.table``)."""
+    """App. 1 on eleven axes: joints, pen paths, tremor and path distance of every trial.
+
+    The seven joint angles of every trial (colour = latent fatigue) and the clean reference, the
+    pen paths from above and from the front, the measured 8-12 Hz tremor and the mean path
+    distance per trial, drawn every ``step``-th sample; a colour bar of the latent fatigue beside
+    them.
+
+    Parameters
+    ----------
+    axes : sequence of matplotlib.axes.Axes
+        Eleven axes.
+    demos : Demonstrations
+        :func:`repro.synthetic.demonstrations.make_demonstrations`.
+    summary : DemonstrationSummary
+        :func:`repro.experiments.fatigue_learning.demonstration_summary` of ``demos``.
+    step : int
+        Draw every ``step``-th sample.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Every drawn sample with its trial's summary
+        (:func:`repro.experiments.fatigue_learning.demonstration_traces` merged with
+        ``summary.table``).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import demonstration_summary
+    >>> from repro.synthetic.demonstrations import make_demonstrations
+    >>> from repro.synthetic.session import make_session
+    >>> demos = make_demonstrations(make_session(0), fs=25.0)  # doctest: +SKIP
+    >>> axes = Figure(figsize=(14, 10)).subplots(3, 4).ravel()[:11]
+    >>> drawn = draw_demonstrations(axes, demos, demonstration_summary(demos), 10)  # doctest: +SKIP
+    >>> drawn.trial.nunique()  # doctest: +SKIP
+    31
+    >>> len(axes)   # seven joints, two pen views, tremor, path distance
+    11
+    """
     if not isinstance(summary, DemonstrationSummary):
         raise TypeError(f"summary must be a DemonstrationSummary, got {type(summary).__name__}")
     axes = _check_axes(axes, 11)
@@ -124,8 +158,33 @@ def _example_views(which: str) -> RenderedViews:
     {"axes": _axes_param(2), "views": Instance(RenderedViews, example=lambda: _example_views("baxter"))}
 )
 def draw_baxter_views(axes, views: RenderedViews) -> pd.DataFrame:
-    """Fig. 3 on two axes: the whole robot and the right arm with its seven joints and the pen tip
-    labelled.  Returns the rows (``views.rows``)."""
+    """Fig. 3 on two axes: the whole robot and the right arm with its seven joints and the pen tip labelled.
+
+    Parameters
+    ----------
+    axes : sequence of matplotlib.axes.Axes
+        Two axes.
+    views : RenderedViews
+        :func:`repro.experiments.fatigue_learning.baxter_views`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows (``views.rows``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pandas as pd
+    >>> from types import SimpleNamespace
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import RenderedViews
+    >>> white = SimpleNamespace(image=np.full((8, 8, 3), 255, dtype=np.uint8))   # stands in for a Render
+    >>> rows = pd.DataFrame({"panel": ["joint"], "item": ["S0"], "quantity": ["angle_rad"], "value": [0.24]})
+    >>> views = RenderedViews({"robot": white, "arm": white}, {"S0": (3.0, 4.0)}, None, rows)
+    >>> draw_baxter_views(Figure().subplots(1, 2), views).columns.tolist()
+    ['panel', 'item', 'quantity', 'value']
+    """
     axes = _draw_renders(
         axes, views, ("Baxter (rest pose, pen on the right gripper)", "right arm: the seven joints")
     )
@@ -142,8 +201,34 @@ def draw_baxter_views(axes, views: RenderedViews) -> pd.DataFrame:
     {"axes": _axes_param(2), "views": Instance(RenderedViews, example=lambda: _example_views("scene"))}
 )
 def draw_scene_views(axes, views: RenderedViews) -> pd.DataFrame:
-    """Fig. 5 on two axes: Baxter, the table and O; the close-up with the reference pen path and
-    the points O, A, B, C labelled.  Returns the rows (``views.rows``)."""
+    """Fig. 5 on two axes: Baxter, the table and O; the close-up with the reference pen path and O, A, B, C.
+
+    Parameters
+    ----------
+    axes : sequence of matplotlib.axes.Axes
+        Two axes.
+    views : RenderedViews
+        :func:`repro.experiments.fatigue_learning.scene_views`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows (``views.rows``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pandas as pd
+    >>> from types import SimpleNamespace
+    >>> from matplotlib.figure import Figure
+    >>> from repro.experiments.fatigue_learning import RenderedViews
+    >>> white = SimpleNamespace(image=np.full((8, 8, 3), 255, dtype=np.uint8))   # stands in for a Render
+    >>> rows = pd.DataFrame({"panel": ["point"], "item": ["O"], "quantity": ["u_px"], "value": [4.0]})
+    >>> path = np.array([[1.0, 1.0], [4.0, 4.0], [6.0, 2.0]])
+    >>> views = RenderedViews({"wide": white, "close": white}, {"O": (4.0, 4.0)}, path, rows)
+    >>> len(draw_scene_views(Figure().subplots(1, 2), views))
+    1
+    """
     titles = ("Baxter, the table and the obstacle O", "pen at rest on O; the task path A → O → B → O → C → O")
     axes = _draw_renders(axes, views, titles)
     if views.path_px is not None:
