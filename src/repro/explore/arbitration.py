@@ -136,6 +136,7 @@ class FsmExploration:
     time_in_state_s : dict
         Level -> time spent there, s.
     figure : matplotlib.figure.Figure
+        What was drawn.
 
     Examples
     --------
@@ -289,6 +290,7 @@ class FatigueExploration:
     capacity_s : float
         C_F (Eq. 12), s.
     figure : matplotlib.figure.Figure
+        What was drawn.
 
     Examples
     --------
@@ -463,6 +465,7 @@ class ArmExploration:
     interval : str
         The FSM interval of the normalised m (``"low"``, ``"middle"``, ``"high"``).
     figure : matplotlib.figure.Figure
+        What was drawn.
 
     Examples
     --------
@@ -559,9 +562,11 @@ class Overview:
     Attributes
     ----------
     fsm : FsmExploration
+        :func:`explore_fsm` at its defaults.
     fatigue : FatigueExploration
+        :func:`explore_fatigue` at its defaults.
     arm : ArmExploration
-        The three results.
+        :func:`explore_arm` at its defaults.
     figure : matplotlib.figure.Figure
         One figure with a row each.
     data : dict
