@@ -19,12 +19,31 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from repro._constraints import HasAttributes, validate_params
+from repro.live.record import example_recording
+
 __all__ = ["latency_table", "session_metrics"]
 
+#: A recorded session (:class:`repro.live.record.LiveRecording`, or any object with its streams
+#: and stats).
+RECORDING = HasAttributes("streams", "stats", what="a LiveRecording", example=lambda: example_recording(1.0))
 
+
+@validate_params({"recording": RECORDING})
 def latency_table(recording) -> pd.DataFrame:
     """One row per metric sample that reached the FSM: ``stream`` (``emg`` / ``skeleton``),
-    ``stamp`` (its LSL timestamp, s) and ``latency_ms``."""
+    ``stamp`` (its LSL timestamp, s) and ``latency_ms``.
+
+    Examples
+    --------
+    Without an arbitration stream (the source streams alone) nothing reached an FSM:
+
+    >>> from repro.live.analysis import latency_table
+    >>> from repro.live.record import example_recording, read_session
+    >>> latency_table(example_recording(duration_s=1.0)).empty
+    True
+    >>> latency_table(read_session("build/live")).groupby("stream")["latency_ms"].median()  # doctest: +SKIP
+    """
     arb = recording.streams.get("arbitration")
     rows = []
     if arb is None or not len(arb):
@@ -45,6 +64,7 @@ def _quantiles(x) -> dict:
     return {"n": int(x.size), "p50": float(p50), "p99": float(p99), "max": float(x.max())}
 
 
+@validate_params({"recording": RECORDING})
 def session_metrics(recording) -> dict:
     """Latency quantiles (ms), samples dropped, CPU share and overruns of a recorded session.
 
@@ -55,6 +75,16 @@ def session_metrics(recording) -> dict:
     ``arbitration_early_periods`` (periods run early because a metric arrived),
     ``source_late_wakes`` (the synthetic source woke over 1 ms late) and ``realtime`` (module ->
     what :func:`repro.live.streams.realtime` did in it).
+
+    Examples
+    --------
+    >>> from repro.live.analysis import session_metrics
+    >>> from repro.live.record import example_recording, read_session
+    >>> m = session_metrics(example_recording(duration_s=1.0))
+    >>> m["latency_emg_ms"]["n"], m["dropped"], m["robot_periods"]
+    (0, {}, 0)
+    >>> session_metrics(read_session("build/live"))["latency_emg_ms"]["p99"] < 5.0  # doctest: +SKIP
+    True
     """
     lat = latency_table(recording)
     stats = recording.stats

@@ -24,21 +24,78 @@ import time
 
 import numpy as np
 
-from repro.live.streams import STATE_NAMES, Ticker, connect, make_outlet
+from repro import limits
+from repro._constraints import (
+    DURATION_S,
+    Boolean,
+    HasAttributes,
+    Instance,
+    Interval,
+    _as_list,
+    check_value,
+    validate_params,
+)
+from repro.live.streams import STATE_NAMES, Ticker, check_settings, connect, make_outlet
 
 __all__ = ["FatigueModule", "ManipulabilityModule", "ArbitrationModule", "pull_all", "say"]
 
 _STATE_CODE = {name: float(i) for i, name in enumerate(STATE_NAMES)}
 
 
+@validate_params({"module": Instance(str), "text": Instance(str)})
 def say(module: str, text: str) -> None:
-    """One line on stderr, prefixed with the module's name."""
+    """One line on stderr, prefixed with the module's name.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> from repro.live.modules import say
+    >>> with contextlib.redirect_stderr(io.StringIO()) as err:
+    ...     say("fatigue", "EMG lost")
+    >>> err.getvalue()
+    'repro live fatigue: EMG lost\\n'
+    """
     print(f"repro live {module}: {text}", file=sys.stderr, flush=True)
+
+
+class _Silent:
+    """An inlet with nothing waiting (the common parameter test's and the examples' inlet)."""
+
+    def pull_sample(self, timeout=0.0):
+        return None, None
+
+    def pull_chunk(self, timeout=0.0):
+        return [], []
+
+
+_PULL = {
+    "inlet": HasAttributes("pull_sample", "pull_chunk", what="an LSL inlet", example=_Silent),
+    "timeout_s": Interval(float, 0.0, limits.MAX_DURATION_S),
+}
 
 
 def pull_all(inlet, timeout_s: float = 0.0):
     """Every sample waiting in ``inlet`` as (samples list, timestamps list); with ``timeout_s`` > 0
-    wait up to that long for the first one."""
+    wait up to that long for the first one.
+
+    It runs in every module's loop, so it is not wrapped: a float ``timeout_s`` in range and an
+    inlet with the two pull methods pass two cheap tests; anything else is refused as the
+    declaration (``pull_all._parameter_constraints``) says.
+
+    Examples
+    --------
+    >>> from repro.live.modules import pull_all
+    >>> from repro.live.streams import connect
+    >>> samples, stamps = pull_all(connect("emg"), timeout_s=0.05)  # doctest: +SKIP
+    >>> pull_all(None)
+    Traceback (most recent call last):
+    ...
+    TypeError: pull_all: inlet=None is not allowed; it must be an LSL inlet (with .pull_sample, .pull_chunk)
+    """
+    if not (type(timeout_s) is float and 0.0 <= timeout_s <= limits.MAX_DURATION_S):
+        check_value("pull_all", "timeout_s", timeout_s, _PULL["timeout_s"])
+    if not (hasattr(inlet, "pull_chunk") and hasattr(inlet, "pull_sample")):
+        check_value("pull_all", "inlet", inlet, _PULL["inlet"])
     if timeout_s > 0:
         first, ts = inlet.pull_sample(timeout=timeout_s)
         if first is None:
@@ -48,26 +105,48 @@ def pull_all(inlet, timeout_s: float = 0.0):
     return inlet.pull_chunk(timeout=0.0)
 
 
+pull_all._parameter_constraints = {name: _as_list(c) for name, c in _PULL.items()}
+
+
+def _example(**settings):
+    return lambda: {"session": "example", **settings}
+
+
 class FatigueModule:
     """EMG -> fatigue, in blocks of ``emg_hz / skeleton_hz`` samples (50 at the paper's rates).
 
-    Configuration: ``mvc`` (mV), ``t_end_s``, ``recovery_rate``, ``activation_threshold`` (Eq. 10-12),
-    ``session`` (source-id prefix), ``timeout_s`` (resolving).
+    Configuration: ``mvc`` (mV), ``t_end_s``, ``recovery_rate``, ``activation_threshold`` (Eq. 10-12;
+    checked by :class:`repro.fatigue.chain.EmgFatigueChain`), ``session`` (source-id prefix),
+    ``timeout_s`` (resolving); checked when the module is built.
+
+    Examples
+    --------
+    >>> from repro.live.modules import FatigueModule
+    >>> module = FatigueModule({"session": "doc", "mvc": 0.09, "t_end_s": 40.0})
+    >>> module.block, module.chain.fatigue
+    (50, 0.0)
+    >>> FatigueModule({"session": "doc", "mvc": 0.09, "t_end_s": -1.0})
+    Traceback (most recent call last):
+    ...
+    ValueError: EmgFatigueChain: t_end_s=-1.0 is not allowed; it must be a finite real number in (0, 3600]
     """
 
     name = "fatigue"
 
+    @validate_params({"config": Instance(dict, example=_example(mvc=0.09, t_end_s=40.0))})
     def __init__(self, config: dict):
         from repro.fatigue.chain import EmgFatigueChain  # noqa: PLC0415
 
+        passed = ("mvc", "t_end_s", "recovery_rate", "activation_threshold")
+        check_settings("FatigueModule", config, {}, required=("mvc", "t_end_s"), passed=passed)
         self.config = config
         self.block = int(round(1500.0 / 30.0))
         self.chain = EmgFatigueChain(
             1500.0,
-            float(config["mvc"]),
-            float(config["t_end_s"]),
-            float(config.get("recovery_rate", 0.1)),
-            float(config.get("activation_threshold", 0.05)),
+            config["mvc"],
+            config["t_end_s"],
+            config.get("recovery_rate", 0.1),
+            config.get("activation_threshold", 0.05),
         )
         self.buffer: list = []
         self.stamps: list = []
@@ -103,13 +182,25 @@ class FatigueModule:
 
 
 class ManipulabilityModule:
-    """Skeleton frames -> m, one frame at a time (configuration: ``session``, ``timeout_s``)."""
+    """Skeleton frames -> m, one frame at a time (configuration: ``session``, ``timeout_s``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.live.modules import ManipulabilityModule
+    >>> module = ManipulabilityModule({"session": "doc"})
+    >>> frame = [0.0, 0.0, 0.0, 0.0, -0.3, 0.0, 0.25, -0.3, 0.0, -0.35, 0.0, 0.0]  # 4 joints, m
+    >>> len(module.process(frame)), module.n_frames
+    (5, 1)
+    """
 
     name = "manipulability"
 
+    @validate_params({"config": Instance(dict, example=_example())})
     def __init__(self, config: dict):
         from repro.manipulability.streaming import ManipulabilityEstimator  # noqa: PLC0415
 
+        check_settings("ManipulabilityModule", config, {})
         self.config = config
         self.estimator = ManipulabilityEstimator()
         self.n_frames = 0
@@ -201,16 +292,35 @@ class ArbitrationModule:
     waits for the window's end: the two metrics of one instant arrive 1-2 ms apart.)
 
     Configuration: ``use_manipulability``, ``use_fatigue`` (which metrics the FSM reads),
-    ``arbiter`` (keyword arguments of :class:`repro.arbitration.Arbiter`), ``stale_s`` (a metric
-    not heard of for this long is not measured; default 0.5 s = 15 frames), ``session``,
-    ``timeout_s``.
+    ``arbiter`` (keyword arguments of :class:`repro.arbitration.Arbiter`, which checks them),
+    ``stale_s`` (a metric not heard of for this long is not measured; default 0.5 s = 15 frames),
+    ``session``, ``timeout_s``; checked when the module is built.
+
+    Examples
+    --------
+    >>> from repro.live.modules import ArbitrationModule
+    >>> module = ArbitrationModule({"session": "doc", "use_fatigue": False})
+    >>> module.use, module.arbiter.state
+    ({'m': True, 'f': False}, 'initial')
+    >>> ArbitrationModule({"session": "doc", "stale_s": 0})
+    Traceback (most recent call last):
+    ...
+    ValueError: ArbitrationModule: config['stale_s']=0 is not allowed; it must be a finite real number in (0, 3600]
     """
 
     name = "arbitration"
 
+    @validate_params({"config": Instance(dict, example=_example())})
     def __init__(self, config: dict):
         from repro.arbitration import Arbiter  # noqa: PLC0415
 
+        own = {
+            "use_manipulability": Boolean(),
+            "use_fatigue": Boolean(),
+            "arbiter": Instance(dict),
+            "stale_s": DURATION_S,
+        }
+        check_settings("ArbitrationModule", config, own)
         self.config = config
         self.arbiter = Arbiter(rate_hz=200.0, **config.get("arbiter", {}))
         stale = float(config.get("stale_s", 0.5))

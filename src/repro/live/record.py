@@ -27,12 +27,14 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
+from repro._constraints import DURATION_S, PATH, SEED, Collection, Instance, validate_params, validated_fields
 from repro.live.modules import pull_all
-from repro.live.streams import STREAMS, connect
+from repro.live.streams import STREAMS, check_settings, connect
 
-__all__ = ["Recorder", "LiveRecording", "read_session", "FORMAT"]
+__all__ = ["Recorder", "LiveRecording", "read_session", "example_recording", "FORMAT"]
 
 FORMAT = "repro-live-recording 1"
 
@@ -59,11 +61,27 @@ def _header(keys, config: dict) -> dict:
 
 class Recorder:
     """Writes every stream of ``keys`` to ``dir`` (configuration: ``dir``, ``keys``,
-    ``session_config`` (stored in the header), ``flush_s``, ``timeout_s``)."""
+    ``session_config`` (stored in the header), ``flush_s``, ``timeout_s``; checked when the
+    module is built).
+
+    Examples
+    --------
+    >>> from repro.live.record import Recorder
+    >>> recorder = Recorder({"session": "doc", "dir": "build/doc-rec", "keys": ["emg", "arbitration"]})
+    >>> recorder.keys, recorder.flush_s
+    (['emg', 'arbitration'], 0.25)
+    >>> Recorder({"session": "doc", "keys": ["emg"]})
+    Traceback (most recent call last):
+    ...
+    ValueError: Recorder: config lacks the required key(s) ['dir']
+    """
 
     name = "recorder"
 
+    @validate_params({"config": Instance(dict, example=lambda: {"dir": ".", "keys": ["emg"]})})
     def __init__(self, config: dict):
+        own = {"dir": PATH, "keys": Collection(), "session_config": Instance(dict), "flush_s": DURATION_S}
+        check_settings("Recorder", config, own, required=("dir", "keys"))
         self.config = config
         self.dir = Path(config["dir"])
         self.keys = [k for k in config["keys"] if k in STREAMS]
@@ -136,10 +154,28 @@ class Recorder:
         return {"counts": dict(self.counts)}
 
 
+@validated_fields(
+    {
+        "path": PATH,
+        "header": Instance(dict, example=dict),
+        "streams": Instance(dict, example=dict),
+        "stats": Instance(dict, example=dict),
+    }
+)
 @dataclass(frozen=True)
 class LiveRecording:
     """A recorded session: ``path``, ``header`` (session.json) and ``streams`` (key -> DataFrame
-    with ``timestamp`` and one column per channel) and ``stats`` (module -> its stats mapping)."""
+    with ``timestamp`` and one column per channel) and ``stats`` (module -> its stats mapping).
+
+    :func:`read_session` reads one from a folder; :func:`example_recording` makes a small one.
+
+    Examples
+    --------
+    >>> from repro.live.record import example_recording
+    >>> rec = example_recording(duration_s=1.0)
+    >>> sorted(rec.streams), len(rec.streams["emg"]), rec.config["fatigue"]["mvc"]
+    (['emg', 'skeleton'], 1500, 0.09)
+    """
 
     path: Path
     header: dict
@@ -164,10 +200,23 @@ def _read_csv(path: Path, channels: list) -> pd.DataFrame:
     return frame
 
 
+@validate_params({"path": PATH})
 def read_session(path) -> LiveRecording:
     """Read a folder written by ``--record`` (see the module docstring for the format).
 
     Raises ValueError naming the folder when it is not a recording.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.live.record import read_session
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     read_session(tmp)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: ...: not a live recording (no session.json)
+    >>> read_session("build/live").streams["arbitration"]["a"].max()  # doctest: +SKIP
+    0.8
     """
     p = Path(path)
     head = p / "session.json"
@@ -187,3 +236,45 @@ def read_session(path) -> LiveRecording:
         except json.JSONDecodeError:
             continue  # a module killed while writing its stats
     return LiveRecording(p, header, streams, stats)
+
+
+@validate_params({"duration_s": DURATION_S, "seed": SEED})
+def example_recording(duration_s: float = 2.0, seed: int = 0) -> LiveRecording:
+    """A small recording of the source streams only (no module ran): the simulated person of
+    the ``multi_metric`` experiment (:func:`repro.live.source.person_streams`) holding 0.3 MVC
+    while its arm moves through the experiment's poses, ``duration_s`` s of EMG (1500 Hz) and
+    skeleton frames (30 Hz) from LSL time 1000 s, with the session configuration a live session
+    stores (the fatigue calibration, FSM defaults).  :func:`repro.live.replay.replay` runs the
+    offline chain on it; it is the examples' recording.
+
+    Examples
+    --------
+    >>> from repro.live.record import example_recording
+    >>> rec = example_recording(duration_s=1.0)
+    >>> list(rec.streams["skeleton"].columns[:4])
+    ['timestamp', 'shoulder_right_x', 'shoulder_right_y', 'shoulder_right_z']
+    >>> len(rec.streams["skeleton"])
+    30
+    """
+    from repro.experiments.closed_loop import experiment  # noqa: PLC0415
+    from repro.live.source import person_streams  # noqa: PLC0415
+
+    c = experiment("multi_metric")
+    plan = person_streams(c, seed, duration_s)
+    n_emg, n_frames = int(round(duration_s * 1500.0)), int(round(duration_s * 30.0))
+    t0 = 1000.0
+    emg = pd.DataFrame(
+        {"timestamp": t0 + np.arange(n_emg) / 1500.0, "emg": plan["mvc"] * 0.3 * plan["carrier"][:n_emg]}
+    )
+    skeleton = pd.DataFrame(plan["frames"][:n_frames], columns=list(STREAMS["skeleton"].channels))
+    skeleton.insert(0, "timestamp", t0 + np.arange(n_frames) / 30.0)
+    fatigue = {"mvc": plan["mvc"], "t_end_s": plan["t_end_s"], "recovery_rate": c.recovery_rate}
+    fatigue.update(
+        activation_threshold=c.activation_threshold,
+        use_manipulability=c.use_manipulability,
+        use_fatigue=c.use_fatigue,
+        muscle=c.muscle,
+    )
+    config = {"source": "example", "seed": seed, "fatigue": fatigue, "arbiter": {}, "stale_s": 0.5}
+    header = _header(["emg", "skeleton"], config)
+    return LiveRecording(Path("example"), header, {"emg": emg, "skeleton": skeleton}, {})

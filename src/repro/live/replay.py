@@ -22,8 +22,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import os
+
 import numpy as np
 import pandas as pd
+
+from repro._constraints import DURATION_S, Instance, validate_params
+from repro.live.record import LiveRecording, example_recording, read_session
 
 __all__ = ["ReplayResult", "replay"]
 
@@ -34,7 +39,18 @@ class ReplayResult:
     ``a_replay``, ``a_offline``, ``state_live`` / ``state_replay`` / ``state_offline`` (codes of
     :data:`repro.live.streams.STATE_NAMES`)); ``fatigue`` (per EMG block: ``timestamp``, ``f``,
     ``activation``, and ``f_live`` when recorded); ``manipulability`` (per frame: ``timestamp``,
-    ``m``, ``m_live``); ``summary`` (dict of the comparisons)."""
+    ``m``, ``m_live``); ``summary`` (dict of the comparisons).
+
+    Examples
+    --------
+    >>> from repro.live.record import example_recording
+    >>> from repro.live.replay import replay
+    >>> result = replay(example_recording(duration_s=1.0))
+    >>> list(result.control.columns)
+    ['t', 'timestamp', 'a_offline', 'state_offline']
+    >>> len(result.fatigue), len(result.manipulability)
+    (30, 30)
+    """
 
     control: pd.DataFrame
     fatigue: pd.DataFrame
@@ -150,6 +166,12 @@ def _state_lag_s(t: np.ndarray, live: np.ndarray, other: np.ndarray) -> float:
     return float((ends - starts).max()) * period
 
 
+@validate_params(
+    {
+        "recording": Instance(str, os.PathLike, LiveRecording, example=lambda: example_recording(1.0)),
+        "stale_s": [DURATION_S, None],
+    }
+)
 def replay(recording, stale_s: float | None = None) -> ReplayResult:
     """Run the offline chain on a recorded session and compare it with the live one.
 
@@ -158,14 +180,29 @@ def replay(recording, stale_s: float | None = None) -> ReplayResult:
     recording : a folder written by ``--record`` or a :class:`repro.live.record.LiveRecording`.
     stale_s : the "not measured" age of the ideal timing, s (default: the session's).
 
+    Returns
+    -------
+    ReplayResult
+        a(t) per control period (live, replayed, ideal offline timing), f per EMG block, m per
+        frame, and their comparison (``summary``).
+
     Examples
     --------
-    >>> from repro.live.replay import replay            # doctest: +SKIP
+    A recording of the source streams alone (no module ran) gets the ideal offline timing only:
+
+    >>> from repro.live.record import example_recording
+    >>> from repro.live.replay import replay
+    >>> result = replay(example_recording(duration_s=1.0))
+    >>> result.summary
+    {'n_periods': 200, 'fatigue_blocks': 30, 'skeleton_frames': 30}
+    >>> float(result.fatigue["f"].iloc[-1]) > 0  # 1 s at 0.3 MVC
+    True
+
+    A live session's recording replays to the live a(t) exactly:
+
     >>> replay("build/live").summary["max_abs_a_replay"]  # doctest: +SKIP
     0.0
     """
-    from repro.live.record import LiveRecording, read_session  # noqa: PLC0415
-
     rec = recording if isinstance(recording, LiveRecording) else read_session(recording)
     cfg = rec.config
     fat, arbiter = cfg.get("fatigue", {}), cfg.get("arbiter", {})

@@ -13,26 +13,48 @@ from __future__ import annotations
 
 import math
 
+from repro._constraints import Boolean, Instance, validate_params
 from repro.live.modules import pull_all
-from repro.live.streams import Ticker, connect, make_outlet
+from repro.live.streams import Ticker, check_settings, connect, make_outlet
 
 __all__ = ["RobotModule"]
 
 
 class RobotModule:
-    """Configuration: ``physics_hz`` (default 1200), ``push`` (read ``repro-push``; default True),
-    ``session``, ``timeout_s``."""
+    """Configuration: ``physics_hz`` (default 1200; checked by :class:`repro.sim.iiwa.IiwaScene`),
+    ``push`` (read ``repro-push``; default True), ``session``, ``timeout_s``; checked when the
+    module is built.
+
+    Examples
+    --------
+    >>> from repro.live.robot import RobotModule
+    >>> RobotModule({"session": "doc", "push": "yes"})
+    Traceback (most recent call last):
+    ...
+    TypeError: RobotModule: config['push']='yes' is not allowed; it must be a bool (True or False)
+    >>> module = RobotModule({"session": "doc"})  # doctest: +SKIP
+    >>> module.substeps  # doctest: +SKIP
+    6
+    """
 
     name = "robot"
 
+    @validate_params({"config": Instance(dict, example=lambda: {"session": "example"})})
     def __init__(self, config: dict):
         from repro.arbitration.control import CartesianImpedanceController  # noqa: PLC0415
         from repro.sim.iiwa import IiwaScene  # noqa: PLC0415
 
+        check_settings("RobotModule", config, {"push": Boolean()}, passed=("physics_hz",))
         self.config = config
-        self.physics_hz = float(config.get("physics_hz", 1200.0))
+        self.scene = IiwaScene(physics_hz=config.get("physics_hz", 1200.0))
+        self.physics_hz = self.scene.physics_hz
         self.substeps = int(round(self.physics_hz / 200.0))
-        self.scene = IiwaScene(physics_hz=self.physics_hz)
+        if self.substeps < 1:
+            self.scene.close()
+            raise ValueError(
+                f"RobotModule: config['physics_hz']={self.physics_hz!r} is not allowed; it must be above "
+                "100 Hz (at least one physics step per 200 Hz control period)"
+            )
         self.ctrl = CartesianImpedanceController(self.scene)
         self.ticker = Ticker(200.0)
         self.a = 0.0

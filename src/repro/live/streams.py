@@ -19,10 +19,24 @@ from __future__ import annotations
 import math
 import os
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from repro._constraints import Boolean, Interval, validate_params
+from repro import limits
+from repro._constraints import (
+    DURATION_S,
+    PATH,
+    RATE_HZ,
+    Boolean,
+    Instance,
+    Interval,
+    Options,
+    _shown,
+    check_value,
+    validate_params,
+    validated_fields,
+)
 
 __all__ = [
     "StreamSpec",
@@ -39,13 +53,48 @@ __all__ = [
 ]
 
 
+#: LSL channel formats (pylsl's names).
+FORMATS = ("float32", "double64", "string", "int32", "int16", "int8", "int64")
+
+#: An LSL stream's nominal rate, Hz (0: irregular, a marker stream).
+_NOMINAL_HZ = Interval(float, 0.0, limits.MAX_RATE_HZ)
+#: Channel labels or their units (a tuple of text; :class:`StreamSpec` checks one unit per label).
+_LABELS = Instance(tuple, example=lambda: ("emg",))
+
+
+@validated_fields(
+    {
+        "name": Instance(str),
+        "type": Instance(str),
+        "rate_hz": _NOMINAL_HZ,
+        "channels": _LABELS,
+        "units": _LABELS,
+        "fmt": Options(FORMATS),
+        "producer": Instance(str),
+        "what": Instance(str),
+    }
+)
 @dataclass(frozen=True)
 class StreamSpec:
     """One stream of the live system.
 
     ``name`` (LSL name), ``type`` (LSL content type), ``rate_hz`` (nominal rate; 0 = irregular),
-    ``channels`` (labels), ``units`` (one per channel), ``fmt`` (LSL channel format),
-    ``producer`` (the module that publishes it) and ``what`` (one line for the docs).
+    ``channels`` (labels), ``units`` (one per channel), ``fmt`` (LSL channel format, one of
+    :data:`FORMATS`), ``producer`` (the module that publishes it) and ``what`` (one line for the
+    docs).  Checked on construction: one unit per channel, at most
+    :data:`repro.limits.MAX_CHANNELS` of them.
+
+    Examples
+    --------
+    >>> from repro.live.streams import STREAMS, StreamSpec
+    >>> STREAMS["skeleton"].n_channels, STREAMS["skeleton"].rate_hz
+    (12, 30.0)
+    >>> StreamSpec("my-emg", "EMG", 2000.0, ("emg",), ("mV",), "double64", "source", "my EMG").name
+    'my-emg'
+    >>> StreamSpec("my-emg", "EMG", 2000.0, ("emg",), (), "double64", "source", "my EMG")
+    Traceback (most recent call last):
+    ...
+    ValueError: StreamSpec: units=() is not allowed; it must be one unit per channel (1: ('emg',))
     """
 
     name: str
@@ -56,6 +105,18 @@ class StreamSpec:
     fmt: str
     producer: str
     what: str
+
+    def __post_init__(self):
+        if not 1 <= len(self.channels) <= limits.MAX_CHANNELS:
+            raise ValueError(
+                f"StreamSpec: channels={_shown(self.channels)} is not allowed; it must be 1 to "
+                f"{limits.MAX_CHANNELS} labels (repro.limits)"
+            )
+        if len(self.units) != len(self.channels):
+            raise ValueError(
+                f"StreamSpec: units={_shown(self.units)} is not allowed; it must be one unit per channel "
+                f"({len(self.channels)}: {_shown(self.channels)})"
+            )
 
     @property
     def n_channels(self) -> int:
@@ -174,16 +235,71 @@ STREAMS = {
 }
 
 
+#: The key of a stream of :data:`STREAMS`.
+STREAM_KEY = Options(tuple(STREAMS))
+#: A wait for a stream (resolving, opening an inlet), s.
+TIMEOUT_S = DURATION_S
+#: A ``SCHED_FIFO`` real-time priority (Linux: 1-99).
+PRIORITY = Interval(int, 1, 99)
+
+#: The settings the supervisor gives every module (:func:`repro.live.session.module_plan`):
+#: ``session`` (source-id prefix), ``timeout_s``, ``stats_dir``, ``instance`` and ``realtime``.
+COMMON_SETTINGS = {
+    "session": Instance(str),
+    "timeout_s": TIMEOUT_S,
+    "stats_dir": PATH,
+    "instance": Instance(str),
+    "realtime": [PRIORITY, None],
+}
+
+
+def check_settings(owner: str, config, own: Mapping, *, required=(), passed=()) -> None:
+    """Check a module's configuration mapping once, when the module is built (never per sample).
+
+    Every key must be known: one of ``own`` (key -> declared constraints, checked here), of
+    ``passed`` (handed on to a library object, whose own declaration checks it) or of
+    :data:`COMMON_SETTINGS`; the keys ``required`` must be present.  Messages name the entry,
+    ``<owner>: config['<key>']=<value> is not allowed; it must be <what>``.
+    """
+    declared = {**COMMON_SETTINGS, **own}
+    unknown = sorted(k for k in config if k not in declared and k not in passed)
+    if unknown:
+        known = ", ".join(sorted([*declared, *passed]))
+        raise ValueError(f"{owner}: config has unknown key(s) {unknown}; known: {known}")
+    missing = [k for k in required if k not in config]
+    if missing:
+        raise ValueError(f"{owner}: config lacks the required key(s) {missing}")
+    for key, value in config.items():
+        if key in declared:
+            check_value(owner, f"config[{key!r}]", value, declared[key], config)
+
+
+@validate_params({"directory": PATH, "session_id": Instance(str), "log_level": Interval(int, -9, 9)})
 def write_lsl_config(directory, session_id: str, *, log_level: int = -3) -> Path:
     """Write the session's ``lsl_api.cfg`` into ``directory``; returns its path.
 
     ``ResolveScope = machine``, ``ListenAddress = 127.0.0.1``, IPv6 off, ``KnownPeers`` the
-    loopback address only and ``SessionID = session_id`` (streams of other sessions are invisible).
-    ``log_level``: liblsl's log verbosity (-3: fatal errors only; liblsl logs every closed
-    connection as an error otherwise).
+    loopback address only and ``SessionID = session_id`` (letters, digits and '-'; streams of
+    other sessions are invisible).  ``log_level``: liblsl's log verbosity (-9 to 9; -3: fatal
+    errors only; liblsl logs every closed connection as an error otherwise).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from repro.live.streams import write_lsl_config
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     text = write_lsl_config(tmp, "repro-abc123").read_text()
+    >>> "ResolveScope = machine" in text and "SessionID = repro-abc123" in text
+    True
+    >>> write_lsl_config(".", "bad id; rm")
+    Traceback (most recent call last):
+    ...
+    ValueError: write_lsl_config: session_id='bad id; rm' is not allowed; it must be letters, digits and '-'
     """
-    if not isinstance(session_id, str) or not session_id.replace("-", "").isalnum():
-        raise ValueError(f"session_id must be letters, digits and '-', got {session_id!r}")
+    if not session_id.replace("-", "").isalnum():
+        raise ValueError(
+            f"write_lsl_config: session_id={_shown(session_id)} is not allowed; it must be letters, digits and '-'"
+        )
     path = Path(directory) / "lsl_api.cfg"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(
@@ -196,8 +312,16 @@ def write_lsl_config(directory, session_id: str, *, log_level: int = -3) -> Path
     return path
 
 
+@validate_params({"config_path": PATH})
 def lsl_environment(config_path) -> dict:
-    """A copy of ``os.environ`` with ``LSLAPICFG`` pointing at ``config_path``."""
+    """A copy of ``os.environ`` with ``LSLAPICFG`` pointing at ``config_path``.
+
+    Examples
+    --------
+    >>> from repro.live.streams import lsl_environment
+    >>> lsl_environment("/tmp/session/lsl_api.cfg")["LSLAPICFG"]
+    '/tmp/session/lsl_api.cfg'
+    """
     return {**os.environ, "LSLAPICFG": str(Path(config_path).resolve())}
 
 
@@ -211,8 +335,21 @@ def _require_config() -> None:
         )
 
 
+@validate_params(
+    {"key": STREAM_KEY, "source_id": Instance(str), "chunk_size": Interval(int, 0, limits.MAX_SAMPLES)}
+)
 def make_outlet(key: str, source_id: str, chunk_size: int = 0):
-    """A :class:`pylsl.StreamOutlet` for ``STREAMS[key]`` with its channel labels and units."""
+    """A :class:`pylsl.StreamOutlet` for ``STREAMS[key]`` with its channel labels and units.
+
+    Runs only under a session's LSL configuration (``LSLAPICFG``: :func:`write_lsl_config`);
+    ``chunk_size``: samples per network chunk (0: the sender's chunks).
+
+    Examples
+    --------
+    >>> from repro.live.streams import make_outlet
+    >>> outlet = make_outlet("fatigue", "my-session-fatigue")  # doctest: +SKIP
+    >>> outlet.push_sample([0.1, 0.3, 1.0])  # doctest: +SKIP
+    """
     _require_config()
     import pylsl  # noqa: PLC0415
 
@@ -227,8 +364,16 @@ def make_outlet(key: str, source_id: str, chunk_size: int = 0):
     return pylsl.StreamOutlet(info, chunk_size=chunk_size, max_buffered=60)
 
 
+@validate_params({"name": Instance(str), "timeout_s": TIMEOUT_S})
 def resolve(name: str, timeout_s: float):
-    """The ``pylsl.StreamInfo`` of the stream called ``name``; ValueError after ``timeout_s``."""
+    """The ``pylsl.StreamInfo`` of the stream called ``name``; ValueError after ``timeout_s``.
+
+    Examples
+    --------
+    >>> from repro.live.streams import resolve
+    >>> resolve("repro-emg", 5.0).nominal_srate()  # doctest: +SKIP
+    1500.0
+    """
     _require_config()
     import pylsl  # noqa: PLC0415
 
@@ -238,8 +383,26 @@ def resolve(name: str, timeout_s: float):
     return found[0]
 
 
+@validate_params(
+    {
+        "key": STREAM_KEY,
+        "n_channels": Interval(int, 0, limits.MAX_CHANNELS),
+        "rate_hz": _NOMINAL_HZ,
+        "fmt": Instance(str),
+    }
+)
 def check_stream(key: str, n_channels: int, rate_hz: float, fmt: str) -> None:
-    """Refuse a resolved stream that does not match ``STREAMS[key]`` (ValueError naming it)."""
+    """Refuse a resolved stream that does not match ``STREAMS[key]`` (ValueError naming it).
+
+    Examples
+    --------
+    >>> from repro.live.streams import check_stream
+    >>> check_stream("emg", 1, 1500.0, "double64")
+    >>> check_stream("skeleton", 3, 30.0, "double64")
+    Traceback (most recent call last):
+    ...
+    ValueError: stream 'repro-skeleton' refused: it has 3 channel(s) instead of 12 (shoulder_right_x, ...
+    """
     spec = STREAMS[key]
     problems = []
     if n_channels != spec.n_channels:
@@ -252,11 +415,26 @@ def check_stream(key: str, n_channels: int, rate_hz: float, fmt: str) -> None:
         raise ValueError(f"stream {spec.name!r} refused: it has {'; '.join(problems)}")
 
 
-_FORMATS = {1: "float32", 2: "double64", 3: "string", 4: "int32", 5: "int16", 6: "int8", 7: "int64"}
+_FORMATS = dict(enumerate(FORMATS, start=1))  # pylsl's channel-format codes
 
 
+@validate_params(
+    {
+        "key": STREAM_KEY,
+        "timeout_s": TIMEOUT_S,
+        "max_buflen_s": Interval(int, 1, int(limits.MAX_DURATION_S)),
+    }
+)
 def connect(key: str, timeout_s: float = 30.0, max_buflen_s: int = 30):
-    """Resolve ``STREAMS[key]``, check it (:func:`check_stream`) and open a recovering inlet."""
+    """Resolve ``STREAMS[key]``, check it (:func:`check_stream`) and open a recovering inlet
+    that buffers up to ``max_buflen_s`` s of samples.
+
+    Examples
+    --------
+    >>> from repro.live.streams import connect
+    >>> inlet = connect("arbitration", timeout_s=10.0)  # doctest: +SKIP
+    >>> sample, stamp = inlet.pull_sample(timeout=1.0)  # doctest: +SKIP
+    """
     import pylsl  # noqa: PLC0415
 
     info = resolve(STREAMS[key].name, timeout_s)
@@ -272,9 +450,22 @@ class Ticker:
     A period whose work ends after the next period should have started counts as an ``overrun``
     (the next period then starts at once, to catch up); when the loop is more than ``max_behind``
     periods late (a stalled process) the missed periods are ``skipped`` instead of being run in a
-    burst.  ``tick`` is the index of the current period since :meth:`start`.
+    burst.  ``tick`` is the index of the current period since :meth:`start`.  The parameters are
+    checked here, once: :meth:`wait` runs every period and checks nothing.
+
+    Examples
+    --------
+    >>> from repro.live.streams import Ticker
+    >>> ticker = Ticker(200.0)
+    >>> ticker.period, ticker.overruns
+    (0.005, 0)
+    >>> Ticker(0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: Ticker: rate_hz=0.0 is not allowed; it must be a finite real number in [1e-06, 1e+06]
     """
 
+    @validate_params({"rate_hz": RATE_HZ, "max_behind": Interval(int, 0, limits.MAX_STEPS)})
     def __init__(self, rate_hz: float, max_behind: int = 10):
         self.period = 1.0 / float(rate_hz)
         self.max_behind = int(max_behind)
@@ -316,7 +507,7 @@ class Ticker:
         return self.tick
 
 
-@validate_params({"priority": [Interval(int, 1, 99), None], "heap": Boolean()})
+@validate_params({"priority": [PRIORITY, None], "heap": Boolean()})
 def realtime(priority: int | None, *, heap: bool = True) -> str:
     """Prepare this process for its real-time loop; returns what was done (one line).
 
@@ -329,6 +520,16 @@ def realtime(priority: int | None, *, heap: bool = True) -> str:
     on the load; the kernel caps real-time threads at 95 % of each core
     (``kernel.sched_rt_runtime_us``).  ``heap=False``: the scheduling policy only (the threads
     started since a first call, e.g. liblsl's for connections made after it).
+
+    Examples
+    --------
+    >>> from repro.live.streams import realtime
+    >>> realtime(None, heap=False)  # neither: nothing to do
+    ''
+    >>> realtime(0)
+    Traceback (most recent call last):
+    ...
+    ValueError: realtime: priority=0 is not allowed; it must be an int in [1, 99] or None
     """
     import ctypes  # noqa: PLC0415
     import gc  # noqa: PLC0415
@@ -345,8 +546,6 @@ def realtime(priority: int | None, *, heap: bool = True) -> str:
             pass
     if priority is None:
         return ", ".join(done)
-    if not 1 <= int(priority) <= 99:
-        raise ValueError(f"realtime priority must be 1-99, got {priority!r}")
     try:
         param = os.sched_param(int(priority))
         for tid in os.listdir("/proc/self/task"):
