@@ -20,9 +20,8 @@ frames through the streaming manipulability estimator, and the FSM
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import os
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
