@@ -31,11 +31,56 @@ import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from repro.live.streams import lsl_environment, write_lsl_config
+from repro import limits
+from repro._constraints import (
+    DURATION_S,
+    PATH,
+    RATE_HZ,
+    SEED,
+    Boolean,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    _shown,
+    check_value,
+    validate_params,
+    validated_fields,
+)
+from repro.live.streams import PRIORITY, TIMEOUT_S, lsl_environment, write_lsl_config
 
 __all__ = ["LiveConfig", "LiveResult", "run_session", "netns_command", "socket_table", "module_plan"]
 
 
+#: The modules a session starts (the instance names of :func:`module_plan`).
+MODULE_NAMES = ("source", "fatigue", "manipulability", "arbitration", "robot", "recorder", "views")
+_FAULT = (
+    Interval(float, 0.0, limits.MAX_DURATION_S),
+    Options(("kill", "stop", "cont")),
+    Options(MODULE_NAMES),
+)
+
+
+@validated_fields(
+    {
+        "source": Instance(str),
+        "duration_s": DURATION_S,
+        "record_dir": [Instance(str), None],
+        "experiment": Instance(str),
+        "seed": SEED,
+        "calibration": [Instance(dict), None],
+        "views": Boolean(),
+        "views_port": Interval(int, 0, 65535),
+        "stale_s": DURATION_S,
+        "restart": Boolean(),
+        "faults": Collection(),
+        "arbiter": Instance(dict),
+        "timeout_s": TIMEOUT_S,
+        "realtime": [PRIORITY, None],
+        "channel": [Instance(str), Interval(int, 0, limits.MAX_CHANNELS - 1), None],
+        "fs": [RATE_HZ, None],
+    }
+)
 @dataclass(frozen=True)
 class LiveConfig:
     """What a live session runs.
@@ -64,6 +109,26 @@ class LiveConfig:
         manipulability and arbitration modules, one less for the robot (not the recorder or the
         views): their latency then no longer depends on the machine's other load
         (:func:`repro.live.streams.realtime`; needs root or ``CAP_SYS_NICE``).
+
+    Every field is checked on construction, and so are the experiment's name, the calibration's
+    ``mvc`` / ``t_end_s``, each fault and the FSM's keyword arguments (an :class:`Arbiter
+    <repro.arbitration.Arbiter>` is built from them), so a bad configuration is refused before
+    any process starts.
+
+    Examples
+    --------
+    >>> from repro.live.session import LiveConfig
+    >>> cfg = LiveConfig(duration_s=20.0, record_dir="build/live", faults=((3.0, "kill", "robot"),))
+    >>> cfg.source, cfg.experiment, cfg.stale_s
+    ('synthetic', 'multi_metric', 0.5)
+    >>> LiveConfig(duration_s=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: LiveConfig: duration_s=0.0 is not allowed; it must be a finite real number in (0, 3600]
+    >>> LiveConfig(faults=((3.0, "kill", "printer"),))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: LiveConfig: faults[0] module='printer' is not allowed; it must be one of 'source', ...
     """
 
     source: str = "synthetic"
@@ -82,6 +147,30 @@ class LiveConfig:
     realtime: int | None = None
     channel: str | int | None = None
     fs: float | None = None
+
+    def __post_init__(self):
+        from repro.arbitration import Arbiter  # noqa: PLC0415
+        from repro.experiments.closed_loop import EXPERIMENTS  # noqa: PLC0415
+
+        check_value("LiveConfig", "experiment", self.experiment, Options(tuple(EXPERIMENTS)))
+        for key, declared in (("mvc", Interval(float, 0.0, limits.MAX_MAGNITUDE, closed="neither")),
+                              ("t_end_s", DURATION_S)):  # fmt: skip
+            if self.calibration and key in self.calibration:
+                check_value("LiveConfig", f"calibration[{key!r}]", self.calibration[key], declared)
+        faults = list(self.faults)
+        if len(faults) > limits.MAX_TRIALS:
+            raise ValueError(f"LiveConfig: faults holds {len(faults)} faults, more than {limits.MAX_TRIALS}")
+        for i, fault in enumerate(faults):
+            if not isinstance(fault, (tuple, list)) or len(fault) != 3:
+                raise ValueError(
+                    f"LiveConfig: faults[{i}]={_shown(fault)} is not allowed; it must be (t_s, action, module)"
+                )
+            for what, value, declared in zip(("t_s", "action", "module"), fault, _FAULT):
+                check_value("LiveConfig", f"faults[{i}] {what}", value, declared)
+        try:
+            Arbiter(rate_hz=200.0, **self.arbiter)
+        except (TypeError, ValueError) as exc:
+            raise type(exc)(f"LiveConfig: arbiter={_shown(self.arbiter)} is not allowed: {exc}") from None
 
 
 #: the processes on the path from a sensor sample to the robot (``LiveConfig.realtime``).
@@ -151,8 +240,21 @@ def _source_plan(cfg: LiveConfig) -> tuple:
     return ("replay", conf), replay_keys(cfg.source)
 
 
-def module_plan(cfg: LiveConfig, work: Path, session: str) -> dict:
-    """instance name -> (worker module, its configuration) for a session."""
+@validate_params({"cfg": Instance(LiveConfig, example=LiveConfig), "work": PATH, "session": Instance(str)})
+def module_plan(cfg: LiveConfig, work, session: str) -> dict:
+    """instance name -> (worker module, its configuration) for a session whose folder is
+    ``work`` and whose LSL session ID is ``session``.
+
+    Examples
+    --------
+    >>> from repro.live.session import LiveConfig, module_plan
+    >>> plan = module_plan(LiveConfig(duration_s=10.0), "build/live", "repro-doc")
+    >>> sorted(plan)
+    ['arbitration', 'fatigue', 'manipulability', 'recorder', 'robot', 'source']
+    >>> plan["fatigue"][1]["mvc"], plan["arbitration"][1]["stale_s"]
+    (0.09, 0.5)
+    """
+    work = Path(work)
     source, provided = _source_plan(cfg)
     exp = _experiment_of(cfg, provided)
     common = {"session": session, "timeout_s": cfg.timeout_s, "stats_dir": str(work / "stats")}
@@ -267,15 +369,32 @@ class _Child:
         return self.proc.returncode
 
 
+@validate_params({"argv": Collection()})
 def netns_command(argv: list) -> list:
     """``argv`` run in a network namespace of its own with only the loopback interface, up
-    (``unshare -n``; needs root or user namespaces)."""
+    (``unshare -n``; needs root or user namespaces).
+
+    Examples
+    --------
+    >>> from repro.live.session import netns_command
+    >>> netns_command(["repro", "live"])[:3]
+    ['unshare', '-n', 'sh']
+    >>> netns_command(["repro", "live"])[-2:]
+    ['repro', 'live']
+    """
     return ["unshare", "-n", "sh", "-c", 'ip link set lo up && exec "$@"', "sh", *map(str, argv)]
 
 
 def socket_table() -> list:
     """Every TCP/UDP socket of this network namespace: dicts with ``proto``, ``local``, ``remote``
-    (``address:port``) and ``state`` (read from /proc/net; IPv4 and IPv6)."""
+    (``address:port``) and ``state`` (read from /proc/net; IPv4 and IPv6).
+
+    Examples
+    --------
+    >>> from repro.live.session import socket_table
+    >>> all(set(row) == {"proto", "local", "remote", "state"} for row in socket_table())
+    True
+    """
     rows = []
     for proto in ("tcp", "udp", "tcp6", "udp6"):
         path = Path("/proc/net") / proto
@@ -373,17 +492,21 @@ def _stop_all(children: dict) -> dict:
     return codes
 
 
+@validate_params({"cfg": Instance(LiveConfig, example=LiveConfig)})
 def run_session(cfg: LiveConfig) -> LiveResult:
     """Run one live session (see the module docstring); returns a :class:`LiveResult`.
 
     Raises ValueError when a module refuses its input or cannot start.
+
+    Examples
+    --------
+    >>> from repro.live.session import LiveConfig, run_session
+    >>> result = run_session(LiveConfig(duration_s=15.0, record_dir="build/live"))  # doctest: +SKIP
+    >>> sorted(result.recording.streams)  # doctest: +SKIP
+    ['arbitration', 'emg', 'events', 'fatigue', 'manipulability', 'push', 'robot', 'skeleton']
     """
     from repro.live.record import read_session  # noqa: PLC0415
 
-    if not isinstance(cfg, LiveConfig):
-        raise TypeError(f"cfg must be a LiveConfig, got {type(cfg).__name__}")
-    if not cfg.duration_s > 0:
-        raise ValueError(f"duration_s must be > 0, got {cfg.duration_s!r}")
     keep = cfg.record_dir is not None
     work = Path(cfg.record_dir) if keep else Path(tempfile.mkdtemp(prefix="repro-live-"))
     work.mkdir(parents=True, exist_ok=True)

@@ -30,9 +30,18 @@ from pathlib import Path
 
 import numpy as np
 
-from repro._constraints import PATH, RATE_HZ, Instance, validate_params
+from repro._constraints import (
+    DURATION_S,
+    PATH,
+    RATE_HZ,
+    SEED,
+    Boolean,
+    HasAttributes,
+    Instance,
+    validate_params,
+)
 from repro.live.modules import pull_all
-from repro.live.streams import STREAMS, Ticker, connect, make_outlet
+from repro.live.streams import STREAMS, Ticker, check_settings, connect, make_outlet
 
 __all__ = [
     "SyntheticSource",
@@ -47,12 +56,36 @@ _CTRL_HZ, _EMG_HZ, _SKEL_HZ = 200.0, 1500.0, 30.0
 _STALL_S = 0.05  # a source this far behind its clock has stalled: it skips, rather than bursts
 
 
+def _example_experiment():
+    from repro.experiments.closed_loop import experiment  # noqa: PLC0415
+
+    return experiment("multi_metric")
+
+
+@validate_params(
+    {
+        "config": HasAttributes(
+            "poses", "muscle", "mvc", "t_end_s", what="an ExperimentConfig", example=_example_experiment
+        ),
+        "seed": SEED,
+        "duration_s": DURATION_S,
+    }
+)
 def person_streams(config, seed: int, duration_s: float) -> dict:
     """The open-loop part of the simulated person for ``duration_s``: skeleton frames, the pose's
     true manipulability and the muscle's engagement per frame, lifting per period, the unit EMG
     carrier, the person's motor-noise generator, and the muscle's MVC / T_end (presets unless the
     experiment sets them).  Seeds are drawn as :func:`repro.experiments.closed_loop.run_experiment`
-    draws them."""
+    draws them.
+
+    Examples
+    --------
+    >>> from repro.experiments.closed_loop import experiment
+    >>> from repro.live.source import person_streams
+    >>> plan = person_streams(experiment("multi_metric"), seed=0, duration_s=1.0)
+    >>> plan["frames"].shape, plan["carrier"].shape, plan["mvc"]
+    ((32, 12), (1516,), 0.09)
+    """
     from repro import manipulability as manip  # noqa: PLC0415
     from repro.experiments.closed_loop import _cycled_schedule, _engagement, lift_schedule  # noqa: PLC0415
     from repro.synthetic import human  # noqa: PLC0415
@@ -102,20 +135,35 @@ class SyntheticSource:
     Configuration: ``experiment`` (a name of :data:`repro.experiments.closed_loop.EXPERIMENTS`,
     default ``"multi_metric"``), ``seed``, ``duration_s``, ``mvc`` / ``t_end_s`` (the person's
     true values; default the muscle's preset), ``closed_loop`` (read ``repro-robot``; default
-    True), ``session``, ``timeout_s``.
+    True), ``session``, ``timeout_s``; checked when the source is built.
+
+    Examples
+    --------
+    >>> from repro.live.source import SyntheticSource
+    >>> source = SyntheticSource({"session": "doc", "duration_s": 2.0, "seed": 1})
+    >>> source.n_ticks, source.experiment.name
+    (400, 'multi_metric')
+    >>> SyntheticSource({"session": "doc", "duration_s": 2.0, "seed": -1})
+    Traceback (most recent call last):
+    ...
+    ValueError: person_streams: seed=-1 is not allowed; it must be an int in [0, 9.22337e+18]
     """
 
     name = "source"
 
+    @validate_params({"config": Instance(dict, example=lambda: {"duration_s": 1.0})})
     def __init__(self, config: dict):
         from repro.experiments.closed_loop import SimulatedPerson, experiment  # noqa: PLC0415
 
+        own = {"duration_s": DURATION_S, "closed_loop": Boolean()}
+        passed = ("experiment", "seed", "mvc", "t_end_s")
+        check_settings("SyntheticSource", config, own, required=("duration_s",), passed=passed)
         self.config = config
         changes = {k: config[k] for k in ("mvc", "t_end_s") if config.get(k) is not None}
         self.experiment = experiment(config.get("experiment", "multi_metric"), **changes)
         self.duration_s = float(config["duration_s"])
         self.n_ticks = int(round(self.duration_s * _CTRL_HZ))
-        self.plan = person_streams(self.experiment, int(config.get("seed", 0)), self.duration_s)
+        self.plan = person_streams(self.experiment, config.get("seed", 0), self.duration_s)
         c = self.experiment
         self.person = SimulatedPerson(
             c.person, c.desired_force_n, _CTRL_HZ, self.plan["rng"], pushes=c.human_pushes
@@ -362,12 +410,30 @@ class ReplaySource:
     stamped from the start of the replay, for ``duration_s`` s at most.
 
     Configuration: ``path`` (a ``--record`` folder, an XDF, MYO, CSV, ... file), ``channel`` and
-    ``fs`` (files: the EMG channel, a CSV's rate), ``duration_s``, ``session``.
+    ``fs`` (files: the EMG channel, a CSV's rate; checked by :func:`replay_streams`),
+    ``duration_s``, ``session``; checked when the source is built.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import numpy as np
+    >>> from repro.live.source import ReplaySource
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     emg = Path(tmp) / "emg.csv"
+    ...     rows = np.random.default_rng(0).normal(0.0, 0.05, 3000)
+    ...     _ = emg.write_text("emg\\n" + "".join(f"{float(v)!r}\\n" for v in rows))
+    ...     source = ReplaySource({"session": "doc", "path": str(emg), "fs": 1000.0})
+    >>> round(source.duration_s, 3), source.data["emg"][1].shape  # brought to 1500 Hz
+    (3.0, (4500, 1))
     """
 
     name = "source"
 
+    @validate_params({"config": Instance(dict, example=lambda: {"path": "."})})
     def __init__(self, config: dict):
+        own = {"path": PATH, "duration_s": DURATION_S}
+        check_settings("ReplaySource", config, own, required=("path",), passed=("channel", "fs"))
         self.config = config
         self.data = replay_streams(config["path"], channel=config.get("channel"), fs=config.get("fs"))
         self.start = min(float(t[0]) for t, _ in self.data.values())
@@ -412,14 +478,24 @@ class CalibrationPerson:
     On ``mvc`` it performs the next maximal contraction of
     :func:`repro.synthetic.human.mvc_session`, on ``tend`` the next endurance hold of
     :func:`repro.synthetic.human.endurance_session` (the person's true MVC and T_end: ``mvc``,
-    ``t_end_s``, defaults the muscle's preset).  Configuration: ``muscle``, ``seed``, ``session``.
+    ``t_end_s``, defaults the muscle's preset).  Configuration: ``muscle``, ``seed``, ``session``;
+    checked when the person is built.
+
+    Examples
+    --------
+    >>> from repro.live.source import CalibrationPerson
+    >>> person = CalibrationPerson({"session": "doc", "seed": 3})
+    >>> len(person.mvc_trials), len(person.holds), person.rest.size / 1500.0
+    (3, 3, 10.0)
     """
 
     name = "source"
 
+    @validate_params({"config": Instance(dict, example=dict)})
     def __init__(self, config: dict):
         from repro.synthetic import human  # noqa: PLC0415
 
+        check_settings("CalibrationPerson", config, {"seed": SEED}, passed=("muscle", "mvc", "t_end_s"))
         self.config = config
         muscle = config.get("muscle", "latissimus_dorsi")
         seed = int(config.get("seed", 0))
