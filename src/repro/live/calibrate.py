@@ -26,6 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import limits
+from repro._constraints import DURATION_S, Boolean, Instance, Interval, Options, validate_params
+
 __all__ = ["run_calibration"]
 
 _FS = 1500.0
@@ -93,22 +96,50 @@ def _tend(inlet, outlet, takes: int, mvc: float, limit_s: float) -> dict:
     return {"t_end_s": cal.t_end_s, "t_end_takes_s": cal.durations_s.tolist()}
 
 
+@validate_params(
+    {
+        "exercise": Options(("mvc", "tend")),
+        "source": Options(("synthetic", "lsl")),
+        "muscle": Instance(str),
+        "takes": Interval(int, 1, limits.MAX_TRIALS),
+        "mvc": [Interval(float, 0.0, limits.MAX_MAGNITUDE, closed="neither"), None],
+        "person_t_end_s": [DURATION_S, None],
+        "views": Boolean(),
+        "limit_s": DURATION_S,
+    }
+)
 def run_calibration(exercise: str, *, source="synthetic", muscle="latissimus_dorsi", takes=3, mvc=None,
                     person_t_end_s=None, views=False, limit_s=600.0) -> dict:  # fmt: skip
     """Run one exercise (``"mvc"`` or ``"tend"``) live; returns what it calibrated.
 
     ``mvc`` (mV) is needed for ``"tend"``.  ``person_t_end_s``: the synthetic person's true T_end
-    (default the muscle's preset).  ``views``: not served by this command yet (the T_end view is
+    (default the muscle's preset).  ``takes``: trials or holds (the paper's 3); ``limit_s``: the
+    longest a hold is watched.  ``views``: not served by this command yet (the T_end view is
     :func:`repro.live.views.render_view` ``("tend", ...)``).
+
+    Examples
+    --------
+    The MVC exercise takes 3 x (3.5 s + 3 s of rest) of live EMG (``repro calibrate mvc``):
+
+    >>> from repro.live.calibrate import run_calibration
+    >>> run_calibration("mvc")["mvc"]  # doctest: +SKIP
+    0.0893
+    >>> run_calibration("tend")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: run_calibration: mvc=None is not allowed for exercise='tend'; run `repro calibrate mvc` first ...
     """
     from repro.live.streams import connect, lsl_environment, make_outlet, write_lsl_config  # noqa: PLC0415
 
-    if exercise not in ("mvc", "tend"):
-        raise ValueError(f"exercise must be 'mvc' or 'tend', got {exercise!r}")
     if exercise == "tend" and mvc is None:
-        raise ValueError("tend needs the MVC: run `repro calibrate mvc` first (it writes it to the JSON)")
-    if source not in ("synthetic", "lsl"):
-        raise ValueError(f"--source must be synthetic or lsl, got {source!r}")
+        raise ValueError(
+            "run_calibration: mvc=None is not allowed for exercise='tend'; run `repro calibrate mvc` first "
+            "(it writes the MVC to the JSON)"
+        )
+    if source == "synthetic":  # the person's muscle, checked here rather than in its process
+        from repro.synthetic.human import muscle_preset  # noqa: PLC0415
+
+        muscle_preset(muscle)
     work = Path(tempfile.mkdtemp(prefix="repro-calibrate-"))
     child = None
     if source == "synthetic":

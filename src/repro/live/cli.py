@@ -9,13 +9,19 @@ repro calibrate mvc|tend [--source synthetic] [--muscle NAME] [-o calibration.js
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
 
+from repro._constraints import HasAttributes, Instance, IsCallable, validate_params
+
 __all__ = ["add_commands", "cmd_live", "cmd_replay", "cmd_calibrate", "summary_lines"]
 
 _FAULT_ACTIONS = ("kill", "stop", "cont")
+
+#: The parsed command line of one command (``repro live|replay|calibrate ...``).
+_ARGS = {"args": Instance(argparse.Namespace, example=argparse.Namespace)}
 
 
 def _fault(text: str) -> tuple:
@@ -31,8 +37,30 @@ def _fault(text: str) -> tuple:
     return (t, parts[1], parts[2])
 
 
+@validate_params(
+    {
+        "sub": HasAttributes(
+            "add_parser",
+            what="argparse subparsers",
+            example=lambda: argparse.ArgumentParser().add_subparsers(),
+        ),
+        "positive": IsCallable(),
+    }
+)
 def add_commands(sub, positive) -> None:
-    """Add ``live``, ``replay`` and ``calibrate`` to the subparsers ``sub``."""
+    """Add ``live``, ``replay`` and ``calibrate`` to the subparsers ``sub``; ``positive`` parses
+    a positive number (``--fs``, ``--duration``, ``--person-t-end``).
+
+    Examples
+    --------
+    >>> import argparse
+    >>> from repro.live.cli import add_commands
+    >>> parser = argparse.ArgumentParser(prog="repro")
+    >>> add_commands(parser.add_subparsers(dest="command"), float)
+    >>> args = parser.parse_args(["live", "--duration", "20", "--fault", "3:kill:robot"])
+    >>> args.duration, args.fault, args.source
+    (20.0, ['3:kill:robot'], 'synthetic')
+    """
     from repro.experiments.closed_loop import EXPERIMENTS  # noqa: PLC0415
 
     p = sub.add_parser("live", help="paper 2's modules as processes on LSL streams, in real time (Fig. 2)")
@@ -76,8 +104,28 @@ def add_commands(sub, positive) -> None:
     p.set_defaults(run=cmd_calibrate)
 
 
+def _example_metrics() -> dict:
+    from repro.live.analysis import session_metrics  # noqa: PLC0415
+    from repro.live.record import example_recording  # noqa: PLC0415
+
+    return session_metrics(example_recording(1.0))
+
+
+@validate_params(
+    {"metrics": Instance(dict, example=_example_metrics), "replay_summary": [Instance(dict), None]}
+)
 def summary_lines(metrics: dict, replay_summary: dict | None = None) -> list:
-    """What ``repro live`` prints at the end (one line per measurement)."""
+    """What ``repro live`` prints at the end (one line per measurement), from
+    :func:`repro.live.analysis.session_metrics` and :func:`repro.live.replay.replay`'s summary.
+
+    Examples
+    --------
+    >>> from repro.live.analysis import session_metrics
+    >>> from repro.live.cli import summary_lines
+    >>> from repro.live.record import example_recording
+    >>> summary_lines(session_metrics(example_recording(duration_s=1.0)))[-1]
+    'robot: -1 of 0 control periods overran'
+    """
     out = []
     for key, label in (("latency_emg_ms", "EMG sample"), ("latency_skeleton_ms", "skeleton frame")):
         q = metrics[key]
@@ -111,7 +159,17 @@ def _replay_length(source: str, channel, fs) -> float | None:
     return max(t[-1] for t, _ in data.values()) - min(t[0] for t, _ in data.values()) + 1.0
 
 
+@validate_params(_ARGS)
 def cmd_live(args) -> int:
+    """``repro live``: run a session (:func:`repro.live.session.run_session`) from the parsed
+    command line, print what it measured and where its recording is; returns the exit code.
+
+    Examples
+    --------
+    >>> from repro.cli import main
+    >>> main(["live", "--duration", "20", "--record", "build/live"])  # doctest: +SKIP
+    0
+    """
     import subprocess  # noqa: PLC0415
 
     from repro.live.analysis import session_metrics  # noqa: PLC0415
@@ -145,7 +203,17 @@ def cmd_live(args) -> int:
     return 0
 
 
+@validate_params(_ARGS)
 def cmd_replay(args) -> int:
+    """``repro replay DIR [-o OUT.csv]``: the offline chain on a recorded session
+    (:func:`repro.live.replay.replay`), its comparison with the live run on stderr.
+
+    Examples
+    --------
+    >>> from repro.cli import main
+    >>> main(["replay", "build/live", "-o", "build/live/a.csv"])  # doctest: +SKIP
+    0
+    """
     from repro.live.replay import replay  # noqa: PLC0415
 
     result = replay(args.dir)
@@ -171,7 +239,17 @@ def cmd_replay(args) -> int:
     return 0
 
 
+@validate_params(_ARGS)
 def cmd_calibrate(args) -> int:
+    """``repro calibrate mvc|tend``: run the live exercise (:func:`repro.live.calibrate.run_calibration`)
+    and update the calibration JSON (``-o``) that ``repro live --calibration`` reads.
+
+    Examples
+    --------
+    >>> from repro.cli import main
+    >>> main(["calibrate", "mvc", "-o", "build/calibration.json"])  # doctest: +SKIP
+    0
+    """
     from repro.live.calibrate import run_calibration  # noqa: PLC0415
 
     out = Path(args.output)

@@ -17,7 +17,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.live.streams import STREAMS
+from repro._constraints import DURATION_S, PATH, SEED, HasAttributes, Instance, validate_params
+from repro.live.record import example_recording
+from repro.live.streams import PRIORITY, STREAMS
 
 __all__ = ["CONSUMERS", "network_tables", "plot_network", "run_confined"]
 
@@ -49,10 +51,18 @@ _COLOURS = {
 }
 
 
+@validate_params({"duration_s": DURATION_S, "record_dir": PATH, "seed": SEED, "realtime": [PRIORITY, None]})
 def run_confined(duration_s: float, record_dir, seed: int = 0, realtime: int | None = None) -> Path:
     """Run ``repro live --source synthetic`` for ``duration_s`` into ``record_dir``, in a network
     namespace of its own when ``unshare -n`` is allowed (else machine-scoped on the host), with
-    the modules at ``SCHED_FIFO`` priority ``realtime`` when given (and allowed)."""
+    the modules at ``SCHED_FIFO`` priority ``realtime`` when given (and allowed).
+
+    Examples
+    --------
+    >>> from repro.live.figure import run_confined
+    >>> run_confined(15.0, "build/fig02")  # doctest: +SKIP
+    PosixPath('build/fig02')
+    """
     from repro.live.session import netns_command  # noqa: PLC0415
 
     cmd = [sys.executable, "-m", "repro", "live", "--duration", f"{duration_s:g}", "--seed", str(seed)]
@@ -67,8 +77,24 @@ def run_confined(duration_s: float, record_dir, seed: int = 0, realtime: int | N
     return Path(record_dir)
 
 
+_RECORDING = HasAttributes("streams", "stats", what="a LiveRecording", example=lambda: example_recording(1.0))
+
+
+@validate_params({"recording": _RECORDING})
 def network_tables(recording) -> dict:
-    """``{"streams": DataFrame, "timing": DataFrame}`` of a recorded session (see the module doc)."""
+    """``{"streams": DataFrame, "timing": DataFrame}`` of a recorded session (see the module doc).
+
+    Examples
+    --------
+    >>> from repro.live.figure import network_tables
+    >>> from repro.live.record import example_recording
+    >>> tables = network_tables(example_recording(duration_s=1.0))
+    >>> tables["streams"][["stream", "rate_hz", "recorded"]].head(3)
+               stream  rate_hz  recorded
+    0       repro-emg   1500.0         1
+    1  repro-skeleton     30.0         1
+    2      repro-push    200.0         0
+    """
     from repro.live.analysis import session_metrics  # noqa: PLC0415
 
     rows = []
@@ -120,9 +146,37 @@ def _arrow(ax, a: str, b: str, label: str, bend: float = 0.0) -> None:
     )
 
 
+def _example_axes():
+    from matplotlib.figure import Figure  # noqa: PLC0415
+
+    return Figure().add_subplot()
+
+
+@validate_params(
+    {
+        "ax": HasAttributes("text", "annotate", what="a matplotlib Axes", example=_example_axes),
+        "tables": Instance(dict, example=lambda: network_tables(example_recording(1.0))),
+    }
+)
 def plot_network(ax, tables: dict) -> None:
     """Fig. 2 from :func:`network_tables`: modules as boxes, streams as arrows labelled with name,
-    rate and channels; the measured latencies into the arbitration module in a corner."""
+    rate and channels; the measured latencies into the arbitration module in a corner.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> from repro.live.figure import network_tables, plot_network
+    >>> from repro.live.record import example_recording
+    >>> ax = Figure(figsize=(8, 4)).add_subplot()
+    >>> plot_network(ax, network_tables(example_recording(duration_s=1.0)))
+    >>> len(ax.texts) > 10  # 5 modules, 8 stream labels, the measurements
+    True
+    """
+    missing = sorted({"streams", "timing"} - set(tables))
+    if missing:
+        raise ValueError(
+            f"plot_network: tables lacks {missing}; it must be what network_tables returns (streams, timing)"
+        )
     streams = tables["streams"].set_index("stream")
     t = tables["timing"].set_index("quantity")
     cpu = {q.removeprefix("cpu_share_"): v for q, v in t["p50"].items() if str(q).startswith("cpu_share_")}

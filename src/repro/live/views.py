@@ -25,6 +25,9 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import numpy as np
 
+from repro._constraints import DURATION_S, Collection, Instance, Interval, Options, validate_params
+from repro.live.streams import check_settings
+
 __all__ = ["VIEWS", "render_view", "ViewsModule", "PAGE"]
 
 VIEWS = ("tend", "fatigue", "force", "overview")
@@ -93,16 +96,30 @@ def _overview(ax, data: dict, params: dict) -> str:
 _DRAW = {"tend": _tend, "fatigue": _fatigue, "force": _force, "overview": _overview}
 
 
+@validate_params(
+    {"name": Options(VIEWS), "data": Instance(dict, example=dict), "params": [Instance(dict), None]}
+)
 def render_view(name: str, data: dict, params: dict | None = None):
     """The matplotlib Figure of view ``name`` (:data:`VIEWS`) for ``data`` (key -> (t, values)
-    arrays: ``envelope``, ``activation``, ``f``, ``force``, ``m``, ``a``, ``state``; t in s)."""
+    arrays: ``envelope``, ``activation``, ``f``, ``force``, ``m``, ``a``, ``state``; t in s);
+    ``params``: ``target``, ``band`` (T_end), ``activation_threshold``, ``desired_force_n``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from repro.live.views import render_view
+    >>> t = np.linspace(0.0, 12.0, 240)
+    >>> fig = render_view("tend", {"envelope": (t, np.full(t.size, 0.32))})
+    >>> fig.axes[0].get_title()
+    'T_end exercise: in the band for 12.0 s'
+    >>> render_view("force", {"force": (t, 50.0 + np.sin(t))}).axes[0].get_title()
+    'online force feedback: 49.5 N'
+    """
     import matplotlib  # noqa: PLC0415
 
     matplotlib.use("Agg")
     from matplotlib.figure import Figure  # noqa: PLC0415
 
-    if name not in _DRAW:
-        raise ValueError(f"unknown view {name!r}; views: {', '.join(VIEWS)}")
     fig = Figure(figsize=(6.4, 3.2), dpi=90)
     ax = fig.add_subplot()
     ax.set_title(_DRAW[name](ax, data, params or {}), fontsize=10)
@@ -120,7 +137,18 @@ def _png(fig) -> bytes:
 
 class ViewsModule:
     """The views process (configuration: ``port``, ``streams`` (the keys to read), ``fatigue``
-    (``mvc``, ``activation_threshold``), ``window_s`` (default 30), ``session``, ``timeout_s``)."""
+    (``mvc``, ``activation_threshold``), ``window_s`` (default 30), ``session``, ``timeout_s``;
+    checked when the module is built).
+
+    Examples
+    --------
+    >>> from repro.live.views import ViewsModule
+    >>> views = ViewsModule({"session": "doc", "window_s": 10.0, "fatigue": {"mvc": 0.09}})
+    >>> views.buffers["f"].maxlen, views.params["activation_threshold"]
+    (2000, 0.05)
+    >>> sorted(views.snapshot())[:3]
+    ['a', 'activation', 'envelope']
+    """
 
     name = "views"
     _FIELDS = {
@@ -129,9 +157,17 @@ class ViewsModule:
         "arbitration": (("a", 0), ("state", 2)),
     }
 
+    @validate_params({"config": Instance(dict, example=dict)})
     def __init__(self, config: dict):
         from repro.emg.envelope import StreamingEnvelope  # noqa: PLC0415
 
+        own = {
+            "port": Interval(int, 0, 65535),
+            "streams": Collection(),
+            "fatigue": Instance(dict),
+            "window_s": DURATION_S,
+        }
+        check_settings("ViewsModule", config, own)
         self.config = config
         fat = config.get("fatigue", {})
         self.params = {"activation_threshold": fat.get("activation_threshold", 0.05), "desired_force_n": 50.0}

@@ -19,6 +19,7 @@ import threading
 import time
 from pathlib import Path
 
+from repro._constraints import Collection, Instance, Options, validate_params
 from repro.live.streams import realtime
 
 __all__ = ["MODULES", "build", "main"]
@@ -37,12 +38,23 @@ MODULES = {
 }
 
 
+@validate_params({"name": Options(tuple(MODULES)), "config": Instance(dict, example=dict)})
 def build(name: str, config: dict):
-    """The module ``name`` of :data:`MODULES` built from ``config``."""
+    """The module ``name`` of :data:`MODULES` built from ``config`` (which the module checks).
+
+    Examples
+    --------
+    >>> from repro.live.worker import build
+    >>> module = build("manipulability", {"session": "doc"})
+    >>> type(module).__name__, module.name
+    ('ManipulabilityModule', 'manipulability')
+    >>> build("printer", {})  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: build: name='printer' is not allowed; it must be one of 'source', 'replay', ...
+    """
     import importlib  # noqa: PLC0415
 
-    if name not in MODULES:
-        raise ValueError(f"unknown live module {name!r}; known: {', '.join(MODULES)}")
     path, cls = MODULES[name].split(":")
     return getattr(importlib.import_module(path), cls)(config)
 
@@ -82,7 +94,22 @@ def _run(name: str, config: dict) -> int:
     return 0
 
 
+@validate_params({"argv": [Collection(), None]})
 def main(argv=None) -> int:
+    """Run one module as a process (``python -m repro.live.worker MODULE CONFIG.json``; see the
+    module docstring); ``argv`` default: ``sys.argv[1:]``.  Returns the exit code: 0, or 2 with
+    one line on stderr when the configuration or a stream is refused.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> from repro.live.worker import main
+    >>> with contextlib.redirect_stderr(io.StringIO()) as err:
+    ...     main(["fatigue"])
+    2
+    >>> err.getvalue()
+    'usage: python -m repro.live.worker MODULE CONFIG.json\\n'
+    """
     argv = sys.argv[1:] if argv is None else list(argv)
     if len(argv) != 2:
         print("usage: python -m repro.live.worker MODULE CONFIG.json", file=sys.stderr)

@@ -23,8 +23,7 @@ from xml.sax.saxutils import escape
 
 import numpy as np
 
-from repro import limits
-from repro._constraints import PATH, Collection, HasAttributes, Interval, validate_params
+from repro._constraints import DURATION_S, PATH, Collection, HasAttributes, validate_params
 from repro.live.streams import STREAMS
 
 __all__ = ["write_xdf", "BOUNDARY"]
@@ -102,7 +101,7 @@ def _footer_xml(stamps: np.ndarray) -> bytes:
         "recording": [PATH, HasAttributes("streams", what="a LiveRecording")],
         "path": PATH,
         "keys": [Collection(), None],
-        "duration_s": [Interval(float, 0.0, limits.MAX_DURATION_S, closed="right"), None],
+        "duration_s": [DURATION_S, None],
     }
 )
 def write_xdf(recording, path, *, keys=None, duration_s: float | None = None) -> Path:
@@ -118,8 +117,16 @@ def write_xdf(recording, path, *, keys=None, duration_s: float | None = None) ->
 
     Examples
     --------
-    >>> from repro.live.xdf import write_xdf                   # doctest: +SKIP
-    >>> write_xdf("build/live/session", "build/live/session.xdf")  # doctest: +SKIP
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from repro.io import xdf_streams
+    >>> from repro.live.record import example_recording
+    >>> from repro.live.xdf import write_xdf
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = write_xdf(example_recording(duration_s=1.0), Path(tmp) / "session.xdf")
+    ...     rows = xdf_streams(path)
+    >>> [(r["name"], r["samples"]) for r in rows]
+    [('repro-emg', 1500), ('repro-skeleton', 30)]
     """
     from repro.live.record import LiveRecording, read_session  # noqa: PLC0415
 
@@ -128,8 +135,6 @@ def write_xdf(recording, path, *, keys=None, duration_s: float | None = None) ->
     unknown = [k for k in keys if k not in rec.streams]
     if unknown:
         raise ValueError(f"keys: the recording holds no stream {unknown} (it has {sorted(rec.streams)})")
-    if duration_s is not None and not (isinstance(duration_s, (int, float)) and duration_s > 0):
-        raise ValueError(f"duration_s must be a positive number of seconds, got {duration_s!r}")
     frames = {k: rec.streams[k] for k in keys}
     firsts = [float(f["timestamp"].iloc[0]) for f in frames.values() if len(f)]
     end = min(firsts) + duration_s if duration_s is not None and firsts else math.inf
