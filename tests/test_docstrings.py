@@ -33,7 +33,6 @@ NOT_YET = (
     "repro.experiments.weighting",
     "repro.experiments.weighting_report",
     "repro.explore",
-    "repro.live",
     "repro.plotting.arbitration",
     "repro.plotting.fatigue_learning",
     "repro.plotting.real_recordings",

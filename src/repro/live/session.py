@@ -183,7 +183,18 @@ class LiveResult:
     (:class:`repro.live.record.LiveRecording`, read before a temporary folder is removed),
     ``pids`` (module -> every pid it had), ``restarts``, ``exit_codes``, ``views_url``,
     ``sockets`` (the socket table while the modules ran: :func:`socket_table`) and
-    ``interfaces`` (the network interfaces the session could see)."""
+    ``interfaces`` (the network interfaces the session could see).
+
+    Examples
+    --------
+    >>> import dataclasses
+    >>> from repro.live.session import LiveResult
+    >>> [f.name for f in dataclasses.fields(LiveResult)][:4]
+    ['path', 'recording', 'pids', 'restarts']
+    >>> result = run_session(LiveConfig(duration_s=15.0))  # doctest: +SKIP
+    >>> result.path is None, result.interfaces  # a temporary recording, in a network namespace  # doctest: +SKIP
+    (True, ['lo'])
+    """
 
     path: Path | None
     recording: object

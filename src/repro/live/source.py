@@ -360,6 +360,20 @@ def replay_streams(path, *, channel=None, fs=None) -> dict:
     EMG is brought to 1500 Hz (:meth:`repro.io.Recording.resample`) and to mV (from V or uV when
     the file names its unit; otherwise as the file has it, which must then be the unit of the
     calibration's MVC); a file without timestamps is stamped at its rate from 0.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import numpy as np
+    >>> from repro.live.source import replay_streams
+    >>> rows = np.random.default_rng(0).normal(0.0, 0.05, (2000, 2))
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = Path(tmp) / "trigno.csv"
+    ...     _ = path.write_text("EMG 1,EMG 2\\n" + "".join(f"{a!r},{b!r}\\n" for a, b in rows.tolist()))
+    ...     t, emg = replay_streams(path, channel="EMG 2", fs=1000.0)["emg"]
+    >>> emg.shape, round(float(t[1]), 6)  # 2 s brought to 1500 Hz, stamped from 0
+    ((3000, 1), 0.000667)
     """
     from repro.io import detect_format, read_recording  # noqa: PLC0415
     from repro.live.record import read_session  # noqa: PLC0415
@@ -386,7 +400,20 @@ def replay_streams(path, *, channel=None, fs=None) -> dict:
 @validate_params({"path": PATH})
 def replay_keys(path) -> tuple:
     """The stream keys :func:`replay_streams` finds in ``path``, without reading the samples
-    (a folder's header, an XDF file's stream list; other files: EMG)."""
+    (a folder's header, an XDF file's stream list; other files: EMG).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from repro.live.record import example_recording
+    >>> from repro.live.source import replay_keys
+    >>> from repro.live.xdf import write_xdf
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     keys = replay_keys(write_xdf(example_recording(duration_s=1.0), Path(tmp) / "s.xdf"))
+    >>> keys
+    ('emg', 'skeleton')
+    """
     from repro.io import detect_format, xdf_streams  # noqa: PLC0415
 
     p = Path(path)
