@@ -112,7 +112,7 @@ def test_views_draw_the_data_they_get():
         lines = [ln for ln in fig.axes[0].get_lines() if len(ln.get_xdata()) == t.size]
         assert lines, name
     assert "in the band for 20.0 s" in render_view("tend", data).axes[0].get_title()
-    with pytest.raises(ValueError, match="unknown view"):
+    with pytest.raises(ValueError, match="name=.nope. is not allowed; it must be one of .tend."):
         render_view("nope", data)
 
 
