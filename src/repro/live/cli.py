@@ -104,6 +104,17 @@ def add_commands(sub, positive) -> None:
     p.set_defaults(run=cmd_calibrate)
 
 
+#: What :func:`summary_lines` reads of :func:`repro.live.analysis.session_metrics`.
+_METRICS = {
+    "latency_emg_ms",
+    "latency_skeleton_ms",
+    "dropped",
+    "cpu_share",
+    "robot_overruns",
+    "robot_periods",
+}
+
+
 def _example_metrics() -> dict:
     from repro.live.analysis import session_metrics  # noqa: PLC0415
     from repro.live.record import example_recording  # noqa: PLC0415
@@ -126,6 +137,9 @@ def summary_lines(metrics: dict, replay_summary: dict | None = None) -> list:
     >>> summary_lines(session_metrics(example_recording(duration_s=1.0)))[-1]
     'robot: -1 of 0 control periods overran'
     """
+    missing = sorted(_METRICS - set(metrics))
+    if missing:
+        raise ValueError(f"summary_lines: metrics lacks {missing}; it must be what session_metrics returns")
     out = []
     for key, label in (("latency_emg_ms", "EMG sample"), ("latency_skeleton_ms", "skeleton frame")):
         q = metrics[key]

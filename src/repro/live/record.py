@@ -30,7 +30,17 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from repro._constraints import DURATION_S, PATH, SEED, Collection, Instance, validate_params, validated_fields
+from repro import limits
+from repro._constraints import (
+    DURATION_S,
+    PATH,
+    SEED,
+    Collection,
+    Instance,
+    Interval,
+    validate_params,
+    validated_fields,
+)
 from repro.live.modules import pull_all
 from repro.live.streams import STREAMS, check_settings, connect
 
@@ -238,7 +248,7 @@ def read_session(path) -> LiveRecording:
     return LiveRecording(p, header, streams, stats)
 
 
-@validate_params({"duration_s": DURATION_S, "seed": SEED})
+@validate_params({"duration_s": Interval(float, 0.1, limits.MAX_DURATION_S), "seed": SEED})  # >= 3 frames
 def example_recording(duration_s: float = 2.0, seed: int = 0) -> LiveRecording:
     """A small recording of the source streams only (no module ran): the simulated person of
     the ``multi_metric`` experiment (:func:`repro.live.source.person_streams`) holding 0.3 MVC
