@@ -18,18 +18,14 @@ from repro._constraints import HasAttributes, Instance, IsCallable, validate_par
 
 __all__ = ["add_commands", "cmd_live", "cmd_replay", "cmd_calibrate", "summary_lines"]
 
-_FAULT_ACTIONS = ("kill", "stop", "cont")
-
 #: The parsed command line of one command (``repro live|replay|calibrate ...``).
 _ARGS = {"args": Instance(argparse.Namespace, example=argparse.Namespace)}
 
 
 def _fault(text: str) -> tuple:
     parts = text.split(":")
-    if len(parts) != 3 or parts[1] not in _FAULT_ACTIONS:
-        raise ValueError(
-            f"--fault {text!r}: expected T:ACTION:MODULE with ACTION one of {', '.join(_FAULT_ACTIONS)}"
-        )
+    if len(parts) != 3:  # the action and the module: checked by LiveConfig
+        raise ValueError(f"--fault {text!r}: expected T:ACTION:MODULE, e.g. 3:kill:robot")
     try:
         t = float(parts[0])
     except ValueError:
