@@ -2,8 +2,10 @@
 learning layers returns finite, meaningful output or raises ``ValueError``/``TypeError`` naming the
 argument it was given wrong.
 
-Each case is one public callable with a small valid call; hypothesis replaces one argument by a bad
-or edge-case value (NaN, inf, huge and tiny magnitudes, empty, wrong shapes and lengths, wrong
+Each case is one public callable with a small valid call; the arguments it perturbs are read from
+the declarations of ``tests/test_param_validation.py``'s common test (``declared_kinds``; a case's
+``kinds`` only refine a kind or add an argument the declaration leaves to another call), and
+hypothesis replaces one argument by a bad or edge-case value (NaN, inf, huge and tiny magnitudes, empty, wrong shapes and lengths, wrong
 types, strings, bad sampling rates) and checks the outcome.  Profiles: ``ci`` (default, few
 examples, derandomised so a run is reproducible) and ``thorough`` (``REPRO_HYPOTHESIS=thorough``).
 """
@@ -256,7 +258,10 @@ def run_case(case: Case, arg: str, value):
         except (ValueError, TypeError, OSError) as exc:
             # A missing file is a FileNotFoundError (an OSError), as Python's own readers raise;
             # only arguments that are paths may raise it.
-            if isinstance(exc, OSError) and case.kinds[arg] != "path":
+            if (
+                isinstance(exc, OSError)
+                and (case.kinds.get(arg) or declared_kinds(case.call).get(arg)) != "path"
+            ):
                 raise
             words = case.names.get(arg, (arg,))
             msg = str(exc)
@@ -327,6 +332,7 @@ def _method(factory, name):
     def call(**kwargs):
         return getattr(factory(), name)(**kwargs)
 
+    call.declared = (factory() if not isinstance(factory, type) else factory, name, ())
     return call
 
 
@@ -335,7 +341,67 @@ def _ctor_then(cls, method, ctor_kwargs):
         ctor = {k: kwargs.pop(k) for k in list(kwargs) if k in ctor_kwargs}
         return getattr(cls(**ctor), method)(**kwargs)
 
+    call.declared = (cls, method, tuple(ctor_kwargs))
     return call
+
+
+def _kind(constraints) -> str | None:
+    """The hypothesis strategy for a parameter, read from its declaration (None: an object, a
+    callable or a collection, which the common parameter test covers alone)."""
+    from repro._constraints import Array, Boolean, Instance, Interval, Options, Pair, Vector
+
+    cs = [c for c in constraints if c is not None]
+    if any(isinstance(c, (Array, Vector)) for c in cs):
+        return A
+    if any(isinstance(c, Boolean) for c in cs):
+        return "bool"
+    if any(isinstance(c, Options) for c in cs):
+        return "choice"
+    if any(isinstance(c, (Interval, Pair)) for c in cs):
+        ints = all(isinstance(c, Interval) and c.kind is int for c in cs if isinstance(c, (Interval, Pair)))
+        return "count" if ints else S
+    if any(isinstance(c, Instance) and str in c.types and os.PathLike in c.types for c in cs):
+        return "path"
+    return None
+
+
+def _base_value(case, arg: str, kind: str):
+    """The valid value a bad one is made from: the case's own, else the signature's default."""
+    import inspect
+
+    if arg in case.kwargs:
+        return case.kwargs[arg]
+    owner, method, _ = getattr(case.call, "declared", (None, None, ()))
+    target = (
+        case.call if owner is None else getattr(owner if isinstance(owner, type) else type(owner), method)
+    )
+    try:
+        default = inspect.signature(target).parameters[arg].default
+    except (KeyError, TypeError, ValueError):
+        default = None
+    if default is None or default is inspect.Parameter.empty:
+        return np.linspace(0.1, 1.0, 3) if kind == A else 1.0
+    return np.atleast_1d(np.asarray(default, dtype=float)) if kind == A else default
+
+
+def declared_kinds(call) -> dict:
+    """``{argument: kind}`` of a case's callable, from the declarations the common parameter test
+    reads (``validate_params``/``declare_params``; a method case's constructor arguments too)."""
+    from repro._constraints import constraints_of
+
+    owner, method, ctor_args = getattr(call, "declared", (None, None, ()))
+    if owner is None:
+        targets = [(call, None)]
+    else:
+        cls = owner if isinstance(owner, type) else type(owner)
+        targets = [(getattr(cls, method), None), (cls, set(ctor_args))]
+    kinds = {}
+    for target, only in targets:
+        for name, constraints in (constraints_of(target) or {}).items():
+            kind = _kind(constraints)
+            if kind is not None and (only is None or name in only):
+                kinds[name] = kind
+    return kinds
 
 
 def _signal_cases():
@@ -344,23 +410,23 @@ def _signal_cases():
             "subbands",
             emg.subbands,
             {"x": X2, "fs": FS, "edges": (10.0, 50.0), "order": 4},
-            {"x": A, "fs": S, "edges": A, "order": "count"},
+            {},
         ),
-        Case("band_limits", emg.band_limits, {"fs": FS, "edges": (10.0, 50.0)}, {"fs": S, "edges": A}),
-        Case("teager_kaiser", emg.teager_kaiser, {"x": X2}, {"x": A}),
+        Case("band_limits", emg.band_limits, {"fs": FS, "edges": (10.0, 50.0)}, {}),
+        Case("teager_kaiser", emg.teager_kaiser, {"x": X2}, {}),
         Case(
             "energy_separation",
             emg.energy_separation,
             {"x": X1, "fs": FS, "method": "desa1"},
-            {"x": A, "fs": S, "method": "choice"},
+            {},
             check=check_amfm,
         ),
-        Case("hilbert_am_fm", emg.hilbert_am_fm, {"x": X1, "fs": FS}, {"x": A, "fs": S}),
+        Case("hilbert_am_fm", emg.hilbert_am_fm, {"x": X1, "fs": FS}, {}),
         Case(
             "aie_aif",
             emg.aie_aif,
             {"x": X2, "fs": FS, "window_s": 0.5, "method": "desa1", "order": 4},
-            {"x": A, "fs": S, "window_s": S, "method": "choice", "order": "count"},
+            {},
             check=check_aie,
             names=WINDOWED,
         ),
@@ -368,34 +434,34 @@ def _signal_cases():
             "median_frequency",
             emg.median_frequency,
             {"x": X2, "fs": FS, "window_s": 0.5, "step_s": 0.25},
-            {"x": A, "fs": S, "window_s": S, "step_s": S},
+            {},
             names=WINDOWED,
         ),
         Case(
             "mean_frequency",
             emg.mean_frequency,
             {"x": X1, "fs": FS, "window_s": 0.5},
-            {"x": A, "fs": S, "window_s": S},
+            {},
             names=WINDOWED,
         ),
         Case(
             "envelope_filters",
             emg.envelope_filters,
             {"fs": 1000.0, "highpass_hz": 20.0, "lowpass_hz": 2.0, "order": 2},
-            {"fs": S, "highpass_hz": S, "lowpass_hz": S, "order": "count"},
+            {},
         ),
         Case(
             "linear_envelope",
             emg.linear_envelope,
             {"x": X2, "fs": FS, "highpass_hz": 20.0, "lowpass_hz": 2.0},
-            {"x": A, "fs": S, "highpass_hz": S, "lowpass_hz": S},
+            {},
         ),
-        Case("activation", emg.activation, {"envelope": np.abs(X2), "mvc": 2.0}, {"envelope": A, "mvc": S}),
+        Case("activation", emg.activation, {"envelope": np.abs(X2), "mvc": 2.0}, {"mvc": S}),
         Case(
             "StreamingEnvelope.process",
             _ctor_then(emg.StreamingEnvelope, "process", ("fs", "n_channels")),
             {"fs": FS, "n_channels": 2, "chunk": X2[:10]},
-            {"fs": S, "n_channels": "count", "chunk": A},
+            {},
         ),
     ]
 
@@ -406,198 +472,179 @@ def _human_cases():
             "fatigue_onset",
             fatigue.fatigue_onset,
             {"trial": TRIALS, "value": FEATURE},
-            {"trial": A, "value": A},
+            {},
             check=check_onset,
         ),
         Case(
             "trial_weights",
             fatigue.trial_weights,
             {"onset": ONSET, "n_before": 3, "n_after": 3, "floor": 0.1},
-            {
-                "onset": "path",
-                "n_before": "count",
-                "n_after": "count",
-                "floor": S,
-                "preset": "choice",
-                "increasing": "bool",
-                "monotone": "bool",
-            },
+            {"onset": "path", "preset": "choice"},
         ),
         Case(
             "feature_by_trial",
             fatigue.feature_by_trial,
             {"recordings": [X2] * 4, "fs": FS, "channel": 1, "band": 0, "window_s": 0.5},
-            {
-                "fs": S,
-                "channel": "count",
-                "band": "count",
-                "window_s": S,
-                "feature": "choice",
-                "method": "choice",
-            },
+            {},
         ),
         Case(
             "fatigue_capacity",
             fatigue.fatigue_capacity,
             {"t_end_s": 40.0, "g_ref": 0.3, "v_max": 0.993},
-            {"t_end_s": S, "g_ref": S, "v_max": S},
+            {},
         ),
         Case(
             "FatigueModel",
             fatigue.FatigueModel,
             {"capacity": 2.4, "recovery_rate": 0.1, "activation_threshold": 0.05},
-            {"capacity": S, "recovery_rate": S, "activation_threshold": S},
+            {},
         ),
         Case(
             "FatigueModel.simulate",
             _method(lambda: fatigue.FatigueModel(2.4), "simulate"),
             {"activation": ACT, "fs": FS, "v0": 0.0},
-            {"activation": A, "fs": S, "v0": S},
+            {"v0": S},
         ),
         Case(
             "FatigueModel.update_chunk",
             _method(lambda: fatigue.FatigueModel(2.4), "update_chunk"),
             {"activation": ACT[:20], "fs": FS},
-            {"activation": A, "fs": S},
+            {},
         ),
         Case(
             "FatigueModel.update",
             _method(lambda: fatigue.FatigueModel(2.4), "update"),
             {"activation": 0.3, "rate_hz": 200.0},
-            {"activation": S, "rate_hz": S},
+            {"activation": S},
         ),
         Case(
             "calibrate_mvc",
             fatigue.calibrate_mvc,
             {"recordings": [X1, X1 * 2], "fs": FS},
-            {"recordings": A, "fs": S},
+            {},
             names={"recordings": ("recording",)},
         ),
         Case(
             "calibrate_endurance",
             fatigue.calibrate_endurance,
             {"envelope": ENV, "fs": FS, "mvc": 1.0},
-            {"envelope": A, "fs": S, "mvc": S, "target": S, "band": S},
+            {},
             names={k: (k, "never enters the band") for k in ("mvc", "target", "band")},
         ),
         Case(
             "torso_yaw",
             manipulability.torso_yaw,
             {"right_shoulder": SH, "left_shoulder": SH + [0, 0.35, 0]},
-            {"right_shoulder": A, "left_shoulder": A},
+            {},
             names={k: (k, "shoulders coincide") for k in ("right_shoulder", "left_shoulder")},
         ),
         Case(
             "arm_positions",
             manipulability.arm_positions,
             {"q": Q, "upper_arm_m": 0.3, "forearm_m": 0.25},
-            {"q": A, "upper_arm_m": S, "forearm_m": S},
+            {},
         ),
         Case(
             "arm_joint_angles",
             manipulability.arm_joint_angles,
             {"shoulder": SH, "elbow": EL, "wrist": WR},
-            {"shoulder": A, "elbow": A, "wrist": A},
+            {},
             names=LIMBS,
         ),
-        Case(
-            "arm_jacobian", manipulability.arm_jacobian, {"q": Q}, {"q": A, "upper_arm_m": S, "forearm_m": S}
-        ),
-        Case("force_manipulability", manipulability.force_manipulability, {"J": J}, {"J": A, "rcond": S}),
+        Case("arm_jacobian", manipulability.arm_jacobian, {"q": Q}, {}),
+        Case("force_manipulability", manipulability.force_manipulability, {"J": J}, {}),
         Case(
             "directional_manipulability",
             manipulability.directional_manipulability,
             {"J": J, "direction": (0.0, 0.0, 1.0), "floor": 0.1},
-            {"J": A, "direction": A, "floor": S},
+            {},
         ),
         Case(
             "normalize_manipulability",
             manipulability.normalize_manipulability,
             {"m": np.array([0.5, 1.0, 2.0]), "center": 1.0283, "slope": 4.0},
-            {"m": A, "center": S, "slope": S},
+            {},
         ),
         Case(
             "moving_average",
             manipulability.moving_average,
             {"x": X1, "window": 30},
-            {"x": A, "window": "count"},
+            {},
         ),
         Case(
             "MovingAverage.update",
             _ctor_then(manipulability.MovingAverage, "update", ("window",)),
             {"window": 5, "x": 0.3},
-            {"window": "count", "x": S},
+            {},
         ),
         Case(
             "kinect_to_robot_transform",
             manipulability.kinect_to_robot_transform,
             {"shoulder_kinect": KIN},
-            {"shoulder_kinect": A},
+            {},
         ),
         Case(
             "kinect_to_robot",
             manipulability.kinect_to_robot,
             {"points": SKEL["wrist_kinect"], "shoulder_kinect": SKEL["shoulder_kinect"]},
-            {"points": A, "shoulder_kinect": A},
+            {},
             check=check_kinect_points,
         ),
         Case(
             "manipulability_from_positions",
             manipulability.manipulability_from_positions,
             {"shoulder": SH, "elbow": EL, "wrist": WR},
-            {"shoulder": A, "elbow": A, "wrist": A, "floor": S},
+            {},
             names=LIMBS,
         ),
         Case(
             "skeleton_manipulability",
             manipulability.skeleton_manipulability,
             dict(SKEL, window=10),
-            {"shoulder_kinect": A, "window": "count", "slope": S, "floor": S},
+            {},
         ),
     ]
 
 
 def _learning_cases():
     return [
-        Case(
-            "dtw", align.dtw, {"a": DEMO_A, "b": DEMO_B, "window": None}, {"a": A, "b": A, "window": "count"}
-        ),
+        Case("dtw", align.dtw, {"a": DEMO_A, "b": DEMO_B, "window": None}, {}),
         Case(
             "warp_to_reference",
             align.warp_to_reference,
             {"series": DEMO_B, "path": PATH, "n_reference": 60},
-            {"series": A, "path": A, "n_reference": "count"},
+            {},
         ),
         Case(
             "align_demonstrations",
             align.align_demonstrations,
             {"demonstrations": [DEMO_A, DEMO_B], "reference": 0},
-            {"reference": "count", "window": "count"},
+            {},
         ),
         Case(
             "DMP",
             dmp.DMP,
             {"k": 100.0, "alpha_s": 1.0, "n_basis": 10, "scaling": "auto"},
-            {"k": S, "c": S, "alpha_s": S, "n_basis": "count", "scaling": "choice"},
+            {},
         ),
         Case(
             "DMP.fit",
             _method(lambda: dmp.DMP(n_basis=10), "fit"),
             {"theta": THETA, "fs": 100.0},
-            {"theta": A, "fs": S, "goal": S, "theta0": S, "amplitude": S},
+            {"goal": S, "theta0": S, "amplitude": S},
         ),
         Case(
             "DMP.rollout",
             DMP_FIT.rollout,
             {"goal": 0.5, "tau": 1.0},
-            {"goal": S, "theta0": S, "tau": S, "fs": S, "amplitude": S, "n_steps": "count", "max_step": S},
+            {},
         ),
-        Case("DMP.forcing", DMP_FIT.forcing, {"s": np.linspace(0.01, 1, 20)}, {"s": A}),
+        Case("DMP.forcing", DMP_FIT.forcing, {"s": np.linspace(0.01, 1, 20)}, {}),
         Case(
             "canonical_phase",
             dmp.canonical_phase,
             {"t": T, "tau": 1.0, "alpha_s": 1.0},
-            {"t": A, "tau": S, "alpha_s": S},
+            {},
         ),
         Case(
             # a scikit-learn estimator: its constructor only stores (sklearn's check_estimator
@@ -605,21 +652,21 @@ def _learning_cases():
             "WeightedGMM",
             _ctor_then(mixture.WeightedGMM, "fit", ("n_components", "reg_covar", "max_iter", "tol")),
             {"n_components": 3, "max_iter": 30, "X": GMM_X},
-            {"n_components": "count", "reg_covar": S, "max_iter": "count", "tol": S},
+            {},
         ),
         Case(
             "WeightedGMM.fit",
             _method(lambda: mixture.WeightedGMM(n_components=3, max_iter=30), "fit"),
             {"X": GMM_X, "sample_weight": np.linspace(0.1, 1, 120)},
-            {"X": A, "sample_weight": A},
+            {},
         ),
-        Case("WeightedGMM.score_samples", GMM.score_samples, {"X": GMM_X[:10]}, {"X": A}),
-        Case("WeightedGMM.predict_proba", GMM.predict_proba, {"X": GMM_X[:10]}, {"X": A}),
+        Case("WeightedGMM.score_samples", GMM.score_samples, {"X": GMM_X[:10]}, {}),
+        Case("WeightedGMM.predict_proba", GMM.predict_proba, {"X": GMM_X[:10]}, {}),
         Case(
             "gmr",
             mixture.gmr,
             {"model": GMM, "x": np.linspace(0, 1, 9), "in_dims": [0], "out_dims": [1]},
-            {"x": A, "in_dims": A, "out_dims": A, "covariance": "choice", "model": "path"},
+            {"in_dims": A, "out_dims": A, "model": "path"},
         ),
     ]
 
@@ -631,47 +678,49 @@ def _fsm_io_cases():
             "Arbiter",
             fsm.Arbiter,
             {"rate_hz": 200.0},
-            {"rate_hz": S, "low": S, "high": S, "dwell_s": S, "transition_s": S, "steepness": S},
+            {},
             names={"low": ("low", "threshold"), "high": ("high", "threshold")},
         ),
-        Case("Arbiter.step", _method(fsm.Arbiter, "step"), {"m": 0.5, "f": 0.2}, {"m": S, "f": S}),
-        Case(
-            "simulate", fsm.simulate, {"m": m, "f": m[::-1], "rate_hz": 200.0}, {"m": A, "f": A, "rate_hz": S}
-        ),
-        Case("interval", fsm.interval, {"value": 0.5}, {"value": S, "low": S, "high": S}),
-        Case("target_level", fsm.target_level, {"m": 0.5, "f": 0.5}, {"m": S, "f": S, "low": S, "high": S}),
+        Case("Arbiter.step", _method(fsm.Arbiter, "step"), {"m": 0.5, "f": 0.2}, {}),
+        Case("simulate", fsm.simulate, {"m": m, "f": m[::-1], "rate_hz": 200.0}, {}),
+        Case("interval", fsm.interval, {"value": 0.5}, {}),
+        Case("target_level", fsm.target_level, {"m": 0.5, "f": 0.5}, {}),
         Case(
             "pre_experiment",
             fsm.pre_experiment,
             {"rate_hz": 20.0, "ramp_s": 2.0, "hold_s": 1.0},
-            {"rate_hz": S, "ramp_s": S, "hold_s": S},
+            {},
             check=lambda o, k: assert_finite(o, allow=("m", "f")),
         ),
-        Case("read_myo", io.read_myo, {"path": MYO / "0.txt", "fs": FS}, {"path": "path", "fs": S}),
+        Case("read_myo", io.read_myo, {"path": MYO / "0.txt", "fs": FS}, {}),
         Case(
             "read_myo_session",
             io.read_myo_session,
             {"directory": MYO, "fs": FS, "strict": True},
-            {"directory": "path", "fs": S, "strict": "bool"},
+            {},
         ),
         Case(
             "read_emg_csv",
             io.read_emg_csv,
             {"path": MYO / "1.txt", "fs": FS, "label_column": 8},
-            {"path": "path", "fs": S, "columns": "choice", "label_column": "choice", "delimiter": "choice"},
+            {"columns": "choice", "label_column": "choice", "delimiter": "choice"},
         ),
-        Case("Recording.segments", io.read_myo(MYO / "7.txt").segments, {"label": 7}, {"label": "count"}),
+        Case("Recording.segments", io.read_myo(MYO / "7.txt").segments, {"label": 7}, {}),
     ]
 
 
 CASES = _signal_cases() + _human_cases() + _learning_cases() + _fsm_io_cases()
-PAIRS = [(case, arg) for case in CASES for arg in case.kinds]
+#: The pairs (callable, argument) come from the declarations, not from a hand-written list: every
+#: declared argument whose kind has a strategy; a case's own ``kinds`` only refine the kind
+#: (e.g. "count" for an int the declaration bounds as a float).
+PAIRS = [(case, arg) for case in CASES for arg in {**declared_kinds(case.call), **case.kinds}]
 
 
 @pytest.mark.parametrize(("case", "arg"), [pytest.param(c, a, id=f"{c.name}-{a}") for c, a in PAIRS])
 @given(data=st.data())
 def test_contract(case, arg, data):
-    value = data.draw(bad(case.kinds[arg], case.kwargs.get(arg, 1.0)), label=arg)
+    kind = case.kinds.get(arg) or declared_kinds(case.call)[arg]
+    value = data.draw(bad(kind, _base_value(case, arg, kind)), label=arg)
     run_case(case, arg, value)
 
 
