@@ -66,9 +66,23 @@ def _chain():
     return EmgFatigueChain(1500.0, 0.17, 94.6)
 
 
+def _replay_source():
+    import tempfile
+
+    from repro.live.source import ReplaySource
+
+    emg = Path(tempfile.mkdtemp(prefix="param-cases-")) / "emg.csv"
+    emg.write_text("emg\n" + "0.01\n" * 1500, encoding="utf-8")
+    return ReplaySource({"session": "param-cases", "path": str(emg), "fs": 1500.0})
+
+
 #: Classes whose methods are called on an instance built at the paper's rates (the generated
-#: lowest valid rate, 1e-6 Hz, has no Nyquist room for the EMG filters).
-INSTANCES = {"repro.emg.envelope:StreamingEnvelope": _envelope, "repro.fatigue.chain:EmgFatigueChain": _chain}
+#: lowest valid rate, 1e-6 Hz, has no Nyquist room for the EMG filters), or from a real file.
+INSTANCES = {
+    "repro.emg.envelope:StreamingEnvelope": _envelope,
+    "repro.fatigue.chain:EmgFatigueChain": _chain,
+    "repro.live.source:ReplaySource": _replay_source,  # the generated example path is no recording
+}
 
 
 def has_parameters(obj) -> bool:

@@ -27,15 +27,17 @@ import numpy as np
 from repro import limits
 from repro._constraints import (
     DURATION_S,
+    Array,
     Boolean,
     HasAttributes,
     Instance,
     Interval,
     _as_list,
     check_value,
+    declare_params,
     validate_params,
 )
-from repro.live.streams import STATE_NAMES, Ticker, check_settings, connect, make_outlet
+from repro.live.streams import STATE_NAMES, STOP, Ticker, check_settings, check_stop, connect, make_outlet
 
 __all__ = ["FatigueModule", "ManipulabilityModule", "ArbitrationModule", "pull_all", "say"]
 
@@ -159,7 +161,9 @@ class FatigueModule:
     def connect(self) -> None:
         self.inlet = connect("emg", self.config.get("timeout_s", 30.0))
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         while not stop.is_set():
             samples, stamps = pull_all(self.inlet, 0.05)
             if samples:
@@ -211,12 +215,15 @@ class ManipulabilityModule:
     def connect(self) -> None:
         self.inlet = connect("skeleton", self.config.get("timeout_s", 30.0))
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         while not stop.is_set():
             frames, stamps = pull_all(self.inlet, 0.05)
             for frame, ts in zip(frames, stamps):
                 self.outlet.push_sample(self.process(frame), ts)
 
+    @validate_params({"frame": Array(1, allow_nan=True, shape=(12,))})
     def process(self, frame) -> list:
         """One skeleton frame (12 values, STREAMS['skeleton'] order) -> the stream's 5 values."""
         j = np.asarray(frame, dtype=float).reshape(4, 3)
@@ -345,7 +352,9 @@ class ArbitrationModule:
         if self.use["f"]:
             self.inlets["f"] = connect("fatigue", timeout)
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         import pylsl  # noqa: PLC0415
 
         for key, inlet in self.inlets.items():

@@ -38,11 +38,12 @@ from repro._constraints import (
     Collection,
     Instance,
     Interval,
+    declare_params,
     validate_params,
     validated_fields,
 )
 from repro.live.modules import pull_all
-from repro.live.streams import STREAMS, check_settings, connect
+from repro.live.streams import STOP, STREAMS, check_settings, check_stop, connect
 
 __all__ = ["Recorder", "LiveRecording", "read_session", "example_recording", "FORMAT"]
 
@@ -119,7 +120,9 @@ class Recorder:
         timeout = self.config.get("timeout_s", 30.0)
         self.inlets = {key: connect(key, timeout, max_buflen_s=60) for key in self.keys}
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         last_flush = time.perf_counter()
         try:
             while not stop.is_set():

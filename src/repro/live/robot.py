@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import math
 
-from repro._constraints import Boolean, Instance, validate_params
+from repro._constraints import Boolean, Instance, declare_params, validate_params
 from repro.live.modules import pull_all
-from repro.live.streams import Ticker, check_settings, connect, make_outlet
+from repro.live.streams import STOP, Ticker, check_settings, check_stop, connect, make_outlet
 
 __all__ = ["RobotModule"]
 
@@ -71,7 +71,9 @@ class RobotModule:
         if self.config.get("push", True):
             self.inlets["push"] = connect("push", timeout)
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         import pylsl  # noqa: PLC0415
 
         self.ticker.start()

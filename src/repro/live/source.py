@@ -38,10 +38,11 @@ from repro._constraints import (
     Boolean,
     HasAttributes,
     Instance,
+    declare_params,
     validate_params,
 )
 from repro.live.modules import pull_all
-from repro.live.streams import STREAMS, Ticker, check_settings, connect, make_outlet
+from repro.live.streams import STOP, STREAMS, Ticker, check_settings, check_stop, connect, make_outlet
 
 __all__ = [
     "SyntheticSource",
@@ -189,7 +190,9 @@ class SyntheticSource:
             timeout = self.config.get("timeout_s", 30.0)
             self.inlets = {"robot": connect("robot", timeout), "arbitration": connect("arbitration", timeout)}
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         import pylsl  # noqa: PLC0415
 
         self.t0 = pylsl.local_clock()
@@ -476,7 +479,9 @@ class ReplaySource:
     def connect(self) -> None:
         pass
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         import pylsl  # noqa: PLC0415
 
         self.ticker.start()
@@ -545,7 +550,9 @@ class CalibrationPerson:
     def connect(self) -> None:
         self.prompts = connect("prompt", self.config.get("timeout_s", 30.0))
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         import pylsl  # noqa: PLC0415
 
         self.ticker.start()

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import os
+import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -29,11 +30,14 @@ from repro._constraints import (
     PATH,
     RATE_HZ,
     Boolean,
+    HasAttributes,
     Instance,
     Interval,
     Options,
     _shown,
+    check_declared,
     check_value,
+    declare_params,
     validate_params,
     validated_fields,
 )
@@ -444,6 +448,23 @@ def connect(key: str, timeout_s: float = 30.0, max_buflen_s: int = 30):
     return inlet
 
 
+#: The event a module's loop runs until (the worker sets it on SIGTERM / SIGINT).
+STOP = HasAttributes("is_set", "wait", what="an event (threading.Event)", example=threading.Event)
+
+
+def check_stop(run, stop) -> None:
+    """Refuse a ``stop`` that is not an event before a module's loop starts (declared :data:`STOP`).
+
+    Examples
+    --------
+    >>> import threading
+    >>> from repro.live.streams import Ticker, check_stop
+    >>> check_stop(Ticker.wait, threading.Event())  # an event: nothing to say
+    """
+    if not isinstance(stop, threading.Event):
+        check_declared(run, stop=stop)
+
+
 class Ticker:
     """A real-time clock for a loop at ``rate_hz``: :meth:`wait` sleeps until the next period.
 
@@ -474,12 +495,14 @@ class Ticker:
         self.overruns = 0
         self.skipped = 0
 
+    @validate_params({"t0": [Interval(float, 0.0, limits.MAX_MAGNITUDE), None]})
     def start(self, t0: float | None = None) -> float:
         """Start the clock now (or at ``t0``, perf_counter seconds); returns t0."""
         self.t0 = time.perf_counter() if t0 is None else float(t0)
         self.tick = 0
         return self.t0
 
+    @declare_params({"early": [STOP, None]})
     def wait(self, early=None) -> int:
         """Sleep until the next period; returns its index.
 
@@ -488,6 +511,8 @@ class Ticker:
         window opens when the current one was due), so a period never runs more than one period
         ahead of the clock and the rate stays exact.
         """
+        if early is not None and type(early) is not threading.Event:
+            check_declared(Ticker.wait, early=early)
         now = time.perf_counter()
         nxt = self.t0 + (self.tick + 1) * self.period
         if now > nxt:

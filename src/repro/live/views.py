@@ -25,8 +25,16 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import numpy as np
 
-from repro._constraints import DURATION_S, Collection, Instance, Interval, Options, validate_params
-from repro.live.streams import check_settings
+from repro._constraints import (
+    DURATION_S,
+    Collection,
+    Instance,
+    Interval,
+    Options,
+    declare_params,
+    validate_params,
+)
+from repro.live.streams import STOP, check_settings, check_stop
 
 __all__ = ["VIEWS", "render_view", "ViewsModule", "PAGE"]
 
@@ -194,7 +202,9 @@ class ViewsModule:
             self.inlets[key] = connect(key, float(self.config.get("timeout_s", 30.0)))
         print(f"VIEWS {self.url}", flush=True)
 
+    @declare_params({"stop": STOP})
     def run(self, stop) -> None:
+        check_stop(type(self).run, stop)
         threading.Thread(target=self.server.serve_forever, daemon=True).start()
         try:
             while not stop.wait(0.1):
