@@ -5,9 +5,10 @@ argument it was given wrong.
 Each case is one public callable with a small valid call; the arguments it perturbs are read from
 the declarations of ``tests/test_param_validation.py``'s common test (``declared_kinds``; a case's
 ``kinds`` only refine a kind or add an argument the declaration leaves to another call), and
-hypothesis replaces one argument by a bad or edge-case value (NaN, inf, huge and tiny magnitudes, empty, wrong shapes and lengths, wrong
-types, strings, bad sampling rates) and checks the outcome.  Profiles: ``ci`` (default, few
-examples, derandomised so a run is reproducible) and ``thorough`` (``REPRO_HYPOTHESIS=thorough``).
+hypothesis replaces one argument by a bad or edge-case value (NaN, inf, huge and tiny magnitudes,
+empty, wrong shapes and lengths, wrong types, strings, bad sampling rates) and checks the outcome.
+Profiles: ``ci`` (default, few examples, derandomised so a run is reproducible) and ``thorough``
+(``REPRO_HYPOTHESIS=thorough``).
 """
 
 from __future__ import annotations

@@ -16,6 +16,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "repro"
 #: Layer of each top-level module or package of ``repro`` (lower layers never import higher ones).
 LAYERS = {
     "_checks": 0,
+    "_constraint_kinds": 0,
     "_constraints": 0,
     "limits": 0,
     "paths": 0,

@@ -32,8 +32,7 @@ from repro._constraints import (
     HasAttributes,
     Instance,
     Interval,
-    _as_list,
-    check_value,
+    check_declared,
     declare_params,
     validate_params,
 )
@@ -76,13 +75,14 @@ _PULL = {
 }
 
 
+@declare_params(_PULL)
 def pull_all(inlet, timeout_s: float = 0.0):
     """Every sample waiting in ``inlet`` as (samples list, timestamps list); with ``timeout_s`` > 0
     wait up to that long for the first one.
 
     It runs in every module's loop, so it is not wrapped: a float ``timeout_s`` in range and an
     inlet with the two pull methods pass two cheap tests; anything else is refused as the
-    declaration (``pull_all._parameter_constraints``) says.
+    declaration (:func:`repro._constraints.declare_params`) says.
 
     Examples
     --------
@@ -95,9 +95,9 @@ def pull_all(inlet, timeout_s: float = 0.0):
     TypeError: pull_all: inlet=None is not allowed; it must be an LSL inlet (with .pull_sample, .pull_chunk)
     """
     if not (type(timeout_s) is float and 0.0 <= timeout_s <= limits.MAX_DURATION_S):
-        check_value("pull_all", "timeout_s", timeout_s, _PULL["timeout_s"])
+        check_declared(pull_all, timeout_s=timeout_s)
     if not (hasattr(inlet, "pull_chunk") and hasattr(inlet, "pull_sample")):
-        check_value("pull_all", "inlet", inlet, _PULL["inlet"])
+        check_declared(pull_all, inlet=inlet)
     if timeout_s > 0:
         first, ts = inlet.pull_sample(timeout=timeout_s)
         if first is None:
@@ -105,9 +105,6 @@ def pull_all(inlet, timeout_s: float = 0.0):
         rest, rest_ts = inlet.pull_chunk(timeout=0.0)
         return [first, *rest], [ts, *rest_ts]
     return inlet.pull_chunk(timeout=0.0)
-
-
-pull_all._parameter_constraints = {name: _as_list(c) for name, c in _PULL.items()}
 
 
 def _example(**settings):
