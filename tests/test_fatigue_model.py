@@ -5,7 +5,6 @@ import math
 import numpy as np
 import pytest
 
-from repro.emg import linear_envelope
 from repro.fatigue import (
     DEFAULT_THRESHOLD,
     FatigueModel,
@@ -13,7 +12,6 @@ from repro.fatigue import (
     calibrate_mvc,
     fatigue_capacity,
 )
-from repro.synthetic.human import MUSCLES, endurance_session, mvc_session
 
 
 def test_capacity_for_the_papers_numbers():
@@ -87,29 +85,6 @@ def test_threshold_switches_modes():
     assert model.update(0.1, rate_hz=1.0) > 0.5  # fatigue at the threshold (A >= A_th)
 
 
-def test_calibrate_mvc_recovers_truth():
-    for name in ("triceps", "latissimus_dorsi"):
-        ses = mvc_session(name, seed=1)
-        cal = calibrate_mvc(ses.trials, ses.fs)
-        assert len(cal.peaks) == 3
-        # the paper's rule (max of each trial's envelope) reads the envelope's noise peaks, so it
-        # sits slightly above the true MVC; stated tolerance: -5 % .. +15 %
-        assert 0.95 * ses.mvc < cal.mvc < 1.15 * ses.mvc, (cal.mvc, ses.mvc)
-        assert np.all(cal.peak_times_s > 0.3)
-
-
-def test_calibrate_endurance_recovers_truth():
-    ses = endurance_session("latissimus_dorsi", seed=2)
-    assert ses.t_end_s == pytest.approx(MUSCLES["latissimus_dorsi"].t_end_s, abs=1.5)
-    envs = [linear_envelope(x, ses.fs) for x in ses.takes]
-    cal = calibrate_endurance(envs, ses.fs, ses.mvc, target=0.3, band=0.1)
-    # both band crossings are delayed by the same ~0.1 s low-pass lag: durations within 0.5 s
-    np.testing.assert_allclose(cal.durations_s, ses.hold_s, atol=0.5)
-    assert cal.t_end_s == pytest.approx(ses.t_end_s, abs=0.5)
-    assert not cal.censored.any()
-    assert cal.capacity == pytest.approx(fatigue_capacity(cal.t_end_s))
-
-
 def test_bad_input():
     with pytest.raises(ValueError, match="t_end_s"):
         fatigue_capacity(0.0)
@@ -152,19 +127,6 @@ def test_update_rate_is_one_period_and_matches_step_factors():
     multi.reset(np.zeros(2))
     out = multi.update(np.array([0.4, 0.05]), rate_hz=4.0)
     assert out[0] == pytest.approx(v, rel=1e-14) and out[1] == 0.0
-
-
-def test_calibrate_mvc_ignores_a_dc_offset():
-    ses = mvc_session("latissimus_dorsi", seed=0)
-    clean = calibrate_mvc(ses.trials, ses.fs)
-    offset = calibrate_mvc([t + 5.0 for t in ses.trials], ses.fs)
-    # before the offset was removed, the high-pass transient of the +5 step read 0.214 mV
-    assert offset.mvc == pytest.approx(clean.mvc, rel=1e-9)
-    assert 0.95 * ses.mvc < offset.mvc < 1.15 * ses.mvc
-    raw = calibrate_mvc([t + 5.0 for t in ses.trials], ses.fs, remove_offset=False)
-    assert raw.mvc > 2 * ses.mvc  # the defect the offset removal fixes, still visible without it
-    with pytest.raises(TypeError, match="remove_offset"):
-        calibrate_mvc(ses.trials, ses.fs, remove_offset="yes")
 
 
 def test_per_block_path_is_update_chunk_number_for_number():

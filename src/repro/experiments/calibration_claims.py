@@ -15,7 +15,7 @@ import numpy as np
 from repro._constraints import Instance, Interval, validate_params
 from repro.experiments.claims import Claim
 from repro.experiments.closed_loop import EXPERIMENTS
-from repro.fatigue.model import EnduranceCalibration, MvcCalibration
+from repro.fatigue.calibration import EnduranceCalibration, MvcCalibration
 
 __all__ = ["CALIBRATION_GOAL", "mvc_claims", "endurance_claims", "sigmoid_centre_claim"]
 

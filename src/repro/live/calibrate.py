@@ -2,11 +2,11 @@
 
 * MVC: three maximal contractions of 3 s each ("push now" on ``repro-prompt`` and stderr), 3 s of
   rest between them; each trial's EMG (3 s from the prompt plus 0.5 s for a slow start) goes
-  through :func:`repro.fatigue.model.calibrate_mvc` (envelope maxima, averaged).
+  through :func:`repro.fatigue.calibration.calibrate_mvc` (envelope maxima, averaged).
 * T_end: holds at 0.3 MVC; the envelope of the live EMG is watched (the streaming envelope of
   :class:`repro.emg.envelope.StreamingEnvelope`) and a take ends when it leaves the +-0.1 band after
   entering it (the paper's online rule); the takes go through
-  :func:`repro.fatigue.model.calibrate_endurance` and are averaged.
+  :func:`repro.fatigue.calibration.calibrate_endurance` and are averaged.
 
 With ``source="synthetic"`` the calibration person (:class:`repro.live.source.CalibrationPerson`)
 is started as a process and performs each prompt; with ``source="lsl"`` a ``repro-emg`` stream of
@@ -50,7 +50,7 @@ def _prompt(outlet, text: str) -> None:
 
 
 def _mvc(inlet, outlet, takes: int) -> dict:
-    from repro.fatigue.model import calibrate_mvc  # noqa: PLC0415
+    from repro.fatigue.calibration import calibrate_mvc  # noqa: PLC0415
 
     trials = []
     for i in range(takes):
@@ -82,7 +82,7 @@ def _hold(inlet, envelope, low: float, high: float, limit_s: float) -> np.ndarra
 
 def _tend(inlet, outlet, takes: int, mvc: float, limit_s: float) -> dict:
     from repro.emg.envelope import StreamingEnvelope  # noqa: PLC0415
-    from repro.fatigue.model import calibrate_endurance  # noqa: PLC0415
+    from repro.fatigue.calibration import calibrate_endurance  # noqa: PLC0415
 
     envelope = StreamingEnvelope(_FS)
     envs = []
