@@ -14,5 +14,7 @@ from repro.emg.features import *  # noqa: F403
 from repro.emg.features import __all__ as _features_all
 from repro.emg.smoothing import *  # noqa: F403
 from repro.emg.smoothing import __all__ as _smoothing_all
+from repro.emg.spectral import *  # noqa: F403
+from repro.emg.spectral import __all__ as _spectral_all
 
-__all__ = [*_features_all, *_envelope_all, *_smoothing_all]
+__all__ = [*_features_all, *_spectral_all, *_envelope_all, *_smoothing_all]

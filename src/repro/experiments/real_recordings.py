@@ -24,7 +24,8 @@ from scipy import stats
 from repro import limits
 from repro._checks import as_positive_float
 from repro._constraints import DURATION_S, PATH, RATE_HZ, Array, Boolean, Instance, Interval, validate_params
-from repro.emg.features import aie_aif, median_frequency
+from repro.emg.features import aie_aif
+from repro.emg.spectral import median_frequency
 from repro.experiments.claims import Claim
 from repro.io import Recording, read_recording
 from repro.paths import DATA
