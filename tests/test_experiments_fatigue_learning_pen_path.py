@@ -1,21 +1,11 @@
-"""Paper 1, Fig. 10 (repro.experiments.fatigue_learning.pen_path): the claim on Baxter, the sweep
-over seeds (parallel and cached), the GMR floor and the claims rows."""
+"""Paper 1, Fig. 10 on one seed (repro.experiments.fatigue_learning.pen_path): the claim on Baxter,
+its summary row, the figure rows and the GMR floor."""
 
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
-import pytest
 
-from repro.experiments.claims import KINDS, claims_frame
-from repro.experiments.fatigue_learning.pen_path import (
-    SWEEP_COLUMNS,
-    gmr_floor,
-    pen_path_claims,
-    pen_path_figure_data,
-    session_claim,
-    sweep_summary,
-)
+from repro.experiments.fatigue_learning.pen_path import gmr_floor, pen_path_figure_data, session_claim
 from repro.fatigue.onset import PAPER_WEIGHTS
 
 
@@ -72,71 +62,10 @@ def test_session_claim_errors_on_the_default_seed(claim):
     assert errors.joint_rmse_rad.max() < 0.04
 
 
-def test_claim_floor_and_sweep_summary(claim):
+def test_claim_figure_rows_and_floor(claim):
     fig = pen_path_figure_data(claim)
     assert set(fig.model) == {"weighted", "equal", "reference", "circle_A", "circle_B", "circle_C"}
     floor = gmr_floor(claim)
     assert len(floor) == 3 and floor.what.iloc[0].startswith("GMR-16 floor")
     # the floor (six clean copies) is below the learned error, and larger than zero
     assert 0 < floor.joint_rmse_rad.iloc[0] < claim.comparison.errors.joint_rmse_rad.max()
-    sweep = pd.DataFrame([claim.summary(), {**claim.summary(), "seed": 1, "ratio_joint": 1.5}])
-    summary = sweep_summary(sweep)
-    assert summary["seeds"] == 2 and summary["joint ratio < 1"] == 1
-    assert set(SWEEP_COLUMNS) <= set(sweep.columns)
-    with pytest.raises(ValueError, match="sweep"):
-        sweep_summary(pd.DataFrame())
-
-
-def test_claim_over_seeds_parallel_and_cached_equals_serial(tmp_path, monkeypatch):
-    """The Fig. 10 sweep through the runner (2 processes, cache) gives the serial rows exactly."""
-    import numpy as np
-    import pandas as pd
-
-    from repro.experiments.fatigue_learning.pen_path import claim_over_seeds, session_claim
-
-    monkeypatch.setenv("REPRO_CACHE", str(tmp_path / "cache"))
-    kwargs = dict(fs=25.0, check_obstacle=False)
-    serial = pd.DataFrame([session_claim(s, **kwargs).summary() for s in (0, 1)])
-    parallel = claim_over_seeds([0, 1], jobs=2, cache=True, **kwargs)
-    pd.testing.assert_frame_equal(parallel, serial)
-    again = claim_over_seeds([0, 1], jobs=1, cache=True, **kwargs)  # read back from the cache
-    pd.testing.assert_frame_equal(again, serial)
-    assert any((tmp_path / "cache").rglob("*")), "the sweep stored nothing in the cache"
-    assert np.isfinite(serial["ratio_pen"]).all()
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
-
-
-def test_pen_path_claims_on_known_sweep():
-    claim = session_claim(0, fs=25.0, check_obstacle=False)
-    s = claim.summary()
-    good = pd.DataFrame(
-        {"ratio_pen": [0.9, 0.8, 1.1], "ratio_joint": [0.9, 0.95, 0.99], "worst_poke_weighted_m": 0.01}
-    )
-    rows = frame(pen_path_claims(claim, good, sweep_fs=25.0))
-    # built-in direction: findings; the pokes need the paper's circles: not comparable
-    assert set(rows.kind) == {"finding", "not comparable"}
-    assert (rows[rows.claim.str.contains("poke")].kind == "not comparable").all()
-    # no clearance computed: no obstacle row
-    assert not rows.claim.str.contains("obstacle").any()
-    assert rows.ours[0] == pytest.approx(s["ratio_pen"])
-    over = rows[rows.claim.str.contains("over 3 seeds at 25 Hz")]
-    assert over.ours.tolist() == pytest.approx([0.9, 2 / 3, 0.95, 1.0, 0.01])
-    assert list(over.status) == [
-        "holds",
-        "fails",
-        "holds",
-        "holds",
-        "holds",
-    ]  # 2 of 3 is below the 18-of-20 goal
-    bad = good.assign(ratio_pen=[1.2, 1.3, 0.9], worst_poke_weighted_m=0.05)
-    over_bad = frame(pen_path_claims(claim, bad, quick=True))
-    tail = over_bad[over_bad.claim.str.contains("over 3 seeds, quick run")]
-    assert list(tail.status) == ["fails", "fails", "holds", "holds", "fails"]
-    with pytest.raises(TypeError):
-        pen_path_claims(s)

@@ -43,7 +43,20 @@ LAYERS = {
 #: Inside paper 1's split packages a module imports only the modules listed before it (``_common``
 #: first); a new module of such a package is added here in its place.
 PACKAGES = {
-    "experiments.fatigue_learning": ["_common", "onset", "semg", "learning", "pen_path", "views"],
+    "experiments.fatigue_learning": [
+        "_common",
+        "onset",
+        "onset_limits",
+        "semg",
+        "subbands",
+        "frequency",
+        "learning",
+        "dtw",
+        "wgmm",
+        "pen_path",
+        "seed_sweep",
+        "views",
+    ],
     "plotting.fatigue_learning": ["_common", "semg", "onset", "learning", "pen_path", "views"],
     "synthetic.human": ["_common", "muscles", "emg", "skeleton", "calibration", "dataset"],
     "synthetic.demonstrations": ["measures", "reference", "trials"],

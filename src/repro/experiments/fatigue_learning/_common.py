@@ -1,5 +1,6 @@
 """What paper 1's figure modules share: the claims row builder, the per-band table check, the
-MYO session folder and the wording of the weighting claims (Figs. 9, 10)."""
+MYO session folder, the wording of the weighting claims (Figs. 9, 10), the joint index (Figs. 8-9)
+and the segment window of the example signals (Figs. 1-2)."""
 
 from __future__ import annotations
 
@@ -8,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from repro import paths
-from repro._checks import as_float_array
+from repro import limits, paths
+from repro._checks import as_float_array, as_positive_float
+from repro._constraints import Collection, Interval
 
 
 def _session_folder(session_dir) -> Path:
@@ -49,3 +51,33 @@ _BUILT_IN = (
     "their weights (the direction is built in); the learner's own error can hide it"
 )
 _GOAL_SEED = "goal: weighted / equal below 1"
+
+
+def _joint_index(learning, joint: str) -> int:
+    names = learning.demonstrations.paper_joint_names
+    if joint not in names:
+        raise ValueError(f"joint must be one of {list(names)}, got {joint!r}")
+    return names.index(joint)
+
+
+def _segment_cut(n: int, fs: float, start_s, segment_s) -> slice:
+    start_s = as_positive_float(start_s, "start_s", allow_zero=True)
+    segment_s = as_positive_float(segment_s, "segment_s")
+    if (start_s + segment_s) * fs > n + 0.5:
+        raise ValueError(
+            f"the segment {start_s:g}..{start_s + segment_s:g} s lies outside the signal ({n / fs:.3g} s)"
+        )
+    i0, length = int(round(start_s * fs)), int(round(segment_s * fs))
+    if length < 5:
+        raise ValueError(f"segment_s={segment_s:g} s is only {length} samples at fs={fs:g} Hz; need >= 5")
+    if i0 + length > n:
+        raise ValueError(
+            f"the segment {start_s:g}..{start_s + segment_s:g} s lies outside the signal ({n / fs:.3g} s)"
+        )
+    return slice(i0, i0 + length)
+
+
+_START_S = Interval(float, 0.0, limits.MAX_DURATION_S)
+
+
+_SIGNALS = Collection()

@@ -9,15 +9,9 @@ import pandas as pd
 from matplotlib.patches import Ellipse
 
 from repro._constraints import Instance, validate_params
-from repro.experiments.fatigue_learning.learning import (
-    EXAMPLE,
-    JOINT,
-    LEARNING,
-    DTWExample,
-    SessionLearning,
-    joints_figure_data,
-    wgmm_figure_data,
-)
+from repro.experiments.fatigue_learning.dtw import EXAMPLE, DTWExample
+from repro.experiments.fatigue_learning.learning import JOINT, LEARNING, SessionLearning, joints_figure_data
+from repro.experiments.fatigue_learning.wgmm import wgmm_figure_data
 from repro.plotting.core import _axes_param
 from repro.plotting.fatigue_learning._common import _check_axes
 

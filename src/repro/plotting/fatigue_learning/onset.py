@@ -12,9 +12,9 @@ from repro.experiments.fatigue_learning.onset import (
     TRIALS,
     OnsetAnalysis,
     OnsetTrials,
-    _example_summary,
     onset_sidecar,
 )
+from repro.experiments.fatigue_learning.onset_limits import _example_summary
 from repro.plotting.core import _axes_param, sidecar_frame
 from repro.plotting.fatigue_learning._common import _check_axes
 

@@ -8,7 +8,9 @@ import pandas as pd
 
 from repro._constraints import RATE_HZ, Instance, validate_params
 from repro.emg.features import band_limits
-from repro.experiments.fatigue_learning.semg import _example_signal, example_bands, example_frequencies
+from repro.experiments.fatigue_learning.frequency import example_frequencies
+from repro.experiments.fatigue_learning.semg import _example_signal
+from repro.experiments.fatigue_learning.subbands import example_bands
 from repro.plotting.core import _axes_param
 from repro.plotting.fatigue_learning._common import _check_axes
 
