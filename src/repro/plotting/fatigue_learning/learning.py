@@ -1,5 +1,6 @@
 """Paper 1, Figs. 7-9: three demonstrations before and after DTW, the W-GMM of one joint with its
-GMR and regenerated trajectory, every learned joint (:mod:`repro.experiments.fatigue_learning.learning`)."""
+GMR and regenerated trajectory, every learned joint (:mod:`repro.experiments.fatigue_learning.dtw`,
+:mod:`repro.experiments.fatigue_learning.wgmm`, :mod:`repro.experiments.fatigue_learning.learning`)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,6 @@
 """Paper 1, Fig. 6 and App. 3: the windowed AIE over trials with its cubic, the onset and the
-selected trials; where the cubic's inflection fails (:mod:`repro.experiments.fatigue_learning.onset`)."""
+selected trials; where the cubic's inflection fails (:mod:`repro.experiments.fatigue_learning.onset`,
+:mod:`repro.experiments.fatigue_learning.onset_limits`)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,6 @@
 """Paper 1, Figs. 1-2: the example signals' subbands with their envelopes and AIE, and their
-instantaneous frequencies with the AIF (:mod:`repro.experiments.fatigue_learning.semg`)."""
+instantaneous frequencies with the AIF (:mod:`repro.experiments.fatigue_learning.subbands`,
+:mod:`repro.experiments.fatigue_learning.frequency`)."""
 
 from __future__ import annotations
 
