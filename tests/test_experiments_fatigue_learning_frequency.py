@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
+from _fatigue_learning import frame
 
 from repro.emg import energy_separation, hilbert_am_fm, subbands
-from repro.experiments.claims import KINDS, claims_frame
 from repro.experiments.fatigue_learning import frequency as fl
 from repro.experiments.fatigue_learning.frequency import frequency_claims
 from repro.experiments.fatigue_learning.semg import PAPER_BAND_AIF, example_signals
@@ -29,13 +29,6 @@ def test_frequency_segment_matches_desa_and_hilbert(signals):
     np.testing.assert_allclose(b1.f_hilbert_hz, hilbert_am_fm(mid, s.fs).frequency[cut])
     assert 10 <= b1.aif_hz.iloc[0] <= 50  # the dominant frequency lies in its band
     assert 0 <= b1.invalid_fraction.iloc[0] < 1
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
 
 
 def test_frequency_claims_within_twenty_percent():

@@ -8,8 +8,8 @@ import warnings
 import numpy as np
 import pandas as pd
 import pytest
+from _fatigue_learning import frame
 
-from repro.experiments.claims import KINDS, claims_frame
 from repro.experiments.fatigue_learning import onset as fl
 from repro.experiments.fatigue_learning.onset import onset_analysis, onset_claims, onset_trials
 from repro.fatigue import OnsetWarning, fatigue_onset, feature_by_trial
@@ -92,13 +92,6 @@ def test_onset_report_names_the_truth_only_when_known():
     text = fl.onset_report(b, real)
     assert "no true onset" in text and "nan" not in text.split(";")[0]
     assert all(f"not trusted: {r}" in text for r in b.onset.reasons)
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
 
 
 @pytest.fixture(scope="module")

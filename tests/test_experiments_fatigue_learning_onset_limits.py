@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
+from _fatigue_learning import frame
 
-from repro.experiments.claims import KINDS, claims_frame
 from repro.experiments.fatigue_learning import onset_limits as fl
 from repro.experiments.fatigue_learning.onset import onset_analysis, onset_trials
 from repro.experiments.fatigue_learning.onset_limits import onset_limits_claims
@@ -73,13 +73,6 @@ def test_reliable_onsets_checks_its_cell():
         fl.reliable_onsets(summary, width=3.0, noise=0.1)
     with pytest.raises(TypeError, match="width"):
         fl.reliable_onsets(summary, width="2", noise=0.1)
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
 
 
 def _summary(errors_mid: float):

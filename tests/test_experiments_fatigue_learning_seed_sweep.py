@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pandas as pd
 import pytest
+from _fatigue_learning import frame
 
-from repro.experiments.claims import KINDS, claims_frame
 from repro.experiments.fatigue_learning.pen_path import session_claim
 from repro.experiments.fatigue_learning.seed_sweep import SWEEP_COLUMNS, pen_path_claims, sweep_summary
 
@@ -27,13 +27,6 @@ def test_claim_over_seeds_parallel_and_cached_equals_serial(tmp_path, monkeypatc
     pd.testing.assert_frame_equal(again, serial)
     assert any((tmp_path / "cache").rglob("*")), "the sweep stored nothing in the cache"
     assert np.isfinite(serial["ratio_pen"]).all()
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
 
 
 def test_pen_path_claims_on_known_sweep():

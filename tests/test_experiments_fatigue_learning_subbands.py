@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
+from _fatigue_learning import frame
 
 from repro.emg import energy_separation, subbands
-from repro.experiments.claims import KINDS, claims_frame
 from repro.experiments.fatigue_learning import subbands as fl
 from repro.experiments.fatigue_learning.frequency import frequency_segment
 from repro.experiments.fatigue_learning.semg import PAPER_BAND_AIE, band_summary, example_signals
@@ -52,13 +52,6 @@ def test_segment_aie_differs_from_the_whole_contraction_value(signals):
     # the segment is one draw of a noisy feature: close to, but not equal to, the mean
     assert not np.allclose(seg.iloc[0].to_numpy(), whole)
     assert np.all(np.abs(seg.iloc[0].to_numpy() / whole - 1) < 1.0)
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
 
 
 def test_subband_claims_paper_values_hold_and_far_values_fail():

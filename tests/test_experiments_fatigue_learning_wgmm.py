@@ -4,21 +4,14 @@ claims rows."""
 from __future__ import annotations
 
 import pytest
+from _fatigue_learning import frame
 
-from repro.experiments.claims import KINDS, claims_frame
 from repro.experiments.fatigue_learning.wgmm import literal_eq9_change, wgmm_claims
 
 
 def test_eq9_read_literally_cancels_the_weights(learning):
     assert literal_eq9_change(learning, "S0") < 1e-12
     assert literal_eq9_change(learning, "W3") < 1e-12
-
-
-def frame(rows):
-    table = claims_frame(rows)
-    assert set(table.kind) <= set(KINDS)
-    assert (table.paper == "fatigue_learning").all()
-    return table
 
 
 def test_wgmm_claims(learning):
