@@ -1,5 +1,6 @@
 """Paper 1, Fig. 6 and App. 3: the windowed AIE over trials with its cubic, the onset and the
-selected trials; where the cubic's inflection fails (:mod:`repro.experiments.fatigue_learning.onset`)."""
+selected trials; where the cubic's inflection fails (:mod:`repro.experiments.fatigue_learning.onset`,
+:mod:`repro.experiments.fatigue_learning.onset_limits`)."""
 
 from __future__ import annotations
 
@@ -12,9 +13,9 @@ from repro.experiments.fatigue_learning.onset import (
     TRIALS,
     OnsetAnalysis,
     OnsetTrials,
-    _example_summary,
     onset_sidecar,
 )
+from repro.experiments.fatigue_learning.onset_limits import _example_summary
 from repro.plotting.core import _axes_param, sidecar_frame
 from repro.plotting.fatigue_learning._common import _check_axes
 
