@@ -48,6 +48,7 @@ PACKAGES = {
     "synthetic.human": ["_common", "muscles", "emg", "skeleton", "calibration", "dataset"],
     "synthetic.demonstrations": ["measures", "reference", "trials"],
     "sim.baxter": ["_geometry", "description", "ik", "collision", "render", "robot"],
+    "sim.iiwa": ["description", "scene"],
     "experiments.weighting": ["point", "floor", "grid"],
     "experiments.fatigue_loops": ["loops", "rest", "store", "claims"],
 }
