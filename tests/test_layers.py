@@ -49,6 +49,7 @@ PACKAGES = {
     "synthetic.demonstrations": ["measures", "reference", "trials"],
     "sim.baxter": ["_geometry", "description", "ik", "collision", "render", "robot"],
     "sim.iiwa": ["description", "scene"],
+    "plotting.arbitration": ["_common", "runs", "fsm", "loops"],
     "experiments.weighting": ["point", "floor", "grid"],
     "experiments.fatigue_loops": ["loops", "rest", "store", "claims"],
 }

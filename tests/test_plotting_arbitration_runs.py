@@ -1,5 +1,5 @@
-"""Paper 2's plots (repro.plotting.arbitration): each draws on the axes it is given and returns the
-sidecar rows of what it drew."""
+"""Paper 2's panels of a run (repro.plotting.arbitration.runs): each draws on the axes it is given and
+returns the sidecar rows of what it drew."""
 
 from __future__ import annotations
 
@@ -8,16 +8,13 @@ import pandas as pd
 import pytest
 from test_experiments_arbitration import _result
 
-from repro.arbitration import pre_experiment, state_conditions
-from repro.experiments.arbitration import control_frame, pre_experiment_frame
-from repro.plotting.arbitration import (
+from repro.experiments.arbitration import control_frame
+from repro.plotting.arbitration.runs import (
     POSE_LABELS,
     draw_forces,
     draw_forces_compare,
-    draw_fsm,
     draw_metrics,
     draw_poses,
-    draw_pre_experiment,
 )
 
 
@@ -72,20 +69,4 @@ def test_compare_panel_and_metrics_panel():
         draw_forces_compare(ax1, {})
     with pytest.raises(TypeError, match="result"):
         draw_metrics(ax2, runs["R = 0.1"].control)
-    plt.close(fig)
-
-
-def test_fsm_diagram_and_pre_experiment_panels_draw_from_the_library():
-    fig, ax = plt.subplots()
-    conditions = state_conditions()
-    assert draw_fsm(ax, conditions) is conditions
-    drawn = {t.get_text() for t in ax.texts}
-    assert set(conditions[conditions["mode"] != "hysteresis"]["condition"]) <= drawn
-    plt.close(fig)
-    fig, axes = plt.subplots(4, 2)
-    shown = pre_experiment_frame(pre_experiment(ramp_s=10.0))
-    assert draw_pre_experiment(axes, shown) is shown
-    assert all(len(ax.get_lines()) == 3 for ax in axes.ravel())
-    with pytest.raises(ValueError, match="4 x 2"):
-        draw_pre_experiment(axes[:2], pre_experiment_frame(pre_experiment(ramp_s=10.0)))
     plt.close(fig)
