@@ -11,9 +11,8 @@ from repro.sim.iiwa import IIWA7, IiwaScene, iiwa7_urdf
 
 @pytest.fixture(scope="module")
 def scene():
-    s = IiwaScene(physics_hz=1000.0)
-    yield s
-    s.close()
+    with IiwaScene(physics_hz=1000.0) as s:
+        yield s
 
 
 def test_link_lengths_match_kukas_published_dimensions(scene):

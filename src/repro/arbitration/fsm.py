@@ -53,41 +53,23 @@ from repro._constraints import (
     declare_params,
     validate_params,
 )
+from repro.arbitration.levels import *  # noqa: F403 (the levels, re-exported as before they moved)
 from repro.arbitration.levels import (
     _LEVELS_LIST,
     _STATE_OF_LEVEL,
     HIGH,
-    HIGH_ASSISTANCE,
-    INTERVALS,
     LOW,
     METRIC,
     MID,
-    MIN_ASSISTANCE,
     NONE,
-    STATES,
     THRESHOLD,
     _check_metric,
     _code,
     _thresholds,
-    interval,
-    state_conditions,
-    target_level,
-    transition_table,
 )
+from repro.arbitration.levels import __all__ as _levels_all
 
-__all__ = [
-    "Arbiter",
-    "simulate",
-    "interval",
-    "target_level",
-    "transition_table",
-    "INTERVALS",
-    "STATES",
-    "HIGH_ASSISTANCE",
-    "MIN_ASSISTANCE",
-    "pre_experiment",
-    "state_conditions",
-]
+__all__ = ["Arbiter", "simulate", "pre_experiment", *_levels_all]
 
 
 class Arbiter:

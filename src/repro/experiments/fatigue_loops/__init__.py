@@ -33,16 +33,10 @@ from repro.experiments.fatigue_loops.claims import loop_sentences as loop_senten
 from repro.experiments.fatigue_loops.claims import region_claims as region_claims
 from repro.experiments.fatigue_loops.claims import rest_claims as rest_claims
 from repro.experiments.fatigue_loops.claims import structural_claim as structural_claim
-from repro.experiments.fatigue_loops.loops import (
-    LOOP_DURATION_S,
-    PAPER_LOOPS_S,
-    loop_grid,
-    loop_outcome,
-    loop_point,
-    loop_regions,
-    noise_free_loops,
-)
-from repro.experiments.fatigue_loops.rest import rest_grid, rest_point, rest_summary
+from repro.experiments.fatigue_loops.loops import *  # noqa: F403
+from repro.experiments.fatigue_loops.loops import __all__ as _loops_all
+from repro.experiments.fatigue_loops.rest import *  # noqa: F403
+from repro.experiments.fatigue_loops.rest import __all__ as _rest_all
 from repro.experiments.fatigue_loops.store import LOOP_FACTORS as LOOP_FACTORS
 from repro.experiments.fatigue_loops.store import LOOP_THRESHOLDS as LOOP_THRESHOLDS
 from repro.experiments.fatigue_loops.store import NOISE_FREE_FACTORS as NOISE_FREE_FACTORS
@@ -53,15 +47,4 @@ from repro.experiments.fatigue_loops.store import load_loops as load_loops
 from repro.experiments.fatigue_loops.store import noise_free_grid as noise_free_grid
 from repro.experiments.fatigue_loops.store import save_loops as save_loops
 
-__all__ = [
-    "LOOP_DURATION_S",
-    "PAPER_LOOPS_S",
-    "loop_outcome",
-    "noise_free_loops",
-    "loop_point",
-    "loop_grid",
-    "loop_regions",
-    "rest_point",
-    "rest_grid",
-    "rest_summary",
-]
+__all__ = [*_loops_all, *_rest_all]
