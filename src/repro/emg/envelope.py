@@ -58,6 +58,7 @@ MAX_ABS_SAMPLE = limits.MAX_MAGNITUDE
 #: Chunks up to this many samples use precomputed block matrices (fast, per-call cost of a few
 #: small matrix products); longer chunks go through ``sosfilt`` with the same state.
 _BLOCK_MAX = 256
+_MAX_VALUES = limits.MAX_ARRAY_VALUES
 
 
 @dataclass(frozen=True)
@@ -420,11 +421,7 @@ class StreamingEnvelope:
     def _chunk(self, chunk) -> tuple[np.ndarray, str]:
         # NaN/inf and huge values are refused below with the message that explains the state; a
         # float64 array (every call of a streaming loop) needs no conversion
-        if (
-            isinstance(chunk, np.ndarray)
-            and chunk.dtype == np.float64
-            and chunk.size <= limits.MAX_ARRAY_VALUES
-        ):
+        if isinstance(chunk, np.ndarray) and chunk.dtype == np.float64 and chunk.size <= _MAX_VALUES:
             x = chunk
         else:  # text, booleans, sizes beyond the bound: refused by the declaration, unread
             check_declared(StreamingEnvelope.process, chunk=chunk)
@@ -488,15 +485,15 @@ class StreamingEnvelope:
         if self.mvc is None:
             raise ValueError("this StreamingEnvelope has no mvc: pass mvc= to the constructor")
         x, kind = self._chunk(chunk)
-        a = self._run(x)  # a fresh array (not the filters' state): scaled and clipped in place
-        self.last = a[-1].copy()
+        y = self._run(x)
+        self.last = y[-1].copy()
         self.n_seen += x.shape[0]
-        np.multiply(a, self._inv_mvc, out=a)
-        if a.shape[0] > _BLOCK_MAX:
-            np.clip(a, 0.0, 1.0, out=a)  # one pass over a long chunk
-        else:  # two ufunc calls cost less than np.clip's dispatch on a few samples
-            np.minimum(a, 1.0, out=a)
-            np.maximum(a, 0.0, out=a)
+        if y.shape[0] > _BLOCK_MAX:  # a long chunk: scaled and clipped in place, one pass each
+            np.multiply(y, self._inv_mvc, out=y)  # y is fresh (not the filters' state)
+            return self._shape(np.clip(y, 0.0, 1.0, out=y), kind)
+        a = y * self._inv_mvc  # a few samples: the operator and two ufuncs dispatch fastest
+        np.minimum(a, 1.0, out=a)
+        np.maximum(a, 0.0, out=a)
         return self._shape(a, kind)
 
     def _activation_1d(self, x: np.ndarray) -> np.ndarray:

@@ -49,6 +49,7 @@ __all__ = [
 
 #: Default activation threshold A_th of Eq. (10) (not given in the paper; our choice, see module doc).
 DEFAULT_THRESHOLD = 0.05
+_MIN_RATE_HZ, _MAX_RATE_HZ = limits.MIN_RATE_HZ, limits.MAX_RATE_HZ  # the loop's fast-path bounds
 
 
 #: A fraction of MVC (an activation, a threshold).
@@ -265,7 +266,7 @@ class FatigueModel:
         float or ndarray, shape (channels,)
             V after the step.
         """
-        if not (isinstance(rate_hz, float) and limits.MIN_RATE_HZ <= rate_hz <= limits.MAX_RATE_HZ):
+        if not (isinstance(rate_hz, float) and _MIN_RATE_HZ <= rate_hz <= _MAX_RATE_HZ):
             rate_hz = check_sampling_rate(rate_hz, "rate_hz")
         return self._step(activation, 1.0 / rate_hz)
 
