@@ -1,4 +1,4 @@
-"""App. Fig. 8's claims and sentences (repro.experiments.fatigue_loops.claims)."""
+"""App. Fig. 8's claims and sentences (repro.experiments.fatigue_loops._claims)."""
 
 from __future__ import annotations
 

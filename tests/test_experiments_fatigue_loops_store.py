@@ -1,4 +1,4 @@
-"""App. Fig. 8's stored grids (repro.experiments.fatigue_loops.store)."""
+"""App. Fig. 8's stored grids (repro.experiments.fatigue_loops._store)."""
 
 from __future__ import annotations
 
@@ -20,5 +20,7 @@ def test_stored_grids_have_their_stated_size():
 def test_code_hash_covers_every_module_of_the_package_and_the_ideal_loop():
     """A change to any module of the package, or to the ideal loop it runs, marks the grids stale."""
     files = {p.relative_to(paths.ROOT / "src" / "repro").as_posix() for p in source_files(fl.loop_point)}
-    package = {f"experiments/fatigue_loops/{m}.py" for m in ("__init__", "loops", "rest", "store", "claims")}
+    package = {
+        f"experiments/fatigue_loops/{m}.py" for m in ("__init__", "loops", "rest", "_store", "_claims")
+    }
     assert package | {"experiments/ideal_loop.py"} <= files

@@ -65,7 +65,7 @@ PACKAGES = {
     "sim.iiwa": ["description", "scene"],
     "plotting.arbitration": ["_common", "runs", "fsm", "loops"],
     "experiments.weighting": ["point", "floor", "grid"],
-    "experiments.fatigue_loops": ["loops", "rest", "store", "claims"],
+    "experiments.fatigue_loops": ["loops", "rest", "_store", "_claims"],
 }
 
 

@@ -21,30 +21,30 @@ long a stays at 0.9 after the change from the sideways pose to the high pose, at
 R; :func:`rest_grid` sweeps R.  The stored grids are in ``data/sweeps/`` (``make sweeps`
 
 The package's modules: :mod:`~repro.experiments.fatigue_loops.loops` (Fig. 11),
-:mod:`~repro.experiments.fatigue_loops.rest` (Fig. 10), :mod:`~repro.experiments.fatigue_loops.store`
-(the stored grids and their code hash) and :mod:`~repro.experiments.fatigue_loops.claims`; every
+:mod:`~repro.experiments.fatigue_loops.rest` (Fig. 10), :mod:`~repro.experiments.fatigue_loops._store`
+(the stored grids and their code hash) and :mod:`~repro.experiments.fatigue_loops._claims`; every
 name is re-exported here.  :func:`code_hash` is the code of :func:`loop_point` and its imports,
 which take in this ``__init__`` and so every module of the package, and
 :func:`repro.experiments.ideal_loop.run_ideal_loop`'s closure.
 """
 
-from repro.experiments.fatigue_loops.claims import REGION_SHARE as REGION_SHARE
-from repro.experiments.fatigue_loops.claims import loop_sentences as loop_sentences
-from repro.experiments.fatigue_loops.claims import region_claims as region_claims
-from repro.experiments.fatigue_loops.claims import rest_claims as rest_claims
-from repro.experiments.fatigue_loops.claims import structural_claim as structural_claim
+from repro.experiments.fatigue_loops._claims import REGION_SHARE as REGION_SHARE
+from repro.experiments.fatigue_loops._claims import loop_sentences as loop_sentences
+from repro.experiments.fatigue_loops._claims import region_claims as region_claims
+from repro.experiments.fatigue_loops._claims import rest_claims as rest_claims
+from repro.experiments.fatigue_loops._claims import structural_claim as structural_claim
+from repro.experiments.fatigue_loops._store import LOOP_FACTORS as LOOP_FACTORS
+from repro.experiments.fatigue_loops._store import LOOP_THRESHOLDS as LOOP_THRESHOLDS
+from repro.experiments.fatigue_loops._store import NOISE_FREE_FACTORS as NOISE_FREE_FACTORS
+from repro.experiments.fatigue_loops._store import NOISE_FREE_THRESHOLDS as NOISE_FREE_THRESHOLDS
+from repro.experiments.fatigue_loops._store import REST_RATES as REST_RATES
+from repro.experiments.fatigue_loops._store import code_hash as code_hash
+from repro.experiments.fatigue_loops._store import load_loops as load_loops
+from repro.experiments.fatigue_loops._store import noise_free_grid as noise_free_grid
+from repro.experiments.fatigue_loops._store import save_loops as save_loops
 from repro.experiments.fatigue_loops.loops import *  # noqa: F403
 from repro.experiments.fatigue_loops.loops import __all__ as _loops_all
 from repro.experiments.fatigue_loops.rest import *  # noqa: F403
 from repro.experiments.fatigue_loops.rest import __all__ as _rest_all
-from repro.experiments.fatigue_loops.store import LOOP_FACTORS as LOOP_FACTORS
-from repro.experiments.fatigue_loops.store import LOOP_THRESHOLDS as LOOP_THRESHOLDS
-from repro.experiments.fatigue_loops.store import NOISE_FREE_FACTORS as NOISE_FREE_FACTORS
-from repro.experiments.fatigue_loops.store import NOISE_FREE_THRESHOLDS as NOISE_FREE_THRESHOLDS
-from repro.experiments.fatigue_loops.store import REST_RATES as REST_RATES
-from repro.experiments.fatigue_loops.store import code_hash as code_hash
-from repro.experiments.fatigue_loops.store import load_loops as load_loops
-from repro.experiments.fatigue_loops.store import noise_free_grid as noise_free_grid
-from repro.experiments.fatigue_loops.store import save_loops as save_loops
 
 __all__ = [*_loops_all, *_rest_all]
