@@ -140,6 +140,40 @@ def test_per_block_activation_path_is_process_activation_number_for_number():
         got = fast._activation_1d(x)
         assert np.array_equal(got, expected) and got.shape == (n,)
         assert np.array_equal(fast.last, public.last) and fast.n_seen == public.n_seen
-        for mine, theirs in ((fast._hp, public._hp), (fast._lp, public._lp)):
-            assert np.array_equal(mine.z, theirs.z)
+        assert np.array_equal(fast._z, public._z)
     assert 0.0 < got.max() <= 1.0
+
+
+def test_streaming_is_the_same_recursion_for_any_chunking_and_memory_layout():
+    """The compiled chunk recursion (repro.emg._kernel) is sosfilt's sample by sample: chunkings
+    agree number for number with one whole chunk (a consistency check of our recursion), strided
+    and Fortran-ordered chunks give the numbers of contiguous ones, and scipy's batch chain agrees
+    to 1e-12 (the peer check)."""
+    rng = np.random.default_rng(5)
+    x = rng.standard_normal((3001, 3)) * 0.3
+    whole = StreamingEnvelope(FS, n_channels=3, mvc=[0.1, 0.2, 0.3])
+    a_whole = whole.process_activation(x)
+    pieces = StreamingEnvelope(FS, n_channels=3, mvc=[0.1, 0.2, 0.3])
+    edges = np.r_[0, np.sort(rng.choice(np.arange(1, 3001), 40, replace=False)), 3001]
+    a_pieces = np.vstack([pieces.process_activation(x[a:b]) for a, b in zip(edges[:-1], edges[1:])])
+    assert np.array_equal(a_pieces, a_whole) and np.array_equal(pieces.last, whole.last)
+    strided = StreamingEnvelope(FS, n_channels=3, mvc=[0.1, 0.2, 0.3])
+    wide = np.repeat(x, 2, axis=0)[::2]  # a non-contiguous view with the same values
+    assert not wide.flags.c_contiguous
+    assert np.array_equal(strided.process_activation(wide[:1500]), a_whole[:1500])
+    assert np.array_equal(strided.process_activation(np.asfortranarray(x[1500:])), a_whole[1500:])
+    ref = activation(linear_envelope(x, FS), np.array([0.1, 0.2, 0.3]))
+    np.testing.assert_allclose(a_whole, ref, rtol=0, atol=1e-12)
+
+
+def test_a_nan_inside_a_chunk_moves_no_state():
+    x = np.random.default_rng(6).standard_normal((40, 2))
+    st, ref = StreamingEnvelope(FS, n_channels=2), StreamingEnvelope(FS, n_channels=2)
+    st.process(x[:20])
+    ref.process(x[:20])
+    bad = x[20:].copy()
+    bad[13, 1] = np.nan  # late in the chunk: the earlier samples must not have been filtered
+    with pytest.raises(ValueError, match="chunk"):
+        st.process(bad)
+    assert st.n_seen == 20 and np.array_equal(st.last, ref.last)
+    assert np.array_equal(st.process(x[20:]), ref.process(x[20:]))

@@ -77,6 +77,34 @@ def test_streaming_equals_batch_and_multichannel():
     assert single.state == pytest.approx(batch[-1, 0], abs=1e-13)
 
 
+def test_per_channel_update_is_the_scalar_step_number_for_number():
+    """The compiled per-channel step (repro.fatigue._kernel) gives each channel exactly what the
+    scalar step gives it (both use the C library's exp), from a shared or a per-channel V; a bad
+    activation anywhere in the array moves no channel."""
+    rng = np.random.default_rng(7)
+    a = rng.random((200, 8)) * 0.6
+    multi, singles = (
+        FatigueModel(fatigue_capacity(40.0), 0.3),
+        [FatigueModel(fatigue_capacity(40.0), 0.3) for _ in range(8)],
+    )
+    for row in a:
+        got = multi.update(row, rate_hz=200.0)
+        expected = [m.update(float(x), rate_hz=200.0) for m, x in zip(singles, row)]
+        assert np.array_equal(got, expected)
+    assert got is not multi.state  # the returned V is a copy of the state
+    bad = a[0].copy()
+    bad[5] = np.nan
+    before = multi.state.copy()
+    with pytest.raises(ValueError, match="activation"):
+        multi.update(bad, rate_hz=200.0)
+    assert np.array_equal(multi.state, before)
+    multi.reset(0.25)  # one V for every channel
+    assert np.array_equal(
+        multi.update(a[0], rate_hz=200.0),
+        [FatigueModel(fatigue_capacity(40.0), 0.3, state=0.25).update(float(x), rate_hz=200.0) for x in a[0]],
+    )
+
+
 def test_threshold_switches_modes():
     model = FatigueModel(2.0, 0.5, activation_threshold=0.1)
     model.reset(0.5)

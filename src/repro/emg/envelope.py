@@ -55,9 +55,7 @@ __all__ = [
 #: finite but its filtered transient is not); no amplifier's output comes near it in any unit.
 MAX_ABS_SAMPLE = limits.MAX_MAGNITUDE
 
-#: Chunks up to this many samples use precomputed block matrices (fast, per-call cost of a few
-#: small matrix products); longer chunks go through ``sosfilt`` with the same state.
-_BLOCK_MAX = 256
+_NO_SCALE = np.empty(0)
 _MAX_VALUES = limits.MAX_ARRAY_VALUES
 
 
@@ -255,75 +253,26 @@ def remove_offset(x) -> np.ndarray:
     return out[:, 0] if was_1d else out
 
 
-def _product(m: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``m @ b`` for a block of ``b.shape[1]`` channels.
-
-    One channel (the closed loop's): numpy's own einsum loop, not BLAS, so the envelope, and a
-    closed-loop run that feeds its last bits back through the physics, is the same number for
-    number whichever kernel OpenBLAS picks for the CPU (about 2 us slower per block).  Several
-    channels (offline streaming, no feedback): BLAS, about 9x faster than einsum at 8 channels.
-    """
-    if b.shape[1] == 1:
-        return np.einsum("ij,jk->ik", m, b)
-    return m @ b
+_KERNEL = None
 
 
-class _BlockFilter:
-    """A causal SOS cascade on fixed-size blocks, written as exact block matrices.
+def _kernel():
+    """The compiled chunk recursion (:mod:`repro.emg._kernel`), imported at the first chunk."""
+    global _KERNEL
+    if _KERNEL is None:
+        from repro.emg._kernel import envelope_block  # noqa: PLC0415 -- keeps numba out of import repro
 
-    For a block of ``L`` samples, ``y = O z + T x`` and ``z' = P z + Q x`` with ``z`` the
-    ``sosfilt`` state (n_sections * 2 values per channel).  The matrices are obtained by running
-    ``sosfilt`` on unit states and a unit impulse, so the state has ``sosfilt``'s meaning and long
-    chunks can go through ``sosfilt`` itself.
-    """
-
-    def __init__(self, sos: np.ndarray, n_channels: int):
-        self.sos = sos
-        self.n_sections = sos.shape[0]
-        self.n_state = 2 * self.n_sections
-        self.z = np.zeros((self.n_state, n_channels))
-        self._blocks: dict[int, np.ndarray] = {}
-
-    def _matrices(self, n: int):
-        blk = self._blocks.get(n)
-        if blk is None:
-            ns = self.n_state
-            zi = np.zeros((self.n_sections, 2, ns))
-            for j in range(ns):
-                zi[j // 2, j % 2, j] = 1.0
-            o, zf = signal.sosfilt(self.sos, np.zeros((n, ns)), axis=0, zi=zi)
-            p = zf.reshape(ns, ns)
-            # Column k of the identity is an impulse at sample k: its response is column k of T
-            # and its final state column k of Q.
-            t, zq = signal.sosfilt(self.sos, np.eye(n), axis=0, zi=np.zeros((self.n_sections, 2, n)))
-            q = zq.reshape(ns, n)
-            # One stacked product [y; z'] = [[O, T], [P, Q]] [z; x] per block.
-            blk = np.block([[o, t], [p, q]])
-            self._blocks[n] = blk
-        return blk
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        n = x.shape[0]
-        if n <= _BLOCK_MAX:
-            out = _product(self._matrices(n), np.concatenate((self.z, x)))
-            self.z = out[n:]
-            return out[:n]
-        zi = self.z.reshape(self.n_sections, 2, -1)
-        y, zf = signal.sosfilt(self.sos, x, axis=0, zi=zi)
-        self.z = zf.reshape(self.n_state, -1)
-        return y
-
-    def reset(self) -> None:
-        self.z[:] = 0.0
+        _KERNEL = envelope_block
+    return _KERNEL
 
 
 class StreamingEnvelope:
     """Online linear envelope that keeps the filter state between calls (paper 2, App. C.2).
 
     Feed samples or chunks in time order with :meth:`process`; the concatenated outputs equal
-    :func:`linear_envelope` of the concatenated inputs (the same causal filters from rest).
-    Chunks of up to 256 samples cost a few small matrix products (one 200 Hz control period of
-    1500 Hz EMG is 7-8 samples); longer chunks go through ``scipy.signal.sosfilt``.
+    :func:`linear_envelope` of the concatenated inputs (the same causal filters from rest), for
+    any chunking.  A chunk is one compiled call (:mod:`repro.emg._kernel`, ``sosfilt``'s
+    recursion): about 1 us for one 200 Hz control period of 1500 Hz EMG (7-8 samples).
 
     Parameters
     ----------
@@ -367,8 +316,11 @@ class StreamingEnvelope:
         self.filters = envelope_filters(fs, highpass_hz, lowpass_hz, order)
         self.fs = self.filters.fs
         self.n_channels = as_int(n_channels, "n_channels", minimum=1)
-        self._hp = _BlockFilter(self.filters.highpass, self.n_channels)
-        self._lp = _BlockFilter(self.filters.lowpass, self.n_channels)
+        # both filters' sections in one array (high-pass first) and their states, shaped as
+        # sosfilt's zi (sections, 2, channels): one compiled call gets everything in four arrays
+        self._sos = np.vstack((self.filters.highpass, self.filters.lowpass))
+        self._n_high = self.filters.highpass.shape[0]
+        self._z = np.zeros((self._sos.shape[0], 2, self.n_channels))
         self.mvc = None
         if mvc is not None:
             m = as_float_array(mvc, "mvc", ndim=(0, 1))
@@ -383,40 +335,26 @@ class StreamingEnvelope:
                 raise ValueError(f"mvc must be a scalar or have {self.n_channels} values")
             self.mvc = np.array(m)
         self._inv_mvc = None if self.mvc is None else 1.0 / self.mvc
-        self._inv_mvc_1 = None if self._inv_mvc is None else float(self._inv_mvc[0])
-        self._bufs: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.last = np.zeros(self.n_channels)
         self.n_seen = 0
 
-    def _run(self, x: np.ndarray) -> np.ndarray:
-        """Both filters on one validated (samples, channels) chunk, advancing their states."""
+    def _run(self, x: np.ndarray, scale: np.ndarray = _NO_SCALE) -> np.ndarray | None:
+        """Both filters (and, with ``scale`` = 1 / mvc, Eq. 11) on one (samples, channels) chunk of
+        float64 samples, advancing the states, :attr:`last` and :attr:`n_seen`; None, with nothing
+        moved, when a sample is NaN or beyond :data:`MAX_ABS_SAMPLE`."""
         n = x.shape[0]
-        if n > _BLOCK_MAX:
-            high = self._hp(x)
-            return self._lp(np.abs(high, out=high))  # rectified in place: a fresh array
-        hp, lp = self._hp, self._lp
-        mh = hp._blocks.get(n)
-        if mh is None:
-            mh = hp._matrices(n)
-        ml = lp._blocks.get(n)
-        if ml is None:
-            ml = lp._matrices(n)
-        bufs = self._bufs.get(n)
-        if bufs is None:
-            bufs = (np.empty((hp.n_state + n, self.n_channels)), np.empty((lp.n_state + n, self.n_channels)))
-            self._bufs[n] = bufs
-        bh, bl = bufs
-        # [y; z'] = M [z; x] for each filter, with the rectification written straight into the
-        # low-pass input buffer (no intermediate arrays on the per-period path).
-        bh[: hp.n_state] = hp.z
-        bh[hp.n_state :] = x
-        out = _product(mh, bh)
-        hp.z = out[n:]
-        np.abs(out[:n], out=bl[lp.n_state :])
-        bl[: lp.n_state] = lp.z
-        out = _product(ml, bl)
-        lp.z = out[n:]
+        out = np.empty((n + 1, self.n_channels))
+        if _kernel()(x, self._sos, self._z, self._n_high, scale, MAX_ABS_SAMPLE, out) >= 0:
+            return None
+        self.last = out[n]
+        self.n_seen += n
         return out[:n]
+
+    def _checked_run(self, x: np.ndarray, scale: np.ndarray = _NO_SCALE) -> np.ndarray:
+        y = self._run(x, scale)
+        if y is None:  # the shared check words the error (a NaN, or a sample beyond the bound)
+            check_max_abs(x, "chunk", MAX_ABS_SAMPLE)
+        return y
 
     def _chunk(self, chunk) -> tuple[np.ndarray, str]:
         # NaN/inf and huge values are refused below with the message that explains the state; a
@@ -448,9 +386,8 @@ class StreamingEnvelope:
             )
         if x.shape[0] == 0:
             raise ValueError("chunk is empty")
-        # checked before filtering: a NaN, or a finite sample whose filtering overflows, would
-        # poison the state and so every later output
-        check_max_abs(x, "chunk", MAX_ABS_SAMPLE)
+        # a NaN, or a finite sample whose filtering overflows, would poison the state and so every
+        # later output: the compiled recursion checks every sample before it moves a state
         return x, kind
 
     @staticmethod
@@ -471,10 +408,7 @@ class StreamingEnvelope:
         sample of each channel, or (samples, n_channels).
         """
         x, kind = self._chunk(chunk)
-        y = self._run(x)
-        self.last = y[-1].copy()
-        self.n_seen += x.shape[0]
-        return self._shape(y, kind)
+        return self._shape(self._checked_run(x), kind)
 
     @declare_params({"chunk": [Array((0, 1, 2)), Interval(float, -MAX_ABS_SAMPLE, MAX_ABS_SAMPLE)]})
     def process_activation(self, chunk):
@@ -485,32 +419,17 @@ class StreamingEnvelope:
         if self.mvc is None:
             raise ValueError("this StreamingEnvelope has no mvc: pass mvc= to the constructor")
         x, kind = self._chunk(chunk)
-        y = self._run(x)
-        self.last = y[-1].copy()
-        self.n_seen += x.shape[0]
-        if y.shape[0] > _BLOCK_MAX:  # a long chunk: scaled and clipped in place, one pass each
-            np.multiply(y, self._inv_mvc, out=y)  # y is fresh (not the filters' state)
-            return self._shape(np.clip(y, 0.0, 1.0, out=y), kind)
-        a = y * self._inv_mvc  # a few samples: the operator and two ufuncs dispatch fastest
-        np.minimum(a, 1.0, out=a)
-        np.maximum(a, 0.0, out=a)
-        return self._shape(a, kind)
+        return self._shape(self._checked_run(x, self._inv_mvc), kind)
 
-    def _activation_1d(self, x: np.ndarray) -> np.ndarray:
-        """:meth:`process_activation` on one channel's (samples,) chunk that the caller has checked
-        (float64, at least one sample, every |sample| <= :data:`MAX_ABS_SAMPLE`, an ``mvc`` given):
-        the same numbers without checking it again."""
-        y = self._run(x[:, None])
-        self.last = y[-1].copy()
-        self.n_seen += x.shape[0]
-        a = y[:, 0] * self._inv_mvc_1
-        np.minimum(a, 1.0, out=a)
-        np.maximum(a, 0.0, out=a)
-        return a
+    def _activation_1d(self, x: np.ndarray) -> np.ndarray | None:
+        """:meth:`process_activation` on one channel's (samples,) float64 chunk of at least one
+        sample, with an ``mvc`` given (the EMG chain's per-block path): the same numbers, or None,
+        with nothing moved, when a sample is NaN or beyond :data:`MAX_ABS_SAMPLE`."""
+        y = self._run(x[:, None], self._inv_mvc)
+        return None if y is None else y[:, 0]
 
     def reset(self) -> None:
         """Return the filters to rest (as before the first sample)."""
-        self._hp.reset()
-        self._lp.reset()
+        self._z[:] = 0.0
         self.last = np.zeros(self.n_channels)
         self.n_seen = 0

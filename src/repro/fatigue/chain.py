@@ -25,13 +25,10 @@ from repro._constraints import (
     declare_params,
     validate_params,
 )
-from repro.emg.envelope import MAX_ABS_SAMPLE, StreamingEnvelope
+from repro.emg.envelope import StreamingEnvelope
 from repro.fatigue.model import DEFAULT_THRESHOLD, FatigueModel
 
 __all__ = ["EmgFatigueChain", "ChainBlock"]
-
-#: A raw sample within both the input check's bound and the envelope's.
-_MAX_SAMPLE = min(MAX_MAGNITUDE, MAX_ABS_SAMPLE)
 
 
 @dataclass(frozen=True)
@@ -132,17 +129,17 @@ class EmgFatigueChain:
     @declare_params({"raw": Array(1)})
     def process(self, raw) -> ChainBlock:
         """Run the next block of raw EMG, (samples,) mV, through the chain (Eq. 11, then Eq. 10)."""
+        activation = None
         if (
             type(raw) is np.ndarray
             and raw.dtype == np.float64
             and raw.ndim == 1
             and 0 < raw.size <= limits.MAX_ARRAY_VALUES
-            and float(np.abs(raw).max()) <= _MAX_SAMPLE  # NaN fails this too
         ):
-            # A float block that passes both the input check and the envelope's (the 200 Hz loop's
-            # case): one check, then the stages' private paths, with the same numbers.
+            # a float block (the 200 Hz loop's case): the compiled envelope checks every sample
+            # before it moves a state, and gives None for a bad one
             activation = self.envelope._activation_1d(raw)
-        else:
+        if activation is None:  # anything else, and bad samples: the declared checks word it
             check_declared(EmgFatigueChain.process, raw=raw)
             activation = self.envelope.process_activation(as_float_array(raw, "raw", ndim=1))
         model = self.model

@@ -111,6 +111,19 @@ def _activation_array(a, name="activation") -> np.ndarray:
     return arr
 
 
+_KERNEL = None
+
+
+def _fatigue_kernel():
+    """The compiled step (:mod:`repro.fatigue._kernel`), imported at its first use."""
+    global _KERNEL
+    if _KERNEL is None:
+        from repro.fatigue._kernel import fatigue_step  # noqa: PLC0415 -- keeps numba out of import repro
+
+        _KERNEL = fatigue_step
+    return _KERNEL
+
+
 @validated_fields(
     {
         "capacity": _POSITIVE,
@@ -292,21 +305,21 @@ class FatigueModel:
                 "number or an array of numbers in [0, 1]"
             )
         if (
-            isinstance(activation, np.ndarray)
+            type(activation) is np.ndarray
+            and activation.dtype == np.float64
             and activation.ndim == 1
-            and activation.size <= 64
-            and np.shape(v) in ((), activation.shape)
+            and (isinstance(v, float) or (type(v) is np.ndarray and v.shape == activation.shape))
         ):
-            # A few channels: plain floats beat a dozen small-array numpy calls (~10x).
-            al = activation.tolist()
-            if not all(0.0 <= ai <= 1.0 for ai in al):  # also rejects NaN
+            # One compiled call (repro.fatigue._kernel) instead of a dozen small numpy calls.
+            out = np.empty(activation.size)
+            c = self.capacity
+            rk = math.exp(-self.recovery_rate * dt / c)  # as the scalar step rounds it
+            vs = np.array([v]) if isinstance(v, float) else v
+            bad = _fatigue_kernel()(activation, vs, self.activation_threshold, dt, c, rk, out)
+            if bad >= 0:  # also NaN
                 raise ValueError("activation must lie in [0, 1] (Eq. 11 clips it) and be finite")
-            vs = [float(v)] * len(al) if np.ndim(v) == 0 else v.tolist()
-            k = dt / self.capacity
-            th, rk = self.activation_threshold, math.exp(-self.recovery_rate * k)
-            out = [1.0 - (1.0 - vi) * math.exp(-ai * k) if ai >= th else vi * rk for ai, vi in zip(al, vs)]
-            self.state = np.array(out)
-            return np.array(out)
+            self.state = out
+            return out.copy()
         if isinstance(activation, np.ndarray) and activation.dtype == np.float64:
             a = activation
             # NaN fails both comparisons, so this also rejects NaN.

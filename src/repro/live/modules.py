@@ -153,6 +153,10 @@ class FatigueModule:
         self.n_blocks = 0
 
     def open(self) -> None:
+        # the chain's recursion is compiled (or loaded from numba's cache) at its first block:
+        # done here, before any stream, so the first live block is not 0.1-1 s late
+        self.chain.process(np.zeros(self.block))
+        self.chain.reset()
         self.outlet = make_outlet("fatigue", f"{self.config['session']}-fatigue")
 
     def connect(self) -> None:
