@@ -76,6 +76,26 @@ def test_ticker_early_period_never_starts_before_its_window():
         assert t.tick == k
 
 
+def test_ticker_with_lead_two_serves_two_arrivals_of_one_window_at_once():
+    """Two metric samples of one instant each start a period (the arbitration module's case):
+    with lead=2 the second does not wait for the window's end, but no period runs more than two
+    periods ahead, and later periods fall back onto the clock."""
+    import threading
+
+    t = Ticker(50.0, lead=2)  # 20 ms periods
+    early = threading.Event()
+    t0 = t.start()
+    early.set()
+    t.wait(early=early)  # period 1: its window is open since t0
+    t.wait(early=early)  # period 2: two periods ahead, still allowed
+    assert time.perf_counter() - t0 < 0.015  # neither waited for a 20 ms window's end
+    t.wait(early=early)  # period 3 may not start before t0 + 1 period
+    assert time.perf_counter() >= t0 + t.period and t.tick == 3
+    early.clear()
+    t.wait(early=early)  # nothing arrives: period 4 runs at its time
+    assert time.perf_counter() >= t0 + 4 * t.period
+
+
 def _recording(tmp_path, emg_text: str):
     header = {
         "format": FORMAT,

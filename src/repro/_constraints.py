@@ -39,6 +39,7 @@ import dataclasses
 import functools
 import inspect
 import os
+import threading
 from collections.abc import Callable, Mapping
 
 import numpy as np
@@ -86,7 +87,37 @@ __all__ = [
     "constraints_of",
     "validate_params",
     "validated_fields",
+    "trusted",
 ]
+
+_TRUST = threading.local()
+
+
+class trusted:  # noqa: N801 -- used as a function: ``with trusted():``
+    """Inside ``with trusted():`` this thread's :func:`validate_params` checks are skipped.
+
+    For a hot path that has checked its own input at the boundary and then runs the library's
+    public functions on values it computed (the streaming manipulability estimator runs the
+    batch skeleton chain on each frame: nine checked calls, most of a millisecond).  Nothing
+    else changes: the functions compute the same numbers; only their argument checks are not
+    repeated.  Never around code that calls back into a user's code.
+
+    Examples
+    --------
+    >>> from repro._constraints import trusted
+    >>> from repro.manipulability import torso_yaw
+    >>> with trusted():
+    ...     round(torso_yaw([0.0, 0.0, 0.0], [0.0, 0.36, 0.0]), 6)
+    0.0
+    """
+
+    def __enter__(self):
+        self._previous = getattr(_TRUST, "on", False)
+        _TRUST.on = True
+        return self
+
+    def __exit__(self, *exc) -> None:
+        _TRUST.on = self._previous
 
 
 def _as_list(declared) -> list:
@@ -183,6 +214,8 @@ def validate_params(constraints: Mapping[str, object]) -> Callable:
 
         @functools.wraps(fn)
         def checked(*args, **kwargs):
+            if getattr(_TRUST, "on", False):  # a trusted hot path: checked at its boundary
+                return fn(*args, **kwargs)
             bound = sig.bind(*args, **kwargs).arguments
             for name, value in bound.items():
                 declared = parsed.get(name)

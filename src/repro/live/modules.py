@@ -293,11 +293,11 @@ class ArbitrationModule:
     """The FSM at 200 Hz on the latest m and f (paper 2, Sec. II-A).
 
     Period k is due at ``t0 + k / 200``; it runs then, or earlier, as soon as a metric sample
-    arrives once period k - 1 was due (:meth:`repro.live.streams.Ticker.wait` with ``early``):
-    a new m or f reaches a(t) at once instead of waiting up to 5 ms for the next period, while the
-    FSM still takes exactly 200 steps per second, each at most one period ahead of the clock.
-    (A skeleton frame that arrives in a window whose period an EMG block already started early
-    waits for the window's end: the two metrics of one instant arrive 1-2 ms apart.)
+    arrives, at most two periods ahead of the clock (:meth:`repro.live.streams.Ticker.wait` with
+    ``early`` and ``lead=2``): a new m or f reaches a(t) at once instead of waiting up to 5 ms for
+    the next period, while the FSM still takes exactly 200 steps per second.  Two periods, not
+    one: the two metrics of one instant (an EMG block and a skeleton frame, 1-2 ms apart) each
+    start a period of their own, where with one the second waited for the window's end (2-4 ms).
 
     Configuration: ``use_manipulability``, ``use_fatigue`` (which metrics the FSM reads),
     ``arbiter`` (keyword arguments of :class:`repro.arbitration.Arbiter`, which checks them),
@@ -334,7 +334,7 @@ class ArbitrationModule:
         stale = float(config.get("stale_s", 0.5))
         self.metrics = {"m": _Metric("manipulability", stale), "f": _Metric("fatigue", stale)}
         self.use = {"m": config.get("use_manipulability", True), "f": config.get("use_fatigue", True)}
-        self.ticker = Ticker(200.0)
+        self.ticker = Ticker(200.0, lead=2)
         self.arrived = threading.Event()
         self.inlets: dict = {}
         self.n_ticks = 0

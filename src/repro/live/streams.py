@@ -472,24 +472,32 @@ class Ticker:
     (the next period then starts at once, to catch up); when the loop is more than ``max_behind``
     periods late (a stalled process) the missed periods are ``skipped`` instead of being run in a
     burst.  ``tick`` is the index of the current period since :meth:`start`.  The parameters are
-    checked here, once: :meth:`wait` runs every period and checks nothing.
+    checked here, once: :meth:`wait` runs every period and checks nothing.  ``lead``: with an
+    ``early`` event, how many periods ahead of the clock a period may run (see :meth:`wait`).
 
     Examples
     --------
     >>> from repro.live.streams import Ticker
     >>> ticker = Ticker(200.0)
-    >>> ticker.period, ticker.overruns
-    (0.005, 0)
+    >>> ticker.period, ticker.overruns, ticker.lead
+    (0.005, 0, 1)
     >>> Ticker(0.0)
     Traceback (most recent call last):
     ...
     ValueError: Ticker: rate_hz=0.0 is not allowed; it must be a finite real number in [1e-06, 1e+06]
     """
 
-    @validate_params({"rate_hz": RATE_HZ, "max_behind": Interval(int, 0, limits.MAX_STEPS)})
-    def __init__(self, rate_hz: float, max_behind: int = 10):
+    @validate_params(
+        {
+            "rate_hz": RATE_HZ,
+            "max_behind": Interval(int, 0, limits.MAX_STEPS),
+            "lead": Interval(int, 1, 10),
+        }
+    )
+    def __init__(self, rate_hz: float, max_behind: int = 10, lead: int = 1):
         self.period = 1.0 / float(rate_hz)
         self.max_behind = int(max_behind)
+        self.lead = int(lead)
         self.t0 = 0.0
         self.tick = 0
         self.overruns = 0
@@ -507,9 +515,9 @@ class Ticker:
         """Sleep until the next period; returns its index.
 
         ``early`` (a :class:`threading.Event`): the next period may start before its time, as
-        soon as ``early`` is set, but not before the current period's own scheduled time (its
-        window opens when the current one was due), so a period never runs more than one period
-        ahead of the clock and the rate stays exact.
+        soon as ``early`` is set, but not more than ``lead`` periods ahead of the clock (with
+        ``lead`` = 1 its window opens when the current period was due), so the rate stays exact:
+        the periods only move within their windows.
         """
         if early is not None and type(early) is not threading.Event:
             check_declared(Ticker.wait, early=early)
@@ -524,7 +532,7 @@ class Ticker:
         elif early is None:
             time.sleep(nxt - now)
         else:
-            opens = nxt - self.period
+            opens = nxt - self.lead * self.period
             if now < opens:
                 time.sleep(opens - now)
             early.wait(max(0.0, nxt - time.perf_counter()))

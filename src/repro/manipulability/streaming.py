@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro._checks import as_float_array, as_positive_float
-from repro._constraints import POSITION, declare_params, validate_params
+from repro._constraints import POSITION, declare_params, trusted, validate_params
 from repro.emg.smoothing import MovingAverage
 from repro.manipulability._params import P as _P
 from repro.manipulability.chain import kinect_chain_raw
@@ -141,24 +141,29 @@ class ManipulabilityEstimator:
             m_raw, m_norm = self._last
         else:
             m_raw = self._frame(stack)
-            m_norm = normalize_manipulability(m_raw, self.center, self.slope)
+            with trusted():  # the settings were checked by the constructor
+                m_norm = normalize_manipulability(m_raw, self.center, self.slope)
             self._last = (m_raw, m_norm)
         self.last = ManipulabilitySample(self._avg.update(m_norm), m_norm, m_raw, held)
         return self.last
 
     def _frame(self, stack: np.ndarray) -> float:
-        """Raw m of one valid frame through the batch chain; advances the held rotation."""
-        q, m = kinect_chain_raw(
-            stack[0:1],
-            stack[1:2],
-            stack[2:3],
-            stack[3:4] if len(stack) == 4 else None,
-            upper_arm_m=self.upper_arm_m,
-            forearm_m=self.forearm_m,
-            direction=self.direction,
-            floor=self.floor,
-            rotation_if_straight=self._q3,
-        )
+        """Raw m of one valid frame through the batch chain; advances the held rotation.
+
+        :meth:`update` has checked the frame and the constructor the settings, so the chain's
+        own argument checks are not repeated (``trusted``): they were 0.5 ms of a 1 ms frame."""
+        with trusted():
+            q, m = kinect_chain_raw(
+                stack[0:1],
+                stack[1:2],
+                stack[2:3],
+                stack[3:4] if len(stack) == 4 else None,
+                upper_arm_m=self.upper_arm_m,
+                forearm_m=self.forearm_m,
+                direction=self.direction,
+                floor=self.floor,
+                rotation_if_straight=self._q3,
+            )
         self._q3 = float(q[0, 2])
         return float(m[0])
 
