@@ -59,3 +59,16 @@ def test_pre_experiment_claims_need_the_frame():
         pre_experiment_claims(np.zeros(3))
     with pytest.raises(ValueError, match="pre_experiment frame"):
         pre_experiment_claims(pd.DataFrame({"t": [0.0]}))
+
+
+def test_pre_experiment_claims_on_short_runs():
+    # short but long enough: every claim has a number (some fail, as they can)
+    rows = pre_experiment_claims(pre_experiment(ramp_s=4.0, hold_s=1.0), ramp_s=4.0)
+    assert len(rows) == 7 and all(math.isfinite(r.ours) for r in rows)
+    # too short: a named ValueError, not numpy's "zero-size array" (no transition completes in 6 s)
+    with pytest.raises(ValueError, match=r"pre_experiment_claims: data is too short: .*no FSM transition"):
+        pre_experiment_claims(pre_experiment(ramp_s=2.0, hold_s=1.0), ramp_s=2.0)
+    with pytest.raises(ValueError, match=r"data is too short: its shortest run lasts 1.2 s"):
+        pre_experiment_claims(pre_experiment(ramp_s=0.5, hold_s=0.1), ramp_s=0.5)
+    with pytest.raises(ValueError, match=r"data lacks the runs \(row, column\) \[\(0, 1\)"):
+        pre_experiment_claims(pre_experiment(ramp_s=10.0, hold_s=2.0).iloc[:300])

@@ -212,10 +212,46 @@ def _panel_facts(data: pd.DataFrame, rate_hz: float) -> dict:
     )
 
 
+#: The (row, column) runs of :func:`repro.arbitration.pre_experiment` the claims read.
+_RUNS = tuple((row, column) for row in range(4) for column in range(2))
+
+
+def _check_runs(data: pd.DataFrame, rate_hz: float) -> None:
+    """Refuse a frame whose claims would be undefined, naming ``data`` and what it lacks."""
+    have = set(zip(data["row"].tolist(), data["column"].tolist(), strict=True))
+    missing = [run for run in _RUNS if run not in have]
+    if missing:
+        raise ValueError(
+            f"pre_experiment_claims: data lacks the runs (row, column) {missing}; it must hold the "
+            "eight runs of repro.arbitration.pre_experiment"
+        )
+    shortest = data.groupby(["row", "column"]).size().min() / rate_hz
+    if shortest <= 5.0:
+        raise ValueError(
+            f"pre_experiment_claims: data is too short: its shortest run lasts {shortest:g} s at "
+            f"rate_hz={rate_hz:g} Hz, the claims need every run longer than the FSM's 5 s transition"
+        )
+
+
+def _check_facts(facts: dict, data: pd.DataFrame, rate_hz: float) -> None:
+    """Refuse runs too short for a claim to have a number (no completed transition, no full ramp)."""
+    length = data.groupby(["row", "column"]).size().max() / rate_hz
+    if not np.isfinite(facts["transitions"].reach_s.to_numpy(float)).any():
+        raise ValueError(
+            f"pre_experiment_claims: data is too short: in runs of up to {length:g} s no FSM transition "
+            "completes (each takes 5 s, and the state is held 5 s after it starts); use longer ramps "
+            "(pre_experiment's default ramp_s is 50 s)"
+        )
+    if not math.isfinite(facts["f_rise"]):
+        raise ValueError(
+            "pre_experiment_claims: data is too short: f never reaches 1 in its left-column runs"
+        )
+
+
 def _example_pre_experiment() -> pd.DataFrame:
     from repro.arbitration import pre_experiment  # noqa: PLC0415
 
-    return pre_experiment(ramp_s=2.0, hold_s=1.0)
+    return pre_experiment(ramp_s=10.0, hold_s=2.0)
 
 
 @validate_params(
@@ -248,6 +284,12 @@ def pre_experiment_claims(data: pd.DataFrame, *, rate_hz: float = 200.0, ramp_s:
     list of Claim
         Seven ``consistency`` rows.
 
+    Raises
+    ------
+    ValueError
+        When ``data`` lacks one of the eight runs or is too short for a claim to have a number:
+        a run not longer than the 5 s transition, no completed transition, f never reaching 1.
+
     Examples
     --------
     >>> from repro.arbitration import pre_experiment
@@ -260,7 +302,9 @@ def pre_experiment_claims(data: pd.DataFrame, *, rate_hz: float = 200.0, ramp_s:
         raise ValueError(f"data must be a pre_experiment frame with the columns {sorted(need)}")
     rate_hz = as_positive_float(rate_hz, "rate_hz")
     ramp_s = as_positive_float(ramp_s, "ramp_s")
+    _check_runs(data, rate_hz)
     facts = _panel_facts(data, rate_hz)
+    _check_facts(facts, data, rate_hz)
     t, visited, single = facts["transitions"], facts["visited"], facts["single"]
     held_down, conservative, f0 = facts["held_down"], facts["conservative"], facts["f_rise"]
     why = "holds by: the Arbiter's rules (repro.arbitration.fsm)"
