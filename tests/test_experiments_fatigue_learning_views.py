@@ -35,6 +35,22 @@ def test_demonstration_summary_and_traces():
         demonstration_summary("demos")
 
 
+def test_demonstration_summary_and_traces_of_a_subset():
+    from repro.synthetic.demonstrations import make_demonstrations
+
+    session = make_session(0, n_trials=4)
+    full = demonstration_summary(make_demonstrations(session, fs=25.0)).table.set_index("trial")
+    # a non-contiguous subset, out of order: each row is its trial's row of the full session
+    demos = make_demonstrations(session, fs=25.0, trials=[4, 2])
+    summary = demonstration_summary(demos)
+    assert list(summary.table.trial) == [0, 4, 2]
+    np.testing.assert_allclose(summary.table.set_index("trial").to_numpy(), full.loc[[0, 4, 2]].to_numpy())
+    np.testing.assert_allclose(summary.tremor_rms_mm, full.tremor_rms_measured_m.loc[[4, 2]] * 1e3)
+    traces = demonstration_traces(demos, 5)
+    fatigue = traces.groupby("trial").fatigue.first()
+    assert fatigue.to_dict() == {0: 0.0, 2: session.fatigue[1], 4: session.fatigue[3]}
+
+
 def test_image_stats():
     from repro.sim.baxter import Render
 

@@ -129,6 +129,27 @@ def test_draw_dtw_pen_path_and_demonstrations(claim):
         draw_demonstrations(axes[:7], demos, summary, 5)
 
 
+def test_draw_demonstrations_of_a_subset():
+    from repro.synthetic.demonstrations import make_demonstrations
+    from repro.synthetic.session import make_session
+
+    session = make_session(0)
+    demos = make_demonstrations(session, fs=25.0, trials=[29, 3, 17])  # non-contiguous, out of order
+    summary = fl.demonstration_summary(demos)
+    fig, axes = figure_grid((3, 4))
+    data = draw_demonstrations(axes.ravel()[:11], demos, summary, 10)
+    assert set(data.trial) == {0, 3, 17, 29}
+    dots = axes.ravel()[9].collections[0]
+    np.testing.assert_array_equal(dots.get_offsets()[:, 0], [29, 3, 17])
+    np.testing.assert_allclose(dots.get_offsets()[:, 1], summary.tremor_rms_mm)
+    np.testing.assert_allclose(dots.get_array(), session.fatigue[[28, 2, 16]])
+    truth = axes.ravel()[9].get_lines()[0]
+    np.testing.assert_array_equal(truth.get_xdata(), [3, 17, 29])
+    other = fl.demonstration_summary(make_demonstrations(session, fs=25.0, trials=[1, 2]))
+    with pytest.raises(ValueError, match="summary must be demonstration_summary"):
+        draw_demonstrations(axes.ravel()[:11], demos, other, 10)
+
+
 def test_draw_baxter_views_labels_every_joint():
     views = fl.baxter_views(width=96, height=96)
     fig, axes = figure_grid((1, 2))

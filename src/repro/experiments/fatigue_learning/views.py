@@ -63,6 +63,18 @@ def _example_demonstrations() -> Demonstrations:
     return make_demonstrations(make_session(0), fs=25.0)
 
 
+def _trial_numbers(demos: Demonstrations) -> np.ndarray:
+    """The 1-based session trial number of each entry of ``demos``' per-trial lists (a subset made
+    with ``make_demonstrations(trials=...)`` records them in ``params["trials"]``)."""
+    numbers = np.asarray(demos.params.get("trials", range(1, demos.n_trials + 1)), dtype=int)
+    if len(numbers) != demos.n_trials or numbers.min() < 1 or numbers.max() > len(demos.fatigue):
+        raise ValueError(
+            f"demos: its {demos.n_trials} trials do not match their numbers {numbers.tolist()} "
+            f"in a session of {len(demos.fatigue)} trials"
+        )
+    return numbers
+
+
 #: Synthetic demonstrations as a parameter.
 DEMONSTRATIONS = Instance(Demonstrations, example=_example_demonstrations)
 
@@ -77,7 +89,8 @@ def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
     Parameters
     ----------
     demos : Demonstrations
-        All trials of a session (:func:`repro.synthetic.demonstrations.make_demonstrations`).
+        The trials of a session (:func:`repro.synthetic.demonstrations.make_demonstrations`), all
+        of them or any non-empty subset (``trials=``), in their order.
 
     Returns
     -------
@@ -99,16 +112,17 @@ def demonstration_summary(demos: Demonstrations) -> DemonstrationSummary:
     deviation = np.array([path_deviation(t, demos.reference_tip).mean() for t in demos.tip])
     pokes = [poke_errors(t, demos.scene) for t in demos.tip]
     ref_pokes = poke_errors(demos.reference_tip, demos.scene)
-    trials = np.arange(1, demos.n_trials + 1)
+    trials = _trial_numbers(demos)
+    index = trials - 1  # the session-wide truth arrays hold every trial of the session
     table = pd.DataFrame(
         {
             "trial": np.r_[0, trials],
-            "duration_s": np.r_[demos.reference_times[-1], demos.durations_s],
-            "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m],
+            "duration_s": np.r_[demos.reference_times[-1], demos.durations_s[index]],
+            "tremor_rms_true_m": np.r_[0.0, demos.tremor_rms_m[index]],
             "tremor_rms_measured_m": np.sqrt(
                 np.r_[tremor_band_power(demos.reference_tip, demos.fs).sum(), power] / 3
             ),
-            "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m],
+            "deviation_rms_true_m": np.r_[0.0, demos.deviation_rms_m[index]],
             "mean_path_distance_m": np.r_[0.0, deviation],
             **{f"poke_{c}_m": [p.distance_m[k] for p in [ref_pokes, *pokes]] for k, c in enumerate("ABC")},
         }
@@ -146,9 +160,10 @@ def demonstration_traces(demos: Demonstrations, step: int) -> pd.DataFrame:
     if not isinstance(demos, Demonstrations):
         raise TypeError(f"demos must be a Demonstrations, got {type(demos).__name__}")
     step = as_int(step, "step", minimum=1)
-    series = [*zip(demos.joints, demos.times, demos.tip, demos.fatigue)]
+    trials = _trial_numbers(demos)
+    series = [*zip(demos.joints, demos.times, demos.tip, demos.fatigue[trials - 1])]
     series.append((demos.reference_joints, demos.reference_times, demos.reference_tip, 0.0))
-    numbers = [*range(1, demos.n_trials + 1), 0]
+    numbers = [*trials.tolist(), 0]
     return pd.concat(
         [
             pd.DataFrame(

@@ -17,6 +17,7 @@ from repro.experiments.fatigue_learning.views import (
     DemonstrationSummary,
     RenderedViews,
     _example_demonstrations,
+    _trial_numbers,
     baxter_views,
     demonstration_summary,
     demonstration_traces,
@@ -28,7 +29,7 @@ from repro.plotting.fatigue_learning._common import _check_axes
 
 def _draw_pen_views(ax_top, ax_side, demos, step: int, colour) -> None:
     """Pen paths of every trial from above and from the front, with the circles, O and the table."""
-    for tip, f in zip(demos.tip, demos.fatigue):
+    for tip, f in zip(demos.tip, demos.fatigue[_trial_numbers(demos) - 1]):
         ax_top.plot(tip[::step, 1], tip[::step, 0], color=colour(f), lw=0.6, alpha=0.8)
         ax_side.plot(tip[::step, 1], tip[::step, 2], color=colour(f), lw=0.6, alpha=0.8)
     for ax, (a, b) in ((ax_top, (1, 0)), (ax_side, (1, 2))):
@@ -81,7 +82,8 @@ def draw_demonstrations(axes, demos, summary: DemonstrationSummary, step: int) -
     demos : Demonstrations
         :func:`repro.synthetic.demonstrations.make_demonstrations`.
     summary : DemonstrationSummary
-        :func:`repro.experiments.fatigue_learning.demonstration_summary` of ``demos``.
+        :func:`repro.experiments.fatigue_learning.demonstration_summary` of ``demos`` (all the
+        session's trials or any non-empty subset of them).
     step : int
         Draw every ``step``-th sample.
 
@@ -110,9 +112,16 @@ def draw_demonstrations(axes, demos, summary: DemonstrationSummary, step: int) -
         raise TypeError(f"summary must be a DemonstrationSummary, got {type(summary).__name__}")
     axes = _check_axes(axes, 11)
     traces = demonstration_traces(demos, step)  # checks demos and step
+    trials = _trial_numbers(demos)
+    if summary.table.trial.tolist() != [0, *trials.tolist()]:
+        raise ValueError(
+            f"summary must be demonstration_summary(demos): it has the trials {summary.table.trial.tolist()[1:]}, "
+            f"demos {trials.tolist()}"
+        )
+    fatigue = demos.fatigue[trials - 1]
     norm, cmap = colors.Normalize(0, 1), plt.get_cmap("plasma")
     joint_axes, (ax_top, ax_side, ax_tremor, ax_dev) = axes[:7], axes[7:]
-    for q, t, f in zip(demos.joints, demos.times, demos.fatigue):
+    for q, t, f in zip(demos.joints, demos.times, fatigue):
         for k, ax in enumerate(joint_axes):
             ax.plot(t[::step], q[::step, k], color=cmap(norm(f)), lw=0.7, alpha=0.8)
     for k, ax in enumerate(joint_axes):
@@ -121,13 +130,13 @@ def draw_demonstrations(axes, demos, summary: DemonstrationSummary, step: int) -
         ax.set_xlabel("time (s)")
         ax.set_ylabel("angle (rad)")
     _draw_pen_views(ax_top, ax_side, demos, step, lambda f: cmap(norm(f)))
-    trials = np.arange(1, demos.n_trials + 1)
-    ax_tremor.scatter(trials, summary.tremor_rms_mm, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
-    ax_tremor.plot(trials, demos.tremor_rms_m * 1e3, "k--", lw=1, label="truth")
+    ax_tremor.scatter(trials, summary.tremor_rms_mm, c=fatigue, cmap=cmap, norm=norm, s=14)
+    in_order = np.sort(trials)  # the truth as a line over the trial numbers, whatever the subset's order
+    ax_tremor.plot(in_order, demos.tremor_rms_m[in_order - 1] * 1e3, "k--", lw=1, label="truth")
     ax_tremor.set_xlabel("trial")
     ax_tremor.set_ylabel("8-12 Hz tip tremor, RMS (mm)")
     ax_tremor.legend()
-    ax_dev.scatter(trials, summary.mean_distance_mm, c=demos.fatigue, cmap=cmap, norm=norm, s=14)
+    ax_dev.scatter(trials, summary.mean_distance_mm, c=fatigue, cmap=cmap, norm=norm, s=14)
     ax_dev.set_xlabel("trial")
     ax_dev.set_ylabel("mean distance to reference path (mm)")
     axes[0].figure.colorbar(
