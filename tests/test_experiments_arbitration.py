@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -76,6 +78,15 @@ def test_levels_visited_and_run_summary():
         levels_visited([0.1, np.nan])
     with pytest.raises(TypeError, match="result"):
         run_summary(r.control)
+
+
+def test_run_summary_of_an_untimed_run():
+    from repro.experiments.ideal_loop import run_ideal_loop
+
+    line = run_summary(run_ideal_loop("high_manipulability", seed=0, duration_s=2.0))
+    assert "nan" not in line
+    assert line.startswith("simulated 2 s (wall time and real-time factor n/a: the run was not timed")
+    assert "n/a" in run_summary(dataclasses.replace(_result(seconds=10.0), timing={}))
 
 
 def test_pre_experiment_frame_keeps_every_tenth_sample_per_panel():

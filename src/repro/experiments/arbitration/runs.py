@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 
 from repro import limits
@@ -256,6 +257,9 @@ class _RunFamily:
 def run_summary(result: ClosedLoopResult) -> str:
     """One line: simulated seconds, wall seconds and the real-time factor of a run.
 
+    A run with no wall-clock time (an ideal-loop run is not timed: its ``timing["total"]`` is NaN)
+    reads "n/a" with that reason instead of a number.
+
     Parameters
     ----------
     result : ClosedLoopResult
@@ -273,10 +277,13 @@ def run_summary(result: ClosedLoopResult) -> str:
     'simulated 1 s in ... s (real-time factor ...)'
     """
     r = _check(result)
-    return (
-        f"simulated {r.config.duration_s:g} s in {r.timing['total']:.1f} s "
-        f"(real-time factor {r.real_time_factor:.1f})"
-    )
+    total = r.timing.get("total", math.nan)
+    if not (isinstance(total, (int, float)) and math.isfinite(total) and total > 0):
+        return (
+            f"simulated {r.config.duration_s:g} s (wall time and real-time factor n/a: the run was not "
+            "timed, as repro.experiments.ideal_loop.run_ideal_loop's runs are not)"
+        )
+    return f"simulated {r.config.duration_s:g} s in {total:.1f} s (real-time factor {r.real_time_factor:.1f})"
 
 
 @validate_params(
