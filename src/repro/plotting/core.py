@@ -97,19 +97,27 @@ def figure_grid(layout=(1, 1), *, figsize=None, projections=None, engine: str = 
 
     Parameters
     ----------
-    layout : (rows, columns) of a plain grid, or a mosaic (a list of rows of labels, as in
+    layout : tuple of (int, int) or list of list of str, default (1, 1)
+        ``(rows, columns)`` of a plain grid, or a mosaic (a list of rows of labels, as in
         matplotlib's ``Figure.subplot_mosaic``) for axes that span several cells.
-    figsize : (width, height) of the figure, inches.
-    projections : label -> projection (e.g. ``{"path": "3d"}``) of some axes of a mosaic.
-    engine : matplotlib's layout engine ("tight", "constrained" or "none"), run when the figure is
-        drawn or saved, so the helpers' titles and legends are laid out after they are drawn.
-    kwargs : passed to ``Figure.subplots`` (``sharex``, ``height_ratios``, ...) or to
+    figsize : tuple of (float, float), optional
+        ``(width, height)`` of the figure, inches (None: matplotlib's default).
+    projections : mapping of str to str, optional
+        Label -> projection (e.g. ``{"path": "3d"}``) of some axes of a mosaic.
+    engine : {"tight", "constrained", "none"}, default "tight"
+        Matplotlib's layout engine, run when the figure is drawn or saved, so the helpers' titles
+        and legends are laid out after they are drawn.
+    **kwargs
+        Passed to ``Figure.subplots`` (``sharex``, ``height_ratios``, ...) or to
         ``Figure.subplot_mosaic``.
 
     Returns
     -------
-    (figure, axes): a (rows, columns) array of axes for a grid; for a mosaic, a list of its axes in
-    the order in which their labels first appear (row by row).
+    figure : matplotlib.figure.Figure
+        The new figure.
+    axes : numpy.ndarray or list of matplotlib.axes.Axes
+        A (rows, columns) array of axes for a grid; for a mosaic, a list of its axes in the order
+        in which their labels first appear (row by row).
 
     Examples
     --------
