@@ -66,14 +66,24 @@ def _chain():
     return EmgFatigueChain(1500.0, 0.17, 94.6)
 
 
-def _replay_source():
+@functools.cache
+def _replay_file() -> Path:
+    """One second of EMG at 1500 Hz in a CSV file, written once per process in a temporary folder
+    that is removed when the process exits (the cases only read it)."""
+    import atexit
     import tempfile
 
+    folder = tempfile.TemporaryDirectory(prefix="param-cases-")
+    atexit.register(folder.cleanup)
+    emg = Path(folder.name) / "emg.csv"
+    emg.write_text("emg\n" + "0.01\n" * 1500, encoding="utf-8")
+    return emg
+
+
+def _replay_source():
     from repro.live.source import ReplaySource
 
-    emg = Path(tempfile.mkdtemp(prefix="param-cases-")) / "emg.csv"
-    emg.write_text("emg\n" + "0.01\n" * 1500, encoding="utf-8")
-    return ReplaySource({"session": "param-cases", "path": str(emg), "fs": 1500.0})
+    return ReplaySource({"session": "param-cases", "path": str(_replay_file()), "fs": 1500.0})
 
 
 #: Classes whose methods are called on an instance built at the paper's rates (the generated

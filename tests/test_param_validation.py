@@ -10,6 +10,7 @@ The invalid calls run in one child process with a 3 GiB address-space cap and a 
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -61,6 +62,14 @@ def test_every_declared_parameter_generates_invalid_values():
         if (key, p) not in with_cases and not all(isinstance(c, Ignored) for c in cs)
     )
     assert not empty, f"declarations that accept every generated value (nothing to test): {empty}"
+
+
+def test_the_cases_leave_no_temporary_folder(tmp_path):
+    # the ReplaySource cases read a CSV written to a temporary folder: once per process, removed at exit
+    build = "import param_cases as p; [p.INSTANCES['repro.live.source:ReplaySource']() for _ in range(3)]"
+    env = {**os.environ, "TMPDIR": str(tmp_path)}
+    subprocess.run([sys.executable, "-c", build], cwd=Path(param_cases.__file__).parent, env=env, check=True)
+    assert list(tmp_path.iterdir()) == []
 
 
 @pytest.fixture(scope="module")
