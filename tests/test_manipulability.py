@@ -18,6 +18,7 @@ from repro.manipulability import (
     directional_manipulability,
     directional_terms,
     force_manipulability,
+    kinect_chain_raw,
     kinect_to_robot,
     kinect_to_robot_transform,
     manipulability_from_positions,
@@ -204,6 +205,34 @@ def test_streaming_estimator_equals_batch():
         for k in range(sk.n_frames)
     ]
     np.testing.assert_allclose(raw2[first:], df2["m_raw"].to_numpy()[first:], rtol=1e-12)
+
+
+def test_compiled_frame_chain_equals_the_batch_chain_frame_by_frame():
+    """The streaming estimator's compiled per-frame chain (repro.manipulability._frame) against the
+    vectorised batch chain, an independent implementation of App. B: raw m and the angles agree to
+    1e-12 on a session with straight elbows (LMP), a turning torso and noise; the held humeral
+    rotation carries over; a degenerate frame gets the batch chain's own error."""
+    sk = skeleton_stream([("LMP", 4), ("MMP", 4), ("HMP", 4)], seed=2, dropout_rate=0.0)
+    j = sk.joints
+    q_ref, m_ref = kinect_chain_raw(
+        j["shoulder_right"], j["elbow_right"], j["wrist_right"], j["shoulder_left"]
+    )
+    est = ManipulabilityEstimator()
+    raw, q3 = [], []
+    for k in range(sk.n_frames):
+        raw.append(
+            est.update(
+                j["shoulder_right"][k], j["elbow_right"][k], j["wrist_right"][k], j["shoulder_left"][k]
+            ).m_raw
+        )
+        q3.append(est._q3)
+    np.testing.assert_allclose(raw, m_ref, rtol=1e-12)
+    np.testing.assert_allclose(q3, q_ref[:, 2], rtol=0, atol=1e-12)
+    shoulder = j["shoulder_right"][0]
+    with pytest.raises(ValueError, match="zero-length limb"):
+        est.update(shoulder, shoulder, j["wrist_right"][0])
+    with pytest.raises(ValueError, match="shoulders coincide"):
+        est.update(shoulder, j["elbow_right"][0], j["wrist_right"][0], shoulder + [0.0, 0.1, 0.0])
 
 
 def test_torso_yaw():

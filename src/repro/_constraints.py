@@ -93,7 +93,7 @@ __all__ = [
 _TRUST = threading.local()
 
 
-class trusted:  # noqa: N801 -- used as a function: ``with trusted():``
+class trusted:  # lower case: used as ``with trusted():``
     """Inside ``with trusted():`` this thread's :func:`validate_params` checks are skipped.
 
     For a hot path that has checked its own input at the boundary and then runs the library's

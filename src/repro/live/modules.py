@@ -211,6 +211,13 @@ class ManipulabilityModule:
         self.n_frames = 0
 
     def open(self) -> None:
+        # the compiled frame chain is built (or loaded from numba's cache) at its first frame:
+        # done here, before any stream, on a frame of the paper's medium pose
+        from repro.manipulability import MMP_Q, arm_positions  # noqa: PLC0415
+
+        elbow, wrist = arm_positions(np.array(MMP_Q))
+        self.estimator.update(np.zeros(3), elbow, wrist)
+        self.estimator.reset()
         self.outlet = make_outlet("manipulability", f"{self.config['session']}-manipulability")
 
     def connect(self) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -10,11 +11,25 @@ from repro._checks import as_float_array, as_positive_float
 from repro._constraints import POSITION, declare_params, trusted, validate_params
 from repro.emg.smoothing import MovingAverage
 from repro.manipulability._params import P as _P
+from repro.manipulability.arm import STRAIGHT_TOL
 from repro.manipulability.chain import kinect_chain_raw
 from repro.manipulability.ellipsoid import DEFAULT_FLOOR
 from repro.manipulability.normalization import DEFAULT_SLOPE, MODEL_CENTER, normalize_manipulability
 
 __all__ = ["ManipulabilitySample", "ManipulabilityEstimator"]
+
+
+_FRAME = None
+
+
+def _frame_kernel():
+    """:func:`repro.manipulability._frame.frame_chain`, imported at the first frame."""
+    global _FRAME
+    if _FRAME is None:
+        from repro.manipulability._frame import frame_chain  # noqa: PLC0415 -- numba stays out of import repro
+
+        _FRAME = frame_chain
+    return _FRAME
 
 
 @dataclass(frozen=True)
@@ -98,6 +113,9 @@ class ManipulabilityEstimator:
         self.floor = as_positive_float(floor, "floor")
         self.upper_arm_m = None if upper_arm_m is None else as_positive_float(upper_arm_m, "upper_arm_m")
         self.forearm_m = None if forearm_m is None else as_positive_float(forearm_m, "forearm_m")
+        # the compiled frame chain's form of the settings: NaN = the measured triangle side
+        self._upper = math.nan if self.upper_arm_m is None else self.upper_arm_m
+        self._fore = math.nan if self.forearm_m is None else self.forearm_m
         self._avg = MovingAverage(window)
         self._last: tuple[float, float] | None = None
         self._q3 = 0.0  # last observed humeral rotation (held while the elbow is straight)
@@ -148,24 +166,32 @@ class ManipulabilityEstimator:
         return self.last
 
     def _frame(self, stack: np.ndarray) -> float:
-        """Raw m of one valid frame through the batch chain; advances the held rotation.
+        """Raw m of one valid frame; advances the held rotation.
 
-        :meth:`update` has checked the frame and the constructor the settings, so the chain's
-        own argument checks are not repeated (``trusted``): they were 0.5 ms of a 1 ms frame."""
-        with trusted():
-            q, m = kinect_chain_raw(
-                stack[0:1],
-                stack[1:2],
-                stack[2:3],
-                stack[3:4] if len(stack) == 4 else None,
-                upper_arm_m=self.upper_arm_m,
-                forearm_m=self.forearm_m,
-                direction=self.direction,
-                floor=self.floor,
-                rotation_if_straight=self._q3,
-            )
-        self._q3 = float(q[0, 2])
-        return float(m[0])
+        The chain of :func:`repro.manipulability.chain.kinect_chain_raw`, per frame and compiled
+        (:func:`repro.manipulability._frame.frame_chain`, about 10 us where the batch chain on one
+        frame takes 0.6 ms; tested equal to it).  A frame that chain refuses (a zero-length limb,
+        coinciding shoulders) goes through the batch chain, whose error names the problem."""
+        q = np.empty(4)
+        m = _frame_kernel()(
+            stack, self._upper, self._fore, self.direction, self.floor, self._q3, STRAIGHT_TOL, q
+        )
+        if m < 0.0:
+            with trusted():  # update checked the frame, the constructor the settings
+                q2, m2 = kinect_chain_raw(
+                    stack[0:1],
+                    stack[1:2],
+                    stack[2:3],
+                    stack[3:4] if len(stack) == 4 else None,
+                    upper_arm_m=self.upper_arm_m,
+                    forearm_m=self.forearm_m,
+                    direction=self.direction,
+                    floor=self.floor,
+                    rotation_if_straight=self._q3,
+                )
+            q, m = q2[0], float(m2[0])
+        self._q3 = float(q[2])
+        return float(m)
 
     def reset(self) -> None:
         """Forget every frame (as after construction)."""
