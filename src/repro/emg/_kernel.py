@@ -34,22 +34,26 @@ def _sections(v, sos, z, c, first, stop):
 
 
 @njit(cache=True, nogil=True)
-def envelope_block(x, sos, z, n_high, scale, limit, out):
-    """Envelope (``scale`` empty) or clipped activation (``scale`` per channel) of a chunk.
+def envelope_block(x, work, n_high, n_sos, limit, out):
+    """Envelope (``work`` without scales) or clipped activation (scales given) of a chunk.
 
-    ``x`` (samples, channels) raw samples; ``sos`` the high-pass sections (the first ``n_high``)
-    then the low-pass ones, ``z`` their states, advanced in place; ``out`` (samples + 1,
-    channels) receives the result and, in its last row, the last sample's envelope.  Returns -1,
-    or the index of the first sample with ``abs(x) > limit`` or NaN, in which case nothing was
-    written and no state moved.
+    ``x`` (samples, channels) raw samples.  ``work`` (1-D) holds, in this order, the sections'
+    coefficients (``n_sos`` x 6: the high-pass's first ``n_high``, then the low-pass's), their
+    states (``n_sos`` x 2 x channels, sosfilt's ``zi``, advanced in place) and optionally one
+    scale (1 / MVC) per channel: one array, so a call unboxes three arrays, not six.  ``out``
+    (samples + 1, channels) receives the result and, in its last row, the last sample's
+    envelope.  Returns -1, or the index of the first sample with ``abs(x) > limit`` or NaN, in
+    which case nothing was written and no state moved.
     """
     n, ch = x.shape
     for i in range(n):
         for c in range(ch):
             if not abs(x[i, c]) <= limit:
                 return i
+    sos = work[: n_sos * 6].reshape((n_sos, 6))
+    z = work[n_sos * 6 : n_sos * 6 + n_sos * 2 * ch].reshape((n_sos, 2, ch))
+    scale = work[n_sos * 6 + n_sos * 2 * ch :]
     activation = scale.shape[0] > 0
-    n_sos = sos.shape[0]
     for i in range(n):
         for c in range(ch):
             e = _sections(abs(_sections(x[i, c], sos, z, c, 0, n_high)), sos, z, c, n_high, n_sos)

@@ -55,7 +55,6 @@ __all__ = [
 #: finite but its filtered transient is not); no amplifier's output comes near it in any unit.
 MAX_ABS_SAMPLE = limits.MAX_MAGNITUDE
 
-_NO_SCALE = np.empty(0)
 _MAX_VALUES = limits.MAX_ARRAY_VALUES
 
 
@@ -316,11 +315,6 @@ class StreamingEnvelope:
         self.filters = envelope_filters(fs, highpass_hz, lowpass_hz, order)
         self.fs = self.filters.fs
         self.n_channels = as_int(n_channels, "n_channels", minimum=1)
-        # both filters' sections in one array (high-pass first) and their states, shaped as
-        # sosfilt's zi (sections, 2, channels): one compiled call gets everything in four arrays
-        self._sos = np.vstack((self.filters.highpass, self.filters.lowpass))
-        self._n_high = self.filters.highpass.shape[0]
-        self._z = np.zeros((self._sos.shape[0], 2, self.n_channels))
         self.mvc = None
         if mvc is not None:
             m = as_float_array(mvc, "mvc", ndim=(0, 1))
@@ -335,23 +329,39 @@ class StreamingEnvelope:
                 raise ValueError(f"mvc must be a scalar or have {self.n_channels} values")
             self.mvc = np.array(m)
         self._inv_mvc = None if self.mvc is None else 1.0 / self.mvc
+        self._workspace()
         self.last = np.zeros(self.n_channels)
         self.n_seen = 0
 
-    def _run(self, x: np.ndarray, scale: np.ndarray = _NO_SCALE) -> np.ndarray | None:
-        """Both filters (and, with ``scale`` = 1 / mvc, Eq. 11) on one (samples, channels) chunk of
+    def _workspace(self) -> None:
+        """The compiled call's one array (:func:`repro.emg._kernel.envelope_block`): both filters'
+        sections (high-pass first), their states (``_z``, a view shaped as sosfilt's zi: sections,
+        2, channels) and the scales 1 / mvc; ``_work_envelope`` is the same without the scales."""
+        sos = np.vstack((self.filters.highpass, self.filters.lowpass))
+        self._n_sos, self._n_high, ch = sos.shape[0], self.filters.highpass.shape[0], self.n_channels
+        k = self._n_sos * 6 + self._n_sos * 2 * ch
+        self._work = np.zeros(k + (0 if self.mvc is None else ch))
+        self._work[: self._n_sos * 6] = sos.ravel()
+        self._z = self._work[self._n_sos * 6 : k].reshape(self._n_sos, 2, ch)
+        if self.mvc is not None:
+            self._work[k:] = self._inv_mvc
+        self._work_envelope = self._work[:k]
+
+    def _run(self, x: np.ndarray, activation: bool = False) -> np.ndarray | None:
+        """Both filters (and, with ``activation``, Eq. 11) on one (samples, channels) chunk of
         float64 samples, advancing the states, :attr:`last` and :attr:`n_seen`; None, with nothing
         moved, when a sample is NaN or beyond :data:`MAX_ABS_SAMPLE`."""
         n = x.shape[0]
         out = np.empty((n + 1, self.n_channels))
-        if _kernel()(x, self._sos, self._z, self._n_high, scale, MAX_ABS_SAMPLE, out) >= 0:
+        work = self._work if activation else self._work_envelope
+        if _kernel()(x, work, self._n_high, self._n_sos, MAX_ABS_SAMPLE, out) >= 0:
             return None
         self.last = out[n]
         self.n_seen += n
         return out[:n]
 
-    def _checked_run(self, x: np.ndarray, scale: np.ndarray = _NO_SCALE) -> np.ndarray:
-        y = self._run(x, scale)
+    def _checked_run(self, x: np.ndarray, activation: bool = False) -> np.ndarray:
+        y = self._run(x, activation)
         if y is None:  # the shared check words the error (a NaN, or a sample beyond the bound)
             check_max_abs(x, "chunk", MAX_ABS_SAMPLE)
         return y
@@ -418,14 +428,25 @@ class StreamingEnvelope:
         """
         if self.mvc is None:
             raise ValueError("this StreamingEnvelope has no mvc: pass mvc= to the constructor")
+        if (
+            type(chunk) is np.ndarray
+            and chunk.dtype == np.float64
+            and chunk.ndim == 2
+            and chunk.shape[1] == self.n_channels
+            and 0 < chunk.shape[0]
+            and chunk.size <= _MAX_VALUES
+        ):  # a (samples, channels) float block, a multi-muscle loop's every call
+            y = self._run(chunk, True)
+            if y is not None:
+                return y
         x, kind = self._chunk(chunk)
-        return self._shape(self._checked_run(x, self._inv_mvc), kind)
+        return self._shape(self._checked_run(x, True), kind)
 
     def _activation_1d(self, x: np.ndarray) -> np.ndarray | None:
         """:meth:`process_activation` on one channel's (samples,) float64 chunk of at least one
         sample, with an ``mvc`` given (the EMG chain's per-block path): the same numbers, or None,
         with nothing moved, when a sample is NaN or beyond :data:`MAX_ABS_SAMPLE`."""
-        y = self._run(x[:, None], self._inv_mvc)
+        y = self._run(x[:, None], True)
         return None if y is None else y[:, 0]
 
     def reset(self) -> None:

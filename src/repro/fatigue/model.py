@@ -281,7 +281,17 @@ class FatigueModel:
         """
         if not (isinstance(rate_hz, float) and _MIN_RATE_HZ <= rate_hz <= _MAX_RATE_HZ):
             rate_hz = check_sampling_rate(rate_hz, "rate_hz")
-        return self._step(activation, 1.0 / rate_hz)
+        v = self.state
+        if type(activation) is np.ndarray and type(v) is np.ndarray and activation.shape == v.shape:
+            # one V per channel (a multi-muscle loop): one compiled call, which also checks A
+            if activation.dtype == np.float64 and activation.ndim == 1:
+                dt, c = 1.0 / rate_hz, self.capacity
+                out = np.empty(v.shape[0])
+                rk = math.exp(-self.recovery_rate * dt / c)  # as the scalar step rounds it
+                if _fatigue_kernel()(activation, v, self.activation_threshold, dt, c, rk, out) < 0:
+                    self.state = out
+                    return out.copy()
+        return self._step(activation, 1.0 / rate_hz)  # anything else, and the errors
 
     def _step(self, activation, dt: float):
         v = self.state
