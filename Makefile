@@ -47,6 +47,7 @@ $(STAMP): environment.toml pyproject.toml tools/env.py
 	$(PY) -m pip install --quiet -r $(VENV)/requirements.txt -c $(VENV)/constraints.txt
 	$(PY) -m pip install --quiet --no-deps -e .
 	$(PY) -m ipykernel install --sys-prefix --name $$($(PYTHON) tools/env.py kernel) --display-name "Python (repro)" > /dev/null
+	$(PY) tools/compile_kernels.py
 	touch $(STAMP)
 
 # An optional dependency group of environment.toml, installed once into .venv (its own stamp).

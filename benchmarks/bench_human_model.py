@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from _timing import best_time, row
+from _timing import best_time, cpu_ticks, row, steal_share
 from scipy import signal
 
 from repro.emg import StreamingEnvelope, linear_envelope
@@ -60,7 +60,9 @@ def run() -> list[dict]:
         (50, "30 Hz Kinect frame, 50 samples"),
         (1500, "1 s chunks (sosfilt path)"),
     ):
+        ticks = cpu_ticks()
         ours, peer = _streaming_rtf(chunk)
+        steal = steal_share(ticks, cpu_ticks())
         rate_hz = FS / chunk
         rows.append(
             row(
@@ -72,7 +74,8 @@ def run() -> list[dict]:
                 met=(1.0 / ours) >= 1000,
                 note=(
                     f"{label}; real-time factor {1.0 / ours:.0f}x (time is per simulated second); "
-                    f"{ours / rate_hz * 1e6:.1f} us per chunk, {1e6 / (1000 * rate_hz):.1f} us at 1000x"
+                    f"{ours / rate_hz * 1e6:.1f} us per chunk, {1e6 / (1000 * rate_hz):.1f} us at 1000x; "
+                    f"host steal during the row {100 * steal:.0f} % of the CPU time"
                 ),
             )
         )

@@ -30,7 +30,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import row
+from _timing import cpu_ticks, row, steal_share
 
 SCRIPT = """
 import json, sys
@@ -64,8 +64,9 @@ def measure(duration_s: float, realtime: int | None = 50) -> dict:
         probe = subprocess.run(netns_command(["true"]), capture_output=True)
         if probe.returncode == 0:
             cmd = netns_command(cmd)
-        before, t0 = _load(), time.time()
+        before, t0, ticks = _load(), time.time(), cpu_ticks()
         out = subprocess.run(cmd, capture_output=True, text=True, check=True, timeout=duration_s + 300)
+        steal = steal_share(ticks, cpu_ticks())
     m = json.loads(out.stdout.strip().splitlines()[-1])
     m["session"] = {
         "duration_s": duration_s,
@@ -77,6 +78,9 @@ def measure(duration_s: float, realtime: int | None = 50) -> dict:
         "python": platform.python_version(),
         "load_before": before,
         "load_after": _load(),
+        # the share of the CPU time the virtual machine's host took for other guests while the
+        # session ran: our processes' latency includes the waits it caused
+        "host_steal_share": steal,
     }
     return m
 
@@ -85,6 +89,8 @@ def rows_of(m: dict) -> list[dict]:
     """The bench table's rows for one measured session."""
     s = m["session"]
     where = f"over {s['duration_s']:g} s, FIFO {s['realtime_priority'] or 'off'}"
+    if "host_steal_share" in s:
+        where += f", host steal {100 * s['host_steal_share']:.0f} %"
     rows = []
     for key, label in (("latency_emg_ms", "EMG sample"), ("latency_skeleton_ms", "skeleton frame")):
         q = m[key]
