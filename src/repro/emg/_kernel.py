@@ -4,7 +4,7 @@ One call runs a chunk through high-pass -> rectification -> low-pass (-> activat
 filter states carried in place.  Each second-order section is the transposed direct form II
 recursion of ``scipy.signal.sosfilt``, in the same operation order, so the outputs equal
 ``sosfilt`` on the concatenated samples for any chunking (number for number on this machine's
-numpy/scipy wheels; tested to 1e-12 anywhere).  A chunk costs one compiled call (under 1 us for
+numpy/scipy wheels; tested to 1e-12 anywhere).  A chunk costs one compiled call (0.9-2.5 us measured for
 the 200 Hz loop's 8 samples x 8 channels), where a chain of numpy calls costs about ten: the
 streaming goal of ``make bench`` (1000x real time in 8-sample chunks) needs it.
 

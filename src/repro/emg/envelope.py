@@ -271,7 +271,8 @@ class StreamingEnvelope:
     Feed samples or chunks in time order with :meth:`process`; the concatenated outputs equal
     :func:`linear_envelope` of the concatenated inputs (the same causal filters from rest), for
     any chunking.  A chunk is one compiled call (:mod:`repro.emg._kernel`, ``sosfilt``'s
-    recursion): about 1 us for one 200 Hz control period of 1500 Hz EMG (7-8 samples).
+    recursion): 1-2.5 us for one 200 Hz control period of 1500 Hz EMG (7-8 samples), as measured
+    on this repository's 2-core machine.
 
     Parameters
     ----------
@@ -364,6 +365,7 @@ class StreamingEnvelope:
         y = self._run(x, activation)
         if y is None:  # the shared check words the error (a NaN, or a sample beyond the bound)
             check_max_abs(x, "chunk", MAX_ABS_SAMPLE)
+            raise ValueError(f"chunk holds NaN or |values| > {MAX_ABS_SAMPLE:g}")  # never silent
         return y
 
     def _chunk(self, chunk) -> tuple[np.ndarray, str]:

@@ -1,7 +1,7 @@
 """Eq. (10)'s exact step for many channels, compiled (numba) on first use.
 
 :meth:`repro.fatigue.model.FatigueModel.update` with one activation per channel costs one
-compiled call (about 0.3 us at 8 channels) instead of a dozen small numpy calls; the 200 Hz loop
+compiled call (0.8-1.0 us measured at 8 channels) instead of a dozen small numpy calls; the 200 Hz loop
 of ``make bench`` needs it for its 1000x real-time goal.  ``exp`` is the C library's, as
 ``math.exp`` is, so the numbers equal the scalar path's.  Compiled at the first call in a process
 and cached next to this file (see :mod:`repro.emg._kernel`).

@@ -283,15 +283,25 @@ class FatigueModel:
             rate_hz = check_sampling_rate(rate_hz, "rate_hz")
         v = self.state
         if type(activation) is np.ndarray and type(v) is np.ndarray and activation.shape == v.shape:
-            # one V per channel (a multi-muscle loop): one compiled call, which also checks A
+            # one V per channel (a multi-muscle loop), before the scalar dispatch
             if activation.dtype == np.float64 and activation.ndim == 1:
-                dt, c = 1.0 / rate_hz, self.capacity
-                out = np.empty(v.shape[0])
-                rk = math.exp(-self.recovery_rate * dt / c)  # as the scalar step rounds it
-                if _fatigue_kernel()(activation, v, self.activation_threshold, dt, c, rk, out) < 0:
-                    self.state = out
-                    return out.copy()
+                out = self._channels_step(activation, v, 1.0 / rate_hz)
+                if out is not None:
+                    return out
         return self._step(activation, 1.0 / rate_hz)  # anything else, and the errors
+
+    def _channels_step(self, activation: np.ndarray, v: np.ndarray, dt: float) -> np.ndarray | None:
+        """Eq. (10)'s exact step for a float64 (channels,) activation from V ``v`` ((channels,)
+        or (1,) for one V for all): one compiled call (:mod:`repro.fatigue._kernel`), which also
+        checks A; the new V (a copy of the state), or None, with nothing moved, for an A outside
+        [0, 1] or NaN."""
+        c = self.capacity
+        out = np.empty(activation.shape[0])
+        rk = math.exp(-self.recovery_rate * dt / c)  # as the scalar step rounds it
+        if _fatigue_kernel()(activation, v, self.activation_threshold, dt, c, rk, out) >= 0:
+            return None
+        self.state = out
+        return out.copy()
 
     def _step(self, activation, dt: float):
         v = self.state
@@ -320,16 +330,10 @@ class FatigueModel:
             and activation.ndim == 1
             and (isinstance(v, float) or (type(v) is np.ndarray and v.shape == activation.shape))
         ):
-            # One compiled call (repro.fatigue._kernel) instead of a dozen small numpy calls.
-            out = np.empty(activation.size)
-            c = self.capacity
-            rk = math.exp(-self.recovery_rate * dt / c)  # as the scalar step rounds it
-            vs = np.array([v]) if isinstance(v, float) else v
-            bad = _fatigue_kernel()(activation, vs, self.activation_threshold, dt, c, rk, out)
-            if bad >= 0:  # also NaN
+            out = self._channels_step(activation, np.array([v]) if isinstance(v, float) else v, dt)
+            if out is None:
                 raise ValueError("activation must lie in [0, 1] (Eq. 11 clips it) and be finite")
-            self.state = out
-            return out.copy()
+            return out
         if isinstance(activation, np.ndarray) and activation.dtype == np.float64:
             a = activation
             # NaN fails both comparisons, so this also rejects NaN.

@@ -4,7 +4,7 @@
 recording's frames; on one frame its ~200 small numpy calls cost 0.6-1.6 ms, most of the
 skeleton's way to a(t) in the live system.  :func:`frame_chain` is the same chain written per
 frame (Eq. 1 -> torso frame -> arm-triangle angles -> Jacobian -> Eq. 9 with the floored SVD),
-about 10 us; ``tests/test_manipulability_streaming.py`` holds it to the batch chain on whole
+about 11 us; ``tests/test_manipulability.py`` holds it to the batch chain on whole
 synthetic sessions (dropouts, straight elbows, a turning torso).  It reports a degenerate frame
 by a negative code instead of raising, and the estimator then runs the batch chain, whose
 message names what is wrong.  Compiled at the first call in a process and cached next to this
